@@ -1,0 +1,175 @@
+//! Command-line arguments (clap derive).
+
+use clap::{Args, Parser, Subcommand};
+use poisson_core::{Algorithm, Params, ShapeKind, io::Format};
+
+/// Poisson-disk sampling in any dimension: generate, measure, benchmark, render, view.
+#[derive(Debug, Parser)]
+#[command(name = "poisson-lab", version, about, long_about = None)]
+pub struct Cli {
+    /// The subcommand; none opens the viewer.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Generate a Poisson-disk set and write it as CSV, JSON or .npy.
+    Generate(GenerateArgs),
+    /// Measure a point file: count, minimum distance, close pairs, rho, coverage.
+    Stats(StatsArgs),
+    /// Time generation in process: median of several runs after a warm-up.
+    Bench(BenchArgs),
+}
+
+/// Options that define a sampling run.
+#[derive(Debug, Clone, Args)]
+pub struct SampleArgs {
+    /// Dimension (1..=12).
+    #[arg(long, default_value_t = 2)]
+    pub dim: usize,
+    /// Minimum distance between samples.
+    #[arg(long, allow_negative_numbers = true)]
+    pub radius: f64,
+    /// Candidates per active sample.
+    #[arg(long, default_value_t = poisson_core::DEFAULT_K)]
+    pub k: usize,
+    /// Random seed: the same seed gives the same points everywhere.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Domain shape: the box of the bounds, or the ball inscribed in them.
+    #[arg(long, default_value = "box", value_parser = parse_shape)]
+    pub shape: ShapeKind,
+    /// Bounds, one MIN:MAX per axis, comma-separated (one pair applies to every axis). Use
+    /// `--bounds=-2:3,...` for negative values.
+    #[arg(long, allow_hyphen_values = true)]
+    pub bounds: Option<String>,
+    /// Make every axis periodic (toroidal; boxes only).
+    #[arg(long)]
+    pub periodic: bool,
+    /// Candidate scheme.
+    #[arg(long, default_value = "bridson", value_parser = parse_algorithm)]
+    pub algorithm: Algorithm,
+    /// Memory budget for one run, in MiB.
+    #[arg(long, default_value_t = poisson_core::DEFAULT_MEMORY_BUDGET >> 20)]
+    pub memory_mib: u64,
+}
+
+fn parse_shape(s: &str) -> Result<ShapeKind, String> {
+    s.parse().map_err(|e: poisson_core::Error| e.to_string())
+}
+
+fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
+    s.parse().map_err(|e: poisson_core::Error| e.to_string())
+}
+
+fn parse_format(s: &str) -> Result<Format, String> {
+    s.parse().map_err(|e: poisson_core::Error| e.to_string())
+}
+
+/// Parses `MIN:MAX[,MIN:MAX...]`; one pair is repeated for every axis.
+///
+/// # Errors
+/// A message naming `--bounds`, the bad part and the expected form.
+pub fn parse_bounds(s: &str, dim: usize) -> Result<Vec<(f64, f64)>, String> {
+    let mut out = Vec::new();
+    for part in s.split(',') {
+        let (a, b) = part
+            .split_once(':')
+            .ok_or_else(|| format!("--bounds: expected MIN:MAX, got {part:?}"))?;
+        let parse = |x: &str| {
+            x.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("--bounds: {x:?} is not a number (in {part:?})"))
+        };
+        out.push((parse(a)?, parse(b)?));
+    }
+    if out.len() == 1 && dim > 1 {
+        out = vec![out[0]; dim];
+    }
+    if out.len() != dim {
+        return Err(format!(
+            "--bounds: got {} MIN:MAX pairs for --dim {dim}; give one per axis (or one for all)",
+            out.len()
+        ));
+    }
+    Ok(out)
+}
+
+impl SampleArgs {
+    /// The core parameters.
+    ///
+    /// # Errors
+    /// A bad `--bounds`.
+    pub fn params(&self) -> Result<Params, String> {
+        let bounds = match &self.bounds {
+            Some(b) => parse_bounds(b, self.dim)?,
+            None => Vec::new(),
+        };
+        Ok(Params {
+            dim: self.dim,
+            radius: self.radius,
+            k: self.k,
+            seed: self.seed,
+            shape: self.shape,
+            bounds,
+            periodic: self.periodic,
+            algorithm: self.algorithm,
+            memory_budget: self.memory_mib.saturating_mul(1 << 20),
+        })
+    }
+}
+
+/// `generate`.
+#[derive(Debug, Args)]
+pub struct GenerateArgs {
+    /// The run.
+    #[command(flatten)]
+    pub sample: SampleArgs,
+    /// Output format (default: from the --out extension, else csv).
+    #[arg(long, value_parser = parse_format)]
+    pub format: Option<Format>,
+    /// Output file (stdout when absent). Written to a temporary file, then renamed.
+    #[arg(long)]
+    pub out: Option<String>,
+}
+
+/// `stats`.
+#[derive(Debug, Args)]
+pub struct StatsArgs {
+    /// A CSV, JSON or .npy point file (any tool's).
+    pub file: String,
+    /// The radius to test against.
+    #[arg(long, allow_negative_numbers = true)]
+    pub radius: f64,
+    /// Domain bounds for rho and coverage, as in `generate` (default 0:1 per axis).
+    #[arg(long, allow_hyphen_values = true)]
+    pub bounds: Option<String>,
+    /// Domain shape for rho and coverage.
+    #[arg(long, default_value = "box", value_parser = parse_shape)]
+    pub shape: ShapeKind,
+    /// Measure distances on the torus of the bounds.
+    #[arg(long)]
+    pub periodic: bool,
+    /// Random probes for the coverage estimate.
+    #[arg(long, default_value_t = 1_000_000)]
+    pub probes: usize,
+    /// Print one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// The run.
+    #[command(flatten)]
+    pub sample: SampleArgs,
+    /// Timed runs after one warm-up.
+    #[arg(long, default_value_t = 5)]
+    pub reps: usize,
+    /// Print exactly one JSON object: samples, median_s, samples_per_s, rho.
+    #[arg(long)]
+    pub json: bool,
+}

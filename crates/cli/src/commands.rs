@@ -1,0 +1,199 @@
+//! The subcommands.
+
+use crate::args::{BenchArgs, Cli, Command, GenerateArgs, StatsArgs, parse_bounds};
+use crate::output::write_atomic;
+use anyhow::{Context, Result, anyhow, bail};
+use poisson_core::{Error, Params, PointSet, ShapeKind, generate_dyn, io, rho};
+use std::time::Instant;
+
+/// Runs a parsed command line.
+///
+/// # Errors
+/// Any failure, as a message for the user.
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        None => {
+            use clap::CommandFactory;
+            Cli::command().print_help()?;
+            Ok(())
+        }
+        Some(Command::Generate(a)) => generate(&a),
+        Some(Command::Stats(a)) => stats(&a),
+        Some(Command::Bench(a)) => bench(&a),
+    }
+}
+
+/// A core error as the user sees it: flag names instead of field names.
+fn user_error(e: &Error) -> anyhow::Error {
+    let msg = match e {
+        Error::InvalidRadius(_)
+        | Error::InvalidK(_)
+        | Error::InvalidDimension { .. }
+        | Error::OverBudget { .. }
+        | Error::Unresolvable { .. } => format!("--{e}"),
+        Error::InvalidBounds { .. } | Error::InvalidBall { .. } => format!("--bounds: {e}"),
+        Error::PeriodicNeedsBox { .. } => format!("--periodic: {e}"),
+        _ => e.to_string(),
+    };
+    anyhow!(msg)
+}
+
+/// Generates a set, timing generation alone.
+fn timed(params: &Params) -> Result<(PointSet, f64)> {
+    let t = Instant::now();
+    let set = generate_dyn(params, |_| {}, None).map_err(|e| user_error(&e))?;
+    Ok((set, t.elapsed().as_secs_f64()))
+}
+
+fn params_rho(params: &Params, n: usize) -> Option<f64> {
+    rho(params.radius, n, params.volume(), params.dim)
+}
+
+fn fmt_opt(x: Option<f64>) -> String {
+    x.map_or_else(|| "n/a".into(), |v| format!("{v:.4}"))
+}
+
+fn generate(a: &GenerateArgs) -> Result<()> {
+    let params = a.sample.params().map_err(|e| anyhow!(e))?;
+    let format = match (a.format, &a.out) {
+        (Some(f), _) => f,
+        (None, Some(out)) => io::Format::from_path(out).unwrap_or(io::Format::Csv),
+        (None, None) => io::Format::Csv,
+    };
+    if let Some(out) = &a.out {
+        // Fail before the run when the target cannot be written.
+        let dir = std::path::Path::new(out)
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(std::path::Path::new("."));
+        if !dir.is_dir() {
+            bail!("--out {out:?}: directory {} does not exist", dir.display());
+        }
+    }
+    let (set, secs) = timed(&params)?;
+    match &a.out {
+        Some(out) => write_atomic(out, |w| Ok(io::write(&set, format, w)?))?,
+        None => {
+            let stdout = std::io::stdout();
+            let mut lock = stdout.lock();
+            io::write(&set, format, &mut lock).context("writing to stdout")?;
+        }
+    }
+    eprintln!(
+        "generated {} samples in {:.4} s ({:.0} samples/s), rho = {}",
+        set.len(),
+        secs,
+        set.len() as f64 / secs.max(1e-12),
+        fmt_opt(params_rho(&params, set.len()))
+    );
+    Ok(())
+}
+
+fn stats(a: &StatsArgs) -> Result<()> {
+    if !(a.radius.is_finite() && a.radius > 0.0) {
+        bail!("--radius must be a finite number > 0, got {}", a.radius);
+    }
+    let bytes = std::fs::read(&a.file).with_context(|| format!("cannot read {:?}", a.file))?;
+    let set = io::read(&bytes, io::Format::from_path(&a.file))
+        .map_err(|e| anyhow!("{:?}: {e}", a.file))?;
+    let dim = set.dim;
+    let bounds = match &a.bounds {
+        Some(b) => parse_bounds(b, dim).map_err(|e| anyhow!(e))?,
+        None => vec![(0.0, 1.0); dim],
+    };
+    for (axis, &(lo, hi)) in bounds.iter().enumerate() {
+        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+            bail!("--bounds: axis {axis} must be finite with min < max, got {lo}:{hi}");
+        }
+    }
+    let params = Params {
+        dim,
+        radius: a.radius,
+        shape: a.shape,
+        bounds: bounds.clone(),
+        periodic: a.periodic,
+        ..Params::default()
+    };
+    let periodic = a.periodic.then_some(bounds.as_slice());
+    if a.periodic && a.shape != ShapeKind::Box {
+        bail!("--periodic: periodic boundaries need a box domain");
+    }
+    let min = poisson_core::min_distance(&set.coords, dim, periodic);
+    let close = poisson_core::count_close_pairs(&set.coords, dim, a.radius, periodic);
+    let rho = params_rho(&params, set.len());
+    let cov = poisson_core::coverage(
+        &set.coords,
+        dim,
+        a.radius,
+        &bounds,
+        a.periodic,
+        &|p| params.contains(p),
+        a.probes,
+        0x5eed,
+    );
+    if a.json {
+        let v = serde_json::json!({
+            "count": set.len(),
+            "dim": dim,
+            "min_distance": min,
+            "pairs_closer_than_radius": close,
+            "rho": rho,
+            "uncovered_fraction": cov.uncovered,
+            "uncovered_std_error": cov.std_error,
+            "probes": cov.probes,
+        });
+        println!("{v}");
+    } else {
+        println!("count: {}", set.len());
+        println!("dim: {dim}");
+        println!(
+            "min_distance: {}",
+            min.map_or_else(|| "n/a (fewer than 2 points)".into(), |m| format!("{m}"))
+        );
+        println!("pairs_closer_than_radius: {close}");
+        println!("rho: {}", fmt_opt(rho));
+        println!(
+            "uncovered_fraction: {:.6} (+/- {:.6}, {} probes)",
+            cov.uncovered, cov.std_error, cov.probes
+        );
+    }
+    Ok(())
+}
+
+fn bench(a: &BenchArgs) -> Result<()> {
+    if a.reps == 0 {
+        bail!("--reps must be at least 1, got 0");
+    }
+    let params = a.sample.params().map_err(|e| anyhow!(e))?;
+    let (warm, _) = timed(&params)?;
+    let mut times = Vec::with_capacity(a.reps);
+    let mut samples = warm.len();
+    for _ in 0..a.reps {
+        let (set, secs) = timed(&params)?;
+        samples = set.len();
+        times.push(secs);
+    }
+    times.sort_by(f64::total_cmp);
+    let median = if times.len() % 2 == 1 {
+        times[times.len() / 2]
+    } else {
+        0.5 * (times[times.len() / 2 - 1] + times[times.len() / 2])
+    };
+    let per_s = samples as f64 / median.max(1e-12);
+    let rho = params_rho(&params, samples);
+    if a.json {
+        let v = serde_json::json!({
+            "samples": samples,
+            "median_s": median,
+            "samples_per_s": per_s,
+            "rho": rho,
+        });
+        println!("{v}");
+    } else {
+        println!(
+            "samples: {samples}\nmedian_s: {median:.6}\nsamples_per_s: {per_s:.0}\nrho: {}",
+            fmt_opt(rho)
+        );
+    }
+    Ok(())
+}

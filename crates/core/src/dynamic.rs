@@ -1,0 +1,247 @@
+//! The runtime-dimension entry point, for the CLI and the viewer: `--dim` picks one of the
+//! compiled-in const-generic samplers.
+
+use crate::domain::{Aabb, Ball, Shape, unit_ball_volume};
+use crate::{Algorithm, DEFAULT_K, DEFAULT_MEMORY_BUDGET, Error, Progress, Result, Sampler};
+use std::sync::atomic::AtomicBool;
+
+/// The largest dimension [`generate_dyn`] serves.
+pub const MAX_DIM: usize = 12;
+
+/// The built-in shapes, by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub enum ShapeKind {
+    /// The box given by the bounds.
+    #[default]
+    Box,
+    /// The ball inscribed in the bounds.
+    Ball,
+}
+
+impl core::str::FromStr for ShapeKind {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "box" | "rectangle" | "rect" => Ok(Self::Box),
+            "ball" | "circle" | "sphere" => Ok(Self::Ball),
+            _ => Err(Error::Parse(format!("shape must be box or ball, got {s:?}"))),
+        }
+    }
+}
+
+/// Parameters of a run whose dimension is known only at run time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Params {
+    /// Dimension, 1..=[`MAX_DIM`].
+    pub dim: usize,
+    /// Minimum distance.
+    pub radius: f64,
+    /// Candidates per active sample.
+    pub k: usize,
+    /// Seed.
+    pub seed: u64,
+    /// Box or inscribed ball.
+    pub shape: ShapeKind,
+    /// `(min, max)` per axis; empty means `0:1` on every axis.
+    pub bounds: Vec<(f64, f64)>,
+    /// Every axis periodic (boxes only).
+    pub periodic: bool,
+    /// Candidate scheme.
+    pub algorithm: Algorithm,
+    /// Memory budget in bytes.
+    pub memory_budget: u64,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Self {
+            dim: 2,
+            radius: 0.01,
+            k: DEFAULT_K,
+            seed: 0,
+            shape: ShapeKind::Box,
+            bounds: Vec::new(),
+            periodic: false,
+            algorithm: Algorithm::Bridson,
+            memory_budget: DEFAULT_MEMORY_BUDGET,
+        }
+    }
+}
+
+impl Params {
+    /// The bounds, `0:1` on every axis when none were given.
+    #[must_use]
+    pub fn bounds(&self) -> Vec<(f64, f64)> {
+        if self.bounds.is_empty() {
+            vec![(0.0, 1.0); self.dim]
+        } else {
+            self.bounds.clone()
+        }
+    }
+
+    /// The volume of the domain.
+    #[must_use]
+    pub fn volume(&self) -> f64 {
+        let b = self.bounds();
+        match self.shape {
+            ShapeKind::Box => b.iter().map(|(lo, hi)| hi - lo).product(),
+            ShapeKind::Ball => {
+                let r = b.iter().map(|(lo, hi)| hi - lo).fold(f64::INFINITY, f64::min) * 0.5;
+                unit_ball_volume(self.dim) * r.powi(self.dim as i32)
+            }
+        }
+    }
+
+    /// Whether `p` lies in the domain.
+    #[must_use]
+    pub fn contains(&self, p: &[f64]) -> bool {
+        let b = self.bounds();
+        let inside_box = b.iter().zip(p).all(|((lo, hi), x)| x >= lo && x < hi);
+        match self.shape {
+            ShapeKind::Box => inside_box,
+            ShapeKind::Ball => {
+                let r = b.iter().map(|(lo, hi)| hi - lo).fold(f64::INFINITY, f64::min) * 0.5;
+                let d2: f64 = b
+                    .iter()
+                    .zip(p)
+                    .map(|((lo, hi), x)| (x - 0.5 * (lo + hi)).powi(2))
+                    .sum();
+                d2 < r * r
+            }
+        }
+    }
+
+    /// Checks the dimension and the number of bounds.
+    ///
+    /// # Errors
+    /// [`Error::InvalidDimension`] and [`Error::DimensionMismatch`].
+    pub fn validate(&self) -> Result<()> {
+        if self.dim == 0 || self.dim > MAX_DIM {
+            return Err(Error::InvalidDimension {
+                got: self.dim,
+                max: MAX_DIM,
+            });
+        }
+        if !self.bounds.is_empty() && self.bounds.len() != self.dim {
+            return Err(Error::DimensionMismatch {
+                what: "bounds",
+                expected: self.dim,
+                got: self.bounds.len(),
+            });
+        }
+        Ok(())
+    }
+
+    /// The const-generic sampler for these parameters.
+    fn sampler<const N: usize>(&self) -> Sampler<N> {
+        let b = self.bounds();
+        let aabb = Aabb::new(
+            core::array::from_fn(|i| b[i].0),
+            core::array::from_fn(|i| b[i].1),
+        );
+        let shape = match self.shape {
+            ShapeKind::Box => Shape::Box(aabb),
+            ShapeKind::Ball => Shape::Ball(Ball::inscribed(&aabb)),
+        };
+        Sampler::new(self.radius)
+            .with_shape(shape)
+            .with_periodic(self.periodic)
+            .with_k(self.k)
+            .with_seed(self.seed)
+            .with_algorithm(self.algorithm)
+            .with_memory_budget(self.memory_budget)
+    }
+}
+
+/// Points of a runtime dimension, stored flat.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct PointSet {
+    /// Coordinates per point.
+    pub dim: usize,
+    /// `len() * dim` coordinates, point after point.
+    pub coords: Vec<f64>,
+}
+
+impl PointSet {
+    /// A set from flat coordinates.
+    ///
+    /// # Errors
+    /// [`Error::DimensionMismatch`] when the length is not a multiple of `dim`, and
+    /// [`Error::InvalidDimension`] for `dim == 0`.
+    pub fn new(dim: usize, coords: Vec<f64>) -> Result<Self> {
+        if dim == 0 {
+            return Err(Error::InvalidDimension { got: 0, max: usize::MAX });
+        }
+        if coords.len() % dim != 0 {
+            return Err(Error::DimensionMismatch {
+                what: "coordinates",
+                expected: dim,
+                got: coords.len() % dim,
+            });
+        }
+        Ok(Self { dim, coords })
+    }
+
+    /// From const-generic points.
+    #[must_use]
+    pub fn from_points<const N: usize>(points: &[[f64; N]]) -> Self {
+        Self {
+            dim: N,
+            coords: points.iter().flatten().copied().collect(),
+        }
+    }
+
+    /// Number of points.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.coords.len().checked_div(self.dim).unwrap_or(0)
+    }
+
+    /// Whether there are no points.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.coords.is_empty()
+    }
+
+    /// The `i`-th point, if there is one.
+    #[must_use]
+    pub fn point(&self, i: usize) -> Option<&[f64]> {
+        self.coords.get(i * self.dim..(i + 1) * self.dim)
+    }
+
+    /// Iterates over the points.
+    pub fn iter(&self) -> impl Iterator<Item = &[f64]> {
+        self.coords.chunks_exact(self.dim.max(1))
+    }
+}
+
+/// Generates a set in the dimension `params.dim`, calling `progress` as it goes and stopping
+/// when `cancel` becomes true.
+///
+/// ```
+/// let p = poisson_core::Params { dim: 5, radius: 0.3, ..Default::default() };
+/// let set = poisson_core::generate_dyn(&p, |_| {}, None).unwrap();
+/// assert_eq!(set.dim, 5);
+/// ```
+///
+/// # Errors
+/// As [`Sampler::iter`], plus [`Params::validate`]'s.
+pub fn generate_dyn(
+    params: &Params,
+    progress: impl FnMut(&Progress),
+    cancel: Option<&AtomicBool>,
+) -> Result<PointSet> {
+    params.validate()?;
+    macro_rules! dispatch {
+        ($($n:literal)*) => {
+            match params.dim {
+                $($n => params
+                    .sampler::<$n>()
+                    .generate_with(progress, cancel)
+                    .map(|p| PointSet::from_points(&p)),)*
+                got => Err(Error::InvalidDimension { got, max: MAX_DIM }),
+            }
+        };
+    }
+    dispatch!(1 2 3 4 5 6 7 8 9 10 11 12)
+}

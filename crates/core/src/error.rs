@@ -1,0 +1,100 @@
+//! The one error type of the sampling core.
+
+use thiserror::Error;
+
+/// Everything that can go wrong in `poisson-core`. Each variant names the parameter, the value
+/// it got and what is allowed, so a message can be shown to a user as it is.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum Error {
+    /// The radius is NaN, infinite, zero or negative.
+    #[error("radius must be a finite number > 0, got {0}")]
+    InvalidRadius(f64),
+    /// `k` (candidates per active sample) is zero.
+    #[error("k must be at least 1, got {0}")]
+    InvalidK(usize),
+    /// A lower or upper bound is not finite, or an axis has `min >= max`.
+    #[error("bounds on axis {axis} must be finite with min < max, got {min}:{max}")]
+    InvalidBounds {
+        /// The axis (0-based).
+        axis: usize,
+        /// The lower bound given.
+        min: f64,
+        /// The upper bound given.
+        max: f64,
+    },
+    /// A ball's centre or radius is not finite, or the radius is not positive.
+    #[error("ball must have a finite centre and a finite radius > 0, got radius {radius}")]
+    InvalidBall {
+        /// The ball radius given.
+        radius: f64,
+    },
+    /// The number of coordinates does not match the dimension.
+    #[error("dimension mismatch: {what} has {got} values, expected {expected}")]
+    DimensionMismatch {
+        /// What had the wrong length (for example "bounds").
+        what: &'static str,
+        /// The expected length (the dimension).
+        expected: usize,
+        /// The length given.
+        got: usize,
+    },
+    /// The runtime dimension is outside what is compiled in.
+    #[error("dimension must be between 1 and {max}, got {got}")]
+    InvalidDimension {
+        /// The dimension given.
+        got: usize,
+        /// The largest supported dimension.
+        max: usize,
+    },
+    /// Periodic boundaries were asked for on a domain that is not a box.
+    #[error("periodic boundaries need a box domain, got {shape}")]
+    PeriodicNeedsBox {
+        /// The shape given.
+        shape: &'static str,
+    },
+    /// The run would need more memory than the budget allows.
+    #[error(
+        "radius {radius} is too small for this domain: the run needs about {needed_bytes} bytes \
+         ({what}), over the memory budget of {budget_bytes} bytes"
+    )]
+    OverBudget {
+        /// The radius given.
+        radius: f64,
+        /// Estimated bytes needed.
+        needed_bytes: u128,
+        /// The budget in bytes.
+        budget_bytes: u64,
+        /// What the memory is for.
+        what: &'static str,
+    },
+    /// The coordinates are so large that f64 cannot resolve the radius there.
+    #[error(
+        "radius {radius} cannot be resolved at coordinates of magnitude {magnitude:e}: f64 \
+         spacing there is {ulp:e}; the radius must be at least {min_radius:e} (4096 ulps)"
+    )]
+    Unresolvable {
+        /// The radius given.
+        radius: f64,
+        /// The largest coordinate magnitude of the domain.
+        magnitude: f64,
+        /// The spacing of f64 values at that magnitude.
+        ulp: f64,
+        /// The smallest radius that can be used there.
+        min_radius: f64,
+    },
+    /// No starting point inside the domain could be found.
+    #[error("no point inside the domain was found in {tries} random tries: is the domain empty?")]
+    EmptyDomain {
+        /// How many random points were tried.
+        tries: usize,
+    },
+    /// The run was cancelled through its cancellation flag.
+    #[error("cancelled")]
+    Cancelled,
+    /// A point file could not be parsed.
+    #[error("{0}")]
+    Parse(String),
+}
+
+/// `Result` with the core's [`Error`].
+pub type Result<T> = core::result::Result<T, Error>;

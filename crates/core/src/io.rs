@@ -1,0 +1,347 @@
+//! Point files: CSV (header `x0,x1,...`), JSON (`{"dim": D, "points": [[..], ..]}`) and
+//! NumPy `.npy` (float64, shape `(N, D)`), written and read.
+
+use crate::{Error, PointSet, Result};
+use std::io::Write;
+
+/// A point-file format.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Format {
+    /// Comma-separated values with a header line `x0,x1,...`.
+    Csv,
+    /// `{"dim": D, "points": [[x0, x1, ...], ...]}`.
+    Json,
+    /// NumPy `.npy`, little-endian float64, C order, shape `(N, D)`.
+    Npy,
+}
+
+impl Format {
+    /// The format for a file name's extension, if it has a known one.
+    #[must_use]
+    pub fn from_path(path: &str) -> Option<Self> {
+        let ext = path.rsplit('.').next()?.to_ascii_lowercase();
+        match ext.as_str() {
+            "csv" | "txt" => Some(Self::Csv),
+            "json" => Some(Self::Json),
+            "npy" => Some(Self::Npy),
+            _ => None,
+        }
+    }
+
+    /// Guesses the format of file contents.
+    #[must_use]
+    pub fn sniff(bytes: &[u8]) -> Self {
+        if bytes.starts_with(b"\x93NUMPY") {
+            Self::Npy
+        } else if bytes.iter().find(|b| !b.is_ascii_whitespace()) == Some(&b'{')
+            || bytes.iter().find(|b| !b.is_ascii_whitespace()) == Some(&b'[')
+        {
+            Self::Json
+        } else {
+            Self::Csv
+        }
+    }
+}
+
+impl core::str::FromStr for Format {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "csv" => Ok(Self::Csv),
+            "json" => Ok(Self::Json),
+            "npy" => Ok(Self::Npy),
+            _ => Err(Error::Parse(format!("format must be csv, json or npy, got {s:?}"))),
+        }
+    }
+}
+
+/// Writes `set` in `format`.
+///
+/// # Errors
+/// Whatever the writer returns.
+pub fn write(set: &PointSet, format: Format, w: &mut dyn Write) -> std::io::Result<()> {
+    let mut w = std::io::BufWriter::with_capacity(1 << 16, w);
+    match format {
+        Format::Csv => {
+            let header: Vec<String> = (0..set.dim).map(|i| format!("x{i}")).collect();
+            writeln!(w, "{}", header.join(","))?;
+            for p in set.iter() {
+                for (i, x) in p.iter().enumerate() {
+                    if i > 0 {
+                        w.write_all(b",")?;
+                    }
+                    // `{}` prints the shortest decimal that reads back to the same f64.
+                    write!(w, "{x}")?;
+                }
+                w.write_all(b"\n")?;
+            }
+        }
+        Format::Json => {
+            write!(w, "{{\"dim\":{},\"points\":[", set.dim)?;
+            for (j, p) in set.iter().enumerate() {
+                w.write_all(if j > 0 { b",[" } else { b"[" })?;
+                for (i, x) in p.iter().enumerate() {
+                    if i > 0 {
+                        w.write_all(b",")?;
+                    }
+                    write!(w, "{x:?}")?;
+                }
+                w.write_all(b"]")?;
+            }
+            w.write_all(b"]}\n")?;
+        }
+        Format::Npy => {
+            let dict = format!(
+                "{{'descr': '<f8', 'fortran_order': False, 'shape': ({}, {}), }}",
+                set.len(),
+                set.dim
+            );
+            // Magic (6) + version (2) + header length (2) + dict + padding + '\n', a multiple
+            // of 64 bytes (NEP 1).
+            let unpadded = 10 + dict.len() + 1;
+            let pad = (64 - unpadded % 64) % 64;
+            let hlen = dict.len() + pad + 1;
+            w.write_all(b"\x93NUMPY\x01\x00")?;
+            w.write_all(&(hlen as u16).to_le_bytes())?;
+            w.write_all(dict.as_bytes())?;
+            w.write_all(&vec![b' '; pad])?;
+            w.write_all(b"\n")?;
+            for x in &set.coords {
+                w.write_all(&x.to_le_bytes())?;
+            }
+        }
+    }
+    w.flush()
+}
+
+/// Reads a point set; `format` `None` guesses it from the bytes.
+///
+/// # Errors
+/// [`Error::Parse`] with the line (CSV) or the field at fault.
+pub fn read(bytes: &[u8], format: Option<Format>) -> Result<PointSet> {
+    match format.unwrap_or_else(|| Format::sniff(bytes)) {
+        Format::Csv => read_csv(bytes),
+        Format::Json => read_json(bytes),
+        Format::Npy => read_npy(bytes),
+    }
+}
+
+fn read_csv(bytes: &[u8]) -> Result<PointSet> {
+    let text = core::str::from_utf8(bytes).map_err(|e| Error::Parse(format!("CSV is not UTF-8: {e}")))?;
+    let mut dim = 0usize;
+    let mut coords = Vec::new();
+    for (no, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let fields: Vec<&str> = line
+            .split(|c: char| c == ',' || c == ';' || c.is_whitespace())
+            .filter(|f| !f.is_empty())
+            .collect();
+        let values: core::result::Result<Vec<f64>, _> =
+            fields.iter().map(|f| f.parse::<f64>()).collect();
+        let Ok(values) = values else {
+            if dim == 0 && coords.is_empty() {
+                // A header line.
+                continue;
+            }
+            return Err(Error::Parse(format!(
+                "CSV line {}: expected numbers, got {line:?}",
+                no + 1
+            )));
+        };
+        if let Some(bad) = values.iter().find(|v| !v.is_finite()) {
+            return Err(Error::Parse(format!(
+                "CSV line {}: coordinates must be finite, got {bad}",
+                no + 1
+            )));
+        }
+        if dim == 0 {
+            dim = values.len();
+        } else if values.len() != dim {
+            return Err(Error::Parse(format!(
+                "CSV line {}: expected {dim} values, got {}",
+                no + 1,
+                values.len()
+            )));
+        }
+        coords.extend(values);
+    }
+    if dim == 0 {
+        return Err(Error::Parse("CSV file has no points".into()));
+    }
+    PointSet::new(dim, coords)
+}
+
+fn read_json(bytes: &[u8]) -> Result<PointSet> {
+    let v: serde_json::Value =
+        serde_json::from_slice(bytes).map_err(|e| Error::Parse(format!("JSON: {e}")))?;
+    let points = match &v {
+        serde_json::Value::Array(_) => &v,
+        serde_json::Value::Object(o) => o
+            .get("points")
+            .ok_or_else(|| Error::Parse("JSON: missing field \"points\"".into()))?,
+        _ => return Err(Error::Parse("JSON: expected an object or an array".into())),
+    };
+    let rows = points
+        .as_array()
+        .ok_or_else(|| Error::Parse("JSON: \"points\" must be an array".into()))?;
+    let mut dim = 0;
+    let mut coords = Vec::new();
+    for (i, row) in rows.iter().enumerate() {
+        let row = row
+            .as_array()
+            .ok_or_else(|| Error::Parse(format!("JSON: points[{i}] must be an array")))?;
+        if dim == 0 {
+            dim = row.len();
+        }
+        if row.len() != dim || dim == 0 {
+            return Err(Error::Parse(format!(
+                "JSON: points[{i}] has {} values, expected {dim}",
+                row.len()
+            )));
+        }
+        for x in row {
+            let x = x
+                .as_f64()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| Error::Parse(format!("JSON: points[{i}] holds a non-number")))?;
+            coords.push(x);
+        }
+    }
+    if let Some(d) = v.get("dim").and_then(serde_json::Value::as_u64)
+        && dim != 0
+        && d as usize != dim
+    {
+        return Err(Error::Parse(format!("JSON: \"dim\" is {d} but points have {dim} values")));
+    }
+    if dim == 0 {
+        return Err(Error::Parse("JSON file has no points".into()));
+    }
+    PointSet::new(dim, coords)
+}
+
+fn read_npy(bytes: &[u8]) -> Result<PointSet> {
+    let bad = |m: &str| Error::Parse(format!(".npy: {m}"));
+    if bytes.len() < 10 || !bytes.starts_with(b"\x93NUMPY") {
+        return Err(bad("not a NumPy file (bad magic)"));
+    }
+    let (hlen, start) = match bytes[6] {
+        1 => (usize::from(u16::from_le_bytes([bytes[8], bytes[9]])), 10usize),
+        2 | 3 if bytes.len() >= 12 => (
+            u32::from_le_bytes([bytes[8], bytes[9], bytes[10], bytes[11]]) as usize,
+            12,
+        ),
+        v => return Err(bad(&format!("unsupported version {v}"))),
+    };
+    let header = bytes
+        .get(start..start.saturating_add(hlen))
+        .ok_or_else(|| bad("truncated header"))?;
+    let header = core::str::from_utf8(header).map_err(|_| bad("header is not text"))?;
+    let field = |name: &str| -> Option<&str> {
+        let at = header.find(&format!("'{name}'"))? + name.len() + 2;
+        let rest = header[at..].trim_start().strip_prefix(':')?.trim_start();
+        Some(rest)
+    };
+    let descr = field("descr").ok_or_else(|| bad("no 'descr'"))?;
+    let size = if descr.starts_with("'<f8'") {
+        8
+    } else if descr.starts_with("'<f4'") {
+        4
+    } else {
+        return Err(bad(&format!(
+            "dtype must be '<f8' or '<f4', got {}",
+            descr.split(',').next().unwrap_or("")
+        )));
+    };
+    let fortran = field("fortran_order").is_some_and(|f| f.starts_with("True"));
+    let shape = field("shape").ok_or_else(|| bad("no 'shape'"))?;
+    let inner = shape
+        .strip_prefix('(')
+        .and_then(|s| s.split(')').next())
+        .ok_or_else(|| bad("bad 'shape'"))?;
+    let dims: core::result::Result<Vec<usize>, _> = inner
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .map(str::parse)
+        .collect();
+    let dims = dims.map_err(|_| bad("bad 'shape'"))?;
+    let (n, d) = match dims.as_slice() {
+        [n] => (*n, 1),
+        [n, d] => (*n, *d),
+        _ => return Err(bad("shape must be (N,) or (N, D)")),
+    };
+    if d == 0 {
+        return Err(bad("shape has zero columns"));
+    }
+    let count = n.checked_mul(d).ok_or_else(|| bad("shape too large"))?;
+    let data = &bytes[start + hlen..];
+    if data.len() < count.saturating_mul(size) {
+        return Err(bad(&format!(
+            "expected {} data bytes for shape ({n}, {d}), got {}",
+            count * size,
+            data.len()
+        )));
+    }
+    let value = |i: usize| -> f64 {
+        let b = &data[i * size..(i + 1) * size];
+        if size == 8 {
+            f64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]])
+        } else {
+            f64::from(f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+        }
+    };
+    let mut coords = Vec::with_capacity(count);
+    for row in 0..n {
+        for col in 0..d {
+            let i = if fortran { col * n + row } else { row * d + col };
+            let x = value(i);
+            if !x.is_finite() {
+                return Err(bad(&format!("row {row} holds a non-finite value")));
+            }
+            coords.push(x);
+        }
+    }
+    PointSet::new(d, coords)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn set() -> PointSet {
+        PointSet::new(3, vec![0.1, 0.2, 0.3, 1.0 / 3.0, -2.5e-300, 1e9]).unwrap()
+    }
+
+    #[test]
+    fn round_trips_exactly() {
+        for f in [Format::Csv, Format::Json, Format::Npy] {
+            let mut buf = Vec::new();
+            write(&set(), f, &mut buf).unwrap();
+            assert_eq!(Format::sniff(&buf), f);
+            assert_eq!(read(&buf, Some(f)).unwrap(), set(), "{f:?}");
+        }
+    }
+
+    #[test]
+    fn npy_header_is_aligned() {
+        let mut buf = Vec::new();
+        write(&set(), Format::Npy, &mut buf).unwrap();
+        let hlen = u16::from_le_bytes([buf[8], buf[9]]) as usize;
+        assert_eq!((10 + hlen) % 64, 0);
+        assert_eq!(buf.len(), 10 + hlen + 6 * 8);
+    }
+
+    #[test]
+    fn bad_files_name_the_problem() {
+        let e = read(b"x0,x1\n1,2\n3\n", Some(Format::Csv)).unwrap_err();
+        assert!(e.to_string().contains("line 3"), "{e}");
+        let e = read(b"x0\n1\nnan\n", Some(Format::Csv)).unwrap_err();
+        assert!(e.to_string().contains("finite"), "{e}");
+        assert!(read(b"\x93NUMPY\x01\x00\xff\xff", None).is_err());
+        assert!(read(b"{\"points\": [[1, 2], [3]]}", None).is_err());
+        assert!(read(b"", Some(Format::Csv)).is_err());
+    }
+}

@@ -1,0 +1,41 @@
+//! # poisson-core
+//!
+//! Poisson-disk sampling after Robert Bridson, "Fast Poisson Disk Sampling in Arbitrary
+//! Dimensions" (SIGGRAPH 2007 sketches): a background grid, an active list and `k` candidates
+//! around a random active sample, O(N) in any dimension. Exact (no two samples closer than
+//! the radius, checked with the same f64 arithmetic that accepted them), reproducible (the
+//! same parameters and seed give bit-identical points on every platform), and free of GPU and
+//! UI dependencies.
+//!
+//! ```
+//! use poisson_core::{Algorithm, Sampler};
+//! let points: Vec<[f64; 3]> = Sampler::<3>::new(0.1)
+//!     .with_box([-1.0, 0.0, 0.0], [1.0, 1.0, 0.5])
+//!     .with_algorithm(Algorithm::Surface)
+//!     .with_seed(42)
+//!     .generate()
+//!     .unwrap();
+//! assert!(!points.is_empty());
+//! ```
+
+mod domain;
+mod dynamic;
+mod error;
+mod grid;
+pub mod io;
+mod metrics;
+mod rng;
+mod sampler;
+
+pub use domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
+pub use dynamic::{MAX_DIM, Params, PointSet, ShapeKind, generate_dyn};
+pub use error::{Error, Result};
+pub use grid::ulp;
+pub use metrics::{
+    Coverage, coverage, count_close_pairs, min_distance, packing_density, r_max, rho,
+};
+pub use rng::Rng;
+pub use sampler::{
+    Algorithm, DART_FAILS_PER_K, DEFAULT_K, DEFAULT_MEMORY_BUDGET, Progress, SURFACE_EPS, Sampler,
+    Samples,
+};

@@ -1,0 +1,419 @@
+//! Metrics of a point set in any dimension: exact minimum distance, close pairs, the
+//! normalized radius rho and coverage.
+//!
+//! Point sets are flat `&[f64]` slices of `n * dim` coordinates, so the functions serve any
+//! dimension chosen at run time (the CLI's `stats` reads files of any width).
+
+use crate::Rng;
+use crate::domain::unit_ball_volume;
+use std::collections::HashMap;
+
+/// Densest known packing density Delta_d of equal balls in `d` dimensions (d = 1..=12), the
+/// denominator of rho. d <= 8 are proven optimal or the lattice optima A1, A2, A3, D4, D5, E6,
+/// E7, E8 (pi/sqrt12, pi/sqrt18, pi^2/16, pi^2 sqrt2/30, pi^3 sqrt3/144, pi^3/105, pi^4/384);
+/// 9..=12 are the best known (Lambda9, P10c, K11 family, K12) from Conway and Sloane's
+/// table of center densities delta (Delta = delta * V_d). Lagae and Dutre, "A Comparison of
+/// Methods for Generating Poisson Disk Distributions", CGF 2008, define rho with them.
+#[must_use]
+pub fn packing_density(d: usize) -> Option<f64> {
+    use core::f64::consts::PI;
+    let center = |delta: f64| delta * unit_ball_volume(d);
+    Some(match d {
+        1 => 1.0,
+        2 => PI / 12f64.sqrt(),
+        3 => PI / 18f64.sqrt(),
+        4 => PI * PI / 16.0,
+        5 => PI * PI * 2f64.sqrt() / 30.0,
+        6 => PI.powi(3) * 3f64.sqrt() / 144.0,
+        7 => PI.powi(3) / 105.0,
+        8 => PI.powi(4) / 384.0,
+        9 => center(1.0 / (16.0 * 2f64.sqrt())),
+        10 => center(5.0 / 128.0),
+        11 => center(9.0 / 256.0),
+        12 => center(1.0 / 27.0),
+        _ => return None,
+    })
+}
+
+/// The largest radius `n` points can have in a domain of `volume` in `d` dimensions,
+/// `r_max = 2 (Delta_d V / (n V_d))^(1/d)`; `None` for `d > 12` or `n == 0`.
+#[must_use]
+pub fn r_max(n: usize, volume: f64, d: usize) -> Option<f64> {
+    if n == 0 || d == 0 {
+        return None;
+    }
+    let delta = packing_density(d)?;
+    Some(2.0 * (delta * volume / (n as f64 * unit_ball_volume(d))).powf(1.0 / d as f64))
+}
+
+/// The normalized radius `rho = r / r_max`: 1 for the densest packing, about 0.75 for
+/// Bridson in 2D, 0.01 for random points taken at their own minimum distance.
+#[must_use]
+pub fn rho(r: f64, n: usize, volume: f64, d: usize) -> Option<f64> {
+    r_max(n, volume, d).map(|m| r / m)
+}
+
+/// Axis bounds of a periodic domain, one `(min, max)` per axis; `None` means Euclidean.
+pub type Periodic<'a> = Option<&'a [(f64, f64)]>;
+
+/// A bucket grid over the first few axes, for pair searches within a distance `h`.
+struct PairGrid<'a> {
+    coords: &'a [f64],
+    dim: usize,
+    axes: usize,
+    dims: Vec<i64>,
+    extent: Option<Vec<f64>>,
+    order: Vec<u32>,
+    cells: HashMap<[i64; 4], (u32, u32)>,
+}
+
+impl<'a> PairGrid<'a> {
+    fn new(coords: &'a [f64], dim: usize, h: f64, periodic: Periodic<'_>) -> Self {
+        let n = coords.len() / dim;
+        let axes = dim.min(4);
+        let mut lo = vec![f64::INFINITY; axes];
+        let mut hi = vec![f64::NEG_INFINITY; axes];
+        for p in coords.chunks_exact(dim) {
+            for a in 0..axes {
+                lo[a] = lo[a].min(p[a]);
+                hi[a] = hi[a].max(p[a]);
+            }
+        }
+        let mut side = vec![h; axes];
+        let mut dims = vec![i64::MAX; axes];
+        let extent = periodic.map(|b| b.iter().map(|(a, z)| z - a).collect::<Vec<_>>());
+        if let Some(b) = periodic {
+            for a in 0..axes {
+                let l = b[a].1 - b[a].0;
+                let cells = ((l / h).floor() as i64).clamp(1, 1 << 40);
+                lo[a] = b[a].0;
+                side[a] = l / cells as f64;
+                dims[a] = cells;
+            }
+        }
+        let key = |p: &[f64]| {
+            let mut k = [0i64; 4];
+            for a in 0..axes {
+                let t = ((p[a] - lo[a]) / side[a]).floor();
+                k[a] = (t.clamp(-(1i64 << 52) as f64, (1i64 << 52) as f64)) as i64;
+                if dims[a] != i64::MAX {
+                    k[a] = k[a].rem_euclid(dims[a]);
+                }
+            }
+            k
+        };
+        let mut keyed: Vec<([i64; 4], u32)> = coords
+            .chunks_exact(dim)
+            .enumerate()
+            .map(|(i, p)| (key(p), i as u32))
+            .collect();
+        keyed.sort_unstable();
+        let mut cells = HashMap::with_capacity(n);
+        let mut start = 0;
+        while start < keyed.len() {
+            let mut end = start + 1;
+            while end < keyed.len() && keyed[end].0 == keyed[start].0 {
+                end += 1;
+            }
+            cells.insert(keyed[start].0, (start as u32, end as u32));
+            start = end;
+        }
+        Self {
+            coords,
+            dim,
+            axes,
+            dims,
+            extent,
+            order: keyed.into_iter().map(|(_, i)| i).collect(),
+            cells,
+        }
+    }
+
+    fn point(&self, i: usize) -> &[f64] {
+        &self.coords[i * self.dim..(i + 1) * self.dim]
+    }
+
+    fn dist2(&self, a: &[f64], b: &[f64]) -> f64 {
+        let mut s = 0.0;
+        for i in 0..self.dim {
+            let mut d = (a[i] - b[i]).abs();
+            if let Some(e) = &self.extent
+                && d > 0.5 * e[i]
+            {
+                d = e[i] - d;
+            }
+            s += d * d;
+        }
+        s
+    }
+
+    /// Calls `f(i, j, d2)` once for every pair `i < j` closer than `h` (and maybe others),
+    /// stopping early when `f` returns false.
+    fn pairs(&self, mut f: impl FnMut(usize, usize, f64) -> bool) {
+        let mut own = [0i64; 4];
+        let mut visited: Vec<[i64; 4]> = Vec::with_capacity(81);
+        for (key, &(s, e)) in &self.cells {
+            own.copy_from_slice(key);
+            // Every neighbour cell once (periodic axes with one or two cells wrap onto
+            // themselves).
+            visited.clear();
+            let combos = 3usize.pow(self.axes as u32);
+            for c in 0..combos {
+                let mut k = own;
+                let mut t = c;
+                for a in 0..self.axes {
+                    k[a] += (t % 3) as i64 - 1;
+                    t /= 3;
+                    if self.dims[a] != i64::MAX {
+                        k[a] = k[a].rem_euclid(self.dims[a]);
+                    }
+                }
+                if visited.contains(&k) {
+                    continue;
+                }
+                visited.push(k);
+                let Some(&(s2, e2)) = self.cells.get(&k) else {
+                    continue;
+                };
+                for x in s..e {
+                    let i = self.order[x as usize] as usize;
+                    let pi = self.point(i);
+                    for y in s2..e2 {
+                        let j = self.order[y as usize] as usize;
+                        if j <= i {
+                            continue;
+                        }
+                        if !f(i, j, self.dist2(pi, self.point(j))) {
+                            return;
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Checks a flat coordinate slice; returns the number of points.
+fn count(coords: &[f64], dim: usize) -> Option<usize> {
+    (dim > 0 && coords.len() % dim == 0).then(|| coords.len() / dim)
+}
+
+/// The exact minimum pairwise distance of `coords` (`n * dim` values), toroidal when
+/// `periodic` gives the box. `None` with fewer than two points or a slice whose length is not
+/// a multiple of `dim`. A grid sized from the mean spacing finds every pair closer than its
+/// cell side, doubling the side until a pair is found, so the work is O(n) for well-spread
+/// sets; exact duplicates are found first by sorting.
+#[must_use]
+pub fn min_distance(coords: &[f64], dim: usize, periodic: Periodic<'_>) -> Option<f64> {
+    let n = count(coords, dim)?;
+    if n < 2 {
+        return None;
+    }
+    // Exact duplicates (and NaN-free equal points) give 0 at once.
+    let mut idx: Vec<u32> = (0..n as u32).collect();
+    let pt = |i: u32| &coords[i as usize * dim..(i as usize + 1) * dim];
+    idx.sort_unstable_by(|&a, &b| {
+        pt(a)
+            .iter()
+            .zip(pt(b))
+            .map(|(x, y)| x.total_cmp(y))
+            .find(|o| o.is_ne())
+            .unwrap_or(core::cmp::Ordering::Equal)
+    });
+    if idx.windows(2).any(|w| pt(w[0]) == pt(w[1])) {
+        return Some(0.0);
+    }
+    let mut lo = vec![f64::INFINITY; dim];
+    let mut hi = vec![f64::NEG_INFINITY; dim];
+    for p in coords.chunks_exact(dim) {
+        for a in 0..dim {
+            lo[a] = lo[a].min(p[a]);
+            hi[a] = hi[a].max(p[a]);
+        }
+    }
+    let diag = (0..dim).map(|a| (hi[a] - lo[a]).powi(2)).sum::<f64>().sqrt();
+    if !diag.is_finite() {
+        return None;
+    }
+    let volume: f64 = (0..dim).map(|a| (hi[a] - lo[a]).max(diag * 1e-9)).product();
+    let mut h = (volume / n as f64).powf(1.0 / dim as f64).max(diag * 1e-12);
+    loop {
+        let grid = PairGrid::new(coords, dim, h, periodic);
+        let mut best = f64::INFINITY;
+        grid.pairs(|_, _, d2| {
+            best = best.min(d2);
+            true
+        });
+        // Every pair closer than h was seen: if the best is below h, it is the minimum.
+        if best < h * h || h > 2.0 * diag {
+            return Some(best.sqrt());
+        }
+        h *= 2.0;
+    }
+}
+
+/// The number of pairs closer than `r` (each pair once).
+#[must_use]
+pub fn count_close_pairs(coords: &[f64], dim: usize, r: f64, periodic: Periodic<'_>) -> u64 {
+    let Some(n) = count(coords, dim) else {
+        return 0;
+    };
+    if n < 2 || !(r > 0.0) || !r.is_finite() {
+        return 0;
+    }
+    let grid = PairGrid::new(coords, dim, r, periodic);
+    let r2 = r * r;
+    let mut c = 0u64;
+    grid.pairs(|_, _, d2| {
+        c += u64::from(d2 < r2);
+        true
+    });
+    c
+}
+
+/// How much of a domain lies farther than `r` from every sample, estimated with random probes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Coverage {
+    /// Fraction of probes inside the domain that are farther than r from every sample.
+    pub uncovered: f64,
+    /// Probes that fell inside the domain.
+    pub probes: usize,
+    /// Binomial standard error of `uncovered`: the resolution of the estimate.
+    pub std_error: f64,
+}
+
+/// Estimates the uncovered fraction with `probes` uniform random probes in `bounds`
+/// (one `(min, max)` per axis), counting those for which `inside` holds. Deterministic for a
+/// given `seed`.
+#[must_use]
+pub fn coverage(
+    coords: &[f64],
+    dim: usize,
+    r: f64,
+    bounds: &[(f64, f64)],
+    periodic: bool,
+    inside: &dyn Fn(&[f64]) -> bool,
+    probes: usize,
+    seed: u64,
+) -> Coverage {
+    let n = count(coords, dim).unwrap_or(0);
+    let mut rng = Rng::new(seed);
+    // Probes go after the samples in one array, so one grid finds a probe's samples.
+    let mut all = Vec::with_capacity(coords.len() + probes * dim);
+    all.extend_from_slice(&coords[..n * dim]);
+    let mut inside_count = 0usize;
+    let mut p = vec![0.0; dim];
+    for _ in 0..probes {
+        for a in 0..dim {
+            p[a] = rng.range(bounds[a].0, bounds[a].1);
+        }
+        if inside(&p) {
+            all.extend_from_slice(&p);
+            inside_count += 1;
+        }
+    }
+    if inside_count == 0 {
+        return Coverage {
+            uncovered: 0.0,
+            probes: 0,
+            std_error: 0.0,
+        };
+    }
+    let mut covered = vec![false; inside_count];
+    if n > 0 && r > 0.0 && r.is_finite() {
+        let grid = PairGrid::new(&all, dim, r, periodic.then_some(bounds));
+        let r2 = r * r;
+        grid.pairs(|i, j, d2| {
+            // i < j: a sample (i < n) and a probe (j >= n).
+            if i < n && j >= n && d2 < r2 {
+                covered[j - n] = true;
+            }
+            true
+        });
+    }
+    let far = covered.iter().filter(|c| !**c).count();
+    let u = far as f64 / inside_count as f64;
+    Coverage {
+        uncovered: u,
+        probes: inside_count,
+        std_error: (u * (1.0 - u) / inside_count as f64).sqrt(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hexagonal_lattice_has_rho_one() {
+        // A periodic hexagonal lattice: rows of m points spaced a, rows sqrt(3)/2 a apart.
+        let (m, rows) = (20usize, 20usize);
+        let a = 1.0;
+        let w = m as f64 * a;
+        let h = rows as f64 * a * 3f64.sqrt() / 2.0;
+        let mut pts = Vec::new();
+        for j in 0..rows {
+            for i in 0..m {
+                let x = (i as f64 + 0.5 * (j % 2) as f64) * a;
+                pts.extend_from_slice(&[x, j as f64 * a * 3f64.sqrt() / 2.0]);
+            }
+        }
+        let bounds = [(0.0, w), (0.0, h)];
+        let d = min_distance(&pts, 2, Some(&bounds)).unwrap();
+        assert!((d - a).abs() < 1e-9, "{d}");
+        let rho = rho(d, m * rows, w * h, 2).unwrap();
+        assert!((rho - 1.0).abs() < 1e-9, "rho {rho}");
+    }
+
+    #[test]
+    fn min_distance_matches_brute_force() {
+        let mut rng = Rng::new(5);
+        for dim in 1..=6 {
+            let pts: Vec<f64> = (0..300 * dim).map(|_| rng.next_f64()).collect();
+            let mut best = f64::INFINITY;
+            for i in 0..300 {
+                for j in i + 1..300 {
+                    let d: f64 = (0..dim)
+                        .map(|a| (pts[i * dim + a] - pts[j * dim + a]).powi(2))
+                        .sum();
+                    best = best.min(d);
+                }
+            }
+            assert_eq!(min_distance(&pts, dim, None), Some(best.sqrt()), "dim {dim}");
+        }
+    }
+
+    #[test]
+    fn degenerate_sets() {
+        assert_eq!(min_distance(&[], 2, None), None);
+        assert_eq!(min_distance(&[0.5, 0.5], 2, None), None);
+        assert_eq!(min_distance(&[0.5; 20], 2, None), Some(0.0));
+        assert_eq!(min_distance(&[0.5; 3], 2, None), None);
+        assert_eq!(count_close_pairs(&[0.5; 8], 2, 0.1, None), 6);
+    }
+
+    #[test]
+    fn periodic_distance_wraps() {
+        let pts = [0.01, 0.5, 0.99, 0.5];
+        let b = [(0.0, 1.0), (0.0, 1.0)];
+        let d = min_distance(&pts, 2, Some(&b)).unwrap();
+        assert!((d - 0.02).abs() < 1e-12);
+        assert_eq!(count_close_pairs(&pts, 2, 0.05, Some(&b)), 1);
+        assert_eq!(count_close_pairs(&pts, 2, 0.05, None), 0);
+    }
+
+    #[test]
+    fn coverage_of_empty_and_dense_sets() {
+        let b = [(0.0, 1.0), (0.0, 1.0)];
+        let c = coverage(&[], 2, 0.1, &b, false, &|_| true, 1000, 1);
+        assert_eq!(c.uncovered, 1.0);
+        let grid: Vec<f64> = (0..100)
+            .flat_map(|i| [(i % 10) as f64 / 10.0 + 0.05, (i / 10) as f64 / 10.0 + 0.05])
+            .collect();
+        let c = coverage(&grid, 2, 0.08, &b, false, &|_| true, 20_000, 1);
+        assert_eq!(c.uncovered, 0.0);
+        let c = coverage(&grid, 2, 0.05, &b, false, &|_| true, 20_000, 1);
+        // Disks of radius 0.05 on a 0.1 lattice cover pi/4 of the square.
+        assert!((c.uncovered - (1.0 - core::f64::consts::PI / 4.0)).abs() < 4.0 * c.std_error + 1e-3);
+    }
+}

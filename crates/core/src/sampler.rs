@@ -1,0 +1,738 @@
+//! The sampler: Bridson's algorithm, the surface variant and dart throwing over one grid.
+
+use crate::domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
+use crate::grid::{Cells, CellMap, Geom, Offsets, ulp};
+use crate::metrics::packing_density;
+use crate::rng::Rng;
+use crate::{Error, Result};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Default number of candidates per active sample (Bridson 2007).
+pub const DEFAULT_K: usize = 30;
+/// Default memory budget for one run: 4 GiB.
+pub const DEFAULT_MEMORY_BUDGET: u64 = 4 << 30;
+/// The surface variant places candidates at `r * (1 + SURFACE_EPS)` (Roberts 2019).
+pub const SURFACE_EPS: f64 = 1e-7;
+/// Dart throwing stops after `DART_FAILS_PER_K * k` consecutive rejected darts.
+pub const DART_FAILS_PER_K: usize = 64;
+/// The slot grid serves dimensions up to this one; the bucket grid those above.
+const MAX_SLOT_DIM: usize = 3;
+
+/// How candidates are proposed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub enum Algorithm {
+    /// Bridson 2007: k candidates uniform over the volume of the shell r..2r around a random
+    /// active sample.
+    #[default]
+    Bridson,
+    /// M. Roberts 2019: k candidates on the sphere of radius r(1 + eps), evenly spaced in angle
+    /// in 2D (random directions elsewhere). Denser and faster than the classic shell.
+    Surface,
+    /// Plain dart throwing over the bounding box: the baseline. Stops after
+    /// `DART_FAILS_PER_K * k` consecutive rejections.
+    Dart,
+}
+
+impl Algorithm {
+    /// Every algorithm, in a stable order.
+    pub const ALL: [Self; 3] = [Self::Bridson, Self::Surface, Self::Dart];
+
+    /// The name used on the command line.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Bridson => "bridson",
+            Self::Surface => "surface",
+            Self::Dart => "dart",
+        }
+    }
+}
+
+impl core::str::FromStr for Algorithm {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        Self::ALL
+            .into_iter()
+            .find(|a| a.name() == s)
+            .ok_or_else(|| Error::Parse(format!("algorithm must be one of bridson, surface, dart, got {s:?}")))
+    }
+}
+
+impl core::fmt::Display for Algorithm {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Progress of a running generation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    /// Samples accepted so far.
+    pub samples: usize,
+    /// Samples still active.
+    pub active: usize,
+    /// Candidates tested so far.
+    pub candidates: u64,
+}
+
+/// A Poisson-disk sampler in `N` dimensions, configured with consuming `with_*` methods.
+///
+/// ```
+/// use poisson_core::{Sampler, min_distance};
+/// let pts = Sampler::<2>::new(0.05).with_seed(1).generate().unwrap();
+/// assert!(pts.len() > 200);
+/// let flat: Vec<f64> = pts.iter().flatten().copied().collect();
+/// assert!(min_distance(&flat, 2, None).unwrap() >= 0.05);
+/// ```
+#[derive(Debug, Clone)]
+pub struct Sampler<const N: usize> {
+    shape: Shape<N>,
+    periodic: [bool; N],
+    radius: f64,
+    k: usize,
+    seed: u64,
+    algorithm: Algorithm,
+    budget: u64,
+}
+
+impl<const N: usize> Sampler<N> {
+    /// A sampler of the unit box `[0, 1)^N` with minimum distance `radius`, k = 30, seed 0.
+    #[must_use]
+    pub fn new(radius: f64) -> Self {
+        Self {
+            shape: Shape::Box(Aabb::UNIT),
+            periodic: [false; N],
+            radius,
+            k: DEFAULT_K,
+            seed: 0,
+            algorithm: Algorithm::Bridson,
+            budget: DEFAULT_MEMORY_BUDGET,
+        }
+    }
+
+    /// Samples the box `[min, max)`.
+    #[must_use]
+    pub fn with_box(mut self, min: [f64; N], max: [f64; N]) -> Self {
+        self.shape = Shape::Box(Aabb::new(min, max));
+        self
+    }
+
+    /// Samples the open ball of `radius` around `center`.
+    #[must_use]
+    pub fn with_ball(mut self, center: [f64; N], radius: f64) -> Self {
+        self.shape = Shape::Ball(Ball { center, radius });
+        self
+    }
+
+    /// Samples a shape.
+    #[must_use]
+    pub fn with_shape(mut self, shape: Shape<N>) -> Self {
+        self.shape = shape;
+        self
+    }
+
+    /// Samples a user domain.
+    #[must_use]
+    pub fn with_domain(mut self, domain: impl Domain<N> + 'static) -> Self {
+        self.shape = Shape::Custom(Arc::new(domain));
+        self
+    }
+
+    /// Makes every axis periodic (toroidal), or none. Boxes only.
+    #[must_use]
+    pub fn with_periodic(mut self, periodic: bool) -> Self {
+        self.periodic = [periodic; N];
+        self
+    }
+
+    /// Chooses periodic axes one by one. Boxes only.
+    #[must_use]
+    pub fn with_periodic_axes(mut self, periodic: [bool; N]) -> Self {
+        self.periodic = periodic;
+        self
+    }
+
+    /// Candidates per active sample (Bridson's k), at least 1.
+    #[must_use]
+    pub fn with_k(mut self, k: usize) -> Self {
+        self.k = k;
+        self
+    }
+
+    /// The seed: the same parameters and seed give bit-identical points everywhere.
+    #[must_use]
+    pub fn with_seed(mut self, seed: u64) -> Self {
+        self.seed = seed;
+        self
+    }
+
+    /// The candidate scheme.
+    #[must_use]
+    pub fn with_algorithm(mut self, algorithm: Algorithm) -> Self {
+        self.algorithm = algorithm;
+        self
+    }
+
+    /// The most memory a run may use, in bytes (default 4 GiB).
+    #[must_use]
+    pub fn with_memory_budget(mut self, bytes: u64) -> Self {
+        self.budget = bytes;
+        self
+    }
+
+    /// The minimum distance.
+    #[must_use]
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// The shape sampled.
+    #[must_use]
+    pub fn shape(&self) -> &Shape<N> {
+        &self.shape
+    }
+
+    /// The periodic axes.
+    #[must_use]
+    pub fn periodic(&self) -> [bool; N] {
+        self.periodic
+    }
+
+    /// Starts a lazy run: the iterator yields each sample as it is accepted.
+    ///
+    /// # Errors
+    /// Any invalid parameter ([`Error::InvalidRadius`], [`Error::InvalidK`],
+    /// [`Error::InvalidBounds`], [`Error::InvalidBall`], [`Error::PeriodicNeedsBox`]),
+    /// [`Error::Unresolvable`] when f64 cannot resolve the radius at the domain's coordinates,
+    /// [`Error::OverBudget`] when the run would not fit the memory budget, and
+    /// [`Error::EmptyDomain`] when no starting point is found.
+    pub fn iter(&self) -> Result<Samples<N>> {
+        Samples::start(self)
+    }
+
+    /// Runs to completion and returns the samples in the order they were accepted.
+    ///
+    /// # Errors
+    /// As [`Sampler::iter`].
+    pub fn generate(&self) -> Result<Vec<[f64; N]>> {
+        self.generate_with(|_| {}, None)
+    }
+
+    /// Runs to completion, calling `progress` every 4096 samples and stopping with
+    /// [`Error::Cancelled`] soon after `cancel` becomes true.
+    ///
+    /// # Errors
+    /// As [`Sampler::iter`], and [`Error::Cancelled`].
+    pub fn generate_with(
+        &self,
+        mut progress: impl FnMut(&Progress),
+        cancel: Option<&AtomicBool>,
+    ) -> Result<Vec<[f64; N]>> {
+        let mut run = self.iter()?;
+        let mut steps = 0u32;
+        while run.advance() {
+            steps = steps.wrapping_add(1);
+            if steps % 4096 == 0 {
+                progress(&run.progress());
+            }
+            if steps % 256 == 0 && cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                return Err(Error::Cancelled);
+            }
+        }
+        progress(&run.progress());
+        Ok(run.into_points())
+    }
+}
+
+enum Layout<const N: usize> {
+    Slot { slots: Cells<N>, offs: Offsets<N> },
+    Bucket { heads: Cells<N>, next: Vec<u32> },
+}
+
+enum State<const N: usize> {
+    Fresh([f64; N]),
+    Running,
+    Done,
+}
+
+/// A run in progress; an iterator over the samples as they are accepted.
+pub struct Samples<const N: usize> {
+    shape: Shape<N>,
+    geom: Geom<N>,
+    layout: Layout<N>,
+    points: Vec<[f64; N]>,
+    active: Vec<u32>,
+    rng: Rng,
+    k: usize,
+    r: f64,
+    algorithm: Algorithm,
+    state: State<N>,
+    fails: usize,
+    candidates: u64,
+    parent: Option<usize>,
+    /// cos and sin of the surface variant's angle step 2 pi / k.
+    step: (f64, f64),
+}
+
+impl<const N: usize> core::fmt::Debug for Samples<N> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Samples")
+            .field("samples", &self.points.len())
+            .field("active", &self.active.len())
+            .finish_non_exhaustive()
+    }
+}
+
+/// Checks a radius.
+pub(crate) fn check_radius(r: f64) -> Result<()> {
+    if r.is_finite() && r > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::InvalidRadius(r))
+    }
+}
+
+impl<const N: usize> Samples<N> {
+    fn start(s: &Sampler<N>) -> Result<Self> {
+        check_radius(s.radius)?;
+        if s.k == 0 {
+            return Err(Error::InvalidK(0));
+        }
+        match &s.shape {
+            Shape::Box(b) => b.validate()?,
+            Shape::Ball(b) => b.validate()?,
+            Shape::Custom(d) => d.bounds().validate()?,
+        }
+        if s.periodic.iter().any(|&p| p) && !matches!(s.shape, Shape::Box(_)) {
+            return Err(Error::PeriodicNeedsBox {
+                shape: s.shape.name(),
+            });
+        }
+        let bounds = s.shape.bounds();
+        bounds.validate()?;
+        let r = s.radius;
+        let magnitude = bounds.magnitude();
+        let min_radius = 4096.0 * ulp(magnitude);
+        if r < min_radius {
+            return Err(Error::Unresolvable {
+                radius: r,
+                magnitude,
+                ulp: ulp(magnitude),
+                min_radius,
+            });
+        }
+
+        // Expected samples at the densest known packing: an upper estimate for the budget.
+        let volume = s.shape.volume().unwrap_or_else(|| bounds.volume());
+        let density = packing_density(N).unwrap_or(1.0) * 2f64.powi(N as i32)
+            / (unit_ball_volume(N) * r.powi(N as i32));
+        let est = (volume * density).max(1.0) + 1.0;
+        let per_point = (8 * N + 12) as f64;
+        let over = |needed: f64, what| Error::OverBudget {
+            radius: r,
+            needed_bytes: if needed.is_finite() { needed as u128 } else { u128::MAX },
+            budget_bytes: s.budget,
+            what,
+        };
+        if est > f64::from(u32::MAX - 2) {
+            return Err(over(est * per_point, "more samples than u32 indices hold"));
+        }
+        let budget = s.budget as f64;
+        let layout = if N <= MAX_SLOT_DIM {
+            let side = r / (N as f64).sqrt() * (1.0 - 1.0 / 256.0);
+            let geom = Geom::new(&bounds, s.periodic, r, side, false);
+            let cells = geom.cell_count().map_or(f64::INFINITY, |c| c as f64);
+            let needed = cells * 4.0 + est * per_point;
+            if needed > budget {
+                return Err(over(needed, "background grid and samples"));
+            }
+            let slots = Cells::dense(&geom, cells as usize);
+            let strides = match &slots {
+                Cells::Dense { strides, .. } => *strides,
+                Cells::Sparse(_) => [0; N],
+            };
+            let offs = Offsets::new(&geom, &strides);
+            (geom, Layout::Slot { slots, offs })
+        } else {
+            let geom = Geom::new(&bounds, s.periodic, r, r, true);
+            let cells = geom.cell_count().map_or(f64::INFINITY, |c| c as f64);
+            let points = est * per_point;
+            let heads = if cells * 4.0 + points <= budget.min(budget * 0.5 + points) {
+                Cells::dense(&geom, cells as usize)
+            } else {
+                let needed = points + est * 4.0 * (8 * N + 4) as f64;
+                if needed > budget {
+                    return Err(over(needed, "sparse grid and samples"));
+                }
+                Cells::Sparse(CellMap::new())
+            };
+            (
+                geom,
+                Layout::Bucket {
+                    heads,
+                    next: Vec::new(),
+                },
+            )
+        };
+        let (geom, layout) = layout;
+        let (sin, cos) = libm::sincos(core::f64::consts::TAU / s.k as f64);
+        let mut run = Self {
+            shape: s.shape.clone(),
+            geom,
+            layout,
+            points: Vec::new(),
+            active: Vec::new(),
+            rng: Rng::new(s.seed),
+            k: s.k,
+            r,
+            algorithm: s.algorithm,
+            state: State::Done,
+            fails: 0,
+            candidates: 0,
+            parent: None,
+            step: (cos, sin),
+        };
+        let first = run.first_point()?;
+        run.state = State::Fresh(first);
+        Ok(run)
+    }
+
+    /// Finds the starting sample (not yet inserted).
+    fn first_point(&mut self) -> Result<[f64; N]> {
+        const TRIES: usize = 1_000_000;
+        for _ in 0..TRIES {
+            let p = self.uniform_in_bounds();
+            if self.shape.contains(&p) {
+                return Ok(p);
+            }
+        }
+        Err(Error::EmptyDomain { tries: TRIES })
+    }
+
+    #[inline]
+    fn uniform_in_bounds(&mut self) -> [f64; N] {
+        let g = &self.geom;
+        let rng = &mut self.rng;
+        core::array::from_fn(|i| g.lo[i] + g.extent[i] * rng.next_f64())
+    }
+
+    /// Accepts one more sample; false once the run is over.
+    pub fn advance(&mut self) -> bool {
+        self.next_index().is_some()
+    }
+
+    /// Samples accepted so far, in order.
+    #[must_use]
+    pub fn points(&self) -> &[[f64; N]] {
+        &self.points
+    }
+
+    /// Indices (into [`Samples::points`]) of the samples still active.
+    #[must_use]
+    pub fn active(&self) -> &[u32] {
+        &self.active
+    }
+
+    /// The active sample whose candidates were tested last, if any.
+    #[must_use]
+    pub fn parent(&self) -> Option<usize> {
+        self.parent
+    }
+
+    /// Candidates tested so far (the first sample counts as one).
+    #[must_use]
+    pub fn candidates(&self) -> u64 {
+        self.candidates
+    }
+
+    /// Whether the run has ended.
+    #[must_use]
+    pub fn is_done(&self) -> bool {
+        matches!(self.state, State::Done)
+    }
+
+    /// The current progress.
+    #[must_use]
+    pub fn progress(&self) -> Progress {
+        Progress {
+            samples: self.points.len(),
+            active: self.active.len(),
+            candidates: self.candidates,
+        }
+    }
+
+    /// The samples accepted so far, ending the run.
+    #[must_use]
+    pub fn into_points(self) -> Vec<[f64; N]> {
+        self.points
+    }
+
+    fn next_index(&mut self) -> Option<usize> {
+        match core::mem::replace(&mut self.state, State::Running) {
+            State::Fresh(p) => {
+                self.candidates += 1;
+                return Some(self.insert(p));
+            }
+            State::Done => {
+                self.state = State::Done;
+                return None;
+            }
+            State::Running => {}
+        }
+        let found = match self.algorithm {
+            Algorithm::Dart => self.dart(),
+            Algorithm::Bridson | Algorithm::Surface => self.grow(),
+        };
+        if found.is_none() {
+            self.state = State::Done;
+            self.parent = None;
+        }
+        found
+    }
+
+    fn insert(&mut self, p: [f64; N]) -> usize {
+        let idx = self.points.len();
+        let c = self.geom.cell_of(&p);
+        match &mut self.layout {
+            Layout::Slot { slots, .. } => slots.set(&c, idx as u32 + 1),
+            Layout::Bucket { heads, next } => {
+                next.push(heads.get(&c));
+                heads.set(&c, idx as u32 + 1);
+            }
+        }
+        self.points.push(p);
+        if self.algorithm != Algorithm::Dart {
+            self.active.push(idx as u32);
+        }
+        idx
+    }
+
+    fn dart(&mut self) -> Option<usize> {
+        let limit = DART_FAILS_PER_K.saturating_mul(self.k);
+        while self.fails < limit {
+            let p = self.uniform_in_bounds();
+            self.candidates += 1;
+            if self.shape.contains(&p) && !self.conflicts(&p) {
+                self.fails = 0;
+                return Some(self.insert(p));
+            }
+            self.fails += 1;
+        }
+        None
+    }
+
+    fn grow(&mut self) -> Option<usize> {
+        while !self.active.is_empty() {
+            let slot = self.rng.below(self.active.len());
+            let parent_idx = self.active[slot] as usize;
+            self.parent = Some(parent_idx);
+            let parent = self.points[parent_idx];
+            let surface = self.algorithm == Algorithm::Surface;
+            // Direction for the 2D surface variant, rotated by 2 pi / k per candidate.
+            let (mut c, mut s) = if surface && N == 2 {
+                let (s, c) = libm::sincos(core::f64::consts::TAU * self.rng.next_f64());
+                (c, s)
+            } else {
+                (1.0, 0.0)
+            };
+            for _ in 0..self.k {
+                let mut p = parent;
+                if surface {
+                    let rad = self.r * (1.0 + SURFACE_EPS);
+                    if N == 2 {
+                        p[0] += rad * c;
+                        p[1] += rad * s;
+                        let (sc, ss) = self.step;
+                        (c, s) = (c * sc - s * ss, c * ss + s * sc);
+                    } else {
+                        let d = self.direction();
+                        for i in 0..N {
+                            p[i] += rad * d[i];
+                        }
+                    }
+                } else {
+                    let v = self.shell_offset();
+                    for i in 0..N {
+                        p[i] += v[i];
+                    }
+                }
+                self.candidates += 1;
+                self.geom.wrap(&mut p);
+                if self.shape.contains(&p) && !self.conflicts(&p) {
+                    return Some(self.insert(p));
+                }
+            }
+            self.active.swap_remove(slot);
+        }
+        None
+    }
+
+    /// A uniform random unit vector: rejection from the cube up to 4D, Gaussian beyond.
+    fn direction(&mut self) -> [f64; N] {
+        loop {
+            let v: [f64; N] = if N <= 4 {
+                core::array::from_fn(|_| 2.0 * self.rng.next_f64() - 1.0)
+            } else {
+                core::array::from_fn(|_| self.rng.normal())
+            };
+            let n2: f64 = v.iter().map(|x| x * x).sum();
+            if (N > 4 || n2 <= 1.0) && n2 > 1e-12 {
+                let inv = 1.0 / n2.sqrt();
+                return v.map(|x| x * inv);
+            }
+        }
+    }
+
+    /// An offset uniform over the volume of the shell r <= |v| < 2r.
+    fn shell_offset(&mut self) -> [f64; N] {
+        let r = self.r;
+        if N <= 4 {
+            // Rejection from the cube [-2r, 2r)^N: acceptance 3 pi / 16 in 2D, 0.29 in 4D.
+            let (lo2, hi2) = (r * r, 4.0 * r * r);
+            loop {
+                let v: [f64; N] = core::array::from_fn(|_| r * (4.0 * self.rng.next_f64() - 2.0));
+                let n2: f64 = v.iter().map(|x| x * x).sum();
+                if n2 >= lo2 && n2 < hi2 {
+                    return v;
+                }
+            }
+        }
+        // Radius by the inverse CDF of the shell's volume: F(t) = (t^N - r^N) / ((2r)^N - r^N).
+        let d = self.direction();
+        let u = self.rng.next_f64();
+        let n = N as f64;
+        let t = r * libm::pow(1.0 + u * (libm::pow(2.0, n) - 1.0), 1.0 / n);
+        d.map(|x| x * t)
+    }
+
+    /// Whether some accepted sample is closer than r to `p`.
+    #[inline]
+    fn conflicts(&self, p: &[f64; N]) -> bool {
+        let g = &self.geom;
+        let c = g.cell_of(p);
+        match &self.layout {
+            Layout::Slot { slots, offs } => {
+                if let Cells::Dense { slots: s, strides } = slots {
+                    let interior = (0..N).all(|i| c[i] >= offs.reach[i] && c[i] + offs.reach[i] < g.dims[i]);
+                    if interior {
+                        let base: u64 = (0..N).map(|i| c[i] * strides[i]).sum();
+                        let base = base as isize;
+                        for &d in &offs.deltas {
+                            let v = s[(base + d) as usize];
+                            if v != 0 && g.dist2(p, &self.points[v as usize - 1]) < g.r2 {
+                                return true;
+                            }
+                        }
+                        return false;
+                    }
+                }
+                'offsets: for o in &offs.offsets {
+                    let mut n = [0u64; N];
+                    for i in 0..N {
+                        let v = c[i] as i64 + o[i];
+                        let dims = g.dims[i] as i64;
+                        n[i] = if (0..dims).contains(&v) {
+                            v as u64
+                        } else if g.periodic[i] {
+                            v.rem_euclid(dims) as u64
+                        } else {
+                            continue 'offsets;
+                        };
+                    }
+                    let v = slots.get(&n);
+                    if v != 0 && g.dist2(p, &self.points[v as usize - 1]) < g.r2 {
+                        return true;
+                    }
+                }
+                false
+            }
+            Layout::Bucket { heads, next } => {
+                // Per axis: the candidate's own cell and each neighbour closer than r.
+                let mut lists = [[(0u64, 0.0f64); 3]; N];
+                let mut lens = [0usize; N];
+                for i in 0..N {
+                    let cell_lo = g.lo[i] + c[i] as f64 * g.cell[i];
+                    let f = (p[i] - cell_lo).max(0.0);
+                    let (gl, gr) = (f * f, (g.cell[i] - f).max(0.0).powi(2));
+                    let dims = g.dims[i];
+                    lists[i][0] = (c[i], 0.0);
+                    let mut len = 1;
+                    let left = if c[i] > 0 {
+                        Some(c[i] - 1)
+                    } else if g.periodic[i] && dims > 1 {
+                        Some(dims - 1)
+                    } else {
+                        None
+                    };
+                    let right = if c[i] + 1 < dims {
+                        Some(c[i] + 1)
+                    } else if g.periodic[i] && dims > 1 {
+                        Some(0)
+                    } else {
+                        None
+                    };
+                    if let Some(l) = left.filter(|_| gl < g.reach2) {
+                        lists[i][len] = (l, gl);
+                        len += 1;
+                    }
+                    if let Some(rc) = right.filter(|_| gr < g.reach2) {
+                        if len == 2 && lists[i][1].0 == rc {
+                            lists[i][1].1 = lists[i][1].1.min(gr);
+                        } else {
+                            lists[i][len] = (rc, gr);
+                            len += 1;
+                        }
+                    }
+                    lens[i] = len;
+                }
+                let mut cur = [0u64; N];
+                self.visit(p, heads, next, &lists, &lens, 0, 0.0, &mut cur)
+            }
+        }
+    }
+
+    #[expect(clippy::too_many_arguments, reason = "a recursive walk over the axes")]
+    fn visit(
+        &self,
+        p: &[f64; N],
+        heads: &Cells<N>,
+        next: &[u32],
+        lists: &[[(u64, f64); 3]; N],
+        lens: &[usize; N],
+        axis: usize,
+        acc: f64,
+        cur: &mut [u64; N],
+    ) -> bool {
+        let g = &self.geom;
+        if axis == N {
+            let mut v = heads.get(cur);
+            while v != 0 {
+                let i = v as usize - 1;
+                if g.dist2(p, &self.points[i]) < g.r2 {
+                    return true;
+                }
+                v = next[i];
+            }
+            return false;
+        }
+        for &(cell, gap2) in &lists[axis][..lens[axis]] {
+            let acc2 = acc + gap2;
+            if acc2 < g.reach2 {
+                cur[axis] = cell;
+                if self.visit(p, heads, next, lists, lens, axis + 1, acc2, cur) {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+}
+
+impl<const N: usize> Iterator for Samples<N> {
+    type Item = [f64; N];
+
+    fn next(&mut self) -> Option<[f64; N]> {
+        self.next_index().map(|i| self.points[i])
+    }
+}

@@ -1,0 +1,36 @@
+//! Quick end-to-end checks of the sampler in every dimension.
+
+use poisson_core::{Algorithm, PointSet, Sampler, min_distance, rho};
+
+fn brute_min(points: &[f64], dim: usize) -> f64 {
+    let n = points.len() / dim;
+    let mut best = f64::INFINITY;
+    for i in 0..n {
+        for j in i + 1..n {
+            let d: f64 = (0..dim)
+                .map(|a| (points[i * dim + a] - points[j * dim + a]).powi(2))
+                .sum();
+            best = best.min(d);
+        }
+    }
+    best.sqrt()
+}
+
+#[test]
+fn every_dimension_holds_the_radius() {
+    macro_rules! dims {
+        ($($n:literal => $r:expr),*) => {$(
+            for algo in Algorithm::ALL {
+                let pts = Sampler::<$n>::new($r).with_box([0.0; $n], [2.0; $n]).with_seed(9).with_algorithm(algo).generate().unwrap();
+                let set = PointSet::from_points(&pts);
+                assert!(pts.len() > 10, "{} {algo}: {}", $n, pts.len());
+                let m = brute_min(&set.coords, $n);
+                assert!(m >= $r, "dim {} {algo}: min {m} < {}", $n, $r);
+                assert_eq!(min_distance(&set.coords, $n, None), Some(m));
+                let rho = rho($r, pts.len(), 2f64.powi($n), $n).unwrap();
+                eprintln!("dim {} {algo}: {} samples, rho {rho:.3}", $n, pts.len());
+            }
+        )*};
+    }
+    dims!(1 => 0.01, 2 => 0.05, 3 => 0.12, 4 => 0.2, 5 => 0.3, 6 => 0.6, 7 => 0.7, 8 => 0.8, 9 => 0.9, 10 => 1.0);
+}
