@@ -23,16 +23,18 @@ pub fn run(cli: Cli) -> Result<()> {
     }
 }
 
-/// A core error as the user sees it: flag names instead of field names.
+/// A core error as the user sees it: named by its command-line flag.
 fn user_error(e: &Error) -> anyhow::Error {
     let msg = match e {
-        Error::InvalidRadius(_)
-        | Error::InvalidK(_)
-        | Error::InvalidDimension { .. }
-        | Error::OverBudget { .. }
-        | Error::Unresolvable { .. } => format!("--{e}"),
-        Error::InvalidBounds { .. } | Error::InvalidBall { .. } => format!("--bounds: {e}"),
+        Error::InvalidDimension { got, max } => format!("--dim must be between 1 and {max}, got {got}"),
+        Error::InvalidRadius(_) | Error::InvalidK(_) | Error::OverBudget { .. } | Error::Unresolvable { .. } => {
+            format!("--{e}")
+        }
+        Error::InvalidBounds { .. } | Error::InvalidBall { .. } | Error::DimensionMismatch { .. } => {
+            format!("--bounds: {e}")
+        }
         Error::PeriodicNeedsBox { .. } => format!("--periodic: {e}"),
+        Error::EmptyDomain { .. } => format!("--shape/--bounds: {e}"),
         _ => e.to_string(),
     };
     anyhow!(msg)

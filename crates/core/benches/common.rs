@@ -1,0 +1,51 @@
+//! The peers, called the same way by the criterion bench and the table bench: each function
+//! generates one set and returns its points as flat f64 coordinates.
+
+#![allow(dead_code, reason = "each bench uses a subset")]
+
+use poisson_core::{Algorithm, PointSet, Sampler};
+
+/// One generation by one implementation.
+pub type Generator = fn(r: f64, k: usize, seed: u64) -> Vec<f64>;
+
+/// poisson-lab, classic Bridson.
+pub fn ours<const N: usize>(r: f64, k: usize, seed: u64) -> Vec<f64> {
+    let pts = Sampler::<N>::new(r).with_k(k).with_seed(seed).generate().expect("valid");
+    PointSet::from_points(&pts).coords
+}
+
+/// poisson-lab, surface variant.
+pub fn ours_surface<const N: usize>(r: f64, k: usize, seed: u64) -> Vec<f64> {
+    let pts = Sampler::<N>::new(r)
+        .with_k(k)
+        .with_seed(seed)
+        .with_algorithm(Algorithm::Surface)
+        .generate()
+        .expect("valid");
+    PointSet::from_points(&pts).coords
+}
+
+/// fast_poisson 1.0 (f64 build).
+pub fn fast_poisson<const N: usize>(r: f64, k: usize, seed: u64) -> Vec<f64> {
+    let p = fast_poisson::Poisson::<N>::new()
+        .with_dimensions([1.0; N], r)
+        .with_samples(k as u32)
+        .with_seed(seed)
+        .generate();
+    p.into_iter().flatten().collect()
+}
+
+/// poisson-diskus 1.0.
+pub fn poisson_diskus<const N: usize>(r: f64, k: usize, seed: u64) -> Vec<f64> {
+    use rand08::SeedableRng;
+    let mut rng = rand08::rngs::SmallRng::seed_from_u64(seed);
+    let p = poisson_diskus::bridson_rng(&[1.0; N], r, k, false, &mut rng).expect("valid");
+    p.into_iter().flatten().collect()
+}
+
+/// bluenoise 0.2 (2D, f32).
+pub fn bluenoise(r: f64, k: usize, seed: u64) -> Vec<f64> {
+    let mut b = bluenoise::BlueNoise::<rand09::rngs::SmallRng>::from_seed(1.0, 1.0, r as f32, seed);
+    b.with_samples(k as u32);
+    b.flat_map(|v| [f64::from(v.x), f64::from(v.y)]).collect()
+}
