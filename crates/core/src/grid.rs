@@ -86,14 +86,9 @@ impl<const N: usize> Geom<N> {
     /// The cell holding `p` (clamped into the grid).
     #[inline]
     pub fn cell_of(&self, p: &[f64; N]) -> [u64; N] {
-        core::array::from_fn(|i| {
-            let t = ((p[i] - self.lo[i]) * self.inv_cell[i]).floor();
-            if t <= 0.0 {
-                0
-            } else {
-                (t as u64).min(self.dims[i] - 1)
-            }
-        })
+        // `as u64` truncates toward zero and saturates (negative and NaN give 0), which is
+        // floor for the non-negative offsets here and avoids a libm call per axis.
+        core::array::from_fn(|i| (((p[i] - self.lo[i]) * self.inv_cell[i]) as u64).min(self.dims[i] - 1))
     }
 
     /// Squared distance, toroidal on periodic axes.
@@ -263,6 +258,8 @@ pub(crate) struct Offsets<const N: usize> {
     pub deltas: Vec<isize>,
     /// Largest |offset| on each axis.
     pub reach: [u64; N],
+    /// How many leading offsets touch cell 0 (closest approach 0): the 3^N block.
+    pub near: usize,
 }
 
 impl<const N: usize> Offsets<N> {
@@ -281,10 +278,12 @@ impl<const N: usize> Offsets<N> {
             .iter()
             .map(|(o, _)| (0..N).map(|i| o[i] as isize * strides[i] as isize).sum())
             .collect();
+        let near = offsets.iter().take_while(|(_, d)| *d == 0.0).count();
         Self {
             offsets: offsets.into_iter().map(|(o, _)| o).collect(),
             deltas,
             reach,
+            near,
         }
     }
 

@@ -278,7 +278,7 @@ pub struct Samples<const N: usize> {
 impl<const N: usize> core::fmt::Debug for Samples<N> {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.debug_struct("Samples")
-            .field("samples", &self.points.len())
+            .field("samples", &(self.points.len() - 1))
             .field("active", &self.active.len())
             .finish_non_exhaustive()
     }
@@ -381,7 +381,8 @@ impl<const N: usize> Samples<N> {
             shape: s.shape.clone(),
             geom,
             layout,
-            points: Vec::new(),
+            // Index 0 is a sentinel at infinity: slot value v reads points[v] unchecked.
+            points: vec![[f64::INFINITY; N]],
             active: Vec::new(),
             rng: Rng::new(s.seed),
             k: s.k,
@@ -425,7 +426,7 @@ impl<const N: usize> Samples<N> {
     /// Samples accepted so far, in order.
     #[must_use]
     pub fn points(&self) -> &[[f64; N]] {
-        &self.points
+        &self.points[1..]
     }
 
     /// Indices (into [`Samples::points`]) of the samples still active.
@@ -456,7 +457,7 @@ impl<const N: usize> Samples<N> {
     #[must_use]
     pub fn progress(&self) -> Progress {
         Progress {
-            samples: self.points.len(),
+            samples: self.points.len() - 1,
             active: self.active.len(),
             candidates: self.candidates,
         }
@@ -465,7 +466,9 @@ impl<const N: usize> Samples<N> {
     /// The samples accepted so far, ending the run.
     #[must_use]
     pub fn into_points(self) -> Vec<[f64; N]> {
-        self.points
+        let mut points = self.points;
+        points.remove(0);
+        points
     }
 
     fn next_index(&mut self) -> Option<usize> {
@@ -492,7 +495,7 @@ impl<const N: usize> Samples<N> {
     }
 
     fn insert(&mut self, p: [f64; N]) -> usize {
-        let idx = self.points.len();
+        let idx = self.points.len() - 1;
         let c = self.geom.cell_of(&p);
         match &mut self.layout {
             Layout::Slot { slots, .. } => slots.set(&c, idx as u32 + 1),
@@ -527,7 +530,7 @@ impl<const N: usize> Samples<N> {
             let slot = self.rng.below(self.active.len());
             let parent_idx = self.active[slot] as usize;
             self.parent = Some(parent_idx);
-            let parent = self.points[parent_idx];
+            let parent = self.points[parent_idx + 1];
             let surface = self.algorithm == Algorithm::Surface;
             // Direction for the 2D surface variant, rotated by 2 pi / k per candidate.
             let (mut c, mut s) = if surface && N == 2 {
@@ -618,9 +621,12 @@ impl<const N: usize> Samples<N> {
                     if interior {
                         let base: u64 = (0..N).map(|i| c[i] * strides[i]).sum();
                         let base = base as isize;
+                        // An empty slot reads the sentinel at infinity, so the only branch
+                        // is the (rarely taken) conflict exit: occupancy itself is a coin
+                        // flip that a branch would mispredict.
                         for &d in &offs.deltas {
                             let v = s[(base + d) as usize];
-                            if v != 0 && g.dist2(p, &self.points[v as usize - 1]) < g.r2 {
+                            if g.dist2(p, &self.points[v as usize]) < g.r2 {
                                 return true;
                             }
                         }
@@ -641,7 +647,7 @@ impl<const N: usize> Samples<N> {
                         };
                     }
                     let v = slots.get(&n);
-                    if v != 0 && g.dist2(p, &self.points[v as usize - 1]) < g.r2 {
+                    if v != 0 && g.dist2(p, &self.points[v as usize]) < g.r2 {
                         return true;
                     }
                 }
@@ -709,7 +715,7 @@ impl<const N: usize> Samples<N> {
             let mut v = heads.get(cur);
             while v != 0 {
                 let i = v as usize - 1;
-                if g.dist2(p, &self.points[i]) < g.r2 {
+                if g.dist2(p, &self.points[v as usize]) < g.r2 {
                     return true;
                 }
                 v = next[i];
@@ -733,6 +739,6 @@ impl<const N: usize> Iterator for Samples<N> {
     type Item = [f64; N];
 
     fn next(&mut self) -> Option<[f64; N]> {
-        self.next_index().map(|i| self.points[i])
+        self.next_index().map(|i| self.points[i + 1])
     }
 }
