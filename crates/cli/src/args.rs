@@ -21,6 +21,103 @@ pub enum Command {
     Stats(StatsArgs),
     /// Time generation in process: median of several runs after a warm-up.
     Bench(BenchArgs),
+    /// Render a set (generated or read) to PNG on the GPU, with its spectrum.
+    Render(RenderArgs),
+    /// Reproduce the seed paper's four pictures (circle and rectangle at two densities).
+    Demo(DemoArgs),
+}
+
+/// Parses `WxH`.
+///
+/// # Errors
+/// A message naming `--size`.
+pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("--size must be WxH with whole numbers of pixels >= 1, got {s:?}");
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let w: u32 = w.trim().parse().map_err(|_| bad())?;
+    let h: u32 = h.trim().parse().map_err(|_| bad())?;
+    if w == 0 || h == 0 {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+fn parse_axes(s: &str) -> Result<(usize, usize), String> {
+    let bad = || format!("--axes must be I,J (two axis numbers), got {s:?}");
+    let (i, j) = s.split_once(',').ok_or_else(bad)?;
+    Ok((i.trim().parse().map_err(|_| bad())?, j.trim().parse().map_err(|_| bad())?))
+}
+
+/// Options shared by the commands that draw.
+#[derive(Debug, Clone, Args)]
+pub struct DrawArgs {
+    /// Image size in pixels, WxH.
+    #[arg(long, default_value = "1024x1024", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// dots, or disks of radius r/2 (they show the packing).
+    #[arg(long, default_value = "dots", value_parser = |s: &str| s.parse::<poisson_gpu::Style>())]
+    pub style: poisson_gpu::Style,
+    /// dark (light samples on dark) or light (dark samples on white).
+    #[arg(long, default_value = "dark", value_parser = |s: &str| s.parse::<poisson_gpu::Theme>())]
+    pub theme: poisson_gpu::Theme,
+    /// Use the first adapter whose name contains NAME (WGPU_BACKEND also applies).
+    #[arg(long)]
+    pub adapter: Option<String>,
+}
+
+/// `render`.
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// The run (ignored with --input, except --radius and --bounds).
+    #[command(flatten)]
+    pub sample: SampleArgs,
+    /// Draw this point file instead of generating a set.
+    #[arg(long)]
+    pub input: Option<String>,
+    /// Drawing options.
+    #[command(flatten)]
+    pub draw: DrawArgs,
+    /// The two axes to project on for d > 2.
+    #[arg(long, default_value = "0,1", value_parser = parse_axes)]
+    pub axes: (usize, usize),
+    /// Overlay Bridson's background grid (cell r / sqrt(d)).
+    #[arg(long)]
+    pub grid: bool,
+    /// Colour samples by insertion order.
+    #[arg(long)]
+    pub order: bool,
+    /// Output PNG.
+    #[arg(long)]
+    pub out: String,
+    /// Also write the periodogram as a log-scaled PNG.
+    #[arg(long)]
+    pub spectrum: Option<String>,
+    /// Also write the radial mean power as a plot PNG.
+    #[arg(long)]
+    pub radial: Option<String>,
+    /// Independent sets averaged in the spectrum (seeds seed, seed+1, ...).
+    #[arg(long, default_value_t = 1)]
+    pub sets: usize,
+    /// Frequencies per axis in the spectrum (even).
+    #[arg(long, default_value_t = 256)]
+    pub frequencies: usize,
+    /// Compute the spectrum with the CPU twin instead of the GPU.
+    #[arg(long)]
+    pub cpu_spectrum: bool,
+}
+
+/// `demo`.
+#[derive(Debug, Args)]
+pub struct DemoArgs {
+    /// Directory for the four PNGs (created if missing).
+    #[arg(long)]
+    pub out: String,
+    /// Drawing options.
+    #[command(flatten)]
+    pub draw: DrawArgs,
+    /// Seed.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
 }
 
 /// Options that define a sampling run.
@@ -29,9 +126,9 @@ pub struct SampleArgs {
     /// Dimension (1..=12).
     #[arg(long, default_value_t = 2)]
     pub dim: usize,
-    /// Minimum distance between samples.
+    /// Minimum distance between samples (required unless reading --input).
     #[arg(long, allow_negative_numbers = true)]
-    pub radius: f64,
+    pub radius: Option<f64>,
     /// Candidates per active sample.
     #[arg(long, default_value_t = poisson_core::DEFAULT_K)]
     pub k: usize,
@@ -107,9 +204,12 @@ impl SampleArgs {
             Some(b) => parse_bounds(b, self.dim)?,
             None => Vec::new(),
         };
+        let radius = self
+            .radius
+            .ok_or("--radius is required: the minimum distance between samples, a number > 0")?;
         Ok(Params {
             dim: self.dim,
-            radius: self.radius,
+            radius,
             k: self.k,
             seed: self.seed,
             shape: self.shape,

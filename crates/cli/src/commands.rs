@@ -1,6 +1,7 @@
 //! The subcommands.
 
 use crate::args::{BenchArgs, Cli, Command, GenerateArgs, StatsArgs, parse_bounds};
+use crate::draw;
 use crate::output::write_atomic;
 use anyhow::{Context, Result, anyhow, bail};
 use poisson_core::{Error, Params, PointSet, ShapeKind, generate_dyn, io, rho};
@@ -20,11 +21,13 @@ pub fn run(cli: Cli) -> Result<()> {
         Some(Command::Generate(a)) => generate(&a),
         Some(Command::Stats(a)) => stats(&a),
         Some(Command::Bench(a)) => bench(&a),
+        Some(Command::Render(a)) => draw::render(&a),
+        Some(Command::Demo(a)) => draw::demo(&a),
     }
 }
 
 /// A core error as the user sees it: named by its command-line flag.
-fn user_error(e: &Error) -> anyhow::Error {
+pub(crate) fn user_error(e: &Error) -> anyhow::Error {
     let msg = match e {
         Error::InvalidDimension { got, max } => format!("--dim must be between 1 and {max}, got {got}"),
         Error::InvalidRadius(_) | Error::InvalidK(_) | Error::OverBudget { .. } | Error::Unresolvable { .. } => {
@@ -41,7 +44,7 @@ fn user_error(e: &Error) -> anyhow::Error {
 }
 
 /// Generates a set, timing generation alone.
-fn timed(params: &Params) -> Result<(PointSet, f64)> {
+pub(crate) fn timed(params: &Params) -> Result<(PointSet, f64)> {
     let t = Instant::now();
     let set = generate_dyn(params, |_| {}, None).map_err(|e| user_error(&e))?;
     Ok((set, t.elapsed().as_secs_f64()))
@@ -63,14 +66,7 @@ fn generate(a: &GenerateArgs) -> Result<()> {
         (None, None) => io::Format::Csv,
     };
     if let Some(out) = &a.out {
-        // Fail before the run when the target cannot be written.
-        let dir = std::path::Path::new(out)
-            .parent()
-            .filter(|p| !p.as_os_str().is_empty())
-            .unwrap_or(std::path::Path::new("."));
-        if !dir.is_dir() {
-            bail!("--out {out:?}: directory {} does not exist", dir.display());
-        }
+        check_out_dir("--out", out)?;
     }
     let (set, secs) = timed(&params)?;
     match &a.out {
@@ -88,6 +84,18 @@ fn generate(a: &GenerateArgs) -> Result<()> {
         set.len() as f64 / secs.max(1e-12),
         fmt_opt(params_rho(&params, set.len()))
     );
+    Ok(())
+}
+
+/// Fails before any work when `path`'s directory does not exist.
+pub(crate) fn check_out_dir(flag: &str, path: &str) -> Result<()> {
+    let dir = std::path::Path::new(path)
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
+    if !dir.is_dir() {
+        bail!("{flag} {path:?}: directory {} does not exist", dir.display());
+    }
     Ok(())
 }
 

@@ -258,8 +258,6 @@ pub(crate) struct Offsets<const N: usize> {
     pub deltas: Vec<isize>,
     /// Largest |offset| on each axis.
     pub reach: [u64; N],
-    /// How many leading offsets touch cell 0 (closest approach 0): the 3^N block.
-    pub near: usize,
 }
 
 impl<const N: usize> Offsets<N> {
@@ -278,12 +276,10 @@ impl<const N: usize> Offsets<N> {
             .iter()
             .map(|(o, _)| (0..N).map(|i| o[i] as isize * strides[i] as isize).sum())
             .collect();
-        let near = offsets.iter().take_while(|(_, d)| *d == 0.0).count();
         Self {
             offsets: offsets.into_iter().map(|(o, _)| o).collect(),
             deltas,
             reach,
-            near,
         }
     }
 

@@ -1,1 +1,17 @@
-//! placeholder
+//! # poisson-gpu
+//!
+//! The wgpu layer of poisson-lab: adapter selection with a software fallback (Mesa's
+//! lavapipe), an instanced anti-aliased point renderer with offscreen readback and PNG
+//! export, and the periodogram of a point set as a compute shader with a CPU twin of the same
+//! name. Everything runs headless; the viewer uses the same renderer inside egui.
+
+mod context;
+mod error;
+pub mod plot;
+mod render;
+pub mod shaders;
+pub mod spectrum;
+
+pub use context::{Gpu, adapter_summary};
+pub use error::{GpuError, Result};
+pub use render::{PointRenderer, RenderOptions, Style, Theme, View, project};

@@ -1,0 +1,170 @@
+//! `render` and `demo`: sets to PNG through the GPU layer.
+
+use crate::args::{DemoArgs, DrawArgs, RenderArgs, parse_bounds};
+use crate::commands::{check_out_dir, timed};
+use crate::output::write_atomic;
+use anyhow::{Context, Result, anyhow, bail};
+use poisson_core::{Params, PointSet, ShapeKind, io};
+use poisson_gpu::spectrum::{periodogram, periodogram_gpu, to_fixed};
+use poisson_gpu::{Gpu, PointRenderer, RenderOptions, View, plot, project};
+use std::time::Instant;
+
+fn save_png(flag: &str, path: &str, img: &image::RgbaImage) -> Result<()> {
+    write_atomic(path, |w| {
+        let mut buf = std::io::Cursor::new(Vec::new());
+        img.write_to(&mut buf, image::ImageFormat::Png)
+            .with_context(|| format!("{flag} {path:?}: PNG encoding failed"))?;
+        w.write_all(buf.get_ref())?;
+        Ok(())
+    })
+}
+
+fn options(d: &DrawArgs, radius: f64) -> RenderOptions {
+    RenderOptions {
+        width: d.size.0,
+        height: d.size.1,
+        style: d.style,
+        theme: d.theme,
+        radius,
+        ..RenderOptions::default()
+    }
+}
+
+/// `render`.
+///
+/// # Errors
+/// Bad options, unreadable input, unwritable outputs, no adapter.
+pub fn render(a: &RenderArgs) -> Result<()> {
+    for (flag, path) in [("--out", Some(&a.out)), ("--spectrum", a.spectrum.as_ref()), ("--radial", a.radial.as_ref())] {
+        if let Some(p) = path {
+            check_out_dir(flag, p)?;
+        }
+    }
+    if a.sets == 0 {
+        bail!("--sets must be at least 1, got 0");
+    }
+    let (set, bounds, radius, params) = match &a.input {
+        Some(file) => {
+            let bytes = std::fs::read(file).with_context(|| format!("--input {file:?}: cannot read"))?;
+            let set = io::read(&bytes, io::Format::from_path(file)).map_err(|e| anyhow!("--input {file:?}: {e}"))?;
+            let bounds = match &a.sample.bounds {
+                Some(b) => parse_bounds(b, set.dim).map_err(|e| anyhow!(e))?,
+                None => bounding_box(&set),
+            };
+            let radius = match a.sample.radius {
+                Some(r) if r.is_finite() && r > 0.0 => r,
+                Some(r) => bail!("--radius must be a finite number > 0, got {r}"),
+                None => poisson_core::min_distance(&set.coords, set.dim, None).unwrap_or(0.01),
+            };
+            (set, bounds, radius, None)
+        }
+        None => {
+            let params = a.sample.params().map_err(|e| anyhow!(e))?;
+            let (set, secs) = timed(&params)?;
+            eprintln!("generated {} samples in {secs:.4} s", set.len());
+            (set, params.bounds(), params.radius, Some(params))
+        }
+    };
+    let points = project(&set, a.axes).map_err(|e| anyhow!(e))?;
+    let (i, j) = if set.dim == 1 { (0, 0) } else { a.axes };
+    let (lo, hi) = ([bounds[i].0, if set.dim == 1 { 0.0 } else { bounds[j].0 }], [bounds[i].1, if set.dim == 1 { 1.0 } else { bounds[j].1 }]);
+    let gpu = Gpu::new(a.draw.adapter.as_deref()).map_err(|e| anyhow!(e))?;
+    let view = View::fit(lo, hi, a.draw.size.0, a.draw.size.1, 0.02);
+    let mut opts = options(&a.draw, radius);
+    opts.by_order = a.order;
+    if a.grid {
+        opts.grid = Some(radius / (set.dim as f64).sqrt());
+        opts.grid_origin = lo;
+    }
+    let t = Instant::now();
+    let img = PointRenderer::render(&gpu, &points, &view, &opts).map_err(|e| anyhow!(e))?;
+    save_png("--out", &a.out, &img)?;
+    eprintln!(
+        "rendered {} points to {} ({}x{}) in {:.3} s on {}",
+        points.len(),
+        a.out,
+        img.width(),
+        img.height(),
+        t.elapsed().as_secs_f64(),
+        poisson_gpu::adapter_summary(&gpu.info)
+    );
+    if a.spectrum.is_some() || a.radial.is_some() {
+        let mut sets = vec![to_fixed(&points, [(lo[0], hi[0]), (lo[1], hi[1])])];
+        if let Some(params) = &params {
+            for m in 1..a.sets {
+                let p = Params { seed: params.seed.wrapping_add(m as u64), ..params.clone() };
+                let (s, _) = timed(&p)?;
+                let pts = project(&s, a.axes).map_err(|e| anyhow!(e))?;
+                sets.push(to_fixed(&pts, [(lo[0], hi[0]), (lo[1], hi[1])]));
+            }
+        }
+        let t = Instant::now();
+        let spec = if a.cpu_spectrum {
+            periodogram(&sets, a.frequencies)
+        } else {
+            periodogram_gpu(&gpu, &sets, a.frequencies)
+        }
+        .map_err(|e| anyhow!(e))?;
+        eprintln!(
+            "spectrum of {} set(s), {}x{} frequencies in {:.3} s on the {}",
+            sets.len(),
+            a.frequencies,
+            a.frequencies,
+            t.elapsed().as_secs_f64(),
+            if a.cpu_spectrum { "CPU" } else { "GPU" }
+        );
+        if let Some(path) = &a.spectrum {
+            save_png("--spectrum", path, &spec.image())?;
+        }
+        if let Some(path) = &a.radial {
+            save_png("--radial", path, &plot::radial_plot(&spec.radial_mean(), 640, 320, 3.0))?;
+        }
+    }
+    Ok(())
+}
+
+fn bounding_box(set: &PointSet) -> Vec<(f64, f64)> {
+    (0..set.dim)
+        .map(|a| {
+            let (lo, hi) = set.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p[a]), hi.max(p[a])));
+            if lo.is_finite() && hi > lo { (lo, hi) } else { (0.0, 1.0) }
+        })
+        .collect()
+}
+
+/// The seed paper's four pictures: (file, shape, radius). On the unit square, Bridson at
+/// r = 0.00707 gives about 12.5k samples and its inscribed circle about 9.8k; r = 0.005
+/// gives about 24.9k and 19.6k (the report's 9832, 12480, 19607, 24900).
+pub const DEMO: [(&str, ShapeKind, f64); 4] = [
+    ("circle-9.8k.png", ShapeKind::Ball, 0.007_07),
+    ("rectangle-12.5k.png", ShapeKind::Box, 0.007_07),
+    ("circle-19.6k.png", ShapeKind::Ball, 0.005),
+    ("rectangle-24.9k.png", ShapeKind::Box, 0.005),
+];
+
+/// `demo`.
+///
+/// # Errors
+/// An unwritable directory, no adapter.
+pub fn demo(a: &DemoArgs) -> Result<()> {
+    std::fs::create_dir_all(&a.out).with_context(|| format!("--out {:?}: cannot create the directory", a.out))?;
+    let gpu = Gpu::new(a.draw.adapter.as_deref()).map_err(|e| anyhow!(e))?;
+    for (name, shape, radius) in DEMO {
+        let params = Params { radius, shape, seed: a.seed, ..Params::default() };
+        let (set, secs) = timed(&params)?;
+        let points = project(&set, (0, 1)).map_err(|e| anyhow!(e))?;
+        let view = View::fit([0.0, 0.0], [1.0, 1.0], a.draw.size.0, a.draw.size.1, 0.02);
+        let t = Instant::now();
+        let img = PointRenderer::render(&gpu, &points, &view, &options(&a.draw, radius)).map_err(|e| anyhow!(e))?;
+        let path = std::path::Path::new(&a.out).join(name);
+        let path = path.to_string_lossy();
+        save_png("--out", &path, &img)?;
+        let shape = if shape == ShapeKind::Ball { "circle" } else { "rectangle" };
+        println!(
+            "{shape}: {} samples, generation {secs:.4} s, drawing {:.3} s -> {path}",
+            set.len(),
+            t.elapsed().as_secs_f64()
+        );
+    }
+    Ok(())
+}

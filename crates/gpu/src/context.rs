@@ -1,0 +1,126 @@
+//! Adapter and device: prefer a hardware GPU, fall back to a software one (lavapipe).
+
+use crate::{GpuError, Result};
+
+/// An open device and its queue.
+#[derive(Debug)]
+pub struct Gpu {
+    /// The device.
+    pub device: wgpu::Device,
+    /// Its queue.
+    pub queue: wgpu::Queue,
+    /// What the adapter says of itself.
+    pub info: wgpu::AdapterInfo,
+    /// The adapter's limits as granted.
+    pub limits: wgpu::Limits,
+    /// Whether 4x MSAA works for the render target format.
+    pub msaa4: bool,
+}
+
+/// `name (backend, type)` of an adapter.
+#[must_use]
+pub fn adapter_summary(info: &wgpu::AdapterInfo) -> String {
+    format!("{} ({:?}, {:?})", info.name, info.backend, info.device_type)
+}
+
+impl Gpu {
+    /// Opens a device. `wanted` picks the first adapter whose name contains it (case
+    /// insensitive); otherwise hardware adapters come before software ones. `WGPU_BACKEND`
+    /// limits the backends searched.
+    ///
+    /// # Errors
+    /// [`GpuError::NoAdapter`] listing what was found, [`GpuError::Device`].
+    pub fn new(wanted: Option<&str>) -> Result<Self> {
+        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+        let backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::all());
+        let adapters = pollster::block_on(instance.enumerate_adapters(backends));
+        let rank = |info: &wgpu::AdapterInfo| match info.device_type {
+            wgpu::DeviceType::DiscreteGpu => 0,
+            wgpu::DeviceType::IntegratedGpu => 1,
+            wgpu::DeviceType::VirtualGpu => 2,
+            wgpu::DeviceType::Other => 3,
+            wgpu::DeviceType::Cpu => 4,
+        };
+        let mut candidates: Vec<(wgpu::Adapter, wgpu::AdapterInfo)> = adapters
+            .into_iter()
+            .map(|a| {
+                let info = a.get_info();
+                (a, info)
+            })
+            .collect();
+        // Vulkan before GL for the same kind: lavapipe's Vulkan path is the tested one.
+        candidates.sort_by_key(|(_, i)| (rank(i), i.backend != wgpu::Backend::Vulkan));
+        let found = if candidates.is_empty() {
+            "none".to_string()
+        } else {
+            candidates.iter().map(|(_, i)| adapter_summary(i)).collect::<Vec<_>>().join(", ")
+        };
+        let chosen = match wanted {
+            Some(w) => {
+                let w = w.to_lowercase();
+                candidates.into_iter().find(|(_, i)| i.name.to_lowercase().contains(&w))
+            }
+            None => candidates.into_iter().next(),
+        };
+        let Some((adapter, info)) = chosen else {
+            return Err(GpuError::NoAdapter {
+                wanted: wanted.map(|w| format!(" matching {w:?}")).unwrap_or_default(),
+                found,
+            });
+        };
+        let limits = adapter.limits();
+        let msaa4 = adapter
+            .get_texture_format_features(wgpu::TextureFormat::Rgba8UnormSrgb)
+            .flags
+            .sample_count_supported(4);
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("poisson-gpu"),
+            required_features: wgpu::Features::empty(),
+            required_limits: limits.clone(),
+            experimental_features: wgpu::ExperimentalFeatures::disabled(),
+            memory_hints: wgpu::MemoryHints::Performance,
+            trace: wgpu::Trace::Off,
+        }))
+        .map_err(|e| GpuError::Device(e.to_string()))?;
+        Ok(Self {
+            device,
+            queue,
+            info,
+            limits,
+            msaa4,
+        })
+    }
+
+    /// Blocks until the queue is idle.
+    ///
+    /// # Errors
+    /// [`GpuError::Readback`] when the device is lost.
+    pub fn wait(&self) -> Result<()> {
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map(|_| ())
+            .map_err(|e| GpuError::Readback(e.to_string()))
+    }
+
+    /// Copies a buffer to the host.
+    ///
+    /// # Errors
+    /// [`GpuError::Readback`].
+    pub fn read_buffer(&self, buffer: &wgpu::Buffer) -> Result<Vec<u8>> {
+        let slice = buffer.slice(..);
+        let (tx, rx) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |r| {
+            let _ = tx.send(r);
+        });
+        self.wait()?;
+        rx.recv()
+            .map_err(|e| GpuError::Readback(e.to_string()))?
+            .map_err(|e| GpuError::Readback(e.to_string()))?;
+        let data = slice
+            .get_mapped_range()
+            .map_err(|e| GpuError::Readback(e.to_string()))?
+            .to_vec();
+        buffer.unmap();
+        Ok(data)
+    }
+}

@@ -1,0 +1,36 @@
+//! The one place WGSL is loaded: every shader of `shaders/`, by name.
+
+/// `shaders/points.wgsl`: instanced disks and the grid overlay.
+pub const POINTS: &str = include_str!("../../../shaders/points.wgsl");
+/// `shaders/spectrum.wgsl`: the periodogram compute shader.
+pub const SPECTRUM: &str = include_str!("../../../shaders/spectrum.wgsl");
+
+/// Every shipped shader as `(file name, source)`, for validation.
+pub const ALL: [(&str, &str); 2] = [("points.wgsl", POINTS), ("spectrum.wgsl", SPECTRUM)];
+
+/// A shader module from one of the sources above.
+#[must_use]
+pub fn module(device: &wgpu::Device, name: &str, source: &str) -> wgpu::ShaderModule {
+    device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(name),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    /// Every shader parses and validates with naga: no GPU needed.
+    #[test]
+    fn shaders_validate() {
+        for (name, src) in super::ALL {
+            let module = naga::front::wgsl::parse_str(src)
+                .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(src)));
+            naga::valid::Validator::new(
+                naga::valid::ValidationFlags::all(),
+                naga::valid::Capabilities::empty(),
+            )
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{name}: {e:?}"));
+        }
+    }
+}

@@ -1,0 +1,258 @@
+//! The periodogram of a periodic 2D point set, on the GPU (`shaders/spectrum.wgsl`,
+//! entry point `periodogram`) and on the CPU ([`periodogram`], its twin), with the radial
+//! mean power and anisotropy of PSA (Heck, Schloemer and Deussen, "Blue noise sampling with
+//! controlled aliasing", TOG 2013; Schloemer and Deussen's PSA tool).
+
+use crate::{Gpu, GpuError, Result, shaders};
+use image::RgbaImage;
+
+/// A set's points as 32-bit fixed point in its periodic box: `x -> floor((x - lo) / L * 2^32)`.
+/// The phase `k.x mod 1` is then exact integer arithmetic on both twins.
+#[must_use]
+pub fn to_fixed(points: &[[f64; 2]], bounds: [(f64, f64); 2]) -> Vec<[u32; 2]> {
+    let scale = 4_294_967_296.0;
+    points
+        .iter()
+        .map(|p| {
+            core::array::from_fn(|a| {
+                let (lo, hi) = bounds[a];
+                let t = ((p[a] - lo) / (hi - lo)).rem_euclid(1.0);
+                // t < 1, but t * 2^32 can round to 2^32: wrap it to 0, the same point.
+                let v = (t * scale) as u64;
+                (v & 0xFFFF_FFFF) as u32
+            })
+        })
+        .collect()
+}
+
+/// The mean periodogram of M sets over `size x size` integer frequencies centred on 0.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spectrum {
+    /// Frequencies per axis, K (even).
+    pub size: usize,
+    /// `P`, row-major: index `(ky + K/2) * K + (kx + K/2)`.
+    pub power: Vec<f64>,
+}
+
+/// Checks the frequency count.
+fn check_size(size: usize) -> Result<()> {
+    if size < 2 || size % 2 != 0 || size > 4096 {
+        return Err(GpuError::Invalid(format!(
+            "--frequencies must be even and between 2 and 4096, got {size}"
+        )));
+    }
+    Ok(())
+}
+
+/// The CPU twin of the `periodogram` shader: same fixed-point input, same output, in f64.
+/// Per row of ky and per point, one sin/cos pair starts the row and the angle recurrence
+/// `e <- e * exp(-2 pi i x)` steps along kx, so the work is one complex multiply per term;
+/// rows are spread over threads.
+///
+/// # Errors
+/// [`GpuError::Invalid`] for a bad size or no sets.
+pub fn periodogram(sets: &[Vec<[u32; 2]>], size: usize) -> Result<Spectrum> {
+    check_size(size)?;
+    if sets.is_empty() || sets.iter().all(Vec::is_empty) {
+        return Err(GpuError::Invalid("the spectrum needs at least one non-empty set".into()));
+    }
+    let k = size;
+    let half = (k / 2) as i64;
+    let turn = core::f64::consts::TAU / 4_294_967_296.0;
+    let mut power = vec![0.0f64; k * k];
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(k);
+    let rows_per = k.div_ceil(threads);
+    std::thread::scope(|s| {
+        for (chunk_idx, chunk) in power.chunks_mut(rows_per * k).enumerate() {
+            s.spawn(move || {
+                let mut re = vec![0.0f64; k];
+                let mut im = vec![0.0f64; k];
+                for (r, row) in chunk.chunks_mut(k).enumerate() {
+                    let ky = (chunk_idx * rows_per + r) as i64 - half;
+                    for set in sets {
+                        if set.is_empty() {
+                            continue;
+                        }
+                        re.fill(0.0);
+                        im.fill(0.0);
+                        for p in set {
+                            // Exact start phase (kx0 = -K/2) in wrapping fixed point.
+                            let t0 = ((-half) as u32)
+                                .wrapping_mul(p[0])
+                                .wrapping_add((ky as u32).wrapping_mul(p[1]));
+                            let (s0, c0) = (f64::from(t0) * turn).sin_cos();
+                            let (ss, cs) = (f64::from(p[0]) * turn).sin_cos();
+                            // e = exp(-i angle): (cos, -sin).
+                            let (mut er, mut ei) = (c0, -s0);
+                            let (sr, si) = (cs, -ss);
+                            for x in 0..k {
+                                re[x] += er;
+                                im[x] += ei;
+                                (er, ei) = (er * sr - ei * si, er * si + ei * sr);
+                            }
+                        }
+                        let scale = 1.0 / (set.len() as f64 * sets.len() as f64);
+                        for x in 0..k {
+                            row[x] += (re[x] * re[x] + im[x] * im[x]) * scale;
+                        }
+                    }
+                }
+            });
+        }
+    });
+    Ok(Spectrum { size, power })
+}
+
+/// The same periodogram on the GPU.
+///
+/// # Errors
+/// [`GpuError::Invalid`] for a bad size or no sets, [`GpuError::Readback`].
+pub fn periodogram_gpu(gpu: &Gpu, sets: &[Vec<[u32; 2]>], size: usize) -> Result<Spectrum> {
+    use wgpu::util::DeviceExt;
+    check_size(size)?;
+    if sets.is_empty() || sets.iter().all(Vec::is_empty) {
+        return Err(GpuError::Invalid("the spectrum needs at least one non-empty set".into()));
+    }
+    let device = &gpu.device;
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let module = shaders::module(device, "spectrum.wgsl", shaders::SPECTRUM);
+    let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some("periodogram"),
+        layout: None,
+        module: &module,
+        entry_point: Some("periodogram"),
+        compilation_options: wgpu::PipelineCompilationOptions::default(),
+        cache: None,
+    });
+    let cells = (size * size) as u64;
+    let power = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("power"),
+        size: cells * 4,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let readback = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("power readback"),
+        size: cells * 4,
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    let groups = (cells as u32).div_ceil(64);
+    let (gx, gy) = (groups.min(32_768), groups.div_ceil(32_768));
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("spectrum") });
+    encoder.clear_buffer(&power, 0, None);
+    let m = sets.iter().filter(|s| !s.is_empty()).count();
+    // Keep the buffers alive until the submit.
+    let mut keep = Vec::new();
+    for set in sets.iter().filter(|s| !s.is_empty()) {
+        let params: [u32; 4] = [
+            size as u32,
+            set.len() as u32,
+            (1.0f32 / (set.len() as f32 * m as f32)).to_bits(),
+            0,
+        ];
+        let pbuf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("spectrum params"),
+            contents: bytemuck::cast_slice(&params),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let points = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("spectrum points"),
+            contents: bytemuck::cast_slice(set.as_slice()),
+            usage: wgpu::BufferUsages::STORAGE,
+        });
+        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("spectrum"),
+            layout: &pipeline.get_bind_group_layout(0),
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: pbuf.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: points.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 2, resource: power.as_entire_binding() },
+            ],
+        });
+        {
+            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                label: Some("periodogram"),
+                timestamp_writes: None,
+            });
+            pass.set_pipeline(&pipeline);
+            pass.set_bind_group(0, &bind, &[]);
+            pass.dispatch_workgroups(gx, gy, 1);
+        }
+        keep.push((pbuf, points, bind));
+    }
+    encoder.copy_buffer_to_buffer(&power, 0, &readback, 0, cells * 4);
+    gpu.queue.submit([encoder.finish()]);
+    if let Some(e) = pollster::block_on(scope.pop()) {
+        return Err(GpuError::Validation(e.to_string()));
+    }
+    let bytes = gpu.read_buffer(&readback)?;
+    drop(keep);
+    let power = bytemuck::cast_slice::<u8, f32>(&bytes).iter().map(|&p| f64::from(p)).collect();
+    Ok(Spectrum { size, power })
+}
+
+impl Spectrum {
+    /// `P(kx, ky)` for `-K/2 <= kx, ky < K/2`.
+    #[must_use]
+    pub fn at(&self, kx: i64, ky: i64) -> f64 {
+        let h = (self.size / 2) as i64;
+        self.power[((ky + h) as usize) * self.size + (kx + h) as usize]
+    }
+
+    /// Mean power in annuli of integer radius `|k|` (rounded), for radii `0..K/2`; bin 0 is
+    /// the DC term alone.
+    #[must_use]
+    pub fn radial_mean(&self) -> Vec<f64> {
+        self.radial().0
+    }
+
+    /// Anisotropy per annulus in dB, PSA's definition: `10 log10(var / mean^2)` of the power
+    /// in the annulus. White noise averaged over M sets gives about `-10 log10(M)`.
+    #[must_use]
+    pub fn anisotropy_db(&self) -> Vec<f64> {
+        self.radial().1
+    }
+
+    fn radial(&self) -> (Vec<f64>, Vec<f64>) {
+        let h = (self.size / 2) as i64;
+        let bins = self.size / 2;
+        let mut sum = vec![0.0; bins];
+        let mut sum2 = vec![0.0; bins];
+        let mut n = vec![0usize; bins];
+        for ky in -h..h {
+            for kx in -h..h {
+                let b = ((kx * kx + ky * ky) as f64).sqrt().round() as usize;
+                if b < bins {
+                    let p = self.at(kx, ky);
+                    sum[b] += p;
+                    sum2[b] += p * p;
+                    n[b] += 1;
+                }
+            }
+        }
+        let mean: Vec<f64> = (0..bins).map(|b| sum[b] / n[b].max(1) as f64).collect();
+        let aniso = (0..bins)
+            .map(|b| {
+                let m = mean[b];
+                let var = (sum2[b] / n[b].max(1) as f64 - m * m).max(0.0);
+                if m > 0.0 && var > 0.0 { 10.0 * (var / (m * m)).log10() } else { f64::NEG_INFINITY }
+            })
+            .collect();
+        (mean, aniso)
+    }
+
+    /// The spectrum as a log-scaled grey image (one pixel per frequency, DC at the centre):
+    /// black at P <= 0.01, white at P >= 10.
+    #[must_use]
+    pub fn image(&self) -> RgbaImage {
+        let k = self.size as u32;
+        RgbaImage::from_fn(k, k, |x, y| {
+            // Row 0 of the image is the highest ky.
+            let p = self.power[((k - 1 - y) * k + x) as usize];
+            let v = ((p.max(1e-12).log10() + 2.0) / 3.0).clamp(0.0, 1.0);
+            let g = (v * 255.0).round() as u8;
+            image::Rgba([g, g, g, 255])
+        })
+    }
+}
