@@ -15,6 +15,8 @@ struct Uniforms {
     // Grid cell size in pixels and the pixel offset of line 0 (x, y).
     grid_cell: vec2<f32>,
     grid_origin: vec2<f32>,
+    // Pan and zoom: a centre c in 0..1 lands at (c * xform.xy + xform.zw) * size.
+    xform: vec4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> u: Uniforms;
@@ -36,7 +38,7 @@ fn vs_points(@builtin(vertex_index) vi: u32, @location(0) center: vec2<f32>,
     let c = CORNERS[vi];
     // One pixel of margin for the anti-aliased rim.
     let extent = u.radius_px + 1.0;
-    let px = center * u.size + c * extent;
+    let px = (center * u.xform.xy + u.xform.zw) * u.size + c * extent;
     var out: PointOut;
     out.pos = vec4<f32>(px.x / u.size.x * 2.0 - 1.0, 1.0 - px.y / u.size.y * 2.0, 0.0, 1.0);
     out.local = c * extent;

@@ -15,6 +15,8 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Open the interactive viewer (also what no subcommand does).
+    View,
     /// Generate a Poisson-disk set and write it as CSV, JSON or .npy.
     Generate(GenerateArgs),
     /// Measure a point file: count, minimum distance, close pairs, rho, coverage.

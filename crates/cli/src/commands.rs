@@ -13,10 +13,8 @@ use std::time::Instant;
 /// Any failure, as a message for the user.
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        None => {
-            use clap::CommandFactory;
-            Cli::command().print_help()?;
-            Ok(())
+        None | Some(Command::View) => {
+            poisson_viewer::run().map_err(|e| anyhow!("the viewer could not start: {e} (it needs a display; for headless use try `poisson-lab render`)"))
         }
         Some(Command::Generate(a)) => generate(&a),
         Some(Command::Stats(a)) => stats(&a),

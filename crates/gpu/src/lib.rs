@@ -8,7 +8,7 @@
 mod context;
 mod error;
 pub mod plot;
-mod render;
+pub mod render;
 pub mod shaders;
 pub mod spectrum;
 

@@ -150,6 +150,7 @@ pub struct Uniforms {
     grid_color: [f32; 4],
     grid_cell: [f32; 2],
     grid_origin: [f32; 2],
+    xform: [f32; 4],
 }
 
 impl Uniforms {
@@ -176,7 +177,32 @@ impl Uniforms {
             grid_color: linear(grid, 1.0),
             grid_cell: [cell as f32, cell as f32],
             grid_origin: [origin[0] as f32, origin[1] as f32],
+            xform: [1.0, 1.0, 0.0, 0.0],
         }
+    }
+
+    /// Uniforms for an on-screen canvas of `w x h` physical pixels whose top-left corner is
+    /// at `origin_px` in the framebuffer: instances laid out over the square `view` are
+    /// zoomed by `zoom` around `center` (in the view's 0..1 units), fitted to the shorter side.
+    #[must_use]
+    pub fn canvas(opts: &RenderOptions, view: &View, w: f32, h: f32, origin_px: [f32; 2], zoom: f32, center: [f32; 2]) -> Self {
+        let side = w.min(h).max(1.0);
+        let virt = (side * zoom).clamp(1.0, 1.0e9) as u32;
+        let mut u = Self::new(opts, view, virt, virt);
+        let (sx, sy) = (zoom * side / w.max(1.0), zoom * side / h.max(1.0));
+        let (ox, oy) = (0.5 - center[0] * sx, 0.5 - center[1] * sy);
+        u.size = [w, h];
+        u.xform = [sx, sy, ox, oy];
+        u.grid_origin = [u.grid_origin[0] + ox * w + origin_px[0], u.grid_origin[1] + oy * h + origin_px[1]];
+        u
+    }
+
+    /// Pans and zooms instances laid out for another view: `scale` and `offset` act on
+    /// their 0..1 centres (see `points.wgsl`).
+    #[must_use]
+    pub fn with_transform(mut self, scale: [f32; 2], offset: [f32; 2]) -> Self {
+        self.xform = [scale[0], scale[1], offset[0], offset[1]];
+        self
     }
 }
 

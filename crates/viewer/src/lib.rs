@@ -1,1 +1,31 @@
-//! placeholder
+//! # poisson-viewer
+//!
+//! The interactive viewer: sliders for radius, k, shape and algorithm; generation off the UI
+//! thread, cancelled when a control moves; the wgpu point renderer inside egui with pan and
+//! zoom; live statistics, the spectrum, an accuracy-versus-time plot, animated growth, and
+//! export of screenshots, PNGs and point files. The app is a library so tests drive it.
+
+mod app;
+mod canvas;
+pub mod mask;
+pub mod settings;
+pub mod worker;
+
+pub use app::ViewerApp;
+pub use settings::{Settings, ShapeChoice};
+
+/// Opens the viewer window and runs until it closes.
+///
+/// # Errors
+/// When no window or GPU context can be created.
+pub fn run() -> eframe::Result {
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("poisson-lab")
+            .with_inner_size([1280.0, 800.0])
+            .with_drag_and_drop(true),
+        renderer: eframe::Renderer::Wgpu,
+        ..Default::default()
+    };
+    eframe::run_native("poisson-lab", options, Box::new(|cc| Ok(Box::new(ViewerApp::new(cc)))))
+}

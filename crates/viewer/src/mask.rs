@@ -1,0 +1,113 @@
+//! Image masks as sampling domains: dark, opaque pixels are inside.
+
+use poisson_core::{Aabb, Domain};
+
+/// Largest mask side accepted, in pixels.
+pub const MAX_MASK_SIDE: u32 = 8192;
+
+/// The masks shipped in `assets/masks/`.
+pub const BUILTIN: [(&str, &[u8]); 2] = [
+    ("star", include_bytes!("../../../assets/masks/star.png")),
+    ("ring", include_bytes!("../../../assets/masks/ring.png")),
+];
+
+/// A bitmap over the unit square (row 0 at the top, y up in domain units).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mask {
+    width: u32,
+    height: u32,
+    inside: Vec<bool>,
+    fraction: f64,
+}
+
+impl Mask {
+    /// Decodes a PNG (or any format `image` reads).
+    ///
+    /// # Errors
+    /// A message for a file that does not decode, is larger than [`MAX_MASK_SIDE`] or has no
+    /// inside pixel.
+    pub fn decode(bytes: &[u8]) -> Result<Self, String> {
+        let reader = image::ImageReader::new(std::io::Cursor::new(bytes))
+            .with_guessed_format()
+            .map_err(|e| format!("mask: {e}"))?;
+        let (w, h) = reader.into_dimensions().map_err(|e| format!("mask is not a readable image: {e}"))?;
+        if w == 0 || h == 0 || w > MAX_MASK_SIDE || h > MAX_MASK_SIDE {
+            return Err(format!("mask must be between 1x1 and {MAX_MASK_SIDE}x{MAX_MASK_SIDE} pixels, got {w}x{h}"));
+        }
+        let img = image::load_from_memory(bytes).map_err(|e| format!("mask is not a readable image: {e}"))?.to_rgba8();
+        let inside: Vec<bool> = img
+            .pixels()
+            .map(|p| {
+                let l = 0.2126 * f32::from(p[0]) + 0.7152 * f32::from(p[1]) + 0.0722 * f32::from(p[2]);
+                p[3] >= 128 && l < 128.0
+            })
+            .collect();
+        let count = inside.iter().filter(|&&b| b).count();
+        if count == 0 {
+            return Err("mask has no dark pixels: nothing to sample (dark, opaque pixels are inside)".into());
+        }
+        Ok(Self { width: w, height: h, fraction: count as f64 / inside.len() as f64, inside })
+    }
+
+    /// The built-in mask of that name.
+    #[must_use]
+    pub fn builtin(name: &str) -> Option<Self> {
+        BUILTIN.iter().find(|(n, _)| *n == name).and_then(|(_, b)| Self::decode(b).ok())
+    }
+
+    /// Size in pixels.
+    #[must_use]
+    pub fn size(&self) -> (u32, u32) {
+        (self.width, self.height)
+    }
+}
+
+impl Domain<2> for Mask {
+    fn contains(&self, p: &[f64; 2]) -> bool {
+        if !(p[0] >= 0.0 && p[0] < 1.0 && p[1] >= 0.0 && p[1] < 1.0) {
+            return false;
+        }
+        let x = ((p[0] * f64::from(self.width)) as u32).min(self.width - 1);
+        let y = (((1.0 - p[1]) * f64::from(self.height)) as u32).min(self.height - 1);
+        self.inside[(y * self.width + x) as usize]
+    }
+
+    fn bounds(&self) -> Aabb<2> {
+        Aabb::UNIT
+    }
+
+    fn volume(&self) -> Option<f64> {
+        Some(self.fraction)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn png(img: &image::RgbaImage) -> Vec<u8> {
+        let mut buf = std::io::Cursor::new(Vec::new());
+        img.write_to(&mut buf, image::ImageFormat::Png).expect("encode");
+        buf.into_inner()
+    }
+
+    #[test]
+    fn builtin_masks_decode() {
+        for (name, _) in BUILTIN {
+            let m = Mask::builtin(name).expect(name);
+            assert!(m.fraction > 0.1 && m.fraction < 0.9, "{name} {}", m.fraction);
+        }
+    }
+
+    #[test]
+    fn empty_full_and_malformed() {
+        let white = image::RgbaImage::from_pixel(8, 8, image::Rgba([255; 4]));
+        assert!(Mask::decode(&png(&white)).unwrap_err().contains("no dark pixels"));
+        let black = image::RgbaImage::from_pixel(8, 8, image::Rgba([0, 0, 0, 255]));
+        let m = Mask::decode(&png(&black)).expect("full mask");
+        assert_eq!(m.volume(), Some(1.0));
+        assert!(m.contains(&[0.999_999, 0.0]));
+        assert!(Mask::decode(b"not an image").is_err());
+        assert!(Mask::decode(&[0x89, b'P', b'N', b'G']).is_err());
+    }
+}
