@@ -57,7 +57,13 @@ pub fn diff(a: &RgbaImage, b: &RgbaImage) -> Option<(Diff, RgbaImage)> {
         Rgba([v, 0, 255 - v, 255])
     });
     let n = f64::from(a.width() * a.height());
-    Some((Diff { mean: sum / n, outliers: out as f64 / n }, img))
+    Some((
+        Diff {
+            mean: sum / n,
+            outliers: out as f64 / n,
+        },
+        img,
+    ))
 }
 
 /// Checks `actual` against the golden `name`: mean luminance error at most 0.01 and at most
@@ -74,17 +80,25 @@ pub fn check_snapshot(name: &str, actual: &RgbaImage) {
         return;
     }
     let Ok(expected) = image::open(&golden) else {
-        panic!("missing golden {}: run with UPDATE_SNAPSHOTS=1 to create it", golden.display());
+        panic!(
+            "missing golden {}: run with UPDATE_SNAPSHOTS=1 to create it",
+            golden.display()
+        );
     };
     let expected = expected.to_rgba8();
     let verdict = diff(actual, &expected);
-    let ok = verdict.as_ref().is_some_and(|(d, _)| d.mean <= 0.01 && d.outliers <= 0.005);
+    let ok = verdict
+        .as_ref()
+        .is_some_and(|(d, _)| d.mean <= 0.01 && d.outliers <= 0.005);
     if !ok {
         let fail = dir("failures");
         std::fs::create_dir_all(&fail).expect("failure dir");
-        actual.save(fail.join(format!("{name}.actual.png"))).expect("write actual");
+        actual
+            .save(fail.join(format!("{name}.actual.png")))
+            .expect("write actual");
         if let Some((_, img)) = &verdict {
-            img.save(fail.join(format!("{name}.diff.png"))).expect("write diff");
+            img.save(fail.join(format!("{name}.diff.png")))
+                .expect("write diff");
         }
         panic!(
             "{name} differs from its golden: {:?} (sizes {:?} vs {:?}); see {}",

@@ -11,7 +11,12 @@ fn points(r: f64) -> Vec<[f64; 2]> {
 #[test]
 fn dots_dark_256() {
     let Some(gpu) = gpu() else { return };
-    let opts = RenderOptions { width: 256, height: 256, radius: 0.03, ..RenderOptions::default() };
+    let opts = RenderOptions {
+        width: 256,
+        height: 256,
+        radius: 0.03,
+        ..RenderOptions::default()
+    };
     let view = View::fit([0.0, 0.0], [1.0, 1.0], 256, 256, 0.02);
     let img = PointRenderer::render(&gpu, &points(0.03), &view, &opts).expect("render");
     check_snapshot("dots_dark_256", &img);
@@ -44,13 +49,27 @@ fn a_single_disk_lands_where_it_should() {
     // positions are background, on dark and light themes.
     let Some(gpu) = gpu() else { return };
     for theme in [Theme::Dark, Theme::Light] {
-        let opts = RenderOptions { width: 128, height: 128, style: Style::Disks, radius: 0.2, theme, ..RenderOptions::default() };
-        let view = View { min: [0.0, 0.0], max: [1.0, 1.0] };
+        let opts = RenderOptions {
+            width: 128,
+            height: 128,
+            style: Style::Disks,
+            radius: 0.2,
+            theme,
+            ..RenderOptions::default()
+        };
+        let view = View {
+            min: [0.0, 0.0],
+            max: [1.0, 1.0],
+        };
         let img = PointRenderer::render(&gpu, &[[0.25, 0.75]], &view, &opts).expect("render");
         let bg = theme.palette()[0];
         let fg = theme.palette()[1];
         let at = |x: u32, y: u32| img.get_pixel(x, y).0;
-        assert_eq!(&at(32, 32)[..3], &fg, "{theme:?}: disk centre (x 0.25, y 0.75 is near the top)");
+        assert_eq!(
+            &at(32, 32)[..3],
+            &fg,
+            "{theme:?}: disk centre (x 0.25, y 0.75 is near the top)"
+        );
         assert_eq!(&at(96, 96)[..3], &bg, "{theme:?}");
         assert_eq!(&at(32, 96)[..3], &bg, "{theme:?}");
         // Disk radius 0.1 = 12.8 px: 10 px from the centre is inside, 16 px outside.
@@ -62,7 +81,12 @@ fn a_single_disk_lands_where_it_should() {
 #[test]
 fn snapshot_comparison_catches_a_change() {
     let Some(gpu) = gpu() else { return };
-    let opts = RenderOptions { width: 64, height: 64, radius: 0.1, ..RenderOptions::default() };
+    let opts = RenderOptions {
+        width: 64,
+        height: 64,
+        radius: 0.1,
+        ..RenderOptions::default()
+    };
     let view = View::fit([0.0, 0.0], [1.0, 1.0], 64, 64, 0.0);
     let a = PointRenderer::render(&gpu, &points(0.1), &view, &opts).expect("render");
     let shifted: Vec<[f64; 2]> = points(0.1).iter().map(|p| [p[0] + 0.05, p[1]]).collect();
@@ -76,9 +100,16 @@ fn snapshot_comparison_catches_a_change() {
 #[test]
 fn bad_sizes_are_errors() {
     let Some(gpu) = gpu() else { return };
-    let view = View { min: [0.0, 0.0], max: [1.0, 1.0] };
+    let view = View {
+        min: [0.0, 0.0],
+        max: [1.0, 1.0],
+    };
     for (w, h) in [(0, 10), (10, 0), (100_000, 10)] {
-        let opts = RenderOptions { width: w, height: h, ..RenderOptions::default() };
+        let opts = RenderOptions {
+            width: w,
+            height: h,
+            ..RenderOptions::default()
+        };
         let e = PointRenderer::render(&gpu, &[], &view, &opts).unwrap_err();
         assert!(e.to_string().contains("--size"), "{e}");
     }

@@ -40,13 +40,28 @@ fn phases_stay_exact_at_high_frequency() {
     let k = 2048;
     let g = periodogram_gpu(&gpu, &set, k).unwrap();
     let c = periodogram(&set, k).unwrap();
-    let fx: Vec<f64> = set[0].iter().map(|p| f64::from(p[0]) / 4_294_967_296.0).collect();
-    let fy: Vec<f64> = set[0].iter().map(|p| f64::from(p[1]) / 4_294_967_296.0).collect();
+    let fx: Vec<f64> = set[0]
+        .iter()
+        .map(|p| f64::from(p[0]) / 4_294_967_296.0)
+        .collect();
+    let fy: Vec<f64> = set[0]
+        .iter()
+        .map(|p| f64::from(p[1]) / 4_294_967_296.0)
+        .collect();
     let mut worst: f64 = 0.0;
-    for &(kx, ky) in &[(1023i64, 1023i64), (-1024, 1000), (999, -1024), (517, 3), (-1, -1024)] {
-        let phase = (kx as f64 * (fx[0] - fx[1]) + ky as f64 * (fy[0] - fy[1])) * core::f64::consts::TAU;
+    for &(kx, ky) in &[
+        (1023i64, 1023i64),
+        (-1024, 1000),
+        (999, -1024),
+        (517, 3),
+        (-1, -1024),
+    ] {
+        let phase =
+            (kx as f64 * (fx[0] - fx[1]) + ky as f64 * (fy[0] - fy[1])) * core::f64::consts::TAU;
         let exact = 1.0 + phase.cos();
-        worst = worst.max((g.at(kx, ky) - exact).abs()).max((c.at(kx, ky) - exact).abs());
+        worst = worst
+            .max((g.at(kx, ky) - exact).abs())
+            .max((c.at(kx, ky) - exact).abs());
     }
     assert!(worst < 1e-4, "worst error {worst}");
 }
@@ -55,14 +70,25 @@ fn phases_stay_exact_at_high_frequency() {
 fn white_noise_is_flat_and_poisson_disk_has_a_hole() {
     let Some(gpu) = gpu() else { return };
     let k = 128;
-    let white_sets: Vec<_> = (0..4).map(|s| to_fixed(&white(4000, s + 10), UNIT)).collect();
+    let white_sets: Vec<_> = (0..4)
+        .map(|s| to_fixed(&white(4000, s + 10), UNIT))
+        .collect();
     let w = periodogram_gpu(&gpu, &white_sets, k).unwrap().radial_mean();
     let mean: f64 = w[5..].iter().sum::<f64>() / (w.len() - 5) as f64;
     assert!((mean - 1.0).abs() < 0.05, "white noise mean power {mean}");
 
     let r = 0.02;
     let pd: Vec<_> = (0..4)
-        .map(|s| to_fixed(&Sampler::<2>::new(r).with_periodic(true).with_seed(s).generate().unwrap(), UNIT))
+        .map(|s| {
+            to_fixed(
+                &Sampler::<2>::new(r)
+                    .with_periodic(true)
+                    .with_seed(s)
+                    .generate()
+                    .unwrap(),
+                UNIT,
+            )
+        })
         .collect();
     let p = periodogram_gpu(&gpu, &pd, k).unwrap().radial_mean();
     // The hole: well below the peak frequency ~ 1/r, power is a small fraction of white.
@@ -79,7 +105,12 @@ fn jittered_grid_has_low_frequency_hole() {
     let mut rng = Rng::new(3);
     let m = 64;
     let pts: Vec<[f64; 2]> = (0..m * m)
-        .map(|i| [((i % m) as f64 + rng.next_f64()) / m as f64, ((i / m) as f64 + rng.next_f64()) / m as f64])
+        .map(|i| {
+            [
+                ((i % m) as f64 + rng.next_f64()) / m as f64,
+                ((i / m) as f64 + rng.next_f64()) / m as f64,
+            ]
+        })
         .collect();
     let s = periodogram(&[to_fixed(&pts, UNIT)], 64).unwrap();
     let rad = s.radial_mean();

@@ -47,7 +47,10 @@ pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
 fn parse_axes(s: &str) -> Result<(usize, usize), String> {
     let bad = || format!("--axes must be I,J (two axis numbers), got {s:?}");
     let (i, j) = s.split_once(',').ok_or_else(bad)?;
-    Ok((i.trim().parse().map_err(|_| bad())?, j.trim().parse().map_err(|_| bad())?))
+    Ok((
+        i.trim().parse().map_err(|_| bad())?,
+        j.trim().parse().map_err(|_| bad())?,
+    ))
 }
 
 /// Options shared by the commands that draw.

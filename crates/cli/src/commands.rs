@@ -27,11 +27,18 @@ pub fn run(cli: Cli) -> Result<()> {
 /// A core error as the user sees it: named by its command-line flag.
 pub(crate) fn user_error(e: &Error) -> anyhow::Error {
     let msg = match e {
-        Error::InvalidDimension { got, max } => format!("--dim must be between 1 and {max}, got {got}"),
-        Error::InvalidRadius(_) | Error::InvalidK(_) | Error::OverBudget { .. } | Error::Unresolvable { .. } => {
+        Error::InvalidDimension { got, max } => {
+            format!("--dim must be between 1 and {max}, got {got}")
+        }
+        Error::InvalidRadius(_)
+        | Error::InvalidK(_)
+        | Error::OverBudget { .. }
+        | Error::Unresolvable { .. } => {
             format!("--{e}")
         }
-        Error::InvalidBounds { .. } | Error::InvalidBall { .. } | Error::DimensionMismatch { .. } => {
+        Error::InvalidBounds { .. }
+        | Error::InvalidBall { .. }
+        | Error::DimensionMismatch { .. } => {
             format!("--bounds: {e}")
         }
         Error::PeriodicNeedsBox { .. } => format!("--periodic: {e}"),
@@ -92,7 +99,10 @@ pub(crate) fn check_out_dir(flag: &str, path: &str) -> Result<()> {
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(std::path::Path::new("."));
     if !dir.is_dir() {
-        bail!("{flag} {path:?}: directory {} does not exist", dir.display());
+        bail!(
+            "{flag} {path:?}: directory {} does not exist",
+            dir.display()
+        );
     }
     Ok(())
 }

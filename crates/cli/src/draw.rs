@@ -35,7 +35,11 @@ fn options(d: &DrawArgs, radius: f64) -> RenderOptions {
 /// # Errors
 /// Bad options, unreadable input, unwritable outputs, no adapter.
 pub fn render(a: &RenderArgs) -> Result<()> {
-    for (flag, path) in [("--out", Some(&a.out)), ("--spectrum", a.spectrum.as_ref()), ("--radial", a.radial.as_ref())] {
+    for (flag, path) in [
+        ("--out", Some(&a.out)),
+        ("--spectrum", a.spectrum.as_ref()),
+        ("--radial", a.radial.as_ref()),
+    ] {
         if let Some(p) = path {
             check_out_dir(flag, p)?;
         }
@@ -45,8 +49,10 @@ pub fn render(a: &RenderArgs) -> Result<()> {
     }
     let (set, bounds, radius, params) = match &a.input {
         Some(file) => {
-            let bytes = std::fs::read(file).with_context(|| format!("--input {file:?}: cannot read"))?;
-            let set = io::read(&bytes, io::Format::from_path(file)).map_err(|e| anyhow!("--input {file:?}: {e}"))?;
+            let bytes =
+                std::fs::read(file).with_context(|| format!("--input {file:?}: cannot read"))?;
+            let set = io::read(&bytes, io::Format::from_path(file))
+                .map_err(|e| anyhow!("--input {file:?}: {e}"))?;
             let bounds = match &a.sample.bounds {
                 Some(b) => parse_bounds(b, set.dim).map_err(|e| anyhow!(e))?,
                 None => bounding_box(&set),
@@ -67,7 +73,10 @@ pub fn render(a: &RenderArgs) -> Result<()> {
     };
     let points = project(&set, a.axes).map_err(|e| anyhow!(e))?;
     let (i, j) = if set.dim == 1 { (0, 0) } else { a.axes };
-    let (lo, hi) = ([bounds[i].0, if set.dim == 1 { 0.0 } else { bounds[j].0 }], [bounds[i].1, if set.dim == 1 { 1.0 } else { bounds[j].1 }]);
+    let (lo, hi) = (
+        [bounds[i].0, if set.dim == 1 { 0.0 } else { bounds[j].0 }],
+        [bounds[i].1, if set.dim == 1 { 1.0 } else { bounds[j].1 }],
+    );
     let gpu = Gpu::new(a.draw.adapter.as_deref()).map_err(|e| anyhow!(e))?;
     let view = View::fit(lo, hi, a.draw.size.0, a.draw.size.1, 0.02);
     let mut opts = options(&a.draw, radius);
@@ -92,7 +101,10 @@ pub fn render(a: &RenderArgs) -> Result<()> {
         let mut sets = vec![to_fixed(&points, [(lo[0], hi[0]), (lo[1], hi[1])])];
         if let Some(params) = &params {
             for m in 1..a.sets {
-                let p = Params { seed: params.seed.wrapping_add(m as u64), ..params.clone() };
+                let p = Params {
+                    seed: params.seed.wrapping_add(m as u64),
+                    ..params.clone()
+                };
                 let (s, _) = timed(&p)?;
                 let pts = project(&s, a.axes).map_err(|e| anyhow!(e))?;
                 sets.push(to_fixed(&pts, [(lo[0], hi[0]), (lo[1], hi[1])]));
@@ -117,7 +129,11 @@ pub fn render(a: &RenderArgs) -> Result<()> {
             save_png("--spectrum", path, &spec.image())?;
         }
         if let Some(path) = &a.radial {
-            save_png("--radial", path, &plot::radial_plot(&spec.radial_mean(), 640, 320, 3.0))?;
+            save_png(
+                "--radial",
+                path,
+                &plot::radial_plot(&spec.radial_mean(), 640, 320, 3.0),
+            )?;
         }
     }
     Ok(())
@@ -126,8 +142,16 @@ pub fn render(a: &RenderArgs) -> Result<()> {
 fn bounding_box(set: &PointSet) -> Vec<(f64, f64)> {
     (0..set.dim)
         .map(|a| {
-            let (lo, hi) = set.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p[a]), hi.max(p[a])));
-            if lo.is_finite() && hi > lo { (lo, hi) } else { (0.0, 1.0) }
+            let (lo, hi) = set
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                    (lo.min(p[a]), hi.max(p[a]))
+                });
+            if lo.is_finite() && hi > lo {
+                (lo, hi)
+            } else {
+                (0.0, 1.0)
+            }
         })
         .collect()
 }
@@ -147,19 +171,30 @@ pub const DEMO: [(&str, ShapeKind, f64); 4] = [
 /// # Errors
 /// An unwritable directory, no adapter.
 pub fn demo(a: &DemoArgs) -> Result<()> {
-    std::fs::create_dir_all(&a.out).with_context(|| format!("--out {:?}: cannot create the directory", a.out))?;
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("--out {:?}: cannot create the directory", a.out))?;
     let gpu = Gpu::new(a.draw.adapter.as_deref()).map_err(|e| anyhow!(e))?;
     for (name, shape, radius) in DEMO {
-        let params = Params { radius, shape, seed: a.seed, ..Params::default() };
+        let params = Params {
+            radius,
+            shape,
+            seed: a.seed,
+            ..Params::default()
+        };
         let (set, secs) = timed(&params)?;
         let points = project(&set, (0, 1)).map_err(|e| anyhow!(e))?;
         let view = View::fit([0.0, 0.0], [1.0, 1.0], a.draw.size.0, a.draw.size.1, 0.02);
         let t = Instant::now();
-        let img = PointRenderer::render(&gpu, &points, &view, &options(&a.draw, radius)).map_err(|e| anyhow!(e))?;
+        let img = PointRenderer::render(&gpu, &points, &view, &options(&a.draw, radius))
+            .map_err(|e| anyhow!(e))?;
         let path = std::path::Path::new(&a.out).join(name);
         let path = path.to_string_lossy();
         save_png("--out", &path, &img)?;
-        let shape = if shape == ShapeKind::Ball { "circle" } else { "rectangle" };
+        let shape = if shape == ShapeKind::Ball {
+            "circle"
+        } else {
+            "rectangle"
+        };
         println!(
             "{shape}: {} samples, generation {secs:.4} s, drawing {:.3} s -> {path}",
             set.len(),

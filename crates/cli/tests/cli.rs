@@ -24,34 +24,82 @@ fn stderr(o: &Output) -> String {
 
 #[test]
 fn generate_every_format_round_trips() {
-    for (ext, fmt) in [("csv", Format::Csv), ("json", Format::Json), ("npy", Format::Npy)] {
+    for (ext, fmt) in [
+        ("csv", Format::Csv),
+        ("json", Format::Json),
+        ("npy", Format::Npy),
+    ] {
         let out = tmp(&format!("set.{ext}"));
-        let o = run(&["generate", "--dim", "3", "--radius", "0.1", "--seed", "5", "--out", out.to_str().unwrap()]);
+        let o = run(&[
+            "generate",
+            "--dim",
+            "3",
+            "--radius",
+            "0.1",
+            "--seed",
+            "5",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
         assert!(o.status.success(), "{}", stderr(&o));
         let set = read(&std::fs::read(&out).unwrap(), Some(fmt)).unwrap();
         assert_eq!(set.dim, 3);
         let summary = stderr(&o);
-        assert!(summary.starts_with(&format!("generated {} samples in ", set.len())), "{summary}");
-        assert!(summary.contains("samples/s") && summary.contains("rho = 0."), "{summary}");
+        assert!(
+            summary.starts_with(&format!("generated {} samples in ", set.len())),
+            "{summary}"
+        );
+        assert!(
+            summary.contains("samples/s") && summary.contains("rho = 0."),
+            "{summary}"
+        );
         assert!(poisson_core::min_distance(&set.coords, 3, None).unwrap() >= 0.1);
     }
 }
 
 #[test]
 fn generate_to_stdout_is_csv_with_header() {
-    let o = run(&["generate", "--radius", "0.2", "--bounds=-2:3,0:1", "--shape", "ball"]);
+    let o = run(&[
+        "generate",
+        "--radius",
+        "0.2",
+        "--bounds=-2:3,0:1",
+        "--shape",
+        "ball",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = String::from_utf8(o.stdout).unwrap();
     assert_eq!(text.lines().next(), Some("x0,x1"));
     let set = read(text.as_bytes(), Some(Format::Csv)).unwrap();
     // The ball inscribed in [-2,3]x[0,1]: centre (0.5, 0.5), radius 0.5.
-    assert!(set.iter().all(|p| (p[0] - 0.5).powi(2) + (p[1] - 0.5).powi(2) < 0.25));
+    assert!(
+        set.iter()
+            .all(|p| (p[0] - 0.5).powi(2) + (p[1] - 0.5).powi(2) < 0.25)
+    );
 }
 
 #[test]
 fn generate_is_deterministic_and_periodic_works() {
-    let a = run(&["generate", "--radius", "0.05", "--seed", "9", "--periodic", "--algorithm", "surface"]);
-    let b = run(&["generate", "--radius", "0.05", "--seed", "9", "--periodic", "--algorithm", "surface"]);
+    let a = run(&[
+        "generate",
+        "--radius",
+        "0.05",
+        "--seed",
+        "9",
+        "--periodic",
+        "--algorithm",
+        "surface",
+    ]);
+    let b = run(&[
+        "generate",
+        "--radius",
+        "0.05",
+        "--seed",
+        "9",
+        "--periodic",
+        "--algorithm",
+        "surface",
+    ]);
     assert!(a.status.success());
     assert_eq!(a.stdout, b.stdout);
 }
@@ -59,13 +107,34 @@ fn generate_is_deterministic_and_periodic_works() {
 #[test]
 fn stats_reports_close_pairs() {
     let out = tmp("stats.csv");
-    let o = run(&["generate", "--radius", "0.05", "--out", out.to_str().unwrap()]);
+    let o = run(&[
+        "generate",
+        "--radius",
+        "0.05",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert!(o.status.success());
-    let o = run(&["stats", out.to_str().unwrap(), "--radius", "0.05", "--probes", "20000"]);
+    let o = run(&[
+        "stats",
+        out.to_str().unwrap(),
+        "--radius",
+        "0.05",
+        "--probes",
+        "20000",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = String::from_utf8(o.stdout).unwrap();
     assert!(text.contains("pairs_closer_than_radius: 0"), "{text}");
-    let o = run(&["stats", out.to_str().unwrap(), "--radius", "0.2", "--json", "--probes", "1000"]);
+    let o = run(&[
+        "stats",
+        out.to_str().unwrap(),
+        "--radius",
+        "0.2",
+        "--json",
+        "--probes",
+        "1000",
+    ]);
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert!(v["pairs_closer_than_radius"].as_u64().unwrap() > 0);
     assert!(v["min_distance"].as_f64().unwrap() >= 0.05);
@@ -100,16 +169,47 @@ fn bad_input_is_one_line_naming_the_parameter() {
         (&["generate", "--radius", "0.1", "--dim", "13"], "--dim"),
         (&["generate", "--radius", "0.1", "--k", "0"], "--k"),
         (&["generate", "--radius", "1e-9"], "--radius"),
-        (&["generate", "--radius", "0.1", "--bounds", "0:1,0:1,0:1"], "--bounds"),
-        (&["generate", "--radius", "0.1", "--bounds", "1:0"], "--bounds"),
-        (&["generate", "--radius", "0.1", "--bounds", "a:b"], "--bounds"),
-        (&["generate", "--radius", "0.1", "--shape", "ball", "--periodic"], "--periodic"),
-        (&["generate", "--radius", "0.1", "--algorithm", "magic"], "--algorithm"),
-        (&["generate", "--radius", "0.1", "--format", "xml"], "--format"),
+        (
+            &["generate", "--radius", "0.1", "--bounds", "0:1,0:1,0:1"],
+            "--bounds",
+        ),
+        (
+            &["generate", "--radius", "0.1", "--bounds", "1:0"],
+            "--bounds",
+        ),
+        (
+            &["generate", "--radius", "0.1", "--bounds", "a:b"],
+            "--bounds",
+        ),
+        (
+            &[
+                "generate",
+                "--radius",
+                "0.1",
+                "--shape",
+                "ball",
+                "--periodic",
+            ],
+            "--periodic",
+        ),
+        (
+            &["generate", "--radius", "0.1", "--algorithm", "magic"],
+            "--algorithm",
+        ),
+        (
+            &["generate", "--radius", "0.1", "--format", "xml"],
+            "--format",
+        ),
         (&["generate", "--radius", "0.1", "--out", &bad_out], "--out"),
         (&["generate"], "--radius"),
-        (&["stats", "/no/such/file.csv", "--radius", "0.1"], "/no/such/file.csv"),
-        (&["stats", "/no/such/file.csv", "--radius", "-3"], "--radius"),
+        (
+            &["stats", "/no/such/file.csv", "--radius", "0.1"],
+            "/no/such/file.csv",
+        ),
+        (
+            &["stats", "/no/such/file.csv", "--radius", "-3"],
+            "--radius",
+        ),
         (&["bench", "--radius", "0.1", "--reps", "0"], "--reps"),
     ];
     for (args, name) in cases {
@@ -127,7 +227,13 @@ fn bad_input_is_one_line_naming_the_parameter() {
 #[test]
 fn failed_run_leaves_no_file() {
     let out = tmp("nothing.csv");
-    let o = run(&["generate", "--radius", "1e-9", "--out", out.to_str().unwrap()]);
+    let o = run(&[
+        "generate",
+        "--radius",
+        "1e-9",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert!(!o.status.success());
     assert!(!out.exists());
     let dir = out.parent().unwrap();
@@ -144,7 +250,7 @@ fn stats_reads_a_foreign_npy() {
     // A NumPy file as numpy.save writes it (version 1.0, '<f8', shape (3, 2)).
     let dict = "{'descr': '<f8', 'fortran_order': False, 'shape': (3, 2), }";
     let mut header = dict.to_string();
-    while (10 + header.len() + 1) % 64 != 0 {
+    while !(10 + header.len() + 1).is_multiple_of(64) {
         header.push(' ');
     }
     header.push('\n');
@@ -156,7 +262,15 @@ fn stats_reads_a_foreign_npy() {
     }
     let path = tmp("foreign.npy");
     std::fs::write(&path, bytes).unwrap();
-    let o = run(&["stats", path.to_str().unwrap(), "--radius", "0.6", "--json", "--probes", "100"]);
+    let o = run(&[
+        "stats",
+        path.to_str().unwrap(),
+        "--radius",
+        "0.6",
+        "--json",
+        "--probes",
+        "100",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["count"], 3);

@@ -10,7 +10,11 @@ pub type Generator = fn(r: f64, k: usize, seed: u64) -> Vec<f64>;
 
 /// poisson-lab, classic Bridson.
 pub fn ours<const N: usize>(r: f64, k: usize, seed: u64) -> Vec<f64> {
-    let pts = Sampler::<N>::new(r).with_k(k).with_seed(seed).generate().expect("valid");
+    let pts = Sampler::<N>::new(r)
+        .with_k(k)
+        .with_seed(seed)
+        .generate()
+        .expect("valid");
     PointSet::from_points(&pts).coords
 }
 

@@ -83,7 +83,9 @@ fn measure(f: Generator, dim: usize, r: f64, reps: usize) -> Row {
 
 fn table(title: &str, dim: usize, r: f64, reps: usize, peers: &[(&str, Generator)]) {
     println!("\n### {title}: {dim}D unit box, r = {r}, k = 30, median of {reps} runs\n");
-    println!("| implementation | samples | median s | samples/s | rho | peak bytes/sample | speed vs poisson-lab |");
+    println!(
+        "| implementation | samples | median s | samples/s | rho | peak bytes/sample | speed vs poisson-lab |"
+    );
     println!("|---|---:|---:|---:|---:|---:|---:|");
     let mut ours = None;
     for &(name, f) in peers {
@@ -121,7 +123,13 @@ fn main() {
         ("fast_poisson 1.0.2", common::fast_poisson::<3>),
         ("poisson-diskus 1.0.0", common::poisson_diskus::<3>),
     ];
-    table("3D ~220k", 3, if quick { 0.03 } else { 0.014 }, reps, &three);
+    table(
+        "3D ~220k",
+        3,
+        if quick { 0.03 } else { 0.014 },
+        reps,
+        &three,
+    );
     let four: [(&str, Generator); 3] = [
         ("poisson-lab (bridson)", common::ours::<4>),
         ("fast_poisson 1.0.2", common::fast_poisson::<4>),
@@ -131,7 +139,11 @@ fn main() {
     println!("\n### Time per sample, poisson-lab (bridson) 2D\n");
     println!("| r | samples | median s | ns/sample |");
     println!("|---:|---:|---:|---:|");
-    let radii: &[f64] = if quick { &[0.008, 0.0025] } else { &[0.008, 0.0025, 0.0008, 0.00025] };
+    let radii: &[f64] = if quick {
+        &[0.008, 0.0025]
+    } else {
+        &[0.008, 0.0025, 0.0008, 0.00025]
+    };
     for &r in radii {
         let row = measure(common::ours::<2>, 2, r, if r < 0.0005 { 3 } else { 5 });
         println!(

@@ -12,7 +12,9 @@ fn case(c: &mut Criterion, name: &str, r: f64, peers: &[(&str, Generator)]) {
     for &(peer, f) in peers {
         let n = f(r, 30, 1).len();
         g.throughput(Throughput::Elements(n as u64));
-        g.bench_with_input(BenchmarkId::new(peer, r), &r, |b, &r| b.iter(|| f(r, 30, 1)));
+        g.bench_with_input(BenchmarkId::new(peer, r), &r, |b, &r| {
+            b.iter(|| f(r, 30, 1))
+        });
     }
     g.finish();
 }

@@ -9,9 +9,17 @@ fn main() {
         let mut n = 0;
         for seed in 0..7 {
             let t = Instant::now();
-            n = Sampler::<2>::new(r).with_seed(seed).with_algorithm(algo).generate().unwrap().len();
+            n = Sampler::<2>::new(r)
+                .with_seed(seed)
+                .with_algorithm(algo)
+                .generate()
+                .expect("valid parameters")
+                .len();
             best = best.min(t.elapsed().as_secs_f64());
         }
-        println!("2D {algo}: {n} samples, best {best:.4} s, {:.3e}/s", n as f64 / best);
+        println!(
+            "2D {algo}: {n} samples, best {best:.4} s, {:.3e}/s",
+            n as f64 / best
+        );
     }
 }

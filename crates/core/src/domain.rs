@@ -61,7 +61,9 @@ impl<const N: usize> Aabb<N> {
     /// The largest coordinate magnitude in the box.
     #[must_use]
     pub fn magnitude(&self) -> f64 {
-        (0..N).fold(0.0f64, |m, i| m.max(self.min[i].abs()).max(self.max[i].abs()))
+        (0..N).fold(0.0f64, |m, i| {
+            m.max(self.min[i].abs()).max(self.max[i].abs())
+        })
     }
 }
 
@@ -245,7 +247,11 @@ impl<const N: usize> Shape<N> {
 /// recurrence `V_d = V_(d-2) * 2 pi / d`.
 #[must_use]
 pub fn unit_ball_volume(d: usize) -> f64 {
-    let (mut v, start) = if d % 2 == 0 { (1.0, 2) } else { (2.0, 3) };
+    let (mut v, start) = if d.is_multiple_of(2) {
+        (1.0, 2)
+    } else {
+        (2.0, 3)
+    };
     let mut i = start;
     while i <= d {
         v *= core::f64::consts::TAU / i as f64;
@@ -261,7 +267,14 @@ mod tests {
 
     #[test]
     fn unit_ball_volumes() {
-        let want = [1.0, 2.0, PI, 4.0 * PI / 3.0, PI * PI / 2.0, 8.0 * PI * PI / 15.0];
+        let want = [
+            1.0,
+            2.0,
+            PI,
+            4.0 * PI / 3.0,
+            PI * PI / 2.0,
+            8.0 * PI * PI / 15.0,
+        ];
         for (d, w) in want.iter().enumerate() {
             assert!((unit_ball_volume(d) - w).abs() < 1e-12, "d = {d}");
         }

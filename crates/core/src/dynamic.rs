@@ -24,7 +24,9 @@ impl core::str::FromStr for ShapeKind {
         match s {
             "box" | "rectangle" | "rect" => Ok(Self::Box),
             "ball" | "circle" | "sphere" => Ok(Self::Ball),
-            _ => Err(Error::Parse(format!("shape must be box or ball, got {s:?}"))),
+            _ => Err(Error::Parse(format!(
+                "shape must be box or ball, got {s:?}"
+            ))),
         }
     }
 }
@@ -86,7 +88,11 @@ impl Params {
         match self.shape {
             ShapeKind::Box => b.iter().map(|(lo, hi)| hi - lo).product(),
             ShapeKind::Ball => {
-                let r = b.iter().map(|(lo, hi)| hi - lo).fold(f64::INFINITY, f64::min) * 0.5;
+                let r = b
+                    .iter()
+                    .map(|(lo, hi)| hi - lo)
+                    .fold(f64::INFINITY, f64::min)
+                    * 0.5;
                 unit_ball_volume(self.dim) * r.powi(self.dim as i32)
             }
         }
@@ -100,7 +106,11 @@ impl Params {
         match self.shape {
             ShapeKind::Box => inside_box,
             ShapeKind::Ball => {
-                let r = b.iter().map(|(lo, hi)| hi - lo).fold(f64::INFINITY, f64::min) * 0.5;
+                let r = b
+                    .iter()
+                    .map(|(lo, hi)| hi - lo)
+                    .fold(f64::INFINITY, f64::min)
+                    * 0.5;
                 let d2: f64 = b
                     .iter()
                     .zip(p)
@@ -170,9 +180,12 @@ impl PointSet {
     /// [`Error::InvalidDimension`] for `dim == 0`.
     pub fn new(dim: usize, coords: Vec<f64>) -> Result<Self> {
         if dim == 0 {
-            return Err(Error::InvalidDimension { got: 0, max: usize::MAX });
+            return Err(Error::InvalidDimension {
+                got: 0,
+                max: usize::MAX,
+            });
         }
-        if coords.len() % dim != 0 {
+        if !coords.len().is_multiple_of(dim) {
             return Err(Error::DimensionMismatch {
                 what: "coordinates",
                 expected: dim,

@@ -88,7 +88,9 @@ impl<const N: usize> Geom<N> {
     pub fn cell_of(&self, p: &[f64; N]) -> [u64; N] {
         // `as u64` truncates toward zero and saturates (negative and NaN give 0), which is
         // floor for the non-negative offsets here and avoids a libm call per axis.
-        core::array::from_fn(|i| (((p[i] - self.lo[i]) * self.inv_cell[i]) as u64).min(self.dims[i] - 1))
+        core::array::from_fn(|i| {
+            (((p[i] - self.lo[i]) * self.inv_cell[i]) as u64).min(self.dims[i] - 1)
+        })
     }
 
     /// Squared distance, toroidal on periodic axes.

@@ -50,7 +50,9 @@ impl core::str::FromStr for Format {
             "csv" => Ok(Self::Csv),
             "json" => Ok(Self::Json),
             "npy" => Ok(Self::Npy),
-            _ => Err(Error::Parse(format!("format must be csv, json or npy, got {s:?}"))),
+            _ => Err(Error::Parse(format!(
+                "format must be csv, json or npy, got {s:?}"
+            ))),
         }
     }
 }
@@ -127,7 +129,8 @@ pub fn read(bytes: &[u8], format: Option<Format>) -> Result<PointSet> {
 }
 
 fn read_csv(bytes: &[u8]) -> Result<PointSet> {
-    let text = core::str::from_utf8(bytes).map_err(|e| Error::Parse(format!("CSV is not UTF-8: {e}")))?;
+    let text =
+        core::str::from_utf8(bytes).map_err(|e| Error::Parse(format!("CSV is not UTF-8: {e}")))?;
     let mut dim = 0usize;
     let mut coords = Vec::new();
     for (no, line) in text.lines().enumerate() {
@@ -214,7 +217,9 @@ fn read_json(bytes: &[u8]) -> Result<PointSet> {
         && dim != 0
         && d as usize != dim
     {
-        return Err(Error::Parse(format!("JSON: \"dim\" is {d} but points have {dim} values")));
+        return Err(Error::Parse(format!(
+            "JSON: \"dim\" is {d} but points have {dim} values"
+        )));
     }
     if dim == 0 {
         return Err(Error::Parse("JSON file has no points".into()));
@@ -228,7 +233,10 @@ fn read_npy(bytes: &[u8]) -> Result<PointSet> {
         return Err(bad("not a NumPy file (bad magic)"));
     }
     let (hlen, start) = match bytes[6] {
-        1 => (usize::from(u16::from_le_bytes([bytes[8], bytes[9]])), 10usize),
+        1 => (
+            usize::from(u16::from_le_bytes([bytes[8], bytes[9]])),
+            10usize,
+        ),
         2 | 3 if bytes.len() >= 12 => (
             u32::from_le_bytes([bytes[8], bytes[9], bytes[10], bytes[11]]) as usize,
             12,
@@ -296,7 +304,11 @@ fn read_npy(bytes: &[u8]) -> Result<PointSet> {
     let mut coords = Vec::with_capacity(count);
     for row in 0..n {
         for col in 0..d {
-            let i = if fortran { col * n + row } else { row * d + col };
+            let i = if fortran {
+                col * n + row
+            } else {
+                row * d + col
+            };
             let x = value(i);
             if !x.is_finite() {
                 return Err(bad(&format!("row {row} holds a non-finite value")));

@@ -32,7 +32,7 @@ pub use dynamic::{MAX_DIM, Params, PointSet, ShapeKind, generate_dyn};
 pub use error::{Error, Result};
 pub use grid::ulp;
 pub use metrics::{
-    Coverage, coverage, count_close_pairs, min_distance, packing_density, r_max, rho,
+    Coverage, count_close_pairs, coverage, min_distance, packing_density, r_max, rho,
 };
 pub use rng::Rng;
 pub use sampler::{

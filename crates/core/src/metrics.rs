@@ -195,7 +195,7 @@ impl<'a> PairGrid<'a> {
 
 /// Checks a flat coordinate slice; returns the number of points.
 fn count(coords: &[f64], dim: usize) -> Option<usize> {
-    (dim > 0 && coords.len() % dim == 0).then(|| coords.len() / dim)
+    (dim > 0 && coords.len().is_multiple_of(dim)).then(|| coords.len() / dim)
 }
 
 /// The exact minimum pairwise distance of `coords` (`n * dim` values), toroidal when
@@ -231,7 +231,10 @@ pub fn min_distance(coords: &[f64], dim: usize, periodic: Periodic<'_>) -> Optio
             hi[a] = hi[a].max(p[a]);
         }
     }
-    let diag = (0..dim).map(|a| (hi[a] - lo[a]).powi(2)).sum::<f64>().sqrt();
+    let diag = (0..dim)
+        .map(|a| (hi[a] - lo[a]).powi(2))
+        .sum::<f64>()
+        .sqrt();
     if !diag.is_finite() {
         return None;
     }
@@ -286,6 +289,10 @@ pub struct Coverage {
 /// (one `(min, max)` per axis), counting those for which `inside` holds. Deterministic for a
 /// given `seed`.
 #[must_use]
+#[expect(
+    clippy::too_many_arguments,
+    reason = "a flat, dimension-agnostic entry point"
+)]
 pub fn coverage(
     coords: &[f64],
     dim: usize,
@@ -379,7 +386,11 @@ mod tests {
                     best = best.min(d);
                 }
             }
-            assert_eq!(min_distance(&pts, dim, None), Some(best.sqrt()), "dim {dim}");
+            assert_eq!(
+                min_distance(&pts, dim, None),
+                Some(best.sqrt()),
+                "dim {dim}"
+            );
         }
     }
 
@@ -414,6 +425,8 @@ mod tests {
         assert_eq!(c.uncovered, 0.0);
         let c = coverage(&grid, 2, 0.05, &b, false, &|_| true, 20_000, 1);
         // Disks of radius 0.05 on a 0.1 lattice cover pi/4 of the square.
-        assert!((c.uncovered - (1.0 - core::f64::consts::PI / 4.0)).abs() < 4.0 * c.std_error + 1e-3);
+        assert!(
+            (c.uncovered - (1.0 - core::f64::consts::PI / 4.0)).abs() < 4.0 * c.std_error + 1e-3
+        );
     }
 }

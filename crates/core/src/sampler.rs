@@ -1,7 +1,7 @@
 //! The sampler: Bridson's algorithm, the surface variant and dart throwing over one grid.
 
 use crate::domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
-use crate::grid::{Cells, CellMap, Geom, Offsets, ulp};
+use crate::grid::{CellMap, Cells, Geom, Offsets, ulp};
 use crate::metrics::packing_density;
 use crate::rng::Rng;
 use crate::{Error, Result};
@@ -55,7 +55,11 @@ impl core::str::FromStr for Algorithm {
         Self::ALL
             .into_iter()
             .find(|a| a.name() == s)
-            .ok_or_else(|| Error::Parse(format!("algorithm must be one of bridson, surface, dart, got {s:?}")))
+            .ok_or_else(|| {
+                Error::Parse(format!(
+                    "algorithm must be one of bridson, surface, dart, got {s:?}"
+                ))
+            })
     }
 }
 
@@ -233,10 +237,10 @@ impl<const N: usize> Sampler<N> {
         let mut steps = 0u32;
         while run.advance() {
             steps = steps.wrapping_add(1);
-            if steps % 4096 == 0 {
+            if steps.is_multiple_of(4096) {
                 progress(&run.progress());
             }
-            if steps % 256 == 0 && cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+            if steps.is_multiple_of(256) && cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
                 return Err(Error::Cancelled);
             }
         }
@@ -331,7 +335,11 @@ impl<const N: usize> Samples<N> {
         let per_point = (8 * N + 12) as f64;
         let over = |needed: f64, what| Error::OverBudget {
             radius: r,
-            needed_bytes: if needed.is_finite() { needed as u128 } else { u128::MAX },
+            needed_bytes: if needed.is_finite() {
+                needed as u128
+            } else {
+                u128::MAX
+            },
             budget_bytes: s.budget,
             what,
         };
@@ -617,7 +625,8 @@ impl<const N: usize> Samples<N> {
         match &self.layout {
             Layout::Slot { slots, offs } => {
                 if let Cells::Dense { slots: s, strides } = slots {
-                    let interior = (0..N).all(|i| c[i] >= offs.reach[i] && c[i] + offs.reach[i] < g.dims[i]);
+                    let interior =
+                        (0..N).all(|i| c[i] >= offs.reach[i] && c[i] + offs.reach[i] < g.dims[i]);
                     if interior {
                         let base: u64 = (0..N).map(|i| c[i] * strides[i]).sum();
                         let base = base as isize;

@@ -61,7 +61,9 @@ fn check<const N: usize>(
         .with_seed(seed)
         .with_algorithm(algo)
         .with_k(10);
-    let pts = s.generate().map_err(|e| TestCaseError::fail(e.to_string()))?;
+    let pts = s
+        .generate()
+        .map_err(|e| TestCaseError::fail(e.to_string()))?;
     prop_assert!(!pts.is_empty());
     for p in &pts {
         prop_assert!(shape.contains(p), "{p:?} outside {shape:?}");
@@ -70,7 +72,11 @@ fn check<const N: usize>(
     let ext = aabb.extent();
     let torus = periodic.then_some(&ext[..]);
     let m = brute_min(&set.coords, N, torus);
-    prop_assert!(m >= r, "N={N} {algo}: min distance {m} < r {r} ({} points)", pts.len());
+    prop_assert!(
+        m >= r,
+        "N={N} {algo}: min distance {m} < r {r} ({} points)",
+        pts.len()
+    );
     let bounds: Vec<(f64, f64)> = (0..N).map(|i| (min[i], max[i])).collect();
     let fast = min_distance(&set.coords, N, periodic.then_some(&bounds[..]));
     if pts.len() > 1 {
@@ -128,7 +134,11 @@ const GOLDEN: (usize, u64) = (259, 16_037_879_456_716_850_156);
 fn isotropic_in_every_orthant() {
     // The offset from each sample to its nearest neighbour must fall in every orthant about
     // equally often: a sampler that only proposes candidates towards +x fails this.
-    let pts = Sampler::<3>::new(0.04).with_periodic(true).with_seed(3).generate().unwrap();
+    let pts = Sampler::<3>::new(0.04)
+        .with_periodic(true)
+        .with_seed(3)
+        .generate()
+        .unwrap();
     let n = pts.len();
     let mut counts = [0usize; 8];
     for (i, p) in pts.iter().enumerate() {
@@ -154,11 +164,22 @@ fn isotropic_in_every_orthant() {
 #[test]
 fn domain_smaller_than_r_holds_one_sample() {
     for algo in Algorithm::ALL {
-        let pts = Sampler::<2>::new(1.0).with_box([0.0, 0.0], [0.5, 0.3]).with_algorithm(algo).generate().unwrap();
+        let pts = Sampler::<2>::new(1.0)
+            .with_box([0.0, 0.0], [0.5, 0.3])
+            .with_algorithm(algo)
+            .generate()
+            .unwrap();
         assert_eq!(pts.len(), 1, "{algo}");
-        let pts = Sampler::<3>::new(2.0).with_ball([1.0, 1.0, 1.0], 0.5).with_algorithm(algo).generate().unwrap();
+        let pts = Sampler::<3>::new(2.0)
+            .with_ball([1.0, 1.0, 1.0], 0.5)
+            .with_algorithm(algo)
+            .generate()
+            .unwrap();
         assert_eq!(pts.len(), 1, "{algo}");
-        let pts = Sampler::<6>::new(3.0).with_algorithm(algo).generate().unwrap();
+        let pts = Sampler::<6>::new(3.0)
+            .with_algorithm(algo)
+            .generate()
+            .unwrap();
         assert_eq!(pts.len(), 1, "{algo}");
     }
 }
@@ -168,12 +189,19 @@ fn bounds_near_1e9_stay_exact() {
     let lo = [1e9, -1e9];
     let hi = [1e9 + 1.0, -1e9 + 0.7];
     for periodic in [false, true] {
-        let pts = Sampler::<2>::new(0.01).with_box(lo, hi).with_periodic(periodic).generate().unwrap();
+        let pts = Sampler::<2>::new(0.01)
+            .with_box(lo, hi)
+            .with_periodic(periodic)
+            .generate()
+            .unwrap();
         assert!(pts.len() > 2000);
         let set = PointSet::from_points(&pts);
         let ext = [1.0, 0.7];
         assert!(brute_min(&set.coords, 2, periodic.then_some(&ext[..])) >= 0.01);
-        assert!(pts.iter().all(|p| (0..2).all(|i| p[i] >= lo[i] && p[i] < hi[i])));
+        assert!(
+            pts.iter()
+                .all(|p| (0..2).all(|i| p[i] >= lo[i] && p[i] < hi[i]))
+        );
     }
 }
 
@@ -181,11 +209,19 @@ fn bounds_near_1e9_stay_exact() {
 fn extents_that_are_not_whole_cells() {
     // 1/0.0707 cells across: neither the slot nor the bucket grid divides it evenly.
     for periodic in [false, true] {
-        let pts = Sampler::<2>::new(0.1).with_box([0.0, 0.0], [1.0, 0.3337]).with_periodic(periodic).generate().unwrap();
+        let pts = Sampler::<2>::new(0.1)
+            .with_box([0.0, 0.0], [1.0, 0.3337])
+            .with_periodic(periodic)
+            .generate()
+            .unwrap();
         let set = PointSet::from_points(&pts);
         let ext = [1.0, 0.3337];
         assert!(brute_min(&set.coords, 2, periodic.then_some(&ext[..])) >= 0.1);
-        let pts = Sampler::<4>::new(0.3).with_box([0.0; 4], [1.0, 0.77, 1.31, 0.5]).with_periodic(periodic).generate().unwrap();
+        let pts = Sampler::<4>::new(0.3)
+            .with_box([0.0; 4], [1.0, 0.77, 1.31, 0.5])
+            .with_periodic(periodic)
+            .generate()
+            .unwrap();
         let set = PointSet::from_points(&pts);
         let ext = [1.0, 0.77, 1.31, 0.5];
         assert!(brute_min(&set.coords, 4, periodic.then_some(&ext[..])) >= 0.3);
@@ -195,7 +231,11 @@ fn extents_that_are_not_whole_cells() {
 #[test]
 fn periodic_domains_narrower_than_2r() {
     for w in [0.15, 0.25, 0.39] {
-        let pts = Sampler::<2>::new(0.2).with_box([0.0, 0.0], [w, 2.0]).with_periodic(true).generate().unwrap();
+        let pts = Sampler::<2>::new(0.2)
+            .with_box([0.0, 0.0], [w, 2.0])
+            .with_periodic(true)
+            .generate()
+            .unwrap();
         let set = PointSet::from_points(&pts);
         assert!(brute_min(&set.coords, 2, Some(&[w, 2.0])) >= 0.2, "w = {w}");
     }
@@ -204,25 +244,46 @@ fn periodic_domains_narrower_than_2r() {
 #[test]
 fn every_error_variant() {
     for r in [f64::NAN, f64::INFINITY, 0.0, -1.0] {
-        assert!(matches!(Sampler::<2>::new(r).generate(), Err(Error::InvalidRadius(_))));
+        assert!(matches!(
+            Sampler::<2>::new(r).generate(),
+            Err(Error::InvalidRadius(_))
+        ));
     }
-    assert_eq!(Sampler::<2>::new(0.1).with_k(0).generate().unwrap_err(), Error::InvalidK(0));
+    assert_eq!(
+        Sampler::<2>::new(0.1).with_k(0).generate().unwrap_err(),
+        Error::InvalidK(0)
+    );
     assert!(matches!(
-        Sampler::<2>::new(0.1).with_box([0.0, 1.0], [1.0, 0.5]).generate(),
+        Sampler::<2>::new(0.1)
+            .with_box([0.0, 1.0], [1.0, 0.5])
+            .generate(),
         Err(Error::InvalidBounds { axis: 1, .. })
     ));
     assert!(matches!(
-        Sampler::<2>::new(0.1).with_ball([0.0, 0.0], -1.0).generate(),
+        Sampler::<2>::new(0.1)
+            .with_ball([0.0, 0.0], -1.0)
+            .generate(),
         Err(Error::InvalidBall { .. })
     ));
     assert!(matches!(
-        Sampler::<2>::new(0.1).with_ball([0.0, 0.0], 1.0).with_periodic(true).generate(),
+        Sampler::<2>::new(0.1)
+            .with_ball([0.0, 0.0], 1.0)
+            .with_periodic(true)
+            .generate(),
         Err(Error::PeriodicNeedsBox { .. })
     ));
-    assert!(matches!(Sampler::<2>::new(1e-9).generate(), Err(Error::OverBudget { .. })));
-    assert!(matches!(Sampler::<10>::new(1e-4).generate(), Err(Error::OverBudget { .. })));
     assert!(matches!(
-        Sampler::<2>::new(1e-3).with_box([1e15, 0.0], [1e15 + 1e4, 1.0]).generate(),
+        Sampler::<2>::new(1e-9).generate(),
+        Err(Error::OverBudget { .. })
+    ));
+    assert!(matches!(
+        Sampler::<10>::new(1e-4).generate(),
+        Err(Error::OverBudget { .. })
+    ));
+    assert!(matches!(
+        Sampler::<2>::new(1e-3)
+            .with_box([1e15, 0.0], [1e15 + 1e4, 1.0])
+            .generate(),
         Err(Error::Unresolvable { .. })
     ));
     struct Nothing;
@@ -234,13 +295,32 @@ fn every_error_variant() {
             Aabb::UNIT
         }
     }
-    assert!(matches!(Sampler::<2>::new(0.1).with_domain(Nothing).generate(), Err(Error::EmptyDomain { .. })));
-    let p = poisson_core::Params { dim: 0, ..Default::default() };
-    assert!(matches!(poisson_core::generate_dyn(&p, |_| {}, None), Err(Error::InvalidDimension { .. })));
-    let p = poisson_core::Params { dim: 3, bounds: vec![(0.0, 1.0)], ..Default::default() };
-    assert!(matches!(poisson_core::generate_dyn(&p, |_| {}, None), Err(Error::DimensionMismatch { .. })));
+    assert!(matches!(
+        Sampler::<2>::new(0.1).with_domain(Nothing).generate(),
+        Err(Error::EmptyDomain { .. })
+    ));
+    let p = poisson_core::Params {
+        dim: 0,
+        ..Default::default()
+    };
+    assert!(matches!(
+        poisson_core::generate_dyn(&p, |_| {}, None),
+        Err(Error::InvalidDimension { .. })
+    ));
+    let p = poisson_core::Params {
+        dim: 3,
+        bounds: vec![(0.0, 1.0)],
+        ..Default::default()
+    };
+    assert!(matches!(
+        poisson_core::generate_dyn(&p, |_| {}, None),
+        Err(Error::DimensionMismatch { .. })
+    ));
     let flag = std::sync::atomic::AtomicBool::new(true);
-    assert_eq!(Sampler::<2>::new(0.001).generate_with(|_| {}, Some(&flag)), Err(Error::Cancelled));
+    assert_eq!(
+        Sampler::<2>::new(0.001).generate_with(|_| {}, Some(&flag)),
+        Err(Error::Cancelled)
+    );
 }
 
 #[test]
@@ -255,7 +335,11 @@ fn lazy_iterator_matches_generate() {
 #[test]
 fn high_dimensions_in_bounded_memory() {
     // 10D with a grid that could not be dense: the sparse grid holds it.
-    let pts = Sampler::<10>::new(0.9).with_ball([0.0; 10], 2.0).with_seed(1).generate().unwrap();
+    let pts = Sampler::<10>::new(0.9)
+        .with_ball([0.0; 10], 2.0)
+        .with_seed(1)
+        .generate()
+        .unwrap();
     let set = PointSet::from_points(&pts);
     assert!(pts.len() > 50);
     assert!(brute_min(&set.coords, 10, None) >= 0.9);
@@ -269,13 +353,28 @@ fn million_seed_sweep() {
     for seed in 0..1_000_000u64 {
         let algo = Algorithm::ALL[(seed % 3) as usize];
         let periodic = seed % 2 == 0;
-        let a = Sampler::<2>::new(0.2).with_seed(seed).with_algorithm(algo).with_periodic(periodic).generate().unwrap();
+        let a = Sampler::<2>::new(0.2)
+            .with_seed(seed)
+            .with_algorithm(algo)
+            .with_periodic(periodic)
+            .generate()
+            .unwrap();
         let set = PointSet::from_points(&a);
         let torus = [1.0, 1.0];
-        assert!(brute_min(&set.coords, 2, periodic.then_some(&torus[..])) >= 0.2, "seed {seed}");
+        assert!(
+            brute_min(&set.coords, 2, periodic.then_some(&torus[..])) >= 0.2,
+            "seed {seed}"
+        );
         if seed % 10 == 0 {
-            let b = Sampler::<5>::new(0.5).with_seed(seed).with_algorithm(algo).generate().unwrap();
-            assert!(brute_min(&PointSet::from_points(&b).coords, 5, None) >= 0.5, "5D seed {seed}");
+            let b = Sampler::<5>::new(0.5)
+                .with_seed(seed)
+                .with_algorithm(algo)
+                .generate()
+                .unwrap();
+            assert!(
+                brute_min(&PointSet::from_points(&b).coords, 5, None) >= 0.5,
+                "5D seed {seed}"
+            );
         }
     }
 }

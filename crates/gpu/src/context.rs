@@ -31,7 +31,8 @@ impl Gpu {
     /// # Errors
     /// [`GpuError::NoAdapter`] listing what was found, [`GpuError::Device`].
     pub fn new(wanted: Option<&str>) -> Result<Self> {
-        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+        let instance =
+            wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
         let backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::all());
         let adapters = pollster::block_on(instance.enumerate_adapters(backends));
         let rank = |info: &wgpu::AdapterInfo| match info.device_type {
@@ -53,18 +54,26 @@ impl Gpu {
         let found = if candidates.is_empty() {
             "none".to_string()
         } else {
-            candidates.iter().map(|(_, i)| adapter_summary(i)).collect::<Vec<_>>().join(", ")
+            candidates
+                .iter()
+                .map(|(_, i)| adapter_summary(i))
+                .collect::<Vec<_>>()
+                .join(", ")
         };
         let chosen = match wanted {
             Some(w) => {
                 let w = w.to_lowercase();
-                candidates.into_iter().find(|(_, i)| i.name.to_lowercase().contains(&w))
+                candidates
+                    .into_iter()
+                    .find(|(_, i)| i.name.to_lowercase().contains(&w))
             }
             None => candidates.into_iter().next(),
         };
         let Some((adapter, info)) = chosen else {
             return Err(GpuError::NoAdapter {
-                wanted: wanted.map(|w| format!(" matching {w:?}")).unwrap_or_default(),
+                wanted: wanted
+                    .map(|w| format!(" matching {w:?}"))
+                    .unwrap_or_default(),
                 found,
             });
         };

@@ -27,7 +27,12 @@ pub fn radial_plot(radial: &[f64], width: u32, height: u32, y_max: f64) -> RgbaI
     let mut img = RgbaImage::from_pixel(width, height, Rgba([255, 255, 255, 255]));
     let (m, w, h) = (24.0, f64::from(width) - 48.0, f64::from(height) - 48.0);
     let n = radial.len().max(2) as f64;
-    let to_px = |i: f64, p: f64| (m + i / (n - 1.0) * w, m + h - (p / y_max).clamp(0.0, 1.0) * h);
+    let to_px = |i: f64, p: f64| {
+        (
+            m + i / (n - 1.0) * w,
+            m + h - (p / y_max).clamp(0.0, 1.0) * h,
+        )
+    };
     let light = Rgba([225, 225, 225, 255]);
     let mut p = 0.5;
     while p < y_max {
@@ -39,12 +44,36 @@ pub fn radial_plot(radial: &[f64], width: u32, height: u32, y_max: f64) -> RgbaI
         line(&mut img, to_px(f, 0.0), to_px(f, y_max), light, 1);
         f += 16.0;
     }
-    line(&mut img, to_px(0.0, 1.0), to_px(n - 1.0, 1.0), Rgba([150, 150, 150, 255]), 1);
-    line(&mut img, to_px(0.0, 0.0), to_px(n - 1.0, 0.0), Rgba([0, 0, 0, 255]), 2);
-    line(&mut img, to_px(0.0, 0.0), to_px(0.0, y_max), Rgba([0, 0, 0, 255]), 2);
+    line(
+        &mut img,
+        to_px(0.0, 1.0),
+        to_px(n - 1.0, 1.0),
+        Rgba([150, 150, 150, 255]),
+        1,
+    );
+    line(
+        &mut img,
+        to_px(0.0, 0.0),
+        to_px(n - 1.0, 0.0),
+        Rgba([0, 0, 0, 255]),
+        2,
+    );
+    line(
+        &mut img,
+        to_px(0.0, 0.0),
+        to_px(0.0, y_max),
+        Rgba([0, 0, 0, 255]),
+        2,
+    );
     let blue = Rgba([30, 90, 200, 255]);
     for i in 2..radial.len() {
-        line(&mut img, to_px((i - 1) as f64, radial[i - 1]), to_px(i as f64, radial[i]), blue, 2);
+        line(
+            &mut img,
+            to_px((i - 1) as f64, radial[i - 1]),
+            to_px(i as f64, radial[i]),
+            blue,
+            2,
+        );
     }
     img
 }

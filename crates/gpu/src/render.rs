@@ -52,7 +52,11 @@ impl core::str::FromStr for Theme {
 fn linear(rgb: [u8; 3], a: f32) -> [f32; 4] {
     let f = |c: u8| {
         let c = f32::from(c) / 255.0;
-        if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
+        if c <= 0.04045 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
     };
     [f(rgb[0]), f(rgb[1]), f(rgb[2]), a]
 }
@@ -63,7 +67,12 @@ impl Theme {
     pub fn palette(self) -> [[u8; 3]; 4] {
         match self {
             Self::Dark => [[16, 20, 24], [240, 230, 200], [90, 170, 255], [60, 70, 80]],
-            Self::Light => [[255, 255, 255], [20, 20, 20], [200, 50, 40], [205, 205, 205]],
+            Self::Light => [
+                [255, 255, 255],
+                [20, 20, 20],
+                [200, 50, 40],
+                [205, 205, 205],
+            ],
         }
     }
 }
@@ -82,9 +91,16 @@ impl View {
     /// a small margin.
     #[must_use]
     pub fn fit(min: [f64; 2], max: [f64; 2], width: u32, height: u32, margin: f64) -> Self {
-        let (w, h) = ((max[0] - min[0]) * (1.0 + 2.0 * margin), (max[1] - min[1]) * (1.0 + 2.0 * margin));
+        let (w, h) = (
+            (max[0] - min[0]) * (1.0 + 2.0 * margin),
+            (max[1] - min[1]) * (1.0 + 2.0 * margin),
+        );
         let aspect = f64::from(width) / f64::from(height.max(1));
-        let (w, h) = if w / h > aspect { (w, w / aspect) } else { (h * aspect, h) };
+        let (w, h) = if w / h > aspect {
+            (w, w / aspect)
+        } else {
+            (h * aspect, h)
+        };
         let c = [0.5 * (min[0] + max[0]), 0.5 * (min[1] + max[1])];
         Self {
             min: [c[0] - 0.5 * w, c[1] - 0.5 * h],
@@ -185,7 +201,15 @@ impl Uniforms {
     /// at `origin_px` in the framebuffer: instances laid out over the square `view` are
     /// zoomed by `zoom` around `center` (in the view's 0..1 units), fitted to the shorter side.
     #[must_use]
-    pub fn canvas(opts: &RenderOptions, view: &View, w: f32, h: f32, origin_px: [f32; 2], zoom: f32, center: [f32; 2]) -> Self {
+    pub fn canvas(
+        opts: &RenderOptions,
+        view: &View,
+        w: f32,
+        h: f32,
+        origin_px: [f32; 2],
+        zoom: f32,
+        center: [f32; 2],
+    ) -> Self {
         let side = w.min(h).max(1.0);
         let virt = (side * zoom).clamp(1.0, 1.0e9) as u32;
         let mut u = Self::new(opts, view, virt, virt);
@@ -193,7 +217,10 @@ impl Uniforms {
         let (ox, oy) = (0.5 - center[0] * sx, 0.5 - center[1] * sy);
         u.size = [w, h];
         u.xform = [sx, sy, ox, oy];
-        u.grid_origin = [u.grid_origin[0] + ox * w + origin_px[0], u.grid_origin[1] + oy * h + origin_px[1]];
+        u.grid_origin = [
+            u.grid_origin[0] + ox * w + origin_px[0],
+            u.grid_origin[1] + oy * h + origin_px[1],
+        ];
         u
     }
 
@@ -304,7 +331,7 @@ impl PointRenderer {
                     module: &module,
                     entry_point: Some(fs),
                     compilation_options: wgpu::PipelineCompilationOptions::default(),
-                    targets: &[blend.clone()],
+                    targets: std::slice::from_ref(&blend),
                 }),
                 multiview_mask: None,
                 cache: None,
@@ -323,7 +350,13 @@ impl PointRenderer {
                 &[Some(instance_layout)],
                 wgpu::PrimitiveTopology::TriangleStrip,
             ),
-            grid: make("grid", "vs_grid", "fs_grid", &[], wgpu::PrimitiveTopology::TriangleList),
+            grid: make(
+                "grid",
+                "vs_grid",
+                "fs_grid",
+                &[],
+                wgpu::PrimitiveTopology::TriangleList,
+            ),
             layout,
         }
     }
@@ -337,7 +370,10 @@ impl PointRenderer {
             .iter()
             .enumerate()
             .map(|(i, p)| Instance {
-                center: [((p[0] - view.min[0]) / w) as f32, ((view.max[1] - p[1]) / h) as f32],
+                center: [
+                    ((p[0] - view.min[0]) / w) as f32,
+                    ((view.max[1] - p[1]) / h) as f32,
+                ],
                 t: i as f32 / n,
             })
             .collect()
@@ -367,8 +403,15 @@ impl PointRenderer {
             }],
         });
         // A zero-sized vertex buffer is not allowed: keep one dummy instance.
-        let dummy = [Instance { center: [0.0; 2], t: 0.0 }];
-        let data: &[Instance] = if instances.is_empty() { &dummy } else { instances };
+        let dummy = [Instance {
+            center: [0.0; 2],
+            t: 0.0,
+        }];
+        let data: &[Instance] = if instances.is_empty() {
+            &dummy
+        } else {
+            instances
+        };
         let instances_buf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("points instances"),
             contents: bytemuck::cast_slice(data),
@@ -384,7 +427,13 @@ impl PointRenderer {
     }
 
     /// Rewrites the uniforms of existing buffers (pan, zoom, style).
-    pub fn update(&self, queue: &wgpu::Queue, bufs: &PointBuffers, uniforms: &Uniforms, grid: bool) -> bool {
+    pub fn update(
+        &self,
+        queue: &wgpu::Queue,
+        bufs: &PointBuffers,
+        uniforms: &Uniforms,
+        grid: bool,
+    ) -> bool {
         queue.write_buffer(&bufs.uniform, 0, bytemuck::bytes_of(uniforms));
         grid == bufs.grid
     }
@@ -407,7 +456,12 @@ impl PointRenderer {
     ///
     /// # Errors
     /// [`GpuError::InvalidSize`] and [`GpuError::Readback`].
-    pub fn render(gpu: &Gpu, points: &[[f64; 2]], view: &View, opts: &RenderOptions) -> Result<RgbaImage> {
+    pub fn render(
+        gpu: &Gpu,
+        points: &[[f64; 2]],
+        view: &View,
+        opts: &RenderOptions,
+    ) -> Result<RgbaImage> {
         let (width, height) = (opts.width, opts.height);
         let max = gpu.limits.max_texture_dimension_2d;
         if width == 0 || height == 0 || width > max || height > max {
@@ -435,14 +489,26 @@ impl PointRenderer {
                 view_formats: &[],
             })
         };
-        let resolved = target(1, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC);
+        let resolved = target(
+            1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        );
         let msaa = (samples > 1).then(|| target(samples, wgpu::TextureUsages::RENDER_ATTACHMENT));
         let resolved_view = resolved.create_view(&wgpu::TextureViewDescriptor::default());
-        let msaa_view = msaa.as_ref().map(|t| t.create_view(&wgpu::TextureViewDescriptor::default()));
+        let msaa_view = msaa
+            .as_ref()
+            .map(|t| t.create_view(&wgpu::TextureViewDescriptor::default()));
         let uniforms = Uniforms::new(opts, view, width, height);
-        let bufs = renderer.buffers(device, &uniforms, &Self::instances(points, view), opts.grid.is_some());
+        let bufs = renderer.buffers(
+            device,
+            &uniforms,
+            &Self::instances(points, view),
+            opts.grid.is_some(),
+        );
         let bg = linear(opts.theme.palette()[0], 1.0);
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("render") });
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("render"),
+        });
         {
             let (view_tex, resolve) = match &msaa_view {
                 Some(m) => (m, Some(&resolved_view)),
@@ -488,7 +554,8 @@ fn read_texture(
     height: u32,
 ) -> Result<RgbaImage> {
     let row = width * 4;
-    let padded = row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let padded =
+        row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
     let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("readback"),
         size: u64::from(padded) * u64::from(height),
@@ -523,5 +590,6 @@ fn read_texture(
         let start = y * padded as usize;
         pixels.extend_from_slice(&data[start..start + row as usize]);
     }
-    RgbaImage::from_raw(width, height, pixels).ok_or_else(|| GpuError::Readback("bad image size".into()))
+    RgbaImage::from_raw(width, height, pixels)
+        .ok_or_else(|| GpuError::Readback("bad image size".into()))
 }

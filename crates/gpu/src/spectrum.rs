@@ -36,7 +36,7 @@ pub struct Spectrum {
 
 /// Checks the frequency count.
 fn check_size(size: usize) -> Result<()> {
-    if size < 2 || size % 2 != 0 || size > 4096 {
+    if size < 2 || !size.is_multiple_of(2) || size > 4096 {
         return Err(GpuError::Invalid(format!(
             "--frequencies must be even and between 2 and 4096, got {size}"
         )));
@@ -54,13 +54,17 @@ fn check_size(size: usize) -> Result<()> {
 pub fn periodogram(sets: &[Vec<[u32; 2]>], size: usize) -> Result<Spectrum> {
     check_size(size)?;
     if sets.is_empty() || sets.iter().all(Vec::is_empty) {
-        return Err(GpuError::Invalid("the spectrum needs at least one non-empty set".into()));
+        return Err(GpuError::Invalid(
+            "the spectrum needs at least one non-empty set".into(),
+        ));
     }
     let k = size;
     let half = (k / 2) as i64;
     let turn = core::f64::consts::TAU / 4_294_967_296.0;
     let mut power = vec![0.0f64; k * k];
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(k);
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(k);
     let rows_per = k.div_ceil(threads);
     std::thread::scope(|s| {
         for (chunk_idx, chunk) in power.chunks_mut(rows_per * k).enumerate() {
@@ -111,7 +115,9 @@ pub fn periodogram_gpu(gpu: &Gpu, sets: &[Vec<[u32; 2]>], size: usize) -> Result
     use wgpu::util::DeviceExt;
     check_size(size)?;
     if sets.is_empty() || sets.iter().all(Vec::is_empty) {
-        return Err(GpuError::Invalid("the spectrum needs at least one non-empty set".into()));
+        return Err(GpuError::Invalid(
+            "the spectrum needs at least one non-empty set".into(),
+        ));
     }
     let device = &gpu.device;
     let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
@@ -128,7 +134,9 @@ pub fn periodogram_gpu(gpu: &Gpu, sets: &[Vec<[u32; 2]>], size: usize) -> Result
     let power = device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("power"),
         size: cells * 4,
-        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
+        usage: wgpu::BufferUsages::STORAGE
+            | wgpu::BufferUsages::COPY_SRC
+            | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     });
     let readback = device.create_buffer(&wgpu::BufferDescriptor {
@@ -139,7 +147,9 @@ pub fn periodogram_gpu(gpu: &Gpu, sets: &[Vec<[u32; 2]>], size: usize) -> Result
     });
     let groups = (cells as u32).div_ceil(64);
     let (gx, gy) = (groups.min(32_768), groups.div_ceil(32_768));
-    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("spectrum") });
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+        label: Some("spectrum"),
+    });
     encoder.clear_buffer(&power, 0, None);
     let m = sets.iter().filter(|s| !s.is_empty()).count();
     // Keep the buffers alive until the submit.
@@ -165,9 +175,18 @@ pub fn periodogram_gpu(gpu: &Gpu, sets: &[Vec<[u32; 2]>], size: usize) -> Result
             label: Some("spectrum"),
             layout: &pipeline.get_bind_group_layout(0),
             entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: pbuf.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: points.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 2, resource: power.as_entire_binding() },
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: pbuf.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: points.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: power.as_entire_binding(),
+                },
             ],
         });
         {
@@ -188,7 +207,10 @@ pub fn periodogram_gpu(gpu: &Gpu, sets: &[Vec<[u32; 2]>], size: usize) -> Result
     }
     let bytes = gpu.read_buffer(&readback)?;
     drop(keep);
-    let power = bytemuck::cast_slice::<u8, f32>(&bytes).iter().map(|&p| f64::from(p)).collect();
+    let power = bytemuck::cast_slice::<u8, f32>(&bytes)
+        .iter()
+        .map(|&p| f64::from(p))
+        .collect();
     Ok(Spectrum { size, power })
 }
 
@@ -236,7 +258,11 @@ impl Spectrum {
             .map(|b| {
                 let m = mean[b];
                 let var = (sum2[b] / n[b].max(1) as f64 - m * m).max(0.0);
-                if m > 0.0 && var > 0.0 { 10.0 * (var / (m * m)).log10() } else { f64::NEG_INFINITY }
+                if m > 0.0 && var > 0.0 {
+                    10.0 * (var / (m * m)).log10()
+                } else {
+                    f64::NEG_INFINITY
+                }
             })
             .collect();
         (mean, aniso)

@@ -30,6 +30,8 @@ pub struct ViewerApp {
     set_id: u64,
     /// The last error or status message.
     pub message: Option<String>,
+    /// Show timings as fixed text, so UI snapshots do not depend on the clock.
+    pub hide_timings: bool,
     instances: Arc<Vec<Instance>>,
     zoom: f32,
     center: [f32; 2],
@@ -75,6 +77,7 @@ impl ViewerApp {
             current: None,
             set_id: 0,
             message: None,
+            hide_timings: false,
             instances: Arc::new(Vec::new()),
             zoom: 1.0,
             center: [0.5, 0.5],
@@ -90,6 +93,20 @@ impl ViewerApp {
             auto_screenshot: None,
             shots: 0,
         }
+    }
+
+    /// Identifies the current set: it grows by one with every finished run.
+    #[must_use]
+    pub fn set_id(&self) -> u64 {
+        self.set_id
+    }
+
+    /// Samples and active samples of the growth animation, when one runs.
+    #[must_use]
+    pub fn growth_state(&self) -> Option<(usize, usize)> {
+        self.growth
+            .as_ref()
+            .map(|g| (g.run.points().len(), g.run.active().len()))
     }
 
     /// Whether a generation is in flight.
@@ -112,7 +129,11 @@ impl ViewerApp {
     fn axes(&self) -> (usize, usize) {
         let d = self.settings.dim;
         let (i, j) = self.settings.axes;
-        if d < 2 || i >= d || j >= d || i == j { (0, 1.min(d.saturating_sub(1))) } else { (i, j) }
+        if d < 2 || i >= d || j >= d || i == j {
+            (0, 1.min(d.saturating_sub(1)))
+        } else {
+            (i, j)
+        }
     }
 
     /// Starts a new run when the settings that define the set changed.
@@ -148,8 +169,16 @@ impl ViewerApp {
 
     fn render_options(&self) -> RenderOptions {
         RenderOptions {
-            style: if self.settings.disks { Style::Disks } else { Style::Dots },
-            theme: if self.settings.light { Theme::Light } else { Theme::Dark },
+            style: if self.settings.disks {
+                Style::Disks
+            } else {
+                Style::Dots
+            },
+            theme: if self.settings.light {
+                Theme::Light
+            } else {
+                Theme::Dark
+            },
             radius: self.settings.radius,
             dot_px: 1.6,
             grid: None,
@@ -181,9 +210,11 @@ impl ViewerApp {
         if let Some(s) = self.shared_status.lock().ok().and_then(|mut s| s.take()) {
             self.message = Some(s);
         }
-        egui::Panel::left("controls").resizable(false).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
-        });
+        egui::Panel::left("controls")
+            .resizable(false)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
+            });
         egui::Panel::right("stats").resizable(false).show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| self.stats(ui));
         });
@@ -197,8 +228,16 @@ impl ViewerApp {
     fn controls(&mut self, ui: &mut egui::Ui) {
         let s = &mut self.settings;
         ui.heading("Sampling");
-        ui.add(egui::Slider::new(&mut s.radius, 0.0005..=0.2).logarithmic(true).text("radius"));
-        ui.add(egui::Slider::new(&mut s.k, 1..=120).logarithmic(true).text("k"));
+        ui.add(
+            egui::Slider::new(&mut s.radius, 0.0005..=0.2)
+                .logarithmic(true)
+                .text("radius"),
+        );
+        ui.add(
+            egui::Slider::new(&mut s.k, 1..=120)
+                .logarithmic(true)
+                .text("k"),
+        );
         egui::ComboBox::from_label("shape")
             .selected_text(match &s.shape {
                 ShapeChoice::Rectangle => "rectangle".to_string(),
@@ -210,27 +249,44 @@ impl ViewerApp {
                 ui.selectable_value(&mut s.shape, ShapeChoice::Rectangle, "rectangle");
                 ui.selectable_value(&mut s.shape, ShapeChoice::Circle, "circle");
                 for (name, _) in BUILTIN {
-                    ui.selectable_value(&mut s.shape, ShapeChoice::Mask(name.into()), format!("mask: {name}"));
+                    ui.selectable_value(
+                        &mut s.shape,
+                        ShapeChoice::Mask(name.into()),
+                        format!("mask: {name}"),
+                    );
                 }
             });
         ui.horizontal(|ui| {
-            ui.add(egui::TextEdit::singleline(&mut self.mask_path).hint_text("mask.png").desired_width(120.0));
+            ui.add(
+                egui::TextEdit::singleline(&mut self.mask_path)
+                    .hint_text("mask.png")
+                    .desired_width(120.0),
+            );
             if ui.button("open mask").clicked() && !self.mask_path.is_empty() {
                 s.shape = ShapeChoice::MaskFile(self.mask_path.clone());
             }
         });
-        egui::ComboBox::from_label("algorithm").selected_text(s.algorithm.clone()).show_ui(ui, |ui| {
-            for a in poisson_core::Algorithm::ALL {
-                ui.selectable_value(&mut s.algorithm, a.name().to_string(), a.name());
-            }
-        });
+        egui::ComboBox::from_label("algorithm")
+            .selected_text(s.algorithm.clone())
+            .show_ui(ui, |ui| {
+                for a in poisson_core::Algorithm::ALL {
+                    ui.selectable_value(&mut s.algorithm, a.name().to_string(), a.name());
+                }
+            });
         ui.horizontal(|ui| {
             ui.add(egui::DragValue::new(&mut s.seed).prefix("seed "));
             if ui.button("re-roll").clicked() {
-                s.seed = s.seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407) >> 16;
+                s.seed = s
+                    .seed
+                    .wrapping_mul(6_364_136_223_846_793_005)
+                    .wrapping_add(1_442_695_040_888_963_407)
+                    >> 16;
             }
         });
-        ui.add_enabled(s.shape == ShapeChoice::Rectangle, egui::Checkbox::new(&mut s.periodic, "periodic"));
+        ui.add_enabled(
+            s.shape == ShapeChoice::Rectangle,
+            egui::Checkbox::new(&mut s.periodic, "periodic"),
+        );
         ui.add(egui::Slider::new(&mut s.dim, 1..=poisson_core::MAX_DIM).text("dimension"));
         if s.dim > 2 {
             ui.horizontal(|ui| {
@@ -280,7 +336,11 @@ impl ViewerApp {
                 self.growth = None;
             }
         });
-        ui.add(egui::Slider::new(&mut self.settings.speed, 1..=2000).logarithmic(true).text("samples/frame"));
+        ui.add(
+            egui::Slider::new(&mut self.settings.speed, 1..=2000)
+                .logarithmic(true)
+                .text("samples/frame"),
+        );
     }
 
     fn new_growth(&mut self) -> Option<Growth> {
@@ -304,7 +364,10 @@ impl ViewerApp {
             .with_seed(params.seed)
             .with_algorithm(params.algorithm);
         match sampler.iter() {
-            Ok(run) => Some(Growth { run, playing: false }),
+            Ok(run) => Some(Growth {
+                run,
+                playing: false,
+            }),
             Err(e) => {
                 self.message = Some(e.to_string());
                 None
@@ -315,13 +378,22 @@ impl ViewerApp {
     fn export_controls(&mut self, ui: &mut egui::Ui) {
         ui.heading("Export");
         ui.horizontal(|ui| {
-            ui.label("folder");
-            ui.text_edit_singleline(&mut self.settings.export_dir);
+            let label = ui.label("folder");
+            ui.text_edit_singleline(&mut self.settings.export_dir)
+                .labelled_by(label.id);
         });
         ui.horizontal(|ui| {
-            ui.add(egui::DragValue::new(&mut self.settings.export_size.0).range(16..=16384).suffix(" px"));
+            ui.add(
+                egui::DragValue::new(&mut self.settings.export_size.0)
+                    .range(16..=16384)
+                    .suffix(" px"),
+            );
             ui.label("x");
-            ui.add(egui::DragValue::new(&mut self.settings.export_size.1).range(16..=16384).suffix(" px"));
+            ui.add(
+                egui::DragValue::new(&mut self.settings.export_size.1)
+                    .range(16..=16384)
+                    .suffix(" px"),
+            );
         });
         ui.horizontal_wrapped(|ui| {
             if ui.button("screenshot (F12)").clicked() {
@@ -331,7 +403,11 @@ impl ViewerApp {
             if ui.button("PNG").clicked() {
                 self.message = Some(self.export_png());
             }
-            for (label, fmt) in [("CSV", io::Format::Csv), ("JSON", io::Format::Json), ("NPY", io::Format::Npy)] {
+            for (label, fmt) in [
+                ("CSV", io::Format::Csv),
+                ("JSON", io::Format::Json),
+                ("NPY", io::Format::Npy),
+            ] {
                 if ui.button(label).clicked() {
                     self.message = Some(self.export_points(fmt));
                 }
@@ -344,7 +420,9 @@ impl ViewerApp {
     }
 
     fn export_points(&self, fmt: io::Format) -> String {
-        let Some(g) = &self.current else { return "nothing to export yet".into() };
+        let Some(g) = &self.current else {
+            return "nothing to export yet".into();
+        };
         let ext = match fmt {
             io::Format::Csv => "csv",
             io::Format::Json => "json",
@@ -362,7 +440,9 @@ impl ViewerApp {
     }
 
     fn export_png(&self) -> String {
-        let Some(gpu) = self.gpu() else { return "PNG export needs the wgpu renderer".into() };
+        let Some(gpu) = self.gpu() else {
+            return "PNG export needs the wgpu renderer".into();
+        };
         let (w, h) = self.settings.export_size;
         let (lo, hi) = self.bounds2();
         let mut opts = self.render_options();
@@ -388,7 +468,9 @@ impl ViewerApp {
     fn screenshot(&mut self, ctx: &egui::Context, path: Option<String>) {
         self.shots += 1;
         let path = path.unwrap_or_else(|| {
-            self.export_path(&format!("poisson-lab-screenshot-{}.png", self.shots)).to_string_lossy().into_owned()
+            self.export_path(&format!("poisson-lab-screenshot-{}.png", self.shots))
+                .to_string_lossy()
+                .into_owned()
         });
         let status = self.shared_status.clone();
         let repaint = ctx.clone();
@@ -416,7 +498,9 @@ impl ViewerApp {
     }
 
     fn auto_screenshot(&mut self, ctx: &egui::Context) {
-        let Some((path, frames)) = self.auto_screenshot.take() else { return };
+        let Some((path, frames)) = self.auto_screenshot.take() else {
+            return;
+        };
         if self.current.is_none() {
             self.auto_screenshot = Some((path, 0));
             ctx.request_repaint();
@@ -433,7 +517,10 @@ impl ViewerApp {
                 ctx.request_repaint();
             }
             _ => {
-                let done = self.message.as_deref().is_some_and(|m| m.contains("screenshot") || m.contains("cannot"));
+                let done = self
+                    .message
+                    .as_deref()
+                    .is_some_and(|m| m.contains("screenshot") || m.contains("cannot"));
                 if done {
                     ctx.send_viewport_cmd(egui::ViewportCommand::Close);
                 } else {
@@ -446,7 +533,11 @@ impl ViewerApp {
 
     fn dropped_files(&mut self, ctx: &egui::Context) {
         let dropped = ctx.input(|i| i.raw.dropped_files.clone());
-        if let Some(path) = dropped.into_iter().map(|f| f.path().to_path_buf()).find(|p| !p.as_os_str().is_empty()) {
+        if let Some(path) = dropped
+            .into_iter()
+            .map(|f| f.path().to_path_buf())
+            .find(|p| !p.as_os_str().is_empty())
+        {
             let p = path.to_string_lossy().into_owned();
             self.mask_path = p.clone();
             self.settings.shape = ShapeChoice::MaskFile(p);
@@ -458,7 +549,12 @@ impl ViewerApp {
         if self.busy() {
             ui.horizontal(|ui| {
                 ui.spinner();
-                ui.label(format!("generating… {} samples", self.worker.progress.load(std::sync::atomic::Ordering::Relaxed)));
+                ui.label(format!(
+                    "generating… {} samples",
+                    self.worker
+                        .progress
+                        .load(std::sync::atomic::Ordering::Relaxed)
+                ));
             });
         }
         if let Some(g) = &self.current {
@@ -470,11 +566,23 @@ impl ViewerApp {
                 };
                 row(ui, "count", g.set.len().to_string());
                 row(ui, "time", format!("{:.4} s", g.secs));
-                row(ui, "samples/s", format!("{:.3e}", g.set.len() as f64 / g.secs.max(1e-9)));
+                row(
+                    ui,
+                    "samples/s",
+                    format!("{:.3e}", g.set.len() as f64 / g.secs.max(1e-9)),
+                );
                 row(ui, "rho", g.rho.map_or("n/a".into(), |r| format!("{r:.4}")));
-                row(ui, "min distance", g.min_distance.map_or("n/a".into(), |d| format!("{d:.6}")));
+                row(
+                    ui,
+                    "min distance",
+                    g.min_distance.map_or("n/a".into(), |d| format!("{d:.6}")),
+                );
                 row(ui, "radius", format!("{:.6}", g.radius));
-                row(ui, "uncovered", format!("{:.5} ± {:.5}", g.coverage.0, g.coverage.1));
+                row(
+                    ui,
+                    "uncovered",
+                    format!("{:.5} ± {:.5}", g.coverage.0, g.coverage.1),
+                );
             });
         }
         if let Some(m) = &self.message {
@@ -494,10 +602,15 @@ impl ViewerApp {
     fn spectrum_panel(&mut self, ui: &mut egui::Ui) {
         let id = self.set_id;
         if let Some((got, (img, radial))) = self.spectrum.lock().ok().and_then(|mut s| s.take()) {
-            let tex = ui.ctx().load_texture("spectrum", img, egui::TextureOptions::NEAREST);
+            let tex = ui
+                .ctx()
+                .load_texture("spectrum", img, egui::TextureOptions::NEAREST);
             self.spectrum_tex = Some((got, tex, radial));
         }
-        let stale = self.spectrum_tex.as_ref().is_none_or(|(got, _, _)| *got != id);
+        let stale = self
+            .spectrum_tex
+            .as_ref()
+            .is_none_or(|(got, _, _)| *got != id);
         if stale && self.current.is_some() && self.spectrum_requested != id {
             self.spectrum_requested = id;
             let pts = self.points2();
@@ -505,14 +618,20 @@ impl ViewerApp {
             let gpu = self.gpu();
             let ctx = ui.ctx().clone();
             std::thread::spawn(move || {
-                let set = vec![poisson_gpu::spectrum::to_fixed(&pts, [(0.0, 1.0), (0.0, 1.0)])];
+                let set = vec![poisson_gpu::spectrum::to_fixed(
+                    &pts,
+                    [(0.0, 1.0), (0.0, 1.0)],
+                )];
                 let spec = match &gpu {
                     Some(g) => poisson_gpu::spectrum::periodogram_gpu(g, &set, 128),
                     None => poisson_gpu::spectrum::periodogram(&set, 128),
                 };
                 if let Ok(spec) = spec {
                     let img = spec.image();
-                    let color = egui::ColorImage::from_rgba_unmultiplied([img.width() as usize, img.height() as usize], img.as_raw());
+                    let color = egui::ColorImage::from_rgba_unmultiplied(
+                        [img.width() as usize, img.height() as usize],
+                        img.as_raw(),
+                    );
                     if let Ok(mut s) = slot.lock() {
                         *s = Some((id, (color, spec.radial_mean())));
                     }
@@ -522,9 +641,17 @@ impl ViewerApp {
         }
         if let Some((_, tex, radial)) = &self.spectrum_tex {
             ui.image((tex.id(), egui::vec2(200.0, 200.0)));
-            let pts: Vec<[f64; 2]> = radial.iter().enumerate().skip(1).map(|(i, &p)| [i as f64, p]).collect();
+            let pts: Vec<[f64; 2]> = radial
+                .iter()
+                .enumerate()
+                .skip(1)
+                .map(|(i, &p)| [i as f64, p])
+                .collect();
             egui_plot::Plot::new("radial").height(120.0).show(ui, |p| {
-                p.line(egui_plot::Line::new("radial power", egui_plot::PlotPoints::from(pts)));
+                p.line(egui_plot::Line::new(
+                    "radial power",
+                    egui_plot::PlotPoints::from(pts),
+                ));
             });
         } else {
             ui.spinner();
@@ -532,35 +659,49 @@ impl ViewerApp {
     }
 
     fn accuracy_panel(&mut self, ui: &mut egui::Ui) {
-        if ui.button("measure rho and time against k").clicked() {
-            if let Ok((params, mask)) = worker::plan(&self.settings) {
-                let slot = self.accuracy.clone();
-                let ctx = ui.ctx().clone();
-                std::thread::spawn(move || {
-                    let mut rows = Vec::new();
-                    let never = std::sync::atomic::AtomicBool::new(false);
-                    for k in [1, 2, 4, 8, 15, 30, 60, 120] {
-                        let p = poisson_core::Params { k, ..params.clone() };
-                        let progress = std::sync::atomic::AtomicUsize::new(0);
-                        if let Ok(g) = worker::generate(&p, mask.as_deref(), &progress, &never) {
-                            rows.push((k, g.rho.unwrap_or(0.0), g.secs * 1e3));
-                        }
+        if ui.button("measure rho and time against k").clicked()
+            && let Ok((params, mask)) = worker::plan(&self.settings)
+        {
+            let slot = self.accuracy.clone();
+            let ctx = ui.ctx().clone();
+            std::thread::spawn(move || {
+                let mut rows = Vec::new();
+                let never = std::sync::atomic::AtomicBool::new(false);
+                for k in [1, 2, 4, 8, 15, 30, 60, 120] {
+                    let p = poisson_core::Params {
+                        k,
+                        ..params.clone()
+                    };
+                    let progress = std::sync::atomic::AtomicUsize::new(0);
+                    if let Ok(g) = worker::generate(&p, mask.as_deref(), &progress, &never) {
+                        rows.push((k, g.rho.unwrap_or(0.0), g.secs * 1e3));
                     }
-                    if let Ok(mut s) = slot.lock() {
-                        *s = Some((0, rows));
-                    }
-                    ctx.request_repaint();
-                });
-            }
+                }
+                if let Ok(mut s) = slot.lock() {
+                    *s = Some((0, rows));
+                }
+                ctx.request_repaint();
+            });
         }
-        let rows = self.accuracy.lock().ok().and_then(|s| s.as_ref().map(|(_, r)| r.clone()));
+        let rows = self
+            .accuracy
+            .lock()
+            .ok()
+            .and_then(|s| s.as_ref().map(|(_, r)| r.clone()));
         if let Some(rows) = rows {
             let rho: Vec<[f64; 2]> = rows.iter().map(|&(k, r, _)| [k as f64, r]).collect();
             let ms: Vec<[f64; 2]> = rows.iter().map(|&(k, _, t)| [k as f64, t]).collect();
             ui.label("rho against k");
-            egui_plot::Plot::new("rho_k").height(110.0).show(ui, |p| p.line(egui_plot::Line::new("rho", egui_plot::PlotPoints::from(rho))));
+            egui_plot::Plot::new("rho_k").height(110.0).show(ui, |p| {
+                p.line(egui_plot::Line::new(
+                    "rho",
+                    egui_plot::PlotPoints::from(rho),
+                ))
+            });
             ui.label("generation ms against k");
-            egui_plot::Plot::new("ms_k").height(110.0).show(ui, |p| p.line(egui_plot::Line::new("ms", egui_plot::PlotPoints::from(ms))));
+            egui_plot::Plot::new("ms_k").height(110.0).show(ui, |p| {
+                p.line(egui_plot::Line::new("ms", egui_plot::PlotPoints::from(ms)))
+            });
         }
     }
 
@@ -580,12 +721,19 @@ impl ViewerApp {
             }
         }
         let [bg, ..] = self.render_options().theme.palette();
-        ui.painter().rect_filled(rect, 0.0, egui::Color32::from_rgb(bg[0], bg[1], bg[2]));
+        ui.painter()
+            .rect_filled(rect, 0.0, egui::Color32::from_rgb(bg[0], bg[1], bg[2]));
         // Domain position (0..1 of the square view) to screen.
         let view = View::fit([0.0, 0.0], [1.0, 1.0], 1, 1, 0.02);
         let to_screen = |p: [f64; 2]| {
-            let c = [((p[0] - view.min[0]) / (view.max[0] - view.min[0])) as f32, ((view.max[1] - p[1]) / (view.max[1] - view.min[1])) as f32];
-            egui::pos2(rect.center().x + (c[0] - self.center[0]) * side * self.zoom, rect.center().y + (c[1] - self.center[1]) * side * self.zoom)
+            let c = [
+                ((p[0] - view.min[0]) / (view.max[0] - view.min[0])) as f32,
+                ((view.max[1] - p[1]) / (view.max[1] - view.min[1])) as f32,
+            ];
+            egui::pos2(
+                rect.center().x + (c[0] - self.center[0]) * side * self.zoom,
+                rect.center().y + (c[1] - self.center[1]) * side * self.zoom,
+            )
         };
         if let Some(g) = &mut self.growth {
             if g.playing {
@@ -600,19 +748,40 @@ impl ViewerApp {
             let scale = side * self.zoom / (view.max[0] - view.min[0]) as f32;
             let active: std::collections::HashSet<u32> = g.run.active().iter().copied().collect();
             for (i, p) in g.run.points().iter().enumerate() {
-                let color = if active.contains(&(i as u32)) { egui::Color32::from_rgb(255, 170, 60) } else { egui::Color32::from_gray(150) };
+                let color = if active.contains(&(i as u32)) {
+                    egui::Color32::from_rgb(255, 170, 60)
+                } else {
+                    egui::Color32::from_gray(150)
+                };
                 painter.circle_filled(to_screen(*p), 1.8, color);
             }
             if let Some(parent) = g.run.parent().and_then(|i| g.run.points().get(i)) {
                 let c = to_screen(*parent);
                 let r = self.settings.radius as f32 * scale;
-                painter.circle_stroke(c, r, egui::Stroke::new(1.0, egui::Color32::from_rgb(90, 170, 255)));
-                painter.circle_stroke(c, 2.0 * r, egui::Stroke::new(1.0, egui::Color32::from_rgb(90, 170, 255)));
+                painter.circle_stroke(
+                    c,
+                    r,
+                    egui::Stroke::new(1.0, egui::Color32::from_rgb(90, 170, 255)),
+                );
+                painter.circle_stroke(
+                    c,
+                    2.0 * r,
+                    egui::Stroke::new(1.0, egui::Color32::from_rgb(90, 170, 255)),
+                );
                 painter.circle_filled(c, 3.0, egui::Color32::from_rgb(90, 170, 255));
             }
-            painter.text(rect.left_top() + egui::vec2(8.0, 8.0), egui::Align2::LEFT_TOP,
-                format!("growth: {} samples, {} active{}", g.run.points().len(), g.run.active().len(), if g.run.is_done() { " (done)" } else { "" }),
-                egui::FontId::proportional(14.0), egui::Color32::from_gray(200));
+            painter.text(
+                rect.left_top() + egui::vec2(8.0, 8.0),
+                egui::Align2::LEFT_TOP,
+                format!(
+                    "growth: {} samples, {} active{}",
+                    g.run.points().len(),
+                    g.run.active().len(),
+                    if g.run.is_done() { " (done)" } else { "" }
+                ),
+                egui::FontId::proportional(14.0),
+                egui::Color32::from_gray(200),
+            );
             return;
         }
         let ppp = ui.ctx().pixels_per_point();
@@ -624,10 +793,39 @@ impl ViewerApp {
         }
         match &self.render_state {
             Some(_) => {
-                let uniforms = Uniforms::canvas(&opts, &view, rect.width() * ppp, rect.height() * ppp, [rect.min.x * ppp, rect.min.y * ppp], self.zoom, self.center);
-                let uniforms = if self.settings.disks { uniforms } else { Uniforms::canvas(&RenderOptions { dot_px: 1.6 * ppp, ..opts.clone() }, &view, rect.width() * ppp, rect.height() * ppp, [rect.min.x * ppp, rect.min.y * ppp], self.zoom, self.center) };
-                let cb = CanvasCallback { id: self.set_id, instances: self.instances.clone(), uniforms, grid: opts.grid.is_some() };
-                ui.painter_at(rect).add(egui_wgpu::Callback::new_paint_callback(rect, cb));
+                let uniforms = Uniforms::canvas(
+                    &opts,
+                    &view,
+                    rect.width() * ppp,
+                    rect.height() * ppp,
+                    [rect.min.x * ppp, rect.min.y * ppp],
+                    self.zoom,
+                    self.center,
+                );
+                let uniforms = if self.settings.disks {
+                    uniforms
+                } else {
+                    Uniforms::canvas(
+                        &RenderOptions {
+                            dot_px: 1.6 * ppp,
+                            ..opts.clone()
+                        },
+                        &view,
+                        rect.width() * ppp,
+                        rect.height() * ppp,
+                        [rect.min.x * ppp, rect.min.y * ppp],
+                        self.zoom,
+                        self.center,
+                    )
+                };
+                let cb = CanvasCallback {
+                    id: self.set_id,
+                    instances: self.instances.clone(),
+                    uniforms,
+                    grid: opts.grid.is_some(),
+                };
+                ui.painter_at(rect)
+                    .add(egui_wgpu::Callback::new_paint_callback(rect, cb));
             }
             None => {
                 // Painter fallback (UI tests without a wgpu render state).
@@ -635,7 +833,11 @@ impl ViewerApp {
                 let [_, fg, ..] = opts.theme.palette();
                 let color = egui::Color32::from_rgb(fg[0], fg[1], fg[2]);
                 let scale = side * self.zoom / (view.max[0] - view.min[0]) as f32;
-                let radius = if self.settings.disks { (0.5 * self.settings.radius) as f32 * scale } else { 1.6 };
+                let radius = if self.settings.disks {
+                    (0.5 * self.settings.radius) as f32 * scale
+                } else {
+                    1.6
+                };
                 for p in self.points2() {
                     painter.circle_filled(to_screen(p), radius, color);
                 }
@@ -657,7 +859,9 @@ impl eframe::App for ViewerApp {
 /// Writes a file through a temporary sibling and a rename.
 fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()> {
     let tmp = path.with_extension(format!("tmp{}", std::process::id()));
-    std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path)).inspect_err(|_| {
-        let _ = std::fs::remove_file(&tmp);
-    })
+    std::fs::write(&tmp, bytes)
+        .and_then(|()| std::fs::rename(&tmp, path))
+        .inspect_err(|_| {
+            let _ = std::fs::remove_file(&tmp);
+        })
 }

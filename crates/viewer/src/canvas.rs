@@ -14,7 +14,10 @@ impl CanvasResources {
     /// Builds the pipelines for egui's target format.
     pub fn install(rs: &egui_wgpu::RenderState) {
         let renderer = PointRenderer::new(&rs.device, rs.target_format, 1);
-        rs.renderer.write().callback_resources.insert(Self { renderer, buffers: None });
+        rs.renderer.write().callback_resources.insert(Self {
+            renderer,
+            buffers: None,
+        });
     }
 }
 
@@ -42,17 +45,28 @@ impl egui_wgpu::CallbackTrait for CanvasCallback {
         if let Some(res) = resources.get_mut::<CanvasResources>() {
             let key = self.id * 2 + u64::from(self.grid);
             let fresh = match &res.buffers {
-                Some((k, b)) if *k == key => !res.renderer.update(queue, b, &self.uniforms, self.grid),
+                Some((k, b)) if *k == key => {
+                    !res.renderer.update(queue, b, &self.uniforms, self.grid)
+                }
                 _ => true,
             };
             if fresh {
-                res.buffers = Some((key, res.renderer.buffers(device, &self.uniforms, &self.instances, self.grid)));
+                res.buffers = Some((
+                    key,
+                    res.renderer
+                        .buffers(device, &self.uniforms, &self.instances, self.grid),
+                ));
             }
         }
         Vec::new()
     }
 
-    fn paint(&self, _info: egui::PaintCallbackInfo, pass: &mut wgpu::RenderPass<'static>, resources: &egui_wgpu::CallbackResources) {
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
         if let Some(res) = resources.get::<CanvasResources>()
             && let Some((_, bufs)) = &res.buffers
         {

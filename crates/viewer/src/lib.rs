@@ -27,5 +27,9 @@ pub fn run() -> eframe::Result {
         renderer: eframe::Renderer::Wgpu,
         ..Default::default()
     };
-    eframe::run_native("poisson-lab", options, Box::new(|cc| Ok(Box::new(ViewerApp::new(cc)))))
+    eframe::run_native(
+        "poisson-lab",
+        options,
+        Box::new(|cc| Ok(Box::new(ViewerApp::new(cc)))),
+    )
 }

@@ -30,29 +30,47 @@ impl Mask {
         let reader = image::ImageReader::new(std::io::Cursor::new(bytes))
             .with_guessed_format()
             .map_err(|e| format!("mask: {e}"))?;
-        let (w, h) = reader.into_dimensions().map_err(|e| format!("mask is not a readable image: {e}"))?;
+        let (w, h) = reader
+            .into_dimensions()
+            .map_err(|e| format!("mask is not a readable image: {e}"))?;
         if w == 0 || h == 0 || w > MAX_MASK_SIDE || h > MAX_MASK_SIDE {
-            return Err(format!("mask must be between 1x1 and {MAX_MASK_SIDE}x{MAX_MASK_SIDE} pixels, got {w}x{h}"));
+            return Err(format!(
+                "mask must be between 1x1 and {MAX_MASK_SIDE}x{MAX_MASK_SIDE} pixels, got {w}x{h}"
+            ));
         }
-        let img = image::load_from_memory(bytes).map_err(|e| format!("mask is not a readable image: {e}"))?.to_rgba8();
+        let img = image::load_from_memory(bytes)
+            .map_err(|e| format!("mask is not a readable image: {e}"))?
+            .to_rgba8();
         let inside: Vec<bool> = img
             .pixels()
             .map(|p| {
-                let l = 0.2126 * f32::from(p[0]) + 0.7152 * f32::from(p[1]) + 0.0722 * f32::from(p[2]);
+                let l =
+                    0.2126 * f32::from(p[0]) + 0.7152 * f32::from(p[1]) + 0.0722 * f32::from(p[2]);
                 p[3] >= 128 && l < 128.0
             })
             .collect();
         let count = inside.iter().filter(|&&b| b).count();
         if count == 0 {
-            return Err("mask has no dark pixels: nothing to sample (dark, opaque pixels are inside)".into());
+            return Err(
+                "mask has no dark pixels: nothing to sample (dark, opaque pixels are inside)"
+                    .into(),
+            );
         }
-        Ok(Self { width: w, height: h, fraction: count as f64 / inside.len() as f64, inside })
+        Ok(Self {
+            width: w,
+            height: h,
+            fraction: count as f64 / inside.len() as f64,
+            inside,
+        })
     }
 
     /// The built-in mask of that name.
     #[must_use]
     pub fn builtin(name: &str) -> Option<Self> {
-        BUILTIN.iter().find(|(n, _)| *n == name).and_then(|(_, b)| Self::decode(b).ok())
+        BUILTIN
+            .iter()
+            .find(|(n, _)| *n == name)
+            .and_then(|(_, b)| Self::decode(b).ok())
     }
 
     /// Size in pixels.
@@ -87,7 +105,8 @@ mod tests {
 
     fn png(img: &image::RgbaImage) -> Vec<u8> {
         let mut buf = std::io::Cursor::new(Vec::new());
-        img.write_to(&mut buf, image::ImageFormat::Png).expect("encode");
+        img.write_to(&mut buf, image::ImageFormat::Png)
+            .expect("encode");
         buf.into_inner()
     }
 
@@ -95,14 +114,22 @@ mod tests {
     fn builtin_masks_decode() {
         for (name, _) in BUILTIN {
             let m = Mask::builtin(name).expect(name);
-            assert!(m.fraction > 0.1 && m.fraction < 0.9, "{name} {}", m.fraction);
+            assert!(
+                m.fraction > 0.1 && m.fraction < 0.9,
+                "{name} {}",
+                m.fraction
+            );
         }
     }
 
     #[test]
     fn empty_full_and_malformed() {
         let white = image::RgbaImage::from_pixel(8, 8, image::Rgba([255; 4]));
-        assert!(Mask::decode(&png(&white)).unwrap_err().contains("no dark pixels"));
+        assert!(
+            Mask::decode(&png(&white))
+                .unwrap_err()
+                .contains("no dark pixels")
+        );
         let black = image::RgbaImage::from_pixel(8, 8, image::Rgba([0, 0, 0, 255]));
         let m = Mask::decode(&png(&black)).expect("full mask");
         assert_eq!(m.volume(), Some(1.0));

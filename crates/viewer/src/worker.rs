@@ -29,7 +29,10 @@ pub struct Generated {
 /// # Errors
 /// A message for a bad mask file or algorithm.
 pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), String> {
-    let algorithm: Algorithm = s.algorithm.parse().map_err(|e: poisson_core::Error| e.to_string())?;
+    let algorithm: Algorithm = s
+        .algorithm
+        .parse()
+        .map_err(|e: poisson_core::Error| e.to_string())?;
     let mut params = Params {
         dim: s.dim,
         radius: s.radius,
@@ -45,10 +48,14 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), String> {
             params.shape = ShapeKind::Ball;
             None
         }
-        ShapeChoice::Mask(name) => Some(Arc::new(Mask::builtin(name).ok_or(format!("no built-in mask {name:?}"))?)),
+        ShapeChoice::Mask(name) => Some(Arc::new(
+            Mask::builtin(name).ok_or(format!("no built-in mask {name:?}"))?,
+        )),
         ShapeChoice::MaskFile(path) => {
             let bytes = std::fs::read(path).map_err(|e| format!("mask {path:?}: {e}"))?;
-            Some(Arc::new(Mask::decode(&bytes).map_err(|e| format!("{path:?}: {e}"))?))
+            Some(Arc::new(
+                Mask::decode(&bytes).map_err(|e| format!("{path:?}: {e}"))?,
+            ))
         }
     };
     if mask.is_some() {
@@ -61,7 +68,12 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), String> {
 ///
 /// # Errors
 /// Core errors and cancellation, as messages.
-pub fn generate(params: &Params, mask: Option<&Mask>, progress: &AtomicUsize, cancel: &AtomicBool) -> Result<Generated, String> {
+pub fn generate(
+    params: &Params,
+    mask: Option<&Mask>,
+    progress: &AtomicUsize,
+    cancel: &AtomicBool,
+) -> Result<Generated, String> {
     let t = Instant::now();
     let report = |p: &poisson_core::Progress| progress.store(p.samples, Ordering::Relaxed);
     let set = match mask {
@@ -76,7 +88,10 @@ pub fn generate(params: &Params, mask: Option<&Mask>, progress: &AtomicUsize, ca
     }
     .map_err(|e| e.to_string())?;
     let secs = t.elapsed().as_secs_f64();
-    let volume = mask.map_or_else(|| params.volume(), |m| poisson_core::Domain::volume(m).unwrap_or(1.0));
+    let volume = mask.map_or_else(
+        || params.volume(),
+        |m| poisson_core::Domain::volume(m).unwrap_or(1.0),
+    );
     let bounds = params.bounds();
     let periodic = params.periodic.then_some(bounds.as_slice());
     let min_distance = poisson_core::min_distance(&set.coords, set.dim, periodic);
@@ -84,7 +99,16 @@ pub fn generate(params: &Params, mask: Option<&Mask>, progress: &AtomicUsize, ca
         Some(m) => poisson_core::Domain::contains(m, &[p[0], p[1]]),
         None => params.contains(p),
     };
-    let cov = poisson_core::coverage(&set.coords, set.dim, params.radius, &bounds, params.periodic, &inside, 100_000, 1);
+    let cov = poisson_core::coverage(
+        &set.coords,
+        set.dim,
+        params.radius,
+        &bounds,
+        params.periodic,
+        &inside,
+        100_000,
+        1,
+    );
     Ok(Generated {
         rho: poisson_core::rho(params.radius, set.len(), volume, set.dim),
         set,
@@ -95,13 +119,16 @@ pub fn generate(params: &Params, mask: Option<&Mask>, progress: &AtomicUsize, ca
     })
 }
 
+/// Where a finished run lands: its id and its outcome.
+type Landing = Arc<Mutex<Option<(u64, Result<Generated, String>)>>>;
+
 /// The state of the background run.
 #[derive(Debug, Default)]
 pub struct Worker {
     cancel: Option<Arc<AtomicBool>>,
     /// Samples accepted so far by the run in flight.
     pub progress: Arc<AtomicUsize>,
-    result: Arc<Mutex<Option<(u64, Result<Generated, String>)>>>,
+    result: Landing,
     next_id: u64,
     running: Option<u64>,
 }

@@ -1,0 +1,109 @@
+//! UI tests of the viewer with egui_kittest on the software adapter: find widgets by label,
+//! click them, check the app state and snapshot the window.
+
+use egui_kittest::{Harness, SnapshotOptions};
+
+/// Text of the statistics can shift by a few glyph pixels between runs (layout settles over
+/// frames); 400 of 770,000 pixels is far below any real change of the UI.
+fn snapshot(h: &mut Harness<'_, ViewerApp>, name: &str) {
+    h.snapshot_options(name, &SnapshotOptions::new().max_failed_pixels(400));
+}
+use egui_kittest::kittest::Queryable;
+use poisson_viewer::{Settings, ShapeChoice, ViewerApp};
+
+/// Steps until a set newer than the one on screen now has arrived.
+fn wait_for_set(harness: &mut Harness<'_, ViewerApp>) {
+    let before = harness.state().set_id();
+    for _ in 0..1000 {
+        harness.step();
+        if harness.state().set_id() > before && !harness.state().busy() {
+            return;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    panic!("no set was generated: {:?}", harness.state().message);
+}
+
+fn harness(settings: Settings) -> Harness<'static, ViewerApp> {
+    let mut app = ViewerApp::with_settings(settings, None);
+    app.hide_timings = true;
+    Harness::builder()
+        .with_size(egui::vec2(1100.0, 700.0))
+        .wgpu()
+        .build_ui_state(|ui, app: &mut ViewerApp| app.ui_content(ui), app)
+}
+
+#[test]
+fn default_scene_generates_the_circle() {
+    let mut h = harness(Settings::default());
+    wait_for_set(&mut h);
+    let g = h.state().current.clone().expect("a set");
+    assert!(g.set.len() > 4000, "{}", g.set.len());
+    assert!(g.min_distance.expect("min") >= 0.01);
+    assert!(
+        g.set
+            .iter()
+            .all(|p| (p[0] - 0.5).powi(2) + (p[1] - 0.5).powi(2) < 0.25)
+    );
+    h.get_by_label("count");
+    snapshot(&mut h, "viewer_default");
+}
+
+#[test]
+fn controls_change_the_run() {
+    let mut h = harness(Settings {
+        radius: 0.03,
+        ..Settings::default()
+    });
+    wait_for_set(&mut h);
+    let before = h.state().current.clone().expect("set").set;
+    h.get_by_label("re-roll").click();
+    wait_for_set(&mut h);
+    let after = h.state().current.clone().expect("set").set;
+    assert!(before != after, "re-roll must change the seed and the set");
+    assert_ne!(h.state().settings.seed, 0);
+    h.get_by_label("light theme").click();
+    h.step();
+    assert!(h.state().settings.light);
+    // A switch of shape through the state: a rectangle fills the corners.
+    h.state_mut().settings.shape = ShapeChoice::Rectangle;
+    wait_for_set(&mut h);
+    let rect = h.state().current.clone().expect("set").set;
+    assert!(rect.iter().any(|p| p[0] < 0.1 && p[1] < 0.1));
+    snapshot(&mut h, "viewer_light_rectangle");
+}
+
+#[test]
+fn a_bad_mask_file_shows_a_message() {
+    let mut h = harness(Settings {
+        shape: ShapeChoice::MaskFile("/no/such/mask.png".into()),
+        ..Settings::default()
+    });
+    for _ in 0..5 {
+        h.step();
+    }
+    let msg = h.state().message.clone().expect("a message");
+    assert!(msg.contains("/no/such/mask.png"), "{msg}");
+    h.get_by_label(&msg);
+}
+
+#[test]
+fn builtin_mask_and_growth_animation() {
+    let mut h = harness(Settings {
+        radius: 0.03,
+        shape: ShapeChoice::Mask("star".into()),
+        ..Settings::default()
+    });
+    wait_for_set(&mut h);
+    assert!(h.state().current.as_ref().expect("set").set.len() > 50);
+    h.get_by_label("step").click();
+    h.step();
+    h.get_by_label("step").click();
+    h.step();
+    let (samples, active) = h.state().growth_state().expect("growth runs");
+    assert_eq!(samples, 2);
+    assert!(active >= 1);
+    h.get_by_label("stop").click();
+    h.step();
+    assert!(h.state().growth_state().is_none());
+}
