@@ -602,7 +602,15 @@ impl<const N: usize> Samples<N> {
             // Rejection from the cube [-2r, 2r)^N: acceptance 3 pi / 16 in 2D, 0.29 in 4D.
             let (lo2, hi2) = (r * r, 4.0 * r * r);
             loop {
-                let v: [f64; N] = core::array::from_fn(|_| r * (4.0 * self.rng.next_f64() - 2.0));
+                // In 2D one 64-bit draw gives both coordinates (32 bits each: the offset is
+                // resolved to 4r / 2^32, far below anything the distance test sees).
+                let v: [f64; N] = if N == 2 {
+                    let bits = self.rng.next_u64();
+                    let scale = 4.0 * r / 4_294_967_296.0;
+                    core::array::from_fn(|i| ((bits >> (32 * i)) as u32) as f64 * scale - 2.0 * r)
+                } else {
+                    core::array::from_fn(|_| r * (4.0 * self.rng.next_f64() - 2.0))
+                };
                 let n2: f64 = v.iter().map(|x| x * x).sum();
                 if n2 >= lo2 && n2 < hi2 {
                     return v;
@@ -629,6 +637,11 @@ impl<const N: usize> Samples<N> {
                         (0..N).all(|i| c[i] >= offs.reach[i] && c[i] + offs.reach[i] < g.dims[i]);
                     if interior {
                         let base: u64 = (0..N).map(|i| c[i] * strides[i]).sum();
+                        // An occupied own cell is a conflict without a distance: its
+                        // diagonal is shorter than r.
+                        if s[base as usize] != 0 {
+                            return true;
+                        }
                         let base = base as isize;
                         // An empty slot reads the sentinel at infinity, so the only branch
                         // is the (rarely taken) conflict exit: occupancy itself is a coin

@@ -128,7 +128,7 @@ fn golden_hash_is_stable() {
     let c = Sampler::<2>::new(0.05).with_seed(2017).generate().unwrap();
     assert_ne!(fnv(&a), fnv(&c));
 }
-const GOLDEN: (usize, u64) = (259, 16_037_879_456_716_850_156);
+const GOLDEN: (usize, u64) = (252, 2_989_826_576_050_007_081);
 
 #[test]
 fn isotropic_in_every_orthant() {
