@@ -16,7 +16,7 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Open the interactive viewer (also what no subcommand does).
-    View,
+    View(ViewArgs),
     /// Generate a Poisson-disk set and write it as CSV, JSON or .npy.
     Generate(GenerateArgs),
     /// Measure a point file: count, minimum distance, close pairs, rho, coverage.
@@ -27,6 +27,49 @@ pub enum Command {
     Render(RenderArgs),
     /// Reproduce the seed paper's four pictures (circle and rectangle at two densities).
     Demo(DemoArgs),
+    /// Time the GPU layer: the spectrum on the GPU against its CPU twin over N and the
+    /// frequency range, and points-to-PNG for a large set. Prints a markdown table.
+    BenchGpu(BenchGpuArgs),
+}
+
+/// `view`: start values that override the saved settings.
+#[derive(Debug, Args)]
+pub struct ViewArgs {
+    /// Start with this radius.
+    #[arg(long, allow_negative_numbers = true)]
+    pub radius: Option<f64>,
+    /// Start with this k.
+    #[arg(long)]
+    pub k: Option<usize>,
+    /// Start with this shape: rectangle, circle, or a built-in mask (star, ring).
+    #[arg(long)]
+    pub shape: Option<String>,
+    /// Start from the defaults instead of the saved settings.
+    #[arg(long)]
+    pub reset: bool,
+}
+
+/// `bench-gpu`.
+#[derive(Debug, Args)]
+pub struct BenchGpuArgs {
+    /// Point counts for the spectrum (comma-separated).
+    #[arg(long, default_value = "1000,4000,16000")]
+    pub points: String,
+    /// Frequencies per axis (comma-separated, even).
+    #[arg(long, default_value = "64,128,256")]
+    pub frequencies: String,
+    /// Timed runs per case (median reported) after a warm-up.
+    #[arg(long, default_value_t = 3)]
+    pub reps: usize,
+    /// Samples for the points-to-PNG timing (0 skips it).
+    #[arg(long, default_value_t = 1_000_000)]
+    pub render_points: usize,
+    /// Image size for the points-to-PNG timing.
+    #[arg(long, default_value = "2048x2048", value_parser = parse_size)]
+    pub render_size: (u32, u32),
+    /// Use the first adapter whose name contains NAME.
+    #[arg(long)]
+    pub adapter: Option<String>,
 }
 
 /// Parses `WxH`.

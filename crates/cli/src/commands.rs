@@ -13,15 +13,53 @@ use std::time::Instant;
 /// Any failure, as a message for the user.
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        None | Some(Command::View) => {
-            poisson_viewer::run().map_err(|e| anyhow!("the viewer could not start: {e} (it needs a display; for headless use try `poisson-lab render`)"))
-        }
+        None => view(None),
+        Some(Command::View(a)) => view(Some(&a)),
         Some(Command::Generate(a)) => generate(&a),
         Some(Command::Stats(a)) => stats(&a),
         Some(Command::Bench(a)) => bench(&a),
         Some(Command::Render(a)) => draw::render(&a),
         Some(Command::Demo(a)) => draw::demo(&a),
+        Some(Command::BenchGpu(a)) => draw::bench_gpu(&a),
     }
+}
+
+fn view(a: Option<&crate::args::ViewArgs>) -> Result<()> {
+    use poisson_viewer::{Settings, ShapeChoice};
+    let start = match a {
+        Some(a) if a.reset || a.radius.is_some() || a.k.is_some() || a.shape.is_some() => {
+            let mut s = Settings::default();
+            if let Some(r) = a.radius {
+                if !(r.is_finite() && r > 0.0) {
+                    bail!("--radius must be a finite number > 0, got {r}");
+                }
+                s.radius = r;
+            }
+            if let Some(k) = a.k {
+                if k == 0 {
+                    bail!("--k must be at least 1, got 0");
+                }
+                s.k = k;
+            }
+            if let Some(shape) = &a.shape {
+                s.shape = match shape.as_str() {
+                    "rectangle" | "box" => ShapeChoice::Rectangle,
+                    "circle" | "ball" => ShapeChoice::Circle,
+                    m if poisson_viewer::mask::BUILTIN.iter().any(|(n, _)| *n == m) => {
+                        ShapeChoice::Mask(m.into())
+                    }
+                    other => {
+                        bail!("--shape must be rectangle, circle, star or ring, got {other:?}")
+                    }
+                };
+            }
+            Some(s)
+        }
+        _ => None,
+    };
+    poisson_viewer::run(start).map_err(|e| {
+        anyhow!("the viewer could not start: {e} (it needs a display; for headless use try `poisson-lab render`)")
+    })
 }
 
 /// A core error as the user sees it: named by its command-line flag.

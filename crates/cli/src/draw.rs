@@ -1,6 +1,6 @@
 //! `render` and `demo`: sets to PNG through the GPU layer.
 
-use crate::args::{DemoArgs, DrawArgs, RenderArgs, parse_bounds};
+use crate::args::{BenchGpuArgs, DemoArgs, DrawArgs, RenderArgs, parse_bounds};
 use crate::commands::{check_out_dir, timed};
 use crate::output::write_atomic;
 use anyhow::{Context, Result, anyhow, bail};
@@ -199,6 +199,99 @@ pub fn demo(a: &DemoArgs) -> Result<()> {
             "{shape}: {} samples, generation {secs:.4} s, drawing {:.3} s -> {path}",
             set.len(),
             t.elapsed().as_secs_f64()
+        );
+    }
+    Ok(())
+}
+
+fn parse_list(flag: &str, s: &str) -> Result<Vec<usize>> {
+    s.split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<usize>()
+                .map_err(|_| anyhow!("{flag} must be comma-separated whole numbers, got {s:?}"))
+        })
+        .collect()
+}
+
+fn median(mut f: impl FnMut() -> Result<()>, reps: usize) -> Result<f64> {
+    f()?;
+    let mut t: Vec<f64> = (0..reps.max(1))
+        .map(|_| {
+            let s = Instant::now();
+            f().map(|()| s.elapsed().as_secs_f64())
+        })
+        .collect::<Result<_>>()?;
+    t.sort_by(f64::total_cmp);
+    Ok(t[t.len() / 2])
+}
+
+/// `bench-gpu`.
+///
+/// # Errors
+/// Bad lists, no adapter, GPU failures.
+pub fn bench_gpu(a: &BenchGpuArgs) -> Result<()> {
+    let ns = parse_list("--points", &a.points)?;
+    let ks = parse_list("--frequencies", &a.frequencies)?;
+    let gpu = Gpu::new(a.adapter.as_deref()).map_err(|e| anyhow!(e))?;
+    println!("adapter: {}\n", poisson_gpu::adapter_summary(&gpu.info));
+    println!(
+        "| points | frequencies | GPU median s | CPU twin median s ({} threads) | CPU / GPU |",
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    );
+    println!("|---:|---:|---:|---:|---:|");
+    for &n in &ns {
+        let mut rng = poisson_core::Rng::new(n as u64);
+        let pts: Vec<[f64; 2]> = (0..n).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
+        let sets = vec![to_fixed(&pts, [(0.0, 1.0), (0.0, 1.0)])];
+        for &k in &ks {
+            let g = median(
+                || {
+                    periodogram_gpu(&gpu, &sets, k)
+                        .map(|_| ())
+                        .map_err(|e| anyhow!(e))
+                },
+                a.reps,
+            )?;
+            let c = median(
+                || periodogram(&sets, k).map(|_| ()).map_err(|e| anyhow!(e)),
+                a.reps,
+            )?;
+            println!("| {n} | {k}x{k} | {g:.4} | {c:.4} | {:.2}x |", c / g);
+        }
+    }
+    if a.render_points > 0 {
+        // About the requested count: Bridson at rho ~0.73 in the unit square.
+        let r = (0.623 / a.render_points as f64).sqrt();
+        let params = Params {
+            radius: r,
+            ..Params::default()
+        };
+        let (set, gen_s) = timed(&params)?;
+        let points = project(&set, (0, 1)).map_err(|e| anyhow!(e))?;
+        let (w, h) = a.render_size;
+        let view = View::fit([0.0, 0.0], [1.0, 1.0], w, h, 0.02);
+        let opts = RenderOptions {
+            width: w,
+            height: h,
+            radius: r,
+            ..RenderOptions::default()
+        };
+        let mut png = Vec::new();
+        let s = median(
+            || {
+                let img =
+                    PointRenderer::render(&gpu, &points, &view, &opts).map_err(|e| anyhow!(e))?;
+                png.clear();
+                img.write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)?;
+                Ok(())
+            },
+            a.reps,
+        )?;
+        println!(
+            "\npoints to PNG: {} points at {w}x{h}: median {s:.3} s (render, readback, PNG encode; {} bytes); generation took {gen_s:.3} s",
+            points.len(),
+            png.len()
         );
     }
     Ok(())

@@ -46,15 +46,20 @@ pub struct ViewerApp {
     shared_status: Arc<Mutex<Option<String>>>,
     auto_screenshot: Option<(String, u32)>,
     shots: u32,
+    /// When the settings last changed, and the seconds from then to the first frame of the
+    /// new set.
+    changed_at: Option<std::time::Instant>,
+    latency: Option<f64>,
 }
 
 impl ViewerApp {
     /// The app inside eframe: settings restored from storage, the wgpu canvas installed.
-    pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
-        let settings = cc
-            .storage
-            .and_then(|s| eframe::get_value::<Settings>(s, eframe::APP_KEY))
-            .unwrap_or_default();
+    pub fn new(cc: &eframe::CreationContext<'_>, start: Option<Settings>) -> Self {
+        let settings = start.unwrap_or_else(|| {
+            cc.storage
+                .and_then(|s| eframe::get_value::<Settings>(s, eframe::APP_KEY))
+                .unwrap_or_default()
+        });
         let rs = cc.wgpu_render_state.clone();
         if let Some(rs) = &rs {
             CanvasResources::install(rs);
@@ -92,6 +97,8 @@ impl ViewerApp {
             shared_status: Arc::default(),
             auto_screenshot: None,
             shots: 0,
+            changed_at: None,
+            latency: None,
         }
     }
 
@@ -143,6 +150,7 @@ impl ViewerApp {
             return;
         }
         self.run_key = key;
+        self.changed_at = Some(std::time::Instant::now());
         match worker::plan(&self.settings) {
             Ok((params, mask)) => {
                 self.message = None;
@@ -583,6 +591,13 @@ impl ViewerApp {
                     "uncovered",
                     format!("{:.5} ± {:.5}", g.coverage.0, g.coverage.1),
                 );
+                if !self.hide_timings {
+                    let dt = ui.input(|i| i.unstable_dt) * 1e3;
+                    row(ui, "frame", format!("{dt:.1} ms"));
+                    if let Some(l) = self.latency {
+                        row(ui, "change to frame", format!("{l:.3} s"));
+                    }
+                }
             });
         }
         if let Some(m) = &self.message {
@@ -818,6 +833,12 @@ impl ViewerApp {
                         self.center,
                     )
                 };
+                if let Some(t) = self
+                    .changed_at
+                    .take_if(|_| self.current.is_some() && !self.worker.busy())
+                {
+                    self.latency = Some(t.elapsed().as_secs_f64());
+                }
                 let cb = CanvasCallback {
                     id: self.set_id,
                     instances: self.instances.clone(),

@@ -14,11 +14,11 @@ pub mod worker;
 pub use app::ViewerApp;
 pub use settings::{Settings, ShapeChoice};
 
-/// Opens the viewer window and runs until it closes.
+/// Opens the viewer window and runs until it closes; `start` replaces the saved settings.
 ///
 /// # Errors
 /// When no window or GPU context can be created.
-pub fn run() -> eframe::Result {
+pub fn run(start: Option<Settings>) -> eframe::Result {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("poisson-lab")
@@ -30,6 +30,6 @@ pub fn run() -> eframe::Result {
     eframe::run_native(
         "poisson-lab",
         options,
-        Box::new(|cc| Ok(Box::new(ViewerApp::new(cc)))),
+        Box::new(move |cc| Ok(Box::new(ViewerApp::new(cc, start)))),
     )
 }
