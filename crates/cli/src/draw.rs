@@ -9,6 +9,14 @@ use poisson_gpu::spectrum::{periodogram, periodogram_gpu, to_fixed};
 use poisson_gpu::{Gpu, PointRenderer, RenderOptions, View, plot, project};
 use std::time::Instant;
 
+/// Opens the device, naming `--adapter` in the error when it was given.
+fn open_gpu(adapter: Option<&str>) -> Result<Gpu> {
+    Gpu::new(adapter).map_err(|e| match adapter {
+        Some(a) => anyhow!("--adapter {a:?}: {e}"),
+        None => anyhow!(e),
+    })
+}
+
 fn save_png(flag: &str, path: &str, img: &image::RgbaImage) -> Result<()> {
     write_atomic(path, |w| {
         let mut buf = std::io::Cursor::new(Vec::new());
@@ -47,6 +55,14 @@ pub fn render(a: &RenderArgs) -> Result<()> {
     if a.sets == 0 {
         bail!("--sets must be at least 1, got 0");
     }
+    let wants_spectrum = a.spectrum.is_some() || a.radial.is_some();
+    if wants_spectrum && (a.frequencies < 2 || a.frequencies % 2 != 0 || a.frequencies > 4096) {
+        bail!(
+            "--frequencies must be even and between 2 and 4096, got {}",
+            a.frequencies
+        );
+    }
+    let gpu = open_gpu(a.draw.adapter.as_deref())?;
     let (set, bounds, radius, params) = match &a.input {
         Some(file) => {
             let bytes =
@@ -66,6 +82,13 @@ pub fn render(a: &RenderArgs) -> Result<()> {
         }
         None => {
             let params = a.sample.params().map_err(|e| anyhow!(e))?;
+            let (i, j) = a.axes;
+            if params.dim > 1 && (i >= params.dim || j >= params.dim || i == j) {
+                bail!(
+                    "--axes must be two different axes below {}, got {i},{j}",
+                    params.dim
+                );
+            }
             let (set, secs) = timed(&params)?;
             eprintln!("generated {} samples in {secs:.4} s", set.len());
             (set, params.bounds(), params.radius, Some(params))
@@ -77,7 +100,6 @@ pub fn render(a: &RenderArgs) -> Result<()> {
         [bounds[i].0, if set.dim == 1 { 0.0 } else { bounds[j].0 }],
         [bounds[i].1, if set.dim == 1 { 1.0 } else { bounds[j].1 }],
     );
-    let gpu = Gpu::new(a.draw.adapter.as_deref()).map_err(|e| anyhow!(e))?;
     let view = View::fit(lo, hi, a.draw.size.0, a.draw.size.1, 0.02);
     let mut opts = options(&a.draw, radius);
     opts.by_order = a.order;
@@ -97,7 +119,7 @@ pub fn render(a: &RenderArgs) -> Result<()> {
         t.elapsed().as_secs_f64(),
         poisson_gpu::adapter_summary(&gpu.info)
     );
-    if a.spectrum.is_some() || a.radial.is_some() {
+    if wants_spectrum {
         let mut sets = vec![to_fixed(&points, [(lo[0], hi[0]), (lo[1], hi[1])])];
         if let Some(params) = &params {
             for m in 1..a.sets {
@@ -173,7 +195,7 @@ pub const DEMO: [(&str, ShapeKind, f64); 4] = [
 pub fn demo(a: &DemoArgs) -> Result<()> {
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("--out {:?}: cannot create the directory", a.out))?;
-    let gpu = Gpu::new(a.draw.adapter.as_deref()).map_err(|e| anyhow!(e))?;
+    let gpu = open_gpu(a.draw.adapter.as_deref())?;
     for (name, shape, radius) in DEMO {
         let params = Params {
             radius,
@@ -233,7 +255,7 @@ fn median(mut f: impl FnMut() -> Result<()>, reps: usize) -> Result<f64> {
 pub fn bench_gpu(a: &BenchGpuArgs) -> Result<()> {
     let ns = parse_list("--points", &a.points)?;
     let ks = parse_list("--frequencies", &a.frequencies)?;
-    let gpu = Gpu::new(a.adapter.as_deref()).map_err(|e| anyhow!(e))?;
+    let gpu = open_gpu(a.adapter.as_deref())?;
     println!("adapter: {}\n", poisson_gpu::adapter_summary(&gpu.info));
     println!(
         "| points | frequencies | GPU median s | CPU twin median s ({} threads) | CPU / GPU |",
