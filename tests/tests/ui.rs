@@ -11,17 +11,21 @@ fn snapshot(h: &mut Harness<'_, ViewerApp>, name: &str) {
 use egui_kittest::kittest::Queryable;
 use poisson_viewer::{Settings, ShapeChoice, ViewerApp};
 
-/// Steps until a set newer than the one on screen now has arrived.
-fn wait_for_set(harness: &mut Harness<'_, ViewerApp>) {
-    let before = harness.state().set_id();
+/// Steps until set number `id` (or a later one) is on screen with its statistics.
+fn wait_for_set(harness: &mut Harness<'_, ViewerApp>, id: u64) {
     for _ in 0..1000 {
         harness.step();
-        if harness.state().set_id() > before && !harness.state().busy() {
+        if harness.state().set_id() >= id && !harness.state().busy() {
             return;
         }
         std::thread::sleep(std::time::Duration::from_millis(10));
     }
-    panic!("no set was generated: {:?}", harness.state().message);
+    panic!(
+        "no set was generated: {:?}, busy {}, set {}",
+        harness.state().message,
+        harness.state().busy(),
+        harness.state().set_id()
+    );
 }
 
 fn harness(settings: Settings) -> Harness<'static, ViewerApp> {
@@ -36,7 +40,7 @@ fn harness(settings: Settings) -> Harness<'static, ViewerApp> {
 #[test]
 fn default_scene_generates_the_circle() {
     let mut h = harness(Settings::default());
-    wait_for_set(&mut h);
+    wait_for_set(&mut h, 1);
     let g = h.state().current.clone().expect("a set");
     assert!(g.set.len() > 4000, "{}", g.set.len());
     assert!(g.min_distance.expect("min") >= 0.01);
@@ -55,10 +59,10 @@ fn controls_change_the_run() {
         radius: 0.03,
         ..Settings::default()
     });
-    wait_for_set(&mut h);
+    wait_for_set(&mut h, 1);
     let before = h.state().current.clone().expect("set").set;
     h.get_by_label("re-roll").click();
-    wait_for_set(&mut h);
+    wait_for_set(&mut h, 2);
     let after = h.state().current.clone().expect("set").set;
     assert!(before != after, "re-roll must change the seed and the set");
     assert_ne!(h.state().settings.seed, 0);
@@ -67,7 +71,7 @@ fn controls_change_the_run() {
     assert!(h.state().settings.light);
     // A switch of shape through the state: a rectangle fills the corners.
     h.state_mut().settings.shape = ShapeChoice::Rectangle;
-    wait_for_set(&mut h);
+    wait_for_set(&mut h, 3);
     let rect = h.state().current.clone().expect("set").set;
     assert!(rect.iter().any(|p| p[0] < 0.1 && p[1] < 0.1));
     snapshot(&mut h, "viewer_light_rectangle");
@@ -94,7 +98,7 @@ fn builtin_mask_and_growth_animation() {
         shape: ShapeChoice::Mask("star".into()),
         ..Settings::default()
     });
-    wait_for_set(&mut h);
+    wait_for_set(&mut h, 1);
     assert!(h.state().current.as_ref().expect("set").set.len() > 50);
     h.get_by_label("step").click();
     h.step();

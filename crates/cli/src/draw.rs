@@ -56,7 +56,9 @@ pub fn render(a: &RenderArgs) -> Result<()> {
         bail!("--sets must be at least 1, got 0");
     }
     let wants_spectrum = a.spectrum.is_some() || a.radial.is_some();
-    if wants_spectrum && (a.frequencies < 2 || !a.frequencies.is_multiple_of(2) || a.frequencies > 4096) {
+    if wants_spectrum
+        && (a.frequencies < 2 || !a.frequencies.is_multiple_of(2) || a.frequencies > 4096)
+    {
         bail!(
             "--frequencies must be even and between 2 and 4096, got {}",
             a.frequencies

@@ -116,7 +116,14 @@ fn main() {
     ];
     table("2D ~100k", 2, 0.0025, reps, &two);
     if !quick {
-        table("2D ~1M", 2, 0.0008, 5, &two[..4]);
+        // fast_poisson takes minutes per 1M run here; `-- --slow` includes it.
+        let slow = std::env::args().any(|a| a == "--slow");
+        let million: Vec<(&str, Generator)> = two[..4]
+            .iter()
+            .copied()
+            .filter(|(n, _)| slow || !n.starts_with("fast_poisson"))
+            .collect();
+        table("2D ~1M", 2, 0.0008, 3, &million);
     }
     let three: [(&str, Generator); 3] = [
         ("poisson-lab (bridson)", common::ours::<3>),

@@ -173,6 +173,12 @@ impl ViewerApp {
                 Err(e) => self.message = Some(e),
             }
         }
+        if let Some(m) = self.worker.take_measured()
+            && let Some(g) = &mut self.current
+        {
+            g.min_distance = m.min_distance;
+            g.coverage = Some(m.coverage);
+        }
     }
 
     fn render_options(&self) -> RenderOptions {
@@ -557,12 +563,16 @@ impl ViewerApp {
         if self.busy() {
             ui.horizontal(|ui| {
                 ui.spinner();
-                ui.label(format!(
-                    "generating… {} samples",
-                    self.worker
-                        .progress
-                        .load(std::sync::atomic::Ordering::Relaxed)
-                ));
+                if self.worker.generating() {
+                    ui.label(format!(
+                        "generating… {} samples",
+                        self.worker
+                            .progress
+                            .load(std::sync::atomic::Ordering::Relaxed)
+                    ));
+                } else {
+                    ui.label("measuring statistics…");
+                }
             });
         }
         if let Some(g) = &self.current {
@@ -583,13 +593,19 @@ impl ViewerApp {
                 row(
                     ui,
                     "min distance",
-                    g.min_distance.map_or("n/a".into(), |d| format!("{d:.6}")),
+                    match (g.min_distance, g.coverage) {
+                        (Some(d), _) => format!("{d:.6}"),
+                        (None, None) => "measuring…".into(),
+                        (None, Some(_)) => "n/a".into(),
+                    },
                 );
                 row(ui, "radius", format!("{:.6}", g.radius));
                 row(
                     ui,
                     "uncovered",
-                    format!("{:.5} ± {:.5}", g.coverage.0, g.coverage.1),
+                    g.coverage.map_or("measuring…".into(), |c| {
+                        format!("{:.5} ± {:.5}", c.0, c.1)
+                    }),
                 );
                 if !self.hide_timings {
                     let dt = ui.input(|i| i.unstable_dt) * 1e3;
@@ -835,7 +851,7 @@ impl ViewerApp {
                 };
                 if let Some(t) = self
                     .changed_at
-                    .take_if(|_| self.current.is_some() && !self.worker.busy())
+                    .take_if(|_| self.current.is_some() && !self.worker.generating())
                 {
                     self.latency = Some(t.elapsed().as_secs_f64());
                 }

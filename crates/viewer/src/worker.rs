@@ -16,12 +16,21 @@ pub struct Generated {
     pub secs: f64,
     /// Normalized radius.
     pub rho: Option<f64>,
+    /// Exact minimum distance (measured after the set is shown).
+    pub min_distance: Option<f64>,
+    /// Uncovered fraction and its standard error (measured after the set is shown).
+    pub coverage: Option<(f64, f64)>,
+    /// The radius used.
+    pub radius: f64,
+}
+
+/// The slower statistics, computed after the set is on screen.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Measured {
     /// Exact minimum distance.
     pub min_distance: Option<f64>,
     /// Uncovered fraction and its standard error.
     pub coverage: (f64, f64),
-    /// The radius used.
-    pub radius: f64,
 }
 
 /// Resolves the shape to core parameters or a mask.
@@ -64,7 +73,7 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), String> {
     Ok((params, mask))
 }
 
-/// Runs one generation with its statistics; `Err` carries the message to show.
+/// Runs one generation; `Err` carries the message to show.
 ///
 /// # Errors
 /// Core errors and cancellation, as messages.
@@ -92,16 +101,29 @@ pub fn generate(
         || params.volume(),
         |m| poisson_core::Domain::volume(m).unwrap_or(1.0),
     );
+    Ok(Generated {
+        rho: poisson_core::rho(params.radius, set.len(), volume, set.dim),
+        set,
+        secs,
+        min_distance: None,
+        coverage: None,
+        radius: params.radius,
+    })
+}
+
+/// The exact minimum distance and the coverage (100,000 probes) of a generated set.
+#[must_use]
+pub fn measure(g: &Generated, params: &Params, mask: Option<&Mask>) -> Measured {
     let bounds = params.bounds();
     let periodic = params.periodic.then_some(bounds.as_slice());
-    let min_distance = poisson_core::min_distance(&set.coords, set.dim, periodic);
+    let min_distance = poisson_core::min_distance(&g.set.coords, g.set.dim, periodic);
     let inside = |p: &[f64]| match mask {
         Some(m) => poisson_core::Domain::contains(m, &[p[0], p[1]]),
         None => params.contains(p),
     };
     let cov = poisson_core::coverage(
-        &set.coords,
-        set.dim,
+        &g.set.coords,
+        g.set.dim,
         params.radius,
         &bounds,
         params.periodic,
@@ -109,18 +131,16 @@ pub fn generate(
         100_000,
         1,
     );
-    Ok(Generated {
-        rho: poisson_core::rho(params.radius, set.len(), volume, set.dim),
-        set,
-        secs,
+    Measured {
         min_distance,
         coverage: (cov.uncovered, cov.std_error),
-        radius: params.radius,
-    })
+    }
 }
 
 /// Where a finished run lands: its id and its outcome.
 type Landing = Arc<Mutex<Option<(u64, Result<Generated, String>)>>>;
+/// Where its statistics land.
+type MeasuredLanding = Arc<Mutex<Option<(u64, Measured)>>>;
 
 /// The state of the background run.
 #[derive(Debug, Default)]
@@ -129,8 +149,10 @@ pub struct Worker {
     /// Samples accepted so far by the run in flight.
     pub progress: Arc<AtomicUsize>,
     result: Landing,
+    measured: MeasuredLanding,
     next_id: u64,
     running: Option<u64>,
+    measuring: Option<u64>,
 }
 
 impl Worker {
@@ -145,15 +167,32 @@ impl Worker {
         self.cancel = Some(cancel.clone());
         self.progress = Arc::new(AtomicUsize::new(0));
         self.running = Some(id);
-        let (progress, result, ctx) = (self.progress.clone(), self.result.clone(), ctx.clone());
+        self.measuring = Some(id);
+        let (progress, result, measured, ctx) = (
+            self.progress.clone(),
+            self.result.clone(),
+            self.measured.clone(),
+            ctx.clone(),
+        );
         std::thread::spawn(move || {
             let out = generate(&params, mask.as_deref(), &progress, &cancel);
+            // The set goes on screen first; the slower statistics follow.
+            let done = out.as_ref().ok().cloned();
             if !cancel.load(Ordering::Relaxed)
                 && let Ok(mut slot) = result.lock()
             {
                 *slot = Some((id, out));
             }
             ctx.request_repaint();
+            if let Some(g) = done
+                && !cancel.load(Ordering::Relaxed)
+            {
+                let m = measure(&g, &params, mask.as_deref());
+                if let Ok(mut slot) = measured.lock() {
+                    *slot = Some((id, m));
+                }
+                ctx.request_repaint();
+            }
         });
         id
     }
@@ -164,15 +203,36 @@ impl Worker {
         match slot.take() {
             Some((id, r)) if Some(id) == self.running => {
                 self.running = None;
+                if r.is_err() {
+                    self.measuring = None;
+                }
                 Some(r)
             }
             _ => None,
         }
     }
 
-    /// Whether a run is in flight.
+    /// The statistics of the latest run, once.
+    pub fn take_measured(&mut self) -> Option<Measured> {
+        let mut slot = self.measured.lock().ok()?;
+        match slot.take() {
+            Some((id, m)) if Some(id) == self.measuring => {
+                self.measuring = None;
+                Some(m)
+            }
+            _ => None,
+        }
+    }
+
+    /// Whether a run is generating.
+    #[must_use]
+    pub fn generating(&self) -> bool {
+        self.running.is_some()
+    }
+
+    /// Whether a run is generating or measuring.
     #[must_use]
     pub fn busy(&self) -> bool {
-        self.running.is_some()
+        self.running.is_some() || self.measuring.is_some()
     }
 }
