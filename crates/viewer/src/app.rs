@@ -226,12 +226,16 @@ impl ViewerApp {
         }
         egui::Panel::left("controls")
             .resizable(false)
+            .exact_size(270.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
             });
-        egui::Panel::right("stats").resizable(false).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| self.stats(ui));
-        });
+        egui::Panel::right("stats")
+            .resizable(false)
+            .exact_size(240.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.stats(ui));
+            });
         egui::CentralPanel::default_margins().show(ui, |ui| self.canvas(ui));
         if self.busy() || self.growth.as_ref().is_some_and(|g| g.playing) {
             ctx.request_repaint();
