@@ -828,6 +828,8 @@ impl ViewerApp {
         }
         match &self.render_state {
             Some(_) => {
+                // Dots keep their size in points on high-DPI screens (disks ignore dot_px).
+                opts.dot_px = 1.6 * ppp;
                 let uniforms = Uniforms::canvas(
                     &opts,
                     &view,
@@ -837,22 +839,6 @@ impl ViewerApp {
                     self.zoom,
                     self.center,
                 );
-                let uniforms = if self.settings.disks {
-                    uniforms
-                } else {
-                    Uniforms::canvas(
-                        &RenderOptions {
-                            dot_px: 1.6 * ppp,
-                            ..opts.clone()
-                        },
-                        &view,
-                        rect.width() * ppp,
-                        rect.height() * ppp,
-                        [rect.min.x * ppp, rect.min.y * ppp],
-                        self.zoom,
-                        self.center,
-                    )
-                };
                 if let Some(t) = self
                     .changed_at
                     .take_if(|_| self.current.is_some() && !self.worker.generating())
