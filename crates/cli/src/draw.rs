@@ -56,13 +56,8 @@ pub fn render(a: &RenderArgs) -> Result<()> {
         bail!("--sets must be at least 1, got 0");
     }
     let wants_spectrum = a.spectrum.is_some() || a.radial.is_some();
-    if wants_spectrum
-        && (a.frequencies < 2 || !a.frequencies.is_multiple_of(2) || a.frequencies > 4096)
-    {
-        bail!(
-            "--frequencies must be even and between 2 and 4096, got {}",
-            a.frequencies
-        );
+    if wants_spectrum {
+        poisson_gpu::spectrum::check_size(a.frequencies).map_err(|e| anyhow!(e))?;
     }
     let gpu = open_gpu(a.draw.adapter.as_deref())?;
     let (set, bounds, radius, params) = match &a.input {

@@ -34,12 +34,26 @@ pub struct Spectrum {
     pub power: Vec<f64>,
 }
 
-/// Checks the frequency count.
-fn check_size(size: usize) -> Result<()> {
+/// Checks the frequency count: even, 2..=4096.
+///
+/// # Errors
+/// [`GpuError::Invalid`] naming `--frequencies`.
+pub fn check_size(size: usize) -> Result<()> {
     if size < 2 || !size.is_multiple_of(2) || size > 4096 {
         return Err(GpuError::Invalid(format!(
             "--frequencies must be even and between 2 and 4096, got {size}"
         )));
+    }
+    Ok(())
+}
+
+/// Checks the size and that some set has points.
+fn check_inputs(sets: &[Vec<[u32; 2]>], size: usize) -> Result<()> {
+    check_size(size)?;
+    if sets.iter().all(Vec::is_empty) {
+        return Err(GpuError::Invalid(
+            "the spectrum needs at least one non-empty set".into(),
+        ));
     }
     Ok(())
 }
@@ -52,12 +66,7 @@ fn check_size(size: usize) -> Result<()> {
 /// # Errors
 /// [`GpuError::Invalid`] for a bad size or no sets.
 pub fn periodogram(sets: &[Vec<[u32; 2]>], size: usize) -> Result<Spectrum> {
-    check_size(size)?;
-    if sets.is_empty() || sets.iter().all(Vec::is_empty) {
-        return Err(GpuError::Invalid(
-            "the spectrum needs at least one non-empty set".into(),
-        ));
-    }
+    check_inputs(sets, size)?;
     let k = size;
     let half = (k / 2) as i64;
     let turn = core::f64::consts::TAU / 4_294_967_296.0;
@@ -113,12 +122,7 @@ pub fn periodogram(sets: &[Vec<[u32; 2]>], size: usize) -> Result<Spectrum> {
 /// [`GpuError::Invalid`] for a bad size or no sets, [`GpuError::Readback`].
 pub fn periodogram_gpu(gpu: &Gpu, sets: &[Vec<[u32; 2]>], size: usize) -> Result<Spectrum> {
     use wgpu::util::DeviceExt;
-    check_size(size)?;
-    if sets.is_empty() || sets.iter().all(Vec::is_empty) {
-        return Err(GpuError::Invalid(
-            "the spectrum needs at least one non-empty set".into(),
-        ));
-    }
+    check_inputs(sets, size)?;
     let device = &gpu.device;
     let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
     let module = shaders::module(device, "spectrum.wgsl", shaders::SPECTRUM);
