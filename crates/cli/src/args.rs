@@ -193,7 +193,8 @@ pub struct SampleArgs {
     /// Make every axis periodic (toroidal; boxes only).
     #[arg(long)]
     pub periodic: bool,
-    /// Candidate scheme.
+    /// Candidate scheme: bridson, surface, dart, or maximal (Bridson, then every gap filled;
+    /// up to 4D).
     #[arg(long, default_value = "bridson", value_parser = parse_algorithm)]
     pub algorithm: Algorithm,
     /// Memory budget for one run, in MiB.

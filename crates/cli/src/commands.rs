@@ -187,9 +187,26 @@ fn stats(a: &StatsArgs) -> Result<()> {
         a.probes,
         0x5eed,
     );
+    // In 2D the covering radius is exact: the set is maximal when it is <= r.
+    let cover = if dim == 2 {
+        let b = poisson_core::Aabb::new([bounds[0].0, bounds[1].0], [bounds[0].1, bounds[1].1]);
+        let shape = match a.shape {
+            ShapeKind::Box => poisson_core::Shape::Box(b),
+            ShapeKind::Ball => poisson_core::Shape::Ball(poisson_core::Ball::inscribed(&b)),
+        };
+        Some(poisson_core::covering_radius_2d(
+            &set.coords,
+            &shape,
+            [a.periodic; 2],
+        )?)
+    } else {
+        None
+    };
     if a.json {
         let v = serde_json::json!({
             "count": set.len(),
+            "covering_radius": cover.filter(|c| c.is_finite()),
+            "maximal": cover.map(|c| c <= a.radius),
             "dim": dim,
             "min_distance": min,
             "pairs_closer_than_radius": close,
@@ -212,6 +229,14 @@ fn stats(a: &StatsArgs) -> Result<()> {
             "uncovered_fraction: {:.6} (+/- {:.6}, {} probes)",
             cov.uncovered, cov.std_error, cov.probes
         );
+        if let Some(c) = cover {
+            let verdict = if c <= a.radius {
+                "maximal"
+            } else {
+                "not maximal"
+            };
+            println!("covering_radius: {c} ({verdict}: exact, 2D)");
+        }
     }
     Ok(())
 }

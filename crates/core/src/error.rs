@@ -46,6 +46,22 @@ pub enum Error {
         /// The largest supported dimension.
         max: usize,
     },
+    /// The algorithm does not support this dimension.
+    #[error("algorithm {algorithm} supports dimensions 1 to {max}, got {got}")]
+    AlgorithmDimension {
+        /// The algorithm's name.
+        algorithm: &'static str,
+        /// The dimension given.
+        got: usize,
+        /// The largest dimension the algorithm supports.
+        max: usize,
+    },
+    /// The operation does not support this input.
+    #[error("{what} is not supported")]
+    Unsupported {
+        /// What was asked for.
+        what: &'static str,
+    },
     /// Periodic boundaries were asked for on a domain that is not a box.
     #[error("periodic boundaries need a box domain, got {shape}")]
     PeriodicNeedsBox {

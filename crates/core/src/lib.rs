@@ -18,6 +18,7 @@
 //! assert!(!points.is_empty());
 //! ```
 
+mod cover;
 mod domain;
 mod dynamic;
 mod error;
@@ -27,6 +28,7 @@ mod metrics;
 mod rng;
 mod sampler;
 
+pub use cover::covering_radius_2d;
 pub use domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
 pub use dynamic::{MAX_DIM, Params, PointSet, ShapeKind, generate_dyn};
 pub use error::{Error, Result};
@@ -36,6 +38,6 @@ pub use metrics::{
 };
 pub use rng::Rng;
 pub use sampler::{
-    Algorithm, DART_FAILS_PER_K, DEFAULT_K, DEFAULT_MEMORY_BUDGET, Progress, SURFACE_EPS, Sampler,
-    Samples,
+    Algorithm, DART_FAILS_PER_K, DEFAULT_K, DEFAULT_MEMORY_BUDGET, MAXIMAL_MAX_DIM, Progress,
+    SURFACE_EPS, Sampler, Samples,
 };

@@ -56,11 +56,26 @@ pub fn rho(r: f64, n: usize, volume: f64, d: usize) -> Option<f64> {
 /// Axis bounds of a periodic domain, one `(min, max)` per axis; `None` means Euclidean.
 pub type Periodic<'a> = Option<&'a [(f64, f64)]>;
 
+/// The grid cell of `p` on the first `axes` axes, wrapped on periodic ones.
+fn cell_key(p: &[f64], axes: usize, lo: &[f64], side: &[f64], dims: &[i64]) -> [i64; 4] {
+    let mut k = [0i64; 4];
+    for a in 0..axes {
+        let t = ((p[a] - lo[a]) / side[a]).floor();
+        k[a] = (t.clamp(-(1i64 << 52) as f64, (1i64 << 52) as f64)) as i64;
+        if dims[a] != i64::MAX {
+            k[a] = k[a].rem_euclid(dims[a]);
+        }
+    }
+    k
+}
+
 /// A bucket grid over the first few axes, for pair searches within a distance `h`.
 struct PairGrid<'a> {
     coords: &'a [f64],
     dim: usize,
     axes: usize,
+    lo: Vec<f64>,
+    side: Vec<f64>,
     dims: Vec<i64>,
     extent: Option<Vec<f64>>,
     order: Vec<u32>,
@@ -91,17 +106,7 @@ impl<'a> PairGrid<'a> {
                 dims[a] = cells;
             }
         }
-        let key = |p: &[f64]| {
-            let mut k = [0i64; 4];
-            for a in 0..axes {
-                let t = ((p[a] - lo[a]) / side[a]).floor();
-                k[a] = (t.clamp(-(1i64 << 52) as f64, (1i64 << 52) as f64)) as i64;
-                if dims[a] != i64::MAX {
-                    k[a] = k[a].rem_euclid(dims[a]);
-                }
-            }
-            k
-        };
+        let key = |p: &[f64]| cell_key(p, axes, &lo, &side, &dims);
         let mut keyed: Vec<([i64; 4], u32)> = coords
             .chunks_exact(dim)
             .enumerate()
@@ -122,10 +127,50 @@ impl<'a> PairGrid<'a> {
             coords,
             dim,
             axes,
+            lo,
+            side,
             dims,
             extent,
             order: keyed.into_iter().map(|(_, i)| i).collect(),
             cells,
+        }
+    }
+
+    /// Calls `f(j, d2)` for every point `j` in the cells around `p` (every point closer than
+    /// the cell side is among them) until `f` returns false.
+    fn near(&self, p: &[f64], visited: &mut Vec<[i64; 4]>, mut f: impl FnMut(usize, f64) -> bool) {
+        let own = cell_key(p, self.axes, &self.lo, &self.side, &self.dims);
+        self.neighbours(own, visited);
+        for k in visited.iter() {
+            let Some(&(s, e)) = self.cells.get(k) else {
+                continue;
+            };
+            for x in s..e {
+                let j = self.order[x as usize] as usize;
+                if !f(j, self.dist2(p, self.point(j))) {
+                    return;
+                }
+            }
+        }
+    }
+
+    /// The cells around `own`, each once (periodic axes with one or two cells wrap onto
+    /// themselves).
+    fn neighbours(&self, own: [i64; 4], out: &mut Vec<[i64; 4]>) {
+        out.clear();
+        for c in 0..3usize.pow(self.axes as u32) {
+            let mut k = own;
+            let mut t = c;
+            for a in 0..self.axes {
+                k[a] += (t % 3) as i64 - 1;
+                t /= 3;
+                if self.dims[a] != i64::MAX {
+                    k[a] = k[a].rem_euclid(self.dims[a]);
+                }
+            }
+            if !out.contains(&k) {
+                out.push(k);
+            }
         }
     }
 
@@ -150,29 +195,11 @@ impl<'a> PairGrid<'a> {
     /// Calls `f(i, j, d2)` once for every pair `i < j` closer than `h` (and maybe others),
     /// stopping early when `f` returns false.
     fn pairs(&self, mut f: impl FnMut(usize, usize, f64) -> bool) {
-        let mut own = [0i64; 4];
         let mut visited: Vec<[i64; 4]> = Vec::with_capacity(81);
         for (key, &(s, e)) in &self.cells {
-            own.copy_from_slice(key);
-            // Every neighbour cell once (periodic axes with one or two cells wrap onto
-            // themselves).
-            visited.clear();
-            let combos = 3usize.pow(self.axes as u32);
-            for c in 0..combos {
-                let mut k = own;
-                let mut t = c;
-                for a in 0..self.axes {
-                    k[a] += (t % 3) as i64 - 1;
-                    t /= 3;
-                    if self.dims[a] != i64::MAX {
-                        k[a] = k[a].rem_euclid(self.dims[a]);
-                    }
-                }
-                if visited.contains(&k) {
-                    continue;
-                }
-                visited.push(k);
-                let Some(&(s2, e2)) = self.cells.get(&k) else {
+            self.neighbours(*key, &mut visited);
+            for k in &visited {
+                let Some(&(s2, e2)) = self.cells.get(k) else {
                     continue;
                 };
                 for x in s..e {
@@ -305,19 +332,31 @@ pub fn coverage(
 ) -> Coverage {
     let n = count(coords, dim).unwrap_or(0);
     let mut rng = Rng::new(seed);
-    // Probes go after the samples in one array, so one grid finds a probe's samples.
-    let mut all = Vec::with_capacity(coords.len() + probes * dim);
-    all.extend_from_slice(&coords[..n * dim]);
+    let samples = &coords[..n * dim];
+    // One grid over the samples; each probe asks its neighbourhood (O(n + probes)).
+    let grid = (n > 0 && r > 0.0 && r.is_finite())
+        .then(|| PairGrid::new(samples, dim, r, periodic.then_some(bounds)));
+    let r2 = r * r;
     let mut inside_count = 0usize;
+    let mut far = 0usize;
     let mut p = vec![0.0; dim];
+    let mut visited = Vec::with_capacity(81);
     for _ in 0..probes {
         for a in 0..dim {
             p[a] = rng.range(bounds[a].0, bounds[a].1);
         }
-        if inside(&p) {
-            all.extend_from_slice(&p);
-            inside_count += 1;
+        if !inside(&p) {
+            continue;
         }
+        inside_count += 1;
+        let mut covered = false;
+        if let Some(g) = &grid {
+            g.near(&p, &mut visited, |_, d2| {
+                covered = d2 < r2;
+                !covered
+            });
+        }
+        far += usize::from(!covered);
     }
     if inside_count == 0 {
         return Coverage {
@@ -326,19 +365,6 @@ pub fn coverage(
             std_error: 0.0,
         };
     }
-    let mut covered = vec![false; inside_count];
-    if n > 0 && r > 0.0 && r.is_finite() {
-        let grid = PairGrid::new(&all, dim, r, periodic.then_some(bounds));
-        let r2 = r * r;
-        grid.pairs(|i, j, d2| {
-            // i < j: a sample (i < n) and a probe (j >= n).
-            if i < n && j >= n && d2 < r2 {
-                covered[j - n] = true;
-            }
-            true
-        });
-    }
-    let far = covered.iter().filter(|c| !**c).count();
     let u = far as f64 / inside_count as f64;
     Coverage {
         uncovered: u,

@@ -18,6 +18,13 @@ pub const SURFACE_EPS: f64 = 1e-7;
 pub const DART_FAILS_PER_K: usize = 64;
 /// The slot grid serves dimensions up to this one; the bucket grid those above.
 const MAX_SLOT_DIM: usize = 3;
+/// The largest dimension [`Algorithm::Maximal`] runs in. A gap cube is only dropped once one
+/// sample covers it, which needs cubes of about r/4 from 4D up: 4D costs about 80x Bridson's
+/// time and 5D about 900x (a 21k-sample 5D set took 142 s), so 5D and up are refused.
+pub const MAXIMAL_MAX_DIM: usize = 4;
+
+mod fill;
+use fill::Fill;
 
 /// How candidates are proposed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
@@ -32,11 +39,15 @@ pub enum Algorithm {
     /// Plain dart throwing over the bounding box: the baseline. Stops after
     /// `DART_FAILS_PER_K * k` consecutive rejections.
     Dart,
+    /// Bridson, then every remaining gap found and filled (after Ebeida et al. 2011): the
+    /// uncovered grid cells are subdivided until no point of the domain is farther than r from
+    /// a sample. Dimensions 1 to [`MAXIMAL_MAX_DIM`].
+    Maximal,
 }
 
 impl Algorithm {
     /// Every algorithm, in a stable order.
-    pub const ALL: [Self; 3] = [Self::Bridson, Self::Surface, Self::Dart];
+    pub const ALL: [Self; 4] = [Self::Bridson, Self::Surface, Self::Dart, Self::Maximal];
 
     /// The name used on the command line.
     #[must_use]
@@ -45,6 +56,7 @@ impl Algorithm {
             Self::Bridson => "bridson",
             Self::Surface => "surface",
             Self::Dart => "dart",
+            Self::Maximal => "maximal",
         }
     }
 }
@@ -57,7 +69,7 @@ impl core::str::FromStr for Algorithm {
             .find(|a| a.name() == s)
             .ok_or_else(|| {
                 Error::Parse(format!(
-                    "algorithm must be one of bridson, surface, dart, got {s:?}"
+                    "algorithm must be one of bridson, surface, dart, maximal, got {s:?}"
                 ))
             })
     }
@@ -277,6 +289,8 @@ pub struct Samples<const N: usize> {
     parent: Option<usize>,
     /// cos and sin of the surface variant's angle step 2 pi / k.
     step: (f64, f64),
+    /// The gap-filling phase of [`Algorithm::Maximal`].
+    fill: Fill<N>,
 }
 
 impl<const N: usize> core::fmt::Debug for Samples<N> {
@@ -307,6 +321,13 @@ impl<const N: usize> Samples<N> {
             Shape::Box(b) => b.validate()?,
             Shape::Ball(b) => b.validate()?,
             Shape::Custom(d) => d.bounds().validate()?,
+        }
+        if s.algorithm == Algorithm::Maximal && N > MAXIMAL_MAX_DIM {
+            return Err(Error::AlgorithmDimension {
+                algorithm: s.algorithm.name(),
+                got: N,
+                max: MAXIMAL_MAX_DIM,
+            });
         }
         if s.periodic.iter().any(|&p| p) && !matches!(s.shape, Shape::Box(_)) {
             return Err(Error::PeriodicNeedsBox {
@@ -368,6 +389,9 @@ impl<const N: usize> Samples<N> {
             let points = est * per_point;
             let heads = if cells * 4.0 + points <= budget.min(budget * 0.5 + points) {
                 Cells::dense(&geom, cells as usize)
+            } else if s.algorithm == Algorithm::Maximal {
+                // Gap filling walks every cell: it needs the dense grid.
+                return Err(over(cells * 4.0 + points, "maximal mode's dense grid"));
             } else {
                 let needed = points + est * 4.0 * (8 * N + 4) as f64;
                 if needed > budget {
@@ -401,6 +425,7 @@ impl<const N: usize> Samples<N> {
             candidates: 0,
             parent: None,
             step: (cos, sin),
+            fill: Fill::default(),
         };
         let first = run.first_point()?;
         run.state = State::Fresh(first);
@@ -494,6 +519,8 @@ impl<const N: usize> Samples<N> {
         let found = match self.algorithm {
             Algorithm::Dart => self.dart(),
             Algorithm::Bridson | Algorithm::Surface => self.grow(),
+            // Gap filling hands each new sample to Bridson's growth, which fills around it.
+            Algorithm::Maximal => self.grow().or_else(|| self.fill()),
         };
         if found.is_none() {
             self.state = State::Done;
@@ -655,6 +682,26 @@ impl<const N: usize> Samples<N> {
                         return false;
                     }
                 }
+                let r2 = g.r2;
+                self.near_any(p, |q| g.dist2(p, q) < r2)
+            }
+            Layout::Bucket { heads, next } => {
+                let (lists, lens) = self.bucket_lists(p, &c);
+                let mut cur = [0u64; N];
+                let r2 = g.r2;
+                let mut hit = |q: &[f64; N]| g.dist2(p, q) < r2;
+                self.visit(heads, next, &lists, &lens, 0, 0.0, &mut cur, &mut hit)
+            }
+        }
+    }
+
+    /// Whether `pred` holds for some accepted sample that can be within r of `p` (every
+    /// sample closer than r is offered; farther ones may be).
+    fn near_any(&self, p: &[f64; N], mut pred: impl FnMut(&[f64; N]) -> bool) -> bool {
+        let g = &self.geom;
+        let c = g.cell_of(p);
+        match &self.layout {
+            Layout::Slot { slots, offs } => {
                 'offsets: for o in &offs.offsets {
                     let mut n = [0u64; N];
                     for i in 0..N {
@@ -669,61 +716,68 @@ impl<const N: usize> Samples<N> {
                         };
                     }
                     let v = slots.get(&n);
-                    if v != 0 && g.dist2(p, &self.points[v as usize]) < g.r2 {
+                    if v != 0 && pred(&self.points[v as usize]) {
                         return true;
                     }
                 }
                 false
             }
             Layout::Bucket { heads, next } => {
-                // Per axis: the candidate's own cell and each neighbour closer than r.
-                let mut lists = [[(0u64, 0.0f64); 3]; N];
-                let mut lens = [0usize; N];
-                for i in 0..N {
-                    let cell_lo = g.lo[i] + c[i] as f64 * g.cell[i];
-                    let f = (p[i] - cell_lo).max(0.0);
-                    let (gl, gr) = (f * f, (g.cell[i] - f).max(0.0).powi(2));
-                    let dims = g.dims[i];
-                    lists[i][0] = (c[i], 0.0);
-                    let mut len = 1;
-                    let left = if c[i] > 0 {
-                        Some(c[i] - 1)
-                    } else if g.periodic[i] && dims > 1 {
-                        Some(dims - 1)
-                    } else {
-                        None
-                    };
-                    let right = if c[i] + 1 < dims {
-                        Some(c[i] + 1)
-                    } else if g.periodic[i] && dims > 1 {
-                        Some(0)
-                    } else {
-                        None
-                    };
-                    if let Some(l) = left.filter(|_| gl < g.reach2) {
-                        lists[i][len] = (l, gl);
-                        len += 1;
-                    }
-                    if let Some(rc) = right.filter(|_| gr < g.reach2) {
-                        if len == 2 && lists[i][1].0 == rc {
-                            lists[i][1].1 = lists[i][1].1.min(gr);
-                        } else {
-                            lists[i][len] = (rc, gr);
-                            len += 1;
-                        }
-                    }
-                    lens[i] = len;
-                }
+                let (lists, lens) = self.bucket_lists(p, &c);
                 let mut cur = [0u64; N];
-                self.visit(p, heads, next, &lists, &lens, 0, 0.0, &mut cur)
+                self.visit(heads, next, &lists, &lens, 0, 0.0, &mut cur, &mut pred)
             }
         }
+    }
+
+    /// Per axis of the bucket grid: the cell of `p` and each neighbour closer than r, with the
+    /// squared gap to it.
+    #[inline]
+    fn bucket_lists(&self, p: &[f64; N], c: &[u64; N]) -> ([[(u64, f64); 3]; N], [usize; N]) {
+        let g = &self.geom;
+        let mut lists = [[(0u64, 0.0f64); 3]; N];
+        let mut lens = [0usize; N];
+        for i in 0..N {
+            let cell_lo = g.lo[i] + c[i] as f64 * g.cell[i];
+            let f = (p[i] - cell_lo).max(0.0);
+            let (gl, gr) = (f * f, (g.cell[i] - f).max(0.0).powi(2));
+            let dims = g.dims[i];
+            lists[i][0] = (c[i], 0.0);
+            let mut len = 1;
+            let left = if c[i] > 0 {
+                Some(c[i] - 1)
+            } else if g.periodic[i] && dims > 1 {
+                Some(dims - 1)
+            } else {
+                None
+            };
+            let right = if c[i] + 1 < dims {
+                Some(c[i] + 1)
+            } else if g.periodic[i] && dims > 1 {
+                Some(0)
+            } else {
+                None
+            };
+            if let Some(l) = left.filter(|_| gl < g.reach2) {
+                lists[i][len] = (l, gl);
+                len += 1;
+            }
+            if let Some(rc) = right.filter(|_| gr < g.reach2) {
+                if len == 2 && lists[i][1].0 == rc {
+                    lists[i][1].1 = lists[i][1].1.min(gr);
+                } else {
+                    lists[i][len] = (rc, gr);
+                    len += 1;
+                }
+            }
+            lens[i] = len;
+        }
+        (lists, lens)
     }
 
     #[expect(clippy::too_many_arguments, reason = "a recursive walk over the axes")]
     fn visit(
         &self,
-        p: &[f64; N],
         heads: &Cells<N>,
         next: &[u32],
         lists: &[[(u64, f64); 3]; N],
@@ -731,13 +785,14 @@ impl<const N: usize> Samples<N> {
         axis: usize,
         acc: f64,
         cur: &mut [u64; N],
+        hit: &mut impl FnMut(&[f64; N]) -> bool,
     ) -> bool {
         let g = &self.geom;
         if axis == N {
             let mut v = heads.get(cur);
             while v != 0 {
                 let i = v as usize - 1;
-                if g.dist2(p, &self.points[v as usize]) < g.r2 {
+                if hit(&self.points[v as usize]) {
                     return true;
                 }
                 v = next[i];
@@ -748,7 +803,7 @@ impl<const N: usize> Samples<N> {
             let acc2 = acc + gap2;
             if acc2 < g.reach2 {
                 cur[axis] = cell;
-                if self.visit(p, heads, next, lists, lens, axis + 1, acc2, cur) {
+                if self.visit(heads, next, lists, lens, axis + 1, acc2, cur, hit) {
                     return true;
                 }
             }

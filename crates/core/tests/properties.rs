@@ -1,7 +1,9 @@
 //! Property tests: brute-force minimum distance, containment, determinism, isotropy and the
 //! hard edges of the domain, for every algorithm, shape and periodic setting.
 
-use poisson_core::{Aabb, Algorithm, Ball, Error, PointSet, Sampler, Shape, min_distance};
+use poisson_core::{
+    Aabb, Algorithm, Ball, Error, PointSet, Sampler, Shape, covering_radius_2d, min_distance,
+};
 use proptest::prelude::*;
 
 /// All-pairs minimum distance, toroidal on the given extents.
@@ -32,6 +34,11 @@ fn algorithm() -> impl Strategy<Value = Algorithm> {
         Just(Algorithm::Surface),
         Just(Algorithm::Dart)
     ]
+}
+
+/// Every algorithm, maximal mode included (it runs up to 4D).
+fn any_algorithm() -> impl Strategy<Value = Algorithm> {
+    prop_oneof![algorithm(), Just(Algorithm::Maximal)]
 }
 
 /// Runs one random case in dimension N and checks every property.
@@ -82,6 +89,20 @@ fn check<const N: usize>(
     if pts.len() > 1 {
         prop_assert_eq!(fast, Some(m));
     }
+    if algo == Algorithm::Maximal && N == 2 {
+        let b2 = Aabb::new([min[0], min[1]], [max[0], max[1]]);
+        let shape2 = if ball {
+            Shape::Ball(Ball::inscribed(&b2))
+        } else {
+            Shape::Box(b2)
+        };
+        let cover = covering_radius_2d(&set.coords, &shape2, [periodic; 2])
+            .map_err(|e| TestCaseError::fail(e.to_string()))?;
+        prop_assert!(
+            cover <= r * (1.0 + 1e-9),
+            "not maximal: covering radius {cover} > {r}"
+        );
+    }
     Ok(())
 }
 
@@ -90,7 +111,7 @@ proptest! {
 
     #[test]
     fn low_dimensions(seed: u64, origin in -50.0..50.0f64, e in prop::array::uniform3(0.3..3.0f64),
-                      r_frac in 0.04..0.3f64, ball: bool, periodic: bool, algo in algorithm()) {
+                      r_frac in 0.04..0.3f64, ball: bool, periodic: bool, algo in any_algorithm()) {
         check::<1>(seed, origin, [e[0]], r_frac * 0.2, ball, periodic, algo)?;
         check::<2>(seed, origin, [e[0], e[1]], r_frac * 0.5, ball, periodic, algo)?;
         check::<3>(seed, origin, e, r_frac, ball, periodic, algo)?;
@@ -176,11 +197,18 @@ fn domain_smaller_than_r_holds_one_sample() {
             .generate()
             .unwrap();
         assert_eq!(pts.len(), 1, "{algo}");
-        let pts = Sampler::<6>::new(3.0)
+        let pts = Sampler::<4>::new(3.0)
             .with_algorithm(algo)
             .generate()
             .unwrap();
         assert_eq!(pts.len(), 1, "{algo}");
+        if algo != Algorithm::Maximal {
+            let pts = Sampler::<6>::new(3.0)
+                .with_algorithm(algo)
+                .generate()
+                .unwrap();
+            assert_eq!(pts.len(), 1, "{algo}");
+        }
     }
 }
 

@@ -25,7 +25,7 @@ pub struct Settings {
     pub k: usize,
     /// Shape.
     pub shape: ShapeChoice,
-    /// Algorithm name (bridson, surface, dart).
+    /// Algorithm name (bridson, surface, dart, maximal).
     pub algorithm: String,
     /// Seed.
     pub seed: u64,

@@ -1,0 +1,406 @@
+//! The exact covering radius of a 2D point set: the largest distance from a point of the
+//! domain to its nearest sample. A set is maximal for radius r exactly when this is <= r.
+//!
+//! The distance to the nearest sample, f(x) = min_i |x - p_i|, is the lower envelope of cones;
+//! over a convex region its maximum lies at a vertex of the Voronoi diagram clipped to the
+//! region: a region corner, a bisector meeting an edge, or a circumcentre of three samples
+//! (the largest-empty-circle argument of Toussaint 1983 and of Delaunay-based maximality
+//! checks). The domain is cut into small cells; for each cell every candidate built from the
+//! samples that can be nearest to some point of it is evaluated exactly, so the maximum is the
+//! true one (up to f64 rounding), with no resolution to choose. For a disk domain the region's
+//! curved side adds the bisectors' and edges' intersections with the circle and, per sample,
+//! the circle point farthest from it.
+
+use crate::domain::Shape;
+use crate::{Error, Result};
+
+type P = [f64; 2];
+
+/// Samples in cells of a uniform grid, with periodic images.
+struct Buckets {
+    lo: P,
+    extent: P,
+    cell: P,
+    dims: [usize; 2],
+    periodic: [bool; 2],
+    start: Vec<usize>,
+    items: Vec<P>,
+}
+
+impl Buckets {
+    fn new(pts: &[P], lo: P, extent: P, periodic: [bool; 2]) -> Self {
+        let n = pts.len().max(1) as f64;
+        let h = (extent[0] * extent[1] / n).sqrt() * 0.75;
+        let dims: [usize; 2] =
+            core::array::from_fn(|i| ((extent[i] / h).ceil() as usize).clamp(1, 1 << 15));
+        let cell = core::array::from_fn(|i| extent[i] / dims[i] as f64);
+        let mut b = Self {
+            lo,
+            extent,
+            cell,
+            dims,
+            periodic,
+            start: vec![0; dims[0] * dims[1] + 1],
+            items: vec![[0.0; 2]; pts.len()],
+        };
+        let idx: Vec<usize> = pts.iter().map(|p| b.index(p)).collect();
+        for &i in &idx {
+            b.start[i + 1] += 1;
+        }
+        for i in 0..dims[0] * dims[1] {
+            b.start[i + 1] += b.start[i];
+        }
+        let mut fill = b.start.clone();
+        for (p, &i) in pts.iter().zip(&idx) {
+            b.items[fill[i]] = *p;
+            fill[i] += 1;
+        }
+        b
+    }
+
+    fn cell_of(&self, p: &P) -> [usize; 2] {
+        core::array::from_fn(|i| {
+            (((p[i] - self.lo[i]) / self.cell[i]) as usize).min(self.dims[i] - 1)
+        })
+    }
+
+    fn index(&self, p: &P) -> usize {
+        let c = self.cell_of(p);
+        c[1] * self.dims[0] + c[0]
+    }
+
+    /// Calls `f` with every sample image in the cells `reach` or fewer cells away from `c`.
+    fn around(&self, c: [usize; 2], reach: usize, mut f: impl FnMut(P)) {
+        let reach = reach as i64;
+        for dy in -reach..=reach {
+            let Some((cy, sy)) = self.wrap(1, c[1] as i64 + dy) else {
+                continue;
+            };
+            for dx in -reach..=reach {
+                let Some((cx, sx)) = self.wrap(0, c[0] as i64 + dx) else {
+                    continue;
+                };
+                let i = cy * self.dims[0] + cx;
+                for p in &self.items[self.start[i]..self.start[i + 1]] {
+                    f([p[0] + sx, p[1] + sy]);
+                }
+            }
+        }
+    }
+
+    /// A cell coordinate wrapped onto the grid, with the shift of the image it stands for.
+    fn wrap(&self, axis: usize, v: i64) -> Option<(usize, f64)> {
+        let d = self.dims[axis] as i64;
+        if (0..d).contains(&v) {
+            Some((v as usize, 0.0))
+        } else if self.periodic[axis] {
+            Some((
+                v.rem_euclid(d) as usize,
+                v.div_euclid(d) as f64 * self.extent[axis],
+            ))
+        } else {
+            None
+        }
+    }
+
+    /// The exact distance from `x` to its nearest sample (image).
+    fn nearest(&self, x: &P) -> f64 {
+        let c = self.cell_of(x);
+        let hmin = self.cell[0].min(self.cell[1]);
+        let most = self.dims[0].max(self.dims[1]) + 1;
+        let mut best2 = f64::INFINITY;
+        for ring in 0..=most {
+            let ring_i = ring as i64;
+            for dy in -ring_i..=ring_i {
+                for dx in -ring_i..=ring_i {
+                    if dx.abs() != ring_i && dy.abs() != ring_i {
+                        continue;
+                    }
+                    let (Some((cx, sx)), Some((cy, sy))) = (
+                        self.wrap(0, c[0] as i64 + dx),
+                        self.wrap(1, c[1] as i64 + dy),
+                    ) else {
+                        continue;
+                    };
+                    let i = cy * self.dims[0] + cx;
+                    for p in &self.items[self.start[i]..self.start[i + 1]] {
+                        best2 = best2.min(dist2(x, &[p[0] + sx, p[1] + sy]));
+                    }
+                }
+            }
+            // Everything in later rings is at least `ring` whole cells away.
+            let bound = ring as f64 * hmin;
+            if best2.is_finite() && best2 <= bound * bound {
+                break;
+            }
+        }
+        best2.sqrt()
+    }
+}
+
+#[inline]
+fn dist2(a: &P, b: &P) -> f64 {
+    (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1])
+}
+
+/// The covering radius of `coords` (x, y pairs) over a 2D box or disk, toroidal on periodic
+/// axes (boxes only): the largest distance from a point of the domain to its nearest sample.
+/// Infinite for an empty set.
+///
+/// ```
+/// use poisson_core::{Aabb, Shape, covering_radius_2d};
+/// // One point in the middle of the unit square: the corners are sqrt(0.5) away.
+/// let c = covering_radius_2d(&[0.5, 0.5], &Shape::Box(Aabb::UNIT), [false; 2]).unwrap();
+/// assert!((c - 0.5f64.sqrt()).abs() < 1e-12);
+/// ```
+///
+/// # Errors
+/// [`Error::Unsupported`] for a custom domain, [`Error::PeriodicNeedsBox`] for a periodic
+/// disk, [`Error::DimensionMismatch`] when the coordinates are not pairs, and the domain's own
+/// validation errors.
+pub fn covering_radius_2d(coords: &[f64], shape: &Shape<2>, periodic: [bool; 2]) -> Result<f64> {
+    if !coords.len().is_multiple_of(2) {
+        return Err(Error::DimensionMismatch {
+            what: "coordinates",
+            expected: 2,
+            got: coords.len() % 2,
+        });
+    }
+    let disk = match shape {
+        Shape::Box(b) => {
+            b.validate()?;
+            None
+        }
+        Shape::Ball(b) => {
+            b.validate()?;
+            if periodic.iter().any(|&p| p) {
+                return Err(Error::PeriodicNeedsBox { shape: "ball" });
+            }
+            Some((b.center, b.radius))
+        }
+        Shape::Custom(_) => {
+            return Err(Error::Unsupported {
+                what: "the exact covering radius of a custom domain",
+            });
+        }
+    };
+    let pts: Vec<P> = coords.chunks_exact(2).map(|c| [c[0], c[1]]).collect();
+    if pts.is_empty() {
+        return Ok(f64::INFINITY);
+    }
+    let bounds = shape.bounds();
+    let extent = bounds.extent();
+    let grid = Buckets::new(&pts, bounds.min, extent, periodic);
+    let mut near: Vec<P> = Vec::new();
+    let mut cand: Vec<P> = Vec::new();
+    let mut worst = 0.0f64;
+    for cy in 0..grid.dims[1] {
+        for cx in 0..grid.dims[0] {
+            let x0 = bounds.min[0] + cx as f64 * grid.cell[0];
+            let y0 = bounds.min[1] + cy as f64 * grid.cell[1];
+            let x1 = if cx + 1 == grid.dims[0] {
+                bounds.max[0]
+            } else {
+                x0 + grid.cell[0]
+            };
+            let y1 = if cy + 1 == grid.dims[1] {
+                bounds.max[1]
+            } else {
+                y0 + grid.cell[1]
+            };
+            let rect = [x0, y0, x1, y1];
+            if let Some((c, rad)) = disk {
+                let nx = (c[0] - c[0].clamp(x0, x1)).abs();
+                let ny = (c[1] - c[1].clamp(y0, y1)).abs();
+                if nx * nx + ny * ny >= rad * rad {
+                    continue;
+                }
+            }
+            let mid = [0.5 * (x0 + x1), 0.5 * (y0 + y1)];
+            let half_diag = 0.5 * ((x1 - x0).hypot(y1 - y0));
+            // f is 1-Lipschitz: f <= f(mid) + half_diag on the cell, so a sample nearest to
+            // some point of the cell is within f(mid) + 2 half_diag of its middle.
+            let reach = grid.nearest(&mid) + 2.0 * half_diag;
+            let cells = (reach / grid.cell[0].min(grid.cell[1])).ceil() as usize + 1;
+            near.clear();
+            let reach2 = reach * reach;
+            grid.around([cx, cy], cells, |p| {
+                if dist2(&p, &mid) <= reach2 {
+                    near.push(p);
+                }
+            });
+            candidates(&near, rect, disk, &mut cand);
+            for x in &cand {
+                let f2 = near.iter().fold(f64::INFINITY, |m, p| m.min(dist2(x, p)));
+                worst = worst.max(f2);
+            }
+        }
+    }
+    Ok(worst.sqrt())
+}
+
+/// Every point of the region (rectangle, cut by the disk when there is one) where the
+/// distance to the nearest of `s` can peak.
+fn candidates(s: &[P], rect: [f64; 4], disk: Option<(P, f64)>, out: &mut Vec<P>) {
+    out.clear();
+    let [x0, y0, x1, y1] = rect;
+    let tol = 1e-12 * (x1 - x0).abs().max((y1 - y0).abs()).max(1e-300);
+    let in_rect =
+        |p: &P| p[0] >= x0 - tol && p[0] <= x1 + tol && p[1] >= y0 - tol && p[1] <= y1 + tol;
+    let in_disk = |p: &P| {
+        disk.is_none_or(|(c, rad)| {
+            let d = dist2(p, &c).sqrt();
+            d <= rad * (1.0 + 1e-12) + tol
+        })
+    };
+    let push = |p: P, out: &mut Vec<P>| {
+        if in_rect(&p) && in_disk(&p) {
+            out.push([p[0].clamp(x0, x1), p[1].clamp(y0, y1)]);
+        }
+    };
+    for p in [[x0, y0], [x1, y0], [x0, y1], [x1, y1]] {
+        push(p, out);
+    }
+    for (i, a) in s.iter().enumerate() {
+        for b in &s[i + 1..] {
+            // Bisector: (x - m) . d = 0.
+            let m = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
+            let d = [b[0] - a[0], b[1] - a[1]];
+            if d[1] != 0.0 {
+                for x in [x0, x1] {
+                    push([x, m[1] - (x - m[0]) * d[0] / d[1]], out);
+                }
+            }
+            if d[0] != 0.0 {
+                for y in [y0, y1] {
+                    push([m[0] - (y - m[1]) * d[1] / d[0], y], out);
+                }
+            }
+            if let Some((c, rad)) = disk {
+                // Line through m along (-d1, d0) against the circle.
+                let u = [-d[1], d[0]];
+                for p in line_circle(m, u, c, rad) {
+                    push(p, out);
+                }
+            }
+        }
+    }
+    for i in 0..s.len() {
+        for j in i + 1..s.len() {
+            for k in j + 1..s.len() {
+                if let Some(p) = circumcentre(&s[i], &s[j], &s[k])
+                    && in_rect(&p)
+                {
+                    push(p, out);
+                }
+            }
+        }
+    }
+    if let Some((c, rad)) = disk {
+        for (p, u) in [
+            ([x0, y0], [1.0, 0.0]),
+            ([x0, y1], [1.0, 0.0]),
+            ([x0, y0], [0.0, 1.0]),
+            ([x1, y0], [0.0, 1.0]),
+        ] {
+            for q in line_circle(p, u, c, rad) {
+                push(q, out);
+            }
+        }
+        for a in s {
+            let d = [c[0] - a[0], c[1] - a[1]];
+            let len = d[0].hypot(d[1]);
+            if len > 0.0 {
+                push([c[0] + rad * d[0] / len, c[1] + rad * d[1] / len], out);
+            }
+        }
+    }
+}
+
+/// Where the line `p + t u` meets the circle.
+fn line_circle(p: P, u: P, c: P, rad: f64) -> impl Iterator<Item = P> {
+    let f = [p[0] - c[0], p[1] - c[1]];
+    let a = u[0] * u[0] + u[1] * u[1];
+    let b = 2.0 * (f[0] * u[0] + f[1] * u[1]);
+    let cc = f[0] * f[0] + f[1] * f[1] - rad * rad;
+    let disc = b * b - 4.0 * a * cc;
+    let roots = if a > 0.0 && disc >= 0.0 {
+        let s = disc.sqrt();
+        [Some((-b - s) / (2.0 * a)), Some((-b + s) / (2.0 * a))]
+    } else {
+        [None, None]
+    };
+    roots
+        .into_iter()
+        .flatten()
+        .map(move |t| [p[0] + t * u[0], p[1] + t * u[1]])
+}
+
+/// The centre of the circle through three points, if they are not collinear.
+fn circumcentre(a: &P, b: &P, c: &P) -> Option<P> {
+    let (bx, by) = (b[0] - a[0], b[1] - a[1]);
+    let (cx, cy) = (c[0] - a[0], c[1] - a[1]);
+    let d = 2.0 * (bx * cy - by * cx);
+    if d == 0.0 {
+        return None;
+    }
+    let b2 = bx * bx + by * by;
+    let c2 = cx * cx + cy * cy;
+    Some([
+        a[0] + (cy * b2 - by * c2) / d,
+        a[1] + (bx * c2 - cx * b2) / d,
+    ])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::domain::{Aabb, Ball};
+
+    #[test]
+    fn hexagonal_lattice_covers_at_spacing_over_sqrt3() {
+        // A hexagonal lattice of spacing a on a torus that fits it exactly: every Voronoi
+        // vertex is a/sqrt(3) from its three samples.
+        let a = 0.1;
+        let (nx, ny) = (10usize, 12usize);
+        let h = a * 3f64.sqrt() / 2.0;
+        let mut pts = Vec::new();
+        for j in 0..ny {
+            for i in 0..nx {
+                let x = i as f64 * a + if j % 2 == 1 { 0.5 * a } else { 0.0 };
+                pts.extend([x, j as f64 * h]);
+            }
+        }
+        let shape = Shape::Box(Aabb::new([0.0, 0.0], [nx as f64 * a, ny as f64 * h]));
+        let c = covering_radius_2d(&pts, &shape, [true; 2]).unwrap();
+        assert!((c - a / 3f64.sqrt()).abs() < 1e-12, "{c}");
+    }
+
+    #[test]
+    fn square_corners_and_disk_rim() {
+        let pts = [0.25, 0.5, 0.75, 0.5];
+        let unit = Shape::Box(Aabb::UNIT);
+        let c = covering_radius_2d(&pts, &unit, [false; 2]).unwrap();
+        assert!((c - (0.25f64 * 0.25 + 0.25).sqrt()).abs() < 1e-12, "{c}");
+        // The unit disk around the origin with one sample at (0.5, 0): the far rim is 1.5 away.
+        let disk = Shape::Ball(Ball {
+            center: [0.0, 0.0],
+            radius: 1.0,
+        });
+        let c = covering_radius_2d(&[0.5, 0.0], &disk, [false; 2]).unwrap();
+        assert!((c - 1.5).abs() < 1e-12, "{c}");
+        // Two samples at (+-0.5, 0): the rim points (0, +-1) are sqrt(1.25) away.
+        let c = covering_radius_2d(&[0.5, 0.0, -0.5, 0.0], &disk, [false; 2]).unwrap();
+        assert!((c - 1.25f64.sqrt()).abs() < 1e-12, "{c}");
+    }
+
+    #[test]
+    fn empty_and_bad_input() {
+        let unit = Shape::Box(Aabb::UNIT);
+        assert_eq!(
+            covering_radius_2d(&[], &unit, [false; 2]),
+            Ok(f64::INFINITY)
+        );
+        assert!(covering_radius_2d(&[0.5], &unit, [false; 2]).is_err());
+    }
+}

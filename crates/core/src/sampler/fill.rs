@@ -1,0 +1,342 @@
+//! Gap filling for [`Algorithm::Maximal`](super::Algorithm::Maximal).
+//!
+//! After Bridson's active list empties, about 0.1% (2D) to 0.4% (4D) of the domain is still
+//! farther than r from every sample. Following Ebeida et al., "Efficient Maximal Poisson-Disk
+//! Sampling" (SIGGRAPH 2011), the background grid's cells become a list of candidate cubes:
+//! a cube is dropped once one sample covers it (every vertex within r, which by convexity
+//! covers the whole cube), darts are thrown into the cubes that remain, and the survivors are
+//! split into 2^d children for the next level. Each accepted dart goes back to Bridson's
+//! active list, so growth fills around it before the next dart.
+//!
+//! Domains: a box is exact (periodic axes use toroidal distances). A cube that straddles a
+//! ball's sphere is replaced by its intersection with the tangent half-space at the cube's
+//! direction, a convex polytope that contains the cube's part of the ball, so dropping it is
+//! still exact. A custom domain only answers "inside?": from level
+//! [`CUSTOM_PROBE_LEVEL`] on, a cube that straddles its edge counts as covered when its corners
+//! and centre that lie inside are, so gaps thinner than that cube can remain at its edges.
+
+use super::{Layout, Samples};
+use crate::domain::Shape;
+use crate::grid::ulp;
+
+/// Dart passes over the cubes of a level before the survivors are split.
+const PASSES: u8 = 2;
+/// Deepest level: cubes of 2^-30 of a grid cell.
+const MAX_LEVEL: u32 = 30;
+/// Level from which custom domains are probed at corners and centre.
+pub const CUSTOM_PROBE_LEVEL: u32 = 4;
+
+/// What a cube still asks for.
+enum Region {
+    /// No part of the cube is in the domain.
+    Outside,
+    /// One sample is within r of every point of the cube's part of the domain.
+    Covered,
+    /// Possibly a gap.
+    Open,
+}
+
+/// State of the gap-filling phase.
+#[derive(Debug)]
+pub(super) struct Fill<const N: usize> {
+    started: bool,
+    done: bool,
+    /// Lower corners of the open cubes of the current level.
+    cubes: Vec<[f64; N]>,
+    pos: usize,
+    pass: u8,
+    level: u32,
+    max_level: u32,
+    side: [f64; N],
+    /// Scratch space for polytope vertices.
+    verts: Vec<[f64; N]>,
+}
+
+impl<const N: usize> Default for Fill<N> {
+    fn default() -> Self {
+        Self {
+            started: false,
+            done: false,
+            cubes: Vec::new(),
+            pos: 0,
+            pass: 0,
+            level: 0,
+            max_level: 0,
+            side: [0.0; N],
+            verts: Vec::new(),
+        }
+    }
+}
+
+impl<const N: usize> Samples<N> {
+    /// Inserts the next gap-filling sample, or returns `None` once no gap is left.
+    pub(super) fn fill(&mut self) -> Option<usize> {
+        let mut f = core::mem::take(&mut self.fill);
+        if !f.started {
+            self.start_fill(&mut f);
+        }
+        let found = if f.done { None } else { self.fill_step(&mut f) };
+        self.fill = f;
+        self.parent = None;
+        found
+    }
+
+    fn start_fill(&mut self, f: &mut Fill<N>) {
+        f.started = true;
+        f.side = self.geom.cell;
+        // Stop splitting while a cube is still 64 ulps wide at the domain's coordinates.
+        let smallest = f.side.iter().fold(f64::INFINITY, |m, &s| m.min(s));
+        let magnitude = (0..N).fold(0.0f64, |m, i| {
+            m.max(self.geom.lo[i].abs()).max(self.geom.hi[i].abs())
+        });
+        let resolvable = (smallest / (64.0 * ulp(magnitude))).log2().floor();
+        f.max_level = if resolvable >= 1.0 {
+            (resolvable as u32).min(MAX_LEVEL)
+        } else {
+            0
+        };
+        let dims = self.geom.dims;
+        let total: u64 = dims.iter().product();
+        let mut verts = core::mem::take(&mut f.verts);
+        for idx in 0..total {
+            let mut rem = idx;
+            let mut c = [0u64; N];
+            for i in (0..N).rev() {
+                c[i] = rem % dims[i];
+                rem /= dims[i];
+            }
+            // A slot-grid cell's diagonal is shorter than r: its own sample covers it.
+            if let Layout::Slot { slots, .. } = &self.layout
+                && slots.get(&c) != 0
+            {
+                continue;
+            }
+            let lo = core::array::from_fn(|i| self.geom.lo[i] + c[i] as f64 * self.geom.cell[i]);
+            if matches!(self.region(&lo, &f.side, 0, &mut verts), Region::Open) {
+                f.cubes.push(lo);
+            }
+        }
+        f.verts = verts;
+        self.shuffle(&mut f.cubes);
+        f.done = f.cubes.is_empty();
+    }
+
+    fn shuffle(&mut self, v: &mut [[f64; N]]) {
+        for i in (1..v.len()).rev() {
+            let j = self.rng.below(i + 1);
+            v.swap(i, j);
+        }
+    }
+
+    fn fill_step(&mut self, f: &mut Fill<N>) -> Option<usize> {
+        loop {
+            if f.pos == f.cubes.len() {
+                self.next_pass(f);
+                if f.done {
+                    return None;
+                }
+            }
+            let lo = f.cubes[f.pos];
+            f.pos += 1;
+            if !matches!(
+                self.region(&lo, &f.side, f.level, &mut f.verts),
+                Region::Open
+            ) {
+                continue;
+            }
+            let side = f.side;
+            let p = core::array::from_fn(|i| lo[i] + side[i] * self.rng.next_f64());
+            self.candidates += 1;
+            if self.shape.contains(&p) && !self.conflicts(&p) {
+                return Some(self.insert(p));
+            }
+        }
+    }
+
+    /// Ends a pass: keeps the open cubes, or splits them after the last pass of a level.
+    fn next_pass(&mut self, f: &mut Fill<N>) {
+        f.pos = 0;
+        f.pass += 1;
+        let (side, level) = (f.side, f.level);
+        let mut verts = core::mem::take(&mut f.verts);
+        let mut cubes = core::mem::take(&mut f.cubes);
+        if f.pass < PASSES {
+            cubes.retain(|lo| matches!(self.region(lo, &side, level, &mut verts), Region::Open));
+        } else if level >= f.max_level {
+            cubes.clear();
+        } else {
+            f.pass = 0;
+            let half = side.map(|s| 0.5 * s);
+            let mut next = Vec::new();
+            for lo in &cubes {
+                if !matches!(self.region(lo, &side, level, &mut verts), Region::Open) {
+                    continue;
+                }
+                for m in 0..(1usize << N) {
+                    let child = core::array::from_fn(|i| {
+                        if (m >> i) & 1 == 1 {
+                            lo[i] + half[i]
+                        } else {
+                            lo[i]
+                        }
+                    });
+                    if matches!(
+                        self.region(&child, &half, level + 1, &mut verts),
+                        Region::Open
+                    ) {
+                        next.push(child);
+                    }
+                }
+            }
+            cubes = next;
+            f.side = half;
+            f.level += 1;
+        }
+        self.shuffle(&mut cubes);
+        f.cubes = cubes;
+        f.verts = verts;
+        f.done = f.cubes.is_empty();
+    }
+
+    /// Classifies the cube `[lo, lo + side)` at `level`.
+    fn region(
+        &self,
+        lo: &[f64; N],
+        side: &[f64; N],
+        level: u32,
+        verts: &mut Vec<[f64; N]>,
+    ) -> Region {
+        let g = &self.geom;
+        let h: [f64; N] = core::array::from_fn(|i| 0.5 * side[i]);
+        let m: [f64; N] = core::array::from_fn(|i| lo[i] + h[i]);
+        let r2 = g.r2;
+        // One sample covers the cube when its farthest corner is within r.
+        let covers_cube = |s: &[f64; N]| {
+            let mut d2 = 0.0;
+            for i in 0..N {
+                let mut d = (s[i] - m[i]).abs();
+                if g.periodic[i] && d > 0.5 * g.extent[i] {
+                    d = g.extent[i] - d;
+                }
+                let far = d + h[i];
+                d2 += far * far;
+            }
+            d2 <= r2
+        };
+        let covers_verts = |verts: &[[f64; N]], s: &[f64; N]| {
+            verts.iter().all(|v| {
+                let d2: f64 = (0..N).map(|i| (v[i] - s[i]) * (v[i] - s[i])).sum();
+                d2 <= r2
+            })
+        };
+        let open_unless = |covered: bool| {
+            if covered {
+                Region::Covered
+            } else {
+                Region::Open
+            }
+        };
+        match &self.shape {
+            Shape::Box(_) => open_unless(self.near_any(&m, covers_cube)),
+            Shape::Ball(b) => {
+                let (mut near2, mut far2) = (0.0, 0.0);
+                for i in 0..N {
+                    let d = (b.center[i] - m[i]).abs();
+                    let n = (d - h[i]).max(0.0);
+                    near2 += n * n;
+                    far2 += (d + h[i]) * (d + h[i]);
+                }
+                let rr = b.radius * b.radius;
+                if near2 >= rr {
+                    return Region::Outside;
+                }
+                if far2 <= rr {
+                    return open_unless(self.near_any(&m, covers_cube));
+                }
+                ball_polytope(lo, side, &m, &b.center, b.radius, verts);
+                if verts.is_empty() {
+                    return Region::Outside;
+                }
+                // The vertices' mean lies inside the polytope, so every sample that covers it
+                // is within r of that point.
+                let inv = 1.0 / verts.len() as f64;
+                let q: [f64; N] =
+                    core::array::from_fn(|i| verts.iter().map(|v| v[i]).sum::<f64>() * inv);
+                open_unless(self.near_any(&q, |s| covers_verts(verts, s)))
+            }
+            Shape::Custom(d) => {
+                if self.near_any(&m, covers_cube) {
+                    return Region::Covered;
+                }
+                if level < CUSTOM_PROBE_LEVEL {
+                    return Region::Open;
+                }
+                verts.clear();
+                if d.contains(&m) {
+                    verts.push(m);
+                }
+                for mask in 0..(1usize << N) {
+                    let v = corner(lo, side, mask);
+                    if d.contains(&v) {
+                        verts.push(v);
+                    }
+                }
+                let Some(&q) = verts.first() else {
+                    return Region::Outside;
+                };
+                open_unless(self.near_any(&q, |s| covers_verts(verts, s)))
+            }
+        }
+    }
+}
+
+/// The corner of the cube `[lo, lo + side]` picked by the bits of `mask`.
+fn corner<const N: usize>(lo: &[f64; N], side: &[f64; N], mask: usize) -> [f64; N] {
+    core::array::from_fn(|i| {
+        if (mask >> i) & 1 == 1 {
+            lo[i] + side[i]
+        } else {
+            lo[i]
+        }
+    })
+}
+
+/// Vertices of the cube cut by the half-space `(x - c) . n <= R`, with `n` the direction from
+/// the ball's centre `c` to the cube's centre `m`: a convex polytope holding the cube's part
+/// of the ball (the ball lies inside every tangent half-space).
+fn ball_polytope<const N: usize>(
+    lo: &[f64; N],
+    side: &[f64; N],
+    m: &[f64; N],
+    c: &[f64; N],
+    radius: f64,
+    out: &mut Vec<[f64; N]>,
+) {
+    out.clear();
+    let mut n: [f64; N] = core::array::from_fn(|i| m[i] - c[i]);
+    let len = n.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if len > 0.0 {
+        n = n.map(|x| x / len);
+    } else {
+        n = core::array::from_fn(|i| if i == 0 { 1.0 } else { 0.0 });
+    }
+    let t = |x: &[f64; N]| (0..N).map(|i| (x[i] - c[i]) * n[i]).sum::<f64>() - radius;
+    for mask in 0..(1usize << N) {
+        let a = corner(lo, side, mask);
+        let ta = t(&a);
+        if ta <= 0.0 {
+            out.push(a);
+        }
+        for i in 0..N {
+            if (mask >> i) & 1 == 1 {
+                continue;
+            }
+            let b = corner(lo, side, mask | (1 << i));
+            let tb = t(&b);
+            if (ta < 0.0) != (tb < 0.0) && ta != tb {
+                let s = ta / (ta - tb);
+                out.push(core::array::from_fn(|j| a[j] + (b[j] - a[j]) * s));
+            }
+        }
+    }
+}

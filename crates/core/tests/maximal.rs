@@ -1,0 +1,136 @@
+//! Maximal mode: no point of the domain farther than r from a sample, checked exactly in 2D
+//! and by dense probing in 3D and 4D.
+
+use poisson_core::{
+    Aabb, Algorithm, Ball, Error, MAXIMAL_MAX_DIM, PointSet, Sampler, Shape, coverage,
+    covering_radius_2d, min_distance,
+};
+
+fn flat<const N: usize>(pts: &[[f64; N]]) -> Vec<f64> {
+    PointSet::from_points(pts).coords
+}
+
+#[test]
+fn maximal_2d_box_is_exactly_maximal() {
+    for (seed, periodic) in [(1u64, false), (2, true), (3, false)] {
+        let r = 0.02;
+        let s = Sampler::<2>::new(r)
+            .with_seed(seed)
+            .with_periodic(periodic)
+            .with_algorithm(Algorithm::Maximal);
+        let pts = flat(&s.generate().unwrap());
+        let shape = Shape::Box(Aabb::UNIT);
+        let cover = covering_radius_2d(&pts, &shape, [periodic; 2]).unwrap();
+        assert!(
+            cover <= r * (1.0 + 1e-12),
+            "seed {seed}: covering radius {cover} > r {r}"
+        );
+        let torus = [(0.0, 1.0), (0.0, 1.0)];
+        let md = min_distance(&pts, 2, periodic.then_some(&torus[..])).unwrap();
+        assert!(md >= r, "seed {seed}: min distance {md}");
+        // Classic Bridson on the same seed leaves gaps: the check can fail.
+        let classic = flat(
+            &s.clone()
+                .with_algorithm(Algorithm::Bridson)
+                .generate()
+                .unwrap(),
+        );
+        let c2 = covering_radius_2d(&classic, &shape, [periodic; 2]).unwrap();
+        assert!(c2 > r, "seed {seed}: Bridson already maximal? {c2}");
+    }
+}
+
+#[test]
+fn maximal_2d_disk_and_offset_box() {
+    let r = 0.03;
+    let ball = Ball {
+        center: [-3.0, 5.0],
+        radius: 0.6,
+    };
+    let pts = flat(
+        &Sampler::<2>::new(r)
+            .with_ball(ball.center, ball.radius)
+            .with_algorithm(Algorithm::Maximal)
+            .with_seed(7)
+            .generate()
+            .unwrap(),
+    );
+    let cover = covering_radius_2d(&pts, &Shape::Ball(ball), [false; 2]).unwrap();
+    assert!(cover <= r * (1.0 + 1e-12), "disk: {cover}");
+    let b = Aabb::new([-2.0, 10.0], [-1.3, 10.25]);
+    let pts = flat(
+        &Sampler::<2>::new(r)
+            .with_box(b.min, b.max)
+            .with_algorithm(Algorithm::Maximal)
+            .with_seed(8)
+            .generate()
+            .unwrap(),
+    );
+    let cover = covering_radius_2d(&pts, &Shape::Box(b), [false; 2]).unwrap();
+    assert!(cover <= r * (1.0 + 1e-12), "offset box: {cover}");
+}
+
+fn probe<const N: usize>(r: f64, periodic: bool, ball: bool) {
+    let mut s = Sampler::<N>::new(r)
+        .with_seed(11)
+        .with_periodic(periodic)
+        .with_algorithm(Algorithm::Maximal);
+    if ball {
+        s = s.with_ball([0.5; N], 0.5);
+    }
+    let pts = flat(&s.generate().expect("maximal run"));
+    let bounds = vec![(0.0, 1.0); N];
+    let inside = |p: &[f64]| !ball || p.iter().map(|x| (x - 0.5) * (x - 0.5)).sum::<f64>() < 0.25;
+    let c = coverage(&pts, N, r, &bounds, periodic, &inside, 150_000, 5);
+    assert_eq!(
+        c.uncovered, 0.0,
+        "{N}D periodic={periodic} ball={ball}: {c:?}"
+    );
+    let classic = flat(
+        &s.with_algorithm(Algorithm::Bridson)
+            .generate()
+            .expect("classic run"),
+    );
+    let c2 = coverage(&classic, N, r, &bounds, periodic, &inside, 150_000, 5);
+    assert!(
+        c2.uncovered > 0.0,
+        "the probe can see Bridson's gaps: {c2:?}"
+    );
+}
+
+#[test]
+fn maximal_3d_and_4d_by_dense_probing() {
+    probe::<3>(0.1, false, false);
+    probe::<3>(0.1, true, false);
+    probe::<3>(0.1, false, true);
+    probe::<4>(0.25, false, false);
+    probe::<4>(0.25, true, false);
+}
+
+#[test]
+fn maximal_in_one_dimension_and_too_many() {
+    let pts = Sampler::<1>::new(0.01)
+        .with_algorithm(Algorithm::Maximal)
+        .generate()
+        .unwrap();
+    let mut xs: Vec<f64> = pts.iter().map(|p| p[0]).collect();
+    xs.sort_by(f64::total_cmp);
+    // Maximal in 1D: consecutive gaps at most 2r, the ends within r.
+    assert!(xs[0] <= 0.01 && 1.0 - xs[xs.len() - 1] <= 0.01);
+    assert!(
+        xs.windows(2)
+            .all(|w| w[1] - w[0] <= 0.02 && w[1] - w[0] >= 0.01)
+    );
+    let err = Sampler::<5>::new(0.5)
+        .with_algorithm(Algorithm::Maximal)
+        .generate()
+        .unwrap_err();
+    assert_eq!(
+        err,
+        Error::AlgorithmDimension {
+            algorithm: "maximal",
+            got: 5,
+            max: MAXIMAL_MAX_DIM
+        }
+    );
+}
