@@ -30,6 +30,35 @@ pub enum Command {
     /// Time the GPU layer: the spectrum on the GPU against its CPU twin over N and the
     /// frequency range, and points-to-PNG for a large set. Prints a markdown table.
     BenchGpu(BenchGpuArgs),
+    /// What accuracy costs in time: k, algorithm and dimension against density, coverage and
+    /// integration error. Writes sweep.csv, integration.csv, PNG plots and summary.md.
+    Sweep(SweepArgs),
+}
+
+/// `sweep`.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// Output directory (created if missing).
+    #[arg(long, default_value = "sweep-out")]
+    pub out: std::path::PathBuf,
+    /// The one-minute version: k in {1, 4, 30}, 2 seeds, fewer probes and integration sets.
+    #[arg(long)]
+    pub quick: bool,
+    /// Dimensions (comma-separated, 1 to 6; default 2,3,4).
+    #[arg(long)]
+    pub dims: Option<String>,
+    /// Algorithms (comma-separated; default all: bridson,surface,dart,maximal).
+    #[arg(long)]
+    pub algorithms: Option<String>,
+    /// Values of k (comma-separated; default 1,2,4,8,15,30,60,120, quick 1,4,30).
+    #[arg(long)]
+    pub ks: Option<String>,
+    /// Seeds per point (default 3, quick 2).
+    #[arg(long)]
+    pub seeds: Option<usize>,
+    /// The first seed: the sweep is reproducible from it.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
 }
 
 /// `view`: start values that override the saved settings.

@@ -1,6 +1,6 @@
 //! The subcommands.
 
-use crate::args::{BenchArgs, Cli, Command, GenerateArgs, StatsArgs, parse_bounds};
+use crate::args::{BenchArgs, Cli, Command, GenerateArgs, StatsArgs, SweepArgs, parse_bounds};
 use crate::draw;
 use crate::output::write_atomic;
 use anyhow::{Context, Result, anyhow, bail};
@@ -21,6 +21,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Some(Command::Render(a)) => draw::render(&a),
         Some(Command::Demo(a)) => draw::demo(&a),
         Some(Command::BenchGpu(a)) => draw::bench_gpu(&a),
+        Some(Command::Sweep(a)) => sweep(&a),
     }
 }
 
@@ -275,6 +276,75 @@ fn bench(a: &BenchArgs) -> Result<()> {
             "samples: {samples}\nmedian_s: {median:.6}\nsamples_per_s: {per_s:.0}\nrho: {}",
             fmt_opt(rho)
         );
+    }
+    Ok(())
+}
+
+/// Parses a comma-separated list for `flag`.
+fn list<T: std::str::FromStr>(flag: &str, s: &str) -> Result<Vec<T>>
+where
+    T::Err: std::fmt::Display,
+{
+    s.split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<T>()
+                .map_err(|e| anyhow!("{flag}: cannot read {x:?}: {e}"))
+        })
+        .collect()
+}
+
+fn sweep(a: &SweepArgs) -> Result<()> {
+    let mut cfg = if a.quick {
+        poisson_study::Config::quick()
+    } else {
+        poisson_study::Config::full()
+    };
+    if let Some(d) = &a.dims {
+        cfg = cfg.with_dims(list("--dims", d)?);
+    }
+    if let Some(al) = &a.algorithms {
+        cfg.algorithms = list("--algorithms", al)?;
+    }
+    if let Some(k) = &a.ks {
+        cfg.ks = list("--ks", k)?;
+    }
+    if let Some(s) = a.seeds {
+        cfg.seeds = s;
+    }
+    cfg.seed = a.seed;
+    cfg.validate().map_err(|e| anyhow!(e))?;
+    let bar = indicatif::ProgressBar::new(cfg.total_steps() as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{elapsed_precise} [{bar:40}] {pos}/{len} eta {eta} {msg}",
+        )
+        .map_err(|e| anyhow!("{e}"))?
+        .progress_chars("=> "),
+    );
+    let report = poisson_study::run(&cfg, &mut |done, _, what| {
+        bar.set_position(done as u64);
+        bar.set_message(what.to_string());
+    })
+    .map_err(|e| anyhow!(e))?;
+    bar.finish_and_clear();
+    let command = std::env::args()
+        .skip(1)
+        .fold(String::from("poisson-lab"), |acc, x| acc + " " + &x);
+    let files = poisson_study::report::write(&report, &a.out, &command).map_err(|e| anyhow!(e))?;
+    let violations: u64 = report.rows.iter().map(|r| r.violations).sum();
+    eprintln!(
+        "sweep: {} sets in {:.1} s, {violations} violations; wrote {}",
+        report.rows.len(),
+        report.seconds,
+        files
+            .iter()
+            .map(|f| f.display().to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    if violations > 0 {
+        bail!("sweep: {violations} pairs closer than the radius");
     }
     Ok(())
 }

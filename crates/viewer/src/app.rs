@@ -451,7 +451,7 @@ impl ViewerApp {
         if let Err(e) = io::write(&g.set, fmt, &mut buf) {
             return format!("export failed: {e}");
         }
-        match write_atomic(&path, &buf) {
+        match poisson_core::io::write_file_atomic(&path, &buf) {
             Ok(()) => format!("wrote {} points to {}", g.set.len(), path.display()),
             Err(e) => format!("cannot write {}: {e}", path.display()),
         }
@@ -474,7 +474,7 @@ impl ViewerApp {
                 if let Err(e) = img.write_to(&mut buf, image::ImageFormat::Png) {
                     return format!("PNG encoding failed: {e}");
                 }
-                match write_atomic(&path, buf.get_ref()) {
+                match poisson_core::io::write_file_atomic(&path, buf.get_ref()) {
                     Ok(()) => format!("wrote {w}x{h} PNG to {}", path.display()),
                     Err(e) => format!("cannot write {}: {e}", path.display()),
                 }
@@ -499,7 +499,10 @@ impl ViewerApp {
                 Some(rgba) => {
                     let mut buf = std::io::Cursor::new(Vec::new());
                     match rgba.write_to(&mut buf, image::ImageFormat::Png) {
-                        Ok(()) => match write_atomic(std::path::Path::new(&path), buf.get_ref()) {
+                        Ok(()) => match poisson_core::io::write_file_atomic(
+                            std::path::Path::new(&path),
+                            buf.get_ref(),
+                        ) {
                             Ok(()) => format!("screenshot saved to {path}"),
                             Err(e) => format!("cannot write {path}: {e}"),
                         },
@@ -881,14 +884,4 @@ impl eframe::App for ViewerApp {
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         eframe::set_value(storage, eframe::APP_KEY, &self.settings);
     }
-}
-
-/// Writes a file through a temporary sibling and a rename.
-fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()> {
-    let tmp = path.with_extension(format!("tmp{}", std::process::id()));
-    std::fs::write(&tmp, bytes)
-        .and_then(|()| std::fs::rename(&tmp, path))
-        .inspect_err(|_| {
-            let _ = std::fs::remove_file(&tmp);
-        })
 }

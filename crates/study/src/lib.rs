@@ -1,0 +1,15 @@
+//! # poisson-study
+//!
+//! What accuracy costs in time. The sweep measures, for each dimension, algorithm, k, radius
+//! and seed: generation time, samples per second, candidates tested per accepted sample,
+//! sample count, rho, coverage (the uncovered fraction) and minimum-distance violations; and,
+//! in 2D, the RMSE of Monte Carlo estimates of integrals with known values at matched sample
+//! counts, against uniform random points, a jittered grid and an Owen-scrambled Sobol
+//! sequence. [`report::write`] turns a [`Report`] into CSV, PNG plots and a markdown summary.
+
+pub mod integrate;
+pub mod plot;
+pub mod report;
+pub mod sweep;
+
+pub use sweep::{Config, Report, run};

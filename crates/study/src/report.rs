@@ -1,0 +1,368 @@
+//! The sweep's outputs: `sweep.csv`, `integration.csv`, PNG plots and `summary.md`.
+
+use crate::plot::{Chart, Mark, Scale, grid, log_log_fit};
+use crate::sweep::{IntegrationRow, Report, Row};
+use poisson_core::io::write_file_atomic;
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// The median of a list (NaN when empty).
+#[must_use]
+pub fn median(v: &[f64]) -> f64 {
+    let mut v: Vec<f64> = v.iter().copied().filter(|x| !x.is_nan()).collect();
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v.sort_by(f64::total_cmp);
+    let m = v.len() / 2;
+    if v.len() % 2 == 1 {
+        v[m]
+    } else {
+        0.5 * (v[m - 1] + v[m])
+    }
+}
+
+/// Medians over seeds of one (study, dim, algorithm, k, radius) point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Point {
+    /// Dimension.
+    pub dim: usize,
+    /// Algorithm.
+    pub algorithm: &'static str,
+    /// k.
+    pub k: usize,
+    /// Radius.
+    pub radius: f64,
+    /// Median samples.
+    pub samples: f64,
+    /// Median nanoseconds per sample.
+    pub ns_per_sample: f64,
+    /// Median candidates per sample.
+    pub candidates_per_sample: f64,
+    /// Median rho.
+    pub rho: f64,
+    /// Median uncovered fraction.
+    pub uncovered: f64,
+    /// Total violations over the seeds.
+    pub violations: u64,
+    /// Whether no other point of its dimension has both higher rho and less time.
+    pub pareto: bool,
+}
+
+/// Aggregates the rows of one study over seeds.
+#[must_use]
+pub fn points(rows: &[Row], study: &str) -> Vec<Point> {
+    let mut groups: BTreeMap<(usize, &'static str, usize, u64), Vec<&Row>> = BTreeMap::new();
+    for r in rows.iter().filter(|r| r.study == study) {
+        groups
+            .entry((r.dim, r.algorithm, r.k, r.radius.to_bits()))
+            .or_default()
+            .push(r);
+    }
+    let mut out: Vec<Point> = groups
+        .into_iter()
+        .map(|((dim, algorithm, k, rb), g)| {
+            let m = |f: &dyn Fn(&Row) -> f64| median(&g.iter().map(|r| f(r)).collect::<Vec<_>>());
+            Point {
+                dim,
+                algorithm,
+                k,
+                radius: f64::from_bits(rb),
+                samples: m(&|r| r.samples as f64),
+                ns_per_sample: m(&|r| r.ns_per_sample()),
+                candidates_per_sample: m(&|r| r.candidates_per_sample()),
+                rho: m(&|r| r.rho),
+                uncovered: m(&|r| r.uncovered),
+                violations: g.iter().map(|r| r.violations).sum(),
+                pareto: false,
+            }
+        })
+        .collect();
+    let snapshot = out.clone();
+    for p in &mut out {
+        p.pareto = !snapshot.iter().any(|q| {
+            q.dim == p.dim
+                && q.rho >= p.rho
+                && q.ns_per_sample <= p.ns_per_sample
+                && (q.rho > p.rho || q.ns_per_sample < p.ns_per_sample)
+        });
+    }
+    out
+}
+
+fn write_text(path: &Path, text: &str) -> Result<(), String> {
+    write_file_atomic(path, text.as_bytes()).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+fn write_png(path: &Path, img: &image::RgbImage) -> Result<(), String> {
+    let mut buf = std::io::Cursor::new(Vec::new());
+    img.write_to(&mut buf, image::ImageFormat::Png)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    write_file_atomic(path, buf.get_ref()).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Writes every output into `dir` (created if missing); returns the files written.
+///
+/// # Errors
+/// A message naming the file that could not be written.
+pub fn write(report: &Report, dir: &Path, command: &str) -> Result<Vec<PathBuf>, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("--out {}: {e}", dir.display()))?;
+    let mut files = Vec::new();
+    let table = |header: &str, lines: Vec<String>| {
+        let mut csv = String::from(header);
+        for l in lines {
+            csv.push('\n');
+            csv.push_str(&l);
+        }
+        csv.push('\n');
+        csv
+    };
+    for (name, text) in [
+        (
+            "sweep.csv",
+            table(Row::HEADER, report.rows.iter().map(Row::csv).collect()),
+        ),
+        (
+            "integration.csv",
+            table(
+                IntegrationRow::HEADER,
+                report.integration.iter().map(IntegrationRow::csv).collect(),
+            ),
+        ),
+    ] {
+        let p = dir.join(name);
+        write_text(&p, &text)?;
+        files.push(p);
+    }
+
+    let trade = points(&report.rows, "tradeoff");
+    let scaling = points(&report.rows, "scaling");
+    let probes = report.probes;
+    let dims: Vec<usize> = {
+        let mut d: Vec<usize> = trade.iter().map(|p| p.dim).collect();
+        d.dedup();
+        d
+    };
+    // Trade-off: rho and coverage against time per sample, per dimension.
+    let mut charts = Vec::new();
+    for &d in &dims {
+        let mut rho_c = Chart::new(
+            &format!("{d}D: rho against time, one dot per k; Pareto front dashed"),
+            "ns per sample",
+            "rho",
+            Scale::Log,
+            Scale::Linear,
+        );
+        let mut cov_c = Chart::new(
+            &format!("{d}D: uncovered fraction against time"),
+            "ns per sample",
+            "uncovered fraction (0 drawn at 1 / (2 probes))",
+            Scale::Log,
+            Scale::Log,
+        );
+        let mut algos: Vec<&str> = trade
+            .iter()
+            .filter(|p| p.dim == d)
+            .map(|p| p.algorithm)
+            .collect();
+        algos.dedup();
+        for a in &algos {
+            let pts: Vec<&Point> = trade
+                .iter()
+                .filter(|p| p.dim == d && p.algorithm == *a)
+                .collect();
+            rho_c.add(
+                *a,
+                pts.iter().map(|p| (p.ns_per_sample, p.rho)).collect(),
+                Mark::LineDots,
+            );
+            let floor = 0.5 / probes.max(1) as f64;
+            cov_c.add(
+                *a,
+                pts.iter()
+                    .map(|p| (p.ns_per_sample, p.uncovered.max(floor)))
+                    .collect(),
+                Mark::LineDots,
+            );
+        }
+        let mut front: Vec<(f64, f64)> = trade
+            .iter()
+            .filter(|p| p.dim == d && p.pareto)
+            .map(|p| (p.ns_per_sample, p.rho))
+            .collect();
+        front.sort_by(|a, b| a.0.total_cmp(&b.0));
+        rho_c.add("Pareto front", front, Mark::Dashed);
+        charts.push(rho_c);
+        charts.push(cov_c);
+    }
+    let p = dir.join("tradeoff.png");
+    write_png(&p, &grid(&charts, 2, 640, 420))?;
+    files.push(p);
+
+    // Linear scaling: time per sample against N.
+    let mut sc = Chart::new(
+        "Bridson k = 30: time per sample against N (flat = linear)",
+        "samples",
+        "ns per sample",
+        Scale::Log,
+        Scale::Log,
+    );
+    for &d in &dims {
+        let pts: Vec<(f64, f64)> = scaling
+            .iter()
+            .filter(|p| p.dim == d)
+            .map(|p| (p.samples, p.ns_per_sample))
+            .collect();
+        sc.add(format!("{d}D"), pts, Mark::LineDots);
+    }
+    let p = dir.join("scaling.png");
+    write_png(&p, &sc.render(720, 440))?;
+    files.push(p);
+
+    // RMSE against N, one panel per integrand, slopes in the legend.
+    let mut integrands: Vec<&str> = report.integration.iter().map(|r| r.integrand).collect();
+    integrands.sort_unstable();
+    integrands.dedup();
+    let mut samplers: Vec<&str> = Vec::new();
+    for r in &report.integration {
+        if !samplers.contains(&r.sampler.as_str()) {
+            samplers.push(&r.sampler);
+        }
+    }
+    let mut rmse_charts = Vec::new();
+    for f in &integrands {
+        let mut c = Chart::new(
+            &format!("{f}: RMSE against N (fitted slope)"),
+            "samples",
+            "RMSE",
+            Scale::Log,
+            Scale::Log,
+        );
+        for s in &samplers {
+            let pts: Vec<(f64, f64)> = report
+                .integration
+                .iter()
+                .filter(|r| r.integrand == *f && r.sampler == *s)
+                .map(|r| (r.n_mean, r.rmse))
+                .collect();
+            let slope = log_log_fit(&pts).map_or(String::new(), |(m, _)| format!(" {m:+.2}"));
+            c.add(format!("{s}{slope}"), pts, Mark::LineDots);
+        }
+        rmse_charts.push(c);
+    }
+    let p = dir.join("rmse.png");
+    write_png(&p, &grid(&rmse_charts, 2, 640, 440))?;
+    files.push(p);
+
+    let p = dir.join("summary.md");
+    write_text(&p, &summary(report, &trade, &scaling, command))?;
+    files.push(p);
+    Ok(files)
+}
+
+/// The markdown summary.
+#[must_use]
+pub fn summary(report: &Report, trade: &[Point], scaling: &[Point], command: &str) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "# What accuracy costs in time\n");
+    let _ = writeln!(
+        s,
+        "Made by `{command}` in {:.0} s. Every number below is a median over seeds; the \
+         raw rows are in `sweep.csv` and `integration.csv` beside this file.\n",
+        report.seconds
+    );
+    let violations: u64 = report.rows.iter().map(|r| r.violations).sum();
+    let _ = writeln!(
+        s,
+        "Minimum-distance violations over all {} sets: **{violations}**.\n",
+        report.rows.len()
+    );
+    let _ = writeln!(s, "## Trade-off: density and coverage against time\n");
+    let _ = writeln!(s, "![trade-off](tradeoff.png)\n");
+    let _ = writeln!(
+        s,
+        "| dim | algorithm | k | samples | ns/sample | candidates/sample | rho | uncovered | violations | Pareto |"
+    );
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|");
+    for p in trade {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {:.0} | {:.0} | {:.2} | {:.4} | {:.2e} | {} | {} |",
+            p.dim,
+            p.algorithm,
+            p.k,
+            p.samples,
+            p.ns_per_sample,
+            p.candidates_per_sample,
+            p.rho,
+            p.uncovered,
+            p.violations,
+            if p.pareto { "yes" } else { "" }
+        );
+    }
+    let _ = writeln!(s, "\n## Linear scaling (Bridson, k = 30)\n");
+    let _ = writeln!(s, "![scaling](scaling.png)\n");
+    let _ = writeln!(s, "| dim | radius | samples | ns/sample |");
+    let _ = writeln!(s, "|---|---|---|---|");
+    for p in scaling {
+        let _ = writeln!(
+            s,
+            "| {} | {:.5} | {:.0} | {:.0} |",
+            p.dim, p.radius, p.samples, p.ns_per_sample
+        );
+    }
+    let _ = writeln!(s, "\n## Integration error at matched sample counts (2D)\n");
+    let _ = writeln!(s, "![rmse](rmse.png)\n");
+    let _ = writeln!(
+        s,
+        "Fitted log-log slopes of RMSE against N (uniform random converges as N^-0.5):\n"
+    );
+    let mut integrands: Vec<&str> = report.integration.iter().map(|r| r.integrand).collect();
+    integrands.sort_unstable();
+    integrands.dedup();
+    let mut samplers: Vec<&str> = Vec::new();
+    for r in &report.integration {
+        if !samplers.contains(&r.sampler.as_str()) {
+            samplers.push(&r.sampler);
+        }
+    }
+    let largest = report
+        .integration
+        .iter()
+        .map(|r| r.n_target)
+        .max()
+        .unwrap_or(0);
+    let _ = write!(s, "| sampler |");
+    for f in &integrands {
+        let _ = write!(s, " {f} slope | {f} RMSE at N={largest} |");
+    }
+    let _ = writeln!(s, " s per set at N={largest} |");
+    let _ = write!(s, "|---|");
+    for _ in &integrands {
+        let _ = write!(s, "---|---|");
+    }
+    let _ = writeln!(s, "---|");
+    for sm in &samplers {
+        let _ = write!(s, "| {sm} |");
+        let mut secs = f64::NAN;
+        for f in &integrands {
+            let rows: Vec<&IntegrationRow> = report
+                .integration
+                .iter()
+                .filter(|r| r.sampler == *sm && r.integrand == *f)
+                .collect();
+            let pts: Vec<(f64, f64)> = rows.iter().map(|r| (r.n_mean, r.rmse)).collect();
+            let slope = log_log_fit(&pts).map_or(f64::NAN, |(m, _)| m);
+            let at = rows.iter().find(|r| r.n_target == largest);
+            secs = at.map_or(f64::NAN, |r| r.seconds_per_set);
+            let _ = write!(
+                s,
+                " {slope:+.2} | {:.2e} |",
+                at.map_or(f64::NAN, |r| r.rmse)
+            );
+        }
+        let _ = writeln!(s, " {secs:.2e} |");
+    }
+    s
+}
