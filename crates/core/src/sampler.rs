@@ -357,7 +357,7 @@ impl<const N: usize> Samples<N> {
         let over = |needed: f64, what| Error::OverBudget {
             radius: r,
             needed_bytes: if needed.is_finite() {
-                needed as u128
+                needed.ceil() as u128
             } else {
                 u128::MAX
             },

@@ -1,0 +1,325 @@
+//! The hard cases of `docs/hard-cases.md`, one test (or more) per entry. Each names its entry.
+
+use poisson_core::{
+    Aabb, Algorithm, Ball, Error, Params, PointSet, Sampler, Shape, count_close_pairs, coverage,
+    covering_radius_2d, generate_dyn, min_distance, rho, ulp,
+};
+
+fn flat<const N: usize>(pts: &[[f64; N]]) -> Vec<f64> {
+    PointSet::from_points(pts).coords
+}
+
+/// All-pairs minimum distance.
+fn brute_min(c: &[f64], dim: usize) -> f64 {
+    let n = c.len() / dim;
+    let mut best = f64::INFINITY;
+    for i in 0..n {
+        for j in i + 1..n {
+            let d: f64 = (0..dim)
+                .map(|a| (c[i * dim + a] - c[j * dim + a]).powi(2))
+                .sum();
+            best = best.min(d);
+        }
+    }
+    best.sqrt()
+}
+
+/// Entry 1: a grid near the memory budget. The same run fits a budget just above what it
+/// needs and fails with the bytes needed just below, in 2D (dense) and 10D (sparse).
+#[test]
+fn tiny_radius_at_the_memory_budget() {
+    let r = 0.0005;
+    let err = Sampler::<2>::new(r)
+        .with_memory_budget(1 << 20)
+        .generate()
+        .unwrap_err();
+    let Error::OverBudget { needed_bytes, .. } = err else {
+        panic!("expected OverBudget, got {err:?}");
+    };
+    let needed = u64::try_from(needed_bytes).unwrap();
+    assert!(needed > 1 << 20);
+    let ok = Sampler::<2>::new(r)
+        .with_memory_budget(needed)
+        .generate()
+        .unwrap();
+    assert!(ok.len() > 2_000_000);
+    assert!(matches!(
+        Sampler::<2>::new(r)
+            .with_memory_budget(needed - 1)
+            .generate(),
+        Err(Error::OverBudget { .. })
+    ));
+    // 10D: exact at a radius of a third of the box (the sparse grid has its own test,
+    // properties.rs `high_dimensions_in_bounded_memory`), and a radius whose samples alone
+    // would not fit is refused before any allocation.
+    let pts = Sampler::<10>::new(0.9)
+        .with_box([0.0; 10], [2.0; 10])
+        .with_seed(3)
+        .generate()
+        .unwrap();
+    assert!(pts.len() > 100, "{}", pts.len());
+    assert!(brute_min(&flat(&pts), 10) >= 0.9);
+    let err = Sampler::<10>::new(1e-3).generate().unwrap_err();
+    assert!(matches!(err, Error::OverBudget { .. }), "{err:?}");
+    assert!(err.to_string().contains("bytes"), "{err}");
+}
+
+/// Entry 2: bounds around 1e15 and extents of very different sizes.
+#[test]
+fn bounds_near_1e15_and_unresolvable_radii() {
+    let lo = [1e15, -1e15];
+    let hi = [1e15 + 20_000.0, -1e15 + 15_000.0];
+    // ulp(1e15) = 0.125: 4096 ulps = 512 is the smallest radius allowed there.
+    assert_eq!(ulp(1e15), 0.125);
+    let pts = Sampler::<2>::new(600.0)
+        .with_box(lo, hi)
+        .generate()
+        .unwrap();
+    assert!(pts.len() > 300);
+    assert!(brute_min(&flat(&pts), 2) >= 600.0);
+    assert!(
+        pts.iter()
+            .all(|p| (0..2).all(|i| p[i] >= lo[i] && p[i] < hi[i]))
+    );
+    let err = Sampler::<2>::new(500.0)
+        .with_box(lo, hi)
+        .generate()
+        .unwrap_err();
+    let Error::Unresolvable { min_radius, .. } = err else {
+        panic!("expected Unresolvable, got {err:?}");
+    };
+    assert_eq!(min_radius, 512.0);
+    // Extents 1000 and 0.01: a near-1D strip, exact all along.
+    let pts = Sampler::<2>::new(0.004)
+        .with_box([0.0, 0.0], [1000.0, 0.01])
+        .with_seed(2)
+        .generate()
+        .unwrap();
+    let c = flat(&pts);
+    assert!(pts.len() > 200_000);
+    assert!(min_distance(&c, 2, None).unwrap() >= 0.004);
+    assert_eq!(count_close_pairs(&c, 2, 0.004, None), 0);
+}
+
+/// Entry 3: a domain smaller than r on one axis; r exactly equal to an extent.
+#[test]
+fn domain_smaller_than_r_on_one_axis_and_r_equal_to_extent() {
+    // Thinner than r: classic candidates come from the whole shell, so most miss the strip
+    // and Bridson may stop early (still exact); maximal mode fills the strip to a chain.
+    let strip = Sampler::<2>::new(0.05).with_box([0.0, 0.0], [1.0, 0.01]);
+    for seed in 0..20 {
+        let c = flat(&strip.clone().with_seed(seed).generate().unwrap());
+        assert!(!c.is_empty());
+        assert!(brute_min(&c, 2) >= 0.05);
+        let m = flat(
+            &strip
+                .clone()
+                .with_seed(seed)
+                .with_algorithm(Algorithm::Maximal)
+                .generate()
+                .unwrap(),
+        );
+        assert!(
+            (10..=21).contains(&(m.len() / 2)),
+            "seed {seed}: {}",
+            m.len() / 2
+        );
+        assert!(brute_min(&m, 2) >= 0.05);
+        let cover = covering_radius_2d(
+            &m,
+            &Shape::Box(Aabb::new([0.0, 0.0], [1.0, 0.01])),
+            [false; 2],
+        )
+        .unwrap();
+        assert!(cover <= 0.05, "seed {seed}: covering radius {cover}");
+    }
+    // r equal to the extent of [0, 1): two points of a half-open unit interval are always
+    // closer than 1, so exactly one sample in 1D, in every algorithm. In 2D and 3D opposite
+    // corners are sqrt(d) apart, so up to 2^d samples fit, and maximal mode still covers.
+    for algo in Algorithm::ALL {
+        for dim in [1usize, 2, 3] {
+            let set = generate_dyn(
+                &Params {
+                    dim,
+                    radius: 1.0,
+                    algorithm: algo,
+                    seed: 7,
+                    ..Params::default()
+                },
+                |_| {},
+                None,
+            )
+            .unwrap();
+            if dim == 1 {
+                assert_eq!(set.len(), 1, "{algo}");
+            }
+            assert!(set.len() <= 1 << dim, "{algo} {dim}D: {}", set.len());
+            assert!(set.len() < 2 || brute_min(&set.coords, dim) >= 1.0);
+            if dim == 2 && algo == Algorithm::Maximal {
+                let cover = covering_radius_2d(&set.coords, &Shape::Box(Aabb::UNIT), [false; 2]);
+                assert!(cover.unwrap() <= 1.0);
+            }
+        }
+    }
+    // A ball smaller than r: one sample, inside it.
+    let pts = Sampler::<3>::new(1.0)
+        .with_ball([5.0, -5.0, 0.0], 0.01)
+        .generate()
+        .unwrap();
+    assert_eq!(pts.len(), 1);
+    assert!(
+        Ball {
+            center: [5.0, -5.0, 0.0],
+            radius: 0.01
+        }
+        .contains(&pts[0])
+    );
+}
+
+/// Entry 5: candidates exactly at distance r are accepted (min distance >= r, not > r), and
+/// points exactly on cell boundaries are found by the grid. A 1D lattice at exactly r (0.25,
+/// exact in binary) fills [0, 1) with exactly 4 samples at most, and maximal mode's exact
+/// covering radius never exceeds r.
+#[test]
+fn candidates_at_exactly_r_and_samples_on_cell_boundaries() {
+    for seed in 0..200 {
+        let pts = Sampler::<1>::new(0.25).with_seed(seed).generate().unwrap();
+        assert!(pts.len() <= 4, "seed {seed}: {}", pts.len());
+        let mut xs: Vec<f64> = pts.iter().map(|p| p[0]).collect();
+        xs.sort_by(f64::total_cmp);
+        assert!(xs.windows(2).all(|w| w[1] - w[0] >= 0.25));
+    }
+    // The surface variant proposes candidates at r (1 + 1e-7): right at the edge, all seeds.
+    for seed in 0..50 {
+        let c = flat(
+            &Sampler::<2>::new(0.0625)
+                .with_algorithm(Algorithm::Surface)
+                .with_seed(seed)
+                .generate()
+                .unwrap(),
+        );
+        assert!(brute_min(&c, 2) >= 0.0625, "seed {seed}");
+    }
+    // Points exactly on cell boundaries (multiples of 1/16) in the metrics' grid.
+    let lattice: Vec<f64> = (0..16)
+        .flat_map(|i| (0..16).flat_map(move |j| [f64::from(i) / 16.0, f64::from(j) / 16.0]))
+        .collect();
+    assert_eq!(min_distance(&lattice, 2, None), Some(1.0 / 16.0));
+    assert_eq!(count_close_pairs(&lattice, 2, 1.0 / 16.0, None), 0);
+    assert_eq!(
+        count_close_pairs(&lattice, 2, 1.0 / 16.0 + 1e-12, None),
+        2 * 16 * 15
+    );
+}
+
+/// Entry 5b: the upper bound. Boxes are half-open, [min, max): no sample is ever on max; on a
+/// periodic axis max is the same point as min.
+#[test]
+fn no_sample_on_the_upper_bound() {
+    for seed in 0..100 {
+        for periodic in [false, true] {
+            let pts = Sampler::<2>::new(0.3)
+                .with_box([-1.0, 2.0], [0.0, 2.5])
+                .with_periodic(periodic)
+                .with_seed(seed)
+                .generate()
+                .unwrap();
+            assert!(
+                pts.iter()
+                    .all(|p| p[0] < 0.0 && p[1] < 2.5 && p[0] >= -1.0 && p[1] >= 2.0)
+            );
+        }
+    }
+}
+
+/// Entry 6: k = 1 and a very large k; dimensions 1 and 12.
+#[test]
+fn extreme_k_and_dimensions() {
+    let one = flat(
+        &Sampler::<2>::new(0.05)
+            .with_k(1)
+            .with_seed(4)
+            .generate()
+            .unwrap(),
+    );
+    assert!(one.len() / 2 >= 1);
+    assert!(brute_min(&one, 2) >= 0.05);
+    let many = flat(&Sampler::<2>::new(0.1).with_k(100_000).generate().unwrap());
+    assert!(brute_min(&many, 2) >= 0.1);
+    // With so many candidates the set is nearly maximal: almost nothing left uncovered.
+    let b = [(0.0, 1.0), (0.0, 1.0)];
+    let cov = coverage(&many, 2, 0.1, &b, false, &|_| true, 100_000, 1);
+    assert!(cov.uncovered < 1e-3, "{cov:?}");
+    // 12D in a box only two radii wide: most candidates leave the box, so a run can end at
+    // its first sample (seed 0 does); every run is exact, and most grow.
+    let mut grew = 0;
+    for seed in 0..4 {
+        let set = generate_dyn(
+            &Params {
+                dim: 12,
+                radius: 1.0,
+                bounds: vec![(0.0, 2.0); 12],
+                seed,
+                ..Params::default()
+            },
+            |_| {},
+            None,
+        )
+        .unwrap();
+        grew += usize::from(set.len() > 1000);
+        assert!(set.len() < 2 || min_distance(&set.coords, 12, None).unwrap() >= 1.0);
+        assert_eq!(count_close_pairs(&set.coords, 12, 1.0, None), 0);
+    }
+    assert!(grew >= 2, "{grew} of 4 seeds grew");
+    let err = generate_dyn(
+        &Params {
+            dim: 13,
+            ..Params::default()
+        },
+        |_| {},
+        None,
+    )
+    .unwrap_err();
+    assert!(matches!(err, Error::InvalidDimension { got: 13, max: 12 }));
+}
+
+/// Entry 7: metrics on degenerate sets: 0 or 1 point, all points equal, a huge N.
+#[test]
+fn metrics_on_degenerate_sets() {
+    let unit = Shape::Box(Aabb::UNIT);
+    let b = [(0.0, 1.0), (0.0, 1.0)];
+    assert_eq!(min_distance(&[], 2, None), None);
+    assert_eq!(min_distance(&[0.3, 0.3], 2, None), None);
+    assert_eq!(count_close_pairs(&[], 2, 0.1, None), 0);
+    assert_eq!(rho(0.1, 0, 1.0, 2), None);
+    assert_eq!(
+        covering_radius_2d(&[], &unit, [false; 2]),
+        Ok(f64::INFINITY)
+    );
+    let one = covering_radius_2d(&[0.0, 0.0], &unit, [false; 2]).unwrap();
+    assert!((one - 2f64.sqrt()).abs() < 1e-12);
+    // 500 copies of one point: distance 0, every pair close, coverage of a disk.
+    let same = vec![0.5; 1000];
+    assert_eq!(min_distance(&same, 2, None), Some(0.0));
+    assert_eq!(count_close_pairs(&same, 2, 0.1, None), 500 * 499 / 2);
+    let cov = coverage(&same, 2, 0.25, &b, false, &|_| true, 50_000, 2);
+    let expect = 1.0 - core::f64::consts::PI * 0.0625;
+    assert!(
+        (cov.uncovered - expect).abs() < 5.0 * cov.std_error + 1e-3,
+        "{cov:?}"
+    );
+    let c = covering_radius_2d(&same, &unit, [false; 2]).unwrap();
+    assert!((c - 0.5f64.sqrt()).abs() < 1e-12);
+    // NaN and infinite coordinates do not panic or hang.
+    let bad = [f64::NAN, 0.5, 0.2, f64::INFINITY, 0.1, 0.1];
+    let _ = min_distance(&bad, 2, None);
+    let _ = count_close_pairs(&bad, 2, 0.1, None);
+    let _ = coverage(&bad, 2, 0.1, &b, false, &|_| true, 1000, 3);
+    let _ = covering_radius_2d(&bad, &unit, [false; 2]);
+    // A huge N: two million samples, exact minimum distance in linear time.
+    let big = flat(&Sampler::<2>::new(0.0005).with_seed(1).generate().unwrap());
+    assert!(big.len() / 2 > 2_000_000);
+    let m = min_distance(&big, 2, None).unwrap();
+    assert!(m >= 0.0005 && m < 0.0006, "{m}");
+    assert_eq!(count_close_pairs(&big, 2, 0.0005, None), 0);
+}
