@@ -111,3 +111,30 @@ fn builtin_mask_and_growth_animation() {
     h.step();
     assert!(h.state().growth_state().is_none());
 }
+
+/// Controls at their extremes: the largest radius with k = 1 still gives a set; maximal mode
+/// runs; saved settings outside the sliders' ranges (radius 10, k 0) are clamped into them
+/// (radius 0.2, k 1) on the first frame instead of reaching the sampler.
+#[test]
+fn controls_at_their_extremes() {
+    let mut h = harness(Settings {
+        radius: 0.2,
+        k: 1,
+        ..Settings::default()
+    });
+    wait_for_set(&mut h, 1);
+    assert!(!h.state().current.clone().expect("set").set.is_empty());
+    h.state_mut().settings.algorithm = "maximal".into();
+    h.state_mut().settings.k = 120;
+    wait_for_set(&mut h, 2);
+    drop(h);
+    let mut h = harness(Settings {
+        radius: 10.0,
+        k: 0,
+        ..Settings::default()
+    });
+    wait_for_set(&mut h, 1);
+    assert_eq!(h.state().settings.radius, 0.2);
+    assert_eq!(h.state().settings.k, 1);
+    assert!(h.state().message.is_none(), "{:?}", h.state().message);
+}

@@ -82,6 +82,9 @@ pub(crate) fn user_error(e: &Error) -> anyhow::Error {
         }
         Error::PeriodicNeedsBox { .. } => format!("--periodic: {e}"),
         Error::EmptyDomain { .. } => format!("--shape/--bounds: {e}"),
+        Error::OutOfRange { what, .. } if *what == "radius" => format!("--{e}"),
+        Error::OutOfRange { .. } => format!("--bounds: {e}"),
+        Error::AlgorithmDimension { .. } => format!("--algorithm: {e}"),
         _ => e.to_string(),
     };
     anyhow!(msg)
@@ -149,6 +152,14 @@ pub(crate) fn check_out_dir(flag: &str, path: &str) -> Result<()> {
 fn stats(a: &StatsArgs) -> Result<()> {
     if !(a.radius.is_finite() && a.radius > 0.0) {
         bail!("--radius must be a finite number > 0, got {}", a.radius);
+    }
+    if !(poisson_core::SCALE_MIN..=poisson_core::SCALE_MAX).contains(&a.radius) {
+        bail!(
+            "--radius must be between {:e} and {:e} so that squared distances stay exact in f64, got {:e}",
+            poisson_core::SCALE_MIN,
+            poisson_core::SCALE_MAX,
+            a.radius
+        );
     }
     let bytes = std::fs::read(&a.file).with_context(|| format!("cannot read {:?}", a.file))?;
     let set = io::read(&bytes, io::Format::from_path(&a.file))

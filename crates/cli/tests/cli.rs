@@ -169,6 +169,32 @@ fn bad_input_is_one_line_naming_the_parameter() {
         (&["generate", "--radius", "0.1", "--dim", "13"], "--dim"),
         (&["generate", "--radius", "0.1", "--k", "0"], "--k"),
         (&["generate", "--radius", "1e-9"], "--radius"),
+        (&["generate", "--radius", "1e-200"], "--radius"),
+        (&["generate", "--radius", "1e200"], "--radius"),
+        (
+            &["generate", "--radius", "1", "--bounds=1e15:1.0001e15"],
+            "--radius",
+        ),
+        (
+            &["generate", "--radius", "1", "--bounds=0:1e200"],
+            "--bounds",
+        ),
+        (
+            &[
+                "generate",
+                "--radius",
+                "0.5",
+                "--dim",
+                "5",
+                "--algorithm",
+                "maximal",
+            ],
+            "--algorithm",
+        ),
+        (
+            &["stats", "/no/such/file.csv", "--radius", "1e-300"],
+            "--radius",
+        ),
         (
             &["generate", "--radius", "0.1", "--bounds", "0:1,0:1,0:1"],
             "--bounds",

@@ -184,11 +184,29 @@ pub fn covering_radius_2d(coords: &[f64], shape: &Shape<2>, periodic: [bool; 2])
             });
         }
     };
-    let pts: Vec<P> = coords.chunks_exact(2).map(|c| [c[0], c[1]]).collect();
+    let bounds = shape.bounds();
+    // Periodic axes: every sample stands for its image inside the box. Exact duplicates do
+    // not change the distance to the nearest sample.
+    let mut pts: Vec<P> = coords
+        .chunks_exact(2)
+        .map(|c| {
+            core::array::from_fn(|i| {
+                if periodic[i] && c[i].is_finite() {
+                    let e = bounds.max[i] - bounds.min[i];
+                    let t = bounds.min[i] + (c[i] - bounds.min[i]).rem_euclid(e);
+                    if t < bounds.max[i] { t } else { bounds.min[i] }
+                } else {
+                    c[i]
+                }
+            })
+        })
+        .filter(|p: &P| p.iter().all(|x| x.is_finite()))
+        .collect();
+    pts.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    pts.dedup();
     if pts.is_empty() {
         return Ok(f64::INFINITY);
     }
-    let bounds = shape.bounds();
     let extent = bounds.extent();
     let grid = Buckets::new(&pts, bounds.min, extent, periodic);
     let mut near: Vec<P> = Vec::new();
@@ -285,9 +303,34 @@ fn candidates(s: &[P], rect: [f64; 4], disk: Option<(P, f64)>, out: &mut Vec<P>)
             }
         }
     }
-    for i in 0..s.len() {
-        for j in i + 1..s.len() {
-            for k in j + 1..s.len() {
+    // A circumcentre lies on the bisector of each of its pairs: a pair whose bisector misses
+    // the rectangle has no circumcentre in it, which prunes clustered samples far away.
+    let n = s.len();
+    let mut crosses = vec![false; n * n];
+    let corners = [[x0, y0], [x1, y0], [x0, y1], [x1, y1]];
+    for i in 0..n {
+        for j in i + 1..n {
+            let m = [0.5 * (s[i][0] + s[j][0]), 0.5 * (s[i][1] + s[j][1])];
+            let d = [s[j][0] - s[i][0], s[j][1] - s[i][1]];
+            let side = |c: &P| (c[0] - m[0]) * d[0] + (c[1] - m[1]) * d[1];
+            let slack = tol * (d[0].abs() + d[1].abs());
+            let (lo, hi) = corners
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), c| {
+                    (l.min(side(c)), h.max(side(c)))
+                });
+            crosses[i * n + j] = lo <= slack && hi >= -slack;
+        }
+    }
+    for i in 0..n {
+        for j in i + 1..n {
+            if !crosses[i * n + j] {
+                continue;
+            }
+            for k in j + 1..n {
+                if !crosses[i * n + k] {
+                    continue;
+                }
                 if let Some(p) = circumcentre(&s[i], &s[j], &s[k])
                     && in_rect(&p)
                 {

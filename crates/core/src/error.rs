@@ -56,6 +56,22 @@ pub enum Error {
         /// The largest dimension the algorithm supports.
         max: usize,
     },
+    /// A value is finite but outside the range where squared distances stay normal f64
+    /// numbers (below about 1e-154 they underflow, above about 1e154 they overflow).
+    #[error(
+        "{what} must be between {min:e} and {max:e} so that squared distances stay exact in \
+         f64, got {value:e}"
+    )]
+    OutOfRange {
+        /// What was out of range ("radius" or "bounds").
+        what: &'static str,
+        /// The value given (for bounds, the largest coordinate magnitude).
+        value: f64,
+        /// The smallest allowed.
+        min: f64,
+        /// The largest allowed.
+        max: f64,
+    },
     /// The operation does not support this input.
     #[error("{what} is not supported")]
     Unsupported {

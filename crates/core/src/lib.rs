@@ -39,5 +39,5 @@ pub use metrics::{
 pub use rng::Rng;
 pub use sampler::{
     Algorithm, DART_FAILS_PER_K, DEFAULT_K, DEFAULT_MEMORY_BUDGET, MAXIMAL_MAX_DIM, Progress,
-    SURFACE_EPS, Sampler, Samples,
+    SCALE_MAX, SCALE_MIN, SURFACE_EPS, Sampler, Samples,
 };

@@ -302,13 +302,27 @@ impl<const N: usize> core::fmt::Debug for Samples<N> {
     }
 }
 
+/// Radii and coordinates are kept within `[SCALE_MIN, SCALE_MAX]` so that their squares are
+/// normal f64 numbers: r^2 for r < 1e-154 underflows to a subnormal or to 0, and distances
+/// squared above 1e308 overflow, either of which would break the conflict test.
+pub const SCALE_MIN: f64 = 1e-150;
+/// See [`SCALE_MIN`].
+pub const SCALE_MAX: f64 = 1e150;
+
 /// Checks a radius.
 pub(crate) fn check_radius(r: f64) -> Result<()> {
-    if r.is_finite() && r > 0.0 {
-        Ok(())
-    } else {
-        Err(Error::InvalidRadius(r))
+    if !(r.is_finite() && r > 0.0) {
+        return Err(Error::InvalidRadius(r));
     }
+    if !(SCALE_MIN..=SCALE_MAX).contains(&r) {
+        return Err(Error::OutOfRange {
+            what: "radius",
+            value: r,
+            min: SCALE_MIN,
+            max: SCALE_MAX,
+        });
+    }
+    Ok(())
 }
 
 impl<const N: usize> Samples<N> {
@@ -338,6 +352,15 @@ impl<const N: usize> Samples<N> {
         bounds.validate()?;
         let r = s.radius;
         let magnitude = bounds.magnitude();
+        let widest = bounds.extent().iter().fold(0.0f64, |m, &e| m.max(e));
+        if magnitude.max(widest) > SCALE_MAX {
+            return Err(Error::OutOfRange {
+                what: "bounds",
+                value: magnitude.max(widest),
+                min: 0.0,
+                max: SCALE_MAX,
+            });
+        }
         let min_radius = 4096.0 * ulp(magnitude);
         if r < min_radius {
             return Err(Error::Unresolvable {

@@ -320,6 +320,39 @@ fn metrics_on_degenerate_sets() {
     let big = flat(&Sampler::<2>::new(0.0005).with_seed(1).generate().unwrap());
     assert!(big.len() / 2 > 2_000_000);
     let m = min_distance(&big, 2, None).unwrap();
-    assert!(m >= 0.0005 && m < 0.0006, "{m}");
+    assert!((0.0005..0.0006).contains(&m), "{m}");
     assert_eq!(count_close_pairs(&big, 2, 0.0005, None), 0);
+}
+
+/// Entry 9: what fuzzing found, kept as regressions. A radius of 1e-305 in a subnormal
+/// extent squared to 0 and the shell sampler looped forever; now radii and coordinates are
+/// held where squares stay normal. A point far outside a periodic box made the covering
+/// radius gather thousands of images; now periodic samples are wrapped first.
+#[test]
+fn fuzz_regressions() {
+    let err = Sampler::<1>::new(1.0027589838452795e-305)
+        .with_box([1.265e-321], [1.265e-321 + 5.562684646591794e-309])
+        .with_k(92)
+        .generate()
+        .unwrap_err();
+    assert!(
+        matches!(err, Error::OutOfRange { what: "radius", .. }),
+        "{err:?}"
+    );
+    assert!(err.to_string().contains("radius must be between"), "{err}");
+    let err = Sampler::<2>::new(1e140)
+        .with_box([0.0, 0.0], [1e160, 1.0])
+        .generate()
+        .unwrap_err();
+    assert!(
+        matches!(err, Error::OutOfRange { what: "bounds", .. }),
+        "{err:?}"
+    );
+    assert!(matches!(
+        Sampler::<2>::new(1e200).generate(),
+        Err(Error::OutOfRange { what: "radius", .. })
+    ));
+    let unit = Shape::Box(Aabb::UNIT);
+    let c = covering_radius_2d(&[21.0, 21.0], &unit, [true; 2]).unwrap();
+    assert!((c - 0.5f64.sqrt()).abs() < 1e-12, "{c}");
 }

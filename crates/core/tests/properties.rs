@@ -373,27 +373,65 @@ fn high_dimensions_in_bounded_memory() {
     assert!(brute_min(&set.coords, 10, None) >= 0.9);
 }
 
-/// A million small sets, brute-force checked. Ignored by default because it takes minutes:
-/// `cargo test --release -p poisson-core --test properties -- --ignored million`.
+/// A million small sets, brute-force checked: 2D boxes (plain and periodic) and disks in
+/// every algorithm, 3D every 4th seed, 5D every 10th, and the exact covering radius of each
+/// 2D maximal set. Ignored by default because it takes minutes (about 3 on one core of the CI machine):
+/// `cargo test --release -p poisson-core --test properties -- --ignored million`
+/// (`MILLION_SEEDS=N` runs the first N seeds instead).
 #[test]
 #[ignore = "minutes of work; run on demand with the command in its doc comment"]
 fn million_seed_sweep() {
-    for seed in 0..1_000_000u64 {
-        let algo = Algorithm::ALL[(seed % 3) as usize];
-        let periodic = seed % 2 == 0;
-        let a = Sampler::<2>::new(0.2)
+    let seeds: u64 = std::env::var("MILLION_SEEDS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1_000_000);
+    let mut samples = 0u64;
+    for seed in 0..seeds {
+        let algo = Algorithm::ALL[(seed % 4) as usize];
+        let periodic = seed % 3 == 0;
+        let disk = seed % 3 == 1;
+        let mut s = Sampler::<2>::new(0.2)
             .with_seed(seed)
             .with_algorithm(algo)
-            .with_periodic(periodic)
-            .generate()
-            .unwrap();
+            .with_k(1 + (seed % 37) as usize);
+        s = if disk {
+            s.with_ball([0.5, 0.5], 0.5)
+        } else {
+            s.with_periodic(periodic)
+        };
+        let a = s.generate().unwrap();
+        samples += a.len() as u64;
+        assert!(!a.is_empty(), "seed {seed}: empty");
+        assert!(
+            a.iter().all(|p| s.shape().contains(p)),
+            "seed {seed}: outside"
+        );
         let set = PointSet::from_points(&a);
         let torus = [1.0, 1.0];
         assert!(
             brute_min(&set.coords, 2, periodic.then_some(&torus[..])) >= 0.2,
             "seed {seed}"
         );
-        if seed % 10 == 0 {
+        if algo == Algorithm::Maximal {
+            let c = covering_radius_2d(&set.coords, s.shape(), [periodic && !disk; 2]).unwrap();
+            assert!(c <= 0.2 * (1.0 + 1e-9), "seed {seed}: not maximal ({c})");
+        }
+        if seed % 4 == 0 {
+            let b = Sampler::<3>::new(0.3)
+                .with_seed(seed)
+                .with_algorithm(algo)
+                .with_periodic(periodic)
+                .generate()
+                .unwrap();
+            let torus = [1.0; 3];
+            let m = brute_min(
+                &PointSet::from_points(&b).coords,
+                3,
+                periodic.then_some(&torus[..]),
+            );
+            assert!(m >= 0.3, "3D seed {seed}");
+        }
+        if seed % 10 == 0 && algo != Algorithm::Maximal {
             let b = Sampler::<5>::new(0.5)
                 .with_seed(seed)
                 .with_algorithm(algo)
@@ -405,4 +443,5 @@ fn million_seed_sweep() {
             );
         }
     }
+    eprintln!("million-seed sweep: {seeds} seeds, {samples} 2D samples, no violation");
 }

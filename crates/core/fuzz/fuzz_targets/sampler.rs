@@ -1,0 +1,90 @@
+//! Fuzzes the sampler's public API: any radius, bounds, ball, k, seed, algorithm and periodic
+//! setting, in 1D to 4D and 10D. A run may return an error, but must not panic or hang, and
+//! every set it returns must lie in its domain with no pair closer than r (and, for maximal
+//! mode in 2D, no point of the domain farther than r from a sample).
+#![no_main]
+
+use arbitrary::Arbitrary;
+use libfuzzer_sys::fuzz_target;
+use poisson_core::{
+    Aabb, Algorithm, Ball, PointSet, Sampler, Shape, count_close_pairs, covering_radius_2d,
+};
+
+#[derive(Debug, Arbitrary)]
+struct Input {
+    dim: u8,
+    radius: f64,
+    lo: [f64; 10],
+    extent: [f64; 10],
+    ball: bool,
+    ball_radius: f64,
+    periodic: u16,
+    k: u16,
+    seed: u64,
+    algorithm: u8,
+}
+
+/// A budget that keeps every run under a few tens of milliseconds.
+const BUDGET: u64 = 1 << 20;
+
+fn run<const N: usize>(input: &Input) {
+    let min: [f64; N] = core::array::from_fn(|i| input.lo[i]);
+    let max: [f64; N] = core::array::from_fn(|i| input.lo[i] + input.extent[i]);
+    let periodic: [bool; N] = core::array::from_fn(|i| input.periodic >> i & 1 == 1);
+    let algorithm = Algorithm::ALL[usize::from(input.algorithm) % Algorithm::ALL.len()];
+    let shape = if input.ball {
+        Shape::Ball(Ball {
+            center: min,
+            radius: input.ball_radius,
+        })
+    } else {
+        Shape::Box(Aabb::new(min, max))
+    };
+    let s = Sampler::<N>::new(input.radius)
+        .with_shape(shape.clone())
+        .with_periodic_axes(periodic)
+        .with_k(usize::from(input.k % 2000))
+        .with_seed(input.seed)
+        .with_algorithm(algorithm)
+        .with_memory_budget(BUDGET);
+    let Ok(points) = s.generate() else {
+        return;
+    };
+    assert!(!points.is_empty(), "a successful run has at least one sample");
+    for p in &points {
+        assert!(shape.contains(p), "{p:?} outside {shape:?}");
+    }
+    let set = PointSet::from_points(&points);
+    let bounds: Vec<(f64, f64)> = (0..N).map(|i| (min[i], max[i])).collect();
+    // Toroidal distances only when every axis is periodic (what the metrics support).
+    let torus = periodic.iter().all(|&p| p).then_some(&bounds[..]);
+    if torus.is_some() || !periodic.iter().any(|&p| p) {
+        let close = count_close_pairs(&set.coords, N, input.radius, torus);
+        assert_eq!(close, 0, "{close} pairs closer than r = {}", input.radius);
+    }
+    if N == 2 && algorithm == Algorithm::Maximal && points.len() < 5000 {
+        let shape2 = match &shape {
+            Shape::Box(b) => Shape::Box(Aabb::new([b.min[0], b.min[1]], [b.max[0], b.max[1]])),
+            Shape::Ball(b) => Shape::Ball(Ball {
+                center: [b.center[0], b.center[1]],
+                radius: b.radius,
+            }),
+            Shape::Custom(_) => return,
+        };
+        let p2 = [periodic[0], periodic[N - 1]];
+        if let Ok(c) = covering_radius_2d(&set.coords, &shape2, p2) {
+            assert!(c <= input.radius * (1.0 + 1e-9), "maximal set leaves a gap: {c}");
+        }
+    }
+}
+
+fuzz_target!(|input: Input| {
+    match input.dim % 6 {
+        0 => run::<1>(&input),
+        1 => run::<2>(&input),
+        2 => run::<3>(&input),
+        3 => run::<4>(&input),
+        4 => run::<10>(&input),
+        _ => run::<2>(&input),
+    }
+});
