@@ -33,6 +33,58 @@ pub enum Command {
     /// What accuracy costs in time: k, algorithm and dimension against density, coverage and
     /// integration error. Writes sweep.csv, integration.csv, PNG plots and summary.md.
     Sweep(SweepArgs),
+    /// Ray-trace a scene on the GPU with N-dimensional Poisson-disk samples; `--explain`
+    /// prints the effects the scene calls for and its sample dimension.
+    Trace(TraceArgs),
+    /// RMSE of each sampler against a high-spp reference, over spp and wall time, for every
+    /// shipped scene. Writes trace.csv, two PNG plots and summary.md.
+    TraceStudy(TraceStudyArgs),
+}
+
+/// `trace-study`.
+#[derive(Debug, Args)]
+pub struct TraceStudyArgs {
+    /// Output directory (created if missing).
+    #[arg(long, default_value = "trace-study-out")]
+    pub out: std::path::PathBuf,
+    /// A few seconds: 32x24, spp 1, 4, 16, a 128-spp reference, one seed (the full study: 96x72,
+    /// spp 1 to 256, an 8192-spp reference, three seeds).
+    #[arg(long)]
+    pub quick: bool,
+}
+
+/// `trace`.
+#[derive(Debug, Args)]
+pub struct TraceArgs {
+    /// A shipped scene (pinhole, focus, motion, everything) or a .ron scene file.
+    pub scene: String,
+    /// Samples per pixel.
+    #[arg(long, default_value_t = 16)]
+    pub spp: usize,
+    /// Sampler: poisson, padded, random, stratified or sobol.
+    #[arg(long, default_value = "poisson")]
+    pub sampler: String,
+    /// Image size.
+    #[arg(long, default_value = "320x240", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// Output PNG.
+    #[arg(long, default_value = "trace.png")]
+    pub out: String,
+    /// Seed of the samples.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Print the scene's effects and sample dimension instead of rendering.
+    #[arg(long)]
+    pub explain: bool,
+    /// With --explain: exactly one JSON object, {"effects": [...], "sample_dim": N}.
+    #[arg(long)]
+    pub json: bool,
+    /// Render with the CPU twin instead of the GPU.
+    #[arg(long)]
+    pub cpu: bool,
+    /// Use the first adapter whose name contains NAME.
+    #[arg(long)]
+    pub adapter: Option<String>,
 }
 
 /// `sweep`.

@@ -1,6 +1,8 @@
 //! The subcommands.
 
-use crate::args::{BenchArgs, Cli, Command, GenerateArgs, StatsArgs, SweepArgs, parse_bounds};
+use crate::args::{
+    BenchArgs, Cli, Command, GenerateArgs, StatsArgs, SweepArgs, TraceStudyArgs, parse_bounds,
+};
 use crate::draw;
 use crate::output::write_atomic;
 use anyhow::{Context, Result, anyhow, bail};
@@ -22,6 +24,8 @@ pub fn run(cli: Cli) -> Result<()> {
         Some(Command::Demo(a)) => draw::demo(&a),
         Some(Command::BenchGpu(a)) => draw::bench_gpu(&a),
         Some(Command::Sweep(a)) => sweep(&a),
+        Some(Command::Trace(a)) => draw::trace(&a),
+        Some(Command::TraceStudy(a)) => trace_study(&a),
     }
 }
 
@@ -357,5 +361,89 @@ fn sweep(a: &SweepArgs) -> Result<()> {
     if violations > 0 {
         bail!("sweep: {violations} pairs closer than the radius");
     }
+    Ok(())
+}
+
+fn trace_study(a: &TraceStudyArgs) -> Result<()> {
+    use poisson_study::plot::{Chart, Mark, Scale, grid};
+    use poisson_trace::study;
+    let cfg = if a.quick {
+        study::Config::quick()
+    } else {
+        study::Config::full()
+    };
+    let t = Instant::now();
+    let rows = study::run(&cfg, &mut |what| eprint!("\r\x1b[K{what}")).map_err(|e| anyhow!(e))?;
+    eprintln!();
+    std::fs::create_dir_all(&a.out).with_context(|| format!("--out {}", a.out.display()))?;
+    let command = std::env::args()
+        .skip(1)
+        .fold(String::from("poisson-lab"), |acc, x| acc + " " + &x);
+    let mut spp_charts = Vec::new();
+    let mut time_charts = Vec::new();
+    let mut scenes: Vec<&str> = rows.iter().map(|r| r.scene).collect();
+    scenes.dedup();
+    for sc in &scenes {
+        let dim = rows.iter().find(|r| r.scene == *sc).map_or(0, |r| r.dim);
+        let mut by_spp = Chart::new(
+            &format!("{sc} ({dim}D samples): RMSE against spp"),
+            "samples per pixel",
+            "RMSE",
+            Scale::Log,
+            Scale::Log,
+        );
+        let mut by_time = Chart::new(
+            &format!("{sc} ({dim}D samples): RMSE against time"),
+            "seconds (samples + render)",
+            "RMSE",
+            Scale::Log,
+            Scale::Log,
+        );
+        for kind in poisson_trace::SamplerKind::ALL {
+            let pts: Vec<&study::Row> = rows
+                .iter()
+                .filter(|r| r.scene == *sc && r.sampler == kind.name())
+                .collect();
+            by_spp.add(
+                kind.name(),
+                pts.iter().map(|r| (r.spp as f64, r.rmse)).collect(),
+                Mark::LineDots,
+            );
+            by_time.add(
+                kind.name(),
+                pts.iter()
+                    .map(|r| (r.sample_s + r.render_s, r.rmse))
+                    .collect(),
+                Mark::LineDots,
+            );
+        }
+        spp_charts.push(by_spp);
+        time_charts.push(by_time);
+    }
+    let png = |img: &image::RgbImage| -> Result<Vec<u8>> {
+        let mut buf = std::io::Cursor::new(Vec::new());
+        img.write_to(&mut buf, image::ImageFormat::Png)?;
+        Ok(buf.into_inner())
+    };
+    let files = [
+        ("trace.csv", study::csv(&rows).into_bytes()),
+        ("rmse_spp.png", png(&grid(&spp_charts, 2, 620, 420))?),
+        ("rmse_time.png", png(&grid(&time_charts, 2, 620, 420))?),
+        (
+            "summary.md",
+            study::summary(&rows, &cfg, &command).into_bytes(),
+        ),
+    ];
+    for (name, bytes) in &files {
+        let path = a.out.join(name);
+        io::write_file_atomic(&path, bytes).with_context(|| format!("--out {}", path.display()))?;
+    }
+    eprintln!(
+        "trace-study: {} points in {:.1} s; wrote {} files to {}",
+        rows.len(),
+        t.elapsed().as_secs_f64(),
+        files.len(),
+        a.out.display()
+    );
     Ok(())
 }

@@ -71,13 +71,24 @@ impl Buckets {
 
     /// Calls `f` with every sample image in the cells `reach` or fewer cells away from `c`.
     fn around(&self, c: [usize; 2], reach: usize, mut f: impl FnMut(P)) {
-        let reach = reach as i64;
-        for dy in -reach..=reach {
-            let Some((cy, sy)) = self.wrap(1, c[1] as i64 + dy) else {
+        // Off the grid there is nothing on a bounded axis: only the cells inside are walked,
+        // however far a distant sample makes `reach`.
+        let span = |axis: usize| {
+            let (c, d) = (c[axis] as i64, self.dims[axis] as i64);
+            let r = reach.min(1 << 40) as i64;
+            if self.periodic[axis] {
+                (c - r, c + r)
+            } else {
+                ((c - r).max(0), (c + r).min(d - 1))
+            }
+        };
+        let ((y0, y1), (x0, x1)) = (span(1), span(0));
+        for y in y0..=y1 {
+            let Some((cy, sy)) = self.wrap(1, y) else {
                 continue;
             };
-            for dx in -reach..=reach {
-                let Some((cx, sx)) = self.wrap(0, c[0] as i64 + dx) else {
+            for x in x0..=x1 {
+                let Some((cx, sx)) = self.wrap(0, x) else {
                     continue;
                 };
                 let i = cy * self.dims[0] + cx;

@@ -266,9 +266,11 @@ impl<const N: usize> Offsets<N> {
     /// Every offset whose cell can hold a point closer than r to a point of cell 0: the
     /// closest approach of two cells `d` apart on an axis is `(|d| - 1) * cell`.
     pub fn new(g: &Geom<N>, strides: &[u64; N]) -> Self {
+        // Never wider than the grid itself: a radius many times the domain (a periodic box
+        // far narrower than r) would otherwise overflow the cell count.
         let reach: [u64; N] = core::array::from_fn(|i| {
             let r = g.reach2.sqrt();
-            ((r * g.inv_cell[i]).ceil() as u64).max(1)
+            ((r * g.inv_cell[i]).ceil() as u64).clamp(1, g.dims[i])
         });
         let mut offsets: Vec<([i64; N], f64)> = Vec::new();
         let mut cur = [0i64; N];

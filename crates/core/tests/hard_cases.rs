@@ -355,4 +355,25 @@ fn fuzz_regressions() {
     let unit = Shape::Box(Aabb::UNIT);
     let c = covering_radius_2d(&[21.0, 21.0], &unit, [true; 2]).unwrap();
     assert!((c - 0.5f64.sqrt()).abs() < 1e-12, "{c}");
+    // A sample 1e10 away from a bounded box: the walk stays on the grid.
+    let c = covering_radius_2d(&[0.0, 11_111_111_111.0], &unit, [false; 2]).unwrap();
+    assert!(c > 1.1e10 && c.is_finite(), "{c}");
+    // A periodic box 1e188 times narrower than r: the neighbourhood is clamped to the grid
+    // (it overflowed to nothing, and every candidate was accepted).
+    let pts = Sampler::<1>::new(8.041323211422407e-121)
+        .with_box(
+            [1.0185275587317038e-305],
+            [1.0185275587317038e-305 + 5.56268514393456e-309],
+        )
+        .with_periodic(true)
+        .with_k(4)
+        .generate()
+        .unwrap();
+    assert_eq!(pts.len(), 1);
+    let pts = Sampler::<2>::new(1e6)
+        .with_box([0.0, 0.0], [1e-9, 1e-9])
+        .with_periodic(true)
+        .generate()
+        .unwrap();
+    assert_eq!(pts.len(), 1);
 }

@@ -5,8 +5,15 @@ pub const POINTS: &str = include_str!("../../../shaders/points.wgsl");
 /// `shaders/spectrum.wgsl`: the periodogram compute shader.
 pub const SPECTRUM: &str = include_str!("../../../shaders/spectrum.wgsl");
 
+/// `shaders/trace.wgsl`: the distribution ray tracer (compute).
+pub const TRACE: &str = include_str!("../../../shaders/trace.wgsl");
+
 /// Every shipped shader as `(file name, source)`, for validation.
-pub const ALL: [(&str, &str); 2] = [("points.wgsl", POINTS), ("spectrum.wgsl", SPECTRUM)];
+pub const ALL: [(&str, &str); 3] = [
+    ("points.wgsl", POINTS),
+    ("spectrum.wgsl", SPECTRUM),
+    ("trace.wgsl", TRACE),
+];
 
 /// A shader module from one of the sources above.
 #[must_use]

@@ -175,24 +175,7 @@ pub fn periodogram_gpu(gpu: &Gpu, sets: &[Vec<[u32; 2]>], size: usize) -> Result
             contents: bytemuck::cast_slice(set.as_slice()),
             usage: wgpu::BufferUsages::STORAGE,
         });
-        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("spectrum"),
-            layout: &pipeline.get_bind_group_layout(0),
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: pbuf.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: points.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: power.as_entire_binding(),
-                },
-            ],
-        });
+        let bind = gpu.bind_buffers("spectrum", &pipeline, &[&pbuf, &points, &power]);
         {
             let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
                 label: Some("periodogram"),

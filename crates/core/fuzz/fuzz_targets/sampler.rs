@@ -40,6 +40,12 @@ fn run<const N: usize>(input: &Input) {
     } else {
         Shape::Box(Aabb::new(min, max))
     };
+    // Maximal mode from 3D up is legitimately slow (about 80x Bridson in 4D): keep those runs
+    // small so the fuzzer spends its time on inputs, not on one large set under ASan.
+    let cells: f64 = (0..N).map(|i| (input.extent[i] / input.radius).abs()).product();
+    if algorithm == Algorithm::Maximal && N >= 3 && !(cells < 200.0) {
+        return;
+    }
     let s = Sampler::<N>::new(input.radius)
         .with_shape(shape.clone())
         .with_periodic_axes(periodic)
