@@ -29,10 +29,16 @@ struct Buckets {
 
 impl Buckets {
     fn new(pts: &[P], lo: P, extent: P, periodic: [bool; 2]) -> Self {
-        let n = pts.len().max(1) as f64;
-        let h = (extent[0] * extent[1] / n).sqrt() * 0.75;
-        let dims: [usize; 2] =
+        let n = pts.len().max(1);
+        let h = (extent[0] * extent[1] / n as f64).sqrt() * 0.75;
+        let mut dims: [usize; 2] =
             core::array::from_fn(|i| ((extent[i] / h).ceil() as usize).clamp(1, 1 << 15));
+        // About two cells per sample at most, whatever the extents (an area that underflows
+        // to 0 would otherwise ask for 2^30 cells).
+        while dims[0] * dims[1] > 4 * n + 16 {
+            let i = usize::from(dims[1] > dims[0]);
+            dims[i] = dims[i].div_ceil(2);
+        }
         let cell = core::array::from_fn(|i| extent[i] / dims[i] as f64);
         let mut b = Self {
             lo,

@@ -355,6 +355,9 @@ fn fuzz_regressions() {
     let unit = Shape::Box(Aabb::UNIT);
     let c = covering_radius_2d(&[21.0, 21.0], &unit, [true; 2]).unwrap();
     assert!((c - 0.5f64.sqrt()).abs() < 1e-12, "{c}");
+    // A box whose area underflows to 0: the grid stays about two cells per sample.
+    let tiny = Shape::Box(Aabb::new([0.0, 0.0], [2.78e-309, 1.089e-320]));
+    assert!(covering_radius_2d(&[1e-309, 5e-321], &tiny, [false; 2]).is_ok());
     // A sample 1e10 away from a bounded box: the walk stays on the grid.
     let c = covering_radius_2d(&[0.0, 11_111_111_111.0], &unit, [false; 2]).unwrap();
     assert!(c > 1.1e10 && c.is_finite(), "{c}");
