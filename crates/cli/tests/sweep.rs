@@ -53,8 +53,18 @@ fn quick_sweep_writes_every_output_with_no_violation() {
         assert_eq!(r[col("uncovered")].parse::<f64>().expect("uncovered"), 0.0);
     }
     let integration = std::fs::read_to_string(dir.join("integration.csv")).expect("integration");
-    assert!(integration.starts_with("sampler,integrand,n_target,n_mean,sets,rmse,seconds_per_set"));
-    for s in ["bridson", "maximal", "random", "jittered", "sobol-owen"] {
+    assert!(
+        integration
+            .starts_with("sampler,integrand,n_target,n_mean,sets,rmse,seconds_per_set,bias\n")
+    );
+    for s in [
+        "bridson",
+        "maximal",
+        "bridson-periodic",
+        "random",
+        "jittered",
+        "sobol-owen",
+    ] {
         assert!(integration.contains(&format!("\n{s},")), "no {s} rows");
     }
     for png in ["tradeoff.png", "scaling.png", "rmse.png"] {

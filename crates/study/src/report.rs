@@ -337,15 +337,20 @@ pub fn summary(report: &Report, trade: &[Point], scaling: &[Point], command: &st
     for f in &integrands {
         let _ = write!(s, " {f} slope | {f} RMSE at N={largest} |");
     }
-    let _ = writeln!(s, " s per set at N={largest} |");
+    let _ = writeln!(s, " disk bias at N={largest} | s per set at N={largest} |");
     let _ = write!(s, "|---|");
     for _ in &integrands {
         let _ = write!(s, "---|---|");
     }
-    let _ = writeln!(s, "---|");
+    let _ = writeln!(s, "---|---|");
     for sm in &samplers {
         let _ = write!(s, "| {sm} |");
         let mut secs = f64::NAN;
+        let disk_bias = report
+            .integration
+            .iter()
+            .find(|r| r.sampler == *sm && r.integrand == "disk" && r.n_target == largest)
+            .map_or(f64::NAN, |r| r.bias);
         for f in &integrands {
             let rows: Vec<&IntegrationRow> = report
                 .integration
@@ -362,7 +367,15 @@ pub fn summary(report: &Report, trade: &[Point], scaling: &[Point], command: &st
                 at.map_or(f64::NAN, |r| r.rmse)
             );
         }
-        let _ = writeln!(s, " {secs:.2e} |");
+        let _ = writeln!(s, " {disk_bias:+.2e} | {secs:.2e} |");
     }
+    let _ = writeln!(
+        s,
+        "\nOn the unit square, Poisson-disk sets are denser in a strip along the edges (samples \
+         pack against a wall), so the fraction of samples inside an integrand's support is \
+         biased: the disk-bias column is the mean error, and where it is close to the RMSE the \
+         error is mostly that bias, not noise. The periodic Bridson set has no edges: compare \
+         its row."
+    );
     s
 }

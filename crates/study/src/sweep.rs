@@ -245,26 +245,30 @@ pub struct IntegrationRow {
     pub sets: usize,
     /// Root mean square error of the estimates.
     pub rmse: f64,
+    /// Mean error of the estimates (RMSE^2 = bias^2 + variance).
+    pub bias: f64,
     /// Mean time to make one set, in seconds.
     pub seconds_per_set: f64,
 }
 
 impl IntegrationRow {
     /// The CSV header.
-    pub const HEADER: &'static str = "sampler,integrand,n_target,n_mean,sets,rmse,seconds_per_set";
+    pub const HEADER: &'static str =
+        "sampler,integrand,n_target,n_mean,sets,rmse,seconds_per_set,bias";
 
     /// The row as CSV.
     #[must_use]
     pub fn csv(&self) -> String {
         format!(
-            "{},{},{},{:.1},{},{:.6e},{:.6e}",
+            "{},{},{},{:.1},{},{:.6e},{:.6e},{:.6e}",
             self.sampler,
             self.integrand,
             self.n_target,
             self.n_mean,
             self.sets,
             self.rmse,
-            self.seconds_per_set
+            self.seconds_per_set,
+            self.bias
         )
     }
 }
@@ -282,9 +286,15 @@ pub struct Report {
     pub probes: usize,
 }
 
-/// Poisson-disk samplers of the integration study.
-pub const INTEGRATION_ALGORITHMS: [Algorithm; 3] =
-    [Algorithm::Bridson, Algorithm::Surface, Algorithm::Maximal];
+/// Poisson-disk samplers of the integration study: (algorithm, periodic). The periodic
+/// Bridson set has no boundary, so it shows how much of the others' error is the denser strip
+/// of samples along the square's edges.
+pub const INTEGRATION_ALGORITHMS: [(Algorithm, bool); 4] = [
+    (Algorithm::Bridson, false),
+    (Algorithm::Surface, false),
+    (Algorithm::Maximal, false),
+    (Algorithm::Bridson, true),
+];
 
 /// One generation in the unit box: flat coordinates, seconds, candidates.
 ///
@@ -297,16 +307,36 @@ pub fn generate(
     radius: f64,
     seed: u64,
 ) -> Result<(Vec<f64>, f64, u64), Error> {
-    fn run<const N: usize>(
+    generate_in(dim, algorithm, k, radius, seed, false)
+}
+
+/// [`generate`], optionally on the torus.
+///
+/// # Errors
+/// As [`generate`].
+pub fn generate_in(
+    dim: usize,
+    algorithm: Algorithm,
+    k: usize,
+    radius: f64,
+    seed: u64,
+    periodic: bool,
+) -> Result<(Vec<f64>, f64, u64), Error> {
+    let run = |f: fn(Algorithm, usize, f64, u64, bool) -> Result<(Vec<f64>, f64, u64), Error>| {
+        f(algorithm, k, radius, seed, periodic)
+    };
+    fn run_n<const N: usize>(
         algorithm: Algorithm,
         k: usize,
         radius: f64,
         seed: u64,
+        periodic: bool,
     ) -> Result<(Vec<f64>, f64, u64), Error> {
         let s = Sampler::<N>::new(radius)
             .with_algorithm(algorithm)
             .with_k(k)
-            .with_seed(seed);
+            .with_seed(seed)
+            .with_periodic(periodic);
         let t = Instant::now();
         let mut it = s.iter()?;
         while it.advance() {}
@@ -315,12 +345,12 @@ pub fn generate(
         Ok((PointSet::from_points(it.points()).coords, secs, candidates))
     }
     match dim {
-        1 => run::<1>(algorithm, k, radius, seed),
-        2 => run::<2>(algorithm, k, radius, seed),
-        3 => run::<3>(algorithm, k, radius, seed),
-        4 => run::<4>(algorithm, k, radius, seed),
-        5 => run::<5>(algorithm, k, radius, seed),
-        6 => run::<6>(algorithm, k, radius, seed),
+        1 => run(run_n::<1>),
+        2 => run(run_n::<2>),
+        3 => run(run_n::<3>),
+        4 => run(run_n::<4>),
+        5 => run(run_n::<5>),
+        6 => run(run_n::<6>),
         got => Err(Error::InvalidDimension {
             got,
             max: MAX_SWEEP_DIM,
@@ -431,16 +461,18 @@ fn integrate(
         // Calibrate each algorithm's radius for about n samples: N r^2 is nearly constant.
         let mut counts: Vec<Vec<usize>> = Vec::new();
         let mut sets: Vec<(String, Vec<Vec<f64>>, f64)> = Vec::new();
-        for a in INTEGRATION_ALGORITHMS {
+        for (a, periodic) in INTEGRATION_ALGORITHMS {
             let probe_r = (0.6 / n as f64).sqrt();
-            let (c, _, _) = generate(2, a, 30, probe_r, 999).map_err(|e| e.to_string())?;
+            let (c, _, _) =
+                generate_in(2, a, 30, probe_r, 999, periodic).map_err(|e| e.to_string())?;
             let got = (c.len() / 2).max(1) as f64;
             let r = probe_r * (got / n as f64).sqrt();
             let mut list = Vec::new();
             let mut secs = 0.0;
             let mut cs = Vec::new();
             for s in 0..cfg.integration_seeds as u64 {
-                let (c, t, _) = generate(2, a, 30, r, cfg.seed + s).map_err(|e| e.to_string())?;
+                let (c, t, _) =
+                    generate_in(2, a, 30, r, cfg.seed + s, periodic).map_err(|e| e.to_string())?;
                 secs += t;
                 cs.push(c.len() / 2);
                 list.push(c);
@@ -448,7 +480,12 @@ fn integrate(
                 progress(*done, total, &format!("integration {a} N={n}"));
             }
             counts.push(cs);
-            sets.push((a.name().to_string(), list, secs));
+            let name = if periodic {
+                format!("{a}-periodic")
+            } else {
+                a.name().to_string()
+            };
+            sets.push((name, list, secs));
         }
         // References get the same counts as the Bridson sets, seed by seed.
         for reference in Reference::ALL {
@@ -479,6 +516,7 @@ fn integrate(
                     n_mean,
                     sets: list.len(),
                     rmse: rmse(&est, f.exact()),
+                    bias: est.iter().sum::<f64>() / est.len().max(1) as f64 - f.exact(),
                     seconds_per_set: secs / list.len().max(1) as f64,
                 });
             }
