@@ -372,10 +372,26 @@ impl<const N: usize> Samples<N> {
         }
 
         // Expected samples at the densest known packing: an upper estimate for the budget.
-        let volume = s.shape.volume().unwrap_or_else(|| bounds.volume());
-        let density = packing_density(N).unwrap_or(1.0) * 2f64.powi(N as i32)
-            / (unit_ball_volume(N) * r.powi(N as i32));
-        let est = (volume * density).max(1.0) + 1.0;
+        // The domain's volume in units of r^N, computed axis by axis so that it neither
+        // underflows nor overflows at extreme scales (a volume of 1e-476 rounds to 0 and would
+        // wave any run past the budget).
+        let extent = bounds.extent();
+        let box_cells: f64 = (0..N).map(|i| extent[i] / r).product();
+        let volume_r = match &s.shape {
+            Shape::Box(_) => box_cells,
+            Shape::Ball(b) => unit_ball_volume(N) * (b.radius / r).powi(N as i32),
+            Shape::Custom(d) => {
+                let fill = d.volume().map_or(1.0, |v| v / bounds.volume());
+                box_cells
+                    * if fill.is_finite() {
+                        fill.clamp(0.0, 1.0)
+                    } else {
+                        1.0
+                    }
+            }
+        };
+        let density = packing_density(N).unwrap_or(1.0) * 2f64.powi(N as i32) / unit_ball_volume(N);
+        let est = (volume_r * density).max(1.0) + 1.0;
         let per_point = (8 * N + 12) as f64;
         let over = |needed: f64, what| Error::OverBudget {
             radius: r,

@@ -355,6 +355,16 @@ fn fuzz_regressions() {
     let unit = Shape::Box(Aabb::UNIT);
     let c = covering_radius_2d(&[21.0, 21.0], &unit, [true; 2]).unwrap();
     assert!((c - 0.5f64.sqrt()).abs() < 1e-12, "{c}");
+    // A 4D box of volume 1e-476 (0 in f64) at r = 8e-121: about 500k samples. The volume
+    // used to round to 0 and let the run past any budget; it is now counted in units of r^4.
+    let r = 8.041323211422407e-121;
+    let e = 4.483094640249093e-120;
+    let err = Sampler::<4>::new(r)
+        .with_box([0.0; 4], [e, e, e, 1.1476722279037678e-117])
+        .with_memory_budget(1 << 20)
+        .generate()
+        .unwrap_err();
+    assert!(matches!(err, Error::OverBudget { .. }), "{err:?}");
     // A box whose area underflows to 0: the grid stays about two cells per sample.
     let tiny = Shape::Box(Aabb::new([0.0, 0.0], [2.78e-309, 1.089e-320]));
     assert!(covering_radius_2d(&[1e-309, 5e-321], &tiny, [false; 2]).is_ok());

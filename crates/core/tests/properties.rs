@@ -55,7 +55,10 @@ fn check<const N: usize>(
     let max: [f64; N] = core::array::from_fn(|i| min[i] + extents[i]);
     let aabb = Aabb::new(min, max);
     let smallest = extents.iter().fold(f64::INFINITY, |m, &e| m.min(e));
-    let r = r_frac * smallest;
+    // At most about 20000 cells of side r, so the brute-force check stays quick (a thin
+    // axis with long others could otherwise ask for a million samples).
+    let cells: f64 = extents.iter().map(|e| e / (r_frac * smallest)).product();
+    let r = r_frac * smallest * (cells / 20_000.0).max(1.0).powf(1.0 / N as f64);
     let shape = if ball {
         Shape::Ball(Ball::inscribed(&aabb))
     } else {
