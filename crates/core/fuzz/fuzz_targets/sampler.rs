@@ -42,7 +42,11 @@ fn run<const N: usize>(input: &Input) {
     };
     // Maximal mode from 3D up is legitimately slow (about 80x Bridson in 4D): keep those runs
     // small so the fuzzer spends its time on inputs, not on one large set under ASan.
-    let cells: f64 = (0..N).map(|i| (input.extent[i] / input.radius).abs()).product();
+    let cells: f64 = if input.ball {
+        (2.0 * input.ball_radius / input.radius).abs().powi(N as i32)
+    } else {
+        (0..N).map(|i| (input.extent[i] / input.radius).abs()).product()
+    };
     if algorithm == Algorithm::Maximal && N >= 3 && !(cells < 200.0) {
         return;
     }
