@@ -296,17 +296,14 @@ pub const INTEGRATION_ALGORITHMS: [(Algorithm, bool); 4] = [
     (Algorithm::Bridson, true),
 ];
 
+/// A generation's result: flat coordinates, seconds, candidates tested.
+pub type Generation = Result<(Vec<f64>, f64, u64), Error>;
+
 /// One generation in the unit box: flat coordinates, seconds, candidates.
 ///
 /// # Errors
 /// The sampler's errors, and [`Error::InvalidDimension`] past [`MAX_SWEEP_DIM`].
-pub fn generate(
-    dim: usize,
-    algorithm: Algorithm,
-    k: usize,
-    radius: f64,
-    seed: u64,
-) -> Result<(Vec<f64>, f64, u64), Error> {
+pub fn generate(dim: usize, algorithm: Algorithm, k: usize, radius: f64, seed: u64) -> Generation {
     generate_in(dim, algorithm, k, radius, seed, false)
 }
 
@@ -321,8 +318,8 @@ pub fn generate_in(
     radius: f64,
     seed: u64,
     periodic: bool,
-) -> Result<(Vec<f64>, f64, u64), Error> {
-    let run = |f: fn(Algorithm, usize, f64, u64, bool) -> Result<(Vec<f64>, f64, u64), Error>| {
+) -> Generation {
+    let run = |f: fn(Algorithm, usize, f64, u64, bool) -> Generation| {
         f(algorithm, k, radius, seed, periodic)
     };
     fn run_n<const N: usize>(
@@ -331,7 +328,7 @@ pub fn generate_in(
         radius: f64,
         seed: u64,
         periodic: bool,
-    ) -> Result<(Vec<f64>, f64, u64), Error> {
+    ) -> Generation {
         let s = Sampler::<N>::new(radius)
             .with_algorithm(algorithm)
             .with_k(k)
