@@ -376,7 +376,8 @@ impl<const N: usize> Samples<N> {
         // underflows nor overflows at extreme scales (a volume of 1e-476 rounds to 0 and would
         // wave any run past the budget).
         let extent = bounds.extent();
-        let box_cells: f64 = (0..N).map(|i| extent[i] / r).product();
+        // An axis thinner than r still holds one layer of samples: it counts as 1, not less.
+        let box_cells: f64 = (0..N).map(|i| (extent[i] / r).max(1.0)).product();
         let volume_r = match &s.shape {
             Shape::Box(_) => box_cells,
             Shape::Ball(b) => unit_ball_volume(N) * (b.radius / r).powi(N as i32),

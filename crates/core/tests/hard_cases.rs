@@ -365,6 +365,13 @@ fn fuzz_regressions() {
         .generate()
         .unwrap_err();
     assert!(matches!(err, Error::OverBudget { .. }), "{err:?}");
+    // The same with a fourth axis far thinner than r: one layer of a 3D set, ~500k samples.
+    let err = Sampler::<4>::new(r)
+        .with_box([0.0; 4], [e, e, 2.47e-116, 1.6e-309])
+        .with_memory_budget(1 << 20)
+        .generate()
+        .unwrap_err();
+    assert!(matches!(err, Error::OverBudget { .. }), "{err:?}");
     // A box whose area underflows to 0: the grid stays about two cells per sample.
     let tiny = Shape::Box(Aabb::new([0.0, 0.0], [2.78e-309, 1.089e-320]));
     assert!(covering_radius_2d(&[1e-309, 5e-321], &tiny, [false; 2]).is_ok());
