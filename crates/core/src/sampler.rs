@@ -19,8 +19,9 @@ pub const DART_FAILS_PER_K: usize = 64;
 /// The slot grid serves dimensions up to this one; the bucket grid those above.
 const MAX_SLOT_DIM: usize = 3;
 /// The largest dimension [`Algorithm::Maximal`] runs in. A gap cube is only dropped once one
-/// sample covers it, which needs cubes of about r/4 from 4D up: 4D costs about 80x Bridson's
-/// time and 5D about 900x (a 21k-sample 5D set took 142 s), so 5D and up are refused.
+/// sample covers it, which needs ever smaller cubes as d grows: the cost over Bridson's time
+/// is about 4x in 2D, 28x in 3D and 130x in 4D (`poisson-lab bench --dim D --algorithm
+/// maximal`), so 5D and up are refused.
 pub const MAXIMAL_MAX_DIM: usize = 4;
 
 mod fill;

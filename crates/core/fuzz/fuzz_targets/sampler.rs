@@ -40,7 +40,7 @@ fn run<const N: usize>(input: &Input) {
     } else {
         Shape::Box(Aabb::new(min, max))
     };
-    // Maximal mode from 3D up is legitimately slow (about 80x Bridson in 4D): keep those runs
+    // Maximal mode from 3D up is legitimately slow (about 130x Bridson in 4D): keep those runs
     // small so the fuzzer spends its time on inputs, not on one large set under ASan.
     let cells: f64 = if input.ball {
         (2.0 * input.ball_radius / input.radius).abs().powi(N as i32)
