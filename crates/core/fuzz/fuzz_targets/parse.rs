@@ -27,7 +27,16 @@ fuzz_target!(|data: &[u8]| {
     let _ = min_distance(&set.coords, set.dim, None);
     let _ = count_close_pairs(&set.coords, set.dim, r, None);
     let bounds = vec![(0.0, 1.0); set.dim];
-    let _ = coverage(&set.coords, set.dim, r, &bounds, first & 1 == 1, &|_| true, 64, 1);
+    let _ = coverage(
+        &set.coords,
+        set.dim,
+        r,
+        &bounds,
+        first & 1 == 1,
+        &|_| true,
+        64,
+        1,
+    );
     if set.dim == 2 && set.len() < 2000 {
         let _ = covering_radius_2d(&set.coords, &Shape::Box(Aabb::UNIT), [first & 2 == 2; 2]);
     }

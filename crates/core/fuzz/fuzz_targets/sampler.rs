@@ -43,9 +43,13 @@ fn run<const N: usize>(input: &Input) {
     // Maximal mode from 3D up is legitimately slow (about 130x Bridson in 4D): keep those runs
     // small so the fuzzer spends its time on inputs, not on one large set under ASan.
     let cells: f64 = if input.ball {
-        (2.0 * input.ball_radius / input.radius).abs().powi(N as i32)
+        (2.0 * input.ball_radius / input.radius)
+            .abs()
+            .powi(N as i32)
     } else {
-        (0..N).map(|i| (input.extent[i] / input.radius).abs()).product()
+        (0..N)
+            .map(|i| (input.extent[i] / input.radius).abs())
+            .product()
     };
     if algorithm == Algorithm::Maximal && N >= 3 && !(cells < 200.0) {
         return;
@@ -60,7 +64,10 @@ fn run<const N: usize>(input: &Input) {
     let Ok(points) = s.generate() else {
         return;
     };
-    assert!(!points.is_empty(), "a successful run has at least one sample");
+    assert!(
+        !points.is_empty(),
+        "a successful run has at least one sample"
+    );
     for p in &points {
         assert!(shape.contains(p), "{p:?} outside {shape:?}");
     }
@@ -83,7 +90,10 @@ fn run<const N: usize>(input: &Input) {
         };
         let p2 = [periodic[0], periodic[N - 1]];
         if let Ok(c) = covering_radius_2d(&set.coords, &shape2, p2) {
-            assert!(c <= input.radius * (1.0 + 1e-9), "maximal set leaves a gap: {c}");
+            assert!(
+                c <= input.radius * (1.0 + 1e-9),
+                "maximal set leaves a gap: {c}"
+            );
         }
     }
 }
