@@ -86,7 +86,7 @@ pub enum Error {
     },
     /// The run would need more memory than the budget allows.
     #[error(
-        "radius {radius} is too small for this domain: the run needs about {needed_bytes} bytes \
+        "radius {radius:e} is too small for this domain: the run needs about {needed_bytes} bytes \
          ({what}), over the memory budget of {budget_bytes} bytes"
     )]
     OverBudget {
@@ -101,7 +101,7 @@ pub enum Error {
     },
     /// The coordinates are so large that f64 cannot resolve the radius there.
     #[error(
-        "radius {radius} cannot be resolved at coordinates of magnitude {magnitude:e}: f64 \
+        "radius {radius:e} cannot be resolved at coordinates of magnitude {magnitude:e}: f64 \
          spacing there is {ulp:e}; the radius must be at least {min_radius:e} (4096 ulps)"
     )]
     Unresolvable {
