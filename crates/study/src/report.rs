@@ -221,15 +221,7 @@ pub fn write(report: &Report, dir: &Path, command: &str) -> Result<Vec<PathBuf>,
     files.push(p);
 
     // RMSE against N, one panel per integrand, slopes in the legend.
-    let mut integrands: Vec<&str> = report.integration.iter().map(|r| r.integrand).collect();
-    integrands.sort_unstable();
-    integrands.dedup();
-    let mut samplers: Vec<&str> = Vec::new();
-    for r in &report.integration {
-        if !samplers.contains(&r.sampler.as_str()) {
-            samplers.push(&r.sampler);
-        }
-    }
+    let (integrands, samplers) = integration_names(report);
     let mut rmse_charts = Vec::new();
     for f in &integrands {
         let mut c = Chart::new(
@@ -259,6 +251,21 @@ pub fn write(report: &Report, dir: &Path, command: &str) -> Result<Vec<PathBuf>,
     write_text(&p, &summary(report, &trade, &scaling, command))?;
     files.push(p);
     Ok(files)
+}
+
+/// The integrands (sorted) and samplers (in first-seen order) of the integration rows.
+fn integration_names(report: &Report) -> (Vec<&'static str>, Vec<&str>) {
+    let mut integrands: Vec<&'static str> =
+        report.integration.iter().map(|r| r.integrand).collect();
+    integrands.sort_unstable();
+    integrands.dedup();
+    let mut samplers: Vec<&str> = Vec::new();
+    for r in &report.integration {
+        if !samplers.contains(&r.sampler.as_str()) {
+            samplers.push(&r.sampler);
+        }
+    }
+    (integrands, samplers)
 }
 
 /// The markdown summary.
@@ -318,15 +325,7 @@ pub fn summary(report: &Report, trade: &[Point], scaling: &[Point], command: &st
         s,
         "Fitted log-log slopes of RMSE against N (uniform random converges as N^-0.5):\n"
     );
-    let mut integrands: Vec<&str> = report.integration.iter().map(|r| r.integrand).collect();
-    integrands.sort_unstable();
-    integrands.dedup();
-    let mut samplers: Vec<&str> = Vec::new();
-    for r in &report.integration {
-        if !samplers.contains(&r.sampler.as_str()) {
-            samplers.push(&r.sampler);
-        }
-    }
+    let (integrands, samplers) = integration_names(report);
     let largest = report
         .integration
         .iter()
