@@ -118,7 +118,7 @@ fn main() {
     if !quick {
         // fast_poisson takes minutes per 1M run here; `-- --slow` includes it.
         let slow = std::env::args().any(|a| a == "--slow");
-        let million: Vec<(&str, Generator)> = two[..4]
+        let million: Vec<(&str, Generator)> = two
             .iter()
             .copied()
             .filter(|(n, _)| slow || !n.starts_with("fast_poisson"))
@@ -151,13 +151,22 @@ fn main() {
     } else {
         &[0.008, 0.0025, 0.0008, 0.00025]
     };
+    let mut per_sample = Vec::new();
     for &r in radii {
         let row = measure(common::ours::<2>, 2, r, if r < 0.0005 { 3 } else { 5 });
-        println!(
-            "| {r} | {} | {:.4} | {:.1} |",
-            row.samples,
-            row.median,
-            row.median * 1e9 / row.samples as f64
-        );
+        let ns = row.median * 1e9 / row.samples as f64;
+        per_sample.push(ns);
+        println!("| {r} | {} | {:.4} | {ns:.1} |", row.samples, row.median);
     }
+    let (lo, hi) = per_sample
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(lo, hi), &x| {
+            (lo.min(x), hi.max(x))
+        });
+    let mid = 0.5 * (lo + hi);
+    println!(
+        "\nslowest / fastest = {:.3}: every row within {:.1}% of {mid:.1} ns/sample",
+        hi / lo,
+        100.0 * (hi - mid) / mid
+    );
 }

@@ -1,25 +1,69 @@
-//! Timing probe for development: `cargo run --release -p poisson-core --example probe -- 2 0.0025`.
-use poisson_core::{Algorithm, Sampler};
+//! Timing probe for development: median time per sample and candidates per sample of the
+//! classic sampler, `cargo run --release -p poisson-core --example probe -- DIM R [REPS]`
+//! (defaults 2, 0.0025, 9). `FRONT=1` prints the size of the active list instead.
+use poisson_core::Sampler;
 use std::time::Instant;
+
 fn main() {
-    let args: Vec<String> = std::env::args().collect();
-    let r: f64 = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(0.0025);
-    for algo in [Algorithm::Bridson, Algorithm::Surface] {
-        let mut best = f64::INFINITY;
-        let mut n = 0;
-        for seed in 0..7 {
-            let t = Instant::now();
-            n = Sampler::<2>::new(r)
-                .with_seed(seed)
-                .with_algorithm(algo)
-                .generate()
-                .expect("valid parameters")
-                .len();
-            best = best.min(t.elapsed().as_secs_f64());
-        }
-        println!(
-            "2D {algo}: {n} samples, best {best:.4} s, {:.3e}/s",
-            n as f64 / best
-        );
+    let arg = |i: usize| std::env::args().nth(i);
+    let dim: usize = arg(1).and_then(|s| s.parse().ok()).unwrap_or(2);
+    let r: f64 = arg(2).and_then(|s| s.parse().ok()).unwrap_or(0.0025);
+    let reps: u64 = arg(3).and_then(|s| s.parse().ok()).unwrap_or(9).max(1);
+    if std::env::var_os("FRONT").is_some() {
+        front(r);
+        return;
     }
+    let mut per_sample = Vec::new();
+    let mut per_candidate = 0.0;
+    for seed in 0..reps {
+        let (n, candidates, secs) = match dim {
+            1 => run::<1>(r, seed),
+            2 => run::<2>(r, seed),
+            3 => run::<3>(r, seed),
+            4 => run::<4>(r, seed),
+            _ => {
+                eprintln!("probe: DIM must be 1 to 4, got {dim}");
+                std::process::exit(2);
+            }
+        };
+        per_sample.push(secs * 1e9 / n as f64);
+        per_candidate = candidates as f64 / n as f64;
+    }
+    per_sample.sort_by(f64::total_cmp);
+    println!(
+        "{dim}D r {r}: median ns/sample {:.0} (min {:.0}), candidates/sample {per_candidate:.2}",
+        per_sample[per_sample.len() / 2],
+        per_sample[0]
+    );
+}
+
+fn run<const N: usize>(r: f64, seed: u64) -> (usize, u64, f64) {
+    let t = Instant::now();
+    let mut it = Sampler::<N>::new(r)
+        .with_seed(seed)
+        .iter()
+        .expect("valid parameters");
+    while it.advance() {}
+    let secs = t.elapsed().as_secs_f64();
+    (it.points().len().max(1), it.candidates(), secs)
+}
+
+/// The active list over a 2D run: its largest and mean size.
+fn front(r: f64) {
+    let mut it = Sampler::<2>::new(r)
+        .with_seed(1)
+        .iter()
+        .expect("valid parameters");
+    let (mut largest, mut sum, mut steps) = (0, 0u64, 0u64);
+    while it.advance() {
+        let a = it.active().len();
+        largest = largest.max(a);
+        sum += a as u64;
+        steps += 1;
+    }
+    println!(
+        "r {r}: {} samples, active list at most {largest}, mean {:.0}",
+        it.points().len(),
+        sum as f64 / steps.max(1) as f64
+    );
 }

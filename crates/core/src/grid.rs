@@ -262,20 +262,40 @@ pub(crate) struct Offsets<const N: usize> {
     pub reach: [u64; N],
 }
 
+impl<const N: usize> Default for Offsets<N> {
+    /// No offsets at all.
+    fn default() -> Self {
+        Self {
+            offsets: Vec::new(),
+            deltas: Vec::new(),
+            reach: [0; N],
+        }
+    }
+}
+
 impl<const N: usize> Offsets<N> {
-    /// Every offset whose cell can hold a point closer than r to a point of cell 0: the
-    /// closest approach of two cells `d` apart on an axis is `(|d| - 1) * cell`.
+    /// Every offset whose cell can hold a point closer than r to a point of cell 0, nearest
+    /// first.
     pub fn new(g: &Geom<N>, strides: &[u64; N]) -> Self {
+        Self::within(g, strides, g.reach2, true)
+    }
+
+    /// Every offset whose cell can hold a point closer than `sqrt(reach2)` to a point of cell
+    /// 0 (the closest approach of two cells `d` apart on an axis is `(|d| - 1) * cell`):
+    /// nearest first when `sorted`, in row-major order (the order of memory) otherwise.
+    pub fn within(g: &Geom<N>, strides: &[u64; N], reach2: f64, sorted: bool) -> Self {
         // Never wider than the grid itself: a radius many times the domain (a periodic box
         // far narrower than r) would otherwise overflow the cell count.
         let reach: [u64; N] = core::array::from_fn(|i| {
-            let r = g.reach2.sqrt();
+            let r = reach2.sqrt();
             ((r * g.inv_cell[i]).ceil() as u64).clamp(1, g.dims[i])
         });
         let mut offsets: Vec<([i64; N], f64)> = Vec::new();
         let mut cur = [0i64; N];
-        Self::collect(g, &reach, 0, 0.0, &mut cur, &mut offsets);
-        offsets.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
+        Self::collect(g, &reach, reach2, 0, 0.0, &mut cur, &mut offsets);
+        if sorted {
+            offsets.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
+        }
         let deltas = offsets
             .iter()
             .map(|(o, _)| (0..N).map(|i| o[i] as isize * strides[i] as isize).sum())
@@ -290,6 +310,7 @@ impl<const N: usize> Offsets<N> {
     fn collect(
         g: &Geom<N>,
         reach: &[u64; N],
+        reach2: f64,
         axis: usize,
         acc: f64,
         cur: &mut [i64; N],
@@ -303,9 +324,9 @@ impl<const N: usize> Offsets<N> {
         for d in -r..=r {
             let gap = (d.unsigned_abs().saturating_sub(1)) as f64 * g.cell[axis];
             let acc2 = acc + gap * gap;
-            if acc2 < g.reach2 {
+            if acc2 < reach2 {
                 cur[axis] = d;
-                Self::collect(g, reach, axis + 1, acc2, cur, out);
+                Self::collect(g, reach, reach2, axis + 1, acc2, cur, out);
             }
         }
     }

@@ -18,6 +18,18 @@ pub const SURFACE_EPS: f64 = 1e-7;
 pub const DART_FAILS_PER_K: usize = 64;
 /// The slot grid serves dimensions up to this one; the bucket grid those above.
 const MAX_SLOT_DIM: usize = 3;
+/// In 2D from this k up, a parent's 3r neighbourhood is gathered once and its k candidates
+/// are tested against that short list, [`GROUP`] at a time; below it (and in other
+/// dimensions) each candidate walks the grid itself. Gathering in 3D reads some 1400 cells
+/// per parent and was measured twice as slow as the walk.
+const GATHER_MIN_K: usize = 4;
+/// Up to this dimension shell offsets come from rejection in the cube, drawn ahead in a
+/// buffer (acceptance 0.29 in 4D, 0.16 in 5D); above it from a direction and the inverse CDF.
+const MAX_SHELL_DIM: usize = 4;
+/// Draws per refill of the shell buffer.
+const SHELL_BATCH: usize = 64;
+/// Candidates tested together against a parent's gathered neighbours.
+const GROUP: usize = 8;
 /// The largest dimension [`Algorithm::Maximal`] runs in. A gap cube is only dropped once one
 /// sample covers it, which needs ever smaller cubes as d grows: the cost over Bridson's time
 /// is about 4x in 2D, 28x in 3D and 130x in 4D (`poisson-lab bench --dim D --algorithm
@@ -263,8 +275,17 @@ impl<const N: usize> Sampler<N> {
 }
 
 enum Layout<const N: usize> {
-    Slot { slots: Cells<N>, offs: Offsets<N> },
-    Bucket { heads: Cells<N>, next: Vec<u32> },
+    /// `offs` reaches r around a candidate; `pick` reaches 3r around a parent, which holds
+    /// every sample that can conflict with any of its candidates.
+    Slot {
+        slots: Cells<N>,
+        offs: Offsets<N>,
+        pick: Offsets<N>,
+    },
+    Bucket {
+        heads: Cells<N>,
+        next: Vec<u32>,
+    },
 }
 
 enum State<const N: usize> {
@@ -292,6 +313,21 @@ pub struct Samples<const N: usize> {
     step: (f64, f64),
     /// The gap-filling phase of [`Algorithm::Maximal`].
     fill: Fill<N>,
+    /// The samples within 3r of the current parent (slot grid only): the first `near_len`
+    /// entries are valid, the buffer holds one per offset of the parent's window.
+    near: Vec<[f64; N]>,
+    near_len: usize,
+    /// The occupied cells of the parent's window, the first pass of [`Self::gather`].
+    near_ids: Vec<u32>,
+    /// Shell offsets drawn ahead in a batch: `shell[shell_pos..shell_len]` are unused.
+    shell: Vec<[f64; N]>,
+    shell_pos: usize,
+    shell_len: usize,
+    /// The generator of the shell offsets, seeded by the first draw of `rng`.
+    shell_rng: Rng,
+    /// Whether each parent's neighbourhood is gathered and its candidates tested in groups
+    /// (2D, k >= [`GATHER_MIN_K`]); the result is the same either way.
+    use_gather: bool,
 }
 
 impl<const N: usize> core::fmt::Debug for Samples<N> {
@@ -309,6 +345,18 @@ impl<const N: usize> core::fmt::Debug for Samples<N> {
 pub const SCALE_MIN: f64 = 1e-150;
 /// See [`SCALE_MIN`].
 pub const SCALE_MAX: f64 = 1e150;
+
+/// The squared reach of a parent's gathered neighbourhood: a candidate lies less than 2r
+/// from its parent (r(1 + eps) for the surface variant), so every sample that can conflict
+/// with it lies within 3r (or r(2 + eps)); `reach2` carries the rounding margin.
+fn gather_reach2<const N: usize>(algorithm: Algorithm, g: &Geom<N>) -> f64 {
+    let factor = if algorithm == Algorithm::Surface {
+        2.0 + SURFACE_EPS
+    } else {
+        3.0
+    };
+    factor * factor * g.reach2
+}
 
 /// Checks a radius.
 pub(crate) fn check_radius(r: f64) -> Result<()> {
@@ -423,7 +471,12 @@ impl<const N: usize> Samples<N> {
                 Cells::Sparse(_) => [0; N],
             };
             let offs = Offsets::new(&geom, &strides);
-            (geom, Layout::Slot { slots, offs })
+            let pick = if N == 2 && s.k >= GATHER_MIN_K {
+                Offsets::within(&geom, &strides, gather_reach2(s.algorithm, &geom), false)
+            } else {
+                Offsets::default()
+            };
+            (geom, Layout::Slot { slots, offs, pick })
         } else {
             let geom = Geom::new(&bounds, s.periodic, r, r, true);
             let cells = geom.cell_count().map_or(f64::INFINITY, |c| c as f64);
@@ -450,6 +503,8 @@ impl<const N: usize> Samples<N> {
         };
         let (geom, layout) = layout;
         let (sin, cos) = libm::sincos(core::f64::consts::TAU / s.k as f64);
+        let mut rng = Rng::new(s.seed);
+        let shell_rng = Rng::new(rng.next_u64());
         let mut run = Self {
             shape: s.shape.clone(),
             geom,
@@ -457,7 +512,7 @@ impl<const N: usize> Samples<N> {
             // Index 0 is a sentinel at infinity: slot value v reads points[v] unchecked.
             points: vec![[f64::INFINITY; N]],
             active: Vec::new(),
-            rng: Rng::new(s.seed),
+            rng,
             k: s.k,
             r,
             algorithm: s.algorithm,
@@ -467,7 +522,23 @@ impl<const N: usize> Samples<N> {
             parent: None,
             step: (cos, sin),
             fill: Fill::default(),
+            near: Vec::new(),
+            near_len: 0,
+            near_ids: Vec::new(),
+            shell: Vec::new(),
+            shell_pos: 0,
+            shell_len: 0,
+            shell_rng,
+            use_gather: false,
         };
+        if let Layout::Slot { pick, .. } = &run.layout
+            && !pick.offsets.is_empty()
+        {
+            run.use_gather = true;
+            // One entry per cell of the window: a slot holds at most one sample.
+            run.near = vec![[0.0; N]; pick.offsets.len()];
+            run.near_ids = vec![0; pick.offsets.len()];
+        }
         let first = run.first_point()?;
         run.state = State::Fresh(first);
         Ok(run)
@@ -615,6 +686,13 @@ impl<const N: usize> Samples<N> {
             } else {
                 (1.0, 0.0)
             };
+            if self.use_gather && self.gather(&parent) {
+                if let Some(i) = self.grow_grouped(&parent, surface.then_some((c, s))) {
+                    return Some(i);
+                }
+                self.active.swap_remove(slot);
+                continue;
+            }
             for _ in 0..self.k {
                 let mut p = parent;
                 if surface {
@@ -647,6 +725,84 @@ impl<const N: usize> Samples<N> {
         None
     }
 
+    /// Bridson's k candidates around `parent`, `GROUP` at a time against the gathered
+    /// neighbours: the same result as testing them one by one (the first candidate that is
+    /// inside the domain and free of conflicts is taken, and the offsets after it stay
+    /// unused), with no branch per candidate or per neighbour.
+    ///
+    /// `surface` is the 2D surface variant's first direction (cos, sin); without it the
+    /// offsets come from the shell buffer.
+    fn grow_grouped(&mut self, parent: &[f64; N], surface: Option<(f64, f64)>) -> Option<usize> {
+        let mut left = self.k;
+        let mut dir = surface.unwrap_or((1.0, 0.0));
+        let rad = self.r * (1.0 + SURFACE_EPS);
+        while left > 0 {
+            let m = left.min(GROUP);
+            let mut offs = [[0.0; N]; GROUP];
+            if surface.is_some() {
+                let (sc, ss) = self.step;
+                for v in &mut offs[..m] {
+                    let (c, s) = dir;
+                    v[0] = rad * c;
+                    v[1] = rad * s;
+                    dir = (c * sc - s * ss, c * ss + s * sc);
+                }
+            } else {
+                if self.shell_len - self.shell_pos < m {
+                    self.refill_shell();
+                }
+                offs[..m].copy_from_slice(&self.shell[self.shell_pos..self.shell_pos + m]);
+            }
+            let g = &self.geom;
+            let mut cand = [*parent; GROUP];
+            let mut inside = 0u32;
+            for (j, v) in offs[..m].iter().enumerate() {
+                let p = &mut cand[j];
+                for i in 0..N {
+                    p[i] += v[i];
+                }
+                g.wrap(p);
+                inside |= u32::from(self.shape.contains(p)) << j;
+            }
+            let r2 = g.r2;
+            let mut blocked = [false; GROUP];
+            let near = &self.near[..self.near_len];
+            if g.any_periodic {
+                for q in near {
+                    for j in 0..GROUP {
+                        blocked[j] |= g.dist2(&cand[j], q) < r2;
+                    }
+                }
+            } else {
+                for q in near {
+                    for j in 0..GROUP {
+                        let p = &cand[j];
+                        let d2: f64 = (0..N).map(|i| (p[i] - q[i]) * (p[i] - q[i])).sum();
+                        blocked[j] |= d2 < r2;
+                    }
+                }
+            }
+            let mut free = inside;
+            for j in 0..m {
+                free &= !(u32::from(blocked[j]) << j);
+            }
+            if free != 0 {
+                let j = free.trailing_zeros() as usize;
+                if surface.is_none() {
+                    self.shell_pos += j + 1;
+                }
+                self.candidates += j as u64 + 1;
+                return Some(self.insert(cand[j]));
+            }
+            if surface.is_none() {
+                self.shell_pos += m;
+            }
+            self.candidates += m as u64;
+            left -= m;
+        }
+        None
+    }
+
     /// A uniform random unit vector: rejection from the cube up to 4D, Gaussian beyond.
     fn direction(&mut self) -> [f64; N] {
         loop {
@@ -666,24 +822,13 @@ impl<const N: usize> Samples<N> {
     /// An offset uniform over the volume of the shell r <= |v| < 2r.
     fn shell_offset(&mut self) -> [f64; N] {
         let r = self.r;
-        if N <= 4 {
-            // Rejection from the cube [-2r, 2r)^N: acceptance 3 pi / 16 in 2D, 0.29 in 4D.
-            let (lo2, hi2) = (r * r, 4.0 * r * r);
-            loop {
-                // In 2D one 64-bit draw gives both coordinates (32 bits each: the offset is
-                // resolved to 4r / 2^32, far below anything the distance test sees).
-                let v: [f64; N] = if N == 2 {
-                    let bits = self.rng.next_u64();
-                    let scale = 4.0 * r / 4_294_967_296.0;
-                    core::array::from_fn(|i| ((bits >> (32 * i)) as u32) as f64 * scale - 2.0 * r)
-                } else {
-                    core::array::from_fn(|_| r * (4.0 * self.rng.next_f64() - 2.0))
-                };
-                let n2: f64 = v.iter().map(|x| x * x).sum();
-                if n2 >= lo2 && n2 < hi2 {
-                    return v;
-                }
+        if N <= MAX_SHELL_DIM {
+            if self.shell_pos == self.shell_len {
+                self.refill_shell();
             }
+            let v = self.shell[self.shell_pos];
+            self.shell_pos += 1;
+            return v;
         }
         // Radius by the inverse CDF of the shell's volume: F(t) = (t^N - r^N) / ((2r)^N - r^N).
         let d = self.direction();
@@ -693,13 +838,122 @@ impl<const N: usize> Samples<N> {
         d.map(|x| x * t)
     }
 
+    /// Collects into `near` every sample within [`gather_reach2`] of `parent`: a superset of
+    /// the samples that can conflict with any of its candidates (triangle inequality; the
+    /// margin in `reach2` covers rounding). False when the layout has no window (bucket grid).
+    fn gather(&mut self, parent: &[f64; N]) -> bool {
+        let Layout::Slot {
+            slots: Cells::Dense { slots, strides },
+            pick,
+            ..
+        } = &self.layout
+        else {
+            return false;
+        };
+        let g = &self.geom;
+        let lim = gather_reach2(self.algorithm, g);
+        let c = g.cell_of(parent);
+        let ids: &mut [u32] = &mut self.near_ids;
+        let slots: &[u32] = slots;
+        // Two passes without a data-dependent branch: the occupied cells of the window
+        // (occupancy is a coin flip a branch would mispredict), then the samples among them
+        // within 3r.
+        let mut n = 0;
+        let interior = (0..N).all(|i| c[i] >= pick.reach[i] && c[i] + pick.reach[i] < g.dims[i]);
+        if interior {
+            let base: u64 = (0..N).map(|i| c[i] * strides[i]).sum();
+            let base = base as isize;
+            for &d in &pick.deltas {
+                let v = slots[(base + d) as usize];
+                ids[n] = v;
+                n += usize::from(v != 0);
+            }
+        } else {
+            'offsets: for o in &pick.offsets {
+                let mut idx = 0u64;
+                for i in 0..N {
+                    let v = c[i] as i64 + o[i];
+                    let dims = g.dims[i] as i64;
+                    let a = if (0..dims).contains(&v) {
+                        v as u64
+                    } else if g.periodic[i] {
+                        v.rem_euclid(dims) as u64
+                    } else {
+                        continue 'offsets;
+                    };
+                    idx += a * strides[i];
+                }
+                let v = slots[idx as usize];
+                ids[n] = v;
+                n += usize::from(v != 0);
+            }
+        }
+        let near: &mut [[f64; N]] = &mut self.near;
+        let points: &[[f64; N]] = &self.points;
+        let mut m = 0;
+        if g.any_periodic {
+            for &v in &ids[..n] {
+                let q = points[v as usize];
+                near[m] = q;
+                m += usize::from(g.dist2(parent, &q) < lim);
+            }
+        } else {
+            for &v in &ids[..n] {
+                let q = points[v as usize];
+                near[m] = q;
+                let d2: f64 = (0..N)
+                    .map(|i| (parent[i] - q[i]) * (parent[i] - q[i]))
+                    .sum();
+                m += usize::from(d2 < lim);
+            }
+        }
+        self.near_len = m;
+        true
+    }
+
+    /// Refills the shell buffer (d <= [`MAX_SHELL_DIM`]): `SHELL_BATCH` draws from the cube
+    /// [-2r, 2r)^d, of which those in the shell are kept in draw order (3 pi / 16 of them in
+    /// 2D, about 59%; 0.29 in 4D). Each coordinate takes 32 bits of a 64-bit draw (the offset
+    /// is resolved to 4r / 2^32, far below anything the distance test sees). The loop has no
+    /// data-dependent branch: a rejection test per draw is a coin flip that the CPU would
+    /// mispredict 4 times in 10.
+    ///
+    /// The offsets come from their own generator, so the stream of offsets does not depend
+    /// on when the buffer is refilled; offsets not yet used move to the front.
+    #[cold]
+    fn refill_shell(&mut self) {
+        let r = self.r;
+        let (lo2, hi2) = (r * r, 4.0 * r * r);
+        let scale = 4.0 * r / 4_294_967_296.0;
+        if self.shell.len() < SHELL_BATCH + GROUP {
+            self.shell = vec![[0.0; N]; SHELL_BATCH + GROUP];
+        }
+        self.shell.copy_within(self.shell_pos..self.shell_len, 0);
+        let mut n = self.shell_len - self.shell_pos;
+        for _ in 0..SHELL_BATCH {
+            let mut words = [0u64; MAX_SHELL_DIM.div_ceil(2)];
+            for w in &mut words[..N.div_ceil(2)] {
+                *w = self.shell_rng.next_u64();
+            }
+            let v: [f64; N] = core::array::from_fn(|i| {
+                let half = (words[i / 2] >> (32 * (i % 2))) as u32;
+                f64::from(half) * scale - 2.0 * r
+            });
+            let n2: f64 = v.iter().map(|x| x * x).sum();
+            self.shell[n] = v;
+            n += usize::from((n2 >= lo2) & (n2 < hi2));
+        }
+        self.shell_pos = 0;
+        self.shell_len = n;
+    }
+
     /// Whether some accepted sample is closer than r to `p`.
     #[inline]
     fn conflicts(&self, p: &[f64; N]) -> bool {
         let g = &self.geom;
         let c = g.cell_of(p);
         match &self.layout {
-            Layout::Slot { slots, offs } => {
+            Layout::Slot { slots, offs, .. } => {
                 if let Cells::Dense { slots: s, strides } = slots {
                     let interior =
                         (0..N).all(|i| c[i] >= offs.reach[i] && c[i] + offs.reach[i] < g.dims[i]);
@@ -728,10 +982,65 @@ impl<const N: usize> Samples<N> {
             }
             Layout::Bucket { heads, next } => {
                 let (lists, lens) = self.bucket_lists(p, &c);
-                let mut cur = [0u64; N];
                 let r2 = g.r2;
+                if let Cells::Dense { slots, strides } = heads {
+                    return self.walk_dense(slots, strides, next, &lists, &lens, p);
+                }
+                let mut cur = [0u64; N];
                 let mut hit = |q: &[f64; N]| g.dist2(p, q) < r2;
                 self.visit(heads, next, &lists, &lens, 0, 0.0, &mut cur, &mut hit)
+            }
+        }
+    }
+
+    /// The conflict walk of the dense bucket grid: depth first over the axes, as
+    /// [`Self::visit`], without recursion and with the linear cell index built as it goes.
+    fn walk_dense(
+        &self,
+        heads: &[u32],
+        strides: &[u64; N],
+        next: &[u32],
+        lists: &[[(u64, f64); 3]; N],
+        lens: &[usize; N],
+        p: &[f64; N],
+    ) -> bool {
+        let g = &self.geom;
+        let (r2, reach2) = (g.r2, g.reach2);
+        let mut pos = [0usize; N];
+        let mut acc = [0.0f64; N];
+        let mut lin = [0u64; N];
+        let mut axis = 0;
+        loop {
+            if pos[axis] < lens[axis] {
+                let (cell, gap2) = lists[axis][pos[axis]];
+                pos[axis] += 1;
+                let (acc0, lin0) = if axis == 0 {
+                    (0.0, 0)
+                } else {
+                    (acc[axis - 1], lin[axis - 1])
+                };
+                let sum = acc0 + gap2;
+                if sum < reach2 {
+                    let at = lin0 + cell * strides[axis];
+                    if axis + 1 == N {
+                        let mut v = heads[at as usize];
+                        while v != 0 {
+                            if g.dist2(p, &self.points[v as usize]) < r2 {
+                                return true;
+                            }
+                            v = next[v as usize - 1];
+                        }
+                    } else {
+                        acc[axis] = sum;
+                        lin[axis] = at;
+                        axis += 1;
+                        pos[axis] = 0;
+                    }
+                }
+            } else if axis == 0 {
+                return false;
+            } else {
+                axis -= 1;
             }
         }
     }
@@ -742,7 +1051,7 @@ impl<const N: usize> Samples<N> {
         let g = &self.geom;
         let c = g.cell_of(p);
         match &self.layout {
-            Layout::Slot { slots, offs } => {
+            Layout::Slot { slots, offs, .. } => {
                 'offsets: for o in &offs.offsets {
                     let mut n = [0u64; N];
                     for i in 0..N {
@@ -858,5 +1167,55 @@ impl<const N: usize> Iterator for Samples<N> {
 
     fn next(&mut self) -> Option<[f64; N]> {
         self.next_index().map(|i| self.points[i + 1])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Runs a sampler with the gathered, grouped test on or off.
+    fn run<const N: usize>(s: &Sampler<N>, gather: bool) -> (Vec<[f64; N]>, u64) {
+        let mut run = Samples::start(s).expect("valid");
+        run.use_gather = gather;
+        while run.advance() {}
+        let candidates = run.candidates();
+        (run.into_points(), candidates)
+    }
+
+    #[test]
+    fn grouped_candidates_match_one_by_one() {
+        // The grouped path must take exactly the candidate the one-by-one walk takes, so the
+        // same seed gives bit-identical points and candidate counts both ways.
+        let cases: Vec<Sampler<2>> = vec![
+            Sampler::new(0.02),
+            Sampler::new(0.02).with_periodic(true),
+            Sampler::new(0.03).with_ball([0.5, -0.25], 0.6),
+            Sampler::new(0.02).with_algorithm(Algorithm::Surface),
+            Sampler::new(0.02).with_algorithm(Algorithm::Maximal),
+            Sampler::new(0.05).with_box([-3.0, 10.0], [2.0, 10.5]),
+            Sampler::new(0.3).with_periodic(true),
+            Sampler::new(0.01).with_box([0.0, 0.0], [1.0, 0.004]),
+            Sampler::new(0.04).with_k(5),
+            Sampler::new(0.04)
+                .with_k(9)
+                .with_periodic_axes([true, false]),
+        ];
+        for (i, s) in cases.iter().enumerate() {
+            for seed in 0..3 {
+                let s = s.clone().with_seed(seed);
+                let (a, ca) = run(&s, true);
+                let (b, cb) = run(&s, false);
+                assert!(a.len() > 1, "case {i}: {} samples", a.len());
+                assert_eq!(ca, cb, "case {i} seed {seed}: candidate counts differ");
+                assert!(
+                    a.iter()
+                        .zip(&b)
+                        .all(|(p, q)| p.map(f64::to_bits) == q.map(f64::to_bits))
+                        && a.len() == b.len(),
+                    "case {i} seed {seed}: points differ"
+                );
+            }
+        }
     }
 }

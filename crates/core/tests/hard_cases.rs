@@ -251,9 +251,9 @@ fn extreme_k_and_dimensions() {
     let cov = coverage(&many, 2, 0.1, &b, false, &|_| true, 100_000, 1);
     assert!(cov.uncovered < 1e-3, "{cov:?}");
     // 12D in a box only two radii wide: most candidates leave the box, so a run can end at
-    // its first sample (seed 0 does); every run is exact, and most grow.
+    // its first sample (seed 0 does; about half the seeds do); every run is exact.
     let mut grew = 0;
-    for seed in 0..4 {
+    for seed in 0..8 {
         let set = generate_dyn(
             &Params {
                 dim: 12,
@@ -270,7 +270,7 @@ fn extreme_k_and_dimensions() {
         assert!(set.len() < 2 || min_distance(&set.coords, 12, None).unwrap() >= 1.0);
         assert_eq!(count_close_pairs(&set.coords, 12, 1.0, None), 0);
     }
-    assert!(grew >= 2, "{grew} of 4 seeds grew");
+    assert!(grew >= 2, "{grew} of 8 seeds grew");
     let err = generate_dyn(
         &Params {
             dim: 13,

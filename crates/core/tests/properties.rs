@@ -130,7 +130,7 @@ proptest! {
     }
 }
 
-fn fnv(points: &[[f64; 2]]) -> u64 {
+fn fnv<const N: usize>(points: &[[f64; N]]) -> u64 {
     let mut h = 0xcbf2_9ce4_8422_2325u64;
     for x in points.iter().flatten() {
         for b in x.to_bits().to_le_bytes() {
@@ -151,8 +151,27 @@ fn golden_hash_is_stable() {
     assert_eq!((a.len(), fnv(&a)), GOLDEN, "the sample stream changed");
     let c = Sampler::<2>::new(0.05).with_seed(2017).generate().unwrap();
     assert_ne!(fnv(&a), fnv(&c));
+    // The other streams: the 3D slot grid, the 4D bucket walk, the 6D inverse-CDF shell and
+    // the surface variant's rotation.
+    let more = [
+        fnv(&Sampler::<3>::new(0.2).with_seed(2016).generate().unwrap()),
+        fnv(&Sampler::<4>::new(0.3).with_seed(2016).generate().unwrap()),
+        fnv(&Sampler::<6>::new(0.5).with_seed(2016).generate().unwrap()),
+        fnv(&Sampler::<2>::new(0.05)
+            .with_seed(2016)
+            .with_algorithm(Algorithm::Surface)
+            .generate()
+            .unwrap()),
+    ];
+    assert_eq!(more, GOLDEN_MORE, "a sample stream changed");
 }
-const GOLDEN: (usize, u64) = (252, 2_989_826_576_050_007_081);
+const GOLDEN: (usize, u64) = (256, 10_499_261_825_269_186_663);
+const GOLDEN_MORE: [u64; 4] = [
+    17_913_882_370_242_599_610,
+    11_933_011_785_568_724_523,
+    18_342_554_570_439_781_430,
+    4_899_028_384_942_930_966,
+];
 
 #[test]
 fn isotropic_in_every_orthant() {
