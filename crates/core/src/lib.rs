@@ -7,6 +7,18 @@
 //! same parameters and seed give bit-identical points on every platform), and free of GPU and
 //! UI dependencies.
 //!
+//! ## The random stream
+//!
+//! A run draws from two xoshiro256++ generators ([`Rng`]), both fixed by the seed:
+//! the main one (`Rng::new(seed)`) chooses the first sample, every parent (Lemire's
+//! multiply-shift of one 64-bit draw), the surface variant's angles, the darts of dart
+//! throwing and of gap filling; its first draw seeds the second, which gives the shell
+//! offsets (up to 4D: 32 bits per coordinate, rejection from the cube in batches of 64
+//! draws). Transcendental functions come from `libm`. No hash-ordered container is used, so
+//! the same parameters and seed give the same bits on every platform; the golden hashes in
+//! `tests/properties.rs` change only with a deliberate change of the stream, noted in the
+//! changelog.
+//!
 //! ```
 //! use poisson_core::{Algorithm, Sampler};
 //! let points: Vec<[f64; 3]> = Sampler::<3>::new(0.1)
