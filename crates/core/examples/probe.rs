@@ -1,6 +1,7 @@
 //! Timing probe for development: median time per sample and candidates per sample of the
 //! classic sampler, `cargo run --release -p poisson-core --example probe -- DIM R [REPS]`
-//! (defaults 2, 0.0025, 9). `FRONT=1` prints the size of the active list instead.
+//! (defaults 2, 0.0025, 9; `K=..` sets k, `ALGO=..` the algorithm). `FRONT=1` prints the size of the active list
+//! instead.
 use poisson_core::Sampler;
 use std::time::Instant;
 
@@ -38,9 +39,20 @@ fn main() {
 }
 
 fn run<const N: usize>(r: f64, seed: u64) -> (usize, u64, f64) {
+    let k = std::env::var("K")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(poisson_core::DEFAULT_K);
     let t = Instant::now();
     let mut it = Sampler::<N>::new(r)
         .with_seed(seed)
+        .with_k(k)
+        .with_algorithm(
+            std::env::var("ALGO")
+                .ok()
+                .and_then(|s| s.parse().ok())
+                .unwrap_or_default(),
+        )
         .iter()
         .expect("valid parameters");
     while it.advance() {}

@@ -18,11 +18,20 @@ pub const SURFACE_EPS: f64 = 1e-7;
 pub const DART_FAILS_PER_K: usize = 64;
 /// The slot grid serves dimensions up to this one; the bucket grid those above.
 const MAX_SLOT_DIM: usize = 3;
-/// In 2D from this k up, a parent's 3r neighbourhood is gathered once and its k candidates
-/// are tested against that short list, [`GROUP`] at a time; below it (and in other
-/// dimensions) each candidate walks the grid itself. Gathering in 3D reads some 1400 cells
-/// per parent and was measured twice as slow as the walk.
-const GATHER_MIN_K: usize = 4;
+/// In 2D from this k up, a parent's neighbourhood is gathered once and its k candidates are
+/// tested against that short list, [`GROUP`] at a time; below it (and in other dimensions)
+/// each candidate walks the grid itself. The gather pays off once enough candidates share
+/// it: from k = 12 for the shell (its 3r window holds about 86 cells), from k = 6 for the
+/// surface variant (2r, about 46 cells), measured with `K=k ALGO=.. cargo run --release -p
+/// poisson-core --example probe`. Gathering in 3D reads some 1400 cells per parent and was
+/// measured twice as slow as the walk at k = 30.
+fn gather_min_k(algorithm: Algorithm) -> usize {
+    if algorithm == Algorithm::Surface {
+        6
+    } else {
+        12
+    }
+}
 /// Up to this dimension shell offsets come from rejection in the cube, drawn ahead in a
 /// buffer (acceptance 0.29 in 4D, 0.16 in 5D); above it from a direction and the inverse CDF.
 const MAX_SHELL_DIM: usize = 4;
@@ -326,7 +335,7 @@ pub struct Samples<const N: usize> {
     /// The generator of the shell offsets, seeded by the first draw of `rng`.
     shell_rng: Rng,
     /// Whether each parent's neighbourhood is gathered and its candidates tested in groups
-    /// (2D, k >= [`GATHER_MIN_K`]); the result is the same either way.
+    /// (2D, k >= [`gather_min_k`]); the result is the same either way.
     use_gather: bool,
 }
 
@@ -471,7 +480,7 @@ impl<const N: usize> Samples<N> {
                 Cells::Sparse(_) => [0; N],
             };
             let offs = Offsets::new(&geom, &strides);
-            let pick = if N == 2 && s.k >= GATHER_MIN_K {
+            let pick = if N == 2 {
                 Offsets::within(&geom, &strides, gather_reach2(s.algorithm, &geom), false)
             } else {
                 Offsets::default()
@@ -534,7 +543,7 @@ impl<const N: usize> Samples<N> {
         if let Layout::Slot { pick, .. } = &run.layout
             && !pick.offsets.is_empty()
         {
-            run.use_gather = true;
+            run.use_gather = s.k >= gather_min_k(s.algorithm);
             // One entry per cell of the window: a slot holds at most one sample.
             run.near = vec![[0.0; N]; pick.offsets.len()];
             run.near_ids = vec![0; pick.offsets.len()];
