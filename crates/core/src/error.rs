@@ -128,5 +128,5 @@ pub enum Error {
     Parse(String),
 }
 
-/// `Result` with the core's [`Error`].
+/// `Result` with the core's [`Error`](enum@Error).
 pub type Result<T> = core::result::Result<T, Error>;
