@@ -276,8 +276,11 @@ pub fn summary(report: &Report, trade: &[Point], scaling: &[Point], command: &st
     let _ = writeln!(
         s,
         "Made by `{command}` in {:.0} s. Every number below is a median over seeds; the \
-         raw rows are in `sweep.csv` and `integration.csv` beside this file.\n",
-        report.seconds
+         raw rows are in `sweep.csv` and `integration.csv` beside this file. A set generated \
+         in under {:.0} ms is timed twice and the faster time kept (the first run finds the \
+         caches cold after the previous set's metrics).\n",
+        report.seconds,
+        crate::sweep::QUICK_SET_S * 1e3
     );
     let violations: u64 = report.rows.iter().map(|r| r.violations).sum();
     let _ = writeln!(

@@ -355,6 +355,9 @@ pub fn generate_in(
     }
 }
 
+/// Sets generated faster than this (seconds) are timed twice, the faster time kept.
+pub const QUICK_SET_S: f64 = 0.05;
+
 /// Measures one set.
 fn measure(
     study: &'static str,
@@ -365,7 +368,12 @@ fn measure(
     seed: u64,
     probes: usize,
 ) -> Result<Row, Error> {
-    let (coords, seconds, candidates) = generate(dim, algorithm, k, radius, seed)?;
+    let (coords, mut seconds, candidates) = generate(dim, algorithm, k, radius, seed)?;
+    // A set made in a few milliseconds is timed while the caches and pages are still cold
+    // from the metrics of the set before: those are timed again, same seed, the faster kept.
+    if seconds < QUICK_SET_S {
+        seconds = seconds.min(generate(dim, algorithm, k, radius, seed)?.1);
+    }
     let samples = coords.len() / dim;
     let bounds = vec![(0.0, 1.0); dim];
     let cov = coverage(
