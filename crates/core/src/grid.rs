@@ -93,6 +93,25 @@ impl<const N: usize> Geom<N> {
         })
     }
 
+    /// The cell at offset `o` from cell `c`: wrapped on periodic axes, `None` past the edge
+    /// of the others.
+    #[inline]
+    pub fn neighbour(&self, c: &[u64; N], o: &[i64; N]) -> Option<[u64; N]> {
+        let mut n = [0u64; N];
+        for i in 0..N {
+            let v = c[i] as i64 + o[i];
+            let dims = self.dims[i] as i64;
+            n[i] = if (0..dims).contains(&v) {
+                v as u64
+            } else if self.periodic[i] {
+                v.rem_euclid(dims) as u64
+            } else {
+                return None;
+            };
+        }
+        Some(n)
+    }
+
     /// Squared distance, toroidal on periodic axes.
     #[inline]
     pub fn dist2(&self, a: &[f64; N], b: &[f64; N]) -> f64 {

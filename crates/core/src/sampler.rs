@@ -284,8 +284,9 @@ impl<const N: usize> Sampler<N> {
 }
 
 enum Layout<const N: usize> {
-    /// `offs` reaches r around a candidate; `pick` reaches 3r around a parent, which holds
-    /// every sample that can conflict with any of its candidates.
+    /// `offs` reaches r around a candidate; `pick` reaches [`gather_reach2`] around a parent
+    /// (2D only, empty otherwise), which holds every sample that can conflict with any of its
+    /// candidates.
     Slot {
         slots: Cells<N>,
         offs: Offsets<N>,
@@ -322,8 +323,8 @@ pub struct Samples<const N: usize> {
     step: (f64, f64),
     /// The gap-filling phase of [`Algorithm::Maximal`].
     fill: Fill<N>,
-    /// The samples within 3r of the current parent (slot grid only): the first `near_len`
-    /// entries are valid, the buffer holds one per offset of the parent's window.
+    /// The samples within [`gather_reach2`] of the current parent (2D only): the first
+    /// `near_len` entries are valid; the buffer holds one per offset of the parent's window.
     near: Vec<[f64; N]>,
     near_len: usize,
     /// The occupied cells of the parent's window, the first pass of [`Self::gather`].
@@ -866,7 +867,7 @@ impl<const N: usize> Samples<N> {
         let slots: &[u32] = slots;
         // Two passes without a data-dependent branch: the occupied cells of the window
         // (occupancy is a coin flip a branch would mispredict), then the samples among them
-        // within 3r.
+        // within reach of the parent.
         let mut n = 0;
         let interior = (0..N).all(|i| c[i] >= pick.reach[i] && c[i] + pick.reach[i] < g.dims[i]);
         if interior {
@@ -878,20 +879,11 @@ impl<const N: usize> Samples<N> {
                 n += usize::from(v != 0);
             }
         } else {
-            'offsets: for o in &pick.offsets {
-                let mut idx = 0u64;
-                for i in 0..N {
-                    let v = c[i] as i64 + o[i];
-                    let dims = g.dims[i] as i64;
-                    let a = if (0..dims).contains(&v) {
-                        v as u64
-                    } else if g.periodic[i] {
-                        v.rem_euclid(dims) as u64
-                    } else {
-                        continue 'offsets;
-                    };
-                    idx += a * strides[i];
-                }
+            for o in &pick.offsets {
+                let Some(cell) = g.neighbour(&c, o) else {
+                    continue;
+                };
+                let idx: u64 = (0..N).map(|i| cell[i] * strides[i]).sum();
                 let v = slots[idx as usize];
                 ids[n] = v;
                 n += usize::from(v != 0);
@@ -1061,19 +1053,10 @@ impl<const N: usize> Samples<N> {
         let c = g.cell_of(p);
         match &self.layout {
             Layout::Slot { slots, offs, .. } => {
-                'offsets: for o in &offs.offsets {
-                    let mut n = [0u64; N];
-                    for i in 0..N {
-                        let v = c[i] as i64 + o[i];
-                        let dims = g.dims[i] as i64;
-                        n[i] = if (0..dims).contains(&v) {
-                            v as u64
-                        } else if g.periodic[i] {
-                            v.rem_euclid(dims) as u64
-                        } else {
-                            continue 'offsets;
-                        };
-                    }
+                for o in &offs.offsets {
+                    let Some(n) = g.neighbour(&c, o) else {
+                        continue;
+                    };
                     let v = slots.get(&n);
                     if v != 0 && pred(&self.points[v as usize]) {
                         return true;
