@@ -293,6 +293,13 @@ impl<const N: usize> Default for Offsets<N> {
 }
 
 impl<const N: usize> Offsets<N> {
+    /// Whether every offset from cell `c` stays inside a grid of `dims` cells, so the dense
+    /// index deltas apply without wrapping or bounds checks per axis.
+    #[inline]
+    pub fn fits(&self, c: &[u64; N], dims: &[u64; N]) -> bool {
+        (0..N).all(|i| c[i] >= self.reach[i] && c[i] + self.reach[i] < dims[i])
+    }
+
     /// Every offset whose cell can hold a point closer than r to a point of cell 0, nearest
     /// first.
     pub fn new(g: &Geom<N>, strides: &[u64; N]) -> Self {

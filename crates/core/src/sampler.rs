@@ -368,6 +368,12 @@ fn gather_reach2<const N: usize>(algorithm: Algorithm, g: &Geom<N>) -> f64 {
     factor * factor * g.reach2
 }
 
+/// Squared Euclidean distance, for sets with no periodic axis (else [`Geom::dist2`]).
+#[inline]
+fn euclid2<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
+    (0..N).map(|i| (a[i] - b[i]) * (a[i] - b[i])).sum()
+}
+
 /// Checks a radius.
 pub(crate) fn check_radius(r: f64) -> Result<()> {
     if !(r.is_finite() && r > 0.0) {
@@ -786,9 +792,7 @@ impl<const N: usize> Samples<N> {
             } else {
                 for q in near {
                     for j in 0..GROUP {
-                        let p = &cand[j];
-                        let d2: f64 = (0..N).map(|i| (p[i] - q[i]) * (p[i] - q[i])).sum();
-                        blocked[j] |= d2 < r2;
+                        blocked[j] |= euclid2(&cand[j], q) < r2;
                     }
                 }
             }
@@ -869,8 +873,7 @@ impl<const N: usize> Samples<N> {
         // (occupancy is a coin flip a branch would mispredict), then the samples among them
         // within reach of the parent.
         let mut n = 0;
-        let interior = (0..N).all(|i| c[i] >= pick.reach[i] && c[i] + pick.reach[i] < g.dims[i]);
-        if interior {
+        if pick.fits(&c, &g.dims) {
             let base: u64 = (0..N).map(|i| c[i] * strides[i]).sum();
             let base = base as isize;
             for &d in &pick.deltas {
@@ -902,10 +905,7 @@ impl<const N: usize> Samples<N> {
             for &v in &ids[..n] {
                 let q = points[v as usize];
                 near[m] = q;
-                let d2: f64 = (0..N)
-                    .map(|i| (parent[i] - q[i]) * (parent[i] - q[i]))
-                    .sum();
-                m += usize::from(d2 < lim);
+                m += usize::from(euclid2(parent, &q) < lim);
             }
         }
         self.near_len = m;
@@ -955,28 +955,26 @@ impl<const N: usize> Samples<N> {
         let c = g.cell_of(p);
         match &self.layout {
             Layout::Slot { slots, offs, .. } => {
-                if let Cells::Dense { slots: s, strides } = slots {
-                    let interior =
-                        (0..N).all(|i| c[i] >= offs.reach[i] && c[i] + offs.reach[i] < g.dims[i]);
-                    if interior {
-                        let base: u64 = (0..N).map(|i| c[i] * strides[i]).sum();
-                        // An occupied own cell is a conflict without a distance: its
-                        // diagonal is shorter than r.
-                        if s[base as usize] != 0 {
+                if let Cells::Dense { slots: s, strides } = slots
+                    && offs.fits(&c, &g.dims)
+                {
+                    let base: u64 = (0..N).map(|i| c[i] * strides[i]).sum();
+                    // An occupied own cell is a conflict without a distance: its
+                    // diagonal is shorter than r.
+                    if s[base as usize] != 0 {
+                        return true;
+                    }
+                    let base = base as isize;
+                    // An empty slot reads the sentinel at infinity, so the only branch
+                    // is the (rarely taken) conflict exit: occupancy itself is a coin
+                    // flip that a branch would mispredict.
+                    for &d in &offs.deltas {
+                        let v = s[(base + d) as usize];
+                        if g.dist2(p, &self.points[v as usize]) < g.r2 {
                             return true;
                         }
-                        let base = base as isize;
-                        // An empty slot reads the sentinel at infinity, so the only branch
-                        // is the (rarely taken) conflict exit: occupancy itself is a coin
-                        // flip that a branch would mispredict.
-                        for &d in &offs.deltas {
-                            let v = s[(base + d) as usize];
-                            if g.dist2(p, &self.points[v as usize]) < g.r2 {
-                                return true;
-                            }
-                        }
-                        return false;
                     }
+                    return false;
                 }
                 let r2 = g.r2;
                 self.near_any(p, |q| g.dist2(p, q) < r2)
