@@ -252,7 +252,7 @@ pub fn covering_radius_2d(coords: &[f64], shape: &Shape<2>, periodic: [bool; 2])
                 }
             }
             let mid = [0.5 * (x0 + x1), 0.5 * (y0 + y1)];
-            let half_diag = 0.5 * ((x1 - x0).hypot(y1 - y0));
+            let half_diag = 0.5 * libm::hypot(x1 - x0, y1 - y0);
             // f is 1-Lipschitz: f <= f(mid) + half_diag on the cell, so a sample nearest to
             // some point of the cell is within f(mid) + 2 half_diag of its middle.
             let reach = grid.nearest(&mid) + 2.0 * half_diag;
@@ -369,7 +369,7 @@ fn candidates(s: &[P], rect: [f64; 4], disk: Option<(P, f64)>, out: &mut Vec<P>)
         }
         for a in s {
             let d = [c[0] - a[0], c[1] - a[1]];
-            let len = d[0].hypot(d[1]);
+            let len = libm::hypot(d[0], d[1]);
             if len > 0.0 {
                 push([c[0] + rad * d[0] / len, c[1] + rad * d[1] / len], out);
             }

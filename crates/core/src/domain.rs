@@ -104,7 +104,9 @@ impl<const N: usize> Ball<N> {
     #[inline]
     #[must_use]
     pub fn contains(&self, p: &[f64; N]) -> bool {
-        let d2: f64 = (0..N).map(|i| (p[i] - self.center[i]).powi(2)).sum();
+        let d2: f64 = (0..N)
+            .map(|i| (p[i] - self.center[i]) * (p[i] - self.center[i]))
+            .sum();
         d2 < self.radius * self.radius
     }
 
@@ -120,7 +122,7 @@ impl<const N: usize> Ball<N> {
     /// The ball's volume `V_N * radius^N`.
     #[must_use]
     pub fn volume(&self) -> f64 {
-        unit_ball_volume(N) * self.radius.powi(N as i32)
+        unit_ball_volume(N) * libm::pow(self.radius, N as f64)
     }
 }
 
@@ -133,7 +135,7 @@ impl<const N: usize> Ball<N> {
 /// struct Ring;
 /// impl Domain<2> for Ring {
 ///     fn contains(&self, p: &[f64; 2]) -> bool {
-///         let d2 = (p[0] - 0.5).powi(2) + (p[1] - 0.5).powi(2);
+///         let d2 = (p[0] - 0.5) * (p[0] - 0.5) + (p[1] - 0.5) * (p[1] - 0.5);
 ///         (0.0625..0.25).contains(&d2)
 ///     }
 ///     fn bounds(&self) -> Aabb<2> {
@@ -148,8 +150,9 @@ pub trait Domain<const N: usize>: Send + Sync {
     fn contains(&self, p: &[f64; N]) -> bool;
     /// A box that holds the whole domain.
     fn bounds(&self) -> Aabb<N>;
-    /// The domain's volume, where it is known (used for `rho`). `None` lets the metrics
-    /// estimate it.
+    /// The domain's volume, where it is known (used for `rho` and the memory estimate).
+    /// `None` makes the memory estimate assume the whole bounding box, and leaves `rho` to
+    /// the caller (the viewer's masks count their pixels).
     fn volume(&self) -> Option<f64> {
         None
     }
@@ -278,7 +281,7 @@ mod tests {
         for (d, w) in want.iter().enumerate() {
             assert!((unit_ball_volume(d) - w).abs() < 1e-12, "d = {d}");
         }
-        assert!((unit_ball_volume(10) - PI.powi(5) / 120.0).abs() < 1e-12);
+        assert!((unit_ball_volume(10) - libm::pow(PI, 5.0) / 120.0).abs() < 1e-12);
     }
 
     #[test]

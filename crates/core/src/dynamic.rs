@@ -1,4 +1,4 @@
-//! The runtime-dimension entry point, for the CLI and the viewer: `--dim` picks one of the
+//! The runtime-dimension entry point, for the CLI and the viewer: [`Params::dim`] picks one of the
 //! compiled-in const-generic samplers.
 
 use crate::domain::{Aabb, Ball, Shape, unit_ball_volume};
@@ -24,9 +24,10 @@ impl core::str::FromStr for ShapeKind {
         match s {
             "box" | "rectangle" | "rect" => Ok(Self::Box),
             "ball" | "circle" | "sphere" => Ok(Self::Ball),
-            _ => Err(Error::Parse(format!(
-                "shape must be box or ball, got {s:?}"
-            ))),
+            _ => Err(Error::parameter_error(
+                "shape",
+                format!("must be box or ball, got {s:?}"),
+            )),
         }
     }
 }
@@ -93,7 +94,7 @@ impl Params {
                     .map(|(lo, hi)| hi - lo)
                     .fold(f64::INFINITY, f64::min)
                     * 0.5;
-                unit_ball_volume(self.dim) * r.powi(self.dim as i32)
+                unit_ball_volume(self.dim) * libm::pow(r, self.dim as f64)
             }
         }
     }
@@ -114,7 +115,7 @@ impl Params {
                 let d2: f64 = b
                     .iter()
                     .zip(p)
-                    .map(|((lo, hi), x)| (x - 0.5 * (lo + hi)).powi(2))
+                    .map(|((lo, hi), x)| (x - 0.5 * (lo + hi)) * (x - 0.5 * (lo + hi)))
                     .sum();
                 d2 < r * r
             }
@@ -142,25 +143,72 @@ impl Params {
         Ok(())
     }
 
-    /// The const-generic sampler for these parameters.
-    fn sampler<const N: usize>(&self) -> Sampler<N> {
+    /// The shape in `N` dimensions: the box of the bounds, or the ball inscribed in it.
+    ///
+    /// # Errors
+    /// [`Params::validate`]'s, and [`Error::DimensionMismatch`] when `N` is not `dim`.
+    pub fn shape<const N: usize>(&self) -> Result<Shape<N>> {
+        self.validate()?;
+        if N != self.dim {
+            return Err(Error::DimensionMismatch {
+                what: "dim",
+                expected: N,
+                got: self.dim,
+            });
+        }
         let b = self.bounds();
         let aabb = Aabb::new(
             core::array::from_fn(|i| b[i].0),
             core::array::from_fn(|i| b[i].1),
         );
-        let shape = match self.shape {
+        Ok(match self.shape {
             ShapeKind::Box => Shape::Box(aabb),
             ShapeKind::Ball => Shape::Ball(Ball::inscribed(&aabb)),
-        };
-        Sampler::new(self.radius)
-            .with_shape(shape)
+        })
+    }
+
+    /// The const-generic sampler for these parameters: the one place where parameters become
+    /// a [`Sampler`]. A front end with a domain of its own (a mask) replaces the shape with
+    /// [`Sampler::with_domain`].
+    ///
+    /// # Errors
+    /// As [`Params::shape`].
+    pub fn sampler<const N: usize>(&self) -> Result<Sampler<N>> {
+        Ok(Sampler::new(self.radius)
+            .with_shape(self.shape::<N>()?)
             .with_periodic(self.periodic)
             .with_k(self.k)
             .with_seed(self.seed)
             .with_algorithm(self.algorithm)
-            .with_memory_budget(self.memory_budget)
+            .with_memory_budget(self.memory_budget))
     }
+}
+
+/// Work done with a sampler whose dimension is a const parameter: [`with_sampler`] calls
+/// [`WithSampler::run`] with `N = params.dim`.
+pub trait WithSampler {
+    /// What the work returns.
+    type Output;
+    /// Does the work with the sampler of the parameters.
+    fn run<const N: usize>(self, sampler: Sampler<N>) -> Self::Output;
+}
+
+/// The dimension dispatch: builds the sampler of `params` in the dimension `params.dim`
+/// (1..=[`MAX_DIM`]) and hands it to `work`.
+///
+/// # Errors
+/// [`Params::validate`]'s.
+pub fn with_sampler<W: WithSampler>(params: &Params, work: W) -> Result<W::Output> {
+    macro_rules! dispatch {
+        ($($n:literal)*) => {
+            match params.dim {
+                $($n => Ok(work.run(params.sampler::<$n>()?)),)*
+                got => Err(Error::InvalidDimension { got, max: MAX_DIM }),
+            }
+        };
+    }
+    params.validate()?;
+    dispatch!(1 2 3 4 5 6 7 8 9 10 11 12)
 }
 
 /// Points of a runtime dimension, stored flat.
@@ -222,6 +270,12 @@ impl PointSet {
         self.coords.get(i * self.dim..(i + 1) * self.dim)
     }
 
+    /// The smallest box holding every point, per axis (see [`crate::bounding_box`]).
+    #[must_use]
+    pub fn bounding_box(&self) -> Vec<(f64, f64)> {
+        crate::metrics::bounding_box(&self.coords, self.dim)
+    }
+
     /// Iterates over the points.
     pub fn iter(&self) -> impl Iterator<Item = &[f64]> {
         self.coords.chunks_exact(self.dim.max(1))
@@ -244,17 +298,17 @@ pub fn generate_dyn(
     progress: impl FnMut(&Progress),
     cancel: Option<&AtomicBool>,
 ) -> Result<PointSet> {
-    params.validate()?;
-    macro_rules! dispatch {
-        ($($n:literal)*) => {
-            match params.dim {
-                $($n => params
-                    .sampler::<$n>()
-                    .generate_with(progress, cancel)
-                    .map(|p| PointSet::from_points(&p)),)*
-                got => Err(Error::InvalidDimension { got, max: MAX_DIM }),
-            }
-        };
+    struct Generate<'a, F> {
+        progress: F,
+        cancel: Option<&'a AtomicBool>,
     }
-    dispatch!(1 2 3 4 5 6 7 8 9 10 11 12)
+    impl<F: FnMut(&Progress)> WithSampler for Generate<'_, F> {
+        type Output = Result<PointSet>;
+        fn run<const N: usize>(self, sampler: Sampler<N>) -> Result<PointSet> {
+            sampler
+                .generate_with(self.progress, self.cancel)
+                .map(|p| PointSet::from_points(&p))
+        }
+    }
+    with_sampler(params, Generate { progress, cancel })?
 }

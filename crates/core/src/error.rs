@@ -126,6 +126,51 @@ pub enum Error {
     /// A point file could not be parsed.
     #[error("{0}")]
     Parse(String),
+    /// A named parameter has a value that is not allowed (an unknown name, an empty list).
+    #[error("{name} {message}")]
+    Parameter {
+        /// The parameter, as the library names it (see [`Error::parameter`]).
+        name: &'static str,
+        /// What is wrong, with the value and what is allowed; it follows the name.
+        message: String,
+    },
+}
+
+impl Error {
+    /// The parameter this error is about, as the library names it: `radius`, `k`,
+    /// `bounds`, `ball`, `dim`, `algorithm`, `periodic`, `domain` (the shape and its bounds
+    /// together), `memory_budget`, `coordinates`, or the `name` of [`Error::Parameter`].
+    /// `None` for errors that no one parameter causes (a cancelled run, a bad file).
+    ///
+    /// Front ends map these names to their own spelling (the CLI to its flags); when the
+    /// message starts with the name, the name can be replaced by that spelling.
+    #[must_use]
+    pub fn parameter(&self) -> Option<&'static str> {
+        Some(match self {
+            Self::InvalidRadius(_) | Self::OverBudget { .. } | Self::Unresolvable { .. } => {
+                "radius"
+            }
+            Self::InvalidK(_) => "k",
+            Self::InvalidBounds { .. } => "bounds",
+            Self::InvalidBall { .. } => "ball",
+            Self::DimensionMismatch { what, .. } | Self::OutOfRange { what, .. } => what,
+            Self::InvalidDimension { .. } => "dim",
+            Self::AlgorithmDimension { .. } => "algorithm",
+            Self::PeriodicNeedsBox { .. } => "periodic",
+            Self::EmptyDomain { .. } => "domain",
+            Self::Parameter { name, .. } => name,
+            Self::Unsupported { .. } | Self::Cancelled | Self::Parse(_) => return None,
+        })
+    }
+
+    /// An [`Error::Parameter`].
+    #[must_use]
+    pub fn parameter_error(name: &'static str, message: impl Into<String>) -> Self {
+        Self::Parameter {
+            name,
+            message: message.into(),
+        }
+    }
 }
 
 /// `Result` with the core's [`Error`](enum@Error).

@@ -22,6 +22,12 @@ fn margin(r: f64, magnitude: f64) -> f64 {
     r * (1.0 / (1u64 << 20) as f64) + 16.0 * ulp(magnitude.max(r))
 }
 
+/// The linear index of cell `c` in a dense grid with these strides.
+#[inline]
+pub(crate) fn linear<const N: usize>(c: &[u64; N], strides: &[u64; N]) -> u64 {
+    (0..N).map(|i| c[i] * strides[i]).sum()
+}
+
 /// The spacing of f64 values at `x` (x finite, >= 0).
 #[must_use]
 pub fn ulp(x: f64) -> f64 {
@@ -251,7 +257,7 @@ impl<const N: usize> Cells<N> {
     pub fn get(&self, c: &[u64; N]) -> u32 {
         match self {
             Self::Dense { slots, strides } => {
-                let idx: u64 = (0..N).map(|i| c[i] * strides[i]).sum();
+                let idx: u64 = linear(c, strides);
                 slots[idx as usize]
             }
             Self::Sparse(m) => m.get(c),
@@ -262,7 +268,7 @@ impl<const N: usize> Cells<N> {
     pub fn set(&mut self, c: &[u64; N], v: u32) {
         match self {
             Self::Dense { slots, strides } => {
-                let idx: u64 = (0..N).map(|i| c[i] * strides[i]).sum();
+                let idx: u64 = linear(c, strides);
                 slots[idx as usize] = v;
             }
             Self::Sparse(m) => m.set(*c, v),

@@ -50,9 +50,10 @@ impl core::str::FromStr for Format {
             "csv" => Ok(Self::Csv),
             "json" => Ok(Self::Json),
             "npy" => Ok(Self::Npy),
-            _ => Err(Error::Parse(format!(
-                "format must be csv, json or npy, got {s:?}"
-            ))),
+            _ => Err(Error::parameter_error(
+                "format",
+                format!("must be csv, json or npy, got {s:?}"),
+            )),
         }
     }
 }

@@ -14,7 +14,9 @@
 //! multiply-shift of one 64-bit draw), the surface variant's angles, the darts of dart
 //! throwing and of gap filling; its first draw seeds the second, which gives the shell
 //! offsets (up to 4D: 32 bits per coordinate, rejection from the cube in batches of 64
-//! draws). Transcendental functions come from `libm`. No hash-ordered container is used, so
+//! draws). Transcendental functions come from `libm` (std's are refused by clippy's
+//! `disallowed-methods` in this crate). No hash-ordered container is iterated (the metrics
+//! look cells up in a hash map but walk them in key order), so
 //! the same parameters and seed give the same bits on every platform; the golden hashes in
 //! `tests/properties.rs` change only with a deliberate change of the stream, noted in the
 //! changelog.
@@ -42,14 +44,14 @@ mod sampler;
 
 pub use cover::covering_radius_2d;
 pub use domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
-pub use dynamic::{MAX_DIM, Params, PointSet, ShapeKind, generate_dyn};
+pub use dynamic::{MAX_DIM, Params, PointSet, ShapeKind, WithSampler, generate_dyn, with_sampler};
 pub use error::{Error, Result};
 pub use grid::ulp;
 pub use metrics::{
-    Coverage, count_close_pairs, coverage, min_distance, packing_density, r_max, rho,
+    Coverage, bounding_box, count_close_pairs, coverage, min_distance, packing_density, r_max, rho,
 };
 pub use rng::Rng;
 pub use sampler::{
     Algorithm, DART_FAILS_PER_K, DEFAULT_K, DEFAULT_MEMORY_BUDGET, MAXIMAL_MAX_DIM, Progress,
-    SCALE_MAX, SCALE_MIN, SURFACE_EPS, Sampler, Samples,
+    SCALE_MAX, SCALE_MIN, SURFACE_EPS, Sampler, Samples, check_radius,
 };

@@ -24,9 +24,9 @@ pub fn packing_density(d: usize) -> Option<f64> {
         3 => PI / 18f64.sqrt(),
         4 => PI * PI / 16.0,
         5 => PI * PI * 2f64.sqrt() / 30.0,
-        6 => PI.powi(3) * 3f64.sqrt() / 144.0,
-        7 => PI.powi(3) / 105.0,
-        8 => PI.powi(4) / 384.0,
+        6 => PI * PI * PI * 3f64.sqrt() / 144.0,
+        7 => PI * PI * PI / 105.0,
+        8 => PI * PI * PI * PI / 384.0,
         9 => center(1.0 / (16.0 * 2f64.sqrt())),
         10 => center(5.0 / 128.0),
         11 => center(9.0 / 256.0),
@@ -43,7 +43,12 @@ pub fn r_max(n: usize, volume: f64, d: usize) -> Option<f64> {
         return None;
     }
     let delta = packing_density(d)?;
-    Some(2.0 * (delta * volume / (n as f64 * unit_ball_volume(d))).powf(1.0 / d as f64))
+    Some(
+        2.0 * libm::pow(
+            delta * volume / (n as f64 * unit_ball_volume(d)),
+            1.0 / d as f64,
+        ),
+    )
 }
 
 /// The normalized radius `rho = r / r_max`: 1 for the densest packing, about 0.75 for
@@ -79,6 +84,9 @@ struct PairGrid<'a> {
     dims: Vec<i64>,
     extent: Option<Vec<f64>>,
     order: Vec<u32>,
+    /// Each occupied cell's run of `order`, in key order: what the pair walk iterates.
+    runs: Vec<([i64; 4], u32, u32)>,
+    /// The same runs by key, for lookups only (never iterated, so hash order cannot leak).
     cells: HashMap<[i64; 4], (u32, u32)>,
 }
 
@@ -86,14 +94,8 @@ impl<'a> PairGrid<'a> {
     fn new(coords: &'a [f64], dim: usize, h: f64, periodic: Periodic<'_>) -> Self {
         let n = coords.len() / dim;
         let axes = dim.min(4);
-        let mut lo = vec![f64::INFINITY; axes];
-        let mut hi = vec![f64::NEG_INFINITY; axes];
-        for p in coords.chunks_exact(dim) {
-            for a in 0..axes {
-                lo[a] = lo[a].min(p[a]);
-                hi[a] = hi[a].max(p[a]);
-            }
-        }
+        let (mut lo, _): (Vec<f64>, Vec<f64>) =
+            bounding_box(coords, dim).into_iter().take(axes).unzip();
         let mut side = vec![h; axes];
         let mut dims = vec![i64::MAX; axes];
         let extent = periodic.map(|b| b.iter().map(|(a, z)| z - a).collect::<Vec<_>>());
@@ -114,6 +116,7 @@ impl<'a> PairGrid<'a> {
             .collect();
         keyed.sort_unstable();
         let mut cells = HashMap::with_capacity(n);
+        let mut runs = Vec::new();
         let mut start = 0;
         while start < keyed.len() {
             let mut end = start + 1;
@@ -121,6 +124,7 @@ impl<'a> PairGrid<'a> {
                 end += 1;
             }
             cells.insert(keyed[start].0, (start as u32, end as u32));
+            runs.push((keyed[start].0, start as u32, end as u32));
             start = end;
         }
         Self {
@@ -132,6 +136,7 @@ impl<'a> PairGrid<'a> {
             dims,
             extent,
             order: keyed.into_iter().map(|(_, i)| i).collect(),
+            runs,
             cells,
         }
     }
@@ -196,8 +201,8 @@ impl<'a> PairGrid<'a> {
     /// stopping early when `f` returns false.
     fn pairs(&self, mut f: impl FnMut(usize, usize, f64) -> bool) {
         let mut visited: Vec<[i64; 4]> = Vec::with_capacity(81);
-        for (key, &(s, e)) in &self.cells {
-            self.neighbours(*key, &mut visited);
+        for &(key, s, e) in &self.runs {
+            self.neighbours(key, &mut visited);
             for k in &visited {
                 let Some(&(s2, e2)) = self.cells.get(k) else {
                     continue;
@@ -218,6 +223,20 @@ impl<'a> PairGrid<'a> {
             }
         }
     }
+}
+
+/// The smallest box holding every point of `coords` (`n * dim` values): `(min, max)` per
+/// axis, `(inf, -inf)` on every axis when there is no point.
+#[must_use]
+pub fn bounding_box(coords: &[f64], dim: usize) -> Vec<(f64, f64)> {
+    let mut b = vec![(f64::INFINITY, f64::NEG_INFINITY); dim];
+    for p in coords.chunks_exact(dim.max(1)) {
+        for (a, (lo, hi)) in b.iter_mut().enumerate() {
+            *lo = lo.min(p[a]);
+            *hi = hi.max(p[a]);
+        }
+    }
+    b
 }
 
 /// Checks a flat coordinate slice; returns the number of points.
@@ -250,23 +269,16 @@ pub fn min_distance(coords: &[f64], dim: usize, periodic: Periodic<'_>) -> Optio
     if idx.windows(2).any(|w| pt(w[0]) == pt(w[1])) {
         return Some(0.0);
     }
-    let mut lo = vec![f64::INFINITY; dim];
-    let mut hi = vec![f64::NEG_INFINITY; dim];
-    for p in coords.chunks_exact(dim) {
-        for a in 0..dim {
-            lo[a] = lo[a].min(p[a]);
-            hi[a] = hi[a].max(p[a]);
-        }
-    }
+    let (lo, hi): (Vec<f64>, Vec<f64>) = bounding_box(coords, dim).into_iter().unzip();
     let diag = (0..dim)
-        .map(|a| (hi[a] - lo[a]).powi(2))
+        .map(|a| (hi[a] - lo[a]) * (hi[a] - lo[a]))
         .sum::<f64>()
         .sqrt();
     if !diag.is_finite() {
         return None;
     }
     let volume: f64 = (0..dim).map(|a| (hi[a] - lo[a]).max(diag * 1e-9)).product();
-    let mut h = (volume / n as f64).powf(1.0 / dim as f64).max(diag * 1e-12);
+    let mut h = libm::pow(volume / n as f64, 1.0 / dim as f64).max(diag * 1e-12);
     loop {
         let grid = PairGrid::new(coords, dim, h, periodic);
         let mut best = f64::INFINITY;
@@ -407,7 +419,10 @@ mod tests {
             for i in 0..300 {
                 for j in i + 1..300 {
                     let d: f64 = (0..dim)
-                        .map(|a| (pts[i * dim + a] - pts[j * dim + a]).powi(2))
+                        .map(|a| {
+                            let d = pts[i * dim + a] - pts[j * dim + a];
+                            d * d
+                        })
                         .sum();
                     best = best.min(d);
                 }

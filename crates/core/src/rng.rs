@@ -68,6 +68,15 @@ impl Rng {
         ((u128::from(self.next_u64()) * n as u128) >> 64) as usize
     }
 
+    /// Shuffles `v` in place (Fisher-Yates, from the last element down, one [`Rng::below`]
+    /// per element after the first).
+    pub fn shuffle<T>(&mut self, v: &mut [T]) {
+        for i in (1..v.len()).rev() {
+            let j = self.below(i + 1);
+            v.swap(i, j);
+        }
+    }
+
     /// A standard normal deviate (Box-Muller with `libm`, so the result is the same on every
     /// platform).
     pub fn normal(&mut self) -> f64 {
@@ -84,13 +93,40 @@ mod tests {
 
     #[test]
     fn reference_stream() {
-        // xoshiro256++ with the state seeded by SplitMix64(0): the first outputs of the
-        // reference C implementation for this state.
+        // xoshiro256++ with the state seeded by SplitMix64(0): the first outputs of an
+        // independent implementation, rand_xoshiro's `Xoshiro256PlusPlus::seed_from_u64(0)`.
         let mut r = Rng::new(0);
         let first: Vec<u64> = (0..3).map(|_| r.next_u64()).collect();
-        let mut again = Rng::new(0);
-        assert_eq!(first, (0..3).map(|_| again.next_u64()).collect::<Vec<_>>());
-        assert_ne!(first[0], first[1]);
+        assert_eq!(
+            first,
+            [0x53175d61490b23df, 0x61da6f3dc380d507, 0x5c0fdf91ec9a7bfc]
+        );
+    }
+
+    #[test]
+    fn matches_rand_xoshiro() {
+        use rand_xoshiro::Xoshiro256PlusPlus;
+        use rand_xoshiro::rand_core::{RngCore, SeedableRng};
+        for seed in [0, 1, 42, 0x5eed, u64::MAX, 1 << 63] {
+            let mut ours = Rng::new(seed);
+            let mut theirs = Xoshiro256PlusPlus::seed_from_u64(seed);
+            for i in 0..1000 {
+                assert_eq!(ours.next_u64(), theirs.next_u64(), "seed {seed}, draw {i}");
+            }
+        }
+    }
+
+    #[test]
+    fn shuffle_is_a_permutation() {
+        let mut r = Rng::new(5);
+        let mut v: Vec<u32> = (0..100).collect();
+        r.shuffle(&mut v);
+        assert_ne!(v, (0..100).collect::<Vec<_>>());
+        v.sort_unstable();
+        assert_eq!(v, (0..100).collect::<Vec<_>>());
+        let mut one = [7];
+        r.shuffle(&mut one);
+        assert_eq!(one, [7]);
     }
 
     #[test]

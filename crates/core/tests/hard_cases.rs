@@ -1,5 +1,7 @@
 //! The hard cases of `docs/hard-cases.md`, one test (or more) per entry. Each names its entry.
 
+#![allow(clippy::disallowed_methods, reason = "tests may use std arithmetic")]
+
 use poisson_core::{
     Aabb, Algorithm, Ball, Error, Params, PointSet, Sampler, Shape, count_close_pairs, coverage,
     covering_radius_2d, generate_dyn, min_distance, rho, ulp,

@@ -1,6 +1,8 @@
 //! Property tests: brute-force minimum distance, containment, determinism, isotropy and the
 //! hard edges of the domain, for every algorithm, shape and periodic setting.
 
+#![allow(clippy::disallowed_methods, reason = "tests may use std arithmetic")]
+
 use poisson_core::{
     Aabb, Algorithm, Ball, Error, PointSet, Sampler, Shape, covering_radius_2d, min_distance,
 };

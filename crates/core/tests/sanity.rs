@@ -1,5 +1,7 @@
 //! Quick end-to-end checks of the sampler in every dimension.
 
+#![allow(clippy::disallowed_methods, reason = "tests may use std arithmetic")]
+
 use poisson_core::{Algorithm, PointSet, Sampler, min_distance, rho};
 
 fn brute_min(points: &[f64], dim: usize) -> f64 {

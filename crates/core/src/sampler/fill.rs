@@ -89,7 +89,7 @@ impl<const N: usize> Samples<N> {
         let magnitude = (0..N).fold(0.0f64, |m, i| {
             m.max(self.geom.lo[i].abs()).max(self.geom.hi[i].abs())
         });
-        let resolvable = (smallest / (64.0 * ulp(magnitude))).log2().floor();
+        let resolvable = libm::floor(libm::log2(smallest / (64.0 * ulp(magnitude))));
         f.max_level = if resolvable >= 1.0 {
             (resolvable as u32).min(MAX_LEVEL)
         } else {
@@ -117,15 +117,8 @@ impl<const N: usize> Samples<N> {
             }
         }
         f.verts = verts;
-        self.shuffle(&mut f.cubes);
+        self.rng.shuffle(&mut f.cubes);
         f.done = f.cubes.is_empty();
-    }
-
-    fn shuffle(&mut self, v: &mut [[f64; N]]) {
-        for i in (1..v.len()).rev() {
-            let j = self.rng.below(i + 1);
-            v.swap(i, j);
-        }
     }
 
     fn fill_step(&mut self, f: &mut Fill<N>) -> Option<usize> {
@@ -192,7 +185,7 @@ impl<const N: usize> Samples<N> {
             f.side = half;
             f.level += 1;
         }
-        self.shuffle(&mut cubes);
+        self.rng.shuffle(&mut cubes);
         f.cubes = cubes;
         f.verts = verts;
         f.done = f.cubes.is_empty();

@@ -1,0 +1,188 @@
+//! Bridson's growth: the one-by-one candidate loop and the grouped one (2D, a parent's
+//! gathered neighbourhood tested [`GROUP`] candidates at a time). The two must take exactly
+//! the same candidate, so a seed gives the same bits either way; the test at the end of this
+//! file runs both and compares them.
+
+use super::query::euclid2;
+use super::shell::direction;
+use super::{GROUP, SURFACE_EPS, Samples};
+use crate::Algorithm;
+
+impl<const N: usize> Samples<N> {
+    pub(super) fn grow(&mut self) -> Option<usize> {
+        while !self.active.is_empty() {
+            let slot = self.rng.below(self.active.len());
+            let parent_idx = self.active[slot] as usize;
+            self.parent = Some(parent_idx);
+            let parent = self.points[parent_idx + 1];
+            let surface = self.algorithm == Algorithm::Surface;
+            // Direction for the 2D surface variant, rotated by 2 pi / k per candidate.
+            let (mut c, mut s) = if surface && N == 2 {
+                let (s, c) = libm::sincos(core::f64::consts::TAU * self.rng.next_f64());
+                (c, s)
+            } else {
+                (1.0, 0.0)
+            };
+            if self.use_gather && self.gather(&parent) {
+                if let Some(i) = self.grow_grouped(&parent, surface.then_some((c, s))) {
+                    return Some(i);
+                }
+                self.active.swap_remove(slot);
+                continue;
+            }
+            for _ in 0..self.k {
+                let mut p = parent;
+                if surface {
+                    let rad = self.r * (1.0 + SURFACE_EPS);
+                    if N == 2 {
+                        p[0] += rad * c;
+                        p[1] += rad * s;
+                        let (sc, ss) = self.step;
+                        (c, s) = (c * sc - s * ss, c * ss + s * sc);
+                    } else {
+                        let d = direction::<N>(&mut self.rng);
+                        for i in 0..N {
+                            p[i] += rad * d[i];
+                        }
+                    }
+                } else {
+                    let v = self.shell_offset();
+                    for i in 0..N {
+                        p[i] += v[i];
+                    }
+                }
+                self.candidates += 1;
+                self.geom.wrap(&mut p);
+                if self.shape.contains(&p) && !self.conflicts(&p) {
+                    return Some(self.insert(p));
+                }
+            }
+            self.active.swap_remove(slot);
+        }
+        None
+    }
+
+    /// Bridson's k candidates around `parent`, `GROUP` at a time against the gathered
+    /// neighbours: the same result as testing them one by one (the first candidate that is
+    /// inside the domain and free of conflicts is taken, and the offsets after it stay
+    /// unused), with no branch per candidate or per neighbour.
+    ///
+    /// `surface` is the 2D surface variant's first direction (cos, sin); without it the
+    /// offsets come from the shell buffer.
+    fn grow_grouped(&mut self, parent: &[f64; N], surface: Option<(f64, f64)>) -> Option<usize> {
+        let mut left = self.k;
+        let mut dir = surface.unwrap_or((1.0, 0.0));
+        let rad = self.r * (1.0 + SURFACE_EPS);
+        while left > 0 {
+            let m = left.min(GROUP);
+            let mut offs = [[0.0; N]; GROUP];
+            if surface.is_some() {
+                let (sc, ss) = self.step;
+                for v in &mut offs[..m] {
+                    let (c, s) = dir;
+                    v[0] = rad * c;
+                    v[1] = rad * s;
+                    dir = (c * sc - s * ss, c * ss + s * sc);
+                }
+            } else {
+                offs[..m].copy_from_slice(self.shell.peek(m));
+            }
+            let g = &self.geom;
+            let mut cand = [*parent; GROUP];
+            let mut inside = 0u32;
+            for (j, v) in offs[..m].iter().enumerate() {
+                let p = &mut cand[j];
+                for i in 0..N {
+                    p[i] += v[i];
+                }
+                g.wrap(p);
+                inside |= u32::from(self.shape.contains(p)) << j;
+            }
+            let r2 = g.r2;
+            let mut blocked = [false; GROUP];
+            let near = &self.near[..self.near_len];
+            if g.any_periodic {
+                for q in near {
+                    for j in 0..GROUP {
+                        blocked[j] |= g.dist2(&cand[j], q) < r2;
+                    }
+                }
+            } else {
+                for q in near {
+                    for j in 0..GROUP {
+                        blocked[j] |= euclid2(&cand[j], q) < r2;
+                    }
+                }
+            }
+            let mut free = inside;
+            for j in 0..m {
+                free &= !(u32::from(blocked[j]) << j);
+            }
+            if free != 0 {
+                let j = free.trailing_zeros() as usize;
+                if surface.is_none() {
+                    self.shell.consume(j + 1);
+                }
+                self.candidates += j as u64 + 1;
+                return Some(self.insert(cand[j]));
+            }
+            if surface.is_none() {
+                self.shell.consume(m);
+            }
+            self.candidates += m as u64;
+            left -= m;
+        }
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Sampler;
+
+    /// Runs a sampler with the gathered, grouped test on or off.
+    fn run<const N: usize>(s: &Sampler<N>, gather: bool) -> (Vec<[f64; N]>, u64) {
+        let mut run = Samples::start(s).expect("valid");
+        run.use_gather = gather;
+        while run.advance() {}
+        let candidates = run.candidates();
+        (run.into_points(), candidates)
+    }
+
+    #[test]
+    fn grouped_candidates_match_one_by_one() {
+        // The grouped path must take exactly the candidate the one-by-one walk takes, so the
+        // same seed gives bit-identical points and candidate counts both ways.
+        let cases: Vec<Sampler<2>> = vec![
+            Sampler::new(0.02),
+            Sampler::new(0.02).with_periodic(true),
+            Sampler::new(0.03).with_ball([0.5, -0.25], 0.6),
+            Sampler::new(0.02).with_algorithm(Algorithm::Surface),
+            Sampler::new(0.02).with_algorithm(Algorithm::Maximal),
+            Sampler::new(0.05).with_box([-3.0, 10.0], [2.0, 10.5]),
+            Sampler::new(0.3).with_periodic(true),
+            Sampler::new(0.01).with_box([0.0, 0.0], [1.0, 0.004]),
+            Sampler::new(0.04).with_k(5),
+            Sampler::new(0.04)
+                .with_k(9)
+                .with_periodic_axes([true, false]),
+        ];
+        for (i, s) in cases.iter().enumerate() {
+            for seed in 0..3 {
+                let s = s.clone().with_seed(seed);
+                let (a, ca) = run(&s, true);
+                let (b, cb) = run(&s, false);
+                assert!(a.len() > 1, "case {i}: {} samples", a.len());
+                assert_eq!(ca, cb, "case {i} seed {seed}: candidate counts differ");
+                assert!(
+                    a.iter()
+                        .zip(&b)
+                        .all(|(p, q)| p.map(f64::to_bits) == q.map(f64::to_bits))
+                        && a.len() == b.len(),
+                    "case {i} seed {seed}: points differ"
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,386 @@
+//! The sampler: Bridson's algorithm, the surface variant and dart throwing over one grid.
+//!
+//! This file is the public API ([`Sampler`], [`Algorithm`], [`Progress`]) and the state of a
+//! run ([`Samples`]); the run's parts live beside it:
+//! - `run.rs`: starting a run (validate, budget, layout), the first sample, insertion, darts;
+//! - `candidates.rs`: Bridson's growth, the one-by-one and the grouped candidate loops that
+//!   must stay bit-identical, and the test that holds them;
+//! - `shell.rs`: candidate generation (the [`ShellBuffer`](shell::ShellBuffer), directions);
+//! - `query.rs`: grid queries (conflicts, the gather, the bucket walks);
+//! - `fill.rs`: maximal mode's gap filling.
+
+use crate::domain::{Aabb, Ball, Domain, Shape};
+use crate::grid::{Cells, Geom, Offsets};
+use crate::rng::Rng;
+use crate::{Error, Result};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Default number of candidates per active sample (Bridson 2007).
+pub const DEFAULT_K: usize = 30;
+/// Default memory budget for one run: 4 GiB.
+pub const DEFAULT_MEMORY_BUDGET: u64 = 4 << 30;
+/// The surface variant places candidates at `r * (1 + SURFACE_EPS)` (Roberts 2019).
+pub const SURFACE_EPS: f64 = 1e-7;
+/// Dart throwing stops after `DART_FAILS_PER_K * k` consecutive rejected darts.
+pub const DART_FAILS_PER_K: usize = 64;
+/// The slot grid serves dimensions up to this one; the bucket grid those above.
+const MAX_SLOT_DIM: usize = 3;
+/// In 2D from this k up, a parent's neighbourhood is gathered once and its k candidates are
+/// tested against that short list, [`GROUP`] at a time; below it (and in other dimensions)
+/// each candidate walks the grid itself. The gather pays off once enough candidates share
+/// it: from k = 12 for the shell (its 3r window holds about 86 cells), from k = 6 for the
+/// surface variant (2r, about 46 cells), measured with `K=k ALGO=.. cargo run --release -p
+/// poisson-core --example probe`. Gathering in 3D reads some 1400 cells per parent and was
+/// measured twice as slow as the walk at k = 30.
+fn gather_min_k(algorithm: Algorithm) -> usize {
+    if algorithm == Algorithm::Surface {
+        6
+    } else {
+        12
+    }
+}
+/// Up to this dimension shell offsets come from rejection in the cube, drawn ahead in a
+/// buffer (acceptance 0.29 in 4D, 0.16 in 5D); above it from a direction and the inverse CDF.
+const MAX_SHELL_DIM: usize = 4;
+/// Draws per refill of the shell buffer.
+const SHELL_BATCH: usize = 64;
+/// Candidates tested together against a parent's gathered neighbours.
+const GROUP: usize = 8;
+/// The largest dimension [`Algorithm::Maximal`] runs in. A gap cube is only dropped once one
+/// sample covers it, which needs ever smaller cubes as d grows: the cost over Bridson's time
+/// is about 4x in 2D, 28x in 3D and 130x in 4D (`poisson-lab bench --dim D --algorithm
+/// maximal`), so 5D and up are refused.
+pub const MAXIMAL_MAX_DIM: usize = 4;
+
+mod candidates;
+mod fill;
+mod query;
+mod run;
+mod shell;
+use fill::Fill;
+use shell::ShellBuffer;
+
+/// How candidates are proposed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub enum Algorithm {
+    /// Bridson 2007: k candidates uniform over the volume of the shell r..2r around a random
+    /// active sample.
+    #[default]
+    Bridson,
+    /// M. Roberts 2019: k candidates on the sphere of radius r(1 + eps), evenly spaced in angle
+    /// in 2D (random directions elsewhere). Denser and faster than the classic shell.
+    Surface,
+    /// Plain dart throwing over the bounding box: the baseline. Stops after
+    /// `DART_FAILS_PER_K * k` consecutive rejections.
+    Dart,
+    /// Bridson, then every remaining gap found and filled (after Ebeida et al. 2011): the
+    /// uncovered grid cells are subdivided until no point of the domain is farther than r from
+    /// a sample. Dimensions 1 to [`MAXIMAL_MAX_DIM`].
+    Maximal,
+}
+
+impl Algorithm {
+    /// Every algorithm, in a stable order.
+    pub const ALL: [Self; 4] = [Self::Bridson, Self::Surface, Self::Dart, Self::Maximal];
+
+    /// The name used on the command line.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Bridson => "bridson",
+            Self::Surface => "surface",
+            Self::Dart => "dart",
+            Self::Maximal => "maximal",
+        }
+    }
+}
+
+impl core::str::FromStr for Algorithm {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        Self::ALL
+            .into_iter()
+            .find(|a| a.name() == s)
+            .ok_or_else(|| {
+                Error::parameter_error(
+                    "algorithm",
+                    format!("must be one of bridson, surface, dart, maximal, got {s:?}"),
+                )
+            })
+    }
+}
+
+impl core::fmt::Display for Algorithm {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Progress of a running generation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    /// Samples accepted so far.
+    pub samples: usize,
+    /// Samples still active.
+    pub active: usize,
+    /// Candidates tested so far.
+    pub candidates: u64,
+}
+
+/// A Poisson-disk sampler in `N` dimensions, configured with consuming `with_*` methods.
+///
+/// ```
+/// use poisson_core::{Sampler, min_distance};
+/// let pts = Sampler::<2>::new(0.05).with_seed(1).generate().unwrap();
+/// assert!(pts.len() > 200);
+/// let flat: Vec<f64> = pts.iter().flatten().copied().collect();
+/// assert!(min_distance(&flat, 2, None).unwrap() >= 0.05);
+/// ```
+#[derive(Debug, Clone)]
+pub struct Sampler<const N: usize> {
+    shape: Shape<N>,
+    periodic: [bool; N],
+    radius: f64,
+    k: usize,
+    seed: u64,
+    algorithm: Algorithm,
+    budget: u64,
+}
+
+impl<const N: usize> Sampler<N> {
+    /// A sampler of the unit box `[0, 1)^N` with minimum distance `radius`, k = 30, seed 0.
+    #[must_use]
+    pub fn new(radius: f64) -> Self {
+        Self {
+            shape: Shape::Box(Aabb::UNIT),
+            periodic: [false; N],
+            radius,
+            k: DEFAULT_K,
+            seed: 0,
+            algorithm: Algorithm::Bridson,
+            budget: DEFAULT_MEMORY_BUDGET,
+        }
+    }
+
+    /// Samples the box `[min, max)`.
+    #[must_use]
+    pub fn with_box(mut self, min: [f64; N], max: [f64; N]) -> Self {
+        self.shape = Shape::Box(Aabb::new(min, max));
+        self
+    }
+
+    /// Samples the open ball of `radius` around `center`.
+    #[must_use]
+    pub fn with_ball(mut self, center: [f64; N], radius: f64) -> Self {
+        self.shape = Shape::Ball(Ball { center, radius });
+        self
+    }
+
+    /// Samples a shape.
+    #[must_use]
+    pub fn with_shape(mut self, shape: Shape<N>) -> Self {
+        self.shape = shape;
+        self
+    }
+
+    /// Samples a user domain.
+    #[must_use]
+    pub fn with_domain(mut self, domain: impl Domain<N> + 'static) -> Self {
+        self.shape = Shape::Custom(Arc::new(domain));
+        self
+    }
+
+    /// Makes every axis periodic (toroidal), or none. Boxes only.
+    #[must_use]
+    pub fn with_periodic(mut self, periodic: bool) -> Self {
+        self.periodic = [periodic; N];
+        self
+    }
+
+    /// Chooses periodic axes one by one. Boxes only.
+    #[must_use]
+    pub fn with_periodic_axes(mut self, periodic: [bool; N]) -> Self {
+        self.periodic = periodic;
+        self
+    }
+
+    /// Candidates per active sample (Bridson's k), at least 1.
+    #[must_use]
+    pub fn with_k(mut self, k: usize) -> Self {
+        self.k = k;
+        self
+    }
+
+    /// The seed: the same parameters and seed give bit-identical points everywhere.
+    #[must_use]
+    pub fn with_seed(mut self, seed: u64) -> Self {
+        self.seed = seed;
+        self
+    }
+
+    /// The candidate scheme.
+    #[must_use]
+    pub fn with_algorithm(mut self, algorithm: Algorithm) -> Self {
+        self.algorithm = algorithm;
+        self
+    }
+
+    /// The most memory a run may use, in bytes (default 4 GiB).
+    #[must_use]
+    pub fn with_memory_budget(mut self, bytes: u64) -> Self {
+        self.budget = bytes;
+        self
+    }
+
+    /// The minimum distance.
+    #[must_use]
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// The shape sampled.
+    #[must_use]
+    pub fn shape(&self) -> &Shape<N> {
+        &self.shape
+    }
+
+    /// The periodic axes.
+    #[must_use]
+    pub fn periodic(&self) -> [bool; N] {
+        self.periodic
+    }
+
+    /// Starts a lazy run: the iterator yields each sample as it is accepted.
+    ///
+    /// # Errors
+    /// Any invalid parameter ([`Error::InvalidRadius`], [`Error::InvalidK`],
+    /// [`Error::InvalidBounds`], [`Error::InvalidBall`], [`Error::PeriodicNeedsBox`]),
+    /// [`Error::Unresolvable`] when f64 cannot resolve the radius at the domain's coordinates,
+    /// [`Error::OverBudget`] when the run would not fit the memory budget, and
+    /// [`Error::EmptyDomain`] when no starting point is found.
+    pub fn iter(&self) -> Result<Samples<N>> {
+        Samples::start(self)
+    }
+
+    /// Runs to completion and returns the samples in the order they were accepted.
+    ///
+    /// # Errors
+    /// As [`Sampler::iter`].
+    pub fn generate(&self) -> Result<Vec<[f64; N]>> {
+        self.generate_with(|_| {}, None)
+    }
+
+    /// Runs to completion, calling `progress` every 4096 samples and stopping with
+    /// [`Error::Cancelled`] soon after `cancel` becomes true.
+    ///
+    /// # Errors
+    /// As [`Sampler::iter`], and [`Error::Cancelled`].
+    pub fn generate_with(
+        &self,
+        mut progress: impl FnMut(&Progress),
+        cancel: Option<&AtomicBool>,
+    ) -> Result<Vec<[f64; N]>> {
+        let mut run = self.iter()?;
+        let mut steps = 0u32;
+        while run.advance() {
+            steps = steps.wrapping_add(1);
+            if steps.is_multiple_of(4096) {
+                progress(&run.progress());
+            }
+            if steps.is_multiple_of(256) && cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                return Err(Error::Cancelled);
+            }
+        }
+        progress(&run.progress());
+        Ok(run.into_points())
+    }
+}
+
+enum Layout<const N: usize> {
+    /// `offs` reaches r around a candidate; `pick` reaches [`gather_reach2`] around a parent
+    /// (2D only, empty otherwise), which holds every sample that can conflict with any of its
+    /// candidates.
+    Slot {
+        slots: Cells<N>,
+        offs: Offsets<N>,
+        pick: Offsets<N>,
+    },
+    Bucket {
+        heads: Cells<N>,
+        next: Vec<u32>,
+    },
+}
+
+enum State<const N: usize> {
+    Fresh([f64; N]),
+    Running,
+    Done,
+}
+
+/// A run in progress; an iterator over the samples as they are accepted.
+pub struct Samples<const N: usize> {
+    shape: Shape<N>,
+    geom: Geom<N>,
+    layout: Layout<N>,
+    points: Vec<[f64; N]>,
+    active: Vec<u32>,
+    rng: Rng,
+    k: usize,
+    r: f64,
+    algorithm: Algorithm,
+    state: State<N>,
+    fails: usize,
+    candidates: u64,
+    parent: Option<usize>,
+    /// cos and sin of the surface variant's angle step 2 pi / k.
+    step: (f64, f64),
+    /// The gap-filling phase of [`Algorithm::Maximal`].
+    fill: Fill<N>,
+    /// The samples within [`gather_reach2`] of the current parent (2D only): the first
+    /// `near_len` entries are valid; the buffer holds one per offset of the parent's window.
+    near: Vec<[f64; N]>,
+    near_len: usize,
+    /// The occupied cells of the parent's window, the first pass of [`Self::gather`].
+    near_ids: Vec<u32>,
+    /// Shell offsets drawn ahead in batches, from their own generator.
+    shell: ShellBuffer<N>,
+    /// Whether each parent's neighbourhood is gathered and its candidates tested in groups
+    /// (2D, k >= [`gather_min_k`]); the result is the same either way.
+    use_gather: bool,
+}
+
+impl<const N: usize> core::fmt::Debug for Samples<N> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Samples")
+            .field("samples", &(self.points.len() - 1))
+            .field("active", &self.active.len())
+            .finish_non_exhaustive()
+    }
+}
+
+/// Radii and coordinates are kept within `[SCALE_MIN, SCALE_MAX]` so that their squares are
+/// normal f64 numbers: r^2 for r < 1e-154 underflows to a subnormal or to 0, and distances
+/// squared above 1e308 overflow, either of which would break the conflict test.
+pub const SCALE_MIN: f64 = 1e-150;
+/// See [`SCALE_MIN`].
+pub const SCALE_MAX: f64 = 1e150;
+
+/// Checks a radius: finite, positive, and within [`SCALE_MIN`]..=[`SCALE_MAX`].
+///
+/// # Errors
+/// [`Error::InvalidRadius`] and [`Error::OutOfRange`].
+pub fn check_radius(r: f64) -> Result<()> {
+    if !(r.is_finite() && r > 0.0) {
+        return Err(Error::InvalidRadius(r));
+    }
+    if !(SCALE_MIN..=SCALE_MAX).contains(&r) {
+        return Err(Error::OutOfRange {
+            what: "radius",
+            value: r,
+            min: SCALE_MIN,
+            max: SCALE_MAX,
+        });
+    }
+    Ok(())
+}

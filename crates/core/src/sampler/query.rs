@@ -1,0 +1,287 @@
+//! Grid queries: the conflict test, a parent's gathered neighbourhood and the bucket walks.
+
+use super::{Algorithm, Layout, SURFACE_EPS, Samples};
+use crate::grid::{Cells, Geom, linear};
+
+/// The squared reach of a parent's gathered neighbourhood: a candidate lies less than 2r
+/// from its parent (r(1 + eps) for the surface variant), so every sample that can conflict
+/// with it lies within 3r (or r(2 + eps)); `reach2` carries the rounding margin.
+pub(super) fn gather_reach2<const N: usize>(algorithm: Algorithm, g: &Geom<N>) -> f64 {
+    let factor = if algorithm == Algorithm::Surface {
+        2.0 + SURFACE_EPS
+    } else {
+        3.0
+    };
+    factor * factor * g.reach2
+}
+
+/// Squared Euclidean distance, for sets with no periodic axis (else [`Geom::dist2`]).
+#[inline]
+pub(super) fn euclid2<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
+    (0..N).map(|i| (a[i] - b[i]) * (a[i] - b[i])).sum()
+}
+
+impl<const N: usize> Samples<N> {
+    /// Collects into `near` every sample within [`gather_reach2`] of `parent`: a superset of
+    /// the samples that can conflict with any of its candidates (triangle inequality; the
+    /// margin in `reach2` covers rounding). False when the layout has no window (bucket grid).
+    pub(super) fn gather(&mut self, parent: &[f64; N]) -> bool {
+        let Layout::Slot {
+            slots: Cells::Dense { slots, strides },
+            pick,
+            ..
+        } = &self.layout
+        else {
+            return false;
+        };
+        let g = &self.geom;
+        let lim = gather_reach2(self.algorithm, g);
+        let c = g.cell_of(parent);
+        let ids: &mut [u32] = &mut self.near_ids;
+        let slots: &[u32] = slots;
+        // Two passes without a data-dependent branch: the occupied cells of the window
+        // (occupancy is a coin flip a branch would mispredict), then the samples among them
+        // within reach of the parent.
+        let mut n = 0;
+        if pick.fits(&c, &g.dims) {
+            let base = linear(&c, strides);
+            let base = base as isize;
+            for &d in &pick.deltas {
+                let v = slots[(base + d) as usize];
+                ids[n] = v;
+                n += usize::from(v != 0);
+            }
+        } else {
+            for o in &pick.offsets {
+                let Some(cell) = g.neighbour(&c, o) else {
+                    continue;
+                };
+                let idx = linear(&cell, strides);
+                let v = slots[idx as usize];
+                ids[n] = v;
+                n += usize::from(v != 0);
+            }
+        }
+        let near: &mut [[f64; N]] = &mut self.near;
+        let points: &[[f64; N]] = &self.points;
+        let mut m = 0;
+        if g.any_periodic {
+            for &v in &ids[..n] {
+                let q = points[v as usize];
+                near[m] = q;
+                m += usize::from(g.dist2(parent, &q) < lim);
+            }
+        } else {
+            for &v in &ids[..n] {
+                let q = points[v as usize];
+                near[m] = q;
+                m += usize::from(euclid2(parent, &q) < lim);
+            }
+        }
+        self.near_len = m;
+        true
+    }
+
+    /// Whether some accepted sample is closer than r to `p`.
+    #[inline]
+    pub(super) fn conflicts(&self, p: &[f64; N]) -> bool {
+        let g = &self.geom;
+        let c = g.cell_of(p);
+        match &self.layout {
+            Layout::Slot { slots, offs, .. } => {
+                if let Cells::Dense { slots: s, strides } = slots
+                    && offs.fits(&c, &g.dims)
+                {
+                    let base = linear(&c, strides);
+                    // An occupied own cell is a conflict without a distance: its
+                    // diagonal is shorter than r.
+                    if s[base as usize] != 0 {
+                        return true;
+                    }
+                    let base = base as isize;
+                    // An empty slot reads the sentinel at infinity, so the only branch
+                    // is the (rarely taken) conflict exit: occupancy itself is a coin
+                    // flip that a branch would mispredict.
+                    for &d in &offs.deltas {
+                        let v = s[(base + d) as usize];
+                        if g.dist2(p, &self.points[v as usize]) < g.r2 {
+                            return true;
+                        }
+                    }
+                    return false;
+                }
+                let r2 = g.r2;
+                self.near_any(p, |q| g.dist2(p, q) < r2)
+            }
+            Layout::Bucket { heads, next } => {
+                let (lists, lens) = self.bucket_lists(p, &c);
+                let r2 = g.r2;
+                if let Cells::Dense { slots, strides } = heads {
+                    return self.walk_dense(slots, strides, next, &lists, &lens, p);
+                }
+                let mut cur = [0u64; N];
+                let mut hit = |q: &[f64; N]| g.dist2(p, q) < r2;
+                self.visit(heads, next, &lists, &lens, 0, 0.0, &mut cur, &mut hit)
+            }
+        }
+    }
+
+    /// The conflict walk of the dense bucket grid: depth first over the axes, as
+    /// [`Self::visit`], without recursion and with the linear cell index built as it goes.
+    fn walk_dense(
+        &self,
+        heads: &[u32],
+        strides: &[u64; N],
+        next: &[u32],
+        lists: &[[(u64, f64); 3]; N],
+        lens: &[usize; N],
+        p: &[f64; N],
+    ) -> bool {
+        let g = &self.geom;
+        let (r2, reach2) = (g.r2, g.reach2);
+        let mut pos = [0usize; N];
+        let mut acc = [0.0f64; N];
+        let mut lin = [0u64; N];
+        let mut axis = 0;
+        loop {
+            if pos[axis] < lens[axis] {
+                let (cell, gap2) = lists[axis][pos[axis]];
+                pos[axis] += 1;
+                let (acc0, lin0) = if axis == 0 {
+                    (0.0, 0)
+                } else {
+                    (acc[axis - 1], lin[axis - 1])
+                };
+                let sum = acc0 + gap2;
+                if sum < reach2 {
+                    let at = lin0 + cell * strides[axis];
+                    if axis + 1 == N {
+                        let mut v = heads[at as usize];
+                        while v != 0 {
+                            if g.dist2(p, &self.points[v as usize]) < r2 {
+                                return true;
+                            }
+                            v = next[v as usize - 1];
+                        }
+                    } else {
+                        acc[axis] = sum;
+                        lin[axis] = at;
+                        axis += 1;
+                        pos[axis] = 0;
+                    }
+                }
+            } else if axis == 0 {
+                return false;
+            } else {
+                axis -= 1;
+            }
+        }
+    }
+
+    /// Whether `pred` holds for some accepted sample that can be within r of `p` (every
+    /// sample closer than r is offered; farther ones may be).
+    pub(super) fn near_any(&self, p: &[f64; N], mut pred: impl FnMut(&[f64; N]) -> bool) -> bool {
+        let g = &self.geom;
+        let c = g.cell_of(p);
+        match &self.layout {
+            Layout::Slot { slots, offs, .. } => {
+                for o in &offs.offsets {
+                    let Some(n) = g.neighbour(&c, o) else {
+                        continue;
+                    };
+                    let v = slots.get(&n);
+                    if v != 0 && pred(&self.points[v as usize]) {
+                        return true;
+                    }
+                }
+                false
+            }
+            Layout::Bucket { heads, next } => {
+                let (lists, lens) = self.bucket_lists(p, &c);
+                let mut cur = [0u64; N];
+                self.visit(heads, next, &lists, &lens, 0, 0.0, &mut cur, &mut pred)
+            }
+        }
+    }
+
+    /// Per axis of the bucket grid: the cell of `p` and each neighbour closer than r, with the
+    /// squared gap to it.
+    #[inline]
+    fn bucket_lists(&self, p: &[f64; N], c: &[u64; N]) -> ([[(u64, f64); 3]; N], [usize; N]) {
+        let g = &self.geom;
+        let mut lists = [[(0u64, 0.0f64); 3]; N];
+        let mut lens = [0usize; N];
+        for i in 0..N {
+            let cell_lo = g.lo[i] + c[i] as f64 * g.cell[i];
+            let f = (p[i] - cell_lo).max(0.0);
+            let (gl, gr) = (f * f, (g.cell[i] - f).max(0.0) * (g.cell[i] - f).max(0.0));
+            let dims = g.dims[i];
+            lists[i][0] = (c[i], 0.0);
+            let mut len = 1;
+            let left = if c[i] > 0 {
+                Some(c[i] - 1)
+            } else if g.periodic[i] && dims > 1 {
+                Some(dims - 1)
+            } else {
+                None
+            };
+            let right = if c[i] + 1 < dims {
+                Some(c[i] + 1)
+            } else if g.periodic[i] && dims > 1 {
+                Some(0)
+            } else {
+                None
+            };
+            if let Some(l) = left.filter(|_| gl < g.reach2) {
+                lists[i][len] = (l, gl);
+                len += 1;
+            }
+            if let Some(rc) = right.filter(|_| gr < g.reach2) {
+                if len == 2 && lists[i][1].0 == rc {
+                    lists[i][1].1 = lists[i][1].1.min(gr);
+                } else {
+                    lists[i][len] = (rc, gr);
+                    len += 1;
+                }
+            }
+            lens[i] = len;
+        }
+        (lists, lens)
+    }
+
+    #[expect(clippy::too_many_arguments, reason = "a recursive walk over the axes")]
+    fn visit(
+        &self,
+        heads: &Cells<N>,
+        next: &[u32],
+        lists: &[[(u64, f64); 3]; N],
+        lens: &[usize; N],
+        axis: usize,
+        acc: f64,
+        cur: &mut [u64; N],
+        hit: &mut impl FnMut(&[f64; N]) -> bool,
+    ) -> bool {
+        let g = &self.geom;
+        if axis == N {
+            let mut v = heads.get(cur);
+            while v != 0 {
+                let i = v as usize - 1;
+                if hit(&self.points[v as usize]) {
+                    return true;
+                }
+                v = next[i];
+            }
+            return false;
+        }
+        for &(cell, gap2) in &lists[axis][..lens[axis]] {
+            let acc2 = acc + gap2;
+            if acc2 < g.reach2 {
+                cur[axis] = cell;
+                if self.visit(heads, next, lists, lens, axis + 1, acc2, cur, hit) {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+}

@@ -1,0 +1,363 @@
+//! Starting a run (validate, budget, layout), the first sample, insertion and dart throwing.
+
+use super::query::gather_reach2;
+use super::{
+    Algorithm, DART_FAILS_PER_K, Fill, Layout, MAX_SLOT_DIM, MAXIMAL_MAX_DIM, Progress, SCALE_MAX,
+    Sampler, Samples, ShellBuffer, State, check_radius, gather_min_k,
+};
+use crate::domain::{Aabb, Shape, unit_ball_volume};
+use crate::grid::{CellMap, Cells, Geom, Offsets, ulp};
+use crate::metrics::packing_density;
+use crate::rng::Rng;
+use crate::{Error, Result};
+
+/// What a run may hold: the expected number of samples and the memory budget.
+struct Budget {
+    /// Expected samples at the densest known packing (an upper estimate), plus the sentinel.
+    est: f64,
+    /// Bytes per sample: its coordinates, the active list and a grid link.
+    per_point: f64,
+    /// The budget in bytes.
+    bytes: u64,
+    radius: f64,
+}
+
+impl Budget {
+    /// The error for a run that needs `needed` bytes for `what`.
+    fn over(&self, needed: f64, what: &'static str) -> Error {
+        Error::OverBudget {
+            radius: self.radius,
+            needed_bytes: if needed.is_finite() {
+                needed.ceil() as u128
+            } else {
+                u128::MAX
+            },
+            budget_bytes: self.bytes,
+            what,
+        }
+    }
+}
+
+impl<const N: usize> Samples<N> {
+    /// Starts a run: validate the parameters, check the memory budget, lay out the grid,
+    /// then find the first sample.
+    pub(super) fn start(s: &Sampler<N>) -> Result<Self> {
+        let bounds = validate(s)?;
+        let budget = budget(s, &bounds)?;
+        let (geom, layout) = layout(s, &bounds, &budget)?;
+        let (sin, cos) = libm::sincos(core::f64::consts::TAU / s.k as f64);
+        let mut rng = Rng::new(s.seed);
+        let shell_rng = Rng::new(rng.next_u64());
+        let mut run = Self {
+            shape: s.shape.clone(),
+            geom,
+            layout,
+            // Index 0 is a sentinel at infinity: slot value v reads points[v] unchecked.
+            points: vec![[f64::INFINITY; N]],
+            active: Vec::new(),
+            rng,
+            k: s.k,
+            r: s.radius,
+            algorithm: s.algorithm,
+            state: State::Done,
+            fails: 0,
+            candidates: 0,
+            parent: None,
+            step: (cos, sin),
+            fill: Fill::default(),
+            near: Vec::new(),
+            near_len: 0,
+            near_ids: Vec::new(),
+            shell: ShellBuffer::new(s.radius, shell_rng),
+            use_gather: false,
+        };
+        if let Layout::Slot { pick, .. } = &run.layout
+            && !pick.offsets.is_empty()
+        {
+            run.use_gather = s.k >= gather_min_k(s.algorithm);
+            // One entry per cell of the window: a slot holds at most one sample.
+            run.near = vec![[0.0; N]; pick.offsets.len()];
+            run.near_ids = vec![0; pick.offsets.len()];
+        }
+        let first = run.first_point()?;
+        run.state = State::Fresh(first);
+        Ok(run)
+    }
+    /// Finds the starting sample (not yet inserted).
+    pub(super) fn first_point(&mut self) -> Result<[f64; N]> {
+        const TRIES: usize = 1_000_000;
+        for _ in 0..TRIES {
+            let p = self.uniform_in_bounds();
+            if self.shape.contains(&p) {
+                return Ok(p);
+            }
+        }
+        Err(Error::EmptyDomain { tries: TRIES })
+    }
+
+    #[inline]
+    pub(super) fn uniform_in_bounds(&mut self) -> [f64; N] {
+        let g = &self.geom;
+        let rng = &mut self.rng;
+        core::array::from_fn(|i| g.lo[i] + g.extent[i] * rng.next_f64())
+    }
+
+    /// Accepts one more sample; false once the run is over.
+    pub fn advance(&mut self) -> bool {
+        self.next_index().is_some()
+    }
+
+    /// Samples accepted so far, in order.
+    #[must_use]
+    pub fn points(&self) -> &[[f64; N]] {
+        &self.points[1..]
+    }
+
+    /// Indices (into [`Samples::points`]) of the samples still active.
+    #[must_use]
+    pub fn active(&self) -> &[u32] {
+        &self.active
+    }
+
+    /// The active sample whose candidates were tested last, if any.
+    #[must_use]
+    pub fn parent(&self) -> Option<usize> {
+        self.parent
+    }
+
+    /// Candidates tested so far (the first sample counts as one).
+    #[must_use]
+    pub fn candidates(&self) -> u64 {
+        self.candidates
+    }
+
+    /// Whether the run has ended.
+    #[must_use]
+    pub fn is_done(&self) -> bool {
+        matches!(self.state, State::Done)
+    }
+
+    /// The current progress.
+    #[must_use]
+    pub fn progress(&self) -> Progress {
+        Progress {
+            samples: self.points.len() - 1,
+            active: self.active.len(),
+            candidates: self.candidates,
+        }
+    }
+
+    /// The samples accepted so far, ending the run.
+    #[must_use]
+    pub fn into_points(self) -> Vec<[f64; N]> {
+        let mut points = self.points;
+        points.remove(0);
+        points
+    }
+
+    pub(super) fn next_index(&mut self) -> Option<usize> {
+        match core::mem::replace(&mut self.state, State::Running) {
+            State::Fresh(p) => {
+                self.candidates += 1;
+                return Some(self.insert(p));
+            }
+            State::Done => {
+                self.state = State::Done;
+                return None;
+            }
+            State::Running => {}
+        }
+        let found = match self.algorithm {
+            Algorithm::Dart => self.dart(),
+            Algorithm::Bridson | Algorithm::Surface => self.grow(),
+            // Gap filling hands each new sample to Bridson's growth, which fills around it.
+            Algorithm::Maximal => self.grow().or_else(|| self.fill()),
+        };
+        if found.is_none() {
+            self.state = State::Done;
+            self.parent = None;
+        }
+        found
+    }
+
+    pub(super) fn insert(&mut self, p: [f64; N]) -> usize {
+        let idx = self.points.len() - 1;
+        let c = self.geom.cell_of(&p);
+        match &mut self.layout {
+            Layout::Slot { slots, .. } => slots.set(&c, idx as u32 + 1),
+            Layout::Bucket { heads, next } => {
+                next.push(heads.get(&c));
+                heads.set(&c, idx as u32 + 1);
+            }
+        }
+        self.points.push(p);
+        if self.algorithm != Algorithm::Dart {
+            self.active.push(idx as u32);
+        }
+        idx
+    }
+
+    pub(super) fn dart(&mut self) -> Option<usize> {
+        let limit = DART_FAILS_PER_K.saturating_mul(self.k);
+        while self.fails < limit {
+            let p = self.uniform_in_bounds();
+            self.candidates += 1;
+            if self.shape.contains(&p) && !self.conflicts(&p) {
+                self.fails = 0;
+                return Some(self.insert(p));
+            }
+            self.fails += 1;
+        }
+        None
+    }
+}
+
+impl<const N: usize> Iterator for Samples<N> {
+    type Item = [f64; N];
+
+    fn next(&mut self) -> Option<[f64; N]> {
+        self.next_index().map(|i| self.points[i + 1])
+    }
+}
+
+/// Checks every parameter and returns the domain's bounding box.
+fn validate<const N: usize>(s: &Sampler<N>) -> Result<Aabb<N>> {
+    check_radius(s.radius)?;
+    if s.k == 0 {
+        return Err(Error::InvalidK(0));
+    }
+    match &s.shape {
+        Shape::Box(b) => b.validate()?,
+        Shape::Ball(b) => b.validate()?,
+        Shape::Custom(d) => d.bounds().validate()?,
+    }
+    if s.algorithm == Algorithm::Maximal && N > MAXIMAL_MAX_DIM {
+        return Err(Error::AlgorithmDimension {
+            algorithm: s.algorithm.name(),
+            got: N,
+            max: MAXIMAL_MAX_DIM,
+        });
+    }
+    if s.periodic.iter().any(|&p| p) && !matches!(s.shape, Shape::Box(_)) {
+        return Err(Error::PeriodicNeedsBox {
+            shape: s.shape.name(),
+        });
+    }
+    let bounds = s.shape.bounds();
+    bounds.validate()?;
+    let r = s.radius;
+    let magnitude = bounds.magnitude();
+    let widest = bounds.extent().iter().fold(0.0f64, |m, &e| m.max(e));
+    if magnitude.max(widest) > SCALE_MAX {
+        return Err(Error::OutOfRange {
+            what: "bounds",
+            value: magnitude.max(widest),
+            min: 0.0,
+            max: SCALE_MAX,
+        });
+    }
+    let min_radius = 4096.0 * ulp(magnitude);
+    if r < min_radius {
+        return Err(Error::Unresolvable {
+            radius: r,
+            magnitude,
+            ulp: ulp(magnitude),
+            min_radius,
+        });
+    }
+    Ok(bounds)
+}
+
+/// The expected sample count, checked against what u32 indices hold.
+fn budget<const N: usize>(s: &Sampler<N>, bounds: &Aabb<N>) -> Result<Budget> {
+    let r = s.radius;
+    // Expected samples at the densest known packing: an upper estimate for the budget.
+    // The domain's volume in units of r^N, computed axis by axis so that it neither
+    // underflows nor overflows at extreme scales (a volume of 1e-476 rounds to 0 and would
+    // wave any run past the budget).
+    let extent = bounds.extent();
+    // An axis thinner than r still holds one layer of samples: it counts as 1, not less.
+    let box_cells: f64 = (0..N).map(|i| (extent[i] / r).max(1.0)).product();
+    let volume_r = match &s.shape {
+        Shape::Box(_) => box_cells,
+        Shape::Ball(b) => unit_ball_volume(N) * libm::pow(b.radius / r, N as f64),
+        Shape::Custom(d) => {
+            let fill = d.volume().map_or(1.0, |v| v / bounds.volume());
+            box_cells
+                * if fill.is_finite() {
+                    fill.clamp(0.0, 1.0)
+                } else {
+                    1.0
+                }
+        }
+    };
+    let density =
+        packing_density(N).unwrap_or(1.0) * libm::pow(2.0, N as f64) / unit_ball_volume(N);
+    let budget = Budget {
+        est: (volume_r * density).max(1.0) + 1.0,
+        per_point: (8 * N + 12) as f64,
+        bytes: s.budget,
+        radius: r,
+    };
+    if budget.est > f64::from(u32::MAX - 2) {
+        return Err(budget.over(
+            budget.est * budget.per_point,
+            "more samples than u32 indices hold",
+        ));
+    }
+    Ok(budget)
+}
+
+/// The grid: slots of side r / sqrt(d) up to 3D, buckets of side r beyond (dense while they
+/// fit the budget, hashed past it).
+fn layout<const N: usize>(
+    s: &Sampler<N>,
+    bounds: &Aabb<N>,
+    b: &Budget,
+) -> Result<(Geom<N>, Layout<N>)> {
+    let r = s.radius;
+    let budget = b.bytes as f64;
+    if N <= MAX_SLOT_DIM {
+        let side = r / (N as f64).sqrt() * (1.0 - 1.0 / 256.0);
+        let geom = Geom::new(bounds, s.periodic, r, side, false);
+        let cells = geom.cell_count().map_or(f64::INFINITY, |c| c as f64);
+        let needed = cells * 4.0 + b.est * b.per_point;
+        if needed > budget {
+            return Err(b.over(needed, "background grid and samples"));
+        }
+        let slots = Cells::dense(&geom, cells as usize);
+        let strides = match &slots {
+            Cells::Dense { strides, .. } => *strides,
+            Cells::Sparse(_) => [0; N],
+        };
+        let offs = Offsets::new(&geom, &strides);
+        let pick = if N == 2 {
+            Offsets::within(&geom, &strides, gather_reach2(s.algorithm, &geom), false)
+        } else {
+            Offsets::default()
+        };
+        return Ok((geom, Layout::Slot { slots, offs, pick }));
+    }
+    let geom = Geom::new(bounds, s.periodic, r, r, true);
+    let cells = geom.cell_count().map_or(f64::INFINITY, |c| c as f64);
+    let points = b.est * b.per_point;
+    let heads = if cells * 4.0 + points <= budget.min(budget * 0.5 + points) {
+        Cells::dense(&geom, cells as usize)
+    } else if s.algorithm == Algorithm::Maximal {
+        // Gap filling walks every cell: it needs the dense grid.
+        return Err(b.over(cells * 4.0 + points, "maximal mode's dense grid"));
+    } else {
+        let needed = points + b.est * 4.0 * (8 * N + 4) as f64;
+        if needed > budget {
+            return Err(b.over(needed, "sparse grid and samples"));
+        }
+        Cells::Sparse(CellMap::new())
+    };
+    Ok((
+        geom,
+        Layout::Bucket {
+            heads,
+            next: Vec::new(),
+        },
+    ))
+}
