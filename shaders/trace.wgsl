@@ -2,11 +2,50 @@
 // each, read from a buffer the CPU filled with Poisson-disk (or reference) samples. The GPU
 // twin of `crates/trace/src/render.rs`: same layout, same arithmetic, f32.
 //
-// Packed scene (vec4 slots): 0 origin, tan(fov/2) | 1 forward, aperture | 2 right, focus
-// distance | 3 up, aspect | 4 sky, spheres | 5 sun direction, planes | 6 sun colour, has sun |
-// 7 light corner, has light | 8 light u, lens dim | 9 light v, time dim | 10 emission, light
-// dim | then 3 slots per sphere (centre, radius | velocity | albedo) and 2 per plane (normal,
-// offset | albedo, checker). A dimension of -1 means the effect is off and reads nothing.
+// The scene: `Header`, `Sphere` and `Plane` are the `#[repr(C)]` structs of
+// `crates/trace/src/gpu_layout.rs`, field for field (a unit test checks the offsets through
+// naga). A dimension of -1 means the effect is off and reads nothing.
+
+struct Header {
+    origin: vec3<f32>,
+    tan_half: f32,
+    forward: vec3<f32>,
+    aperture: f32,
+    right: vec3<f32>,
+    focus: f32,
+    up: vec3<f32>,
+    aspect: f32,
+    sky: vec3<f32>,
+    spheres: u32,
+    sun_dir: vec3<f32>,
+    planes: u32,
+    sun_color: vec3<f32>,
+    has_sun: u32,
+    light_corner: vec3<f32>,
+    has_light: u32,
+    light_u: vec3<f32>,
+    lens_dim: i32,
+    light_v: vec3<f32>,
+    time_dim: i32,
+    emission: vec3<f32>,
+    light_dim: i32,
+}
+
+struct Sphere {
+    center: vec3<f32>,
+    radius: f32,
+    velocity: vec3<f32>,
+    pad0: f32,
+    albedo: vec3<f32>,
+    pad1: f32,
+}
+
+struct Plane {
+    normal: vec3<f32>,
+    offset: f32,
+    albedo: vec3<f32>,
+    checker: f32,
+}
 
 struct Params {
     width: u32,
@@ -20,11 +59,12 @@ struct Params {
 }
 
 @group(0) @binding(0) var<uniform> params: Params;
-@group(0) @binding(1) var<storage, read> sc: array<vec4<f32>>;
-@group(0) @binding(2) var<storage, read> samples: array<f32>;
-@group(0) @binding(3) var<storage, read_write> out_color: array<vec4<f32>>;
+@group(0) @binding(1) var<storage, read> scene: Header;
+@group(0) @binding(2) var<storage, read> spheres: array<Sphere>;
+@group(0) @binding(3) var<storage, read> planes: array<Plane>;
+@group(0) @binding(4) var<storage, read> samples: array<f32>;
+@group(0) @binding(5) var<storage, read_write> out_color: array<vec4<f32>>;
 
-const HEADER: u32 = 11u;
 const EPS: f32 = 1e-3;
 const NO_HIT: f32 = 3.0e38;
 
@@ -36,12 +76,10 @@ struct Hit {
 
 fn nearest(o: vec3<f32>, d: vec3<f32>, time: f32) -> Hit {
     var best = Hit(NO_HIT, vec3<f32>(0.0), vec3<f32>(0.0));
-    let ns = u32(sc[4].w);
-    let np = u32(sc[5].w);
-    for (var i = 0u; i < ns; i++) {
-        let base = HEADER + 3u * i;
-        let c = sc[base].xyz + sc[base + 1u].xyz * time;
-        let r = sc[base].w;
+    for (var i = 0u; i < scene.spheres; i++) {
+        let s = spheres[i];
+        let c = s.center + s.velocity * time;
+        let r = s.radius;
         let oc = o - c;
         let b = dot(oc, d);
         let cc = dot(oc, oc) - r * r;
@@ -56,20 +94,20 @@ fn nearest(o: vec3<f32>, d: vec3<f32>, time: f32) -> Hit {
         }
         if (t >= EPS && t < best.t) {
             let p = o + d * t;
-            best = Hit(t, (p - c) * (1.0 / r), sc[base + 2u].xyz);
+            best = Hit(t, (p - c) * (1.0 / r), s.albedo);
         }
     }
-    for (var i = 0u; i < np; i++) {
-        let base = HEADER + 3u * ns + 2u * i;
-        let n = sc[base].xyz;
+    for (var i = 0u; i < scene.planes; i++) {
+        let pl = planes[i];
+        let n = pl.normal;
         let denom = dot(n, d);
         if (abs(denom) < 1e-6) {
             continue;
         }
-        let t = (sc[base].w - dot(n, o)) / denom;
+        let t = (pl.offset - dot(n, o)) / denom;
         if (t >= EPS && t < best.t) {
-            var albedo = sc[base + 1u].xyz;
-            let checker = sc[base + 1u].w;
+            var albedo = pl.albedo;
+            let checker = pl.checker;
             if (checker > 0.0) {
                 let p = o + d * t;
                 let k = floor(p.x / checker) + floor(p.z / checker);
@@ -84,22 +122,22 @@ fn nearest(o: vec3<f32>, d: vec3<f32>, time: f32) -> Hit {
 }
 
 fn shade(x: u32, y: u32, base: u32) -> vec3<f32> {
-    let origin = sc[0].xyz;
-    let tan_half = sc[0].w;
-    let fwd = sc[1].xyz;
-    let aperture = sc[1].w;
-    let right = sc[2].xyz;
-    let focus = sc[2].w;
-    let up = sc[3].xyz;
-    let aspect = sc[3].w;
-    let lens = sc[8].w;
-    let time_dim = sc[9].w;
-    let light_dim = sc[10].w;
+    let origin = scene.origin;
+    let tan_half = scene.tan_half;
+    let fwd = scene.forward;
+    let aperture = scene.aperture;
+    let right = scene.right;
+    let focus = scene.focus;
+    let up = scene.up;
+    let aspect = scene.aspect;
+    let lens = scene.lens_dim;
+    let time_dim = scene.time_dim;
+    let light_dim = scene.light_dim;
     let sx = ((f32(x) + samples[base]) / f32(params.width)) * 2.0 - 1.0;
     let sy = 1.0 - ((f32(y) + samples[base + 1u]) / f32(params.height)) * 2.0;
     var d = normalize(fwd + right * (sx * tan_half * aspect) + up * (sy * tan_half));
     var o = origin;
-    if (lens >= 0.0) {
+    if (lens >= 0) {
         let li = base + u32(lens);
         let r = aperture * sqrt(samples[li]);
         let th = 6.2831855 * samples[li + 1u];
@@ -108,10 +146,10 @@ fn shade(x: u32, y: u32, base: u32) -> vec3<f32> {
         d = normalize(fp - o);
     }
     var time = 0.0;
-    if (time_dim >= 0.0) {
+    if (time_dim >= 0) {
         time = samples[base + u32(time_dim)];
     }
-    let sky = sc[4].xyz;
+    let sky = scene.sky;
     let h = nearest(o, d, time);
     if (h.t >= NO_HIT) {
         return sky;
@@ -123,17 +161,17 @@ fn shade(x: u32, y: u32, base: u32) -> vec3<f32> {
     let p = o + d * h.t;
     let start = p + n * EPS;
     var col = h.albedo * (sky * 0.3);
-    if (sc[7].w > 0.5) {
-        let lu = sc[8].xyz;
-        let lv = sc[9].xyz;
+    if (scene.has_light != 0u) {
+        let lu = scene.light_u;
+        let lv = scene.light_v;
         var a = 0.5;
         var b = 0.5;
-        if (light_dim >= 0.0) {
+        if (light_dim >= 0) {
             let i = base + u32(light_dim);
             a = samples[i];
             b = samples[i + 1u];
         }
-        let q = sc[7].xyz + lu * a + lv * b;
+        let q = scene.light_corner + lu * a + lv * b;
         let wi = q - start;
         let dist2 = dot(wi, wi);
         let dist = sqrt(dist2);
@@ -146,16 +184,16 @@ fn shade(x: u32, y: u32, base: u32) -> vec3<f32> {
             let s = nearest(start, w, time);
             if (s.t >= NO_HIT || s.t > dist - EPS) {
                 let g = cos_s * cos_l * area / (3.1415927 * dist2);
-                col = col + (h.albedo * sc[10].xyz) * g;
+                col = col + (h.albedo * scene.emission) * g;
             }
         }
-    } else if (sc[6].w > 0.5) {
-        let sun = sc[5].xyz;
+    } else if (scene.has_sun != 0u) {
+        let sun = scene.sun_dir;
         let cos_s = dot(n, sun);
         if (cos_s > 0.0) {
             let s = nearest(start, sun, time);
             if (s.t >= NO_HIT) {
-                col = col + (h.albedo * sc[6].xyz) * cos_s;
+                col = col + (h.albedo * scene.sun_color) * cos_s;
             }
         }
     }

@@ -1,9 +1,10 @@
 //! Adapter and device: prefer a hardware GPU, fall back to a software one (lavapipe).
 
 use crate::{GpuError, Result};
+use std::any::Any;
+use std::sync::{Arc, Mutex};
 
-/// An open device and its queue.
-#[derive(Debug)]
+/// An open device and its queue, and the pipelines built for it.
 pub struct Gpu {
     /// The device.
     pub device: wgpu::Device,
@@ -15,6 +16,17 @@ pub struct Gpu {
     pub limits: wgpu::Limits,
     /// Whether 4x MSAA works for the render target format.
     pub msaa4: bool,
+    /// Pipelines built once per device, by type (see [`Gpu::cached`]).
+    cache: Mutex<Vec<Arc<dyn Any + Send + Sync>>>,
+}
+
+impl core::fmt::Debug for Gpu {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Gpu")
+            .field("adapter", &adapter_summary(&self.info))
+            .field("msaa4", &self.msaa4)
+            .finish_non_exhaustive()
+    }
 }
 
 /// `name (backend, type)` of an adapter.
@@ -91,13 +103,48 @@ impl Gpu {
             trace: wgpu::Trace::Off,
         }))
         .map_err(|e| GpuError::Device(e.to_string()))?;
-        Ok(Self {
+        Ok(Self::from_parts(device, queue, info, limits, msaa4))
+    }
+
+    /// A `Gpu` over a device opened elsewhere (the viewer's, from eframe).
+    #[must_use]
+    pub fn from_parts(
+        device: wgpu::Device,
+        queue: wgpu::Queue,
+        info: wgpu::AdapterInfo,
+        limits: wgpu::Limits,
+        msaa4: bool,
+    ) -> Self {
+        Self {
             device,
             queue,
             info,
             limits,
             msaa4,
-        })
+            cache: Mutex::new(Vec::new()),
+        }
+    }
+
+    /// The value of type `T` made for this device, made by `make` on first use and kept:
+    /// pipelines are built once, so a second render or spectrum times the work alone, not
+    /// shader compilation. One value per type; wrap it in a type of your own to keep several.
+    pub fn cached<T: Send + Sync + 'static>(&self, make: impl FnOnce(&Self) -> T) -> Arc<T> {
+        let found = self
+            .cache
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .iter()
+            .find_map(|v| Arc::clone(v).downcast::<T>().ok());
+        if let Some(v) = found {
+            return v;
+        }
+        // Made outside the lock: `make` may itself ask for other cached values.
+        let v = Arc::new(make(self));
+        self.cache
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .push(v.clone());
+        v
     }
 
     /// Blocks until the queue is idle.

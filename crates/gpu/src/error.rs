@@ -12,7 +12,7 @@ pub enum GpuError {
          WGPU_BACKEND=vulkan|gl"
     )]
     NoAdapter {
-        /// ` matching "NAME"` when `--adapter` was given.
+        /// ` matching "NAME"` when an adapter was asked for by name.
         wanted: String,
         /// The adapters seen, or "none".
         found: String,
@@ -21,7 +21,7 @@ pub enum GpuError {
     #[error("could not open the GPU device: {0}")]
     Device(String),
     /// The output size is zero or larger than the device allows.
-    #[error("--size must be between 1x1 and {max}x{max} on this adapter, got {width}x{height}")]
+    #[error("size must be between 1x1 and {max}x{max} on this adapter, got {width}x{height}")]
     InvalidSize {
         /// Requested width.
         width: u32,
@@ -33,12 +33,43 @@ pub enum GpuError {
     /// The device rejected a command (a validation error).
     #[error("GPU validation error: {0}")]
     Validation(String),
-    /// Bad options (axes out of range, a set that is not 2D, ...).
+    /// Bad input that no one parameter causes (an empty set, ...).
     #[error("{0}")]
     Invalid(String),
+    /// A named parameter has a value that is not allowed.
+    #[error("{name} {message}")]
+    Parameter {
+        /// The parameter, as the library names it: `frequencies`, `axes`, `spp`, ...
+        name: &'static str,
+        /// What is wrong, with the value and what is allowed; it follows the name.
+        message: String,
+    },
     /// Reading results back failed.
     #[error("GPU readback failed: {0}")]
     Readback(String),
+}
+
+impl GpuError {
+    /// The parameter this error is about, as the library names it (`size`, `adapter`, or
+    /// the `name` of [`GpuError::Parameter`]); `None` when no one parameter causes it.
+    #[must_use]
+    pub fn parameter(&self) -> Option<&'static str> {
+        match self {
+            Self::InvalidSize { .. } => Some("size"),
+            Self::NoAdapter { wanted, .. } if !wanted.is_empty() => Some("adapter"),
+            Self::Parameter { name, .. } => Some(name),
+            _ => None,
+        }
+    }
+
+    /// A [`GpuError::Parameter`].
+    #[must_use]
+    pub fn parameter_error(name: &'static str, message: impl Into<String>) -> Self {
+        Self::Parameter {
+            name,
+            message: message.into(),
+        }
+    }
 }
 
 /// `Result` with [`GpuError`].

@@ -7,7 +7,6 @@
 
 mod context;
 mod error;
-pub mod plot;
 pub mod render;
 pub mod shaders;
 pub mod spectrum;

@@ -244,7 +244,7 @@ pub struct Instance {
 /// Projects a set onto two of its axes.
 ///
 /// # Errors
-/// [`GpuError::Invalid`] when an axis is out of range or the two are equal.
+/// [`GpuError::Parameter`] (`axes`) when an axis is out of range or the two are equal.
 pub fn project(set: &PointSet, axes: (usize, usize)) -> Result<Vec<[f64; 2]>> {
     let (i, j) = axes;
     if set.dim == 1 {
@@ -252,10 +252,10 @@ pub fn project(set: &PointSet, axes: (usize, usize)) -> Result<Vec<[f64; 2]>> {
         return Ok(set.iter().map(|p| [p[0], 0.5]).collect());
     }
     if i >= set.dim || j >= set.dim || i == j {
-        return Err(GpuError::Invalid(format!(
-            "--axes must be two different axes below {}, got {i},{j}",
-            set.dim
-        )));
+        return Err(GpuError::parameter_error(
+            "axes",
+            format!("must be two different axes below {}, got {i},{j}", set.dim),
+        ));
     }
     Ok(set.iter().map(|p| [p[i], p[j]]).collect())
 }
@@ -470,7 +470,10 @@ impl PointRenderer {
         let format = wgpu::TextureFormat::Rgba8UnormSrgb;
         let samples = if gpu.msaa4 { 4 } else { 1 };
         let scope = gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let renderer = Self::new(&gpu.device, format, samples);
+        // Built once per device: a second render times the drawing, not the pipelines.
+        struct Offscreen(PointRenderer);
+        let renderer = gpu.cached(|g| Offscreen(Self::new(&g.device, format, samples)));
+        let renderer = &renderer.0;
         let device = &gpu.device;
         let extent = wgpu::Extent3d {
             width,

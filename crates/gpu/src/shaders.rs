@@ -24,6 +24,25 @@ pub fn module(device: &wgpu::Device, name: &str, source: &str) -> wgpu::ShaderMo
     })
 }
 
+/// A compute pipeline with a layout derived from the shader, from entry point `entry`.
+#[must_use]
+pub fn compute(
+    device: &wgpu::Device,
+    name: &str,
+    source: &str,
+    entry: &str,
+) -> wgpu::ComputePipeline {
+    let module = module(device, name, source);
+    device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some(entry),
+        layout: None,
+        module: &module,
+        entry_point: Some(entry),
+        compilation_options: wgpu::PipelineCompilationOptions::default(),
+        cache: None,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     /// Every shader parses and validates with naga: no GPU needed.

@@ -37,12 +37,13 @@ pub struct Spectrum {
 /// Checks the frequency count: even, 2..=4096.
 ///
 /// # Errors
-/// [`GpuError::Invalid`] naming `--frequencies`.
+/// [`GpuError::Parameter`] naming `frequencies`.
 pub fn check_size(size: usize) -> Result<()> {
     if size < 2 || !size.is_multiple_of(2) || size > 4096 {
-        return Err(GpuError::Invalid(format!(
-            "--frequencies must be even and between 2 and 4096, got {size}"
-        )));
+        return Err(GpuError::parameter_error(
+            "frequencies",
+            format!("must be even and between 2 and 4096, got {size}"),
+        ));
     }
     Ok(())
 }
@@ -125,15 +126,17 @@ pub fn periodogram_gpu(gpu: &Gpu, sets: &[Vec<[u32; 2]>], size: usize) -> Result
     check_inputs(sets, size)?;
     let device = &gpu.device;
     let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-    let module = shaders::module(device, "spectrum.wgsl", shaders::SPECTRUM);
-    let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-        label: Some("periodogram"),
-        layout: None,
-        module: &module,
-        entry_point: Some("periodogram"),
-        compilation_options: wgpu::PipelineCompilationOptions::default(),
-        cache: None,
+    // Built once per device, so repeated spectra time the work, not shader compilation.
+    struct Periodogram(wgpu::ComputePipeline);
+    let pipeline = gpu.cached(|g| {
+        Periodogram(shaders::compute(
+            &g.device,
+            "spectrum.wgsl",
+            shaders::SPECTRUM,
+            "periodogram",
+        ))
     });
+    let pipeline = &pipeline.0;
     let cells = (size * size) as u64;
     let power = device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("power"),
@@ -175,13 +178,13 @@ pub fn periodogram_gpu(gpu: &Gpu, sets: &[Vec<[u32; 2]>], size: usize) -> Result
             contents: bytemuck::cast_slice(set.as_slice()),
             usage: wgpu::BufferUsages::STORAGE,
         });
-        let bind = gpu.bind_buffers("spectrum", &pipeline, &[&pbuf, &points, &power]);
+        let bind = gpu.bind_buffers("spectrum", pipeline, &[&pbuf, &points, &power]);
         {
             let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
                 label: Some("periodogram"),
                 timestamp_writes: None,
             });
-            pass.set_pipeline(&pipeline);
+            pass.set_pipeline(pipeline);
             pass.set_bind_group(0, &bind, &[]);
             pass.dispatch_workgroups(gx, gy, 1);
         }

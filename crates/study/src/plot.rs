@@ -168,9 +168,16 @@ impl Axis {
     }
 }
 
+/// The chart face, parsed once (Ubuntu Light, as egui ships it).
+fn font() -> Option<&'static FontRef<'static>> {
+    static FONT: std::sync::OnceLock<Option<FontRef<'static>>> = std::sync::OnceLock::new();
+    FONT.get_or_init(|| FontRef::try_from_slice(epaint_default_fonts::UBUNTU_LIGHT).ok())
+        .as_ref()
+}
+
 /// Draws text with its top-left corner at (x, y); returns its width in pixels.
 fn text(img: &mut RgbImage, x: f64, y: f64, size: f32, s: &str, color: [u8; 3]) -> f64 {
-    let Ok(font) = FontRef::try_from_slice(epaint_default_fonts::UBUNTU_LIGHT) else {
+    let Some(font) = font() else {
         return 0.0;
     };
     let scaled = font.as_scaled(PxScale::from(size));
@@ -193,7 +200,7 @@ fn text(img: &mut RgbImage, x: f64, y: f64, size: f32, s: &str, color: [u8; 3]) 
 }
 
 fn text_width(size: f32, s: &str) -> f64 {
-    let Ok(font) = FontRef::try_from_slice(epaint_default_fonts::UBUNTU_LIGHT) else {
+    let Some(font) = font() else {
         return 0.0;
     };
     let scaled = font.as_scaled(PxScale::from(size));
@@ -419,4 +426,29 @@ pub fn log_log_fit(points: &[(f64, f64)]) -> Option<(f64, f64)> {
         let slope = sxy / sxx;
         (slope, my - slope * mx)
     })
+}
+
+/// The radial mean power of a periodogram as a labelled chart: bin `i` (the frequencies
+/// with `round(|k|) = i`, in cycles across the analysed square) against its mean power,
+/// normalised so that white noise gives 1, with that level drawn as a dashed reference.
+/// Bin 0 (the DC term, P = N) is left out.
+#[must_use]
+pub fn radial_chart(radial: &[f64], title: &str) -> Chart {
+    let mut chart = Chart::new(
+        title,
+        "frequency |k| (cycles across the square)",
+        "radial mean power (white noise = 1)",
+        Scale::Linear,
+        Scale::Linear,
+    );
+    let pts: Vec<(f64, f64)> = radial
+        .iter()
+        .enumerate()
+        .skip(1)
+        .map(|(i, &p)| (i as f64, p))
+        .collect();
+    let last = pts.last().map_or(1.0, |p| p.0);
+    chart.add("radial mean power", pts, Mark::Line);
+    chart.add("white noise", vec![(1.0, 1.0), (last, 1.0)], Mark::Dashed);
+    chart
 }

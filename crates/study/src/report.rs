@@ -96,10 +96,7 @@ fn write_text(path: &Path, text: &str) -> Result<(), String> {
 }
 
 fn write_png(path: &Path, img: &image::RgbImage) -> Result<(), String> {
-    let mut buf = std::io::Cursor::new(Vec::new());
-    img.write_to(&mut buf, image::ImageFormat::Png)
-        .map_err(|e| format!("{}: {e}", path.display()))?;
-    write_file_atomic(path, buf.get_ref()).map_err(|e| format!("{}: {e}", path.display()))
+    crate::png::save(path, img).map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// Writes every output into `dir` (created if missing); returns the files written.
@@ -107,7 +104,8 @@ fn write_png(path: &Path, img: &image::RgbImage) -> Result<(), String> {
 /// # Errors
 /// A message naming the file that could not be written.
 pub fn write(report: &Report, dir: &Path, command: &str) -> Result<Vec<PathBuf>, String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("--out {}: {e}", dir.display()))?;
+    std::fs::create_dir_all(dir)
+        .map_err(|e| format!("{}: cannot create the directory: {e}", dir.display()))?;
     let mut files = Vec::new();
     let table = |header: &str, lines: Vec<String>| {
         let mut csv = String::from(header);

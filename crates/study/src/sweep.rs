@@ -3,7 +3,8 @@
 
 use crate::integrate::{Integrand, Reference, rmse};
 use poisson_core::{
-    Algorithm, Error, PointSet, Sampler, count_close_pairs, coverage, min_distance, rho,
+    Algorithm, Error, Params, PointSet, Sampler, WithSampler, count_close_pairs, coverage,
+    min_distance, rho, with_sampler,
 };
 use std::time::Instant;
 
@@ -31,7 +32,7 @@ pub struct Config {
     pub integration_ns: Vec<usize>,
     /// Sets per (sampler, N) in the integration study.
     pub integration_seeds: usize,
-    /// Whether this is the `--quick` configuration.
+    /// Whether this is the quick configuration ([`Config::quick`]).
     pub quick: bool,
 }
 
@@ -109,32 +110,40 @@ impl Config {
     ///
     /// # Errors
     /// A message naming the parameter, its value and what is allowed.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), Error> {
         if self.dims.is_empty() {
-            return Err("--dims must name at least one dimension".into());
+            return Err(Error::parameter_error(
+                "dims",
+                "must name at least one dimension",
+            ));
         }
         for &d in &self.dims {
             if !(1..=MAX_SWEEP_DIM).contains(&d) {
-                return Err(format!(
-                    "--dims: each dimension must be between 1 and {MAX_SWEEP_DIM}, got {d}"
+                return Err(Error::parameter_error(
+                    "dims",
+                    format!("must each be between 1 and {MAX_SWEEP_DIM}, got {d}"),
                 ));
             }
         }
         if self.algorithms.is_empty() {
-            return Err("--algorithms must name at least one algorithm".into());
+            return Err(Error::parameter_error(
+                "algorithms",
+                "must name at least one algorithm",
+            ));
         }
         if let Some(&k) = self.ks.iter().find(|&&k| k == 0 || k > 100_000) {
-            return Err(format!(
-                "--ks: each k must be between 1 and 100000, got {k}"
+            return Err(Error::parameter_error(
+                "ks",
+                format!("must each be between 1 and 100000, got {k}"),
             ));
         }
         if self.ks.is_empty() {
-            return Err("--ks must name at least one k".into());
+            return Err(Error::parameter_error("ks", "must name at least one k"));
         }
         if self.seeds == 0 || self.seeds > 10_000 {
-            return Err(format!(
-                "--seeds must be between 1 and 10000, got {}",
-                self.seeds
+            return Err(Error::parameter_error(
+                "seeds",
+                format!("must be between 1 and 10000, got {}", self.seeds),
             ));
         }
         Ok(())
@@ -319,40 +328,35 @@ pub fn generate_in(
     seed: u64,
     periodic: bool,
 ) -> Generation {
-    let run = |f: fn(Algorithm, usize, f64, u64, bool) -> Generation| {
-        f(algorithm, k, radius, seed, periodic)
-    };
-    fn run_n<const N: usize>(
-        algorithm: Algorithm,
-        k: usize,
-        radius: f64,
-        seed: u64,
-        periodic: bool,
-    ) -> Generation {
-        let s = Sampler::<N>::new(radius)
-            .with_algorithm(algorithm)
-            .with_k(k)
-            .with_seed(seed)
-            .with_periodic(periodic);
-        let t = Instant::now();
-        let mut it = s.iter()?;
-        while it.advance() {}
-        let secs = t.elapsed().as_secs_f64();
-        let candidates = it.candidates();
-        Ok((PointSet::from_points(it.points()).coords, secs, candidates))
+    /// Runs a sampler to the end, timing generation alone.
+    struct Timed;
+    impl WithSampler for Timed {
+        type Output = Generation;
+        fn run<const N: usize>(self, s: Sampler<N>) -> Generation {
+            let t = Instant::now();
+            let mut it = s.iter()?;
+            while it.advance() {}
+            let secs = t.elapsed().as_secs_f64();
+            let candidates = it.candidates();
+            Ok((PointSet::from_points(it.points()).coords, secs, candidates))
+        }
     }
-    match dim {
-        1 => run(run_n::<1>),
-        2 => run(run_n::<2>),
-        3 => run(run_n::<3>),
-        4 => run(run_n::<4>),
-        5 => run(run_n::<5>),
-        6 => run(run_n::<6>),
-        got => Err(Error::InvalidDimension {
-            got,
+    if !(1..=MAX_SWEEP_DIM).contains(&dim) {
+        return Err(Error::InvalidDimension {
+            got: dim,
             max: MAX_SWEEP_DIM,
-        }),
+        });
     }
+    let params = Params {
+        dim,
+        radius,
+        k,
+        seed,
+        periodic,
+        algorithm,
+        ..Params::default()
+    };
+    with_sampler(&params, Timed)?
 }
 
 /// Sets generated faster than this (seconds) are timed twice, the faster time kept.
@@ -410,7 +414,7 @@ fn measure(
 ///
 /// # Errors
 /// An invalid configuration, or a sampler error.
-pub fn run(cfg: &Config, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Report, String> {
+pub fn run(cfg: &Config, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Report, Error> {
     cfg.validate()?;
     let start = Instant::now();
     let total = cfg.total_steps();
@@ -419,7 +423,6 @@ pub fn run(cfg: &Config, progress: &mut dyn FnMut(usize, usize, &str)) -> Result
         probes: cfg.probes,
         ..Report::default()
     };
-    let err = |e: Error| e.to_string();
     for &d in &cfg.dims {
         let r = tradeoff_radius(d, cfg.quick);
         for &a in &cfg.algorithms {
@@ -429,8 +432,7 @@ pub fn run(cfg: &Config, progress: &mut dyn FnMut(usize, usize, &str)) -> Result
             }
             for &k in &cfg.ks {
                 for s in 0..cfg.seeds as u64 {
-                    let row =
-                        measure("tradeoff", d, a, k, r, cfg.seed + s, cfg.probes).map_err(err)?;
+                    let row = measure("tradeoff", d, a, k, r, cfg.seed + s, cfg.probes)?;
                     report.rows.push(row);
                     done += 1;
                     progress(done, total, &format!("{d}D {a} k={k}"));
@@ -442,8 +444,7 @@ pub fn run(cfg: &Config, progress: &mut dyn FnMut(usize, usize, &str)) -> Result
         for &r in radii {
             for s in 0..cfg.seeds as u64 {
                 // Coverage is not what this part measures: a few probes keep it cheap.
-                let row = measure("scaling", d, Algorithm::Bridson, 30, r, cfg.seed + s, 1000)
-                    .map_err(err)?;
+                let row = measure("scaling", d, Algorithm::Bridson, 30, r, cfg.seed + s, 1000)?;
                 report.rows.push(row);
                 done += 1;
                 progress(done, total, &format!("scaling {d}D r={r:.4}"));
@@ -461,23 +462,21 @@ fn integrate(
     done: &mut usize,
     total: usize,
     progress: &mut dyn FnMut(usize, usize, &str),
-) -> Result<(), String> {
+) -> Result<(), Error> {
     for &n in &cfg.integration_ns {
         // Calibrate each algorithm's radius for about n samples: N r^2 is nearly constant.
         let mut counts: Vec<Vec<usize>> = Vec::new();
         let mut sets: Vec<(String, Vec<Vec<f64>>, f64)> = Vec::new();
         for (a, periodic) in INTEGRATION_ALGORITHMS {
             let probe_r = (0.6 / n as f64).sqrt();
-            let (c, _, _) =
-                generate_in(2, a, 30, probe_r, 999, periodic).map_err(|e| e.to_string())?;
+            let (c, _, _) = generate_in(2, a, 30, probe_r, 999, periodic)?;
             let got = (c.len() / 2).max(1) as f64;
             let r = probe_r * (got / n as f64).sqrt();
             let mut list = Vec::new();
             let mut secs = 0.0;
             let mut cs = Vec::new();
             for s in 0..cfg.integration_seeds as u64 {
-                let (c, t, _) =
-                    generate_in(2, a, 30, r, cfg.seed + s, periodic).map_err(|e| e.to_string())?;
+                let (c, t, _) = generate_in(2, a, 30, r, cfg.seed + s, periodic)?;
                 secs += t;
                 cs.push(c.len() / 2);
                 list.push(c);

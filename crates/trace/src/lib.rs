@@ -7,11 +7,14 @@
 //! an area light. Disabled effects cost nothing: the pinhole scene draws 2-dimensional
 //! samples and the shader never reads a lens or time value for it.
 
+pub mod gpu_layout;
 pub mod render;
 pub mod sampling;
 pub mod scene;
 pub mod study;
+mod vec3;
 
-pub use render::{Frame, pack, render_cpu, render_gpu, to_image};
+pub use gpu_layout::{Packed, pack};
+pub use render::{Frame, render_cpu, render_gpu, to_image};
 pub use sampling::{SamplerKind, samples};
 pub use scene::{Effect, Layout, Scene, SceneError, load};

@@ -5,106 +5,21 @@
 //! plane; the hit point is lit by the area light (one point on it per sample, with a shadow
 //! ray) or by the sun, plus a little sky light.
 
-use crate::scene::{Layout, Scene};
+use crate::gpu_layout::Packed;
+use crate::vec3::{add, cross, dot, hadamard, mul, normalize, sub};
 use poisson_gpu::{Gpu, GpuError, shaders};
 
 /// Floats of one packed vec4.
 pub type V4 = [f32; 4];
 
-/// Header slots of the packed scene.
-const HEADER: usize = 11;
-
-fn sub(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn add(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-fn mul(a: [f32; 3], s: f32) -> [f32; 3] {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-fn hadamard(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [a[0] * b[0], a[1] * b[1], a[2] * b[2]]
-}
-fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn normalize(a: [f32; 3]) -> [f32; 3] {
-    mul(a, 1.0 / dot(a, a).sqrt())
-}
-fn xyz(v: V4) -> [f32; 3] {
-    [v[0], v[1], v[2]]
-}
-fn v4(a: [f32; 3], w: f32) -> V4 {
-    [a[0], a[1], a[2], w]
-}
-
-/// Packs a scene for an image of `width` x `height`: the layout `shaders/trace.wgsl` reads.
-#[must_use]
-pub fn pack(scene: &Scene, width: u32, height: u32) -> Vec<V4> {
-    let c = &scene.camera;
-    let fwd = normalize(sub(c.look_at, c.position));
-    let mut right = cross([0.0, 1.0, 0.0], fwd);
-    if dot(right, right) < 1e-12 {
-        right = [1.0, 0.0, 0.0];
-    }
-    let right = normalize(right);
-    let up = cross(fwd, right);
-    let l: Layout = scene.layout();
-    let dim_of = |d: Option<usize>| d.map_or(-1.0, |d| d as f32);
-    let (light_corner, lu, lv, emission, has_light) = match &scene.light {
-        Some(a) => (a.corner, a.u, a.v, a.emission, 1.0),
-        None => ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3], 0.0),
-    };
-    let (sun_dir, sun_col, has_sun) = match &scene.sun {
-        Some(s) => (normalize(s.direction), s.color, 1.0),
-        None => ([0.0, 1.0, 0.0], [0.0; 3], 0.0),
-    };
-    let mut out = vec![
-        v4(c.position, (c.fov.to_radians() * 0.5).tan()),
-        v4(fwd, c.aperture),
-        v4(right, c.focus_distance),
-        v4(up, width as f32 / height as f32),
-        v4(scene.sky, scene.spheres.len() as f32),
-        v4(sun_dir, scene.planes.len() as f32),
-        v4(sun_col, has_sun),
-        v4(light_corner, has_light),
-        v4(lu, dim_of(l.lens)),
-        v4(lv, dim_of(l.time)),
-        v4(emission, dim_of(l.light)),
-    ];
-    debug_assert_eq!(out.len(), HEADER);
-    for s in &scene.spheres {
-        out.push(v4(s.center, s.radius));
-        out.push(v4(s.velocity, 0.0));
-        out.push(v4(s.albedo, 0.0));
-    }
-    for p in &scene.planes {
-        let n = normalize(p.normal);
-        out.push(v4(n, dot(n, p.point)));
-        out.push(v4(p.albedo, p.checker));
-    }
-    out
-}
-
 const EPS: f32 = 1e-3;
 
 /// Nearest hit: distance, normal, albedo.
-fn hit(sc: &[V4], o: [f32; 3], d: [f32; 3], time: f32) -> Option<(f32, [f32; 3], [f32; 3])> {
-    let ns = sc[4][3] as usize;
-    let np = sc[5][3] as usize;
+fn hit(sc: &Packed, o: [f32; 3], d: [f32; 3], time: f32) -> Option<(f32, [f32; 3], [f32; 3])> {
     let mut best: Option<(f32, [f32; 3], [f32; 3])> = None;
-    for i in 0..ns {
-        let base = HEADER + 3 * i;
-        let c = add(xyz(sc[base]), mul(xyz(sc[base + 1]), time));
-        let r = sc[base][3];
+    for s in &sc.spheres {
+        let c = add(s.center, mul(s.velocity, time));
+        let r = s.radius;
         let oc = sub(o, c);
         let b = dot(oc, d);
         let cc = dot(oc, oc) - r * r;
@@ -119,20 +34,19 @@ fn hit(sc: &[V4], o: [f32; 3], d: [f32; 3], time: f32) -> Option<(f32, [f32; 3],
         }
         if t >= EPS && best.is_none_or(|b| t < b.0) {
             let p = add(o, mul(d, t));
-            best = Some((t, mul(sub(p, c), 1.0 / r), xyz(sc[base + 2])));
+            best = Some((t, mul(sub(p, c), 1.0 / r), s.albedo));
         }
     }
-    for i in 0..np {
-        let base = HEADER + 3 * ns + 2 * i;
-        let n = xyz(sc[base]);
+    for pl in &sc.planes {
+        let n = pl.normal;
         let denom = dot(n, d);
         if denom.abs() < 1e-6 {
             continue;
         }
-        let t = (sc[base][3] - dot(n, o)) / denom;
+        let t = (pl.offset - dot(n, o)) / denom;
         if t >= EPS && best.is_none_or(|b| t < b.0) {
-            let mut albedo = xyz(sc[base + 1]);
-            let checker = sc[base + 1][3];
+            let mut albedo = pl.albedo;
+            let checker = pl.checker;
             if checker > 0.0 {
                 let p = add(o, mul(d, t));
                 let k = (p[0] / checker).floor() + (p[2] / checker).floor();
@@ -148,16 +62,17 @@ fn hit(sc: &[V4], o: [f32; 3], d: [f32; 3], time: f32) -> Option<(f32, [f32; 3],
 
 /// The colour seen along one sample vector `s` through pixel (x, y).
 #[must_use]
-pub fn shade(sc: &[V4], x: u32, y: u32, width: u32, height: u32, s: &[f32]) -> [f32; 3] {
-    let origin = xyz(sc[0]);
-    let tan = sc[0][3];
-    let fwd = xyz(sc[1]);
-    let aperture = sc[1][3];
-    let right = xyz(sc[2]);
-    let focus = sc[2][3];
-    let up = xyz(sc[3]);
-    let aspect = sc[3][3];
-    let (lens, time_dim, light_dim) = (sc[8][3], sc[9][3], sc[10][3]);
+pub fn shade(sc: &Packed, x: u32, y: u32, width: u32, height: u32, s: &[f32]) -> [f32; 3] {
+    let h = &sc.header;
+    let origin = h.origin;
+    let tan = h.tan_half;
+    let fwd = h.forward;
+    let aperture = h.aperture;
+    let right = h.right;
+    let focus = h.focus;
+    let up = h.up;
+    let aspect = h.aspect;
+    let (lens, time_dim, light_dim) = (h.lens_dim, h.time_dim, h.light_dim);
     let sx = ((x as f32 + s[0]) / width as f32) * 2.0 - 1.0;
     let sy = 1.0 - ((y as f32 + s[1]) / height as f32) * 2.0;
     let mut d = normalize(add(
@@ -165,7 +80,7 @@ pub fn shade(sc: &[V4], x: u32, y: u32, width: u32, height: u32, s: &[f32]) -> [
         add(mul(right, sx * tan * aspect), mul(up, sy * tan)),
     ));
     let mut o = origin;
-    if lens >= 0.0 {
+    if lens >= 0 {
         let li = lens as usize;
         let r = aperture * s[li].sqrt();
         let th = 6.283_185_5 * s[li + 1];
@@ -173,12 +88,12 @@ pub fn shade(sc: &[V4], x: u32, y: u32, width: u32, height: u32, s: &[f32]) -> [
         o = add(origin, add(mul(right, r * th.cos()), mul(up, r * th.sin())));
         d = normalize(sub(fp, o));
     }
-    let time = if time_dim >= 0.0 {
+    let time = if time_dim >= 0 {
         s[time_dim as usize]
     } else {
         0.0
     };
-    let sky = xyz(sc[4]);
+    let sky = h.sky;
     let Some((t, mut n, albedo)) = hit(sc, o, d, time) else {
         return sky;
     };
@@ -188,15 +103,15 @@ pub fn shade(sc: &[V4], x: u32, y: u32, width: u32, height: u32, s: &[f32]) -> [
     let p = add(o, mul(d, t));
     let from = add(p, mul(n, EPS));
     let mut col = hadamard(albedo, mul(sky, 0.3));
-    if sc[7][3] > 0.5 {
-        let (lu, lv) = (xyz(sc[8]), xyz(sc[9]));
-        let (a, b) = if light_dim >= 0.0 {
+    if h.has_light != 0 {
+        let (lu, lv) = (h.light_u, h.light_v);
+        let (a, b) = if light_dim >= 0 {
             let i = light_dim as usize;
             (s[i], s[i + 1])
         } else {
             (0.5, 0.5)
         };
-        let q = add(xyz(sc[7]), add(mul(lu, a), mul(lv, b)));
+        let q = add(h.light_corner, add(mul(lu, a), mul(lv, b)));
         let wi = sub(q, from);
         let dist2 = dot(wi, wi);
         let dist = dist2.sqrt();
@@ -207,13 +122,13 @@ pub fn shade(sc: &[V4], x: u32, y: u32, width: u32, height: u32, s: &[f32]) -> [
         let cos_l = (dot(ln, w) / area).abs();
         if cos_s > 0.0 && hit(sc, from, w, time).is_none_or(|h| h.0 > dist - EPS) {
             let g = cos_s * cos_l * area / (core::f32::consts::PI * dist2);
-            col = add(col, mul(hadamard(albedo, xyz(sc[10])), g));
+            col = add(col, mul(hadamard(albedo, h.emission), g));
         }
-    } else if sc[6][3] > 0.5 {
-        let sun = xyz(sc[5]);
+    } else if h.has_sun != 0 {
+        let sun = h.sun_dir;
         let cos_s = dot(n, sun);
         if cos_s > 0.0 && hit(sc, from, sun, time).is_none() {
-            col = add(col, mul(hadamard(albedo, xyz(sc[6])), cos_s));
+            col = add(col, mul(hadamard(albedo, h.sun_color), cos_s));
         }
     }
     col
@@ -235,7 +150,7 @@ pub struct Frame {
 /// Renders on the CPU: `samples` holds `spp * dim` values per pixel, row-major pixels.
 /// Returns linear RGBA (alpha 1) per pixel.
 #[must_use]
-pub fn render_cpu(sc: &[V4], samples: &[f32], frame: Frame) -> Vec<V4> {
+pub fn render_cpu(sc: &Packed, samples: &[f32], frame: Frame) -> Vec<V4> {
     let Frame {
         width,
         height,
@@ -259,7 +174,8 @@ pub fn render_cpu(sc: &[V4], samples: &[f32], frame: Frame) -> Vec<V4> {
                             shade(sc, x, y, width, height, &samples[base..base + dim]),
                         );
                     }
-                    *px = v4(mul(acc, 1.0 / spp as f32), 1.0);
+                    let m = mul(acc, 1.0 / spp as f32);
+                    *px = [m[0], m[1], m[2], 1.0];
                 }
             });
         }
@@ -278,10 +194,11 @@ const MAX_BINDING: usize = 120 << 20;
 /// readback errors.
 pub fn render_gpu(
     gpu: &Gpu,
-    sc: &[V4],
+    sc: &Packed,
     samples: &[f32],
     frame: Frame,
 ) -> Result<Vec<V4>, GpuError> {
+    use bytemuck::Zeroable;
     use wgpu::util::DeviceExt;
     let Frame {
         width,
@@ -291,26 +208,50 @@ pub fn render_gpu(
     } = frame;
     let row_bytes = width as usize * spp * dim * 4;
     if row_bytes > MAX_BINDING {
-        return Err(GpuError::Invalid(format!(
-            "--spp: one row of samples needs {row_bytes} bytes, over {MAX_BINDING}: lower --spp or the width"
-        )));
+        return Err(GpuError::parameter_error(
+            "spp",
+            format!(
+                "{spp}: one row of samples needs {row_bytes} bytes, over {MAX_BINDING}: lower spp or the width"
+            ),
+        ));
     }
     let device = &gpu.device;
     let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-    let module = shaders::module(device, "trace.wgsl", shaders::TRACE);
-    let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-        label: Some("trace"),
-        layout: None,
-        module: &module,
-        entry_point: Some("trace"),
-        compilation_options: wgpu::PipelineCompilationOptions::default(),
-        cache: None,
+    // Built once per device: the trace study renders many frames.
+    struct Tracer(wgpu::ComputePipeline);
+    let pipeline = gpu.cached(|g| {
+        Tracer(shaders::compute(
+            &g.device,
+            "trace.wgsl",
+            shaders::TRACE,
+            "trace",
+        ))
     });
-    let scene_buf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: Some("scene"),
-        contents: bytemuck::cast_slice(sc),
-        usage: wgpu::BufferUsages::STORAGE,
-    });
+    let pipeline = &pipeline.0;
+    let storage = |label, contents: &[u8]| {
+        device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(label),
+            contents,
+            usage: wgpu::BufferUsages::STORAGE,
+        })
+    };
+    // A storage binding cannot be empty: a scene without spheres or planes binds one zeroed
+    // element, which the header's counts leave unread.
+    let header_buf = storage("scene header", bytemuck::bytes_of(&sc.header));
+    let zero_sphere = [crate::gpu_layout::Sphere::zeroed()];
+    let zero_plane = [crate::gpu_layout::Plane::zeroed()];
+    let spheres = if sc.spheres.is_empty() {
+        &zero_sphere[..]
+    } else {
+        &sc.spheres
+    };
+    let planes = if sc.planes.is_empty() {
+        &zero_plane[..]
+    } else {
+        &sc.planes
+    };
+    let sphere_buf = storage("scene spheres", bytemuck::cast_slice(spheres));
+    let plane_buf = storage("scene planes", bytemuck::cast_slice(planes));
     let rows_per_band = (MAX_BINDING / row_bytes).clamp(1, height as usize) as u32;
     let mut out: Vec<V4> = Vec::with_capacity((width * height) as usize);
     let mut y0 = 0u32;
@@ -343,7 +284,11 @@ pub fn render_gpu(
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
-        let bind = gpu.bind_buffers("trace", &pipeline, &[&pbuf, &scene_buf, &sbuf, &obuf]);
+        let bind = gpu.bind_buffers(
+            "trace",
+            pipeline,
+            &[&pbuf, &header_buf, &sphere_buf, &plane_buf, &sbuf, &obuf],
+        );
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("trace"),
         });
@@ -352,7 +297,7 @@ pub fn render_gpu(
                 label: Some("trace"),
                 timestamp_writes: None,
             });
-            pass.set_pipeline(&pipeline);
+            pass.set_pipeline(pipeline);
             pass.set_bind_group(0, &bind, &[]);
             pass.dispatch_workgroups(width.div_ceil(8), rows.div_ceil(8), 1);
         }

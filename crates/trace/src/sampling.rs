@@ -45,14 +45,15 @@ impl SamplerKind {
 }
 
 impl core::str::FromStr for SamplerKind {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = poisson_core::Error;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
         Self::ALL
             .into_iter()
             .find(|k| k.name() == s)
             .ok_or_else(|| {
-                format!(
-                    "--sampler must be one of poisson, padded, random, stratified, sobol, got {s:?}"
+                poisson_core::Error::parameter_error(
+                    "sampler",
+                    format!("must be one of poisson, padded, random, stratified, sobol, got {s:?}"),
                 )
             })
     }
@@ -100,9 +101,7 @@ pub fn poisson_set(n: usize, dim: usize, seed: u64) -> Result<Vec<f64>, poisson_
     // Thin at random to exactly n.
     let mut rng = Rng::new(seed ^ 0x7417);
     let mut idx: Vec<usize> = (0..best.len()).collect();
-    for i in (1..idx.len()).rev() {
-        idx.swap(i, rng.below(i + 1));
-    }
+    rng.shuffle(&mut idx);
     idx.truncate(n);
     Ok(idx
         .into_iter()
@@ -194,9 +193,7 @@ pub fn samples(
                                 let my = spp.div_ceil(mx);
                                 // mx * my >= spp strata; a random subset of spp of them.
                                 let mut cells: Vec<usize> = (0..mx * my).collect();
-                                for i in (1..cells.len()).rev() {
-                                    cells.swap(i, rng.below(i + 1));
-                                }
+                                rng.shuffle(&mut cells);
                                 for k in 0..spp {
                                     let c = cells[k];
                                     pattern[k * 2] = ((c % mx) as f64 + rng.next_f64()) / mx as f64;
@@ -219,9 +216,7 @@ pub fn samples(
                             }
                         }
                     }
-                    for i in (1..spp).rev() {
-                        order.swap(i, rng.below(i + 1));
-                    }
+                    rng.shuffle(&mut order[..spp]);
                     for k in 0..spp {
                         for j in 0..w {
                             out[(p * spp + k) * dim + d0 + j] = unit(pattern[order[k] * 2 + j]);

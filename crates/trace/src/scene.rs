@@ -222,7 +222,7 @@ pub enum Effect {
 }
 
 impl Effect {
-    /// The name used in `--explain` output.
+    /// The name used when a scene explains its effects.
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
@@ -303,10 +303,19 @@ impl Scene {
         {
             e.push(Effect::MotionBlur);
         }
-        if self.light.is_some() {
+        if self.area_light().is_some() {
             e.push(Effect::AreaLight);
         }
         e
+    }
+
+    /// The area light, when it emits: a light whose emission is zero lights nothing, calls
+    /// for no sample dimensions, and leaves the sun (if any) to light the scene.
+    #[must_use]
+    pub fn area_light(&self) -> Option<&AreaLight> {
+        self.light
+            .as_ref()
+            .filter(|l| l.emission.iter().any(|&c| c > 0.0))
     }
 
     /// Where each effect's dimensions sit in a sample vector.
@@ -396,6 +405,22 @@ mod tests {
         assert_eq!((l.lens, l.time, l.light), (None, None, None));
         let l = load("everything").unwrap().layout();
         assert_eq!((l.lens, l.time, l.light), (Some(2), Some(4), Some(5)));
+    }
+
+    #[test]
+    fn a_dark_light_calls_for_no_dimensions() {
+        let lit = GOOD.replace(
+            "\n)",
+            ",\n light: Some((corner: (-1.0, 3.0, -1.0), u: (2.0, 0.0, 0.0), v: (0.0, 0.0, 2.0), emission: (4.0, 4.0, 4.0))),\n)",
+        );
+        let s = Scene::parse("lit.ron", &lit).unwrap();
+        assert!(s.effects().contains(&Effect::AreaLight));
+        assert_eq!(s.layout().dim, 4);
+        let dark = lit.replace("emission: (4.0, 4.0, 4.0)", "emission: (0.0, 0.0, 0.0)");
+        let s = Scene::parse("dark.ron", &dark).unwrap();
+        assert!(!s.effects().contains(&Effect::AreaLight));
+        assert_eq!(s.layout().dim, 2);
+        assert!(s.area_light().is_none());
     }
 
     fn err(text: &str) -> String {

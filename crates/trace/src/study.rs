@@ -194,3 +194,87 @@ pub fn summary(rows: &[Row], cfg: &Config, command: &str) -> String {
     }
     s
 }
+
+/// The study's charts: RMSE against spp and against wall time, one panel per scene.
+fn charts(rows: &[Row]) -> (image::RgbImage, image::RgbImage) {
+    use poisson_study::plot::{Chart, Mark, Scale, grid};
+    let mut spp_charts = Vec::new();
+    let mut time_charts = Vec::new();
+    let mut scenes: Vec<&str> = rows.iter().map(|r| r.scene).collect();
+    scenes.dedup();
+    for sc in &scenes {
+        let dim = rows.iter().find(|r| r.scene == *sc).map_or(0, |r| r.dim);
+        let mut by_spp = Chart::new(
+            &format!("{sc} ({dim}D samples): RMSE against spp"),
+            "samples per pixel",
+            "RMSE",
+            Scale::Log,
+            Scale::Log,
+        );
+        let mut by_time = Chart::new(
+            &format!("{sc} ({dim}D samples): RMSE against time"),
+            "seconds (samples + render)",
+            "RMSE",
+            Scale::Log,
+            Scale::Log,
+        );
+        for kind in SamplerKind::ALL {
+            let pts: Vec<&Row> = rows
+                .iter()
+                .filter(|r| r.scene == *sc && r.sampler == kind.name())
+                .collect();
+            by_spp.add(
+                kind.name(),
+                pts.iter().map(|r| (r.spp as f64, r.rmse)).collect(),
+                Mark::LineDots,
+            );
+            by_time.add(
+                kind.name(),
+                pts.iter()
+                    .map(|r| (r.sample_s + r.render_s, r.rmse))
+                    .collect(),
+                Mark::LineDots,
+            );
+        }
+        spp_charts.push(by_spp);
+        time_charts.push(by_time);
+    }
+    (
+        grid(&spp_charts, 2, 620, 420),
+        grid(&time_charts, 2, 620, 420),
+    )
+}
+
+/// Writes `trace.csv`, `rmse_spp.png`, `rmse_time.png` and `summary.md` into `dir` (created
+/// if missing), each atomically; returns the files written. `command` is quoted in the
+/// summary as the way to rerun it.
+///
+/// # Errors
+/// A message naming the file or directory that could not be written.
+pub fn write(
+    rows: &[Row],
+    cfg: &Config,
+    dir: &std::path::Path,
+    command: &str,
+) -> Result<Vec<std::path::PathBuf>, String> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| format!("{}: cannot create the directory: {e}", dir.display()))?;
+    let (spp, time) = charts(rows);
+    let png = |img: &image::RgbImage| {
+        poisson_study::png::to_bytes(img).map_err(|e| format!("PNG encoding failed: {e}"))
+    };
+    let files = [
+        ("trace.csv", csv(rows).into_bytes()),
+        ("rmse_spp.png", png(&spp)?),
+        ("rmse_time.png", png(&time)?),
+        ("summary.md", summary(rows, cfg, command).into_bytes()),
+    ];
+    let mut written = Vec::new();
+    for (name, bytes) in &files {
+        let path = dir.join(name);
+        poisson_core::io::write_file_atomic(&path, bytes)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        written.push(path);
+    }
+    Ok(written)
+}

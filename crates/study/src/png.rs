@@ -1,0 +1,65 @@
+//! PNG out, written once: encoding to any [`Write`], and the atomic file write (a temporary
+//! file beside the target, then a rename, so a failed run leaves no partial file).
+
+use image::codecs::png::PngEncoder;
+use image::{ImageBuffer, ImageEncoder, PixelWithColorType};
+use std::io::Write;
+use std::path::Path;
+
+/// Encodes an 8-bit image (grey, RGB or RGBA) as PNG into `out`.
+///
+/// # Errors
+/// The encoder's or the writer's error.
+pub fn encode<P>(img: &ImageBuffer<P, Vec<u8>>, out: impl Write) -> image::ImageResult<()>
+where
+    P: PixelWithColorType<Subpixel = u8>,
+{
+    PngEncoder::new(out).write_image(img.as_raw(), img.width(), img.height(), P::COLOR_TYPE)
+}
+
+/// The PNG bytes of an image.
+///
+/// # Errors
+/// As [`encode`].
+pub fn to_bytes<P>(img: &ImageBuffer<P, Vec<u8>>) -> image::ImageResult<Vec<u8>>
+where
+    P: PixelWithColorType<Subpixel = u8>,
+{
+    let mut buf = Vec::new();
+    encode(img, &mut buf)?;
+    Ok(buf)
+}
+
+/// Writes `img` to `path` as PNG, atomically.
+///
+/// # Errors
+/// When encoding fails or the directory is not writable; no file is left behind.
+pub fn save<P>(path: &Path, img: &ImageBuffer<P, Vec<u8>>) -> std::io::Result<()>
+where
+    P: PixelWithColorType<Subpixel = u8>,
+{
+    poisson_core::io::write_atomic(path, |w| encode(img, w).map_err(std::io::Error::other))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trips_rgb_and_rgba() {
+        let rgb = image::RgbImage::from_fn(5, 3, |x, y| image::Rgb([x as u8 * 40, y as u8, 7]));
+        let back = image::load_from_memory(&to_bytes(&rgb).unwrap()).unwrap();
+        assert_eq!(back.to_rgb8(), rgb);
+        let rgba = image::RgbaImage::from_fn(2, 4, |x, y| image::Rgba([1, x as u8, y as u8, 9]));
+        let back = image::load_from_memory(&to_bytes(&rgba).unwrap()).unwrap();
+        assert_eq!(back.to_rgba8(), rgba);
+    }
+
+    #[test]
+    fn a_failed_save_leaves_no_file() {
+        let dir = std::env::temp_dir().join(format!("poisson-png-{}", std::process::id()));
+        let path = dir.join("missing-dir").join("x.png");
+        assert!(save(&path, &image::RgbImage::new(1, 1)).is_err());
+        assert!(!path.exists());
+    }
+}
