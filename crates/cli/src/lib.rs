@@ -1,12 +1,17 @@
 //! The `poisson-lab` command line: argument parsing and the subcommands.
 //!
+//! - `args`: the clap arguments, the only place flags are declared;
+//! - `flags`: the one table from library parameter names to flags, and the user's message;
+//! - `common`: what the subcommands share (timing, atomic output, PNGs, the GPU);
+//! - `cmd`: one module per subcommand.
+//!
 //! Every subcommand reports bad input as one line on stderr, `error: ...`, naming the
 //! parameter, and exits with status 2; nothing panics and no partial file is left behind.
 
 mod args;
-mod commands;
-mod draw;
-mod output;
+mod cmd;
+mod common;
+pub mod flags;
 
 pub use args::Cli;
 
@@ -36,7 +41,7 @@ pub fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    match commands::run(cli) {
+    match cmd::run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             let msg = format!("{e:#}");

@@ -1,12 +1,12 @@
 //! `poisson-lab sweep --quick` end to end: every output, every column, no violation.
 
-use std::process::Command;
+mod common;
 
 #[test]
 fn quick_sweep_writes_every_output_with_no_violation() {
     let dir = std::env::temp_dir().join(format!("poisson-lab-sweep-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    let o = Command::new(env!("CARGO_BIN_EXE_poisson-lab"))
+    let o = common::bin()
         .args(["sweep", "--quick", "--out"])
         .arg(&dir)
         .output()
@@ -88,10 +88,7 @@ fn sweep_rejects_bad_lists() {
         (&["sweep", "--algorithms", "fast"][..], "--algorithms"),
         (&["sweep", "--seeds", "0"][..], "--seeds"),
     ] {
-        let o = Command::new(env!("CARGO_BIN_EXE_poisson-lab"))
-            .args(args)
-            .output()
-            .expect("the binary runs");
+        let o = common::bin().args(args).output().expect("the binary runs");
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(!o.status.success(), "{args:?}");
         assert!(

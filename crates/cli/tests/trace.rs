@@ -1,20 +1,9 @@
 //! `trace` and `trace-study` end to end: the effect analysis, renders on the software adapter
 //! and the CPU twin, and bad scenes.
 
-use std::process::{Command, Output};
+mod common;
 
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_poisson-lab"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn tmp(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("poisson-lab-trace-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    dir.join(name)
-}
+use common::*;
 
 #[test]
 fn explain_json_is_one_object_per_scene() {

@@ -2,6 +2,8 @@
 //! samples (not a blank or an error screen). Needs `Xvfb` (`bash .ci/run` installs it);
 //! `POISSON_LAB_SKIP_WINDOW=1` is a local opt-out that says it skipped.
 
+mod common;
+
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
@@ -28,7 +30,7 @@ fn viewer_draws_the_default_circle() {
     let shot = dir.join("shot.png");
     let xdg = dir.join("xdg");
     std::fs::create_dir_all(&xdg).expect("xdg dir");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_poisson-lab"))
+    let mut child = common::bin()
         .env("DISPLAY", format!(":{display}"))
         .env("XDG_RUNTIME_DIR", &xdg)
         .env("XDG_DATA_HOME", &dir)

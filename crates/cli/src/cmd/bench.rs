@@ -1,0 +1,43 @@
+//! `bench`: the median generation time in process, after a warm-up.
+
+use crate::args::BenchArgs;
+use crate::common::{fmt_opt, timed};
+use anyhow::{Result, anyhow, bail};
+use poisson_core::rho;
+
+/// Times generation and prints the median.
+///
+/// # Errors
+/// Bad parameters.
+pub fn run(a: &BenchArgs) -> Result<()> {
+    if a.reps == 0 {
+        bail!("--reps must be at least 1, got 0");
+    }
+    let params = a.sample.params().map_err(|e| anyhow!(e))?;
+    let (warm, _) = timed(&params)?;
+    let mut times = Vec::with_capacity(a.reps);
+    let mut samples = warm.len();
+    for _ in 0..a.reps {
+        let (set, secs) = timed(&params)?;
+        samples = set.len();
+        times.push(secs);
+    }
+    let median = poisson_study::report::median(&times);
+    let per_s = samples as f64 / median.max(1e-12);
+    let rho = rho(params.radius, samples, params.volume(), params.dim);
+    if a.json {
+        let v = serde_json::json!({
+            "samples": samples,
+            "median_s": median,
+            "samples_per_s": per_s,
+            "rho": rho,
+        });
+        println!("{v}");
+    } else {
+        println!(
+            "samples: {samples}\nmedian_s: {median:.6}\nsamples_per_s: {per_s:.0}\nrho: {}",
+            fmt_opt(rho)
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,87 @@
+//! `bench-gpu`: the spectrum shader against its CPU twin, and points to PNG.
+
+use crate::args::BenchGpuArgs;
+use crate::common::{list, median_time, open_gpu, timed};
+use crate::flags::user_error;
+use anyhow::Result;
+use poisson_core::Params;
+use poisson_gpu::spectrum::{periodogram, periodogram_gpu, to_fixed};
+use poisson_gpu::{PointRenderer, RenderOptions, View, project};
+
+/// Times the GPU layer and prints a markdown table.
+///
+/// # Errors
+/// Bad lists, no adapter, GPU failures.
+pub fn run(a: &BenchGpuArgs) -> Result<()> {
+    let ns: Vec<usize> = list("--points", &a.points)?;
+    let ks: Vec<usize> = list("--frequencies", &a.frequencies)?;
+    for &k in &ks {
+        poisson_gpu::spectrum::check_size(k).map_err(|e| user_error(&e))?;
+    }
+    let gpu = open_gpu(a.adapter.as_deref())?;
+    println!("adapter: {}\n", poisson_gpu::adapter_summary(&gpu.info));
+    println!(
+        "| points | frequencies | GPU median s | CPU twin median s ({} threads) | CPU / GPU |",
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    );
+    println!("|---:|---:|---:|---:|---:|");
+    for &n in &ns {
+        let mut rng = poisson_core::Rng::new(n as u64);
+        let pts: Vec<[f64; 2]> = (0..n).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
+        let sets = vec![to_fixed(&pts, [(0.0, 1.0), (0.0, 1.0)])];
+        for &k in &ks {
+            let g = median_time(
+                || {
+                    periodogram_gpu(&gpu, &sets, k)
+                        .map(|_| ())
+                        .map_err(|e| user_error(&e))
+                },
+                a.reps,
+            )?;
+            let c = median_time(
+                || {
+                    periodogram(&sets, k)
+                        .map(|_| ())
+                        .map_err(|e| user_error(&e))
+                },
+                a.reps,
+            )?;
+            println!("| {n} | {k}x{k} | {g:.4} | {c:.4} | {:.2}x |", c / g);
+        }
+    }
+    if a.render_points > 0 {
+        // About the requested count: Bridson at rho ~0.73 in the unit square.
+        let r = (0.623 / a.render_points as f64).sqrt();
+        let params = Params {
+            radius: r,
+            ..Params::default()
+        };
+        let (set, gen_s) = timed(&params)?;
+        let points = project(&set, (0, 1)).map_err(|e| user_error(&e))?;
+        let (w, h) = a.render_size;
+        let view = View::fit([0.0, 0.0], [1.0, 1.0], w, h, 0.02);
+        let opts = RenderOptions {
+            width: w,
+            height: h,
+            radius: r,
+            ..RenderOptions::default()
+        };
+        let mut png = Vec::new();
+        let s = median_time(
+            || {
+                let img = PointRenderer::render(&gpu, &points, &view, &opts)
+                    .map_err(|e| user_error(&e))?;
+                png.clear();
+                poisson_study::png::encode(&img, &mut png)?;
+                Ok(())
+            },
+            a.reps,
+        )?;
+        println!(
+            "\npoints to PNG: {} points at {w}x{h}: median {s:.3} s (render, readback, PNG encode; {} bytes); generation took {gen_s:.3} s",
+            points.len(),
+            png.len()
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,35 @@
+//! One module per subcommand, each a `run` over its parsed arguments.
+
+pub mod bench;
+pub mod bench_gpu;
+pub mod demo;
+pub mod generate;
+pub mod render;
+pub mod stats;
+pub mod sweep;
+pub mod trace;
+pub mod trace_study;
+pub mod view;
+
+use crate::args::{Cli, Command};
+use anyhow::Result;
+
+/// Runs a parsed command line.
+///
+/// # Errors
+/// Any failure, as a message for the user.
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        None => view::run(None),
+        Some(Command::View(a)) => view::run(Some(&a)),
+        Some(Command::Generate(a)) => generate::run(&a),
+        Some(Command::Stats(a)) => stats::run(&a),
+        Some(Command::Bench(a)) => bench::run(&a),
+        Some(Command::Render(a)) => render::run(&a),
+        Some(Command::Demo(a)) => demo::run(&a),
+        Some(Command::BenchGpu(a)) => bench_gpu::run(&a),
+        Some(Command::Sweep(a)) => sweep::run(&a),
+        Some(Command::Trace(a)) => trace::run(&a),
+        Some(Command::TraceStudy(a)) => trace_study::run(&a),
+    }
+}

@@ -1,0 +1,149 @@
+//! `render`: a set (generated or read) to PNG on the GPU, with its periodogram and radial
+//! profile.
+
+use crate::args::{RenderArgs, parse_bounds};
+use crate::common::{check_out_dir, check_radius, open_gpu, render_options, save_png, timed};
+use crate::flags::user_error;
+use anyhow::{Context, Result, anyhow, bail};
+use poisson_core::{Params, PointSet, io};
+use poisson_gpu::spectrum::{periodogram, periodogram_gpu, to_fixed};
+use poisson_gpu::{PointRenderer, View, project};
+use std::time::Instant;
+
+/// The bounds of a read set: its bounding box, or 0:1 on an axis where it has no extent.
+fn data_bounds(set: &PointSet) -> Vec<(f64, f64)> {
+    set.bounding_box()
+        .into_iter()
+        .map(|(lo, hi)| {
+            if lo.is_finite() && hi > lo {
+                (lo, hi)
+            } else {
+                (0.0, 1.0)
+            }
+        })
+        .collect()
+}
+
+/// Renders a set and, when asked, its spectrum.
+///
+/// # Errors
+/// Bad options, unreadable input, unwritable outputs, no adapter.
+pub fn run(a: &RenderArgs) -> Result<()> {
+    for (flag, path) in [
+        ("--out", Some(&a.out)),
+        ("--spectrum", a.spectrum.as_ref()),
+        ("--radial", a.radial.as_ref()),
+    ] {
+        if let Some(p) = path {
+            check_out_dir(flag, p)?;
+        }
+    }
+    if a.sets == 0 {
+        bail!("--sets must be at least 1, got 0");
+    }
+    let wants_spectrum = a.spectrum.is_some() || a.radial.is_some();
+    if wants_spectrum {
+        poisson_gpu::spectrum::check_size(a.frequencies).map_err(|e| user_error(&e))?;
+    }
+    let gpu = open_gpu(a.draw.adapter.as_deref())?;
+    let (set, bounds, radius, params) = match &a.input {
+        Some(file) => {
+            let bytes =
+                std::fs::read(file).with_context(|| format!("--input {file:?}: cannot read"))?;
+            let set = io::read(&bytes, io::Format::from_path(file))
+                .map_err(|e| anyhow!("--input {file:?}: {e}"))?;
+            let bounds = match &a.sample.bounds {
+                Some(b) => parse_bounds(b, set.dim).map_err(|e| anyhow!(e))?,
+                None => data_bounds(&set),
+            };
+            let radius = match a.sample.radius {
+                Some(r) => {
+                    check_radius(r)?;
+                    r
+                }
+                None => poisson_core::min_distance(&set.coords, set.dim, None).unwrap_or(0.01),
+            };
+            (set, bounds, radius, None)
+        }
+        None => {
+            let params = a.sample.params().map_err(|e| anyhow!(e))?;
+            let (i, j) = a.axes;
+            if params.dim > 1 && (i >= params.dim || j >= params.dim || i == j) {
+                bail!(
+                    "--axes must be two different axes below {}, got {i},{j}",
+                    params.dim
+                );
+            }
+            let (set, secs) = timed(&params)?;
+            eprintln!("generated {} samples in {secs:.4} s", set.len());
+            (set, params.bounds(), params.radius, Some(params))
+        }
+    };
+    let points = project(&set, a.axes).map_err(|e| user_error(&e))?;
+    let (i, j) = if set.dim == 1 { (0, 0) } else { a.axes };
+    let (lo, hi) = (
+        [bounds[i].0, if set.dim == 1 { 0.0 } else { bounds[j].0 }],
+        [bounds[i].1, if set.dim == 1 { 1.0 } else { bounds[j].1 }],
+    );
+    let view = View::fit(lo, hi, a.draw.size.0, a.draw.size.1, 0.02);
+    let mut opts = render_options(&a.draw, radius);
+    opts.by_order = a.order;
+    if a.grid {
+        opts.grid = Some(radius / (set.dim as f64).sqrt());
+        opts.grid_origin = lo;
+    }
+    let t = Instant::now();
+    let img = PointRenderer::render(&gpu, &points, &view, &opts).map_err(|e| user_error(&e))?;
+    save_png("--out", &a.out, &img)?;
+    eprintln!(
+        "rendered {} points to {} ({}x{}) in {:.3} s on {}",
+        points.len(),
+        a.out,
+        img.width(),
+        img.height(),
+        t.elapsed().as_secs_f64(),
+        poisson_gpu::adapter_summary(&gpu.info)
+    );
+    if wants_spectrum {
+        let mut sets = vec![to_fixed(&points, [(lo[0], hi[0]), (lo[1], hi[1])])];
+        if let Some(params) = &params {
+            for m in 1..a.sets {
+                let p = Params {
+                    seed: params.seed.wrapping_add(m as u64),
+                    ..params.clone()
+                };
+                let (s, _) = timed(&p)?;
+                let pts = project(&s, a.axes).map_err(|e| user_error(&e))?;
+                sets.push(to_fixed(&pts, [(lo[0], hi[0]), (lo[1], hi[1])]));
+            }
+        }
+        let t = Instant::now();
+        let spec = if a.cpu_spectrum {
+            periodogram(&sets, a.frequencies)
+        } else {
+            periodogram_gpu(&gpu, &sets, a.frequencies)
+        }
+        .map_err(|e| user_error(&e))?;
+        eprintln!(
+            "spectrum of {} set(s), {}x{} frequencies in {:.3} s on the {}",
+            sets.len(),
+            a.frequencies,
+            a.frequencies,
+            t.elapsed().as_secs_f64(),
+            if a.cpu_spectrum { "CPU" } else { "GPU" }
+        );
+        if let Some(path) = &a.spectrum {
+            save_png("--spectrum", path, &spec.image())?;
+        }
+        if let Some(path) = &a.radial {
+            let title = format!(
+                "radial power of {} point(s), {} set(s)",
+                points.len(),
+                sets.len()
+            );
+            let chart = poisson_study::plot::radial_chart(&spec.radial_mean(), &title);
+            save_png("--radial", path, &chart.render(640, 320))?;
+        }
+    }
+    Ok(())
+}

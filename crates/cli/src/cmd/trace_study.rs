@@ -1,0 +1,33 @@
+//! `trace-study`: RMSE of every sampler over spp and time; the report is written by
+//! `poisson_trace::study`.
+
+use crate::args::TraceStudyArgs;
+use crate::common::command_line;
+use anyhow::{Result, anyhow};
+use poisson_trace::study;
+use std::time::Instant;
+
+/// Runs the study and writes its report.
+///
+/// # Errors
+/// A failed render or an unwritable directory.
+pub fn run(a: &TraceStudyArgs) -> Result<()> {
+    let cfg = if a.quick {
+        study::Config::quick()
+    } else {
+        study::Config::full()
+    };
+    let t = Instant::now();
+    let rows = study::run(&cfg, &mut |what| eprint!("\r\x1b[K{what}")).map_err(|e| anyhow!(e))?;
+    eprintln!();
+    let files =
+        study::write(&rows, &cfg, &a.out, &command_line()).map_err(|e| anyhow!("--out: {e}"))?;
+    eprintln!(
+        "trace-study: {} points in {:.1} s; wrote {} files to {}",
+        rows.len(),
+        t.elapsed().as_secs_f64(),
+        files.len(),
+        a.out.display()
+    );
+    Ok(())
+}

@@ -1,0 +1,162 @@
+//! What the subcommands share: timing a run, output paths and atomic writes, PNGs, the GPU,
+//! list parsing and medians.
+
+use crate::flags::user_error;
+use anyhow::{Context, Result, anyhow, bail};
+use poisson_core::{Params, PointSet, generate_dyn};
+use std::io::Write;
+use std::path::Path;
+use std::time::Instant;
+
+/// Generates a set, timing generation alone.
+///
+/// # Errors
+/// The core's errors, named by their flags.
+pub fn timed(params: &Params) -> Result<(PointSet, f64)> {
+    let t = Instant::now();
+    let set = generate_dyn(params, |_| {}, None).map_err(|e| user_error(&e))?;
+    Ok((set, t.elapsed().as_secs_f64()))
+}
+
+/// Fails before any work when `path`'s directory does not exist.
+///
+/// # Errors
+/// A message naming `flag`, the path and the missing directory.
+pub fn check_out_dir(flag: &str, path: &str) -> Result<()> {
+    let dir = Path::new(path)
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    if !dir.is_dir() {
+        bail!(
+            "{flag} {path:?}: directory {} does not exist",
+            dir.display()
+        );
+    }
+    Ok(())
+}
+
+/// Writes `path` through `fill`, atomically (a temporary file beside the target, then a
+/// rename, [`poisson_core::io::write_atomic`]), so a failed run leaves no partial file.
+///
+/// # Errors
+/// When the directory is not writable or `fill` fails, naming `flag`; the temporary file is
+/// removed.
+pub fn write_atomic(
+    flag: &str,
+    path: &str,
+    fill: impl FnOnce(&mut dyn Write) -> Result<()>,
+) -> Result<()> {
+    let target = Path::new(path);
+    if target.file_name().is_none() {
+        bail!("{flag} {path:?}: not a file name");
+    }
+    let mut inner = None;
+    let result = poisson_core::io::write_atomic(target, |w| {
+        fill(w).map_err(|e| {
+            let msg = e.to_string();
+            inner = Some(e);
+            std::io::Error::other(msg)
+        })
+    });
+    if let Some(e) = inner {
+        return Err(e);
+    }
+    let dir = target
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    result.with_context(|| format!("{flag} {path:?}: cannot write in {}", dir.display()))
+}
+
+/// Writes an image as PNG, atomically.
+///
+/// # Errors
+/// As [`write_atomic`], and a failed encoding, naming `flag`.
+pub fn save_png<P>(flag: &str, path: &str, img: &image::ImageBuffer<P, Vec<u8>>) -> Result<()>
+where
+    P: image::PixelWithColorType<Subpixel = u8>,
+{
+    write_atomic(flag, path, |w| {
+        poisson_study::png::encode(img, w)
+            .with_context(|| format!("{flag} {path:?}: PNG encoding failed"))
+    })
+}
+
+/// Opens the device, naming `--adapter` in the error when it was given.
+///
+/// # Errors
+/// No usable adapter.
+pub fn open_gpu(adapter: Option<&str>) -> Result<poisson_gpu::Gpu> {
+    poisson_gpu::Gpu::new(adapter).map_err(|e| match adapter {
+        Some(a) => anyhow!("--adapter {a:?}: {e}"),
+        None => anyhow!(e),
+    })
+}
+
+/// Parses a comma-separated list for `flag`.
+///
+/// # Errors
+/// A message naming `flag` and the item that is not a `T`.
+pub fn list<T: std::str::FromStr>(flag: &str, s: &str) -> Result<Vec<T>>
+where
+    T::Err: std::fmt::Display,
+{
+    s.split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<T>()
+                .map_err(|e| anyhow!("{flag}: cannot read {x:?}: {e}"))
+        })
+        .collect()
+}
+
+/// `f` run once to warm up, then `reps` times (at least once): the median wall time.
+///
+/// # Errors
+/// The first failure of `f`.
+pub fn median_time(mut f: impl FnMut() -> Result<()>, reps: usize) -> Result<f64> {
+    f()?;
+    let t: Vec<f64> = (0..reps.max(1))
+        .map(|_| {
+            let s = Instant::now();
+            f().map(|()| s.elapsed().as_secs_f64())
+        })
+        .collect::<Result<_>>()?;
+    Ok(poisson_study::report::median(&t))
+}
+
+/// A value with four decimals, or `n/a`.
+#[must_use]
+pub fn fmt_opt(x: Option<f64>) -> String {
+    x.map_or_else(|| "n/a".into(), |v| format!("{v:.4}"))
+}
+
+/// The command line as typed, for a report to quote as the way to rerun it.
+#[must_use]
+pub fn command_line() -> String {
+    std::env::args()
+        .skip(1)
+        .fold(String::from("poisson-lab"), |acc, x| acc + " " + &x)
+}
+
+/// Checks a radius given on the command line, naming `--radius`.
+///
+/// # Errors
+/// A radius that is not finite and positive, or out of the range the core resolves.
+pub fn check_radius(r: f64) -> Result<()> {
+    poisson_core::check_radius(r).map_err(|e| user_error(&e))
+}
+
+/// The renderer's options from the drawing flags.
+#[must_use]
+pub fn render_options(d: &crate::args::DrawArgs, radius: f64) -> poisson_gpu::RenderOptions {
+    poisson_gpu::RenderOptions {
+        width: d.size.0,
+        height: d.size.1,
+        style: d.style,
+        theme: d.theme,
+        radius,
+        ..poisson_gpu::RenderOptions::default()
+    }
+}
