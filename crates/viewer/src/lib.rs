@@ -8,6 +8,7 @@
 mod app;
 mod canvas;
 pub mod mask;
+mod panels;
 pub mod settings;
 pub mod worker;
 

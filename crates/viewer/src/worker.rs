@@ -2,9 +2,10 @@
 
 use crate::mask::Mask;
 use crate::settings::{Settings, ShapeChoice};
-use poisson_core::{Algorithm, Params, PointSet, Sampler, ShapeKind};
+use poisson_core::{Algorithm, Params, PointSet, ShapeKind};
+use poll_promise::Promise;
+use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 /// A finished run and its statistics.
@@ -86,13 +87,11 @@ pub fn generate(
     let t = Instant::now();
     let report = |p: &poisson_core::Progress| progress.store(p.samples, Ordering::Relaxed);
     let set = match mask {
-        Some(m) => Sampler::<2>::new(params.radius)
-            .with_domain(m.clone())
-            .with_k(params.k)
-            .with_seed(params.seed)
-            .with_algorithm(params.algorithm)
-            .generate_with(report, Some(cancel))
-            .map(|p| PointSet::from_points(&p)),
+        Some(m) => params.sampler::<2>().and_then(|s| {
+            s.with_domain(m.clone())
+                .generate_with(report, Some(cancel))
+                .map(|p| PointSet::from_points(&p))
+        }),
         None => poisson_core::generate_dyn(params, report, Some(cancel)),
     }
     .map_err(|e| e.to_string())?;
@@ -137,102 +136,94 @@ pub fn measure(g: &Generated, params: &Params, mask: Option<&Mask>) -> Measured 
     }
 }
 
-/// Where a finished run lands: its id and its outcome.
-type Landing = Arc<Mutex<Option<(u64, Result<Generated, String>)>>>;
-/// Where its statistics land.
-type MeasuredLanding = Arc<Mutex<Option<(u64, Measured)>>>;
-
-/// The state of the background run.
-#[derive(Debug, Default)]
+/// The state of the background run: the promises of its set and of its statistics.
+#[derive(Default)]
 pub struct Worker {
     cancel: Option<Arc<AtomicBool>>,
     /// Samples accepted so far by the run in flight.
     pub progress: Arc<AtomicUsize>,
-    result: Landing,
-    measured: MeasuredLanding,
-    next_id: u64,
-    running: Option<u64>,
-    measuring: Option<u64>,
+    result: Option<Promise<Result<Generated, String>>>,
+    measured: Option<Promise<Option<Measured>>>,
+}
+
+impl core::fmt::Debug for Worker {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Worker")
+            .field("generating", &self.generating())
+            .field("busy", &self.busy())
+            .finish_non_exhaustive()
+    }
 }
 
 impl Worker {
-    /// Cancels the run in flight and starts `params` (with `mask`).
-    pub fn start(&mut self, ctx: &egui::Context, params: Params, mask: Option<Arc<Mask>>) -> u64 {
+    /// Cancels the run in flight and starts `params` (with `mask`). The promises of the old
+    /// run are dropped, so whatever it still sends is lost.
+    pub fn start(&mut self, ctx: &egui::Context, params: Params, mask: Option<Arc<Mask>>) {
         if let Some(c) = self.cancel.take() {
             c.store(true, Ordering::Relaxed);
         }
-        self.next_id += 1;
-        let id = self.next_id;
         let cancel = Arc::new(AtomicBool::new(false));
         self.cancel = Some(cancel.clone());
         self.progress = Arc::new(AtomicUsize::new(0));
-        self.running = Some(id);
-        self.measuring = Some(id);
-        let (progress, result, measured, ctx) = (
-            self.progress.clone(),
-            self.result.clone(),
-            self.measured.clone(),
-            ctx.clone(),
-        );
+        let (result, result_promise) = Promise::new();
+        let (measured, measured_promise) = Promise::new();
+        self.result = Some(result_promise);
+        self.measured = Some(measured_promise);
+        let (progress, ctx) = (self.progress.clone(), ctx.clone());
         std::thread::spawn(move || {
             let out = generate(&params, mask.as_deref(), &progress, &cancel);
-            // The set goes on screen first; the slower statistics follow.
+            // The set goes on screen first; the slower statistics follow. Both promises get
+            // a value on every path: a sender dropped unsent would panic the poll.
             let done = out.as_ref().ok().cloned();
-            if !cancel.load(Ordering::Relaxed)
-                && let Ok(mut slot) = result.lock()
-            {
-                *slot = Some((id, out));
-            }
+            result.send(out);
             ctx.request_repaint();
-            if let Some(g) = done
-                && !cancel.load(Ordering::Relaxed)
-            {
-                let m = measure(&g, &params, mask.as_deref());
-                if let Ok(mut slot) = measured.lock() {
-                    *slot = Some((id, m));
-                }
-                ctx.request_repaint();
-            }
+            let m = done
+                .filter(|_| !cancel.load(Ordering::Relaxed))
+                .map(|g| measure(&g, &params, mask.as_deref()));
+            measured.send(m);
+            ctx.request_repaint();
         });
-        id
     }
 
     /// The finished result of the latest run, once.
     pub fn take(&mut self) -> Option<Result<Generated, String>> {
-        let mut slot = self.result.lock().ok()?;
-        match slot.take() {
-            Some((id, r)) if Some(id) == self.running => {
-                self.running = None;
+        match self.result.take()?.try_take() {
+            Ok(r) => {
                 if r.is_err() {
-                    self.measuring = None;
+                    self.measured = None;
                 }
                 Some(r)
             }
-            _ => None,
+            Err(pending) => {
+                self.result = Some(pending);
+                None
+            }
         }
     }
 
     /// The statistics of the latest run, once.
     pub fn take_measured(&mut self) -> Option<Measured> {
-        let mut slot = self.measured.lock().ok()?;
-        match slot.take() {
-            Some((id, m)) if Some(id) == self.measuring => {
-                self.measuring = None;
-                Some(m)
+        if self.result.is_some() {
+            return None;
+        }
+        match self.measured.take()?.try_take() {
+            Ok(m) => m,
+            Err(pending) => {
+                self.measured = Some(pending);
+                None
             }
-            _ => None,
         }
     }
 
     /// Whether a run is generating.
     #[must_use]
     pub fn generating(&self) -> bool {
-        self.running.is_some()
+        self.result.is_some()
     }
 
     /// Whether a run is generating or measuring.
     #[must_use]
     pub fn busy(&self) -> bool {
-        self.running.is_some() || self.measuring.is_some()
+        self.result.is_some() || self.measured.is_some()
     }
 }

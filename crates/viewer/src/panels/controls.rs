@@ -1,0 +1,106 @@
+//! Sampling and display settings.
+
+use crate::mask::BUILTIN;
+use crate::settings::{Settings, ShapeChoice};
+
+/// The settings panel: what defines the set and how it is drawn.
+#[derive(Debug, Default)]
+pub struct ControlsPanel {
+    /// The path typed for "open mask".
+    pub mask_path: String,
+}
+
+impl ControlsPanel {
+    /// Draws the sampling and display controls; true when "reset view" was clicked.
+    pub fn ui(&mut self, ui: &mut egui::Ui, s: &mut Settings) -> bool {
+        ui.heading("Sampling");
+        ui.add(
+            egui::Slider::new(&mut s.radius, 0.0005..=0.2)
+                .logarithmic(true)
+                .text("radius"),
+        );
+        ui.add(
+            egui::Slider::new(&mut s.k, 1..=120)
+                .logarithmic(true)
+                .text("k"),
+        );
+        egui::ComboBox::from_label("shape")
+            .selected_text(match &s.shape {
+                ShapeChoice::Rectangle => "rectangle".to_string(),
+                ShapeChoice::Circle => "circle".to_string(),
+                ShapeChoice::Mask(n) => format!("mask: {n}"),
+                ShapeChoice::MaskFile(p) => format!("file: {p}"),
+            })
+            .show_ui(ui, |ui| {
+                ui.selectable_value(&mut s.shape, ShapeChoice::Rectangle, "rectangle");
+                ui.selectable_value(&mut s.shape, ShapeChoice::Circle, "circle");
+                for (name, _) in BUILTIN {
+                    ui.selectable_value(
+                        &mut s.shape,
+                        ShapeChoice::Mask(name.into()),
+                        format!("mask: {name}"),
+                    );
+                }
+            });
+        ui.horizontal(|ui| {
+            ui.add(
+                egui::TextEdit::singleline(&mut self.mask_path)
+                    .hint_text("mask.png")
+                    .desired_width(120.0),
+            );
+            if ui.button("open mask").clicked() && !self.mask_path.is_empty() {
+                s.shape = ShapeChoice::MaskFile(self.mask_path.clone());
+            }
+        });
+        egui::ComboBox::from_label("algorithm")
+            .selected_text(s.algorithm.clone())
+            .show_ui(ui, |ui| {
+                for a in poisson_core::Algorithm::ALL {
+                    ui.selectable_value(&mut s.algorithm, a.name().to_string(), a.name());
+                }
+            });
+        ui.horizontal(|ui| {
+            ui.add(egui::DragValue::new(&mut s.seed).prefix("seed "));
+            if ui.button("re-roll").clicked() {
+                s.seed = s
+                    .seed
+                    .wrapping_mul(6_364_136_223_846_793_005)
+                    .wrapping_add(1_442_695_040_888_963_407)
+                    >> 16;
+            }
+        });
+        ui.add_enabled(
+            s.shape == ShapeChoice::Rectangle,
+            egui::Checkbox::new(&mut s.periodic, "periodic"),
+        );
+        ui.add(egui::Slider::new(&mut s.dim, 1..=poisson_core::MAX_DIM).text("dimension"));
+        if s.dim > 2 {
+            ui.horizontal(|ui| {
+                ui.label("axes");
+                ui.add(egui::DragValue::new(&mut s.axes.0).range(0..=s.dim - 1));
+                ui.add(egui::DragValue::new(&mut s.axes.1).range(0..=s.dim - 1));
+            });
+        }
+        ui.separator();
+        ui.heading("Display");
+        ui.checkbox(&mut s.disks, "disks of radius r/2");
+        ui.checkbox(&mut s.light, "light theme");
+        ui.checkbox(&mut s.by_order, "colour by order");
+        ui.checkbox(&mut s.grid, "grid when zoomed in");
+        ui.button("reset view").clicked()
+    }
+
+    /// A file dropped on the window becomes the mask.
+    pub fn dropped_files(&mut self, ctx: &egui::Context, s: &mut Settings) {
+        let dropped = ctx.input(|i| i.raw.dropped_files.clone());
+        if let Some(path) = dropped
+            .into_iter()
+            .map(|f| f.path().to_path_buf())
+            .find(|p| !p.as_os_str().is_empty())
+        {
+            let p = path.to_string_lossy().into_owned();
+            self.mask_path = p.clone();
+            s.shape = ShapeChoice::MaskFile(p);
+        }
+    }
+}

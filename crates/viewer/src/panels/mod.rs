@@ -1,0 +1,16 @@
+//! The viewer's panels, after egui's demo: each owns its state and draws itself; the app
+//! (`app.rs`) owns the panels and lays them out.
+//!
+//! - `controls`: sampling and display settings;
+//! - `growth`: Bridson's growth animated a few samples per frame;
+//! - `export`: screenshots, PNG and point files;
+//! - `stats`: the statistics of the current set;
+//! - `spectrum`: the periodogram and its radial profile, computed off the UI thread;
+//! - `accuracy`: rho and time against k.
+
+pub mod accuracy;
+pub mod controls;
+pub mod export;
+pub mod growth;
+pub mod spectrum;
+pub mod stats;
