@@ -1,5 +1,5 @@
 //! Helpers for poisson-lab's end-to-end tests: the GPU every test must get, and golden-image
-//! comparison with a perceptual tolerance.
+//! comparison in colour, channel by channel.
 //!
 //! Goldens live in `tests/snapshots/NAME.png`. `UPDATE_SNAPSHOTS=1` writes them; a mismatch
 //! writes `tests/failures/NAME.actual.png` and `NAME.diff.png` (git-ignored) and fails.
@@ -27,18 +27,39 @@ fn dir(sub: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(sub)
 }
 
-/// Relative luminance of an sRGB pixel, 0..1.
-fn luma(p: &Rgba<u8>) -> f64 {
-    (0.2126 * f64::from(p[0]) + 0.7152 * f64::from(p[1]) + 0.0722 * f64::from(p[2])) / 255.0
+/// The largest difference of one colour channel (or alpha) between two pixels, 0..1: a
+/// change of hue at equal luminance counts as much as a change of brightness.
+fn channel_diff(a: &Rgba<u8>, b: &Rgba<u8>) -> f64 {
+    (0..4)
+        .map(|i| f64::from(a[i].abs_diff(b[i])))
+        .fold(0.0, f64::max)
+        / 255.0
 }
+
+/// A pixel is an outlier when one of its channels differs by more than this.
+pub const OUTLIER_CHANNEL: f64 = 0.1;
+/// The most mean channel difference a golden allows.
+pub const MAX_MEAN: f64 = 0.004;
+/// The most outlier pixels a golden allows, as a fraction: 0.1% (65 pixels of a 256x256
+/// image, a handful of dots). The renderer is deterministic on one adapter; this leaves
+/// room for anti-aliasing that differs in the last bit between driver versions.
+pub const MAX_OUTLIERS: f64 = 0.001;
 
 /// What a comparison measured.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Diff {
-    /// Mean absolute luminance difference, 0..1.
+    /// Mean over pixels of the largest channel difference, 0..1.
     pub mean: f64,
-    /// Fraction of pixels whose luminance differs by more than 0.25.
+    /// Fraction of pixels with a channel off by more than [`OUTLIER_CHANNEL`].
     pub outliers: f64,
+}
+
+impl Diff {
+    /// Whether the difference is within a golden's tolerance.
+    #[must_use]
+    pub fn passes(&self) -> bool {
+        self.mean <= MAX_MEAN && self.outliers <= MAX_OUTLIERS
+    }
 }
 
 /// Compares two images of the same size.
@@ -50,9 +71,9 @@ pub fn diff(a: &RgbaImage, b: &RgbaImage) -> Option<(Diff, RgbaImage)> {
     let mut sum = 0.0;
     let mut out = 0usize;
     let img = RgbaImage::from_fn(a.width(), a.height(), |x, y| {
-        let d = (luma(a.get_pixel(x, y)) - luma(b.get_pixel(x, y))).abs();
+        let d = channel_diff(a.get_pixel(x, y), b.get_pixel(x, y));
         sum += d;
-        out += usize::from(d > 0.25);
+        out += usize::from(d > OUTLIER_CHANNEL);
         let v = (d * 255.0).round() as u8;
         Rgba([v, 0, 255 - v, 255])
     });
@@ -66,8 +87,8 @@ pub fn diff(a: &RgbaImage, b: &RgbaImage) -> Option<(Diff, RgbaImage)> {
     ))
 }
 
-/// Checks `actual` against the golden `name`: mean luminance error at most 0.01 and at most
-/// 0.5% of pixels off by more than 0.25 (thresholds set on llvmpipe, Mesa 22.3).
+/// Checks `actual` against the golden `name` in colour: see [`Diff::passes`] (thresholds set
+/// on llvmpipe, Mesa 22.3).
 ///
 /// # Panics
 /// When the image differs, or the golden is missing and `UPDATE_SNAPSHOTS` is not set.
@@ -87,9 +108,7 @@ pub fn check_snapshot(name: &str, actual: &RgbaImage) {
     };
     let expected = expected.to_rgba8();
     let verdict = diff(actual, &expected);
-    let ok = verdict
-        .as_ref()
-        .is_some_and(|(d, _)| d.mean <= 0.01 && d.outliers <= 0.005);
+    let ok = verdict.as_ref().is_some_and(|(d, _)| d.passes());
     if !ok {
         let fail = dir("failures");
         std::fs::create_dir_all(&fail).expect("failure dir");

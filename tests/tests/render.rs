@@ -8,9 +8,8 @@ fn points(r: f64) -> Vec<[f64; 2]> {
     Sampler::<2>::new(r).with_seed(7).generate().expect("valid")
 }
 
-#[test]
-fn dots_dark_256() {
-    let Some(gpu) = gpu() else { return };
+/// `pts` as dots on the dark theme, 256 x 256, r = 0.03.
+fn dots_256(gpu: &poisson_gpu::Gpu, pts: &[[f64; 2]]) -> image::RgbaImage {
     let opts = RenderOptions {
         width: 256,
         height: 256,
@@ -18,8 +17,13 @@ fn dots_dark_256() {
         ..RenderOptions::default()
     };
     let view = View::fit([0.0, 0.0], [1.0, 1.0], 256, 256, 0.02);
-    let img = PointRenderer::render(&gpu, &points(0.03), &view, &opts).expect("render");
-    check_snapshot("dots_dark_256", &img);
+    PointRenderer::render(gpu, pts, &view, &opts).expect("render")
+}
+
+#[test]
+fn dots_dark_256() {
+    let Some(gpu) = gpu() else { return };
+    check_snapshot("dots_dark_256", &dots_256(&gpu, &points(0.03)));
 }
 
 #[test]
@@ -93,8 +97,31 @@ fn snapshot_comparison_catches_a_change() {
     let b = PointRenderer::render(&gpu, &shifted, &view, &opts).expect("render");
     let (same, _) = diff(&a, &a).expect("same size");
     assert_eq!(same.mean, 0.0);
+    assert!(same.passes());
     let (d, _) = diff(&a, &b).expect("same size");
-    assert!(d.outliers > 0.005, "{d:?}");
+    assert!(!d.passes(), "a shifted image must fail: {d:?}");
+}
+
+#[test]
+fn snapshot_comparison_sees_colour_and_a_few_dots() {
+    let Some(gpu) = gpu() else { return };
+    let pts = points(0.03);
+    let a = dots_256(&gpu, &pts);
+    // The same picture with red and blue swapped: the dots' hue changes, and the dark
+    // theme's near-grey background barely does.
+    let mut hue = a.clone();
+    for p in hue.pixels_mut() {
+        p.0.swap(0, 2);
+    }
+    let (d, _) = diff(&a, &hue).expect("same size");
+    assert!(!d.passes(), "a change of hue must fail: {d:?}");
+    // Eight dots moved by two radii.
+    let mut moved = pts.clone();
+    for p in moved.iter_mut().step_by(pts.len() / 8).take(8) {
+        p[0] = (p[0] + 0.06) % 1.0;
+    }
+    let (d, _) = diff(&a, &dots_256(&gpu, &moved)).expect("same size");
+    assert!(!d.passes(), "eight moved dots must fail: {d:?}");
 }
 
 #[test]
@@ -111,6 +138,7 @@ fn bad_sizes_are_errors() {
             ..RenderOptions::default()
         };
         let e = PointRenderer::render(&gpu, &[], &view, &opts).unwrap_err();
-        assert!(e.to_string().contains("--size"), "{e}");
+        assert_eq!(e.parameter(), Some("size"), "{e}");
+        assert!(e.to_string().starts_with("size must be"), "{e}");
     }
 }

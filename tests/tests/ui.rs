@@ -28,18 +28,35 @@ fn wait_for_set(harness: &mut Harness<'_, ViewerApp>, id: u64) {
     );
 }
 
-fn harness(settings: Settings) -> Harness<'static, ViewerApp> {
-    let mut app = ViewerApp::with_settings(settings, None);
+/// A harness whose canvas is the real one: the viewer's wgpu point renderer, installed in
+/// the harness's own render state on the software adapter, so snapshots show what a user
+/// sees. `None` only under the local opt-out `POISSON_LAB_SKIP_GPU=1` (which prints that it
+/// skipped); no adapter is a failure with a message.
+fn harness(settings: Settings) -> Option<Harness<'static, ViewerApp>> {
+    let _ = poisson_tests::gpu()?;
+    let rs = egui_kittest::wgpu::create_render_state(
+        egui_kittest::wgpu::default_wgpu_setup(),
+        egui_wgpu::RendererOptions::PREDICTABLE,
+    );
+    let mut app = ViewerApp::with_settings(settings, Some(rs.clone()));
+    assert!(
+        app.uses_wgpu(),
+        "the canvas must draw with the wgpu renderer"
+    );
     app.hide_timings = true;
-    Harness::builder()
-        .with_size(egui::vec2(1100.0, 700.0))
-        .wgpu()
-        .build_ui_state(|ui, app: &mut ViewerApp| app.ui_content(ui), app)
+    Some(
+        Harness::builder()
+            .with_size(egui::vec2(1100.0, 700.0))
+            .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
+            .build_ui_state(|ui, app: &mut ViewerApp| app.ui_content(ui), app),
+    )
 }
 
 #[test]
 fn default_scene_generates_the_circle() {
-    let mut h = harness(Settings::default());
+    let Some(mut h) = harness(Settings::default()) else {
+        return;
+    };
     wait_for_set(&mut h, 1);
     let g = h.state().current.clone().expect("a set");
     assert!(g.set.len() > 4000, "{}", g.set.len());
@@ -55,10 +72,12 @@ fn default_scene_generates_the_circle() {
 
 #[test]
 fn controls_change_the_run() {
-    let mut h = harness(Settings {
+    let Some(mut h) = harness(Settings {
         radius: 0.03,
         ..Settings::default()
-    });
+    }) else {
+        return;
+    };
     wait_for_set(&mut h, 1);
     let before = h.state().current.clone().expect("set").set;
     h.get_by_label("re-roll").click();
@@ -79,10 +98,12 @@ fn controls_change_the_run() {
 
 #[test]
 fn a_bad_mask_file_shows_a_message() {
-    let mut h = harness(Settings {
+    let Some(mut h) = harness(Settings {
         shape: ShapeChoice::MaskFile("/no/such/mask.png".into()),
         ..Settings::default()
-    });
+    }) else {
+        return;
+    };
     for _ in 0..5 {
         h.step();
     }
@@ -93,11 +114,13 @@ fn a_bad_mask_file_shows_a_message() {
 
 #[test]
 fn builtin_mask_and_growth_animation() {
-    let mut h = harness(Settings {
+    let Some(mut h) = harness(Settings {
         radius: 0.03,
         shape: ShapeChoice::Mask("star".into()),
         ..Settings::default()
-    });
+    }) else {
+        return;
+    };
     wait_for_set(&mut h, 1);
     assert!(h.state().current.as_ref().expect("set").set.len() > 50);
     h.get_by_label("step").click();
@@ -117,22 +140,26 @@ fn builtin_mask_and_growth_animation() {
 /// (radius 0.2, k 1) on the first frame instead of reaching the sampler.
 #[test]
 fn controls_at_their_extremes() {
-    let mut h = harness(Settings {
+    let Some(mut h) = harness(Settings {
         radius: 0.2,
         k: 1,
         ..Settings::default()
-    });
+    }) else {
+        return;
+    };
     wait_for_set(&mut h, 1);
     assert!(!h.state().current.clone().expect("set").set.is_empty());
     h.state_mut().settings.algorithm = "maximal".into();
     h.state_mut().settings.k = 120;
     wait_for_set(&mut h, 2);
     drop(h);
-    let mut h = harness(Settings {
+    let Some(mut h) = harness(Settings {
         radius: 10.0,
         k: 0,
         ..Settings::default()
-    });
+    }) else {
+        return;
+    };
     wait_for_set(&mut h, 1);
     assert_eq!(h.state().settings.radius, 0.2);
     assert_eq!(h.state().settings.k, 1);
