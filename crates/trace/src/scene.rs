@@ -410,8 +410,8 @@ mod tests {
     #[test]
     fn a_dark_light_calls_for_no_dimensions() {
         let lit = GOOD.replace(
-            "\n)",
-            ",\n light: Some((corner: (-1.0, 3.0, -1.0), u: (2.0, 0.0, 0.0), v: (0.0, 0.0, 2.0), emission: (4.0, 4.0, 4.0))),\n)",
+            "],\n)",
+            "],\n light: Some((corner: (-1.0, 3.0, -1.0), u: (2.0, 0.0, 0.0), v: (0.0, 0.0, 2.0), emission: (4.0, 4.0, 4.0))),\n)",
         );
         let s = Scene::parse("lit.ron", &lit).unwrap();
         assert!(s.effects().contains(&Effect::AreaLight));
