@@ -39,6 +39,44 @@ pub enum Command {
     /// RMSE of each sampler against a high-spp reference, over spp and wall time, for every
     /// shipped scene. Writes trace.csv, two PNG plots and summary.md.
     TraceStudy(TraceStudyArgs),
+    /// The spectrum of a point file or of generated sets, as PSA measures it: radial power
+    /// (white noise = 1), anisotropy, effective Nyquist frequency and oscillation. Bounded
+    /// domains are analysed in Hann-windowed square crops inside them.
+    Spectrum(SpectrumArgs),
+}
+
+/// `spectrum`.
+#[derive(Debug, Args)]
+pub struct SpectrumArgs {
+    /// A CSV, JSON or .npy point file; without it, sets are generated from the options below.
+    pub file: Option<String>,
+    /// The run (for a file: --radius sets the frequency range, --bounds, --shape and
+    /// --periodic describe its domain, default 0:1 per axis).
+    #[command(flatten)]
+    pub sample: SampleArgs,
+    /// Independent generated sets averaged (seeds seed, seed+1, ...).
+    #[arg(long, default_value_t = 1)]
+    pub sets: usize,
+    /// Frequencies per axis of each analysed square (even, 2 to 4096; default: enough to
+    /// reach 2/r cycles per unit length, at most 512).
+    #[arg(long)]
+    pub frequencies: Option<usize>,
+    /// The two axes to analyse for d > 2.
+    #[arg(long, default_value = "0,1", value_parser = parse_axes)]
+    pub axes: (usize, usize),
+    /// Use the CPU twin instead of the GPU.
+    #[arg(long)]
+    pub cpu: bool,
+    /// Write spectrum.png, radial.png and radial.csv into this directory (created if missing).
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
+    /// Print exactly one JSON object: n, sets, frequencies, radial, anisotropy_db,
+    /// effective_nyquist, oscillation (and squares, side, windowed, radius).
+    #[arg(long)]
+    pub json: bool,
+    /// Use the first adapter whose name contains NAME.
+    #[arg(long)]
+    pub adapter: Option<String>,
 }
 
 /// `trace-study`.

@@ -7,6 +7,7 @@
 
 mod context;
 mod error;
+pub mod psa;
 pub mod render;
 pub mod shaders;
 pub mod spectrum;

@@ -48,10 +48,43 @@ pub fn check_size(size: usize) -> Result<()> {
     Ok(())
 }
 
-/// Checks the size and that some set has points.
-fn check_inputs(sets: &[Vec<[u32; 2]>], size: usize) -> Result<()> {
+/// Points in fixed point (see [`to_fixed`]) with a weight each: the periodogram of a
+/// windowed set is `|sum_j w_j exp(-2 pi i k.x_j)|^2 / sum_j w_j^2`, which is 1 on average for
+/// white noise whatever the window. Unit weights give the plain periodogram.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Weighted {
+    /// The points.
+    pub points: Vec<[u32; 2]>,
+    /// One weight per point.
+    pub weights: Vec<f32>,
+}
+
+impl Weighted {
+    /// Every point with weight 1.
+    #[must_use]
+    pub fn unit(points: Vec<[u32; 2]>) -> Self {
+        let weights = vec![1.0; points.len()];
+        Self { points, weights }
+    }
+
+    /// `sum w^2`, the normalisation.
+    fn norm(&self) -> f64 {
+        self.weights
+            .iter()
+            .map(|&w| f64::from(w) * f64::from(w))
+            .sum()
+    }
+}
+
+/// Checks the size, that the weights match the points, and that some set has weight.
+fn check_inputs(sets: &[Weighted], size: usize) -> Result<()> {
     check_size(size)?;
-    if sets.iter().all(Vec::is_empty) {
+    if sets.iter().any(|s| s.weights.len() != s.points.len()) {
+        return Err(GpuError::Invalid(
+            "the spectrum needs one weight per point".into(),
+        ));
+    }
+    if sets.iter().all(|s| s.norm() <= 0.0) {
         return Err(GpuError::Invalid(
             "the spectrum needs at least one non-empty set".into(),
         ));
@@ -67,7 +100,18 @@ fn check_inputs(sets: &[Vec<[u32; 2]>], size: usize) -> Result<()> {
 /// # Errors
 /// [`GpuError::Invalid`] for a bad size or no sets.
 pub fn periodogram(sets: &[Vec<[u32; 2]>], size: usize) -> Result<Spectrum> {
+    let sets: Vec<Weighted> = sets.iter().map(|s| Weighted::unit(s.clone())).collect();
+    periodogram_weighted(&sets, size)
+}
+
+/// [`periodogram`] of weighted sets (windowed crops), averaged over the sets that have
+/// weight.
+///
+/// # Errors
+/// As [`periodogram`], and weights that do not match the points.
+pub fn periodogram_weighted(sets: &[Weighted], size: usize) -> Result<Spectrum> {
     check_inputs(sets, size)?;
+    let m = sets.iter().filter(|s| s.norm() > 0.0).count();
     let k = size;
     let half = (k / 2) as i64;
     let turn = core::f64::consts::TAU / 4_294_967_296.0;
@@ -84,20 +128,22 @@ pub fn periodogram(sets: &[Vec<[u32; 2]>], size: usize) -> Result<Spectrum> {
                 for (r, row) in chunk.chunks_mut(k).enumerate() {
                     let ky = (chunk_idx * rows_per + r) as i64 - half;
                     for set in sets {
-                        if set.is_empty() {
+                        let norm = set.norm();
+                        if norm <= 0.0 {
                             continue;
                         }
                         re.fill(0.0);
                         im.fill(0.0);
-                        for p in set {
+                        for (p, &w) in set.points.iter().zip(&set.weights) {
+                            let w = f64::from(w);
                             // Exact start phase (kx0 = -K/2) in wrapping fixed point.
                             let t0 = ((-half) as u32)
                                 .wrapping_mul(p[0])
                                 .wrapping_add((ky as u32).wrapping_mul(p[1]));
                             let (s0, c0) = (f64::from(t0) * turn).sin_cos();
                             let (ss, cs) = (f64::from(p[0]) * turn).sin_cos();
-                            // e = exp(-i angle): (cos, -sin).
-                            let (mut er, mut ei) = (c0, -s0);
+                            // e = w exp(-i angle): (w cos, -w sin).
+                            let (mut er, mut ei) = (w * c0, -w * s0);
                             let (sr, si) = (cs, -ss);
                             for x in 0..k {
                                 re[x] += er;
@@ -105,7 +151,7 @@ pub fn periodogram(sets: &[Vec<[u32; 2]>], size: usize) -> Result<Spectrum> {
                                 (er, ei) = (er * sr - ei * si, er * si + ei * sr);
                             }
                         }
-                        let scale = 1.0 / (set.len() as f64 * sets.len() as f64);
+                        let scale = 1.0 / (norm * m as f64);
                         for x in 0..k {
                             row[x] += (re[x] * re[x] + im[x] * im[x]) * scale;
                         }
@@ -122,6 +168,15 @@ pub fn periodogram(sets: &[Vec<[u32; 2]>], size: usize) -> Result<Spectrum> {
 /// # Errors
 /// [`GpuError::Invalid`] for a bad size or no sets, [`GpuError::Readback`].
 pub fn periodogram_gpu(gpu: &Gpu, sets: &[Vec<[u32; 2]>], size: usize) -> Result<Spectrum> {
+    let sets: Vec<Weighted> = sets.iter().map(|s| Weighted::unit(s.clone())).collect();
+    periodogram_weighted_gpu(gpu, &sets, size)
+}
+
+/// [`periodogram_weighted`] on the GPU.
+///
+/// # Errors
+/// As [`periodogram_gpu`].
+pub fn periodogram_weighted_gpu(gpu: &Gpu, sets: &[Weighted], size: usize) -> Result<Spectrum> {
     use wgpu::util::DeviceExt;
     check_inputs(sets, size)?;
     let device = &gpu.device;
@@ -158,14 +213,14 @@ pub fn periodogram_gpu(gpu: &Gpu, sets: &[Vec<[u32; 2]>], size: usize) -> Result
         label: Some("spectrum"),
     });
     encoder.clear_buffer(&power, 0, None);
-    let m = sets.iter().filter(|s| !s.is_empty()).count();
+    let m = sets.iter().filter(|s| s.norm() > 0.0).count();
     // Keep the buffers alive until the submit.
     let mut keep = Vec::new();
-    for set in sets.iter().filter(|s| !s.is_empty()) {
+    for set in sets.iter().filter(|s| s.norm() > 0.0) {
         let params: [u32; 4] = [
             size as u32,
-            set.len() as u32,
-            (1.0f32 / (set.len() as f32 * m as f32)).to_bits(),
+            set.points.len() as u32,
+            ((1.0 / (set.norm() * m as f64)) as f32).to_bits(),
             0,
         ];
         let pbuf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -175,10 +230,15 @@ pub fn periodogram_gpu(gpu: &Gpu, sets: &[Vec<[u32; 2]>], size: usize) -> Result
         });
         let points = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("spectrum points"),
-            contents: bytemuck::cast_slice(set.as_slice()),
+            contents: bytemuck::cast_slice(set.points.as_slice()),
             usage: wgpu::BufferUsages::STORAGE,
         });
-        let bind = gpu.bind_buffers("spectrum", pipeline, &[&pbuf, &points, &power]);
+        let weights = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("spectrum weights"),
+            contents: bytemuck::cast_slice(set.weights.as_slice()),
+            usage: wgpu::BufferUsages::STORAGE,
+        });
+        let bind = gpu.bind_buffers("spectrum", pipeline, &[&pbuf, &points, &power, &weights]);
         {
             let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
                 label: Some("periodogram"),
@@ -188,7 +248,7 @@ pub fn periodogram_gpu(gpu: &Gpu, sets: &[Vec<[u32; 2]>], size: usize) -> Result
             pass.set_bind_group(0, &bind, &[]);
             pass.dispatch_workgroups(gx, gy, 1);
         }
-        keep.push((pbuf, points, bind));
+        keep.push((pbuf, points, weights, bind));
     }
     encoder.copy_buffer_to_buffer(&power, 0, &readback, 0, cells * 4);
     gpu.queue.submit([encoder.finish()]);

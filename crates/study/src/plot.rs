@@ -452,3 +452,39 @@ pub fn radial_chart(radial: &[f64], title: &str) -> Chart {
     chart.add("white noise", vec![(1.0, 1.0), (last, 1.0)], Mark::Dashed);
     chart
 }
+
+/// A spectrum's radial power against frequency in units of 1/r (`frequencies` in cycles per
+/// unit length, multiplied by `radius`), with the white-noise level 1 and the effective
+/// Nyquist frequency as dashed references.
+#[must_use]
+pub fn spectrum_chart(
+    frequencies: &[f64],
+    radial: &[f64],
+    effective_nyquist: f64,
+    radius: f64,
+    title: &str,
+) -> Chart {
+    let mut c = Chart::new(
+        title,
+        "frequency (cycles per r)",
+        "radial mean power (white noise = 1)",
+        Scale::Linear,
+        Scale::Linear,
+    );
+    let pts: Vec<(f64, f64)> = frequencies
+        .iter()
+        .zip(radial)
+        .map(|(f, p)| (f * radius, *p))
+        .collect();
+    let first = pts.first().map_or(0.0, |p| p.0);
+    let last = pts.last().map_or(1.0, |p| p.0);
+    c.add("radial mean power", pts, Mark::Line);
+    c.add("white noise", vec![(first, 1.0), (last, 1.0)], Mark::Dashed);
+    let nu = effective_nyquist * radius;
+    c.add(
+        "effective Nyquist",
+        vec![(nu, 0.0), (nu, 1.0)],
+        Mark::Dashed,
+    );
+    c
+}

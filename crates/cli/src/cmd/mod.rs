@@ -5,6 +5,7 @@ pub mod bench_gpu;
 pub mod demo;
 pub mod generate;
 pub mod render;
+pub mod spectrum;
 pub mod stats;
 pub mod sweep;
 pub mod trace;
@@ -31,5 +32,6 @@ pub fn run(cli: Cli) -> Result<()> {
         Some(Command::Sweep(a)) => sweep::run(&a),
         Some(Command::Trace(a)) => trace::run(&a),
         Some(Command::TraceStudy(a)) => trace_study::run(&a),
+        Some(Command::Spectrum(a)) => spectrum::run(&a),
     }
 }

@@ -1,0 +1,193 @@
+//! `spectrum`: PSA's measures of a point file or of generated sets, as text or JSON, with
+//! the picture, a labelled radial chart and a CSV.
+
+use crate::args::{SpectrumArgs, parse_bounds};
+use crate::common::{check_radius, open_gpu, save_png, timed, write_atomic};
+use crate::flags::user_error;
+use anyhow::{Context, Result, anyhow, bail};
+use poisson_core::{Params, PointSet, ShapeKind, io};
+use poisson_gpu::psa::{Analysis, Domain, Request, analyse};
+use std::fmt::Write as _;
+use std::time::Instant;
+
+/// What is analysed: the 2D projections of the sets, their domain, the radius if known.
+struct Inputs {
+    sets: Vec<Vec<[f64; 2]>>,
+    domain: Domain,
+    radius: Option<f64>,
+}
+
+/// The sets to analyse, their domain and radius.
+fn inputs(a: &SpectrumArgs) -> Result<Inputs> {
+    if a.sets == 0 {
+        bail!("--sets must be at least 1, got 0");
+    }
+    let (sets, dim, bounds, radius): (Vec<PointSet>, usize, _, _) = match &a.file {
+        Some(file) => {
+            let bytes = std::fs::read(file).with_context(|| format!("cannot read {file:?}"))?;
+            let set = io::read(&bytes, io::Format::from_path(file))
+                .map_err(|e| anyhow!("{file:?}: {e}"))?;
+            let dim = set.dim;
+            let bounds = match &a.sample.bounds {
+                Some(b) => parse_bounds(b, dim).map_err(|e| anyhow!(e))?,
+                None => vec![(0.0, 1.0); dim],
+            };
+            if let Some(r) = a.sample.radius {
+                check_radius(r)?;
+            }
+            (vec![set], dim, bounds, a.sample.radius)
+        }
+        None => {
+            let params = a.sample.params().map_err(|e| anyhow!(e))?;
+            let mut sets = Vec::with_capacity(a.sets);
+            for m in 0..a.sets {
+                let p = Params {
+                    seed: params.seed.wrapping_add(m as u64),
+                    ..params.clone()
+                };
+                sets.push(timed(&p)?.0);
+            }
+            (sets, params.dim, params.bounds(), Some(params.radius))
+        }
+    };
+    let (i, j) = if dim == 1 { (0, 0) } else { a.axes };
+    if dim > 1 && (i >= dim || j >= dim || i == j) {
+        bail!("--axes must be two different axes below {dim}, got {i},{j}");
+    }
+    if a.sample.periodic && a.sample.shape != ShapeKind::Box {
+        bail!("--periodic: periodic boundaries need a box domain");
+    }
+    let domain = Domain {
+        bounds: [bounds[i], if dim == 1 { (0.0, 1.0) } else { bounds[j] }],
+        disk: a.sample.shape == ShapeKind::Ball,
+        periodic: a.sample.periodic,
+    };
+    let projected = sets
+        .iter()
+        .map(|s| poisson_gpu::project(s, a.axes).map_err(|e| user_error(&e)))
+        .collect::<Result<_>>()?;
+    Ok(Inputs {
+        sets: projected,
+        domain,
+        radius,
+    })
+}
+
+/// `frequency,radial,anisotropy_db` per bin.
+fn csv(an: &Analysis) -> String {
+    let mut s = String::from("frequency,radial,anisotropy_db\n");
+    for ((f, p), d) in an.frequencies.iter().zip(&an.radial).zip(&an.anisotropy_db) {
+        let _ = writeln!(s, "{f},{p},{d}");
+    }
+    s
+}
+
+/// Analyses and reports.
+///
+/// # Errors
+/// Bad input, no adapter (without `--cpu`), unwritable outputs.
+pub fn run(a: &SpectrumArgs) -> Result<()> {
+    let Inputs {
+        sets,
+        domain,
+        radius,
+    } = inputs(a)?;
+    if let Some(k) = a.frequencies {
+        poisson_gpu::spectrum::check_size(k).map_err(|e| user_error(&e))?;
+    }
+    let gpu = if a.cpu {
+        None
+    } else {
+        Some(open_gpu(a.adapter.as_deref())?)
+    };
+    let request = Request {
+        domain,
+        radius,
+        frequencies: a.frequencies,
+    };
+    let t = Instant::now();
+    let an = analyse(&sets, &request, gpu.as_ref()).map_err(|e| user_error(&e))?;
+    let secs = t.elapsed().as_secs_f64();
+    // The unit of the chart: the radius given, else the one the analysis estimated.
+    let r = radius.unwrap_or_else(|| (0.615 * domain.area() * an.sets as f64 / an.n as f64).sqrt());
+    if let Some(dir) = &a.out {
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("--out {}: cannot create the directory", dir.display()))?;
+        let path = |name: &str| dir.join(name).to_string_lossy().into_owned();
+        save_png("--out", &path("spectrum.png"), &an.spectrum.image())?;
+        let title = format!(
+            "radial power: {} points, {} set(s), {} square(s){}",
+            an.n,
+            an.sets,
+            an.squares,
+            if an.windowed { ", Hann-windowed" } else { "" }
+        );
+        let chart = poisson_study::plot::spectrum_chart(
+            &an.frequencies,
+            &an.radial,
+            an.effective_nyquist,
+            r,
+            &title,
+        );
+        save_png("--out", &path("radial.png"), &chart.render(720, 400))?;
+        write_atomic("--out", &path("radial.csv"), |w| {
+            Ok(w.write_all(csv(&an).as_bytes())?)
+        })?;
+    }
+    let device = gpu.as_ref().map_or_else(
+        || "CPU twin".to_string(),
+        |g| poisson_gpu::adapter_summary(&g.info),
+    );
+    if a.json {
+        let v = serde_json::json!({
+            "n": an.n,
+            "sets": an.sets,
+            "frequencies": an.frequencies,
+            "radial": an.radial,
+            "anisotropy_db": an.anisotropy_db,
+            "effective_nyquist": an.effective_nyquist,
+            "oscillation": an.oscillation,
+            "squares": an.squares,
+            "side": an.side,
+            "windowed": an.windowed,
+            "radius": r,
+            "frequencies_per_axis": an.spectrum.size,
+        });
+        println!("{v}");
+    } else {
+        println!("n: {}", an.n);
+        println!("sets: {}", an.sets);
+        println!(
+            "squares: {} of side {:.6}{}",
+            an.squares,
+            an.side,
+            if an.windowed {
+                " (Hann-windowed crops inside the domain)"
+            } else {
+                " (the whole periodic box)"
+            }
+        );
+        println!(
+            "frequencies: {}x{} per square, up to {:.1} cycles per unit length ({:.2}/r)",
+            an.spectrum.size,
+            an.spectrum.size,
+            an.frequencies.last().copied().unwrap_or(0.0),
+            an.frequencies.last().copied().unwrap_or(0.0) * r
+        );
+        println!(
+            "effective_nyquist: {:.3} cycles per unit length ({:.3}/r)",
+            an.effective_nyquist,
+            an.effective_nyquist * r
+        );
+        println!("oscillation: {:.4}", an.oscillation);
+        println!(
+            "low band (0.03/r to 0.3/r): {:.4}",
+            an.band_mean(0.03 / r, 0.3 / r)
+        );
+    }
+    eprintln!(
+        "spectrum of {} set(s) in {secs:.3} s on the {device}",
+        an.sets
+    );
+    Ok(())
+}
