@@ -133,7 +133,7 @@ fn periodic_bridson(r: f64, m: u64) -> (Vec<Vec<[f64; 2]>>, Request) {
                 .with_periodic(true)
                 .with_seed(s)
                 .generate()
-                .unwrap()
+                .expect("valid")
         })
         .collect();
     let req = Request {
