@@ -33,6 +33,11 @@ fn wait_for_set(harness: &mut Harness<'_, ViewerApp>, id: u64) {
 /// sees. `None` only under the local opt-out `POISSON_LAB_SKIP_GPU=1` (which prints that it
 /// skipped); no adapter is a failure with a message.
 fn harness(settings: Settings) -> Option<Harness<'static, ViewerApp>> {
+    harness_sized(settings, egui::vec2(1100.0, 700.0))
+}
+
+/// [`harness`] at a window size.
+fn harness_sized(settings: Settings, size: egui::Vec2) -> Option<Harness<'static, ViewerApp>> {
     let _ = poisson_tests::gpu()?;
     let rs = egui_kittest::wgpu::create_render_state(
         egui_kittest::wgpu::default_wgpu_setup(),
@@ -46,7 +51,7 @@ fn harness(settings: Settings) -> Option<Harness<'static, ViewerApp>> {
     app.hide_timings = true;
     Some(
         Harness::builder()
-            .with_size(egui::vec2(1100.0, 700.0))
+            .with_size(size)
             .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
             .build_ui_state(|ui, app: &mut ViewerApp| app.ui_content(ui), app),
     )
@@ -164,4 +169,44 @@ fn controls_at_their_extremes() {
     assert_eq!(h.state().settings.radius, 0.2);
     assert_eq!(h.state().settings.k, 1);
     assert!(h.state().message.is_none(), "{:?}", h.state().message);
+}
+
+/// The spectrum in its own window at the default 1280 x 800: the analysis of
+/// `poisson-lab spectrum`, with labelled plots large enough to read.
+#[test]
+fn spectrum_window_shows_the_analysis() {
+    let Some(mut h) = harness_sized(
+        Settings {
+            radius: 0.02,
+            ..Settings::default()
+        },
+        egui::vec2(1280.0, 800.0),
+    ) else {
+        return;
+    };
+    wait_for_set(&mut h, 1);
+    h.get_by_label("spectrum (window)").click();
+    let mut found = false;
+    for _ in 0..1000 {
+        h.step();
+        if h.query_by_label_contains("effective Nyquist: ").is_some() {
+            found = true;
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    assert!(found, "the spectrum window shows its measures");
+    let text = h
+        .query_by_label_contains("effective Nyquist: ")
+        .and_then(|n| n.value())
+        .unwrap_or_default();
+    let nu: f64 = text
+        .trim_start_matches("effective Nyquist: ")
+        .trim_end_matches(" / r")
+        .parse()
+        .expect("a number");
+    // Bridson's blue-noise hole reaches at least a tenth of 1/r.
+    assert!(nu > 0.05 && nu < 1.0, "{nu}");
+    h.run();
+    snapshot(&mut h, "viewer_spectrum");
 }

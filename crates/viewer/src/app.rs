@@ -237,6 +237,14 @@ impl ViewerApp {
                 self.latency = Some(t.elapsed().as_secs_f64());
             }
         });
+        let points = self.points2();
+        self.spectrum.ui(
+            &ctx,
+            self.set_id,
+            &points,
+            &self.settings,
+            self.gpu.as_ref(),
+        );
         if self.busy() || self.growth.playing() {
             ctx.request_repaint();
         }
@@ -280,12 +288,7 @@ impl ViewerApp {
             ui.colored_label(egui::Color32::from_rgb(230, 120, 60), m);
         }
         ui.separator();
-        ui.checkbox(&mut self.spectrum.show, "spectrum (GPU)");
-        if self.spectrum.show {
-            let points = self.points2();
-            self.spectrum
-                .ui(ui, self.set_id, &points, self.gpu.as_ref());
-        }
+        ui.checkbox(&mut self.spectrum.show, "spectrum (window)");
         ui.checkbox(&mut self.accuracy.show, "accuracy vs time");
         if self.accuracy.show {
             self.accuracy.ui(ui, &self.settings);

@@ -58,16 +58,25 @@ impl AccuracyPanel {
         };
         let rho: Vec<[f64; 2]> = rows.iter().map(|&(k, r, _)| [k as f64, r]).collect();
         let ms: Vec<[f64; 2]> = rows.iter().map(|&(k, _, t)| [k as f64, t]).collect();
-        ui.label("rho against k");
-        egui_plot::Plot::new("rho_k").height(110.0).show(ui, |p| {
-            p.line(egui_plot::Line::new(
-                "rho",
-                egui_plot::PlotPoints::from(rho),
-            ));
-        });
-        ui.label("generation ms against k");
-        egui_plot::Plot::new("ms_k").height(110.0).show(ui, |p| {
-            p.line(egui_plot::Line::new("ms", egui_plot::PlotPoints::from(ms)));
-        });
+        let k = settings.k as f64;
+        egui_plot::Plot::new("rho_k")
+            .height(150.0)
+            .x_axis_label("k (candidates per active sample)")
+            .y_axis_label("rho")
+            .show(ui, |p| {
+                p.line(egui_plot::Line::new(
+                    "rho",
+                    egui_plot::PlotPoints::from(rho),
+                ));
+                p.vline(egui_plot::VLine::new("current k", k));
+            });
+        egui_plot::Plot::new("ms_k")
+            .height(150.0)
+            .x_axis_label("k (candidates per active sample)")
+            .y_axis_label("generation (ms)")
+            .show(ui, |p| {
+                p.line(egui_plot::Line::new("ms", egui_plot::PlotPoints::from(ms)));
+                p.vline(egui_plot::VLine::new("current k", k));
+            });
     }
 }
