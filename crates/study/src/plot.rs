@@ -428,31 +428,6 @@ pub fn log_log_fit(points: &[(f64, f64)]) -> Option<(f64, f64)> {
     })
 }
 
-/// The radial mean power of a periodogram as a labelled chart: bin `i` (the frequencies
-/// with `round(|k|) = i`, in cycles across the analysed square) against its mean power,
-/// normalised so that white noise gives 1, with that level drawn as a dashed reference.
-/// Bin 0 (the DC term, P = N) is left out.
-#[must_use]
-pub fn radial_chart(radial: &[f64], title: &str) -> Chart {
-    let mut chart = Chart::new(
-        title,
-        "frequency |k| (cycles across the square)",
-        "radial mean power (white noise = 1)",
-        Scale::Linear,
-        Scale::Linear,
-    );
-    let pts: Vec<(f64, f64)> = radial
-        .iter()
-        .enumerate()
-        .skip(1)
-        .map(|(i, &p)| (i as f64, p))
-        .collect();
-    let last = pts.last().map_or(1.0, |p| p.0);
-    chart.add("radial mean power", pts, Mark::Line);
-    chart.add("white noise", vec![(1.0, 1.0), (last, 1.0)], Mark::Dashed);
-    chart
-}
-
 /// A spectrum's radial power against frequency in units of 1/r (`frequencies` in cycles per
 /// unit length, multiplied by `radius`), with the white-noise level 1 and the effective
 /// Nyquist frequency as dashed references.

@@ -5,8 +5,8 @@ use crate::args::{RenderArgs, parse_bounds};
 use crate::common::{check_out_dir, check_radius, open_gpu, render_options, save_png, timed};
 use crate::flags::user_error;
 use anyhow::{Context, Result, anyhow, bail};
-use poisson_core::{Params, PointSet, io};
-use poisson_gpu::spectrum::{periodogram, periodogram_gpu, to_fixed};
+use poisson_core::{Params, PointSet, ShapeKind, io};
+use poisson_gpu::psa::{Domain, Request, analyse};
 use poisson_gpu::{PointRenderer, View, project};
 use std::time::Instant;
 
@@ -105,7 +105,9 @@ pub fn run(a: &RenderArgs) -> Result<()> {
         poisson_gpu::adapter_summary(&gpu.info)
     );
     if wants_spectrum {
-        let mut sets = vec![to_fixed(&points, [(lo[0], hi[0]), (lo[1], hi[1])])];
+        // The same analysis as `spectrum`: crops inside a bounded domain under a Hann
+        // window, a small periodic box whole.
+        let mut sets = vec![points.clone()];
         if let Some(params) = &params {
             for m in 1..a.sets {
                 let p = Params {
@@ -113,17 +115,21 @@ pub fn run(a: &RenderArgs) -> Result<()> {
                     ..params.clone()
                 };
                 let (s, _) = timed(&p)?;
-                let pts = project(&s, a.axes).map_err(|e| user_error(&e))?;
-                sets.push(to_fixed(&pts, [(lo[0], hi[0]), (lo[1], hi[1])]));
+                sets.push(project(&s, a.axes).map_err(|e| user_error(&e))?);
             }
         }
+        let request = Request {
+            domain: Domain {
+                bounds: [(lo[0], hi[0]), (lo[1], hi[1])],
+                disk: a.sample.shape == ShapeKind::Ball,
+                periodic: a.sample.periodic,
+            },
+            radius: Some(radius),
+            frequencies: Some(a.frequencies),
+        };
         let t = Instant::now();
-        let spec = if a.cpu_spectrum {
-            periodogram(&sets, a.frequencies)
-        } else {
-            periodogram_gpu(&gpu, &sets, a.frequencies)
-        }
-        .map_err(|e| user_error(&e))?;
+        let an = analyse(&sets, &request, (!a.cpu_spectrum).then_some(&gpu))
+            .map_err(|e| user_error(&e))?;
         eprintln!(
             "spectrum of {} set(s), {}x{} frequencies in {:.3} s on the {}",
             sets.len(),
@@ -133,15 +139,22 @@ pub fn run(a: &RenderArgs) -> Result<()> {
             if a.cpu_spectrum { "CPU" } else { "GPU" }
         );
         if let Some(path) = &a.spectrum {
-            save_png("--spectrum", path, &spec.image())?;
+            save_png("--spectrum", path, &an.spectrum.image())?;
         }
         if let Some(path) = &a.radial {
             let title = format!(
-                "radial power of {} point(s), {} set(s)",
+                "radial power of {} point(s), {} set(s), {} square(s)",
                 points.len(),
-                sets.len()
+                sets.len(),
+                an.squares
             );
-            let chart = poisson_study::plot::radial_chart(&spec.radial_mean(), &title);
+            let chart = poisson_study::plot::spectrum_chart(
+                &an.frequencies,
+                &an.radial,
+                an.effective_nyquist,
+                radius,
+                &title,
+            );
             save_png("--radial", path, &chart.render(640, 320))?;
         }
     }
