@@ -41,6 +41,7 @@ pub mod io;
 mod metrics;
 mod rng;
 mod sampler;
+mod stats;
 
 pub use cover::covering_radius_2d;
 pub use domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
@@ -55,3 +56,4 @@ pub use sampler::{
     Algorithm, DART_FAILS_PER_K, DEFAULT_K, DEFAULT_MEMORY_BUDGET, MAXIMAL_MAX_DIM, Progress,
     SCALE_MAX, SCALE_MIN, SURFACE_EPS, Sampler, Samples, check_radius,
 };
+pub use stats::{Stats, stats};

@@ -4,8 +4,8 @@
 use crate::args::{StatsArgs, parse_bounds};
 use crate::common::{check_radius, fmt_opt};
 use crate::flags::user_error;
-use anyhow::{Context, Result, anyhow, bail};
-use poisson_core::{Params, ShapeKind, io, rho};
+use anyhow::{Context, Result, anyhow};
+use poisson_core::{Params, io};
 
 /// Measures a point file.
 ///
@@ -21,75 +21,45 @@ pub fn run(a: &StatsArgs) -> Result<()> {
         Some(b) => parse_bounds(b, dim).map_err(|e| anyhow!(e))?,
         None => vec![(0.0, 1.0); dim],
     };
-    for (axis, &(lo, hi)) in bounds.iter().enumerate() {
-        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
-            bail!("--bounds: axis {axis} must be finite with min < max, got {lo}:{hi}");
-        }
-    }
     let params = Params {
         dim,
         radius: a.radius,
         shape: a.shape,
-        bounds: bounds.clone(),
+        bounds,
         periodic: a.periodic,
         ..Params::default()
     };
-    let periodic = a.periodic.then_some(bounds.as_slice());
-    if a.periodic && a.shape != ShapeKind::Box {
-        bail!("--periodic: periodic boundaries need a box domain");
-    }
-    let min = poisson_core::min_distance(&set.coords, dim, periodic);
-    let close = poisson_core::count_close_pairs(&set.coords, dim, a.radius, periodic);
-    let rho = rho(params.radius, set.len(), params.volume(), dim);
-    let cov = poisson_core::coverage(
-        &set.coords,
-        dim,
-        a.radius,
-        &bounds,
-        a.periodic,
-        &|p| params.contains(p),
-        a.probes,
-        0x5eed,
-    );
-    // In 2D the covering radius is exact: the set is maximal when it is <= r.
-    let cover = if dim == 2 {
-        let shape = params.shape::<2>().map_err(|e| user_error(&e))?;
-        Some(poisson_core::covering_radius_2d(
-            &set.coords,
-            &shape,
-            [a.periodic; 2],
-        )?)
-    } else {
-        None
-    };
+    let st = poisson_core::stats(&set, &params, a.probes).map_err(|e| user_error(&e))?;
     if a.json {
         let v = serde_json::json!({
-            "count": set.len(),
-            "covering_radius": cover.filter(|c| c.is_finite()),
-            "maximal": cover.map(|c| c <= a.radius),
-            "dim": dim,
-            "min_distance": min,
-            "pairs_closer_than_radius": close,
-            "rho": rho,
-            "uncovered_fraction": cov.uncovered,
-            "uncovered_std_error": cov.std_error,
-            "probes": cov.probes,
+            "count": st.count,
+            "covering_radius": st.covering_radius,
+            "maximal": st.maximal,
+            "dim": st.dim,
+            "min_distance": st.min_distance,
+            "pairs_closer_than_radius": st.pairs_closer_than_radius,
+            "rho": st.rho,
+            "uncovered_fraction": st.uncovered_fraction,
+            "uncovered_std_error": st.uncovered_std_error,
+            "probes": st.probes,
         });
         println!("{v}");
     } else {
-        println!("count: {}", set.len());
-        println!("dim: {dim}");
+        println!("count: {}", st.count);
+        println!("dim: {}", st.dim);
         println!(
             "min_distance: {}",
-            min.map_or_else(|| "n/a (fewer than 2 points)".into(), |m| format!("{m}"))
+            st.min_distance
+                .map_or_else(|| "n/a (fewer than 2 points)".into(), |m| format!("{m}"))
         );
-        println!("pairs_closer_than_radius: {close}");
-        println!("rho: {}", fmt_opt(rho));
+        println!("pairs_closer_than_radius: {}", st.pairs_closer_than_radius);
+        println!("rho: {}", fmt_opt(st.rho));
         println!(
             "uncovered_fraction: {:.6} (+/- {:.6}, {} probes)",
-            cov.uncovered, cov.std_error, cov.probes
+            st.uncovered_fraction, st.uncovered_std_error, st.probes
         );
-        if let Some(c) = cover {
+        if dim == 2 {
+            let c = st.covering_radius.unwrap_or(f64::INFINITY);
             let verdict = if c <= a.radius {
                 "maximal"
             } else {

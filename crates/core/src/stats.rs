@@ -1,0 +1,93 @@
+//! Every measure of one point set, in one place: what `poisson-lab stats` prints and the
+//! Python package returns.
+
+use crate::dynamic::{Params, PointSet, ShapeKind};
+use crate::{Error, Result, check_radius};
+
+/// The measures of a set against a radius and a domain.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stats {
+    /// Points.
+    pub count: usize,
+    /// Dimension.
+    pub dim: usize,
+    /// The exact minimum distance (toroidal when periodic); `None` below two points.
+    pub min_distance: Option<f64>,
+    /// Pairs closer than the radius.
+    pub pairs_closer_than_radius: u64,
+    /// Lagae and Dutre's normalised radius, where the dimension has a known packing.
+    pub rho: Option<f64>,
+    /// The fraction of random probes farther than the radius from every point.
+    pub uncovered_fraction: f64,
+    /// Its standard error.
+    pub uncovered_std_error: f64,
+    /// Probes used.
+    pub probes: usize,
+    /// The exact covering radius (2D only; `None` elsewhere or where infinite).
+    pub covering_radius: Option<f64>,
+    /// Whether the 2D set is maximal (covering radius at most the radius).
+    pub maximal: Option<bool>,
+}
+
+/// Measures `set` against `params.radius` in the domain of `params` (its dimension must be
+/// the set's), with `probes` random probes for the coverage.
+///
+/// # Errors
+/// A bad radius or bounds, a periodic domain that is not a box, a dimension mismatch.
+pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
+    check_radius(params.radius)?;
+    let dim = set.dim;
+    if params.dim != dim {
+        return Err(Error::DimensionMismatch {
+            what: "dim",
+            expected: dim,
+            got: params.dim,
+        });
+    }
+    params.validate()?;
+    let bounds = params.bounds();
+    for (axis, &(min, max)) in bounds.iter().enumerate() {
+        if !(min.is_finite() && max.is_finite() && min < max) {
+            return Err(Error::InvalidBounds { axis, min, max });
+        }
+    }
+    if params.periodic && params.shape != ShapeKind::Box {
+        return Err(Error::PeriodicNeedsBox { shape: "ball" });
+    }
+    let periodic = params.periodic.then_some(bounds.as_slice());
+    let min_distance = crate::min_distance(&set.coords, dim, periodic);
+    let pairs = crate::count_close_pairs(&set.coords, dim, params.radius, periodic);
+    let rho = crate::rho(params.radius, set.len(), params.volume(), dim);
+    let cov = crate::coverage(
+        &set.coords,
+        dim,
+        params.radius,
+        &bounds,
+        params.periodic,
+        &|p| params.contains(p),
+        probes,
+        0x5eed,
+    );
+    // In 2D the covering radius is exact: the set is maximal when it is <= r.
+    let cover = if dim == 2 {
+        Some(crate::covering_radius_2d(
+            &set.coords,
+            &params.shape::<2>()?,
+            [params.periodic; 2],
+        )?)
+    } else {
+        None
+    };
+    Ok(Stats {
+        count: set.len(),
+        dim,
+        min_distance,
+        pairs_closer_than_radius: pairs,
+        rho,
+        uncovered_fraction: cov.uncovered,
+        uncovered_std_error: cov.std_error,
+        probes: cov.probes,
+        covering_radius: cover.filter(|c| c.is_finite()),
+        maximal: cover.map(|c| c <= params.radius),
+    })
+}
