@@ -29,6 +29,26 @@ pub struct Stats {
     pub maximal: Option<bool>,
 }
 
+impl Stats {
+    /// The object `poisson-lab stats --json` prints and the Python package returns (non-finite
+    /// numbers become null).
+    #[must_use]
+    pub fn to_json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "count": self.count,
+            "covering_radius": self.covering_radius,
+            "maximal": self.maximal,
+            "dim": self.dim,
+            "min_distance": self.min_distance,
+            "pairs_closer_than_radius": self.pairs_closer_than_radius,
+            "rho": self.rho,
+            "uncovered_fraction": self.uncovered_fraction,
+            "uncovered_std_error": self.uncovered_std_error,
+            "probes": self.probes,
+        })
+    }
+}
+
 /// Measures `set` against `params.radius` in the domain of `params` (its dimension must be
 /// the set's), with `probes` random probes for the coverage.
 ///

@@ -143,6 +143,27 @@ pub struct Analysis {
 }
 
 impl Analysis {
+    /// The object `poisson-lab spectrum --json` prints and the Python package returns:
+    /// `n`, `sets`, `frequencies`, `radial`, `anisotropy_db` (the three arrays of one length),
+    /// `effective_nyquist`, `oscillation`, and `squares`, `side`, `windowed`,
+    /// `frequencies_per_axis`. Non-finite numbers become null.
+    #[must_use]
+    pub fn to_json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "n": self.n,
+            "sets": self.sets,
+            "frequencies": self.frequencies,
+            "radial": self.radial,
+            "anisotropy_db": self.anisotropy_db,
+            "effective_nyquist": self.effective_nyquist,
+            "oscillation": self.oscillation,
+            "squares": self.squares,
+            "side": self.side,
+            "windowed": self.windowed,
+            "frequencies_per_axis": self.spectrum.size,
+        })
+    }
+
     /// The mean radial power over the frequencies in `[lo, hi]` (cycles per unit length);
     /// NaN when no bin falls inside.
     #[must_use]

@@ -139,20 +139,8 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
         |g| poisson_gpu::adapter_summary(&g.info),
     );
     if a.json {
-        let v = serde_json::json!({
-            "n": an.n,
-            "sets": an.sets,
-            "frequencies": an.frequencies,
-            "radial": an.radial,
-            "anisotropy_db": an.anisotropy_db,
-            "effective_nyquist": an.effective_nyquist,
-            "oscillation": an.oscillation,
-            "squares": an.squares,
-            "side": an.side,
-            "windowed": an.windowed,
-            "radius": r,
-            "frequencies_per_axis": an.spectrum.size,
-        });
+        let mut v = an.to_json();
+        v["radius"] = serde_json::json!(r);
         println!("{v}");
     } else {
         println!("n: {}", an.n);

@@ -31,18 +31,7 @@ pub fn run(a: &StatsArgs) -> Result<()> {
     };
     let st = poisson_core::stats(&set, &params, a.probes).map_err(|e| user_error(&e))?;
     if a.json {
-        let v = serde_json::json!({
-            "count": st.count,
-            "covering_radius": st.covering_radius,
-            "maximal": st.maximal,
-            "dim": st.dim,
-            "min_distance": st.min_distance,
-            "pairs_closer_than_radius": st.pairs_closer_than_radius,
-            "rho": st.rho,
-            "uncovered_fraction": st.uncovered_fraction,
-            "uncovered_std_error": st.uncovered_std_error,
-            "probes": st.probes,
-        });
+        let v = st.to_json();
         println!("{v}");
     } else {
         println!("count: {}", st.count);

@@ -1,0 +1,183 @@
+"""Blue-noise (Poisson-disk) sampling in any dimension, over the poisson-lab Rust core.
+
+>>> import poisson_lab
+>>> pts = poisson_lab.generate(2, radius=0.05, seed=1)
+>>> pts.shape[1], pts.dtype
+(2, dtype('float64'))
+
+``generate`` returns an ``(n, dim)`` float64 array; ``stats`` and ``spectrum`` return the
+dicts that ``poisson-lab stats --json`` and ``poisson-lab spectrum --json`` print;
+``poisson_lab.qmc.PoissonDisk`` is a drop-in for ``scipy.stats.qmc.PoissonDisk``. Every call
+releases the GIL while it works, raises ``ValueError`` with the library's message for bad
+input, and stops on Ctrl-C (``KeyboardInterrupt``).
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+from . import _core
+from . import qmc
+
+__all__ = ["generate", "stats", "spectrum", "qmc", "MAX_DIM"]
+
+MAX_DIM = _core.MAX_DIM
+
+
+def _bounds(bounds, dim):
+    """``None``, one ``(min, max)`` pair for every axis, or one pair per axis."""
+    if bounds is None:
+        return None
+    b = np.asarray(bounds, dtype=np.float64)
+    if b.shape == (2,):
+        b = np.broadcast_to(b, (dim, 2))
+    if b.ndim != 2 or b.shape[1] != 2:
+        raise ValueError(
+            f"bounds must be one (min, max) pair or one per axis, got shape {b.shape}"
+        )
+    return [(float(lo), float(hi)) for lo, hi in b]
+
+
+def _seed(seed):
+    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)):
+        raise ValueError(f"seed must be an integer, got {seed!r}")
+    return int(seed) % (1 << 64)
+
+
+def generate(
+    dim,
+    radius=None,
+    *,
+    count=None,
+    k=30,
+    seed=0,
+    shape="box",
+    bounds=None,
+    periodic=False,
+    algorithm="bridson",
+    threads=None,
+):
+    """A Poisson-disk set: no two points closer than ``radius``.
+
+    Parameters
+    ----------
+    dim : int
+        Dimension, 1 to ``MAX_DIM``.
+    radius : float
+        The minimum distance.
+    count : int, optional
+        Exactly this many points. Not available yet in the core: raises
+        ``NotImplementedError``.
+    k : int
+        Candidates per active sample (Bridson's k).
+    seed : int
+        The same seed gives the same points on every platform.
+    shape : {"box", "ball"}
+        The box of the bounds, or the ball inscribed in it.
+    bounds : (min, max) or sequence of them, optional
+        Per axis; default ``(0, 1)`` on every axis.
+    periodic : bool
+        Every axis periodic (boxes only).
+    algorithm : {"bridson", "surface", "dart", "maximal"}
+        The candidate scheme (maximal: up to 4D, no gap left).
+    threads : int, optional
+        Accepted for forward compatibility (0 or None: all cores); generation currently
+        runs on one thread and its output will not depend on this value.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(n, dim)`` float64, in the order the samples were accepted.
+    """
+    if count is not None:
+        raise NotImplementedError(
+            "count: exactly-N sets are not in the core yet; pass radius"
+        )
+    if radius is None:
+        raise ValueError("radius is required: the minimum distance, a number > 0")
+    if threads is not None and (not isinstance(threads, (int, np.integer)) or threads < 0):
+        raise ValueError(f"threads must be a whole number >= 0, got {threads!r}")
+    if not isinstance(dim, (int, np.integer)) or isinstance(dim, bool):
+        raise ValueError(f"dim must be an integer, got {dim!r}")
+    if not isinstance(k, (int, np.integer)) or k < 1:
+        raise ValueError(f"k must be at least 1, got {k!r}")
+    if dim < 1:
+        raise ValueError(f"dimension must be between 1 and {MAX_DIM}, got {dim}")
+    return _core.generate(
+        int(dim),
+        float(radius),
+        int(k),
+        _seed(seed),
+        str(shape),
+        _bounds(bounds, int(dim)),
+        bool(periodic),
+        str(algorithm),
+    )
+
+
+def _points(points):
+    a = np.ascontiguousarray(points, dtype=np.float64)
+    if a.ndim == 1:
+        a = a.reshape(-1, 1)
+    if a.ndim != 2:
+        raise ValueError(f"points must be an (n, dim) array, got shape {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError("points must be finite numbers")
+    return a
+
+
+def stats(points, radius, *, bounds=None, shape="box", periodic=False, probes=1_000_000):
+    """The measures of ``poisson-lab stats --json`` for any ``(n, dim)`` point array.
+
+    Returns a dict with ``count``, ``dim``, ``min_distance`` (exact), ``pairs_closer_than_radius``,
+    ``rho``, ``uncovered_fraction``, ``uncovered_std_error``, ``probes`` and, in 2D,
+    ``covering_radius`` (exact) and ``maximal``.
+    """
+    a = _points(points)
+    if not isinstance(probes, (int, np.integer)) or probes < 0:
+        raise ValueError(f"probes must be a whole number >= 0, got {probes!r}")
+    text = _core.stats(
+        a, float(radius), _bounds(bounds, a.shape[1]), str(shape), bool(periodic), int(probes)
+    )
+    return json.loads(text)
+
+
+def spectrum(
+    points,
+    radius=None,
+    *,
+    bounds=None,
+    shape="box",
+    periodic=False,
+    frequencies=None,
+    gpu=False,
+):
+    """The measures of ``poisson-lab spectrum --json`` for one ``(n, 2)`` array or a list of
+    them (averaged): radial power (white noise = 1), anisotropy in dB, effective Nyquist
+    frequency and oscillation, frequencies in cycles per unit length. Bounded domains are
+    analysed in Hann-windowed crops inside them. ``gpu=True`` uses the GPU (CPU twin by
+    default; the numbers agree).
+    """
+    sets = points if isinstance(points, (list, tuple)) else [points]
+    arrays = [_points(s) for s in sets]
+    if shape not in ("box", "ball"):
+        raise ValueError(f"shape must be box or ball, got {shape!r}")
+    b = _bounds(bounds, 2)
+    if b is not None and len(b) != 2:
+        raise ValueError(f"bounds must give 2 axes for a spectrum, got {len(b)}")
+    if frequencies is not None and (
+        not isinstance(frequencies, (int, np.integer)) or frequencies < 0
+    ):
+        raise ValueError(f"frequencies must be even and between 2 and 4096, got {frequencies!r}")
+    text = _core.spectrum(
+        arrays,
+        None if radius is None else float(radius),
+        None if b is None else (b[0], b[1]),
+        shape == "ball",
+        bool(periodic),
+        None if frequencies is None else int(frequencies),
+        bool(gpu),
+    )
+    return json.loads(text)

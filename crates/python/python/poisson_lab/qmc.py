@@ -1,0 +1,229 @@
+"""A drop-in for ``scipy.stats.qmc.PoissonDisk`` over the poisson-lab core.
+
+``PoissonDisk`` takes scipy's arguments and behaves as scipy's ``QMCEngine``: ``random(n)``
+continues the same set, ``fill_space()`` fills the domain, ``reset()`` gives the same samples
+again, ``integers`` maps samples to integers, ``num_generated`` counts them. It is exact in
+every dimension (no pair closer than ``radius``) and far faster. scipy is needed only for
+``optimization`` (its own optimisers are used).
+
+Differences from scipy, on purpose: dimensions above ``poisson_lab.MAX_DIM`` (12) are
+refused; the samples come from poisson-lab's generator, so a given seed gives other points
+than scipy's (the same seed always gives the same points here).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _core
+
+__all__ = ["PoissonDisk"]
+
+_HYPERSPHERE = {"volume": "bridson", "surface": "surface"}
+_OPTIMIZERS = ("random-cd", "lloyd")
+
+
+def _validate_bounds(l_bounds, u_bounds, d):
+    """scipy's bounds validation, with scipy's messages."""
+    try:
+        lower = np.broadcast_to(l_bounds, d)
+        upper = np.broadcast_to(u_bounds, d)
+    except ValueError as exc:
+        msg = (
+            "'l_bounds' and 'u_bounds' must be broadcastable and respect"
+            " the sample dimension"
+        )
+        raise ValueError(msg) from exc
+    if not np.all(lower < upper):
+        raise ValueError("Bounds are not consistent 'l_bounds' < 'u_bounds'")
+    return lower.astype(np.float64), upper.astype(np.float64)
+
+
+def _seed_of(rng):
+    """A 64-bit seed from scipy's ``rng`` argument: None (fresh entropy), an integer, a
+    numpy ``Generator`` or ``RandomState`` (one draw is consumed, so engines made one after
+    another from the same generator differ)."""
+    if rng is None:
+        return int(np.random.default_rng().integers(0, 2**63, dtype=np.int64))
+    if isinstance(rng, (bool, np.bool_)):
+        raise ValueError(f"rng must be None, an integer or a numpy Generator, got {rng!r}")
+    if isinstance(rng, (int, np.integer)):
+        return int(rng) % (1 << 64)
+    if isinstance(rng, np.random.Generator):
+        return int(rng.integers(0, 2**63, dtype=np.int64))
+    if isinstance(rng, np.random.RandomState):
+        return int(rng.randint(0, 2**63 - 1, dtype=np.int64))
+    raise ValueError(f"rng must be None, an integer or a numpy Generator, got {rng!r}")
+
+
+def _optimizer(optimization, seed):
+    """scipy's optimiser for ``optimization``, or None."""
+    if optimization is None:
+        return None
+    name = str(optimization).lower()
+    if name not in _OPTIMIZERS:
+        raise ValueError(
+            f"{optimization!r} is not a valid optimization method. It must be one of"
+            f" {set(_OPTIMIZERS)!r}"
+        )
+    try:
+        from scipy.stats._qmc import _select_optimizer
+    except ImportError as exc:
+        raise ImportError(
+            f"optimization={optimization!r} uses scipy's optimisers: install scipy"
+            " (pip install scipy), or pass optimization=None"
+        ) from exc
+    config = {
+        "n_nochange": 100,
+        "n_iters": 10_000,
+        "rng": np.random.default_rng(seed),
+        "tol": 1e-5,
+        "maxiter": 10,
+        "qhull_options": None,
+    }
+    return _select_optimizer(name, config)
+
+
+class PoissonDisk:
+    """Poisson disk sampling, as ``scipy.stats.qmc.PoissonDisk``.
+
+    Parameters
+    ----------
+    d : int
+        Dimension of the parameter space (0 to ``poisson_lab.MAX_DIM``).
+    radius : float
+        Minimal distance between samples, in the space of the bounds.
+    hypersphere : {"volume", "surface"}
+        Candidates in the shell r..2r (Bridson) or on the sphere of radius r (the surface
+        variant).
+    ncandidates : int
+        Candidates per active sample.
+    optimization : {None, "random-cd", "lloyd"}
+        scipy's optimisers applied to each batch (needs scipy).
+    rng, seed : None, int or numpy.random.Generator
+        The randomness (``seed`` is scipy's legacy name for it).
+    l_bounds, u_bounds : array_like, optional
+        The box sampled; default the unit hypercube.
+    """
+
+    def __init__(
+        self,
+        d,
+        *,
+        radius=0.05,
+        hypersphere="volume",
+        ncandidates=30,
+        optimization=None,
+        rng=None,
+        l_bounds=None,
+        u_bounds=None,
+        seed=None,
+    ):
+        if not np.issubdtype(type(d), np.integer) or d < 0:
+            raise ValueError("d must be a non-negative integer value")
+        self.d = int(d)
+        try:
+            algorithm = _HYPERSPHERE[hypersphere]
+        except (KeyError, TypeError) as exc:
+            raise ValueError(
+                f"{hypersphere!r} is not a valid hypersphere sampling"
+                f" method. It must be one of {set(_HYPERSPHERE)!r}"
+            ) from exc
+        if not np.issubdtype(type(ncandidates), np.integer) or ncandidates < 1:
+            raise ValueError(f"ncandidates must be a positive integer, got {ncandidates!r}")
+        self.radius = radius
+        self.hypersphere = hypersphere
+        self.ncandidates = int(ncandidates)
+        self._seed = _seed_of(rng if rng is not None else seed)
+        self.optimization_method = _optimizer(optimization, self._seed)
+        self._optimization = optimization
+        if u_bounds is None:
+            u_bounds = np.ones(self.d)
+        if l_bounds is None:
+            l_bounds = np.zeros(self.d)
+        self.l_bounds, self.u_bounds = _validate_bounds(l_bounds, u_bounds, self.d)
+        self.num_generated = 0
+        self._engine = None
+        if self.d > 0:
+            extent = self.u_bounds - self.l_bounds
+            # A hypercube is sampled as the unit cube, scaled: bounds then only shift and
+            # scale the sample, as scipy's do. Any other box is sampled as it is.
+            self._cube = bool(np.all(extent == extent[0]))
+            if self._cube:
+                self._scale = float(extent[0])
+                unit_radius = float(radius) / self._scale
+                bounds = [(0.0, 1.0)] * self.d
+            else:
+                unit_radius = float(radius)
+                bounds = [(float(lo), float(hi)) for lo, hi in zip(self.l_bounds, self.u_bounds)]
+            self._engine = _core.Engine(
+                self.d, unit_radius, self.ncandidates, self._seed, algorithm, bounds
+            )
+
+    def _take(self, n):
+        sample = self._engine.take(int(n))
+        if self._cube:
+            sample = sample * self._scale + self.l_bounds
+        return sample
+
+    def random(self, n=1, *, workers=1):
+        """Up to ``n`` more samples of the same set in ``[l_bounds, u_bounds]`` (fewer once
+        the space is full), as an ``(m, d)`` array."""
+        if not np.issubdtype(type(n), np.integer) or n < 0:
+            raise ValueError(f"n must be a non-negative integer, got {n!r}")
+        if n == 0 or self.d == 0:
+            return np.empty((int(n), self.d))
+        sample = self._take(n)
+        if self.optimization_method is not None and len(sample):
+            sample = self.optimization_method(sample)
+        self.num_generated += len(sample)
+        return sample
+
+    def fill_space(self):
+        """Every remaining sample, until no point of the space can take one more."""
+        if self.d == 0:
+            return np.empty((0, 0))
+        parts = []
+        while True:
+            part = self._take(1 << 16)
+            parts.append(part)
+            if len(part) < 1 << 16:
+                break
+        sample = np.concatenate(parts, axis=0)
+        self.num_generated += len(sample)
+        return sample
+
+    def reset(self):
+        """Back to the base state: the same samples again."""
+        if self._engine is not None:
+            self._engine.reset()
+        self.num_generated = 0
+        return self
+
+    def fast_forward(self, n):
+        """Skip ``n`` samples."""
+        self.random(n)
+        return self
+
+    def integers(self, l_bounds, *, u_bounds=None, n=1, endpoint=False, workers=1):
+        """``n`` integer points from ``l_bounds`` (inclusive) to ``u_bounds`` (exclusive,
+        inclusive with ``endpoint``), as scipy's ``QMCEngine.integers``: the unit sample
+        scaled, then floored."""
+        if u_bounds is None:
+            u_bounds = l_bounds
+            l_bounds = 0
+        u_bounds = np.atleast_1d(u_bounds)
+        l_bounds = np.atleast_1d(l_bounds)
+        if endpoint:
+            u_bounds = u_bounds + 1
+        if not np.issubdtype(l_bounds.dtype, np.integer) or not np.issubdtype(
+            u_bounds.dtype, np.integer
+        ):
+            raise ValueError(
+                "'u_bounds' and 'l_bounds' must be integers or array-like of integers"
+            )
+        sample = self.random(n=n)
+        # To the unit cube of the engine's bounds, then to the integer bounds.
+        unit = (sample - self.l_bounds) / (self.u_bounds - self.l_bounds)
+        lo, hi = _validate_bounds(l_bounds, u_bounds, self.d)
+        return np.floor(unit * (hi - lo) + lo).astype(np.int64)

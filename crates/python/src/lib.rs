@@ -1,0 +1,289 @@
+//! `poisson_lab._core`: the Rust side of the Python package. The Python layer
+//! (`python/poisson_lab`) gives these functions their keyword signatures and defaults and
+//! builds the scipy drop-in on [`Engine`].
+//!
+//! Every function releases the GIL while it works, raises `ValueError` with the library's
+//! message for bad input, and stops a long run on Ctrl-C (`KeyboardInterrupt`) through the
+//! core's cancellation flag. Arrays come back built from the sampler's own buffer, without a
+//! per-element copy.
+
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2};
+use poisson_core::{Algorithm, Params, PointSet, Sampler, Samples, ShapeKind, WithSampler};
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
+
+/// A library error as a Python `ValueError` with its message.
+fn value_error(e: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+/// Runs `work` on a thread of its own with the GIL released, checking for Ctrl-C every
+/// 20 ms; on a signal it sets the flag `work` watches, waits for it to stop, and raises.
+fn cancellable<T: Send>(py: Python<'_>, work: impl FnOnce(&AtomicBool) -> T + Send) -> PyResult<T> {
+    let cancel = AtomicBool::new(false);
+    std::thread::scope(|s| {
+        let handle = s.spawn(|| work(&cancel));
+        loop {
+            py.detach(|| std::thread::sleep(Duration::from_millis(20)));
+            if handle.is_finished() {
+                break;
+            }
+            if let Err(e) = py.check_signals() {
+                cancel.store(true, Ordering::Relaxed);
+                let _ = py.detach(|| handle.join());
+                return Err(e);
+            }
+        }
+        py.detach(|| handle.join())
+            .map_err(|_| PyRuntimeError::new_err("the sampler thread panicked"))
+    })
+}
+
+/// Core parameters from the Python arguments.
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the keyword arguments of generate"
+)]
+fn params(
+    dim: usize,
+    radius: f64,
+    k: usize,
+    seed: u64,
+    shape: &str,
+    bounds: Option<Vec<(f64, f64)>>,
+    periodic: bool,
+    algorithm: &str,
+) -> PyResult<Params> {
+    let shape: ShapeKind = shape.parse().map_err(value_error)?;
+    let algorithm: Algorithm = algorithm.parse().map_err(value_error)?;
+    let p = Params {
+        dim,
+        radius,
+        k,
+        seed,
+        shape,
+        bounds: bounds.unwrap_or_default(),
+        periodic,
+        algorithm,
+        ..Params::default()
+    };
+    p.validate().map_err(value_error)?;
+    Ok(p)
+}
+
+/// An `(n, dim)` float64 array that owns `coords` (no copy).
+fn array(py: Python<'_>, set: PointSet) -> PyResult<Bound<'_, PyArray2<f64>>> {
+    let n = set.len();
+    let a = Array2::from_shape_vec((n, set.dim), set.coords).map_err(value_error)?;
+    Ok(a.into_pyarray(py))
+}
+
+/// Generates one set; see `poisson_lab.generate`.
+#[pyfunction]
+#[pyo3(signature = (dim, radius, k, seed, shape, bounds, periodic, algorithm))]
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the keyword arguments of generate"
+)]
+fn generate<'py>(
+    py: Python<'py>,
+    dim: usize,
+    radius: f64,
+    k: usize,
+    seed: u64,
+    shape: &str,
+    bounds: Option<Vec<(f64, f64)>>,
+    periodic: bool,
+    algorithm: &str,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let p = params(dim, radius, k, seed, shape, bounds, periodic, algorithm)?;
+    let set = cancellable(py, |cancel| {
+        poisson_core::generate_dyn(&p, |_| {}, Some(cancel))
+    })?
+    .map_err(value_error)?;
+    array(py, set)
+}
+
+/// Flat row-major coordinates of an `(n, d)` array.
+fn flat(points: &PyReadonlyArray2<'_, f64>) -> PointSet {
+    let a = points.as_array();
+    PointSet {
+        dim: a.ncols(),
+        coords: a.iter().copied().collect(),
+    }
+}
+
+/// The measures of `stats --json`, as that JSON text; see `poisson_lab.stats`.
+#[pyfunction]
+#[pyo3(signature = (points, radius, bounds, shape, periodic, probes))]
+fn stats<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArray2<'py, f64>,
+    radius: f64,
+    bounds: Option<Vec<(f64, f64)>>,
+    shape: &str,
+    periodic: bool,
+    probes: usize,
+) -> PyResult<String> {
+    let set = flat(&points);
+    if set.dim == 0 {
+        return Err(value_error("points must have at least one column"));
+    }
+    let shape: ShapeKind = shape.parse().map_err(value_error)?;
+    let p = Params {
+        dim: set.dim,
+        radius,
+        shape,
+        bounds: bounds.unwrap_or_default(),
+        periodic,
+        ..Params::default()
+    };
+    let st = py
+        .detach(|| poisson_core::stats(&set, &p, probes))
+        .map_err(value_error)?;
+    Ok(st.to_json().to_string())
+}
+
+/// The measures of `spectrum --json`, as that JSON text; see `poisson_lab.spectrum`.
+#[pyfunction]
+#[pyo3(signature = (sets, radius, bounds, disk, periodic, frequencies, gpu))]
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the keyword arguments of spectrum"
+)]
+fn spectrum<'py>(
+    py: Python<'py>,
+    sets: Vec<PyReadonlyArray2<'py, f64>>,
+    radius: Option<f64>,
+    bounds: Option<[(f64, f64); 2]>,
+    disk: bool,
+    periodic: bool,
+    frequencies: Option<usize>,
+    gpu: bool,
+) -> PyResult<String> {
+    use poisson_gpu::psa::{Domain, Request, analyse};
+    let sets: Vec<Vec<[f64; 2]>> = sets
+        .iter()
+        .map(|s| {
+            let a = s.as_array();
+            if a.ncols() != 2 {
+                return Err(value_error(format!(
+                    "points must be an (n, 2) array, got {} columns",
+                    a.ncols()
+                )));
+            }
+            Ok(a.rows().into_iter().map(|r| [r[0], r[1]]).collect())
+        })
+        .collect::<PyResult<_>>()?;
+    let request = Request {
+        domain: Domain {
+            bounds: bounds.unwrap_or([(0.0, 1.0), (0.0, 1.0)]),
+            disk,
+            periodic,
+        },
+        radius,
+        frequencies,
+    };
+    let an = py.detach(|| {
+        let device = if gpu {
+            Some(poisson_gpu::Gpu::new(None)?)
+        } else {
+            None
+        };
+        analyse(&sets, &request, device.as_ref())
+    });
+    let an = an.map_err(value_error)?;
+    Ok(an.to_json().to_string())
+}
+
+/// A lazy run of any dimension: samples one at a time.
+trait Run: Send + Sync {
+    /// Appends up to `n` more samples to `out`, stopping early once `cancel` is set; returns
+    /// how many.
+    fn take(&mut self, n: usize, out: &mut Vec<f64>, cancel: &AtomicBool) -> usize;
+}
+
+impl<const N: usize> Run for Samples<N> {
+    fn take(&mut self, n: usize, out: &mut Vec<f64>, cancel: &AtomicBool) -> usize {
+        let mut got = 0;
+        while got < n {
+            if got % 1024 == 1023 && cancel.load(Ordering::Relaxed) {
+                break;
+            }
+            let Some(p) = self.next() else { break };
+            out.extend_from_slice(&p);
+            got += 1;
+        }
+        got
+    }
+}
+
+/// Starts a lazy run in the dimension of the parameters.
+struct Start;
+
+impl WithSampler for Start {
+    type Output = poisson_core::Result<Box<dyn Run>>;
+    fn run<const N: usize>(self, sampler: Sampler<N>) -> Self::Output {
+        Ok(Box::new(sampler.iter()?))
+    }
+}
+
+/// An incremental Poisson-disk run: `take(n)` continues the same set. The engine of
+/// `poisson_lab.qmc.PoissonDisk`.
+#[pyclass(module = "poisson_lab._core")]
+struct Engine {
+    params: Params,
+    run: Box<dyn Run>,
+}
+
+#[pymethods]
+impl Engine {
+    #[new]
+    #[pyo3(signature = (dim, radius, k, seed, algorithm, bounds))]
+    fn new(
+        dim: usize,
+        radius: f64,
+        k: usize,
+        seed: u64,
+        algorithm: &str,
+        bounds: Vec<(f64, f64)>,
+    ) -> PyResult<Self> {
+        let params = params(dim, radius, k, seed, "box", Some(bounds), false, algorithm)?;
+        let run = poisson_core::with_sampler(&params, Start)
+            .and_then(|r| r)
+            .map_err(value_error)?;
+        Ok(Self { params, run })
+    }
+
+    /// Up to `n` more samples of the same set, as an `(m, dim)` array (m < n once the
+    /// domain is full).
+    fn take<'py>(&mut self, py: Python<'py>, n: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let run = &mut self.run;
+        let mut coords = Vec::new();
+        cancellable(py, |cancel| run.take(n, &mut coords, cancel))?;
+        let dim = self.params.dim;
+        array(py, PointSet { dim, coords })
+    }
+
+    /// Back to the start: the same samples again.
+    fn reset(&mut self) -> PyResult<()> {
+        self.run = poisson_core::with_sampler(&self.params, Start)
+            .and_then(|r| r)
+            .map_err(value_error)?;
+        Ok(())
+    }
+}
+
+/// The extension module.
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(generate, m)?)?;
+    m.add_function(wrap_pyfunction!(stats, m)?)?;
+    m.add_function(wrap_pyfunction!(spectrum, m)?)?;
+    m.add_class::<Engine>()?;
+    m.add("MAX_DIM", poisson_core::MAX_DIM)?;
+    Ok(())
+}

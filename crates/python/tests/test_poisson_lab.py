@@ -1,0 +1,209 @@
+"""poisson_lab from Python: shapes and dtypes, determinism, the minimum distance by brute
+force in 1-8D, stats against numpy, the drop-in's behaviour, every error, and Ctrl-C."""
+
+import _thread
+import itertools
+import threading
+
+import numpy as np
+import pytest
+
+import poisson_lab
+from poisson_lab.qmc import PoissonDisk
+
+
+def min_dist(p):
+    """The exact minimum pairwise distance, by brute force (numpy)."""
+    if len(p) < 2:
+        return np.inf
+    d2 = ((p[:, None, :] - p[None, :, :]) ** 2).sum(-1)
+    d2[np.diag_indices(len(p))] = np.inf
+    return float(np.sqrt(d2.min()))
+
+
+def test_shape_dtype_and_no_copy_layout():
+    p = poisson_lab.generate(3, radius=0.1, seed=2)
+    assert p.ndim == 2 and p.shape[1] == 3 and len(p) > 100
+    assert p.dtype == np.float64 and p.flags["C_CONTIGUOUS"] and p.flags["OWNDATA"] is not None
+    assert np.all((p >= 0) & (p < 1))
+
+
+def test_determinism_by_seed():
+    a = poisson_lab.generate(2, radius=0.03, seed=7)
+    b = poisson_lab.generate(2, radius=0.03, seed=7)
+    c = poisson_lab.generate(2, radius=0.03, seed=8)
+    assert np.array_equal(a, b)
+    assert not np.array_equal(a, c)
+
+
+@pytest.mark.parametrize("dim,radius", [(1, 0.01), (2, 0.04), (3, 0.12), (4, 0.25),
+                                        (5, 0.35), (6, 0.4), (7, 0.45), (8, 0.5)])
+@pytest.mark.parametrize("algorithm", ["bridson", "surface", "dart"])
+def test_minimum_distance_in_every_dimension(dim, radius, algorithm):
+    p = poisson_lab.generate(dim, radius=radius, seed=dim, algorithm=algorithm)
+    assert len(p) > 10
+    assert min_dist(p) >= radius
+    try:
+        from scipy.spatial import cKDTree
+    except ImportError:
+        return
+    assert not cKDTree(p).query_pairs(radius * (1 - 1e-12))
+
+
+def test_shapes_bounds_and_periodic():
+    ball = poisson_lab.generate(2, radius=0.02, shape="ball", bounds=(-1, 1))
+    assert np.all(np.hypot(ball[:, 0], ball[:, 1]) < 1)
+    box = poisson_lab.generate(2, radius=0.05, bounds=[(-2, 3), (0, 1)])
+    assert box[:, 0].min() >= -2 and box[:, 0].max() < 3
+    per = poisson_lab.generate(2, radius=0.05, periodic=True, seed=3)
+    s = poisson_lab.stats(per, 0.05, periodic=True, probes=1000)
+    assert s["pairs_closer_than_radius"] == 0
+    maximal = poisson_lab.generate(2, radius=0.05, algorithm="maximal", seed=1)
+    assert poisson_lab.stats(maximal, 0.05, probes=1000)["maximal"] is True
+
+
+def test_stats_against_numpy():
+    p = poisson_lab.generate(2, radius=0.05, seed=4)
+    s = poisson_lab.stats(p, 0.05, probes=20_000)
+    assert set(s) == {
+        "count", "covering_radius", "maximal", "dim", "min_distance",
+        "pairs_closer_than_radius", "rho", "uncovered_fraction", "uncovered_std_error",
+        "probes",
+    }
+    assert s["count"] == len(p) and s["dim"] == 2
+    assert s["min_distance"] == pytest.approx(min_dist(p), rel=1e-12)
+    # Pairs closer than a larger radius, counted by numpy.
+    d = np.sqrt(((p[:, None] - p[None]) ** 2).sum(-1))
+    closer = int(((d < 0.07) & (d > 0)).sum() // 2)
+    assert poisson_lab.stats(p, 0.07, probes=10)["pairs_closer_than_radius"] == closer
+    # rho after Lagae and Dutre: r / r_max, r_max = sqrt(2 / (sqrt(3) N)) in the unit square.
+    assert s["rho"] == pytest.approx(0.05 / np.sqrt(2 / (np.sqrt(3) * len(p))), rel=1e-9)
+    # The uncovered fraction from numpy probes agrees within its error.
+    q = np.random.default_rng(0).random((20_000, 2))
+    near = np.sqrt(((q[:, None] - p[None]) ** 2).sum(-1)).min(1)
+    assert abs((near > 0.05).mean() - s["uncovered_fraction"]) < 5 * s["uncovered_std_error"] + 1e-3
+
+
+def test_spectrum_keys_and_blue_noise():
+    sets = [poisson_lab.generate(2, radius=0.02, periodic=True, seed=s) for s in range(4)]
+    sp = poisson_lab.spectrum(sets, radius=0.02, periodic=True)
+    for key in ["n", "sets", "frequencies", "radial", "anisotropy_db",
+                "effective_nyquist", "oscillation"]:
+        assert key in sp
+    assert len(sp["frequencies"]) == len(sp["radial"]) == len(sp["anisotropy_db"])
+    f, radial = np.array(sp["frequencies"]), np.array(sp["radial"])
+    low = radial[(f >= 0.03 / 0.02) & (f <= 0.3 / 0.02)].mean()
+    assert low < 0.1 and radial.max() > 1.2
+    white = poisson_lab.spectrum(np.random.default_rng(1).random((20_000, 2)), frequencies=64)
+    assert abs(np.mean(white["radial"]) - 1) < 0.05
+
+
+def test_errors_are_value_errors_with_the_message():
+    cases = [
+        (lambda: poisson_lab.generate(2, radius=-1), "radius"),
+        (lambda: poisson_lab.generate(2, radius=float("nan")), "radius"),
+        (lambda: poisson_lab.generate(0, radius=0.1), "dimension"),
+        (lambda: poisson_lab.generate(13, radius=0.1), "dimension"),
+        (lambda: poisson_lab.generate(2, radius=0.1, k=0), "k"),
+        (lambda: poisson_lab.generate(2, radius=0.1, shape="cube"), "shape"),
+        (lambda: poisson_lab.generate(2, radius=0.1, algorithm="magic"), "algorithm"),
+        (lambda: poisson_lab.generate(2, radius=0.1, bounds=[(1, 0), (0, 1)]), "bounds"),
+        (lambda: poisson_lab.generate(2, radius=0.1, bounds=[(0, 1)] * 3), "bounds"),
+        (lambda: poisson_lab.generate(2, radius=0.1, shape="ball", periodic=True), "periodic"),
+        (lambda: poisson_lab.generate(5, radius=0.3, algorithm="maximal"), "algorithm"),
+        (lambda: poisson_lab.generate(2, radius=1e-9), "radius"),
+        (lambda: poisson_lab.generate(2), "radius"),
+        (lambda: poisson_lab.generate(2, radius=0.1, threads=-1), "threads"),
+        (lambda: poisson_lab.stats(np.zeros((3, 2)), 0), "radius"),
+        (lambda: poisson_lab.stats([[0.1, np.nan]], 0.1), "finite"),
+        (lambda: poisson_lab.spectrum(np.zeros((1, 2))), "points"),
+        (lambda: poisson_lab.spectrum(np.zeros((10, 3))), "(n, 2)"),
+        (lambda: poisson_lab.spectrum(np.random.default_rng(0).random((50, 2)), frequencies=33),
+         "frequencies"),
+    ]
+    for call, word in cases:
+        with pytest.raises(ValueError, match=None) as e:
+            call()
+        assert word in str(e.value), str(e.value)
+    with pytest.raises(NotImplementedError, match="count"):
+        poisson_lab.generate(2, count=100)
+
+
+def test_ctrl_c_cancels_a_long_run():
+    # About 7 million samples, several seconds: a KeyboardInterrupt after 0.3 s stops it.
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            poisson_lab.generate(2, radius=0.0003)
+    finally:
+        timer.cancel()
+
+
+class TestDropIn:
+    def test_random_continues_and_reset_repeats(self):
+        e = PoissonDisk(2, radius=0.05, rng=11)
+        a = e.random(40)
+        b = e.random(40)
+        assert a.shape == (40, 2) and b.shape == (40, 2)
+        assert e.num_generated == 80
+        both = np.concatenate([a, b])
+        assert min_dist(both) >= 0.05
+        e.reset()
+        assert e.num_generated == 0
+        assert np.array_equal(e.random(80), both)
+
+    def test_fill_space_fills_and_stops(self):
+        e = PoissonDisk(2, radius=0.1, rng=2)
+        full = e.fill_space()
+        assert min_dist(full) >= 0.1
+        assert len(e.random(10)) == 0
+        assert poisson_lab.stats(full, 0.1, probes=20_000)["uncovered_fraction"] < 0.02
+
+    def test_bounds_scale_and_shift_as_scipy(self):
+        ref = PoissonDisk(2, radius=0.2, rng=5).fill_space()
+        res = PoissonDisk(2, radius=0.2 * 2.6, rng=5, l_bounds=[-2.1, 3.4],
+                          u_bounds=[0.5, 6.0]).fill_space()
+        assert np.allclose(res, ref * 2.6 + [-2.1, 3.4])
+        box = PoissonDisk(2, radius=0.2, rng=5, l_bounds=[0, 0], u_bounds=[4, 1]).fill_space()
+        assert box[:, 0].max() < 4 and box[:, 1].max() < 1 and min_dist(box) >= 0.2
+
+    def test_surface_is_denser(self):
+        vol = PoissonDisk(2, radius=0.05, rng=1).fill_space()
+        surf = PoissonDisk(2, radius=0.05, hypersphere="surface", rng=1).fill_space()
+        assert len(surf) > len(vol) and min_dist(surf) >= 0.05
+
+    def test_integers_and_zero_dims(self):
+        e = PoissonDisk(2, radius=0.05, rng=3)
+        ints = e.integers(10, n=20)
+        assert ints.dtype == np.int64 and ints.shape == (20, 2)
+        assert ints.min() >= 0 and ints.max() < 10
+        assert PoissonDisk(0).random(4).shape == (4, 0)
+        assert PoissonDisk(3).random(0).shape == (0, 3)
+
+    def test_rng_kinds(self):
+        g = np.random.default_rng(4)
+        a = PoissonDisk(2, rng=g).random(5)
+        b = PoissonDisk(2, rng=g).random(5)
+        assert not np.array_equal(a, b), "a generator's draws are consumed"
+        c = PoissonDisk(2, seed=9).random(5)
+        assert np.array_equal(c, PoissonDisk(2, rng=9).random(5))
+
+    def test_scipy_messages(self):
+        with pytest.raises(ValueError, match="'toto' is not a valid hypersphere sampling"):
+            PoissonDisk(1, hypersphere="toto")
+        with pytest.raises(ValueError, match="'toto' is not a valid optimization method"):
+            PoissonDisk(1, optimization="toto")
+        with pytest.raises(ValueError, match="d must be a non-negative integer value"):
+            PoissonDisk(-1)
+        with pytest.raises(ValueError, match="Bounds are not consistent"):
+            PoissonDisk(2, l_bounds=[1, 1], u_bounds=[0, 0])
+        with pytest.raises(ValueError, match="must be broadcastable"):
+            PoissonDisk(3, l_bounds=[0, 0], u_bounds=[1, 1])
+
+    @pytest.mark.parametrize("d,radius", [(5, 0.25), (6, 0.25)])
+    def test_exact_where_scipy_is_not(self, d, radius):
+        # scipy 1.17.1 returns pairs at 0.992 r (5D) and 0.982 r (6D) here.
+        for rng in range(3):
+            s = PoissonDisk(d, radius=radius, rng=rng).fill_space()
+            assert min_dist(s) >= radius
