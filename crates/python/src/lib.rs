@@ -13,6 +13,7 @@ use poisson_core::{Algorithm, Params, PointSet, Sampler, Samples, ShapeKind, Wit
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Condvar, Mutex, PoisonError};
 use std::time::Duration;
 
 /// A library error as a Python `ValueError` with its message.
@@ -20,17 +21,28 @@ fn value_error(e: impl std::fmt::Display) -> PyErr {
     PyValueError::new_err(e.to_string())
 }
 
-/// Runs `work` on a thread of its own with the GIL released, checking for Ctrl-C every
-/// 20 ms; on a signal it sets the flag `work` watches, waits for it to stop, and raises.
+/// Runs `work` on a thread of its own with the GIL released, waking at once when it ends
+/// and every 20 ms to check for Ctrl-C; on a signal it sets the flag `work` watches, waits
+/// for it to stop, and raises.
 fn cancellable<T: Send>(py: Python<'_>, work: impl FnOnce(&AtomicBool) -> T + Send) -> PyResult<T> {
     let cancel = AtomicBool::new(false);
+    let done = (Mutex::new(false), Condvar::new());
     std::thread::scope(|s| {
-        let handle = s.spawn(|| work(&cancel));
-        loop {
-            py.detach(|| std::thread::sleep(Duration::from_millis(20)));
-            if handle.is_finished() {
-                break;
-            }
+        let handle = s.spawn(|| {
+            let out = work(&cancel);
+            *done.0.lock().unwrap_or_else(PoisonError::into_inner) = true;
+            done.1.notify_all();
+            out
+        });
+        let finished = || {
+            let guard = done.0.lock().unwrap_or_else(PoisonError::into_inner);
+            let (guard, _) = done
+                .1
+                .wait_timeout_while(guard, Duration::from_millis(20), |d| !*d)
+                .unwrap_or_else(PoisonError::into_inner);
+            *guard
+        };
+        while !py.detach(finished) {
             if let Err(e) = py.check_signals() {
                 cancel.store(true, Ordering::Relaxed);
                 let _ = py.detach(|| handle.join());
