@@ -1,6 +1,6 @@
 //! `poisson_lab._core`: the Rust side of the Python package. The Python layer
 //! (`python/poisson_lab`) gives these functions their keyword signatures and defaults and
-//! builds the scipy drop-in on [`Engine`].
+//! builds the scipy drop-in on `Engine`.
 //!
 //! Every function releases the GIL while it works, raises `ValueError` with the library's
 //! message for bad input, and stops a long run on Ctrl-C (`KeyboardInterrupt`) through the
