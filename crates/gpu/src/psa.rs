@@ -143,6 +143,26 @@ pub struct Analysis {
 }
 
 impl Analysis {
+    /// The periodogram as a log-scaled picture (see [`Spectrum::image`]) with DC left out:
+    /// the frequencies the analysis does not report (DC, and for windowed crops the window's
+    /// own lobe, |kx| <= 1 and |ky| <= 1) are drawn black, so the picture shows the set, not
+    /// the domain.
+    #[must_use]
+    pub fn image(&self) -> image::RgbaImage {
+        let mut s = self.spectrum.clone();
+        let reach: i64 = if self.windowed { 1 } else { 0 };
+        let half = (s.size / 2) as i64;
+        for ky in -reach..=reach {
+            for kx in -reach..=reach {
+                if (-half..half).contains(&kx) && (-half..half).contains(&ky) {
+                    let i = ((ky + half) as usize) * s.size + (kx + half) as usize;
+                    s.power[i] = 0.0;
+                }
+            }
+        }
+        s.image()
+    }
+
     /// The object `poisson-lab spectrum --json` prints and the Python package returns:
     /// `n`, `sets`, `frequencies`, `radial`, `anisotropy_db` (the three arrays of one length),
     /// `effective_nyquist`, `oscillation`, and `squares`, `side`, `windowed`,
@@ -382,6 +402,24 @@ mod tests {
         assert!((band - 1.0).abs() < 0.05, "{band}");
         assert_eq!(a.frequencies.len(), a.radial.len());
         assert_eq!(a.frequencies.len(), a.anisotropy_db.len());
+    }
+
+    #[test]
+    fn the_picture_leaves_dc_and_the_window_out() {
+        let req = Request {
+            domain: unit(false, false),
+            radius: Some(0.01),
+            frequencies: Some(32),
+        };
+        let a = analyse(&[white(5000, 3)], &req, None).unwrap();
+        let img = a.image();
+        // DC sits at column K/2, row K/2 - 1 (row 0 is the highest ky).
+        for (x, y) in [(16, 15), (15, 15), (17, 14), (17, 16)] {
+            assert_eq!(img.get_pixel(x, y).0[0], 0, "({x}, {y})");
+        }
+        // White noise elsewhere: mid-grey on average.
+        let mean = img.pixels().map(|p| f64::from(p.0[0])).sum::<f64>() / (32.0 * 32.0);
+        assert!(mean > 100.0, "{mean}");
     }
 
     #[test]

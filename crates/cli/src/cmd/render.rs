@@ -139,7 +139,7 @@ pub fn run(a: &RenderArgs) -> Result<()> {
             if a.cpu_spectrum { "CPU" } else { "GPU" }
         );
         if let Some(path) = &a.spectrum {
-            save_png("--spectrum", path, &an.spectrum.image())?;
+            save_png("--spectrum", path, &an.image())?;
         }
         if let Some(path) = &a.radial {
             let title = format!(

@@ -114,7 +114,7 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
         std::fs::create_dir_all(dir)
             .with_context(|| format!("--out {}: cannot create the directory", dir.display()))?;
         let path = |name: &str| dir.join(name).to_string_lossy().into_owned();
-        save_png("--out", &path("spectrum.png"), &an.spectrum.image())?;
+        save_png("--out", &path("spectrum.png"), &an.image())?;
         let title = format!(
             "radial power: {} points, {} set(s), {} square(s){}",
             an.n,

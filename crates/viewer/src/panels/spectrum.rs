@@ -77,7 +77,7 @@ fn compute(points: &[[f64; 2]], d: Domain, r: f64, gpu: Option<&Gpu>) -> Result<
         frequencies: None,
     };
     let an = analyse(&[points.to_vec()], &req, gpu).map_err(|e| e.to_string())?;
-    let img = an.spectrum.image();
+    let img = an.image();
     Ok(Computed {
         image: egui::ColorImage::from_rgba_unmultiplied(
             [img.width() as usize, img.height() as usize],
