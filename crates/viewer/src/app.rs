@@ -29,6 +29,9 @@ pub struct ViewerApp {
     /// Show timings as fixed text, so UI snapshots do not depend on the clock.
     pub hide_timings: bool,
     canvas: Canvas,
+    /// The current set projected on the shown axes, with the set id and axes it was made
+    /// for: made once per set (or change of axes), not on every frame.
+    projected: (u64, (usize, usize), Vec<[f64; 2]>),
     controls: ControlsPanel,
     growth: GrowthPanel,
     export: ExportPanel,
@@ -78,6 +81,7 @@ impl ViewerApp {
             message: None,
             hide_timings: false,
             canvas: Canvas::default(),
+            projected: (0, (0, 1), Vec::new()),
             controls: ControlsPanel::default(),
             growth: GrowthPanel::default(),
             export: ExportPanel::default(),
@@ -112,11 +116,18 @@ impl ViewerApp {
         self.gpu.is_some()
     }
 
-    fn points2(&self) -> Vec<[f64; 2]> {
-        self.current
+    /// Projects the current set on the shown axes when the set or the axes changed.
+    fn refresh_projection(&mut self) {
+        let key = (self.set_id, self.axes());
+        if (self.projected.0, self.projected.1) == key {
+            return;
+        }
+        let points = self
+            .current
             .as_ref()
-            .and_then(|g| poisson_gpu::project(&g.set, self.axes()).ok())
-            .unwrap_or_default()
+            .and_then(|g| poisson_gpu::project(&g.set, key.1).ok())
+            .unwrap_or_default();
+        self.projected = (key.0, key.1, points);
     }
 
     fn axes(&self) -> (usize, usize) {
@@ -153,9 +164,10 @@ impl ViewerApp {
                 Ok(g) => {
                     self.set_id += 1;
                     self.current = Some(g);
+                    self.refresh_projection();
                     let view = View::fit([0.0, 0.0], [1.0, 1.0], 1, 1, 0.02);
                     self.canvas.instances =
-                        Arc::new(PointRenderer::instances(&self.points2(), &view));
+                        Arc::new(PointRenderer::instances(&self.projected.2, &view));
                 }
                 Err(e) => self.message = Some(e),
             }
@@ -193,6 +205,7 @@ impl ViewerApp {
     pub fn ui_content(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
         self.collect();
+        self.refresh_projection();
         self.maybe_start(&ctx);
         self.controls.dropped_files(&ctx, &mut self.settings);
         if ctx.input(|i| i.key_pressed(egui::Key::F12)) {
@@ -216,7 +229,6 @@ impl ViewerApp {
                 egui::ScrollArea::vertical().show(ui, |ui| self.right(ui));
             });
         egui::CentralPanel::default_margins().show(ui, |ui| {
-            let points = self.points2();
             let frame = Frame {
                 id: self.set_id,
                 options: self.render_options(),
@@ -225,7 +237,7 @@ impl ViewerApp {
                 disks: self.settings.disks,
                 grid: self.settings.grid,
                 wgpu: self.gpu.is_some(),
-                points: &points,
+                points: &self.projected.2,
                 growth: &self.growth,
             };
             let drew_set = self.canvas.show(ui, &frame);
@@ -237,11 +249,10 @@ impl ViewerApp {
                 self.latency = Some(t.elapsed().as_secs_f64());
             }
         });
-        let points = self.points2();
         self.spectrum.ui(
             &ctx,
             self.set_id,
-            &points,
+            &self.projected.2,
             &self.settings,
             self.gpu.as_ref(),
         );
@@ -264,10 +275,9 @@ impl ViewerApp {
         ui.separator();
         self.growth.ui(ui, &mut self.settings, &mut self.message);
         ui.separator();
-        let points = self.points2();
         let what = Exported {
             set: self.current.as_ref().map(|g| &g.set),
-            points: &points,
+            points: &self.projected.2,
             options: self.render_options(),
             gpu: self.gpu.as_deref(),
         };

@@ -6,6 +6,7 @@
 //! export of screenshots, PNGs and point files. The app is a library so tests drive it.
 
 mod app;
+mod background;
 mod canvas;
 pub mod mask;
 mod panels;

@@ -33,9 +33,7 @@ impl AccuracyPanel {
         if ui.button("measure rho and time against k").clicked()
             && let Ok((params, mask)) = worker::plan(settings)
         {
-            let ctx = ui.ctx().clone();
-            let (sender, promise) = Promise::new();
-            std::thread::spawn(move || {
+            let promise = crate::background::spawn(ui.ctx(), move || {
                 let mut rows = Vec::new();
                 let never = std::sync::atomic::AtomicBool::new(false);
                 for k in KS {
@@ -48,8 +46,7 @@ impl AccuracyPanel {
                         rows.push((k, g.rho.unwrap_or(0.0), g.secs * 1e3));
                     }
                 }
-                sender.send(rows);
-                ctx.request_repaint();
+                rows
             });
             self.rows = Some(promise);
         }

@@ -6,6 +6,7 @@
 //! Nyquist frequency, the anisotropy, and on request the radial curves of the other
 //! algorithms and of random and jittered points at the same density.
 
+use crate::background::spawn;
 use crate::settings::{Settings, ShapeChoice};
 use poisson_core::{Algorithm, Params, ShapeKind};
 use poisson_gpu::Gpu;
@@ -180,24 +181,15 @@ impl SpectrumPanel {
         let pending = self.pending.as_ref().map(|p| p.0);
         if shown != Some(id) && pending != Some(id) && points.len() >= 2 {
             let (pts, d, r) = (points.to_vec(), domain(settings), settings.radius);
-            let (gpu, ctx2) = (gpu.cloned(), ctx.clone());
-            let (sender, promise) = Promise::new();
-            std::thread::spawn(move || {
-                sender.send(compute(&pts, d, r, gpu.as_deref()));
-                ctx2.request_repaint();
-            });
+            let gpu = gpu.cloned();
+            let promise = spawn(ctx, move || compute(&pts, d, r, gpu.as_deref()));
             self.pending = Some((id, promise));
         }
         let cmp_shown = self.shown_cmp.as_ref().map(|s| s.0);
         let cmp_pending = self.pending_cmp.as_ref().map(|p| p.0);
         if self.compare && cmp_shown != Some(id) && cmp_pending != Some(id) && points.len() >= 2 {
-            let (s, n, ctx2) = (settings.clone(), points.len(), ctx.clone());
-            let (sender, promise) = Promise::new();
-            std::thread::spawn(move || {
-                sender.send(comparison(&s, n));
-                ctx2.request_repaint();
-            });
-            self.pending_cmp = Some((id, promise));
+            let (s, n) = (settings.clone(), points.len());
+            self.pending_cmp = Some((id, spawn(ctx, move || comparison(&s, n))));
         }
     }
 
