@@ -121,6 +121,9 @@ pub struct Analysis {
     pub squares: usize,
     /// Side of the analysed squares, in domain units.
     pub side: f64,
+    /// The radius the frequency range was chosen from: the one asked for, or the estimate
+    /// from the density.
+    pub radius: f64,
     /// Whether the squares were windowed crops (else whole periodic boxes).
     pub windowed: bool,
     /// The mean periodogram over every square, `K x K` integer frequencies of the square.
@@ -165,7 +168,7 @@ impl Analysis {
 
     /// The object `poisson-lab spectrum --json` prints and the Python package returns:
     /// `n`, `sets`, `frequencies`, `radial`, `anisotropy_db` (the three arrays of one length),
-    /// `effective_nyquist`, `oscillation`, and `squares`, `side`, `windowed`,
+    /// `effective_nyquist`, `oscillation`, and `squares`, `side`, `radius`, `windowed`,
     /// `frequencies_per_axis`. Non-finite numbers become null.
     #[must_use]
     pub fn to_json(&self) -> serde_json::Value {
@@ -179,6 +182,7 @@ impl Analysis {
             "oscillation": self.oscillation,
             "squares": self.squares,
             "side": self.side,
+            "radius": self.radius,
             "windowed": self.windowed,
             "frequencies_per_axis": self.spectrum.size,
         })
@@ -205,10 +209,8 @@ impl Analysis {
 
 /// One square of the analysis: its points in fixed point over the square, with weights.
 fn square(points: &[[f64; 2]], x: f64, y: f64, s: f64, window: bool) -> Weighted {
-    let mut out = Weighted {
-        points: Vec::new(),
-        weights: Vec::new(),
-    };
+    let mut local = Vec::new();
+    let mut weights = Vec::new();
     for p in points {
         let (u, v) = ((p[0] - x) / s, (p[1] - y) / s);
         if !((0.0..1.0).contains(&u) && (0.0..1.0).contains(&v)) {
@@ -223,13 +225,13 @@ fn square(points: &[[f64; 2]], x: f64, y: f64, s: f64, window: bool) -> Weighted
         } else {
             1.0
         };
-        out.points.extend(crate::spectrum::to_fixed(
-            &[[u, v]],
-            [(0.0, 1.0), (0.0, 1.0)],
-        ));
-        out.weights.push(w as f32);
+        local.push([u, v]);
+        weights.push(w as f32);
     }
-    out
+    Weighted {
+        points: crate::spectrum::to_fixed(&local, [(0.0, 1.0), (0.0, 1.0)]),
+        weights,
+    }
 }
 
 /// The lower-left corners of up to [`MAX_CROPS`] non-overlapping squares of side `s` inside
@@ -348,6 +350,7 @@ pub fn analyse(sets: &[Vec<[f64; 2]>], request: &Request, gpu: Option<&Gpu>) -> 
         sets: sets.len(),
         squares: squares.len(),
         side,
+        radius,
         windowed: !whole,
         spectrum,
         frequencies,

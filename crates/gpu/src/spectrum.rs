@@ -76,20 +76,22 @@ impl Weighted {
     }
 }
 
-/// Checks the size, that the weights match the points, and that some set has weight.
-fn check_inputs(sets: &[Weighted], size: usize) -> Result<()> {
+/// Checks the size, that the weights match the points, and that some set has weight;
+/// returns each set's `sum w^2`, computed once for every use.
+fn check_inputs(sets: &[Weighted], size: usize) -> Result<Vec<f64>> {
     check_size(size)?;
     if sets.iter().any(|s| s.weights.len() != s.points.len()) {
         return Err(GpuError::Invalid(
             "the spectrum needs one weight per point".into(),
         ));
     }
-    if sets.iter().all(|s| s.norm() <= 0.0) {
+    let norms: Vec<f64> = sets.iter().map(Weighted::norm).collect();
+    if norms.iter().all(|&n| n <= 0.0) {
         return Err(GpuError::Invalid(
             "the spectrum needs at least one non-empty set".into(),
         ));
     }
-    Ok(())
+    Ok(norms)
 }
 
 /// The CPU twin of the `periodogram` shader: same fixed-point input, same output, in f64.
@@ -110,8 +112,9 @@ pub fn periodogram(sets: &[Vec<[u32; 2]>], size: usize) -> Result<Spectrum> {
 /// # Errors
 /// As [`periodogram`], and weights that do not match the points.
 pub fn periodogram_weighted(sets: &[Weighted], size: usize) -> Result<Spectrum> {
-    check_inputs(sets, size)?;
-    let m = sets.iter().filter(|s| s.norm() > 0.0).count();
+    let norms = check_inputs(sets, size)?;
+    let norms = &norms;
+    let m = norms.iter().filter(|&&n| n > 0.0).count();
     let k = size;
     let half = (k / 2) as i64;
     let turn = core::f64::consts::TAU / 4_294_967_296.0;
@@ -127,8 +130,7 @@ pub fn periodogram_weighted(sets: &[Weighted], size: usize) -> Result<Spectrum> 
                 let mut im = vec![0.0f64; k];
                 for (r, row) in chunk.chunks_mut(k).enumerate() {
                     let ky = (chunk_idx * rows_per + r) as i64 - half;
-                    for set in sets {
-                        let norm = set.norm();
+                    for (set, &norm) in sets.iter().zip(norms) {
                         if norm <= 0.0 {
                             continue;
                         }
@@ -178,7 +180,7 @@ pub fn periodogram_gpu(gpu: &Gpu, sets: &[Vec<[u32; 2]>], size: usize) -> Result
 /// As [`periodogram_gpu`].
 pub fn periodogram_weighted_gpu(gpu: &Gpu, sets: &[Weighted], size: usize) -> Result<Spectrum> {
     use wgpu::util::DeviceExt;
-    check_inputs(sets, size)?;
+    let norms = check_inputs(sets, size)?;
     let device = &gpu.device;
     let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
     // Built once per device, so repeated spectra time the work, not shader compilation.
@@ -213,14 +215,14 @@ pub fn periodogram_weighted_gpu(gpu: &Gpu, sets: &[Weighted], size: usize) -> Re
         label: Some("spectrum"),
     });
     encoder.clear_buffer(&power, 0, None);
-    let m = sets.iter().filter(|s| s.norm() > 0.0).count();
+    let m = norms.iter().filter(|&&n| n > 0.0).count();
     // Keep the buffers alive until the submit.
     let mut keep = Vec::new();
-    for set in sets.iter().filter(|s| s.norm() > 0.0) {
+    for (set, &norm) in sets.iter().zip(&norms).filter(|(_, n)| **n > 0.0) {
         let params: [u32; 4] = [
             size as u32,
             set.points.len() as u32,
-            ((1.0 / (set.norm() * m as f64)) as f32).to_bits(),
+            ((1.0 / (norm * m as f64)) as f32).to_bits(),
             0,
         ];
         let pbuf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {

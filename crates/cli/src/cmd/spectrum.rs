@@ -109,7 +109,7 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
     let an = analyse(&sets, &request, gpu.as_ref()).map_err(|e| user_error(&e))?;
     let secs = t.elapsed().as_secs_f64();
     // The unit of the chart: the radius given, else the one the analysis estimated.
-    let r = radius.unwrap_or_else(|| (0.615 * domain.area() * an.sets as f64 / an.n as f64).sqrt());
+    let r = an.radius;
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir)
             .with_context(|| format!("--out {}: cannot create the directory", dir.display()))?;
@@ -139,9 +139,7 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
         |g| poisson_gpu::adapter_summary(&g.info),
     );
     if a.json {
-        let mut v = an.to_json();
-        v["radius"] = serde_json::json!(r);
-        println!("{v}");
+        println!("{}", an.to_json());
     } else {
         println!("n: {}", an.n);
         println!("sets: {}", an.sets);
