@@ -232,9 +232,7 @@ impl ViewerApp {
             let frame = Frame {
                 id: self.set_id,
                 options: self.render_options(),
-                radius: self.settings.radius,
                 dim: self.settings.dim,
-                disks: self.settings.disks,
                 grid: self.settings.grid,
                 wgpu: self.gpu.is_some(),
                 points: &self.projected.2,

@@ -100,14 +100,10 @@ impl Default for Canvas {
 pub struct Frame<'a> {
     /// Identifies the set (its buffers are rebuilt only when it changes).
     pub id: u64,
-    /// The drawing options.
+    /// The drawing options (their radius is the set's; disks or dots by their style).
     pub options: poisson_gpu::RenderOptions,
-    /// The radius and dimension of the settings (the grid's cell is r / sqrt(d)).
-    pub radius: f64,
-    /// Dimension of the set.
+    /// Dimension of the set (the grid's cell is r / sqrt(d)).
     pub dim: usize,
-    /// Draw disks of radius r/2 instead of dots.
-    pub disks: bool,
     /// Show the grid once its cells are large enough.
     pub grid: bool,
     /// Whether the wgpu renderer runs (else the painter fallback draws `points`).
@@ -160,13 +156,18 @@ impl Canvas {
         };
         let scale = side * self.zoom / (view.max[0] - view.min[0]) as f32;
         if f.growth.active() {
-            f.growth
-                .paint(&ui.painter_at(rect), rect, to_screen, scale, f.radius);
+            f.growth.paint(
+                &ui.painter_at(rect),
+                rect,
+                to_screen,
+                scale,
+                f.options.radius,
+            );
             return false;
         }
         let ppp = ui.ctx().pixels_per_point();
         let mut opts = f.options.clone();
-        let cell = f.radius / (f.dim as f64).sqrt();
+        let cell = f.options.radius / (f.dim as f64).sqrt();
         if f.grid && cell as f32 * scale >= 6.0 {
             opts.grid = Some(cell);
         }
@@ -195,8 +196,8 @@ impl Canvas {
             let painter = ui.painter_at(rect);
             let [_, fg, ..] = opts.theme.palette();
             let color = egui::Color32::from_rgb(fg[0], fg[1], fg[2]);
-            let radius = if f.disks {
-                (0.5 * f.radius) as f32 * scale
+            let radius = if f.options.style == poisson_gpu::Style::Disks {
+                (0.5 * f.options.radius) as f32 * scale
             } else {
                 1.6
             };

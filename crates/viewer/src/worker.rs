@@ -2,7 +2,7 @@
 
 use crate::mask::Mask;
 use crate::settings::{Settings, ShapeChoice};
-use poisson_core::{Algorithm, Params, PointSet, ShapeKind};
+use poisson_core::{Algorithm, Params, PointSet, Sampler, Shape, ShapeKind};
 use poll_promise::Promise;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -74,22 +74,29 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), String> {
     Ok((params, mask))
 }
 
+/// The 2D sampler of `params` over a mask: the one place a mask becomes a domain.
+///
+/// # Errors
+/// As [`Params::sampler`].
+pub fn mask_sampler(params: &Params, mask: Arc<Mask>) -> poisson_core::Result<Sampler<2>> {
+    Ok(params.sampler::<2>()?.with_shape(Shape::Custom(mask)))
+}
+
 /// Runs one generation; `Err` carries the message to show.
 ///
 /// # Errors
 /// Core errors and cancellation, as messages.
 pub fn generate(
     params: &Params,
-    mask: Option<&Mask>,
+    mask: Option<&Arc<Mask>>,
     progress: &AtomicUsize,
     cancel: &AtomicBool,
 ) -> Result<Generated, String> {
     let t = Instant::now();
     let report = |p: &poisson_core::Progress| progress.store(p.samples, Ordering::Relaxed);
     let set = match mask {
-        Some(m) => params.sampler::<2>().and_then(|s| {
-            s.with_domain(m.clone())
-                .generate_with(report, Some(cancel))
+        Some(m) => mask_sampler(params, Arc::clone(m)).and_then(|s| {
+            s.generate_with(report, Some(cancel))
                 .map(|p| PointSet::from_points(&p))
         }),
         None => poisson_core::generate_dyn(params, report, Some(cancel)),
@@ -98,7 +105,7 @@ pub fn generate(
     let secs = t.elapsed().as_secs_f64();
     let volume = mask.map_or_else(
         || params.volume(),
-        |m| poisson_core::Domain::volume(m).unwrap_or(1.0),
+        |m| poisson_core::Domain::volume(&**m).unwrap_or(1.0),
     );
     Ok(Generated {
         rho: poisson_core::rho(params.radius, set.len(), volume, set.dim),
@@ -171,7 +178,7 @@ impl Worker {
         self.measured = Some(measured_promise);
         let (progress, ctx) = (self.progress.clone(), ctx.clone());
         std::thread::spawn(move || {
-            let out = generate(&params, mask.as_deref(), &progress, &cancel);
+            let out = generate(&params, mask.as_ref(), &progress, &cancel);
             // The set goes on screen first; the slower statistics follow. Both promises get
             // a value on every path: a sender dropped unsent would panic the poll.
             let done = out.as_ref().ok().cloned();

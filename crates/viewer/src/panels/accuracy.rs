@@ -42,7 +42,7 @@ impl AccuracyPanel {
                         ..params.clone()
                     };
                     let progress = std::sync::atomic::AtomicUsize::new(0);
-                    if let Ok(g) = worker::generate(&p, mask.as_deref(), &progress, &never) {
+                    if let Ok(g) = worker::generate(&p, mask.as_ref(), &progress, &never) {
                         rows.push((k, g.rho.unwrap_or(0.0), g.secs * 1e3));
                     }
                 }

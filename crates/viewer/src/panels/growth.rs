@@ -3,7 +3,7 @@
 
 use crate::settings::Settings;
 use crate::worker;
-use poisson_core::{Samples, Shape};
+use poisson_core::Samples;
 
 /// A lazy 2D run.
 struct Growth {
@@ -81,12 +81,11 @@ impl GrowthPanel {
             return;
         }
         let started = worker::plan(s).and_then(|(params, mask)| {
-            let sampler = params.sampler::<2>().map_err(|e| e.to_string())?;
             let sampler = match mask {
-                Some(m) => sampler.with_shape(Shape::Custom(m)),
-                None => sampler,
+                Some(m) => worker::mask_sampler(&params, m),
+                None => params.sampler::<2>(),
             };
-            sampler.iter().map_err(|e| e.to_string())
+            sampler.and_then(|s| s.iter()).map_err(|e| e.to_string())
         });
         match started {
             Ok(run) => {
