@@ -47,9 +47,9 @@ pub fn run(a: &StatsArgs) -> Result<()> {
             "uncovered_fraction: {:.6} (+/- {:.6}, {} probes)",
             st.uncovered_fraction, st.uncovered_std_error, st.probes
         );
-        if dim == 2 {
+        if let Some(maximal) = st.maximal {
             let c = st.covering_radius.unwrap_or(f64::INFINITY);
-            let verdict = if c <= a.radius {
+            let verdict = if maximal {
                 "maximal"
             } else {
                 "not maximal"
