@@ -49,11 +49,7 @@ pub fn run(a: &StatsArgs) -> Result<()> {
         );
         if let Some(maximal) = st.maximal {
             let c = st.covering_radius.unwrap_or(f64::INFINITY);
-            let verdict = if maximal {
-                "maximal"
-            } else {
-                "not maximal"
-            };
+            let verdict = if maximal { "maximal" } else { "not maximal" };
             println!("covering_radius: {c} ({verdict}: exact, 2D)");
         }
     }
