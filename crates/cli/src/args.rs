@@ -149,6 +149,9 @@ pub struct SweepArgs {
     /// The first seed: the sweep is reproducible from it.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// Threads per generation (0: every core); the sets do not depend on it.
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
 }
 
 /// `view`: start values that override the saved settings.
@@ -319,6 +322,12 @@ pub struct SampleArgs {
     /// Memory budget for one run, in MiB.
     #[arg(long, default_value_t = poisson_core::DEFAULT_MEMORY_BUDGET >> 20)]
     pub memory_mib: u64,
+    /// Threads (0: every core). The set does not depend on it.
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// Expected samples per tile of a tiled run (a parameter of the set, like the seed).
+    #[arg(long, default_value_t = poisson_core::DEFAULT_TILE_SAMPLES)]
+    pub tile_size: usize,
 }
 
 fn parse_shape(s: &str) -> Result<ShapeKind, String> {
@@ -385,6 +394,8 @@ impl SampleArgs {
             periodic: self.periodic,
             algorithm: self.algorithm,
             memory_budget: self.memory_mib.saturating_mul(1 << 20),
+            threads: self.threads,
+            tile_size: self.tile_size,
         })
     }
 }

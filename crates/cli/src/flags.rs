@@ -18,6 +18,8 @@ pub const FLAGS: &[(&str, &str)] = &[
     ("periodic", "--periodic"),
     ("algorithm", "--algorithm"),
     ("memory_budget", "--memory-mib"),
+    ("threads", "--threads"),
+    ("tile_size", "--tile-size"),
     ("format", "--format"),
     ("size", "--size"),
     ("axes", "--axes"),

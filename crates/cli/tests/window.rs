@@ -13,20 +13,32 @@ fn viewer_draws_the_default_circle() {
         eprintln!("SKIPPED: POISSON_LAB_SKIP_WINDOW=1 is set, the real-window test did not run");
         return;
     }
-    let display = 90 + (std::process::id() % 100);
-    let mut xvfb = Command::new("Xvfb")
-        .args([format!(":{display}"), "-screen".into(), "0".into(), "1280x800x24".into(), "-nolisten".into(), "tcp".into()])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .expect("Xvfb must be installed for the real-window test (apt-get install xvfb, or bash .ci/run)");
-    let socket = format!("/tmp/.X11-unix/X{display}");
-    let t = Instant::now();
-    while !std::path::Path::new(&socket).exists() && t.elapsed() < Duration::from_secs(20) {
-        std::thread::sleep(Duration::from_millis(100));
-    }
     let dir = std::env::temp_dir().join(format!("poisson-lab-window-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
+    let xvfb_log = dir.join("xvfb.log");
+    // Xvfb picks a free display itself and writes its number once it accepts connections
+    // (`-displayfd`): a guessed number can collide with a stale lock left by a killed server.
+    let mut xvfb = Command::new("Xvfb")
+        .args(["-displayfd", "1", "-screen", "0", "1280x800x24", "-nolisten", "tcp"])
+        .stdout(Stdio::piped())
+        .stderr(std::fs::File::create(&xvfb_log).expect("Xvfb log file"))
+        .spawn()
+        .expect("Xvfb must be installed for the real-window test (apt-get install xvfb, or bash .ci/run)");
+    let stdout = xvfb.stdout.take().expect("Xvfb stdout");
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let mut line = String::new();
+        let _ = std::io::BufRead::read_line(&mut std::io::BufReader::new(stdout), &mut line);
+        let _ = tx.send(line);
+    });
+    let display = match rx.recv_timeout(Duration::from_secs(60)) {
+        Ok(line) if !line.trim().is_empty() => line.trim().to_owned(),
+        other => {
+            stop(&mut xvfb);
+            let err = std::fs::read_to_string(&xvfb_log).unwrap_or_default();
+            panic!("Xvfb did not report a display within 60 s ({other:?}): {err}");
+        }
+    };
     let shot = dir.join("shot.png");
     let xdg = dir.join("xdg");
     std::fs::create_dir_all(&xdg).expect("xdg dir");
@@ -52,8 +64,7 @@ fn viewer_draws_the_default_circle() {
         }
         std::thread::sleep(Duration::from_millis(200));
     };
-    let _ = xvfb.kill();
-    let _ = xvfb.wait();
+    stop(&mut xvfb);
     let stderr = child
         .wait_with_output()
         .map(|o| String::from_utf8_lossy(&o.stderr).into_owned())
@@ -92,4 +103,21 @@ fn viewer_draws_the_default_circle() {
         corner < 0.3 * centre,
         "the corner is as bright as the centre: not a circle ({corner} vs {centre})"
     );
+}
+
+/// Ends Xvfb with SIGTERM so it removes its lock and socket (SIGKILL leaves them behind).
+fn stop(xvfb: &mut std::process::Child) {
+    let terminated = Command::new("kill")
+        .args(["-TERM", &xvfb.id().to_string()])
+        .status()
+        .is_ok_and(|s| s.success());
+    let t = Instant::now();
+    while terminated && t.elapsed() < Duration::from_secs(5) {
+        if let Ok(Some(_)) = xvfb.try_wait() {
+            return;
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let _ = xvfb.kill();
+    let _ = xvfb.wait();
 }

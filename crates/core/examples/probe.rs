@@ -1,7 +1,9 @@
 //! Timing probe for development: median time per sample and candidates per sample of the
 //! classic sampler, `cargo run --release -p poisson-core --example probe -- DIM R [REPS]`
 //! (defaults 2, 0.0025, 9; `K=..` sets k, `ALGO=..` the algorithm). `FRONT=1` prints the size of the active list
-//! instead.
+//! instead. Without `THREADS` it times the one-grid run (`Sampler::iter`, as older commits
+//! did); `THREADS=n` times `Sampler::generate` on n threads (0: every core), tiled where the
+//! set is large enough, and `TILE=..` sets the tile size.
 use poisson_core::Sampler;
 use std::time::Instant;
 
@@ -43,8 +45,13 @@ fn run<const N: usize>(r: f64, seed: u64) -> (usize, u64, f64) {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(poisson_core::DEFAULT_K);
+    let env = |name: &str| {
+        std::env::var(name)
+            .ok()
+            .and_then(|s| s.parse::<usize>().ok())
+    };
     let t = Instant::now();
-    let mut it = Sampler::<N>::new(r)
+    let sampler = Sampler::<N>::new(r)
         .with_seed(seed)
         .with_k(k)
         .with_algorithm(
@@ -53,8 +60,16 @@ fn run<const N: usize>(r: f64, seed: u64) -> (usize, u64, f64) {
                 .and_then(|s| s.parse().ok())
                 .unwrap_or_default(),
         )
-        .iter()
-        .expect("valid parameters");
+        .with_tile_size(env("TILE").unwrap_or(poisson_core::DEFAULT_TILE_SAMPLES));
+    if let Some(threads) = env("THREADS") {
+        let mut candidates = 0;
+        let pts = sampler
+            .with_threads(threads)
+            .generate_with(|p| candidates = p.candidates, None)
+            .expect("valid parameters");
+        return (pts.len().max(1), candidates, t.elapsed().as_secs_f64());
+    }
+    let mut it = sampler.iter().expect("valid parameters");
     while it.advance() {}
     let secs = t.elapsed().as_secs_f64();
     (it.points().len().max(1), it.candidates(), secs)

@@ -2,7 +2,10 @@
 //! compiled-in const-generic samplers.
 
 use crate::domain::{Aabb, Ball, Shape, unit_ball_volume};
-use crate::{Algorithm, DEFAULT_K, DEFAULT_MEMORY_BUDGET, Error, Progress, Result, Sampler};
+use crate::{
+    Algorithm, DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, Error, Progress, Result,
+    Sampler,
+};
 use std::sync::atomic::AtomicBool;
 
 /// The largest dimension [`generate_dyn`] serves.
@@ -53,6 +56,10 @@ pub struct Params {
     pub algorithm: Algorithm,
     /// Memory budget in bytes.
     pub memory_budget: u64,
+    /// Threads (0: every core); the set does not depend on it.
+    pub threads: usize,
+    /// Expected samples per tile of a tiled run ([`Sampler::with_tile_size`]).
+    pub tile_size: usize,
 }
 
 impl Default for Params {
@@ -67,6 +74,8 @@ impl Default for Params {
             periodic: false,
             algorithm: Algorithm::Bridson,
             memory_budget: DEFAULT_MEMORY_BUDGET,
+            threads: 0,
+            tile_size: DEFAULT_TILE_SAMPLES,
         }
     }
 }
@@ -180,7 +189,9 @@ impl Params {
             .with_k(self.k)
             .with_seed(self.seed)
             .with_algorithm(self.algorithm)
-            .with_memory_budget(self.memory_budget))
+            .with_memory_budget(self.memory_budget)
+            .with_threads(self.threads)
+            .with_tile_size(self.tile_size))
     }
 }
 
@@ -311,4 +322,40 @@ pub fn generate_dyn(
         }
     }
     with_sampler(params, Generate { progress, cancel })?
+}
+
+/// [`Sampler::stream_with`] for a runtime dimension: `sink` receives each finished tile's
+/// coordinates, flat (`dim` per sample), in [`generate_dyn`]'s order; returns the count.
+///
+/// # Errors
+/// As [`generate_dyn`], and whatever `sink` returns.
+pub fn stream_dyn(
+    params: &Params,
+    sink: impl FnMut(&[f64]) -> Result<()>,
+    progress: impl FnMut(&Progress),
+    cancel: Option<&AtomicBool>,
+) -> Result<usize> {
+    struct Stream<'a, S, F> {
+        sink: S,
+        progress: F,
+        cancel: Option<&'a AtomicBool>,
+    }
+    impl<S: FnMut(&[f64]) -> Result<()>, F: FnMut(&Progress)> WithSampler for Stream<'_, S, F> {
+        type Output = Result<usize>;
+        fn run<const N: usize>(mut self, sampler: Sampler<N>) -> Result<usize> {
+            sampler.stream_with(
+                |tile| (self.sink)(tile.as_flattened()),
+                self.progress,
+                self.cancel,
+            )
+        }
+    }
+    with_sampler(
+        params,
+        Stream {
+            sink,
+            progress,
+            cancel,
+        },
+    )?
 }

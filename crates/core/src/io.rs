@@ -63,58 +63,165 @@ impl core::str::FromStr for Format {
 /// # Errors
 /// Whatever the writer returns.
 pub fn write(set: &PointSet, format: Format, w: &mut dyn Write) -> std::io::Result<()> {
-    let mut w = std::io::BufWriter::with_capacity(1 << 16, w);
-    match format {
-        Format::Csv => {
-            let header: Vec<String> = (0..set.dim).map(|i| format!("x{i}")).collect();
-            writeln!(w, "{}", header.join(","))?;
-            for p in set.iter() {
-                for (i, x) in p.iter().enumerate() {
-                    if i > 0 {
-                        w.write_all(b",")?;
-                    }
-                    // `{}` prints the shortest decimal that reads back to the same f64.
-                    write!(w, "{x}")?;
-                }
-                w.write_all(b"\n")?;
+    let mut out = Writer::new(w, format, set.dim, Some(set.len() as u64))?;
+    out.push(&set.coords)?;
+    out.finish()?;
+    Ok(())
+}
+
+/// The `.npy` header of an `(n, dim)` float64 array: 128 bytes for every `n` up to u64::MAX
+/// and `dim` up to 99, so a streamed file's header is rewritten in place once `n` is known.
+#[must_use]
+pub fn npy_header(n: u64, dim: usize) -> Vec<u8> {
+    let dict = format!("{{'descr': '<f8', 'fortran_order': False, 'shape': ({n}, {dim}), }}");
+    // Magic (6) + version (2) + header length (2) + dict + padding + '\n', a multiple of 64
+    // bytes (NEP 1).
+    let unpadded = 10 + dict.len() + 1;
+    let pad = (64 - unpadded % 64) % 64;
+    let hlen = dict.len() + pad + 1;
+    let mut h = Vec::with_capacity(10 + hlen);
+    h.extend_from_slice(b"\x93NUMPY\x01\x00");
+    h.extend_from_slice(&(hlen as u16).to_le_bytes());
+    h.extend_from_slice(dict.as_bytes());
+    h.resize(h.len() + pad, b' ');
+    h.push(b'\n');
+    h
+}
+
+/// A point file written as the points come, tile by tile: CSV and JSON as they go; `.npy`
+/// with the count given up front, or patched afterwards with [`npy_header`] at offset 0
+/// (what [`write_streamed`] does). The bytes are those [`write`] gives for the whole set.
+pub struct Writer<W: Write> {
+    w: std::io::BufWriter<W>,
+    format: Format,
+    dim: usize,
+    count: u64,
+}
+
+impl<W: Write> Writer<W> {
+    /// Starts a file of `dim`-dimensional points; `count` is needed up front only by a
+    /// `.npy` that cannot be patched afterwards.
+    ///
+    /// # Errors
+    /// Whatever the writer returns.
+    pub fn new(w: W, format: Format, dim: usize, count: Option<u64>) -> std::io::Result<Self> {
+        let mut w = std::io::BufWriter::with_capacity(1 << 16, w);
+        match format {
+            Format::Csv => {
+                let header: Vec<String> = (0..dim).map(|i| format!("x{i}")).collect();
+                writeln!(w, "{}", header.join(","))?;
             }
+            Format::Json => write!(w, "{{\"dim\":{dim},\"points\":[")?,
+            Format::Npy => w.write_all(&npy_header(count.unwrap_or(0), dim))?,
         }
-        Format::Json => {
-            write!(w, "{{\"dim\":{},\"points\":[", set.dim)?;
-            for (j, p) in set.iter().enumerate() {
-                w.write_all(if j > 0 { b",[" } else { b"[" })?;
-                for (i, x) in p.iter().enumerate() {
-                    if i > 0 {
-                        w.write_all(b",")?;
-                    }
-                    write!(w, "{x:?}")?;
-                }
-                w.write_all(b"]")?;
-            }
-            w.write_all(b"]}\n")?;
-        }
-        Format::Npy => {
-            let dict = format!(
-                "{{'descr': '<f8', 'fortran_order': False, 'shape': ({}, {}), }}",
-                set.len(),
-                set.dim
-            );
-            // Magic (6) + version (2) + header length (2) + dict + padding + '\n', a multiple
-            // of 64 bytes (NEP 1).
-            let unpadded = 10 + dict.len() + 1;
-            let pad = (64 - unpadded % 64) % 64;
-            let hlen = dict.len() + pad + 1;
-            w.write_all(b"\x93NUMPY\x01\x00")?;
-            w.write_all(&(hlen as u16).to_le_bytes())?;
-            w.write_all(dict.as_bytes())?;
-            w.write_all(&vec![b' '; pad])?;
-            w.write_all(b"\n")?;
-            for x in &set.coords {
-                w.write_all(&x.to_le_bytes())?;
-            }
-        }
+        Ok(Self {
+            w,
+            format,
+            dim,
+            count: 0,
+        })
     }
-    w.flush()
+
+    /// Appends points, `dim` coordinates each.
+    ///
+    /// # Errors
+    /// Whatever the writer returns.
+    pub fn push(&mut self, coords: &[f64]) -> std::io::Result<()> {
+        let w = &mut self.w;
+        for p in coords.chunks_exact(self.dim.max(1)) {
+            match self.format {
+                Format::Csv => {
+                    for (i, x) in p.iter().enumerate() {
+                        if i > 0 {
+                            w.write_all(b",")?;
+                        }
+                        // `{}` prints the shortest decimal that reads back to the same f64.
+                        write!(w, "{x}")?;
+                    }
+                    w.write_all(b"\n")?;
+                }
+                Format::Json => {
+                    w.write_all(if self.count > 0 { b",[" } else { b"[" })?;
+                    for (i, x) in p.iter().enumerate() {
+                        if i > 0 {
+                            w.write_all(b",")?;
+                        }
+                        write!(w, "{x:?}")?;
+                    }
+                    w.write_all(b"]")?;
+                }
+                Format::Npy => {
+                    for x in p {
+                        w.write_all(&x.to_le_bytes())?;
+                    }
+                }
+            }
+            self.count += 1;
+        }
+        Ok(())
+    }
+
+    /// Ends the file (JSON's closing brackets) and returns the writer and the point count.
+    ///
+    /// # Errors
+    /// Whatever the writer returns.
+    pub fn finish(mut self) -> std::io::Result<(W, u64)> {
+        if self.format == Format::Json {
+            self.w.write_all(b"]}\n")?;
+        }
+        let count = self.count;
+        let w = self
+            .w
+            .into_inner()
+            .map_err(std::io::IntoInnerError::into_error)?;
+        Ok((w, count))
+    }
+}
+
+/// Writes a point file at `path` as `produce` hands over points, atomically (a temporary file
+/// beside it, renamed at the end; removed if `produce` or a write fails), and returns
+/// `produce`'s value and the point count. `produce` calls its argument with flat coordinates.
+///
+/// # Errors
+/// The first write error, or `produce`'s own (converted by `from_io`).
+pub fn write_streamed<T, E>(
+    path: &std::path::Path,
+    format: Format,
+    dim: usize,
+    from_io: impl Fn(std::io::Error) -> E,
+    produce: impl FnOnce(&mut dyn FnMut(&[f64]) -> std::io::Result<()>) -> core::result::Result<T, E>,
+) -> core::result::Result<(T, u64), E> {
+    use std::io::{Seek, SeekFrom};
+    let mut done = None;
+    let mut produced = None;
+    write_atomic_file(path, |file| {
+        let mut out = Writer::new(&mut *file, format, dim, None)?;
+        let mut failed = None;
+        let value = produce(&mut |coords| {
+            out.push(coords).inspect_err(|e| {
+                failed.get_or_insert_with(|| std::io::Error::new(e.kind(), e.to_string()));
+            })
+        });
+        if let Some(e) = failed {
+            return Err(e);
+        }
+        let v = match value {
+            Ok(v) => v,
+            Err(e) => {
+                produced = Some(e);
+                return Err(std::io::Error::other("stopped"));
+            }
+        };
+        let (w, count) = out.finish()?;
+        if format == Format::Npy {
+            w.seek(SeekFrom::Start(0))?;
+            w.write_all(&npy_header(count, dim))?;
+        }
+        done = Some((v, count));
+        Ok(())
+    })
+    .map_err(|e| produced.take().unwrap_or_else(|| from_io(e)))?;
+    Ok(done.expect("set when the write succeeded"))
 }
 
 /// Reads a point set; `format` `None` guesses it from the bytes.
@@ -330,6 +437,17 @@ pub fn write_atomic(
     path: &std::path::Path,
     fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> std::io::Result<()> {
+    write_atomic_file(path, |file| fill(file))
+}
+
+/// [`write_atomic`] with the temporary file itself, which `fill` may also seek in.
+///
+/// # Errors
+/// As [`write_atomic`].
+pub fn write_atomic_file(
+    path: &std::path::Path,
+    fill: impl FnOnce(&mut std::fs::File) -> std::io::Result<()>,
+) -> std::io::Result<()> {
     let dir = path
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
@@ -382,6 +500,52 @@ mod tests {
             assert_eq!(Format::sniff(&buf), f);
             assert_eq!(read(&buf, Some(f)).unwrap(), set(), "{f:?}");
         }
+    }
+
+    #[test]
+    fn streamed_files_are_the_written_bytes() {
+        let dir = std::env::temp_dir().join(format!("poisson-io-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        for f in [Format::Csv, Format::Json, Format::Npy] {
+            let path = dir.join("set.out");
+            let ((), n) = write_streamed(
+                &path,
+                f,
+                3,
+                |e| e,
+                |sink| {
+                    sink(&set().coords[..3])?;
+                    sink(&[])?;
+                    sink(&set().coords[3..])
+                },
+            )
+            .unwrap();
+            assert_eq!(n, 2);
+            let mut whole = Vec::new();
+            write(&set(), f, &mut whole).unwrap();
+            assert_eq!(std::fs::read(&path).unwrap(), whole, "{f:?}");
+            // A producer that fails leaves no file, and its error comes back.
+            let bad = dir.join("bad.out");
+            let e = write_streamed(
+                &bad,
+                f,
+                3,
+                |e| e.to_string(),
+                |sink| {
+                    sink(&set().coords).map_err(|e| e.to_string())?;
+                    Err::<(), _>("cancelled".to_string())
+                },
+            )
+            .unwrap_err();
+            assert_eq!(e, "cancelled");
+            assert!(!bad.exists());
+            assert_eq!(
+                std::fs::read_dir(&dir).unwrap().count(),
+                1,
+                "a temporary file is left"
+            );
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

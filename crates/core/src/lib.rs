@@ -41,11 +41,14 @@ pub mod io;
 mod metrics;
 mod rng;
 mod sampler;
+mod seams;
 mod stats;
 
 pub use cover::covering_radius_2d;
 pub use domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
-pub use dynamic::{MAX_DIM, Params, PointSet, ShapeKind, WithSampler, generate_dyn, with_sampler};
+pub use dynamic::{
+    MAX_DIM, Params, PointSet, ShapeKind, WithSampler, generate_dyn, stream_dyn, with_sampler,
+};
 pub use error::{Error, Result};
 pub use grid::ulp;
 pub use metrics::{
@@ -53,7 +56,8 @@ pub use metrics::{
 };
 pub use rng::Rng;
 pub use sampler::{
-    Algorithm, DART_FAILS_PER_K, DEFAULT_K, DEFAULT_MEMORY_BUDGET, MAXIMAL_MAX_DIM, Progress,
-    SCALE_MAX, SCALE_MIN, SURFACE_EPS, Sampler, Samples, check_radius,
+    Algorithm, DART_FAILS_PER_K, DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES,
+    MAXIMAL_MAX_DIM, Progress, SCALE_MAX, SCALE_MIN, SURFACE_EPS, Sampler, Samples, check_radius,
 };
+pub use seams::marginal_periodogram;
 pub use stats::{Stats, stats};

@@ -34,6 +34,8 @@ pub struct Config {
     pub integration_seeds: usize,
     /// Whether this is the quick configuration ([`Config::quick`]).
     pub quick: bool,
+    /// Threads per generation (0: every core); the sets do not depend on it.
+    pub threads: usize,
 }
 
 /// The trade-off radius in dimension `d`: a few thousand samples in the unit box.
@@ -77,6 +79,7 @@ impl Config {
             integration_ns: vec![64, 256, 1024, 4096, 16384],
             integration_seeds: 64,
             quick: false,
+            threads: 0,
         }
     }
 
@@ -95,6 +98,7 @@ impl Config {
             integration_ns: vec![64, 256, 1024],
             integration_seeds: 12,
             quick: true,
+            threads: 0,
         }
     }
 
@@ -308,15 +312,15 @@ pub const INTEGRATION_ALGORITHMS: [(Algorithm, bool); 4] = [
 /// A generation's result: flat coordinates, seconds, candidates tested.
 pub type Generation = Result<(Vec<f64>, f64, u64), Error>;
 
-/// One generation in the unit box: flat coordinates, seconds, candidates.
+/// One generation in the unit box with every core: flat coordinates, seconds, candidates.
 ///
 /// # Errors
 /// The sampler's errors, and [`Error::InvalidDimension`] past [`MAX_SWEEP_DIM`].
 pub fn generate(dim: usize, algorithm: Algorithm, k: usize, radius: f64, seed: u64) -> Generation {
-    generate_in(dim, algorithm, k, radius, seed, false)
+    generate_in(dim, algorithm, k, radius, seed, false, 0)
 }
 
-/// [`generate`], optionally on the torus.
+/// [`generate`], optionally on the torus, with `threads` threads (0: every core).
 ///
 /// # Errors
 /// As [`generate`].
@@ -327,6 +331,7 @@ pub fn generate_in(
     radius: f64,
     seed: u64,
     periodic: bool,
+    threads: usize,
 ) -> Generation {
     /// Runs a sampler to the end, timing generation alone.
     struct Timed;
@@ -334,11 +339,10 @@ pub fn generate_in(
         type Output = Generation;
         fn run<const N: usize>(self, s: Sampler<N>) -> Generation {
             let t = Instant::now();
-            let mut it = s.iter()?;
-            while it.advance() {}
+            let mut candidates = 0;
+            let points = s.generate_with(|p| candidates = p.candidates, None)?;
             let secs = t.elapsed().as_secs_f64();
-            let candidates = it.candidates();
-            Ok((PointSet::from_points(it.points()).coords, secs, candidates))
+            Ok((PointSet::from_points(&points).coords, secs, candidates))
         }
     }
     if !(1..=MAX_SWEEP_DIM).contains(&dim) {
@@ -354,6 +358,7 @@ pub fn generate_in(
         seed,
         periodic,
         algorithm,
+        threads,
         ..Params::default()
     };
     with_sampler(&params, Timed)?
@@ -371,7 +376,11 @@ fn measure(
     radius: f64,
     seed: u64,
     probes: usize,
+    threads: usize,
 ) -> Result<Row, Error> {
+    let generate = |dim, algorithm, k, radius, seed| {
+        generate_in(dim, algorithm, k, radius, seed, false, threads)
+    };
     let (coords, mut seconds, candidates) = generate(dim, algorithm, k, radius, seed)?;
     // A set made in a few milliseconds is timed while the caches and pages are still cold
     // from the metrics of the set before: those are timed again, same seed, the faster kept.
@@ -432,7 +441,16 @@ pub fn run(cfg: &Config, progress: &mut dyn FnMut(usize, usize, &str)) -> Result
             }
             for &k in &cfg.ks {
                 for s in 0..cfg.seeds as u64 {
-                    let row = measure("tradeoff", d, a, k, r, cfg.seed + s, cfg.probes)?;
+                    let row = measure(
+                        "tradeoff",
+                        d,
+                        a,
+                        k,
+                        r,
+                        cfg.seed + s,
+                        cfg.probes,
+                        cfg.threads,
+                    )?;
                     report.rows.push(row);
                     done += 1;
                     progress(done, total, &format!("{d}D {a} k={k}"));
@@ -444,7 +462,16 @@ pub fn run(cfg: &Config, progress: &mut dyn FnMut(usize, usize, &str)) -> Result
         for &r in radii {
             for s in 0..cfg.seeds as u64 {
                 // Coverage is not what this part measures: a few probes keep it cheap.
-                let row = measure("scaling", d, Algorithm::Bridson, 30, r, cfg.seed + s, 1000)?;
+                let row = measure(
+                    "scaling",
+                    d,
+                    Algorithm::Bridson,
+                    30,
+                    r,
+                    cfg.seed + s,
+                    1000,
+                    cfg.threads,
+                )?;
                 report.rows.push(row);
                 done += 1;
                 progress(done, total, &format!("scaling {d}D r={r:.4}"));
@@ -469,14 +496,14 @@ fn integrate(
         let mut sets: Vec<(String, Vec<Vec<f64>>, f64)> = Vec::new();
         for (a, periodic) in INTEGRATION_ALGORITHMS {
             let probe_r = (0.6 / n as f64).sqrt();
-            let (c, _, _) = generate_in(2, a, 30, probe_r, 999, periodic)?;
+            let (c, _, _) = generate_in(2, a, 30, probe_r, 999, periodic, cfg.threads)?;
             let got = (c.len() / 2).max(1) as f64;
             let r = probe_r * (got / n as f64).sqrt();
             let mut list = Vec::new();
             let mut secs = 0.0;
             let mut cs = Vec::new();
             for s in 0..cfg.integration_seeds as u64 {
-                let (c, t, _) = generate_in(2, a, 30, r, cfg.seed + s, periodic)?;
+                let (c, t, _) = generate_in(2, a, 30, r, cfg.seed + s, periodic, cfg.threads)?;
                 secs += t;
                 cs.push(c.len() / 2);
                 list.push(c);

@@ -28,6 +28,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         cfg.seeds = s;
     }
     cfg.seed = a.seed;
+    cfg.threads = a.threads;
     cfg.validate().map_err(|e| user_error(&e))?;
     let bar = indicatif::ProgressBar::new(cfg.total_steps() as u64);
     bar.set_style(

@@ -53,7 +53,7 @@ impl<const N: usize> Samples<N> {
                 }
                 self.candidates += 1;
                 self.geom.wrap(&mut p);
-                if self.shape.contains(&p) && !self.conflicts(&p) {
+                if self.inside(&p) && !self.conflicts(&p) {
                     return Some(self.insert(p));
                 }
             }
@@ -96,7 +96,7 @@ impl<const N: usize> Samples<N> {
                     p[i] += v[i];
                 }
                 g.wrap(p);
-                inside |= u32::from(self.shape.contains(p)) << j;
+                inside |= u32::from(self.inside(p)) << j;
             }
             let r2 = g.r2;
             let mut blocked = [false; GROUP];

@@ -140,7 +140,7 @@ impl<const N: usize> Samples<N> {
             let side = f.side;
             let p = core::array::from_fn(|i| lo[i] + side[i] * self.rng.next_f64());
             self.candidates += 1;
-            if self.shape.contains(&p) && !self.conflicts(&p) {
+            if self.inside(&p) && !self.conflicts(&p) {
                 return Some(self.insert(p));
             }
         }

@@ -24,6 +24,14 @@ pub const DEFAULT_MEMORY_BUDGET: u64 = 4 << 30;
 pub const SURFACE_EPS: f64 = 1e-7;
 /// Dart throwing stops after `DART_FAILS_PER_K * k` consecutive rejected darts.
 pub const DART_FAILS_PER_K: usize = 64;
+/// Default expected samples per tile of a tiled run ([`Sampler::with_tile_size`]).
+pub const DEFAULT_TILE_SAMPLES: usize = 4096;
+/// A tile is at least this many radii on a side.
+const MIN_TILE_R: f64 = 2.0;
+/// A tile's first sample: darts tried before the tile counts as outside the domain.
+const TILE_FIRST_TRIES: usize = 256;
+/// A tile's growth restarts from darts until this many in a row fail.
+const TILE_RESEED_FAILS: usize = 32;
 /// The slot grid serves dimensions up to this one; the bucket grid those above.
 const MAX_SLOT_DIM: usize = 3;
 /// In 2D from this k up, a parent's neighbourhood is gathered once and its k candidates are
@@ -58,6 +66,7 @@ mod fill;
 mod query;
 mod run;
 mod shell;
+mod tiled;
 use fill::Fill;
 use shell::ShellBuffer;
 
@@ -146,6 +155,8 @@ pub struct Sampler<const N: usize> {
     seed: u64,
     algorithm: Algorithm,
     budget: u64,
+    threads: usize,
+    tile_samples: usize,
 }
 
 impl<const N: usize> Sampler<N> {
@@ -160,6 +171,8 @@ impl<const N: usize> Sampler<N> {
             seed: 0,
             algorithm: Algorithm::Bridson,
             budget: DEFAULT_MEMORY_BUDGET,
+            threads: 0,
+            tile_samples: DEFAULT_TILE_SAMPLES,
         }
     }
 
@@ -233,6 +246,39 @@ impl<const N: usize> Sampler<N> {
         self
     }
 
+    /// Threads a run may use; 0 (the default) uses every core. The set does not depend on
+    /// it: any thread count gives the same bits.
+    #[must_use]
+    pub fn with_threads(mut self, threads: usize) -> Self {
+        self.threads = threads;
+        self
+    }
+
+    /// Expected samples per tile of a tiled run (default [`DEFAULT_TILE_SAMPLES`], at least
+    /// 1). A domain that holds more than about two tiles along an axis is generated tile by
+    /// tile (see [`Sampler::generate`]); the tile size is a parameter of the set, as the seed
+    /// is: another size gives another set.
+    #[must_use]
+    pub fn with_tile_size(mut self, samples: usize) -> Self {
+        self.tile_samples = samples;
+        self
+    }
+
+    /// The threads a run may use (0: every core).
+    #[must_use]
+    pub fn threads(&self) -> usize {
+        self.threads
+    }
+
+    /// How many tiles the run is cut into along each axis, or `None` when it runs as one
+    /// grid over the whole domain (a small domain, or a periodic axis shorter than two
+    /// tiles) or the parameters are invalid.
+    #[must_use]
+    pub fn tile_counts(&self) -> Option<[usize; N]> {
+        let bounds = run::validate(self).ok()?;
+        tiled::Plan::new(self, &bounds).map(|p| p.n)
+    }
+
     /// The minimum distance.
     #[must_use]
     pub fn radius(&self) -> f64 {
@@ -251,7 +297,10 @@ impl<const N: usize> Sampler<N> {
         self.periodic
     }
 
-    /// Starts a lazy run: the iterator yields each sample as it is accepted.
+    /// Starts a lazy run over one grid of the whole domain: the iterator yields each sample
+    /// as it is accepted, with the active list and the parent visible (for watching Bridson
+    /// grow). It is [`Sampler::generate`]'s set wherever that runs as one grid
+    /// ([`Sampler::tile_counts`] is `None`); a tiled run's set differs.
     ///
     /// # Errors
     /// Any invalid parameter ([`Error::InvalidRadius`], [`Error::InvalidK`],
@@ -263,7 +312,9 @@ impl<const N: usize> Sampler<N> {
         Samples::start(self)
     }
 
-    /// Runs to completion and returns the samples in the order they were accepted.
+    /// Runs to completion and returns the samples: in the order they were accepted, tile by
+    /// tile where the run is tiled ([`Sampler::tile_counts`]). The set depends on the
+    /// parameters and the seed only, never on [`Sampler::with_threads`].
     ///
     /// # Errors
     /// As [`Sampler::iter`].
@@ -271,8 +322,8 @@ impl<const N: usize> Sampler<N> {
         self.generate_with(|_| {}, None)
     }
 
-    /// Runs to completion, calling `progress` every 4096 samples and stopping with
-    /// [`Error::Cancelled`] soon after `cancel` becomes true.
+    /// Runs to completion, calling `progress` as it goes (every 4096 samples, or every row of
+    /// tiles) and stopping with [`Error::Cancelled`] soon after `cancel` becomes true.
     ///
     /// # Errors
     /// As [`Sampler::iter`], and [`Error::Cancelled`].
@@ -281,6 +332,32 @@ impl<const N: usize> Sampler<N> {
         mut progress: impl FnMut(&Progress),
         cancel: Option<&AtomicBool>,
     ) -> Result<Vec<[f64; N]>> {
+        let bounds = run::validate(self)?;
+        if let Some(plan) = tiled::Plan::new(self, &bounds) {
+            // Only the samples stay in memory (each tile's grid is small).
+            let est = run::budget(self, &bounds).map_or(f64::INFINITY, |b| b.est);
+            let needed = est * (8 * N) as f64;
+            if needed > self.budget as f64 {
+                return Err(Error::OverBudget {
+                    radius: self.radius,
+                    needed_bytes: needed.ceil().min(u128::MAX as f64) as u128,
+                    budget_bytes: self.budget,
+                    what: "samples held in memory (stream them instead)",
+                });
+            }
+            let mut out = Vec::new();
+            tiled::run(
+                self,
+                &plan,
+                &mut |tile| {
+                    out.extend_from_slice(tile);
+                    Ok(())
+                },
+                &mut progress,
+                cancel,
+            )?;
+            return Ok(out);
+        }
         let mut run = self.iter()?;
         let mut steps = 0u32;
         while run.advance() {
@@ -294,6 +371,45 @@ impl<const N: usize> Sampler<N> {
         }
         progress(&run.progress());
         Ok(run.into_points())
+    }
+
+    /// Runs to completion handing the samples to `sink` as they are finished, in
+    /// [`Sampler::generate`]'s order, and returns how many there were. A tiled run holds only
+    /// two rows of tiles at a time (and the first row, on a periodic last axis), so sets
+    /// larger than memory go straight to a file; a one-grid run, and maximal mode, hand
+    /// over the whole set at the end. An error from `sink` stops the run and is returned.
+    ///
+    /// ```
+    /// let s = poisson_core::Sampler::<2>::new(0.002).with_seed(3);
+    /// let mut n = 0;
+    /// let total = s.stream(|tile| { n += tile.len(); Ok(()) }).unwrap();
+    /// assert_eq!(n, total);
+    /// assert_eq!(total, s.generate().unwrap().len());
+    /// ```
+    ///
+    /// # Errors
+    /// As [`Sampler::generate_with`], and whatever `sink` returns.
+    pub fn stream(&self, sink: impl FnMut(&[[f64; N]]) -> Result<()>) -> Result<usize> {
+        self.stream_with(sink, |_| {}, None)
+    }
+
+    /// [`Sampler::stream`] with progress and cancellation as in [`Sampler::generate_with`].
+    ///
+    /// # Errors
+    /// As [`Sampler::stream`].
+    pub fn stream_with(
+        &self,
+        mut sink: impl FnMut(&[[f64; N]]) -> Result<()>,
+        mut progress: impl FnMut(&Progress),
+        cancel: Option<&AtomicBool>,
+    ) -> Result<usize> {
+        let bounds = run::validate(self)?;
+        if let Some(plan) = tiled::Plan::new(self, &bounds) {
+            return tiled::run(self, &plan, &mut sink, &mut progress, cancel);
+        }
+        let points = self.generate_with(progress, cancel)?;
+        sink(&points)?;
+        Ok(points.len())
     }
 }
 
@@ -348,12 +464,25 @@ pub struct Samples<const N: usize> {
     /// Whether each parent's neighbourhood is gathered and its candidates tested in groups
     /// (2D, k >= [`gather_min_k`]); the result is the same either way.
     use_gather: bool,
+    /// A tile's box, which candidates must also lie in (tiles of a ball or a custom domain;
+    /// a box's tile is its shape).
+    clip: Option<Aabb<N>>,
+    /// Where first points and darts are drawn: the grid's box in a whole-domain run, the
+    /// tile's part of the domain's bounds in a tile.
+    draw_lo: [f64; N],
+    draw_extent: [f64; N],
+    /// Samples of finished neighbouring tiles held in the grid ahead of this run's own
+    /// (`points[1..=halo]`): they block candidates but are neither active nor output.
+    halo: usize,
+    /// In a tile, growth that runs dry is restarted from a dart until this many darts in a
+    /// row fail, so every part of the tile's domain is reached; 0 in a whole-domain run.
+    reseed: usize,
 }
 
 impl<const N: usize> core::fmt::Debug for Samples<N> {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.debug_struct("Samples")
-            .field("samples", &(self.points.len() - 1))
+            .field("samples", &(self.points.len() - 1 - self.halo))
             .field("active", &self.active.len())
             .finish_non_exhaustive()
     }

@@ -3,7 +3,8 @@
 use super::query::gather_reach2;
 use super::{
     Algorithm, DART_FAILS_PER_K, Fill, Layout, MAX_SLOT_DIM, MAXIMAL_MAX_DIM, Progress, SCALE_MAX,
-    Sampler, Samples, ShellBuffer, State, check_radius, gather_min_k,
+    Sampler, Samples, ShellBuffer, State, TILE_FIRST_TRIES, TILE_RESEED_FAILS, check_radius,
+    gather_min_k,
 };
 use crate::domain::{Aabb, Shape, unit_ball_volume};
 use crate::grid::{CellMap, Cells, Geom, Offsets, ulp};
@@ -12,9 +13,9 @@ use crate::rng::Rng;
 use crate::{Error, Result};
 
 /// What a run may hold: the expected number of samples and the memory budget.
-struct Budget {
+pub(super) struct Budget {
     /// Expected samples at the densest known packing (an upper estimate), plus the sentinel.
-    est: f64,
+    pub(super) est: f64,
     /// Bytes per sample: its coordinates, the active list and a grid link.
     per_point: f64,
     /// The budget in bytes.
@@ -45,11 +46,88 @@ impl<const N: usize> Samples<N> {
         let bounds = validate(s)?;
         let budget = budget(s, &bounds)?;
         let (geom, layout) = layout(s, &bounds, &budget)?;
+        let mut run = Self::assemble(s, s.shape.clone(), geom, layout, s.seed);
+        let first = run.first_point()?;
+        run.state = State::Fresh(first);
+        Ok(run)
+    }
+
+    /// A run over the whole domain holding `points` already (not active, not re-output):
+    /// maximal mode's gap filling after a tiled Bridson run.
+    pub(super) fn start_filled(s: &Sampler<N>, points: &[[f64; N]]) -> Result<Self> {
+        let bounds = validate(s)?;
+        let budget = budget(s, &bounds)?;
+        let (geom, layout) = layout(s, &bounds, &budget)?;
+        let mut run = Self::assemble(s, s.shape.clone(), geom, layout, s.seed);
+        for p in points {
+            run.place(*p);
+        }
+        run.state = State::Running;
+        Ok(run)
+    }
+
+    /// A run over one tile of a tiled run: the grid covers `tile` widened by `margin` (at
+    /// least r), which holds `halo`, the finished samples around it; candidates must lie in
+    /// the tile and the domain. `None` when no starting point is found.
+    pub(super) fn start_tile(
+        s: &Sampler<N>,
+        tile: &Aabb<N>,
+        margin: f64,
+        halo: &[[f64; N]],
+        seed: u64,
+    ) -> Option<Self> {
+        let grid = Aabb {
+            min: core::array::from_fn(|i| tile.min[i] - margin),
+            max: core::array::from_fn(|i| tile.max[i] + margin),
+        };
+        let (geom, layout) = tile_layout(s, &grid);
+        let (shape, clip) = match &s.shape {
+            Shape::Box(_) => (Shape::Box(*tile), None),
+            other => (other.clone(), Some(*tile)),
+        };
+        let bounds = s.shape.bounds();
+        let mut run = Self::assemble(s, shape, geom, layout, seed);
+        if run.algorithm == Algorithm::Maximal {
+            // Gap filling runs once over the whole domain after the tiles.
+            run.algorithm = Algorithm::Bridson;
+        }
+        run.clip = clip;
+        let lo: [f64; N] = core::array::from_fn(|i| tile.min[i].max(bounds.min[i]));
+        let hi: [f64; N] = core::array::from_fn(|i| tile.max[i].min(bounds.max[i]));
+        if (0..N).any(|i| hi[i] <= lo[i]) {
+            return None;
+        }
+        run.draw_lo = lo;
+        run.draw_extent = core::array::from_fn(|i| hi[i] - lo[i]);
+        for p in halo {
+            run.place(*p);
+        }
+        run.halo = halo.len();
+        run.reseed = TILE_RESEED_FAILS;
+        for _ in 0..TILE_FIRST_TRIES {
+            let p = run.uniform_in_bounds();
+            if run.inside(&p) && !run.conflicts(&p) {
+                run.state = State::Fresh(p);
+                return Some(run);
+            }
+        }
+        None
+    }
+
+    /// The state of a fresh run over `geom` and `layout`, drawing from `seed`.
+    fn assemble(
+        s: &Sampler<N>,
+        shape: Shape<N>,
+        geom: Geom<N>,
+        layout: Layout<N>,
+        seed: u64,
+    ) -> Self {
         let (sin, cos) = libm::sincos(core::f64::consts::TAU / s.k as f64);
-        let mut rng = Rng::new(s.seed);
+        let mut rng = Rng::new(seed);
         let shell_rng = Rng::new(rng.next_u64());
+        let (draw_lo, draw_extent) = (geom.lo, geom.extent);
         let mut run = Self {
-            shape: s.shape.clone(),
+            shape,
             geom,
             layout,
             // Index 0 is a sentinel at infinity: slot value v reads points[v] unchecked.
@@ -70,6 +148,11 @@ impl<const N: usize> Samples<N> {
             near_ids: Vec::new(),
             shell: ShellBuffer::new(s.radius, shell_rng),
             use_gather: false,
+            clip: None,
+            draw_lo,
+            draw_extent,
+            halo: 0,
+            reseed: 0,
         };
         if let Layout::Slot { pick, .. } = &run.layout
             && !pick.offsets.is_empty()
@@ -79,10 +162,9 @@ impl<const N: usize> Samples<N> {
             run.near = vec![[0.0; N]; pick.offsets.len()];
             run.near_ids = vec![0; pick.offsets.len()];
         }
-        let first = run.first_point()?;
-        run.state = State::Fresh(first);
-        Ok(run)
+        run
     }
+
     /// Finds the starting sample (not yet inserted).
     pub(super) fn first_point(&mut self) -> Result<[f64; N]> {
         const TRIES: usize = 1_000_000;
@@ -95,11 +177,17 @@ impl<const N: usize> Samples<N> {
         Err(Error::EmptyDomain { tries: TRIES })
     }
 
+    /// Whether a candidate lies in the domain (and in the tile, for a tile's run).
+    #[inline]
+    pub(super) fn inside(&self, p: &[f64; N]) -> bool {
+        self.clip.as_ref().is_none_or(|c| c.contains(p)) && self.shape.contains(p)
+    }
+
     #[inline]
     pub(super) fn uniform_in_bounds(&mut self) -> [f64; N] {
-        let g = &self.geom;
+        let (lo, extent) = (&self.draw_lo, &self.draw_extent);
         let rng = &mut self.rng;
-        core::array::from_fn(|i| g.lo[i] + g.extent[i] * rng.next_f64())
+        core::array::from_fn(|i| lo[i] + extent[i] * rng.next_f64())
     }
 
     /// Accepts one more sample; false once the run is over.
@@ -110,7 +198,7 @@ impl<const N: usize> Samples<N> {
     /// Samples accepted so far, in order.
     #[must_use]
     pub fn points(&self) -> &[[f64; N]] {
-        &self.points[1..]
+        &self.points[1 + self.halo..]
     }
 
     /// Indices (into [`Samples::points`]) of the samples still active.
@@ -141,7 +229,7 @@ impl<const N: usize> Samples<N> {
     #[must_use]
     pub fn progress(&self) -> Progress {
         Progress {
-            samples: self.points.len() - 1,
+            samples: self.points.len() - 1 - self.halo,
             active: self.active.len(),
             candidates: self.candidates,
         }
@@ -151,7 +239,7 @@ impl<const N: usize> Samples<N> {
     #[must_use]
     pub fn into_points(self) -> Vec<[f64; N]> {
         let mut points = self.points;
-        points.remove(0);
+        points.drain(..1 + self.halo);
         points
     }
 
@@ -169,7 +257,7 @@ impl<const N: usize> Samples<N> {
         }
         let found = match self.algorithm {
             Algorithm::Dart => self.dart(),
-            Algorithm::Bridson | Algorithm::Surface => self.grow(),
+            Algorithm::Bridson | Algorithm::Surface => self.grow().or_else(|| self.reseed()),
             // Gap filling hands each new sample to Bridson's growth, which fills around it.
             Algorithm::Maximal => self.grow().or_else(|| self.fill()),
         };
@@ -181,6 +269,15 @@ impl<const N: usize> Samples<N> {
     }
 
     pub(super) fn insert(&mut self, p: [f64; N]) -> usize {
+        let idx = self.place(p);
+        if self.algorithm != Algorithm::Dart {
+            self.active.push(idx as u32);
+        }
+        idx
+    }
+
+    /// Puts `p` in the grid and the point list, without making it active.
+    fn place(&mut self, p: [f64; N]) -> usize {
         let idx = self.points.len() - 1;
         let c = self.geom.cell_of(&p);
         match &mut self.layout {
@@ -191,10 +288,22 @@ impl<const N: usize> Samples<N> {
             }
         }
         self.points.push(p);
-        if self.algorithm != Algorithm::Dart {
-            self.active.push(idx as u32);
-        }
         idx
+    }
+
+    /// A tile's growth ran dry: a dart into the tile restarts it, until
+    /// [`Samples::reseed`] darts in a row fail (never in a whole-domain run).
+    fn reseed(&mut self) -> Option<usize> {
+        while self.fails < self.reseed {
+            let p = self.uniform_in_bounds();
+            self.candidates += 1;
+            if self.inside(&p) && !self.conflicts(&p) {
+                self.fails = 0;
+                return Some(self.insert(p));
+            }
+            self.fails += 1;
+        }
+        None
     }
 
     pub(super) fn dart(&mut self) -> Option<usize> {
@@ -202,7 +311,7 @@ impl<const N: usize> Samples<N> {
         while self.fails < limit {
             let p = self.uniform_in_bounds();
             self.candidates += 1;
-            if self.shape.contains(&p) && !self.conflicts(&p) {
+            if self.inside(&p) && !self.conflicts(&p) {
                 self.fails = 0;
                 return Some(self.insert(p));
             }
@@ -221,10 +330,16 @@ impl<const N: usize> Iterator for Samples<N> {
 }
 
 /// Checks every parameter and returns the domain's bounding box.
-fn validate<const N: usize>(s: &Sampler<N>) -> Result<Aabb<N>> {
+pub(super) fn validate<const N: usize>(s: &Sampler<N>) -> Result<Aabb<N>> {
     check_radius(s.radius)?;
     if s.k == 0 {
         return Err(Error::InvalidK(0));
+    }
+    if s.tile_samples == 0 {
+        return Err(Error::parameter_error(
+            "tile_size",
+            "must be at least 1 sample per tile, got 0",
+        ));
     }
     match &s.shape {
         Shape::Box(b) => b.validate()?,
@@ -269,7 +384,7 @@ fn validate<const N: usize>(s: &Sampler<N>) -> Result<Aabb<N>> {
 }
 
 /// The expected sample count, checked against what u32 indices hold.
-fn budget<const N: usize>(s: &Sampler<N>, bounds: &Aabb<N>) -> Result<Budget> {
+pub(super) fn budget<const N: usize>(s: &Sampler<N>, bounds: &Aabb<N>) -> Result<Budget> {
     let r = s.radius;
     // Expected samples at the densest known packing: an upper estimate for the budget.
     // The domain's volume in units of r^N, computed axis by axis so that it neither
@@ -325,18 +440,8 @@ fn layout<const N: usize>(
         if needed > budget {
             return Err(b.over(needed, "background grid and samples"));
         }
-        let slots = Cells::dense(&geom, cells as usize);
-        let strides = match &slots {
-            Cells::Dense { strides, .. } => *strides,
-            Cells::Sparse(_) => [0; N],
-        };
-        let offs = Offsets::new(&geom, &strides);
-        let pick = if N == 2 {
-            Offsets::within(&geom, &strides, gather_reach2(s.algorithm, &geom), false)
-        } else {
-            Offsets::default()
-        };
-        return Ok((geom, Layout::Slot { slots, offs, pick }));
+        let layout = slot_layout(s, &geom);
+        return Ok((geom, layout));
     }
     let geom = Geom::new(bounds, s.periodic, r, r, true);
     let cells = geom.cell_count().map_or(f64::INFINITY, |c| c as f64);
@@ -360,4 +465,43 @@ fn layout<const N: usize>(
             next: Vec::new(),
         },
     ))
+}
+
+/// A tile's grid: always dense (a tile is small), never periodic (the halo holds the
+/// samples across a periodic seam, shifted by the period).
+fn tile_layout<const N: usize>(s: &Sampler<N>, grid: &Aabb<N>) -> (Geom<N>, Layout<N>) {
+    let r = s.radius;
+    if N <= MAX_SLOT_DIM {
+        let side = r / (N as f64).sqrt() * (1.0 - 1.0 / 256.0);
+        let geom = Geom::new(grid, [false; N], r, side, false);
+        let layout = slot_layout(s, &geom);
+        return (geom, layout);
+    }
+    let geom = Geom::new(grid, [false; N], r, r, true);
+    let cells = geom.cell_count().map_or(usize::MAX, |c| c as usize);
+    let heads = Cells::dense(&geom, cells);
+    (
+        geom,
+        Layout::Bucket {
+            heads,
+            next: Vec::new(),
+        },
+    )
+}
+
+/// The slot layout over `geom`: dense slots, the conflict offsets and (2D) the gather window.
+fn slot_layout<const N: usize>(s: &Sampler<N>, geom: &Geom<N>) -> Layout<N> {
+    let cells = geom.cell_count().map_or(usize::MAX, |c| c as usize);
+    let slots = Cells::dense(geom, cells);
+    let strides = match &slots {
+        Cells::Dense { strides, .. } => *strides,
+        Cells::Sparse(_) => [0; N],
+    };
+    let offs = Offsets::new(geom, &strides);
+    let pick = if N == 2 {
+        Offsets::within(geom, &strides, gather_reach2(s.algorithm, geom), false)
+    } else {
+        Offsets::default()
+    };
+    Layout::Slot { slots, offs, pick }
 }

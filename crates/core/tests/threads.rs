@@ -1,0 +1,235 @@
+//! Tiled, parallel runs: the set is a function of the parameters and the seed only (1, 2, 3
+//! and 8 threads give the same bits, for every algorithm, shape, periodic setting and
+//! dimension), it keeps the minimum distance across tile edges and periodic seams, streaming
+//! hands over exactly the in-memory set, and a tiled set shows no seams.
+
+#![allow(clippy::disallowed_methods, reason = "tests may use std arithmetic")]
+
+use poisson_core::{Algorithm, Error, Sampler, marginal_periodogram};
+use std::sync::atomic::AtomicBool;
+
+/// All-pairs minimum distance over a grid of cells of side r, toroidal on `torus` extents.
+fn min_dist<const N: usize>(pts: &[[f64; N]], torus: Option<[f64; N]>) -> f64 {
+    let mut best = f64::INFINITY;
+    for i in 0..pts.len() {
+        for j in i + 1..pts.len() {
+            let mut s = 0.0;
+            for a in 0..N {
+                let mut d = (pts[i][a] - pts[j][a]).abs();
+                if let Some(e) = torus
+                    && d > 0.5 * e[a]
+                {
+                    d = e[a] - d;
+                }
+                s += d * d;
+            }
+            best = best.min(s);
+        }
+    }
+    best.sqrt()
+}
+
+fn bits<const N: usize>(pts: &[[f64; N]]) -> Vec<[u64; N]> {
+    pts.iter().map(|p| p.map(f64::to_bits)).collect()
+}
+
+/// Runs `s` at 1, 2, 3 and 8 threads and checks the runs agree bit for bit, the run is
+/// tiled, and no two samples are closer than r.
+fn same_at_every_thread_count<const N: usize>(s: &Sampler<N>, what: &str) -> Vec<[f64; N]> {
+    assert!(s.tile_counts().is_some(), "{what}: not tiled");
+    let one = s.clone().with_threads(1).generate().expect(what);
+    for t in [2, 3, 8] {
+        let other = s.clone().with_threads(t).generate().expect(what);
+        assert!(
+            bits(&one) == bits(&other),
+            "{what}: {t} threads differ from one ({} vs {} samples)",
+            other.len(),
+            one.len()
+        );
+    }
+    // Unit boxes: a period of 1 on periodic axes, none on the others.
+    let periodic = s.periodic();
+    let torus = periodic
+        .iter()
+        .any(|&p| p)
+        .then(|| core::array::from_fn(|i| if periodic[i] { 1.0 } else { f64::INFINITY }));
+    let d = min_dist(&one, torus);
+    assert!(
+        d >= s.radius(),
+        "{what}: samples {d} apart, r = {}",
+        s.radius()
+    );
+    assert!(one.len() > 20, "{what}: {} samples", one.len());
+    one
+}
+
+fn cases<const N: usize>(r: f64) {
+    for algorithm in Algorithm::ALL {
+        if algorithm == Algorithm::Maximal && N > 4 {
+            continue;
+        }
+        for periodic in [false, true] {
+            let s = Sampler::<N>::new(r)
+                .with_tile_size(24)
+                .with_algorithm(algorithm)
+                .with_periodic(periodic)
+                .with_seed(7);
+            same_at_every_thread_count(&s, &format!("{N}D {algorithm} periodic {periodic}"));
+        }
+        let ball = Sampler::<N>::new(r)
+            .with_tile_size(24)
+            .with_algorithm(algorithm)
+            .with_ball([0.5; N], 0.5)
+            .with_seed(9);
+        let pts = same_at_every_thread_count(&ball, &format!("{N}D {algorithm} ball"));
+        assert!(
+            pts.iter()
+                .all(|p| p.iter().map(|x| (x - 0.5) * (x - 0.5)).sum::<f64>() < 0.25)
+        );
+    }
+}
+
+#[test]
+fn one_dimension() {
+    cases::<1>(0.004);
+}
+
+#[test]
+fn two_dimensions() {
+    cases::<2>(0.03);
+}
+
+#[test]
+fn three_dimensions() {
+    cases::<3>(0.12);
+}
+
+#[test]
+fn four_dimensions() {
+    cases::<4>(0.25);
+}
+
+#[test]
+fn six_dimensions() {
+    cases::<6>(0.25);
+}
+
+#[test]
+fn periodic_axes_one_by_one_and_thin_boxes() {
+    let s = Sampler::<3>::new(0.06)
+        .with_tile_size(16)
+        .with_periodic_axes([true, false, true])
+        .with_seed(3);
+    same_at_every_thread_count(&s, "periodic x and z");
+    // A box thinner than a tile on one axis is tiled along the other.
+    let thin = Sampler::<2>::new(0.01)
+        .with_tile_size(32)
+        .with_box([0.0, 0.0], [1.0, 0.015]);
+    let n = thin.tile_counts().expect("tiled along x");
+    assert!(n[0] > 2 && n[1] == 1, "{n:?}");
+    same_at_every_thread_count(&thin, "thin box");
+}
+
+#[test]
+fn small_runs_are_one_grid_and_match_iter() {
+    let s = Sampler::<2>::new(0.05).with_seed(4);
+    assert_eq!(s.tile_counts(), None);
+    let lazy: Vec<[f64; 2]> = s.iter().unwrap().collect();
+    assert_eq!(bits(&lazy), bits(&s.generate().unwrap()));
+    assert!(Sampler::<2>::new(0.004).tile_counts().is_some());
+}
+
+#[test]
+fn streaming_hands_over_the_generated_set() {
+    for algorithm in Algorithm::ALL {
+        let s = Sampler::<2>::new(0.02)
+            .with_tile_size(40)
+            .with_algorithm(algorithm)
+            .with_seed(11);
+        let mut streamed = Vec::new();
+        let mut calls = 0;
+        let n = s
+            .stream(|tile| {
+                calls += 1;
+                streamed.extend_from_slice(tile);
+                Ok(())
+            })
+            .unwrap();
+        let all = s.generate().unwrap();
+        assert_eq!(n, all.len());
+        assert_eq!(bits(&streamed), bits(&all), "{algorithm}");
+        if algorithm != Algorithm::Maximal {
+            assert!(calls > 4, "{algorithm}: {calls} tiles handed over");
+        }
+    }
+    // A failing sink stops the run with its error.
+    let err = Sampler::<2>::new(0.02)
+        .with_tile_size(40)
+        .stream(|_| Err(Error::Cancelled))
+        .unwrap_err();
+    assert!(matches!(err, Error::Cancelled));
+}
+
+#[test]
+fn a_cancelled_tiled_run_stops() {
+    let cancel = AtomicBool::new(true);
+    let err = Sampler::<2>::new(0.01)
+        .generate_with(|_| {}, Some(&cancel))
+        .unwrap_err();
+    assert!(matches!(err, Error::Cancelled));
+}
+
+#[test]
+fn tile_size_zero_is_an_error() {
+    let err = Sampler::<2>::new(0.01)
+        .with_tile_size(0)
+        .generate()
+        .unwrap_err();
+    assert_eq!(err.parameter(), Some("tile_size"));
+}
+
+/// The mean marginal periodogram over both axes.
+fn seam_score(pts: &[[f64; 2]], r: f64) -> f64 {
+    let flat: Vec<f64> = pts.iter().flatten().copied().collect();
+    (0..2)
+        .map(|a| marginal_periodogram(&flat, 2, a, r, (0.0, 1.0)).unwrap())
+        .sum::<f64>()
+        / 2.0
+}
+
+#[test]
+fn tiles_leave_no_seams_and_a_planted_seam_shows() {
+    let r = 0.004;
+    let tiled = Sampler::<2>::new(r).with_tile_size(1500).with_seed(2);
+    let n = tiled.tile_counts().unwrap();
+    assert!(n[0] >= 4 && n[1] >= 4, "{n:?}");
+    let serial = seam_score(
+        &tiled.clone().with_tile_size(usize::MAX).generate().unwrap(),
+        r,
+    );
+    let tiled_score = seam_score(&tiled.generate().unwrap(), r);
+    // A 4x4 union of independently generated pieces: the seams a tiling must not leave.
+    let mut union = Vec::new();
+    for i in 0..4 {
+        for j in 0..4 {
+            let lo = [i as f64 / 4.0, j as f64 / 4.0];
+            let hi = [lo[0] + 0.25, lo[1] + 0.25];
+            union.extend(
+                Sampler::<2>::new(r)
+                    .with_box(lo, hi)
+                    .with_seed(i * 4 + j)
+                    .generate()
+                    .unwrap(),
+            );
+        }
+    }
+    let planted = seam_score(&union, r);
+    assert!(
+        tiled_score < serial * 1.5 + 0.05,
+        "tiled {tiled_score} vs one grid {serial}"
+    );
+    assert!(
+        planted > 2.0 * tiled_score,
+        "planted {planted} vs tiled {tiled_score}"
+    );
+}
