@@ -233,3 +233,37 @@ fn tiles_leave_no_seams_and_a_planted_seam_shows() {
         "planted {planted} vs tiled {tiled_score}"
     );
 }
+
+/// FNV-1a over the bits of every coordinate.
+fn fnv<const N: usize>(pts: &[[f64; N]]) -> u64 {
+    let mut h = 0xcbf2_9ce4_8422_2325u64;
+    for p in pts {
+        for x in p {
+            for b in x.to_bits().to_le_bytes() {
+                h = (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+            }
+        }
+    }
+    h
+}
+
+#[test]
+fn tiled_golden_hash_is_stable() {
+    // A tiled run's stream: tiles seeded from (seed, tile index), phases shuffled per row.
+    // Update only on a deliberate change of the stream, and say so in the changelog.
+    let got = [
+        fnv(&Sampler::<2>::new(0.01)
+            .with_tile_size(256)
+            .with_seed(2016)
+            .generate()
+            .unwrap()),
+        fnv(&Sampler::<3>::new(0.05)
+            .with_tile_size(256)
+            .with_periodic(true)
+            .with_seed(2016)
+            .generate()
+            .unwrap()),
+    ];
+    assert_eq!(got, TILED_GOLDEN, "the tiled sample stream changed");
+}
+const TILED_GOLDEN: [u64; 2] = [11_642_409_836_242_239_976, 9_427_228_953_214_216_038];

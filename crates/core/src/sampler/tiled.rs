@@ -24,7 +24,6 @@ use crate::Result;
 use crate::domain::{Aabb, Shape};
 use crate::metrics::packing_density;
 use crate::rng::Rng;
-use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -154,17 +153,265 @@ fn may_meet<const N: usize>(shape: &Shape<N>, tile: &Aabb<N>) -> bool {
     }
 }
 
-/// The finished rows a tile may read: row index -> the samples of each of its tiles.
-type Rows<const N: usize> = BTreeMap<usize, Vec<Vec<[f64; N]>>>;
+/// A tile's place in the fixed order: row, the position of its phase in the row's shuffled
+/// phase order, and its index in the row. Neighbouring tiles never share a key's first two
+/// parts and an index, so of two neighbours exactly one comes first.
+type Key = (usize, usize, usize);
+
+/// A finished tile's samples, shared with the tiles that read them as a halo.
+type Finished<const N: usize> = std::sync::Arc<Vec<[f64; N]>>;
+
+/// A tile to run: where it is, and the finished samples of the neighbours before it, each
+/// with the shift that brings it across a periodic seam.
+struct Job<const N: usize> {
+    key: Key,
+    coords: [usize; N],
+    before: Vec<(Finished<N>, [f64; N])>,
+}
 
 /// What one tile produced.
 struct TileOut<const N: usize> {
+    key: Key,
     points: Vec<[f64; N]>,
     candidates: u64,
 }
 
+/// Rows ahead of the first unfinished one that may start: enough to keep every core busy
+/// across a row's end, few enough that memory stays a band of rows.
+const WINDOW_ROWS: usize = 3;
+
+/// The scheduler's view of the tiles: which have finished, which wait on how many
+/// neighbours, and the order they are handed over in.
+struct Schedule<'p, const N: usize> {
+    plan: &'p Plan<N>,
+    /// Per row, the position of each phase in the row's order.
+    pos: Vec<Vec<usize>>,
+    /// Per row, the row's tile indices in key order.
+    order: Vec<Vec<usize>>,
+    finished: std::collections::HashMap<(usize, usize), Finished<N>>,
+    waiting: std::collections::HashMap<(usize, usize), usize>,
+    /// Finished tiles not yet handed over, by key.
+    pending: BTreeMap<Key, Finished<N>>,
+    /// The next tile to hand over: (row, place in the row's order).
+    next: (usize, usize),
+    /// Rows whose tiles have been counted into `waiting`.
+    entered: usize,
+    /// Tiles finished per row.
+    done_in_row: Vec<usize>,
+    /// Rows below this one are finished (and, but for a kept row 0, dropped).
+    closed: usize,
+}
+
+impl<'p, const N: usize> Schedule<'p, N> {
+    fn new(plan: &'p Plan<N>, seed: u64) -> Self {
+        let rows = plan.n[N - 1];
+        let phases = 1usize << (N - 1).min(20);
+        let mut pos = Vec::with_capacity(rows);
+        let mut order = Vec::with_capacity(rows);
+        for row in 0..rows {
+            let mut phase_order: Vec<usize> = (0..phases).collect();
+            Rng::new(tile_seed(seed, u64::MAX - row as u64)).shuffle(&mut phase_order);
+            let mut p = vec![0; phases];
+            for (i, &ph) in phase_order.iter().enumerate() {
+                p[ph] = i;
+            }
+            let mut tiles: Vec<usize> = (0..plan.row_tiles()).collect();
+            tiles.sort_by_key(|&t| (p[phase(&plan.coords(row, t))], t));
+            pos.push(p);
+            order.push(tiles);
+        }
+        Self {
+            plan,
+            pos,
+            order,
+            finished: Default::default(),
+            waiting: Default::default(),
+            pending: BTreeMap::new(),
+            next: (0, 0),
+            entered: 0,
+            done_in_row: vec![0; rows],
+            closed: 0,
+        }
+    }
+
+    fn key(&self, c: &[usize; N]) -> Key {
+        let row = c[N - 1];
+        (row, self.pos[row][phase(c)], self.plan.index_in_row(c))
+    }
+
+    /// The distinct neighbours of tile `c` with the shift that brings each across a
+    /// periodic seam (a tile can neighbour another twice, once each way round a short
+    /// periodic axis).
+    fn neighbours(&self, c: &[usize; N]) -> Vec<([usize; N], [f64; N])> {
+        let plan = self.plan;
+        let extent = plan.bounds.extent();
+        let mut out = Vec::new();
+        'next: for code in 0..3usize.pow(N as u32) {
+            let mut rem = code;
+            let mut nc = [0usize; N];
+            let mut shift = [0.0f64; N];
+            let mut own = true;
+            for i in 0..N {
+                let d = (rem % 3) as i64 - 1;
+                rem /= 3;
+                own &= d == 0;
+                let v = c[i] as i64 + d;
+                let n = plan.n[i] as i64;
+                nc[i] = if (0..n).contains(&v) {
+                    v as usize
+                } else if plan.periodic[i] {
+                    // Across the seam: the neighbour's samples seen one period away.
+                    shift[i] = if v < 0 { -extent[i] } else { extent[i] };
+                    v.rem_euclid(n) as usize
+                } else {
+                    continue 'next;
+                };
+            }
+            if !own && nc != *c {
+                out.push((nc, shift));
+            }
+        }
+        out
+    }
+
+    /// Counts the unfinished earlier neighbours of every tile of the next row; returns the
+    /// tiles of that row that can start now.
+    fn enter_row(&mut self) -> Vec<Job<N>> {
+        let row = self.entered;
+        self.entered += 1;
+        let mut ready = Vec::new();
+        for t in self.order[row].clone() {
+            let c = self.plan.coords(row, t);
+            let key = self.key(&c);
+            let mut distinct: Vec<[usize; N]> = self
+                .neighbours(&c)
+                .into_iter()
+                .map(|(nc, _)| nc)
+                .filter(|nc| self.key(nc) < key)
+                .collect();
+            distinct.sort_unstable();
+            distinct.dedup();
+            let wait = distinct
+                .iter()
+                .filter(|nc| {
+                    !self
+                        .finished
+                        .contains_key(&(nc[N - 1], self.plan.index_in_row(nc)))
+                })
+                .count();
+            if wait == 0 {
+                ready.push(self.job(c));
+            } else {
+                self.waiting.insert((row, t), wait);
+            }
+        }
+        ready
+    }
+
+    /// The job of tile `c`, whose earlier neighbours have all finished.
+    fn job(&self, c: [usize; N]) -> Job<N> {
+        let key = self.key(&c);
+        let before = self
+            .neighbours(&c)
+            .into_iter()
+            .filter(|(nc, _)| self.key(nc) < key)
+            .map(|(nc, shift)| {
+                let id = (nc[N - 1], self.plan.index_in_row(&nc));
+                (self.finished[&id].clone(), shift)
+            })
+            .collect();
+        Job {
+            key,
+            coords: c,
+            before,
+        }
+    }
+
+    /// Records a finished tile; returns the tiles it released.
+    fn finish(&mut self, out: TileOut<N>) -> Vec<Job<N>> {
+        let (row, _, t) = out.key;
+        let c = self.plan.coords(row, t);
+        let points: Finished<N> = std::sync::Arc::new(out.points);
+        self.finished.insert((row, t), points.clone());
+        self.pending.insert(out.key, points);
+        self.done_in_row[row] += 1;
+        let mut ready = Vec::new();
+        let mut later: Vec<[usize; N]> = self
+            .neighbours(&c)
+            .into_iter()
+            .map(|(nc, _)| nc)
+            .filter(|nc| self.key(nc) > out.key)
+            .collect();
+        later.sort_unstable();
+        later.dedup();
+        for nc in later {
+            let id = (nc[N - 1], self.plan.index_in_row(&nc));
+            if let Some(w) = self.waiting.get_mut(&id) {
+                *w -= 1;
+                if *w == 0 {
+                    self.waiting.remove(&id);
+                    ready.push(self.job(nc));
+                }
+            }
+        }
+        ready
+    }
+
+    /// The finished tiles next in the fixed order, each once, with the rows no tile needs
+    /// any more dropped.
+    fn hand_over(&mut self, sink: &mut dyn FnMut(&Finished<N>) -> Result<()>) -> Result<()> {
+        let rows = self.plan.n[N - 1];
+        while self.next.0 < rows {
+            let (row, i) = self.next;
+            let t = self.order[row][i];
+            let key = self.key(&self.plan.coords(row, t));
+            let Some(points) = self.pending.remove(&key) else {
+                break;
+            };
+            sink(&points)?;
+            self.next = if i + 1 == self.order[row].len() {
+                (row + 1, 0)
+            } else {
+                (row, i + 1)
+            };
+        }
+        // Row r is read by rows r and r + 1 (row 0 also by the last, on a periodic axis).
+        let wrap = self.plan.periodic[N - 1];
+        let row_tiles = self.plan.row_tiles();
+        while self.closed + 1 < rows
+            && self.done_in_row[self.closed] == row_tiles
+            && self.done_in_row[self.closed + 1] == row_tiles
+        {
+            let r = self.closed;
+            if !(wrap && r == 0) {
+                for t in 0..row_tiles {
+                    self.finished.remove(&(r, t));
+                }
+            }
+            self.closed += 1;
+        }
+        Ok(())
+    }
+
+    /// The first row with an unfinished tile.
+    fn first_open_row(&self) -> usize {
+        let row_tiles = self.plan.row_tiles();
+        self.done_in_row[self.closed..]
+            .iter()
+            .position(|&d| d < row_tiles)
+            .map_or(self.done_in_row.len(), |i| self.closed + i)
+    }
+}
+
+/// A tile's phase within its row: the parity of its coordinates on every axis but the last.
+fn phase<const N: usize>(c: &[usize; N]) -> usize {
+    (0..N - 1).fold(0usize, |p, i| p | ((c[i] & 1) << i))
+}
+
 /// Runs a tiled generation, handing each finished tile's samples to `sink` in the fixed
-/// order; returns the number of samples.
+/// order; returns the number of samples. Tiles start as soon as their earlier neighbours
+/// have finished (no barrier between phases or rows), on `threads` workers, while this
+/// thread schedules and hands over.
 pub(super) fn run<const N: usize>(
     s: &Sampler<N>,
     plan: &Plan<N>,
@@ -177,67 +424,135 @@ pub(super) fn run<const N: usize>(
         0 => std::thread::available_parallelism().map_or(1, usize::from),
         t => t,
     };
-    let pool = if threads > 1 {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .ok()
-    } else {
-        None
-    };
     let maximal = s.algorithm == Algorithm::Maximal;
     let mut kept: Vec<[f64; N]> = Vec::new();
-    let rows_n = plan.n[N - 1];
-    let row_tiles = plan.row_tiles();
-    let phases = 1usize << (N - 1).min(20);
-    let wrap_rows = plan.periodic[N - 1];
-    let mut rows: Rows<N> = BTreeMap::new();
     let mut total = 0usize;
     let mut candidates = 0u64;
-    for row in 0..rows_n {
-        // Row `row` reads rows row - 1 and row + 1 (row 0 from the last, on a periodic axis).
-        if row >= 2 && !(wrap_rows && row - 2 == 0) {
-            rows.remove(&(row - 2));
-        }
-        rows.insert(row, vec![Vec::new(); row_tiles]);
-        let mut order: Vec<usize> = (0..phases).collect();
-        Rng::new(tile_seed(s.seed, u64::MAX - row as u64)).shuffle(&mut order);
-        for &phase in &order {
-            if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-                return Err(crate::Error::Cancelled);
-            }
-            let tiles: Vec<usize> = (0..row_tiles)
-                .filter(|&t| {
-                    let c = plan.coords(row, t);
-                    (0..N - 1).fold(0usize, |p, i| p | ((c[i] & 1) << i)) == phase
-                })
-                .collect();
-            let work = |&t: &usize| run_tile(s, plan, &plan.coords(row, t), &rows, cancel);
-            let outs: Vec<Result<TileOut<N>>> = match &pool {
-                Some(pool) => pool.install(|| tiles.par_iter().map(work).collect()),
-                None => tiles.iter().map(work).collect(),
-            };
-            for (&t, out) in tiles.iter().zip(outs) {
-                let out = out?;
-                total += out.points.len();
-                candidates += out.candidates;
-                if maximal {
-                    kept.extend_from_slice(&out.points);
-                } else if !out.points.is_empty() {
-                    sink(&out.points)?;
-                }
-                if let Some(r) = rows.get_mut(&row) {
-                    r[t] = out.points;
-                }
+    let mut schedule = Schedule::new(plan, s.seed);
+    let rows = plan.n[N - 1];
+    let stop = AtomicBool::new(false);
+    let stopped =
+        || stop.load(Ordering::Relaxed) || cancel.is_some_and(|c| c.load(Ordering::Relaxed));
+    let (job_tx, job_rx) = std::sync::mpsc::channel::<Job<N>>();
+    let job_rx = std::sync::Mutex::new(job_rx);
+    let (out_tx, out_rx) = std::sync::mpsc::channel::<Result<TileOut<N>>>();
+    let result = std::thread::scope(|scope| -> Result<()> {
+        let workers = threads.max(1);
+        if threads > 1 {
+            for _ in 0..workers {
+                let out_tx = out_tx.clone();
+                let job_rx = &job_rx;
+                let stopped = &stopped;
+                scope.spawn(move || {
+                    loop {
+                        let job = match job_rx.lock() {
+                            Ok(rx) => rx.recv(),
+                            Err(_) => break,
+                        };
+                        let Ok(job) = job else { break };
+                        let out = if stopped() {
+                            Err(crate::Error::Cancelled)
+                        } else {
+                            run_tile(s, plan, job, cancel)
+                        };
+                        if out_tx.send(out).is_err() {
+                            break;
+                        }
+                    }
+                });
             }
         }
-        progress(&Progress {
-            samples: total,
-            active: 0,
-            candidates,
-        });
+        let mut in_flight = 0usize;
+        let mut queue: std::collections::VecDeque<Job<N>> = Default::default();
+        let mut outcome = Ok(());
+        loop {
+            while schedule.entered < rows
+                && schedule.entered < schedule.first_open_row() + WINDOW_ROWS
+            {
+                queue.extend(schedule.enter_row());
+            }
+            if outcome.is_ok() {
+                while let Some(job) = queue.pop_front() {
+                    if threads > 1 {
+                        in_flight += 1;
+                        if job_tx.send(job).is_err() {
+                            in_flight -= 1;
+                        }
+                    } else {
+                        let out = if stopped() {
+                            Err(crate::Error::Cancelled)
+                        } else {
+                            run_tile(s, plan, job, cancel)
+                        };
+                        // One thread: run each job here, in order, then schedule its release.
+                        match out {
+                            Ok(out) => {
+                                total += out.points.len();
+                                candidates += out.candidates;
+                                queue.extend(schedule.finish(out));
+                            }
+                            Err(e) => {
+                                outcome = Err(e);
+                                break;
+                            }
+                        }
+                    }
+                }
+            }
+            if threads > 1 && in_flight > 0 {
+                let out = out_rx.recv().map_err(|_| crate::Error::Cancelled)?;
+                in_flight -= 1;
+                match out {
+                    Ok(out) if outcome.is_ok() => {
+                        total += out.points.len();
+                        candidates += out.candidates;
+                        queue.extend(schedule.finish(out));
+                    }
+                    Ok(_) => {}
+                    Err(e) => {
+                        stop.store(true, Ordering::Relaxed);
+                        if outcome.is_ok() {
+                            outcome = Err(e);
+                        }
+                    }
+                }
+            }
+            if outcome.is_ok() {
+                let before = schedule.next.0;
+                let handed = schedule.hand_over(&mut |points| {
+                    if maximal {
+                        kept.extend_from_slice(points);
+                        Ok(())
+                    } else if points.is_empty() {
+                        Ok(())
+                    } else {
+                        sink(points)
+                    }
+                });
+                if let Err(e) = handed {
+                    stop.store(true, Ordering::Relaxed);
+                    outcome = Err(e);
+                }
+                if schedule.next.0 > before {
+                    progress(&Progress {
+                        samples: total,
+                        active: 0,
+                        candidates,
+                    });
+                }
+            }
+            let idle = in_flight == 0 && (queue.is_empty() || outcome.is_err());
+            if idle && (outcome.is_err() || schedule.entered == rows) {
+                break;
+            }
+        }
+        drop(job_tx);
+        outcome
+    });
+    result?;
+    if stopped() {
+        return Err(crate::Error::Cancelled);
     }
-    drop(rows);
     if maximal {
         let mut fill = Samples::start_filled(s, &kept)?;
         drop(kept);
@@ -264,12 +579,13 @@ pub(super) fn run<const N: usize>(
 fn run_tile<const N: usize>(
     s: &Sampler<N>,
     plan: &Plan<N>,
-    c: &[usize; N],
-    rows: &Rows<N>,
+    job: Job<N>,
     cancel: Option<&AtomicBool>,
 ) -> Result<TileOut<N>> {
+    let c = &job.coords;
     let tile = plan.tile_box(c);
     let empty = TileOut {
+        key: job.key,
         points: Vec::new(),
         candidates: 0,
     };
@@ -280,40 +596,9 @@ fn run_tile<const N: usize>(
     let margin = s.radius * (1.0 + 1.0 / 1024.0);
     let lo: [f64; N] = core::array::from_fn(|i| tile.min[i] - margin);
     let hi: [f64; N] = core::array::from_fn(|i| tile.max[i] + margin);
-    let extent = plan.bounds.extent();
     let mut halo = Vec::new();
-    let neighbours = 3usize.pow(N as u32);
-    'next: for code in 0..neighbours {
-        let mut rem = code;
-        let mut nc = [0usize; N];
-        let mut shift = [0.0f64; N];
-        let mut own = true;
-        for i in 0..N {
-            let d = (rem % 3) as i64 - 1;
-            rem /= 3;
-            own &= d == 0;
-            let v = c[i] as i64 + d;
-            let n = plan.n[i] as i64;
-            nc[i] = if (0..n).contains(&v) {
-                v as usize
-            } else if plan.periodic[i] {
-                // Across the seam: the neighbour's samples seen one period away.
-                shift[i] = if v < 0 { -extent[i] } else { extent[i] };
-                v.rem_euclid(n) as usize
-            } else {
-                continue 'next;
-            };
-        }
-        if own {
-            continue;
-        }
-        let Some(points) = rows
-            .get(&nc[N - 1])
-            .and_then(|r| r.get(plan.index_in_row(&nc)))
-        else {
-            continue;
-        };
-        for p in points {
+    for (points, shift) in &job.before {
+        for p in points.iter() {
             let q: [f64; N] = core::array::from_fn(|i| p[i] + shift[i]);
             if (0..N).all(|i| q[i] >= lo[i] && q[i] < hi[i]) {
                 halo.push(q);
@@ -336,6 +621,7 @@ fn run_tile<const N: usize>(
     }
     let candidates = run.candidates();
     Ok(TileOut {
+        key: job.key,
         points: run.into_points(),
         candidates,
     })
