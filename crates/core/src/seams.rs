@@ -6,8 +6,8 @@
 //! well-spread set's marginal is smoother than white noise at periods above its radius.
 
 /// The mean periodogram of the marginal density of `coords` along `axis`, over periods
-/// from 2r to a quarter of the interior's length: counts in bins of r/2 across
-/// `[lo + 2r, hi - 2r)` (the box's edges, which Bridson crowds, left out), normalised so that
+/// from 2r to a quarter of the interior's length: counts in whole bins of r/2 from `lo + 2r`
+/// to at most `hi - 2r` (the box's edges, which Bridson crowds, left out), normalised so that
 /// white noise (independent uniform points) gives 1. `None` when the interior holds fewer
 /// than 16 bins or no point.
 ///
@@ -39,6 +39,8 @@ pub fn marginal_periodogram(
         return None;
     }
     let bins = bins as usize;
+    // Whole bins only: the remainder past the last would make it wider than the others.
+    let b = a + bins as f64 * width;
     let mut counts = vec![0.0f64; bins];
     let mut total = 0.0;
     for p in coords.chunks_exact(dim) {

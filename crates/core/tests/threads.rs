@@ -35,7 +35,11 @@ fn bits<const N: usize>(pts: &[[f64; N]]) -> Vec<[u64; N]> {
 
 /// Runs `s` at 1, 2, 3 and 8 threads and checks the runs agree bit for bit, the run is
 /// tiled, and no two samples are closer than r.
-fn same_at_every_thread_count<const N: usize>(s: &Sampler<N>, what: &str) -> Vec<[f64; N]> {
+fn same_at_every_thread_count<const N: usize>(
+    s: &Sampler<N>,
+    what: &str,
+    extent: [f64; N],
+) -> Vec<[f64; N]> {
     assert!(s.tile_counts().is_some(), "{what}: not tiled");
     let one = s.clone().with_threads(1).generate().expect(what);
     for t in [2, 3, 8] {
@@ -47,12 +51,23 @@ fn same_at_every_thread_count<const N: usize>(s: &Sampler<N>, what: &str) -> Vec
             one.len()
         );
     }
-    // Unit boxes: a period of 1 on periodic axes, none on the others.
+    // Boxes from 0: a period of the extent on periodic axes, none on the others.
     let periodic = s.periodic();
-    let torus = periodic
-        .iter()
-        .any(|&p| p)
-        .then(|| core::array::from_fn(|i| if periodic[i] { 1.0 } else { f64::INFINITY }));
+    let torus = periodic.iter().any(|&p| p).then(|| {
+        core::array::from_fn(|i| {
+            if periodic[i] {
+                extent[i]
+            } else {
+                f64::INFINITY
+            }
+        })
+    });
+    for p in &one {
+        assert!(
+            (0..N).all(|i| !periodic[i] || (p[i] >= 0.0 && p[i] < extent[i])),
+            "{what}: {p:?} outside the periodic box"
+        );
+    }
     let d = min_dist(&one, torus);
     assert!(
         d >= s.radius(),
@@ -63,71 +78,86 @@ fn same_at_every_thread_count<const N: usize>(s: &Sampler<N>, what: &str) -> Vec
     one
 }
 
-fn cases<const N: usize>(r: f64) {
+/// Every algorithm in a box of two tiles along the first and last axes (the last is the
+/// row axis) and a few radii across the others, periodic on those two axes and not; and in
+/// a ball up to 3D. Tiles of 24 expected samples are 13 radii wide (24 in 1D).
+fn cases<const N: usize>(r: f64, along: f64, across: f64) {
+    let max: [f64; N] = core::array::from_fn(|i| {
+        if i == 0 || i == N - 1 {
+            along * r
+        } else {
+            across * r
+        }
+    });
+    let ends: [bool; N] = core::array::from_fn(|i| i == 0 || i == N - 1);
     for algorithm in Algorithm::ALL {
         if algorithm == Algorithm::Maximal && N > 4 {
             continue;
         }
         for periodic in [false, true] {
             let s = Sampler::<N>::new(r)
+                .with_box([0.0; N], max)
                 .with_tile_size(24)
                 .with_algorithm(algorithm)
-                .with_periodic(periodic)
+                .with_periodic_axes(if periodic { ends } else { [false; N] })
                 .with_seed(7);
-            same_at_every_thread_count(&s, &format!("{N}D {algorithm} periodic {periodic}"));
+            same_at_every_thread_count(&s, &format!("{N}D {algorithm} periodic {periodic}"), max);
         }
-        let ball = Sampler::<N>::new(r)
-            .with_tile_size(24)
-            .with_algorithm(algorithm)
-            .with_ball([0.5; N], 0.5)
-            .with_seed(9);
-        let pts = same_at_every_thread_count(&ball, &format!("{N}D {algorithm} ball"));
-        assert!(
-            pts.iter()
-                .all(|p| p.iter().map(|x| (x - 0.5) * (x - 0.5)).sum::<f64>() < 0.25)
-        );
+        if N <= 3 {
+            let ball = Sampler::<N>::new(r)
+                .with_tile_size(24)
+                .with_algorithm(algorithm)
+                .with_ball([0.5; N], along / 2.0 * r)
+                .with_seed(9);
+            let pts =
+                same_at_every_thread_count(&ball, &format!("{N}D {algorithm} ball"), [1.0; N]);
+            let inside = |p: &[f64; N]| {
+                p.iter().map(|x| (x - 0.5) * (x - 0.5)).sum::<f64>() < (along / 2.0 * r).powi(2)
+            };
+            assert!(pts.iter().all(inside));
+        }
     }
 }
 
 #[test]
 fn one_dimension() {
-    cases::<1>(0.004);
+    cases::<1>(0.004, 60.0, 1.0);
 }
 
 #[test]
 fn two_dimensions() {
-    cases::<2>(0.03);
+    cases::<2>(0.01, 28.0, 1.0);
 }
 
 #[test]
 fn three_dimensions() {
-    cases::<3>(0.12);
+    cases::<3>(0.01, 28.0, 4.0);
 }
 
 #[test]
 fn four_dimensions() {
-    cases::<4>(0.25);
+    cases::<4>(0.01, 28.0, 3.0);
 }
 
 #[test]
 fn six_dimensions() {
-    cases::<6>(0.25);
+    cases::<6>(0.01, 28.0, 2.2);
 }
 
 #[test]
 fn periodic_axes_one_by_one_and_thin_boxes() {
-    let s = Sampler::<3>::new(0.06)
+    let s = Sampler::<3>::new(0.03)
         .with_tile_size(16)
         .with_periodic_axes([true, false, true])
         .with_seed(3);
-    same_at_every_thread_count(&s, "periodic x and z");
+    same_at_every_thread_count(&s, "periodic x and z", [1.0; 3]);
     // A box thinner than a tile on one axis is tiled along the other.
     let thin = Sampler::<2>::new(0.01)
         .with_tile_size(32)
         .with_box([0.0, 0.0], [1.0, 0.015]);
     let n = thin.tile_counts().expect("tiled along x");
     assert!(n[0] > 2 && n[1] == 1, "{n:?}");
-    same_at_every_thread_count(&thin, "thin box");
+    same_at_every_thread_count(&thin, "thin box", [1.0, 0.015]);
 }
 
 #[test]
@@ -257,13 +287,20 @@ fn tiled_golden_hash_is_stable() {
             .with_seed(2016)
             .generate()
             .unwrap()),
-        fnv(&Sampler::<3>::new(0.05)
+        fnv(&Sampler::<3>::new(0.03)
             .with_tile_size(256)
             .with_periodic(true)
             .with_seed(2016)
             .generate()
             .unwrap()),
     ];
+    assert!(
+        Sampler::<3>::new(0.03)
+            .with_tile_size(256)
+            .with_periodic(true)
+            .tile_counts()
+            .is_some()
+    );
     assert_eq!(got, TILED_GOLDEN, "the tiled sample stream changed");
 }
-const TILED_GOLDEN: [u64; 2] = [11_642_409_836_242_239_976, 9_427_228_953_214_216_038];
+const TILED_GOLDEN: [u64; 2] = [11_739_656_984_669_370_667, 14_232_006_798_626_207_482];

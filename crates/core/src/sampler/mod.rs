@@ -26,8 +26,9 @@ pub const SURFACE_EPS: f64 = 1e-7;
 pub const DART_FAILS_PER_K: usize = 64;
 /// Default expected samples per tile of a tiled run ([`Sampler::with_tile_size`]).
 pub const DEFAULT_TILE_SAMPLES: usize = 4096;
-/// A tile is at least this many radii on a side.
-const MIN_TILE_R: f64 = 2.0;
+/// A tile is at least this many radii on a side (see `tiled.rs`: tiles that are not
+/// neighbours must not meet).
+const MIN_TILE_R: f64 = 13.0;
 /// A tile's first sample: darts tried before the tile counts as outside the domain.
 const TILE_FIRST_TRIES: usize = 256;
 /// A tile's growth restarts from darts until this many in a row fail.
@@ -464,9 +465,9 @@ pub struct Samples<const N: usize> {
     /// Whether each parent's neighbourhood is gathered and its candidates tested in groups
     /// (2D, k >= [`gather_min_k`]); the result is the same either way.
     use_gather: bool,
-    /// A tile's box, which candidates must also lie in (tiles of a ball or a custom domain;
-    /// a box's tile is its shape).
-    clip: Option<Aabb<N>>,
+    /// In a tile's run, where candidates may go: the tile and the near part of the
+    /// neighbours that come later (see `tiled.rs`); `None` in a whole-domain run.
+    region: Option<tiled::Region<N>>,
     /// Where first points and darts are drawn: the grid's box in a whole-domain run, the
     /// tile's part of the domain's bounds in a tile.
     draw_lo: [f64; N],

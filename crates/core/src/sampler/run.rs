@@ -66,24 +66,46 @@ impl<const N: usize> Samples<N> {
         Ok(run)
     }
 
-    /// A run over one tile of a tiled run: the grid covers `tile` widened by `margin` (at
-    /// least r), which holds `halo`, the finished samples around it; candidates must lie in
-    /// the tile and the domain. `None` when no starting point is found.
+    /// A run over one tile of a tiled run: candidates must lie in `region` (the tile and
+    /// the near part of its later neighbours) and in the domain; the grid covers `grid`,
+    /// which holds `halo`, the finished samples around it. The earlier tiles' front samples
+    /// inside this tile start as active parents; a tile without any starts from a dart.
+    /// `None` when nothing can start.
     pub(super) fn start_tile(
         s: &Sampler<N>,
-        tile: &Aabb<N>,
-        margin: f64,
-        halo: &[[f64; N]],
+        region: super::tiled::Region<N>,
+        grid: &Aabb<N>,
+        halo: &[([f64; N], bool)],
         seed: u64,
     ) -> Option<Self> {
-        let grid = Aabb {
-            min: core::array::from_fn(|i| tile.min[i] - margin),
-            max: core::array::from_fn(|i| tile.max[i] + margin),
-        };
-        let (geom, layout) = tile_layout(s, &grid);
-        let (shape, clip) = match &s.shape {
-            Shape::Box(_) => (Shape::Box(*tile), None),
-            other => (other.clone(), Some(*tile)),
+        let tile = region.tile;
+        let (mut geom, layout) = tile_layout(s, grid);
+        if s.periodic.iter().any(|&p| p) {
+            // Across a seam the tile sees its neighbours' samples one period away, rounded
+            // once more than the one-grid run's toroidal distance: a relative 2^-40 more
+            // reach keeps every pair r apart however the distance is taken.
+            let r = s.radius * (1.0 + 1.0 / (1u64 << 40) as f64);
+            geom.r2 = r * r;
+        }
+        // A periodic axis has no wall: the region may cross the seam (the halo is shifted).
+        let shape = match &s.shape {
+            Shape::Box(b) => Shape::Box(Aabb {
+                min: core::array::from_fn(|i| {
+                    if s.periodic[i] {
+                        f64::NEG_INFINITY
+                    } else {
+                        b.min[i]
+                    }
+                }),
+                max: core::array::from_fn(|i| {
+                    if s.periodic[i] {
+                        f64::INFINITY
+                    } else {
+                        b.max[i]
+                    }
+                }),
+            }),
+            other => other.clone(),
         };
         let bounds = s.shape.bounds();
         let mut run = Self::assemble(s, shape, geom, layout, seed);
@@ -91,7 +113,7 @@ impl<const N: usize> Samples<N> {
             // Gap filling runs once over the whole domain after the tiles.
             run.algorithm = Algorithm::Bridson;
         }
-        run.clip = clip;
+        // First samples and darts go into the tile itself.
         let lo: [f64; N] = core::array::from_fn(|i| tile.min[i].max(bounds.min[i]));
         let hi: [f64; N] = core::array::from_fn(|i| tile.max[i].min(bounds.max[i]));
         if (0..N).any(|i| hi[i] <= lo[i]) {
@@ -99,11 +121,21 @@ impl<const N: usize> Samples<N> {
         }
         run.draw_lo = lo;
         run.draw_extent = core::array::from_fn(|i| hi[i] - lo[i]);
-        for p in halo {
-            run.place(*p);
+        run.region = Some(region);
+        // The earlier tiles' fronts in this tile grow on into it, as they would in one grid:
+        // the tile resumes where they stopped.
+        for &(p, front) in halo {
+            let idx = run.place(p);
+            if front && run.algorithm != Algorithm::Dart && tile.contains(&p) {
+                run.active.push(idx as u32);
+            }
         }
         run.halo = halo.len();
         run.reseed = TILE_RESEED_FAILS;
+        if !run.active.is_empty() {
+            run.state = State::Running;
+            return Some(run);
+        }
         for _ in 0..TILE_FIRST_TRIES {
             let p = run.uniform_in_bounds();
             if run.inside(&p) && !run.conflicts(&p) {
@@ -148,7 +180,7 @@ impl<const N: usize> Samples<N> {
             near_ids: Vec::new(),
             shell: ShellBuffer::new(s.radius, shell_rng),
             use_gather: false,
-            clip: None,
+            region: None,
             draw_lo,
             draw_extent,
             halo: 0,
@@ -180,7 +212,7 @@ impl<const N: usize> Samples<N> {
     /// Whether a candidate lies in the domain (and in the tile, for a tile's run).
     #[inline]
     pub(super) fn inside(&self, p: &[f64; N]) -> bool {
-        self.clip.as_ref().is_none_or(|c| c.contains(p)) && self.shape.contains(p)
+        self.region.as_ref().is_none_or(|c| c.allows(p)) && self.shape.contains(p)
     }
 
     #[inline]
@@ -193,6 +225,15 @@ impl<const N: usize> Samples<N> {
     /// Accepts one more sample; false once the run is over.
     pub fn advance(&mut self) -> bool {
         self.next_index().is_some()
+    }
+
+    /// For each sample accepted so far, whether it is outside the tile region's growing
+    /// part (a tile's front); all false in a whole-domain run.
+    pub(super) fn front(&self) -> Vec<bool> {
+        self.points()
+            .iter()
+            .map(|p| self.region.as_ref().is_some_and(|r| !r.grows(p)))
+            .collect()
     }
 
     /// Samples accepted so far, in order.
@@ -270,7 +311,7 @@ impl<const N: usize> Samples<N> {
 
     pub(super) fn insert(&mut self, p: [f64; N]) -> usize {
         let idx = self.place(p);
-        if self.algorithm != Algorithm::Dart {
+        if self.algorithm != Algorithm::Dart && self.region.as_ref().is_none_or(|k| k.grows(&p)) {
             self.active.push(idx as u32);
         }
         idx

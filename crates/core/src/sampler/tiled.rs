@@ -27,6 +27,15 @@ use crate::rng::Rng;
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicBool, Ordering};
 
+/// How far a tile's candidates may reach into its later neighbours, in radii: past the
+/// reach of any candidate of a growing sample (ACTIVE_R + 2), so no candidate meets that
+/// limit and nothing packs against it.
+const GROW_R: f64 = ACTIVE_R + 2.01;
+/// Samples up to this many radii into the later neighbours grow on; those beyond are the
+/// front the later tile resumes from.
+const ACTIVE_R: f64 = 3.0;
+/// A tile's samples lie within GROW_R radii of its box and its halo within GROW_R + 1, so
+/// tiles that are not neighbours cannot meet while [`MIN_TILE_R`] exceeds 2 GROW_R + 1.
 /// Tiles per axis at most.
 const MAX_TILES_AXIS: f64 = (1u64 << 24) as f64;
 
@@ -100,6 +109,23 @@ impl<const N: usize> Plan<N> {
         }
     }
 
+    /// Wraps `p` into the bounds on periodic axes, as the one-grid run does (`lo + t` that
+    /// rounds up to `hi` is the seam, `lo`).
+    fn wrap(&self, p: &mut [f64; N]) {
+        let extent = self.bounds.extent();
+        for i in 0..N {
+            let (lo, hi) = (self.bounds.min[i], self.bounds.max[i]);
+            if self.periodic[i] && !(p[i] >= lo && p[i] < hi) {
+                let mut t = (p[i] - lo).rem_euclid(extent[i]);
+                if !(t < extent[i]) {
+                    t = 0.0;
+                }
+                let x = lo + t;
+                p[i] = if x >= hi { lo } else { x };
+            }
+        }
+    }
+
     /// Tiles in one row (every axis but the last).
     fn row_tiles(&self) -> usize {
         self.n[..N - 1].iter().product()
@@ -159,20 +185,31 @@ fn may_meet<const N: usize>(shape: &Shape<N>, tile: &Aabb<N>) -> bool {
 type Key = (usize, usize, usize);
 
 /// A finished tile's samples, shared with the tiles that read them as a halo.
-type Finished<const N: usize> = std::sync::Arc<Vec<[f64; N]>>;
+type Finished<const N: usize> = std::sync::Arc<Done<N>>;
 
-/// A tile to run: where it is, and the finished samples of the neighbours before it, each
-/// with the shift that brings it across a periodic seam.
+/// A finished tile: its samples, and which of them are its front (placed in a later
+/// neighbour past [`ACTIVE_R`], never grown from), where the later tiles resume growth.
+#[derive(Debug, Default)]
+struct Done<const N: usize> {
+    points: Vec<[f64; N]>,
+    front: Vec<bool>,
+}
+
+/// A tile to run: where it is, and the finished samples of the neighbours before it (each
+/// neighbour once; across a periodic seam each sample is taken at its image near the tile).
 struct Job<const N: usize> {
     key: Key,
     coords: [usize; N],
-    before: Vec<(Finished<N>, [f64; N])>,
+    before: Vec<Finished<N>>,
+    /// For each of the 3^N offsets (axis 0 fastest, digit 0 below, 1 own, 2 above),
+    /// whether that tile is this one or comes later: where candidates may go.
+    later_or_own: Vec<bool>,
 }
 
 /// What one tile produced.
 struct TileOut<const N: usize> {
     key: Key,
-    points: Vec<[f64; N]>,
+    done: Done<N>,
     candidates: u64,
 }
 
@@ -311,19 +348,43 @@ impl<'p, const N: usize> Schedule<'p, N> {
     /// The job of tile `c`, whose earlier neighbours have all finished.
     fn job(&self, c: [usize; N]) -> Job<N> {
         let key = self.key(&c);
-        let before = self
+        let mut earlier: Vec<[usize; N]> = self
             .neighbours(&c)
             .into_iter()
-            .filter(|(nc, _)| self.key(nc) < key)
-            .map(|(nc, shift)| {
-                let id = (nc[N - 1], self.plan.index_in_row(&nc));
-                (self.finished[&id].clone(), shift)
-            })
+            .map(|(nc, _)| nc)
+            .filter(|nc| self.key(nc) < key)
             .collect();
+        earlier.sort_unstable();
+        earlier.dedup();
+        let before = earlier
+            .iter()
+            .map(|nc| self.finished[&(nc[N - 1], self.plan.index_in_row(nc))].clone())
+            .collect();
+        let mut later_or_own = vec![false; 3usize.pow(N as u32)];
+        for (code, slot) in later_or_own.iter_mut().enumerate() {
+            let mut rem = code;
+            let mut nc = [0usize; N];
+            let mut valid = true;
+            for i in 0..N {
+                let v = c[i] as i64 + (rem % 3) as i64 - 1;
+                rem /= 3;
+                let n = self.plan.n[i] as i64;
+                if (0..n).contains(&v) {
+                    nc[i] = v as usize;
+                } else if self.plan.periodic[i] {
+                    nc[i] = v.rem_euclid(n) as usize;
+                } else {
+                    // Past a wall of the domain: the shape refuses candidates there anyway.
+                    valid = false;
+                }
+            }
+            *slot = valid && (nc == c || self.key(&nc) > key);
+        }
         Job {
             key,
             coords: c,
             before,
+            later_or_own,
         }
     }
 
@@ -331,7 +392,7 @@ impl<'p, const N: usize> Schedule<'p, N> {
     fn finish(&mut self, out: TileOut<N>) -> Vec<Job<N>> {
         let (row, _, t) = out.key;
         let c = self.plan.coords(row, t);
-        let points: Finished<N> = std::sync::Arc::new(out.points);
+        let points: Finished<N> = std::sync::Arc::new(out.done);
         self.finished.insert((row, t), points.clone());
         self.pending.insert(out.key, points);
         self.done_in_row[row] += 1;
@@ -487,7 +548,7 @@ pub(super) fn run<const N: usize>(
                         // One thread: run each job here, in order, then schedule its release.
                         match out {
                             Ok(out) => {
-                                total += out.points.len();
+                                total += out.done.points.len();
                                 candidates += out.candidates;
                                 queue.extend(schedule.finish(out));
                             }
@@ -504,7 +565,7 @@ pub(super) fn run<const N: usize>(
                 in_flight -= 1;
                 match out {
                     Ok(out) if outcome.is_ok() => {
-                        total += out.points.len();
+                        total += out.done.points.len();
                         candidates += out.candidates;
                         queue.extend(schedule.finish(out));
                     }
@@ -519,7 +580,8 @@ pub(super) fn run<const N: usize>(
             }
             if outcome.is_ok() {
                 let before = schedule.next.0;
-                let handed = schedule.hand_over(&mut |points| {
+                let handed = schedule.hand_over(&mut |done| {
+                    let points = &done.points;
                     if maximal {
                         kept.extend_from_slice(points);
                         Ok(())
@@ -586,29 +648,49 @@ fn run_tile<const N: usize>(
     let tile = plan.tile_box(c);
     let empty = TileOut {
         key: job.key,
-        points: Vec::new(),
+        done: Done::default(),
         candidates: 0,
     };
     if !may_meet(&s.shape, &tile) {
         return Ok(empty);
     }
-    // The halo: every finished sample within r of the tile, plus a hair for rounding.
-    let margin = s.radius * (1.0 + 1.0 / 1024.0);
-    let lo: [f64; N] = core::array::from_fn(|i| tile.min[i] - margin);
-    let hi: [f64; N] = core::array::from_fn(|i| tile.max[i] + margin);
+    // Candidates may go into the tile and up to GROW_R radii into the neighbours that
+    // come later, and samples up to ACTIVE_R radii into them grow on: the tile's front
+    // passes its edge as one grid's would, with no wall to pack a layer of samples against,
+    // and the later tile resumes growth from that front. Every sample placed is kept.
+    let region = Region::new(&tile, &job.later_or_own, s.radius);
+    // The halo: every finished sample within r of a candidate, and the parents within 2r
+    // of the tile that grow into it, plus a hair for rounding.
+    // Per side: as far as candidates may go there, plus r; at least 2r for the parents.
+    let reach = region.reach();
+    let side = |ext: f64| (ext + s.radius).max(2.0 * s.radius) * (1.0 + 1.0 / 512.0);
+    let lo: [f64; N] = core::array::from_fn(|i| tile.min[i] - side(reach[i][0]));
+    let hi: [f64; N] = core::array::from_fn(|i| tile.max[i] + side(reach[i][1]));
+    let grid = Aabb { min: lo, max: hi };
+    // Samples are stored in the domain's coordinates; on a periodic axis the image within
+    // the grid is taken (the grid is narrower than the period, so there is at most one).
+    let extent = plan.bounds.extent();
     let mut halo = Vec::new();
-    for (points, shift) in &job.before {
-        for p in points.iter() {
-            let q: [f64; N] = core::array::from_fn(|i| p[i] + shift[i]);
-            if (0..N).all(|i| q[i] >= lo[i] && q[i] < hi[i]) {
-                halo.push(q);
+    for done in &job.before {
+        'point: for (p, &front) in done.points.iter().zip(&done.front) {
+            let mut q = *p;
+            for i in 0..N {
+                if !(q[i] >= lo[i] && q[i] < hi[i]) && plan.periodic[i] {
+                    let up = q[i] + extent[i];
+                    let down = q[i] - extent[i];
+                    q[i] = if up >= lo[i] && up < hi[i] { up } else { down };
+                }
+                if !(q[i] >= lo[i] && q[i] < hi[i]) {
+                    continue 'point;
+                }
             }
+            halo.push((q, front));
         }
     }
     let index = (0..N)
         .rev()
         .fold(0u64, |t, i| t * plan.n[i] as u64 + c[i] as u64);
-    let Some(mut run) = Samples::start_tile(s, &tile, margin, &halo, tile_seed(s.seed, index))
+    let Some(mut run) = Samples::start_tile(s, region, &grid, &halo, tile_seed(s.seed, index))
     else {
         return Ok(empty);
     };
@@ -620,9 +702,97 @@ fn run_tile<const N: usize>(
         }
     }
     let candidates = run.candidates();
+    let front = run.front();
+    let mut points = run.into_points();
+    // Back into the domain's coordinates across a periodic seam.
+    for p in &mut points {
+        plan.wrap(p);
+    }
     Ok(TileOut {
         key: job.key,
-        points: run.into_points(),
+        done: Done { points, front },
         candidates,
     })
+}
+
+/// Where a tile's candidates may go, and which of its samples grow on: the tile, and the
+/// parts of its neighbours that come later up to [`GROW_R`] (candidates) and [`ACTIVE_R`]
+/// (growing samples) radii from it.
+#[derive(Debug, Clone)]
+pub(super) struct Region<const N: usize> {
+    pub(super) tile: Aabb<N>,
+    later_or_own: Vec<bool>,
+    grow: f64,
+    active: f64,
+}
+
+impl<const N: usize> Region<N> {
+    fn new(tile: &Aabb<N>, later_or_own: &[bool], r: f64) -> Self {
+        Self {
+            tile: *tile,
+            later_or_own: later_or_own.to_vec(),
+            grow: GROW_R * r,
+            active: ACTIVE_R * r,
+        }
+    }
+
+    /// The neighbour holding `p` as a base-3 code, if `p` is within `reach` of the tile on
+    /// every axis.
+    #[inline]
+    fn code(&self, p: &[f64; N], reach: f64) -> Option<usize> {
+        let mut code = 0;
+        let mut mult = 1;
+        for i in 0..N {
+            let digit = if p[i] < self.tile.min[i] {
+                if p[i] < self.tile.min[i] - reach {
+                    return None;
+                }
+                0
+            } else if p[i] >= self.tile.max[i] {
+                if p[i] >= self.tile.max[i] + reach {
+                    return None;
+                }
+                2
+            } else {
+                1
+            };
+            code += digit * mult;
+            mult *= 3;
+        }
+        Some(code)
+    }
+
+    /// Per axis, how far below and above the tile candidates may go.
+    fn reach(&self) -> [[f64; 2]; N] {
+        let mut out = [[0.0; 2]; N];
+        for (code, &ok) in self.later_or_own.iter().enumerate() {
+            if !ok {
+                continue;
+            }
+            let mut rem = code;
+            for side in out.iter_mut() {
+                match rem % 3 {
+                    0 => side[0] = self.grow,
+                    2 => side[1] = self.grow,
+                    _ => {}
+                }
+                rem /= 3;
+            }
+        }
+        out
+    }
+
+    /// Whether a candidate may go to `p`.
+    #[inline]
+    pub(super) fn allows(&self, p: &[f64; N]) -> bool {
+        self.code(p, self.grow)
+            .is_some_and(|c| self.later_or_own[c])
+    }
+
+    /// Whether a sample at `p` grows on.
+    #[inline]
+    pub(super) fn grows(&self, p: &[f64; N]) -> bool {
+        self.code(p, self.active)
+            .is_some_and(|c| self.later_or_own[c])
+    }
 }
