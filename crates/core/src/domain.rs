@@ -13,6 +13,12 @@ pub struct Aabb<const N: usize> {
 }
 
 impl<const N: usize> Aabb<N> {
+    /// The empty box: it contains no point.
+    pub(crate) const EMPTY: Self = Self {
+        min: [f64::INFINITY; N],
+        max: [f64::NEG_INFINITY; N],
+    };
+
     /// The unit box `[0, 1)^N`.
     pub const UNIT: Self = Self {
         min: [0.0; N],

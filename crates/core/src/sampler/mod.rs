@@ -468,6 +468,8 @@ pub struct Samples<const N: usize> {
     /// In a tile's run, where candidates may go: the tile and the near part of the
     /// neighbours that come later (see `tiled.rs`); `None` in a whole-domain run.
     region: Option<tiled::Region<N>>,
+    /// A box wholly inside the domain (and the tile's region), tested first.
+    fast: Aabb<N>,
     /// Where first points and darts are drawn: the grid's box in a whole-domain run, the
     /// tile's part of the domain's bounds in a tile.
     draw_lo: [f64; N],

@@ -121,6 +121,9 @@ impl<const N: usize> Samples<N> {
         }
         run.draw_lo = lo;
         run.draw_extent = core::array::from_fn(|i| hi[i] - lo[i]);
+        if matches!(s.shape, Shape::Box(_)) {
+            run.fast = region.tile;
+        }
         run.region = Some(region);
         // The earlier tiles' fronts in this tile grow on into it, as they would in one grid:
         // the tile resumes where they stopped.
@@ -158,6 +161,10 @@ impl<const N: usize> Samples<N> {
         let mut rng = Rng::new(seed);
         let shell_rng = Rng::new(rng.next_u64());
         let (draw_lo, draw_extent) = (geom.lo, geom.extent);
+        let fast = match &shape {
+            Shape::Box(b) => *b,
+            _ => Aabb::EMPTY,
+        };
         let mut run = Self {
             shape,
             geom,
@@ -181,6 +188,7 @@ impl<const N: usize> Samples<N> {
             shell: ShellBuffer::new(s.radius, shell_rng),
             use_gather: false,
             region: None,
+            fast,
             draw_lo,
             draw_extent,
             halo: 0,
@@ -212,7 +220,18 @@ impl<const N: usize> Samples<N> {
     /// Whether a candidate lies in the domain (and in the tile, for a tile's run).
     #[inline]
     pub(super) fn inside(&self, p: &[f64; N]) -> bool {
-        self.region.as_ref().is_none_or(|c| c.allows(p)) && self.shape.contains(p)
+        // Most candidates land in `fast`, a box wholly inside: the domain's box, or a tile
+        // of a box domain.
+        self.fast.contains(p) || self.inside_slow(p)
+    }
+
+    #[inline(never)]
+    fn inside_slow(&self, p: &[f64; N]) -> bool {
+        match &self.region {
+            None => !matches!(self.shape, Shape::Box(_)) && self.shape.contains(p),
+            Some(r) if r.tile.contains(p) => self.shape.contains(p),
+            Some(r) => r.allows(p) && self.shape.contains(p),
+        }
     }
 
     #[inline]
