@@ -17,15 +17,15 @@ pub(super) struct Budget {
     /// Expected samples at the densest known packing (an upper estimate), plus the sentinel.
     pub(super) est: f64,
     /// Bytes per sample: its coordinates, the active list and a grid link.
-    per_point: f64,
+    pub(super) per_point: f64,
     /// The budget in bytes.
-    bytes: u64,
+    pub(super) bytes: u64,
     radius: f64,
 }
 
 impl Budget {
     /// The error for a run that needs `needed` bytes for `what`.
-    fn over(&self, needed: f64, what: &'static str) -> Error {
+    pub(super) fn over(&self, needed: f64, what: &'static str) -> Error {
         Error::OverBudget {
             radius: self.radius,
             needed_bytes: if needed.is_finite() {
@@ -445,6 +445,19 @@ pub(super) fn validate<const N: usize>(s: &Sampler<N>) -> Result<Aabb<N>> {
 
 /// The expected sample count, checked against what u32 indices hold.
 pub(super) fn budget<const N: usize>(s: &Sampler<N>, bounds: &Aabb<N>) -> Result<Budget> {
+    let budget = unchecked_budget(s, bounds);
+    if budget.est > f64::from(u32::MAX - 2) {
+        return Err(budget.over(
+            budget.est * budget.per_point,
+            "more samples than u32 indices hold",
+        ));
+    }
+    Ok(budget)
+}
+
+/// The expected sample count (an upper estimate) and the budget, unchecked: a tiled run
+/// checks what it holds at once instead.
+pub(super) fn unchecked_budget<const N: usize>(s: &Sampler<N>, bounds: &Aabb<N>) -> Budget {
     let r = s.radius;
     // Expected samples at the densest known packing: an upper estimate for the budget.
     // The domain's volume in units of r^N, computed axis by axis so that it neither
@@ -468,19 +481,12 @@ pub(super) fn budget<const N: usize>(s: &Sampler<N>, bounds: &Aabb<N>) -> Result
     };
     let density =
         packing_density(N).unwrap_or(1.0) * libm::pow(2.0, N as f64) / unit_ball_volume(N);
-    let budget = Budget {
+    Budget {
         est: (volume_r * density).max(1.0) + 1.0,
         per_point: (8 * N + 12) as f64,
         bytes: s.budget,
         radius: r,
-    };
-    if budget.est > f64::from(u32::MAX - 2) {
-        return Err(budget.over(
-            budget.est * budget.per_point,
-            "more samples than u32 indices hold",
-        ));
     }
-    Ok(budget)
 }
 
 /// The grid: slots of side r / sqrt(d) up to 3D, buckets of side r beyond (dense while they

@@ -480,7 +480,19 @@ pub(super) fn run<const N: usize>(
     progress: &mut dyn FnMut(&Progress),
     cancel: Option<&AtomicBool>,
 ) -> Result<usize> {
-    validate(s)?;
+    let bounds = validate(s)?;
+    // What a tiled run holds at once: the rows in flight and the two around them, each tile
+    // small enough for u32 indices.
+    let budget = super::run::unchecked_budget(s, &bounds);
+    let tiles: f64 = plan.n.iter().map(|&n| n as f64).product();
+    let per_row = budget.est / plan.n[N - 1] as f64;
+    let held = per_row * (WINDOW_ROWS + 2) as f64 * budget.per_point;
+    if held > budget.bytes as f64 {
+        return Err(budget.over(held, "rows of tiles held while streaming"));
+    }
+    if budget.est / tiles > f64::from(u32::MAX / 4) {
+        return Err(budget.over(held, "samples in one tile past u32 indices"));
+    }
     let threads = match s.threads {
         0 => std::thread::available_parallelism().map_or(1, usize::from),
         t => t,
