@@ -8,11 +8,23 @@ use poisson_core::{Algorithm, PointSet, Sampler};
 /// One generation by one implementation.
 pub type Generator = fn(r: f64, k: usize, seed: u64) -> Vec<f64>;
 
-/// poisson-lab, classic Bridson.
+/// poisson-lab, classic Bridson, one thread (as every peer).
 pub fn ours<const N: usize>(r: f64, k: usize, seed: u64) -> Vec<f64> {
     let pts = Sampler::<N>::new(r)
         .with_k(k)
         .with_seed(seed)
+        .with_threads(1)
+        .generate()
+        .expect("valid");
+    PointSet::from_points(&pts).coords
+}
+
+/// poisson-lab, classic Bridson on every core (the same set as [`ours`]).
+pub fn ours_every_core<const N: usize>(r: f64, k: usize, seed: u64) -> Vec<f64> {
+    let pts = Sampler::<N>::new(r)
+        .with_k(k)
+        .with_seed(seed)
+        .with_threads(0)
         .generate()
         .expect("valid");
     PointSet::from_points(&pts).coords
@@ -24,6 +36,7 @@ pub fn ours_surface<const N: usize>(r: f64, k: usize, seed: u64) -> Vec<f64> {
         .with_k(k)
         .with_seed(seed)
         .with_algorithm(Algorithm::Surface)
+        .with_threads(1)
         .generate()
         .expect("valid");
     PointSet::from_points(&pts).coords

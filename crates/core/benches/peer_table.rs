@@ -84,16 +84,22 @@ fn measure(f: Generator, dim: usize, r: f64, reps: usize) -> Row {
 fn table(title: &str, dim: usize, r: f64, reps: usize, peers: &[(&str, Generator)]) {
     println!("\n### {title}: {dim}D unit box, r = {r}, k = 30, median of {reps} runs\n");
     println!(
-        "| implementation | samples | median s | samples/s | rho | peak bytes/sample | speed vs poisson-lab |"
+        "| implementation | threads | samples | median s | samples/s | rho | peak bytes/sample | speed vs poisson-lab |"
     );
-    println!("|---|---:|---:|---:|---:|---:|---:|");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|");
+    let cores = std::thread::available_parallelism().map_or(1, usize::from);
     let mut ours = None;
     for &(name, f) in peers {
         let row = measure(f, dim, r, reps);
         let rate = row.samples as f64 / row.median;
         let base = *ours.get_or_insert(rate);
+        let threads = if name.contains("every core") {
+            cores
+        } else {
+            1
+        };
         println!(
-            "| {name} | {} | {:.4} | {:.3e} | {:.3} | {:.1} | {:.2}x |",
+            "| {name} | {threads} | {} | {:.4} | {:.3e} | {:.3} | {:.1} | {:.2}x |",
             row.samples,
             row.median,
             rate,
@@ -107,8 +113,12 @@ fn table(title: &str, dim: usize, r: f64, reps: usize, peers: &[(&str, Generator
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
     let reps = if quick { 3 } else { 7 };
-    let two: [(&str, Generator); 5] = [
+    let two: [(&str, Generator); 6] = [
         ("poisson-lab (bridson)", common::ours::<2>),
+        (
+            "poisson-lab (bridson, every core)",
+            common::ours_every_core::<2>,
+        ),
         ("poisson-lab (surface)", common::ours_surface::<2>),
         ("fast_poisson 1.0.2", common::fast_poisson::<2>),
         ("poisson-diskus 1.0.0", common::poisson_diskus::<2>),
@@ -125,8 +135,12 @@ fn main() {
             .collect();
         table("2D ~1M", 2, 0.0008, 3, &million);
     }
-    let three: [(&str, Generator); 3] = [
+    let three: [(&str, Generator); 4] = [
         ("poisson-lab (bridson)", common::ours::<3>),
+        (
+            "poisson-lab (bridson, every core)",
+            common::ours_every_core::<3>,
+        ),
         ("fast_poisson 1.0.2", common::fast_poisson::<3>),
         ("poisson-diskus 1.0.0", common::poisson_diskus::<3>),
     ];
@@ -137,8 +151,12 @@ fn main() {
         reps,
         &three,
     );
-    let four: [(&str, Generator); 3] = [
+    let four: [(&str, Generator); 4] = [
         ("poisson-lab (bridson)", common::ours::<4>),
+        (
+            "poisson-lab (bridson, every core)",
+            common::ours_every_core::<4>,
+        ),
         ("fast_poisson 1.0.2", common::fast_poisson::<4>),
         ("poisson-diskus 1.0.0", common::poisson_diskus::<4>),
     ];

@@ -90,7 +90,7 @@ pub fn npy_header(n: u64, dim: usize) -> Vec<u8> {
 
 /// A point file written as the points come, tile by tile: CSV and JSON as they go; `.npy`
 /// with the count given up front, or patched afterwards with [`npy_header`] at offset 0
-/// (what [`write_streamed`] does). The bytes are those [`write`] gives for the whole set.
+/// (what [`write_streamed`] does). The bytes are those [`write()`] gives for the whole set.
 pub struct Writer<W: Write> {
     w: std::io::BufWriter<W>,
     format: Format,

@@ -222,7 +222,7 @@ fn tile_size_zero_is_an_error() {
 fn seam_score(pts: &[[f64; 2]], r: f64) -> f64 {
     let flat: Vec<f64> = pts.iter().flatten().copied().collect();
     (0..2)
-        .map(|a| marginal_periodogram(&flat, 2, a, r, (0.0, 1.0)).unwrap())
+        .map(|a| marginal_periodogram(&flat, 2, a, r, (0.0, 1.0)).expect("enough bins"))
         .sum::<f64>()
         / 2.0
 }

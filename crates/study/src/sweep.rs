@@ -375,8 +375,7 @@ fn measure(
     k: usize,
     radius: f64,
     seed: u64,
-    probes: usize,
-    threads: usize,
+    (probes, threads): (usize, usize),
 ) -> Result<Row, Error> {
     let generate = |dim, algorithm, k, radius, seed| {
         generate_in(dim, algorithm, k, radius, seed, false, threads)
@@ -448,8 +447,7 @@ pub fn run(cfg: &Config, progress: &mut dyn FnMut(usize, usize, &str)) -> Result
                         k,
                         r,
                         cfg.seed + s,
-                        cfg.probes,
-                        cfg.threads,
+                        (cfg.probes, cfg.threads),
                     )?;
                     report.rows.push(row);
                     done += 1;
@@ -469,8 +467,7 @@ pub fn run(cfg: &Config, progress: &mut dyn FnMut(usize, usize, &str)) -> Result
                     30,
                     r,
                     cfg.seed + s,
-                    1000,
-                    cfg.threads,
+                    (1000, cfg.threads),
                 )?;
                 report.rows.push(row);
                 done += 1;

@@ -1,7 +1,8 @@
-//! Fuzzes the sampler's public API: any radius, bounds, ball, k, seed, algorithm and periodic
-//! setting, in 1D to 4D and 10D. A run may return an error, but must not panic or hang, and
-//! every set it returns must lie in its domain with no pair closer than r (and, for maximal
-//! mode in 2D, no point of the domain farther than r from a sample).
+//! Fuzzes the sampler's public API: any radius, bounds, ball, k, seed, algorithm, periodic
+//! setting, tile size and thread count, in 1D to 4D and 10D. A run may return an error, but
+//! must not panic or hang, and every set it returns must lie in its domain with no pair
+//! closer than r (and, for maximal mode in 2D, no point of the domain farther than r from a
+//! sample); a tiled run must give the same bits on one thread as on several.
 #![no_main]
 
 use arbitrary::Arbitrary;
@@ -22,6 +23,9 @@ struct Input {
     k: u16,
     seed: u64,
     algorithm: u8,
+    /// Expected samples per tile: small values make tiny sets tiled.
+    tile: u16,
+    threads: u8,
 }
 
 /// A budget that keeps every run under a few tens of milliseconds.
@@ -60,10 +64,19 @@ fn run<const N: usize>(input: &Input) {
         .with_k(usize::from(input.k % 2000))
         .with_seed(input.seed)
         .with_algorithm(algorithm)
-        .with_memory_budget(BUDGET);
-    let Ok(points) = s.generate() else {
+        .with_memory_budget(BUDGET)
+        .with_tile_size(usize::from(input.tile));
+    let Ok(points) = s.clone().with_threads(1 + usize::from(input.threads % 4)).generate() else {
         return;
     };
+    if s.tile_counts().is_some() {
+        let one = s.clone().with_threads(1).generate().expect("ran on several threads");
+        assert!(
+            one.len() == points.len()
+                && one.iter().zip(&points).all(|(a, b)| a.map(f64::to_bits) == b.map(f64::to_bits)),
+            "one thread and several differ"
+        );
+    }
     assert!(
         !points.is_empty(),
         "a successful run has at least one sample"

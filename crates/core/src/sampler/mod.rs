@@ -66,6 +66,7 @@ mod candidates;
 mod fill;
 mod query;
 mod run;
+mod schedule;
 mod shell;
 mod tiled;
 use fill::Fill;
