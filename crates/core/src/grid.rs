@@ -139,17 +139,26 @@ impl<const N: usize> Geom<N> {
             return;
         }
         for i in 0..N {
-            if self.periodic[i] && !(p[i] >= self.lo[i] && p[i] < self.hi[i]) {
-                let mut t = (p[i] - self.lo[i]).rem_euclid(self.extent[i]);
-                if !(t < self.extent[i]) {
-                    t = 0.0;
-                }
-                let x = self.lo[i] + t;
-                // lo + t can round up to hi: that is the seam, the same point as lo.
-                p[i] = if x >= self.hi[i] { self.lo[i] } else { x };
+            if self.periodic[i] {
+                p[i] = wrap_coord(p[i], self.lo[i], self.hi[i], self.extent[i]);
             }
         }
     }
+}
+
+/// `x` wrapped into `[lo, hi)` on an axis of period `extent = hi - lo`.
+#[inline]
+pub(crate) fn wrap_coord(x: f64, lo: f64, hi: f64, extent: f64) -> f64 {
+    if x >= lo && x < hi {
+        return x;
+    }
+    let mut t = (x - lo).rem_euclid(extent);
+    if !(t < extent) {
+        t = 0.0;
+    }
+    let x = lo + t;
+    // lo + t can round up to hi: that is the seam, the same point as lo.
+    if x >= hi { lo } else { x }
 }
 
 /// Open-addressing map from cell coordinates to a `u32` (0 = absent). Lookups only ever

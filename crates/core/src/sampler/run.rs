@@ -8,7 +8,6 @@ use super::{
 };
 use crate::domain::{Aabb, Shape, unit_ball_volume};
 use crate::grid::{CellMap, Cells, Geom, Offsets, ulp};
-use crate::metrics::packing_density;
 use crate::rng::Rng;
 use crate::{Error, Result};
 
@@ -354,20 +353,15 @@ impl<const N: usize> Samples<N> {
     /// A tile's growth ran dry: a dart into the tile restarts it, until
     /// [`Samples::reseed`] darts in a row fail (never in a whole-domain run).
     fn reseed(&mut self) -> Option<usize> {
-        while self.fails < self.reseed {
-            let p = self.uniform_in_bounds();
-            self.candidates += 1;
-            if self.inside(&p) && !self.conflicts(&p) {
-                self.fails = 0;
-                return Some(self.insert(p));
-            }
-            self.fails += 1;
-        }
-        None
+        self.darts(self.reseed)
     }
 
     pub(super) fn dart(&mut self) -> Option<usize> {
-        let limit = DART_FAILS_PER_K.saturating_mul(self.k);
+        self.darts(DART_FAILS_PER_K.saturating_mul(self.k))
+    }
+
+    /// Throws darts until one is accepted or `limit` in a row have failed.
+    fn darts(&mut self, limit: usize) -> Option<usize> {
         while self.fails < limit {
             let p = self.uniform_in_bounds();
             self.candidates += 1;
@@ -479,8 +473,7 @@ pub(super) fn unchecked_budget<const N: usize>(s: &Sampler<N>, bounds: &Aabb<N>)
                 }
         }
     };
-    let density =
-        packing_density(N).unwrap_or(1.0) * libm::pow(2.0, N as f64) / unit_ball_volume(N);
+    let density = super::tiled::samples_per_r_volume(N);
     Budget {
         est: (volume_r * density).max(1.0) + 1.0,
         per_point: (8 * N + 12) as f64,

@@ -103,6 +103,26 @@ impl<'p, const N: usize> Schedule<'p, N> {
         (row, self.pos[row][phase(c)], self.plan.index_in_row(c))
     }
 
+    /// A tile's place in `finished` and `waiting`: (row, index in the row).
+    fn id(&self, c: &[usize; N]) -> (usize, usize) {
+        (c[N - 1], self.plan.index_in_row(c))
+    }
+
+    /// The distinct neighbours of tile `c` that come before it (`before`) or after it,
+    /// sorted.
+    fn ordered_neighbours(&self, c: &[usize; N], before: bool) -> Vec<[usize; N]> {
+        let key = self.key(c);
+        let mut out: Vec<[usize; N]> = self
+            .neighbours(c)
+            .into_iter()
+            .map(|(nc, _)| nc)
+            .filter(|nc| (self.key(nc) < key) == before)
+            .collect();
+        out.sort_unstable();
+        out.dedup();
+        out
+    }
+
     /// The distinct neighbours of tile `c` with the shift that brings each across a
     /// periodic seam (a tile can neighbour another twice, once each way round a short
     /// periodic axis).
@@ -146,22 +166,10 @@ impl<'p, const N: usize> Schedule<'p, N> {
         let mut ready = Vec::new();
         for t in self.order[row].clone() {
             let c = self.plan.coords(row, t);
-            let key = self.key(&c);
-            let mut distinct: Vec<[usize; N]> = self
-                .neighbours(&c)
-                .into_iter()
-                .map(|(nc, _)| nc)
-                .filter(|nc| self.key(nc) < key)
-                .collect();
-            distinct.sort_unstable();
-            distinct.dedup();
-            let wait = distinct
+            let wait = self
+                .ordered_neighbours(&c, true)
                 .iter()
-                .filter(|nc| {
-                    !self
-                        .finished
-                        .contains_key(&(nc[N - 1], self.plan.index_in_row(nc)))
-                })
+                .filter(|nc| !self.finished.contains_key(&self.id(nc)))
                 .count();
             if wait == 0 {
                 ready.push(self.job(c));
@@ -175,17 +183,10 @@ impl<'p, const N: usize> Schedule<'p, N> {
     /// The job of tile `c`, whose earlier neighbours have all finished.
     fn job(&self, c: [usize; N]) -> Job<N> {
         let key = self.key(&c);
-        let mut earlier: Vec<[usize; N]> = self
-            .neighbours(&c)
-            .into_iter()
-            .map(|(nc, _)| nc)
-            .filter(|nc| self.key(nc) < key)
-            .collect();
-        earlier.sort_unstable();
-        earlier.dedup();
-        let before = earlier
+        let before = self
+            .ordered_neighbours(&c, true)
             .iter()
-            .map(|nc| self.finished[&(nc[N - 1], self.plan.index_in_row(nc))].clone())
+            .map(|nc| self.finished[&self.id(nc)].clone())
             .collect();
         let mut later_or_own = vec![false; 3usize.pow(N as u32)];
         for (code, slot) in later_or_own.iter_mut().enumerate() {
@@ -224,16 +225,8 @@ impl<'p, const N: usize> Schedule<'p, N> {
         self.pending.insert(out.key, points);
         self.done_in_row[row] += 1;
         let mut ready = Vec::new();
-        let mut later: Vec<[usize; N]> = self
-            .neighbours(&c)
-            .into_iter()
-            .map(|(nc, _)| nc)
-            .filter(|nc| self.key(nc) > out.key)
-            .collect();
-        later.sort_unstable();
-        later.dedup();
-        for nc in later {
-            let id = (nc[N - 1], self.plan.index_in_row(&nc));
+        for nc in self.ordered_neighbours(&c, false) {
+            let id = self.id(&nc);
             if let Some(w) = self.waiting.get_mut(&id) {
                 *w -= 1;
                 if *w == 0 {

@@ -23,6 +23,7 @@ use super::schedule::{Done, Job, Schedule, TileOut, WINDOW_ROWS};
 use super::{Algorithm, MIN_TILE_R, Progress, Sampler, Samples};
 use crate::Result;
 use crate::domain::{Aabb, Shape};
+use crate::grid::wrap_coord;
 use crate::metrics::packing_density;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -109,19 +110,12 @@ impl<const N: usize> Plan<N> {
         }
     }
 
-    /// Wraps `p` into the bounds on periodic axes, as the one-grid run does (`lo + t` that
-    /// rounds up to `hi` is the seam, `lo`).
+    /// Wraps `p` into the bounds on periodic axes, as the one-grid run does.
     fn wrap(&self, p: &mut [f64; N]) {
         let extent = self.bounds.extent();
         for i in 0..N {
-            let (lo, hi) = (self.bounds.min[i], self.bounds.max[i]);
-            if self.periodic[i] && !(p[i] >= lo && p[i] < hi) {
-                let mut t = (p[i] - lo).rem_euclid(extent[i]);
-                if !(t < extent[i]) {
-                    t = 0.0;
-                }
-                let x = lo + t;
-                p[i] = if x >= hi { lo } else { x };
+            if self.periodic[i] {
+                p[i] = wrap_coord(p[i], self.bounds.min[i], self.bounds.max[i], extent[i]);
             }
         }
     }
@@ -380,7 +374,7 @@ fn run_tile<const N: usize>(
     // come later, and samples up to ACTIVE_R radii into them grow on: the tile's front
     // passes its edge as one grid's would, with no wall to pack a layer of samples against,
     // and the later tile resumes growth from that front. Every sample placed is kept.
-    let region = Region::new(&tile, &job.later_or_own, s.radius);
+    let region = Region::new(&tile, job.later_or_own, s.radius);
     // The halo: every finished sample within r of a candidate, and the parents within 2r
     // of the tile that grow into it, plus a hair for rounding.
     // Per side: as far as candidates may go there, plus r; at least 2r for the parents.
@@ -449,10 +443,10 @@ pub(super) struct Region<const N: usize> {
 }
 
 impl<const N: usize> Region<N> {
-    fn new(tile: &Aabb<N>, later_or_own: &[bool], r: f64) -> Self {
+    fn new(tile: &Aabb<N>, later_or_own: Vec<bool>, r: f64) -> Self {
         Self {
             tile: *tile,
-            later_or_own: later_or_own.to_vec(),
+            later_or_own,
             grow: GROW_R * r,
             active: ACTIVE_R * r,
         }
