@@ -2,6 +2,7 @@
 //! compiled-in const-generic samplers.
 
 use crate::domain::{Aabb, Ball, Shape, unit_ball_volume};
+use crate::field::Density;
 use crate::{
     Algorithm, DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, Error, Progress, Result,
     Sampler,
@@ -60,6 +61,9 @@ pub struct Params {
     pub threads: usize,
     /// Expected samples per tile of a tiled run ([`Sampler::with_tile_size`]).
     pub tile_size: usize,
+    /// A radius field in place of `radius` ([`Sampler::with_radius_field`]), stretched over
+    /// the bounds.
+    pub density: Option<Density>,
 }
 
 impl Default for Params {
@@ -76,6 +80,7 @@ impl Default for Params {
             memory_budget: DEFAULT_MEMORY_BUDGET,
             threads: 0,
             tile_size: DEFAULT_TILE_SAMPLES,
+            density: None,
         }
     }
 }
@@ -183,6 +188,34 @@ impl Params {
     /// # Errors
     /// As [`Params::shape`].
     pub fn sampler<const N: usize>(&self) -> Result<Sampler<N>> {
+        let s = self.uniform_sampler::<N>()?;
+        Ok(match &self.density {
+            None => s,
+            Some(d) => {
+                let b = self.bounds();
+                let bounds = Aabb::new(
+                    core::array::from_fn(|i| b[i].0),
+                    core::array::from_fn(|i| b[i].1),
+                );
+                s.with_shared_field(d.field::<N>(&bounds)?, d.map.r_min, d.map.r_max)
+            }
+        })
+    }
+
+    /// The radius at `p`: the density's there, or the uniform radius; `None` when `p` has
+    /// the wrong number of coordinates or the density does not fit the dimension.
+    #[must_use]
+    pub fn radius_at(&self, p: &[f64]) -> Option<f64> {
+        if p.len() != self.dim {
+            return None;
+        }
+        match &self.density {
+            None => Some(self.radius),
+            Some(d) => d.radius_at(p, &self.bounds()),
+        }
+    }
+
+    fn uniform_sampler<const N: usize>(&self) -> Result<Sampler<N>> {
         Ok(Sampler::new(self.radius)
             .with_shape(self.shape::<N>()?)
             .with_periodic(self.periodic)

@@ -36,6 +36,8 @@ mod cover;
 mod domain;
 mod dynamic;
 mod error;
+pub mod field;
+mod field_stats;
 mod grid;
 pub mod io;
 mod metrics;
@@ -50,6 +52,8 @@ pub use dynamic::{
     MAX_DIM, Params, PointSet, ShapeKind, WithSampler, generate_dyn, stream_dyn, with_sampler,
 };
 pub use error::{Error, Result};
+pub use field::{Density, DensitySource, ImageField, LinearGradient, Luma, RadiusField, RadiusMap};
+pub use field_stats::FieldStats;
 pub use grid::ulp;
 pub use metrics::{
     Coverage, bounding_box, count_close_pairs, coverage, min_distance, packing_density, r_max, rho,

@@ -27,6 +27,11 @@ pub struct Stats {
     pub covering_radius: Option<f64>,
     /// Whether the 2D set is maximal (covering radius at most the radius).
     pub maximal: Option<bool>,
+    /// Under a radius field: how closely the density follows it. Then
+    /// `pairs_closer_than_radius` counts pairs closer than the larger of their two radii,
+    /// `uncovered_fraction` is the share of probes where one more sample would fit, and
+    /// `rho` and the covering radius are `None`.
+    pub density: Option<crate::FieldStats>,
 }
 
 impl Stats {
@@ -45,6 +50,7 @@ impl Stats {
             "uncovered_fraction": self.uncovered_fraction,
             "uncovered_std_error": self.uncovered_std_error,
             "probes": self.probes,
+            "density_fidelity": self.density.as_ref().map(crate::FieldStats::to_json),
         })
     }
 }
@@ -55,7 +61,9 @@ impl Stats {
 /// # Errors
 /// A bad radius or bounds, a periodic domain that is not a box, a dimension mismatch.
 pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
-    check_radius(params.radius)?;
+    if params.density.is_none() {
+        check_radius(params.radius)?;
+    }
     let dim = set.dim;
     if params.dim != dim {
         return Err(Error::DimensionMismatch {
@@ -76,6 +84,31 @@ pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
     }
     let periodic = params.periodic.then_some(bounds.as_slice());
     let min_distance = crate::min_distance(&set.coords, dim, periodic);
+    if params.density.is_some() {
+        let m = crate::field_stats::measure(&set.coords, params, probes)?;
+        let u = if m.probes == 0 {
+            0.0
+        } else {
+            m.uncovered as f64 / m.probes as f64
+        };
+        return Ok(Stats {
+            count: set.len(),
+            dim,
+            min_distance,
+            pairs_closer_than_radius: m.pairs,
+            rho: None,
+            uncovered_fraction: u,
+            uncovered_std_error: if m.probes == 0 {
+                0.0
+            } else {
+                (u * (1.0 - u) / m.probes as f64).sqrt()
+            },
+            probes: m.probes,
+            covering_radius: None,
+            maximal: None,
+            density: Some(m.field),
+        });
+    }
     let pairs = crate::count_close_pairs(&set.coords, dim, params.radius, periodic);
     let rho = crate::rho(params.radius, set.len(), params.volume(), dim);
     let cov = crate::coverage(
@@ -109,5 +142,6 @@ pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
         probes: cov.probes,
         covering_radius: cover.filter(|c| c.is_finite()),
         maximal: cover.map(|c| c <= params.radius),
+        density: None,
     })
 }

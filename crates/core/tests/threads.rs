@@ -8,24 +8,12 @@
 use poisson_core::{Algorithm, Error, Sampler, marginal_periodogram};
 use std::sync::atomic::AtomicBool;
 
-/// All-pairs minimum distance over a grid of cells of side r, toroidal on `torus` extents.
+mod common;
+
+/// All-pairs minimum distance, toroidal on `torus` extents.
 fn min_dist<const N: usize>(pts: &[[f64; N]], torus: Option<[f64; N]>) -> f64 {
     let mut best = f64::INFINITY;
-    for i in 0..pts.len() {
-        for j in i + 1..pts.len() {
-            let mut s = 0.0;
-            for a in 0..N {
-                let mut d = (pts[i][a] - pts[j][a]).abs();
-                if let Some(e) = torus
-                    && d > 0.5 * e[a]
-                {
-                    d = e[a] - d;
-                }
-                s += d * d;
-            }
-            best = best.min(s);
-        }
-    }
+    common::each_pair(pts, torus, |_, _, d2| best = best.min(d2));
     best.sqrt()
 }
 

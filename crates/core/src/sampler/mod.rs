@@ -64,13 +64,18 @@ pub const MAXIMAL_MAX_DIM: usize = 4;
 
 mod candidates;
 mod fill;
+mod levels;
 mod query;
 mod run;
 mod schedule;
 mod shell;
 mod tiled;
+mod variable;
+use crate::field::RadiusField;
 use fill::Fill;
+pub(crate) use levels::Levels;
 use shell::ShellBuffer;
+pub(crate) use variable::FieldSpec;
 
 /// How candidates are proposed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
@@ -159,6 +164,7 @@ pub struct Sampler<const N: usize> {
     budget: u64,
     threads: usize,
     tile_samples: usize,
+    field: Option<FieldSpec<N>>,
 }
 
 impl<const N: usize> Sampler<N> {
@@ -175,6 +181,7 @@ impl<const N: usize> Sampler<N> {
             budget: DEFAULT_MEMORY_BUDGET,
             threads: 0,
             tile_samples: DEFAULT_TILE_SAMPLES,
+            field: None,
         }
     }
 
@@ -266,6 +273,58 @@ impl<const N: usize> Sampler<N> {
         self
     }
 
+    /// Makes the radius a function of position: samples `p` and `q` conflict when
+    /// `|p - q| < max(r(p), r(q))` (see [`RadiusField`]), Bridson's candidates around `p` lie
+    /// in `[r(p), 2 r(p))`, and the radius given to [`Sampler::new`] is not used. The field
+    /// must stay finite and within `r_min..=r_max` wherever it is asked (inside the domain);
+    /// a value outside is an error that names the point. A conflict test costs a few cells per
+    /// power of two in `r_max / r_min` (levels by radius class), so the run stays O(N) at large
+    /// ratios.
+    ///
+    /// Bridson, the surface variant and dart throwing take a field; maximal mode does not
+    /// ([`Error::Unsupported`]). A field run is one grid over the whole domain on one thread:
+    /// [`Sampler::tile_counts`] is `None`, and [`Sampler::stream`] hands the set over at the
+    /// end.
+    #[must_use]
+    pub fn with_radius_field(
+        self,
+        field: impl RadiusField<N> + 'static,
+        r_min: f64,
+        r_max: f64,
+    ) -> Self {
+        self.with_shared_field(Arc::new(field), r_min, r_max)
+    }
+
+    /// [`Sampler::with_radius_field`] with a field already shared.
+    #[must_use]
+    pub fn with_shared_field(
+        mut self,
+        field: Arc<dyn RadiusField<N>>,
+        r_min: f64,
+        r_max: f64,
+    ) -> Self {
+        self.field = Some(FieldSpec {
+            field,
+            r_min,
+            r_max,
+        });
+        self
+    }
+
+    /// The radius range of the field, `None` for a uniform radius.
+    #[must_use]
+    pub fn field_range(&self) -> Option<(f64, f64)> {
+        self.field.as_ref().map(|f| (f.r_min, f.r_max))
+    }
+
+    /// The radius at `p`: the field's value there, or the uniform radius.
+    #[must_use]
+    pub fn radius_at(&self, p: &[f64; N]) -> f64 {
+        self.field
+            .as_ref()
+            .map_or(self.radius, |f| f.field.radius(p))
+    }
+
     /// The threads a run may use (0: every core).
     #[must_use]
     pub fn threads(&self) -> usize {
@@ -277,6 +336,9 @@ impl<const N: usize> Sampler<N> {
     /// tiles) or the parameters are invalid.
     #[must_use]
     pub fn tile_counts(&self) -> Option<[usize; N]> {
+        if self.field.is_some() {
+            return None;
+        }
         let bounds = run::validate(self).ok()?;
         tiled::Plan::new(self, &bounds).map(|p| p.n)
     }
@@ -310,7 +372,14 @@ impl<const N: usize> Sampler<N> {
     /// [`Error::Unresolvable`] when f64 cannot resolve the radius at the domain's coordinates,
     /// [`Error::OverBudget`] when the run would not fit the memory budget, and
     /// [`Error::EmptyDomain`] when no starting point is found.
+    ///
+    /// A sampler with a radius field has no lazy run: [`Error::Unsupported`].
     pub fn iter(&self) -> Result<Samples<N>> {
+        if self.field.is_some() {
+            return Err(Error::Unsupported {
+                what: "a lazy run (iter) with a radius field",
+            });
+        }
         Samples::start(self)
     }
 
@@ -334,6 +403,9 @@ impl<const N: usize> Sampler<N> {
         mut progress: impl FnMut(&Progress),
         cancel: Option<&AtomicBool>,
     ) -> Result<Vec<[f64; N]>> {
+        if let Some(spec) = &self.field {
+            return variable::generate(self, spec, &mut progress, cancel);
+        }
         let bounds = run::validate(self)?;
         if let Some(plan) = tiled::Plan::new(self, &bounds) {
             // Only the samples stay in memory (each tile's grid is small).
@@ -405,8 +477,12 @@ impl<const N: usize> Sampler<N> {
         mut progress: impl FnMut(&Progress),
         cancel: Option<&AtomicBool>,
     ) -> Result<usize> {
-        let bounds = run::validate(self)?;
-        if let Some(plan) = tiled::Plan::new(self, &bounds) {
+        let bounds = if self.field.is_some() {
+            None
+        } else {
+            Some(run::validate(self)?)
+        };
+        if let Some(plan) = bounds.and_then(|b| tiled::Plan::new(self, &b)) {
             return tiled::run(self, &plan, &mut sink, &mut progress, cancel);
         }
         let points = self.generate_with(progress, cancel)?;

@@ -395,17 +395,23 @@ pub(super) fn validate<const N: usize>(s: &Sampler<N>) -> Result<Aabb<N>> {
             "must be at least 1 sample per tile, got 0",
         ));
     }
-    match &s.shape {
-        Shape::Box(b) => b.validate()?,
-        Shape::Ball(b) => b.validate()?,
-        Shape::Custom(d) => d.bounds().validate()?,
-    }
     if s.algorithm == Algorithm::Maximal && N > MAXIMAL_MAX_DIM {
         return Err(Error::AlgorithmDimension {
             algorithm: s.algorithm.name(),
             got: N,
             max: MAXIMAL_MAX_DIM,
         });
+    }
+    check_domain(s, s.radius)
+}
+
+/// Checks the shape, its periodic axes and its scale against the smallest radius `r` a run
+/// uses; returns the bounds.
+pub(super) fn check_domain<const N: usize>(s: &Sampler<N>, r: f64) -> Result<Aabb<N>> {
+    match &s.shape {
+        Shape::Box(b) => b.validate()?,
+        Shape::Ball(b) => b.validate()?,
+        Shape::Custom(d) => d.bounds().validate()?,
     }
     if s.periodic.iter().any(|&p| p) && !matches!(s.shape, Shape::Box(_)) {
         return Err(Error::PeriodicNeedsBox {
@@ -414,7 +420,6 @@ pub(super) fn validate<const N: usize>(s: &Sampler<N>) -> Result<Aabb<N>> {
     }
     let bounds = s.shape.bounds();
     bounds.validate()?;
-    let r = s.radius;
     let magnitude = bounds.magnitude();
     let widest = bounds.extent().iter().fold(0.0f64, |m, &e| m.max(e));
     if magnitude.max(widest) > SCALE_MAX {

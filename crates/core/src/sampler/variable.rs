@@ -1,0 +1,375 @@
+//! Variable-radius sampling ([`Sampler::with_radius_field`]): Bridson, the surface variant and
+//! dart throwing under the "bigger disks" rule, over the level grids of `levels.rs`.
+//!
+//! Bridson's growth is the uniform one with the parent's own radius: a random active sample
+//! `p` proposes k candidates uniform in the shell `[r(p), 2 r(p))`, and the first one that
+//! conflicts with no sample (`|p - q| < max(r(p), r(q))`) is taken. A candidate's radius is
+//! read from the field where it lands. When growth runs dry, darts restart it until
+//! [`RESEED_FAILS`] in a row fail, so islands of a mask are reached. A run is one grid over
+//! the whole domain, on one thread (the set does not depend on the thread count).
+
+use super::levels::{self, Levels, Near};
+use super::shell::{ShellBuffer, direction};
+use super::{Algorithm, DART_FAILS_PER_K, Progress, SURFACE_EPS, Sampler};
+use crate::domain::Aabb;
+use crate::field::{RadiusField, check_radii};
+use crate::rng::Rng;
+use crate::{Error, Result};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Growth that runs dry restarts from darts until this many in a row fail.
+const RESEED_FAILS: usize = 32;
+/// Field probes for the expected sample count.
+const PROBES: usize = 4096;
+/// A parent's neighbourhood is gathered once for its k candidates; those of radius up to
+/// `GATHER_RHO` times its radius are tested against that short list (larger ones, where the
+/// field rises fast, walk the levels themselves). The result is the same either way: both
+/// tests are exact.
+const GATHER_RHO: f64 = 1.25;
+
+/// A radius field with the range it promises.
+#[derive(Clone)]
+pub(crate) struct FieldSpec<const N: usize> {
+    pub(crate) field: Arc<dyn RadiusField<N>>,
+    pub(crate) r_min: f64,
+    pub(crate) r_max: f64,
+}
+
+impl<const N: usize> core::fmt::Debug for FieldSpec<N> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("FieldSpec")
+            .field("r_min", &self.r_min)
+            .field("r_max", &self.r_max)
+            .finish_non_exhaustive()
+    }
+}
+
+impl<const N: usize> FieldSpec<N> {
+    /// The field's radius at `p`, checked against its range.
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] (`radius_field`) naming the point and the value.
+    #[inline]
+    pub(crate) fn at(&self, p: &[f64; N]) -> Result<f64> {
+        let r = self.field.radius(p);
+        if r >= self.r_min && r <= self.r_max {
+            return Ok(r);
+        }
+        Err(Error::parameter_error(
+            "radius_field",
+            format!(
+                "must give a finite radius between r_min = {} and r_max = {}, got {r} at {}",
+                self.r_min,
+                self.r_max,
+                fmt_point(p)
+            ),
+        ))
+    }
+}
+
+fn fmt_point(p: &[f64]) -> String {
+    let parts: Vec<String> = p.iter().map(|x| format!("{x}")).collect();
+    format!("({})", parts.join(", "))
+}
+
+/// Checks a field run's parameters; returns the domain's bounds.
+fn validate<const N: usize>(s: &Sampler<N>, spec: &FieldSpec<N>) -> Result<Aabb<N>> {
+    check_radii(spec.r_min, spec.r_max)?;
+    if s.k == 0 {
+        return Err(Error::InvalidK(0));
+    }
+    if s.algorithm == Algorithm::Maximal {
+        return Err(Error::Unsupported {
+            what: "maximal mode with a radius field",
+        });
+    }
+    super::run::check_domain(s, spec.r_min)
+}
+
+/// The expected number of samples: the domain's volume times the mean of `r^-N` over
+/// probes of the field, at the densest known packing (an upper estimate, as for a uniform
+/// run). Probes where the field is out of range fail the run as a candidate there would.
+fn expected_samples<const N: usize>(
+    s: &Sampler<N>,
+    spec: &FieldSpec<N>,
+    bounds: &Aabb<N>,
+) -> Result<f64> {
+    let mut rng = Rng::new(s.seed ^ 0x6a09_e667_f3bc_c908);
+    let extent = bounds.extent();
+    let (mut inside, mut sum) = (0usize, 0.0f64);
+    for _ in 0..PROBES {
+        let p: [f64; N] = core::array::from_fn(|i| bounds.min[i] + extent[i] * rng.next_f64());
+        if !s.shape.contains(&p) {
+            continue;
+        }
+        inside += 1;
+        let r = spec.at(&p)?;
+        // The volume in units of r^N, axis by axis (no overflow at extreme scales).
+        sum += (0..N).map(|i| (extent[i] / r).max(1.0)).product::<f64>();
+    }
+    let mean = sum / PROBES as f64;
+    let density = super::tiled::samples_per_r_volume(N);
+    Ok(if inside == 0 { 1.0 } else { mean * density })
+}
+
+/// Runs a field sampler to completion.
+pub(super) fn generate<const N: usize>(
+    s: &Sampler<N>,
+    spec: &FieldSpec<N>,
+    progress: &mut dyn FnMut(&Progress),
+    cancel: Option<&AtomicBool>,
+) -> Result<Vec<[f64; N]>> {
+    let bounds = validate(s, spec)?;
+    let budget = s.budget as f64;
+    let over = |needed: f64, what| Error::OverBudget {
+        radius: spec.r_min,
+        needed_bytes: if needed.is_finite() {
+            needed.ceil() as u128
+        } else {
+            u128::MAX
+        },
+        budget_bytes: s.budget,
+        what,
+    };
+    let est = expected_samples(s, spec, &bounds)?;
+    // Dense cells while they take at most a quarter of the budget; hashed beyond.
+    let cells = levels::cell_count(&bounds, s.periodic, spec.r_min, spec.r_max);
+    let dense_cells = budget * 0.25 / 8.0;
+    let lv = Levels::new(&bounds, s.periodic, spec.r_min, spec.r_max, dense_cells);
+    let per_sample = lv.bytes_per_sample();
+    let grid_bytes = 8.0 * cells.min(dense_cells);
+    let needed = grid_bytes + est * per_sample;
+    if needed > budget || est > f64::from(u32::MAX - 2) {
+        return Err(over(
+            needed,
+            "level grids and the samples the field asks for",
+        ));
+    }
+    let max_samples = ((budget - grid_bytes) / (per_sample + 16.0)).min(f64::from(u32::MAX - 2));
+    let mut run = Run {
+        s,
+        spec,
+        bounds,
+        lv,
+        shell: ShellBuffer::new(1.0, Rng::new(Rng::new(s.seed).next_u64())),
+        rng: Rng::new(s.seed),
+        active: Vec::new(),
+        candidates: 0,
+        near: Near::default(),
+        gather: !s.periodic.iter().any(|&p| p),
+    };
+    let first = run.first_point()?;
+    let r = spec.at(&first)?;
+    run.insert(first, r);
+    let mut steps = 0u32;
+    loop {
+        let found = match s.algorithm {
+            Algorithm::Dart => run.darts(DART_FAILS_PER_K.saturating_mul(s.k))?,
+            _ => match run.grow()? {
+                Some(_) => true,
+                None => run.darts(RESEED_FAILS)?,
+            },
+        };
+        if !found {
+            break;
+        }
+        steps = steps.wrapping_add(1);
+        if run.lv.count() as f64 > max_samples {
+            return Err(over(
+                run.lv.count() as f64 * (per_sample + 16.0) + grid_bytes,
+                "the samples the field asks for",
+            ));
+        }
+        if steps.is_multiple_of(4096) {
+            progress(&run.progress());
+        }
+        if steps.is_multiple_of(256) && cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+            return Err(Error::Cancelled);
+        }
+    }
+    progress(&run.progress());
+    Ok(run.lv.into_points())
+}
+
+/// The state of one field run.
+struct Run<'a, const N: usize> {
+    s: &'a Sampler<N>,
+    spec: &'a FieldSpec<N>,
+    bounds: Aabb<N>,
+    lv: Levels<N>,
+    /// Offsets in the unit shell `[1, 2)` (up to 4D), scaled by each parent's radius.
+    shell: ShellBuffer<N>,
+    rng: Rng,
+    active: Vec<u32>,
+    candidates: u64,
+    /// The current parent's gathered neighbourhood.
+    near: Near<N>,
+    /// Whether parents' neighbourhoods are gathered (not on periodic axes).
+    gather: bool,
+}
+
+impl<const N: usize> Run<'_, N> {
+    fn progress(&self) -> Progress {
+        Progress {
+            samples: self.lv.count(),
+            active: self.active.len(),
+            candidates: self.candidates,
+        }
+    }
+
+    fn uniform_in_bounds(&mut self) -> [f64; N] {
+        let (lo, hi) = (self.bounds.min, self.bounds.max);
+        let rng = &mut self.rng;
+        core::array::from_fn(|i| lo[i] + (hi[i] - lo[i]) * rng.next_f64())
+    }
+
+    fn first_point(&mut self) -> Result<[f64; N]> {
+        const TRIES: usize = 1_000_000;
+        for _ in 0..TRIES {
+            let p = self.uniform_in_bounds();
+            if self.s.shape.contains(&p) {
+                return Ok(p);
+            }
+        }
+        Err(Error::EmptyDomain { tries: TRIES })
+    }
+
+    fn insert(&mut self, p: [f64; N], r: f64) {
+        let idx = self.lv.insert(p, r);
+        if self.s.algorithm != Algorithm::Dart {
+            self.active.push(idx as u32);
+        }
+    }
+
+    /// `q` wrapped onto the periodic axes.
+    #[inline]
+    fn wrap(&self, mut q: [f64; N]) -> [f64; N] {
+        for i in 0..N {
+            if self.s.periodic[i] {
+                let (lo, hi) = (self.bounds.min[i], self.bounds.max[i]);
+                q[i] = crate::grid::wrap_coord(q[i], lo, hi, hi - lo);
+            }
+        }
+        q
+    }
+
+    /// Tests `q` (wrapped onto periodic axes first); inserts it when it is inside and free.
+    /// With `near`, candidates of radius up to `rho` are tested against it.
+    #[inline]
+    fn try_place(&mut self, q: [f64; N], near: Option<f64>) -> Result<Option<([f64; N], f64)>> {
+        self.candidates += 1;
+        let q = self.wrap(q);
+        if !self.s.shape.contains(&q) {
+            return Ok(None);
+        }
+        // Inside a gathered sample's own disk is a conflict whatever the field says here:
+        // most candidates end there, without asking the field.
+        if near.is_some() && self.near.covered(&q) {
+            return Ok(None);
+        }
+        let rq = self.spec.at(&q)?;
+        let hit = match near {
+            Some(rho) if rq <= rho => self.near.within(&q, rq),
+            _ => self.lv.conflicts(&q, rq),
+        };
+        if hit {
+            return Ok(None);
+        }
+        self.insert(q, rq);
+        Ok(Some((q, rq)))
+    }
+
+    /// One parent's turn of Bridson's growth (or the surface variant's): a random active
+    /// sample leaves the active list and proposes k candidates, and every one that fits is
+    /// kept (as scipy's `PoissonDisk` does; the uniform run keeps the first and draws the
+    /// parent again). Returns how many were kept, `None` once the active list is empty.
+    fn grow(&mut self) -> Result<Option<usize>> {
+        if self.active.is_empty() {
+            return Ok(None);
+        }
+        let surface = self.s.algorithm == Algorithm::Surface;
+        let step = core::f64::consts::TAU / self.s.k as f64;
+        let slot = self.rng.below(self.active.len());
+        let idx = self.active.swap_remove(slot) as usize;
+        let (p, rp) = self.lv.entries[idx];
+        let phase = if surface && N == 2 {
+            core::f64::consts::TAU * self.rng.next_f64()
+        } else {
+            0.0
+        };
+        let near = self.gather.then(|| {
+            let rho = GATHER_RHO * rp;
+            self.lv.gather(&p, rp, rho, &mut self.near);
+            rho
+        });
+        let mut kept = 0;
+        for j in 0..self.s.k {
+            let q = if surface {
+                self.on_sphere(&p, rp, phase + step * j as f64)?
+            } else {
+                self.in_shell(&p, rp)
+            };
+            if let Some((q, rq)) = self.try_place(q, near)? {
+                kept += 1;
+                if near.is_some() {
+                    // A child is within 2 r(p) of its parent: it joins the neighbourhood.
+                    self.near.push(q, rq);
+                }
+            }
+        }
+        Ok(Some(kept))
+    }
+
+    /// A point uniform in the shell `[r, 2r)` around `p`: the unit shell's offsets drawn
+    /// ahead (rejection from the cube, as the uniform run) up to 4D, a direction and the
+    /// inverse CDF of the radius above.
+    fn in_shell(&mut self, p: &[f64; N], r: f64) -> [f64; N] {
+        if N <= super::MAX_SHELL_DIM {
+            let x = self.shell.next();
+            return core::array::from_fn(|i| p[i] + r * x[i]);
+        }
+        let d = direction::<N>(&mut self.rng);
+        let u = self.rng.next_f64();
+        let n = N as f64;
+        let t = libm::pow(1.0 + u * (libm::pow(2.0, n) - 1.0), 1.0 / n);
+        core::array::from_fn(|i| p[i] + r * t * d[i])
+    }
+
+    /// The surface variant's candidate: at `r(p) (1 + eps)` from `p` (in 2D at angle
+    /// `angle`), pushed out once to the field's radius where it lands when that is larger
+    /// (never past `2 r(p)`), so growth climbs a rising field.
+    fn on_sphere(&mut self, p: &[f64; N], rp: f64, angle: f64) -> Result<[f64; N]> {
+        let d: [f64; N] = if N == 2 {
+            let (s, c) = libm::sincos(angle);
+            core::array::from_fn(|i| if i == 0 { c } else { s })
+        } else {
+            direction::<N>(&mut self.rng)
+        };
+        let at = |dist: f64| -> [f64; N] { core::array::from_fn(|i| p[i] + dist * d[i]) };
+        let near = rp * (1.0 + SURFACE_EPS);
+        let q = self.wrap(at(near));
+        if !self.s.shape.contains(&q) {
+            return Ok(q);
+        }
+        let rq = self.spec.at(&q)?;
+        Ok(if rq > near {
+            at((rq * (1.0 + SURFACE_EPS)).min(2.0 * rp))
+        } else {
+            q
+        })
+    }
+
+    /// Darts until one is accepted (true) or `limit` in a row fail (false).
+    fn darts(&mut self, limit: usize) -> Result<bool> {
+        let mut fails = 0;
+        while fails < limit {
+            let q = self.uniform_in_bounds();
+            if self.try_place(q, None)?.is_some() {
+                return Ok(true);
+            }
+            fails += 1;
+        }
+        Ok(false)
+    }
+}
