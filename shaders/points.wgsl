@@ -25,6 +25,8 @@ struct PointOut {
     @builtin(position) pos: vec4<f32>,
     @location(0) local: vec2<f32>,
     @location(1) t: f32,
+    // This disk's radius in pixels.
+    @location(2) radius: f32,
 };
 
 // Triangle-strip corners of the quad around one disk.
@@ -34,22 +36,24 @@ const CORNERS = array<vec2<f32>, 4>(
 
 @vertex
 fn vs_points(@builtin(vertex_index) vi: u32, @location(0) center: vec2<f32>,
-             @location(1) t: f32) -> PointOut {
+             @location(1) t: f32, @location(2) scale: f32) -> PointOut {
     let c = CORNERS[vi];
+    let radius = max(u.radius_px * scale, 0.5);
     // One pixel of margin for the anti-aliased rim.
-    let extent = u.radius_px + 1.0;
+    let extent = radius + 1.0;
     let px = (center * u.xform.xy + u.xform.zw) * u.size + c * extent;
     var out: PointOut;
     out.pos = vec4<f32>(px.x / u.size.x * 2.0 - 1.0, 1.0 - px.y / u.size.y * 2.0, 0.0, 1.0);
     out.local = c * extent;
     out.t = t;
+    out.radius = radius;
     return out;
 }
 
 @fragment
 fn fs_points(in: PointOut) -> @location(0) vec4<f32> {
     let d = length(in.local);
-    let alpha = clamp(u.radius_px + 0.5 - d, 0.0, 1.0);
+    let alpha = clamp(in.radius + 0.5 - d, 0.0, 1.0);
     if alpha <= 0.0 {
         discard;
     }

@@ -142,3 +142,49 @@ fn bad_sizes_are_errors() {
         assert!(e.to_string().starts_with("size must be"), "{e}");
     }
 }
+
+#[test]
+fn stippled_gradient_256() {
+    // A gradient from r = 0.01 (left) to 0.05 (right), disks drawn at r(p) / 2: the golden
+    // stipple, and dots that grow from left to right.
+    let Some(gpu) = gpu() else { return };
+    let (a, b) = (0.01, 0.05);
+    let g = poisson_core::LinearGradient::along(
+        0,
+        &poisson_core::Aabb::UNIT,
+        poisson_core::RadiusMap::new(a, b),
+    )
+    .expect("gradient");
+    let sampler = Sampler::<2>::new(a).with_seed(3).with_radius_field(g, a, b);
+    let pts = sampler.generate().expect("valid");
+    let scales: Vec<f32> = pts
+        .iter()
+        .map(|p| (sampler.radius_at(p) / a) as f32)
+        .collect();
+    let opts = RenderOptions {
+        width: 256,
+        height: 256,
+        style: Style::Disks,
+        theme: Theme::Light,
+        radius: a,
+        ..RenderOptions::default()
+    };
+    let view = View::fit([0.0, 0.0], [1.0, 1.0], 256, 256, 0.02);
+    let img = PointRenderer::render_scaled(&gpu, &pts, &scales, &view, &opts).expect("render");
+    check_snapshot("stipple_gradient_256", &img);
+    // Drawn at their own size: the same image with every disk at r_min / 2 is lighter on
+    // the right, where the disks are largest.
+    let flat = PointRenderer::render(&gpu, &pts, &view, &opts).expect("render");
+    let ink = |im: &image::RgbaImage, x0: u32| {
+        (x0..x0 + 60)
+            .flat_map(|x| (0..256).map(move |y| (x, y)))
+            .filter(|&(x, y)| im.get_pixel(x, y).0[0] < 128)
+            .count()
+    };
+    assert!(
+        ink(&img, 190) > 3 * ink(&flat, 190),
+        "{} {}",
+        ink(&img, 190),
+        ink(&flat, 190)
+    );
+}

@@ -9,7 +9,7 @@ fn snapshot(h: &mut Harness<'_, ViewerApp>, name: &str) {
     h.snapshot_options(name, &SnapshotOptions::new().max_failed_pixels(400));
 }
 use egui_kittest::kittest::Queryable;
-use poisson_viewer::{Settings, ShapeChoice, ViewerApp};
+use poisson_viewer::{DensityChoice, Settings, ShapeChoice, ViewerApp};
 
 /// Steps until set number `id` (or a later one) is on screen with its statistics.
 fn wait_for_set(harness: &mut Harness<'_, ViewerApp>, id: u64) {
@@ -209,4 +209,73 @@ fn spectrum_window_shows_the_analysis() {
     assert!(nu > 0.05 && nu < 1.0, "{nu}");
     h.run();
     snapshot(&mut h, "viewer_spectrum");
+}
+
+/// The Density section: a built-in picture stippled in the rectangle, dots at their own
+/// size, the rule measured; a picture dropped on the window becomes the density.
+#[test]
+fn a_picture_sets_the_density() {
+    let Some(mut h) = harness(Settings {
+        shape: ShapeChoice::Rectangle,
+        density: DensityChoice::Image("sphere".into()),
+        r_min: 0.004,
+        r_max: 0.03,
+        disks: true,
+        light: true,
+        ..Settings::default()
+    }) else {
+        return;
+    };
+    wait_for_set(&mut h, 1);
+    for _ in 0..200 {
+        h.step();
+        if h.state()
+            .current
+            .as_ref()
+            .is_some_and(|g| g.field.is_some())
+        {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let g = h.state().current.clone().expect("a set");
+    assert_eq!(g.scales.len(), g.set.len());
+    assert!(g.scales.iter().any(|&s| s > 3.0), "dots at their own size");
+    let (pairs, fidelity) = g.field.expect("the rule measured");
+    assert_eq!(pairs, 0);
+    assert!(fidelity.max_relative_error < 0.3, "{fidelity:?}");
+    h.get_by_label("pairs < max(r)");
+    assert!(h.query_all_by_label("r min (black)").count() >= 1);
+    snapshot(&mut h, "viewer_density");
+    // Another picture, dropped on the window.
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/images/ramp.png");
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(path.clone())));
+    h.step();
+    assert_eq!(
+        h.state().settings.density,
+        DensityChoice::ImageFile(path.to_string_lossy().into_owned())
+    );
+    wait_for_set(&mut h, 2);
+    let ramp = h.state().current.clone().expect("a set");
+    let left = ramp.set.iter().filter(|p| p[0] < 0.3).count();
+    let right = ramp.set.iter().filter(|p| p[0] > 0.7).count();
+    assert!(
+        left > 4 * right,
+        "black on the left is dense: {left} {right}"
+    );
+}
+
+/// A file dropped on the window, as a windowing backend hands it to egui.
+#[derive(Debug)]
+struct Dropped(std::path::PathBuf);
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.0).map_err(|e| e.to_string())
+    }
 }

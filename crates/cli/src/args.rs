@@ -1,5 +1,6 @@
 //! Command-line arguments (clap derive).
 
+pub use crate::density::DensityArgs;
 use clap::{Args, Parser, Subcommand};
 use poisson_core::{Algorithm, Params, ShapeKind, io::Format};
 
@@ -328,6 +329,9 @@ pub struct SampleArgs {
     /// Expected samples per tile of a tiled run (a parameter of the set, like the seed).
     #[arg(long, default_value_t = poisson_core::DEFAULT_TILE_SAMPLES)]
     pub tile_size: usize,
+    /// Variable density (in place of --radius).
+    #[command(flatten)]
+    pub field: DensityArgs,
 }
 
 fn parse_shape(s: &str) -> Result<ShapeKind, String> {
@@ -335,10 +339,6 @@ fn parse_shape(s: &str) -> Result<ShapeKind, String> {
 }
 
 fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
-    s.parse().map_err(|e: poisson_core::Error| e.to_string())
-}
-
-fn parse_format(s: &str) -> Result<Format, String> {
     s.parse().map_err(|e: poisson_core::Error| e.to_string())
 }
 
@@ -381,9 +381,18 @@ impl SampleArgs {
             Some(b) => parse_bounds(b, self.dim)?,
             None => Vec::new(),
         };
-        let radius = self
-            .radius
-            .ok_or("--radius is required: the minimum distance between samples, a number > 0")?;
+        let density = self.field.density(self.dim)?;
+        let radius = match (&density, self.radius) {
+            (Some(d), _) => d.map.r_min,
+            (None, Some(r)) => r,
+            (None, None) => {
+                return Err(
+                    "--radius is required: the minimum distance between samples, a \
+                            number > 0 (or --density with --rmin and --rmax)"
+                        .into(),
+                );
+            }
+        };
         Ok(Params {
             dim: self.dim,
             radius,
@@ -396,8 +405,38 @@ impl SampleArgs {
             memory_budget: self.memory_mib.saturating_mul(1 << 20),
             threads: self.threads,
             tile_size: self.tile_size,
+            density,
         })
     }
+}
+
+/// What `generate` writes: a point file, or SVG circles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OutFormat {
+    /// CSV, JSON or .npy.
+    Points(Format),
+    /// One `<circle>` per sample (2D).
+    Svg,
+}
+
+impl OutFormat {
+    /// The format for an output path's extension.
+    #[must_use]
+    pub fn from_path(path: &str) -> Option<Self> {
+        if path.to_ascii_lowercase().ends_with(".svg") {
+            return Some(Self::Svg);
+        }
+        Format::from_path(path).map(Self::Points)
+    }
+}
+
+fn parse_out_format(s: &str) -> Result<OutFormat, String> {
+    if s == "svg" {
+        return Ok(OutFormat::Svg);
+    }
+    s.parse()
+        .map(OutFormat::Points)
+        .map_err(|_| format!("--format must be csv, json, npy or svg, got {s:?}"))
 }
 
 /// `generate`.
@@ -406,12 +445,17 @@ pub struct GenerateArgs {
     /// The run.
     #[command(flatten)]
     pub sample: SampleArgs,
-    /// Output format (default: from the --out extension, else csv).
-    #[arg(long, value_parser = parse_format)]
-    pub format: Option<Format>,
+    /// Output format: csv, json, npy, or svg (one circle per sample, 2D; default: from the
+    /// --out extension, else csv).
+    #[arg(long, value_parser = parse_out_format)]
+    pub format: Option<OutFormat>,
     /// Output file (stdout when absent). Written to a temporary file, then renamed.
     #[arg(long)]
     pub out: Option<String>,
+    /// SVG circles are this many times each sample's radius (0.5: its disk, which never
+    /// overlaps another).
+    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
+    pub dot_scale: f64,
 }
 
 /// `stats`.
@@ -419,9 +463,12 @@ pub struct GenerateArgs {
 pub struct StatsArgs {
     /// A CSV, JSON or .npy point file (any tool's).
     pub file: String,
-    /// The radius to test against.
+    /// The radius to test against (or --density with --rmin and --rmax).
     #[arg(long, allow_negative_numbers = true)]
-    pub radius: f64,
+    pub radius: Option<f64>,
+    /// The radius field the set was made with: pairs are tested against the larger radius.
+    #[command(flatten)]
+    pub field: DensityArgs,
     /// Domain bounds for rho and coverage, as in `generate` (default 0:1 per axis).
     #[arg(long, allow_hyphen_values = true)]
     pub bounds: Option<String>,

@@ -3,6 +3,7 @@
 //! - `args`: the clap arguments, the only place flags are declared;
 //! - `flags`: the one table from library parameter names to flags, and the user's message;
 //! - `common`: what the subcommands share (timing, atomic output, PNGs, the GPU);
+//! - `density`: the radius-field flags and SVG output;
 //! - `cmd`: one module per subcommand.
 //!
 //! Every subcommand reports bad input as one line on stderr, `error: ...`, naming the
@@ -11,6 +12,7 @@
 mod args;
 mod cmd;
 mod common;
+mod density;
 pub mod flags;
 
 pub use args::Cli;

@@ -233,12 +233,14 @@ impl Uniforms {
     }
 }
 
-/// One disk: centre in `0..1` of the target (y down) and its order `t` in `0..1`.
+/// One disk: centre in `0..1` of the target (y down), its order `t` in `0..1`, and its
+/// size as a multiple of the uniform radius (1 unless the set has a radius field).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
 pub struct Instance {
     center: [f32; 2],
     t: f32,
+    scale: f32,
 }
 
 /// Projects a set onto two of its axes.
@@ -340,7 +342,7 @@ impl PointRenderer {
         let instance_layout = wgpu::VertexBufferLayout {
             array_stride: core::mem::size_of::<Instance>() as u64,
             step_mode: wgpu::VertexStepMode::Instance,
-            attributes: &wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32],
+            attributes: &wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32, 2 => Float32],
         };
         Self {
             points: make(
@@ -364,6 +366,14 @@ impl PointRenderer {
     /// Instances for `points` seen through `view`.
     #[must_use]
     pub fn instances(points: &[[f64; 2]], view: &View) -> Vec<Instance> {
+        Self::instances_scaled(points, &[], view)
+    }
+
+    /// Instances for `points` seen through `view`, point `i` drawn `scales[i]` times the
+    /// uniform size (1 where `scales` is shorter): a set under a radius field passes
+    /// `r(p) / radius`, so disks of [`Style::Disks`] are `r(p) / 2`.
+    #[must_use]
+    pub fn instances_scaled(points: &[[f64; 2]], scales: &[f32], view: &View) -> Vec<Instance> {
         let (w, h) = (view.max[0] - view.min[0], view.max[1] - view.min[1]);
         let n = points.len().max(2) as f32 - 1.0;
         points
@@ -375,6 +385,7 @@ impl PointRenderer {
                     ((view.max[1] - p[1]) / h) as f32,
                 ],
                 t: i as f32 / n,
+                scale: scales.get(i).copied().unwrap_or(1.0),
             })
             .collect()
     }
@@ -406,6 +417,7 @@ impl PointRenderer {
         let dummy = [Instance {
             center: [0.0; 2],
             t: 0.0,
+            scale: 1.0,
         }];
         let data: &[Instance] = if instances.is_empty() {
             &dummy
@@ -462,6 +474,20 @@ impl PointRenderer {
         view: &View,
         opts: &RenderOptions,
     ) -> Result<RgbaImage> {
+        Self::render_scaled(gpu, points, &[], view, opts)
+    }
+
+    /// [`PointRenderer::render`] with a size per point ([`PointRenderer::instances_scaled`]).
+    ///
+    /// # Errors
+    /// As [`PointRenderer::render`].
+    pub fn render_scaled(
+        gpu: &Gpu,
+        points: &[[f64; 2]],
+        scales: &[f32],
+        view: &View,
+        opts: &RenderOptions,
+    ) -> Result<RgbaImage> {
         let (width, height) = (opts.width, opts.height);
         let max = gpu.limits.max_texture_dimension_2d;
         if width == 0 || height == 0 || width > max || height > max {
@@ -505,7 +531,7 @@ impl PointRenderer {
         let bufs = renderer.buffers(
             device,
             &uniforms,
-            &Self::instances(points, view),
+            &Self::instances_scaled(points, scales, view),
             opts.grid.is_some(),
         );
         let bg = linear(opts.theme.palette()[0], 1.0);

@@ -8,7 +8,7 @@ use crate::panels::export::{ExportPanel, Exported};
 use crate::panels::growth::GrowthPanel;
 use crate::panels::spectrum::SpectrumPanel;
 use crate::panels::stats;
-use crate::settings::Settings;
+use crate::settings::{DensityChoice, Settings};
 use crate::worker::{self, Generated, Worker};
 use poisson_gpu::{Gpu, PointRenderer, RenderOptions, Style, Theme, View};
 use std::sync::Arc;
@@ -166,8 +166,12 @@ impl ViewerApp {
                     self.current = Some(g);
                     self.refresh_projection();
                     let view = View::fit([0.0, 0.0], [1.0, 1.0], 1, 1, 0.02);
-                    self.canvas.instances =
-                        Arc::new(PointRenderer::instances(&self.projected.2, &view));
+                    let scales = self.current.as_ref().map_or(&[][..], |g| &g.scales[..]);
+                    self.canvas.instances = Arc::new(PointRenderer::instances_scaled(
+                        &self.projected.2,
+                        scales,
+                        &view,
+                    ));
                 }
                 Err(e) => self.message = Some(e),
             }
@@ -177,6 +181,7 @@ impl ViewerApp {
         {
             g.min_distance = m.min_distance;
             g.coverage = Some(m.coverage);
+            g.field = m.field;
         }
     }
 
@@ -192,7 +197,10 @@ impl ViewerApp {
             } else {
                 Theme::Dark
             },
-            radius: self.settings.radius,
+            radius: match self.settings.density {
+                DensityChoice::None => self.settings.radius,
+                _ => self.settings.r_min.min(self.settings.r_max),
+            },
             dot_px: 1.6,
             grid: None,
             grid_origin: [0.0, 0.0],
@@ -275,6 +283,7 @@ impl ViewerApp {
         ui.separator();
         let what = Exported {
             set: self.current.as_ref().map(|g| &g.set),
+            params: self.current.as_ref().map(|g| g.params.clone()),
             points: &self.projected.2,
             options: self.render_options(),
             gpu: self.gpu.as_deref(),

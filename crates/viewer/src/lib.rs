@@ -14,7 +14,7 @@ pub mod settings;
 pub mod worker;
 
 pub use app::ViewerApp;
-pub use settings::{Settings, ShapeChoice};
+pub use settings::{DensityChoice, Settings, ShapeChoice};
 
 /// Opens the viewer window and runs until it closes; `start` replaces the saved settings.
 ///

@@ -15,6 +15,19 @@ pub enum ShapeChoice {
     MaskFile(String),
 }
 
+/// Where the radius comes from.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub enum DensityChoice {
+    /// One radius everywhere (the radius slider).
+    None,
+    /// A ramp from r_min on the left to r_max on the right.
+    Gradient,
+    /// A built-in picture by name (`assets/images/`).
+    Image(String),
+    /// A picture loaded from a file (typed, or dropped on the window).
+    ImageFile(String),
+}
+
 /// Everything a user sets.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -49,6 +62,16 @@ pub struct Settings {
     pub export_size: (u32, u32),
     /// Animation steps per frame.
     pub speed: usize,
+    /// Variable density.
+    pub density: DensityChoice,
+    /// The radius where the density's value is 0 (black).
+    pub r_min: f64,
+    /// The radius where it is 1 (white).
+    pub r_max: f64,
+    /// The exponent on the value.
+    pub gamma: f64,
+    /// Light is dense.
+    pub invert: bool,
 }
 
 impl Default for Settings {
@@ -70,6 +93,11 @@ impl Default for Settings {
             export_dir: ".".into(),
             export_size: (2048, 2048),
             speed: 20,
+            density: DensityChoice::None,
+            r_min: 0.003,
+            r_max: 0.02,
+            gamma: 1.0,
+            invert: false,
         }
     }
 }
@@ -78,8 +106,15 @@ impl Settings {
     /// The part of the settings that defines the point set (a change starts a new run).
     #[must_use]
     pub fn run_key(&self) -> String {
+        let density = match self.density {
+            DensityChoice::None => String::new(),
+            _ => format!(
+                "{:?}|{}|{}|{}|{}",
+                self.density, self.r_min, self.r_max, self.gamma, self.invert
+            ),
+        };
         format!(
-            "{}|{}|{:?}|{}|{}|{}|{}",
+            "{}|{}|{:?}|{}|{}|{}|{}|{density}",
             self.radius, self.k, self.shape, self.algorithm, self.seed, self.periodic, self.dim
         )
     }

@@ -1,8 +1,11 @@
 //! Generation off the UI thread: one run at a time, cancelled when the settings change.
 
 use crate::mask::Mask;
-use crate::settings::{Settings, ShapeChoice};
-use poisson_core::{Algorithm, Params, PointSet, Sampler, Shape, ShapeKind};
+use crate::settings::{DensityChoice, Settings, ShapeChoice};
+use poisson_core::{
+    Algorithm, Density, DensitySource, FieldStats, Luma, Params, PointSet, RadiusMap, Sampler,
+    Shape, ShapeKind,
+};
 use poll_promise::Promise;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -21,17 +24,72 @@ pub struct Generated {
     pub min_distance: Option<f64>,
     /// Uncovered fraction and its standard error (measured after the set is shown).
     pub coverage: Option<(f64, f64)>,
-    /// The radius used.
+    /// The radius used (under a density, its r_min).
     pub radius: f64,
+    /// Under a density: each sample's radius over `radius`, for disks drawn at their own
+    /// size; empty otherwise.
+    pub scales: Vec<f32>,
+    /// Under a density (measured after the set is shown): pairs closer than the larger of
+    /// their radii, and how closely the density follows the field.
+    pub field: Option<(u64, FieldStats)>,
+    /// The parameters of the run (for exports that need the radii or the bounds).
+    pub params: Params,
 }
 
+/// The pictures shipped in `assets/images/`, for the density.
+pub const PICTURES: [(&str, &[u8]); 3] = [
+    (
+        "sphere",
+        include_bytes!("../../../assets/images/sphere.png"),
+    ),
+    ("ramp", include_bytes!("../../../assets/images/ramp.png")),
+    (
+        "everything",
+        include_bytes!("../../../assets/images/everything.png"),
+    ),
+];
+
 /// The slower statistics, computed after the set is on screen.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Measured {
     /// Exact minimum distance.
     pub min_distance: Option<f64>,
     /// Uncovered fraction and its standard error.
     pub coverage: (f64, f64),
+    /// Under a density: pairs closer than the larger of their radii, and the fidelity.
+    pub field: Option<(u64, FieldStats)>,
+}
+
+/// The density of the settings, `None` for one radius.
+///
+/// # Errors
+/// A picture that cannot be read or decoded, and bad radii or gamma.
+pub fn density(s: &Settings) -> Result<Option<Density>, String> {
+    let source = match &s.density {
+        DensityChoice::None => return Ok(None),
+        DensityChoice::Gradient => DensitySource::Gradient { axis: 0 },
+        DensityChoice::Image(name) => {
+            let bytes = PICTURES
+                .iter()
+                .find(|(n, _)| n == name)
+                .ok_or(format!("no built-in picture {name:?}"))?
+                .1;
+            DensitySource::Image(Arc::new(Luma::decode(bytes).map_err(|e| e.to_string())?))
+        }
+        DensityChoice::ImageFile(path) => {
+            let bytes = std::fs::read(path).map_err(|e| format!("picture {path:?}: {e}"))?;
+            let luma = Luma::decode(&bytes).map_err(|e| format!("picture {path:?}: {e}"))?;
+            DensitySource::Image(Arc::new(luma))
+        }
+    };
+    let map = RadiusMap {
+        r_min: s.r_min.min(s.r_max),
+        r_max: s.r_max.max(s.r_min),
+        gamma: s.gamma,
+        invert: s.invert,
+    };
+    map.validate().map_err(|e| e.to_string())?;
+    Ok(Some(Density { source, map }))
 }
 
 /// Resolves the shape to core parameters or a mask.
@@ -68,6 +126,14 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), String> {
             ))
         }
     };
+    if let Some(d) = density(s)? {
+        if matches!(d.source, DensitySource::Image(_)) {
+            // A picture covers the plane.
+            params.dim = 2;
+        }
+        params.radius = d.map.r_min;
+        params.density = Some(d);
+    }
     if mask.is_some() {
         params.dim = 2;
     }
@@ -107,13 +173,27 @@ pub fn generate(
         || params.volume(),
         |m| poisson_core::Domain::volume(&**m).unwrap_or(1.0),
     );
+    let scales = if params.density.is_some() {
+        set.iter()
+            .map(|p| (params.radius_at(p).unwrap_or(params.radius) / params.radius) as f32)
+            .collect()
+    } else {
+        Vec::new()
+    };
     Ok(Generated {
-        rho: poisson_core::rho(params.radius, set.len(), volume, set.dim),
+        rho: params
+            .density
+            .is_none()
+            .then(|| poisson_core::rho(params.radius, set.len(), volume, set.dim))
+            .flatten(),
         set,
         secs,
         min_distance: None,
         coverage: None,
         radius: params.radius,
+        scales,
+        field: None,
+        params: params.clone(),
     })
 }
 
@@ -123,6 +203,16 @@ pub fn measure(g: &Generated, params: &Params, mask: Option<&Mask>) -> Measured 
     let bounds = params.bounds();
     let periodic = params.periodic.then_some(bounds.as_slice());
     let min_distance = poisson_core::min_distance(&g.set.coords, g.set.dim, periodic);
+    if params.density.is_some()
+        && let Ok(st) = poisson_core::stats(&g.set, params, 100_000)
+        && let Some(f) = st.density
+    {
+        return Measured {
+            min_distance,
+            coverage: (st.uncovered_fraction, st.uncovered_std_error),
+            field: Some((st.pairs_closer_than_radius, f)),
+        };
+    }
     let inside = |p: &[f64]| match mask {
         Some(m) => poisson_core::Domain::contains(m, &[p[0], p[1]]),
         None => params.contains(p),
@@ -140,6 +230,7 @@ pub fn measure(g: &Generated, params: &Params, mask: Option<&Mask>) -> Measured 
     Measured {
         min_distance,
         coverage: (cov.uncovered, cov.std_error),
+        field: None,
     }
 }
 

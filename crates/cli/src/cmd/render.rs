@@ -56,14 +56,25 @@ pub fn run(a: &RenderArgs) -> Result<()> {
                 Some(b) => parse_bounds(b, set.dim).map_err(|e| anyhow!(e))?,
                 None => data_bounds(&set),
             };
-            let radius = match a.sample.radius {
-                Some(r) => {
+            let density = a.sample.field.density(set.dim).map_err(|e| anyhow!(e))?;
+            let radius = match (&density, a.sample.radius) {
+                (Some(d), _) => d.map.r_min,
+                (None, Some(r)) => {
                     check_radius(r)?;
                     r
                 }
-                None => poisson_core::min_distance(&set.coords, set.dim, None).unwrap_or(0.01),
+                (None, None) => {
+                    poisson_core::min_distance(&set.coords, set.dim, None).unwrap_or(0.01)
+                }
             };
-            (set, bounds, radius, None)
+            let field = density.map(|d| Params {
+                dim: set.dim,
+                radius,
+                bounds: bounds.clone(),
+                density: Some(d),
+                ..Params::default()
+            });
+            (set, bounds, radius, field)
         }
         None => {
             let params = a.sample.params().map_err(|e| anyhow!(e))?;
@@ -92,8 +103,17 @@ pub fn run(a: &RenderArgs) -> Result<()> {
         opts.grid = Some(radius / (set.dim as f64).sqrt());
         opts.grid_origin = lo;
     }
+    // Under a radius field, disks are drawn at their own radius (stipples).
+    let scales: Vec<f32> = match &params {
+        Some(p) if p.density.is_some() && opts.style == poisson_gpu::Style::Disks => set
+            .iter()
+            .map(|x| (p.radius_at(x).unwrap_or(radius) / radius) as f32)
+            .collect(),
+        _ => Vec::new(),
+    };
     let t = Instant::now();
-    let img = PointRenderer::render(&gpu, &points, &view, &opts).map_err(|e| user_error(&e))?;
+    let img = PointRenderer::render_scaled(&gpu, &points, &scales, &view, &opts)
+        .map_err(|e| user_error(&e))?;
     save_png("--out", &a.out, &img)?;
     eprintln!(
         "rendered {} points to {} ({}x{}) in {:.3} s on {}",
@@ -108,7 +128,7 @@ pub fn run(a: &RenderArgs) -> Result<()> {
         // The same analysis as `spectrum`: crops inside a bounded domain under a Hann
         // window, a small periodic box whole.
         let mut sets = vec![points.clone()];
-        if let Some(params) = &params {
+        if let Some(params) = params.as_ref().filter(|_| a.input.is_none()) {
             for m in 1..a.sets {
                 let p = Params {
                     seed: params.seed.wrapping_add(m as u64),

@@ -12,7 +12,9 @@ use poisson_core::{Params, io};
 /// # Errors
 /// Bad parameters, an unreadable file.
 pub fn run(a: &StatsArgs) -> Result<()> {
-    check_radius(a.radius)?;
+    if let Some(r) = a.radius {
+        check_radius(r)?;
+    }
     let bytes = std::fs::read(&a.file).with_context(|| format!("cannot read {:?}", a.file))?;
     let set = io::read(&bytes, io::Format::from_path(&a.file))
         .map_err(|e| anyhow!("{:?}: {e}", a.file))?;
@@ -21,9 +23,21 @@ pub fn run(a: &StatsArgs) -> Result<()> {
         Some(b) => parse_bounds(b, dim).map_err(|e| anyhow!(e))?,
         None => vec![(0.0, 1.0); dim],
     };
+    let density = a.field.density(dim).map_err(|e| anyhow!(e))?;
+    let radius = match (&density, a.radius) {
+        (Some(d), _) => d.map.r_min,
+        (None, Some(r)) => r,
+        (None, None) => {
+            return Err(anyhow!(
+                "--radius is required: the radius to test against (or --density with --rmin \
+                 and --rmax)"
+            ));
+        }
+    };
     let params = Params {
         dim,
-        radius: a.radius,
+        radius,
+        density,
         shape: a.shape,
         bounds,
         periodic: a.periodic,
@@ -47,6 +61,16 @@ pub fn run(a: &StatsArgs) -> Result<()> {
             "uncovered_fraction: {:.6} (+/- {:.6}, {} probes)",
             st.uncovered_fraction, st.uncovered_std_error, st.probes
         );
+        if let Some(f) = &st.density {
+            println!(
+                "radius_at_samples: {} to {}",
+                f.radius_range.0, f.radius_range.1
+            );
+            println!(
+                "density_fidelity: max relative error {:.4}, rms {:.4} over {} of {}^{} cells",
+                f.max_relative_error, f.rms_relative_error, f.cells_used, f.cells, st.dim
+            );
+        }
         if let Some(maximal) = st.maximal {
             let c = st.covering_radius.unwrap_or(f64::INFINITY);
             let verdict = if maximal { "maximal" } else { "not maximal" };

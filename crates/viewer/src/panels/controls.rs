@@ -1,20 +1,25 @@
 //! Sampling and display settings.
 
 use crate::mask::BUILTIN;
-use crate::settings::{Settings, ShapeChoice};
+use crate::settings::{DensityChoice, Settings, ShapeChoice};
+use crate::worker::PICTURES;
 
 /// The settings panel: what defines the set and how it is drawn.
 #[derive(Debug, Default)]
 pub struct ControlsPanel {
     /// The path typed for "open mask".
     pub mask_path: String,
+    /// The path typed for "open picture".
+    pub picture_path: String,
 }
 
 impl ControlsPanel {
     /// Draws the sampling and display controls; true when "reset view" was clicked.
     pub fn ui(&mut self, ui: &mut egui::Ui, s: &mut Settings) -> bool {
         ui.heading("Sampling");
-        ui.add(
+        // Under a density the radius comes from the Density section.
+        ui.add_enabled(
+            s.density == DensityChoice::None,
             egui::Slider::new(&mut s.radius, 0.0005..=0.2)
                 .logarithmic(true)
                 .text("radius"),
@@ -82,6 +87,8 @@ impl ControlsPanel {
             });
         }
         ui.separator();
+        self.density_ui(ui, s);
+        ui.separator();
         ui.heading("Display");
         ui.checkbox(&mut s.disks, "disks of radius r/2");
         ui.checkbox(&mut s.light, "light theme");
@@ -90,7 +97,61 @@ impl ControlsPanel {
         ui.button("reset view").clicked()
     }
 
-    /// A file dropped on the window becomes the mask.
+    /// The Density section: none, a gradient or a picture (built in, typed or dropped), the
+    /// radii at black and white, gamma and invert.
+    fn density_ui(&mut self, ui: &mut egui::Ui, s: &mut Settings) {
+        ui.heading("Density");
+        egui::ComboBox::from_label("density")
+            .selected_text(match &s.density {
+                DensityChoice::None => "none".to_string(),
+                DensityChoice::Gradient => "gradient".to_string(),
+                DensityChoice::Image(n) => format!("picture: {n}"),
+                DensityChoice::ImageFile(p) => format!("file: {p}"),
+            })
+            .show_ui(ui, |ui| {
+                ui.selectable_value(&mut s.density, DensityChoice::None, "none");
+                ui.selectable_value(&mut s.density, DensityChoice::Gradient, "gradient");
+                for (name, _) in PICTURES {
+                    ui.selectable_value(
+                        &mut s.density,
+                        DensityChoice::Image(name.into()),
+                        format!("picture: {name}"),
+                    );
+                }
+            });
+        ui.horizontal(|ui| {
+            ui.add(
+                egui::TextEdit::singleline(&mut self.picture_path)
+                    .hint_text("picture.png")
+                    .desired_width(120.0),
+            );
+            if ui.button("open picture").clicked() && !self.picture_path.is_empty() {
+                s.density = DensityChoice::ImageFile(self.picture_path.clone());
+            }
+        });
+        if s.density == DensityChoice::None {
+            return;
+        }
+        ui.add(
+            egui::Slider::new(&mut s.r_min, 0.0005..=0.1)
+                .logarithmic(true)
+                .text("r min (black)"),
+        );
+        ui.add(
+            egui::Slider::new(&mut s.r_max, 0.0005..=0.1)
+                .logarithmic(true)
+                .text("r max (white)"),
+        );
+        ui.add(
+            egui::Slider::new(&mut s.gamma, 0.2..=5.0)
+                .logarithmic(true)
+                .text("gamma"),
+        );
+        ui.checkbox(&mut s.invert, "invert (light is dense)");
+    }
+
+    /// A file dropped on the window becomes the density picture while a picture is the
+    /// density, the mask otherwise.
     pub fn dropped_files(&mut self, ctx: &egui::Context, s: &mut Settings) {
         let dropped = ctx.input(|i| i.raw.dropped_files.clone());
         if let Some(path) = dropped
@@ -99,8 +160,16 @@ impl ControlsPanel {
             .find(|p| !p.as_os_str().is_empty())
         {
             let p = path.to_string_lossy().into_owned();
-            self.mask_path = p.clone();
-            s.shape = ShapeChoice::MaskFile(p);
+            if matches!(
+                s.density,
+                DensityChoice::Image(_) | DensityChoice::ImageFile(_)
+            ) {
+                self.picture_path = p.clone();
+                s.density = DensityChoice::ImageFile(p);
+            } else {
+                self.mask_path = p.clone();
+                s.shape = ShapeChoice::MaskFile(p);
+            }
         }
     }
 }

@@ -34,6 +34,8 @@ impl Default for ExportPanel {
 pub struct Exported<'a> {
     /// The current set.
     pub set: Option<&'a PointSet>,
+    /// The parameters it was made with (for the SVG's radii and bounds).
+    pub params: Option<poisson_core::Params>,
     /// Its 2D projection.
     pub points: &'a [[f64; 2]],
     /// The canvas's drawing options.
@@ -91,6 +93,9 @@ impl ExportPanel {
                 if ui.button(label).clicked() {
                     *message = Some(export_points(s, what.set, fmt));
                 }
+            }
+            if ui.button("SVG").clicked() {
+                *message = Some(export_svg(s, what));
             }
         });
     }
@@ -201,5 +206,22 @@ fn export_png(s: &Settings, what: &Exported<'_>) -> String {
             }
         }
         Err(e) => format!("render failed: {e}"),
+    }
+}
+
+/// Writes the set as SVG circles at each sample's radius ([`io::write_svg`]), atomically.
+fn export_svg(s: &Settings, what: &Exported<'_>) -> String {
+    let (Some(set), Some(params)) = (what.set, &what.params) else {
+        return "nothing to export yet".into();
+    };
+    if set.dim != 2 {
+        return format!("SVG needs a 2D set, this one is {}D", set.dim);
+    }
+    let path = export_path(s, "poisson-lab.svg");
+    match io::write_atomic(&path, |w| {
+        io::write_svg(set, params, 0.5, w).map_err(std::io::Error::other)
+    }) {
+        Ok(()) => format!("{} circles saved to {}", set.len(), path.display()),
+        Err(e) => format!("cannot write {}: {e}", path.display()),
     }
 }

@@ -57,7 +57,27 @@ pub fn ui(
                 (None, Some(_)) => "n/a".into(),
             },
         );
-        row(ui, "radius", format!("{:.6}", g.radius));
+        match (&g.field, g.scales.is_empty()) {
+            (_, true) => row(ui, "radius", format!("{:.6}", g.radius)),
+            (None, false) => row(ui, "rule", "measuring…".into()),
+            (Some((pairs, f)), false) => {
+                row(
+                    ui,
+                    "radius",
+                    format!("{:.5} to {:.5}", f.radius_range.0, f.radius_range.1),
+                );
+                row(ui, "pairs < max(r)", pairs.to_string());
+                row(
+                    ui,
+                    "density error",
+                    format!(
+                        "{:.1}% max, {:.1}% rms",
+                        100.0 * f.max_relative_error,
+                        100.0 * f.rms_relative_error
+                    ),
+                );
+            }
+        }
         row(
             ui,
             "uncovered",

@@ -1,0 +1,89 @@
+//! Variable density on the command line: `--density IMG|gradient[:AXIS] --rmin A --rmax B
+//! [--gamma G] [--invert]`.
+
+use crate::flags::message;
+use clap::Args;
+use poisson_core::{Density, DensitySource, Luma, RadiusMap};
+use std::sync::Arc;
+
+/// The density options, shared by the commands that sample or measure.
+#[derive(Debug, Clone, Args)]
+pub struct DensityArgs {
+    /// A radius field in place of --radius: a picture (PNG; dark is dense, stretched over the
+    /// bounds with row 0 at the top), or `gradient[:AXIS]` (r_min at the lower face of AXIS,
+    /// default 0, to r_max at the upper one).
+    #[arg(long, conflicts_with = "radius")]
+    pub density: Option<String>,
+    /// The radius where the picture is black (value 0). Needs --density.
+    #[arg(long, allow_negative_numbers = true, requires = "density")]
+    pub rmin: Option<f64>,
+    /// The radius where the picture is white (value 1). Needs --density.
+    #[arg(long, allow_negative_numbers = true, requires = "density")]
+    pub rmax: Option<f64>,
+    /// r = rmin + (rmax - rmin) * v^gamma for the value v in [0, 1].
+    #[arg(
+        long,
+        default_value_t = 1.0,
+        allow_negative_numbers = true,
+        requires = "density"
+    )]
+    pub gamma: f64,
+    /// Use 1 - v: light is dense.
+    #[arg(long, requires = "density")]
+    pub invert: bool,
+}
+
+impl DensityArgs {
+    /// The density these flags ask for in `dim` dimensions, `None` without --density.
+    ///
+    /// # Errors
+    /// A missing --rmin or --rmax, an unreadable or undecodable picture, a bad gradient axis,
+    /// and the radius map's errors, each naming its flag.
+    pub fn density(&self, dim: usize) -> Result<Option<Density>, String> {
+        let Some(spec) = &self.density else {
+            return Ok(None);
+        };
+        let (Some(r_min), Some(r_max)) = (self.rmin, self.rmax) else {
+            return Err(
+                "--density needs --rmin and --rmax: the radii where the field is 0 and 1".into(),
+            );
+        };
+        let map = RadiusMap {
+            r_min,
+            r_max,
+            gamma: self.gamma,
+            invert: self.invert,
+        };
+        map.validate().map_err(|e| message(&e))?;
+        let source = if let Some(rest) = spec.strip_prefix("gradient") {
+            let axis = match rest.strip_prefix(':') {
+                None if rest.is_empty() => 0,
+                Some(a) => a.parse::<usize>().map_err(|_| {
+                    format!("--density {spec:?}: the gradient axis must be a whole number")
+                })?,
+                None => return Err(bad_gradient(spec)),
+            };
+            if axis >= dim {
+                return Err(format!(
+                    "--density {spec:?}: the gradient axis must be below --dim {dim}"
+                ));
+            }
+            DensitySource::Gradient { axis }
+        } else {
+            if dim != 2 {
+                return Err(format!(
+                    "--density {spec:?}: a picture sets the density in 2D only, got --dim {dim}"
+                ));
+            }
+            let bytes = std::fs::read(spec)
+                .map_err(|e| format!("--density {spec:?}: cannot read the picture: {e}"))?;
+            let luma = Luma::decode(&bytes).map_err(|e| format!("--density {spec:?}: {e}"))?;
+            DensitySource::Image(Arc::new(luma))
+        };
+        Ok(Some(Density { source, map }))
+    }
+}
+
+fn bad_gradient(spec: &str) -> String {
+    format!("--density {spec:?}: write gradient or gradient:AXIS")
+}
