@@ -335,13 +335,14 @@ fn extreme_ratios_stay_bounded_or_fail_cleanly() {
     assert_eq!(stats(&set, &params, 0).unwrap().pairs_closer_than_radius, 0);
     // The same under a budget it cannot fit: a clean error, at once.
     let e = s.with_memory_budget(1 << 20).generate().unwrap_err();
-    assert!(matches!(e, Error::OverBudget { .. }), "{e}");
+    assert_eq!(e.parameter(), Some("r_min"), "{e}");
+    assert!(e.to_string().contains("memory budget"), "{e}");
     // A field that is small everywhere: the expected count is over the budget up front.
     let e = Sampler::<2>::new(1e-7)
         .with_radius_field(|_: &[f64; 2]| 1e-7, 1e-7, 1.0)
         .generate()
         .unwrap_err();
-    assert!(matches!(e, Error::OverBudget { .. }), "{e}");
+    assert_eq!(e.parameter(), Some("r_min"), "{e}");
 }
 
 #[test]

@@ -122,15 +122,16 @@ pub(super) fn generate<const N: usize>(
 ) -> Result<Vec<[f64; N]>> {
     let bounds = validate(s, spec)?;
     let budget = s.budget as f64;
-    let over = |needed: f64, what| Error::OverBudget {
-        radius: spec.r_min,
-        needed_bytes: if needed.is_finite() {
-            needed.ceil() as u128
-        } else {
-            u128::MAX
-        },
-        budget_bytes: s.budget,
-        what,
+    // Named after r_min, the radius that sets the size of a field run.
+    let over = |needed: f64, what: &str| {
+        Error::parameter_error(
+            "r_min",
+            format!(
+                "{:e} is too small for this domain and field: the run needs about {:.3e} bytes \
+                 ({what}), over the memory budget of {} bytes",
+                spec.r_min, needed, s.budget
+            ),
+        )
     };
     let est = expected_samples(s, spec, &bounds)?;
     // Dense cells while they take at most a quarter of the budget; hashed beyond.
