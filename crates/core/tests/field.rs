@@ -363,3 +363,26 @@ fn shapes_and_periodic_axes_take_a_field() {
     assert!(pts.iter().all(|p| (p[0] - 0.5).hypot(p[1] - 0.5) < 0.4));
     assert_eq!(ShapeKind::Ball, "ball".parse().unwrap());
 }
+
+/// Fuzz regression: radii 1e18 times the domain (64 levels, the coarse ones a single cell)
+/// made the cell range of a query overflow its integer conversion, and conflicts went
+/// unseen. The field flips between a radius near the domain's size and 1e18.
+#[test]
+fn radii_far_larger_than_the_domain_keep_the_rule() {
+    let (a, b) = (0.274, 2.8e18);
+    let f = move |p: &[f64; 3]| if (p[0] * 1e6) as i64 % 2 == 0 { a } else { b };
+    for algo in [Algorithm::Bridson, Algorithm::Surface, Algorithm::Dart] {
+        let pts = Sampler::<3>::new(a)
+            .with_box([0.0, 0.0, 0.0], [0.9, 0.35, 0.46])
+            .with_algorithm(algo)
+            .with_radius_field(f, a, b)
+            .generate()
+            .unwrap();
+        assert_eq!(
+            brute_conflicts(&pts, &f, None),
+            0,
+            "{algo}: {} samples",
+            pts.len()
+        );
+    }
+}

@@ -402,12 +402,14 @@ fn next<const N: usize>(at: &mut [usize; N], spans: &[Span; N]) -> bool {
 #[inline]
 fn span<const N: usize>(g: &Geom<N>, i: usize, x: f64, reach: f64) -> Span {
     let dims = g.dims[i];
-    // x is in the grid and reach at most 3.25 cells, so both ends are above -5: truncation
-    // after adding 5 is floor (and needs no libm call).
-    let lo = ((x - reach - g.lo[i]) * g.inv_cell[i] + 5.0) as i64 - 5;
-    let hi = ((x + reach - g.lo[i]) * g.inv_cell[i] + 5.0) as i64 - 5;
+    // Cells are at least `reach / 3.25` wide except where a whole axis is one cell (an axis
+    // shorter than the level's radius), so the ends are clamped first: within a few cells
+    // of the grid, truncation after adding 8 is floor (and needs no libm call), and a reach
+    // of 1e18 cells cannot overflow the conversion.
+    let cell = |t: f64| (t.clamp(-8.0, dims as f64 + 8.0) + 8.0) as i64 - 8;
+    let lo = cell((x - reach - g.lo[i]) * g.inv_cell[i]);
+    let hi = cell((x + reach - g.lo[i]) * g.inv_cell[i]);
     let mut s = Span::EMPTY;
-    debug_assert!(hi - lo < SPAN as i64);
     if g.periodic[i] {
         if hi - lo + 1 >= dims as i64 {
             // A short periodic axis (at most 8 cells): every cell, once.
@@ -424,6 +426,7 @@ fn span<const N: usize>(g: &Geom<N>, i: usize, x: f64, reach: f64) -> Span {
         return s;
     }
     let (lo, hi) = (lo.max(0), hi.min(dims as i64 - 1));
+    debug_assert!(hi - lo < SPAN as i64, "a span of {} cells", hi - lo + 1);
     for c in lo..=hi.min(lo + SPAN as i64 - 1) {
         s.cells[s.len] = c as u64;
         s.len += 1;
