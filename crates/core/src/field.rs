@@ -386,6 +386,18 @@ impl<const N: usize> LinearGradient<N> {
 
     /// Along `axis` of `bounds`, from its lower face to its upper one.
     ///
+    /// ```
+    /// use poisson_core::field::{LinearGradient, RadiusMap};
+    /// use poisson_core::{Aabb, Sampler};
+    /// // r from 0.002 at x = 0 to 0.02 at x = 1 (the example of docs/density.md)
+    /// let ramp = LinearGradient::along(0, &Aabb::UNIT, RadiusMap::new(0.002, 0.02))?;
+    /// let points = Sampler::<2>::new(0.002)
+    ///     .with_radius_field(ramp, 0.002, 0.02)
+    ///     .generate()?;
+    /// assert!(points.iter().filter(|p| p[0] < 0.5).count() > points.len() / 2);
+    /// # Ok::<(), poisson_core::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// As [`LinearGradient::new`], and [`Error::Parameter`] (`axis`) past the dimension.
     pub fn along(axis: usize, bounds: &Aabb<N>, map: RadiusMap) -> Result<Self> {
