@@ -35,6 +35,7 @@
 mod cover;
 mod domain;
 mod dynamic;
+mod eliminate;
 mod error;
 pub mod field;
 mod field_stats;
@@ -60,7 +61,7 @@ pub use metrics::{
 };
 pub use rng::Rng;
 pub use sampler::{
-    Algorithm, DART_FAILS_PER_K, DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES,
+    Algorithm, Counted, DART_FAILS_PER_K, DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES,
     MAXIMAL_MAX_DIM, Progress, SCALE_MAX, SCALE_MIN, SURFACE_EPS, Sampler, Samples, check_radius,
 };
 pub use seams::marginal_periodogram;

@@ -7,7 +7,8 @@
 //!   must stay bit-identical, and the test that holds them;
 //! - `shell.rs`: candidate generation (the [`ShellBuffer`](shell::ShellBuffer), directions);
 //! - `query.rs`: grid queries (conflicts, the gather, the bucket walks);
-//! - `fill.rs`: maximal mode's gap filling.
+//! - `fill.rs`: maximal mode's gap filling;
+//! - `terms.rs`: exact counts, progressive order, initial points and per-axis radii.
 
 use crate::domain::{Aabb, Ball, Domain, Shape};
 use crate::grid::{Cells, Geom, Offsets};
@@ -69,12 +70,14 @@ mod query;
 mod run;
 mod schedule;
 mod shell;
+mod terms;
 mod tiled;
 mod variable;
 use crate::field::RadiusField;
 use fill::Fill;
 pub(crate) use levels::Levels;
 use shell::ShellBuffer;
+pub use terms::Counted;
 pub(crate) use variable::FieldSpec;
 
 /// How candidates are proposed.
@@ -165,6 +168,10 @@ pub struct Sampler<const N: usize> {
     threads: usize,
     tile_samples: usize,
     field: Option<FieldSpec<N>>,
+    count: Option<usize>,
+    progressive: bool,
+    initial: Option<Arc<Vec<[f64; N]>>>,
+    axis_radii: Option<[f64; N]>,
 }
 
 impl<const N: usize> Sampler<N> {
@@ -182,6 +189,10 @@ impl<const N: usize> Sampler<N> {
             threads: 0,
             tile_samples: DEFAULT_TILE_SAMPLES,
             field: None,
+            count: None,
+            progressive: false,
+            initial: None,
+            axis_radii: None,
         }
     }
 
@@ -336,7 +347,7 @@ impl<const N: usize> Sampler<N> {
     /// tiles) or the parameters are invalid.
     #[must_use]
     pub fn tile_counts(&self) -> Option<[usize; N]> {
-        if self.field.is_some() {
+        if self.field.is_some() || self.initial.is_some() || self.has_terms() {
             return None;
         }
         let bounds = run::validate(self).ok()?;
@@ -380,6 +391,11 @@ impl<const N: usize> Sampler<N> {
                 what: "a lazy run (iter) with a radius field",
             });
         }
+        if self.has_terms() {
+            return Err(Error::Unsupported {
+                what: "a lazy run (iter) with a count, a progressive order or per-axis radii",
+            });
+        }
         Samples::start(self)
     }
 
@@ -403,11 +419,21 @@ impl<const N: usize> Sampler<N> {
         mut progress: impl FnMut(&Progress),
         cancel: Option<&AtomicBool>,
     ) -> Result<Vec<[f64; N]>> {
+        if self.has_terms() {
+            return self
+                .generate_counted(progress, cancel)
+                .map(|run| run.points);
+        }
         if let Some(spec) = &self.field {
             return variable::generate(self, spec, &mut progress, cancel);
         }
         let bounds = run::validate(self)?;
-        if let Some(plan) = tiled::Plan::new(self, &bounds) {
+        if let Some(plan) = self
+            .initial
+            .is_none()
+            .then(|| tiled::Plan::new(self, &bounds))
+            .flatten()
+        {
             // Only the samples stay in memory (each tile's grid is small).
             let est = run::budget(self, &bounds).map_or(f64::INFINITY, |b| b.est);
             let needed = est * (8 * N) as f64;
@@ -477,7 +503,7 @@ impl<const N: usize> Sampler<N> {
         mut progress: impl FnMut(&Progress),
         cancel: Option<&AtomicBool>,
     ) -> Result<usize> {
-        let bounds = if self.field.is_some() {
+        let bounds = if self.field.is_some() || self.initial.is_some() || self.has_terms() {
             None
         } else {
             Some(run::validate(self)?)

@@ -46,8 +46,17 @@ impl<const N: usize> Samples<N> {
         let budget = budget(s, &bounds)?;
         let (geom, layout) = layout(s, &bounds, &budget)?;
         let mut run = Self::assemble(s, s.shape.clone(), geom, layout, s.seed);
-        let first = run.first_point()?;
-        run.state = State::Fresh(first);
+        check_initial(s)?;
+        if s.initial().is_empty() {
+            let first = run.first_point()?;
+            run.state = State::Fresh(first);
+        } else {
+            // Points already placed come first and are parents; growth starts from them.
+            for p in s.initial() {
+                run.insert(*p);
+            }
+            run.state = State::Running;
+        }
         Ok(run)
     }
 
@@ -405,6 +414,22 @@ pub(super) fn validate<const N: usize>(s: &Sampler<N>) -> Result<Aabb<N>> {
     check_domain(s, s.radius)
 }
 
+/// Checks that every initial point is finite and inside the domain.
+pub(super) fn check_initial<const N: usize>(s: &Sampler<N>) -> Result<()> {
+    for (i, p) in s.initial().iter().enumerate() {
+        if !p.iter().all(|x| x.is_finite()) || !s.shape.contains(p) {
+            return Err(Error::parameter_error(
+                "initial",
+                format!(
+                    "point {} at {p:?} lies outside the domain (initial points must be inside it)",
+                    i + 1
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Checks the shape, its periodic axes and its scale against the smallest radius `r` a run
 /// uses; returns the bounds.
 pub(super) fn check_domain<const N: usize>(s: &Sampler<N>, r: f64) -> Result<Aabb<N>> {
@@ -496,7 +521,8 @@ fn layout<const N: usize>(
 ) -> Result<(Geom<N>, Layout<N>)> {
     let r = s.radius;
     let budget = b.bytes as f64;
-    if N <= MAX_SLOT_DIM {
+    // A slot holds one sample: initial points closer than r may share one, so buckets.
+    if N <= MAX_SLOT_DIM && s.initial.is_none() {
         let side = r / (N as f64).sqrt() * (1.0 - 1.0 / 256.0);
         let geom = Geom::new(bounds, s.periodic, r, side, false);
         let cells = geom.cell_count().map_or(f64::INFINITY, |c| c as f64);

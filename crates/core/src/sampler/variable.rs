@@ -160,9 +160,16 @@ pub(super) fn generate<const N: usize>(
         near: Near::default(),
         gather: !s.periodic.iter().any(|&p| p),
     };
-    let first = run.first_point()?;
-    let r = spec.at(&first)?;
-    run.insert(first, r);
+    super::run::check_initial(s)?;
+    if s.initial().is_empty() {
+        let first = run.first_point()?;
+        let r = spec.at(&first)?;
+        run.insert(first, r);
+    }
+    for p in s.initial() {
+        let r = spec.at(p)?;
+        run.insert(*p, r);
+    }
     let mut steps = 0u32;
     loop {
         let found = match s.algorithm {

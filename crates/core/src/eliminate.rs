@@ -1,0 +1,203 @@
+//! Weighted sample elimination (Cem Yuksel, "Sample Elimination for Generating Poisson Disk
+//! Sample Sets", Eurographics 2015): from a set of M points keep N, removing one by one the
+//! point whose neighbours crowd it most. Exact counts trim a slightly denser Poisson set with
+//! it, and a progressive order is the reverse of an elimination in halving stages.
+//!
+//! The weight of a pair at distance `d` is `(1 - d / R)^8` for `d < R`, where `R` is the
+//! largest spacing `n` points can have ([`crate::r_max`], twice Yuksel's `r_max`), and `d` is
+//! clamped from below at `R (1 - (n / m)^1.5) 0.65` (Yuksel's weight limiting, section 3.4),
+//! so a few very close pairs do not dominate. A point's weight is the sum over its neighbours;
+//! the heaviest point goes first (ties to the higher index), and its neighbours lose its share.
+
+use crate::domain::Aabb;
+use crate::grid::{CellMap, Geom};
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+/// Yuksel's exponent of the weight function.
+const ALPHA: i32 = 8;
+
+/// The elimination of `points` (in `bounds`, periodic on some axes) from `points.len()` down to
+/// `keep` samples, with the weights of a target of `target` points in `volume`: the indices
+/// removed, first to last.
+pub(crate) fn eliminate<const N: usize>(
+    points: &[[f64; N]],
+    alive: &mut [bool],
+    bounds: &Aabb<N>,
+    periodic: [bool; N],
+    volume: f64,
+    keep: usize,
+    protected: usize,
+) -> Vec<usize> {
+    let m = alive.iter().filter(|&&a| a).count();
+    if m <= keep {
+        return Vec::new();
+    }
+    let big_r = crate::metrics::r_max(keep.max(1), volume, N).unwrap_or(f64::INFINITY);
+    let big_r = if big_r.is_finite() && big_r > 0.0 {
+        big_r
+    } else {
+        // Past the table of packing densities: the mean spacing.
+        libm::pow(volume / keep.max(1) as f64, 1.0 / N as f64)
+    };
+    let d_floor = big_r * (1.0 - libm::pow(keep as f64 / m as f64, 1.5)) * 0.65;
+    let geom = Geom::new(bounds, periodic, big_r, big_r, true);
+    let live: Vec<usize> = (0..points.len()).filter(|&i| alive[i]).collect();
+    let (offsets, neighbours) = neighbour_lists(points, &live, &geom, big_r);
+    let weight_of = |d2: f64| {
+        let d = d2.sqrt().max(d_floor);
+        libm::pow(1.0 - d / big_r, f64::from(ALPHA))
+    };
+    let mut weight = vec![0.0f64; points.len()];
+    for (slot, &i) in live.iter().enumerate() {
+        weight[i] = neighbours[offsets[slot]..offsets[slot + 1]]
+            .iter()
+            .map(|&(_, d2)| weight_of(d2))
+            .sum();
+    }
+    let mut heap: BinaryHeap<Entry> = live
+        .iter()
+        .enumerate()
+        .filter(|&(_, &i)| i >= protected)
+        .map(|(slot, &i)| Entry { w: weight[i], slot })
+        .collect();
+    let mut removed = Vec::with_capacity(m - keep);
+    let mut left = m;
+    while left > keep {
+        let Some(e) = heap.pop() else { break };
+        let i = live[e.slot];
+        if !alive[i] || e.w != weight[i] {
+            continue;
+        }
+        alive[i] = false;
+        removed.push(i);
+        left -= 1;
+        for &(slot, d2) in &neighbours[offsets[e.slot]..offsets[e.slot + 1]] {
+            let j = live[slot];
+            if alive[j] {
+                weight[j] -= weight_of(d2);
+                if j >= protected {
+                    heap.push(Entry { w: weight[j], slot });
+                }
+            }
+        }
+    }
+    removed
+}
+
+/// A heap entry: the heaviest first, then the highest slot.
+#[derive(Clone, Copy)]
+struct Entry {
+    w: f64,
+    slot: usize,
+}
+
+impl PartialEq for Entry {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Entry {}
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Entry {
+    fn cmp(&self, other: &Self) -> Ordering {
+        self.w.total_cmp(&other.w).then(self.slot.cmp(&other.slot))
+    }
+}
+
+/// For each point of `live` (by slot), its neighbours closer than `reach` as (slot, squared
+/// distance), in CSR form: the list of slot `s` is `lists[offsets[s]..offsets[s + 1]]`.
+#[allow(clippy::type_complexity)]
+fn neighbour_lists<const N: usize>(
+    points: &[[f64; N]],
+    live: &[usize],
+    geom: &Geom<N>,
+    reach: f64,
+) -> (Vec<usize>, Vec<(usize, f64)>) {
+    // A bucket grid of cells at least `reach` wide: every neighbour is in the 3^N cells around.
+    let mut heads: CellMap<N> = CellMap::new();
+    let mut next = vec![0u32; live.len()];
+    for (slot, &i) in live.iter().enumerate() {
+        let c = geom.cell_of(&points[i]);
+        next[slot] = heads.get(&c);
+        heads.set(c, slot as u32 + 1);
+    }
+    let reach2 = reach * reach;
+    let mut offsets = Vec::with_capacity(live.len() + 1);
+    offsets.push(0);
+    let mut lists = Vec::new();
+    let mut cells: Vec<[u64; N]> = Vec::new();
+    for (slot, &i) in live.iter().enumerate() {
+        let p = &points[i];
+        let c = geom.cell_of(p);
+        cells.clear();
+        let mut o = [-1i64; N];
+        loop {
+            if let Some(n) = geom.neighbour(&c, &o)
+                && !cells.contains(&n)
+            {
+                cells.push(n);
+            }
+            // The next offset in {-1, 0, 1}^N.
+            let mut a = 0;
+            while a < N && o[a] == 1 {
+                o[a] = -1;
+                a += 1;
+            }
+            if a == N {
+                break;
+            }
+            o[a] += 1;
+        }
+        for n in &cells {
+            let mut v = heads.get(n);
+            while v != 0 {
+                let other = v as usize - 1;
+                if other != slot {
+                    let d2 = geom.dist2(p, &points[live[other]]);
+                    if d2 < reach2 {
+                        lists.push((other, d2));
+                    }
+                }
+                v = next[other];
+            }
+        }
+        offsets.push(lists.len());
+    }
+    (offsets, lists)
+}
+
+/// A progressive order of `points[protected..]`: the indices of every point, the
+/// `protected` ones first as they are, then the others so that each prefix is well spread.
+/// Eliminates in stages that halve the set (each with the weights of its own target, as in
+/// Yuksel's section 5) and reverses the order of removal.
+pub(crate) fn progressive_order<const N: usize>(
+    points: &[[f64; N]],
+    bounds: &Aabb<N>,
+    periodic: [bool; N],
+    volume: f64,
+    protected: usize,
+) -> Vec<usize> {
+    let n = points.len();
+    let mut alive = vec![true; n];
+    let mut removed = Vec::with_capacity(n);
+    let mut left = n;
+    while left > protected.max(1) {
+        let keep = (left / 2).max(protected).max(1);
+        let stage = eliminate(
+            points, &mut alive, bounds, periodic, volume, keep, protected,
+        );
+        if stage.is_empty() {
+            break;
+        }
+        left -= stage.len();
+        removed.extend(stage);
+    }
+    let mut order: Vec<usize> = (0..n).filter(|&i| alive[i]).collect();
+    order.extend(removed.iter().rev());
+    order
+}

@@ -1,0 +1,380 @@
+//! Sets on the user's terms: an exact count, a progressive order, points already placed and
+//! a radius per axis. Each wraps the plain run: per-axis radii sample a scaled domain at
+//! radius 1, a count searches the radius and trims the surplus by weighted sample
+//! elimination, a progressive order reverses an elimination in halving stages.
+
+use super::{Progress, Sampler};
+use crate::domain::{Aabb, Domain, Shape};
+use crate::eliminate::{eliminate, progressive_order};
+use crate::rng::Rng;
+use crate::{Error, Result};
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
+/// The most runs a count's radius search makes before it settles for the closest count above.
+const MAX_RUNS: usize = 40;
+/// A count's first run aims this far above the count; any run that lands between the count
+/// and [`ACCEPT`] above it is kept (the surplus is eliminated).
+const OVERSHOOT: f64 = 0.03;
+/// The largest surplus a count's run may have, as a fraction of the count.
+const ACCEPT: f64 = 0.08;
+/// Runs at a radius this close to a bracket's other end stop the search.
+const BRACKET_EPS: f64 = 1e-12;
+/// Per-axis radii sample the scaled domain at a radius this much over 1, so that the
+/// output's own scaled distances, rounded once more on the way back, stay at least 1.
+const SCALED_RADIUS: f64 = 1.0 + 1e-12;
+
+/// A finished run with what it achieved: the samples, the radius every pair keeps (per
+/// axis where [`Sampler::with_axis_radii`] was used) and the runs it took.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Counted<const N: usize> {
+    /// The samples, the initial points first.
+    pub points: Vec<[f64; N]>,
+    /// The minimum distance every pair keeps; with per-axis radii, the factor applied to
+    /// them (1 when no count was asked for).
+    pub radius: f64,
+    /// The radius of each axis that every pair keeps (all equal to `radius` without
+    /// per-axis radii).
+    pub axis_radii: [f64; N],
+    /// Plain runs made (more than one when a count searched the radius).
+    pub runs: usize,
+}
+
+impl<const N: usize> Sampler<N> {
+    /// Asks for exactly `n` samples (the initial points included) in place of a radius. The
+    /// radius is searched: a run at the radius that should give slightly more than `n`, runs
+    /// nearer until one lands between `n` and a few percent over it (usually the first), and
+    /// then weighted sample elimination (Yuksel 2015) removes the surplus, the most crowded
+    /// sample first. Every pair keeps the radius of the run that was trimmed, reported by
+    /// [`Sampler::generate_counted`]. The radius given to [`Sampler::new`] is not used.
+    ///
+    /// ```
+    /// let s = poisson_core::Sampler::<2>::new(0.1).with_count(1000).with_seed(2);
+    /// let run = s.generate_counted(|_| {}, None).unwrap();
+    /// assert_eq!(run.points.len(), 1000);
+    /// assert!(run.radius > 0.02 && run.radius < 0.04);
+    /// ```
+    #[must_use]
+    pub fn with_count(mut self, n: usize) -> Self {
+        self.count = Some(n);
+        self
+    }
+
+    /// Orders the output so that every prefix is well spread: the first quarter of the
+    /// samples is itself a Poisson-disk set at about twice the radius. The initial points
+    /// stay first. The set is the same; only its order changes.
+    #[must_use]
+    pub fn with_progressive(mut self, progressive: bool) -> Self {
+        self.progressive = progressive;
+        self
+    }
+
+    /// Points already placed: they come first in the output, bit for bit, and every new
+    /// sample keeps the radius from them (they are also parents, so Bridson grows from them).
+    /// They must lie in the domain; pairs of them closer than the radius are kept. A run with
+    /// initial points is one grid on one thread.
+    #[must_use]
+    pub fn with_initial(mut self, points: Vec<[f64; N]>) -> Self {
+        self.initial = if points.is_empty() {
+            None
+        } else {
+            Some(Arc::new(points))
+        };
+        self
+    }
+
+    /// A radius per axis: the exclusion region is the axis-aligned ellipsoid with these
+    /// semi-axes, that is, distances are measured after dividing each coordinate by its
+    /// axis's radius. The radius given to [`Sampler::new`] is not used.
+    #[must_use]
+    pub fn with_axis_radii(mut self, radii: [f64; N]) -> Self {
+        self.axis_radii = Some(radii);
+        self
+    }
+
+    /// The count asked for by [`Sampler::with_count`].
+    #[must_use]
+    pub fn count(&self) -> Option<usize> {
+        self.count
+    }
+
+    /// The initial points of [`Sampler::with_initial`] (empty when none).
+    #[must_use]
+    pub fn initial(&self) -> &[[f64; N]] {
+        self.initial.as_deref().map_or(&[], Vec::as_slice)
+    }
+
+    /// The per-axis radii of [`Sampler::with_axis_radii`].
+    #[must_use]
+    pub fn axis_radii(&self) -> Option<[f64; N]> {
+        self.axis_radii
+    }
+
+    /// Runs to completion as [`Sampler::generate_with`] does, and reports the radius
+    /// achieved (the searched one under [`Sampler::with_count`]) and the runs it took.
+    ///
+    /// # Errors
+    /// As [`Sampler::generate_with`]; a count of 0 or below the initial points, bad
+    /// per-axis radii, and a count the domain cannot hold at any usable radius are
+    /// [`Error::Parameter`] (`count`, `radius`).
+    pub fn generate_counted(
+        &self,
+        mut progress: impl FnMut(&Progress),
+        cancel: Option<&AtomicBool>,
+    ) -> Result<Counted<N>> {
+        self.counted(&mut progress, cancel)
+    }
+
+    fn counted(
+        &self,
+        progress: &mut dyn FnMut(&Progress),
+        cancel: Option<&AtomicBool>,
+    ) -> Result<Counted<N>> {
+        if let Some(radii) = self.axis_radii {
+            return self.scaled(radii, progress, cancel);
+        }
+        let (mut points, radius, runs) = match self.count {
+            Some(n) => self.search(n, progress, cancel)?,
+            None => (
+                self.plain().generate_with(progress, cancel)?,
+                self.radius,
+                1,
+            ),
+        };
+        if self.progressive {
+            let (bounds, volume) = self.measure();
+            let order = progressive_order(
+                &points,
+                &bounds,
+                self.periodic,
+                volume,
+                self.initial().len(),
+            );
+            points = order.into_iter().map(|i| points[i]).collect();
+        }
+        Ok(Counted {
+            points,
+            radius,
+            axis_radii: [radius; N],
+            runs,
+        })
+    }
+
+    /// Whether a run needs [`Sampler::generate_counted`]'s wrapping.
+    pub(super) fn has_terms(&self) -> bool {
+        self.count.is_some() || self.progressive || self.axis_radii.is_some()
+    }
+
+    /// This sampler without the wrapping: a plain run at its radius.
+    fn plain(&self) -> Self {
+        let mut s = self.clone();
+        s.count = None;
+        s.progressive = false;
+        s.axis_radii = None;
+        s
+    }
+
+    /// The bounding box and the volume of the domain (estimated from 4096 fixed probes of
+    /// its bounding box where the domain does not know it).
+    fn measure(&self) -> (Aabb<N>, f64) {
+        let bounds = self.shape.bounds();
+        let volume = self.shape.volume().unwrap_or_else(|| {
+            const PROBES: usize = 4096;
+            let mut rng = Rng::new(0x005E_ED0F_C0DE);
+            let inside = (0..PROBES)
+                .filter(|_| {
+                    let p = core::array::from_fn(|i| {
+                        bounds.min[i] + rng.next_f64() * (bounds.max[i] - bounds.min[i])
+                    });
+                    self.shape.contains(&p)
+                })
+                .count();
+            bounds.volume() * (inside.max(1) as f64 / PROBES as f64)
+        });
+        (bounds, volume)
+    }
+
+    /// The radius search of [`Sampler::with_count`]: the trimmed set, its radius and the runs.
+    fn search(
+        &self,
+        n: usize,
+        progress: &mut dyn FnMut(&Progress),
+        cancel: Option<&AtomicBool>,
+    ) -> Result<(Vec<[f64; N]>, f64, usize)> {
+        let fixed = self.initial().len();
+        if n == 0 || n < fixed {
+            return Err(Error::parameter_error(
+                "count",
+                format!("must be at least 1 and at least the {fixed} initial points, got {n}"),
+            ));
+        }
+        let (bounds, volume) = self.measure();
+        // Spacing over the densest packing's at a given radius, by algorithm, measured at
+        // 100k samples in 2D and 3D (`cargo run --release -p poisson-core --example count`);
+        // the search corrects the rest.
+        let rho = match (self.algorithm, N) {
+            (super::Algorithm::Surface, 3) => 0.81,
+            (super::Algorithm::Surface, _) => 0.875,
+            (super::Algorithm::Dart, _) => 0.62,
+            (_, 3) => 0.747,
+            _ => 0.73,
+        };
+        let goal = (n as f64 * (1.0 + OVERSHOOT)).ceil() as usize + 1;
+        let upto = (n as f64 * (1.0 + ACCEPT)).ceil() as usize + 2;
+        let mut r = crate::metrics::r_max(goal, volume, N).map_or_else(
+            || libm::pow(volume / goal as f64, 1.0 / N as f64),
+            |m| m * rho,
+        );
+        let cap = bounds.extent().iter().fold(0.0f64, |m, &e| m.max(e)) * 2.0;
+        if !(r.is_finite() && r > 0.0) || r > cap {
+            r = cap;
+        }
+        // The largest radius known to give at least n, the smallest known to give fewer.
+        let (mut enough, mut short): (Option<f64>, Option<f64>) = (None, None);
+        let mut best: Option<(Vec<[f64; N]>, f64)> = None;
+        let mut runs = 0;
+        while runs < MAX_RUNS {
+            let mut s = self.plain();
+            s.radius = r;
+            let pts = s
+                .generate_with(&mut *progress, cancel)
+                .map_err(|e| match e {
+                    Error::Cancelled => e,
+                    other => Error::parameter_error(
+                        "count",
+                        format!(
+                            "{n} samples need a radius near {r:e}, which cannot run here: {other}"
+                        ),
+                    ),
+                })?;
+            runs += 1;
+            let c = pts.len();
+            if c >= n {
+                enough = Some(enough.map_or(r, |e: f64| e.max(r)));
+                if best.as_ref().is_none_or(|(b, _)| c < b.len()) {
+                    best = Some((pts, r));
+                }
+                if c <= upto {
+                    break;
+                }
+            } else {
+                short = Some(short.map_or(r, |e: f64| e.min(r)));
+            }
+            r = match (enough, short) {
+                (Some(a), Some(b)) => {
+                    if b / a - 1.0 < BRACKET_EPS {
+                        break;
+                    }
+                    (a * b).sqrt()
+                }
+                _ => {
+                    let f = libm::pow(c.max(1) as f64 / goal as f64, 1.0 / N as f64);
+                    r * f.clamp(0.5, 2.0)
+                }
+            };
+        }
+        let Some((mut pts, r)) = best else {
+            return Err(Error::parameter_error(
+                "count",
+                format!("no radius found for {n} samples in {runs} runs"),
+            ));
+        };
+        if pts.len() > n {
+            let mut alive = vec![true; pts.len()];
+            eliminate(&pts, &mut alive, &bounds, self.periodic, volume, n, fixed);
+            let mut keep = alive.iter();
+            pts.retain(|_| keep.next().is_some_and(|&a| a));
+        }
+        Ok((pts, r, runs))
+    }
+
+    /// Per-axis radii: the run over the domain divided by the radii at radius 1, scaled back.
+    fn scaled(
+        &self,
+        radii: [f64; N],
+        progress: &mut dyn FnMut(&Progress),
+        cancel: Option<&AtomicBool>,
+    ) -> Result<Counted<N>> {
+        for (i, &r) in radii.iter().enumerate() {
+            if !(r.is_finite() && r > 0.0) {
+                return Err(Error::parameter_error(
+                    "radius",
+                    format!("axis {i} radius must be positive and finite, got {r}"),
+                ));
+            }
+        }
+        let down = |p: &[f64; N]| -> [f64; N] { core::array::from_fn(|i| p[i] / radii[i]) };
+        let shape = match &self.shape {
+            Shape::Box(b) => Shape::Box(Aabb::new(down(&b.min), down(&b.max))),
+            other => Shape::Custom(Arc::new(Scaled {
+                inner: other.clone(),
+                radii,
+            })),
+        };
+        let mut inner = self.clone();
+        inner.axis_radii = None;
+        inner.radius = SCALED_RADIUS;
+        inner.shape = shape;
+        inner.initial = self
+            .initial
+            .as_ref()
+            .map(|v| Arc::new(v.iter().map(down).collect()));
+        let run = inner.counted(progress, cancel)?;
+        let bounds = self.shape.bounds();
+        let fixed = self.initial();
+        let points = run
+            .points
+            .iter()
+            .enumerate()
+            .map(|(j, p)| {
+                fixed.get(j).copied().unwrap_or_else(|| {
+                    core::array::from_fn(|i| {
+                        // Rounding back may land on the open upper bound: keep it inside.
+                        let x = p[i] * radii[i];
+                        if x >= bounds.max[i] {
+                            bounds.max[i].next_down()
+                        } else {
+                            x.max(bounds.min[i])
+                        }
+                    })
+                })
+            })
+            .collect();
+        let factor = if self.count.is_some() {
+            run.radius / SCALED_RADIUS
+        } else {
+            1.0
+        };
+        Ok(Counted {
+            points,
+            radius: factor,
+            axis_radii: core::array::from_fn(|i| radii[i] * factor),
+            runs: run.runs,
+        })
+    }
+}
+
+/// A domain seen through per-axis radii: `p` is inside when `p * radii` is inside `inner`.
+struct Scaled<const N: usize> {
+    inner: Shape<N>,
+    radii: [f64; N],
+}
+
+impl<const N: usize> Domain<N> for Scaled<N> {
+    fn contains(&self, p: &[f64; N]) -> bool {
+        self.inner
+            .contains(&core::array::from_fn(|i| p[i] * self.radii[i]))
+    }
+    fn bounds(&self) -> Aabb<N> {
+        let b = self.inner.bounds();
+        Aabb::new(
+            core::array::from_fn(|i| b.min[i] / self.radii[i]),
+            core::array::from_fn(|i| b.max[i] / self.radii[i]),
+        )
+    }
+    fn volume(&self) -> Option<f64> {
+        self.inner
+            .volume()
+            .map(|v| v / self.radii.iter().product::<f64>())
+    }
+}
