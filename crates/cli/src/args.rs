@@ -297,9 +297,24 @@ pub struct SampleArgs {
     /// Dimension (1..=12).
     #[arg(long, default_value_t = 2)]
     pub dim: usize,
-    /// Minimum distance between samples (required unless reading --input).
-    #[arg(long, allow_negative_numbers = true)]
-    pub radius: Option<f64>,
+    /// Minimum distance between samples (required unless reading --input, or given --count
+    /// or --density); one value per axis, comma-separated (`0.01,0.04`), makes the exclusion
+    /// region an axis-aligned ellipsoid.
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_radii)]
+    pub radius: Option<Radii>,
+    /// Exactly this many samples (the initial points included), in place of --radius: the
+    /// radius is searched and the surplus removed by weighted sample elimination. The
+    /// default algorithm is then the surface variant.
+    #[arg(long, conflicts_with_all = ["radius", "density"], allow_negative_numbers = true)]
+    pub count: Option<i64>,
+    /// Order the output so that every prefix is well spread (the first quarter is itself a
+    /// Poisson-disk set at about twice the radius).
+    #[arg(long)]
+    pub progressive: bool,
+    /// Points already placed (CSV, JSON or .npy): first in the output, unchanged, and kept at
+    /// the radius from every new sample.
+    #[arg(long)]
+    pub initial: Option<String>,
     /// Candidates per active sample.
     #[arg(long, default_value_t = poisson_core::DEFAULT_K)]
     pub k: usize,
@@ -317,9 +332,9 @@ pub struct SampleArgs {
     #[arg(long)]
     pub periodic: bool,
     /// Candidate scheme: bridson, surface, dart, or maximal (Bridson, then every gap filled;
-    /// up to 4D).
-    #[arg(long, default_value = "bridson", value_parser = parse_algorithm)]
-    pub algorithm: Algorithm,
+    /// up to 4D). Default bridson; surface with --count.
+    #[arg(long, value_parser = parse_algorithm)]
+    pub algorithm: Option<Algorithm>,
     /// Memory budget for one run, in MiB.
     #[arg(long, default_value_t = poisson_core::DEFAULT_MEMORY_BUDGET >> 20)]
     pub memory_mib: u64,
@@ -332,6 +347,39 @@ pub struct SampleArgs {
     /// Variable density (in place of --radius).
     #[command(flatten)]
     pub field: DensityArgs,
+}
+
+/// `--radius`: one minimum distance, or one per axis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Radii(pub Vec<f64>);
+
+impl Radii {
+    /// The smallest of the radii (the one radius when there is one).
+    #[must_use]
+    pub fn smallest(&self) -> f64 {
+        self.0.iter().copied().fold(f64::INFINITY, f64::min)
+    }
+
+    /// The per-axis radii, when more than one was given.
+    #[must_use]
+    pub fn per_axis(&self) -> Vec<f64> {
+        if self.0.len() > 1 {
+            self.0.clone()
+        } else {
+            Vec::new()
+        }
+    }
+}
+
+fn parse_radii(s: &str) -> Result<Radii, String> {
+    s.split(',')
+        .map(|x| {
+            x.trim().parse::<f64>().map_err(|_| {
+                format!("{x:?} is not a number (one radius, or one per axis: 0.01,0.04)")
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map(Radii)
 }
 
 fn parse_shape(s: &str) -> Result<ShapeKind, String> {
@@ -382,17 +430,37 @@ impl SampleArgs {
             None => Vec::new(),
         };
         let density = self.field.density(self.dim)?;
-        let radius = match (&density, self.radius) {
-            (Some(d), _) => d.map.r_min,
-            (None, Some(r)) => r,
-            (None, None) => {
+        let count = match self.count {
+            Some(n) if n < 1 => {
+                return Err(format!(
+                    "--count must be a whole number of samples, at least 1, got {n}"
+                ));
+            }
+            Some(n) => Some(usize::try_from(n).map_err(|_| format!("--count: {n} is too large"))?),
+            None => None,
+        };
+        let radius = match (&density, &self.radius, count) {
+            (Some(d), _, _) => d.map.r_min,
+            (None, Some(r), _) => r.smallest(),
+            // Searched: the value given to the sampler is not used.
+            (None, None, Some(_)) => 1.0,
+            (None, None, None) => {
                 return Err(
                     "--radius is required: the minimum distance between samples, a \
-                            number > 0 (or --density with --rmin and --rmax)"
+                            number > 0 (or --count N, or --density with --rmin and --rmax)"
                         .into(),
                 );
             }
         };
+        let initial = match &self.initial {
+            Some(file) => Some(read_points("--initial", file)?),
+            None => None,
+        };
+        let algorithm = self.algorithm.unwrap_or(if count.is_some() {
+            Algorithm::Surface
+        } else {
+            Algorithm::Bridson
+        });
         Ok(Params {
             dim: self.dim,
             radius,
@@ -401,11 +469,19 @@ impl SampleArgs {
             shape: self.shape,
             bounds,
             periodic: self.periodic,
-            algorithm: self.algorithm,
+            algorithm,
             memory_budget: self.memory_mib.saturating_mul(1 << 20),
             threads: self.threads,
             tile_size: self.tile_size,
             density,
+            count,
+            progressive: self.progressive,
+            initial,
+            axis_radii: self
+                .radius
+                .as_ref()
+                .map(Radii::per_axis)
+                .unwrap_or_default(),
         })
     }
 }
@@ -463,9 +539,10 @@ pub struct GenerateArgs {
 pub struct StatsArgs {
     /// A CSV, JSON or .npy point file (any tool's).
     pub file: String,
-    /// The radius to test against (or --density with --rmin and --rmax).
-    #[arg(long, allow_negative_numbers = true)]
-    pub radius: Option<f64>,
+    /// The radius to test against (or --density with --rmin and --rmax); one per axis,
+    /// comma-separated, measures every distance with each coordinate divided by its radius.
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_radii)]
+    pub radius: Option<Radii>,
     /// The radius field the set was made with: pairs are tested against the larger radius.
     #[command(flatten)]
     pub field: DensityArgs,
@@ -498,4 +575,14 @@ pub struct BenchArgs {
     /// Print exactly one JSON object: samples, median_s, samples_per_s, rho.
     #[arg(long)]
     pub json: bool,
+}
+
+/// Reads a point file (CSV, JSON or .npy, by extension or by sniffing) for `flag`.
+///
+/// # Errors
+/// A message naming `flag` and the file: unreadable or not a point file.
+pub fn read_points(flag: &str, file: &str) -> Result<poisson_core::PointSet, String> {
+    let bytes = std::fs::read(file).map_err(|e| format!("{flag} {file:?}: cannot read: {e}"))?;
+    poisson_core::io::read(&bytes, poisson_core::io::Format::from_path(file))
+        .map_err(|e| format!("{flag} {file:?}: {e}"))
 }

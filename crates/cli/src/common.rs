@@ -3,7 +3,7 @@
 
 use crate::flags::user_error;
 use anyhow::{Context, Result, anyhow, bail};
-use poisson_core::{Params, PointSet, generate_dyn};
+use poisson_core::{Achieved, Params, PointSet, generate_counted_dyn, generate_dyn};
 use std::io::Write;
 use std::path::Path;
 use std::time::Instant;
@@ -16,6 +16,26 @@ pub fn timed(params: &Params) -> Result<(PointSet, f64)> {
     let t = Instant::now();
     let set = generate_dyn(params, |_| {}, None).map_err(|e| user_error(&e))?;
     Ok((set, t.elapsed().as_secs_f64()))
+}
+
+/// [`timed`] that also reports what the run achieved (the searched radius of `--count`).
+///
+/// # Errors
+/// The core's errors, named by their flags.
+pub fn timed_counted(params: &Params) -> Result<(PointSet, Achieved, f64)> {
+    let t = Instant::now();
+    let (set, got) = generate_counted_dyn(params, |_| {}, None).map_err(|e| user_error(&e))?;
+    Ok((set, got, t.elapsed().as_secs_f64()))
+}
+
+/// Whether a run has terms that only a whole run reports on (a count, a progressive order,
+/// initial points, per-axis radii): it is made in memory, not streamed.
+#[must_use]
+pub fn has_terms(params: &Params) -> bool {
+    params.count.is_some()
+        || params.progressive
+        || params.initial.is_some()
+        || !params.axis_radii.is_empty()
 }
 
 /// Fails before any work when `path`'s directory does not exist.

@@ -8,6 +8,8 @@ use std::fmt::Display;
 /// Library parameter name, then the flag that sets it.
 pub const FLAGS: &[(&str, &str)] = &[
     ("radius", "--radius"),
+    ("count", "--count"),
+    ("initial", "--initial"),
     ("k", "--k"),
     ("dim", "--dim"),
     ("bounds", "--bounds"),

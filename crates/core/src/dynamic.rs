@@ -64,6 +64,14 @@ pub struct Params {
     /// A radius field in place of `radius` ([`Sampler::with_radius_field`]), stretched over
     /// the bounds.
     pub density: Option<Density>,
+    /// Exactly this many samples, the radius searched ([`Sampler::with_count`]).
+    pub count: Option<usize>,
+    /// Order the output so that every prefix is well spread ([`Sampler::with_progressive`]).
+    pub progressive: bool,
+    /// Points already placed, first in the output ([`Sampler::with_initial`]).
+    pub initial: Option<PointSet>,
+    /// One radius per axis ([`Sampler::with_axis_radii`]); empty for `radius` on every axis.
+    pub axis_radii: Vec<f64>,
 }
 
 impl Default for Params {
@@ -81,6 +89,10 @@ impl Default for Params {
             threads: 0,
             tile_size: DEFAULT_TILE_SAMPLES,
             density: None,
+            count: None,
+            progressive: false,
+            initial: None,
+            axis_radii: Vec::new(),
         }
     }
 }
@@ -188,7 +200,37 @@ impl Params {
     /// # Errors
     /// As [`Params::shape`].
     pub fn sampler<const N: usize>(&self) -> Result<Sampler<N>> {
-        let s = self.uniform_sampler::<N>()?;
+        let mut s = self.uniform_sampler::<N>()?;
+        if let Some(n) = self.count {
+            s = s.with_count(n);
+        }
+        s = s.with_progressive(self.progressive);
+        if let Some(init) = &self.initial {
+            if init.dim != N {
+                return Err(Error::DimensionMismatch {
+                    what: "initial",
+                    expected: N,
+                    got: init.dim,
+                });
+            }
+            s = s.with_initial(
+                init.iter()
+                    .map(|p| core::array::from_fn(|i| p[i]))
+                    .collect(),
+            );
+        }
+        if !self.axis_radii.is_empty() {
+            if self.axis_radii.len() != N {
+                return Err(Error::parameter_error(
+                    "radius",
+                    format!(
+                        "got {} per-axis radii for {N} dimensions; give one per axis (or one for all)",
+                        self.axis_radii.len()
+                    ),
+                ));
+            }
+            s = s.with_axis_radii(core::array::from_fn(|i| self.axis_radii[i]));
+        }
         Ok(match &self.density {
             None => s,
             Some(d) => {
@@ -391,4 +433,53 @@ pub fn stream_dyn(
             cancel,
         },
     )?
+}
+
+/// What a run achieved, for a runtime dimension ([`crate::Counted`] without the points).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Achieved {
+    /// The minimum distance every pair keeps (the searched radius under a count; with
+    /// per-axis radii, the factor applied to them).
+    pub radius: f64,
+    /// The radius each axis keeps.
+    pub axis_radii: Vec<f64>,
+    /// Runs made (more than one when a count searched the radius).
+    pub runs: usize,
+}
+
+/// [`generate_dyn`] that also reports the radius achieved ([`Sampler::generate_counted`]).
+///
+/// ```
+/// let p = poisson_core::Params { count: Some(500), ..Default::default() };
+/// let (set, got) = poisson_core::generate_counted_dyn(&p, |_| {}, None).unwrap();
+/// assert_eq!(set.len(), 500);
+/// assert!(got.radius > 0.03 && got.radius < 0.05);
+/// ```
+///
+/// # Errors
+/// As [`generate_dyn`].
+pub fn generate_counted_dyn(
+    params: &Params,
+    progress: impl FnMut(&Progress),
+    cancel: Option<&AtomicBool>,
+) -> Result<(PointSet, Achieved)> {
+    struct Generate<'a, F> {
+        progress: F,
+        cancel: Option<&'a AtomicBool>,
+    }
+    impl<F: FnMut(&Progress)> WithSampler for Generate<'_, F> {
+        type Output = Result<(PointSet, Achieved)>;
+        fn run<const N: usize>(self, sampler: Sampler<N>) -> Self::Output {
+            let run = sampler.generate_counted(self.progress, self.cancel)?;
+            Ok((
+                PointSet::from_points(&run.points),
+                Achieved {
+                    radius: run.radius,
+                    axis_radii: run.axis_radii.to_vec(),
+                    runs: run.runs,
+                },
+            ))
+        }
+    }
+    with_sampler(params, Generate { progress, cancel })?
 }

@@ -50,7 +50,8 @@ mod stats;
 pub use cover::covering_radius_2d;
 pub use domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
 pub use dynamic::{
-    MAX_DIM, Params, PointSet, ShapeKind, WithSampler, generate_dyn, stream_dyn, with_sampler,
+    Achieved, MAX_DIM, Params, PointSet, ShapeKind, WithSampler, generate_counted_dyn,
+    generate_dyn, stream_dyn, with_sampler,
 };
 pub use error::{Error, Result};
 pub use field::{Density, DensitySource, ImageField, LinearGradient, Luma, RadiusField, RadiusMap};

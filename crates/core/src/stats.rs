@@ -61,6 +61,9 @@ impl Stats {
 /// # Errors
 /// A bad radius or bounds, a periodic domain that is not a box, a dimension mismatch.
 pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
+    if !params.axis_radii.is_empty() {
+        return scaled(set, params, probes);
+    }
     if params.density.is_none() {
         check_radius(params.radius)?;
     }
@@ -144,4 +147,53 @@ pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
         maximal: cover.map(|c| c <= params.radius),
         density: None,
     })
+}
+
+/// [`stats`] with per-axis radii: every measure in the space where each coordinate is
+/// divided by its axis's radius (the radius there is 1, `min_distance` is in those units).
+fn scaled(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
+    let radii = &params.axis_radii;
+    if radii.len() != set.dim {
+        return Err(Error::parameter_error(
+            "radius",
+            format!(
+                "got {} per-axis radii for {} dimensions; give one per axis (or one for all)",
+                radii.len(),
+                set.dim
+            ),
+        ));
+    }
+    for (i, &r) in radii.iter().enumerate() {
+        check_radius(r).map_err(|_| {
+            Error::parameter_error(
+                "radius",
+                format!("axis {i} radius must be positive and finite, got {r}"),
+            )
+        })?;
+    }
+    if params.shape != ShapeKind::Box || params.density.is_some() {
+        return Err(Error::parameter_error(
+            "radius",
+            "per-axis radii are measured over a box without a density",
+        ));
+    }
+    let coords = set
+        .coords
+        .iter()
+        .enumerate()
+        .map(|(j, x)| x / radii[j % set.dim])
+        .collect();
+    let bounds = params
+        .bounds()
+        .iter()
+        .zip(radii)
+        .map(|(&(lo, hi), r)| (lo / r, hi / r))
+        .collect();
+    let inner = Params {
+        radius: 1.0,
+        axis_radii: Vec::new(),
+        bounds,
+        ..params.clone()
+    };
+    stats(&PointSet::new(set.dim, coords)?, &inner, probes)
 }

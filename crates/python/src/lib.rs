@@ -95,7 +95,7 @@ fn array(py: Python<'_>, set: PointSet) -> PyResult<Bound<'_, PyArray2<f64>>> {
 
 /// Generates one set; see `poisson_lab.generate`.
 #[pyfunction]
-#[pyo3(signature = (dim, radius, k, seed, shape, bounds, periodic, algorithm))]
+#[pyo3(signature = (dim, radius, k, seed, shape, bounds, periodic, algorithm, count = None, progressive = false))]
 #[allow(
     clippy::too_many_arguments,
     reason = "the keyword arguments of generate"
@@ -110,8 +110,14 @@ fn generate<'py>(
     bounds: Option<Vec<(f64, f64)>>,
     periodic: bool,
     algorithm: &str,
+    count: Option<usize>,
+    progressive: bool,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let p = params(dim, radius, k, seed, shape, bounds, periodic, algorithm)?;
+    let p = Params {
+        count,
+        progressive,
+        ..params(dim, radius, k, seed, shape, bounds, periodic, algorithm)?
+    };
     let set = cancellable(py, |cancel| {
         poisson_core::generate_dyn(&p, |_| {}, Some(cancel))
     })?

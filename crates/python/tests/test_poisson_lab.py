@@ -125,8 +125,26 @@ def test_errors_are_value_errors_with_the_message():
         with pytest.raises(ValueError, match=None) as e:
             call()
         assert word in str(e.value), str(e.value)
-    with pytest.raises(NotImplementedError, match="count"):
-        poisson_lab.generate(2, count=100)
+    for bad in [0, -3, 2.5, True]:
+        with pytest.raises(ValueError, match="count"):
+            poisson_lab.generate(2, count=bad)
+    with pytest.raises(ValueError, match="exclusive"):
+        poisson_lab.generate(2, radius=0.1, count=10)
+
+
+def test_exact_counts_and_progressive_order():
+    for dim, n in [(1, 7), (2, 1), (2, 1000), (3, 500)]:
+        p = poisson_lab.generate(dim, count=n, seed=3)
+        assert p.shape == (n, dim)
+    p = poisson_lab.generate(2, count=4000, progressive=True, seed=1)
+    assert p.shape == (4000, 2)
+    # The first quarter is itself spread over the whole square.
+    q = p[:1000]
+    assert q.min(axis=0).max() < 0.05 and q.max(axis=0).min() > 0.95
+    d = np.sqrt(((q[:, None, :] - q[None, :, :]) ** 2).sum(-1))
+    d[np.arange(len(q)), np.arange(len(q))] = np.inf
+    whole = poisson_lab.stats(p, 0.005)["min_distance"]
+    assert d.min() > 1.5 * whole
 
 
 def test_ctrl_c_cancels_a_long_run():

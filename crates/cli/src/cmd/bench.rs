@@ -1,7 +1,7 @@
 //! `bench`: the median generation time in process, after a warm-up.
 
 use crate::args::BenchArgs;
-use crate::common::{fmt_opt, timed};
+use crate::common::{fmt_opt, timed_counted};
 use anyhow::{Result, anyhow, bail};
 use poisson_core::rho;
 
@@ -14,30 +14,43 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         bail!("--reps must be at least 1, got 0");
     }
     let params = a.sample.params().map_err(|e| anyhow!(e))?;
-    let (warm, _) = timed(&params)?;
+    let (warm, mut got, _) = timed_counted(&params)?;
     let mut times = Vec::with_capacity(a.reps);
     let mut samples = warm.len();
     for _ in 0..a.reps {
-        let (set, secs) = timed(&params)?;
+        let (set, g, secs) = timed_counted(&params)?;
         samples = set.len();
+        got = g;
         times.push(secs);
     }
     let median = poisson_study::report::median(&times);
     let per_s = samples as f64 / median.max(1e-12);
-    let rho = rho(params.radius, samples, params.volume(), params.dim);
+    let radius = if params.count.is_some() {
+        got.radius
+    } else {
+        params.radius
+    };
+    let rho = rho(radius, samples, params.volume(), params.dim);
     if a.json {
-        let v = serde_json::json!({
+        let mut v = serde_json::json!({
             "samples": samples,
             "median_s": median,
             "samples_per_s": per_s,
             "rho": rho,
         });
+        if params.count.is_some() {
+            v["radius"] = serde_json::json!(got.radius);
+            v["runs"] = serde_json::json!(got.runs);
+        }
         println!("{v}");
     } else {
         println!(
             "samples: {samples}\nmedian_s: {median:.6}\nsamples_per_s: {per_s:.0}\nrho: {}",
             fmt_opt(rho)
         );
+        if params.count.is_some() {
+            println!("radius: {}\nruns: {}", got.radius, got.runs);
+        }
     }
     Ok(())
 }

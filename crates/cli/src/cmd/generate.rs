@@ -2,10 +2,10 @@
 //! as the tiles finish (streamed: only a band of tiles is in memory), atomically.
 
 use crate::args::{GenerateArgs, OutFormat};
-use crate::common::{check_out_dir, fmt_opt, timed, write_atomic};
+use crate::common::{check_out_dir, fmt_opt, has_terms, timed, timed_counted, write_atomic};
 use crate::flags::user_error;
 use anyhow::{Context, Result, anyhow};
-use poisson_core::{io, rho, stream_dyn};
+use poisson_core::{Achieved, io, rho, stream_dyn};
 use std::path::Path;
 use std::time::Instant;
 
@@ -29,6 +29,18 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
         OutFormat::Svg => return svg(a, &params),
         OutFormat::Points(f) => f,
     };
+    if has_terms(&params) {
+        let (set, got, secs) = timed_counted(&params)?;
+        let write =
+            |w: &mut dyn std::io::Write| io::write(&set, format, w).map_err(anyhow::Error::from);
+        match &a.out {
+            Some(out) => write_atomic("--out", out, write)?,
+            None => write(&mut std::io::stdout().lock()).context("writing to stdout")?,
+        }
+        warn_initial(&params, &got);
+        summary(&params, set.len(), secs, Some(&got));
+        return Ok(());
+    }
     let (count, secs) = match &a.out {
         Some(out) => {
             let t = Instant::now();
@@ -67,15 +79,31 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
             (set.len(), secs)
         }
     };
-    summary(&params, count, secs);
+    summary(&params, count, secs, None);
     Ok(())
 }
 
-/// The summary line on stderr.
-fn summary(params: &poisson_core::Params, count: usize, secs: f64) {
-    let quality = match &params.density {
-        Some(d) => format!("radius field {} to {}", d.map.r_min, d.map.r_max),
-        None => format!(
+/// The summary line on stderr: with `got`, the radius achieved.
+fn summary(params: &poisson_core::Params, count: usize, secs: f64, got: Option<&Achieved>) {
+    let quality = match (&params.density, got) {
+        (Some(d), _) => format!("radius field {} to {}", d.map.r_min, d.map.r_max),
+        (None, Some(g)) if !params.axis_radii.is_empty() => {
+            // rho in the scaled space, where the radius is 1.
+            let scale: f64 = g.axis_radii.iter().product();
+            format!(
+                "radii achieved {} (rho = {}, scaled by the radii)",
+                list(&g.axis_radii),
+                fmt_opt(rho(1.0, count, params.volume() / scale, params.dim))
+            )
+        }
+        (None, Some(g)) if params.count.is_some() => format!(
+            "radius achieved {} in {} run{}, rho = {}",
+            g.radius,
+            g.runs,
+            if g.runs == 1 { "" } else { "s" },
+            fmt_opt(rho(g.radius, count, params.volume(), params.dim))
+        ),
+        _ => format!(
             "rho = {}",
             fmt_opt(rho(params.radius, count, params.volume(), params.dim))
         ),
@@ -110,6 +138,34 @@ fn svg(a: &GenerateArgs, params: &poisson_core::Params) -> Result<()> {
         Some(out) => write_atomic("--out", out, write)?,
         None => write(&mut std::io::stdout().lock()).context("writing to stdout")?,
     }
-    summary(params, set.len(), secs);
+    summary(params, set.len(), secs, None);
     Ok(())
+}
+
+fn list(v: &[f64]) -> String {
+    v.iter().map(f64::to_string).collect::<Vec<_>>().join(",")
+}
+
+/// The warning line for initial points closer than the radius to each other (they are kept).
+fn warn_initial(params: &poisson_core::Params, got: &Achieved) {
+    let Some(init) = &params.initial else { return };
+    let periodic = params.bounds();
+    let periodic = params.periodic.then_some(periodic.as_slice());
+    let pairs = if params.axis_radii.is_empty() {
+        poisson_core::count_close_pairs(&init.coords, init.dim, got.radius, periodic)
+    } else {
+        let scaled: Vec<f64> = init
+            .coords
+            .iter()
+            .enumerate()
+            .map(|(j, x)| x / got.axis_radii[j % init.dim])
+            .collect();
+        poisson_core::count_close_pairs(&scaled, init.dim, 1.0, None)
+    };
+    if pairs > 0 {
+        eprintln!(
+            "warning: {pairs} pair{} of --initial points closer than the radius (kept as given)",
+            if pairs == 1 { " is" } else { "s are" }
+        );
+    }
 }

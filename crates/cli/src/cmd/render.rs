@@ -57,7 +57,10 @@ pub fn run(a: &RenderArgs) -> Result<()> {
                 None => data_bounds(&set),
             };
             let density = a.sample.field.density(set.dim).map_err(|e| anyhow!(e))?;
-            let radius = match (&density, a.sample.radius) {
+            let radius = match (
+                &density,
+                a.sample.radius.as_ref().map(crate::args::Radii::smallest),
+            ) {
                 (Some(d), _) => d.map.r_min,
                 (None, Some(r)) => {
                     check_radius(r)?;

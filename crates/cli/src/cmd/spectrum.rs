@@ -32,10 +32,11 @@ fn inputs(a: &SpectrumArgs) -> Result<Inputs> {
                 Some(b) => parse_bounds(b, dim).map_err(|e| anyhow!(e))?,
                 None => vec![(0.0, 1.0); dim],
             };
-            if let Some(r) = a.sample.radius {
+            let radius = a.sample.radius.as_ref().map(crate::args::Radii::smallest);
+            if let Some(r) = radius {
                 check_radius(r)?;
             }
-            (vec![set], dim, bounds, a.sample.radius)
+            (vec![set], dim, bounds, radius)
         }
         None => {
             let params = a.sample.params().map_err(|e| anyhow!(e))?;

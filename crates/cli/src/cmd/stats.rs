@@ -1,7 +1,7 @@
 //! `stats`: count, exact minimum distance, close pairs, rho, coverage and (2D) the exact
 //! covering radius of any point file.
 
-use crate::args::{StatsArgs, parse_bounds};
+use crate::args::{Radii, StatsArgs, parse_bounds};
 use crate::common::{check_radius, fmt_opt};
 use crate::flags::user_error;
 use anyhow::{Context, Result, anyhow};
@@ -12,8 +12,11 @@ use poisson_core::{Params, io};
 /// # Errors
 /// Bad parameters, an unreadable file.
 pub fn run(a: &StatsArgs) -> Result<()> {
-    if let Some(r) = a.radius {
-        check_radius(r)?;
+    let axis_radii = a.radius.as_ref().map(Radii::per_axis).unwrap_or_default();
+    if let Some(r) = &a.radius
+        && axis_radii.is_empty()
+    {
+        check_radius(r.smallest())?;
     }
     let bytes = std::fs::read(&a.file).with_context(|| format!("cannot read {:?}", a.file))?;
     let set = io::read(&bytes, io::Format::from_path(&a.file))
@@ -24,9 +27,9 @@ pub fn run(a: &StatsArgs) -> Result<()> {
         None => vec![(0.0, 1.0); dim],
     };
     let density = a.field.density(dim).map_err(|e| anyhow!(e))?;
-    let radius = match (&density, a.radius) {
+    let radius = match (&density, &a.radius) {
         (Some(d), _) => d.map.r_min,
-        (None, Some(r)) => r,
+        (None, Some(r)) => r.smallest(),
         (None, None) => {
             return Err(anyhow!(
                 "--radius is required: the radius to test against (or --density with --rmin \
@@ -41,6 +44,7 @@ pub fn run(a: &StatsArgs) -> Result<()> {
         shape: a.shape,
         bounds,
         periodic: a.periodic,
+        axis_radii,
         ..Params::default()
     };
     let st = poisson_core::stats(&set, &params, a.probes).map_err(|e| user_error(&e))?;

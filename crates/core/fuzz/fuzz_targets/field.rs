@@ -82,6 +82,14 @@ fn run<const N: usize>(input: &Input) {
             }
         }
     };
+    // Under ASan a run of some 14k samples in 3D at k = 76 took over 20 s (0.44 s in a
+    // release build): keep runs to a few thousand r_min-cells, as the sampler target does.
+    let cells: f64 = (0..N)
+        .map(|i| (bounds.extent()[i] / a).max(1.0))
+        .product();
+    if !(cells <= 4096.0) {
+        return;
+    }
     let algorithm = Algorithm::ALL[usize::from(input.algorithm) % Algorithm::ALL.len()];
     let s = Sampler::<N>::new(a)
         .with_box(min, max)

@@ -56,8 +56,9 @@ def generate(
     shape="box",
     bounds=None,
     periodic=False,
-    algorithm="bridson",
+    algorithm=None,
     threads=None,
+    progressive=False,
 ):
     """A Poisson-disk set: no two points closer than ``radius``.
 
@@ -68,8 +69,8 @@ def generate(
     radius : float
         The minimum distance.
     count : int, optional
-        Exactly this many points. Not available yet in the core: raises
-        ``NotImplementedError``.
+        Exactly this many points, in place of ``radius``: the radius is searched and the
+        surplus removed by weighted sample elimination (the CLI's ``--count``).
     k : int
         Candidates per active sample (Bridson's k).
     seed : int
@@ -80,8 +81,11 @@ def generate(
         Per axis; default ``(0, 1)`` on every axis.
     periodic : bool
         Every axis periodic (boxes only).
-    algorithm : {"bridson", "surface", "dart", "maximal"}
-        The candidate scheme (maximal: up to 4D, no gap left).
+    algorithm : {"bridson", "surface", "dart", "maximal"}, optional
+        The candidate scheme (maximal: up to 4D, no gap left); default ``"bridson"``, or
+        ``"surface"`` with ``count``.
+    progressive : bool
+        Order the points so that every prefix is well spread.
     threads : int, optional
         Accepted for forward compatibility (0 or None: all cores); generation currently
         runs on one thread and its output will not depend on this value.
@@ -92,11 +96,15 @@ def generate(
         ``(n, dim)`` float64, in the order the samples were accepted.
     """
     if count is not None:
-        raise NotImplementedError(
-            "count: exactly-N sets are not in the core yet; pass radius"
-        )
-    if radius is None:
-        raise ValueError("radius is required: the minimum distance, a number > 0")
+        if radius is not None:
+            raise ValueError("count and radius are exclusive: give one")
+        if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 1:
+            raise ValueError(f"count must be a whole number >= 1, got {count!r}")
+        radius = 1.0
+    elif radius is None:
+        raise ValueError("radius is required: the minimum distance, a number > 0 (or count)")
+    if algorithm is None:
+        algorithm = "surface" if count is not None else "bridson"
     if threads is not None and (not isinstance(threads, (int, np.integer)) or threads < 0):
         raise ValueError(f"threads must be a whole number >= 0, got {threads!r}")
     if not isinstance(dim, (int, np.integer)) or isinstance(dim, bool):
@@ -114,6 +122,8 @@ def generate(
         _bounds(bounds, int(dim)),
         bool(periodic),
         str(algorithm),
+        None if count is None else int(count),
+        bool(progressive),
     )
 
 
