@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{run, stderr, text, tmp};
+use common::{fails_cleanly, run, stderr, text, tmp};
 
 /// A grey PNG of `w x h` pixels from `f(x, y)`.
 fn png(name: &str, w: u32, h: u32, f: impl Fn(u32, u32) -> u8) -> String {
@@ -280,15 +280,7 @@ fn bad_density_input_is_one_line_and_no_file() {
                 .chain(extra.iter())
                 .copied()
                 .collect();
-            let o = run(&args);
-            let err = stderr(&o);
-            assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-            assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
-            assert!(
-                err.starts_with("error:") && err.contains(name),
-                "{args:?}: {err}"
-            );
-            assert!(!target.exists(), "{args:?} left a file");
+            fails_cleanly(&args, name, target);
         }
     }
     let o = run(&[

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{run, stderr, text, tmp};
+use common::{fails_cleanly, run, stderr, text, tmp};
 
 fn ok(args: &[&str]) -> std::process::Output {
     let o = run(args);
@@ -204,14 +204,6 @@ fn bad_terms_are_one_line_and_no_file() {
             .chain(extra.iter())
             .copied()
             .collect();
-        let o = run(&args);
-        let err = stderr(&o);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
-        assert!(
-            err.starts_with("error") && err.contains(name),
-            "{args:?}: {err}"
-        );
-        assert!(!out.exists(), "{args:?} left a file");
+        fails_cleanly(&args, name, &out);
     }
 }

@@ -35,3 +35,17 @@ pub fn text(b: &[u8]) -> String {
 pub fn stderr(o: &Output) -> String {
     text(&o.stderr)
 }
+
+/// Runs `args` and checks the contract for bad input: exit status 2, one line `error: ...`
+/// that contains `name`, and no file at `out`.
+pub fn fails_cleanly(args: &[&str], name: &str, out: &std::path::Path) {
+    let o = run(args);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+    assert!(
+        err.starts_with("error") && err.contains(name),
+        "{args:?}: {err}"
+    );
+    assert!(!out.exists(), "{args:?} left a file");
+}
