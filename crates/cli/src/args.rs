@@ -321,9 +321,14 @@ pub struct SampleArgs {
     /// Random seed: the same seed gives the same points everywhere.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// Domain shape: the box of the bounds, or the ball inscribed in them.
+    /// Domain shape: the box of the bounds, the ball inscribed in them, or polygon (2D, with
+    /// --polygon).
     #[arg(long, default_value = "box", value_parser = parse_shape)]
     pub shape: ShapeKind,
+    /// A GeoJSON Polygon or MultiPolygon (bare, a Feature or a FeatureCollection), holes
+    /// honoured: the domain of --shape polygon (implied by this flag).
+    #[arg(long)]
+    pub polygon: Option<String>,
     /// Bounds, one MIN:MAX per axis, comma-separated (one pair applies to every axis). Use
     /// `--bounds=-2:3,...` for negative values.
     #[arg(long, allow_hyphen_values = true)]
@@ -461,12 +466,13 @@ impl SampleArgs {
         } else {
             Algorithm::Bridson
         });
+        let (shape, polygon) = polygon_shape(self.shape, self.polygon.as_deref(), self.dim)?;
         Ok(Params {
             dim: self.dim,
             radius,
             k: self.k,
             seed: self.seed,
-            shape: self.shape,
+            shape,
             bounds,
             periodic: self.periodic,
             algorithm,
@@ -482,6 +488,7 @@ impl SampleArgs {
                 .as_ref()
                 .map(Radii::per_axis)
                 .unwrap_or_default(),
+            polygon,
         })
     }
 }
@@ -552,6 +559,9 @@ pub struct StatsArgs {
     /// Domain shape for rho and coverage.
     #[arg(long, default_value = "box", value_parser = parse_shape)]
     pub shape: ShapeKind,
+    /// The polygon of --shape polygon (GeoJSON), as in `generate`.
+    #[arg(long)]
+    pub polygon: Option<String>,
     /// Measure distances on the torus of the bounds.
     #[arg(long)]
     pub periodic: bool,
@@ -585,4 +595,40 @@ pub fn read_points(flag: &str, file: &str) -> Result<poisson_core::PointSet, Str
     let bytes = std::fs::read(file).map_err(|e| format!("{flag} {file:?}: cannot read: {e}"))?;
     poisson_core::io::read(&bytes, poisson_core::io::Format::from_path(file))
         .map_err(|e| format!("{flag} {file:?}: {e}"))
+}
+
+/// The shape and its polygon: `--polygon FILE` implies `--shape polygon`, which needs it.
+///
+/// # Errors
+/// A message naming `--polygon` and the file: unreadable, malformed, degenerate, or not 2D.
+pub fn polygon_shape(
+    shape: ShapeKind,
+    file: Option<&str>,
+    dim: usize,
+) -> Result<(ShapeKind, Option<std::sync::Arc<poisson_core::Polygon>>), String> {
+    let Some(file) = file else {
+        if shape == ShapeKind::Polygon {
+            return Err("--shape polygon needs --polygon FILE.geojson".into());
+        }
+        return Ok((shape, None));
+    };
+    if !matches!(shape, ShapeKind::Polygon | ShapeKind::Box) {
+        return Err(format!(
+            "--polygon: the shape is the polygon, not --shape {shape:?}"
+        ));
+    }
+    if dim != 2 {
+        return Err(format!(
+            "--polygon {file:?}: polygons are 2D, got --dim {dim}"
+        ));
+    }
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| format!("--polygon {file:?}: cannot read: {e}"))?;
+    let poly = poisson_core::Polygon::from_geojson(&text).map_err(|e| {
+        format!(
+            "--polygon {file:?}: {}",
+            e.to_string().trim_start_matches("polygon ")
+        )
+    })?;
+    Ok((ShapeKind::Polygon, Some(std::sync::Arc::new(poly))))
 }

@@ -10,6 +10,7 @@ pub const FLAGS: &[(&str, &str)] = &[
     ("radius", "--radius"),
     ("count", "--count"),
     ("initial", "--initial"),
+    ("polygon", "--polygon"),
     ("k", "--k"),
     ("dim", "--dim"),
     ("bounds", "--bounds"),

@@ -207,3 +207,55 @@ fn bad_terms_are_one_line_and_no_file() {
         fails_cleanly(&args, name, &out);
     }
 }
+
+#[test]
+fn polygons_from_geojson() {
+    let asset = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../assets/polygons/outline.geojson"
+    );
+    let out = tmp("poly.csv");
+    let out = out.to_str().expect("path");
+    ok(&[
+        "generate",
+        "--radius",
+        "0.02",
+        "--polygon",
+        asset,
+        "--out",
+        out,
+    ]);
+    let s = stats_json(
+        out,
+        &["--radius", "0.02", "--shape", "polygon", "--polygon", asset],
+    );
+    assert_eq!(s["pairs_closer_than_radius"], 0, "{s}");
+    assert!(s["uncovered_fraction"].as_f64().expect("u") < 0.02, "{s}");
+    let pts = rows(&std::fs::read(out).expect("read"));
+    assert!(pts.iter().any(|p| p[0] > 0.85), "the island has samples");
+    let bad = tmp("bad.geojson");
+    std::fs::write(
+        &bad,
+        r#"{"type":"Polygon","coordinates":[[[0,0],[1,1],[2,2],[0,0]]]}"#,
+    )
+    .expect("write");
+    let broken = tmp("broken.geojson");
+    std::fs::write(&broken, "{\"type\":").expect("write");
+    let never = tmp("never-poly.csv");
+    for file in [
+        bad.to_str().expect("p"),
+        broken.to_str().expect("p"),
+        "/no/such.geojson",
+    ] {
+        let args = ["generate", "--radius", "0.02", "--polygon", file, "--out"];
+        let mut args = args.to_vec();
+        args.push(never.to_str().expect("path"));
+        fails_cleanly(&args, "--polygon", &never);
+    }
+    let args = [
+        "generate", "--radius", "0.02", "--shape", "polygon", "--out",
+    ];
+    let mut args = args.to_vec();
+    args.push(never.to_str().expect("path"));
+    fails_cleanly(&args, "--polygon", &never);
+}

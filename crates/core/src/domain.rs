@@ -162,6 +162,11 @@ pub trait Domain<const N: usize>: Send + Sync {
     fn volume(&self) -> Option<f64> {
         None
     }
+    /// Points inside the domain that a run starts from, one per piece that growth from a
+    /// single start may not reach (a polygon's parts); empty: one random start.
+    fn seeds(&self) -> Vec<[f64; N]> {
+        Vec::new()
+    }
 }
 
 impl<const N: usize> Domain<N> for Aabb<N> {

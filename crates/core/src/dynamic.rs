@@ -1,12 +1,15 @@
 //! The runtime-dimension entry point, for the CLI and the viewer: [`Params::dim`] picks one of the
 //! compiled-in const-generic samplers.
 
+use crate::domain::Domain;
 use crate::domain::{Aabb, Ball, Shape, unit_ball_volume};
 use crate::field::Density;
+use crate::polygon::Polygon;
 use crate::{
     Algorithm, DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, Error, Progress, Result,
     Sampler,
 };
+use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 
 /// The largest dimension [`generate_dyn`] serves.
@@ -20,6 +23,8 @@ pub enum ShapeKind {
     Box,
     /// The ball inscribed in the bounds.
     Ball,
+    /// The polygon of [`Params::polygon`] (2D).
+    Polygon,
 }
 
 impl core::str::FromStr for ShapeKind {
@@ -28,9 +33,10 @@ impl core::str::FromStr for ShapeKind {
         match s {
             "box" | "rectangle" | "rect" => Ok(Self::Box),
             "ball" | "circle" | "sphere" => Ok(Self::Ball),
+            "polygon" => Ok(Self::Polygon),
             _ => Err(Error::parameter_error(
                 "shape",
-                format!("must be box or ball, got {s:?}"),
+                format!("must be box, ball or polygon, got {s:?}"),
             )),
         }
     }
@@ -72,6 +78,8 @@ pub struct Params {
     pub initial: Option<PointSet>,
     /// One radius per axis ([`Sampler::with_axis_radii`]); empty for `radius` on every axis.
     pub axis_radii: Vec<f64>,
+    /// The polygon of [`ShapeKind::Polygon`]; its bounding box replaces the bounds.
+    pub polygon: Option<Arc<Polygon>>,
 }
 
 impl Default for Params {
@@ -93,6 +101,7 @@ impl Default for Params {
             progressive: false,
             initial: None,
             axis_radii: Vec::new(),
+            polygon: None,
         }
     }
 }
@@ -101,6 +110,10 @@ impl Params {
     /// The bounds, `0:1` on every axis when none were given.
     #[must_use]
     pub fn bounds(&self) -> Vec<(f64, f64)> {
+        if let (ShapeKind::Polygon, Some(p)) = (self.shape, &self.polygon) {
+            let b = p.bounds();
+            return (0..2).map(|i| (b.min[i], b.max[i])).collect();
+        }
         if self.bounds.is_empty() {
             vec![(0.0, 1.0); self.dim]
         } else {
@@ -113,6 +126,7 @@ impl Params {
     pub fn volume(&self) -> f64 {
         let b = self.bounds();
         match self.shape {
+            ShapeKind::Polygon => self.polygon.as_ref().map_or(0.0, |p| p.area()),
             ShapeKind::Box => b.iter().map(|(lo, hi)| hi - lo).product(),
             ShapeKind::Ball => {
                 let r = b
@@ -131,6 +145,13 @@ impl Params {
         let b = self.bounds();
         let inside_box = b.iter().zip(p).all(|((lo, hi), x)| x >= lo && x < hi);
         match self.shape {
+            ShapeKind::Polygon => {
+                p.len() == 2
+                    && self
+                        .polygon
+                        .as_ref()
+                        .is_some_and(|poly| poly.contains(&[p[0], p[1]]))
+            }
             ShapeKind::Box => inside_box,
             ShapeKind::Ball => {
                 let r = b
@@ -190,6 +211,21 @@ impl Params {
         Ok(match self.shape {
             ShapeKind::Box => Shape::Box(aabb),
             ShapeKind::Ball => Shape::Ball(Ball::inscribed(&aabb)),
+            ShapeKind::Polygon => {
+                let Some(poly) = &self.polygon else {
+                    return Err(Error::parameter_error(
+                        "polygon",
+                        "is required by the polygon shape (a GeoJSON file)",
+                    ));
+                };
+                if N != 2 {
+                    return Err(Error::parameter_error(
+                        "polygon",
+                        format!("is a 2D shape, got {N} dimensions"),
+                    ));
+                }
+                Shape::Custom(Arc::new(InPlane(poly.clone())))
+            }
         })
     }
 
@@ -482,4 +518,30 @@ pub fn generate_counted_dyn(
         }
     }
     with_sampler(params, Generate { progress, cancel })?
+}
+
+/// A polygon as a domain of `N = 2` dimensions (the dimension is checked before).
+struct InPlane<const N: usize>(Arc<Polygon>);
+
+impl<const N: usize> Domain<N> for InPlane<N> {
+    fn contains(&self, p: &[f64; N]) -> bool {
+        N == 2 && self.0.contains(&[p[0], p[1]])
+    }
+    fn bounds(&self) -> Aabb<N> {
+        let b = Domain::<2>::bounds(&*self.0);
+        Aabb::new(
+            core::array::from_fn(|i| b.min[i.min(1)]),
+            core::array::from_fn(|i| b.max[i.min(1)]),
+        )
+    }
+    fn volume(&self) -> Option<f64> {
+        Some(self.0.area())
+    }
+    fn seeds(&self) -> Vec<[f64; N]> {
+        self.0
+            .interior_points()
+            .into_iter()
+            .map(|p| core::array::from_fn(|i| p[i.min(1)]))
+            .collect()
+    }
 }

@@ -42,6 +42,7 @@ mod field_stats;
 mod grid;
 pub mod io;
 mod metrics;
+mod polygon;
 mod rng;
 mod sampler;
 mod seams;
@@ -60,6 +61,7 @@ pub use grid::ulp;
 pub use metrics::{
     Coverage, bounding_box, count_close_pairs, coverage, min_distance, packing_density, r_max, rho,
 };
+pub use polygon::Polygon;
 pub use rng::Rng;
 pub use sampler::{
     Algorithm, Counted, DART_FAILS_PER_K, DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES,

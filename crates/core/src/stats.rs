@@ -125,7 +125,8 @@ pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
         0x5eed,
     );
     // In 2D the covering radius is exact: the set is maximal when it is <= r.
-    let cover = if dim == 2 {
+    // (The exact covering radius takes boxes and balls, not yet polygons.)
+    let cover = if dim == 2 && params.shape != ShapeKind::Polygon {
         Some(crate::covering_radius_2d(
             &set.coords,
             &params.shape::<2>()?,

@@ -1,7 +1,7 @@
 //! `stats`: count, exact minimum distance, close pairs, rho, coverage and (2D) the exact
 //! covering radius of any point file.
 
-use crate::args::{Radii, StatsArgs, parse_bounds};
+use crate::args::{Radii, StatsArgs, parse_bounds, polygon_shape};
 use crate::common::{check_radius, fmt_opt};
 use crate::flags::user_error;
 use anyhow::{Context, Result, anyhow};
@@ -37,11 +37,14 @@ pub fn run(a: &StatsArgs) -> Result<()> {
             ));
         }
     };
+    let (shape, polygon) =
+        polygon_shape(a.shape, a.polygon.as_deref(), dim).map_err(|e| anyhow!(e))?;
     let params = Params {
         dim,
         radius,
         density,
-        shape: a.shape,
+        shape,
+        polygon,
         bounds,
         periodic: a.periodic,
         axis_radii,

@@ -47,7 +47,21 @@ impl<const N: usize> Samples<N> {
         let (geom, layout) = layout(s, &bounds, &budget)?;
         let mut run = Self::assemble(s, s.shape.clone(), geom, layout, s.seed);
         check_initial(s)?;
-        if s.initial().is_empty() {
+        let seeds = match &s.shape {
+            Shape::Custom(d) if s.initial().is_empty() => d.seeds(),
+            _ => Vec::new(),
+        };
+        if !seeds.is_empty() {
+            // One start in every piece of the domain, unless another start is within r.
+            for p in seeds {
+                if run.shape.contains(&p) && !run.conflicts(&p) {
+                    run.insert(p);
+                }
+            }
+        }
+        if run.points.len() > 1 {
+            run.state = State::Running;
+        } else if s.initial().is_empty() {
             let first = run.first_point()?;
             run.state = State::Fresh(first);
         } else {

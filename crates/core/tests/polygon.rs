@@ -1,0 +1,149 @@
+//! Polygons with holes: containment, every part reached, the count following the area,
+//! maximal fill to the edges, and hard shapes (slivers, holes on the outer ring, 1e15).
+
+use poisson_core::{Algorithm, Domain, Polygon, Sampler, coverage};
+
+fn outline() -> Polygon {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../assets/polygons/outline.geojson"
+    ))
+    .expect("the shipped outline");
+    Polygon::from_geojson(&text).expect("parses")
+}
+
+fn min_dist(pts: &[[f64; 2]]) -> f64 {
+    let mut m = f64::INFINITY;
+    for i in 0..pts.len() {
+        for j in i + 1..pts.len() {
+            let (dx, dy) = (pts[i][0] - pts[j][0], pts[i][1] - pts[j][1]);
+            let d = (dx * dx + dy * dy).sqrt();
+            m = m.min(d);
+        }
+    }
+    m
+}
+
+#[test]
+fn samples_stay_inside_and_reach_every_part() {
+    let poly = outline();
+    assert_eq!(poly.parts().len(), 2);
+    for algo in [
+        Algorithm::Bridson,
+        Algorithm::Surface,
+        Algorithm::Dart,
+        Algorithm::Maximal,
+    ] {
+        let pts = Sampler::<2>::new(0.02)
+            .with_domain(poly.clone())
+            .with_algorithm(algo)
+            .generate()
+            .expect("polygon");
+        assert!(pts.iter().all(|p| poly.contains(p)), "{algo}");
+        // None in the holes, none in the notch.
+        assert!(
+            !pts.iter()
+                .any(|p| p[0] > 0.15 && p[0] < 0.35 && p[1] > 0.15 && p[1] < 0.35)
+        );
+        assert!(!pts.iter().any(|p| p[0] > 0.41 && p[0] < 0.44 && p[1] > 0.9));
+        // The island, which no growth from the main part can reach.
+        assert!(pts.iter().filter(|p| p[0] > 0.85).count() > 20, "{algo}");
+        assert!(min_dist(&pts) >= 0.02, "{algo}");
+    }
+}
+
+#[test]
+fn the_count_follows_the_area() {
+    // Uniform density at r in the unit square, then the polygon's count over its area.
+    let r = 0.008;
+    let mean = |make: &dyn Fn(u64) -> usize| (0..4).map(make).sum::<usize>() as f64 / 4.0;
+    let square = mean(&|s| {
+        Sampler::<2>::new(r)
+            .with_seed(s)
+            .generate()
+            .expect("box")
+            .len()
+    });
+    // The square's own edges count too: compare with the polygon's, scaled by area and
+    // corrected by neither; the outline's perimeter is larger, so this is a strict test.
+    let poly = outline();
+    let n = mean(&|s| {
+        Sampler::<2>::new(r)
+            .with_seed(s)
+            .with_domain(poly.clone())
+            .generate()
+            .expect("polygon")
+            .len()
+    });
+    let ratio = n / (square * poly.area());
+    assert!(
+        (ratio - 1.0).abs() < 0.03,
+        "count over area x density: {ratio}"
+    );
+}
+
+#[test]
+fn maximal_mode_fills_the_polygon() {
+    let poly = outline();
+    let r = 0.03;
+    let pts = Sampler::<2>::new(r)
+        .with_domain(poly.clone())
+        .with_algorithm(Algorithm::Maximal)
+        .generate()
+        .expect("maximal");
+    let flat: Vec<f64> = pts.iter().flatten().copied().collect();
+    let b = Domain::<2>::bounds(&poly);
+    let bounds = [(b.min[0], b.max[0]), (b.min[1], b.max[1])];
+    let c = coverage(
+        &flat,
+        2,
+        r,
+        &bounds,
+        false,
+        &|p| poly.contains(&[p[0], p[1]]),
+        200_000,
+        1,
+    );
+    assert_eq!(c.uncovered, 0.0, "{c:?}");
+}
+
+#[test]
+fn hard_polygons() {
+    // A sliver thinner than r still gets a sample; so does a small island far away.
+    let sliver = Polygon::new(vec![
+        vec![vec![[0.0, 0.0], [1.0, 0.0], [1.0, 0.001], [0.0, 0.001]]],
+        vec![vec![[5.0, 5.0], [5.01, 5.0], [5.0, 5.01]]],
+    ])
+    .expect("sliver");
+    let pts = Sampler::<2>::new(0.05)
+        .with_domain(sliver.clone())
+        .generate()
+        .expect("sliver run");
+    assert!(pts.iter().any(|p| p[1] < 0.001) && pts.iter().any(|p| p[0] >= 5.0));
+    assert!(pts.iter().all(|p| sliver.contains(p)));
+    // A hole sharing an edge with the outer ring.
+    let edge_hole = Polygon::new(vec![vec![
+        vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]],
+        vec![[0.0, 0.0], [0.5, 0.0], [0.5, 1.0], [0.0, 1.0]],
+    ]])
+    .expect("edge hole");
+    assert!((edge_hole.area() - 0.5).abs() < 1e-15);
+    let pts = Sampler::<2>::new(0.05)
+        .with_domain(edge_hole.clone())
+        .generate()
+        .expect("edge hole run");
+    assert!(pts.iter().all(|p| p[0] >= 0.5), "a sample in the hole");
+    // Vertices at 1e15: a radius the coordinates resolve.
+    let far = Polygon::new(vec![vec![vec![
+        [1e15, 1e15],
+        [1e15 + 4096.0, 1e15],
+        [1e15, 1e15 + 4096.0],
+    ]]])
+    .expect("far");
+    let pts = Sampler::<2>::new(512.0)
+        .with_domain(far.clone())
+        .generate()
+        .expect("far run");
+    assert!(pts.len() > 5 && pts.iter().all(|p| far.contains(p)));
+    assert!(min_dist(&pts) >= 512.0);
+}
