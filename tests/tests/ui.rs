@@ -279,3 +279,53 @@ impl egui::DroppedFile for Dropped {
         std::fs::read(&self.0).map_err(|e| e.to_string())
     }
 }
+
+/// The built-in polygon with its outline drawn, then initial points and a GeoJSON dropped on
+/// the window.
+#[test]
+fn polygons_and_initial_points() {
+    let Some(mut h) = harness(Settings {
+        shape: ShapeChoice::Polygon("outline".into()),
+        radius: 0.012,
+        ..Settings::default()
+    }) else {
+        return;
+    };
+    wait_for_set(&mut h, 1);
+    let g = h.state().current.clone().expect("a set");
+    let poly = g.params.polygon.clone().expect("the polygon");
+    assert!(g.set.iter().all(|p| poisson_core::Domain::contains(&*poly, &[p[0], p[1]])));
+    assert!(g.set.iter().any(|p| p[0] > 0.86), "the island has samples");
+    snapshot(&mut h, "viewer_polygon");
+    // A point file dropped on the window: its points come first, unchanged.
+    let dir = std::env::temp_dir().join(format!("poisson-ui-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let init = dir.join("initial.csv");
+    std::fs::write(&init, "x,y\n0.2,0.5\n0.6,0.2\n").expect("write");
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(init.clone())));
+    h.step();
+    assert_eq!(
+        h.state().settings.initial,
+        Some(init.to_string_lossy().into_owned())
+    );
+    wait_for_set(&mut h, 2);
+    let g = h.state().current.clone().expect("a set");
+    assert_eq!(&g.set.coords[..4], &[0.2, 0.5, 0.6, 0.2]);
+    // A GeoJSON dropped: fitted to the unit square.
+    let tri = dir.join("tri.geojson");
+    std::fs::write(
+        &tri,
+        r#"{"type":"Polygon","coordinates":[[[100,100],[300,100],[100,300],[100,100]]]}"#,
+    )
+    .expect("write");
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(tri.clone())));
+    h.step();
+    assert_eq!(
+        h.state().settings.shape,
+        ShapeChoice::Polygon(tri.to_string_lossy().into_owned())
+    );
+}

@@ -236,8 +236,15 @@ impl ViewerApp {
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| self.right(ui));
             });
+        let outline: Vec<Vec<[f64; 2]>> = self
+            .current
+            .as_ref()
+            .and_then(|g| g.params.polygon.as_ref())
+            .map(|p| p.parts().iter().flatten().cloned().collect())
+            .unwrap_or_default();
         egui::CentralPanel::default_margins().show(ui, |ui| {
             let frame = Frame {
+                outline: &outline,
                 id: self.set_id,
                 options: self.render_options(),
                 dim: self.settings.dim,

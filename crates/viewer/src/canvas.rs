@@ -112,6 +112,8 @@ pub struct Frame<'a> {
     pub points: &'a [[f64; 2]],
     /// The growth animation, drawn instead of the set while it runs.
     pub growth: &'a crate::panels::growth::GrowthPanel,
+    /// Rings drawn as outlines over the set (a polygon's), in domain coordinates.
+    pub outline: &'a [Vec<[f64; 2]>],
 }
 
 impl Canvas {
@@ -204,6 +206,18 @@ impl Canvas {
             for p in f.points {
                 painter.circle_filled(to_screen(*p), radius, color);
             }
+        }
+        let [_, _, accent, ..] = opts.theme.palette();
+        let stroke = egui::Stroke::new(
+            1.5,
+            egui::Color32::from_rgb(accent[0], accent[1], accent[2]),
+        );
+        let painter = ui.painter_at(rect);
+        for ring in f.outline {
+            painter.add(egui::Shape::closed_line(
+                ring.iter().map(|p| to_screen(*p)).collect(),
+                stroke,
+            ));
         }
         true
     }

@@ -13,6 +13,8 @@ pub enum ShapeChoice {
     Mask(String),
     /// A mask image loaded from a file.
     MaskFile(String),
+    /// A GeoJSON polygon: `outline` (built in) or a file, fitted to the unit square.
+    Polygon(String),
 }
 
 /// Where the radius comes from.
@@ -72,6 +74,8 @@ pub struct Settings {
     pub gamma: f64,
     /// Light is dense.
     pub invert: bool,
+    /// A point file whose points come first and are kept (typed, or dropped on the window).
+    pub initial: Option<String>,
 }
 
 impl Default for Settings {
@@ -98,6 +102,7 @@ impl Default for Settings {
             r_max: 0.02,
             gamma: 1.0,
             invert: false,
+            initial: None,
         }
     }
 }
@@ -114,8 +119,15 @@ impl Settings {
             ),
         };
         format!(
-            "{}|{}|{:?}|{}|{}|{}|{}|{density}",
-            self.radius, self.k, self.shape, self.algorithm, self.seed, self.periodic, self.dim
+            "{}|{}|{:?}|{}|{}|{}|{}|{density}|{:?}",
+            self.radius,
+            self.k,
+            self.shape,
+            self.algorithm,
+            self.seed,
+            self.periodic,
+            self.dim,
+            self.initial
         )
     }
 }

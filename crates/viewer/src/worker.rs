@@ -3,8 +3,8 @@
 use crate::mask::Mask;
 use crate::settings::{DensityChoice, Settings, ShapeChoice};
 use poisson_core::{
-    Algorithm, Density, DensitySource, FieldStats, Luma, Params, PointSet, RadiusMap, Sampler,
-    Shape, ShapeKind,
+    Algorithm, Density, DensitySource, FieldStats, Luma, Params, PointSet, Polygon, RadiusMap,
+    Sampler, Shape, ShapeKind,
 };
 use poll_promise::Promise;
 use std::sync::Arc;
@@ -92,6 +92,37 @@ pub fn density(s: &Settings) -> Result<Option<Density>, String> {
     Ok(Some(Density { source, map }))
 }
 
+/// The built-in polygon (`assets/polygons/outline.geojson`, inside the unit square).
+pub const OUTLINE: &str = include_str!("../../../assets/polygons/outline.geojson");
+
+/// The polygon of a [`ShapeChoice::Polygon`]: `outline`, or a GeoJSON file fitted to the
+/// unit square (its aspect kept, a 5% margin).
+///
+/// # Errors
+/// A file that cannot be read, or is not a polygon.
+pub fn polygon(name: &str) -> Result<Polygon, String> {
+    if name == "outline" {
+        return Polygon::from_geojson(OUTLINE).map_err(|e| e.to_string());
+    }
+    let text = std::fs::read_to_string(name).map_err(|e| format!("polygon {name:?}: {e}"))?;
+    let poly = Polygon::from_geojson(&text).map_err(|e| format!("{name:?}: {e}"))?;
+    let b = poisson_core::Domain::<2>::bounds(&poly);
+    let side = (b.max[0] - b.min[0]).max(b.max[1] - b.min[1]);
+    let fit = |p: &[f64; 2]| {
+        [
+            0.05 + 0.9 * (p[0] - b.min[0]) / side,
+            0.05 + 0.9 * (p[1] - b.min[1]) / side,
+        ]
+    };
+    Polygon::new(
+        poly.parts()
+            .iter()
+            .map(|part| part.iter().map(|r| r.iter().map(fit).collect()).collect())
+            .collect(),
+    )
+    .map_err(|e| format!("{name:?}: {e}"))
+}
+
 /// Resolves the shape to core parameters or a mask.
 ///
 /// # Errors
@@ -125,7 +156,20 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), String> {
                 Mask::decode(&bytes).map_err(|e| format!("{path:?}: {e}"))?,
             ))
         }
+        ShapeChoice::Polygon(name) => {
+            params.shape = ShapeKind::Polygon;
+            params.polygon = Some(Arc::new(polygon(name)?));
+            params.dim = 2;
+            None
+        }
     };
+    if let Some(path) = &s.initial {
+        let bytes = std::fs::read(path).map_err(|e| format!("initial points {path:?}: {e}"))?;
+        let set = poisson_core::io::read(&bytes, poisson_core::io::Format::from_path(path))
+            .map_err(|e| format!("initial points {path:?}: {e}"))?;
+        params.dim = set.dim;
+        params.initial = Some(set);
+    }
     if let Some(d) = density(s)? {
         if matches!(d.source, DensitySource::Image(_)) {
             // A picture covers the plane.

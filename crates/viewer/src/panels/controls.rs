@@ -11,6 +11,10 @@ pub struct ControlsPanel {
     pub mask_path: String,
     /// The path typed for "open picture".
     pub picture_path: String,
+    /// The path typed for "open GeoJSON".
+    pub polygon_path: String,
+    /// The path typed for "initial points".
+    pub initial_path: String,
 }
 
 impl ControlsPanel {
@@ -35,6 +39,7 @@ impl ControlsPanel {
                 ShapeChoice::Circle => "circle".to_string(),
                 ShapeChoice::Mask(n) => format!("mask: {n}"),
                 ShapeChoice::MaskFile(p) => format!("file: {p}"),
+                ShapeChoice::Polygon(p) => format!("polygon: {p}"),
             })
             .show_ui(ui, |ui| {
                 ui.selectable_value(&mut s.shape, ShapeChoice::Rectangle, "rectangle");
@@ -46,6 +51,11 @@ impl ControlsPanel {
                         format!("mask: {name}"),
                     );
                 }
+                ui.selectable_value(
+                    &mut s.shape,
+                    ShapeChoice::Polygon("outline".into()),
+                    "polygon: outline",
+                );
             });
         ui.horizontal(|ui| {
             ui.add(
@@ -55,6 +65,29 @@ impl ControlsPanel {
             );
             if ui.button("open mask").clicked() && !self.mask_path.is_empty() {
                 s.shape = ShapeChoice::MaskFile(self.mask_path.clone());
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.add(
+                egui::TextEdit::singleline(&mut self.polygon_path)
+                    .hint_text("shape.geojson")
+                    .desired_width(120.0),
+            );
+            if ui.button("open GeoJSON").clicked() && !self.polygon_path.is_empty() {
+                s.shape = ShapeChoice::Polygon(self.polygon_path.clone());
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.add(
+                egui::TextEdit::singleline(&mut self.initial_path)
+                    .hint_text("initial points .csv")
+                    .desired_width(120.0),
+            );
+            if ui.button("place").clicked() && !self.initial_path.is_empty() {
+                s.initial = Some(self.initial_path.clone());
+            }
+            if s.initial.is_some() && ui.button("clear").clicked() {
+                s.initial = None;
             }
         });
         egui::ComboBox::from_label("algorithm")
@@ -150,8 +183,9 @@ impl ControlsPanel {
         ui.checkbox(&mut s.invert, "invert (light is dense)");
     }
 
-    /// A file dropped on the window becomes the density picture while a picture is the
-    /// density, the mask otherwise.
+    /// A file dropped on the window: a GeoJSON becomes the shape, a point file (CSV, JSON,
+    /// .npy) the initial points; a picture becomes the density picture while a picture is
+    /// the density, the mask otherwise.
     pub fn dropped_files(&mut self, ctx: &egui::Context, s: &mut Settings) {
         let dropped = ctx.input(|i| i.raw.dropped_files.clone());
         if let Some(path) = dropped
@@ -160,7 +194,20 @@ impl ControlsPanel {
             .find(|p| !p.as_os_str().is_empty())
         {
             let p = path.to_string_lossy().into_owned();
-            if matches!(
+            let ext = path
+                .extension()
+                .map(|e| e.to_string_lossy().to_ascii_lowercase())
+                .unwrap_or_default();
+            if ext == "geojson"
+                || ext == "json"
+                    && std::fs::read_to_string(&path).is_ok_and(|t| t.contains("\"coordinates\""))
+            {
+                self.polygon_path = p.clone();
+                s.shape = ShapeChoice::Polygon(p);
+            } else if matches!(ext.as_str(), "csv" | "npy" | "json" | "txt") {
+                self.initial_path = p.clone();
+                s.initial = Some(p);
+            } else if matches!(
                 s.density,
                 DensityChoice::Image(_) | DensityChoice::ImageFile(_)
             ) {
