@@ -294,7 +294,11 @@ fn polygons_and_initial_points() {
     wait_for_set(&mut h, 1);
     let g = h.state().current.clone().expect("a set");
     let poly = g.params.polygon.clone().expect("the polygon");
-    assert!(g.set.iter().all(|p| poisson_core::Domain::contains(&*poly, &[p[0], p[1]])));
+    assert!(
+        g.set
+            .iter()
+            .all(|p| poisson_core::Domain::contains(&*poly, &[p[0], p[1]]))
+    );
     assert!(g.set.iter().any(|p| p[0] > 0.86), "the island has samples");
     snapshot(&mut h, "viewer_polygon");
     // A point file dropped on the window: its points come first, unchanged.

@@ -231,8 +231,29 @@ fn polygons_from_geojson() {
     );
     assert_eq!(s["pairs_closer_than_radius"], 0, "{s}");
     assert!(s["uncovered_fraction"].as_f64().expect("u") < 0.02, "{s}");
+    assert!(
+        s["covering_radius"]
+            .as_f64()
+            .expect("exact covering radius")
+            > 0.02,
+        "{s}"
+    );
     let pts = rows(&std::fs::read(out).expect("read"));
     assert!(pts.iter().any(|p| p[0] > 0.85), "the island has samples");
+    // Maximal mode fills the polygon to its edges: exactly maximal.
+    ok(&[
+        "generate",
+        "--radius",
+        "0.03",
+        "--polygon",
+        asset,
+        "--algorithm",
+        "maximal",
+        "--out",
+        out,
+    ]);
+    let s = stats_json(out, &["--radius", "0.03", "--polygon", asset]);
+    assert_eq!(s["maximal"], true, "{s}");
     let bad = tmp("bad.geojson");
     std::fs::write(
         &bad,

@@ -12,6 +12,7 @@
 //! the circle point farthest from it.
 
 use crate::domain::Shape;
+use crate::polygon::Polygon;
 use crate::{Error, Result};
 
 type P = [f64; 2];
@@ -201,7 +202,48 @@ pub fn covering_radius_2d(coords: &[f64], shape: &Shape<2>, periodic: [bool; 2])
             });
         }
     };
-    let bounds = shape.bounds();
+    covering(coords, &shape.bounds(), periodic, disk, None)
+}
+
+/// The covering radius of `coords` (x, y pairs) over a polygon with holes: the largest
+/// distance from a point of the polygon (its boundary included) to its nearest sample. Per
+/// small cell the region is the cell cut by the polygon, and the candidates add the polygon's
+/// vertices, its edges' crossings with the cell's sides and with the bisectors, to the box's.
+/// Infinite for an empty set.
+///
+/// ```
+/// use poisson_core::{Polygon, covering_radius_polygon};
+/// let tri = Polygon::new(vec![vec![vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]]]).unwrap();
+/// // From the origin, the farthest points are the two other vertices.
+/// let c = covering_radius_polygon(&[0.0, 0.0], &tri).unwrap();
+/// assert!((c - 1.0).abs() < 1e-12);
+/// ```
+///
+/// # Errors
+/// [`Error::DimensionMismatch`] when the coordinates are not pairs.
+pub fn covering_radius_polygon(coords: &[f64], poly: &Polygon) -> Result<f64> {
+    if !coords.len().is_multiple_of(2) {
+        return Err(Error::DimensionMismatch {
+            what: "coordinates",
+            expected: 2,
+            got: coords.len() % 2,
+        });
+    }
+    let b = crate::Domain::<2>::bounds(poly);
+    // The polygon's own bounding box, closed (its stored box is nudged up by one ulp).
+    let bounds = crate::Aabb::new(b.min, [b.max[0].next_down(), b.max[1].next_down()]);
+    covering(coords, &bounds, [false; 2], None, Some(poly))
+}
+
+/// The covering radius over `bounds`, cut by the disk or the polygon when there is one.
+fn covering(
+    coords: &[f64],
+    bounds: &crate::Aabb<2>,
+    periodic: [bool; 2],
+    disk: Option<(P, f64)>,
+    poly: Option<&Polygon>,
+) -> Result<f64> {
+    let bounds = *bounds;
     // Periodic axes: every sample stands for its image inside the box. Exact duplicates do
     // not change the distance to the nearest sample.
     let mut pts: Vec<P> = coords
@@ -265,6 +307,9 @@ pub fn covering_radius_2d(coords: &[f64], shape: &Shape<2>, periodic: [bool; 2])
                 }
             });
             candidates(&near, rect, disk, &mut cand);
+            if let Some(poly) = poly {
+                polygon_candidates(&near, rect, poly, &mut cand);
+            }
             for x in &cand {
                 let f2 = near.iter().fold(f64::INFINITY, |m, p| m.min(dist2(x, p)));
                 worst = worst.max(f2);
@@ -410,6 +455,89 @@ fn circumcentre(a: &P, b: &P, c: &P) -> Option<P> {
         a[0] + (cy * b2 - by * c2) / d,
         a[1] + (bx * c2 - cx * b2) / d,
     ])
+}
+
+/// Cuts the candidates of a cell down to the polygon and adds the polygon's own: its vertices
+/// in the cell, its edges' crossings with the cell's sides and with every bisector of `s`.
+fn polygon_candidates(s: &[P], rect: [f64; 4], poly: &Polygon, out: &mut Vec<P>) {
+    let [x0, y0, x1, y1] = rect;
+    let tol = 1e-12 * (x1 - x0).abs().max((y1 - y0).abs()).max(1e-300);
+    let in_rect =
+        |p: &P| p[0] >= x0 - tol && p[0] <= x1 + tol && p[1] >= y0 - tol && p[1] <= y1 + tol;
+    // Closed: inside, or on an edge (the polygon's containment is half-open).
+    let edges: Vec<(P, P)> = poly
+        .parts()
+        .iter()
+        .flatten()
+        .flat_map(|r| {
+            r.iter()
+                .zip(r.iter().cycle().skip(1))
+                .map(|(a, b)| (*a, *b))
+        })
+        .filter(|(a, b)| {
+            a[0].min(b[0]) <= x1 + tol
+                && a[0].max(b[0]) >= x0 - tol
+                && a[1].min(b[1]) <= y1 + tol
+                && a[1].max(b[1]) >= y0 - tol
+        })
+        .collect();
+    let scale = tol.max(1e-12 * (x0.abs() + y0.abs()));
+    let on_edge = |p: &P| {
+        edges.iter().any(|(a, b)| {
+            let d = [b[0] - a[0], b[1] - a[1]];
+            let l2 = d[0] * d[0] + d[1] * d[1];
+            let t = (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / l2).clamp(0.0, 1.0);
+            let q = [a[0] + t * d[0], a[1] + t * d[1]];
+            dist2(p, &q) <= scale * scale
+        })
+    };
+    // In the closure of the inside: a boundary point counts where the inside is right next
+    // to it (an edge shared by the outer ring and a hole has no inside on either side).
+    let step = scale.max(1e-9 * (x1 - x0).abs().max((y1 - y0).abs()));
+    let inside =
+        |p: &P| crate::Domain::<2>::contains(poly, p) || (on_edge(p) && poly.beside(p, step));
+    out.retain(|p| inside(p));
+    let mut push = |p: P| {
+        if in_rect(&p) && inside(&p) {
+            out.push([p[0].clamp(x0, x1), p[1].clamp(y0, y1)]);
+        }
+    };
+    for (a, b) in &edges {
+        push(*a);
+        let d = [b[0] - a[0], b[1] - a[1]];
+        // The edge against the cell's sides.
+        for x in [x0, x1] {
+            if d[0] != 0.0 {
+                let t = (x - a[0]) / d[0];
+                if (0.0..=1.0).contains(&t) {
+                    push([x, a[1] + t * d[1]]);
+                }
+            }
+        }
+        for y in [y0, y1] {
+            if d[1] != 0.0 {
+                let t = (y - a[1]) / d[1];
+                if (0.0..=1.0).contains(&t) {
+                    push([a[0] + t * d[0], y]);
+                }
+            }
+        }
+        // The edge against each bisector (x - m) . e = 0.
+        for (i, p) in s.iter().enumerate() {
+            for q in &s[i + 1..] {
+                let m = [0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])];
+                let e = [q[0] - p[0], q[1] - p[1]];
+                let den = d[0] * e[0] + d[1] * e[1];
+                if den != 0.0 {
+                    let t = ((m[0] - a[0]) * e[0] + (m[1] - a[1]) * e[1]) / den;
+                    if (0.0..=1.0).contains(&t) {
+                        push([a[0] + t * d[0], a[1] + t * d[1]]);
+                    }
+                }
+            }
+        }
+        // The point of the edge farthest from each sample is an end: already pushed.
+    }
 }
 
 #[cfg(test)]

@@ -167,6 +167,13 @@ pub trait Domain<const N: usize>: Send + Sync {
     fn seeds(&self) -> Vec<[f64; N]> {
         Vec::new()
     }
+    /// Points whose convex hull holds the domain's part of the box `[lo, hi]` (its vertices
+    /// there, for a polygon), empty when the domain misses the box; `None` where the domain
+    /// cannot tell, and maximal mode then judges small boxes by their corners.
+    fn hull_in_box(&self, lo: &[f64; N], hi: &[f64; N]) -> Option<Vec<[f64; N]>> {
+        let _ = (lo, hi);
+        None
+    }
 }
 
 impl<const N: usize> Domain<N> for Aabb<N> {

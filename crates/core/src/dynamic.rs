@@ -537,6 +537,15 @@ impl<const N: usize> Domain<N> for InPlane<N> {
     fn volume(&self) -> Option<f64> {
         Some(self.0.area())
     }
+    fn hull_in_box(&self, lo: &[f64; N], hi: &[f64; N]) -> Option<Vec<[f64; N]>> {
+        (N == 2).then(|| {
+            self.0
+                .vertices_in_box(&[lo[0], lo[1]], &[hi[0], hi[1]])
+                .into_iter()
+                .map(|p| core::array::from_fn(|i| p[i.min(1)]))
+                .collect()
+        })
+    }
     fn seeds(&self) -> Vec<[f64; N]> {
         self.0
             .interior_points()

@@ -48,7 +48,7 @@ mod sampler;
 mod seams;
 mod stats;
 
-pub use cover::covering_radius_2d;
+pub use cover::{covering_radius_2d, covering_radius_polygon};
 pub use domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
 pub use dynamic::{
     Achieved, MAX_DIM, Params, PointSet, ShapeKind, WithSampler, generate_counted_dyn,

@@ -211,6 +211,80 @@ impl Domain<2> for Polygon {
     fn seeds(&self) -> Vec<[f64; 2]> {
         self.interior_points()
     }
+    fn hull_in_box(&self, lo: &[f64; 2], hi: &[f64; 2]) -> Option<Vec<[f64; 2]>> {
+        Some(self.vertices_in_box(lo, hi))
+    }
+}
+
+impl Polygon {
+    /// The vertices of the polygon's part of the box `[lo, hi]`: the box's corners inside,
+    /// the polygon's vertices in the box, and the edges' crossings with the box's sides.
+    #[must_use]
+    pub fn vertices_in_box(&self, lo: &[f64; 2], hi: &[f64; 2]) -> Vec<[f64; 2]> {
+        let step = 1e-9 * (hi[0] - lo[0]).max(hi[1] - lo[1]);
+        let mut out = Vec::new();
+        let keep = |p: [f64; 2], out: &mut Vec<[f64; 2]>| {
+            if self.beside(&p, step) {
+                out.push(p);
+            }
+        };
+        for c in [
+            [lo[0], lo[1]],
+            [hi[0], lo[1]],
+            [lo[0], hi[1]],
+            [hi[0], hi[1]],
+        ] {
+            if self.contains(&c) {
+                out.push(c);
+            }
+        }
+        let in_box = |p: &[f64; 2]| (0..2).all(|i| p[i] >= lo[i] && p[i] <= hi[i]);
+        for r in self.parts.iter().flatten() {
+            for (a, b) in edges(r) {
+                if a[0].min(b[0]) > hi[0]
+                    || a[0].max(b[0]) < lo[0]
+                    || a[1].min(b[1]) > hi[1]
+                    || a[1].max(b[1]) < lo[1]
+                {
+                    continue;
+                }
+                if in_box(a) {
+                    keep(*a, &mut out);
+                }
+                for axis in 0..2 {
+                    let d = b[axis] - a[axis];
+                    if d == 0.0 {
+                        continue;
+                    }
+                    for side in [lo[axis], hi[axis]] {
+                        let t = (side - a[axis]) / d;
+                        if (0.0..=1.0).contains(&t) {
+                            let o = 1 - axis;
+                            let x = (a[o] + t * (b[o] - a[o])).clamp(lo[o], hi[o]);
+                            let mut p = [0.0; 2];
+                            p[axis] = side;
+                            p[o] = x;
+                            if (lo[o]..=hi[o]).contains(&(a[o] + t * (b[o] - a[o]))) {
+                                keep(p, &mut out);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// Whether the inside comes within `step` of `p` (32 directions): `p` is in the closure
+    /// of the inside, not on an edge that the outer ring shares with a hole.
+    #[must_use]
+    pub fn beside(&self, p: &[f64; 2], step: f64) -> bool {
+        self.contains(p)
+            || (0..32).any(|k| {
+                let (s, c) = libm::sincos(f64::from(k) * core::f64::consts::TAU / 32.0);
+                self.contains(&[p[0] + step * c, p[1] + step * s])
+            })
+    }
 }
 
 /// Inside the outer ring and outside every hole.

@@ -125,8 +125,9 @@ pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
         0x5eed,
     );
     // In 2D the covering radius is exact: the set is maximal when it is <= r.
-    // (The exact covering radius takes boxes and balls, not yet polygons.)
-    let cover = if dim == 2 && params.shape != ShapeKind::Polygon {
+    let cover = if let (ShapeKind::Polygon, Some(poly)) = (params.shape, &params.polygon) {
+        Some(crate::covering_radius_polygon(&set.coords, poly)?)
+    } else if dim == 2 {
         Some(crate::covering_radius_2d(
             &set.coords,
             &params.shape::<2>()?,

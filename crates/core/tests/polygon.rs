@@ -105,6 +105,35 @@ fn maximal_mode_fills_the_polygon() {
         1,
     );
     assert_eq!(c.uncovered, 0.0, "{c:?}");
+    // Exactly: the covering radius inside the polygon is at most r; Bridson's is not.
+    let exact = poisson_core::covering_radius_polygon(&flat, &poly).expect("cover");
+    assert!(exact <= r, "maximal: covering radius {exact} > {r}");
+    let plain = Sampler::<2>::new(r)
+        .with_domain(poly.clone())
+        .with_k(3)
+        .generate()
+        .expect("bridson");
+    let flat: Vec<f64> = plain.iter().flatten().copied().collect();
+    let loose = poisson_core::covering_radius_polygon(&flat, &poly).expect("cover");
+    assert!(loose > r, "k = 3: {loose}");
+    // Against a brute-force grid of the polygon: never below the densest probe.
+    let mut probe = 0.0f64;
+    for i in 0..400 {
+        for j in 0..400 {
+            let q = [i as f64 / 400.0, j as f64 / 400.0];
+            if poly.contains(&q) {
+                let d = plain
+                    .iter()
+                    .map(|p| (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]))
+                    .fold(f64::INFINITY, f64::min);
+                probe = probe.max(d.sqrt());
+            }
+        }
+    }
+    assert!(
+        loose >= probe && loose < probe + 0.005,
+        "{loose} against probes {probe}"
+    );
 }
 
 #[test]

@@ -261,6 +261,19 @@ impl<const N: usize> Samples<N> {
                 if self.near_any(&m, covers_cube) {
                     return Region::Covered;
                 }
+                let hi: [f64; N] = core::array::from_fn(|i| lo[i] + side[i]);
+                if let Some(hull) = d.hull_in_box(lo, &hi) {
+                    // Exact: one sample within r of every vertex covers the hull.
+                    if hull.is_empty() {
+                        return Region::Outside;
+                    }
+                    verts.clear();
+                    verts.extend(hull);
+                    let inv = 1.0 / verts.len() as f64;
+                    let q: [f64; N] =
+                        core::array::from_fn(|i| verts.iter().map(|v| v[i]).sum::<f64>() * inv);
+                    return open_unless(self.near_any(&q, |s| covers_verts(verts, s)));
+                }
                 if level < CUSTOM_PROBE_LEVEL {
                     return Region::Open;
                 }
