@@ -113,13 +113,14 @@ fn table(title: &str, dim: usize, r: f64, reps: usize, peers: &[(&str, Generator
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
     let reps = if quick { 3 } else { 7 };
-    let two: [(&str, Generator); 6] = [
+    let two: [(&str, Generator); 7] = [
         ("poisson-lab (bridson)", common::ours::<2>),
         (
             "poisson-lab (bridson, every core)",
             common::ours_every_core::<2>,
         ),
         ("poisson-lab (surface)", common::ours_surface::<2>),
+        ("faster_poisson 1.3.0", common::faster_poisson_2d),
         ("fast_poisson 1.0.2", common::fast_poisson::<2>),
         ("poisson-diskus 1.0.0", common::poisson_diskus::<2>),
         ("bluenoise 0.2.2", common::bluenoise),
@@ -135,12 +136,13 @@ fn main() {
             .collect();
         table("2D ~1M", 2, 0.0008, 3, &million);
     }
-    let three: [(&str, Generator); 4] = [
+    let three: [(&str, Generator); 5] = [
         ("poisson-lab (bridson)", common::ours::<3>),
         (
             "poisson-lab (bridson, every core)",
             common::ours_every_core::<3>,
         ),
+        ("faster_poisson 1.3.0", common::faster_poisson_3d),
         ("fast_poisson 1.0.2", common::fast_poisson::<3>),
         ("poisson-diskus 1.0.0", common::poisson_diskus::<3>),
     ];
@@ -151,12 +153,13 @@ fn main() {
         reps,
         &three,
     );
-    let four: [(&str, Generator); 4] = [
+    let four: [(&str, Generator); 5] = [
         ("poisson-lab (bridson)", common::ours::<4>),
         (
             "poisson-lab (bridson, every core)",
             common::ours_every_core::<4>,
         ),
+        ("faster_poisson 1.3.0", common::faster_poisson_4d),
         ("fast_poisson 1.0.2", common::fast_poisson::<4>),
         ("poisson-diskus 1.0.0", common::poisson_diskus::<4>),
     ];

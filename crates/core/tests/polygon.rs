@@ -175,4 +175,22 @@ fn hard_polygons() {
         .expect("far run");
     assert!(pts.len() > 5 && pts.iter().all(|p| far.contains(p)));
     assert!(min_dist(&pts) >= 512.0);
+    // A sliver along a diagonal, 1e83 times thinner than its box (found by the polygon fuzz
+    // target: thousands of empty tiles each threw 256 darts; now a tile asks the polygon for
+    // its part first). An exact count, inside.
+    let diag = Polygon::new(vec![vec![vec![
+        [-5.344687647454282e-79, -5.344687647454282e-79],
+        [4.4065188178279867e-308, 8.1231739068030575e-84],
+        [1.756489e-317, 0.0],
+    ]]])
+    .expect("diagonal sliver");
+    let run = Sampler::<2>::new(1.0)
+        .with_domain(diag.clone())
+        .with_count(280)
+        .with_seed(1_095_938_080_767)
+        .generate_counted(|_| {}, None)
+        .expect("sliver count");
+    assert_eq!(run.points.len(), 280);
+    assert!(run.points.iter().all(|p| diag.contains(p)));
+    assert!(min_dist(&run.points) >= run.radius);
 }

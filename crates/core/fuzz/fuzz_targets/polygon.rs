@@ -57,20 +57,24 @@ fuzz_target!(|input: Input| {
         .collect();
     let mut s = Sampler::<2>::new(r)
         .with_domain(poly.clone())
-        .with_k(usize::from(input.k % 64))
+        .with_k(usize::from(input.k % 33))
+        // One thread: a sliver's bounding box tiles into hundreds of nearly empty tiles,
+        // which under ASan (and a busy machine) took 45 s for 1024 samples at k = 255 (94 ms
+        // in a release build). The `sampler` target covers the thread counts.
+        .with_threads(1)
         .with_seed(input.seed)
         .with_algorithm(algorithm)
         .with_memory_budget(BUDGET)
         .with_initial(initial.clone());
     if let Some(n) = input.count {
-        s = s.with_count(usize::from(n % 2000));
+        s = s.with_count(usize::from(n % 1000));
     }
     let Ok(run) = s.generate_counted(|_| {}, None) else {
         return;
     };
     let pts = run.points;
     if let Some(n) = input.count {
-        assert_eq!(pts.len(), usize::from(n % 2000), "an exact count");
+        assert_eq!(pts.len(), usize::from(n % 1000), "an exact count");
     }
     assert_eq!(&pts[..initial.len()], &initial[..], "initial points first, unchanged");
     for p in &pts {

@@ -101,6 +101,26 @@ impl<const N: usize> Samples<N> {
         seed: u64,
     ) -> Option<Self> {
         let tile = region.tile;
+        // A domain that knows its part of the tile (a polygon): none, nothing to start (and
+        // no grid to allocate); else darts go into that part's box, so a sliver across a big
+        // tile is found.
+        let mut part = None;
+        if let Shape::Custom(d) = &s.shape {
+            let b = d.bounds();
+            let lo: [f64; N] = core::array::from_fn(|i| tile.min[i].max(b.min[i]));
+            let hi: [f64; N] = core::array::from_fn(|i| tile.max[i].min(b.max[i]));
+            if let Some(hull) = d.hull_in_box(&lo, &hi) {
+                if hull.is_empty() {
+                    return None;
+                }
+                part = Some(hull.iter().fold((hi, lo), |(a, c), p| {
+                    (
+                        core::array::from_fn(|i| a[i].min(p[i])),
+                        core::array::from_fn(|i| c[i].max(p[i])),
+                    )
+                }));
+            }
+        }
         let (mut geom, layout) = tile_layout(s, grid);
         if s.periodic.iter().any(|&p| p) {
             // Across a seam the tile sees its neighbours' samples one period away, rounded
@@ -141,6 +161,7 @@ impl<const N: usize> Samples<N> {
         if (0..N).any(|i| hi[i] <= lo[i]) {
             return None;
         }
+        let (lo, hi) = part.unwrap_or((lo, hi));
         run.draw_lo = lo;
         run.draw_extent = core::array::from_fn(|i| hi[i] - lo[i]);
         if matches!(s.shape, Shape::Box(_)) {
