@@ -76,7 +76,9 @@ pub fn faster_poisson_3d(r: f64, _k: usize, seed: u64) -> Vec<f64> {
 
 /// [`faster_poisson_2d`] in 4D.
 pub fn faster_poisson_4d(r: f64, _k: usize, seed: u64) -> Vec<f64> {
-    let p = faster_poisson::PoissonND::<4>::new().radius(r).seed(Some(seed));
+    let p = faster_poisson::PoissonND::<4>::new()
+        .radius(r)
+        .seed(Some(seed));
     p.run().into_iter().flatten().collect()
 }
 
