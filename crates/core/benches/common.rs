@@ -60,7 +60,6 @@ pub fn poisson_diskus<const N: usize>(r: f64, k: usize, seed: u64) -> Vec<f64> {
     p.into_iter().flatten().collect()
 }
 
-/// bluenoise 0.2 (2D, f32).
 /// faster_poisson 1.3 with its own defaults (its attempts per parent; `k` is not passed):
 /// the parental sampler in 2D, its Bridson in 3D and N dimensions.
 pub fn faster_poisson_2d(r: f64, _k: usize, seed: u64) -> Vec<f64> {
@@ -82,6 +81,7 @@ pub fn faster_poisson_4d(r: f64, _k: usize, seed: u64) -> Vec<f64> {
     p.run().into_iter().flatten().collect()
 }
 
+/// bluenoise 0.2 (2D, f32).
 pub fn bluenoise(r: f64, k: usize, seed: u64) -> Vec<f64> {
     let mut b = bluenoise::BlueNoise::<rand09::rngs::SmallRng>::from_seed(1.0, 1.0, r as f32, seed);
     b.with_samples(k as u32);
