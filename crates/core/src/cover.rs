@@ -77,13 +77,21 @@ impl Buckets {
     }
 
     /// Calls `f` with every sample image in the cells `reach` or fewer cells away from `c`.
-    fn around(&self, c: [usize; 2], reach: usize, mut f: impl FnMut(P)) {
+    fn around(&self, c: [usize; 2], reach: f64, mut f: impl FnMut(P)) {
         // Off the grid there is nothing on a bounded axis: only the cells inside are walked,
-        // however far a distant sample makes `reach`.
+        // however far a distant sample makes `reach`. Cells are counted per axis (a box 1e20
+        // times longer than wide has cells of very different sides), and a periodic axis
+        // needs at most one period each way (`reach` is below a period plus a cell there).
         let span = |axis: usize| {
             let (c, d) = (c[axis] as i64, self.dims[axis] as i64);
-            let r = reach.min(1 << 40) as i64;
+            let cells = (reach / self.cell[axis]).ceil() + 1.0;
+            let r = if cells.is_finite() {
+                cells.min((1u64 << 40) as f64) as i64
+            } else {
+                1 << 40
+            };
             if self.periodic[axis] {
+                let r = r.min(d + 2);
                 (c - r, c + r)
             } else {
                 ((c - r).max(0), (c + r).min(d - 1))
@@ -243,6 +251,28 @@ fn covering(
     disk: Option<(P, f64)>,
     poly: Option<&Polygon>,
 ) -> Result<f64> {
+    // At tiny or huge scales squared distances underflow or overflow (a 1e-221 box, found by
+    // the sampler fuzz target): work in units of a power of two near the box's size, which
+    // scales every coordinate exactly, and scale the answer back.
+    let widest = bounds.extent().iter().fold(0.0f64, |m, &e| m.max(e));
+    if widest.is_finite() && widest > 0.0 && !(1e-100..=1e100).contains(&widest) && poly.is_none() {
+        let s = libm::exp2((-libm::floor(libm::log2(widest))).clamp(-1000.0, 1000.0));
+        let scaled: Vec<f64> = coords.iter().map(|x| x * s).collect();
+        let b = crate::Aabb::new(bounds.min.map(|x| x * s), bounds.max.map(|x| x * s));
+        let d = disk.map(|(c, r)| (c.map(|x| x * s), r * s));
+        return Ok(covering_at_scale(&scaled, &b, periodic, d, None)? / s);
+    }
+    covering_at_scale(coords, bounds, periodic, disk, poly)
+}
+
+/// [`covering`] where squared distances are representable.
+fn covering_at_scale(
+    coords: &[f64],
+    bounds: &crate::Aabb<2>,
+    periodic: [bool; 2],
+    disk: Option<(P, f64)>,
+    poly: Option<&Polygon>,
+) -> Result<f64> {
     let bounds = *bounds;
     // Periodic axes: every sample stands for its image inside the box. Exact duplicates do
     // not change the distance to the nearest sample.
@@ -298,10 +328,9 @@ fn covering(
             // f is 1-Lipschitz: f <= f(mid) + half_diag on the cell, so a sample nearest to
             // some point of the cell is within f(mid) + 2 half_diag of its middle.
             let reach = grid.nearest(&mid) + 2.0 * half_diag;
-            let cells = (reach / grid.cell[0].min(grid.cell[1])).ceil() as usize + 1;
             near.clear();
             let reach2 = reach * reach;
-            grid.around([cx, cy], cells, |p| {
+            grid.around([cx, cy], reach, |p| {
                 if dist2(&p, &mid) <= reach2 {
                     near.push(p);
                 }

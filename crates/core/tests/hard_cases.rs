@@ -399,3 +399,28 @@ fn fuzz_regressions() {
         .unwrap();
     assert_eq!(pts.len(), 1);
 }
+
+/// Found by the `sampler` fuzz target (2026-12-16): the covering radius of a box 1e-221 by
+/// 1e-202, periodic on its long axis. Squared distances underflowed, and a periodic axis
+/// walked cells counted by the other axis's (1e20 times smaller) side, so it never ended.
+#[test]
+fn covering_radius_at_tiny_anisotropic_scales() {
+    let lo = [1.086_453_555_927_7e-311, 2.444_539_151_514_52e-309];
+    let hi = [
+        lo[0] + 1.249_785_523_836_551_2e-221,
+        lo[1] + 2.815_767_752_020_184_3e-202,
+    ];
+    let pts = Sampler::<2>::new(3.326_531_125_006_367_4e-111)
+        .with_box(lo, hi)
+        .with_periodic_axes([false, true])
+        .with_algorithm(Algorithm::Maximal)
+        .generate()
+        .expect("one sample");
+    assert_eq!(pts.len(), 1);
+    let flat: Vec<f64> = pts.iter().flatten().copied().collect();
+    let c = poisson_core::covering_radius_2d(&flat, &Shape::Box(Aabb::new(lo, hi)), [false, true])
+        .expect("cover");
+    // Half the period along y (the x extent is negligible), within rounding.
+    let half = 0.5 * (hi[1] - lo[1]);
+    assert!((c - half).abs() <= 1e-9 * half, "{c} against {half}");
+}

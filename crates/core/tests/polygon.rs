@@ -193,4 +193,18 @@ fn hard_polygons() {
     assert_eq!(run.points.len(), 280);
     assert!(run.points.iter().all(|p| diag.contains(p)));
     assert!(min_dist(&run.points) >= run.radius);
+    // A needle whose box would take 10^7 tiles: one grid, refused at once by the budget.
+    let needle = Polygon::new(vec![vec![vec![
+        [-5.344687647454282e-79, -5.344687647454282e-79],
+        [-5.344687647454282e-79, -5.344687328245408e-79],
+        [2.121963457e-314, 1.79266204420746e-310],
+    ]]])
+    .expect("needle");
+    let e = Sampler::<2>::new(1.0)
+        .with_domain(needle)
+        .with_count(255)
+        .with_memory_budget(1 << 21)
+        .generate()
+        .unwrap_err();
+    assert_eq!(e.parameter(), Some("count"), "{e}");
 }

@@ -39,6 +39,8 @@ const ACTIVE_R: f64 = 3.0;
 
 /// Tiles per axis at most.
 const MAX_TILES_AXIS: f64 = (1u64 << 24) as f64;
+/// Tiles in all at most for a custom domain (see [`Plan::new`]).
+const MAX_CUSTOM_TILES: f64 = (1u64 << 20) as f64;
 
 /// How a domain is cut into tiles.
 #[derive(Debug, Clone)]
@@ -83,6 +85,13 @@ impl<const N: usize> Plan<N> {
             n[i] = c;
         }
         if n.iter().all(|&c| c == 1) {
+            return None;
+        }
+        // A custom domain far smaller than its box (a sliver along a diagonal) would tile
+        // the box into millions of empty tiles, each scheduled: past 2^20 tiles it runs as
+        // one grid, which the memory budget then admits or refuses at once.
+        let tiles = n.iter().map(|&c| c as f64).product::<f64>();
+        if matches!(s.shape, crate::domain::Shape::Custom(_)) && tiles > MAX_CUSTOM_TILES {
             return None;
         }
         Some(Self {
