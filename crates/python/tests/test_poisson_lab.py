@@ -68,8 +68,9 @@ def test_stats_against_numpy():
     assert set(s) == {
         "count", "covering_radius", "maximal", "dim", "min_distance",
         "pairs_closer_than_radius", "rho", "uncovered_fraction", "uncovered_std_error",
-        "probes",
+        "probes", "density_fidelity",
     }
+    assert s["density_fidelity"] is None  # measured only under a density
     assert s["count"] == len(p) and s["dim"] == 2
     assert s["min_distance"] == pytest.approx(min_dist(p), rel=1e-12)
     # Pairs closer than a larger radius, counted by numpy.
