@@ -134,7 +134,7 @@ pub fn check_radii(r_min: f64, r_max: f64) -> Result<()> {
     Ok(())
 }
 
-/// The largest side of a picture [`Luma::decode`] accepts, in pixels.
+/// The largest side of a picture `Luma::decode` (feature `image`) accepts, in pixels.
 pub const MAX_PICTURE_SIDE: u32 = 16384;
 
 /// A picture's luminance, `v` in `[0, 1]` per pixel, row 0 at the top.
