@@ -273,15 +273,62 @@ impl Polygon {
         out
     }
 
-    /// Whether the inside comes within `step` of `p` (32 directions): `p` is in the closure
-    /// of the inside, not on an edge that the outer ring shares with a hole.
+    /// Whether the inside comes within about `step` of `p`, a point on the boundary: `p` is
+    /// in the closure of the inside, not on an edge that the outer ring shares with a hole.
+    ///
+    /// Probes a few points beside each edge that passes by `p` (on both sides of it, and
+    /// just off its first stretch where `p` is one of its ends, so a sharp corner's wedge
+    /// is found); at least a few thousand ulps of `p` away, so a probe never rounds back
+    /// onto `p` however small the polygon.
     #[must_use]
     pub fn beside(&self, p: &[f64; 2], step: f64) -> bool {
-        self.contains(p)
-            || (0..32).any(|k| {
-                let (s, c) = libm::sincos(f64::from(k) * core::f64::consts::TAU / 32.0);
-                self.contains(&[p[0] + step * c, p[1] + step * s])
-            })
+        if self.contains(p) {
+            return true;
+        }
+        let h = step
+            .max(4096.0 * f64::EPSILON * p[0].abs().max(p[1].abs()))
+            .max(libm::scalbn(1.0, -1060));
+        let tilt = 1.0 / 1024.0;
+        for r in self.parts.iter().flatten() {
+            for (a, b) in edges(r) {
+                if a[0].min(b[0]) > p[0] + 2.0 * h
+                    || a[0].max(b[0]) < p[0] - 2.0 * h
+                    || a[1].min(b[1]) > p[1] + 2.0 * h
+                    || a[1].max(b[1]) < p[1] - 2.0 * h
+                {
+                    continue;
+                }
+                // The edge's direction and normal, in units that neither overflow nor
+                // underflow.
+                let d = [b[0] - a[0], b[1] - a[1]];
+                let s = d[0].abs().max(d[1].abs());
+                if !(s > 0.0 && s.is_finite()) {
+                    continue;
+                }
+                let len = libm::hypot(d[0] / s, d[1] / s);
+                let u = [d[0] / s / len, d[1] / s / len];
+                let n = [-u[1], u[0]];
+                let w = [p[0] - a[0], p[1] - a[1]];
+                if (u[0] * w[1] - u[1] * w[0]).abs() > 2.0 * h {
+                    continue;
+                }
+                let along = |t: f64, side: f64| {
+                    [p[0] + t * u[0] + side * n[0], p[1] + t * u[1] + side * n[1]]
+                };
+                let probes = if libm::hypot(w[0], w[1]) <= 2.0 * h {
+                    // At the edge's start: just off its first stretch, either side.
+                    [along(h, tilt * h), along(h, -tilt * h)]
+                } else if libm::hypot(p[0] - b[0], p[1] - b[1]) <= 2.0 * h {
+                    [along(-h, tilt * h), along(-h, -tilt * h)]
+                } else {
+                    [along(0.0, h), along(0.0, -h)]
+                };
+                if probes.iter().any(|q| self.contains(q)) {
+                    return true;
+                }
+            }
+        }
+        false
     }
 }
 

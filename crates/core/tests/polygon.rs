@@ -208,3 +208,56 @@ fn hard_polygons() {
         .unwrap_err();
     assert_eq!(e.parameter(), Some("count"), "{e}");
 }
+
+#[test]
+fn maximal_mode_at_shared_edges_and_subnormal_scales() {
+    // A hole sharing an edge with the outer ring: the shared edge has no inside on either
+    // side, so the gap test must not ask for it to be covered; the fill still ends exact.
+    let edge_hole = Polygon::new(vec![vec![
+        vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]],
+        vec![[0.0, 0.0], [0.5, 0.0], [0.5, 1.0], [0.0, 1.0]],
+    ]])
+    .expect("edge hole");
+    let r = 0.05;
+    let pts = Sampler::<2>::new(r)
+        .with_domain(edge_hole.clone())
+        .with_algorithm(Algorithm::Maximal)
+        .generate()
+        .expect("maximal, edge hole");
+    assert!(pts.iter().all(|p| p[0] >= 0.5), "a sample in the hole");
+    let flat: Vec<f64> = pts.iter().flatten().copied().collect();
+    let cover = poisson_core::covering_radius_polygon(&flat, &edge_hole).expect("cover");
+    assert!(cover <= r, "edge hole: covering radius {cover} > {r}");
+    // A sharp wedge and a diagonal sliver with subnormal vertices (the polygon fuzz target's timeout: its
+    // gap test probed 32 directions per vertex, each an exact orientation): both fill.
+    for (poly, r) in [
+        (
+            Polygon::new(vec![vec![vec![[0.0, 0.0], [1.0, 0.001], [1.0, 0.003]]]]).expect("wedge"),
+            0.01,
+        ),
+        (
+            Polygon::new(vec![vec![vec![
+                [-5.344687647454282e-79, -5.344687647454282e-79],
+                [4.4065188178279867e-308, 8.1231739068030575e-84],
+                [1.756489e-317, 0.0],
+            ]]])
+            .expect("diagonal sliver"),
+            1e-80,
+        ),
+    ] {
+        let pts = Sampler::<2>::new(r)
+            .with_domain(poly.clone())
+            .with_algorithm(Algorithm::Maximal)
+            .generate()
+            .expect("maximal");
+        assert!(pts.iter().all(|p| poly.contains(p)));
+        assert!(min_dist(&pts) >= r);
+        let flat: Vec<f64> = pts.iter().flatten().copied().collect();
+        let cover = poisson_core::covering_radius_polygon(&flat, &poly).expect("cover");
+        assert!(
+            cover <= r,
+            "covering radius {cover} > {r} with {} samples",
+            pts.len()
+        );
+    }
+}
