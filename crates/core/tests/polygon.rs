@@ -244,6 +244,18 @@ fn maximal_mode_at_shared_edges_and_subnormal_scales() {
             .expect("diagonal sliver"),
             1e-80,
         ),
+        // A needle 3e-88 wide, across cubes of 6e-81: darts thrown into the cubes never hit
+        // it, so they split for 24 levels (9.8 s in a release build; the polygon fuzz
+        // target's next timeout); darts now go into the polygon's part of each cube.
+        (
+            Polygon::new(vec![vec![vec![
+                [-5.344687647454282e-79, -5.3446876506084226e-79],
+                [-5.344687647454282e-79, -5.344687647454282e-79],
+                [5.855346767344753e-85, 6.8064647e-317],
+            ]]])
+            .expect("needle"),
+            5.344687647454282e-79 / 64.0,
+        ),
     ] {
         let pts = Sampler::<2>::new(r)
             .with_domain(poly.clone())

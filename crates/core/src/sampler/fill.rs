@@ -138,7 +138,9 @@ impl<const N: usize> Samples<N> {
                 continue;
             }
             let side = f.side;
-            let p = core::array::from_fn(|i| lo[i] + side[i] * self.rng.next_f64());
+            let p = self
+                .dart_in_part(&lo, &side)
+                .unwrap_or_else(|| core::array::from_fn(|i| lo[i] + side[i] * self.rng.next_f64()));
             self.candidates += 1;
             if self.inside(&p) && !self.conflicts(&p) {
                 return Some(self.insert(p));
@@ -294,6 +296,91 @@ impl<const N: usize> Samples<N> {
             }
         }
     }
+}
+
+impl<const N: usize> Samples<N> {
+    /// A dart uniform in the convex hull of a 2D domain's part of the cube (a polygon's, from
+    /// [`Domain::hull_in_box`](crate::Domain::hull_in_box)): where that part is convex, as it
+    /// is at fine levels, the same as a dart uniform in the cube that lands inside, but it
+    /// lands inside however thin the part (a needle across a cube took 24 levels of
+    /// splitting, 2^24 cubes, before a cube dart hit it). `None` elsewhere, or where the hull
+    /// has no area: the caller throws into the cube.
+    fn dart_in_part(&mut self, lo: &[f64; N], side: &[f64; N]) -> Option<[f64; N]> {
+        let Shape::Custom(d) = &self.shape else {
+            return None;
+        };
+        if N != 2 {
+            return None;
+        }
+        let hi: [f64; N] = core::array::from_fn(|i| lo[i] + side[i]);
+        let part: Vec<[f64; 2]> = d
+            .hull_in_box(lo, &hi)?
+            .iter()
+            .map(|v| [v[0], v[1]])
+            .collect();
+        let hull = convex_hull(part);
+        // Fan triangles from the first vertex, each picked by its area.
+        let cross = |a: &[f64; 2], b: &[f64; 2], c: &[f64; 2]| {
+            (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+        };
+        let areas: Vec<f64> = (1..hull.len().saturating_sub(1))
+            .map(|i| cross(&hull[0], &hull[i], &hull[i + 1]).abs())
+            .collect();
+        let total: f64 = areas.iter().sum();
+        if !(total > 0.0 && total.is_finite()) {
+            return None;
+        }
+        let mut pick = self.rng.next_f64() * total;
+        let mut t = areas.len() - 1;
+        for (i, a) in areas.iter().enumerate() {
+            if pick < *a {
+                t = i;
+                break;
+            }
+            pick -= a;
+        }
+        let (a, b, c) = (hull[0], hull[t + 1], hull[t + 2]);
+        let (mut u, mut v) = (self.rng.next_f64(), self.rng.next_f64());
+        if u + v > 1.0 {
+            (u, v) = (1.0 - u, 1.0 - v);
+        }
+        let q = [
+            a[0] + u * (b[0] - a[0]) + v * (c[0] - a[0]),
+            a[1] + u * (b[1] - a[1]) + v * (c[1] - a[1]),
+        ];
+        Some(core::array::from_fn(|i| q[i]))
+    }
+}
+
+/// The convex hull of `points`, counter-clockwise (Andrew's monotone chain).
+fn convex_hull(mut points: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
+    points.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    points.dedup();
+    if points.len() < 3 {
+        return points;
+    }
+    let turn = |o: &[f64; 2], a: &[f64; 2], b: &[f64; 2]| {
+        (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    };
+    let mut hull: Vec<[f64; 2]> = Vec::with_capacity(2 * points.len());
+    for pass in 0..2 {
+        let start = hull.len();
+        let iter: Box<dyn Iterator<Item = &[f64; 2]>> = if pass == 0 {
+            Box::new(points.iter())
+        } else {
+            Box::new(points.iter().rev())
+        };
+        for p in iter {
+            while hull.len() >= start + 2
+                && turn(&hull[hull.len() - 2], &hull[hull.len() - 1], p) <= 0.0
+            {
+                hull.pop();
+            }
+            hull.push(*p);
+        }
+        hull.pop();
+    }
+    hull
 }
 
 /// The corner of the cube `[lo, lo + side]` picked by the bits of `mask`.
