@@ -568,6 +568,10 @@ pub struct StatsArgs {
     /// Random probes for the coverage estimate.
     #[arg(long, default_value_t = 1_000_000)]
     pub probes: usize,
+    /// Memory for the measurement, in MiB: a .npy file that needs more is walked in bands
+    /// along the first axis (spill files beside it), with the same results.
+    #[arg(long, default_value_t = poisson_core::DEFAULT_MEMORY_BUDGET >> 20)]
+    pub memory_mib: u64,
     /// Print one JSON object.
     #[arg(long)]
     pub json: bool,

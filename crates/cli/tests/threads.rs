@@ -1,9 +1,10 @@
 //! `--threads` and streamed output: any thread count gives the same file, a file written as
-//! the tiles finish is byte for byte the set written at once, and bad values are one line.
+//! the tiles finish is byte for byte the set written at once, `stats` measures a .npy over
+//! its memory budget in bands with the same results, and bad values are one line.
 
 mod common;
 
-use common::{run, stderr, tmp};
+use common::{run, stderr, text, tmp};
 
 /// A tiled run: tiles of 64 expected samples are 13 radii wide, so r = 0.01 makes 7 x 7.
 const RUN: &[&str] = &[
@@ -46,6 +47,48 @@ fn a_streamed_file_is_the_set_written_at_once() {
         let at_once = generate(&["--format", format, "--threads", "1"]);
         assert!(std::fs::read(&path).unwrap() == at_once, "{format} differs");
     }
+}
+
+#[test]
+fn stats_in_bands_match_stats_read_whole() {
+    let path = tmp("bands.npy");
+    let file = path.to_str().expect("path");
+    let o = run(&[RUN, &["--out", file]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let stats = |extra: &[&str]| {
+        let args = [&["stats", file, "--radius", "0.01", "--json"], extra].concat();
+        let o = run(&args);
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        let err = stderr(&o);
+        (o.stdout, err)
+    };
+    let (whole, quiet) = stats(&[]);
+    assert!(quiet.is_empty(), "{quiet}");
+    // About 7,000 points at 216 bytes each: 1 MiB makes two bands.
+    let (banded, said) = stats(&["--memory-mib", "1"]);
+    assert!(said.starts_with("measured in 2 bands"), "{said}");
+    assert_eq!(text(&banded), text(&whole));
+    // What bands cannot measure is refused, naming the flag; read whole it is measured.
+    let o = run(&[
+        "stats",
+        file,
+        "--radius",
+        "0.01",
+        "--periodic",
+        "--memory-mib",
+        "1",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).starts_with("error: --periodic cannot be measured in bands"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(
+        run(&["stats", file, "--radius", "0.01", "--periodic"])
+            .status
+            .success()
+    );
 }
 
 #[test]

@@ -400,7 +400,32 @@ fn read_json(bytes: &[u8]) -> Result<PointSet> {
     PointSet::new(dim, coords)
 }
 
-fn read_npy(bytes: &[u8]) -> Result<PointSet> {
+/// Where a .npy file's data lies and how it is laid out, from its first bytes (the header
+/// whole; the data need not follow).
+pub(crate) struct NpyLayout {
+    /// The data's offset in the file.
+    pub start: usize,
+    /// Rows (points).
+    pub rows: usize,
+    /// Columns (the dimension).
+    pub cols: usize,
+    /// Bytes per value: 8 for '<f8', 4 for '<f4'.
+    pub size: usize,
+    /// Column-major data.
+    pub fortran: bool,
+}
+
+/// The number of columns (the dimension) of a .npy file, from its first bytes, which must
+/// hold its whole header (the first 64 KiB always do for version 1).
+///
+/// # Errors
+/// [`Error::Parse`] for a file that is not a .npy of '<f8' or '<f4' values.
+pub fn npy_dim(head: &[u8]) -> Result<usize> {
+    npy_layout(head).map(|l| l.cols)
+}
+
+/// The layout of a .npy file from its first bytes, which must hold the whole header.
+pub(crate) fn npy_layout(bytes: &[u8]) -> Result<NpyLayout> {
     let bad = |m: &str| Error::Parse(format!(".npy: {m}"));
     if bytes.len() < 10 || !bytes.starts_with(b"\x93NUMPY") {
         return Err(bad("not a NumPy file (bad magic)"));
@@ -457,8 +482,26 @@ fn read_npy(bytes: &[u8]) -> Result<PointSet> {
     if d == 0 {
         return Err(bad("shape has zero columns"));
     }
+    Ok(NpyLayout {
+        start: start + hlen,
+        rows: n,
+        cols: d,
+        size,
+        fortran,
+    })
+}
+
+fn read_npy(bytes: &[u8]) -> Result<PointSet> {
+    let bad = |m: &str| Error::Parse(format!(".npy: {m}"));
+    let NpyLayout {
+        start,
+        rows: n,
+        cols: d,
+        size,
+        fortran,
+    } = npy_layout(bytes)?;
     let count = n.checked_mul(d).ok_or_else(|| bad("shape too large"))?;
-    let data = &bytes[start + hlen..];
+    let data = &bytes[start..];
     if data.len() < count.saturating_mul(size) {
         return Err(bad(&format!(
             "expected {} data bytes for shape ({n}, {d}), got {}",

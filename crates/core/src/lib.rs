@@ -47,6 +47,7 @@ mod rng;
 mod sampler;
 mod seams;
 mod stats;
+mod stats_bands;
 
 pub use cover::{covering_radius_2d, covering_radius_polygon};
 pub use domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
@@ -69,3 +70,4 @@ pub use sampler::{
 };
 pub use seams::marginal_periodogram;
 pub use stats::{Stats, stats};
+pub use stats_bands::{BandWalk, stats_npy_file};

@@ -342,6 +342,50 @@ pub fn coverage(
     probes: usize,
     seed: u64,
 ) -> Coverage {
+    let (inside_count, far) = coverage_counts(
+        coords,
+        dim,
+        r,
+        bounds,
+        periodic,
+        inside,
+        &|_| true,
+        probes,
+        seed,
+    );
+    if inside_count == 0 {
+        return Coverage {
+            uncovered: 0.0,
+            probes: 0,
+            std_error: 0.0,
+        };
+    }
+    let u = far as f64 / inside_count as f64;
+    Coverage {
+        uncovered: u,
+        probes: inside_count,
+        std_error: (u * (1.0 - u) / inside_count as f64).sqrt(),
+    }
+}
+
+/// The probes of [`coverage`] for which `owned` also holds, as (inside the domain, farther
+/// than `r` from every sample): the same probe sequence for any `owned`, so a set measured
+/// in parts (bands of a file larger than memory) adds up to the whole.
+#[expect(
+    clippy::too_many_arguments,
+    reason = "a flat, dimension-agnostic entry point"
+)]
+pub(crate) fn coverage_counts(
+    coords: &[f64],
+    dim: usize,
+    r: f64,
+    bounds: &[(f64, f64)],
+    periodic: bool,
+    inside: &dyn Fn(&[f64]) -> bool,
+    owned: &dyn Fn(&[f64]) -> bool,
+    probes: usize,
+    seed: u64,
+) -> (usize, usize) {
     let n = count(coords, dim).unwrap_or(0);
     let mut rng = Rng::new(seed);
     let samples = &coords[..n * dim];
@@ -357,7 +401,7 @@ pub fn coverage(
         for a in 0..dim {
             p[a] = rng.range(bounds[a].0, bounds[a].1);
         }
-        if !inside(&p) {
+        if !owned(&p) || !inside(&p) {
             continue;
         }
         inside_count += 1;
@@ -370,19 +414,7 @@ pub fn coverage(
         }
         far += usize::from(!covered);
     }
-    if inside_count == 0 {
-        return Coverage {
-            uncovered: 0.0,
-            probes: 0,
-            std_error: 0.0,
-        };
-    }
-    let u = far as f64 / inside_count as f64;
-    Coverage {
-        uncovered: u,
-        probes: inside_count,
-        std_error: (u * (1.0 - u) / inside_count as f64).sqrt(),
-    }
+    (inside_count, far)
 }
 
 #[cfg(test)]

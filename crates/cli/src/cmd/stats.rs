@@ -6,6 +6,17 @@ use crate::common::{check_radius, fmt_opt};
 use crate::flags::user_error;
 use anyhow::{Context, Result, anyhow};
 use poisson_core::{Params, io};
+use std::path::Path;
+
+/// The dimension of a .npy file, from its header.
+fn npy_dim(file: &str) -> Result<usize> {
+    use std::io::Read;
+    let mut head = Vec::new();
+    std::fs::File::open(file)
+        .and_then(|f| f.take(1 << 16).read_to_end(&mut head))
+        .with_context(|| format!("cannot read {file:?}"))?;
+    io::npy_dim(&head).map_err(|e| anyhow!("{file:?}: {e}"))
+}
 
 /// Measures a point file.
 ///
@@ -18,10 +29,16 @@ pub fn run(a: &StatsArgs) -> Result<()> {
     {
         check_radius(r.smallest())?;
     }
-    let bytes = std::fs::read(&a.file).with_context(|| format!("cannot read {:?}", a.file))?;
-    let set = io::read(&bytes, io::Format::from_path(&a.file))
-        .map_err(|e| anyhow!("{:?}: {e}", a.file))?;
-    let dim = set.dim;
+    let format = io::Format::from_path(&a.file);
+    let (set, dim) = if format == Some(io::Format::Npy) {
+        // Only the header now: a file larger than memory is walked in bands below.
+        (None, npy_dim(&a.file)?)
+    } else {
+        let bytes = std::fs::read(&a.file).with_context(|| format!("cannot read {:?}", a.file))?;
+        let set = io::read(&bytes, format).map_err(|e| anyhow!("{:?}: {e}", a.file))?;
+        let dim = set.dim;
+        (Some(set), dim)
+    };
     let bounds = match &a.bounds {
         Some(b) => parse_bounds(b, dim).map_err(|e| anyhow!(e))?,
         None => vec![(0.0, 1.0); dim],
@@ -48,9 +65,29 @@ pub fn run(a: &StatsArgs) -> Result<()> {
         bounds,
         periodic: a.periodic,
         axis_radii,
+        memory_budget: a.memory_mib.saturating_mul(1 << 20),
         ..Params::default()
     };
-    let st = poisson_core::stats(&set, &params, a.probes).map_err(|e| user_error(&e))?;
+    let (st, halo) = match &set {
+        Some(set) => (
+            poisson_core::stats(set, &params, a.probes).map_err(|e| user_error(&e))?,
+            None,
+        ),
+        None => {
+            let walk = poisson_core::stats_npy_file(Path::new(&a.file), &params, a.probes)
+                .map_err(|e| match e {
+                    poisson_core::Error::Parse(m) => anyhow!("{:?}: {m}", a.file),
+                    e => user_error(&e),
+                })?;
+            if walk.bands > 1 {
+                eprintln!(
+                    "measured in {} bands along x (halo {}), about --memory-mib {} each",
+                    walk.bands, walk.halo, a.memory_mib
+                );
+            }
+            (walk.stats, (walk.bands > 1).then_some(walk.halo))
+        }
+    };
     if a.json {
         let v = st.to_json();
         println!("{v}");
@@ -79,9 +116,14 @@ pub fn run(a: &StatsArgs) -> Result<()> {
             );
         }
         if let Some(maximal) = st.maximal {
-            let c = st.covering_radius.unwrap_or(f64::INFINITY);
             let verdict = if maximal { "maximal" } else { "not maximal" };
-            println!("covering_radius: {c} ({verdict}: exact, 2D)");
+            match (st.covering_radius, halo) {
+                (None, Some(h)) => println!("covering_radius: over {h} ({verdict}, 2D)"),
+                (c, _) => println!(
+                    "covering_radius: {} ({verdict}: exact, 2D)",
+                    c.unwrap_or(f64::INFINITY)
+                ),
+            }
         }
     }
     Ok(())

@@ -1,0 +1,377 @@
+//! The measures of a .npy file larger than memory: the file is read once to split its points
+//! into bands along the first axis (each with a halo of its neighbours' points near its
+//! edges, in spill files beside the input), then each band is measured on its own and the
+//! parts add up to the whole. Count, minimum distance, close pairs, rho and the coverage are
+//! the in-memory values exactly (the coverage probes are the same sequence, each owned by
+//! one band); the 2D covering radius is exact where it is at most the halo (in a box).
+
+use std::fs::File;
+use std::io::{BufReader, BufWriter, Read, Write};
+use std::path::{Path, PathBuf};
+
+use crate::dynamic::{Params, ShapeKind};
+use crate::io::npy_layout;
+use crate::stats::Stats;
+use crate::{Aabb, Error, Result, Shape};
+
+/// Bytes a point costs while its band is measured, besides its coordinates: the grids of the
+/// pair and coverage passes and, in 2D, the covering radius's triangulation (measured on
+/// a 2D set of 15M points in 21 bands: about 190 bytes a point at the peak).
+const OVERHEAD_PER_POINT: u64 = 200;
+
+/// Rows read or written at a time.
+const CHUNK_ROWS: usize = 1 << 14;
+
+/// At most this many bands (two spill files each stay open while the file is split).
+const MAX_BANDS: usize = 400;
+
+/// The result of [`stats_npy_file`]: the measures, and how the file was walked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BandWalk {
+    /// The measures, as [`crate::stats`] gives them for the whole set.
+    pub stats: Stats,
+    /// Bands the file was measured in (1: it was read whole).
+    pub bands: usize,
+    /// The width of each band's halo (0 when read whole).
+    pub halo: f64,
+}
+
+/// Measures the .npy file at `path` like [`crate::stats`], in bands along the first axis when
+/// the set would not fit `params.memory_budget` (each band then holds about that much),
+/// reading the file twice and writing a copy of it in spill files beside it, removed at the
+/// end. A set that fits is read whole.
+///
+/// In bands, the covering radius is measured for a box only (`None` for a ball or polygon,
+/// and where it exceeds the halo, which is then shown by `maximal` being `false`); periodic
+/// axes, radius fields and per-axis radii are not supported there.
+///
+/// # Errors
+/// An unreadable or malformed file, the errors of [`crate::stats`], and
+/// [`Error::Parameter`] naming `periodic`, `density` or `radius` for what bands cannot
+/// measure.
+pub fn stats_npy_file(path: &Path, params: &Params, probes: usize) -> Result<BandWalk> {
+    let file_err = |e: std::io::Error| Error::Parse(format!("{}: {e}", path.display()));
+    let mut f = File::open(path).map_err(file_err)?;
+    let mut head = vec![0u8; 12];
+    let got = read_full(&mut f, &mut head).map_err(file_err)?;
+    head.truncate(got);
+    let hlen = match head.get(6) {
+        Some(1) if got >= 10 => usize::from(u16::from_le_bytes([head[8], head[9]])) + 10,
+        Some(2 | 3) if got >= 12 => {
+            u32::from_le_bytes([head[8], head[9], head[10], head[11]]) as usize + 12
+        }
+        _ => 12,
+    };
+    if hlen > got {
+        let mut rest = vec![0u8; hlen - got];
+        let more = read_full(&mut f, &mut rest).map_err(file_err)?;
+        head.extend_from_slice(&rest[..more]);
+    }
+    let layout = npy_layout(&head)?;
+    let dim = layout.cols;
+    let bytes_per_point = 8 * dim as u64 + OVERHEAD_PER_POINT;
+    let need = (layout.rows as u64).saturating_mul(bytes_per_point);
+    let budget = params.memory_budget.max(1);
+    let wanted = need.div_ceil(budget).max(1);
+    if wanted <= 1 || layout.rows < 2 {
+        let bytes = std::fs::read(path).map_err(file_err)?;
+        let set = crate::io::read(&bytes, Some(crate::io::Format::Npy))?;
+        return Ok(BandWalk {
+            stats: crate::stats(&set, params, probes)?,
+            bands: 1,
+            halo: 0.0,
+        });
+    }
+    check(params, dim)?;
+    if layout.fortran {
+        return Err(Error::Parameter {
+            name: "file",
+            message: format!(
+                "{} is column-major (fortran_order): a file larger than the memory budget \
+                 must be row-major to be measured in bands",
+                path.display()
+            ),
+        });
+    }
+    let bounds = params.bounds();
+    let (lo, hi) = bounds[0];
+    // Each band at least a halo wide, so a halo holds points of the next band only.
+    let mut halo = 2.0 * params.radius;
+    let most = ((hi - lo) / halo).floor().max(1.0) as usize;
+    let bands = usize::try_from(wanted)
+        .unwrap_or(usize::MAX)
+        .min(MAX_BANDS)
+        .min(most);
+    let edges: Vec<f64> = (0..=bands)
+        .map(|b| lo + (hi - lo) * b as f64 / bands as f64)
+        .collect();
+    loop {
+        let spill = Spill::split(path, &layout, &edges, halo)?;
+        let walk = measure(&spill, params, &edges, halo, probes, layout.rows)?;
+        // Every pair closer than the halo was seen: a larger minimum needs a wider halo
+        // (a sparse set), once.
+        match walk.min_distance {
+            Some(m) if m > halo && m < (hi - lo) / bands as f64 => halo = m * (1.0 + 1e-9),
+            _ => {
+                return Ok(BandWalk {
+                    stats: walk,
+                    bands,
+                    halo,
+                });
+            }
+        }
+    }
+}
+
+/// What bands cannot measure.
+fn check(params: &Params, dim: usize) -> Result<()> {
+    let refuse = |name: &'static str, what: &str| {
+        Err(Error::Parameter {
+            name,
+            message: format!(
+                "cannot be measured in bands yet ({what}; a file that needs more than the \
+                 memory budget is measured in bands): raise the memory budget to read it whole"
+            ),
+        })
+    };
+    if params.dim != dim {
+        return Err(Error::DimensionMismatch {
+            what: "dim",
+            expected: dim,
+            got: params.dim,
+        });
+    }
+    if params.periodic {
+        return refuse("periodic", "a periodic set");
+    }
+    if params.density.is_some() {
+        return refuse("density", "a set made with a radius field");
+    }
+    if !params.axis_radii.is_empty() {
+        return refuse("radius", "per-axis radii");
+    }
+    crate::check_radius(params.radius)?;
+    params.validate()?;
+    for (axis, &(min, max)) in params.bounds().iter().enumerate() {
+        if !(min.is_finite() && max.is_finite() && min < max) {
+            return Err(Error::InvalidBounds { axis, min, max });
+        }
+    }
+    Ok(())
+}
+
+/// Reads until `buf` is full or the file ends; the bytes read.
+fn read_full(r: &mut impl Read, buf: &mut [u8]) -> std::io::Result<usize> {
+    let mut got = 0;
+    while got < buf.len() {
+        match r.read(&mut buf[got..])? {
+            0 => break,
+            n => got += n,
+        }
+    }
+    Ok(got)
+}
+
+/// The spill files of one split: per band its own points, and its halo (each point tagged
+/// left or right of the band), removed on drop.
+struct Spill {
+    dir: PathBuf,
+    dim: usize,
+}
+
+impl Spill {
+    fn split(path: &Path, layout: &crate::io::NpyLayout, edges: &[f64], halo: f64) -> Result<Self> {
+        let name = path
+            .file_name()
+            .map_or_else(|| "points".into(), |n| n.to_string_lossy().into_owned());
+        let dir = path
+            .parent()
+            .unwrap_or(Path::new("."))
+            .join(format!(".{name}.bands-{}", std::process::id()));
+        let shown = dir.display().to_string();
+        let io_err = |e: std::io::Error| Error::Parse(format!("{shown}: {e}"));
+        std::fs::create_dir_all(&dir).map_err(io_err)?;
+        let spill = Spill {
+            dir,
+            dim: layout.cols,
+        };
+        let bands = edges.len() - 1;
+        let open = |kind: &str, b: usize| -> Result<BufWriter<File>> {
+            let f = File::create(spill.file(kind, b)).map_err(io_err)?;
+            Ok(BufWriter::with_capacity(1 << 14, f))
+        };
+        let mut own = (0..bands)
+            .map(|b| open("own", b))
+            .collect::<Result<Vec<_>>>()?;
+        let mut near = (0..bands)
+            .map(|b| open("halo", b))
+            .collect::<Result<Vec<_>>>()?;
+        let file_err = |e: std::io::Error| Error::Parse(format!("{}: {e}", path.display()));
+        let mut r = BufReader::with_capacity(1 << 20, File::open(path).map_err(file_err)?);
+        let mut skip = vec![0u8; layout.start];
+        r.read_exact(&mut skip).map_err(file_err)?;
+        let (dim, size) = (layout.cols, layout.size);
+        let mut buf = vec![0u8; CHUNK_ROWS * dim * size];
+        let mut row = 0usize;
+        let mut p = vec![0.0f64; dim];
+        let write = |w: &mut BufWriter<File>, tag: Option<f64>, p: &[f64]| {
+            if let Some(t) = tag {
+                w.write_all(&t.to_le_bytes())?;
+            }
+            p.iter().try_for_each(|x| w.write_all(&x.to_le_bytes()))
+        };
+        while row < layout.rows {
+            let rows = CHUNK_ROWS.min(layout.rows - row);
+            let chunk = &mut buf[..rows * dim * size];
+            r.read_exact(chunk).map_err(|e| {
+                Error::Parse(format!(
+                    ".npy: expected {} data bytes for shape ({}, {dim}): {e}",
+                    layout.rows * dim * size,
+                    layout.rows
+                ))
+            })?;
+            for (i, v) in chunk.chunks_exact(dim * size).enumerate() {
+                for (a, x) in p.iter_mut().enumerate() {
+                    let b = &v[a * size..(a + 1) * size];
+                    *x = if size == 8 {
+                        f64::from_le_bytes(b.try_into().expect("8 bytes"))
+                    } else {
+                        f64::from(f32::from_le_bytes(b.try_into().expect("4 bytes")))
+                    };
+                    if !x.is_finite() {
+                        return Err(Error::Parse(format!(
+                            ".npy: row {} holds a non-finite value",
+                            row + i
+                        )));
+                    }
+                }
+                let b = band_of(edges, p[0]);
+                write(&mut own[b], None, &p).map_err(io_err)?;
+                if b > 0 && p[0] < edges[b] + halo {
+                    write(&mut near[b - 1], Some(1.0), &p).map_err(io_err)?;
+                }
+                if b + 1 < bands && p[0] >= edges[b + 1] - halo {
+                    write(&mut near[b + 1], Some(-1.0), &p).map_err(io_err)?;
+                }
+            }
+            row += rows;
+        }
+        for w in own.iter_mut().chain(near.iter_mut()) {
+            w.flush().map_err(io_err)?;
+        }
+        Ok(spill)
+    }
+
+    fn file(&self, kind: &str, band: usize) -> PathBuf {
+        self.dir.join(format!("{kind}-{band}"))
+    }
+
+    /// A band's own points, and its halo's points left and right of it.
+    fn load(&self, band: usize) -> Result<(Vec<f64>, Vec<f64>, Vec<f64>)> {
+        let read = |kind: &str| -> Result<Vec<f64>> {
+            let path = self.file(kind, band);
+            let bytes = std::fs::read(&path)
+                .map_err(|e| Error::Parse(format!("{}: {e}", path.display())))?;
+            Ok(bytes
+                .chunks_exact(8)
+                .map(|b| f64::from_le_bytes(b.try_into().expect("8 bytes")))
+                .collect())
+        };
+        let own = read("own")?;
+        let tagged = read("halo")?;
+        let (mut left, mut right) = (Vec::new(), Vec::new());
+        for row in tagged.chunks_exact(self.dim + 1) {
+            if row[0] < 0.0 { &mut left } else { &mut right }.extend_from_slice(&row[1..]);
+        }
+        Ok((own, left, right))
+    }
+}
+
+impl Drop for Spill {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.dir);
+    }
+}
+
+/// The band of first coordinate `x`: `edges[b] <= x < edges[b + 1]`, the outer bands open.
+fn band_of(edges: &[f64], x: f64) -> usize {
+    let bands = edges.len() - 1;
+    edges[1..bands].partition_point(|&e| e <= x)
+}
+
+/// Measures every band of `spill` and adds the parts up.
+fn measure(
+    spill: &Spill,
+    params: &Params,
+    edges: &[f64],
+    halo: f64,
+    probes: usize,
+    count: usize,
+) -> Result<Stats> {
+    let dim = spill.dim;
+    let bounds = params.bounds();
+    let r = params.radius;
+    let bands = edges.len() - 1;
+    let (mut pairs, mut min_d, mut inside, mut far) = (0u64, None::<f64>, 0usize, 0usize);
+    let box_2d = dim == 2 && params.shape == ShapeKind::Box;
+    let mut cover = Some(0.0f64);
+    for b in 0..bands {
+        let (own, left, right) = spill.load(b)?;
+        let mut ahead = own;
+        ahead.extend_from_slice(&right);
+        // A pair is counted in the band of its left point: its own pairs and those reaching
+        // right, less the right halo's own (the next band's).
+        pairs += crate::count_close_pairs(&ahead, dim, r, None)
+            - crate::count_close_pairs(&right, dim, r, None);
+        if let Some(m) = crate::min_distance(&ahead, dim, None) {
+            min_d = Some(min_d.map_or(m, |d: f64| d.min(m)));
+        }
+        let mut all = ahead;
+        all.extend_from_slice(&left);
+        let owned = |p: &[f64]| band_of(edges, p[0]) == b;
+        let (i, f) = crate::metrics::coverage_counts(
+            &all,
+            dim,
+            r,
+            &bounds,
+            false,
+            &|p| params.contains(p),
+            &owned,
+            probes,
+            0x5eed,
+        );
+        inside += i;
+        far += f;
+        if box_2d {
+            let slab = Aabb::new([edges[b], bounds[1].0], [edges[b + 1], bounds[1].1]);
+            let c = crate::covering_radius_2d(&all, &Shape::Box(slab), [false; 2])?;
+            cover = cover.map(|m| m.max(c));
+        }
+    }
+    let u = if inside == 0 {
+        0.0
+    } else {
+        far as f64 / inside as f64
+    };
+    // The band's covering radius is exact when at most the halo; beyond, only that it is
+    // over the halo is known (and so over r: not maximal).
+    let maximal = box_2d.then(|| cover.is_some_and(|c| c <= r));
+    let covering_radius = cover.filter(|&c| box_2d && c <= halo && c.is_finite());
+    Ok(Stats {
+        count,
+        dim,
+        min_distance: min_d,
+        pairs_closer_than_radius: pairs,
+        rho: crate::rho(r, count, params.volume(), dim),
+        uncovered_fraction: u,
+        uncovered_std_error: if inside == 0 {
+            0.0
+        } else {
+            (u * (1.0 - u) / inside as f64).sqrt()
+        },
+        probes: inside,
+        covering_radius,
+        maximal,
+        density: None,
+    })
+}
