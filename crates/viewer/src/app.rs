@@ -104,6 +104,13 @@ impl ViewerApp {
         self.growth.state()
     }
 
+    /// Seconds from the last change of the settings to the frame that first drew its set
+    /// (what the statistics panel shows as the latency); `None` until one was drawn.
+    #[must_use]
+    pub fn latency(&self) -> Option<f64> {
+        self.latency
+    }
+
     /// Whether a generation is in flight.
     #[must_use]
     pub fn busy(&self) -> bool {
