@@ -89,3 +89,32 @@ fn fs_grid(in: GridOut) -> @location(0) vec4<f32> {
     }
     return vec4<f32>(u.grid_color.rgb, u.grid_color.a * alpha);
 }
+
+// Dense sets: one pixel per sample (a point list), where a disk would be under a pixel
+// across; its alpha is the disk's area in pixels, so a pixel holds the ink the disk would.
+struct DotOut {
+    @builtin(position) pos: vec4<f32>,
+    @location(0) t: f32,
+    @location(1) alpha: f32,
+};
+
+@vertex
+fn vs_dots(@location(0) center: vec2<f32>, @location(1) t: f32,
+           @location(2) scale: f32) -> DotOut {
+    let radius = max(u.radius_px * scale, 0.5);
+    let px = (center * u.xform.xy + u.xform.zw) * u.size;
+    var out: DotOut;
+    out.pos = vec4<f32>(px.x / u.size.x * 2.0 - 1.0, 1.0 - px.y / u.size.y * 2.0, 0.0, 1.0);
+    out.t = t;
+    out.alpha = min(3.14159265 * radius * radius, 1.0);
+    return out;
+}
+
+@fragment
+fn fs_dots(in: DotOut) -> @location(0) vec4<f32> {
+    var color = u.fg;
+    if u.by_order == 1u {
+        color = mix(u.fg, u.fg_late, in.t);
+    }
+    return vec4<f32>(color.rgb, color.a * in.alpha);
+}

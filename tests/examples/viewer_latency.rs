@@ -63,6 +63,11 @@ fn main() {
             image.height(),
             latency + draw
         );
+        // Let the run's statistics finish, so the next start has the cores to itself.
+        while h.state().busy() {
+            h.step();
+            std::thread::sleep(Duration::from_millis(5));
+        }
         shown.push(latency);
         rendered.push(draw);
         total.push(latency + draw);

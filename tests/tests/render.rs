@@ -188,3 +188,40 @@ fn stippled_gradient_256() {
         ink(&flat, 190)
     );
 }
+
+#[test]
+fn dense_sets_draw_single_pixels_that_fill_the_domain() {
+    // 300k samples on 128 x 128 pixels (18 a pixel): drawn as a point list, every pixel of
+    // the domain's interior inked; the background beyond it untouched.
+    let Some(gpu) = gpu() else { return };
+    let pts = points(0.0014);
+    assert!(pts.len() > 300_000, "{}", pts.len());
+    let opts = RenderOptions {
+        width: 128,
+        height: 128,
+        radius: 0.0014,
+        ..RenderOptions::default()
+    };
+    let view = View::fit([-0.25, -0.25], [1.25, 1.25], 128, 128, 0.0);
+    let u = poisson_gpu::render::Uniforms::new(&opts, &view, 128, 128);
+    assert!(u.dots(pts.len()), "a dense set is drawn as single pixels");
+    assert!(!u.dots(poisson_gpu::render::DOTS_FROM as usize - 1));
+    assert!(
+        !u.with_transform([20.0, 20.0], [0.0, 0.0]).dots(pts.len()),
+        "zoomed in: disks"
+    );
+    let img = PointRenderer::render(&gpu, &pts, &view, &opts).expect("render");
+    let [bg, fg, ..] = opts.theme.palette();
+    let near = |p: &image::Rgba<u8>, c: [u8; 3]| (0..3).all(|i| p[i].abs_diff(c[i]) <= 8);
+    // The domain spans pixels 21.3..106.7 on each axis.
+    for y in 0..128u32 {
+        for x in 0..128u32 {
+            let p = img.get_pixel(x, y);
+            if (23..105).contains(&x) && (23..105).contains(&y) {
+                assert!(near(p, fg), "({x}, {y}) not inked: {p:?}");
+            } else if !(19..109).contains(&x) || !(19..109).contains(&y) {
+                assert!(near(p, bg), "({x}, {y}) outside inked: {p:?}");
+            }
+        }
+    }
+}

@@ -170,6 +170,15 @@ pub struct Uniforms {
 }
 
 impl Uniforms {
+    /// Whether `count` samples of a unit-square view are drawn as single pixels: at least
+    /// [`DOTS_FROM`] of them, under 2 pixels apart on average at this zoom, so their disks
+    /// would overlap into one another anyway (zoomed in, they are disks again).
+    #[must_use]
+    pub fn dots(&self, count: usize) -> bool {
+        let area = f64::from(self.size[0] * self.xform[0] * self.size[1] * self.xform[1]).abs();
+        count >= DOTS_FROM as usize && area / (count as f64) < 4.0
+    }
+
     /// The uniforms for `opts` seen through `view`, drawn at `width x height` pixels.
     #[must_use]
     pub fn new(opts: &RenderOptions, view: &View, width: u32, height: u32) -> Self {
@@ -270,12 +279,19 @@ pub struct PointBuffers {
     instances: wgpu::Buffer,
     count: u32,
     grid: bool,
+    /// Draw single pixels (see [`Uniforms::dots`]); set again by [`PointRenderer::update`].
+    dots: std::sync::atomic::AtomicBool,
 }
+
+/// From this many samples on, disks under a pixel across are drawn as single pixels (a point
+/// list): on a software rasteriser a million disks' quads took 1.1 s of a frame.
+pub const DOTS_FROM: u32 = 200_000;
 
 /// Pipelines for disks and the grid, for one target format and sample count.
 #[derive(Debug)]
 pub struct PointRenderer {
     points: wgpu::RenderPipeline,
+    dots: wgpu::RenderPipeline,
     grid: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
 }
@@ -344,6 +360,10 @@ impl PointRenderer {
             step_mode: wgpu::VertexStepMode::Instance,
             attributes: &wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32, 2 => Float32],
         };
+        let dot_layout = wgpu::VertexBufferLayout {
+            step_mode: wgpu::VertexStepMode::Vertex,
+            ..instance_layout.clone()
+        };
         Self {
             points: make(
                 "points",
@@ -351,6 +371,13 @@ impl PointRenderer {
                 "fs_points",
                 &[Some(instance_layout)],
                 wgpu::PrimitiveTopology::TriangleStrip,
+            ),
+            dots: make(
+                "dots",
+                "vs_dots",
+                "fs_dots",
+                &[Some(dot_layout)],
+                wgpu::PrimitiveTopology::PointList,
             ),
             grid: make(
                 "grid",
@@ -435,6 +462,7 @@ impl PointRenderer {
             instances: instances_buf,
             count: instances.len() as u32,
             grid,
+            dots: uniforms.dots(instances.len()).into(),
         }
     }
 
@@ -447,6 +475,10 @@ impl PointRenderer {
         grid: bool,
     ) -> bool {
         queue.write_buffer(&bufs.uniform, 0, bytemuck::bytes_of(uniforms));
+        bufs.dots.store(
+            uniforms.dots(bufs.count as usize),
+            std::sync::atomic::Ordering::Relaxed,
+        );
         grid == bufs.grid
     }
 
@@ -458,9 +490,14 @@ impl PointRenderer {
             pass.draw(0..3, 0..1);
         }
         if bufs.count > 0 {
-            pass.set_pipeline(&self.points);
             pass.set_vertex_buffer(0, bufs.instances.slice(..));
-            pass.draw(0..4, 0..bufs.count);
+            if bufs.dots.load(std::sync::atomic::Ordering::Relaxed) {
+                pass.set_pipeline(&self.dots);
+                pass.draw(0..bufs.count, 0..1);
+            } else {
+                pass.set_pipeline(&self.points);
+                pass.draw(0..4, 0..bufs.count);
+            }
         }
     }
 
