@@ -193,6 +193,27 @@ fn hard_polygons() {
     assert_eq!(run.points.len(), 280);
     assert!(run.points.iter().all(|p| diag.contains(p)));
     assert!(min_dist(&run.points) >= run.radius);
+    // A sliver whose count jumps with the radius (528 samples just below 5.0876e-81, 340
+    // just above: growth hardly moves along it): the search stops once its bracket is that
+    // narrow, not after 40 runs (a polygon fuzz timeout under ASan).
+    let jumpy = Polygon::new(vec![vec![vec![
+        [-5.344687647454282e-79, -5.3446876474542863e-79],
+        [-1.710300150136522e-77, -1.7271675638945391e-77],
+        [2.7798970537e-312, 2.590327e-318],
+    ]]])
+    .expect("jumpy sliver");
+    let run = Sampler::<2>::new(1.0)
+        .with_domain(jumpy.clone())
+        .with_k(17)
+        .with_threads(1)
+        .with_seed(1_953_789_044)
+        .with_memory_budget(1 << 21)
+        .with_count(455)
+        .generate_counted(|_| {}, None)
+        .expect("jumpy count");
+    assert_eq!(run.points.len(), 455);
+    assert!(run.runs <= 20, "{} runs", run.runs);
+    assert!(run.points.iter().all(|p| jumpy.contains(p)));
     // A needle whose box would take 10^7 tiles: one grid, refused at once by the budget.
     let needle = Polygon::new(vec![vec![vec![
         [-5.344687647454282e-79, -5.344687647454282e-79],

@@ -18,8 +18,12 @@ const MAX_RUNS: usize = 40;
 const OVERSHOOT: f64 = 0.03;
 /// The largest surplus a count's run may have, as a fraction of the count.
 const ACCEPT: f64 = 0.08;
-/// Runs at a radius this close to a bracket's other end stop the search.
-const BRACKET_EPS: f64 = 1e-12;
+/// A bracket this narrow (relative) stops the search: the count jumps there (a sliver thinner
+/// than r, where growth hardly moves along it, gave 528 samples on one side of 5.0876e-81 and
+/// 340 on the other, and 1e-12 took all 40 runs), so more runs cannot land in the window and
+/// the surplus of the closest count above is eliminated. A smooth count changes by only
+/// d x 1e-4 over such a bracket, far inside [`ACCEPT`].
+const BRACKET_EPS: f64 = 1e-4;
 /// Per-axis radii sample the scaled domain at a radius this much over 1, so that the
 /// output's own scaled distances, rounded once more on the way back, stay at least 1.
 const SCALED_RADIUS: f64 = 1.0 + 1e-12;
