@@ -172,6 +172,10 @@ fn read_full(r: &mut impl Read, buf: &mut [u8]) -> std::io::Result<usize> {
     Ok(got)
 }
 
+/// Splits made by this process: each gets its own spill directory, so two walks of one file
+/// at once (two threads) do not share one.
+static SPLITS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
 /// The spill files of one split: per band its own points, and its halo (each point tagged
 /// left or right of the band), removed on drop.
 struct Spill {
@@ -184,10 +188,11 @@ impl Spill {
         let name = path
             .file_name()
             .map_or_else(|| "points".into(), |n| n.to_string_lossy().into_owned());
-        let dir = path
-            .parent()
-            .unwrap_or(Path::new("."))
-            .join(format!(".{name}.bands-{}", std::process::id()));
+        let dir = path.parent().unwrap_or(Path::new(".")).join(format!(
+            ".{name}.bands-{}-{}",
+            std::process::id(),
+            SPLITS.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+        ));
         let shown = dir.display().to_string();
         let io_err = |e: std::io::Error| Error::Parse(format!("{shown}: {e}"));
         std::fs::create_dir_all(&dir).map_err(io_err)?;
