@@ -363,20 +363,18 @@ fn convex_hull(mut points: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
         (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
     };
     let mut hull: Vec<[f64; 2]> = Vec::with_capacity(2 * points.len());
+    // The lower chain left to right, then the upper one back.
+    let n = points.len();
     for pass in 0..2 {
         let start = hull.len();
-        let iter: Box<dyn Iterator<Item = &[f64; 2]>> = if pass == 0 {
-            Box::new(points.iter())
-        } else {
-            Box::new(points.iter().rev())
-        };
-        for p in iter {
+        for i in 0..n {
+            let p = points[if pass == 0 { i } else { n - 1 - i }];
             while hull.len() >= start + 2
-                && turn(&hull[hull.len() - 2], &hull[hull.len() - 1], p) <= 0.0
+                && turn(&hull[hull.len() - 2], &hull[hull.len() - 1], &p) <= 0.0
             {
                 hull.pop();
             }
-            hull.push(*p);
+            hull.push(p);
         }
         hull.pop();
     }
@@ -431,5 +429,29 @@ fn ball_polytope<const N: usize>(
                 out.push(core::array::from_fn(|j| a[j] + (b[j] - a[j]) * s));
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::convex_hull;
+
+    #[test]
+    fn the_hull_keeps_corners_counter_clockwise() {
+        // A square's corners, its centre, a point on an edge and a duplicate.
+        let pts = vec![
+            [1.0, 1.0],
+            [0.5, 0.5],
+            [0.0, 0.0],
+            [1.0, 0.0],
+            [0.5, 0.0],
+            [0.0, 1.0],
+            [1.0, 1.0],
+        ];
+        assert_eq!(
+            convex_hull(pts),
+            vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
+        );
+        assert_eq!(convex_hull(vec![[2.0, 0.0], [1.0, 0.0]]).len(), 2);
     }
 }
