@@ -34,6 +34,16 @@ enum Region {
     Covered,
     /// Possibly a gap.
     Open,
+    /// Possibly a gap, and the scratch vertices hold the hull of the domain's part of the
+    /// cube (from [`Domain::hull_in_box`](crate::Domain::hull_in_box)), where darts go.
+    OpenPart,
+}
+
+impl Region {
+    /// Whether a gap may be left.
+    fn open(&self) -> bool {
+        matches!(self, Self::Open | Self::OpenPart)
+    }
 }
 
 /// State of the gap-filling phase.
@@ -112,7 +122,7 @@ impl<const N: usize> Samples<N> {
                 continue;
             }
             let lo = core::array::from_fn(|i| self.geom.lo[i] + c[i] as f64 * self.geom.cell[i]);
-            if matches!(self.region(&lo, &f.side, 0, &mut verts), Region::Open) {
+            if self.region(&lo, &f.side, 0, &mut verts).open() {
                 f.cubes.push(lo);
             }
         }
@@ -131,15 +141,14 @@ impl<const N: usize> Samples<N> {
             }
             let lo = f.cubes[f.pos];
             f.pos += 1;
-            if !matches!(
-                self.region(&lo, &f.side, f.level, &mut f.verts),
-                Region::Open
-            ) {
+            let region = self.region(&lo, &f.side, f.level, &mut f.verts);
+            if !region.open() {
                 continue;
             }
             let side = f.side;
-            let p = self
-                .dart_in_part(&lo, &side)
+            let part = matches!(region, Region::OpenPart).then_some(&f.verts[..]);
+            let p = part
+                .and_then(|part| self.dart_in_part(part))
                 .unwrap_or_else(|| core::array::from_fn(|i| lo[i] + side[i] * self.rng.next_f64()));
             self.candidates += 1;
             if self.inside(&p) && !self.conflicts(&p) {
@@ -156,7 +165,7 @@ impl<const N: usize> Samples<N> {
         let mut verts = core::mem::take(&mut f.verts);
         let mut cubes = core::mem::take(&mut f.cubes);
         if f.pass < PASSES {
-            cubes.retain(|lo| matches!(self.region(lo, &side, level, &mut verts), Region::Open));
+            cubes.retain(|lo| self.region(lo, &side, level, &mut verts).open());
         } else if level >= f.max_level {
             cubes.clear();
         } else {
@@ -164,7 +173,7 @@ impl<const N: usize> Samples<N> {
             let half = side.map(|s| 0.5 * s);
             let mut next = Vec::new();
             for lo in &cubes {
-                if !matches!(self.region(lo, &side, level, &mut verts), Region::Open) {
+                if !self.region(lo, &side, level, &mut verts).open() {
                     continue;
                 }
                 for m in 0..(1usize << N) {
@@ -175,10 +184,7 @@ impl<const N: usize> Samples<N> {
                             lo[i]
                         }
                     });
-                    if matches!(
-                        self.region(&child, &half, level + 1, &mut verts),
-                        Region::Open
-                    ) {
+                    if self.region(&child, &half, level + 1, &mut verts).open() {
                         next.push(child);
                     }
                 }
@@ -274,7 +280,11 @@ impl<const N: usize> Samples<N> {
                     let inv = 1.0 / verts.len() as f64;
                     let q: [f64; N] =
                         core::array::from_fn(|i| verts.iter().map(|v| v[i]).sum::<f64>() * inv);
-                    return open_unless(self.near_any(&q, |s| covers_verts(verts, s)));
+                    return if self.near_any(&q, |s| covers_verts(verts, s)) {
+                        Region::Covered
+                    } else {
+                        Region::OpenPart
+                    };
                 }
                 if level < CUSTOM_PROBE_LEVEL {
                     return Region::Open;
@@ -299,26 +309,17 @@ impl<const N: usize> Samples<N> {
 }
 
 impl<const N: usize> Samples<N> {
-    /// A dart uniform in the convex hull of a 2D domain's part of the cube (a polygon's, from
-    /// [`Domain::hull_in_box`](crate::Domain::hull_in_box)): where that part is convex, as it
-    /// is at fine levels, the same as a dart uniform in the cube that lands inside, but it
-    /// lands inside however thin the part (a needle across a cube took 24 levels of
-    /// splitting, 2^24 cubes, before a cube dart hit it). `None` elsewhere, or where the hull
-    /// has no area: the caller throws into the cube.
-    fn dart_in_part(&mut self, lo: &[f64; N], side: &[f64; N]) -> Option<[f64; N]> {
-        let Shape::Custom(d) = &self.shape else {
-            return None;
-        };
+    /// A dart uniform in the convex hull of `part`, a 2D domain's part of a cube (a
+    /// polygon's vertices there, [`Region::OpenPart`]): where that part is convex, as it is at
+    /// fine levels, the same as a dart uniform in the cube that lands inside, but it lands
+    /// inside however thin the part (a needle across a cube took 24 levels of splitting, 2^24
+    /// cubes, before a cube dart hit it). `None` outside 2D, or where the hull has no area:
+    /// the caller throws into the cube.
+    fn dart_in_part(&mut self, part: &[[f64; N]]) -> Option<[f64; N]> {
         if N != 2 {
             return None;
         }
-        let hi: [f64; N] = core::array::from_fn(|i| lo[i] + side[i]);
-        let part: Vec<[f64; 2]> = d
-            .hull_in_box(lo, &hi)?
-            .iter()
-            .map(|v| [v[0], v[1]])
-            .collect();
-        let hull = convex_hull(part);
+        let hull = convex_hull(part.iter().map(|v| [v[0], v[1]]).collect());
         // Fan triangles from the first vertex, each picked by its area.
         let cross = |a: &[f64; 2], b: &[f64; 2], c: &[f64; 2]| {
             (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
