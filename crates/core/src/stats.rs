@@ -55,6 +55,29 @@ impl Stats {
     }
 }
 
+/// The parameters are for sets of dimension `dim`.
+pub(crate) fn check_dim(params: &Params, dim: usize) -> Result<()> {
+    if params.dim != dim {
+        return Err(Error::DimensionMismatch {
+            what: "dim",
+            expected: dim,
+            got: params.dim,
+        });
+    }
+    Ok(())
+}
+
+/// The domain of `params` is valid and its bounds finite and non-empty on every axis.
+pub(crate) fn check_domain(params: &Params) -> Result<()> {
+    params.validate()?;
+    for (axis, &(min, max)) in params.bounds().iter().enumerate() {
+        if !(min.is_finite() && max.is_finite() && min < max) {
+            return Err(Error::InvalidBounds { axis, min, max });
+        }
+    }
+    Ok(())
+}
+
 /// Measures `set` against `params.radius` in the domain of `params` (its dimension must be
 /// the set's), with `probes` random probes for the coverage.
 ///
@@ -68,20 +91,9 @@ pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
         check_radius(params.radius)?;
     }
     let dim = set.dim;
-    if params.dim != dim {
-        return Err(Error::DimensionMismatch {
-            what: "dim",
-            expected: dim,
-            got: params.dim,
-        });
-    }
-    params.validate()?;
+    check_dim(params, dim)?;
+    check_domain(params)?;
     let bounds = params.bounds();
-    for (axis, &(min, max)) in bounds.iter().enumerate() {
-        if !(min.is_finite() && max.is_finite() && min < max) {
-            return Err(Error::InvalidBounds { axis, min, max });
-        }
-    }
     if params.periodic && params.shape != ShapeKind::Box {
         return Err(Error::PeriodicNeedsBox { shape: "ball" });
     }

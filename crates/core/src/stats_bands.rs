@@ -134,13 +134,7 @@ fn check(params: &Params, dim: usize) -> Result<()> {
             ),
         })
     };
-    if params.dim != dim {
-        return Err(Error::DimensionMismatch {
-            what: "dim",
-            expected: dim,
-            got: params.dim,
-        });
-    }
+    crate::stats::check_dim(params, dim)?;
     if params.periodic {
         return refuse("periodic", "a periodic set");
     }
@@ -151,13 +145,7 @@ fn check(params: &Params, dim: usize) -> Result<()> {
         return refuse("radius", "per-axis radii");
     }
     crate::check_radius(params.radius)?;
-    params.validate()?;
-    for (axis, &(min, max)) in params.bounds().iter().enumerate() {
-        if !(min.is_finite() && max.is_finite() && min < max) {
-            return Err(Error::InvalidBounds { axis, min, max });
-        }
-    }
-    Ok(())
+    crate::stats::check_domain(params)
 }
 
 /// Reads until `buf` is full or the file ends; the bytes read.
