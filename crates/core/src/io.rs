@@ -416,12 +416,50 @@ pub(crate) struct NpyLayout {
 }
 
 /// The number of columns (the dimension) of a .npy file, from its first bytes, which must
-/// hold its whole header (the first 64 KiB always do for version 1).
+/// hold its whole header ([`read_npy_head`] reads just that).
 ///
 /// # Errors
 /// [`Error::Parse`] for a file that is not a .npy of '<f8' or '<f4' values.
 pub fn npy_dim(head: &[u8]) -> Result<usize> {
     npy_layout(head).map(|l| l.cols)
+}
+
+/// The header's version field: (header length, where the header starts), `None` for a
+/// version this reader does not know or too few bytes to tell.
+fn npy_header_span(bytes: &[u8]) -> Option<(usize, usize)> {
+    match bytes.get(6)? {
+        1 if bytes.len() >= 10 => Some((usize::from(u16::from_le_bytes([bytes[8], bytes[9]])), 10)),
+        2 | 3 if bytes.len() >= 12 => Some((
+            u32::from_le_bytes([bytes[8], bytes[9], bytes[10], bytes[11]]) as usize,
+            12,
+        )),
+        _ => None,
+    }
+}
+
+/// Reads a .npy file's magic, version and header, and no data: the bytes [`npy_dim`] needs
+/// (fewer where the file ends first, or is not a .npy, which [`npy_dim`] then reports).
+///
+/// # Errors
+/// Read errors.
+pub fn read_npy_head(r: &mut impl std::io::Read) -> std::io::Result<Vec<u8>> {
+    use std::io::Read;
+    let mut head = Vec::new();
+    r.by_ref().take(12).read_to_end(&mut head)?;
+    if let Some((hlen, start)) = npy_header_span(&head) {
+        let more = (start + hlen).saturating_sub(head.len()) as u64;
+        r.by_ref().take(more).read_to_end(&mut head)?;
+    }
+    Ok(head)
+}
+
+/// One stored value as f64: 8 bytes of '<f8' or 4 of '<f4'.
+pub(crate) fn npy_value(b: &[u8]) -> f64 {
+    if let Ok(b8) = <[u8; 8]>::try_from(b) {
+        f64::from_le_bytes(b8)
+    } else {
+        f64::from(f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+    }
 }
 
 /// The layout of a .npy file from its first bytes, which must hold the whole header.
@@ -430,16 +468,8 @@ pub(crate) fn npy_layout(bytes: &[u8]) -> Result<NpyLayout> {
     if bytes.len() < 10 || !bytes.starts_with(b"\x93NUMPY") {
         return Err(bad("not a NumPy file (bad magic)"));
     }
-    let (hlen, start) = match bytes[6] {
-        1 => (
-            usize::from(u16::from_le_bytes([bytes[8], bytes[9]])),
-            10usize,
-        ),
-        2 | 3 if bytes.len() >= 12 => (
-            u32::from_le_bytes([bytes[8], bytes[9], bytes[10], bytes[11]]) as usize,
-            12,
-        ),
-        v => return Err(bad(&format!("unsupported version {v}"))),
+    let Some((hlen, start)) = npy_header_span(bytes) else {
+        return Err(bad(&format!("unsupported version {}", bytes[6])));
     };
     let header = bytes
         .get(start..start.saturating_add(hlen))
@@ -509,14 +539,7 @@ fn read_npy(bytes: &[u8]) -> Result<PointSet> {
             data.len()
         )));
     }
-    let value = |i: usize| -> f64 {
-        let b = &data[i * size..(i + 1) * size];
-        if size == 8 {
-            f64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]])
-        } else {
-            f64::from(f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
-        }
-    };
+    let value = |i: usize| npy_value(&data[i * size..(i + 1) * size]);
     let mut coords = Vec::with_capacity(count);
     for row in 0..n {
         for col in 0..d {

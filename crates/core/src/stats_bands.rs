@@ -10,7 +10,7 @@ use std::io::{BufReader, BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 
 use crate::dynamic::{Params, ShapeKind};
-use crate::io::npy_layout;
+use crate::io::{npy_layout, npy_value, read_npy_head};
 use crate::stats::Stats;
 use crate::{Aabb, Error, Result, Shape};
 
@@ -52,21 +52,7 @@ pub struct BandWalk {
 pub fn stats_npy_file(path: &Path, params: &Params, probes: usize) -> Result<BandWalk> {
     let file_err = |e: std::io::Error| Error::Parse(format!("{}: {e}", path.display()));
     let mut f = File::open(path).map_err(file_err)?;
-    let mut head = vec![0u8; 12];
-    let got = read_full(&mut f, &mut head).map_err(file_err)?;
-    head.truncate(got);
-    let hlen = match head.get(6) {
-        Some(1) if got >= 10 => usize::from(u16::from_le_bytes([head[8], head[9]])) + 10,
-        Some(2 | 3) if got >= 12 => {
-            u32::from_le_bytes([head[8], head[9], head[10], head[11]]) as usize + 12
-        }
-        _ => 12,
-    };
-    if hlen > got {
-        let mut rest = vec![0u8; hlen - got];
-        let more = read_full(&mut f, &mut rest).map_err(file_err)?;
-        head.extend_from_slice(&rest[..more]);
-    }
+    let head = read_npy_head(&mut f).map_err(file_err)?;
     let layout = npy_layout(&head)?;
     let dim = layout.cols;
     let bytes_per_point = 8 * dim as u64 + OVERHEAD_PER_POINT;
@@ -148,18 +134,6 @@ fn check(params: &Params, dim: usize) -> Result<()> {
     crate::stats::check_domain(params)
 }
 
-/// Reads until `buf` is full or the file ends; the bytes read.
-fn read_full(r: &mut impl Read, buf: &mut [u8]) -> std::io::Result<usize> {
-    let mut got = 0;
-    while got < buf.len() {
-        match r.read(&mut buf[got..])? {
-            0 => break,
-            n => got += n,
-        }
-    }
-    Ok(got)
-}
-
 /// Splits made by this process: each gets its own spill directory, so two walks of one file
 /// at once (two threads) do not share one.
 static SPLITS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
@@ -225,12 +199,7 @@ impl Spill {
             })?;
             for (i, v) in chunk.chunks_exact(dim * size).enumerate() {
                 for (a, x) in p.iter_mut().enumerate() {
-                    let b = &v[a * size..(a + 1) * size];
-                    *x = if size == 8 {
-                        f64::from_le_bytes(b.try_into().expect("8 bytes"))
-                    } else {
-                        f64::from(f32::from_le_bytes(b.try_into().expect("4 bytes")))
-                    };
+                    *x = npy_value(&v[a * size..(a + 1) * size]);
                     if !x.is_finite() {
                         return Err(Error::Parse(format!(
                             ".npy: row {} holds a non-finite value",

@@ -10,10 +10,8 @@ use std::path::Path;
 
 /// The dimension of a .npy file, from its header.
 fn npy_dim(file: &str) -> Result<usize> {
-    use std::io::Read;
-    let mut head = Vec::new();
-    std::fs::File::open(file)
-        .and_then(|f| f.take(1 << 16).read_to_end(&mut head))
+    let head = std::fs::File::open(file)
+        .and_then(|mut f| io::read_npy_head(&mut f))
         .with_context(|| format!("cannot read {file:?}"))?;
     io::npy_dim(&head).map_err(|e| anyhow!("{file:?}: {e}"))
 }
