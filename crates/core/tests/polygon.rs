@@ -12,6 +12,28 @@ fn outline() -> Polygon {
     Polygon::from_geojson(&text).expect("parses")
 }
 
+/// A triangle, one part without holes.
+fn triangle(v: [[f64; 2]; 3]) -> Polygon {
+    Polygon::new(vec![vec![v.to_vec()]]).expect("a triangle")
+}
+
+/// The unit square with a hole over its left half that shares three edges with it.
+fn edge_hole() -> Polygon {
+    Polygon::new(vec![vec![
+        vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]],
+        vec![[0.0, 0.0], [0.5, 0.0], [0.5, 1.0], [0.0, 1.0]],
+    ]])
+    .expect("edge hole")
+}
+
+/// A sliver along a diagonal, 1e83 times thinner than its box, with subnormal vertices
+/// (found by the polygon fuzz target).
+const DIAGONAL_SLIVER: [[f64; 2]; 3] = [
+    [-5.344687647454282e-79, -5.344687647454282e-79],
+    [4.4065188178279867e-308, 8.1231739068030575e-84],
+    [1.756489e-317, 0.0],
+];
+
 fn min_dist(pts: &[[f64; 2]]) -> f64 {
     let mut m = f64::INFINITY;
     for i in 0..pts.len() {
@@ -151,11 +173,7 @@ fn hard_polygons() {
     assert!(pts.iter().any(|p| p[1] < 0.001) && pts.iter().any(|p| p[0] >= 5.0));
     assert!(pts.iter().all(|p| sliver.contains(p)));
     // A hole sharing an edge with the outer ring.
-    let edge_hole = Polygon::new(vec![vec![
-        vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]],
-        vec![[0.0, 0.0], [0.5, 0.0], [0.5, 1.0], [0.0, 1.0]],
-    ]])
-    .expect("edge hole");
+    let edge_hole = edge_hole();
     assert!((edge_hole.area() - 0.5).abs() < 1e-15);
     let pts = Sampler::<2>::new(0.05)
         .with_domain(edge_hole.clone())
@@ -163,12 +181,7 @@ fn hard_polygons() {
         .expect("edge hole run");
     assert!(pts.iter().all(|p| p[0] >= 0.5), "a sample in the hole");
     // Vertices at 1e15: a radius the coordinates resolve.
-    let far = Polygon::new(vec![vec![vec![
-        [1e15, 1e15],
-        [1e15 + 4096.0, 1e15],
-        [1e15, 1e15 + 4096.0],
-    ]]])
-    .expect("far");
+    let far = triangle([[1e15, 1e15], [1e15 + 4096.0, 1e15], [1e15, 1e15 + 4096.0]]);
     let pts = Sampler::<2>::new(512.0)
         .with_domain(far.clone())
         .generate()
@@ -178,12 +191,7 @@ fn hard_polygons() {
     // A sliver along a diagonal, 1e83 times thinner than its box (found by the polygon fuzz
     // target: thousands of empty tiles each threw 256 darts; now a tile asks the polygon for
     // its part first). An exact count, inside.
-    let diag = Polygon::new(vec![vec![vec![
-        [-5.344687647454282e-79, -5.344687647454282e-79],
-        [4.4065188178279867e-308, 8.1231739068030575e-84],
-        [1.756489e-317, 0.0],
-    ]]])
-    .expect("diagonal sliver");
+    let diag = triangle(DIAGONAL_SLIVER);
     let run = Sampler::<2>::new(1.0)
         .with_domain(diag.clone())
         .with_count(280)
@@ -196,12 +204,11 @@ fn hard_polygons() {
     // A sliver whose count jumps with the radius (528 samples just below 5.0876e-81, 340
     // just above: growth hardly moves along it): the search stops once its bracket is that
     // narrow, not after 40 runs (a polygon fuzz timeout under ASan).
-    let jumpy = Polygon::new(vec![vec![vec![
+    let jumpy = triangle([
         [-5.344687647454282e-79, -5.3446876474542863e-79],
         [-1.710300150136522e-77, -1.7271675638945391e-77],
         [2.7798970537e-312, 2.590327e-318],
-    ]]])
-    .expect("jumpy sliver");
+    ]);
     let run = Sampler::<2>::new(1.0)
         .with_domain(jumpy.clone())
         .with_k(17)
@@ -215,12 +222,11 @@ fn hard_polygons() {
     assert!(run.runs <= 20, "{} runs", run.runs);
     assert!(run.points.iter().all(|p| jumpy.contains(p)));
     // A needle whose box would take 10^7 tiles: one grid, refused at once by the budget.
-    let needle = Polygon::new(vec![vec![vec![
+    let needle = triangle([
         [-5.344687647454282e-79, -5.344687647454282e-79],
         [-5.344687647454282e-79, -5.344687328245408e-79],
         [2.121963457e-314, 1.79266204420746e-310],
-    ]]])
-    .expect("needle");
+    ]);
     let e = Sampler::<2>::new(1.0)
         .with_domain(needle)
         .with_count(255)
@@ -234,11 +240,7 @@ fn hard_polygons() {
 fn maximal_mode_at_shared_edges_and_subnormal_scales() {
     // A hole sharing an edge with the outer ring: the shared edge has no inside on either
     // side, so the gap test must not ask for it to be covered; the fill still ends exact.
-    let edge_hole = Polygon::new(vec![vec![
-        vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]],
-        vec![[0.0, 0.0], [0.5, 0.0], [0.5, 1.0], [0.0, 1.0]],
-    ]])
-    .expect("edge hole");
+    let edge_hole = edge_hole();
     let r = 0.05;
     let pts = Sampler::<2>::new(r)
         .with_domain(edge_hole.clone())
@@ -252,29 +254,17 @@ fn maximal_mode_at_shared_edges_and_subnormal_scales() {
     // A sharp wedge and a diagonal sliver with subnormal vertices (the polygon fuzz target's timeout: its
     // gap test probed 32 directions per vertex, each an exact orientation): both fill.
     for (poly, r) in [
-        (
-            Polygon::new(vec![vec![vec![[0.0, 0.0], [1.0, 0.001], [1.0, 0.003]]]]).expect("wedge"),
-            0.01,
-        ),
-        (
-            Polygon::new(vec![vec![vec![
-                [-5.344687647454282e-79, -5.344687647454282e-79],
-                [4.4065188178279867e-308, 8.1231739068030575e-84],
-                [1.756489e-317, 0.0],
-            ]]])
-            .expect("diagonal sliver"),
-            1e-80,
-        ),
+        (triangle([[0.0, 0.0], [1.0, 0.001], [1.0, 0.003]]), 0.01),
+        (triangle(DIAGONAL_SLIVER), 1e-80),
         // A needle 3e-88 wide, across cubes of 6e-81: darts thrown into the cubes never hit
         // it, so they split for 24 levels (9.8 s in a release build; the polygon fuzz
         // target's next timeout); darts now go into the polygon's part of each cube.
         (
-            Polygon::new(vec![vec![vec![
+            triangle([
                 [-5.344687647454282e-79, -5.3446876506084226e-79],
                 [-5.344687647454282e-79, -5.344687647454282e-79],
                 [5.855346767344753e-85, 6.8064647e-317],
-            ]]])
-            .expect("needle"),
+            ]),
             5.344687647454282e-79 / 64.0,
         ),
     ] {
