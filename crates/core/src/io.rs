@@ -415,8 +415,7 @@ pub(crate) struct NpyLayout {
     pub fortran: bool,
 }
 
-/// The number of columns (the dimension) of a .npy file, from its first bytes, which must
-/// hold its whole header ([`read_npy_head`] reads just that).
+/// The dimension (columns) of a .npy file, from bytes that hold its header ([`read_npy_head`]).
 ///
 /// # Errors
 /// [`Error::Parse`] for a file that is not a .npy of '<f8' or '<f4' values.
