@@ -53,7 +53,7 @@ impl<const N: usize> Samples<N> {
                 }
                 self.candidates += 1;
                 self.geom.wrap(&mut p);
-                if self.inside(&p) && !self.conflicts(&p) {
+                if self.inside(&p) && !self.conflicts_recent(&p) {
                     return Some(self.insert(p));
                 }
             }
@@ -184,5 +184,47 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// Whether the test that tries remembered blockers first gives the grid's answer for
+    /// probes around each sample of a finished run (so the blockers are often hit), with
+    /// and without periodic axes; the number of probes blocked.
+    fn recent_matches_grid<const N: usize>(s: &Sampler<N>) -> usize {
+        let mut run = Samples::start(s).expect("valid");
+        while run.advance() {}
+        let points = run.points().to_vec();
+        let mut rng = crate::rng::Rng::new(7);
+        let mut blocked = 0;
+        for p in &points {
+            for _ in 0..12 {
+                let v = run.shell_offset();
+                let mut q = *p;
+                for i in 0..N {
+                    q[i] += v[i] * (0.5 + rng.next_f64());
+                }
+                run.geom.wrap(&mut q);
+                let want = run.conflicts(&q);
+                assert_eq!(run.conflicts_recent(&q), want, "probe {q:?}");
+                blocked += usize::from(want);
+            }
+        }
+        blocked
+    }
+
+    #[test]
+    fn remembered_blockers_give_the_grids_answer() {
+        let cases = [
+            recent_matches_grid(&Sampler::<1>::new(0.01).with_seed(1)),
+            recent_matches_grid(&Sampler::<2>::new(0.03).with_k(5).with_periodic(true)),
+            recent_matches_grid(&Sampler::<3>::new(0.08).with_seed(2)),
+            recent_matches_grid(&Sampler::<3>::new(0.08).with_periodic(true)),
+            recent_matches_grid(&Sampler::<3>::new(0.3).with_periodic_axes([true, false, true])),
+            recent_matches_grid(&Sampler::<3>::new(0.1).with_ball([0.0; 3], 0.7)),
+            recent_matches_grid(&Sampler::<4>::new(0.2).with_periodic(true)),
+        ];
+        assert!(
+            cases.iter().all(|&n| n > 0),
+            "blocked probes per case: {cases:?}"
+        );
     }
 }

@@ -57,6 +57,9 @@ const MAX_SHELL_DIM: usize = 4;
 const SHELL_BATCH: usize = 64;
 /// Candidates tested together against a parent's gathered neighbours.
 const GROUP: usize = 8;
+/// Samples that blocked recent candidates, tested before the grid walk (see
+/// `Samples::conflicts_recent`).
+const RECENT: usize = 8;
 /// The largest dimension [`Algorithm::Maximal`] runs in. A gap cube is only dropped once one
 /// sample covers it, which needs ever smaller cubes as d grows: the cost over Bridson's time
 /// is about 4x in 2D, 28x in 3D and 130x in 4D (`poisson-lab bench --dim D --algorithm
@@ -568,6 +571,10 @@ pub struct Samples<const N: usize> {
     /// Whether each parent's neighbourhood is gathered and its candidates tested in groups
     /// (2D, k >= [`gather_min_k`]); the result is the same either way.
     use_gather: bool,
+    /// The samples that blocked the latest candidates (at infinity until filled), a ring
+    /// whose next slot is `recent_next`.
+    recent: [[f64; N]; RECENT],
+    recent_next: usize,
     /// In a tile's run, where candidates may go: the tile and the near part of the
     /// neighbours that come later (see `tiled.rs`); `None` in a whole-domain run.
     region: Option<tiled::Region<N>>,

@@ -1,6 +1,6 @@
 //! Grid queries: the conflict test, a parent's gathered neighbourhood and the bucket walks.
 
-use super::{Algorithm, Layout, SURFACE_EPS, Samples};
+use super::{Algorithm, Layout, RECENT, SURFACE_EPS, Samples};
 use crate::grid::{Cells, Geom, linear};
 
 /// The squared reach of a parent's gathered neighbourhood: a candidate lies less than 2r
@@ -85,6 +85,41 @@ impl<const N: usize> Samples<N> {
     /// Whether some accepted sample is closer than r to `p`.
     #[inline]
     pub(super) fn conflicts(&self, p: &[f64; N]) -> bool {
+        self.blocker(p).is_some()
+    }
+
+    /// [`Self::conflicts`] for a parent's candidates: the samples that blocked its recent
+    /// candidates are tested first (a parent's candidates mostly fall to the same few
+    /// neighbours), then the grid; a sample the grid finds joins them. The answer is the
+    /// grid's own: a remembered sample is in the grid, so it blocks only what the grid's
+    /// test would block.
+    #[inline]
+    pub(super) fn conflicts_recent(&mut self, p: &[f64; N]) -> bool {
+        let g = &self.geom;
+        let mut hit = false;
+        if g.any_periodic {
+            for q in &self.recent {
+                hit |= g.dist2(p, q) < g.r2;
+            }
+        } else {
+            for q in &self.recent {
+                hit |= euclid2(p, q) < g.r2;
+            }
+        }
+        if hit {
+            return true;
+        }
+        let Some(q) = self.blocker(p) else {
+            return false;
+        };
+        self.recent[self.recent_next] = q;
+        self.recent_next = (self.recent_next + 1) % RECENT;
+        true
+    }
+
+    /// The conflict test: a sample closer than r to `p`, if there is one.
+    #[inline]
+    fn blocker(&self, p: &[f64; N]) -> Option<[f64; N]> {
         let g = &self.geom;
         let c = g.cell_of(p);
         match &self.layout {
@@ -95,39 +130,60 @@ impl<const N: usize> Samples<N> {
                     let base = linear(&c, strides);
                     // An occupied own cell is a conflict without a distance: its
                     // diagonal is shorter than r.
-                    if s[base as usize] != 0 {
-                        return true;
+                    let own = s[base as usize];
+                    if own != 0 {
+                        return Some(self.points[own as usize]);
                     }
                     let base = base as isize;
                     // An empty slot reads the sentinel at infinity, so the only branch
                     // is the (rarely taken) conflict exit: occupancy itself is a coin
                     // flip that a branch would mispredict.
                     for &d in &offs.deltas {
-                        let v = s[(base + d) as usize];
-                        if g.dist2(p, &self.points[v as usize]) < g.r2 {
-                            return true;
+                        let q = &self.points[s[(base + d) as usize] as usize];
+                        if g.dist2(p, q) < g.r2 {
+                            return Some(*q);
                         }
                     }
-                    return false;
+                    return None;
                 }
                 let r2 = g.r2;
-                self.near_any(p, |q| g.dist2(p, q) < r2)
+                let mut found = None;
+                self.near_any(p, |q| {
+                    let hit = g.dist2(p, q) < r2;
+                    if hit {
+                        found = Some(*q);
+                    }
+                    hit
+                });
+                found
             }
             Layout::Bucket { heads, next } => {
                 let (lists, lens) = self.bucket_lists(p, &c);
                 let r2 = g.r2;
                 if let Cells::Dense { slots, strides } = heads {
-                    return self.walk_dense(slots, strides, next, &lists, &lens, p);
+                    return match self.walk_dense(slots, strides, next, &lists, &lens, p) {
+                        0 => None,
+                        v => Some(self.points[v as usize]),
+                    };
                 }
                 let mut cur = [0u64; N];
-                let mut hit = |q: &[f64; N]| g.dist2(p, q) < r2;
-                self.visit(heads, next, &lists, &lens, 0, 0.0, &mut cur, &mut hit)
+                let mut found = None;
+                let mut hit = |q: &[f64; N]| {
+                    let hit = g.dist2(p, q) < r2;
+                    if hit {
+                        found = Some(*q);
+                    }
+                    hit
+                };
+                self.visit(heads, next, &lists, &lens, 0, 0.0, &mut cur, &mut hit);
+                found
             }
         }
     }
 
     /// The conflict walk of the dense bucket grid: depth first over the axes, as
     /// [`Self::visit`], without recursion and with the linear cell index built as it goes.
+    /// The index of the first sample found closer than r to `p`, or 0 for none.
     fn walk_dense(
         &self,
         heads: &[u32],
@@ -136,7 +192,7 @@ impl<const N: usize> Samples<N> {
         lists: &[[(u64, f64); 3]; N],
         lens: &[usize; N],
         p: &[f64; N],
-    ) -> bool {
+    ) -> u32 {
         let g = &self.geom;
         let (r2, reach2) = (g.r2, g.reach2);
         let mut pos = [0usize; N];
@@ -159,7 +215,7 @@ impl<const N: usize> Samples<N> {
                         let mut v = heads[at as usize];
                         while v != 0 {
                             if g.dist2(p, &self.points[v as usize]) < r2 {
-                                return true;
+                                return v;
                             }
                             v = next[v as usize - 1];
                         }
@@ -171,7 +227,7 @@ impl<const N: usize> Samples<N> {
                     }
                 }
             } else if axis == 0 {
-                return false;
+                return 0;
             } else {
                 axis -= 1;
             }

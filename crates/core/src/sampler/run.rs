@@ -2,9 +2,9 @@
 
 use super::query::gather_reach2;
 use super::{
-    Algorithm, DART_FAILS_PER_K, Fill, Layout, MAX_SLOT_DIM, MAXIMAL_MAX_DIM, Progress, SCALE_MAX,
-    Sampler, Samples, ShellBuffer, State, TILE_FIRST_TRIES, TILE_RESEED_FAILS, check_radius,
-    gather_min_k,
+    Algorithm, DART_FAILS_PER_K, Fill, Layout, MAX_SLOT_DIM, MAXIMAL_MAX_DIM, Progress, RECENT,
+    SCALE_MAX, Sampler, Samples, ShellBuffer, State, TILE_FIRST_TRIES, TILE_RESEED_FAILS,
+    check_radius, gather_min_k,
 };
 use crate::domain::{Aabb, Shape, unit_ball_volume};
 use crate::grid::{CellMap, Cells, Geom, Offsets, ulp};
@@ -230,6 +230,8 @@ impl<const N: usize> Samples<N> {
             near_ids: Vec::new(),
             shell: ShellBuffer::new(s.radius, shell_rng),
             use_gather: false,
+            recent: [[f64::INFINITY; N]; RECENT],
+            recent_next: 0,
             region: None,
             fast,
             draw_lo,
