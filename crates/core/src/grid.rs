@@ -335,7 +335,19 @@ impl<const N: usize> Offsets<N> {
         let mut cur = [0i64; N];
         Self::collect(g, &reach, reach2, 0, 0.0, &mut cur, &mut offsets);
         if sorted {
-            offsets.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
+            // Nearest centre first (the cells likeliest to hold a conflict: a face
+            // neighbour before a corner one, though both touch cell 0), then closest approach.
+            let centre2 = |o: &[i64; N]| -> f64 {
+                (0..N)
+                    .map(|i| (o[i] as f64 * g.cell[i]) * (o[i] as f64 * g.cell[i]))
+                    .sum()
+            };
+            offsets.sort_by(|a, b| {
+                centre2(&a.0)
+                    .total_cmp(&centre2(&b.0))
+                    .then(a.1.total_cmp(&b.1))
+                    .then(a.0.cmp(&b.0))
+            });
         }
         let deltas = offsets
             .iter()
