@@ -30,6 +30,8 @@ struct Input {
 
 /// A budget that keeps every run under a few tens of milliseconds.
 const BUDGET: u64 = 1 << 20;
+/// Candidates (about samples x k) beyond which an input is skipped as slow by design.
+const WORK: f64 = 16_777_216.0;
 
 fn run<const N: usize>(input: &Input) {
     let min: [f64; N] = core::array::from_fn(|i| input.lo[i]);
@@ -58,6 +60,15 @@ fn run<const N: usize>(input: &Input) {
     if algorithm == Algorithm::Maximal && N >= 3 && !(cells < 200.0) {
         return;
     }
+    // Work grows as samples x k (dart throwing: 64 k failed darts per tile to stop), and k
+    // goes to 1999: a 1D set of 65k samples at k = 626 takes 3 s in a release build (tiles
+    // of one expected sample, dart) and over two minutes under ASan. Such runs are slow by
+    // their parameters, not stuck; keep the fuzzer on many inputs instead of a few large ones
+    // (a NaN estimate runs: such inputs must be refused with an error).
+    let k = f64::from(input.k % 2000).max(1.0);
+    if cells * k >= WORK {
+        return;
+    }
     let s = Sampler::<N>::new(input.radius)
         .with_shape(shape.clone())
         .with_periodic_axes(periodic)
@@ -66,14 +77,31 @@ fn run<const N: usize>(input: &Input) {
         .with_algorithm(algorithm)
         .with_memory_budget(BUDGET)
         .with_tile_size(usize::from(input.tile));
-    let Ok(points) = s.clone().with_threads(1 + usize::from(input.threads % 4)).generate() else {
+    let tiles: f64 = s
+        .tile_counts()
+        .map_or(1.0, |t| t.iter().map(|&n| n as f64).product());
+    if algorithm == Algorithm::Dart && tiles * 64.0 * k >= WORK {
+        return;
+    }
+    let Ok(points) = s
+        .clone()
+        .with_threads(1 + usize::from(input.threads % 4))
+        .generate()
+    else {
         return;
     };
     if s.tile_counts().is_some() {
-        let one = s.clone().with_threads(1).generate().expect("ran on several threads");
+        let one = s
+            .clone()
+            .with_threads(1)
+            .generate()
+            .expect("ran on several threads");
         assert!(
             one.len() == points.len()
-                && one.iter().zip(&points).all(|(a, b)| a.map(f64::to_bits) == b.map(f64::to_bits)),
+                && one
+                    .iter()
+                    .zip(&points)
+                    .all(|(a, b)| a.map(f64::to_bits) == b.map(f64::to_bits)),
             "one thread and several differ"
         );
     }
