@@ -424,3 +424,34 @@ fn covering_radius_at_tiny_anisotropic_scales() {
     let half = 0.5 * (hi[1] - lo[1]);
     assert!((c - half).abs() <= 1e-9 * half, "{c} against {half}");
 }
+
+#[test]
+fn maximal_fills_a_box_far_thinner_than_long_at_tiny_scales() {
+    // Found by the sampler fuzz target: 1e-221 wide at x = 1e-311, 2e-110 long (periodic),
+    // r = 3.3e-111. Splitting stopped at level 0 because the ulps of the y coordinates were
+    // weighed against the x side, so a gap of 2.1r between samples stayed open.
+    let lo = [1.086_453_555_927_7e-311, 1.053_889_209_260_376e-309];
+    let hi = [
+        lo[0] + 1.314_063_876_594_556_5e-221,
+        lo[1] + 2.092_424_002_942_166e-110,
+    ];
+    let r = 3.326_531_125_006_367_4e-111;
+    for seed in [302_303_107_079_995_391, 0, 1, 2, 3] {
+        let pts = Sampler::<2>::new(r)
+            .with_box(lo, hi)
+            .with_periodic_axes([false, true])
+            .with_k(1535)
+            .with_seed(seed)
+            .with_algorithm(Algorithm::Maximal)
+            .generate()
+            .expect("a set");
+        let flat: Vec<f64> = pts.iter().flatten().copied().collect();
+        let c =
+            poisson_core::covering_radius_2d(&flat, &Shape::Box(Aabb::new(lo, hi)), [false, true])
+                .expect("cover");
+        assert!(
+            c <= r * (1.0 + 1e-9),
+            "seed {seed}: covering radius {c} against r = {r}"
+        );
+    }
+}

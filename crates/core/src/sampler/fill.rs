@@ -94,12 +94,14 @@ impl<const N: usize> Samples<N> {
     fn start_fill(&mut self, f: &mut Fill<N>) {
         f.started = true;
         f.side = self.geom.cell;
-        // Stop splitting while a cube is still 64 ulps wide at the domain's coordinates.
-        let smallest = f.side.iter().fold(f64::INFINITY, |m, &s| m.min(s));
-        let magnitude = (0..N).fold(0.0f64, |m, i| {
-            m.max(self.geom.lo[i].abs()).max(self.geom.hi[i].abs())
+        // Stop splitting while a cube is still 64 ulps wide at the domain's coordinates, axis
+        // by axis: a box 1e-221 wide at 1e-311 beside one 2e-110 long is resolvable on both
+        // (the widest coordinate's ulps against the narrowest side allowed no level at all,
+        // so its gaps had two darts each and some stayed open).
+        let resolvable = (0..N).fold(f64::INFINITY, |m, i| {
+            let magnitude = self.geom.lo[i].abs().max(self.geom.hi[i].abs());
+            m.min(libm::floor(libm::log2(f.side[i] / (64.0 * ulp(magnitude)))))
         });
-        let resolvable = libm::floor(libm::log2(smallest / (64.0 * ulp(magnitude))));
         f.max_level = if resolvable >= 1.0 {
             (resolvable as u32).min(MAX_LEVEL)
         } else {
