@@ -400,6 +400,22 @@ fn fuzz_regressions() {
     assert_eq!(pts.len(), 1);
 }
 
+/// A maximal set in the box `[lo, hi)`, periodic along y: its size and exact covering radius.
+fn maximal_strip(lo: [f64; 2], hi: [f64; 2], r: f64, k: usize, seed: u64) -> (usize, f64) {
+    let pts = Sampler::<2>::new(r)
+        .with_box(lo, hi)
+        .with_periodic_axes([false, true])
+        .with_k(k)
+        .with_seed(seed)
+        .with_algorithm(Algorithm::Maximal)
+        .generate()
+        .expect("a set");
+    let flat: Vec<f64> = pts.iter().flatten().copied().collect();
+    let c = poisson_core::covering_radius_2d(&flat, &Shape::Box(Aabb::new(lo, hi)), [false, true])
+        .expect("cover");
+    (pts.len(), c)
+}
+
 /// Found by the `sampler` fuzz target (2026-12-16): the covering radius of a box 1e-221 by
 /// 1e-202, periodic on its long axis. Squared distances underflowed, and a periodic axis
 /// walked cells counted by the other axis's (1e20 times smaller) side, so it never ended.
@@ -410,16 +426,8 @@ fn covering_radius_at_tiny_anisotropic_scales() {
         lo[0] + 1.249_785_523_836_551_2e-221,
         lo[1] + 2.815_767_752_020_184_3e-202,
     ];
-    let pts = Sampler::<2>::new(3.326_531_125_006_367_4e-111)
-        .with_box(lo, hi)
-        .with_periodic_axes([false, true])
-        .with_algorithm(Algorithm::Maximal)
-        .generate()
-        .expect("one sample");
-    assert_eq!(pts.len(), 1);
-    let flat: Vec<f64> = pts.iter().flatten().copied().collect();
-    let c = poisson_core::covering_radius_2d(&flat, &Shape::Box(Aabb::new(lo, hi)), [false, true])
-        .expect("cover");
+    let (n, c) = maximal_strip(lo, hi, 3.326_531_125_006_367_4e-111, 30, 0);
+    assert_eq!(n, 1);
     // Half the period along y (the x extent is negligible), within rounding.
     let half = 0.5 * (hi[1] - lo[1]);
     assert!((c - half).abs() <= 1e-9 * half, "{c} against {half}");
@@ -437,18 +445,7 @@ fn maximal_fills_a_box_far_thinner_than_long_at_tiny_scales() {
     ];
     let r = 3.326_531_125_006_367_4e-111;
     for seed in [302_303_107_079_995_391, 0, 1, 2, 3] {
-        let pts = Sampler::<2>::new(r)
-            .with_box(lo, hi)
-            .with_periodic_axes([false, true])
-            .with_k(1535)
-            .with_seed(seed)
-            .with_algorithm(Algorithm::Maximal)
-            .generate()
-            .expect("a set");
-        let flat: Vec<f64> = pts.iter().flatten().copied().collect();
-        let c =
-            poisson_core::covering_radius_2d(&flat, &Shape::Box(Aabb::new(lo, hi)), [false, true])
-                .expect("cover");
+        let (_, c) = maximal_strip(lo, hi, r, 1535, seed);
         assert!(
             c <= r * (1.0 + 1e-9),
             "seed {seed}: covering radius {c} against r = {r}"
