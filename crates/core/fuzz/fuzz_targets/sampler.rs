@@ -77,9 +77,8 @@ fn run<const N: usize>(input: &Input) {
         .with_algorithm(algorithm)
         .with_memory_budget(BUDGET)
         .with_tile_size(usize::from(input.tile));
-    let tiles: f64 = s
-        .tile_counts()
-        .map_or(1.0, |t| t.iter().map(|&n| n as f64).product());
+    let tile_counts = s.tile_counts();
+    let tiles: f64 = tile_counts.map_or(1.0, |t| t.iter().map(|&n| n as f64).product());
     if algorithm == Algorithm::Dart && tiles * 64.0 * k >= WORK {
         return;
     }
@@ -90,7 +89,7 @@ fn run<const N: usize>(input: &Input) {
     else {
         return;
     };
-    if s.tile_counts().is_some() {
+    if tile_counts.is_some() {
         let one = s
             .clone()
             .with_threads(1)
