@@ -129,38 +129,24 @@ impl Buckets {
         }
     }
 
-    /// The exact distance from `x` to its nearest sample (image).
+    /// The exact distance from `x` (a point of the box) to its nearest sample (image).
+    ///
+    /// Searches the cells within `reach` of `x` along each axis ([`Buckets::around`]), which
+    /// hold every sample that close, doubling `reach` until the nearest found is within it.
+    /// Every sample lies in the box, so that ends by its diagonal. (Square rings of whole
+    /// cells, stopped by the narrower side, walked 3e8 cells for each of 128 cells 1e-111
+    /// wide and 0.008 long, a box 1e-221 by 2e-110: found by the sampler fuzz target.)
     fn nearest(&self, x: &P) -> f64 {
         let c = self.cell_of(x);
-        let hmin = self.cell[0].min(self.cell[1]);
-        let most = self.dims[0].max(self.dims[1]) + 1;
-        let mut best2 = f64::INFINITY;
-        for ring in 0..=most {
-            let ring_i = ring as i64;
-            for dy in -ring_i..=ring_i {
-                for dx in -ring_i..=ring_i {
-                    if dx.abs() != ring_i && dy.abs() != ring_i {
-                        continue;
-                    }
-                    let (Some((cx, sx)), Some((cy, sy))) = (
-                        self.wrap(0, c[0] as i64 + dx),
-                        self.wrap(1, c[1] as i64 + dy),
-                    ) else {
-                        continue;
-                    };
-                    let i = cy * self.dims[0] + cx;
-                    for p in &self.items[self.start[i]..self.start[i + 1]] {
-                        best2 = best2.min(dist2(x, &[p[0] + sx, p[1] + sy]));
-                    }
-                }
+        let mut reach = self.cell[0].max(self.cell[1]).max(f64::MIN_POSITIVE);
+        loop {
+            let mut best2 = f64::INFINITY;
+            self.around(c, reach, |p| best2 = best2.min(dist2(x, &p)));
+            if best2 <= reach * reach || !reach.is_finite() {
+                return best2.sqrt();
             }
-            // Everything in later rings is at least `ring` whole cells away.
-            let bound = ring as f64 * hmin;
-            if best2.is_finite() && best2 <= bound * bound {
-                break;
-            }
+            reach *= 2.0;
         }
-        best2.sqrt()
     }
 }
 
