@@ -122,6 +122,16 @@ impl<const N: usize> Samples<N> {
     fn blocker(&self, p: &[f64; N]) -> Option<[f64; N]> {
         let g = &self.geom;
         let c = g.cell_of(p);
+        // The sparse walks record the first sample they find within r.
+        let r2 = g.r2;
+        let mut found = None;
+        let mut hit = |q: &[f64; N]| {
+            let hit = g.dist2(p, q) < r2;
+            if hit {
+                found = Some(*q);
+            }
+            hit
+        };
         match &self.layout {
             Layout::Slot { slots, offs, .. } => {
                 if let Cells::Dense { slots: s, strides } = slots
@@ -146,20 +156,10 @@ impl<const N: usize> Samples<N> {
                     }
                     return None;
                 }
-                let r2 = g.r2;
-                let mut found = None;
-                self.near_any(p, |q| {
-                    let hit = g.dist2(p, q) < r2;
-                    if hit {
-                        found = Some(*q);
-                    }
-                    hit
-                });
-                found
+                self.near_any(p, &mut hit);
             }
             Layout::Bucket { heads, next } => {
                 let (lists, lens) = self.bucket_lists(p, &c);
-                let r2 = g.r2;
                 if let Cells::Dense { slots, strides } = heads {
                     return match self.walk_dense(slots, strides, next, &lists, &lens, p) {
                         0 => None,
@@ -167,18 +167,10 @@ impl<const N: usize> Samples<N> {
                     };
                 }
                 let mut cur = [0u64; N];
-                let mut found = None;
-                let mut hit = |q: &[f64; N]| {
-                    let hit = g.dist2(p, q) < r2;
-                    if hit {
-                        found = Some(*q);
-                    }
-                    hit
-                };
                 self.visit(heads, next, &lists, &lens, 0, 0.0, &mut cur, &mut hit);
-                found
             }
         }
+        found
     }
 
     /// The conflict walk of the dense bucket grid: depth first over the axes, as
