@@ -400,19 +400,20 @@ fn fuzz_regressions() {
     assert_eq!(pts.len(), 1);
 }
 
-/// A maximal set in the box `[lo, hi)`, periodic along y: its size and exact covering radius.
-fn maximal_strip(lo: [f64; 2], hi: [f64; 2], r: f64, k: usize, seed: u64) -> (usize, f64) {
+/// A maximal set in the box `b`, periodic along y when `periodic`: its size and exact
+/// covering radius.
+fn maximal_strip(b: Aabb<2>, periodic: bool, r: f64, k: usize, seed: u64) -> (usize, f64) {
+    let axes = [false, periodic];
     let pts = Sampler::<2>::new(r)
-        .with_box(lo, hi)
-        .with_periodic_axes([false, true])
+        .with_box(b.min, b.max)
+        .with_periodic_axes(axes)
         .with_k(k)
         .with_seed(seed)
         .with_algorithm(Algorithm::Maximal)
         .generate()
         .expect("a set");
     let flat: Vec<f64> = pts.iter().flatten().copied().collect();
-    let c = poisson_core::covering_radius_2d(&flat, &Shape::Box(Aabb::new(lo, hi)), [false, true])
-        .expect("cover");
+    let c = poisson_core::covering_radius_2d(&flat, &Shape::Box(b), axes).expect("cover");
     (pts.len(), c)
 }
 
@@ -426,7 +427,7 @@ fn covering_radius_at_tiny_anisotropic_scales() {
         lo[0] + 1.249_785_523_836_551_2e-221,
         lo[1] + 2.815_767_752_020_184_3e-202,
     ];
-    let (n, c) = maximal_strip(lo, hi, 3.326_531_125_006_367_4e-111, 30, 0);
+    let (n, c) = maximal_strip(Aabb::new(lo, hi), true, 3.326_531_125_006_367_4e-111, 30, 0);
     assert_eq!(n, 1);
     // Half the period along y (the x extent is negligible), within rounding.
     let half = 0.5 * (hi[1] - lo[1]);
@@ -452,7 +453,7 @@ fn maximal_fills_a_box_far_thinner_than_long_at_tiny_scales() {
     let (lo, hi) = fuzz_strip(1.086_453_555_927_7e-311);
     let r = 3.326_531_125_006_367_4e-111;
     for seed in [302_303_107_079_995_391, 0, 1, 2, 3] {
-        let (_, c) = maximal_strip(lo, hi, r, 1535, seed);
+        let (_, c) = maximal_strip(Aabb::new(lo, hi), true, r, 1535, seed);
         assert!(
             c <= r * (1.0 + 1e-9),
             "seed {seed}: covering radius {c} against r = {r}"
@@ -470,11 +471,29 @@ fn covering_radius_of_a_strip_far_longer_than_wide() {
     let (lo, hi) = fuzz_strip(3.787_615_500_671_483e-270);
     let r = 2.728_795_063_481_686e-112;
     for seed in [302_422_872_243_044_351, 0, 1] {
-        let (n, c) = maximal_strip(lo, hi, r, 1535, seed);
+        let (n, c) = maximal_strip(Aabb::new(lo, hi), true, r, 1535, seed);
         // About one sample per r of the 77r period, r to 2r apart.
         assert!((39..=77).contains(&n), "seed {seed}: {n} samples");
         assert!(
             c <= r * (1.0 + 1e-9) && c >= 0.5 * r,
+            "seed {seed}: covering radius {c} against r = {r}"
+        );
+    }
+}
+
+#[test]
+fn maximal_fills_a_box_one_ulp_wide() {
+    // Found by the sampler fuzz target: a box 5e-324 wide (one ulp at x = 1e-311) and 2e-110
+    // long, r = 2.7e-112. x cannot be split, and that stopped the splitting of y too (every
+    // axis stopped at the first to run out of ulps), so gaps of 1.2r stayed open.
+    let lo = [1.086_453_555_927_7e-311, 1.053_889_209_260_376e-309];
+    let hi = [lo[0] + 5e-324, lo[1] + 2.092_424_007_549_183_3e-110];
+    assert!(hi[0] > lo[0]);
+    let r = 2.728_795_063_481_686e-112;
+    for seed in [302_584_582_056_706_047, 0, 1] {
+        let (_, c) = maximal_strip(Aabb::new(lo, hi), false, r, 1280, seed);
+        assert!(
+            c <= r * (1.0 + 1e-9),
             "seed {seed}: covering radius {c} against r = {r}"
         );
     }

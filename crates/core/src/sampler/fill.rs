@@ -56,7 +56,8 @@ pub(super) struct Fill<const N: usize> {
     pos: usize,
     pass: u8,
     level: u32,
-    max_level: u32,
+    /// Per axis, the narrowest side a split may leave: 64 ulps at the domain's coordinates.
+    min_side: [f64; N],
     side: [f64; N],
     /// Scratch space for polytope vertices.
     verts: Vec<[f64; N]>,
@@ -71,7 +72,7 @@ impl<const N: usize> Default for Fill<N> {
             pos: 0,
             pass: 0,
             level: 0,
-            max_level: 0,
+            min_side: [0.0; N],
             side: [0.0; N],
             verts: Vec::new(),
         }
@@ -94,19 +95,10 @@ impl<const N: usize> Samples<N> {
     fn start_fill(&mut self, f: &mut Fill<N>) {
         f.started = true;
         f.side = self.geom.cell;
-        // Stop splitting while a cube is still 64 ulps wide at the domain's coordinates, axis
-        // by axis: a box 1e-221 wide at 1e-311 beside one 2e-110 long is resolvable on both
-        // (the widest coordinate's ulps against the narrowest side allowed no level at all,
-        // so its gaps had two darts each and some stayed open).
-        let resolvable = (0..N).fold(f64::INFINITY, |m, i| {
-            let magnitude = self.geom.lo[i].abs().max(self.geom.hi[i].abs());
-            m.min(libm::floor(libm::log2(f.side[i] / (64.0 * ulp(magnitude)))))
-        });
-        f.max_level = if resolvable >= 1.0 {
-            (resolvable as u32).min(MAX_LEVEL)
-        } else {
-            0
-        };
+        // A side is split while it stays 64 ulps wide at the domain's coordinates, axis by
+        // axis ([`Samples::split_axes`]).
+        f.min_side =
+            core::array::from_fn(|i| 64.0 * ulp(self.geom.lo[i].abs().max(self.geom.hi[i].abs())));
         let dims = self.geom.dims;
         let total: u64 = dims.iter().product();
         let mut verts = core::mem::take(&mut f.verts);
@@ -168,17 +160,20 @@ impl<const N: usize> Samples<N> {
         let mut cubes = core::mem::take(&mut f.cubes);
         if f.pass < PASSES {
             cubes.retain(|lo| self.region(lo, &side, level, &mut verts).open());
-        } else if level >= f.max_level {
-            cubes.clear();
-        } else {
+        } else if let Some(split) = self.split_axes(f) {
             f.pass = 0;
-            let half = side.map(|s| 0.5 * s);
+            let half: [f64; N] =
+                core::array::from_fn(|i| if split[i] { 0.5 * side[i] } else { side[i] });
             let mut next = Vec::new();
             for lo in &cubes {
                 if !self.region(lo, &side, level, &mut verts).open() {
                     continue;
                 }
                 for m in 0..(1usize << N) {
+                    // Children differ only along the axes that split.
+                    if (0..N).any(|i| (m >> i) & 1 == 1 && !split[i]) {
+                        continue;
+                    }
                     let child = core::array::from_fn(|i| {
                         if (m >> i) & 1 == 1 {
                             lo[i] + half[i]
@@ -194,11 +189,33 @@ impl<const N: usize> Samples<N> {
             cubes = next;
             f.side = half;
             f.level += 1;
+        } else {
+            cubes.clear();
         }
         self.rng.shuffle(&mut cubes);
         f.cubes = cubes;
         f.verts = verts;
         f.done = f.cubes.is_empty();
+    }
+
+    /// The axes the next level halves, or `None` once splitting ends (after [`MAX_LEVEL`]
+    /// levels, or when no side may be halved). A side is halved while its half stays at
+    /// least [`Fill::min_side`] and it is more than half the longest such side. The grid's
+    /// cells are within a factor 2 of each other, so for an ordinary domain every axis
+    /// splits at every level; a box one ulp wide (5e-324 at x = 1e-311) beside a long axis
+    /// splits along the long axis alone, where one unsplittable axis used to stop every
+    /// axis at level 0 and leave gaps of 1.2r (found by the sampler fuzz target).
+    fn split_axes(&self, f: &Fill<N>) -> Option<[bool; N]> {
+        if f.level >= MAX_LEVEL {
+            return None;
+        }
+        let can: [bool; N] = core::array::from_fn(|i| 0.5 * f.side[i] >= f.min_side[i]);
+        let longest = (0..N)
+            .filter(|&i| can[i])
+            .map(|i| f.side[i])
+            .fold(0.0, f64::max);
+        let split: [bool; N] = core::array::from_fn(|i| can[i] && f.side[i] > 0.5 * longest);
+        split.iter().any(|&s| s).then_some(split)
     }
 
     /// Classifies the cube `[lo, lo + side)` at `level`.
