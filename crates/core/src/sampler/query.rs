@@ -122,16 +122,6 @@ impl<const N: usize> Samples<N> {
     fn blocker(&self, p: &[f64; N]) -> Option<[f64; N]> {
         let g = &self.geom;
         let c = g.cell_of(p);
-        // The sparse walks record the first sample they find within r.
-        let r2 = g.r2;
-        let mut found = None;
-        let mut hit = |q: &[f64; N]| {
-            let hit = g.dist2(p, q) < r2;
-            if hit {
-                found = Some(*q);
-            }
-            hit
-        };
         match &self.layout {
             Layout::Slot { slots, offs, .. } => {
                 if let Cells::Dense { slots: s, strides } = slots
@@ -156,7 +146,9 @@ impl<const N: usize> Samples<N> {
                     }
                     return None;
                 }
-                self.near_any(p, &mut hit);
+                let mut found = None;
+                self.near_any(p, first_within(g, p, &mut found));
+                found
             }
             Layout::Bucket { heads, next } => {
                 let (lists, lens) = self.bucket_lists(p, &c);
@@ -166,11 +158,13 @@ impl<const N: usize> Samples<N> {
                         v => Some(self.points[v as usize]),
                     };
                 }
-                let mut cur = [0u64; N];
+                let (mut cur, mut found) = ([0u64; N], None);
+                let mut hit = first_within(g, p, &mut found);
                 self.visit(heads, next, &lists, &lens, 0, 0.0, &mut cur, &mut hit);
+                drop(hit);
+                found
             }
         }
-        found
     }
 
     /// The conflict walk of the dense bucket grid: depth first over the axes, as
@@ -331,5 +325,21 @@ impl<const N: usize> Samples<N> {
             }
         }
         false
+    }
+}
+
+/// A predicate for the sparse walks: whether `q` is within r of `p`, recording in `found` the
+/// sample that was (the walks stop at the first).
+fn first_within<'a, const N: usize>(
+    g: &'a Geom<N>,
+    p: &'a [f64; N],
+    found: &'a mut Option<[f64; N]>,
+) -> impl FnMut(&[f64; N]) -> bool + 'a {
+    move |q| {
+        let hit = g.dist2(p, q) < g.r2;
+        if hit {
+            *found = Some(*q);
+        }
+        hit
     }
 }
