@@ -134,8 +134,9 @@ impl Buckets {
     /// Searches the cells within `reach` of `x` along each axis ([`Buckets::around`]), which
     /// hold every sample that close, doubling `reach` until the nearest found is within it.
     /// Every sample lies in the box, so that ends by its diagonal. (Square rings of whole
-    /// cells, stopped by the narrower side, walked 3e8 cells for each of 128 cells 1e-111
-    /// wide and 0.008 long, a box 1e-221 by 2e-110: found by the sampler fuzz target.)
+    /// cells, stopped by the narrower side, went out to the whole grid from every cell of
+    /// a box 1e-221 by 2e-110: 256 cells of 1e-111 by 0.006 in the box's units, 2.3e7
+    /// visits each, 7 s for 60 samples; found by the sampler fuzz target.)
     fn nearest(&self, x: &P) -> f64 {
         let c = self.cell_of(x);
         let mut reach = self.cell[0].max(self.cell[1]).max(f64::MIN_POSITIVE);
