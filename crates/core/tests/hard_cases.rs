@@ -436,13 +436,13 @@ fn covering_radius_at_tiny_anisotropic_scales() {
 
 /// The box the sampler fuzz target found twice: 1e-221 wide from `x0`, 2e-110 long from
 /// y = 1e-309.
-fn fuzz_strip(x0: f64) -> ([f64; 2], [f64; 2]) {
+fn fuzz_strip(x0: f64) -> Aabb<2> {
     let lo = [x0, 1.053_889_209_260_376e-309];
     let hi = [
         lo[0] + 1.314_063_876_594_556_5e-221,
         lo[1] + 2.092_424_002_942_166e-110,
     ];
-    (lo, hi)
+    Aabb::new(lo, hi)
 }
 
 #[test]
@@ -450,10 +450,10 @@ fn maximal_fills_a_box_far_thinner_than_long_at_tiny_scales() {
     // Found by the sampler fuzz target: 1e-221 wide at x = 1e-311, 2e-110 long (periodic),
     // r = 3.3e-111. Splitting stopped at level 0 because the ulps of the y coordinates were
     // weighed against the x side, so a gap of 2.1r between samples stayed open.
-    let (lo, hi) = fuzz_strip(1.086_453_555_927_7e-311);
+    let strip = fuzz_strip(1.086_453_555_927_7e-311);
     let r = 3.326_531_125_006_367_4e-111;
     for seed in [302_303_107_079_995_391, 0, 1, 2, 3] {
-        let (_, c) = maximal_strip(Aabb::new(lo, hi), true, r, 1535, seed);
+        let (_, c) = maximal_strip(strip, true, r, 1535, seed);
         assert!(
             c <= r * (1.0 + 1e-9),
             "seed {seed}: covering radius {c} against r = {r}"
@@ -465,13 +465,14 @@ fn maximal_fills_a_box_far_thinner_than_long_at_tiny_scales() {
 fn covering_radius_of_a_strip_far_longer_than_wide() {
     // Found by the sampler fuzz target (a timeout): a maximal set in a box 1e-221 wide and
     // 2e-110 long (periodic), r = 2.7e-112. The covering radius's nearest-sample search grew
-    // square rings of cells until they passed the narrower side times the ring count, so each
-    // of 128 cells 1e-111 by 0.008 (in the box's units) walked 3e8 cells: 6.5 s for one set
-    // in a release build, over a minute under the fuzzer. Now well under a millisecond.
-    let (lo, hi) = fuzz_strip(3.787_615_500_671_483e-270);
+    // square rings of cells until they passed the narrower side times the ring count, so from
+    // each of 256 cells 1e-111 by 0.006 (in the box's units) it walked the whole grid's rings,
+    // 2.3e7 visits: 7.0 s for seed 0 in a release build, over a minute under the fuzzer for
+    // its seed. Now well under a millisecond.
+    let strip = fuzz_strip(3.787_615_500_671_483e-270);
     let r = 2.728_795_063_481_686e-112;
     for seed in [302_422_872_243_044_351, 0, 1] {
-        let (n, c) = maximal_strip(Aabb::new(lo, hi), true, r, 1535, seed);
+        let (n, c) = maximal_strip(strip, true, r, 1535, seed);
         // About one sample per r of the 77r period, r to 2r apart.
         assert!((39..=77).contains(&n), "seed {seed}: {n} samples");
         assert!(
