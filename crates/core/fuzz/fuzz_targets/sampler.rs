@@ -48,13 +48,19 @@ fn run<const N: usize>(input: &Input) {
     };
     // Maximal mode from 3D up is legitimately slow (about 130x Bridson in 4D): keep those runs
     // small so the fuzzer spends its time on inputs, not on one large set under ASan.
+    // An axis thinner than r still holds one cell: counted by volume, a periodic strip 43,700 r
+    // long and 5e-15 r wide looked like no work and ran 13 s under ASan at k = 626. A NaN ratio
+    // fails `c < 1.0` and stays NaN, so such inputs still run and must be refused.
     let cells: f64 = if input.ball {
         (2.0 * input.ball_radius / input.radius)
             .abs()
             .powi(N as i32)
     } else {
         (0..N)
-            .map(|i| (input.extent[i] / input.radius).abs())
+            .map(|i| {
+                let c = (input.extent[i] / input.radius).abs();
+                if c < 1.0 { 1.0 } else { c }
+            })
             .product()
     };
     if algorithm == Algorithm::Maximal && N >= 3 && !(cells < 200.0) {
