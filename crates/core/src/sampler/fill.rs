@@ -162,8 +162,13 @@ impl<const N: usize> Samples<N> {
             cubes.retain(|lo| self.region(lo, &side, level, &mut verts).open());
         } else if let Some(split) = self.split_axes(f) {
             f.pass = 0;
-            let half: [f64; N] =
-                core::array::from_fn(|i| if split[i] { 0.5 * side[i] } else { side[i] });
+            let half: [f64; N] = core::array::from_fn(|i| {
+                if (split >> i) & 1 == 1 {
+                    0.5 * side[i]
+                } else {
+                    side[i]
+                }
+            });
             let mut next = Vec::new();
             for lo in &cubes {
                 if !self.region(lo, &side, level, &mut verts).open() {
@@ -171,7 +176,7 @@ impl<const N: usize> Samples<N> {
                 }
                 for m in 0..(1usize << N) {
                     // Children differ only along the axes that split.
-                    if (0..N).any(|i| (m >> i) & 1 == 1 && !split[i]) {
+                    if m & !split != 0 {
                         continue;
                     }
                     let child = core::array::from_fn(|i| {
@@ -198,14 +203,15 @@ impl<const N: usize> Samples<N> {
         f.done = f.cubes.is_empty();
     }
 
-    /// The axes the next level halves, or `None` once splitting ends (after [`MAX_LEVEL`]
+    /// The axes the next level halves, as a bit mask (bit i for axis i, the bits of a child's
+    /// index), or `None` once splitting ends (after [`MAX_LEVEL`]
     /// levels, or when no side may be halved). A side is halved while its half stays at
     /// least [`Fill::min_side`] and it is more than half the longest such side. The grid's
     /// cells are within a factor 2 of each other, so for an ordinary domain every axis
     /// splits at every level; a box one ulp wide (5e-324 at x = 1e-311) beside a long axis
     /// splits along the long axis alone, where one unsplittable axis used to stop every
     /// axis at level 0 and leave gaps of 1.2r (found by the sampler fuzz target).
-    fn split_axes(&self, f: &Fill<N>) -> Option<[bool; N]> {
+    fn split_axes(&self, f: &Fill<N>) -> Option<usize> {
         if f.level >= MAX_LEVEL {
             return None;
         }
@@ -214,8 +220,10 @@ impl<const N: usize> Samples<N> {
             .filter(|&i| can[i])
             .map(|i| f.side[i])
             .fold(0.0, f64::max);
-        let split: [bool; N] = core::array::from_fn(|i| can[i] && f.side[i] > 0.5 * longest);
-        split.iter().any(|&s| s).then_some(split)
+        let split = (0..N)
+            .filter(|&i| can[i] && f.side[i] > 0.5 * longest)
+            .fold(0usize, |m, i| m | 1 << i);
+        (split != 0).then_some(split)
     }
 
     /// Classifies the cube `[lo, lo + side)` at `level`.
