@@ -4,14 +4,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo fmt --all -- --check
-# The layout rules of ARCHITECTURE.md: only the CLI spells flags, and no source file of a
-# crate is over 700 lines.
-if grep -rnE '"[^"]*--[a-z]' crates/core/src crates/gpu/src crates/viewer/src crates/study/src \
-  crates/trace/src; then
+# The layout rules of ARCHITECTURE.md: only the CLI spells flags.
+if grep -rnE '"[^"]*--[a-z]' crates/core/src crates/measure/src crates/plot/src crates/gpu/src \
+  crates/viewer/src crates/study/src crates/trace/src; then
   echo "error: a library crate spells a command-line flag (only crates/cli may)"; exit 1
 fi
-long=$(find crates/*/src -name '*.rs' -exec awk 'END { if (NR > 700) print FILENAME ": " NR " lines" }' {} \;)
-if [ -n "$long" ]; then echo "error: source files over 700 lines: $long"; exit 1; fi
+# The structural rules (ARCHITECTURE.md): crate edges, shares, unused dependencies, file
+# sizes, the architecture's file names; each prints today's figure.
+python3 scripts/structure.py
 cargo clippy --workspace --all-targets --locked -- -D warnings
 # Broken or ambiguous intra-doc links fail too.
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Opens the viewer: installs the X/Vulkan runtime libraries when missing (Debian/Ubuntu),
-# then `cargo run --release`. Extra arguments go to poisson-lab.
+# then `cargo run --release -p poisson-lab`. Extra arguments go to poisson-lab.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 packages=(mesa-vulkan-drivers libvulkan1 libxkbcommon-x11-0 libxkbcommon0 libx11-xcb1 libxcursor1
@@ -16,4 +16,4 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 command -v cargo >/dev/null || { echo "cargo not found: install Rust 1.95+ (https://rustup.rs)"; exit 1; }
-exec cargo run --release -- "$@"
+exec cargo run --release -p poisson-lab -- "$@"

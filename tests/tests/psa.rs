@@ -1,11 +1,13 @@
-//! The spectrum analysis (`poisson_gpu::psa`, `poisson-lab spectrum`): against a direct sum
+//! The spectrum analysis (`poisson_measure::psa`, `poisson-lab spectrum`): against a direct sum
 //! independent of both twins, GPU against CPU on windowed crops, and the shapes that tell the
 //! truth: white noise flat at 1, a periodic Bridson set blue with its peak, a disk's set blue
 //! although its domain has an edge.
 
 use poisson_core::{Rng, Sampler};
-use poisson_gpu::psa::{Domain, Request, analyse};
-use poisson_gpu::spectrum::{Weighted, periodogram_weighted, periodogram_weighted_gpu, to_fixed};
+use poisson_gpu::spectrum::analyse;
+use poisson_gpu::spectrum::periodogram_weighted_gpu;
+use poisson_measure::psa::{Domain, Request};
+use poisson_measure::spectrum::{Weighted, periodogram_weighted, to_fixed};
 use poisson_tests::gpu;
 
 fn white(n: usize, seed: u64) -> Vec<[f64; 2]> {
@@ -195,12 +197,12 @@ fn the_cost_is_bounded_whatever_n() {
         frequencies: None,
     };
     let a = analyse(&[set], &req, None).unwrap();
-    assert!(a.squares <= poisson_gpu::psa::MAX_CROPS);
-    assert!(a.spectrum.size <= poisson_gpu::psa::MAX_AUTO_FREQUENCIES);
+    assert!(a.squares <= poisson_measure::psa::MAX_CROPS);
+    assert!(a.spectrum.size <= poisson_measure::psa::MAX_AUTO_FREQUENCIES);
     // Each crop holds about CROP_POINTS points: the work does not grow with N.
     let per_crop = a.side * a.side * 100_000.0;
     assert!(
-        (per_crop / poisson_gpu::psa::CROP_POINTS - 1.0).abs() < 0.01,
+        (per_crop / poisson_measure::psa::CROP_POINTS - 1.0).abs() < 0.01,
         "{per_crop}"
     );
 }
@@ -212,7 +214,7 @@ fn labelled_radial_chart_golden() {
     let r = 0.03;
     let (sets, req) = periodic_bridson(r, 2);
     let a = analyse(&sets, &req, Some(&g)).unwrap();
-    let chart = poisson_study::plot::spectrum_chart(
+    let chart = poisson_plot::chart::spectrum_chart(
         &a.frequencies,
         &a.radial,
         a.effective_nyquist,

@@ -2,7 +2,8 @@
 //! spectral shapes (white noise, jittered grid, Poisson disk).
 
 use poisson_core::{Rng, Sampler};
-use poisson_gpu::spectrum::{Spectrum, periodogram, periodogram_gpu, to_fixed};
+use poisson_gpu::spectrum::periodogram_gpu;
+use poisson_measure::spectrum::{Spectrum, periodogram, to_fixed};
 use poisson_tests::gpu;
 
 const UNIT: [(f64, f64); 2] = [(0.0, 1.0), (0.0, 1.0)];

@@ -98,7 +98,7 @@ where
     P: image::PixelWithColorType<Subpixel = u8>,
 {
     write_atomic(flag, path, |w| {
-        poisson_study::png::encode(img, w)
+        poisson_plot::png::encode(img, w)
             .with_context(|| format!("{flag} {path:?}: PNG encoding failed"))
     })
 }
@@ -143,7 +143,7 @@ pub fn median_time(mut f: impl FnMut() -> Result<()>, reps: usize) -> Result<f64
             f().map(|()| s.elapsed().as_secs_f64())
         })
         .collect::<Result<_>>()?;
-    Ok(poisson_study::report::median(&t))
+    Ok(poisson_measure::median(&t))
 }
 
 /// A value with four decimals, or `n/a`.

@@ -36,7 +36,7 @@ fn generate_every_format_round_trips() {
             summary.contains("samples/s") && summary.contains("rho = 0."),
             "{summary}"
         );
-        assert!(poisson_core::min_distance(&set.coords, 3, None).unwrap() >= 0.1);
+        assert!(poisson_measure::min_distance(&set.coords, 3, None).unwrap() >= 0.1);
     }
 }
 

@@ -4,7 +4,8 @@
 //! 100000, 2, 5; `ALGO=surface` for the surface variant) prints the median time of each and their ratio, the radius the count
 //! achieved, rho of both sets, and rho of the first quarter of a progressive order.
 
-use poisson_core::{Algorithm, Sampler, min_distance, rho};
+use poisson_core::{Algorithm, Sampler};
+use poisson_measure::{min_distance, rho};
 use std::time::Instant;
 
 fn median(mut v: Vec<f64>) -> f64 {

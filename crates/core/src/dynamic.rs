@@ -395,7 +395,7 @@ impl PointSet {
     /// The smallest box holding every point, per axis (see [`crate::bounding_box`]).
     #[must_use]
     pub fn bounding_box(&self) -> Vec<(f64, f64)> {
-        crate::metrics::bounding_box(&self.coords, self.dim)
+        crate::packing::bounding_box(&self.coords, self.dim)
     }
 
     /// Iterates over the points.

@@ -33,7 +33,7 @@ pub(crate) fn eliminate<const N: usize>(
     if m <= keep {
         return Vec::new();
     }
-    let big_r = crate::metrics::r_max(keep.max(1), volume, N).unwrap_or(f64::INFINITY);
+    let big_r = crate::packing::r_max(keep.max(1), volume, N).unwrap_or(f64::INFINITY);
     let big_r = if big_r.is_finite() && big_r > 0.0 {
         big_r
     } else {

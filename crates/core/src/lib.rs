@@ -32,24 +32,19 @@
 //! assert!(!points.is_empty());
 //! ```
 
-mod cover;
 mod domain;
 mod dynamic;
 mod eliminate;
 mod error;
 pub mod field;
-mod field_stats;
 mod grid;
 pub mod io;
-mod metrics;
+mod packing;
 mod polygon;
+pub mod reference;
 mod rng;
 mod sampler;
-mod seams;
-mod stats;
-mod stats_bands;
 
-pub use cover::{covering_radius_2d, covering_radius_polygon};
 pub use domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
 pub use dynamic::{
     Achieved, MAX_DIM, Params, PointSet, ShapeKind, WithSampler, generate_counted_dyn,
@@ -57,17 +52,12 @@ pub use dynamic::{
 };
 pub use error::{Error, Result};
 pub use field::{Density, DensitySource, ImageField, LinearGradient, Luma, RadiusField, RadiusMap};
-pub use field_stats::FieldStats;
 pub use grid::ulp;
-pub use metrics::{
-    Coverage, bounding_box, count_close_pairs, coverage, min_distance, packing_density, r_max, rho,
-};
+pub use packing::{bounding_box, packing_density, r_max};
 pub use polygon::Polygon;
 pub use rng::Rng;
 pub use sampler::{
     Algorithm, Counted, DART_FAILS_PER_K, DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES,
-    MAXIMAL_MAX_DIM, Progress, SCALE_MAX, SCALE_MIN, SURFACE_EPS, Sampler, Samples, check_radius,
+    Levels, MAXIMAL_MAX_DIM, Progress, SCALE_MAX, SCALE_MIN, SURFACE_EPS, Sampler, Samples,
+    check_radius,
 };
-pub use seams::marginal_periodogram;
-pub use stats::{Stats, stats};
-pub use stats_bands::{BandWalk, stats_npy_file};

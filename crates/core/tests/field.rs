@@ -7,8 +7,9 @@
 
 use poisson_core::{
     Aabb, Algorithm, Density, DensitySource, Error, LinearGradient, Luma, Params, PointSet,
-    RadiusMap, Sampler, ShapeKind, stats,
+    RadiusMap, Sampler, ShapeKind,
 };
+use poisson_measure::stats;
 use proptest::prelude::*;
 use std::sync::Arc;
 

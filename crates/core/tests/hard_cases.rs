@@ -3,9 +3,9 @@
 #![allow(clippy::disallowed_methods, reason = "tests may use std arithmetic")]
 
 use poisson_core::{
-    Aabb, Algorithm, Ball, Error, Params, PointSet, Sampler, Shape, count_close_pairs, coverage,
-    covering_radius_2d, generate_dyn, min_distance, rho, ulp,
+    Aabb, Algorithm, Ball, Error, Params, PointSet, Sampler, Shape, generate_dyn, ulp,
 };
+use poisson_measure::{count_close_pairs, coverage, covering_radius_2d, min_distance, rho};
 
 fn flat<const N: usize>(pts: &[[f64; N]]) -> Vec<f64> {
     PointSet::from_points(pts).coords
@@ -413,7 +413,7 @@ fn maximal_strip(b: Aabb<2>, periodic: bool, r: f64, k: usize, seed: u64) -> (us
         .generate()
         .expect("a set");
     let flat: Vec<f64> = pts.iter().flatten().copied().collect();
-    let c = poisson_core::covering_radius_2d(&flat, &Shape::Box(b), axes).expect("cover");
+    let c = poisson_measure::covering_radius_2d(&flat, &Shape::Box(b), axes).expect("cover");
     (pts.len(), c)
 }
 

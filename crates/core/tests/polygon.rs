@@ -1,7 +1,8 @@
 //! Polygons with holes: containment, every part reached, the count following the area,
 //! maximal fill to the edges, and hard shapes (slivers, holes on the outer ring, 1e15).
 
-use poisson_core::{Algorithm, Domain, Polygon, Sampler, coverage};
+use poisson_core::{Algorithm, Domain, Polygon, Sampler};
+use poisson_measure::coverage;
 
 fn outline() -> Polygon {
     let text = std::fs::read_to_string(concat!(
@@ -128,7 +129,7 @@ fn maximal_mode_fills_the_polygon() {
     );
     assert_eq!(c.uncovered, 0.0, "{c:?}");
     // Exactly: the covering radius inside the polygon is at most r; Bridson's is not.
-    let exact = poisson_core::covering_radius_polygon(&flat, &poly).expect("cover");
+    let exact = poisson_measure::covering_radius_polygon(&flat, &poly).expect("cover");
     assert!(exact <= r, "maximal: covering radius {exact} > {r}");
     let plain = Sampler::<2>::new(r)
         .with_domain(poly.clone())
@@ -136,7 +137,7 @@ fn maximal_mode_fills_the_polygon() {
         .generate()
         .expect("bridson");
     let flat: Vec<f64> = plain.iter().flatten().copied().collect();
-    let loose = poisson_core::covering_radius_polygon(&flat, &poly).expect("cover");
+    let loose = poisson_measure::covering_radius_polygon(&flat, &poly).expect("cover");
     assert!(loose > r, "k = 3: {loose}");
     // Against a brute-force grid of the polygon: never below the densest probe.
     let mut probe = 0.0f64;
@@ -249,7 +250,7 @@ fn maximal_mode_at_shared_edges_and_subnormal_scales() {
         .expect("maximal, edge hole");
     assert!(pts.iter().all(|p| p[0] >= 0.5), "a sample in the hole");
     let flat: Vec<f64> = pts.iter().flatten().copied().collect();
-    let cover = poisson_core::covering_radius_polygon(&flat, &edge_hole).expect("cover");
+    let cover = poisson_measure::covering_radius_polygon(&flat, &edge_hole).expect("cover");
     assert!(cover <= r, "edge hole: covering radius {cover} > {r}");
     // A sharp wedge and a diagonal sliver with subnormal vertices (the polygon fuzz target's timeout: its
     // gap test probed 32 directions per vertex, each an exact orientation): both fill.
@@ -276,7 +277,7 @@ fn maximal_mode_at_shared_edges_and_subnormal_scales() {
         assert!(pts.iter().all(|p| poly.contains(p)));
         assert!(min_dist(&pts) >= r);
         let flat: Vec<f64> = pts.iter().flatten().copied().collect();
-        let cover = poisson_core::covering_radius_polygon(&flat, &poly).expect("cover");
+        let cover = poisson_measure::covering_radius_polygon(&flat, &poly).expect("cover");
         assert!(
             cover <= r,
             "covering radius {cover} > {r} with {} samples",

@@ -3,9 +3,8 @@
 
 #![allow(clippy::disallowed_methods, reason = "tests may use std arithmetic")]
 
-use poisson_core::{
-    Aabb, Algorithm, Ball, Error, PointSet, Sampler, Shape, covering_radius_2d, min_distance,
-};
+use poisson_core::{Aabb, Algorithm, Ball, Error, PointSet, Sampler, Shape};
+use poisson_measure::{covering_radius_2d, min_distance};
 use proptest::prelude::*;
 
 /// All-pairs minimum distance, toroidal on the given extents.

@@ -2,7 +2,8 @@
 
 #![allow(clippy::disallowed_methods, reason = "tests may use std arithmetic")]
 
-use poisson_core::{Algorithm, PointSet, Sampler, min_distance, rho};
+use poisson_core::{Algorithm, PointSet, Sampler};
+use poisson_measure::{min_distance, rho};
 
 fn brute_min(points: &[f64], dim: usize) -> f64 {
     let n = points.len() / dim;

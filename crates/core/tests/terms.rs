@@ -3,7 +3,8 @@
 mod common;
 
 use common::each_pair;
-use poisson_core::{Aabb, Algorithm, Sampler, min_distance, rho};
+use poisson_core::{Aabb, Algorithm, Sampler};
+use poisson_measure::{min_distance, rho};
 
 /// The smallest pairwise distance, brute force.
 fn min_dist<const N: usize>(pts: &[[f64; N]], torus: Option<[f64; N]>) -> f64 {
@@ -204,9 +205,12 @@ fn initial_points_come_first_and_are_respected() {
         .generate()
         .expect("maximal");
     let flat: Vec<f64> = pts.iter().flatten().copied().collect();
-    let cover =
-        poisson_core::covering_radius_2d(&flat, &poisson_core::Shape::Box(Aabb::UNIT), [false; 2])
-            .expect("cover");
+    let cover = poisson_measure::covering_radius_2d(
+        &flat,
+        &poisson_core::Shape::Box(Aabb::UNIT),
+        [false; 2],
+    )
+    .expect("cover");
     assert!(cover <= 0.05, "covering radius {cover}");
     // A radius field honours them too.
     let f = |p: &[f64; 2]| 0.02 + 0.04 * p[0];

@@ -5,7 +5,8 @@
 
 #![allow(clippy::disallowed_methods, reason = "tests may use std arithmetic")]
 
-use poisson_core::{Algorithm, Error, Sampler, marginal_periodogram};
+use poisson_core::{Algorithm, Error, Sampler};
+use poisson_measure::marginal_periodogram;
 use std::sync::atomic::AtomicBool;
 
 mod common;

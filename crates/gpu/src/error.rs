@@ -44,6 +44,10 @@ pub enum GpuError {
         /// What is wrong, with the value and what is allowed; it follows the name.
         message: String,
     },
+    /// Bad input to a measure, as the core and `poisson-measure` report it (a frequency
+    /// count, an empty set, bounds that do not hold the points).
+    #[error(transparent)]
+    Input(#[from] poisson_core::Error),
     /// Reading results back failed.
     #[error("GPU readback failed: {0}")]
     Readback(String),
@@ -58,6 +62,7 @@ impl GpuError {
             Self::InvalidSize { .. } => Some("size"),
             Self::NoAdapter { wanted, .. } if !wanted.is_empty() => Some("adapter"),
             Self::Parameter { name, .. } => Some(name),
+            Self::Input(e) => e.parameter(),
             _ => None,
         }
     }

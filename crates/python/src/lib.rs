@@ -160,7 +160,7 @@ fn stats<'py>(
         ..Params::default()
     };
     let st = py
-        .detach(|| poisson_core::stats(&set, &p, probes))
+        .detach(|| poisson_measure::stats(&set, &p, probes))
         .map_err(value_error)?;
     Ok(st.to_json().to_string())
 }
@@ -182,7 +182,7 @@ fn spectrum<'py>(
     frequencies: Option<usize>,
     gpu: bool,
 ) -> PyResult<String> {
-    use poisson_gpu::psa::{Domain, Request, analyse};
+    use poisson_measure::psa::{Domain, Request};
     let sets: Vec<Vec<[f64; 2]>> = sets
         .iter()
         .map(|s| {
@@ -205,16 +205,40 @@ fn spectrum<'py>(
         radius,
         frequencies,
     };
-    let an = py.detach(|| {
-        let device = if gpu {
-            Some(poisson_gpu::Gpu::new(None)?)
-        } else {
-            None
-        };
-        analyse(&sets, &request, device.as_ref())
-    });
-    let an = an.map_err(value_error)?;
+    let an = py.detach(|| analyse(&sets, &request, gpu))?;
     Ok(an.to_json().to_string())
+}
+
+/// PSA's analysis on the GPU when asked for and built in, else with the CPU twin.
+#[cfg(feature = "gpu")]
+fn analyse(
+    sets: &[Vec<[f64; 2]>],
+    request: &poisson_measure::psa::Request,
+    gpu: bool,
+) -> PyResult<poisson_measure::psa::Analysis> {
+    let device = if gpu {
+        Some(poisson_gpu::Gpu::new(None).map_err(value_error)?)
+    } else {
+        None
+    };
+    poisson_gpu::spectrum::analyse(sets, request, device.as_ref()).map_err(value_error)
+}
+
+/// PSA's analysis with the CPU twin; `gpu` is refused, naming the feature that brings it.
+#[cfg(not(feature = "gpu"))]
+fn analyse(
+    sets: &[Vec<[f64; 2]>],
+    request: &poisson_measure::psa::Request,
+    gpu: bool,
+) -> PyResult<poisson_measure::psa::Analysis> {
+    if gpu {
+        return Err(value_error(
+            "gpu must be False: this build of poisson_lab has no GPU support (build it with \
+             `maturin develop --features gpu`)",
+        ));
+    }
+    poisson_measure::psa::analyse(sets, request, &poisson_measure::spectrum::Cpu)
+        .map_err(value_error)
 }
 
 /// A lazy run of any dimension: samples one at a time.

@@ -6,13 +6,8 @@
 //! in 2D, the RMSE of Monte Carlo estimates of integrals with known values at matched sample
 //! counts, against uniform random points, a jittered grid and an Owen-scrambled Sobol
 //! sequence. [`report::write`] turns a [`Report`] into CSV, PNG plots and a markdown summary.
-//!
-//! The crate also holds what every picture the product writes shares: [`plot`], the one
-//! labelled chart module, and [`png`], PNG encoding and the atomic PNG write.
 
 pub mod integrate;
-pub mod plot;
-pub mod png;
 pub mod report;
 pub mod sweep;
 

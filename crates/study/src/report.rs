@@ -1,27 +1,12 @@
 //! The sweep's outputs: `sweep.csv`, `integration.csv`, PNG plots and `summary.md`.
 
-use crate::plot::{Chart, Mark, Scale, grid, log_log_fit};
 use crate::sweep::{IntegrationRow, Report, Row};
 use poisson_core::io::write_file_atomic;
+use poisson_measure::median;
+use poisson_plot::chart::{Chart, Mark, Scale, grid, log_log_fit};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-
-/// The median of a list (NaN when empty).
-#[must_use]
-pub fn median(v: &[f64]) -> f64 {
-    let mut v: Vec<f64> = v.iter().copied().filter(|x| !x.is_nan()).collect();
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    v.sort_by(f64::total_cmp);
-    let m = v.len() / 2;
-    if v.len() % 2 == 1 {
-        v[m]
-    } else {
-        0.5 * (v[m - 1] + v[m])
-    }
-}
 
 /// Medians over seeds of one (study, dim, algorithm, k, radius) point.
 #[derive(Debug, Clone, PartialEq)]
@@ -96,7 +81,8 @@ fn write_text(path: &Path, text: &str) -> Result<(), String> {
 }
 
 fn write_png(path: &Path, img: &image::RgbImage) -> Result<(), String> {
-    crate::png::save(path, img).map_err(|e| format!("{}: {e}", path.display()))
+    let bytes = poisson_plot::png::to_bytes(img).map_err(|e| format!("{}: {e}", path.display()))?;
+    write_file_atomic(path, &bytes).map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// Writes every output into `dir` (created if missing); returns the files written.

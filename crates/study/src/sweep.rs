@@ -1,11 +1,10 @@
 //! The sweep: every (dimension, algorithm, k, radius, seed) point timed and measured, and the
 //! integration study at matched sample counts.
 
-use crate::integrate::{Integrand, Reference, rmse};
-use poisson_core::{
-    Algorithm, Error, Params, PointSet, Sampler, WithSampler, count_close_pairs, coverage,
-    min_distance, rho, with_sampler,
-};
+use crate::integrate::{Integrand, rmse};
+use poisson_core::reference::Reference;
+use poisson_core::{Algorithm, Error, Params, PointSet, Sampler, WithSampler, with_sampler};
+use poisson_measure::{count_close_pairs, coverage, min_distance, rho};
 use std::time::Instant;
 
 /// The largest dimension the sweep runs.

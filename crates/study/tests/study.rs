@@ -1,8 +1,10 @@
 //! Known answers of the accuracy study.
 
-use poisson_core::{Rng, min_distance, rho};
-use poisson_study::integrate::{Integrand, Reference, owen, rmse, sobol2};
-use poisson_study::plot::log_log_fit;
+use poisson_core::Rng;
+use poisson_core::reference::{Reference, owen, sobol2};
+use poisson_measure::{min_distance, rho};
+use poisson_plot::chart::log_log_fit;
+use poisson_study::integrate::{Integrand, rmse};
 
 #[test]
 fn integrand_values_match_a_fine_midpoint_estimate() {

@@ -1,8 +1,8 @@
 //! Sample vectors for the renderer: `spp` vectors of the scene's dimension per pixel, from one
 //! of five samplers.
 
+use poisson_core::reference::{owen, sobol2};
 use poisson_core::{Algorithm, Params, Rng, generate_dyn};
-use poisson_study::integrate::{owen, sobol2};
 
 /// How sample vectors are made.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -255,7 +255,7 @@ mod tests {
             let set = poisson_set(32, dim, 5).unwrap();
             assert_eq!(set.len(), 32 * dim);
             let bounds = vec![(0.0, 1.0); dim];
-            let md = poisson_core::min_distance(&set, dim, Some(&bounds)).unwrap();
+            let md = poisson_measure::min_distance(&set, dim, Some(&bounds)).unwrap();
             // Far from white noise: the nearest pair is a sizeable part of the mean spacing.
             assert!(
                 md > 0.4 * (1.0 / 32f64).powf(1.0 / dim as f64),

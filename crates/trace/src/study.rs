@@ -197,7 +197,7 @@ pub fn summary(rows: &[Row], cfg: &Config, command: &str) -> String {
 
 /// The study's charts: RMSE against spp and against wall time, one panel per scene.
 fn charts(rows: &[Row]) -> (image::RgbImage, image::RgbImage) {
-    use poisson_study::plot::{Chart, Mark, Scale, grid};
+    use poisson_plot::chart::{Chart, Mark, Scale, grid};
     let mut spp_charts = Vec::new();
     let mut time_charts = Vec::new();
     let mut scenes: Vec<&str> = rows.iter().map(|r| r.scene).collect();
@@ -261,7 +261,7 @@ pub fn write(
         .map_err(|e| format!("{}: cannot create the directory: {e}", dir.display()))?;
     let (spp, time) = charts(rows);
     let png = |img: &image::RgbImage| {
-        poisson_study::png::to_bytes(img).map_err(|e| format!("PNG encoding failed: {e}"))
+        poisson_plot::png::to_bytes(img).map_err(|e| format!("PNG encoding failed: {e}"))
     };
     let files = [
         ("trace.csv", csv(rows).into_bytes()),

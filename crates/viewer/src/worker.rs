@@ -3,9 +3,10 @@
 use crate::mask::Mask;
 use crate::settings::{DensityChoice, Settings, ShapeChoice};
 use poisson_core::{
-    Algorithm, Density, DensitySource, FieldStats, Luma, Params, PointSet, Polygon, RadiusMap,
-    Sampler, Shape, ShapeKind,
+    Algorithm, Density, DensitySource, Luma, Params, PointSet, Polygon, RadiusMap, Sampler, Shape,
+    ShapeKind,
 };
+use poisson_measure::FieldStats;
 use poll_promise::Promise;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -228,7 +229,7 @@ pub fn generate(
         rho: params
             .density
             .is_none()
-            .then(|| poisson_core::rho(params.radius, set.len(), volume, set.dim))
+            .then(|| poisson_measure::rho(params.radius, set.len(), volume, set.dim))
             .flatten(),
         set,
         secs,
@@ -246,9 +247,9 @@ pub fn generate(
 pub fn measure(g: &Generated, params: &Params, mask: Option<&Mask>) -> Measured {
     let bounds = params.bounds();
     let periodic = params.periodic.then_some(bounds.as_slice());
-    let min_distance = poisson_core::min_distance(&g.set.coords, g.set.dim, periodic);
+    let min_distance = poisson_measure::min_distance(&g.set.coords, g.set.dim, periodic);
     if params.density.is_some()
-        && let Ok(st) = poisson_core::stats(&g.set, params, 100_000)
+        && let Ok(st) = poisson_measure::stats(&g.set, params, 100_000)
         && let Some(f) = st.density
     {
         return Measured {
@@ -261,7 +262,7 @@ pub fn measure(g: &Generated, params: &Params, mask: Option<&Mask>) -> Measured 
         Some(m) => poisson_core::Domain::contains(m, &[p[0], p[1]]),
         None => params.contains(p),
     };
-    let cov = poisson_core::coverage(
+    let cov = poisson_measure::coverage(
         &g.set.coords,
         g.set.dim,
         params.radius,

@@ -3,7 +3,7 @@
 use crate::args::BenchArgs;
 use crate::common::{fmt_opt, timed_counted};
 use anyhow::{Result, anyhow, bail};
-use poisson_core::rho;
+use poisson_measure::rho;
 
 /// Times generation and prints the median.
 ///
@@ -23,7 +23,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         got = g;
         times.push(secs);
     }
-    let median = poisson_study::report::median(&times);
+    let median = poisson_measure::median(&times);
     let per_s = samples as f64 / median.max(1e-12);
     let radius = if params.count.is_some() {
         got.radius

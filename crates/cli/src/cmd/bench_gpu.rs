@@ -5,8 +5,9 @@ use crate::common::{list, median_time, open_gpu, timed};
 use crate::flags::user_error;
 use anyhow::Result;
 use poisson_core::Params;
-use poisson_gpu::spectrum::{periodogram, periodogram_gpu, to_fixed};
+use poisson_gpu::spectrum::periodogram_gpu;
 use poisson_gpu::{PointRenderer, RenderOptions, View, project};
+use poisson_measure::spectrum::{periodogram, to_fixed};
 
 /// Times the GPU layer and prints a markdown table.
 ///
@@ -16,7 +17,7 @@ pub fn run(a: &BenchGpuArgs) -> Result<()> {
     let ns: Vec<usize> = list("--points", &a.points)?;
     let ks: Vec<usize> = list("--frequencies", &a.frequencies)?;
     for &k in &ks {
-        poisson_gpu::spectrum::check_size(k).map_err(|e| user_error(&e))?;
+        poisson_measure::spectrum::check_size(k).map_err(|e| user_error(&e))?;
     }
     let gpu = open_gpu(a.adapter.as_deref())?;
     println!("adapter: {}\n", poisson_gpu::adapter_summary(&gpu.info));
@@ -72,7 +73,7 @@ pub fn run(a: &BenchGpuArgs) -> Result<()> {
                 let img = PointRenderer::render(&gpu, &points, &view, &opts)
                     .map_err(|e| user_error(&e))?;
                 png.clear();
-                poisson_study::png::encode(&img, &mut png)?;
+                poisson_plot::png::encode(&img, &mut png)?;
                 Ok(())
             },
             a.reps,

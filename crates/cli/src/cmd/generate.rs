@@ -5,7 +5,8 @@ use crate::args::{GenerateArgs, OutFormat};
 use crate::common::{check_out_dir, fmt_opt, has_terms, timed, timed_counted, write_atomic};
 use crate::flags::user_error;
 use anyhow::{Context, Result, anyhow};
-use poisson_core::{Achieved, io, rho, stream_dyn};
+use poisson_core::{Achieved, io, stream_dyn};
+use poisson_measure::rho;
 use std::path::Path;
 use std::time::Instant;
 
@@ -152,7 +153,7 @@ fn warn_initial(params: &poisson_core::Params, got: &Achieved) {
     let periodic = params.bounds();
     let periodic = params.periodic.then_some(periodic.as_slice());
     let pairs = if params.axis_radii.is_empty() {
-        poisson_core::count_close_pairs(&init.coords, init.dim, got.radius, periodic)
+        poisson_measure::count_close_pairs(&init.coords, init.dim, got.radius, periodic)
     } else {
         let scaled: Vec<f64> = init
             .coords
@@ -160,7 +161,7 @@ fn warn_initial(params: &poisson_core::Params, got: &Achieved) {
             .enumerate()
             .map(|(j, x)| x / got.axis_radii[j % init.dim])
             .collect();
-        poisson_core::count_close_pairs(&scaled, init.dim, 1.0, None)
+        poisson_measure::count_close_pairs(&scaled, init.dim, 1.0, None)
     };
     if pairs > 0 {
         eprintln!(

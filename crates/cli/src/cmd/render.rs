@@ -6,8 +6,9 @@ use crate::common::{check_out_dir, check_radius, open_gpu, render_options, save_
 use crate::flags::user_error;
 use anyhow::{Context, Result, anyhow, bail};
 use poisson_core::{Params, PointSet, ShapeKind, io};
-use poisson_gpu::psa::{Domain, Request, analyse};
+use poisson_gpu::spectrum::analyse;
 use poisson_gpu::{PointRenderer, View, project};
+use poisson_measure::psa::{Domain, Request};
 use std::time::Instant;
 
 /// The bounds of a read set: its bounding box, or 0:1 on an axis where it has no extent.
@@ -43,7 +44,7 @@ pub fn run(a: &RenderArgs) -> Result<()> {
     }
     let wants_spectrum = a.spectrum.is_some() || a.radial.is_some();
     if wants_spectrum {
-        poisson_gpu::spectrum::check_size(a.frequencies).map_err(|e| user_error(&e))?;
+        poisson_measure::spectrum::check_size(a.frequencies).map_err(|e| user_error(&e))?;
     }
     let gpu = open_gpu(a.draw.adapter.as_deref())?;
     let (set, bounds, radius, params) = match &a.input {
@@ -67,7 +68,7 @@ pub fn run(a: &RenderArgs) -> Result<()> {
                     r
                 }
                 (None, None) => {
-                    poisson_core::min_distance(&set.coords, set.dim, None).unwrap_or(0.01)
+                    poisson_measure::min_distance(&set.coords, set.dim, None).unwrap_or(0.01)
                 }
             };
             let field = density.map(|d| Params {
@@ -171,7 +172,7 @@ pub fn run(a: &RenderArgs) -> Result<()> {
                 sets.len(),
                 an.squares
             );
-            let chart = poisson_study::plot::spectrum_chart(
+            let chart = poisson_plot::chart::spectrum_chart(
                 &an.frequencies,
                 &an.radial,
                 an.effective_nyquist,

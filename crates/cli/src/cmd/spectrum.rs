@@ -6,7 +6,8 @@ use crate::common::{check_radius, open_gpu, save_png, timed, write_atomic};
 use crate::flags::user_error;
 use anyhow::{Context, Result, anyhow, bail};
 use poisson_core::{Params, PointSet, ShapeKind, io};
-use poisson_gpu::psa::{Analysis, Domain, Request, analyse};
+use poisson_gpu::spectrum::analyse;
+use poisson_measure::psa::{Analysis, Domain, Request};
 use std::fmt::Write as _;
 use std::time::Instant;
 
@@ -94,7 +95,7 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
         radius,
     } = inputs(a)?;
     if let Some(k) = a.frequencies {
-        poisson_gpu::spectrum::check_size(k).map_err(|e| user_error(&e))?;
+        poisson_measure::spectrum::check_size(k).map_err(|e| user_error(&e))?;
     }
     let gpu = if a.cpu {
         None
@@ -123,7 +124,7 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
             an.squares,
             if an.windowed { ", Hann-windowed" } else { "" }
         );
-        let chart = poisson_study::plot::spectrum_chart(
+        let chart = poisson_plot::chart::spectrum_chart(
             &an.frequencies,
             &an.radial,
             an.effective_nyquist,

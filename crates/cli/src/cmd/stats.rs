@@ -68,11 +68,11 @@ pub fn run(a: &StatsArgs) -> Result<()> {
     };
     let (st, halo) = match &set {
         Some(set) => (
-            poisson_core::stats(set, &params, a.probes).map_err(|e| user_error(&e))?,
+            poisson_measure::stats(set, &params, a.probes).map_err(|e| user_error(&e))?,
             None,
         ),
         None => {
-            let walk = poisson_core::stats_npy_file(Path::new(&a.file), &params, a.probes)
+            let walk = poisson_measure::stats_npy_file(Path::new(&a.file), &params, a.probes)
                 .map_err(|e| match e {
                     poisson_core::Error::Parse(m) => anyhow!("{:?}: {m}", a.file),
                     e => user_error(&e),

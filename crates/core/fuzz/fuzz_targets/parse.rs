@@ -4,7 +4,8 @@
 
 use libfuzzer_sys::fuzz_target;
 use poisson_core::io::{Format, read};
-use poisson_core::{Aabb, Shape, count_close_pairs, coverage, covering_radius_2d, min_distance};
+use poisson_core::{Aabb, Shape};
+use poisson_measure::{count_close_pairs, coverage, covering_radius_2d, min_distance};
 
 fuzz_target!(|data: &[u8]| {
     let Some((&first, bytes)) = data.split_first() else {

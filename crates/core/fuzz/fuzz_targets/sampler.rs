@@ -7,9 +7,8 @@
 
 use arbitrary::Arbitrary;
 use libfuzzer_sys::fuzz_target;
-use poisson_core::{
-    Aabb, Algorithm, Ball, PointSet, Sampler, Shape, count_close_pairs, covering_radius_2d,
-};
+use poisson_core::{Aabb, Algorithm, Ball, PointSet, Sampler, Shape};
+use poisson_measure::{count_close_pairs, covering_radius_2d};
 
 #[derive(Debug, Arbitrary)]
 struct Input {

@@ -53,8 +53,10 @@ struct Level<const N: usize> {
     count: usize,
 }
 
-/// The samples of a variable-radius run and their level grids.
-pub(crate) struct Levels<const N: usize> {
+/// The samples of a variable-radius run and their level grids: the conflict index of the
+/// bigger-disks rule (samples p and q conflict when `|p - q| < max(r(p), r(q))`), which the
+/// sampler grows and `poisson-measure` reuses to count a set's conflicts.
+pub struct Levels<const N: usize> {
     levels: Vec<Level<N>>,
     /// Periodic axes and their periods, for the toroidal distance.
     periodic: [bool; N],
@@ -106,7 +108,8 @@ fn class_of(q: f64, top: usize) -> usize {
 impl<const N: usize> Levels<N> {
     /// Empty levels over `bounds` for radii in `[r_min, r_max]`; a level's cells are dense
     /// while `dense_cells` allows, hashed past it.
-    pub(crate) fn new(
+    #[must_use]
+    pub fn new(
         bounds: &Aabb<N>,
         periodic: [bool; N],
         r_min: f64,
@@ -172,7 +175,7 @@ impl<const N: usize> Levels<N> {
     }
 
     /// Adds a sample of radius `r`; returns its index.
-    pub(crate) fn insert(&mut self, p: [f64; N], r: f64) -> usize {
+    pub fn insert(&mut self, p: [f64; N], r: f64) -> usize {
         let idx = self.entries.len();
         let c = self.class(r);
         let lv = &mut self.levels[c];
@@ -195,7 +198,8 @@ impl<const N: usize> Levels<N> {
 
     /// Whether a sample at `q` of radius `rq` would conflict with one already placed.
     #[inline]
-    pub(crate) fn conflicts(&self, q: &[f64; N], rq: f64) -> bool {
+    #[must_use]
+    pub fn conflicts(&self, q: &[f64; N], rq: f64) -> bool {
         let mut hit = false;
         self.visit(q, rq, |_| {
             hit = true;
@@ -205,7 +209,8 @@ impl<const N: usize> Levels<N> {
     }
 
     /// Samples already placed that conflict with `q` of radius `rq`.
-    pub(crate) fn count_conflicts(&self, q: &[f64; N], rq: f64) -> u64 {
+    #[must_use]
+    pub fn count_conflicts(&self, q: &[f64; N], rq: f64) -> u64 {
         let mut n = 0;
         self.visit(q, rq, |_| {
             n += 1;

@@ -75,10 +75,11 @@ mod schedule;
 mod shell;
 mod terms;
 mod tiled;
+mod tiling;
 mod variable;
 use crate::field::RadiusField;
 use fill::Fill;
-pub(crate) use levels::Levels;
+pub use levels::Levels;
 use shell::ShellBuffer;
 pub use terms::Counted;
 pub(crate) use variable::FieldSpec;
@@ -153,11 +154,15 @@ pub struct Progress {
 /// A Poisson-disk sampler in `N` dimensions, configured with consuming `with_*` methods.
 ///
 /// ```
-/// use poisson_core::{Sampler, min_distance};
+/// use poisson_core::Sampler;
 /// let pts = Sampler::<2>::new(0.05).with_seed(1).generate().unwrap();
 /// assert!(pts.len() > 200);
-/// let flat: Vec<f64> = pts.iter().flatten().copied().collect();
-/// assert!(min_distance(&flat, 2, None).unwrap() >= 0.05);
+/// // No two samples closer than the radius (`poisson-measure` checks large sets in O(n)).
+/// for (i, p) in pts.iter().enumerate() {
+///     for q in &pts[..i] {
+///         assert!((p[0] - q[0]).hypot(p[1] - q[1]) >= 0.05);
+///     }
+/// }
 /// ```
 #[derive(Debug, Clone)]
 pub struct Sampler<const N: usize> {
@@ -354,7 +359,7 @@ impl<const N: usize> Sampler<N> {
             return None;
         }
         let bounds = run::validate(self).ok()?;
-        tiled::Plan::new(self, &bounds).map(|p| p.n)
+        tiling::Plan::new(self, &bounds).map(|p| p.n)
     }
 
     /// The minimum distance.
@@ -434,7 +439,7 @@ impl<const N: usize> Sampler<N> {
         if let Some(plan) = self
             .initial
             .is_none()
-            .then(|| tiled::Plan::new(self, &bounds))
+            .then(|| tiling::Plan::new(self, &bounds))
             .flatten()
         {
             // Only the samples stay in memory (each tile's grid is small).
@@ -511,7 +516,7 @@ impl<const N: usize> Sampler<N> {
         } else {
             Some(run::validate(self)?)
         };
-        if let Some(plan) = bounds.and_then(|b| tiled::Plan::new(self, &b)) {
+        if let Some(plan) = bounds.and_then(|b| tiling::Plan::new(self, &b)) {
             return tiled::run(self, &plan, &mut sink, &mut progress, cancel);
         }
         let points = self.generate_with(progress, cancel)?;
@@ -577,7 +582,7 @@ pub struct Samples<const N: usize> {
     recent_next: usize,
     /// In a tile's run, where candidates may go: the tile and the near part of the
     /// neighbours that come later (see `tiled.rs`); `None` in a whole-domain run.
-    region: Option<tiled::Region<N>>,
+    region: Option<tiling::Region<N>>,
     /// A box wholly inside the domain (and the tile's region), tested first.
     fast: Aabb<N>,
     /// Where first points and darts are drawn: the grid's box in a whole-domain run, the

@@ -95,7 +95,7 @@ impl<const N: usize> Samples<N> {
     /// `None` when nothing can start.
     pub(super) fn start_tile(
         s: &Sampler<N>,
-        region: super::tiled::Region<N>,
+        region: super::tiling::Region<N>,
         grid: &Aabb<N>,
         halo: &[([f64; N], bool)],
         seed: u64,
@@ -540,7 +540,7 @@ pub(super) fn unchecked_budget<const N: usize>(s: &Sampler<N>, bounds: &Aabb<N>)
                 }
         }
     };
-    let density = super::tiled::samples_per_r_volume(N);
+    let density = super::tiling::samples_per_r_volume(N);
     Budget {
         est: (volume_r * density).max(1.0) + 1.0,
         per_point: (8 * N + 12) as f64,

@@ -1,7 +1,7 @@
 //! The order of a tiled run and its scheduler: which tiles may start, what each reads, and
 //! the order finished tiles are handed over in (see `tiled.rs`).
 
-use super::tiled::{Plan, tile_seed};
+use super::tiling::{Plan, tile_seed};
 use crate::Result;
 use crate::rng::Rng;
 use std::collections::BTreeMap;

@@ -225,7 +225,7 @@ impl<const N: usize> Sampler<N> {
         };
         let goal = (n as f64 * (1.0 + OVERSHOOT)).ceil() as usize + 1;
         let upto = (n as f64 * (1.0 + ACCEPT)).ceil() as usize + 2;
-        let mut r = crate::metrics::r_max(goal, volume, N).map_or_else(
+        let mut r = crate::packing::r_max(goal, volume, N).map_or_else(
             || libm::pow(volume / goal as f64, 1.0 / N as f64),
             |m| m * rho,
         );

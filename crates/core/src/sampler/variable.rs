@@ -109,7 +109,7 @@ fn expected_samples<const N: usize>(
         sum += (0..N).map(|i| (extent[i] / r).max(1.0)).product::<f64>();
     }
     let mean = sum / PROBES as f64;
-    let density = super::tiled::samples_per_r_volume(N);
+    let density = super::tiling::samples_per_r_volume(N);
     Ok(if inside == 0 { 1.0 } else { mean * density })
 }
 

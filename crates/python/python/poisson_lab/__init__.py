@@ -168,7 +168,8 @@ def spectrum(
     them (averaged): radial power (white noise = 1), anisotropy in dB, effective Nyquist
     frequency and oscillation, frequencies in cycles per unit length. Bounded domains are
     analysed in Hann-windowed crops inside them. ``gpu=True`` uses the GPU (CPU twin by
-    default; the numbers agree).
+    default; the numbers agree), in a package built with the ``gpu`` feature
+    (``maturin develop --features gpu``); other builds raise ValueError for it.
     """
     sets = points if isinstance(points, (list, tuple)) else [points]
     arrays = [_points(s) for s in sets]

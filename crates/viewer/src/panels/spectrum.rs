@@ -10,7 +10,8 @@ use crate::background::spawn;
 use crate::settings::{Settings, ShapeChoice};
 use poisson_core::{Algorithm, Params, ShapeKind};
 use poisson_gpu::Gpu;
-use poisson_gpu::psa::{Analysis, Domain, Request, analyse};
+use poisson_gpu::spectrum::analyse;
+use poisson_measure::psa::{Analysis, Domain, Request};
 use poll_promise::Promise;
 use std::sync::Arc;
 
@@ -136,8 +137,8 @@ fn comparison(s: &Settings, n: usize) -> Curves {
     };
     let m = ((n as f64 / area).round() as usize).max(2);
     for reference in [
-        poisson_study::integrate::Reference::Random,
-        poisson_study::integrate::Reference::Jittered,
+        poisson_core::reference::Reference::Random,
+        poisson_core::reference::Reference::Jittered,
     ] {
         let flat = reference.points(m, s.seed);
         let pts = flat.chunks_exact(2).map(|c| [c[0], c[1]]).collect();

@@ -9,10 +9,11 @@ use std::fs::File;
 use std::io::{BufReader, BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 
-use crate::dynamic::{Params, ShapeKind};
-use crate::io::{npy_layout, npy_value, read_npy_head};
-use crate::stats::Stats;
-use crate::{Aabb, Error, Result, Shape};
+use crate::cover::covering_radius_2d;
+use crate::metrics::{count_close_pairs, coverage_counts, min_distance, rho};
+use crate::stats::{Stats, check_dim, check_domain, stats};
+use poisson_core::io::{Format, NpyLayout, npy_layout, npy_value, read_npy_head};
+use poisson_core::{Aabb, Error, Params, Result, Shape, ShapeKind, check_radius};
 
 /// Bytes a point costs while its band is measured, besides its coordinates: the grids of the
 /// pair and coverage passes and, in 2D, the covering radius's triangulation (measured on
@@ -28,7 +29,7 @@ const MAX_BANDS: usize = 400;
 /// The result of [`stats_npy_file`]: the measures, and how the file was walked.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BandWalk {
-    /// The measures, as [`crate::stats`] gives them for the whole set.
+    /// The measures, as [`stats`] gives them for the whole set.
     pub stats: Stats,
     /// Bands the file was measured in (1: it was read whole).
     pub bands: usize,
@@ -36,7 +37,7 @@ pub struct BandWalk {
     pub halo: f64,
 }
 
-/// Measures the .npy file at `path` like [`crate::stats`], in bands along the first axis when
+/// Measures the .npy file at `path` like [`stats`], in bands along the first axis when
 /// the set would not fit `params.memory_budget` (each band then holds about that much),
 /// reading the file twice and writing a copy of it in spill files beside it, removed at the
 /// end. A set that fits is read whole.
@@ -46,7 +47,7 @@ pub struct BandWalk {
 /// axes, radius fields and per-axis radii are not supported there.
 ///
 /// # Errors
-/// An unreadable or malformed file, the errors of [`crate::stats`], and
+/// An unreadable or malformed file, the errors of [`stats`], and
 /// [`Error::Parameter`] naming `periodic`, `density` or `radius` for what bands cannot
 /// measure.
 pub fn stats_npy_file(path: &Path, params: &Params, probes: usize) -> Result<BandWalk> {
@@ -61,9 +62,9 @@ pub fn stats_npy_file(path: &Path, params: &Params, probes: usize) -> Result<Ban
     let wanted = need.div_ceil(budget).max(1);
     if wanted <= 1 || layout.rows < 2 {
         let bytes = std::fs::read(path).map_err(file_err)?;
-        let set = crate::io::read(&bytes, Some(crate::io::Format::Npy))?;
+        let set = poisson_core::io::read(&bytes, Some(Format::Npy))?;
         return Ok(BandWalk {
-            stats: crate::stats(&set, params, probes)?,
+            stats: stats(&set, params, probes)?,
             bands: 1,
             halo: 0.0,
         });
@@ -120,7 +121,7 @@ fn check(params: &Params, dim: usize) -> Result<()> {
             ),
         })
     };
-    crate::stats::check_dim(params, dim)?;
+    check_dim(params, dim)?;
     if params.periodic {
         return refuse("periodic", "a periodic set");
     }
@@ -130,8 +131,8 @@ fn check(params: &Params, dim: usize) -> Result<()> {
     if !params.axis_radii.is_empty() {
         return refuse("radius", "per-axis radii");
     }
-    crate::check_radius(params.radius)?;
-    crate::stats::check_domain(params)
+    check_radius(params.radius)?;
+    check_domain(params)
 }
 
 /// Splits made by this process: each gets its own spill directory, so two walks of one file
@@ -146,7 +147,7 @@ struct Spill {
 }
 
 impl Spill {
-    fn split(path: &Path, layout: &crate::io::NpyLayout, edges: &[f64], halo: f64) -> Result<Self> {
+    fn split(path: &Path, layout: &NpyLayout, edges: &[f64], halo: f64) -> Result<Self> {
         let name = path
             .file_name()
             .map_or_else(|| "points".into(), |n| n.to_string_lossy().into_owned());
@@ -283,15 +284,14 @@ fn measure(
         ahead.extend_from_slice(&right);
         // A pair is counted in the band of its left point: its own pairs and those reaching
         // right, less the right halo's own (the next band's).
-        pairs += crate::count_close_pairs(&ahead, dim, r, None)
-            - crate::count_close_pairs(&right, dim, r, None);
-        if let Some(m) = crate::min_distance(&ahead, dim, None) {
+        pairs += count_close_pairs(&ahead, dim, r, None) - count_close_pairs(&right, dim, r, None);
+        if let Some(m) = min_distance(&ahead, dim, None) {
             min_d = Some(min_d.map_or(m, |d: f64| d.min(m)));
         }
         let mut all = ahead;
         all.extend_from_slice(&left);
         let owned = |p: &[f64]| band_of(edges, p[0]) == b;
-        let (i, f) = crate::metrics::coverage_counts(
+        let (i, f) = coverage_counts(
             &all,
             dim,
             r,
@@ -306,7 +306,7 @@ fn measure(
         far += f;
         if box_2d {
             let slab = Aabb::new([edges[b], bounds[1].0], [edges[b + 1], bounds[1].1]);
-            let c = crate::covering_radius_2d(&all, &Shape::Box(slab), [false; 2])?;
+            let c = covering_radius_2d(&all, &Shape::Box(slab), [false; 2])?;
             cover = cover.map(|m| m.max(c));
         }
     }
@@ -324,7 +324,7 @@ fn measure(
         dim,
         min_distance: min_d,
         pairs_closer_than_radius: pairs,
-        rho: crate::rho(r, count, params.volume(), dim),
+        rho: rho(r, count, params.volume(), dim),
         uncovered_fraction: u,
         uncovered_std_error: if inside == 0 {
             0.0

@@ -1,10 +1,8 @@
 //! Criterion benchmarks against the peer crates at the same r and k.
-//! `cargo bench -p poisson-core --bench peers`.
+//! `cargo bench -p poisson-benches --bench peers`.
 
-mod common;
-
-use common::Generator;
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use poisson_benches::Generator;
 
 fn case(c: &mut Criterion, name: &str, r: f64, peers: &[(&str, Generator)]) {
     let mut g = c.benchmark_group(name);
@@ -21,23 +19,23 @@ fn case(c: &mut Criterion, name: &str, r: f64, peers: &[(&str, Generator)]) {
 
 fn benches(c: &mut Criterion) {
     let two: [(&str, Generator); 5] = [
-        ("poisson-lab", common::ours::<2>),
-        ("poisson-lab-surface", common::ours_surface::<2>),
-        ("fast_poisson", common::fast_poisson::<2>),
-        ("poisson-diskus", common::poisson_diskus::<2>),
-        ("bluenoise", common::bluenoise),
+        ("poisson-lab", poisson_benches::ours::<2>),
+        ("poisson-lab-surface", poisson_benches::ours_surface::<2>),
+        ("fast_poisson", poisson_benches::fast_poisson::<2>),
+        ("poisson-diskus", poisson_benches::poisson_diskus::<2>),
+        ("bluenoise", poisson_benches::bluenoise),
     ];
     case(c, "2d", 0.0025, &two);
     let three: [(&str, Generator); 3] = [
-        ("poisson-lab", common::ours::<3>),
-        ("fast_poisson", common::fast_poisson::<3>),
-        ("poisson-diskus", common::poisson_diskus::<3>),
+        ("poisson-lab", poisson_benches::ours::<3>),
+        ("fast_poisson", poisson_benches::fast_poisson::<3>),
+        ("poisson-diskus", poisson_benches::poisson_diskus::<3>),
     ];
     case(c, "3d", 0.014, &three);
     let four: [(&str, Generator); 3] = [
-        ("poisson-lab", common::ours::<4>),
-        ("fast_poisson", common::fast_poisson::<4>),
-        ("poisson-diskus", common::poisson_diskus::<4>),
+        ("poisson-lab", poisson_benches::ours::<4>),
+        ("fast_poisson", poisson_benches::fast_poisson::<4>),
+        ("poisson-diskus", poisson_benches::poisson_diskus::<4>),
     ];
     case(c, "4d", 0.054, &four);
 }

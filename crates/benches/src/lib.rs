@@ -1,7 +1,9 @@
-//! The peers, called the same way by the criterion bench and the table bench: each function
-//! generates one set and returns its points as flat f64 coordinates.
-
-#![allow(dead_code, reason = "each bench uses a subset")]
+//! # poisson-benches
+//!
+//! poisson-lab beside its peers (the crates fast_poisson, poisson-diskus, bluenoise and
+//! faster_poisson), each called the same way by the criterion bench (`benches/peers.rs`) and
+//! the table bench (`benches/peer_table.rs`): each function generates one set and returns its
+//! points as flat f64 coordinates. The peers build only here, never with the core's tests.
 
 use poisson_core::{Algorithm, PointSet, Sampler};
 

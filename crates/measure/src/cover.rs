@@ -11,9 +11,7 @@
 //! curved side adds the bisectors' and edges' intersections with the circle and, per sample,
 //! the circle point farthest from it.
 
-use crate::domain::Shape;
-use crate::polygon::Polygon;
-use crate::{Error, Result};
+use poisson_core::{Aabb, Domain, Error, Polygon, Result, Shape};
 
 type P = [f64; 2];
 
@@ -161,7 +159,8 @@ fn dist2(a: &P, b: &P) -> f64 {
 /// Infinite for an empty set.
 ///
 /// ```
-/// use poisson_core::{Aabb, Shape, covering_radius_2d};
+/// use poisson_core::{Aabb, Shape};
+/// use poisson_measure::covering_radius_2d;
 /// // One point in the middle of the unit square: the corners are sqrt(0.5) away.
 /// let c = covering_radius_2d(&[0.5, 0.5], &Shape::Box(Aabb::UNIT), [false; 2]).unwrap();
 /// assert!((c - 0.5f64.sqrt()).abs() < 1e-12);
@@ -207,7 +206,8 @@ pub fn covering_radius_2d(coords: &[f64], shape: &Shape<2>, periodic: [bool; 2])
 /// Infinite for an empty set.
 ///
 /// ```
-/// use poisson_core::{Polygon, covering_radius_polygon};
+/// use poisson_core::Polygon;
+/// use poisson_measure::covering_radius_polygon;
 /// let tri = Polygon::new(vec![vec![vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]]]).unwrap();
 /// // From the origin, the farthest points are the two other vertices.
 /// let c = covering_radius_polygon(&[0.0, 0.0], &tri).unwrap();
@@ -224,16 +224,16 @@ pub fn covering_radius_polygon(coords: &[f64], poly: &Polygon) -> Result<f64> {
             got: coords.len() % 2,
         });
     }
-    let b = crate::Domain::<2>::bounds(poly);
+    let b = Domain::<2>::bounds(poly);
     // The polygon's own bounding box, closed (its stored box is nudged up by one ulp).
-    let bounds = crate::Aabb::new(b.min, [b.max[0].next_down(), b.max[1].next_down()]);
+    let bounds = Aabb::new(b.min, [b.max[0].next_down(), b.max[1].next_down()]);
     covering(coords, &bounds, [false; 2], None, Some(poly))
 }
 
 /// The covering radius over `bounds`, cut by the disk or the polygon when there is one.
 fn covering(
     coords: &[f64],
-    bounds: &crate::Aabb<2>,
+    bounds: &Aabb<2>,
     periodic: [bool; 2],
     disk: Option<(P, f64)>,
     poly: Option<&Polygon>,
@@ -245,7 +245,7 @@ fn covering(
     if widest.is_finite() && widest > 0.0 && !(1e-100..=1e100).contains(&widest) && poly.is_none() {
         let s = libm::exp2((-libm::floor(libm::log2(widest))).clamp(-1000.0, 1000.0));
         let scaled: Vec<f64> = coords.iter().map(|x| x * s).collect();
-        let b = crate::Aabb::new(bounds.min.map(|x| x * s), bounds.max.map(|x| x * s));
+        let b = Aabb::new(bounds.min.map(|x| x * s), bounds.max.map(|x| x * s));
         let d = disk.map(|(c, r)| (c.map(|x| x * s), r * s));
         return Ok(covering_at_scale(&scaled, &b, periodic, d, None)? / s);
     }
@@ -255,7 +255,7 @@ fn covering(
 /// [`covering`] where squared distances are representable.
 fn covering_at_scale(
     coords: &[f64],
-    bounds: &crate::Aabb<2>,
+    bounds: &Aabb<2>,
     periodic: [bool; 2],
     disk: Option<(P, f64)>,
     poly: Option<&Polygon>,
@@ -510,8 +510,7 @@ fn polygon_candidates(s: &[P], rect: [f64; 4], poly: &Polygon, out: &mut Vec<P>)
     // In the closure of the inside: a boundary point counts where the inside is right next
     // to it (an edge shared by the outer ring and a hole has no inside on either side).
     let step = scale.max(1e-9 * (x1 - x0).abs().max((y1 - y0).abs()));
-    let inside =
-        |p: &P| crate::Domain::<2>::contains(poly, p) || (on_edge(p) && poly.beside(p, step));
+    let inside = |p: &P| Domain::<2>::contains(poly, p) || (on_edge(p) && poly.beside(p, step));
     out.retain(|p| inside(p));
     let mut push = |p: P| {
         if in_rect(&p) && inside(&p) {
@@ -559,7 +558,7 @@ fn polygon_candidates(s: &[P], rect: [f64; 4], poly: &Polygon, out: &mut Vec<P>)
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::domain::{Aabb, Ball};
+    use poisson_core::Ball;
 
     #[test]
     fn hexagonal_lattice_covers_at_spacing_over_sqrt3() {

@@ -1,8 +1,10 @@
 //! Every measure of one point set, in one place: what `poisson-lab stats` prints and the
 //! Python package returns.
 
-use crate::dynamic::{Params, PointSet, ShapeKind};
-use crate::{Error, Result, check_radius};
+use crate::cover::{covering_radius_2d, covering_radius_polygon};
+use crate::field_stats::FieldStats;
+use crate::metrics::{count_close_pairs, coverage, min_distance, rho};
+use poisson_core::{Error, Params, PointSet, Result, ShapeKind, check_radius};
 
 /// The measures of a set against a radius and a domain.
 #[derive(Debug, Clone, PartialEq)]
@@ -31,7 +33,7 @@ pub struct Stats {
     /// `pairs_closer_than_radius` counts pairs closer than the larger of their two radii,
     /// `uncovered_fraction` is the share of probes where one more sample would fit, and
     /// `rho` and the covering radius are `None`.
-    pub density: Option<crate::FieldStats>,
+    pub density: Option<FieldStats>,
 }
 
 impl Stats {
@@ -50,7 +52,7 @@ impl Stats {
             "uncovered_fraction": self.uncovered_fraction,
             "uncovered_std_error": self.uncovered_std_error,
             "probes": self.probes,
-            "density_fidelity": self.density.as_ref().map(crate::FieldStats::to_json),
+            "density_fidelity": self.density.as_ref().map(FieldStats::to_json),
         })
     }
 }
@@ -98,7 +100,7 @@ pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
         return Err(Error::PeriodicNeedsBox { shape: "ball" });
     }
     let periodic = params.periodic.then_some(bounds.as_slice());
-    let min_distance = crate::min_distance(&set.coords, dim, periodic);
+    let min_distance = min_distance(&set.coords, dim, periodic);
     if params.density.is_some() {
         let m = crate::field_stats::measure(&set.coords, params, probes)?;
         let u = if m.probes == 0 {
@@ -124,9 +126,9 @@ pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
             density: Some(m.field),
         });
     }
-    let pairs = crate::count_close_pairs(&set.coords, dim, params.radius, periodic);
-    let rho = crate::rho(params.radius, set.len(), params.volume(), dim);
-    let cov = crate::coverage(
+    let pairs = count_close_pairs(&set.coords, dim, params.radius, periodic);
+    let rho = rho(params.radius, set.len(), params.volume(), dim);
+    let cov = coverage(
         &set.coords,
         dim,
         params.radius,
@@ -138,9 +140,9 @@ pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
     );
     // In 2D the covering radius is exact: the set is maximal when it is <= r.
     let cover = if let (ShapeKind::Polygon, Some(poly)) = (params.shape, &params.polygon) {
-        Some(crate::covering_radius_polygon(&set.coords, poly)?)
+        Some(covering_radius_polygon(&set.coords, poly)?)
     } else if dim == 2 {
-        Some(crate::covering_radius_2d(
+        Some(covering_radius_2d(
             &set.coords,
             &params.shape::<2>()?,
             [params.periodic; 2],

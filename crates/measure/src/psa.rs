@@ -12,10 +12,8 @@
 //! only the bins with |kx| <= 1 and |ky| <= 1 see it. The cost is bounded whatever the size
 //! of the set: at most [`MAX_CROPS`] crops per set, K^2 frequencies each.
 
-use crate::spectrum::{
-    Spectrum, Weighted, check_size, periodogram_weighted, periodogram_weighted_gpu,
-};
-use crate::{Gpu, GpuError, Result};
+use crate::spectrum::{Periodogram, Spectrum, Weighted, check_size};
+use poisson_core::Error;
 
 /// Points per crop, about.
 pub const CROP_POINTS: f64 = 4096.0;
@@ -257,30 +255,38 @@ fn crops(domain: &Domain, s: f64) -> Vec<[f64; 2]> {
     inside.into_iter().step_by(step).take(MAX_CROPS).collect()
 }
 
-/// Analyses `sets` (each the 2D points of one set in `request.domain`), on `gpu` when given,
-/// else with the CPU twin; the numbers agree to float precision either way.
+/// Analyses `sets` (each the 2D points of one set in `request.domain`) with the periodogram
+/// of `backend` ([`crate::spectrum::Cpu`] here, a GPU through `poisson-gpu`); the numbers
+/// agree to float precision whichever computes them.
 ///
 /// # Errors
-/// No points, a set of one point, an odd or out-of-range frequency count, bad bounds.
-pub fn analyse(sets: &[Vec<[f64; 2]>], request: &Request, gpu: Option<&Gpu>) -> Result<Analysis> {
+/// No points, a set of one point, an odd or out-of-range frequency count, bad bounds (the
+/// core's [`Error`], converted), and the backend's own.
+pub fn analyse<B: Periodogram>(
+    sets: &[Vec<[f64; 2]>],
+    request: &Request,
+    backend: &B,
+) -> Result<Analysis, B::Error> {
     let d = &request.domain;
     let [ex, ey] = d.extent();
     if !(ex.is_finite() && ey.is_finite() && ex > 0.0 && ey > 0.0) {
-        return Err(GpuError::parameter_error(
+        return Err(Error::parameter_error(
             "bounds",
             format!(
                 "must be finite with min < max on both axes, got {:?}",
                 d.bounds
             ),
-        ));
+        )
+        .into());
     }
     let n: usize = sets.iter().map(Vec::len).sum();
     let most = sets.iter().map(Vec::len).max().unwrap_or(0);
     if most < 2 {
-        return Err(GpuError::parameter_error(
+        return Err(Error::parameter_error(
             "points",
             format!("must number at least 2 in some set for a spectrum, got {most}"),
-        ));
+        )
+        .into());
     }
     if let Some(k) = request.frequencies {
         check_size(k)?;
@@ -312,20 +318,18 @@ pub fn analyse(sets: &[Vec<[f64; 2]>], request: &Request, gpu: Option<&Gpu>) -> 
         .filter(|w| w.points.len() >= 2)
         .collect();
     if squares.is_empty() {
-        return Err(GpuError::parameter_error(
+        return Err(Error::parameter_error(
             "points",
             "must number at least 2 in some analysed square (do the bounds match the points?)",
-        ));
+        )
+        .into());
     }
     // Reach 2 / r in cycles per unit length: K / 2 >= 2 side / r.
     let k = request.frequencies.unwrap_or_else(|| {
         let half = (2.0 * side / radius).ceil() as usize;
         (2 * half).clamp(16, MAX_AUTO_FREQUENCIES)
     });
-    let spectrum = match gpu {
-        Some(g) => periodogram_weighted_gpu(g, &squares, k)?,
-        None => periodogram_weighted(&squares, k)?,
-    };
+    let spectrum = backend.periodogram_weighted(&squares, k)?;
     let (radial_all, aniso_all) = (spectrum.radial_mean(), spectrum.anisotropy_db());
     // Bin 0 is DC. Under the window, bin 1 holds the window's own transform (|kx|, |ky| <= 1),
     // N times larger than any structure: crops report from bin 2.
@@ -364,6 +368,7 @@ pub fn analyse(sets: &[Vec<[f64; 2]>], request: &Request, gpu: Option<&Gpu>) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::spectrum::Cpu;
 
     fn white(n: usize, seed: u64) -> Vec<[f64; 2]> {
         let mut rng = poisson_core::Rng::new(seed);
@@ -399,7 +404,7 @@ mod tests {
             radius: Some(0.01),
             frequencies: Some(64),
         };
-        let a = analyse(&sets, &req, None).unwrap();
+        let a = analyse(&sets, &req, &Cpu).unwrap();
         assert!(a.windowed);
         let band = a.band_mean(a.frequencies[0], a.frequencies[a.frequencies.len() - 1]);
         assert!((band - 1.0).abs() < 0.05, "{band}");
@@ -414,7 +419,7 @@ mod tests {
             radius: Some(0.01),
             frequencies: Some(32),
         };
-        let a = analyse(&[white(5000, 3)], &req, None).unwrap();
+        let a = analyse(&[white(5000, 3)], &req, &Cpu).unwrap();
         let img = a.image();
         // DC sits at column K/2, row K/2 - 1 (row 0 is the highest ky).
         for (x, y) in [(16, 15), (15, 15), (17, 14), (17, 16)] {
@@ -433,14 +438,14 @@ mod tests {
             frequencies: None,
         };
         for sets in [vec![], vec![vec![]], vec![vec![[0.5, 0.5]]]] {
-            let e = analyse(&sets, &req, None).unwrap_err();
+            let e = analyse(&sets, &req, &Cpu).unwrap_err();
             assert_eq!(e.parameter(), Some("points"), "{e}");
         }
         let odd = Request {
             frequencies: Some(33),
             ..req
         };
-        let e = analyse(&[white(100, 1)], &odd, None).unwrap_err();
+        let e = analyse(&[white(100, 1)], &odd, &Cpu).unwrap_err();
         assert_eq!(e.parameter(), Some("frequencies"), "{e}");
     }
 }

@@ -1,8 +1,9 @@
 //! Timing probe for the exact covering radius (`covering_radius_2d`): the median of `REPS`
 //! calls (default 5) on an ordinary set, a periodic maximal set and the thin periodic strip
-//! of hard case 49, `cargo run --release -p poisson-core --example cover_time -- [REPS]`.
+//! of hard case 49, `cargo run --release -p poisson-measure --example cover_time -- [REPS]`.
 //! It uses only the public API, so a copy builds at older commits for side-by-side runs.
-use poisson_core::{Aabb, Algorithm, Sampler, Shape, covering_radius_2d};
+use poisson_core::{Aabb, Algorithm, Sampler, Shape};
+use poisson_measure::covering_radius_2d;
 use std::time::Instant;
 
 fn main() {

@@ -1,5 +1,5 @@
 //! Seams of tiled runs, against one grid and a planted union: `cargo run --release -p
-//! poisson-core --example seams -- DIM R [SETS]` (defaults 2, 0.0008, 3; DIM 2 or 3).
+//! poisson-measure --example seams -- DIM R [SETS]` (defaults 2, 0.0008, 3; DIM 2 or 3).
 //!
 //! Prints per set kind the marginal periodogram (mean over axes, [`marginal_periodogram`]),
 //! rho, and the density in bands of width r centred on the tile edges over the density
@@ -7,7 +7,8 @@
 //! off; "union" glues 4 pieces per axis generated independently, the seams a tiling must not
 //! leave.
 
-use poisson_core::{Sampler, marginal_periodogram, rho};
+use poisson_core::Sampler;
+use poisson_measure::{marginal_periodogram, rho};
 
 fn main() {
     let arg = |i: usize| std::env::args().nth(i);

@@ -1,10 +1,10 @@
-//! PNG out, written once: encoding to any [`Write`], and the atomic file write (a temporary
-//! file beside the target, then a rename, so a failed run leaves no partial file).
+//! PNG out, written once: encoding to any [`Write`] or to bytes. Files are written through
+//! `poisson_core::io::write_atomic` by the callers (a temporary file beside the target, then a
+//! rename, so a failed run leaves no partial file); this crate stays a leaf.
 
 use image::codecs::png::PngEncoder;
 use image::{ImageBuffer, ImageEncoder, PixelWithColorType};
 use std::io::Write;
-use std::path::Path;
 
 /// Encodes an 8-bit image (grey, RGB or RGBA) as PNG into `out`.
 ///
@@ -30,17 +30,6 @@ where
     Ok(buf)
 }
 
-/// Writes `img` to `path` as PNG, atomically.
-///
-/// # Errors
-/// When encoding fails or the directory is not writable; no file is left behind.
-pub fn save<P>(path: &Path, img: &ImageBuffer<P, Vec<u8>>) -> std::io::Result<()>
-where
-    P: PixelWithColorType<Subpixel = u8>,
-{
-    poisson_core::io::write_atomic(path, |w| encode(img, w).map_err(std::io::Error::other))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -53,13 +42,5 @@ mod tests {
         let rgba = image::RgbaImage::from_fn(2, 4, |x, y| image::Rgba([1, x as u8, y as u8, 9]));
         let back = image::load_from_memory(&to_bytes(&rgba).unwrap()).unwrap();
         assert_eq!(back.to_rgba8(), rgba);
-    }
-
-    #[test]
-    fn a_failed_save_leaves_no_file() {
-        let dir = std::env::temp_dir().join(format!("poisson-png-{}", std::process::id()));
-        let path = dir.join("missing-dir").join("x.png");
-        assert!(save(&path, &image::RgbImage::new(1, 1)).is_err());
-        assert!(!path.exists());
     }
 }

@@ -1,11 +1,9 @@
 //! The README's benchmark table: every peer at the same r and k in one process, median of
 //! several runs after a warm-up, with rho and peak memory per sample (a counting allocator).
 //!
-//! `cargo bench -p poisson-core --bench peer_table` (`-- --quick` for fewer, smaller cases).
+//! `cargo bench -p poisson-benches --bench peer_table` (`-- --quick` for fewer, smaller cases).
 
-mod common;
-
-use common::Generator;
+use poisson_benches::Generator;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
@@ -76,7 +74,7 @@ fn measure(f: Generator, dim: usize, r: f64, reps: usize) -> Row {
     Row {
         samples,
         median: times[times.len() / 2],
-        rho: poisson_core::rho(r, samples, 1.0, dim).unwrap_or(f64::NAN),
+        rho: poisson_measure::rho(r, samples, 1.0, dim).unwrap_or(f64::NAN),
         bytes_per_sample: peak as f64 / samples as f64,
     }
 }
@@ -114,16 +112,16 @@ fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
     let reps = if quick { 3 } else { 7 };
     let two: [(&str, Generator); 7] = [
-        ("poisson-lab (bridson)", common::ours::<2>),
+        ("poisson-lab (bridson)", poisson_benches::ours::<2>),
         (
             "poisson-lab (bridson, every core)",
-            common::ours_every_core::<2>,
+            poisson_benches::ours_every_core::<2>,
         ),
-        ("poisson-lab (surface)", common::ours_surface::<2>),
-        ("faster_poisson 1.3.0", common::faster_poisson_2d),
-        ("fast_poisson 1.0.2", common::fast_poisson::<2>),
-        ("poisson-diskus 1.0.0", common::poisson_diskus::<2>),
-        ("bluenoise 0.2.2", common::bluenoise),
+        ("poisson-lab (surface)", poisson_benches::ours_surface::<2>),
+        ("faster_poisson 1.3.0", poisson_benches::faster_poisson_2d),
+        ("fast_poisson 1.0.2", poisson_benches::fast_poisson::<2>),
+        ("poisson-diskus 1.0.0", poisson_benches::poisson_diskus::<2>),
+        ("bluenoise 0.2.2", poisson_benches::bluenoise),
     ];
     table("2D ~100k", 2, 0.0025, reps, &two);
     if !quick {
@@ -137,14 +135,14 @@ fn main() {
         table("2D ~1M", 2, 0.0008, 3, &million);
     }
     let three: [(&str, Generator); 5] = [
-        ("poisson-lab (bridson)", common::ours::<3>),
+        ("poisson-lab (bridson)", poisson_benches::ours::<3>),
         (
             "poisson-lab (bridson, every core)",
-            common::ours_every_core::<3>,
+            poisson_benches::ours_every_core::<3>,
         ),
-        ("faster_poisson 1.3.0", common::faster_poisson_3d),
-        ("fast_poisson 1.0.2", common::fast_poisson::<3>),
-        ("poisson-diskus 1.0.0", common::poisson_diskus::<3>),
+        ("faster_poisson 1.3.0", poisson_benches::faster_poisson_3d),
+        ("fast_poisson 1.0.2", poisson_benches::fast_poisson::<3>),
+        ("poisson-diskus 1.0.0", poisson_benches::poisson_diskus::<3>),
     ];
     table(
         "3D ~220k",
@@ -154,14 +152,14 @@ fn main() {
         &three,
     );
     let four: [(&str, Generator); 5] = [
-        ("poisson-lab (bridson)", common::ours::<4>),
+        ("poisson-lab (bridson)", poisson_benches::ours::<4>),
         (
             "poisson-lab (bridson, every core)",
-            common::ours_every_core::<4>,
+            poisson_benches::ours_every_core::<4>,
         ),
-        ("faster_poisson 1.3.0", common::faster_poisson_4d),
-        ("fast_poisson 1.0.2", common::fast_poisson::<4>),
-        ("poisson-diskus 1.0.0", common::poisson_diskus::<4>),
+        ("faster_poisson 1.3.0", poisson_benches::faster_poisson_4d),
+        ("fast_poisson 1.0.2", poisson_benches::fast_poisson::<4>),
+        ("poisson-diskus 1.0.0", poisson_benches::poisson_diskus::<4>),
     ];
     table("4D ~75k", 4, if quick { 0.08 } else { 0.054 }, reps, &four);
     println!("\n### Time per sample, poisson-lab (bridson) 2D\n");
@@ -174,7 +172,12 @@ fn main() {
     };
     let mut per_sample = Vec::new();
     for &r in radii {
-        let row = measure(common::ours::<2>, 2, r, if r < 0.0005 { 3 } else { 5 });
+        let row = measure(
+            poisson_benches::ours::<2>,
+            2,
+            r,
+            if r < 0.0005 { 3 } else { 5 },
+        );
         let ns = row.median * 1e9 / row.samples as f64;
         per_sample.push(ns);
         println!("| {r} | {} | {:.4} | {ns:.1} |", row.samples, row.median);

@@ -2,14 +2,10 @@
 //! the probes where another sample would still fit, and how closely the density follows
 //! the field.
 
-use crate::domain::Aabb;
-use crate::dynamic::Params;
-use crate::field::check_radii;
-use crate::rng::Rng;
-use crate::sampler::Levels;
-use crate::{Error, Result};
+use poisson_core::field::check_radii;
+use poisson_core::{Aabb, Error, Levels, MAX_DIM, Params, Result, Rng};
 
-/// Measures of a set against its radius field ([`crate::stats`] with [`Params::density`]).
+/// Measures of a set against its radius field ([`crate::stats()`] with [`Params::density`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FieldStats {
     /// The smallest and largest radius the field gave at the samples.
@@ -57,7 +53,7 @@ pub(crate) fn measure(coords: &[f64], params: &Params, probes: usize) -> Result<
         ($($n:literal)*) => {
             match params.dim {
                 $($n => measure_n::<$n>(coords, params, probes),)*
-                got => Err(Error::InvalidDimension { got, max: crate::MAX_DIM }),
+                got => Err(Error::InvalidDimension { got, max: MAX_DIM }),
             }
         };
     }

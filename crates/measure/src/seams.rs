@@ -12,10 +12,11 @@
 /// than 16 bins or no point.
 ///
 /// On one grid, Bridson gives about 0.15 in 2D; a union of pieces made independently gives
-/// about 1 (`cargo run --release -p poisson-core --example seams`).
+/// about 1 (`cargo run --release -p poisson-measure --example seams`).
 ///
 /// ```
-/// use poisson_core::{Sampler, marginal_periodogram};
+/// use poisson_core::Sampler;
+/// use poisson_measure::marginal_periodogram;
 /// let pts = Sampler::<2>::new(0.01).with_seed(1).generate().unwrap();
 /// let flat: Vec<f64> = pts.iter().flatten().copied().collect();
 /// let p = marginal_periodogram(&flat, 2, 0, 0.01, (0.0, 1.0)).unwrap();
@@ -82,7 +83,7 @@ pub fn marginal_periodogram(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Rng;
+    use poisson_core::Rng;
 
     #[test]
     fn white_noise_gives_one() {

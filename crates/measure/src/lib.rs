@@ -1,0 +1,33 @@
+//! # poisson-measure
+//!
+//! Every measure of a point set, for sets from `poisson-core` or read from a file: the exact
+//! minimum distance, close pairs, rho and coverage in any dimension ([`min_distance`], ...), the
+//! exact 2D covering radius in a box, a ball or a polygon ([`covering_radius_2d`]), the
+//! `stats` summary ([`stats()`]) and its out-of-core twin over a `.npy` larger than memory
+//! ([`stats_npy_file`]), the fidelity of a set to a radius field ([`FieldStats`]), the
+//! marginal periodogram that detects tile seams ([`marginal_periodogram`]) and PSA's spectral analysis ([`psa`]) over the CPU
+//! periodogram ([`spectrum`], the twin of the shader that `poisson-gpu` drives). No GPU
+//! dependency: a Python build or a CI job measures without wgpu.
+//!
+//! ```
+//! use poisson_core::Sampler;
+//! let pts = Sampler::<2>::new(0.05).with_seed(1).generate().unwrap();
+//! let flat: Vec<f64> = pts.iter().flatten().copied().collect();
+//! assert!(poisson_measure::min_distance(&flat, 2, None).unwrap() >= 0.05);
+//! ```
+
+mod bands;
+mod cover;
+mod field_stats;
+mod metrics;
+pub mod psa;
+mod seams;
+pub mod spectrum;
+mod stats;
+
+pub use bands::{BandWalk, stats_npy_file};
+pub use cover::{covering_radius_2d, covering_radius_polygon};
+pub use field_stats::FieldStats;
+pub use metrics::{Coverage, Periodic, count_close_pairs, coverage, median, min_distance, rho};
+pub use seams::marginal_periodogram;
+pub use stats::{Stats, stats};
