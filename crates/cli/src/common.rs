@@ -18,6 +18,20 @@ pub fn timed(params: &Params) -> Result<(PointSet, f64)> {
     Ok((set, t.elapsed().as_secs_f64()))
 }
 
+/// [`timed_counted`] with the parameters as achieved ([`Params::achieved`]): under `--count`
+/// the searched radius, which every later use of the radius must see.
+///
+/// # Errors
+/// The core's errors, named by their flags.
+pub fn timed_achieved(params: &Params) -> Result<(PointSet, Params, f64)> {
+    if params.count.is_none() {
+        let (set, secs) = timed(params)?;
+        return Ok((set, params.clone(), secs));
+    }
+    let (set, got, secs) = timed_counted(params)?;
+    Ok((set, params.achieved(&got), secs))
+}
+
 /// [`timed`] that also reports what the run achieved (the searched radius of `--count`).
 ///
 /// # Errors

@@ -293,6 +293,26 @@ impl Params {
         }
     }
 
+    /// These parameters with the spacing a run achieved: under a count (one radius, no field),
+    /// the searched radius replaces the placeholder `radius`, so every later use of the
+    /// parameters (an SVG's circles, rho, a spectrum's frequency range, a render's disks) sees
+    /// the spacing the set has. Any other run kept its own radius: the parameters come back
+    /// as they are.
+    ///
+    /// ```
+    /// let p = poisson_core::Params { count: Some(500), ..Default::default() };
+    /// let (_, got) = poisson_core::generate_counted_dyn(&p, |_| {}, None).unwrap();
+    /// assert_eq!(p.achieved(&got).radius, got.radius);
+    /// ```
+    #[must_use]
+    pub fn achieved(&self, got: &Achieved) -> Self {
+        let mut p = self.clone();
+        if self.count.is_some() && self.axis_radii.is_empty() && self.density.is_none() {
+            p.radius = got.radius;
+        }
+        p
+    }
+
     fn uniform_sampler<const N: usize>(&self) -> Result<Sampler<N>> {
         Ok(Sampler::new(self.radius)
             .with_shape(self.shape::<N>()?)

@@ -131,15 +131,25 @@ fn svg(a: &GenerateArgs, params: &poisson_core::Params) -> Result<()> {
             params.dim
         ));
     }
-    let (set, secs) = timed(params)?;
+    // Under --count the circles take the radius the search achieved, not the placeholder.
+    let (set, got, secs) = if has_terms(params) {
+        let (set, got, secs) = timed_counted(params)?;
+        (set, Some(got), secs)
+    } else {
+        let (set, secs) = timed(params)?;
+        (set, None, secs)
+    };
+    let achieved = got
+        .as_ref()
+        .map_or_else(|| params.clone(), |g| params.achieved(g));
     let write = |w: &mut dyn std::io::Write| {
-        io::write_svg(&set, params, a.dot_scale, w).map_err(|e| user_error(&e))
+        io::write_svg(&set, &achieved, a.dot_scale, w).map_err(|e| user_error(&e))
     };
     match &a.out {
         Some(out) => write_atomic("--out", out, write)?,
         None => write(&mut std::io::stdout().lock()).context("writing to stdout")?,
     }
-    summary(params, set.len(), secs, None);
+    summary(params, set.len(), secs, got.as_ref());
     Ok(())
 }
 

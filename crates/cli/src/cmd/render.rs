@@ -2,7 +2,9 @@
 //! profile.
 
 use crate::args::{RenderArgs, parse_bounds};
-use crate::common::{check_out_dir, check_radius, open_gpu, render_options, save_png, timed};
+use crate::common::{
+    check_out_dir, check_radius, open_gpu, render_options, save_png, timed, timed_achieved,
+};
 use crate::flags::user_error;
 use anyhow::{Context, Result, anyhow, bail};
 use poisson_core::{Params, PointSet, ShapeKind, io};
@@ -89,7 +91,8 @@ pub fn run(a: &RenderArgs) -> Result<()> {
                     params.dim
                 );
             }
-            let (set, secs) = timed(&params)?;
+            // Under --count, disks and the grid take the radius the search achieved.
+            let (set, params, secs) = timed_achieved(&params)?;
             eprintln!("generated {} samples in {secs:.4} s", set.len());
             (set, params.bounds(), params.radius, Some(params))
         }

@@ -2,7 +2,7 @@
 //! the picture, a labelled radial chart and a CSV.
 
 use crate::args::{SpectrumArgs, parse_bounds};
-use crate::common::{check_radius, open_gpu, save_png, timed, write_atomic};
+use crate::common::{check_radius, open_gpu, save_png, timed_achieved, write_atomic};
 use crate::flags::user_error;
 use anyhow::{Context, Result, anyhow, bail};
 use poisson_core::{Params, PointSet, ShapeKind, io};
@@ -42,14 +42,19 @@ fn inputs(a: &SpectrumArgs) -> Result<Inputs> {
         None => {
             let params = a.sample.params().map_err(|e| anyhow!(e))?;
             let mut sets = Vec::with_capacity(a.sets);
+            // Under --count, the frequency range follows the radius the search achieved
+            // (the smallest over the sets), not the placeholder.
+            let mut radius = f64::INFINITY;
             for m in 0..a.sets {
                 let p = Params {
                     seed: params.seed.wrapping_add(m as u64),
                     ..params.clone()
                 };
-                sets.push(timed(&p)?.0);
+                let (set, achieved, _) = timed_achieved(&p)?;
+                radius = radius.min(achieved.radius);
+                sets.push(set);
             }
-            (sets, params.dim, params.bounds(), Some(params.radius))
+            (sets, params.dim, params.bounds(), Some(radius))
         }
     };
     let (i, j) = if dim == 1 { (0, 0) } else { a.axes };
