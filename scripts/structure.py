@@ -37,15 +37,13 @@ def report(name, ok, figure, enforced):
         failures.append(name)
 
 
+def output(cmd):
+    """A command's standard output, run in the repository root; fails the script on error."""
+    return subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, text=True).stdout
+
+
 def metadata():
-    out = subprocess.run(
-        ["cargo", "metadata", "--format-version", "1", "--no-deps"],
-        cwd=ROOT,
-        check=True,
-        capture_output=True,
-        text=True,
-    ).stdout
-    return json.loads(out)
+    return json.loads(output(["cargo", "metadata", "--format-version", "1", "--no-deps"]))
 
 
 def workspace_edges(meta):
@@ -320,13 +318,7 @@ def check_structs(sources):
 def check_architecture_files():
     text = (ROOT / "ARCHITECTURE.md").read_text()
     named = set(re.findall(r"`([\w./-]+\.(?:rs|wgsl|py|sh|toml|md|txt))`", text))
-    tracked = subprocess.run(
-        ["git", "ls-files", "--cached", "--others", "--exclude-standard"],
-        cwd=ROOT,
-        check=True,
-        capture_output=True,
-        text=True,
-    ).stdout.split("\n")
+    tracked = output(["git", "ls-files", "--cached", "--others", "--exclude-standard"]).split("\n")
     missing = sorted(n for n in named if not any(t == n or t.endswith("/" + n) for t in tracked))
     report(
         "ARCHITECTURE.md names only files that exist",
