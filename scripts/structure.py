@@ -252,6 +252,30 @@ def module_graph(src):
     return graph
 
 
+def check_root_uses(meta):
+    """`use crate::Name` where Name is no module: an item reached through the crate root."""
+    found = []
+    for p in meta["packages"]:
+        src = Path(p["manifest_path"]).parent / "src"
+        if not src.is_dir():
+            continue
+        modules = {f.stem for f in src.glob("*.rs")} | {d.name for d in src.iterdir() if d.is_dir()}
+        for f in sorted(src.rglob("*.rs")):
+            text = "\n".join(strip_comments(strip_tests(f.read_text())))
+            for m in re.finditer(r"\buse crate::(\{[^}]*\}|\w+)", text):
+                heads = [n for n in re.split(r"\s*,\s*", m.group(1).strip("{}")) if n]
+                for h in heads:
+                    head = h.split("::")[0].strip()
+                    if head and head not in modules and head != "self":
+                        found.append(f"{f.relative_to(ROOT)}: crate::{head}")
+    report(
+        "no `use crate::Name` through the crate root",
+        not found,
+        f"{len(found)} uses in {len({x.split(':')[0] for x in found})} files",
+        False,
+    )
+
+
 def check_modules(meta):
     found = []
     for p in meta["packages"]:
@@ -337,6 +361,7 @@ def main():
     check_files(sources)
     check_architecture_files()
     check_modules(meta)
+    check_root_uses(meta)
     check_reexports()
     check_literals()
     check_structs(sources)

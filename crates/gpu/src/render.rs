@@ -17,12 +17,15 @@ pub enum Style {
 }
 
 impl core::str::FromStr for Style {
-    type Err = String;
-    fn from_str(s: &str) -> core::result::Result<Self, String> {
+    type Err = GpuError;
+    fn from_str(s: &str) -> Result<Self> {
         match s {
             "dots" => Ok(Self::Dots),
             "disks" => Ok(Self::Disks),
-            _ => Err(format!("style must be dots or disks, got {s:?}")),
+            _ => Err(GpuError::parameter_error(
+                "style",
+                format!("must be dots or disks, got {s:?}"),
+            )),
         }
     }
 }
@@ -38,12 +41,15 @@ pub enum Theme {
 }
 
 impl core::str::FromStr for Theme {
-    type Err = String;
-    fn from_str(s: &str) -> core::result::Result<Self, String> {
+    type Err = GpuError;
+    fn from_str(s: &str) -> Result<Self> {
         match s {
             "dark" => Ok(Self::Dark),
             "light" => Ok(Self::Light),
-            _ => Err(format!("theme must be dark or light, got {s:?}")),
+            _ => Err(GpuError::parameter_error(
+                "theme",
+                format!("must be dark or light, got {s:?}"),
+            )),
         }
     }
 }

@@ -76,22 +76,53 @@ pub fn points(rows: &[Row], study: &str) -> Vec<Point> {
     out
 }
 
-fn write_text(path: &Path, text: &str) -> Result<(), String> {
-    write_file_atomic(path, text.as_bytes()).map_err(|e| format!("{}: {e}", path.display()))
+/// Why a report could not be written: the file, and what failed.
+#[derive(Debug, thiserror::Error)]
+pub enum WriteError {
+    /// The output directory could not be created.
+    #[error("{}: cannot create the directory: {source}", dir.display())]
+    Directory {
+        /// The directory asked for.
+        dir: PathBuf,
+        /// What the file system said.
+        source: std::io::Error,
+    },
+    /// A file could not be written (or its PNG encoded).
+    #[error("{}: {source}", path.display())]
+    File {
+        /// The file.
+        path: PathBuf,
+        /// What failed.
+        source: std::io::Error,
+    },
 }
 
-fn write_png(path: &Path, img: &image::RgbImage) -> Result<(), String> {
-    let bytes = poisson_plot::png::to_bytes(img).map_err(|e| format!("{}: {e}", path.display()))?;
-    write_file_atomic(path, &bytes).map_err(|e| format!("{}: {e}", path.display()))
+fn write_text(path: &Path, text: &str) -> Result<(), WriteError> {
+    write_file_atomic(path, text.as_bytes()).map_err(|source| WriteError::File {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+fn write_png(path: &Path, img: &image::RgbImage) -> Result<(), WriteError> {
+    let bytes = poisson_plot::png::to_bytes(img).map_err(std::io::Error::other);
+    bytes
+        .and_then(|b| write_file_atomic(path, &b))
+        .map_err(|source| WriteError::File {
+            path: path.to_path_buf(),
+            source,
+        })
 }
 
 /// Writes every output into `dir` (created if missing); returns the files written.
 ///
 /// # Errors
-/// A message naming the file that could not be written.
-pub fn write(report: &Report, dir: &Path, command: &str) -> Result<Vec<PathBuf>, String> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| format!("{}: cannot create the directory: {e}", dir.display()))?;
+/// [`WriteError`], naming the directory or the file that could not be written.
+pub fn write(report: &Report, dir: &Path, command: &str) -> Result<Vec<PathBuf>, WriteError> {
+    std::fs::create_dir_all(dir).map_err(|source| WriteError::Directory {
+        dir: dir.to_path_buf(),
+        source,
+    })?;
     let mut files = Vec::new();
     let table = |header: &str, lines: Vec<String>| {
         let mut csv = String::from(header);

@@ -125,14 +125,14 @@ fn groups(dim: usize) -> Vec<(usize, usize)> {
 /// sample, then dimension. Values in [0, 1).
 ///
 /// # Errors
-/// A message when a Poisson-disk set cannot be made.
+/// The core's error when a Poisson-disk set cannot be made.
 pub fn samples(
     kind: SamplerKind,
     pixels: usize,
     spp: usize,
     dim: usize,
     seed: u64,
-) -> Result<Vec<f32>, String> {
+) -> Result<Vec<f32>, poisson_core::Error> {
     let mut out = vec![0.0f32; pixels * spp * dim];
     let mut rng = Rng::new(seed);
     let unit = |x: f64| {
@@ -152,7 +152,7 @@ pub fn samples(
             }
         }
         SamplerKind::Poisson => {
-            let set = poisson_set(spp, dim, seed).map_err(|e| e.to_string())?;
+            let set = poisson_set(spp, dim, seed)?;
             for p in 0..pixels {
                 let shift: Vec<f64> = (0..dim).map(|_| rng.next_f64()).collect();
                 for k in 0..spp {
@@ -165,10 +165,7 @@ pub fn samples(
         SamplerKind::Padded | SamplerKind::Stratified | SamplerKind::Sobol => {
             // One base pattern per group width, shared (Padded) or made per pixel.
             let base2 = if kind == SamplerKind::Padded {
-                Some((
-                    poisson_set(spp, 2, seed).map_err(|e| e.to_string())?,
-                    poisson_set(spp, 1, seed ^ 1).map_err(|e| e.to_string())?,
-                ))
+                Some((poisson_set(spp, 2, seed)?, poisson_set(spp, 1, seed ^ 1)?))
             } else {
                 None
             };

@@ -74,16 +74,35 @@ fn rmse(a: &[[f32; 4]], b: &[[f32; 4]]) -> f64 {
     (s / (3 * a.len()).max(1) as f64).sqrt()
 }
 
+/// Why the trace study could not run or be written.
+#[derive(Debug, thiserror::Error)]
+pub enum StudyError {
+    /// A shipped scene did not parse.
+    #[error(transparent)]
+    Scene(#[from] crate::scene::SceneError),
+    /// A sample set could not be made.
+    #[error(transparent)]
+    Sampling(#[from] poisson_core::Error),
+    /// A file or the output directory could not be written (or a chart encoded).
+    #[error("{}: {source}", path.display())]
+    File {
+        /// The file or directory.
+        path: std::path::PathBuf,
+        /// What failed.
+        source: std::io::Error,
+    },
+}
+
 /// Runs the study over the shipped scenes and every sampler.
 ///
 /// # Errors
-/// A message when a scene or a sample set cannot be made.
-pub fn run(cfg: &Config, progress: &mut dyn FnMut(&str)) -> Result<Vec<Row>, String> {
+/// [`StudyError`] when a scene or a sample set cannot be made.
+pub fn run(cfg: &Config, progress: &mut dyn FnMut(&str)) -> Result<Vec<Row>, StudyError> {
     let (w, h) = (cfg.width, cfg.height);
     let pixels = (w * h) as usize;
     let mut rows = Vec::new();
     for (name, _) in crate::scene::SHIPPED {
-        let scene = load(name).map_err(|e| e.0)?;
+        let scene = load(name)?;
         let dim = scene.layout().dim;
         let packed = pack(&scene, w, h);
         let frame = |spp| Frame {
@@ -250,18 +269,23 @@ fn charts(rows: &[Row]) -> (image::RgbImage, image::RgbImage) {
 /// summary as the way to rerun it.
 ///
 /// # Errors
-/// A message naming the file or directory that could not be written.
+/// [`StudyError::File`] naming the file or directory that could not be written.
 pub fn write(
     rows: &[Row],
     cfg: &Config,
     dir: &std::path::Path,
     command: &str,
-) -> Result<Vec<std::path::PathBuf>, String> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| format!("{}: cannot create the directory: {e}", dir.display()))?;
+) -> Result<Vec<std::path::PathBuf>, StudyError> {
+    let file = |path: &std::path::Path| {
+        let path = path.to_path_buf();
+        move |source| StudyError::File { path, source }
+    };
+    std::fs::create_dir_all(dir).map_err(file(dir))?;
     let (spp, time) = charts(rows);
     let png = |img: &image::RgbImage| {
-        poisson_plot::png::to_bytes(img).map_err(|e| format!("PNG encoding failed: {e}"))
+        poisson_plot::png::to_bytes(img)
+            .map_err(std::io::Error::other)
+            .map_err(file(dir))
     };
     let files = [
         ("trace.csv", csv(rows).into_bytes()),
@@ -272,8 +296,7 @@ pub fn write(
     let mut written = Vec::new();
     for (name, bytes) in &files {
         let path = dir.join(name);
-        poisson_core::io::write_file_atomic(&path, bytes)
-            .map_err(|e| format!("{}: {e}", path.display()))?;
+        poisson_core::io::write_file_atomic(&path, bytes).map_err(file(&path))?;
         written.push(path);
     }
     Ok(written)
