@@ -335,22 +335,47 @@ pub trait WithSampler {
     fn run<const N: usize>(self, sampler: Sampler<N>) -> Self::Output;
 }
 
-/// The dimension dispatch: builds the sampler of `params` in the dimension `params.dim`
-/// (1..=[`MAX_DIM`]) and hands it to `work`.
+/// Work that needs a runtime dimension as a constant: [`WithDim::run`] with `N = dim`, through
+/// [`with_dim`].
+pub trait WithDim {
+    /// What the work returns.
+    type Output;
+    /// Does the work in `N` dimensions.
+    fn run<const N: usize>(self) -> Self::Output;
+}
+
+/// The one dimension dispatch: runs `work` with `N = dim` (1..=[`MAX_DIM`]). Every runtime
+/// dimension (the sampler's [`with_sampler`], the measures of a field set) goes through it.
 ///
 /// # Errors
-/// [`Params::validate`]'s.
-pub fn with_sampler<W: WithSampler>(params: &Params, work: W) -> Result<W::Output> {
+/// [`Error::InvalidDimension`] outside 1..=[`MAX_DIM`].
+pub fn with_dim<W: WithDim>(dim: usize, work: W) -> Result<W::Output> {
     macro_rules! dispatch {
         ($($n:literal)*) => {
-            match params.dim {
-                $($n => Ok(work.run(params.sampler::<$n>()?)),)*
+            match dim {
+                $($n => Ok(work.run::<$n>()),)*
                 got => Err(Error::InvalidDimension { got, max: MAX_DIM }),
             }
         };
     }
-    params.validate()?;
     dispatch!(1 2 3 4 5 6 7 8 9 10 11 12)
+}
+
+/// Builds the sampler of `params` in the dimension `params.dim` (1..=[`MAX_DIM`], through
+/// [`with_dim`]) and hands it to `work`.
+///
+/// # Errors
+/// [`Params::validate`]'s.
+pub fn with_sampler<W: WithSampler>(params: &Params, work: W) -> Result<W::Output> {
+    struct Build<'a, W>(&'a Params, W);
+    impl<W: WithSampler> WithDim for Build<'_, W> {
+        type Output = Result<W::Output>;
+        fn run<const N: usize>(self) -> Self::Output {
+            Ok(self.1.run(self.0.sampler::<N>()?))
+        }
+    }
+    params.validate()?;
+    with_dim(params.dim, Build(params, work))?
 }
 
 /// Points of a runtime dimension, stored flat.

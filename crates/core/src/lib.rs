@@ -47,8 +47,8 @@ mod sampler;
 
 pub use domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
 pub use dynamic::{
-    Achieved, MAX_DIM, Params, PointSet, ShapeKind, WithSampler, generate_counted_dyn,
-    generate_dyn, stream_dyn, with_sampler,
+    Achieved, MAX_DIM, Params, PointSet, ShapeKind, WithDim, WithSampler, generate_counted_dyn,
+    generate_dyn, stream_dyn, with_dim, with_sampler,
 };
 pub use error::{Error, Result};
 pub use field::{Density, DensitySource, ImageField, LinearGradient, Luma, RadiusField, RadiusMap};

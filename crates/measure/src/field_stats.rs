@@ -3,7 +3,7 @@
 //! the field.
 
 use poisson_core::field::check_radii;
-use poisson_core::{Aabb, Error, Levels, MAX_DIM, Params, Result, Rng};
+use poisson_core::{Aabb, Error, Levels, Params, Result, Rng, WithDim, with_dim};
 
 /// Measures of a set against its radius field ([`crate::stats()`] with [`Params::density`]).
 #[derive(Debug, Clone, PartialEq)]
@@ -49,15 +49,14 @@ pub(crate) struct FieldMeasure {
 /// Measures `coords` (`dim` per point) against the density of `params` with `probes` random
 /// probes.
 pub(crate) fn measure(coords: &[f64], params: &Params, probes: usize) -> Result<FieldMeasure> {
-    macro_rules! dispatch {
-        ($($n:literal)*) => {
-            match params.dim {
-                $($n => measure_n::<$n>(coords, params, probes),)*
-                got => Err(Error::InvalidDimension { got, max: MAX_DIM }),
-            }
-        };
+    struct Measure<'a>(&'a [f64], &'a Params, usize);
+    impl WithDim for Measure<'_> {
+        type Output = Result<FieldMeasure>;
+        fn run<const N: usize>(self) -> Self::Output {
+            measure_n::<N>(self.0, self.1, self.2)
+        }
     }
-    dispatch!(1 2 3 4 5 6 7 8 9 10 11 12)
+    with_dim(params.dim, Measure(coords, params, probes))?
 }
 
 fn measure_n<const N: usize>(
