@@ -209,29 +209,20 @@ fn spectrum<'py>(
     Ok(an.to_json().to_string())
 }
 
-/// PSA's analysis on the GPU when asked for and built in, else with the CPU twin.
-#[cfg(feature = "gpu")]
-fn analyse(
-    sets: &[Vec<[f64; 2]>],
-    request: &poisson_measure::psa::Request,
-    gpu: bool,
-) -> PyResult<poisson_measure::psa::Analysis> {
-    let device = if gpu {
-        Some(poisson_gpu::Gpu::new(None).map_err(value_error)?)
-    } else {
-        None
-    };
-    poisson_gpu::spectrum::analyse(sets, request, device.as_ref()).map_err(value_error)
-}
-
-/// PSA's analysis with the CPU twin; `gpu` is refused, naming the feature that brings it.
-#[cfg(not(feature = "gpu"))]
+/// PSA's analysis: on the GPU when `gpu` (refused, naming the feature, in a build without
+/// the `gpu` feature), else with the CPU twin.
 fn analyse(
     sets: &[Vec<[f64; 2]>],
     request: &poisson_measure::psa::Request,
     gpu: bool,
 ) -> PyResult<poisson_measure::psa::Analysis> {
     if gpu {
+        #[cfg(feature = "gpu")]
+        {
+            let device = poisson_gpu::Gpu::new(None).map_err(value_error)?;
+            return poisson_measure::psa::analyse(sets, request, &device).map_err(value_error);
+        }
+        #[cfg(not(feature = "gpu"))]
         return Err(value_error(
             "gpu must be False: this build of poisson_lab has no GPU support (build it with \
              `maturin develop --features gpu`)",
