@@ -33,9 +33,6 @@ pub enum GpuError {
     /// The device rejected a command (a validation error).
     #[error("GPU validation error: {0}")]
     Validation(String),
-    /// Bad input that no one parameter causes (an empty set, ...).
-    #[error("{0}")]
-    Invalid(String),
     /// A named parameter has a value that is not allowed.
     #[error("{name} {message}")]
     Parameter {

@@ -190,8 +190,8 @@ const MAX_BINDING: usize = 120 << 20;
 /// one storage binding.
 ///
 /// # Errors
-/// [`GpuError::Invalid`] when one row of samples is too large to bind, validation and
-/// readback errors.
+/// [`GpuError::Parameter`] naming `spp` when one row of samples is too large to bind,
+/// validation and readback errors.
 pub fn render_gpu(
     gpu: &Gpu,
     sc: &Packed,
