@@ -3,7 +3,8 @@
 //! The wgpu layer of poisson-lab: adapter selection with a software fallback (Mesa's
 //! lavapipe), an instanced anti-aliased point renderer with offscreen readback and PNG
 //! export, and the periodogram of a point set as a compute shader whose CPU twin, of the same
-//! name, lives in `poisson-measure` with the rest of PSA's analysis. Everything runs headless; the viewer uses the same renderer inside egui.
+//! name, lives in `poisson-measure` with the rest of PSA's analysis. Everything runs headless;
+//! the viewer uses the same renderer inside egui.
 
 mod context;
 mod error;
