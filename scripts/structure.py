@@ -177,7 +177,8 @@ def check_edges(meta):
 
 
 def check_share(meta, sources):
-    libs = {p["name"] for p in meta["packages"] if any(t["kind"] != ["test"] for t in p["targets"])}
+    lib_kinds = {"lib", "rlib", "cdylib"}
+    libs = {p["name"] for p in meta["packages"] if any(lib_kinds & set(t["kind"]) for t in p["targets"])}
     lines = {n: sum(code_lines(strip_tests(f.read_text())) for f in fs) for n, fs in sources.items() if n in libs}
     total = sum(lines.values()) or 1
     top = max(lines, key=lines.get)
@@ -193,10 +194,9 @@ def check_share(meta, sources):
 def check_unused(meta):
     unused = []
     for p in meta["packages"]:
-        pkg = Path(p["manifest_path"]).parent
+        text = used_names(Path(p["manifest_path"]).parent)
         for d in p["dependencies"]:
             name = (d.get("rename") or d["name"]).replace("-", "_")
-            text = used_names(pkg)
             if not re.search(rf"\b{re.escape(name)}\b", text):
                 unused.append(f"{p['name']}: {d.get('rename') or d['name']} ({d['kind'] or 'normal'})")
     report("no unused dependency", not unused, f"{len(unused)} unused {unused}", True)
