@@ -160,6 +160,17 @@ mod tests {
     }
 
     #[test]
+    fn a_failed_atomic_write_leaves_no_file() {
+        // (The PNG writer's test before it moved to `poisson-plot`, which leaves the file
+        // write to this function.)
+        let dir = std::env::temp_dir().join(format!("poisson-atomic-{}", std::process::id()));
+        let path = dir.join("missing-dir").join("x.png");
+        assert!(write_file_atomic(&path, b"png").is_err());
+        assert!(!path.exists());
+        assert!(!dir.join("missing-dir").exists());
+    }
+
+    #[test]
     fn npy_header_is_aligned() {
         let mut buf = Vec::new();
         write(&set(), Format::Npy, &mut buf).unwrap();
