@@ -17,6 +17,18 @@ where
     PngEncoder::new(out).write_image(img.as_raw(), img.width(), img.height(), P::COLOR_TYPE)
 }
 
+/// [`encode`] as the fill of an atomic file write, with encoding errors as I/O errors:
+/// `poisson_core::io::write_atomic(path, png::fill(&img))` is the one way a PNG file is
+/// written without a partial file on failure.
+pub fn fill<P>(
+    img: &ImageBuffer<P, Vec<u8>>,
+) -> impl FnOnce(&mut dyn Write) -> std::io::Result<()> + '_
+where
+    P: PixelWithColorType<Subpixel = u8>,
+{
+    move |w| encode(img, w).map_err(std::io::Error::other)
+}
+
 /// The PNG bytes of an image.
 ///
 /// # Errors
@@ -33,6 +45,14 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fill_writes_the_encoded_bytes() {
+        let rgb = image::RgbImage::from_fn(3, 2, |x, y| image::Rgb([x as u8, y as u8, 200]));
+        let mut out = Vec::new();
+        fill(&rgb)(&mut out).unwrap();
+        assert_eq!(out, to_bytes(&rgb).unwrap());
+    }
 
     #[test]
     fn round_trips_rgb_and_rgba() {

@@ -1,7 +1,7 @@
 //! The sweep's outputs: `sweep.csv`, `integration.csv`, PNG plots and `summary.md`.
 
 use crate::sweep::{IntegrationRow, Report, Row};
-use poisson_core::io::write_file_atomic;
+use poisson_core::io::{write_atomic, write_file_atomic};
 use poisson_measure::median;
 use poisson_plot::chart::{Chart, Mark, Scale, grid, log_log_fit};
 use std::collections::BTreeMap;
@@ -105,13 +105,10 @@ fn write_text(path: &Path, text: &str) -> Result<(), WriteError> {
 }
 
 fn write_png(path: &Path, img: &image::RgbImage) -> Result<(), WriteError> {
-    let bytes = poisson_plot::png::to_bytes(img).map_err(std::io::Error::other);
-    bytes
-        .and_then(|b| write_file_atomic(path, &b))
-        .map_err(|source| WriteError::File {
-            path: path.to_path_buf(),
-            source,
-        })
+    write_atomic(path, poisson_plot::png::fill(img)).map_err(|source| WriteError::File {
+        path: path.to_path_buf(),
+        source,
+    })
 }
 
 /// Writes every output into `dir` (created if missing); returns the files written.

@@ -3,6 +3,7 @@
 use crate::settings::Settings;
 use poisson_core::{PointSet, io};
 use poisson_gpu::{Gpu, PointRenderer, RenderOptions, View};
+use poisson_plot::png;
 use std::path::PathBuf;
 use std::sync::mpsc;
 
@@ -114,7 +115,8 @@ impl ExportPanel {
             let [w, h] = img.size;
             let bytes: Vec<u8> = img.pixels.iter().flat_map(|c| c.to_array()).collect();
             let msg = match image::RgbaImage::from_raw(w as u32, h as u32, bytes) {
-                Some(rgba) => match save_png(std::path::Path::new(&path), &rgba) {
+                Some(rgba) => match io::write_atomic(std::path::Path::new(&path), png::fill(&rgba))
+                {
                     Ok(()) => format!("screenshot saved to {path}"),
                     Err(e) => format!("cannot write {path}: {e}"),
                 },
@@ -200,7 +202,7 @@ fn export_png(s: &Settings, what: &Exported<'_>) -> String {
     match PointRenderer::render(gpu, what.points, &view, &opts) {
         Ok(img) => {
             let path = export_path(s, "poisson-lab-canvas.png");
-            match save_png(&path, &img) {
+            match io::write_atomic(&path, png::fill(&img)) {
                 Ok(()) => format!("wrote {w}x{h} PNG to {}", path.display()),
                 Err(e) => format!("cannot write {}: {e}", path.display()),
             }
@@ -224,11 +226,4 @@ fn export_svg(s: &Settings, what: &Exported<'_>) -> String {
         Ok(()) => format!("{} circles saved to {}", set.len(), path.display()),
         Err(e) => format!("cannot write {}: {e}", path.display()),
     }
-}
-
-/// Writes `img` to `path` as PNG, atomically (no partial file on failure).
-fn save_png(path: &std::path::Path, img: &image::RgbaImage) -> std::io::Result<()> {
-    poisson_core::io::write_atomic(path, |w| {
-        poisson_plot::png::encode(img, w).map_err(std::io::Error::other)
-    })
 }
