@@ -22,8 +22,6 @@ MAX_SHARE = 0.40
 # The longest a source file may be, and its most lines of code outside `#[cfg(test)]`.
 MAX_FILE_LINES = 600
 MAX_CODE_LINES = 450
-# The longest a source file may be today (enforced until the 600/450 rule is met).
-MAX_FILE_LINES_NOW = 700
 MAX_CORE_REEXPORTS = 30
 MAX_STRUCT_FIELDS = 16
 
@@ -214,17 +212,12 @@ def check_files(sources):
             c = code_lines(strip_tests(text))
             if c > MAX_CODE_LINES:
                 code_long.append(f"{f.relative_to(ROOT)} ({c})")
-    report(
-        f"no source file over {MAX_FILE_LINES_NOW} lines",
-        worst[0] <= MAX_FILE_LINES_NOW,
-        f"longest {worst[1]} ({worst[0]})",
-        True,
-    )
+    print(f"        longest file: {worst[1]} ({worst[0]} lines)")
     report(
         f"no source file over {MAX_FILE_LINES} lines or {MAX_CODE_LINES} lines of code",
         not long and not code_long,
         f"{len(long)} over {MAX_FILE_LINES} {long}; {len(code_long)} over {MAX_CODE_LINES} of code {code_long}",
-        False,
+        True,
     )
 
 
@@ -271,8 +264,8 @@ def check_root_uses(meta):
     report(
         "no `use crate::Name` through the crate root",
         not found,
-        f"{len(found)} uses in {len({x.split(':')[0] for x in found})} files",
-        False,
+        f"{len(found)} uses in {len({x.split(':')[0] for x in found})} files" + (f": {found}" if found else ""),
+        True,
     )
 
 
@@ -288,15 +281,20 @@ def check_modules(meta):
 
 def check_reexports():
     lib = (ROOT / "crates/core/src/lib.rs").read_text()
-    names = []
-    for m in re.finditer(r"^pub use [\w:]+::(?:\{([^}]*)\}|(\w+));", lib, re.M):
-        body = m.group(1) if m.group(1) is not None else m.group(2)
-        names += [n.strip() for n in body.split(",") if n.strip()]
+    names, twice = [], []
+    public = set(re.findall(r"^pub mod (\w+);", lib, re.M))
+    for m in re.finditer(r"^pub use ([\w:]+)::(?:\{([^}]*)\}|(\w+));", lib, re.M):
+        body = m.group(2) if m.group(2) is not None else m.group(3)
+        found = [n.strip() for n in body.split(",") if n.strip()]
+        names += found
+        # An item of a public module re-exported at the root has two public paths.
+        if m.group(1).split("::")[0] in public:
+            twice += [f"{m.group(1)}::{n}" for n in found]
     report(
-        f"core's root re-exports at most {MAX_CORE_REEXPORTS} names",
-        len(names) <= MAX_CORE_REEXPORTS,
-        f"{len(names)} names",
-        False,
+        f"core's root re-exports at most {MAX_CORE_REEXPORTS} names, each by one public path",
+        len(names) <= MAX_CORE_REEXPORTS and not twice,
+        f"{len(names)} names; {len(twice)} also public in their module {twice}",
+        True,
     )
 
 
@@ -308,15 +306,17 @@ def check_literals():
             continue
         text = f.read_text()
         if not rel.startswith("crates/core/"):
-            params += [rel] * len(re.findall(r"\bParams \{", text))
-        if not rel.startswith("crates/cli/src/flags"):
+            # A literal, not a function returning `Params` (`-> Params {`).
+            params += [rel] * len(re.findall(r"(?<!-> )\bParams \{", text))
+        # Sources only: a test spells a flag as a user types it, which is what it tests.
+        if "/src/" in rel and not rel.startswith("crates/cli/src/flags/"):
             flags += [rel] * len(re.findall(r"\"--[a-z]", text))
-    report("zero `Params {` literals outside core", not params, f"{len(params)} in {sorted(set(params))}", False)
+    report("zero `Params {` literals outside core", not params, f"{len(params)} in {sorted(set(params))}", True)
     report(
-        'zero "-- strings outside the CLI\'s flags module',
+        'zero "-- strings in sources outside the CLI\'s flags module (crates/cli/src/flags/)',
         not flags,
-        f"{len(flags)} in {len(set(flags))} files",
-        False,
+        f"{len(flags)} in {sorted(set(flags))}",
+        True,
     )
 
 

@@ -149,10 +149,10 @@ fn stippled_gradient_256() {
     // stipple, and dots that grow from left to right.
     let Some(gpu) = gpu() else { return };
     let (a, b) = (0.01, 0.05);
-    let g = poisson_core::LinearGradient::along(
+    let g = poisson_core::field::LinearGradient::along(
         0,
         &poisson_core::Aabb::UNIT,
-        poisson_core::RadiusMap::new(a, b),
+        poisson_core::field::RadiusMap::new(a, b),
     )
     .expect("gradient");
     let sampler = Sampler::<2>::new(a).with_seed(3).with_radius_field(g, a, b);

@@ -1,6 +1,7 @@
 //! What the subcommands share: timing a run, output paths and atomic writes, PNGs, the GPU,
 //! list parsing and medians.
 
+use crate::flags::names::ADAPTER;
 use crate::flags::user_error;
 use anyhow::{Context, Result, anyhow, bail};
 use poisson_core::{Achieved, Params, PointSet, generate_counted_dyn, generate_dyn};
@@ -123,7 +124,7 @@ where
 /// No usable adapter.
 pub fn open_gpu(adapter: Option<&str>) -> Result<poisson_gpu::Gpu> {
     poisson_gpu::Gpu::new(adapter).map_err(|e| match adapter {
-        Some(a) => anyhow!("--adapter {a:?}: {e}"),
+        Some(a) => anyhow!("{ADAPTER} {a:?}: {e}"),
         None => anyhow!(e),
     })
 }
@@ -184,7 +185,7 @@ pub fn check_radius(r: f64) -> Result<()> {
 
 /// The renderer's options from the drawing flags.
 #[must_use]
-pub fn render_options(d: &crate::args::DrawArgs, radius: f64) -> poisson_gpu::RenderOptions {
+pub fn render_options(d: &crate::flags::DrawArgs, radius: f64) -> poisson_gpu::RenderOptions {
     poisson_gpu::RenderOptions {
         width: d.size.0,
         height: d.size.1,

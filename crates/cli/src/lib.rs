@@ -9,13 +9,11 @@
 //! Every subcommand reports bad input as one line on stderr, `error: ...`, naming the
 //! parameter, and exits with status 2; nothing panics and no partial file is left behind.
 
-mod args;
 mod cmd;
 mod common;
-mod density;
 pub mod flags;
 
-pub use args::Cli;
+pub use flags::Cli;
 
 use clap::Parser;
 use std::process::ExitCode;

@@ -4,7 +4,7 @@
 //! `cargo run --release -p poisson-core --example field -- [R_MIN R_MAX REPS]` (defaults
 //! 0.002 0.02 5). Prints the sample counts, ns per sample, the ratio, and the peak of the
 //! resident set afterwards (`VmHWM`, Linux).
-use poisson_core::{Aabb, LinearGradient, RadiusMap, Sampler};
+use poisson_core::{Aabb, Sampler, field::LinearGradient, field::RadiusMap};
 use std::time::Instant;
 
 /// Median and minimum.

@@ -44,7 +44,7 @@ fn run<const N: usize>(r: f64, seed: u64) -> (usize, u64, f64) {
     let k = std::env::var("K")
         .ok()
         .and_then(|s| s.parse().ok())
-        .unwrap_or(poisson_core::DEFAULT_K);
+        .unwrap_or(poisson_core::limits::DEFAULT_K);
     let env = |name: &str| {
         std::env::var(name)
             .ok()
@@ -60,7 +60,7 @@ fn run<const N: usize>(r: f64, seed: u64) -> (usize, u64, f64) {
                 .and_then(|s| s.parse().ok())
                 .unwrap_or_default(),
         )
-        .with_tile_size(env("TILE").unwrap_or(poisson_core::DEFAULT_TILE_SAMPLES));
+        .with_tile_size(env("TILE").unwrap_or(poisson_core::limits::DEFAULT_TILE_SAMPLES));
     if let Some(threads) = env("THREADS") {
         let mut candidates = 0;
         let pts = sampler

@@ -1,6 +1,6 @@
 //! Sampling domains: boxes, balls and any shape a user plugs in through [`Domain`].
 
-use crate::{Error, Result};
+use crate::error::{Error, Result};
 use std::sync::Arc;
 
 /// An axis-aligned box `[min, max)` on every axis.

@@ -4,7 +4,7 @@
 //! it, and a progressive order is the reverse of an elimination in halving stages.
 //!
 //! The weight of a pair at distance `d` is `(1 - d / R)^8` for `d < R`, where `R` is the
-//! largest spacing `n` points can have ([`crate::r_max`], twice Yuksel's `r_max`), and `d` is
+//! largest spacing `n` points can have ([`crate::packing::r_max`], twice Yuksel's `r_max`), and `d` is
 //! clamped from below at `R (1 - (n / m)^1.5) 0.65` (Yuksel's weight limiting, section 3.4),
 //! so a few very close pairs do not dominate. A point's weight is the sum over its neighbours;
 //! the heaviest point goes first (ties to the higher index), and its neighbours lose its share.

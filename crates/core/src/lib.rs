@@ -39,25 +39,25 @@ mod error;
 pub mod field;
 mod grid;
 pub mod io;
-mod packing;
+pub mod limits;
+pub mod packing;
+mod params;
+mod pointset;
 mod polygon;
 pub mod reference;
 mod rng;
 mod sampler;
+mod spacing;
 
 pub use domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
 pub use dynamic::{
-    Achieved, MAX_DIM, Params, PointSet, ShapeKind, WithDim, WithSampler, generate_counted_dyn,
-    generate_dyn, stream_dyn, with_dim, with_sampler,
+    WithDim, WithSampler, generate_counted_dyn, generate_dyn, stream_dyn, with_dim, with_sampler,
 };
 pub use error::{Error, Result};
-pub use field::{Density, DensitySource, ImageField, LinearGradient, Luma, RadiusField, RadiusMap};
 pub use grid::ulp;
-pub use packing::{bounding_box, packing_density, r_max};
+pub use params::{Params, ShapeKind};
+pub use pointset::{Achieved, PointSet};
 pub use polygon::Polygon;
 pub use rng::Rng;
-pub use sampler::{
-    Algorithm, Counted, DART_FAILS_PER_K, DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES,
-    Levels, MAXIMAL_MAX_DIM, Progress, SCALE_MAX, SCALE_MIN, SURFACE_EPS, Sampler, Samples,
-    check_radius,
-};
+pub use sampler::{Algorithm, Counted, Levels, Progress, Sampler, Samples, check_radius};
+pub use spacing::Spacing;

@@ -9,7 +9,7 @@
 //! its holes; the domain is the union of the parts.
 
 use crate::domain::{Aabb, Domain};
-use crate::{Error, Result};
+use crate::error::{Error, Result};
 
 /// A union of polygons with holes.
 #[derive(Debug, Clone, PartialEq)]

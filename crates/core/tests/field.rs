@@ -6,8 +6,8 @@
 #![allow(clippy::disallowed_methods, reason = "tests may use std arithmetic")]
 
 use poisson_core::{
-    Aabb, Algorithm, Density, DensitySource, Error, LinearGradient, Luma, Params, PointSet,
-    RadiusMap, Sampler, ShapeKind,
+    Aabb, Algorithm, Error, Params, PointSet, Sampler, ShapeKind, field::Density,
+    field::DensitySource, field::LinearGradient, field::Luma, field::RadiusMap,
 };
 use poisson_measure::stats;
 use proptest::prelude::*;

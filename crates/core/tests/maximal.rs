@@ -1,7 +1,9 @@
 //! Maximal mode: no point of the domain farther than r from a sample, checked exactly in 2D
 //! and by dense probing in 3D and 4D.
 
-use poisson_core::{Aabb, Algorithm, Ball, Error, MAXIMAL_MAX_DIM, PointSet, Sampler, Shape};
+use poisson_core::{
+    Aabb, Algorithm, Ball, Error, PointSet, Sampler, Shape, limits::MAXIMAL_MAX_DIM,
+};
 use poisson_measure::{coverage, covering_radius_2d, min_distance};
 
 fn flat<const N: usize>(pts: &[[f64; N]]) -> Vec<f64> {

@@ -1,6 +1,6 @@
 //! Adapter and device: prefer a hardware GPU, fall back to a software one (lavapipe).
 
-use crate::{GpuError, Result};
+use crate::error::{GpuError, Result};
 use std::any::Any;
 use std::sync::{Arc, Mutex};
 

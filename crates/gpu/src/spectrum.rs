@@ -2,7 +2,9 @@
 //! CPU twin is [`poisson_measure::spectrum::periodogram`]. [`analyse`] runs PSA's analysis
 //! (`poisson_measure::psa`) on a GPU when one is given.
 
-use crate::{Gpu, GpuError, Result, shaders};
+use crate::context::Gpu;
+use crate::error::{GpuError, Result};
+use crate::shaders;
 use poisson_measure::psa::{Analysis, Request};
 use poisson_measure::spectrum::{Cpu, Periodogram, Spectrum, Weighted, check_inputs};
 

@@ -4,7 +4,7 @@
 //! Point sets are flat `&[f64]` slices of `n * dim` coordinates, so the functions serve any
 //! dimension chosen at run time (the CLI's `stats` reads files of any width).
 
-use poisson_core::{Rng, bounding_box, r_max};
+use poisson_core::{Rng, packing::bounding_box, packing::r_max};
 use std::collections::HashMap;
 
 /// The normalized radius `rho = r / r_max`: 1 for the densest packing, about 0.75 for

@@ -205,11 +205,10 @@ fn scaled(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
         .zip(radii)
         .map(|(&(lo, hi), r)| (lo / r, hi / r))
         .collect();
-    let inner = Params {
-        radius: 1.0,
-        axis_radii: Vec::new(),
-        bounds,
-        ..params.clone()
-    };
+    // The stretched set keeps the parameters, now at radius 1 on every axis.
+    let mut inner = params.clone();
+    inner.radius = 1.0;
+    inner.axis_radii = Vec::new();
+    inner.bounds = bounds;
     stats(&PointSet::new(set.dim, coords)?, &inner, probes)
 }

@@ -1,7 +1,7 @@
 //! A .npy file measured in bands (as one larger than memory is) gives the measures of the
 //! whole set read at once.
 
-use poisson_core::{Params, PointSet, Rng, Sampler, ShapeKind, io};
+use poisson_core::{Params, PointSet, Rng, Sampler, ShapeKind, Spacing, io};
 use poisson_measure::{stats, stats_npy_file};
 use std::path::PathBuf;
 
@@ -19,13 +19,10 @@ fn write_npy(path: &std::path::Path, set: &PointSet) {
 }
 
 fn params(dim: usize, radius: f64, shape: ShapeKind, budget: u64) -> Params {
-    Params {
-        dim,
-        radius,
-        shape,
-        memory_budget: budget,
-        ..Params::default()
-    }
+    let mut p = Params::new(dim, Spacing::Radius(radius));
+    p.shape = shape;
+    p.memory_budget = budget;
+    p
 }
 
 #[test]

@@ -9,7 +9,9 @@
 
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2};
-use poisson_core::{Algorithm, Params, PointSet, Sampler, Samples, ShapeKind, WithSampler};
+use poisson_core::{
+    Algorithm, Params, PointSet, Sampler, Samples, ShapeKind, Spacing, WithSampler,
+};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -61,27 +63,24 @@ fn cancellable<T: Send>(py: Python<'_>, work: impl FnOnce(&AtomicBool) -> T + Se
 )]
 fn params(
     dim: usize,
-    radius: f64,
+    spacing: Spacing,
     k: usize,
     seed: u64,
     shape: &str,
     bounds: Option<Vec<(f64, f64)>>,
     periodic: bool,
-    algorithm: &str,
+    algorithm: Option<&str>,
 ) -> PyResult<Params> {
-    let shape: ShapeKind = shape.parse().map_err(value_error)?;
-    let algorithm: Algorithm = algorithm.parse().map_err(value_error)?;
-    let p = Params {
-        dim,
-        radius,
-        k,
-        seed,
-        shape,
-        bounds: bounds.unwrap_or_default(),
-        periodic,
-        algorithm,
-        ..Params::default()
-    };
+    // The algorithm, when none is given, is the spacing's default (decided in the core).
+    let mut p = Params::new(dim, spacing);
+    if let Some(a) = algorithm {
+        p.algorithm = a.parse::<Algorithm>().map_err(value_error)?;
+    }
+    p.shape = shape.parse::<ShapeKind>().map_err(value_error)?;
+    p.k = k;
+    p.seed = seed;
+    p.bounds = bounds.unwrap_or_default();
+    p.periodic = periodic;
     p.validate().map_err(value_error)?;
     Ok(p)
 }
@@ -103,21 +102,28 @@ fn array(py: Python<'_>, set: PointSet) -> PyResult<Bound<'_, PyArray2<f64>>> {
 fn generate<'py>(
     py: Python<'py>,
     dim: usize,
-    radius: f64,
+    radius: Option<f64>,
     k: usize,
     seed: u64,
     shape: &str,
     bounds: Option<Vec<(f64, f64)>>,
     periodic: bool,
-    algorithm: &str,
+    algorithm: Option<&str>,
     count: Option<usize>,
     progressive: bool,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let p = Params {
-        count,
-        progressive,
-        ..params(dim, radius, k, seed, shape, bounds, periodic, algorithm)?
+    let spacing = match (count, radius) {
+        (Some(_), Some(_)) => return Err(value_error("count and radius are exclusive: give one")),
+        (Some(n), None) => Spacing::Count(n),
+        (None, Some(r)) => Spacing::Radius(r),
+        (None, None) => {
+            return Err(value_error(
+                "radius is required: the minimum distance, a number > 0 (or count)",
+            ));
+        }
     };
+    let mut p = params(dim, spacing, k, seed, shape, bounds, periodic, algorithm)?;
+    p.progressive = progressive;
     let set = cancellable(py, |cancel| {
         poisson_core::generate_dyn(&p, |_| {}, Some(cancel))
     })?
@@ -150,15 +156,10 @@ fn stats<'py>(
     if set.dim == 0 {
         return Err(value_error("points must have at least one column"));
     }
-    let shape: ShapeKind = shape.parse().map_err(value_error)?;
-    let p = Params {
-        dim: set.dim,
-        radius,
-        shape,
-        bounds: bounds.unwrap_or_default(),
-        periodic,
-        ..Params::default()
-    };
+    let mut p = Params::new(set.dim, Spacing::Radius(radius));
+    p.shape = shape.parse::<ShapeKind>().map_err(value_error)?;
+    p.bounds = bounds.unwrap_or_default();
+    p.periodic = periodic;
     let st = py
         .detach(|| poisson_measure::stats(&set, &p, probes))
         .map_err(value_error)?;
@@ -284,7 +285,16 @@ impl Engine {
         algorithm: &str,
         bounds: Vec<(f64, f64)>,
     ) -> PyResult<Self> {
-        let params = params(dim, radius, k, seed, "box", Some(bounds), false, algorithm)?;
+        let params = params(
+            dim,
+            Spacing::Radius(radius),
+            k,
+            seed,
+            "box",
+            Some(bounds),
+            false,
+            Some(algorithm),
+        )?;
         let run = poisson_core::with_sampler(&params, Start)
             .and_then(|r| r)
             .map_err(value_error)?;
@@ -317,6 +327,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(stats, m)?)?;
     m.add_function(wrap_pyfunction!(spectrum, m)?)?;
     m.add_class::<Engine>()?;
-    m.add("MAX_DIM", poisson_core::MAX_DIM)?;
+    m.add("MAX_DIM", poisson_core::limits::MAX_DIM)?;
     Ok(())
 }

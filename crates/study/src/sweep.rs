@@ -3,7 +3,9 @@
 
 use crate::integrate::{Integrand, rmse};
 use poisson_core::reference::Reference;
-use poisson_core::{Algorithm, Error, Params, PointSet, Sampler, WithSampler, with_sampler};
+use poisson_core::{
+    Algorithm, Error, Params, PointSet, Sampler, Spacing, WithSampler, with_sampler,
+};
 use poisson_measure::{count_close_pairs, coverage, min_distance, rho};
 use std::time::Instant;
 
@@ -350,16 +352,12 @@ pub fn generate_in(
             max: MAX_SWEEP_DIM,
         });
     }
-    let params = Params {
-        dim,
-        radius,
-        k,
-        seed,
-        periodic,
-        algorithm,
-        threads,
-        ..Params::default()
-    };
+    let mut params = Params::new(dim, Spacing::Radius(radius));
+    params.k = k;
+    params.seed = seed;
+    params.periodic = periodic;
+    params.algorithm = algorithm;
+    params.threads = threads;
     with_sampler(&params, Timed)?
 }
 
@@ -433,7 +431,7 @@ pub fn run(cfg: &Config, progress: &mut dyn FnMut(usize, usize, &str)) -> Result
     for &d in &cfg.dims {
         let r = tradeoff_radius(d, cfg.quick);
         for &a in &cfg.algorithms {
-            if a == Algorithm::Maximal && d > poisson_core::MAXIMAL_MAX_DIM {
+            if a == Algorithm::Maximal && d > poisson_core::limits::MAXIMAL_MAX_DIM {
                 done += cfg.ks.len() * cfg.seeds;
                 continue;
             }

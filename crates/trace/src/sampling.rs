@@ -2,7 +2,7 @@
 //! of five samplers.
 
 use poisson_core::reference::{owen, sobol2};
-use poisson_core::{Algorithm, Params, Rng, generate_dyn};
+use poisson_core::{Algorithm, Params, Rng, Spacing, generate_dyn};
 
 /// How sample vectors are made.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -67,13 +67,12 @@ impl core::str::FromStr for SamplerKind {
 pub fn poisson_set(n: usize, dim: usize, seed: u64) -> Result<Vec<f64>, poisson_core::Error> {
     let gen_at = |r: f64| {
         generate_dyn(
-            &Params {
-                dim,
-                radius: r,
-                periodic: true,
-                seed,
-                algorithm: Algorithm::Bridson,
-                ..Params::default()
+            &{
+                let mut p = Params::new(dim, Spacing::Radius(r));
+                p.periodic = true;
+                p.seed = seed;
+                p.algorithm = Algorithm::Bridson;
+                p
             },
             |_| {},
             None,

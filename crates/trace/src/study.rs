@@ -1,7 +1,10 @@
 //! What accuracy costs in time, for images: RMSE against a high-spp reference for each
 //! sampler, against spp and against wall time (sample generation plus rendering).
 
-use crate::{Frame, SamplerKind, load, pack, render_cpu, samples};
+use crate::gpu_layout::pack;
+use crate::render::{Frame, render_cpu};
+use crate::sampling::{SamplerKind, samples};
+use crate::scene::load;
 use std::fmt::Write as _;
 use std::time::Instant;
 

@@ -3,8 +3,8 @@
 use crate::mask::Mask;
 use crate::settings::{DensityChoice, Settings, ShapeChoice};
 use poisson_core::{
-    Algorithm, Density, DensitySource, Luma, Params, PointSet, Polygon, RadiusMap, Sampler, Shape,
-    ShapeKind,
+    Algorithm, Params, PointSet, Polygon, Sampler, Shape, ShapeKind, Spacing, field::Density,
+    field::DensitySource, field::Luma, field::RadiusMap,
 };
 use poisson_measure::FieldStats;
 use poll_promise::Promise;
@@ -133,15 +133,18 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), String> {
         .algorithm
         .parse()
         .map_err(|e: poisson_core::Error| e.to_string())?;
-    let mut params = Params {
-        dim: s.dim,
-        radius: s.radius,
-        k: s.k,
-        seed: s.seed,
-        periodic: s.periodic && s.shape == ShapeChoice::Rectangle,
-        algorithm,
-        ..Params::default()
+    let field = density(s)?;
+    // A picture covers the plane.
+    let picture = matches!(&field, Some(d) if matches!(d.source, DensitySource::Image(_)));
+    let spacing = match field {
+        Some(d) => Spacing::Field(d),
+        None => Spacing::Radius(s.radius),
     };
+    let mut params = Params::new(if picture { 2 } else { s.dim }, spacing);
+    params.k = s.k;
+    params.seed = s.seed;
+    params.periodic = s.periodic && s.shape == ShapeChoice::Rectangle;
+    params.algorithm = algorithm;
     let mask = match &s.shape {
         ShapeChoice::Rectangle => None,
         ShapeChoice::Circle => {
@@ -171,13 +174,8 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), String> {
         params.dim = set.dim;
         params.initial = Some(set);
     }
-    if let Some(d) = density(s)? {
-        if matches!(d.source, DensitySource::Image(_)) {
-            // A picture covers the plane.
-            params.dim = 2;
-        }
-        params.radius = d.map.r_min;
-        params.density = Some(d);
+    if picture {
+        params.dim = 2;
     }
     if mask.is_some() {
         params.dim = 2;

@@ -1,7 +1,8 @@
 //! `bench`: the median generation time in process, after a warm-up.
 
-use crate::args::BenchArgs;
 use crate::common::{fmt_opt, timed_counted};
+use crate::flags::BenchArgs;
+use crate::flags::names::REPS;
 use anyhow::{Result, anyhow, bail};
 use poisson_measure::rho;
 
@@ -11,7 +12,7 @@ use poisson_measure::rho;
 /// Bad parameters.
 pub fn run(a: &BenchArgs) -> Result<()> {
     if a.reps == 0 {
-        bail!("--reps must be at least 1, got 0");
+        bail!("{REPS} must be at least 1, got 0");
     }
     let params = a.sample.params().map_err(|e| anyhow!(e))?;
     let (warm, mut got, _) = timed_counted(&params)?;

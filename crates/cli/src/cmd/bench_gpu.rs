@@ -1,10 +1,11 @@
 //! `bench-gpu`: the spectrum shader against its CPU twin, and points to PNG.
 
-use crate::args::BenchGpuArgs;
 use crate::common::{list, median_time, open_gpu, timed};
+use crate::flags::BenchGpuArgs;
+use crate::flags::names::{FREQUENCIES, POINTS};
 use crate::flags::user_error;
 use anyhow::Result;
-use poisson_core::Params;
+use poisson_core::{Params, Spacing};
 use poisson_gpu::spectrum::periodogram_gpu;
 use poisson_gpu::{PointRenderer, RenderOptions, View, project};
 use poisson_measure::spectrum::{periodogram, to_fixed};
@@ -14,8 +15,8 @@ use poisson_measure::spectrum::{periodogram, to_fixed};
 /// # Errors
 /// Bad lists, no adapter, GPU failures.
 pub fn run(a: &BenchGpuArgs) -> Result<()> {
-    let ns: Vec<usize> = list("--points", &a.points)?;
-    let ks: Vec<usize> = list("--frequencies", &a.frequencies)?;
+    let ns: Vec<usize> = list(POINTS, &a.points)?;
+    let ks: Vec<usize> = list(FREQUENCIES, &a.frequencies)?;
     for &k in &ks {
         poisson_measure::spectrum::check_size(k).map_err(|e| user_error(&e))?;
     }
@@ -53,10 +54,7 @@ pub fn run(a: &BenchGpuArgs) -> Result<()> {
     if a.render_points > 0 {
         // About the requested count: Bridson at rho ~0.73 in the unit square.
         let r = (0.623 / a.render_points as f64).sqrt();
-        let params = Params {
-            radius: r,
-            ..Params::default()
-        };
+        let params = Params::new(2, Spacing::Radius(r));
         let (set, gen_s) = timed(&params)?;
         let points = project(&set, (0, 1)).map_err(|e| user_error(&e))?;
         let (w, h) = a.render_size;

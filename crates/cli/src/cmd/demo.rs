@@ -1,10 +1,11 @@
 //! `demo`: the seed report's four pictures, with counts and times.
 
-use crate::args::DemoArgs;
 use crate::common::{open_gpu, render_options, save_png, timed};
+use crate::flags::DemoArgs;
+use crate::flags::names::OUT;
 use crate::flags::user_error;
 use anyhow::{Context, Result};
-use poisson_core::{Params, ShapeKind};
+use poisson_core::{Params, ShapeKind, Spacing};
 use poisson_gpu::{PointRenderer, View, project};
 use std::time::Instant;
 
@@ -24,15 +25,12 @@ pub const DEMO: [(&str, ShapeKind, f64); 4] = [
 /// An unwritable directory, no adapter.
 pub fn run(a: &DemoArgs) -> Result<()> {
     std::fs::create_dir_all(&a.out)
-        .with_context(|| format!("--out {:?}: cannot create the directory", a.out))?;
+        .with_context(|| format!("{OUT} {:?}: cannot create the directory", a.out))?;
     let gpu = open_gpu(a.draw.adapter.as_deref())?;
     for (name, shape, radius) in DEMO {
-        let params = Params {
-            radius,
-            shape,
-            seed: a.seed,
-            ..Params::default()
-        };
+        let mut params = Params::new(2, Spacing::Radius(radius));
+        params.shape = shape;
+        params.seed = a.seed;
         let (set, secs) = timed(&params)?;
         let points = project(&set, (0, 1)).map_err(|e| user_error(&e))?;
         let view = View::fit([0.0, 0.0], [1.0, 1.0], a.draw.size.0, a.draw.size.1, 0.02);
@@ -42,7 +40,7 @@ pub fn run(a: &DemoArgs) -> Result<()> {
             .map_err(|e| user_error(&e))?;
         let path = std::path::Path::new(&a.out).join(name);
         let path = path.to_string_lossy();
-        save_png("--out", &path, &img)?;
+        save_png(OUT, &path, &img)?;
         let shape = if shape == ShapeKind::Ball {
             "circle"
         } else {

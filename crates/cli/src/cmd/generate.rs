@@ -1,9 +1,10 @@
 //! `generate`: a set to stdout or a file, and one summary line on stderr. A file is written
 //! as the tiles finish (streamed: only a band of tiles is in memory), atomically.
 
-use crate::args::{GenerateArgs, OutFormat};
 use crate::common::{check_out_dir, fmt_opt, has_terms, timed, timed_counted, write_atomic};
+use crate::flags::names::{DIM, DOT_SCALE, FORMAT, INITIAL, OUT};
 use crate::flags::user_error;
+use crate::flags::{GenerateArgs, OutFormat};
 use anyhow::{Context, Result, anyhow};
 use poisson_core::{Achieved, io, stream_dyn};
 use poisson_measure::rho;
@@ -24,7 +25,7 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
         (None, None) => OutFormat::Points(io::Format::Csv),
     };
     if let Some(out) = &a.out {
-        check_out_dir("--out", out)?;
+        check_out_dir(OUT, out)?;
     }
     let format = match format {
         OutFormat::Svg => return svg(a, &params),
@@ -35,7 +36,7 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
         let write =
             |w: &mut dyn std::io::Write| io::write(&set, format, w).map_err(anyhow::Error::from);
         match &a.out {
-            Some(out) => write_atomic("--out", out, write)?,
+            Some(out) => write_atomic(OUT, out, write)?,
             None => write(&mut std::io::stdout().lock()).context("writing to stdout")?,
         }
         warn_initial(&params, &got);
@@ -49,7 +50,7 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
                 Path::new(out),
                 format,
                 params.dim,
-                |e| anyhow!("--out {out:?}: cannot write: {e}"),
+                |e| anyhow!("{OUT} {out:?}: cannot write: {e}"),
                 |sink| {
                     let mut failed = None;
                     let run = stream_dyn(
@@ -64,7 +65,7 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
                         None,
                     );
                     match (run, failed) {
-                        (_, Some(e)) => Err(anyhow!("--out {out:?}: cannot write: {e}")),
+                        (_, Some(e)) => Err(anyhow!("{OUT} {out:?}: cannot write: {e}")),
                         (Err(e), None) => Err(user_error(&e)),
                         (Ok(_), None) => Ok(()),
                     }
@@ -121,13 +122,13 @@ fn summary(params: &poisson_core::Params, count: usize, secs: f64, got: Option<&
 fn svg(a: &GenerateArgs, params: &poisson_core::Params) -> Result<()> {
     if !(a.dot_scale.is_finite() && a.dot_scale > 0.0) {
         return Err(anyhow!(
-            "--dot-scale must be a finite number > 0, got {}",
+            "{DOT_SCALE} must be a finite number > 0, got {}",
             a.dot_scale
         ));
     }
     if params.dim != 2 {
         return Err(anyhow!(
-            "--format svg: writes 2D sets, got --dim {}",
+            "{FORMAT} svg: writes 2D sets, got {DIM} {}",
             params.dim
         ));
     }
@@ -146,7 +147,7 @@ fn svg(a: &GenerateArgs, params: &poisson_core::Params) -> Result<()> {
         io::write_svg(&set, &achieved, a.dot_scale, w).map_err(|e| user_error(&e))
     };
     match &a.out {
-        Some(out) => write_atomic("--out", out, write)?,
+        Some(out) => write_atomic(OUT, out, write)?,
         None => write(&mut std::io::stdout().lock()).context("writing to stdout")?,
     }
     summary(params, set.len(), secs, got.as_ref());
@@ -175,7 +176,7 @@ fn warn_initial(params: &poisson_core::Params, got: &Achieved) {
     };
     if pairs > 0 {
         eprintln!(
-            "warning: {pairs} pair{} of --initial points closer than the radius (kept as given)",
+            "warning: {pairs} pair{} of {INITIAL} points closer than the radius (kept as given)",
             if pairs == 1 { " is" } else { "s are" }
         );
     }

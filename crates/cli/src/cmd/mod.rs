@@ -12,7 +12,7 @@ pub mod trace;
 pub mod trace_study;
 pub mod view;
 
-use crate::args::{Cli, Command};
+use crate::flags::{Cli, Command};
 use anyhow::Result;
 
 /// Runs a parsed command line.

@@ -1,13 +1,14 @@
 //! `render`: a set (generated or read) to PNG on the GPU, with its periodogram and radial
 //! profile.
 
-use crate::args::{RenderArgs, parse_bounds};
 use crate::common::{
     check_out_dir, check_radius, open_gpu, render_options, save_png, timed, timed_achieved,
 };
+use crate::flags::names::{AXES, INPUT, OUT, RADIAL, SETS, SPECTRUM};
 use crate::flags::user_error;
+use crate::flags::{RenderArgs, parse_bounds};
 use anyhow::{Context, Result, anyhow, bail};
-use poisson_core::{Params, PointSet, ShapeKind, io};
+use poisson_core::{Params, PointSet, ShapeKind, Spacing, io};
 use poisson_gpu::spectrum::analyse;
 use poisson_gpu::{PointRenderer, View, project};
 use poisson_measure::psa::{Domain, Request};
@@ -33,16 +34,16 @@ fn data_bounds(set: &PointSet) -> Vec<(f64, f64)> {
 /// Bad options, unreadable input, unwritable outputs, no adapter.
 pub fn run(a: &RenderArgs) -> Result<()> {
     for (flag, path) in [
-        ("--out", Some(&a.out)),
-        ("--spectrum", a.spectrum.as_ref()),
-        ("--radial", a.radial.as_ref()),
+        (OUT, Some(&a.out)),
+        (SPECTRUM, a.spectrum.as_ref()),
+        (RADIAL, a.radial.as_ref()),
     ] {
         if let Some(p) = path {
             check_out_dir(flag, p)?;
         }
     }
     if a.sets == 0 {
-        bail!("--sets must be at least 1, got 0");
+        bail!("{SETS} must be at least 1, got 0");
     }
     let wants_spectrum = a.spectrum.is_some() || a.radial.is_some();
     if wants_spectrum {
@@ -52,9 +53,9 @@ pub fn run(a: &RenderArgs) -> Result<()> {
     let (set, bounds, radius, params) = match &a.input {
         Some(file) => {
             let bytes =
-                std::fs::read(file).with_context(|| format!("--input {file:?}: cannot read"))?;
+                std::fs::read(file).with_context(|| format!("{INPUT} {file:?}: cannot read"))?;
             let set = io::read(&bytes, io::Format::from_path(file))
-                .map_err(|e| anyhow!("--input {file:?}: {e}"))?;
+                .map_err(|e| anyhow!("{INPUT} {file:?}: {e}"))?;
             let bounds = match &a.sample.bounds {
                 Some(b) => parse_bounds(b, set.dim).map_err(|e| anyhow!(e))?,
                 None => data_bounds(&set),
@@ -62,7 +63,7 @@ pub fn run(a: &RenderArgs) -> Result<()> {
             let density = a.sample.field.density(set.dim).map_err(|e| anyhow!(e))?;
             let radius = match (
                 &density,
-                a.sample.radius.as_ref().map(crate::args::Radii::smallest),
+                a.sample.radius.as_ref().map(crate::flags::Radii::smallest),
             ) {
                 (Some(d), _) => d.map.r_min,
                 (None, Some(r)) => {
@@ -73,12 +74,11 @@ pub fn run(a: &RenderArgs) -> Result<()> {
                     poisson_measure::min_distance(&set.coords, set.dim, None).unwrap_or(0.01)
                 }
             };
-            let field = density.map(|d| Params {
-                dim: set.dim,
-                radius,
-                bounds: bounds.clone(),
-                density: Some(d),
-                ..Params::default()
+            let field = density.map(|d| {
+                let mut p = Params::new(set.dim, Spacing::Field(d));
+                p.radius = radius;
+                p.bounds = bounds.clone();
+                p
             });
             (set, bounds, radius, field)
         }
@@ -87,7 +87,7 @@ pub fn run(a: &RenderArgs) -> Result<()> {
             let (i, j) = a.axes;
             if params.dim > 1 && (i >= params.dim || j >= params.dim || i == j) {
                 bail!(
-                    "--axes must be two different axes below {}, got {i},{j}",
+                    "{AXES} must be two different axes below {}, got {i},{j}",
                     params.dim
                 );
             }
@@ -121,7 +121,7 @@ pub fn run(a: &RenderArgs) -> Result<()> {
     let t = Instant::now();
     let img = PointRenderer::render_scaled(&gpu, &points, &scales, &view, &opts)
         .map_err(|e| user_error(&e))?;
-    save_png("--out", &a.out, &img)?;
+    save_png(OUT, &a.out, &img)?;
     eprintln!(
         "rendered {} points to {} ({}x{}) in {:.3} s on {}",
         points.len(),
@@ -137,10 +137,8 @@ pub fn run(a: &RenderArgs) -> Result<()> {
         let mut sets = vec![points.clone()];
         if let Some(params) = params.as_ref().filter(|_| a.input.is_none()) {
             for m in 1..a.sets {
-                let p = Params {
-                    seed: params.seed.wrapping_add(m as u64),
-                    ..params.clone()
-                };
+                let mut p = params.clone();
+                p.seed = params.seed.wrapping_add(m as u64);
                 let (s, _) = timed(&p)?;
                 sets.push(project(&s, a.axes).map_err(|e| user_error(&e))?);
             }
@@ -166,7 +164,7 @@ pub fn run(a: &RenderArgs) -> Result<()> {
             if a.cpu_spectrum { "CPU" } else { "GPU" }
         );
         if let Some(path) = &a.spectrum {
-            save_png("--spectrum", path, &an.image())?;
+            save_png(SPECTRUM, path, &an.image())?;
         }
         if let Some(path) = &a.radial {
             let title = format!(
@@ -182,7 +180,7 @@ pub fn run(a: &RenderArgs) -> Result<()> {
                 radius,
                 &title,
             );
-            save_png("--radial", path, &chart.render(640, 320))?;
+            save_png(RADIAL, path, &chart.render(640, 320))?;
         }
     }
     Ok(())

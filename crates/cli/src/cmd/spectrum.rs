@@ -1,11 +1,12 @@
 //! `spectrum`: PSA's measures of a point file or of generated sets, as text or JSON, with
 //! the picture, a labelled radial chart and a CSV.
 
-use crate::args::{SpectrumArgs, parse_bounds};
 use crate::common::{check_radius, open_gpu, save_png, timed_achieved, write_atomic};
+use crate::flags::names::{AXES, OUT, PERIODIC, SETS};
 use crate::flags::user_error;
+use crate::flags::{SpectrumArgs, parse_bounds};
 use anyhow::{Context, Result, anyhow, bail};
-use poisson_core::{Params, PointSet, ShapeKind, io};
+use poisson_core::{PointSet, ShapeKind, io};
 use poisson_gpu::spectrum::analyse;
 use poisson_measure::psa::{Analysis, Domain, Request};
 use std::fmt::Write as _;
@@ -21,7 +22,7 @@ struct Inputs {
 /// The sets to analyse, their domain and radius.
 fn inputs(a: &SpectrumArgs) -> Result<Inputs> {
     if a.sets == 0 {
-        bail!("--sets must be at least 1, got 0");
+        bail!("{SETS} must be at least 1, got 0");
     }
     let (sets, dim, bounds, radius): (Vec<PointSet>, usize, _, _) = match &a.file {
         Some(file) => {
@@ -33,7 +34,7 @@ fn inputs(a: &SpectrumArgs) -> Result<Inputs> {
                 Some(b) => parse_bounds(b, dim).map_err(|e| anyhow!(e))?,
                 None => vec![(0.0, 1.0); dim],
             };
-            let radius = a.sample.radius.as_ref().map(crate::args::Radii::smallest);
+            let radius = a.sample.radius.as_ref().map(crate::flags::Radii::smallest);
             if let Some(r) = radius {
                 check_radius(r)?;
             }
@@ -46,10 +47,8 @@ fn inputs(a: &SpectrumArgs) -> Result<Inputs> {
             // (the smallest over the sets), not the placeholder.
             let mut radius = f64::INFINITY;
             for m in 0..a.sets {
-                let p = Params {
-                    seed: params.seed.wrapping_add(m as u64),
-                    ..params.clone()
-                };
+                let mut p = params.clone();
+                p.seed = params.seed.wrapping_add(m as u64);
                 let (set, achieved, _) = timed_achieved(&p)?;
                 radius = radius.min(achieved.radius);
                 sets.push(set);
@@ -59,10 +58,10 @@ fn inputs(a: &SpectrumArgs) -> Result<Inputs> {
     };
     let (i, j) = if dim == 1 { (0, 0) } else { a.axes };
     if dim > 1 && (i >= dim || j >= dim || i == j) {
-        bail!("--axes must be two different axes below {dim}, got {i},{j}");
+        bail!("{AXES} must be two different axes below {dim}, got {i},{j}");
     }
     if a.sample.periodic && a.sample.shape != ShapeKind::Box {
-        bail!("--periodic: periodic boundaries need a box domain");
+        bail!("{PERIODIC}: periodic boundaries need a box domain");
     }
     let domain = Domain {
         bounds: [bounds[i], if dim == 1 { (0.0, 1.0) } else { bounds[j] }],
@@ -119,9 +118,9 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
     let r = an.radius;
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir)
-            .with_context(|| format!("--out {}: cannot create the directory", dir.display()))?;
+            .with_context(|| format!("{OUT} {}: cannot create the directory", dir.display()))?;
         let path = |name: &str| dir.join(name).to_string_lossy().into_owned();
-        save_png("--out", &path("spectrum.png"), &an.image())?;
+        save_png(OUT, &path("spectrum.png"), &an.image())?;
         let title = format!(
             "radial power: {} points, {} set(s), {} square(s){}",
             an.n,
@@ -136,8 +135,8 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
             r,
             &title,
         );
-        save_png("--out", &path("radial.png"), &chart.render(720, 400))?;
-        write_atomic("--out", &path("radial.csv"), |w| {
+        save_png(OUT, &path("radial.png"), &chart.render(720, 400))?;
+        write_atomic(OUT, &path("radial.csv"), |w| {
             Ok(w.write_all(csv(&an).as_bytes())?)
         })?;
     }

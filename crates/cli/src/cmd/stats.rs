@@ -1,11 +1,12 @@
 //! `stats`: count, exact minimum distance, close pairs, rho, coverage and (2D) the exact
 //! covering radius of any point file.
 
-use crate::args::{Radii, StatsArgs, parse_bounds, polygon_shape};
 use crate::common::{check_radius, fmt_opt};
+use crate::flags::names::MEMORY_MIB;
 use crate::flags::user_error;
+use crate::flags::{Radii, StatsArgs};
 use anyhow::{Context, Result, anyhow};
-use poisson_core::{Params, io};
+use poisson_core::io;
 use std::path::Path;
 
 /// The dimension of a .npy file, from its header.
@@ -37,35 +38,7 @@ pub fn run(a: &StatsArgs) -> Result<()> {
         let dim = set.dim;
         (Some(set), dim)
     };
-    let bounds = match &a.bounds {
-        Some(b) => parse_bounds(b, dim).map_err(|e| anyhow!(e))?,
-        None => vec![(0.0, 1.0); dim],
-    };
-    let density = a.field.density(dim).map_err(|e| anyhow!(e))?;
-    let radius = match (&density, &a.radius) {
-        (Some(d), _) => d.map.r_min,
-        (None, Some(r)) => r.smallest(),
-        (None, None) => {
-            return Err(anyhow!(
-                "--radius is required: the radius to test against (or --density with --rmin \
-                 and --rmax)"
-            ));
-        }
-    };
-    let (shape, polygon) =
-        polygon_shape(a.shape, a.polygon.as_deref(), dim).map_err(|e| anyhow!(e))?;
-    let params = Params {
-        dim,
-        radius,
-        density,
-        shape,
-        polygon,
-        bounds,
-        periodic: a.periodic,
-        axis_radii,
-        memory_budget: a.memory_mib.saturating_mul(1 << 20),
-        ..Params::default()
-    };
+    let params = a.params(dim).map_err(|e| anyhow!(e))?;
     let (st, halo) = match &set {
         Some(set) => (
             poisson_measure::stats(set, &params, a.probes).map_err(|e| user_error(&e))?,
@@ -79,7 +52,7 @@ pub fn run(a: &StatsArgs) -> Result<()> {
                 })?;
             if walk.bands > 1 {
                 eprintln!(
-                    "measured in {} bands along x (halo {}), about --memory-mib {} each",
+                    "measured in {} bands along x (halo {}), about {MEMORY_MIB} {} each",
                     walk.bands, walk.halo, a.memory_mib
                 );
             }

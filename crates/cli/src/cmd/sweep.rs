@@ -1,7 +1,8 @@
 //! `sweep`: what accuracy costs in time; the report is written by `poisson_study::report`.
 
-use crate::args::SweepArgs;
 use crate::common::{command_line, list};
+use crate::flags::SweepArgs;
+use crate::flags::names::{ALGORITHMS, DIMS, KS, OUT};
 use crate::flags::user_error;
 use anyhow::{Result, anyhow, bail};
 
@@ -16,13 +17,13 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         poisson_study::Config::full()
     };
     if let Some(d) = &a.dims {
-        cfg = cfg.with_dims(list("--dims", d)?);
+        cfg = cfg.with_dims(list(DIMS, d)?);
     }
     if let Some(al) = &a.algorithms {
-        cfg.algorithms = list("--algorithms", al)?;
+        cfg.algorithms = list(ALGORITHMS, al)?;
     }
     if let Some(k) = &a.ks {
-        cfg.ks = list("--ks", k)?;
+        cfg.ks = list(KS, k)?;
     }
     if let Some(s) = a.seeds {
         cfg.seeds = s;
@@ -45,7 +46,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     .map_err(|e| user_error(&e))?;
     bar.finish_and_clear();
     let files = poisson_study::report::write(&report, &a.out, &command_line())
-        .map_err(|e| anyhow!("--out: {e}"))?;
+        .map_err(|e| anyhow!("{OUT}: {e}"))?;
     let violations: u64 = report.rows.iter().map(|r| r.violations).sum();
     eprintln!(
         "sweep: {} sets in {:.1} s, {violations} violations; wrote {}",

@@ -1,8 +1,9 @@
 //! `trace-study`: RMSE of every sampler over spp and time; the report is written by
 //! `poisson_trace::study`.
 
-use crate::args::TraceStudyArgs;
 use crate::common::command_line;
+use crate::flags::TraceStudyArgs;
+use crate::flags::names::OUT;
 use anyhow::{Result, anyhow};
 use poisson_trace::study;
 use std::time::Instant;
@@ -21,7 +22,7 @@ pub fn run(a: &TraceStudyArgs) -> Result<()> {
     let rows = study::run(&cfg, &mut |what| eprint!("\r\x1b[K{what}")).map_err(|e| anyhow!(e))?;
     eprintln!();
     let files =
-        study::write(&rows, &cfg, &a.out, &command_line()).map_err(|e| anyhow!("--out: {e}"))?;
+        study::write(&rows, &cfg, &a.out, &command_line()).map_err(|e| anyhow!("{OUT}: {e}"))?;
     eprintln!(
         "trace-study: {} points in {:.1} s; wrote {} files to {}",
         rows.len(),

@@ -1,7 +1,8 @@
 //! `view` (and no subcommand): the viewer, with start values that override the saved ones.
 
-use crate::args::ViewArgs;
 use crate::common::check_radius;
+use crate::flags::ViewArgs;
+use crate::flags::names::{K, SHAPE};
 use anyhow::{Result, anyhow, bail};
 
 /// Opens the viewer.
@@ -19,7 +20,7 @@ pub fn run(a: Option<&ViewArgs>) -> Result<()> {
             }
             if let Some(k) = a.k {
                 if k == 0 {
-                    bail!("--k must be at least 1, got 0");
+                    bail!("{K} must be at least 1, got 0");
                 }
                 s.k = k;
             }
@@ -31,7 +32,7 @@ pub fn run(a: Option<&ViewArgs>) -> Result<()> {
                         ShapeChoice::Mask(m.into())
                     }
                     other => {
-                        bail!("--shape must be rectangle, circle, star or ring, got {other:?}")
+                        bail!("{SHAPE} must be rectangle, circle, star or ring, got {other:?}")
                     }
                 };
             }

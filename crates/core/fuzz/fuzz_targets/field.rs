@@ -7,7 +7,7 @@
 
 use arbitrary::Arbitrary;
 use libfuzzer_sys::fuzz_target;
-use poisson_core::{Aabb, Algorithm, Density, DensitySource, Luma, RadiusField, RadiusMap, Sampler};
+use poisson_core::{Aabb, Algorithm, field::Density, field::DensitySource, field::Luma, field::RadiusField, field::RadiusMap, Sampler};
 use std::sync::Arc;
 
 #[derive(Debug, Arbitrary)]

@@ -1,7 +1,8 @@
 //! CSV point files: a header line `x0,x1,...`, then one point a line (commas, semicolons
 //! or white space between values; `#` starts a comment line).
 
-use crate::{Error, PointSet, Result};
+use crate::error::{Error, Result};
+use crate::pointset::PointSet;
 
 /// Reads a CSV point set.
 pub(super) fn read(bytes: &[u8]) -> Result<PointSet> {

@@ -1,6 +1,7 @@
 //! JSON point files: `{"dim": D, "points": [[..], ..]}` or a bare array of points.
 
-use crate::{Error, PointSet, Result};
+use crate::error::{Error, Result};
+use crate::pointset::PointSet;
 
 /// Reads a JSON point set.
 pub(super) fn read(bytes: &[u8]) -> Result<PointSet> {

@@ -15,7 +15,8 @@ pub use npy::{NpyLayout, npy_dim, npy_header, npy_layout, npy_value, read_npy_he
 pub use svg::write_svg;
 pub use writer::{Writer, write_streamed};
 
-use crate::{Error, PointSet, Result};
+use crate::error::{Error, Result};
+use crate::pointset::PointSet;
 use std::io::Write;
 
 /// A point-file format.

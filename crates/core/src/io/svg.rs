@@ -1,6 +1,8 @@
 //! SVG for 2D sets: one circle a sample, ready for a pen plotter or a vector editor.
 
-use crate::{Error, Params, PointSet, Result};
+use crate::error::{Error, Result};
+use crate::params::Params;
+use crate::pointset::PointSet;
 use std::io::Write;
 
 /// Writes a 2D `set` as SVG: one `<circle>` per sample, in sample order, of radius

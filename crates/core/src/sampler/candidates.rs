@@ -6,7 +6,7 @@
 use super::query::euclid2;
 use super::shell::direction;
 use super::{GROUP, SURFACE_EPS, Samples};
-use crate::Algorithm;
+use crate::sampler::Algorithm;
 
 impl<const N: usize> Samples<N> {
     pub(super) fn grow(&mut self) -> Option<usize> {
@@ -139,7 +139,7 @@ impl<const N: usize> Samples<N> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Sampler;
+    use crate::sampler::Sampler;
 
     /// Runs a sampler with the gathered, grouped test on or off.
     fn run<const N: usize>(s: &Sampler<N>, gather: bool) -> (Vec<[f64; N]>, u64) {

@@ -11,22 +11,16 @@
 //! - `terms.rs`: exact counts, progressive order, initial points and per-axis radii.
 
 use crate::domain::{Aabb, Ball, Domain, Shape};
+use crate::error::{Error, Result};
 use crate::grid::{Cells, Geom, Offsets};
+use crate::limits::{
+    DART_FAILS_PER_K, DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, MAXIMAL_MAX_DIM,
+    SCALE_MAX, SCALE_MIN, SURFACE_EPS,
+};
 use crate::rng::Rng;
-use crate::{Error, Result};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-/// Default number of candidates per active sample (Bridson 2007).
-pub const DEFAULT_K: usize = 30;
-/// Default memory budget for one run: 4 GiB.
-pub const DEFAULT_MEMORY_BUDGET: u64 = 4 << 30;
-/// The surface variant places candidates at `r * (1 + SURFACE_EPS)` (Roberts 2019).
-pub const SURFACE_EPS: f64 = 1e-7;
-/// Dart throwing stops after `DART_FAILS_PER_K * k` consecutive rejected darts.
-pub const DART_FAILS_PER_K: usize = 64;
-/// Default expected samples per tile of a tiled run ([`Sampler::with_tile_size`]).
-pub const DEFAULT_TILE_SAMPLES: usize = 4096;
 /// A tile is at least this many radii on a side (see `tiled.rs`: tiles that are not
 /// neighbours must not meet).
 const MIN_TILE_R: f64 = 13.0;
@@ -60,13 +54,10 @@ const GROUP: usize = 8;
 /// Samples that blocked recent candidates, tested before the grid walk (see
 /// `Samples::conflicts_recent`).
 const RECENT: usize = 8;
-/// The largest dimension [`Algorithm::Maximal`] runs in. A gap cube is only dropped once one
-/// sample covers it, which needs ever smaller cubes as d grows: the cost over Bridson's time
-/// is about 4x in 2D, 28x in 3D and 130x in 4D (`poisson-lab bench --dim D --algorithm
-/// maximal`), so 5D and up are refused.
-pub const MAXIMAL_MAX_DIM: usize = 4;
 
+mod algorithm;
 mod candidates;
+mod checks;
 mod fill;
 mod levels;
 mod query;
@@ -78,67 +69,12 @@ mod tiled;
 mod tiling;
 mod variable;
 use crate::field::RadiusField;
+pub use algorithm::Algorithm;
 use fill::Fill;
 pub use levels::Levels;
 use shell::ShellBuffer;
 pub use terms::Counted;
 pub(crate) use variable::FieldSpec;
-
-/// How candidates are proposed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
-pub enum Algorithm {
-    /// Bridson 2007: k candidates uniform over the volume of the shell r..2r around a random
-    /// active sample.
-    #[default]
-    Bridson,
-    /// M. Roberts 2019: k candidates on the sphere of radius r(1 + eps), evenly spaced in angle
-    /// in 2D (random directions elsewhere). Denser and faster than the classic shell.
-    Surface,
-    /// Plain dart throwing over the bounding box: the baseline. Stops after
-    /// `DART_FAILS_PER_K * k` consecutive rejections.
-    Dart,
-    /// Bridson, then every remaining gap found and filled (after Ebeida et al. 2011): the
-    /// uncovered grid cells are subdivided until no point of the domain is farther than r from
-    /// a sample. Dimensions 1 to [`MAXIMAL_MAX_DIM`].
-    Maximal,
-}
-
-impl Algorithm {
-    /// Every algorithm, in a stable order.
-    pub const ALL: [Self; 4] = [Self::Bridson, Self::Surface, Self::Dart, Self::Maximal];
-
-    /// The name used on the command line.
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Bridson => "bridson",
-            Self::Surface => "surface",
-            Self::Dart => "dart",
-            Self::Maximal => "maximal",
-        }
-    }
-}
-
-impl core::str::FromStr for Algorithm {
-    type Err = Error;
-    fn from_str(s: &str) -> Result<Self> {
-        Self::ALL
-            .into_iter()
-            .find(|a| a.name() == s)
-            .ok_or_else(|| {
-                Error::parameter_error(
-                    "algorithm",
-                    format!("must be one of bridson, surface, dart, maximal, got {s:?}"),
-                )
-            })
-    }
-}
-
-impl core::fmt::Display for Algorithm {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.write_str(self.name())
-    }
-}
 
 /// Progress of a running generation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -358,7 +294,7 @@ impl<const N: usize> Sampler<N> {
         if self.field.is_some() || self.initial.is_some() || self.has_terms() {
             return None;
         }
-        let bounds = run::validate(self).ok()?;
+        let bounds = checks::validate(self).ok()?;
         tiling::Plan::new(self, &bounds).map(|p| p.n)
     }
 
@@ -435,7 +371,7 @@ impl<const N: usize> Sampler<N> {
         if let Some(spec) = &self.field {
             return variable::generate(self, spec, &mut progress, cancel);
         }
-        let bounds = run::validate(self)?;
+        let bounds = checks::validate(self)?;
         if let Some(plan) = self
             .initial
             .is_none()
@@ -443,7 +379,7 @@ impl<const N: usize> Sampler<N> {
             .flatten()
         {
             // Only the samples stay in memory (each tile's grid is small).
-            let est = run::budget(self, &bounds).map_or(f64::INFINITY, |b| b.est);
+            let est = checks::budget(self, &bounds).map_or(f64::INFINITY, |b| b.est);
             let needed = est * (8 * N) as f64;
             if needed > self.budget as f64 {
                 return Err(Error::OverBudget {
@@ -514,7 +450,7 @@ impl<const N: usize> Sampler<N> {
         let bounds = if self.field.is_some() || self.initial.is_some() || self.has_terms() {
             None
         } else {
-            Some(run::validate(self)?)
+            Some(checks::validate(self)?)
         };
         if let Some(plan) = bounds.and_then(|b| tiling::Plan::new(self, &b)) {
             return tiled::run(self, &plan, &mut sink, &mut progress, cancel);
@@ -605,13 +541,6 @@ impl<const N: usize> core::fmt::Debug for Samples<N> {
             .finish_non_exhaustive()
     }
 }
-
-/// Radii and coordinates are kept within `[SCALE_MIN, SCALE_MAX]` so that their squares are
-/// normal f64 numbers: r^2 for r < 1e-154 underflows to a subnormal or to 0, and distances
-/// squared above 1e308 overflow, either of which would break the conflict test.
-pub const SCALE_MIN: f64 = 1e-150;
-/// See [`SCALE_MIN`].
-pub const SCALE_MAX: f64 = 1e150;
 
 /// Checks a radius: finite, positive, and within [`SCALE_MIN`]..=[`SCALE_MAX`].
 ///

@@ -2,7 +2,7 @@
 //! the order finished tiles are handed over in (see `tiled.rs`).
 
 use super::tiling::{Plan, tile_seed};
-use crate::Result;
+use crate::error::Result;
 use crate::rng::Rng;
 use std::collections::BTreeMap;
 

@@ -6,8 +6,8 @@
 use super::{Progress, Sampler};
 use crate::domain::{Aabb, Domain, Shape};
 use crate::eliminate::{eliminate, progressive_order};
+use crate::error::{Error, Result};
 use crate::rng::Rng;
-use crate::{Error, Result};
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 

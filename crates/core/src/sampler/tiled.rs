@@ -18,12 +18,12 @@
 //! output is the tiles' samples in that order. Maximal mode fills the remaining gaps once
 //! over the whole domain after the tiles.
 
-use super::run::validate;
+use super::checks::validate;
 use super::schedule::{Done, Job, Schedule, TileOut, WINDOW_ROWS};
 use super::tiling::{Plan, Region, tile_seed};
 use super::{Algorithm, Progress, Sampler, Samples};
-use crate::Result;
 use crate::domain::{Aabb, Shape};
+use crate::error::Result;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Whether any part of the domain can lie in `tile`.
@@ -57,7 +57,7 @@ pub(super) fn run<const N: usize>(
     let bounds = validate(s)?;
     // What a tiled run holds at once: the rows in flight and the two around them, each tile
     // small enough for u32 indices.
-    let budget = super::run::unchecked_budget(s, &bounds);
+    let budget = super::checks::unchecked_budget(s, &bounds);
     let tiles: f64 = plan.n.iter().map(|&n| n as f64).product();
     let per_row = budget.est / plan.n[N - 1] as f64;
     let held = per_row * (WINDOW_ROWS + 2) as f64 * budget.per_point;

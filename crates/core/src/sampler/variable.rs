@@ -12,9 +12,9 @@ use super::levels::{self, Levels, Near};
 use super::shell::{ShellBuffer, direction};
 use super::{Algorithm, DART_FAILS_PER_K, Progress, SURFACE_EPS, Sampler};
 use crate::domain::Aabb;
+use crate::error::{Error, Result};
 use crate::field::{RadiusField, check_radii};
 use crate::rng::Rng;
-use crate::{Error, Result};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -84,7 +84,7 @@ fn validate<const N: usize>(s: &Sampler<N>, spec: &FieldSpec<N>) -> Result<Aabb<
             what: "maximal mode with a radius field",
         });
     }
-    super::run::check_domain(s, spec.r_min)
+    super::checks::check_domain(s, spec.r_min)
 }
 
 /// The expected number of samples: the domain's volume times the mean of `r^-N` over
@@ -160,7 +160,7 @@ pub(super) fn generate<const N: usize>(
         near: Near::default(),
         gather: !s.periodic.iter().any(|&p| p),
     };
-    super::run::check_initial(s)?;
+    super::checks::check_initial(s)?;
     if s.initial().is_empty() {
         let first = run.first_point()?;
         let r = spec.at(&first)?;

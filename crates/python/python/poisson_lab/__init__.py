@@ -100,11 +100,9 @@ def generate(
             raise ValueError("count and radius are exclusive: give one")
         if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 1:
             raise ValueError(f"count must be a whole number >= 1, got {count!r}")
-        radius = 1.0
     elif radius is None:
         raise ValueError("radius is required: the minimum distance, a number > 0 (or count)")
-    if algorithm is None:
-        algorithm = "surface" if count is not None else "bridson"
+    # Without an algorithm the core picks the spacing's default (surface for a count).
     if threads is not None and (not isinstance(threads, (int, np.integer)) or threads < 0):
         raise ValueError(f"threads must be a whole number >= 0, got {threads!r}")
     if not isinstance(dim, (int, np.integer)) or isinstance(dim, bool):
@@ -115,13 +113,13 @@ def generate(
         raise ValueError(f"dimension must be between 1 and {MAX_DIM}, got {dim}")
     return _core.generate(
         int(dim),
-        float(radius),
+        None if radius is None else float(radius),
         int(k),
         _seed(seed),
         str(shape),
         _bounds(bounds, int(dim)),
         bool(periodic),
-        str(algorithm),
+        None if algorithm is None else str(algorithm),
         None if count is None else int(count),
         bool(progressive),
     )

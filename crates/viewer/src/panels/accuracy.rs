@@ -37,10 +37,8 @@ impl AccuracyPanel {
                 let mut rows = Vec::new();
                 let never = std::sync::atomic::AtomicBool::new(false);
                 for k in KS {
-                    let p = poisson_core::Params {
-                        k,
-                        ..params.clone()
-                    };
+                    let mut p = params.clone();
+                    p.k = k;
                     let progress = std::sync::atomic::AtomicUsize::new(0);
                     if let Ok(g) = worker::generate(&p, mask.as_ref(), &progress, &never) {
                         rows.push((k, g.rho.unwrap_or(0.0), g.secs * 1e3));

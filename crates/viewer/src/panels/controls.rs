@@ -111,7 +111,7 @@ impl ControlsPanel {
             s.shape == ShapeChoice::Rectangle,
             egui::Checkbox::new(&mut s.periodic, "periodic"),
         );
-        ui.add(egui::Slider::new(&mut s.dim, 1..=poisson_core::MAX_DIM).text("dimension"));
+        ui.add(egui::Slider::new(&mut s.dim, 1..=poisson_core::limits::MAX_DIM).text("dimension"));
         if s.dim > 2 {
             ui.horizontal(|ui| {
                 ui.label("axes");

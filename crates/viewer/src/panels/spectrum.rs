@@ -8,7 +8,7 @@
 
 use crate::background::spawn;
 use crate::settings::{Settings, ShapeChoice};
-use poisson_core::{Algorithm, Params, ShapeKind};
+use poisson_core::{Algorithm, Params, ShapeKind, Spacing};
 use poisson_gpu::Gpu;
 use poisson_gpu::spectrum::analyse;
 use poisson_measure::psa::{Analysis, Domain, Request};
@@ -116,14 +116,11 @@ fn comparison(s: &Settings, n: usize) -> Curves {
         }
     };
     for a in [Algorithm::Bridson, Algorithm::Surface, Algorithm::Dart] {
-        let p = Params {
-            radius: r,
-            k: s.k,
-            seed: s.seed,
-            algorithm: a,
-            shape: ShapeKind::Box,
-            ..Params::default()
-        };
+        let mut p = Params::new(2, Spacing::Radius(r));
+        p.k = s.k;
+        p.seed = s.seed;
+        p.algorithm = a;
+        p.shape = ShapeKind::Box;
         if let Ok(set) = poisson_core::generate_dyn(&p, |_| {}, None) {
             let pts = set.iter().map(|p| [p[0], p[1]]).collect();
             push(a.name().to_string(), pts);

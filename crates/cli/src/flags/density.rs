@@ -1,9 +1,9 @@
 //! Variable density on the command line: `--density IMG|gradient[:AXIS] --rmin A --rmax B
 //! [--gamma G] [--invert]`.
 
-use crate::flags::message;
+use super::names::message;
 use clap::Args;
-use poisson_core::{Density, DensitySource, Luma, RadiusMap};
+use poisson_core::{field::Density, field::DensitySource, field::Luma, field::RadiusMap};
 use std::sync::Arc;
 
 /// The density options, shared by the commands that sample or measure.

@@ -1,164 +1,18 @@
 //! The point renderer: instanced anti-aliased disks (and a background-grid overlay) into any
 //! target, offscreen with readback to an image, or inside another render pass (the viewer).
 
-use crate::{Gpu, GpuError, Result, shaders};
+use crate::context::Gpu;
+use crate::error::{GpuError, Result};
+use crate::shaders;
 use bytemuck::{Pod, Zeroable};
 use image::RgbaImage;
 use poisson_core::PointSet;
 
-/// How samples are drawn.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Style {
-    /// Small dots of a fixed pixel size.
-    #[default]
-    Dots,
-    /// Disks of radius r/2: they touch but never overlap, which shows the packing.
-    Disks,
-}
-
-impl core::str::FromStr for Style {
-    type Err = GpuError;
-    fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "dots" => Ok(Self::Dots),
-            "disks" => Ok(Self::Disks),
-            _ => Err(GpuError::parameter_error(
-                "style",
-                format!("must be dots or disks, got {s:?}"),
-            )),
-        }
-    }
-}
-
-/// Colour scheme: the seed paper's `make draw` (light on dark) and `make draw-white`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Theme {
-    /// Light samples on a dark background.
-    #[default]
-    Dark,
-    /// Dark samples on white.
-    Light,
-}
-
-impl core::str::FromStr for Theme {
-    type Err = GpuError;
-    fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "dark" => Ok(Self::Dark),
-            "light" => Ok(Self::Light),
-            _ => Err(GpuError::parameter_error(
-                "theme",
-                format!("must be dark or light, got {s:?}"),
-            )),
-        }
-    }
-}
-
-/// sRGB bytes to linear floats (the target is an sRGB format, so blending is linear).
-fn linear(rgb: [u8; 3], a: f32) -> [f32; 4] {
-    let f = |c: u8| {
-        let c = f32::from(c) / 255.0;
-        if c <= 0.04045 {
-            c / 12.92
-        } else {
-            ((c + 0.055) / 1.055).powf(2.4)
-        }
-    };
-    [f(rgb[0]), f(rgb[1]), f(rgb[2]), a]
-}
-
-impl Theme {
-    /// Background, sample, late-sample (by order) and grid colours, as sRGB bytes.
-    #[must_use]
-    pub fn palette(self) -> [[u8; 3]; 4] {
-        match self {
-            Self::Dark => [[16, 20, 24], [240, 230, 200], [90, 170, 255], [60, 70, 80]],
-            Self::Light => [
-                [255, 255, 255],
-                [20, 20, 20],
-                [200, 50, 40],
-                [205, 205, 205],
-            ],
-        }
-    }
-}
-
-/// The window of the domain that maps onto the image (y up).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct View {
-    /// Lower-left corner in domain units.
-    pub min: [f64; 2],
-    /// Upper-right corner in domain units.
-    pub max: [f64; 2],
-}
-
-impl View {
-    /// The smallest window around `min..max` with the image's aspect ratio, centred, with
-    /// a small margin.
-    #[must_use]
-    pub fn fit(min: [f64; 2], max: [f64; 2], width: u32, height: u32, margin: f64) -> Self {
-        let (w, h) = (
-            (max[0] - min[0]) * (1.0 + 2.0 * margin),
-            (max[1] - min[1]) * (1.0 + 2.0 * margin),
-        );
-        let aspect = f64::from(width) / f64::from(height.max(1));
-        let (w, h) = if w / h > aspect {
-            (w, w / aspect)
-        } else {
-            (h * aspect, h)
-        };
-        let c = [0.5 * (min[0] + max[0]), 0.5 * (min[1] + max[1])];
-        Self {
-            min: [c[0] - 0.5 * w, c[1] - 0.5 * h],
-            max: [c[0] + 0.5 * w, c[1] + 0.5 * h],
-        }
-    }
-
-    /// Pixels per domain unit along x for an image `width` wide.
-    #[must_use]
-    pub fn scale(&self, width: u32) -> f64 {
-        f64::from(width) / (self.max[0] - self.min[0])
-    }
-}
-
-/// What to draw and how.
-#[derive(Debug, Clone, PartialEq)]
-pub struct RenderOptions {
-    /// Image width in pixels.
-    pub width: u32,
-    /// Image height in pixels.
-    pub height: u32,
-    /// Dots or disks.
-    pub style: Style,
-    /// Colours.
-    pub theme: Theme,
-    /// The sampling radius (disks are r/2).
-    pub radius: f64,
-    /// Dot radius in pixels for [`Style::Dots`].
-    pub dot_px: f32,
-    /// Draw the background grid with this cell size (domain units) from `grid_origin`.
-    pub grid: Option<f64>,
-    /// Where grid line 0 lies (domain units).
-    pub grid_origin: [f64; 2],
-    /// Colour samples by insertion order.
-    pub by_order: bool,
-}
-
-impl Default for RenderOptions {
-    fn default() -> Self {
-        Self {
-            width: 1024,
-            height: 1024,
-            style: Style::Dots,
-            theme: Theme::Dark,
-            radius: 0.01,
-            dot_px: 1.6,
-            grid: None,
-            grid_origin: [0.0, 0.0],
-            by_order: false,
-        }
-    }
-}
+mod readback;
+mod style;
+use readback::read_texture;
+use style::linear;
+pub use style::{RenderOptions, Style, Theme, View};
 
 /// The uniform block of `points.wgsl`.
 #[repr(C)]
@@ -615,53 +469,4 @@ impl PointRenderer {
         }
         image
     }
-}
-
-/// Copies an RGBA8 texture to the host, stripping the 256-byte row padding.
-fn read_texture(
-    gpu: &Gpu,
-    mut encoder: wgpu::CommandEncoder,
-    texture: &wgpu::Texture,
-    width: u32,
-    height: u32,
-) -> Result<RgbaImage> {
-    let row = width * 4;
-    let padded =
-        row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-    let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("readback"),
-        size: u64::from(padded) * u64::from(height),
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
-    encoder.copy_texture_to_buffer(
-        wgpu::TexelCopyTextureInfo {
-            texture,
-            mip_level: 0,
-            origin: wgpu::Origin3d::ZERO,
-            aspect: wgpu::TextureAspect::All,
-        },
-        wgpu::TexelCopyBufferInfo {
-            buffer: &buffer,
-            layout: wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(padded),
-                rows_per_image: Some(height),
-            },
-        },
-        wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        },
-    );
-    gpu.queue.submit([encoder.finish()]);
-    let data = gpu.read_buffer(&buffer)?;
-    let mut pixels = Vec::with_capacity((row * height) as usize);
-    for y in 0..height as usize {
-        let start = y * padded as usize;
-        pixels.extend_from_slice(&data[start..start + row as usize]);
-    }
-    RgbaImage::from_raw(width, height, pixels)
-        .ok_or_else(|| GpuError::Readback("bad image size".into()))
 }

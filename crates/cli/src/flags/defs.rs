@@ -1,8 +1,8 @@
-//! Command-line arguments (clap derive).
+//! The declarations: every subcommand's flags (clap derive) and the value parsers clap calls.
 
-pub use crate::density::DensityArgs;
+use super::density::DensityArgs;
 use clap::{Args, Parser, Subcommand};
-use poisson_core::{Algorithm, Params, ShapeKind, io::Format};
+use poisson_core::{Algorithm, ShapeKind, io::Format};
 
 /// Poisson-disk sampling in any dimension: generate, measure, benchmark, render, view.
 #[derive(Debug, Parser)]
@@ -316,7 +316,7 @@ pub struct SampleArgs {
     #[arg(long)]
     pub initial: Option<String>,
     /// Candidates per active sample.
-    #[arg(long, default_value_t = poisson_core::DEFAULT_K)]
+    #[arg(long, default_value_t = poisson_core::limits::DEFAULT_K)]
     pub k: usize,
     /// Random seed: the same seed gives the same points everywhere.
     #[arg(long, default_value_t = 0)]
@@ -341,13 +341,13 @@ pub struct SampleArgs {
     #[arg(long, value_parser = parse_algorithm)]
     pub algorithm: Option<Algorithm>,
     /// Memory budget for one run, in MiB.
-    #[arg(long, default_value_t = poisson_core::DEFAULT_MEMORY_BUDGET >> 20)]
+    #[arg(long, default_value_t = poisson_core::limits::DEFAULT_MEMORY_BUDGET >> 20)]
     pub memory_mib: u64,
     /// Threads (0: every core). The set does not depend on it.
     #[arg(long, default_value_t = 0)]
     pub threads: usize,
     /// Expected samples per tile of a tiled run (a parameter of the set, like the seed).
-    #[arg(long, default_value_t = poisson_core::DEFAULT_TILE_SAMPLES)]
+    #[arg(long, default_value_t = poisson_core::limits::DEFAULT_TILE_SAMPLES)]
     pub tile_size: usize,
     /// Variable density (in place of --radius).
     #[command(flatten)]
@@ -393,104 +393,6 @@ fn parse_shape(s: &str) -> Result<ShapeKind, String> {
 
 fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
     s.parse().map_err(|e: poisson_core::Error| e.to_string())
-}
-
-/// Parses `MIN:MAX[,MIN:MAX...]`; one pair is repeated for every axis.
-///
-/// # Errors
-/// A message naming `--bounds`, the bad part and the expected form.
-pub fn parse_bounds(s: &str, dim: usize) -> Result<Vec<(f64, f64)>, String> {
-    let mut out = Vec::new();
-    for part in s.split(',') {
-        let (a, b) = part
-            .split_once(':')
-            .ok_or_else(|| format!("--bounds: expected MIN:MAX, got {part:?}"))?;
-        let parse = |x: &str| {
-            x.trim()
-                .parse::<f64>()
-                .map_err(|_| format!("--bounds: {x:?} is not a number (in {part:?})"))
-        };
-        out.push((parse(a)?, parse(b)?));
-    }
-    if out.len() == 1 && dim > 1 {
-        out = vec![out[0]; dim];
-    }
-    if out.len() != dim {
-        return Err(format!(
-            "--bounds: got {} MIN:MAX pairs for --dim {dim}; give one per axis (or one for all)",
-            out.len()
-        ));
-    }
-    Ok(out)
-}
-
-impl SampleArgs {
-    /// The core parameters.
-    ///
-    /// # Errors
-    /// A bad `--bounds`.
-    pub fn params(&self) -> Result<Params, String> {
-        let bounds = match &self.bounds {
-            Some(b) => parse_bounds(b, self.dim)?,
-            None => Vec::new(),
-        };
-        let density = self.field.density(self.dim)?;
-        let count = match self.count {
-            Some(n) if n < 1 => {
-                return Err(format!(
-                    "--count must be a whole number of samples, at least 1, got {n}"
-                ));
-            }
-            Some(n) => Some(usize::try_from(n).map_err(|_| format!("--count: {n} is too large"))?),
-            None => None,
-        };
-        let radius = match (&density, &self.radius, count) {
-            (Some(d), _, _) => d.map.r_min,
-            (None, Some(r), _) => r.smallest(),
-            // Searched: the value given to the sampler is not used.
-            (None, None, Some(_)) => 1.0,
-            (None, None, None) => {
-                return Err(
-                    "--radius is required: the minimum distance between samples, a \
-                            number > 0 (or --count N, or --density with --rmin and --rmax)"
-                        .into(),
-                );
-            }
-        };
-        let initial = match &self.initial {
-            Some(file) => Some(read_points("--initial", file)?),
-            None => None,
-        };
-        let algorithm = self.algorithm.unwrap_or(if count.is_some() {
-            Algorithm::Surface
-        } else {
-            Algorithm::Bridson
-        });
-        let (shape, polygon) = polygon_shape(self.shape, self.polygon.as_deref(), self.dim)?;
-        Ok(Params {
-            dim: self.dim,
-            radius,
-            k: self.k,
-            seed: self.seed,
-            shape,
-            bounds,
-            periodic: self.periodic,
-            algorithm,
-            memory_budget: self.memory_mib.saturating_mul(1 << 20),
-            threads: self.threads,
-            tile_size: self.tile_size,
-            density,
-            count,
-            progressive: self.progressive,
-            initial,
-            axis_radii: self
-                .radius
-                .as_ref()
-                .map(Radii::per_axis)
-                .unwrap_or_default(),
-            polygon,
-        })
-    }
 }
 
 /// What `generate` writes: a point file, or SVG circles.
@@ -570,7 +472,7 @@ pub struct StatsArgs {
     pub probes: usize,
     /// Memory for the measurement, in MiB: a .npy file that needs more is walked in bands
     /// along the first axis (spill files beside it), with the same results.
-    #[arg(long, default_value_t = poisson_core::DEFAULT_MEMORY_BUDGET >> 20)]
+    #[arg(long, default_value_t = poisson_core::limits::DEFAULT_MEMORY_BUDGET >> 20)]
     pub memory_mib: u64,
     /// Print one JSON object.
     #[arg(long)]
@@ -589,50 +491,4 @@ pub struct BenchArgs {
     /// Print exactly one JSON object: samples, median_s, samples_per_s, rho.
     #[arg(long)]
     pub json: bool,
-}
-
-/// Reads a point file (CSV, JSON or .npy, by extension or by sniffing) for `flag`.
-///
-/// # Errors
-/// A message naming `flag` and the file: unreadable or not a point file.
-pub fn read_points(flag: &str, file: &str) -> Result<poisson_core::PointSet, String> {
-    let bytes = std::fs::read(file).map_err(|e| format!("{flag} {file:?}: cannot read: {e}"))?;
-    poisson_core::io::read(&bytes, poisson_core::io::Format::from_path(file))
-        .map_err(|e| format!("{flag} {file:?}: {e}"))
-}
-
-/// The shape and its polygon: `--polygon FILE` implies `--shape polygon`, which needs it.
-///
-/// # Errors
-/// A message naming `--polygon` and the file: unreadable, malformed, degenerate, or not 2D.
-pub fn polygon_shape(
-    shape: ShapeKind,
-    file: Option<&str>,
-    dim: usize,
-) -> Result<(ShapeKind, Option<std::sync::Arc<poisson_core::Polygon>>), String> {
-    let Some(file) = file else {
-        if shape == ShapeKind::Polygon {
-            return Err("--shape polygon needs --polygon FILE.geojson".into());
-        }
-        return Ok((shape, None));
-    };
-    if !matches!(shape, ShapeKind::Polygon | ShapeKind::Box) {
-        return Err(format!(
-            "--polygon: the shape is the polygon, not --shape {shape:?}"
-        ));
-    }
-    if dim != 2 {
-        return Err(format!(
-            "--polygon {file:?}: polygons are 2D, got --dim {dim}"
-        ));
-    }
-    let text = std::fs::read_to_string(file)
-        .map_err(|e| format!("--polygon {file:?}: cannot read: {e}"))?;
-    let poly = poisson_core::Polygon::from_geojson(&text).map_err(|e| {
-        format!(
-            "--polygon {file:?}: {}",
-            e.to_string().trim_start_matches("polygon ")
-        )
-    })?;
-    Ok((ShapeKind::Polygon, Some(std::sync::Arc::new(poly))))
 }

@@ -1,4 +1,5 @@
-//! The one table from the libraries' parameter names to this command line's flags.
+//! The one table from the libraries' parameter names to this command line's flags, and the
+//! names of the flags the commands' own messages use.
 //!
 //! Library errors name the parameter they are about (`poisson_core::Error::parameter`,
 //! `poisson_gpu::GpuError::parameter`); only here does a parameter get its flag spelling.
@@ -43,6 +44,97 @@ pub const FLAGS: &[(&str, &str)] = &[
     ("algorithms", "--algorithms"),
     ("ks", "--ks"),
     ("seeds", "--seeds"),
+];
+
+// The flags the commands name in their own messages; `NAMED` lists them for the test that
+// checks each against clap's command tree.
+/// `--adapter`.
+pub const ADAPTER: &str = "--adapter";
+/// `--algorithms`.
+pub const ALGORITHMS: &str = "--algorithms";
+/// `--axes`.
+pub const AXES: &str = "--axes";
+/// `--density`.
+pub const DENSITY: &str = "--density";
+/// `--dim`.
+pub const DIM: &str = "--dim";
+/// `--dims`.
+pub const DIMS: &str = "--dims";
+/// `--dot-scale`.
+pub const DOT_SCALE: &str = "--dot-scale";
+/// `--format`.
+pub const FORMAT: &str = "--format";
+/// `--frequencies`.
+pub const FREQUENCIES: &str = "--frequencies";
+/// `--initial`.
+pub const INITIAL: &str = "--initial";
+/// `--input`.
+pub const INPUT: &str = "--input";
+/// `--k`.
+pub const K: &str = "--k";
+/// `--ks`.
+pub const KS: &str = "--ks";
+/// `--memory-mib`.
+pub const MEMORY_MIB: &str = "--memory-mib";
+/// `--out`.
+pub const OUT: &str = "--out";
+/// `--periodic`.
+pub const PERIODIC: &str = "--periodic";
+/// `--points`.
+pub const POINTS: &str = "--points";
+/// `--radial`.
+pub const RADIAL: &str = "--radial";
+/// `--radius`.
+pub const RADIUS: &str = "--radius";
+/// `--reps`.
+pub const REPS: &str = "--reps";
+/// `--rmax`.
+pub const RMAX: &str = "--rmax";
+/// `--rmin`.
+pub const RMIN: &str = "--rmin";
+/// `--sampler`.
+pub const SAMPLER: &str = "--sampler";
+/// `--sets`.
+pub const SETS: &str = "--sets";
+/// `--shape`.
+pub const SHAPE: &str = "--shape";
+/// `--size`.
+pub const SIZE: &str = "--size";
+/// `--spectrum`.
+pub const SPECTRUM: &str = "--spectrum";
+/// `--spp`.
+pub const SPP: &str = "--spp";
+
+/// Every flag constant above.
+pub const NAMED: &[&str] = &[
+    ADAPTER,
+    ALGORITHMS,
+    AXES,
+    DENSITY,
+    DIM,
+    DIMS,
+    DOT_SCALE,
+    FORMAT,
+    FREQUENCIES,
+    INITIAL,
+    INPUT,
+    K,
+    KS,
+    MEMORY_MIB,
+    OUT,
+    PERIODIC,
+    POINTS,
+    RADIAL,
+    RADIUS,
+    REPS,
+    RMAX,
+    RMIN,
+    SAMPLER,
+    SETS,
+    SHAPE,
+    SIZE,
+    SPECTRUM,
+    SPP,
 ];
 
 /// The flag of a library parameter.
@@ -138,5 +230,47 @@ mod tests {
         assert_eq!(message(&Error::Cancelled), "cancelled");
         let gpu = poisson_gpu::GpuError::parameter_error("frequencies", "must be even, got 3");
         assert_eq!(message(&gpu), "--frequencies must be even, got 3");
+    }
+
+    /// Every long flag of every subcommand, from clap's command tree.
+    fn clap_flags() -> std::collections::BTreeSet<String> {
+        fn walk(c: &clap::Command, out: &mut std::collections::BTreeSet<String>) {
+            for a in c.get_arguments() {
+                if let Some(l) = a.get_long() {
+                    out.insert(format!("--{l}"));
+                }
+            }
+            for s in c.get_subcommands() {
+                walk(s, out);
+            }
+        }
+        let mut out = std::collections::BTreeSet::new();
+        walk(
+            &<crate::flags::Cli as clap::CommandFactory>::command(),
+            &mut out,
+        );
+        out
+    }
+
+    #[test]
+    fn every_flag_in_the_table_and_the_names_is_a_real_flag() {
+        let real = clap_flags();
+        assert!(real.contains("--radius") && real.len() > 40, "{real:?}");
+        for (param, flags) in FLAGS {
+            for f in flags.split('/') {
+                assert!(
+                    real.contains(f),
+                    "FLAGS maps {param:?} to {f:?}, which no command has"
+                );
+            }
+        }
+        for f in NAMED {
+            assert!(
+                real.contains(*f),
+                "names.rs names {f:?}, which no command has"
+            );
+        }
+        // The check fails for a flag that is not there.
+        assert!(!real.contains("--no-such-flag"));
     }
 }

@@ -1,0 +1,174 @@
+//! The conversion: flags become library values (`Params`, bounds, point files, polygons).
+
+use super::defs::{SampleArgs, StatsArgs};
+use poisson_core::{Params, ShapeKind, Spacing};
+
+/// Parses `MIN:MAX[,MIN:MAX...]`; one pair is repeated for every axis.
+///
+/// # Errors
+/// A message naming `--bounds`, the bad part and the expected form.
+pub fn parse_bounds(s: &str, dim: usize) -> Result<Vec<(f64, f64)>, String> {
+    let mut out = Vec::new();
+    for part in s.split(',') {
+        let (a, b) = part
+            .split_once(':')
+            .ok_or_else(|| format!("--bounds: expected MIN:MAX, got {part:?}"))?;
+        let parse = |x: &str| {
+            x.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("--bounds: {x:?} is not a number (in {part:?})"))
+        };
+        out.push((parse(a)?, parse(b)?));
+    }
+    if out.len() == 1 && dim > 1 {
+        out = vec![out[0]; dim];
+    }
+    if out.len() != dim {
+        return Err(format!(
+            "--bounds: got {} MIN:MAX pairs for --dim {dim}; give one per axis (or one for all)",
+            out.len()
+        ));
+    }
+    Ok(out)
+}
+
+impl SampleArgs {
+    /// The core parameters.
+    ///
+    /// # Errors
+    /// A bad `--bounds`.
+    pub fn params(&self) -> Result<Params, String> {
+        let bounds = match &self.bounds {
+            Some(b) => parse_bounds(b, self.dim)?,
+            None => Vec::new(),
+        };
+        let density = self.field.density(self.dim)?;
+        let count = match self.count {
+            Some(n) if n < 1 => {
+                return Err(format!(
+                    "--count must be a whole number of samples, at least 1, got {n}"
+                ));
+            }
+            Some(n) => Some(usize::try_from(n).map_err(|_| format!("--count: {n} is too large"))?),
+            None => None,
+        };
+        let spacing = match (density, &self.radius, count) {
+            (Some(d), _, _) => Spacing::Field(d),
+            (None, Some(r), _) if r.0.len() > 1 => Spacing::AxisRadii(r.0.clone()),
+            (None, Some(r), _) => Spacing::Radius(r.smallest()),
+            (None, None, Some(n)) => Spacing::Count(n),
+            (None, None, None) => {
+                return Err(
+                    "--radius is required: the minimum distance between samples, a \
+                            number > 0 (or --count N, or --density with --rmin and --rmax)"
+                        .into(),
+                );
+            }
+        };
+        let initial = match &self.initial {
+            Some(file) => Some(read_points("--initial", file)?),
+            None => None,
+        };
+        let (shape, polygon) = polygon_shape(self.shape, self.polygon.as_deref(), self.dim)?;
+        let mut p = Params::new(self.dim, spacing);
+        if let (Some(n), None) = (count, p.count) {
+            // A count over per-axis radii or a field: their shape kept, the scale searched.
+            p = p.with_count(n);
+        }
+        if let Some(a) = self.algorithm {
+            p.algorithm = a;
+        }
+        p.k = self.k;
+        p.seed = self.seed;
+        p.shape = shape;
+        p.bounds = bounds;
+        p.periodic = self.periodic;
+        p.memory_budget = self.memory_mib.saturating_mul(1 << 20);
+        p.threads = self.threads;
+        p.tile_size = self.tile_size;
+        p.progressive = self.progressive;
+        p.initial = initial;
+        p.polygon = polygon;
+        Ok(p)
+    }
+}
+
+impl StatsArgs {
+    /// The parameters a point file of dimension `dim` is measured against: its radius (one,
+    /// one per axis, or a field's), its domain and the memory budget.
+    ///
+    /// # Errors
+    /// A bad `--bounds`, `--density` or `--polygon`, or no radius at all.
+    pub fn params(&self, dim: usize) -> Result<Params, String> {
+        let bounds = match &self.bounds {
+            Some(b) => parse_bounds(b, dim)?,
+            None => vec![(0.0, 1.0); dim],
+        };
+        let spacing = match (self.field.density(dim)?, &self.radius) {
+            (Some(d), _) => Spacing::Field(d),
+            (None, Some(r)) if r.0.len() > 1 => Spacing::AxisRadii(r.0.clone()),
+            (None, Some(r)) => Spacing::Radius(r.smallest()),
+            (None, None) => {
+                return Err(
+                    "--radius is required: the radius to test against (or --density \
+                            with --rmin and --rmax)"
+                        .into(),
+                );
+            }
+        };
+        let (shape, polygon) = polygon_shape(self.shape, self.polygon.as_deref(), dim)?;
+        let mut p = Params::new(dim, spacing);
+        p.shape = shape;
+        p.polygon = polygon;
+        p.bounds = bounds;
+        p.periodic = self.periodic;
+        p.memory_budget = self.memory_mib.saturating_mul(1 << 20);
+        Ok(p)
+    }
+}
+
+/// Reads a point file (CSV, JSON or .npy, by extension or by sniffing) for `flag`.
+///
+/// # Errors
+/// A message naming `flag` and the file: unreadable or not a point file.
+pub fn read_points(flag: &str, file: &str) -> Result<poisson_core::PointSet, String> {
+    let bytes = std::fs::read(file).map_err(|e| format!("{flag} {file:?}: cannot read: {e}"))?;
+    poisson_core::io::read(&bytes, poisson_core::io::Format::from_path(file))
+        .map_err(|e| format!("{flag} {file:?}: {e}"))
+}
+
+/// The shape and its polygon: `--polygon FILE` implies `--shape polygon`, which needs it.
+///
+/// # Errors
+/// A message naming `--polygon` and the file: unreadable, malformed, degenerate, or not 2D.
+pub fn polygon_shape(
+    shape: ShapeKind,
+    file: Option<&str>,
+    dim: usize,
+) -> Result<(ShapeKind, Option<std::sync::Arc<poisson_core::Polygon>>), String> {
+    let Some(file) = file else {
+        if shape == ShapeKind::Polygon {
+            return Err("--shape polygon needs --polygon FILE.geojson".into());
+        }
+        return Ok((shape, None));
+    };
+    if !matches!(shape, ShapeKind::Polygon | ShapeKind::Box) {
+        return Err(format!(
+            "--polygon: the shape is the polygon, not --shape {shape:?}"
+        ));
+    }
+    if dim != 2 {
+        return Err(format!(
+            "--polygon {file:?}: polygons are 2D, got --dim {dim}"
+        ));
+    }
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| format!("--polygon {file:?}: cannot read: {e}"))?;
+    let poly = poisson_core::Polygon::from_geojson(&text).map_err(|e| {
+        format!(
+            "--polygon {file:?}: {}",
+            e.to_string().trim_start_matches("polygon ")
+        )
+    })?;
+    Ok((ShapeKind::Polygon, Some(std::sync::Arc::new(poly))))
+}

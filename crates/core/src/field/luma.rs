@@ -1,0 +1,178 @@
+//! A picture's luminance, the value a picture field maps to a radius.
+
+use crate::error::{Error, Result};
+
+/// The largest side of a picture `Luma::decode` (feature `image`) accepts, in pixels.
+pub const MAX_PICTURE_SIDE: u32 = 16384;
+
+/// A picture's luminance, `v` in `[0, 1]` per pixel, row 0 at the top.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Luma {
+    width: usize,
+    height: usize,
+    values: Vec<f64>,
+}
+
+impl Luma {
+    /// From `width * height` values in `[0, 1]`, row by row from the top.
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] (`image`) for an empty picture, a length that is not
+    /// `width * height`, or a value outside `[0, 1]` (NaN included).
+    pub fn new(width: usize, height: usize, values: Vec<f64>) -> Result<Self> {
+        if width == 0 || height == 0 {
+            return Err(Error::parameter_error(
+                "image",
+                format!("must have at least one pixel, got {width}x{height}"),
+            ));
+        }
+        if width.checked_mul(height) != Some(values.len()) {
+            return Err(Error::parameter_error(
+                "image",
+                format!(
+                    "of {width}x{height} pixels needs {} values, got {}",
+                    width.saturating_mul(height),
+                    values.len()
+                ),
+            ));
+        }
+        if let Some(i) = values.iter().position(|v| !(0.0..=1.0).contains(v)) {
+            return Err(Error::parameter_error(
+                "image",
+                format!(
+                    "values must be in [0, 1], got {} at pixel ({}, {})",
+                    values[i],
+                    i % width,
+                    i / width
+                ),
+            ));
+        }
+        Ok(Self {
+            width,
+            height,
+            values,
+        })
+    }
+
+    /// From 8-bit grey pixels: `v = g / 255`.
+    ///
+    /// # Errors
+    /// As [`Luma::new`].
+    pub fn from_grey8(width: usize, height: usize, pixels: &[u8]) -> Result<Self> {
+        Self::new(
+            width,
+            height,
+            pixels.iter().map(|&g| f64::from(g) / 255.0).collect(),
+        )
+    }
+
+    /// From 8-bit RGB pixels (3 bytes each) through the Rec. 709 weights:
+    /// `v = (0.2126 R + 0.7152 G + 0.0722 B) / 255`, on the stored values as they are (no
+    /// transfer function is undone).
+    ///
+    /// # Errors
+    /// As [`Luma::new`]; the length must be `3 * width * height`.
+    pub fn from_rgb8(width: usize, height: usize, pixels: &[u8]) -> Result<Self> {
+        if !pixels.len().is_multiple_of(3) {
+            return Err(Error::parameter_error(
+                "image",
+                format!("RGB data must have 3 bytes a pixel, got {}", pixels.len()),
+            ));
+        }
+        Self::new(width, height, pixels.chunks_exact(3).map(rec709).collect())
+    }
+
+    /// Decodes a picture file (PNG; the `image` feature): 8- and 16-bit grey as they are,
+    /// colour through [`Luma::from_rgb8`]'s Rec. 709 weights; alpha is ignored.
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] (`image`) for bytes that are not a picture, and as
+    /// [`Luma::new`].
+    #[cfg(feature = "image")]
+    pub fn decode(bytes: &[u8]) -> Result<Self> {
+        use image::DynamicImage;
+        let bad = |e: image::ImageError| {
+            Error::parameter_error("image", format!("cannot be decoded as a picture: {e}"))
+        };
+        // The size first: a small file can claim a huge picture.
+        let (w, h) = image::ImageReader::new(std::io::Cursor::new(bytes))
+            .with_guessed_format()
+            .map_err(|e| bad(image::ImageError::IoError(e)))?
+            .into_dimensions()
+            .map_err(bad)?;
+        if w == 0 || h == 0 || w > MAX_PICTURE_SIDE || h > MAX_PICTURE_SIDE {
+            return Err(Error::parameter_error(
+                "image",
+                format!(
+                    "must be between 1x1 and {MAX_PICTURE_SIDE}x{MAX_PICTURE_SIDE} pixels, got \
+                     {w}x{h}"
+                ),
+            ));
+        }
+        let img = image::load_from_memory(bytes).map_err(bad)?;
+        let (w, h) = (img.width() as usize, img.height() as usize);
+        match img {
+            DynamicImage::ImageLuma8(g) => Self::from_grey8(w, h, g.as_raw()),
+            DynamicImage::ImageLuma16(g) => Self::new(
+                w,
+                h,
+                g.as_raw().iter().map(|&v| f64::from(v) / 65535.0).collect(),
+            ),
+            DynamicImage::ImageLumaA8(g) => {
+                let grey: Vec<u8> = g.as_raw().chunks_exact(2).map(|p| p[0]).collect();
+                Self::from_grey8(w, h, &grey)
+            }
+            other => Self::from_rgb8(w, h, other.to_rgb8().as_raw()),
+        }
+    }
+
+    /// Width in pixels.
+    #[must_use]
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    /// Height in pixels.
+    #[must_use]
+    pub fn height(&self) -> usize {
+        self.height
+    }
+
+    /// The value of pixel `(x, y)`, `y = 0` the top row.
+    #[must_use]
+    pub fn pixel(&self, x: usize, y: usize) -> f64 {
+        self.values[y * self.width + x]
+    }
+
+    /// The value at `(u, v)` in `[0, 1]^2` over the picture, `v = 1` the top edge: bilinear
+    /// between pixel centres (pixel `i` is centred at `(i + 0.5) / width`), clamped to the edge
+    /// pixels beyond the outer centres.
+    #[must_use]
+    pub fn sample(&self, u: f64, v: f64) -> f64 {
+        let (x0, x1, tx) = lerp_axis(u, self.width);
+        let (y0, y1, ty) = lerp_axis(1.0 - v, self.height);
+        let row = |y: usize| {
+            let a = self.values[y * self.width + x0];
+            let b = self.values[y * self.width + x1];
+            a + (b - a) * tx
+        };
+        let (a, b) = (row(y0), row(y1));
+        a + (b - a) * ty
+    }
+}
+
+/// Rec. 709 luma of one RGB pixel, in [0, 1].
+fn rec709(p: &[u8]) -> f64 {
+    let v =
+        (0.2126 * f64::from(p[0]) + 0.7152 * f64::from(p[1]) + 0.0722 * f64::from(p[2])) / 255.0;
+    v.clamp(0.0, 1.0)
+}
+
+/// The two pixels and the weight of the second for position `t` in [0, 1] over `n` pixels.
+fn lerp_axis(t: f64, n: usize) -> (usize, usize, f64) {
+    let x = t * n as f64 - 0.5;
+    let max = (n - 1) as f64;
+    let x = if x.is_nan() { 0.0 } else { x.clamp(0.0, max) };
+    let i = (x.floor() as usize).min(n - 1);
+    (i, (i + 1).min(n - 1), x - i as f64)
+}

@@ -1,0 +1,28 @@
+//! The sampler's limits and defaults: the numbers a front end shows or checks against (k, the
+//! memory budget, the tile size, the largest dimensions, the range of a radius).
+
+/// The largest dimension [`generate_dyn`](crate::generate_dyn) serves.
+pub const MAX_DIM: usize = 12;
+/// Default number of candidates per active sample (Bridson 2007).
+pub const DEFAULT_K: usize = 30;
+/// Default memory budget for one run: 4 GiB.
+pub const DEFAULT_MEMORY_BUDGET: u64 = 4 << 30;
+/// The surface variant places candidates at `r * (1 + SURFACE_EPS)` (Roberts 2019).
+pub const SURFACE_EPS: f64 = 1e-7;
+/// Dart throwing stops after `DART_FAILS_PER_K * k` consecutive rejected darts.
+pub const DART_FAILS_PER_K: usize = 64;
+/// Default expected samples per tile of a tiled run ([`Sampler::with_tile_size`](crate::Sampler::with_tile_size)).
+pub const DEFAULT_TILE_SAMPLES: usize = 4096;
+
+/// The largest dimension [`Algorithm::Maximal`](crate::Algorithm::Maximal) runs in. A gap cube is only dropped once one
+/// sample covers it, which needs ever smaller cubes as d grows: the cost over Bridson's time
+/// is about 4x in 2D, 28x in 3D and 130x in 4D (`poisson-lab bench --dim D --algorithm
+/// maximal`), so 5D and up are refused.
+pub const MAXIMAL_MAX_DIM: usize = 4;
+
+/// Radii and coordinates are kept within `[SCALE_MIN, SCALE_MAX]` so that their squares are
+/// normal f64 numbers: r^2 for r < 1e-154 underflows to a subnormal or to 0, and distances
+/// squared above 1e308 overflow, either of which would break the conflict test.
+pub const SCALE_MIN: f64 = 1e-150;
+/// See [`SCALE_MIN`].
+pub const SCALE_MAX: f64 = 1e150;

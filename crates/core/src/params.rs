@@ -1,0 +1,400 @@
+//! `Params`: the parameters of a run whose dimension is known only at run time, built by
+//! [`Params::new`] from a [`Spacing`], and the one place where they become a [`Sampler`]
+//! ([`Params::sampler`]).
+
+use crate::domain::Domain;
+use crate::domain::{Aabb, Ball, Shape, unit_ball_volume};
+use crate::error::{Error, Result};
+use crate::field::Density;
+use crate::limits::{DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, MAX_DIM};
+use crate::pointset::{Achieved, PointSet};
+use crate::polygon::Polygon;
+use crate::sampler::{Algorithm, Sampler};
+use crate::spacing::Spacing;
+use std::sync::Arc;
+
+/// The built-in shapes, by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub enum ShapeKind {
+    /// The box given by the bounds.
+    #[default]
+    Box,
+    /// The ball inscribed in the bounds.
+    Ball,
+    /// The polygon of [`Params::polygon`] (2D).
+    Polygon,
+}
+
+impl core::str::FromStr for ShapeKind {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "box" | "rectangle" | "rect" => Ok(Self::Box),
+            "ball" | "circle" | "sphere" => Ok(Self::Ball),
+            "polygon" => Ok(Self::Polygon),
+            _ => Err(Error::parameter_error(
+                "shape",
+                format!("must be box, ball or polygon, got {s:?}"),
+            )),
+        }
+    }
+}
+
+/// Parameters of a run whose dimension is known only at run time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Params {
+    /// Dimension, 1..=[`MAX_DIM`].
+    pub dim: usize,
+    /// Minimum distance.
+    pub radius: f64,
+    /// Candidates per active sample.
+    pub k: usize,
+    /// Seed.
+    pub seed: u64,
+    /// Box or inscribed ball.
+    pub shape: ShapeKind,
+    /// `(min, max)` per axis; empty means `0:1` on every axis.
+    pub bounds: Vec<(f64, f64)>,
+    /// Every axis periodic (boxes only).
+    pub periodic: bool,
+    /// Candidate scheme.
+    pub algorithm: Algorithm,
+    /// Memory budget in bytes.
+    pub memory_budget: u64,
+    /// Threads (0: every core); the set does not depend on it.
+    pub threads: usize,
+    /// Expected samples per tile of a tiled run ([`Sampler::with_tile_size`]).
+    pub tile_size: usize,
+    /// A radius field in place of `radius` ([`Sampler::with_radius_field`]), stretched over
+    /// the bounds.
+    pub density: Option<Density>,
+    /// Exactly this many samples, the radius searched ([`Sampler::with_count`]).
+    pub count: Option<usize>,
+    /// Order the output so that every prefix is well spread ([`Sampler::with_progressive`]).
+    pub progressive: bool,
+    /// Points already placed, first in the output ([`Sampler::with_initial`]).
+    pub initial: Option<PointSet>,
+    /// One radius per axis ([`Sampler::with_axis_radii`]); empty for `radius` on every axis.
+    pub axis_radii: Vec<f64>,
+    /// The polygon of [`ShapeKind::Polygon`]; its bounding box replaces the bounds.
+    pub polygon: Option<Arc<Polygon>>,
+}
+
+impl Default for Params {
+    /// `Params::new(2, Spacing::Radius(0.01))`.
+    fn default() -> Self {
+        Self::new(2, Spacing::Radius(0.01))
+    }
+}
+
+impl Params {
+    /// The one constructor: `dim` dimensions spaced by `spacing`, with every other parameter
+    /// at its default (the unit box, k = [`DEFAULT_K`], seed 0, every core) and the algorithm
+    /// the spacing implies ([`Spacing::default_algorithm`]). Front ends build `Params` here and
+    /// then set the fields their users chose.
+    ///
+    /// ```
+    /// use poisson_core::{Algorithm, Params, Spacing};
+    /// let p = Params::new(3, Spacing::Count(500));
+    /// assert_eq!((p.dim, p.count, p.algorithm), (3, Some(500), Algorithm::Surface));
+    /// ```
+    #[must_use]
+    pub fn new(dim: usize, spacing: Spacing) -> Self {
+        let algorithm = spacing.default_algorithm();
+        // A count's radius is searched: the one given to the sampler is not used, and
+        // [`Params::achieved`] replaces it with the radius the run found.
+        let radius = spacing.min_radius().unwrap_or(1.0);
+        let (mut axis_radii, mut density, mut count) = (Vec::new(), None, None);
+        match spacing {
+            Spacing::Radius(_) => {}
+            Spacing::AxisRadii(v) => axis_radii = v,
+            Spacing::Field(d) => density = Some(d),
+            Spacing::Count(n) => count = Some(n),
+        }
+        Self {
+            dim,
+            radius,
+            k: DEFAULT_K,
+            seed: 0,
+            shape: ShapeKind::Box,
+            bounds: Vec::new(),
+            periodic: false,
+            algorithm,
+            memory_budget: DEFAULT_MEMORY_BUDGET,
+            threads: 0,
+            tile_size: DEFAULT_TILE_SAMPLES,
+            density,
+            count,
+            progressive: false,
+            initial: None,
+            axis_radii,
+            polygon: None,
+        }
+    }
+
+    /// These parameters asked for exactly `n` samples, the spacing they had kept in shape
+    /// (per-axis radii keep their ratios, a field its form) and its scale searched; the
+    /// algorithm becomes a count's default ([`Spacing::default_algorithm`]), so set another
+    /// after this call.
+    #[must_use]
+    pub fn with_count(mut self, n: usize) -> Self {
+        self.count = Some(n);
+        self.algorithm = Spacing::Count(n).default_algorithm();
+        self
+    }
+}
+
+impl Params {
+    /// The bounds, `0:1` on every axis when none were given.
+    #[must_use]
+    pub fn bounds(&self) -> Vec<(f64, f64)> {
+        if let (ShapeKind::Polygon, Some(p)) = (self.shape, &self.polygon) {
+            let b = p.bounds();
+            return (0..2).map(|i| (b.min[i], b.max[i])).collect();
+        }
+        if self.bounds.is_empty() {
+            vec![(0.0, 1.0); self.dim]
+        } else {
+            self.bounds.clone()
+        }
+    }
+
+    /// The volume of the domain.
+    #[must_use]
+    pub fn volume(&self) -> f64 {
+        let b = self.bounds();
+        match self.shape {
+            ShapeKind::Polygon => self.polygon.as_ref().map_or(0.0, |p| p.area()),
+            ShapeKind::Box => b.iter().map(|(lo, hi)| hi - lo).product(),
+            ShapeKind::Ball => {
+                let r = b
+                    .iter()
+                    .map(|(lo, hi)| hi - lo)
+                    .fold(f64::INFINITY, f64::min)
+                    * 0.5;
+                unit_ball_volume(self.dim) * libm::pow(r, self.dim as f64)
+            }
+        }
+    }
+
+    /// Whether `p` lies in the domain.
+    #[must_use]
+    pub fn contains(&self, p: &[f64]) -> bool {
+        let b = self.bounds();
+        let inside_box = b.iter().zip(p).all(|((lo, hi), x)| x >= lo && x < hi);
+        match self.shape {
+            ShapeKind::Polygon => {
+                p.len() == 2
+                    && self
+                        .polygon
+                        .as_ref()
+                        .is_some_and(|poly| poly.contains(&[p[0], p[1]]))
+            }
+            ShapeKind::Box => inside_box,
+            ShapeKind::Ball => {
+                let r = b
+                    .iter()
+                    .map(|(lo, hi)| hi - lo)
+                    .fold(f64::INFINITY, f64::min)
+                    * 0.5;
+                let d2: f64 = b
+                    .iter()
+                    .zip(p)
+                    .map(|((lo, hi), x)| (x - 0.5 * (lo + hi)) * (x - 0.5 * (lo + hi)))
+                    .sum();
+                d2 < r * r
+            }
+        }
+    }
+
+    /// Checks the dimension and the number of bounds.
+    ///
+    /// # Errors
+    /// [`Error::InvalidDimension`] and [`Error::DimensionMismatch`].
+    pub fn validate(&self) -> Result<()> {
+        if self.dim == 0 || self.dim > MAX_DIM {
+            return Err(Error::InvalidDimension {
+                got: self.dim,
+                max: MAX_DIM,
+            });
+        }
+        if !self.bounds.is_empty() && self.bounds.len() != self.dim {
+            return Err(Error::DimensionMismatch {
+                what: "bounds",
+                expected: self.dim,
+                got: self.bounds.len(),
+            });
+        }
+        Ok(())
+    }
+
+    /// The shape in `N` dimensions: the box of the bounds, or the ball inscribed in it.
+    ///
+    /// # Errors
+    /// [`Params::validate`]'s, and [`Error::DimensionMismatch`] when `N` is not `dim`.
+    pub fn shape<const N: usize>(&self) -> Result<Shape<N>> {
+        self.validate()?;
+        if N != self.dim {
+            return Err(Error::DimensionMismatch {
+                what: "dim",
+                expected: N,
+                got: self.dim,
+            });
+        }
+        let b = self.bounds();
+        let aabb = Aabb::new(
+            core::array::from_fn(|i| b[i].0),
+            core::array::from_fn(|i| b[i].1),
+        );
+        Ok(match self.shape {
+            ShapeKind::Box => Shape::Box(aabb),
+            ShapeKind::Ball => Shape::Ball(Ball::inscribed(&aabb)),
+            ShapeKind::Polygon => {
+                let Some(poly) = &self.polygon else {
+                    return Err(Error::parameter_error(
+                        "polygon",
+                        "is required by the polygon shape (a GeoJSON file)",
+                    ));
+                };
+                if N != 2 {
+                    return Err(Error::parameter_error(
+                        "polygon",
+                        format!("is a 2D shape, got {N} dimensions"),
+                    ));
+                }
+                Shape::Custom(Arc::new(InPlane(poly.clone())))
+            }
+        })
+    }
+
+    /// The const-generic sampler for these parameters: the one place where parameters become
+    /// a [`Sampler`]. A front end with a domain of its own (a mask) replaces the shape with
+    /// [`Sampler::with_domain`].
+    ///
+    /// # Errors
+    /// As [`Params::shape`].
+    pub fn sampler<const N: usize>(&self) -> Result<Sampler<N>> {
+        let mut s = self.uniform_sampler::<N>()?;
+        if let Some(n) = self.count {
+            s = s.with_count(n);
+        }
+        s = s.with_progressive(self.progressive);
+        if let Some(init) = &self.initial {
+            if init.dim != N {
+                return Err(Error::DimensionMismatch {
+                    what: "initial",
+                    expected: N,
+                    got: init.dim,
+                });
+            }
+            s = s.with_initial(
+                init.iter()
+                    .map(|p| core::array::from_fn(|i| p[i]))
+                    .collect(),
+            );
+        }
+        if !self.axis_radii.is_empty() {
+            if self.axis_radii.len() != N {
+                return Err(Error::parameter_error(
+                    "radius",
+                    format!(
+                        "got {} per-axis radii for {N} dimensions; give one per axis (or one for all)",
+                        self.axis_radii.len()
+                    ),
+                ));
+            }
+            s = s.with_axis_radii(core::array::from_fn(|i| self.axis_radii[i]));
+        }
+        Ok(match &self.density {
+            None => s,
+            Some(d) => {
+                let b = self.bounds();
+                let bounds = Aabb::new(
+                    core::array::from_fn(|i| b[i].0),
+                    core::array::from_fn(|i| b[i].1),
+                );
+                s.with_shared_field(d.field::<N>(&bounds)?, d.map.r_min, d.map.r_max)
+            }
+        })
+    }
+
+    /// The radius at `p`: the density's there, or the uniform radius; `None` when `p` has
+    /// the wrong number of coordinates or the density does not fit the dimension.
+    #[must_use]
+    pub fn radius_at(&self, p: &[f64]) -> Option<f64> {
+        if p.len() != self.dim {
+            return None;
+        }
+        match &self.density {
+            None => Some(self.radius),
+            Some(d) => d.radius_at(p, &self.bounds()),
+        }
+    }
+
+    /// These parameters with the spacing a run achieved: under a count (one radius, no field),
+    /// the searched radius replaces the placeholder `radius`, so every later use of the
+    /// parameters (an SVG's circles, rho, a spectrum's frequency range, a render's disks) sees
+    /// the spacing the set has. Any other run kept its own radius: the parameters come back
+    /// as they are.
+    ///
+    /// ```
+    /// let p = poisson_core::Params::new(2, poisson_core::Spacing::Count(500));
+    /// let (_, got) = poisson_core::generate_counted_dyn(&p, |_| {}, None).unwrap();
+    /// assert_eq!(p.achieved(&got).radius, got.radius);
+    /// ```
+    #[must_use]
+    pub fn achieved(&self, got: &Achieved) -> Self {
+        let mut p = self.clone();
+        if self.count.is_some() && self.axis_radii.is_empty() && self.density.is_none() {
+            p.radius = got.radius;
+        }
+        p
+    }
+
+    fn uniform_sampler<const N: usize>(&self) -> Result<Sampler<N>> {
+        Ok(Sampler::new(self.radius)
+            .with_shape(self.shape::<N>()?)
+            .with_periodic(self.periodic)
+            .with_k(self.k)
+            .with_seed(self.seed)
+            .with_algorithm(self.algorithm)
+            .with_memory_budget(self.memory_budget)
+            .with_threads(self.threads)
+            .with_tile_size(self.tile_size))
+    }
+}
+
+/// A polygon as a domain of `N = 2` dimensions (the dimension is checked before).
+struct InPlane<const N: usize>(Arc<Polygon>);
+
+impl<const N: usize> Domain<N> for InPlane<N> {
+    fn contains(&self, p: &[f64; N]) -> bool {
+        N == 2 && self.0.contains(&[p[0], p[1]])
+    }
+    fn bounds(&self) -> Aabb<N> {
+        let b = Domain::<2>::bounds(&*self.0);
+        Aabb::new(
+            core::array::from_fn(|i| b.min[i.min(1)]),
+            core::array::from_fn(|i| b.max[i.min(1)]),
+        )
+    }
+    fn volume(&self) -> Option<f64> {
+        Some(self.0.area())
+    }
+    fn hull_in_box(&self, lo: &[f64; N], hi: &[f64; N]) -> Option<Vec<[f64; N]>> {
+        (N == 2).then(|| {
+            self.0
+                .vertices_in_box(&[lo[0], lo[1]], &[hi[0], hi[1]])
+                .into_iter()
+                .map(|p| core::array::from_fn(|i| p[i.min(1)]))
+                .collect()
+        })
+    }
+    fn seeds(&self) -> Vec<[f64; N]> {
+        self.0
+            .interior_points()
+            .into_iter()
+            .map(|p| core::array::from_fn(|i| p[i.min(1)]))
+            .collect()
+    }
+}
