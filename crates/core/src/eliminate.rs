@@ -111,7 +111,6 @@ impl Ord for Entry {
 
 /// For each point of `live` (by slot), its neighbours closer than `reach` as (slot, squared
 /// distance), in CSR form: the list of slot `s` is `lists[offsets[s]..offsets[s + 1]]`.
-#[allow(clippy::type_complexity)]
 fn neighbour_lists<const N: usize>(
     points: &[[f64; N]],
     live: &[usize],

@@ -59,5 +59,5 @@ pub use params::{Params, ShapeKind};
 pub use pointset::{Achieved, PointSet};
 pub use polygon::Polygon;
 pub use rng::Rng;
-pub use sampler::{Algorithm, Counted, Levels, Progress, Sampler, Samples, check_radius};
+pub use sampler::{Algorithm, Counted, Levels, Progress, RunKind, Sampler, Samples, check_radius};
 pub use spacing::Spacing;

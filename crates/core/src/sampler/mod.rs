@@ -14,12 +14,12 @@ use crate::domain::{Aabb, Ball, Domain, Shape};
 use crate::error::{Error, Result};
 use crate::grid::{Cells, Geom, Offsets};
 use crate::limits::{
-    DART_FAILS_PER_K, DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, MAXIMAL_MAX_DIM,
-    SCALE_MAX, SCALE_MIN, SURFACE_EPS,
+    DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, MAXIMAL_MAX_DIM, SCALE_MAX, SCALE_MIN,
+    SURFACE_EPS,
 };
 use crate::rng::Rng;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 
 /// A tile is at least this many radii on a side (see `tiled.rs`: tiles that are not
 /// neighbours must not meet).
@@ -58,8 +58,10 @@ const RECENT: usize = 8;
 mod algorithm;
 mod candidates;
 mod checks;
+mod drive;
 mod fill;
 mod levels;
+mod plan;
 mod query;
 mod run;
 mod schedule;
@@ -72,6 +74,8 @@ use crate::field::RadiusField;
 pub use algorithm::Algorithm;
 use fill::Fill;
 pub use levels::Levels;
+pub use plan::RunKind;
+use plan::RunPlan;
 use shell::ShellBuffer;
 pub use terms::Counted;
 pub(crate) use variable::FieldSpec;
@@ -291,11 +295,26 @@ impl<const N: usize> Sampler<N> {
     /// tiles) or the parameters are invalid.
     #[must_use]
     pub fn tile_counts(&self) -> Option<[usize; N]> {
-        if self.field.is_some() || self.initial.is_some() || self.has_terms() {
-            return None;
+        match plan::plan(self).ok()? {
+            RunPlan::Tiled(_, p) => Some(p.n),
+            _ => None,
         }
-        let bounds = checks::validate(self).ok()?;
-        tiling::Plan::new(self, &bounds).map(|p| p.n)
+    }
+
+    /// The kind of run [`Sampler::generate`] makes: counted, field, tiled or one grid, decided
+    /// in one place for every entry point.
+    ///
+    /// ```
+    /// use poisson_core::{RunKind, Sampler};
+    /// assert_eq!(Sampler::<2>::new(0.001).run_kind().unwrap(), RunKind::Tiled);
+    /// assert_eq!(Sampler::<2>::new(0.1).run_kind().unwrap(), RunKind::OneGrid);
+    /// assert_eq!(Sampler::<2>::new(0.1).with_count(50).run_kind().unwrap(), RunKind::Counted);
+    /// ```
+    ///
+    /// # Errors
+    /// As [`Sampler::iter`], for a plain run's parameters.
+    pub fn run_kind(&self) -> Result<RunKind> {
+        plan::plan(self).map(|p| p.kind())
     }
 
     /// The minimum distance.
@@ -330,17 +349,15 @@ impl<const N: usize> Sampler<N> {
     ///
     /// A sampler with a radius field has no lazy run: [`Error::Unsupported`].
     pub fn iter(&self) -> Result<Samples<N>> {
-        if self.field.is_some() {
-            return Err(Error::Unsupported {
+        match plan::plan(self)? {
+            RunPlan::Field(_) => Err(Error::Unsupported {
                 what: "a lazy run (iter) with a radius field",
-            });
-        }
-        if self.has_terms() {
-            return Err(Error::Unsupported {
+            }),
+            RunPlan::Counted => Err(Error::Unsupported {
                 what: "a lazy run (iter) with a count, a progressive order or per-axis radii",
-            });
+            }),
+            RunPlan::Tiled(..) | RunPlan::OneGrid => Samples::start(self),
         }
-        Samples::start(self)
     }
 
     /// Runs to completion and returns the samples: in the order they were accepted, tile by
@@ -363,58 +380,42 @@ impl<const N: usize> Sampler<N> {
         mut progress: impl FnMut(&Progress),
         cancel: Option<&AtomicBool>,
     ) -> Result<Vec<[f64; N]>> {
-        if self.has_terms() {
-            return self
+        match plan::plan(self)? {
+            RunPlan::Counted => self
                 .generate_counted(progress, cancel)
-                .map(|run| run.points);
-        }
-        if let Some(spec) = &self.field {
-            return variable::generate(self, spec, &mut progress, cancel);
-        }
-        let bounds = checks::validate(self)?;
-        if let Some(plan) = self
-            .initial
-            .is_none()
-            .then(|| tiling::Plan::new(self, &bounds))
-            .flatten()
-        {
-            // Only the samples stay in memory (each tile's grid is small).
-            let est = checks::budget(self, &bounds).map_or(f64::INFINITY, |b| b.est);
-            let needed = est * (8 * N) as f64;
-            if needed > self.budget as f64 {
-                return Err(Error::OverBudget {
-                    radius: self.radius,
-                    needed_bytes: needed.ceil().min(u128::MAX as f64) as u128,
-                    budget_bytes: self.budget,
-                    what: "samples held in memory (stream them instead)",
-                });
+                .map(|run| run.points),
+            RunPlan::Field(spec) => variable::generate(self, spec, &mut progress, cancel),
+            RunPlan::Tiled(bounds, plan) => {
+                // Only the samples stay in memory (each tile's grid is small).
+                let est = checks::budget(self, &bounds).map_or(f64::INFINITY, |b| b.est);
+                let needed = est * (8 * N) as f64;
+                if needed > self.budget as f64 {
+                    return Err(Error::OverBudget {
+                        radius: self.radius,
+                        needed_bytes: needed.ceil().min(u128::MAX as f64) as u128,
+                        budget_bytes: self.budget,
+                        what: "samples held in memory (stream them instead)",
+                    });
+                }
+                let mut out = Vec::new();
+                tiled::run(
+                    self,
+                    &plan,
+                    &mut |tile| {
+                        out.extend_from_slice(tile);
+                        Ok(())
+                    },
+                    &mut progress,
+                    cancel,
+                )?;
+                Ok(out)
             }
-            let mut out = Vec::new();
-            tiled::run(
-                self,
-                &plan,
-                &mut |tile| {
-                    out.extend_from_slice(tile);
-                    Ok(())
-                },
-                &mut progress,
-                cancel,
-            )?;
-            return Ok(out);
-        }
-        let mut run = self.iter()?;
-        let mut steps = 0u32;
-        while run.advance() {
-            steps = steps.wrapping_add(1);
-            if steps.is_multiple_of(4096) {
-                progress(&run.progress());
-            }
-            if steps.is_multiple_of(256) && cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-                return Err(Error::Cancelled);
+            RunPlan::OneGrid => {
+                let mut run = Samples::start(self)?;
+                drive::drive(&mut run, Some(&mut progress), cancel)?;
+                Ok(run.into_points())
             }
         }
-        progress(&run.progress());
-        Ok(run.into_points())
     }
 
     /// Runs to completion handing the samples to `sink` as they are finished, in
@@ -447,12 +448,7 @@ impl<const N: usize> Sampler<N> {
         mut progress: impl FnMut(&Progress),
         cancel: Option<&AtomicBool>,
     ) -> Result<usize> {
-        let bounds = if self.field.is_some() || self.initial.is_some() || self.has_terms() {
-            None
-        } else {
-            Some(checks::validate(self)?)
-        };
-        if let Some(plan) = bounds.and_then(|b| tiling::Plan::new(self, &b)) {
+        if let RunPlan::Tiled(_, plan) = plan::plan(self)? {
             return tiled::run(self, &plan, &mut sink, &mut progress, cancel);
         }
         let points = self.generate_with(progress, cancel)?;

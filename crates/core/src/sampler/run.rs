@@ -2,13 +2,14 @@
 //! dart throwing.
 
 use super::checks::{Budget, budget, check_initial, validate};
+use super::drive::{self, Grow};
 use super::query::gather_reach2;
 use super::{
-    Algorithm, DART_FAILS_PER_K, Fill, Layout, MAX_SLOT_DIM, Progress, RECENT, Sampler, Samples,
-    ShellBuffer, State, TILE_FIRST_TRIES, TILE_RESEED_FAILS, gather_min_k,
+    Algorithm, Fill, Layout, MAX_SLOT_DIM, Progress, RECENT, Sampler, Samples, ShellBuffer, State,
+    TILE_FIRST_TRIES, TILE_RESEED_FAILS, gather_min_k,
 };
 use crate::domain::{Aabb, Shape};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::grid::{CellMap, Cells, Geom, Offsets};
 use crate::rng::Rng;
 
@@ -226,14 +227,13 @@ impl<const N: usize> Samples<N> {
 
     /// Finds the starting sample (not yet inserted).
     pub(super) fn first_point(&mut self) -> Result<[f64; N]> {
-        const TRIES: usize = 1_000_000;
-        for _ in 0..TRIES {
-            let p = self.uniform_in_bounds();
-            if self.shape.contains(&p) {
-                return Ok(p);
-            }
-        }
-        Err(Error::EmptyDomain { tries: TRIES })
+        let (lo, extent) = (&self.draw_lo, &self.draw_extent);
+        let rng = &mut self.rng;
+        let shape = &self.shape;
+        drive::first_point(
+            || core::array::from_fn(|i| lo[i] + extent[i] * rng.next_f64()),
+            |p| shape.contains(p),
+        )
     }
 
     /// Whether a candidate lies in the domain (and in the tile, for a tile's run).
@@ -334,12 +334,7 @@ impl<const N: usize> Samples<N> {
             }
             State::Running => {}
         }
-        let found = match self.algorithm {
-            Algorithm::Dart => self.dart(),
-            Algorithm::Bridson | Algorithm::Surface => self.grow().or_else(|| self.reseed()),
-            // Gap filling hands each new sample to Bridson's growth, which fills around it.
-            Algorithm::Maximal => self.grow().or_else(|| self.fill()),
-        };
+        let Ok(found) = drive::step(self);
         if found.is_none() {
             self.state = State::Done;
             self.parent = None;
@@ -370,16 +365,6 @@ impl<const N: usize> Samples<N> {
         idx
     }
 
-    /// A tile's growth ran dry: a dart into the tile restarts it, until
-    /// [`Samples::reseed`] darts in a row fail (never in a whole-domain run).
-    fn reseed(&mut self) -> Option<usize> {
-        self.darts(self.reseed)
-    }
-
-    pub(super) fn dart(&mut self) -> Option<usize> {
-        self.darts(DART_FAILS_PER_K.saturating_mul(self.k))
-    }
-
     /// Throws darts until one is accepted or `limit` in a row have failed.
     fn darts(&mut self, limit: usize) -> Option<usize> {
         while self.fails < limit {
@@ -392,6 +377,52 @@ impl<const N: usize> Samples<N> {
             self.fails += 1;
         }
         None
+    }
+}
+
+/// The uniform run under the one growth driver: a tile's growth that runs dry is restarted
+/// by darts into the tile, until [`Samples::reseed`] in a row fail (0, never, in a
+/// whole-domain run).
+impl<const N: usize> Grow for Samples<N> {
+    type Error = core::convert::Infallible;
+
+    #[inline]
+    fn algorithm(&self) -> Algorithm {
+        self.algorithm
+    }
+
+    #[inline]
+    fn k(&self) -> usize {
+        self.k
+    }
+
+    #[inline]
+    fn parent_turn(&mut self) -> core::result::Result<Option<usize>, Self::Error> {
+        Ok(self.grow())
+    }
+
+    #[inline]
+    fn throw_darts(&mut self, limit: usize) -> core::result::Result<Option<usize>, Self::Error> {
+        Ok(self.darts(limit))
+    }
+
+    #[inline]
+    fn reseed_fails(&self) -> usize {
+        self.reseed
+    }
+
+    #[inline]
+    fn fill_gap(&mut self) -> core::result::Result<Option<usize>, Self::Error> {
+        Ok(self.fill())
+    }
+
+    fn progress(&self) -> Progress {
+        Samples::progress(self)
+    }
+
+    #[inline]
+    fn advance(&mut self) -> core::result::Result<bool, Self::Error> {
+        Ok(self.next_index().is_some())
     }
 }
 

@@ -19,6 +19,7 @@
 //! over the whole domain after the tiles.
 
 use super::checks::validate;
+use super::drive::drive;
 use super::schedule::{Done, Job, Schedule, TileOut, WINDOW_ROWS};
 use super::tiling::{Plan, Region, tile_seed};
 use super::{Algorithm, Progress, Sampler, Samples};
@@ -204,13 +205,7 @@ pub(super) fn run<const N: usize>(
     if maximal {
         let mut fill = Samples::start_filled(s, &kept)?;
         drop(kept);
-        let mut steps = 0u32;
-        while fill.advance() {
-            steps = steps.wrapping_add(1);
-            if steps.is_multiple_of(256) && cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-                return Err(crate::Error::Cancelled);
-            }
-        }
+        drive(&mut fill, None, cancel)?;
         let points = fill.into_points();
         total = points.len();
         progress(&Progress {
@@ -280,13 +275,7 @@ fn run_tile<const N: usize>(
     else {
         return Ok(empty);
     };
-    let mut steps = 0u32;
-    while run.advance() {
-        steps = steps.wrapping_add(1);
-        if steps.is_multiple_of(256) && cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-            return Err(crate::Error::Cancelled);
-        }
-    }
+    drive(&mut run, None, cancel)?;
     let candidates = run.candidates();
     let front = run.front();
     let mut points = run.into_points();

@@ -8,15 +8,16 @@
 //! [`RESEED_FAILS`] in a row fail, so islands of a mask are reached. A run is one grid over
 //! the whole domain, on one thread (the set does not depend on the thread count).
 
+use super::drive::{self, Grow, drive, step};
 use super::levels::{self, Levels, Near};
 use super::shell::{ShellBuffer, direction};
-use super::{Algorithm, DART_FAILS_PER_K, Progress, SURFACE_EPS, Sampler};
+use super::{Algorithm, Progress, SURFACE_EPS, Sampler};
 use crate::domain::Aabb;
 use crate::error::{Error, Result};
 use crate::field::{RadiusField, check_radii};
 use crate::rng::Rng;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 
 /// Growth that runs dry restarts from darts until this many in a row fail.
 const RESEED_FAILS: usize = 32;
@@ -122,17 +123,6 @@ pub(super) fn generate<const N: usize>(
 ) -> Result<Vec<[f64; N]>> {
     let bounds = validate(s, spec)?;
     let budget = s.budget as f64;
-    // Named after r_min, the radius that sets the size of a field run.
-    let over = |needed: f64, what: &str| {
-        Error::parameter_error(
-            "r_min",
-            format!(
-                "{:e} is too small for this domain and field: the run needs about {:.3e} bytes \
-                 ({what}), over the memory budget of {} bytes",
-                spec.r_min, needed, s.budget
-            ),
-        )
-    };
     let est = expected_samples(s, spec, &bounds)?;
     // Dense cells while they take at most a quarter of the budget; hashed beyond.
     let cells = levels::cell_count(&bounds, s.periodic, spec.r_min, spec.r_max);
@@ -143,6 +133,8 @@ pub(super) fn generate<const N: usize>(
     let needed = grid_bytes + est * per_sample;
     if needed > budget || est > f64::from(u32::MAX - 2) {
         return Err(over(
+            s,
+            spec,
             needed,
             "level grids and the samples the field asks for",
         ));
@@ -159,6 +151,9 @@ pub(super) fn generate<const N: usize>(
         candidates: 0,
         near: Near::default(),
         gather: !s.periodic.iter().any(|&p| p),
+        max_samples,
+        per_sample,
+        grid_bytes,
     };
     super::checks::check_initial(s)?;
     if s.initial().is_empty() {
@@ -170,33 +165,7 @@ pub(super) fn generate<const N: usize>(
         let r = spec.at(p)?;
         run.insert(*p, r);
     }
-    let mut steps = 0u32;
-    loop {
-        let found = match s.algorithm {
-            Algorithm::Dart => run.darts(DART_FAILS_PER_K.saturating_mul(s.k))?,
-            _ => match run.grow()? {
-                Some(_) => true,
-                None => run.darts(RESEED_FAILS)?,
-            },
-        };
-        if !found {
-            break;
-        }
-        steps = steps.wrapping_add(1);
-        if run.lv.count() as f64 > max_samples {
-            return Err(over(
-                run.lv.count() as f64 * (per_sample + 16.0) + grid_bytes,
-                "the samples the field asks for",
-            ));
-        }
-        if steps.is_multiple_of(4096) {
-            progress(&run.progress());
-        }
-        if steps.is_multiple_of(256) && cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-            return Err(Error::Cancelled);
-        }
-    }
-    progress(&run.progress());
+    drive(&mut run, Some(progress), cancel)?;
     Ok(run.lv.into_points())
 }
 
@@ -215,6 +184,71 @@ struct Run<'a, const N: usize> {
     near: Near<N>,
     /// Whether parents' neighbourhoods are gathered (not on periodic axes).
     gather: bool,
+    /// The most samples the budget holds, the bytes each takes and the level grids' bytes.
+    max_samples: f64,
+    per_sample: f64,
+    grid_bytes: f64,
+}
+
+/// The error of a field run over its budget: named after r_min, the radius that sets the
+/// size of a field run.
+fn over<const N: usize>(s: &Sampler<N>, spec: &FieldSpec<N>, needed: f64, what: &str) -> Error {
+    Error::parameter_error(
+        "r_min",
+        format!(
+            "{:e} is too small for this domain and field: the run needs about {:.3e} bytes \
+             ({what}), over the memory budget of {} bytes",
+            spec.r_min, needed, s.budget
+        ),
+    )
+}
+
+/// The field run under the one growth driver: growth that runs dry restarts from darts
+/// until [`RESEED_FAILS`] in a row fail; every sample placed is checked against the budget.
+impl<const N: usize> Grow for Run<'_, N> {
+    type Error = Error;
+
+    fn algorithm(&self) -> Algorithm {
+        self.s.algorithm
+    }
+
+    fn k(&self) -> usize {
+        self.s.k
+    }
+
+    fn parent_turn(&mut self) -> Result<Option<usize>> {
+        self.grow()
+    }
+
+    fn throw_darts(&mut self, limit: usize) -> Result<Option<usize>> {
+        Ok(self.darts(limit)?.then_some(self.lv.count()))
+    }
+
+    fn reseed_fails(&self) -> usize {
+        RESEED_FAILS
+    }
+
+    fn fill_gap(&mut self) -> Result<Option<usize>> {
+        // Maximal mode is refused with a field (`validate`).
+        Ok(None)
+    }
+
+    fn progress(&self) -> Progress {
+        Run::progress(self)
+    }
+
+    fn advance(&mut self) -> Result<bool> {
+        let placed = step(self)?.is_some();
+        if placed && self.lv.count() as f64 > self.max_samples {
+            return Err(over(
+                self.s,
+                self.spec,
+                self.lv.count() as f64 * (self.per_sample + 16.0) + self.grid_bytes,
+                "the samples the field asks for",
+            ));
+        }
+        Ok(placed)
+    }
 }
 
 impl<const N: usize> Run<'_, N> {
@@ -233,14 +267,13 @@ impl<const N: usize> Run<'_, N> {
     }
 
     fn first_point(&mut self) -> Result<[f64; N]> {
-        const TRIES: usize = 1_000_000;
-        for _ in 0..TRIES {
-            let p = self.uniform_in_bounds();
-            if self.s.shape.contains(&p) {
-                return Ok(p);
-            }
-        }
-        Err(Error::EmptyDomain { tries: TRIES })
+        let (lo, hi) = (self.bounds.min, self.bounds.max);
+        let rng = &mut self.rng;
+        let shape = &self.s.shape;
+        drive::first_point(
+            || core::array::from_fn(|i| lo[i] + (hi[i] - lo[i]) * rng.next_f64()),
+            |p| shape.contains(p),
+        )
     }
 
     fn insert(&mut self, p: [f64; N], r: f64) {

@@ -1,0 +1,70 @@
+//! The kind of run a sampler makes, decided once ([`plan`]) and matched by every entry point:
+//! `generate`, `stream`, `tile_counts`, the lazy run (`iter`) and `run_kind`.
+
+use super::variable::FieldSpec;
+use super::{Sampler, checks, tiling};
+use crate::domain::Aabb;
+use crate::error::Result;
+
+/// The kind of run a [`Sampler`] makes ([`Sampler::run_kind`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum RunKind {
+    /// A count, a progressive order or per-axis radii: whole runs, wrapped; the result
+    /// reports the spacing achieved ([`Sampler::generate_counted`]).
+    Counted,
+    /// A radius field ([`Sampler::with_radius_field`]): one grid of levels, on one thread.
+    Field,
+    /// Tiles, each its own small grid, on every thread, streamed as they finish.
+    Tiled,
+    /// One grid over the whole domain: a small domain, a short periodic axis, or initial
+    /// points.
+    OneGrid,
+}
+
+/// A run's plan: its kind, with what the kind needs.
+pub(super) enum RunPlan<'a, const N: usize> {
+    /// See [`RunKind::Counted`].
+    Counted,
+    /// See [`RunKind::Field`].
+    Field(&'a FieldSpec<N>),
+    /// See [`RunKind::Tiled`]: the domain's bounds and the tiling.
+    Tiled(Aabb<N>, tiling::Plan<N>),
+    /// See [`RunKind::OneGrid`].
+    OneGrid,
+}
+
+impl<const N: usize> RunPlan<'_, N> {
+    /// The plan's kind.
+    pub(super) fn kind(&self) -> RunKind {
+        match self {
+            Self::Counted => RunKind::Counted,
+            Self::Field(_) => RunKind::Field,
+            Self::Tiled(..) => RunKind::Tiled,
+            Self::OneGrid => RunKind::OneGrid,
+        }
+    }
+}
+
+/// The one place the kind of a run is decided. A count, a progressive order or per-axis
+/// radii wrap whole runs (of any other kind) and come first; then a field; initial points
+/// need one grid; anything else is tiled where the domain holds enough tiles.
+///
+/// # Errors
+/// The parameter checks of a plain run ([`checks::validate`]); the other kinds check their
+/// own when they start.
+pub(super) fn plan<const N: usize>(s: &Sampler<N>) -> Result<RunPlan<'_, N>> {
+    if s.has_terms() {
+        return Ok(RunPlan::Counted);
+    }
+    if let Some(spec) = &s.field {
+        return Ok(RunPlan::Field(spec));
+    }
+    if s.initial.is_some() {
+        return Ok(RunPlan::OneGrid);
+    }
+    let bounds = checks::validate(s)?;
+    Ok(match tiling::Plan::new(s, &bounds) {
+        Some(p) => RunPlan::Tiled(bounds, p),
+        None => RunPlan::OneGrid,
+    })
+}
