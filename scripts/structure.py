@@ -335,8 +335,20 @@ def check_structs(sources):
         f"no struct of more than {MAX_STRUCT_FIELDS} fields outside serde/Pod layouts",
         worst[0] <= MAX_STRUCT_FIELDS,
         f"largest {worst[1]} ({worst[0]} fields)",
-        False,
+        True,
     )
+
+
+def check_string_errors(meta):
+    """`Result<_, String>` in any crate's sources: errors are typed (issue 24, item 5)."""
+    found = []
+    for p in meta["packages"]:
+        src = Path(p["manifest_path"]).parent / "src"
+        for f in sorted(src.rglob("*.rs")) if src.is_dir() else []:
+            text = "\n".join(strip_comments(f.read_text().split("\n")))
+            n = len(re.findall(r"\bResult<(?:[^<>]|<(?:[^<>]|<[^<>]*>)*>)*,\s*String>", text))
+            found += [str(f.relative_to(ROOT))] * n
+    report("no `Result<_, String>` in sources", not found, f"{len(found)} in {sorted(set(found))}", True)
 
 
 def check_architecture_files():
@@ -365,6 +377,7 @@ def main():
     check_reexports()
     check_literals()
     check_structs(sources)
+    check_string_errors(meta)
     if failures:
         print(f"error: {len(failures)} structural rule(s) broken: {failures}")
         return 1

@@ -4,7 +4,7 @@
 use crate::flags::names::ADAPTER;
 use crate::flags::user_error;
 use anyhow::{Context, Result, anyhow, bail};
-use poisson_core::{Achieved, Params, PointSet, generate_counted_dyn, generate_dyn};
+use poisson_core::{Achieved, Params, PointSet, RunKind, generate_counted_dyn, generate_dyn};
 use std::io::Write;
 use std::path::Path;
 use std::time::Instant;
@@ -43,14 +43,12 @@ pub fn timed_counted(params: &Params) -> Result<(PointSet, Achieved, f64)> {
     Ok((set, got, t.elapsed().as_secs_f64()))
 }
 
-/// Whether a run has terms that only a whole run reports on (a count, a progressive order,
-/// initial points, per-axis radii): it is made in memory, not streamed.
+/// Whether a run is one that only a whole run reports on: a counted run (the core's
+/// [`RunKind::Counted`]: a count, a progressive order, per-axis radii) or one with initial
+/// points (its close pairs are reported): it is made in memory, not streamed.
 #[must_use]
-pub fn has_terms(params: &Params) -> bool {
-    params.count.is_some()
-        || params.progressive
-        || params.initial.is_some()
-        || !params.axis_radii.is_empty()
+pub fn in_memory(params: &Params) -> bool {
+    matches!(params.run_kind(), Ok(RunKind::Counted)) || params.initial.is_some()
 }
 
 /// Fails before any work when `path`'s directory does not exist.
@@ -180,7 +178,7 @@ pub fn command_line() -> String {
 /// # Errors
 /// A radius that is not finite and positive, or out of the range the core resolves.
 pub fn check_radius(r: f64) -> Result<()> {
-    poisson_core::check_radius(r).map_err(|e| user_error(&e))
+    poisson_core::limits::check_radius(r).map_err(|e| user_error(&e))
 }
 
 /// The renderer's options from the drawing flags.

@@ -188,92 +188,39 @@ fn bad_density_input_is_one_line_and_no_file() {
     let (corrupt, empty) = (corrupt.to_str().unwrap(), empty.to_str().unwrap());
     let out = tmp("never.csv");
     let svg = tmp("never.svg");
-    let cases: &[(&[&str], &str)] = &[
+    // Each case's flags, with GOOD, CORRUPT and EMPTY for the pictures, and what its one line
+    // of error must name.
+    let cases = [
+        ("--density GOOD --rmin 0 --rmax 0.1", "--rmin"),
+        ("--density GOOD --rmin -0.1 --rmax 0.1", "--rmin"),
+        ("--density GOOD --rmin 0.2 --rmax 0.1", "--rmin"),
+        ("--density GOOD --rmin NaN --rmax 0.1", "--rmin"),
+        ("--density GOOD --rmin 0.01 --rmax NaN", "--rmax"),
+        ("--density GOOD --rmin 0.01 --rmax 0.1 --gamma 0", "--gamma"),
         (
-            &["--density", &good, "--rmin", "0", "--rmax", "0.1"],
-            "--rmin",
-        ),
-        (
-            &["--density", &good, "--rmin", "-0.1", "--rmax", "0.1"],
-            "--rmin",
-        ),
-        (
-            &["--density", &good, "--rmin", "0.2", "--rmax", "0.1"],
-            "--rmin",
-        ),
-        (
-            &["--density", &good, "--rmin", "NaN", "--rmax", "0.1"],
-            "--rmin",
-        ),
-        (
-            &["--density", &good, "--rmin", "0.01", "--rmax", "NaN"],
-            "--rmax",
-        ),
-        (
-            &[
-                "--density",
-                &good,
-                "--rmin",
-                "0.01",
-                "--rmax",
-                "0.1",
-                "--gamma",
-                "0",
-            ],
-            "--gamma",
-        ),
-        (
-            &[
-                "--density",
-                "/no/such.png",
-                "--rmin",
-                "0.01",
-                "--rmax",
-                "0.1",
-            ],
+            "--density /no/such.png --rmin 0.01 --rmax 0.1",
             "/no/such.png",
         ),
+        ("--density CORRUPT --rmin 0.01 --rmax 0.1", "--density"),
+        ("--density EMPTY --rmin 0.01 --rmax 0.1", "--density"),
+        ("--density GOOD --rmax 0.1", "--rmin"),
         (
-            &["--density", corrupt, "--rmin", "0.01", "--rmax", "0.1"],
-            "--density",
-        ),
-        (
-            &["--density", empty, "--rmin", "0.01", "--rmax", "0.1"],
-            "--density",
-        ),
-        (&["--density", &good, "--rmax", "0.1"], "--rmin"),
-        (
-            &[
-                "--density",
-                &good,
-                "--rmin",
-                "0.01",
-                "--rmax",
-                "0.1",
-                "--radius",
-                "0.01",
-            ],
+            "--density GOOD --rmin 0.01 --rmax 0.1 --radius 0.01",
             "--radius",
         ),
-        (
-            &["--density", "gradient:7", "--rmin", "0.01", "--rmax", "0.1"],
-            "gradient",
-        ),
-        (
-            &[
-                "--density",
-                &good,
-                "--rmin",
-                "0.01",
-                "--rmax",
-                "0.1",
-                "--dim",
-                "3",
-            ],
-            "--dim",
-        ),
+        ("--density gradient:7 --rmin 0.01 --rmax 0.1", "gradient"),
+        ("--density GOOD --rmin 0.01 --rmax 0.1 --dim 3", "--dim"),
     ];
-    for (extra, name) in cases {
+    for (flags, name) in cases {
+        let extra: Vec<&str> = flags
+            .split(' ')
+            .map(|w| match w {
+                "GOOD" => good.as_str(),
+                "CORRUPT" => corrupt,
+                "EMPTY" => empty,
+                w => w,
+            })
+            .collect();
         for target in [&out, &svg] {
             let args: Vec<&str> = ["generate", "--out", target.to_str().unwrap()]
                 .iter()

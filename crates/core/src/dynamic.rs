@@ -1,8 +1,8 @@
 //! The runtime-dimension entry point, for the CLI and the viewer: [`Params::dim`] picks one of the
 //! compiled-in const-generic samplers.
 
-use crate::error::{Error, Result};
-use crate::limits::MAX_DIM;
+use crate::dispatch::{WithDim, with_dim};
+use crate::error::Result;
 use crate::params::Params;
 use crate::pointset::{Achieved, PointSet};
 use crate::sampler::{Progress, Sampler};
@@ -17,33 +17,7 @@ pub trait WithSampler {
     fn run<const N: usize>(self, sampler: Sampler<N>) -> Self::Output;
 }
 
-/// Work that needs a runtime dimension as a constant: [`WithDim::run`] with `N = dim`, through
-/// [`with_dim`].
-pub trait WithDim {
-    /// What the work returns.
-    type Output;
-    /// Does the work in `N` dimensions.
-    fn run<const N: usize>(self) -> Self::Output;
-}
-
-/// The one dimension dispatch: runs `work` with `N = dim` (1..=[`MAX_DIM`]). Every runtime
-/// dimension (the sampler's [`with_sampler`], the measures of a field set) goes through it.
-///
-/// # Errors
-/// [`Error::InvalidDimension`] outside 1..=[`MAX_DIM`].
-pub fn with_dim<W: WithDim>(dim: usize, work: W) -> Result<W::Output> {
-    macro_rules! dispatch {
-        ($($n:literal)*) => {
-            match dim {
-                $($n => Ok(work.run::<$n>()),)*
-                got => Err(Error::InvalidDimension { got, max: MAX_DIM }),
-            }
-        };
-    }
-    dispatch!(1 2 3 4 5 6 7 8 9 10 11 12)
-}
-
-/// Builds the sampler of `params` in the dimension `params.dim` (1..=[`MAX_DIM`], through
+/// Builds the sampler of `params` in the dimension `params.dim` (1..=[`MAX_DIM`](crate::limits::MAX_DIM), through
 /// [`with_dim`]) and hands it to `work`.
 ///
 /// # Errors

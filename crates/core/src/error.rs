@@ -176,7 +176,7 @@ impl Error {
 /// `Result` with the core's [`Error`](enum@Error).
 pub type Result<T> = core::result::Result<T, Error>;
 
-/// A step that cannot fail (the uniform run's) is a step that fails with an [`Error`].
+/// A step that cannot fail (the uniform run's) is a step that fails with an [`Error`](enum@Error).
 impl From<core::convert::Infallible> for Error {
     fn from(never: core::convert::Infallible) -> Self {
         match never {}

@@ -32,6 +32,7 @@
 //! assert!(!points.is_empty());
 //! ```
 
+mod dispatch;
 mod domain;
 mod dynamic;
 mod eliminate;
@@ -49,15 +50,14 @@ mod rng;
 mod sampler;
 mod spacing;
 
+pub use dispatch::{WithDim, with_dim};
 pub use domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
-pub use dynamic::{
-    WithDim, WithSampler, generate_counted_dyn, generate_dyn, stream_dyn, with_dim, with_sampler,
-};
+pub use dynamic::{WithSampler, generate_counted_dyn, generate_dyn, stream_dyn, with_sampler};
 pub use error::{Error, Result};
 pub use grid::ulp;
-pub use params::{Params, ShapeKind};
+pub use params::{Params, Resources, ShapeKind};
 pub use pointset::{Achieved, PointSet};
 pub use polygon::Polygon;
 pub use rng::Rng;
-pub use sampler::{Algorithm, Counted, Levels, Progress, RunKind, Sampler, Samples, check_radius};
+pub use sampler::{Algorithm, Counted, Levels, Progress, RunKind, Sampler, Samples};
 pub use spacing::Spacing;

@@ -1,6 +1,8 @@
 //! The sampler's limits and defaults: the numbers a front end shows or checks against (k, the
 //! memory budget, the tile size, the largest dimensions, the range of a radius).
 
+use crate::error::{Error, Result};
+
 /// The largest dimension [`generate_dyn`](crate::generate_dyn) serves.
 pub const MAX_DIM: usize = 12;
 /// Default number of candidates per active sample (Bridson 2007).
@@ -26,3 +28,22 @@ pub const MAXIMAL_MAX_DIM: usize = 4;
 pub const SCALE_MIN: f64 = 1e-150;
 /// See [`SCALE_MIN`].
 pub const SCALE_MAX: f64 = 1e150;
+
+/// Checks a radius: finite, positive, and within [`SCALE_MIN`]..=[`SCALE_MAX`].
+///
+/// # Errors
+/// [`Error::InvalidRadius`] and [`Error::OutOfRange`].
+pub fn check_radius(r: f64) -> Result<()> {
+    if !(r.is_finite() && r > 0.0) {
+        return Err(Error::InvalidRadius(r));
+    }
+    if !(SCALE_MIN..=SCALE_MAX).contains(&r) {
+        return Err(Error::OutOfRange {
+            what: "radius",
+            value: r,
+            min: SCALE_MIN,
+            max: SCALE_MAX,
+        });
+    }
+    Ok(())
+}

@@ -2,6 +2,7 @@
 //! [`Params::new`] from a [`Spacing`], and the one place where they become a [`Sampler`]
 //! ([`Params::sampler`]).
 
+use crate::dispatch::{WithDim, with_dim};
 use crate::domain::Domain;
 use crate::domain::{Aabb, Ball, Shape, unit_ball_volume};
 use crate::error::{Error, Result};
@@ -9,7 +10,7 @@ use crate::field::Density;
 use crate::limits::{DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, MAX_DIM};
 use crate::pointset::{Achieved, PointSet};
 use crate::polygon::Polygon;
-use crate::sampler::{Algorithm, Sampler};
+use crate::sampler::{Algorithm, RunKind, Sampler};
 use crate::spacing::Spacing;
 use std::sync::Arc;
 
@@ -40,6 +41,28 @@ impl core::str::FromStr for ShapeKind {
     }
 }
 
+/// What a run may use; none of it changes the set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Resources {
+    /// Memory budget in bytes.
+    pub memory_budget: u64,
+    /// Threads (0: every core); the set does not depend on it.
+    pub threads: usize,
+    /// Expected samples per tile of a tiled run ([`Sampler::with_tile_size`]).
+    pub tile_size: usize,
+}
+
+impl Default for Resources {
+    /// [`DEFAULT_MEMORY_BUDGET`], every core, [`DEFAULT_TILE_SAMPLES`].
+    fn default() -> Self {
+        Self {
+            memory_budget: DEFAULT_MEMORY_BUDGET,
+            threads: 0,
+            tile_size: DEFAULT_TILE_SAMPLES,
+        }
+    }
+}
+
 /// Parameters of a run whose dimension is known only at run time.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Params {
@@ -59,12 +82,8 @@ pub struct Params {
     pub periodic: bool,
     /// Candidate scheme.
     pub algorithm: Algorithm,
-    /// Memory budget in bytes.
-    pub memory_budget: u64,
-    /// Threads (0: every core); the set does not depend on it.
-    pub threads: usize,
-    /// Expected samples per tile of a tiled run ([`Sampler::with_tile_size`]).
-    pub tile_size: usize,
+    /// What the run may use: memory, threads, the size of its tiles.
+    pub resources: Resources,
     /// A radius field in place of `radius` ([`Sampler::with_radius_field`]), stretched over
     /// the bounds.
     pub density: Option<Density>,
@@ -120,9 +139,7 @@ impl Params {
             bounds: Vec::new(),
             periodic: false,
             algorithm,
-            memory_budget: DEFAULT_MEMORY_BUDGET,
-            threads: 0,
-            tile_size: DEFAULT_TILE_SAMPLES,
+            resources: Resources::default(),
             density,
             count,
             progressive: false,
@@ -331,6 +348,48 @@ impl Params {
         }
     }
 
+    /// The circles of a 2D `set` under these parameters, for a picture of it: each sample's
+    /// centre and its own radius ([`Params::radius_at`]); the picture's frame is
+    /// [`Params::bounds`], two pairs here.
+    ///
+    /// # Errors
+    /// [`Error::DimensionMismatch`] for a set or bounds that are not 2D.
+    pub fn circles(&self, set: &PointSet) -> Result<Vec<[f64; 3]>> {
+        let b = self.bounds();
+        if set.dim != 2 || b.len() != 2 {
+            return Err(Error::DimensionMismatch {
+                what: "an SVG set",
+                expected: 2,
+                got: if set.dim == 2 { b.len() } else { set.dim },
+            });
+        }
+        let circles = set
+            .iter()
+            .map(|p| [p[0], p[1], self.radius_at(p).unwrap_or(self.radius)])
+            .collect();
+        Ok(circles)
+    }
+
+    /// The kind of run these parameters make ([`Sampler::run_kind`], in `dim` dimensions).
+    ///
+    /// ```
+    /// use poisson_core::{Params, RunKind, Spacing};
+    /// assert_eq!(Params::new(2, Spacing::Count(500)).run_kind().unwrap(), RunKind::Counted);
+    /// ```
+    ///
+    /// # Errors
+    /// [`Params::sampler`]'s and [`Sampler::run_kind`]'s.
+    pub fn run_kind(&self) -> Result<RunKind> {
+        struct Kind<'a>(&'a Params);
+        impl WithDim for Kind<'_> {
+            type Output = Result<RunKind>;
+            fn run<const N: usize>(self) -> Result<RunKind> {
+                self.0.sampler::<N>()?.run_kind()
+            }
+        }
+        with_dim(self.dim, Kind(self))?
+    }
+
     /// These parameters with the spacing a run achieved: under a count (one radius, no field),
     /// the searched radius replaces the placeholder `radius`, so every later use of the
     /// parameters (an SVG's circles, rho, a spectrum's frequency range, a render's disks) sees
@@ -358,9 +417,9 @@ impl Params {
             .with_k(self.k)
             .with_seed(self.seed)
             .with_algorithm(self.algorithm)
-            .with_memory_budget(self.memory_budget)
-            .with_threads(self.threads)
-            .with_tile_size(self.tile_size))
+            .with_memory_budget(self.resources.memory_budget)
+            .with_threads(self.resources.threads)
+            .with_tile_size(self.resources.tile_size))
     }
 }
 

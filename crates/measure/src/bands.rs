@@ -13,7 +13,7 @@ use crate::cover::covering_radius_2d;
 use crate::metrics::{count_close_pairs, coverage_counts, min_distance, rho};
 use crate::stats::{Stats, check_dim, check_domain, stats};
 use poisson_core::io::{Format, NpyLayout, npy_layout, npy_value, read_npy_head};
-use poisson_core::{Aabb, Error, Params, Result, Shape, ShapeKind, check_radius};
+use poisson_core::{Aabb, Error, Params, Result, Shape, ShapeKind, limits::check_radius};
 
 /// Bytes a point costs while its band is measured, besides its coordinates: the grids of the
 /// pair and coverage passes and, in 2D, the covering radius's triangulation (measured on
@@ -38,7 +38,7 @@ pub struct BandWalk {
 }
 
 /// Measures the .npy file at `path` like [`stats`], in bands along the first axis when
-/// the set would not fit `params.memory_budget` (each band then holds about that much),
+/// the set would not fit `params.resources.memory_budget` (each band then holds about that much),
 /// reading the file twice and writing a copy of it in spill files beside it, removed at the
 /// end. A set that fits is read whole.
 ///
@@ -58,7 +58,7 @@ pub fn stats_npy_file(path: &Path, params: &Params, probes: usize) -> Result<Ban
     let dim = layout.cols;
     let bytes_per_point = 8 * dim as u64 + OVERHEAD_PER_POINT;
     let need = (layout.rows as u64).saturating_mul(bytes_per_point);
-    let budget = params.memory_budget.max(1);
+    let budget = params.resources.memory_budget.max(1);
     let wanted = need.div_ceil(budget).max(1);
     if wanted <= 1 || layout.rows < 2 {
         let bytes = std::fs::read(path).map_err(file_err)?;

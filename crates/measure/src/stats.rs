@@ -4,7 +4,7 @@
 use crate::cover::{covering_radius_2d, covering_radius_polygon};
 use crate::field_stats::FieldStats;
 use crate::metrics::{count_close_pairs, coverage, min_distance, rho};
-use poisson_core::{Error, Params, PointSet, Result, ShapeKind, check_radius};
+use poisson_core::{Error, Params, PointSet, Result, ShapeKind, limits::check_radius};
 
 /// The measures of a set against a radius and a domain.
 #[derive(Debug, Clone, PartialEq)]

@@ -21,7 +21,7 @@ fn write_npy(path: &std::path::Path, set: &PointSet) {
 fn params(dim: usize, radius: f64, shape: ShapeKind, budget: u64) -> Params {
     let mut p = Params::new(dim, Spacing::Radius(radius));
     p.shape = shape;
-    p.memory_budget = budget;
+    p.resources.memory_budget = budget;
     p
 }
 
@@ -122,7 +122,7 @@ fn bands_refuse_what_they_cannot_measure() {
     let e = stats_npy_file(&path, &p, 1000).expect_err("periodic in bands");
     assert_eq!(e.parameter(), Some("periodic"), "{e}");
     // Read whole, the same request is measured.
-    p.memory_budget = 1 << 30;
+    p.resources.memory_budget = 1 << 30;
     assert!(stats_npy_file(&path, &p, 1000).is_ok());
     // A truncated file: a clear error, no spill files left.
     let bytes = std::fs::read(&path).expect("read");

@@ -150,15 +150,34 @@ pub fn write(report: &Report, dir: &Path, command: &str) -> Result<Vec<PathBuf>,
 
     let trade = points(&report.rows, "tradeoff");
     let scaling = points(&report.rows, "scaling");
-    let probes = report.probes;
     let dims: Vec<usize> = {
         let mut d: Vec<usize> = trade.iter().map(|p| p.dim).collect();
         d.dedup();
         d
     };
-    // Trade-off: rho and coverage against time per sample, per dimension.
+    let p = dir.join("tradeoff.png");
+    write_png(
+        &p,
+        &grid(&tradeoff_charts(&trade, &dims, report.probes), 2, 640, 420),
+    )?;
+    files.push(p);
+    let p = dir.join("scaling.png");
+    write_png(&p, &scaling_chart(&scaling, &dims).render(720, 440))?;
+    files.push(p);
+    let p = dir.join("rmse.png");
+    write_png(&p, &grid(&rmse_charts(report), 2, 640, 440))?;
+    files.push(p);
+
+    let p = dir.join("summary.md");
+    write_text(&p, &summary(report, &trade, &scaling, command))?;
+    files.push(p);
+    Ok(files)
+}
+
+/// Trade-off: rho and coverage against time per sample, two charts per dimension.
+fn tradeoff_charts(trade: &[Point], dims: &[usize], probes: usize) -> Vec<Chart> {
     let mut charts = Vec::new();
-    for &d in &dims {
+    for &d in dims {
         let mut rho_c = Chart::new(
             &format!("{d}D: rho against time, one dot per k; Pareto front dashed"),
             "ns per sample",
@@ -208,11 +227,11 @@ pub fn write(report: &Report, dir: &Path, command: &str) -> Result<Vec<PathBuf>,
         charts.push(rho_c);
         charts.push(cov_c);
     }
-    let p = dir.join("tradeoff.png");
-    write_png(&p, &grid(&charts, 2, 640, 420))?;
-    files.push(p);
+    charts
+}
 
-    // Linear scaling: time per sample against N.
+/// Linear scaling: time per sample against N, one line per dimension.
+fn scaling_chart(scaling: &[Point], dims: &[usize]) -> Chart {
     let mut sc = Chart::new(
         "Bridson k = 30: time per sample against N (flat = linear)",
         "samples",
@@ -220,7 +239,7 @@ pub fn write(report: &Report, dir: &Path, command: &str) -> Result<Vec<PathBuf>,
         Scale::Log,
         Scale::Log,
     );
-    for &d in &dims {
+    for &d in dims {
         let pts: Vec<(f64, f64)> = scaling
             .iter()
             .filter(|p| p.dim == d)
@@ -228,11 +247,11 @@ pub fn write(report: &Report, dir: &Path, command: &str) -> Result<Vec<PathBuf>,
             .collect();
         sc.add(format!("{d}D"), pts, Mark::LineDots);
     }
-    let p = dir.join("scaling.png");
-    write_png(&p, &sc.render(720, 440))?;
-    files.push(p);
+    sc
+}
 
-    // RMSE against N, one panel per integrand, slopes in the legend.
+/// RMSE against N, one panel per integrand, the fitted slopes in the legend.
+fn rmse_charts(report: &Report) -> Vec<Chart> {
     let (integrands, samplers) = integration_names(report);
     let mut rmse_charts = Vec::new();
     for f in &integrands {
@@ -255,14 +274,7 @@ pub fn write(report: &Report, dir: &Path, command: &str) -> Result<Vec<PathBuf>,
         }
         rmse_charts.push(c);
     }
-    let p = dir.join("rmse.png");
-    write_png(&p, &grid(&rmse_charts, 2, 640, 440))?;
-    files.push(p);
-
-    let p = dir.join("summary.md");
-    write_text(&p, &summary(report, &trade, &scaling, command))?;
-    files.push(p);
-    Ok(files)
+    rmse_charts
 }
 
 /// The integrands (sorted) and samplers (in first-seen order) of the integration rows.
@@ -278,6 +290,60 @@ fn integration_names(report: &Report) -> (Vec<&'static str>, Vec<&str>) {
         }
     }
     (integrands, samplers)
+}
+
+/// The summary's integration section: one row per sampler, the fitted slope and the RMSE at
+/// the largest N of each integrand.
+fn integration_section(s: &mut String, report: &Report) {
+    let _ = writeln!(s, "\n## Integration error at matched sample counts (2D)\n");
+    let _ = writeln!(s, "![rmse](rmse.png)\n");
+    let _ = writeln!(
+        s,
+        "Fitted log-log slopes of RMSE against N (uniform random converges as N^-0.5):\n"
+    );
+    let (integrands, samplers) = integration_names(report);
+    let largest = report
+        .integration
+        .iter()
+        .map(|r| r.n_target)
+        .max()
+        .unwrap_or(0);
+    let _ = write!(s, "| sampler |");
+    for f in &integrands {
+        let _ = write!(s, " {f} slope | {f} RMSE at N={largest} |");
+    }
+    let _ = writeln!(s, " disk bias at N={largest} | s per set at N={largest} |");
+    let _ = write!(s, "|---|");
+    for _ in &integrands {
+        let _ = write!(s, "---|---|");
+    }
+    let _ = writeln!(s, "---|---|");
+    for sm in &samplers {
+        let _ = write!(s, "| {sm} |");
+        let mut secs = f64::NAN;
+        let disk_bias = report
+            .integration
+            .iter()
+            .find(|r| r.sampler == *sm && r.integrand == "disk" && r.n_target == largest)
+            .map_or(f64::NAN, |r| r.bias);
+        for f in &integrands {
+            let rows: Vec<&IntegrationRow> = report
+                .integration
+                .iter()
+                .filter(|r| r.sampler == *sm && r.integrand == *f)
+                .collect();
+            let pts: Vec<(f64, f64)> = rows.iter().map(|r| (r.n_mean, r.rmse)).collect();
+            let slope = log_log_fit(&pts).map_or(f64::NAN, |(m, _)| m);
+            let at = rows.iter().find(|r| r.n_target == largest);
+            secs = at.map_or(f64::NAN, |r| r.seconds_per_set);
+            let _ = write!(
+                s,
+                " {slope:+.2} | {:.2e} |",
+                at.map_or(f64::NAN, |r| r.rmse)
+            );
+        }
+        let _ = writeln!(s, " {disk_bias:+.2e} | {secs:.2e} |");
+    }
 }
 
 /// The markdown summary.
@@ -334,55 +400,7 @@ pub fn summary(report: &Report, trade: &[Point], scaling: &[Point], command: &st
             p.dim, p.radius, p.samples, p.ns_per_sample
         );
     }
-    let _ = writeln!(s, "\n## Integration error at matched sample counts (2D)\n");
-    let _ = writeln!(s, "![rmse](rmse.png)\n");
-    let _ = writeln!(
-        s,
-        "Fitted log-log slopes of RMSE against N (uniform random converges as N^-0.5):\n"
-    );
-    let (integrands, samplers) = integration_names(report);
-    let largest = report
-        .integration
-        .iter()
-        .map(|r| r.n_target)
-        .max()
-        .unwrap_or(0);
-    let _ = write!(s, "| sampler |");
-    for f in &integrands {
-        let _ = write!(s, " {f} slope | {f} RMSE at N={largest} |");
-    }
-    let _ = writeln!(s, " disk bias at N={largest} | s per set at N={largest} |");
-    let _ = write!(s, "|---|");
-    for _ in &integrands {
-        let _ = write!(s, "---|---|");
-    }
-    let _ = writeln!(s, "---|---|");
-    for sm in &samplers {
-        let _ = write!(s, "| {sm} |");
-        let mut secs = f64::NAN;
-        let disk_bias = report
-            .integration
-            .iter()
-            .find(|r| r.sampler == *sm && r.integrand == "disk" && r.n_target == largest)
-            .map_or(f64::NAN, |r| r.bias);
-        for f in &integrands {
-            let rows: Vec<&IntegrationRow> = report
-                .integration
-                .iter()
-                .filter(|r| r.sampler == *sm && r.integrand == *f)
-                .collect();
-            let pts: Vec<(f64, f64)> = rows.iter().map(|r| (r.n_mean, r.rmse)).collect();
-            let slope = log_log_fit(&pts).map_or(f64::NAN, |(m, _)| m);
-            let at = rows.iter().find(|r| r.n_target == largest);
-            secs = at.map_or(f64::NAN, |r| r.seconds_per_set);
-            let _ = write!(
-                s,
-                " {slope:+.2} | {:.2e} |",
-                at.map_or(f64::NAN, |r| r.rmse)
-            );
-        }
-        let _ = writeln!(s, " {disk_bias:+.2e} | {secs:.2e} |");
-    }
+    integration_section(&mut s, report);
     let _ = writeln!(
         s,
         "\nOn the unit square, Poisson-disk sets are denser in a strip along the edges (samples \

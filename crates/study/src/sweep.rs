@@ -357,7 +357,7 @@ pub fn generate_in(
     params.seed = seed;
     params.periodic = periodic;
     params.algorithm = algorithm;
-    params.threads = threads;
+    params.resources.threads = threads;
     with_sampler(&params, Timed)?
 }
 

@@ -186,6 +186,38 @@ pub fn render_cpu(sc: &Packed, samples: &[f32], frame: Frame) -> Vec<V4> {
 /// The most sample data one dispatch binds (lavapipe and most GPUs allow 128 MiB).
 const MAX_BINDING: usize = 120 << 20;
 
+/// The scene's storage buffers: its header, spheres and planes. A storage binding cannot be
+/// empty: a scene without spheres or planes binds one zeroed element, which the header's
+/// counts leave unread.
+fn scene_buffers(device: &wgpu::Device, sc: &Packed) -> [wgpu::Buffer; 3] {
+    use bytemuck::Zeroable;
+    use wgpu::util::DeviceExt;
+    let storage = |label, contents: &[u8]| {
+        device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(label),
+            contents,
+            usage: wgpu::BufferUsages::STORAGE,
+        })
+    };
+    let zero_sphere = [crate::gpu_layout::Sphere::zeroed()];
+    let zero_plane = [crate::gpu_layout::Plane::zeroed()];
+    let spheres = if sc.spheres.is_empty() {
+        &zero_sphere[..]
+    } else {
+        &sc.spheres
+    };
+    let planes = if sc.planes.is_empty() {
+        &zero_plane[..]
+    } else {
+        &sc.planes
+    };
+    [
+        storage("scene header", bytemuck::bytes_of(&sc.header)),
+        storage("scene spheres", bytemuck::cast_slice(spheres)),
+        storage("scene planes", bytemuck::cast_slice(planes)),
+    ]
+}
+
 /// Renders on the GPU with `shaders/trace.wgsl`, in bands of rows so each band's samples fit
 /// one storage binding.
 ///
@@ -198,7 +230,6 @@ pub fn render_gpu(
     samples: &[f32],
     frame: Frame,
 ) -> Result<Vec<V4>, GpuError> {
-    use bytemuck::Zeroable;
     use wgpu::util::DeviceExt;
     let Frame {
         width,
@@ -228,30 +259,7 @@ pub fn render_gpu(
         ))
     });
     let pipeline = &pipeline.0;
-    let storage = |label, contents: &[u8]| {
-        device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some(label),
-            contents,
-            usage: wgpu::BufferUsages::STORAGE,
-        })
-    };
-    // A storage binding cannot be empty: a scene without spheres or planes binds one zeroed
-    // element, which the header's counts leave unread.
-    let header_buf = storage("scene header", bytemuck::bytes_of(&sc.header));
-    let zero_sphere = [crate::gpu_layout::Sphere::zeroed()];
-    let zero_plane = [crate::gpu_layout::Plane::zeroed()];
-    let spheres = if sc.spheres.is_empty() {
-        &zero_sphere[..]
-    } else {
-        &sc.spheres
-    };
-    let planes = if sc.planes.is_empty() {
-        &zero_plane[..]
-    } else {
-        &sc.planes
-    };
-    let sphere_buf = storage("scene spheres", bytemuck::cast_slice(spheres));
-    let plane_buf = storage("scene planes", bytemuck::cast_slice(planes));
+    let [header_buf, sphere_buf, plane_buf] = scene_buffers(device, sc);
     let rows_per_band = (MAX_BINDING / row_bytes).clamp(1, height as usize) as u32;
     let mut out: Vec<V4> = Vec::with_capacity((width * height) as usize);
     let mut y0 = 0u32;

@@ -13,6 +13,16 @@ use crate::worker::{self, Generated, Worker};
 use poisson_gpu::{Gpu, PointRenderer, RenderOptions, Style, Theme, View};
 use std::sync::Arc;
 
+/// The viewer's panels.
+#[derive(Default)]
+struct Panels {
+    controls: ControlsPanel,
+    growth: GrowthPanel,
+    export: ExportPanel,
+    spectrum: SpectrumPanel,
+    accuracy: AccuracyPanel,
+}
+
 /// The viewer.
 pub struct ViewerApp {
     /// The user's settings (persisted).
@@ -32,11 +42,8 @@ pub struct ViewerApp {
     /// The current set projected on the shown axes, with the set id and axes it was made
     /// for: made once per set (or change of axes), not on every frame.
     projected: (u64, (usize, usize), Vec<[f64; 2]>),
-    controls: ControlsPanel,
-    growth: GrowthPanel,
-    export: ExportPanel,
-    spectrum: SpectrumPanel,
-    accuracy: AccuracyPanel,
+    /// The panels, one file each in `panels/`.
+    panels: Panels,
     /// When the settings last changed, and the seconds from then to the first frame of the
     /// new set.
     changed_at: Option<std::time::Instant>,
@@ -53,7 +60,8 @@ impl ViewerApp {
         });
         let mut app = Self::with_settings(settings, cc.wgpu_render_state.clone());
         // For the real-window test: save a screenshot once the first set is on screen, then quit.
-        app.export.auto_screenshot = std::env::var("POISSON_LAB_SCREENSHOT").ok().map(|p| (p, 0));
+        app.panels.export.auto_screenshot =
+            std::env::var("POISSON_LAB_SCREENSHOT").ok().map(|p| (p, 0));
         app
     }
 
@@ -82,11 +90,7 @@ impl ViewerApp {
             hide_timings: false,
             canvas: Canvas::default(),
             projected: (0, (0, 1), Vec::new()),
-            controls: ControlsPanel::default(),
-            growth: GrowthPanel::default(),
-            export: ExportPanel::default(),
-            spectrum: SpectrumPanel::default(),
-            accuracy: AccuracyPanel::default(),
+            panels: Panels::default(),
             changed_at: None,
             latency: None,
         }
@@ -101,7 +105,7 @@ impl ViewerApp {
     /// Samples and active samples of the growth animation, when one runs.
     #[must_use]
     pub fn growth_state(&self) -> Option<(usize, usize)> {
-        self.growth.state()
+        self.panels.growth.state()
     }
 
     /// Seconds from the last change of the settings to the frame that first drew its set
@@ -160,7 +164,7 @@ impl ViewerApp {
                 self.message = None;
                 self.worker.start(ctx, params, mask);
             }
-            Err(e) => self.message = Some(e),
+            Err(e) => self.message = Some(e.to_string()),
         }
     }
 
@@ -180,7 +184,7 @@ impl ViewerApp {
                         &view,
                     ));
                 }
-                Err(e) => self.message = Some(e),
+                Err(e) => self.message = Some(e.to_string()),
             }
         }
         if let Some(m) = self.worker.take_measured()
@@ -222,15 +226,15 @@ impl ViewerApp {
         self.collect();
         self.refresh_projection();
         self.maybe_start(&ctx);
-        self.controls.dropped_files(&ctx, &mut self.settings);
+        self.panels.controls.dropped_files(&ctx, &mut self.settings);
         if ctx.input(|i| i.key_pressed(egui::Key::F12)) {
-            self.export.screenshot(&ctx, &self.settings, None);
+            self.panels.export.screenshot(&ctx, &self.settings, None);
         }
-        if let Some(s) = self.export.status() {
+        if let Some(s) = self.panels.export.status() {
             self.message = Some(s);
         }
         // The animation steps here, once per update, not while the canvas paints.
-        self.growth.step(self.settings.speed);
+        self.panels.growth.step(self.settings.speed);
         egui::Panel::left("controls")
             .resizable(false)
             .exact_size(270.0)
@@ -258,7 +262,7 @@ impl ViewerApp {
                 grid: self.settings.grid,
                 wgpu: self.gpu.is_some(),
                 points: &self.projected.2,
-                growth: &self.growth,
+                growth: &self.panels.growth,
             };
             let drew_set = self.canvas.show(ui, &frame);
             if drew_set
@@ -269,17 +273,17 @@ impl ViewerApp {
                 self.latency = Some(t.elapsed().as_secs_f64());
             }
         });
-        self.spectrum.ui(
+        self.panels.spectrum.ui(
             &ctx,
             self.set_id,
             &self.projected.2,
             &self.settings,
             self.gpu.as_ref(),
         );
-        if self.busy() || self.growth.playing() {
+        if self.busy() || self.panels.growth.playing() {
             ctx.request_repaint();
         }
-        self.export.auto_screenshot(
+        self.panels.export.auto_screenshot(
             &ctx,
             &self.settings,
             self.current.is_some(),
@@ -289,11 +293,13 @@ impl ViewerApp {
 
     /// The left column: settings, growth and export.
     fn left(&mut self, ui: &mut egui::Ui) {
-        if self.controls.ui(ui, &mut self.settings) {
+        if self.panels.controls.ui(ui, &mut self.settings) {
             self.canvas.reset();
         }
         ui.separator();
-        self.growth.ui(ui, &mut self.settings, &mut self.message);
+        self.panels
+            .growth
+            .ui(ui, &mut self.settings, &mut self.message);
         ui.separator();
         let what = Exported {
             set: self.current.as_ref().map(|g| &g.set),
@@ -302,7 +308,8 @@ impl ViewerApp {
             options: self.render_options(),
             gpu: self.gpu.as_deref(),
         };
-        self.export
+        self.panels
+            .export
             .ui(ui, &mut self.settings, &what, &mut self.message);
     }
 
@@ -319,10 +326,10 @@ impl ViewerApp {
             ui.colored_label(egui::Color32::from_rgb(230, 120, 60), m);
         }
         ui.separator();
-        ui.checkbox(&mut self.spectrum.show, "spectrum (window)");
-        ui.checkbox(&mut self.accuracy.show, "accuracy vs time");
-        if self.accuracy.show {
-            self.accuracy.ui(ui, &self.settings);
+        ui.checkbox(&mut self.panels.spectrum.show, "spectrum (window)");
+        ui.checkbox(&mut self.panels.accuracy.show, "accuracy vs time");
+        if self.panels.accuracy.show {
+            self.panels.accuracy.ui(ui, &self.settings);
         }
     }
 }

@@ -8,12 +8,14 @@
 mod app;
 mod background;
 mod canvas;
+pub mod error;
 pub mod mask;
 mod panels;
 pub mod settings;
 pub mod worker;
 
 pub use app::ViewerApp;
+pub use error::ViewerError;
 pub use settings::{DensityChoice, Settings, ShapeChoice};
 
 /// Opens the viewer window and runs until it closes; `start` replaces the saved settings.

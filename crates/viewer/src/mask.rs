@@ -1,5 +1,6 @@
 //! Image masks as sampling domains: dark, opaque pixels are inside.
 
+use crate::error::ViewerError;
 use poisson_core::{Aabb, Domain};
 
 /// Largest mask side accepted, in pixels.
@@ -24,22 +25,23 @@ impl Mask {
     /// Decodes a PNG (or any format `image` reads).
     ///
     /// # Errors
-    /// A message for a file that does not decode, is larger than [`MAX_MASK_SIDE`] or has no
-    /// inside pixel.
-    pub fn decode(bytes: &[u8]) -> Result<Self, String> {
+    /// [`ViewerError::MaskFormat`] and [`ViewerError::MaskImage`] for a file that does not
+    /// decode, [`ViewerError::MaskSize`] past [`MAX_MASK_SIDE`], [`ViewerError::MaskEmpty`]
+    /// with no inside pixel.
+    pub fn decode(bytes: &[u8]) -> Result<Self, ViewerError> {
         let reader = image::ImageReader::new(std::io::Cursor::new(bytes))
             .with_guessed_format()
-            .map_err(|e| format!("mask: {e}"))?;
-        let (w, h) = reader
-            .into_dimensions()
-            .map_err(|e| format!("mask is not a readable image: {e}"))?;
+            .map_err(ViewerError::MaskFormat)?;
+        let (w, h) = reader.into_dimensions().map_err(ViewerError::MaskImage)?;
         if w == 0 || h == 0 || w > MAX_MASK_SIDE || h > MAX_MASK_SIDE {
-            return Err(format!(
-                "mask must be between 1x1 and {MAX_MASK_SIDE}x{MAX_MASK_SIDE} pixels, got {w}x{h}"
-            ));
+            return Err(ViewerError::MaskSize {
+                max: MAX_MASK_SIDE,
+                width: w,
+                height: h,
+            });
         }
         let img = image::load_from_memory(bytes)
-            .map_err(|e| format!("mask is not a readable image: {e}"))?
+            .map_err(ViewerError::MaskImage)?
             .to_rgba8();
         let inside: Vec<bool> = img
             .pixels()
@@ -51,10 +53,7 @@ impl Mask {
             .collect();
         let count = inside.iter().filter(|&&b| b).count();
         if count == 0 {
-            return Err(
-                "mask has no dark pixels: nothing to sample (dark, opaque pixels are inside)"
-                    .into(),
-            );
+            return Err(ViewerError::MaskEmpty);
         }
         Ok(Self {
             width: w,
@@ -128,6 +127,7 @@ mod tests {
         assert!(
             Mask::decode(&png(&white))
                 .unwrap_err()
+                .to_string()
                 .contains("no dark pixels")
         );
         let black = image::RgbaImage::from_pixel(8, 8, image::Rgba([0, 0, 0, 255]));

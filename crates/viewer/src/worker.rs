@@ -1,5 +1,6 @@
 //! Generation off the UI thread: one run at a time, cancelled when the settings change.
 
+use crate::error::ViewerError;
 use crate::mask::Mask;
 use crate::settings::{DensityChoice, Settings, ShapeChoice};
 use poisson_core::{
@@ -65,7 +66,7 @@ pub struct Measured {
 ///
 /// # Errors
 /// A picture that cannot be read or decoded, and bad radii or gamma.
-pub fn density(s: &Settings) -> Result<Option<Density>, String> {
+pub fn density(s: &Settings) -> Result<Option<Density>, ViewerError> {
     let source = match &s.density {
         DensityChoice::None => return Ok(None),
         DensityChoice::Gradient => DensitySource::Gradient { axis: 0 },
@@ -73,13 +74,16 @@ pub fn density(s: &Settings) -> Result<Option<Density>, String> {
             let bytes = PICTURES
                 .iter()
                 .find(|(n, _)| n == name)
-                .ok_or(format!("no built-in picture {name:?}"))?
+                .ok_or_else(|| ViewerError::NoBuiltin {
+                    what: "picture",
+                    name: name.clone(),
+                })?
                 .1;
-            DensitySource::Image(Arc::new(Luma::decode(bytes).map_err(|e| e.to_string())?))
+            DensitySource::Image(Arc::new(Luma::decode(bytes)?))
         }
         DensityChoice::ImageFile(path) => {
-            let bytes = std::fs::read(path).map_err(|e| format!("picture {path:?}: {e}"))?;
-            let luma = Luma::decode(&bytes).map_err(|e| format!("picture {path:?}: {e}"))?;
+            let bytes = std::fs::read(path).map_err(|e| read_error("picture", path, e))?;
+            let luma = Luma::decode(&bytes).map_err(|e| content("picture ", path, e))?;
             DensitySource::Image(Arc::new(luma))
         }
     };
@@ -89,7 +93,7 @@ pub fn density(s: &Settings) -> Result<Option<Density>, String> {
         gamma: s.gamma,
         invert: s.invert,
     };
-    map.validate().map_err(|e| e.to_string())?;
+    map.validate()?;
     Ok(Some(Density { source, map }))
 }
 
@@ -101,12 +105,12 @@ pub const OUTLINE: &str = include_str!("../../../assets/polygons/outline.geojson
 ///
 /// # Errors
 /// A file that cannot be read, or is not a polygon.
-pub fn polygon(name: &str) -> Result<Polygon, String> {
+pub fn polygon(name: &str) -> Result<Polygon, ViewerError> {
     if name == "outline" {
-        return Polygon::from_geojson(OUTLINE).map_err(|e| e.to_string());
+        return Ok(Polygon::from_geojson(OUTLINE)?);
     }
-    let text = std::fs::read_to_string(name).map_err(|e| format!("polygon {name:?}: {e}"))?;
-    let poly = Polygon::from_geojson(&text).map_err(|e| format!("{name:?}: {e}"))?;
+    let text = std::fs::read_to_string(name).map_err(|e| read_error("polygon", name, e))?;
+    let poly = Polygon::from_geojson(&text).map_err(|e| content("", name, e))?;
     let b = poisson_core::Domain::<2>::bounds(&poly);
     let side = (b.max[0] - b.min[0]).max(b.max[1] - b.min[1]);
     let fit = |p: &[f64; 2]| {
@@ -121,18 +125,33 @@ pub fn polygon(name: &str) -> Result<Polygon, String> {
             .map(|part| part.iter().map(|r| r.iter().map(fit).collect()).collect())
             .collect(),
     )
-    .map_err(|e| format!("{name:?}: {e}"))
+    .map_err(|e| content("", name, e))
+}
+
+/// A file that could not be read, for `what`.
+fn read_error(what: &'static str, path: &str, source: std::io::Error) -> ViewerError {
+    ViewerError::Read {
+        what,
+        path: path.to_string(),
+        source,
+    }
+}
+
+/// A file read whose content is wrong for its use.
+fn content(prefix: &'static str, path: &str, e: impl Into<ViewerError>) -> ViewerError {
+    ViewerError::Content {
+        prefix,
+        path: path.to_string(),
+        source: Box::new(e.into()),
+    }
 }
 
 /// Resolves the shape to core parameters or a mask.
 ///
 /// # Errors
 /// A message for a bad mask file or algorithm.
-pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), String> {
-    let algorithm: Algorithm = s
-        .algorithm
-        .parse()
-        .map_err(|e: poisson_core::Error| e.to_string())?;
+pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), ViewerError> {
+    let algorithm: Algorithm = s.algorithm.parse()?;
     let field = density(s)?;
     // A picture covers the plane.
     let picture = matches!(&field, Some(d) if matches!(d.source, DensitySource::Image(_)));
@@ -151,13 +170,16 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), String> {
             params.shape = ShapeKind::Ball;
             None
         }
-        ShapeChoice::Mask(name) => Some(Arc::new(
-            Mask::builtin(name).ok_or(format!("no built-in mask {name:?}"))?,
-        )),
+        ShapeChoice::Mask(name) => Some(Arc::new(Mask::builtin(name).ok_or_else(|| {
+            ViewerError::NoBuiltin {
+                what: "mask",
+                name: name.clone(),
+            }
+        })?)),
         ShapeChoice::MaskFile(path) => {
-            let bytes = std::fs::read(path).map_err(|e| format!("mask {path:?}: {e}"))?;
+            let bytes = std::fs::read(path).map_err(|e| read_error("mask", path, e))?;
             Some(Arc::new(
-                Mask::decode(&bytes).map_err(|e| format!("{path:?}: {e}"))?,
+                Mask::decode(&bytes).map_err(|e| content("", path, e))?,
             ))
         }
         ShapeChoice::Polygon(name) => {
@@ -168,9 +190,9 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), String> {
         }
     };
     if let Some(path) = &s.initial {
-        let bytes = std::fs::read(path).map_err(|e| format!("initial points {path:?}: {e}"))?;
+        let bytes = std::fs::read(path).map_err(|e| read_error("initial points", path, e))?;
         let set = poisson_core::io::read(&bytes, poisson_core::io::Format::from_path(path))
-            .map_err(|e| format!("initial points {path:?}: {e}"))?;
+            .map_err(|e| content("initial points ", path, e))?;
         params.dim = set.dim;
         params.initial = Some(set);
     }
@@ -200,7 +222,7 @@ pub fn generate(
     mask: Option<&Arc<Mask>>,
     progress: &AtomicUsize,
     cancel: &AtomicBool,
-) -> Result<Generated, String> {
+) -> Result<Generated, ViewerError> {
     let t = Instant::now();
     let report = |p: &poisson_core::Progress| progress.store(p.samples, Ordering::Relaxed);
     let set = match mask {
@@ -209,8 +231,7 @@ pub fn generate(
                 .map(|p| PointSet::from_points(&p))
         }),
         None => poisson_core::generate_dyn(params, report, Some(cancel)),
-    }
-    .map_err(|e| e.to_string())?;
+    }?;
     let secs = t.elapsed().as_secs_f64();
     let volume = mask.map_or_else(
         || params.volume(),
@@ -283,7 +304,7 @@ pub struct Worker {
     cancel: Option<Arc<AtomicBool>>,
     /// Samples accepted so far by the run in flight.
     pub progress: Arc<AtomicUsize>,
-    result: Option<Promise<Result<Generated, String>>>,
+    result: Option<Promise<Result<Generated, ViewerError>>>,
     measured: Option<Promise<Option<Measured>>>,
 }
 
@@ -327,7 +348,7 @@ impl Worker {
     }
 
     /// The finished result of the latest run, once.
-    pub fn take(&mut self) -> Option<Result<Generated, String>> {
+    pub fn take(&mut self) -> Option<Result<Generated, ViewerError>> {
         match self.result.take()?.try_take() {
             Ok(r) => {
                 if r.is_err() {

@@ -3,7 +3,7 @@
 use crate::common::{fmt_opt, timed_counted};
 use crate::flags::BenchArgs;
 use crate::flags::names::REPS;
-use anyhow::{Result, anyhow, bail};
+use anyhow::{Result, bail};
 use poisson_measure::rho;
 
 /// Times generation and prints the median.
@@ -14,7 +14,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     if a.reps == 0 {
         bail!("{REPS} must be at least 1, got 0");
     }
-    let params = a.sample.params().map_err(|e| anyhow!(e))?;
+    let params = a.sample.params()?;
     let (warm, mut got, _) = timed_counted(&params)?;
     let mut times = Vec::with_capacity(a.reps);
     let mut samples = warm.len();

@@ -1,7 +1,7 @@
 //! `generate`: a set to stdout or a file, and one summary line on stderr. A file is written
 //! as the tiles finish (streamed: only a band of tiles is in memory), atomically.
 
-use crate::common::{check_out_dir, fmt_opt, has_terms, timed, timed_counted, write_atomic};
+use crate::common::{check_out_dir, fmt_opt, in_memory, timed, timed_counted, write_atomic};
 use crate::flags::names::{DIM, DOT_SCALE, FORMAT, INITIAL, OUT};
 use crate::flags::user_error;
 use crate::flags::{GenerateArgs, OutFormat};
@@ -16,7 +16,7 @@ use std::time::Instant;
 /// # Errors
 /// Bad parameters, an unwritable output.
 pub fn run(a: &GenerateArgs) -> Result<()> {
-    let params = a.sample.params().map_err(|e| anyhow!(e))?;
+    let params = a.sample.params()?;
     let format = match (a.format, &a.out) {
         (Some(f), _) => f,
         (None, Some(out)) => {
@@ -31,7 +31,7 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
         OutFormat::Svg => return svg(a, &params),
         OutFormat::Points(f) => f,
     };
-    if has_terms(&params) {
+    if in_memory(&params) {
         let (set, got, secs) = timed_counted(&params)?;
         let write =
             |w: &mut dyn std::io::Write| io::write(&set, format, w).map_err(anyhow::Error::from);
@@ -133,7 +133,7 @@ fn svg(a: &GenerateArgs, params: &poisson_core::Params) -> Result<()> {
         ));
     }
     // Under --count the circles take the radius the search achieved, not the placeholder.
-    let (set, got, secs) = if has_terms(params) {
+    let (set, got, secs) = if in_memory(params) {
         let (set, got, secs) = timed_counted(params)?;
         (set, Some(got), secs)
     } else {
@@ -143,8 +143,12 @@ fn svg(a: &GenerateArgs, params: &poisson_core::Params) -> Result<()> {
     let achieved = got
         .as_ref()
         .map_or_else(|| params.clone(), |g| params.achieved(g));
+    let circles = achieved.circles(&set).map_err(|e| user_error(&e))?;
+    let b = achieved.bounds();
+    let bounds = [b[0], b[1]];
     let write = |w: &mut dyn std::io::Write| {
-        io::write_svg(&set, &achieved, a.dot_scale, w).map_err(|e| user_error(&e))
+        poisson_plot::svg::write_circles(circles.iter().copied(), bounds, a.dot_scale, w)
+            .map_err(|e| anyhow!("cannot write the SVG: {e}"))
     };
     match &a.out {
         Some(out) => write_atomic(OUT, out, write)?,

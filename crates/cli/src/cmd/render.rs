@@ -28,6 +28,57 @@ fn data_bounds(set: &PointSet) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// A read set, its bounds (`--bounds`, or the data's), the radius its disks and grid take
+/// (`--radius`, a field's r_min, or the set's minimum distance) and, under `--density`, the
+/// field's parameters.
+fn read_input(a: &RenderArgs, file: &str) -> Result<Input> {
+    let bytes = std::fs::read(file).with_context(|| format!("{INPUT} {file:?}: cannot read"))?;
+    let set = io::read(&bytes, io::Format::from_path(file))
+        .map_err(|e| anyhow!("{INPUT} {file:?}: {e}"))?;
+    let bounds = match &a.sample.bounds {
+        Some(b) => parse_bounds(b, set.dim)?,
+        None => data_bounds(&set),
+    };
+    let density = a.sample.field.density(set.dim)?;
+    let radius = match (
+        &density,
+        a.sample.radius.as_ref().map(crate::flags::Radii::smallest),
+    ) {
+        (Some(d), _) => d.map.r_min,
+        (None, Some(r)) => {
+            check_radius(r)?;
+            r
+        }
+        (None, None) => poisson_measure::min_distance(&set.coords, set.dim, None).unwrap_or(0.01),
+    };
+    let field = density.map(|d| {
+        let mut p = Params::new(set.dim, Spacing::Field(d));
+        p.radius = radius;
+        p.bounds = bounds.clone();
+        p
+    });
+    Ok((set, bounds, radius, field))
+}
+
+/// A generated set with its bounds, the radius it achieved and its parameters.
+fn generate(a: &RenderArgs) -> Result<Input> {
+    let params = a.sample.params()?;
+    let (i, j) = a.axes;
+    if params.dim > 1 && (i >= params.dim || j >= params.dim || i == j) {
+        bail!(
+            "{AXES} must be two different axes below {}, got {i},{j}",
+            params.dim
+        );
+    }
+    // Under --count, disks and the grid take the radius the search achieved.
+    let (set, params, secs) = timed_achieved(&params)?;
+    eprintln!("generated {} samples in {secs:.4} s", set.len());
+    Ok((set, params.bounds(), params.radius, Some(params)))
+}
+
+/// What is drawn: the set, its bounds, the radius of its disks, its parameters.
+type Input = (PointSet, Vec<(f64, f64)>, f64, Option<Params>);
+
 /// Renders a set and, when asked, its spectrum.
 ///
 /// # Errors
@@ -51,51 +102,8 @@ pub fn run(a: &RenderArgs) -> Result<()> {
     }
     let gpu = open_gpu(a.draw.adapter.as_deref())?;
     let (set, bounds, radius, params) = match &a.input {
-        Some(file) => {
-            let bytes =
-                std::fs::read(file).with_context(|| format!("{INPUT} {file:?}: cannot read"))?;
-            let set = io::read(&bytes, io::Format::from_path(file))
-                .map_err(|e| anyhow!("{INPUT} {file:?}: {e}"))?;
-            let bounds = match &a.sample.bounds {
-                Some(b) => parse_bounds(b, set.dim).map_err(|e| anyhow!(e))?,
-                None => data_bounds(&set),
-            };
-            let density = a.sample.field.density(set.dim).map_err(|e| anyhow!(e))?;
-            let radius = match (
-                &density,
-                a.sample.radius.as_ref().map(crate::flags::Radii::smallest),
-            ) {
-                (Some(d), _) => d.map.r_min,
-                (None, Some(r)) => {
-                    check_radius(r)?;
-                    r
-                }
-                (None, None) => {
-                    poisson_measure::min_distance(&set.coords, set.dim, None).unwrap_or(0.01)
-                }
-            };
-            let field = density.map(|d| {
-                let mut p = Params::new(set.dim, Spacing::Field(d));
-                p.radius = radius;
-                p.bounds = bounds.clone();
-                p
-            });
-            (set, bounds, radius, field)
-        }
-        None => {
-            let params = a.sample.params().map_err(|e| anyhow!(e))?;
-            let (i, j) = a.axes;
-            if params.dim > 1 && (i >= params.dim || j >= params.dim || i == j) {
-                bail!(
-                    "{AXES} must be two different axes below {}, got {i},{j}",
-                    params.dim
-                );
-            }
-            // Under --count, disks and the grid take the radius the search achieved.
-            let (set, params, secs) = timed_achieved(&params)?;
-            eprintln!("generated {} samples in {secs:.4} s", set.len());
-            (set, params.bounds(), params.radius, Some(params))
-        }
+        Some(file) => read_input(a, file)?,
+        None => generate(a)?,
     };
     let points = project(&set, a.axes).map_err(|e| user_error(&e))?;
     let (i, j) = if set.dim == 1 { (0, 0) } else { a.axes };
@@ -132,56 +140,71 @@ pub fn run(a: &RenderArgs) -> Result<()> {
         poisson_gpu::adapter_summary(&gpu.info)
     );
     if wants_spectrum {
-        // The same analysis as `spectrum`: crops inside a bounded domain under a Hann
-        // window, a small periodic box whole.
-        let mut sets = vec![points.clone()];
-        if let Some(params) = params.as_ref().filter(|_| a.input.is_none()) {
-            for m in 1..a.sets {
-                let mut p = params.clone();
-                p.seed = params.seed.wrapping_add(m as u64);
-                let (s, _) = timed(&p)?;
-                sets.push(project(&s, a.axes).map_err(|e| user_error(&e))?);
-            }
+        spectrum(a, &gpu, points, params.as_ref(), (lo, hi), radius)?;
+    }
+    Ok(())
+}
+
+/// The spectrum of the drawn set (and, for a generated one, of `--sets - 1` more seeds) as
+/// `spectrum` analyses it, written to `--spectrum` and `--radial`.
+fn spectrum(
+    a: &RenderArgs,
+    gpu: &poisson_gpu::Gpu,
+    points: Vec<[f64; 2]>,
+    params: Option<&Params>,
+    (lo, hi): ([f64; 2], [f64; 2]),
+    radius: f64,
+) -> Result<()> {
+    // The same analysis as `spectrum`: crops inside a bounded domain under a Hann
+    // window, a small periodic box whole.
+    let n = points.len();
+    let mut sets = vec![points];
+    if let Some(params) = params.filter(|_| a.input.is_none()) {
+        for m in 1..a.sets {
+            let mut p = params.clone();
+            p.seed = params.seed.wrapping_add(m as u64);
+            let (s, _) = timed(&p)?;
+            sets.push(project(&s, a.axes).map_err(|e| user_error(&e))?);
         }
-        let request = Request {
-            domain: Domain {
-                bounds: [(lo[0], hi[0]), (lo[1], hi[1])],
-                disk: a.sample.shape == ShapeKind::Ball,
-                periodic: a.sample.periodic,
-            },
-            radius: Some(radius),
-            frequencies: Some(a.frequencies),
-        };
-        let t = Instant::now();
-        let an = analyse(&sets, &request, (!a.cpu_spectrum).then_some(&gpu))
-            .map_err(|e| user_error(&e))?;
-        eprintln!(
-            "spectrum of {} set(s), {}x{} frequencies in {:.3} s on the {}",
+    }
+    let request = Request {
+        domain: Domain {
+            bounds: [(lo[0], hi[0]), (lo[1], hi[1])],
+            disk: a.sample.shape == ShapeKind::Ball,
+            periodic: a.sample.periodic,
+        },
+        radius: Some(radius),
+        frequencies: Some(a.frequencies),
+    };
+    let t = Instant::now();
+    let an =
+        analyse(&sets, &request, (!a.cpu_spectrum).then_some(gpu)).map_err(|e| user_error(&e))?;
+    eprintln!(
+        "spectrum of {} set(s), {}x{} frequencies in {:.3} s on the {}",
+        sets.len(),
+        a.frequencies,
+        a.frequencies,
+        t.elapsed().as_secs_f64(),
+        if a.cpu_spectrum { "CPU" } else { "GPU" }
+    );
+    if let Some(path) = &a.spectrum {
+        save_png(SPECTRUM, path, &an.image())?;
+    }
+    if let Some(path) = &a.radial {
+        let title = format!(
+            "radial power of {} point(s), {} set(s), {} square(s)",
+            n,
             sets.len(),
-            a.frequencies,
-            a.frequencies,
-            t.elapsed().as_secs_f64(),
-            if a.cpu_spectrum { "CPU" } else { "GPU" }
+            an.squares
         );
-        if let Some(path) = &a.spectrum {
-            save_png(SPECTRUM, path, &an.image())?;
-        }
-        if let Some(path) = &a.radial {
-            let title = format!(
-                "radial power of {} point(s), {} set(s), {} square(s)",
-                points.len(),
-                sets.len(),
-                an.squares
-            );
-            let chart = poisson_plot::chart::spectrum_chart(
-                &an.frequencies,
-                &an.radial,
-                an.effective_nyquist,
-                radius,
-                &title,
-            );
-            save_png(RADIAL, path, &chart.render(640, 320))?;
-        }
+        let chart = poisson_plot::chart::spectrum_chart(
+            &an.frequencies,
+            &an.radial,
+            an.effective_nyquist,
+            radius,
+            &title,
+        );
+        save_png(RADIAL, path, &chart.render(640, 320))?;
     }
     Ok(())
 }

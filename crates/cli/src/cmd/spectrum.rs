@@ -31,7 +31,7 @@ fn inputs(a: &SpectrumArgs) -> Result<Inputs> {
                 .map_err(|e| anyhow!("{file:?}: {e}"))?;
             let dim = set.dim;
             let bounds = match &a.sample.bounds {
-                Some(b) => parse_bounds(b, dim).map_err(|e| anyhow!(e))?,
+                Some(b) => parse_bounds(b, dim)?,
                 None => vec![(0.0, 1.0); dim],
             };
             let radius = a.sample.radius.as_ref().map(crate::flags::Radii::smallest);
@@ -41,7 +41,7 @@ fn inputs(a: &SpectrumArgs) -> Result<Inputs> {
             (vec![set], dim, bounds, radius)
         }
         None => {
-            let params = a.sample.params().map_err(|e| anyhow!(e))?;
+            let params = a.sample.params()?;
             let mut sets = Vec::with_capacity(a.sets);
             // Under --count, the frequency range follows the radius the search achieved
             // (the smallest over the sets), not the placeholder.

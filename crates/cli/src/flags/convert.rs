@@ -1,22 +1,23 @@
 //! The conversion: flags become library values (`Params`, bounds, point files, polygons).
 
 use super::defs::{SampleArgs, StatsArgs};
+use anyhow::anyhow;
 use poisson_core::{Params, ShapeKind, Spacing};
 
 /// Parses `MIN:MAX[,MIN:MAX...]`; one pair is repeated for every axis.
 ///
 /// # Errors
 /// A message naming `--bounds`, the bad part and the expected form.
-pub fn parse_bounds(s: &str, dim: usize) -> Result<Vec<(f64, f64)>, String> {
+pub fn parse_bounds(s: &str, dim: usize) -> anyhow::Result<Vec<(f64, f64)>> {
     let mut out = Vec::new();
     for part in s.split(',') {
         let (a, b) = part
             .split_once(':')
-            .ok_or_else(|| format!("--bounds: expected MIN:MAX, got {part:?}"))?;
+            .ok_or_else(|| anyhow!("--bounds: expected MIN:MAX, got {part:?}"))?;
         let parse = |x: &str| {
             x.trim()
                 .parse::<f64>()
-                .map_err(|_| format!("--bounds: {x:?} is not a number (in {part:?})"))
+                .map_err(|_| anyhow!("--bounds: {x:?} is not a number (in {part:?})"))
         };
         out.push((parse(a)?, parse(b)?));
     }
@@ -24,7 +25,7 @@ pub fn parse_bounds(s: &str, dim: usize) -> Result<Vec<(f64, f64)>, String> {
         out = vec![out[0]; dim];
     }
     if out.len() != dim {
-        return Err(format!(
+        return Err(anyhow!(
             "--bounds: got {} MIN:MAX pairs for --dim {dim}; give one per axis (or one for all)",
             out.len()
         ));
@@ -37,7 +38,7 @@ impl SampleArgs {
     ///
     /// # Errors
     /// A bad `--bounds`.
-    pub fn params(&self) -> Result<Params, String> {
+    pub fn params(&self) -> anyhow::Result<Params> {
         let bounds = match &self.bounds {
             Some(b) => parse_bounds(b, self.dim)?,
             None => Vec::new(),
@@ -45,11 +46,11 @@ impl SampleArgs {
         let density = self.field.density(self.dim)?;
         let count = match self.count {
             Some(n) if n < 1 => {
-                return Err(format!(
+                return Err(anyhow!(
                     "--count must be a whole number of samples, at least 1, got {n}"
                 ));
             }
-            Some(n) => Some(usize::try_from(n).map_err(|_| format!("--count: {n} is too large"))?),
+            Some(n) => Some(usize::try_from(n).map_err(|_| anyhow!("--count: {n} is too large"))?),
             None => None,
         };
         let spacing = match (density, &self.radius, count) {
@@ -58,11 +59,10 @@ impl SampleArgs {
             (None, Some(r), _) => Spacing::Radius(r.smallest()),
             (None, None, Some(n)) => Spacing::Count(n),
             (None, None, None) => {
-                return Err(
+                return Err(anyhow!(
                     "--radius is required: the minimum distance between samples, a \
                             number > 0 (or --count N, or --density with --rmin and --rmax)"
-                        .into(),
-                );
+                ));
             }
         };
         let initial = match &self.initial {
@@ -83,9 +83,9 @@ impl SampleArgs {
         p.shape = shape;
         p.bounds = bounds;
         p.periodic = self.periodic;
-        p.memory_budget = self.memory_mib.saturating_mul(1 << 20);
-        p.threads = self.threads;
-        p.tile_size = self.tile_size;
+        p.resources.memory_budget = self.memory_mib.saturating_mul(1 << 20);
+        p.resources.threads = self.threads;
+        p.resources.tile_size = self.tile_size;
         p.progressive = self.progressive;
         p.initial = initial;
         p.polygon = polygon;
@@ -99,7 +99,7 @@ impl StatsArgs {
     ///
     /// # Errors
     /// A bad `--bounds`, `--density` or `--polygon`, or no radius at all.
-    pub fn params(&self, dim: usize) -> Result<Params, String> {
+    pub fn params(&self, dim: usize) -> anyhow::Result<Params> {
         let bounds = match &self.bounds {
             Some(b) => parse_bounds(b, dim)?,
             None => vec![(0.0, 1.0); dim],
@@ -109,11 +109,10 @@ impl StatsArgs {
             (None, Some(r)) if r.0.len() > 1 => Spacing::AxisRadii(r.0.clone()),
             (None, Some(r)) => Spacing::Radius(r.smallest()),
             (None, None) => {
-                return Err(
+                return Err(anyhow!(
                     "--radius is required: the radius to test against (or --density \
                             with --rmin and --rmax)"
-                        .into(),
-                );
+                ));
             }
         };
         let (shape, polygon) = polygon_shape(self.shape, self.polygon.as_deref(), dim)?;
@@ -122,7 +121,7 @@ impl StatsArgs {
         p.polygon = polygon;
         p.bounds = bounds;
         p.periodic = self.periodic;
-        p.memory_budget = self.memory_mib.saturating_mul(1 << 20);
+        p.resources.memory_budget = self.memory_mib.saturating_mul(1 << 20);
         Ok(p)
     }
 }
@@ -131,10 +130,10 @@ impl StatsArgs {
 ///
 /// # Errors
 /// A message naming `flag` and the file: unreadable or not a point file.
-pub fn read_points(flag: &str, file: &str) -> Result<poisson_core::PointSet, String> {
-    let bytes = std::fs::read(file).map_err(|e| format!("{flag} {file:?}: cannot read: {e}"))?;
+pub fn read_points(flag: &str, file: &str) -> anyhow::Result<poisson_core::PointSet> {
+    let bytes = std::fs::read(file).map_err(|e| anyhow!("{flag} {file:?}: cannot read: {e}"))?;
     poisson_core::io::read(&bytes, poisson_core::io::Format::from_path(file))
-        .map_err(|e| format!("{flag} {file:?}: {e}"))
+        .map_err(|e| anyhow!("{flag} {file:?}: {e}"))
 }
 
 /// The shape and its polygon: `--polygon FILE` implies `--shape polygon`, which needs it.
@@ -145,27 +144,27 @@ pub fn polygon_shape(
     shape: ShapeKind,
     file: Option<&str>,
     dim: usize,
-) -> Result<(ShapeKind, Option<std::sync::Arc<poisson_core::Polygon>>), String> {
+) -> anyhow::Result<(ShapeKind, Option<std::sync::Arc<poisson_core::Polygon>>)> {
     let Some(file) = file else {
         if shape == ShapeKind::Polygon {
-            return Err("--shape polygon needs --polygon FILE.geojson".into());
+            return Err(anyhow!("--shape polygon needs --polygon FILE.geojson"));
         }
         return Ok((shape, None));
     };
     if !matches!(shape, ShapeKind::Polygon | ShapeKind::Box) {
-        return Err(format!(
+        return Err(anyhow!(
             "--polygon: the shape is the polygon, not --shape {shape:?}"
         ));
     }
     if dim != 2 {
-        return Err(format!(
+        return Err(anyhow!(
             "--polygon {file:?}: polygons are 2D, got --dim {dim}"
         ));
     }
     let text = std::fs::read_to_string(file)
-        .map_err(|e| format!("--polygon {file:?}: cannot read: {e}"))?;
+        .map_err(|e| anyhow!("--polygon {file:?}: cannot read: {e}"))?;
     let poly = poisson_core::Polygon::from_geojson(&text).map_err(|e| {
-        format!(
+        anyhow!(
             "--polygon {file:?}: {}",
             e.to_string().trim_start_matches("polygon ")
         )

@@ -1,6 +1,7 @@
 //! The declarations: every subcommand's flags (clap derive) and the value parsers clap calls.
 
 use super::density::DensityArgs;
+use anyhow::anyhow;
 use clap::{Args, Parser, Subcommand};
 use poisson_core::{Algorithm, ShapeKind, io::Format};
 
@@ -199,8 +200,8 @@ pub struct BenchGpuArgs {
 ///
 /// # Errors
 /// A message naming `--size`.
-pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let bad = || format!("--size must be WxH with whole numbers of pixels >= 1, got {s:?}");
+pub fn parse_size(s: &str) -> anyhow::Result<(u32, u32)> {
+    let bad = || anyhow!("--size must be WxH with whole numbers of pixels >= 1, got {s:?}");
     let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
     let w: u32 = w.trim().parse().map_err(|_| bad())?;
     let h: u32 = h.trim().parse().map_err(|_| bad())?;
@@ -210,8 +211,8 @@ pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
     Ok((w, h))
 }
 
-fn parse_axes(s: &str) -> Result<(usize, usize), String> {
-    let bad = || format!("--axes must be I,J (two axis numbers), got {s:?}");
+fn parse_axes(s: &str) -> anyhow::Result<(usize, usize)> {
+    let bad = || anyhow!("--axes must be I,J (two axis numbers), got {s:?}");
     let (i, j) = s.split_once(',').ok_or_else(bad)?;
     Ok((
         i.trim().parse().map_err(|_| bad())?,
@@ -376,23 +377,23 @@ impl Radii {
     }
 }
 
-fn parse_radii(s: &str) -> Result<Radii, String> {
+fn parse_radii(s: &str) -> anyhow::Result<Radii> {
     s.split(',')
         .map(|x| {
             x.trim().parse::<f64>().map_err(|_| {
-                format!("{x:?} is not a number (one radius, or one per axis: 0.01,0.04)")
+                anyhow!("{x:?} is not a number (one radius, or one per axis: 0.01,0.04)")
             })
         })
         .collect::<Result<Vec<_>, _>>()
         .map(Radii)
 }
 
-fn parse_shape(s: &str) -> Result<ShapeKind, String> {
-    s.parse().map_err(|e: poisson_core::Error| e.to_string())
+fn parse_shape(s: &str) -> anyhow::Result<ShapeKind> {
+    s.parse().map_err(|e: poisson_core::Error| anyhow!("{e}"))
 }
 
-fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
-    s.parse().map_err(|e: poisson_core::Error| e.to_string())
+fn parse_algorithm(s: &str) -> anyhow::Result<Algorithm> {
+    s.parse().map_err(|e: poisson_core::Error| anyhow!("{e}"))
 }
 
 /// What `generate` writes: a point file, or SVG circles.
@@ -415,13 +416,13 @@ impl OutFormat {
     }
 }
 
-fn parse_out_format(s: &str) -> Result<OutFormat, String> {
+fn parse_out_format(s: &str) -> anyhow::Result<OutFormat> {
     if s == "svg" {
         return Ok(OutFormat::Svg);
     }
     s.parse()
         .map(OutFormat::Points)
-        .map_err(|_| format!("--format must be csv, json, npy or svg, got {s:?}"))
+        .map_err(|_| anyhow!("--format must be csv, json, npy or svg, got {s:?}"))
 }
 
 /// `generate`.

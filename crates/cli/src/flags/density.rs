@@ -2,6 +2,7 @@
 //! [--gamma G] [--invert]`.
 
 use super::names::message;
+use anyhow::anyhow;
 use clap::Args;
 use poisson_core::{field::Density, field::DensitySource, field::Luma, field::RadiusMap};
 use std::sync::Arc;
@@ -39,14 +40,14 @@ impl DensityArgs {
     /// # Errors
     /// A missing --rmin or --rmax, an unreadable or undecodable picture, a bad gradient axis,
     /// and the radius map's errors, each naming its flag.
-    pub fn density(&self, dim: usize) -> Result<Option<Density>, String> {
+    pub fn density(&self, dim: usize) -> anyhow::Result<Option<Density>> {
         let Some(spec) = &self.density else {
             return Ok(None);
         };
         let (Some(r_min), Some(r_max)) = (self.rmin, self.rmax) else {
-            return Err(
-                "--density needs --rmin and --rmax: the radii where the field is 0 and 1".into(),
-            );
+            return Err(anyhow!(
+                "--density needs --rmin and --rmax: the radii where the field is 0 and 1"
+            ));
         };
         let map = RadiusMap {
             r_min,
@@ -54,36 +55,36 @@ impl DensityArgs {
             gamma: self.gamma,
             invert: self.invert,
         };
-        map.validate().map_err(|e| message(&e))?;
+        map.validate().map_err(|e| anyhow!(message(&e)))?;
         let source = if let Some(rest) = spec.strip_prefix("gradient") {
             let axis = match rest.strip_prefix(':') {
                 None if rest.is_empty() => 0,
                 Some(a) => a.parse::<usize>().map_err(|_| {
-                    format!("--density {spec:?}: the gradient axis must be a whole number")
+                    anyhow!("--density {spec:?}: the gradient axis must be a whole number")
                 })?,
                 None => return Err(bad_gradient(spec)),
             };
             if axis >= dim {
-                return Err(format!(
+                return Err(anyhow!(
                     "--density {spec:?}: the gradient axis must be below --dim {dim}"
                 ));
             }
             DensitySource::Gradient { axis }
         } else {
             if dim != 2 {
-                return Err(format!(
+                return Err(anyhow!(
                     "--density {spec:?}: a picture sets the density in 2D only, got --dim {dim}"
                 ));
             }
             let bytes = std::fs::read(spec)
-                .map_err(|e| format!("--density {spec:?}: cannot read the picture: {e}"))?;
-            let luma = Luma::decode(&bytes).map_err(|e| format!("--density {spec:?}: {e}"))?;
+                .map_err(|e| anyhow!("--density {spec:?}: cannot read the picture: {e}"))?;
+            let luma = Luma::decode(&bytes).map_err(|e| anyhow!("--density {spec:?}: {e}"))?;
             DensitySource::Image(Arc::new(luma))
         };
         Ok(Some(Density { source, map }))
     }
 }
 
-fn bad_gradient(spec: &str) -> String {
-    format!("--density {spec:?}: write gradient or gradient:AXIS")
+fn bad_gradient(spec: &str) -> anyhow::Error {
+    anyhow!("--density {spec:?}: write gradient or gradient:AXIS")
 }

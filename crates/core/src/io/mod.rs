@@ -1,18 +1,16 @@
 //! Point files: CSV (header `x0,x1,...`), JSON (`{"dim": D, "points": [[..], ..]}`) and
-//! NumPy `.npy` (float64, shape `(N, D)`), written and read; SVG for 2D sets; atomic writes.
-//! One file a format (`csv.rs`, `json.rs`, `npy.rs`, `svg.rs`), the streamed writer
+//! NumPy `.npy` (float64, shape `(N, D)`), written and read; atomic writes (SVG pictures of a
+//! set are `poisson-plot`'s). One file a format (`csv.rs`, `json.rs`, `npy.rs`), the streamed writer
 //! (`writer.rs`) and the atomic write (`atomic.rs`); every item is reached as `io::NAME`.
 
 mod atomic;
 mod csv;
 mod json;
 mod npy;
-mod svg;
 mod writer;
 
 pub use atomic::{write_atomic, write_atomic_file, write_file_atomic};
 pub use npy::{NpyLayout, npy_dim, npy_header, npy_layout, npy_value, read_npy_head};
-pub use svg::write_svg;
 pub use writer::{Writer, write_streamed};
 
 use crate::error::{Error, Result};

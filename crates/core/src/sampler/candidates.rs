@@ -15,7 +15,7 @@ impl<const N: usize> Samples<N> {
             let parent_idx = self.active[slot] as usize;
             self.parent = Some(parent_idx);
             let parent = self.points[parent_idx + 1];
-            let surface = self.algorithm == Algorithm::Surface;
+            let surface = self.rule.algorithm == Algorithm::Surface;
             // Direction for the 2D surface variant, rotated by 2 pi / k per candidate.
             let (mut c, mut s) = if surface && N == 2 {
                 let (s, c) = libm::sincos(core::f64::consts::TAU * self.rng.next_f64());
@@ -23,21 +23,21 @@ impl<const N: usize> Samples<N> {
             } else {
                 (1.0, 0.0)
             };
-            if self.use_gather && self.gather(&parent) {
+            if self.gathered.on && self.gather(&parent) {
                 if let Some(i) = self.grow_grouped(&parent, surface.then_some((c, s))) {
                     return Some(i);
                 }
                 self.active.swap_remove(slot);
                 continue;
             }
-            for _ in 0..self.k {
+            for _ in 0..self.rule.k {
                 let mut p = parent;
                 if surface {
-                    let rad = self.r * (1.0 + SURFACE_EPS);
+                    let rad = self.rule.r * (1.0 + SURFACE_EPS);
                     if N == 2 {
                         p[0] += rad * c;
                         p[1] += rad * s;
-                        let (sc, ss) = self.step;
+                        let (sc, ss) = self.rule.step;
                         (c, s) = (c * sc - s * ss, c * ss + s * sc);
                     } else {
                         let d = direction::<N>(&mut self.rng);
@@ -70,14 +70,14 @@ impl<const N: usize> Samples<N> {
     /// `surface` is the 2D surface variant's first direction (cos, sin); without it the
     /// offsets come from the shell buffer.
     fn grow_grouped(&mut self, parent: &[f64; N], surface: Option<(f64, f64)>) -> Option<usize> {
-        let mut left = self.k;
+        let mut left = self.rule.k;
         let mut dir = surface.unwrap_or((1.0, 0.0));
-        let rad = self.r * (1.0 + SURFACE_EPS);
+        let rad = self.rule.r * (1.0 + SURFACE_EPS);
         while left > 0 {
             let m = left.min(GROUP);
             let mut offs = [[0.0; N]; GROUP];
             if surface.is_some() {
-                let (sc, ss) = self.step;
+                let (sc, ss) = self.rule.step;
                 for v in &mut offs[..m] {
                     let (c, s) = dir;
                     v[0] = rad * c;
@@ -100,7 +100,7 @@ impl<const N: usize> Samples<N> {
             }
             let r2 = g.r2;
             let mut blocked = [false; GROUP];
-            let near = &self.near[..self.near_len];
+            let near = &self.gathered.points[..self.gathered.len];
             if g.any_periodic {
                 for q in near {
                     for j in 0..GROUP {
@@ -144,7 +144,7 @@ mod tests {
     /// Runs a sampler with the gathered, grouped test on or off.
     fn run<const N: usize>(s: &Sampler<N>, gather: bool) -> (Vec<[f64; N]>, u64) {
         let mut run = Samples::start(s).expect("valid");
-        run.use_gather = gather;
+        run.gathered.on = gather;
         while run.advance() {}
         let candidates = run.candidates();
         (run.into_points(), candidates)

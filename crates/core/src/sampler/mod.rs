@@ -14,8 +14,8 @@ use crate::domain::{Aabb, Ball, Domain, Shape};
 use crate::error::{Error, Result};
 use crate::grid::{Cells, Geom, Offsets};
 use crate::limits::{
-    DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, MAXIMAL_MAX_DIM, SCALE_MAX, SCALE_MIN,
-    SURFACE_EPS,
+    DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, MAXIMAL_MAX_DIM, SCALE_MAX,
+    SURFACE_EPS, check_radius,
 };
 use crate::rng::Rng;
 use std::sync::Arc;
@@ -486,32 +486,56 @@ pub struct Samples<const N: usize> {
     points: Vec<[f64; N]>,
     active: Vec<u32>,
     rng: Rng,
-    k: usize,
-    r: f64,
-    algorithm: Algorithm,
+    /// How candidates are proposed.
+    rule: Rule,
     state: State<N>,
     fails: usize,
     candidates: u64,
     parent: Option<usize>,
-    /// cos and sin of the surface variant's angle step 2 pi / k.
-    step: (f64, f64),
     /// The gap-filling phase of [`Algorithm::Maximal`].
     fill: Fill<N>,
-    /// The samples within [`gather_reach2`] of the current parent (2D only): the first
-    /// `near_len` entries are valid; the buffer holds one per offset of the parent's window.
-    near: Vec<[f64; N]>,
-    near_len: usize,
-    /// The occupied cells of the parent's window, the first pass of [`Self::gather`].
-    near_ids: Vec<u32>,
+    /// The current parent's gathered neighbourhood (2D).
+    gathered: Gathered<N>,
     /// Shell offsets drawn ahead in batches, from their own generator.
     shell: ShellBuffer<N>,
+    /// The samples that blocked the latest candidates.
+    recent: Recent<N>,
+    /// Where the run may place samples and draw darts.
+    area: Area<N>,
+}
+
+/// How a run proposes candidates.
+#[derive(Clone, Copy)]
+struct Rule {
+    k: usize,
+    r: f64,
+    algorithm: Algorithm,
+    /// cos and sin of the surface variant's angle step 2 pi / k.
+    step: (f64, f64),
+}
+
+/// The samples within [`gather_reach2`] of the current parent (2D only).
+struct Gathered<const N: usize> {
+    /// The first `len` entries are valid; the buffer holds one per offset of the parent's
+    /// window.
+    points: Vec<[f64; N]>,
+    len: usize,
+    /// The occupied cells of the parent's window, the first pass of [`Samples::gather`].
+    ids: Vec<u32>,
     /// Whether each parent's neighbourhood is gathered and its candidates tested in groups
     /// (2D, k >= [`gather_min_k`]); the result is the same either way.
-    use_gather: bool,
-    /// The samples that blocked the latest candidates (at infinity until filled), a ring
-    /// whose next slot is `recent_next`.
-    recent: [[f64; N]; RECENT],
-    recent_next: usize,
+    on: bool,
+}
+
+/// The samples that blocked the latest candidates (at infinity until filled), a ring whose
+/// next slot is `next`.
+struct Recent<const N: usize> {
+    points: [[f64; N]; RECENT],
+    next: usize,
+}
+
+/// Where a run places samples and draws darts.
+struct Area<const N: usize> {
     /// In a tile's run, where candidates may go: the tile and the near part of the
     /// neighbours that come later (see `tiled.rs`); `None` in a whole-domain run.
     region: Option<tiling::Region<N>>,
@@ -532,27 +556,8 @@ pub struct Samples<const N: usize> {
 impl<const N: usize> core::fmt::Debug for Samples<N> {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.debug_struct("Samples")
-            .field("samples", &(self.points.len() - 1 - self.halo))
+            .field("samples", &(self.points.len() - 1 - self.area.halo))
             .field("active", &self.active.len())
             .finish_non_exhaustive()
     }
-}
-
-/// Checks a radius: finite, positive, and within [`SCALE_MIN`]..=[`SCALE_MAX`].
-///
-/// # Errors
-/// [`Error::InvalidRadius`] and [`Error::OutOfRange`].
-pub fn check_radius(r: f64) -> Result<()> {
-    if !(r.is_finite() && r > 0.0) {
-        return Err(Error::InvalidRadius(r));
-    }
-    if !(SCALE_MIN..=SCALE_MAX).contains(&r) {
-        return Err(Error::OutOfRange {
-            what: "radius",
-            value: r,
-            min: SCALE_MIN,
-            max: SCALE_MAX,
-        });
-    }
-    Ok(())
 }

@@ -35,9 +35,9 @@ impl<const N: usize> Samples<N> {
             return false;
         };
         let g = &self.geom;
-        let lim = gather_reach2(self.algorithm, g);
+        let lim = gather_reach2(self.rule.algorithm, g);
         let c = g.cell_of(parent);
-        let ids: &mut [u32] = &mut self.near_ids;
+        let ids: &mut [u32] = &mut self.gathered.ids;
         let slots: &[u32] = slots;
         // Two passes without a data-dependent branch: the occupied cells of the window
         // (occupancy is a coin flip a branch would mispredict), then the samples among them
@@ -62,7 +62,7 @@ impl<const N: usize> Samples<N> {
                 n += usize::from(v != 0);
             }
         }
-        let near: &mut [[f64; N]] = &mut self.near;
+        let near: &mut [[f64; N]] = &mut self.gathered.points;
         let points: &[[f64; N]] = &self.points;
         let mut m = 0;
         if g.any_periodic {
@@ -78,7 +78,7 @@ impl<const N: usize> Samples<N> {
                 m += usize::from(euclid2(parent, &q) < lim);
             }
         }
-        self.near_len = m;
+        self.gathered.len = m;
         true
     }
 
@@ -98,11 +98,11 @@ impl<const N: usize> Samples<N> {
         let g = &self.geom;
         let mut hit = false;
         if g.any_periodic {
-            for q in &self.recent {
+            for q in &self.recent.points {
                 hit |= g.dist2(p, q) < g.r2;
             }
         } else {
-            for q in &self.recent {
+            for q in &self.recent.points {
                 hit |= euclid2(p, q) < g.r2;
             }
         }
@@ -112,8 +112,8 @@ impl<const N: usize> Samples<N> {
         let Some(q) = self.blocker(p) else {
             return false;
         };
-        self.recent[self.recent_next] = q;
-        self.recent_next = (self.recent_next + 1) % RECENT;
+        self.recent.points[self.recent.next] = q;
+        self.recent.next = (self.recent.next + 1) % RECENT;
         true
     }
 

@@ -5,8 +5,8 @@ use super::checks::{Budget, budget, check_initial, validate};
 use super::drive::{self, Grow};
 use super::query::gather_reach2;
 use super::{
-    Algorithm, Fill, Layout, MAX_SLOT_DIM, Progress, RECENT, Sampler, Samples, ShellBuffer, State,
-    TILE_FIRST_TRIES, TILE_RESEED_FAILS, gather_min_k,
+    Algorithm, Area, Fill, Gathered, Layout, MAX_SLOT_DIM, Progress, RECENT, Recent, Rule, Sampler,
+    Samples, ShellBuffer, State, TILE_FIRST_TRIES, TILE_RESEED_FAILS, gather_min_k,
 };
 use crate::domain::{Aabb, Shape};
 use crate::error::Result;
@@ -126,9 +126,9 @@ impl<const N: usize> Samples<N> {
         };
         let bounds = s.shape.bounds();
         let mut run = Self::assemble(s, shape, geom, layout, seed);
-        if run.algorithm == Algorithm::Maximal {
+        if run.rule.algorithm == Algorithm::Maximal {
             // Gap filling runs once over the whole domain after the tiles.
-            run.algorithm = Algorithm::Bridson;
+            run.rule.algorithm = Algorithm::Bridson;
         }
         // First samples and darts go into the tile itself.
         let lo: [f64; N] = core::array::from_fn(|i| tile.min[i].max(bounds.min[i]));
@@ -137,22 +137,22 @@ impl<const N: usize> Samples<N> {
             return None;
         }
         let (lo, hi) = part.unwrap_or((lo, hi));
-        run.draw_lo = lo;
-        run.draw_extent = core::array::from_fn(|i| hi[i] - lo[i]);
+        run.area.draw_lo = lo;
+        run.area.draw_extent = core::array::from_fn(|i| hi[i] - lo[i]);
         if matches!(s.shape, Shape::Box(_)) {
-            run.fast = region.tile;
+            run.area.fast = region.tile;
         }
-        run.region = Some(region);
+        run.area.region = Some(region);
         // The earlier tiles' fronts in this tile grow on into it, as they would in one grid:
         // the tile resumes where they stopped.
         for &(p, front) in halo {
             let idx = run.place(p);
-            if front && run.algorithm != Algorithm::Dart && tile.contains(&p) {
+            if front && run.rule.algorithm != Algorithm::Dart && tile.contains(&p) {
                 run.active.push(idx as u32);
             }
         }
-        run.halo = halo.len();
-        run.reseed = TILE_RESEED_FAILS;
+        run.area.halo = halo.len();
+        run.area.reseed = TILE_RESEED_FAILS;
         if !run.active.is_empty() {
             run.state = State::Running;
             return Some(run);
@@ -191,43 +191,51 @@ impl<const N: usize> Samples<N> {
             points: vec![[f64::INFINITY; N]],
             active: Vec::new(),
             rng,
-            k: s.k,
-            r: s.radius,
-            algorithm: s.algorithm,
+            rule: Rule {
+                k: s.k,
+                r: s.radius,
+                algorithm: s.algorithm,
+                step: (cos, sin),
+            },
             state: State::Done,
             fails: 0,
             candidates: 0,
             parent: None,
-            step: (cos, sin),
             fill: Fill::default(),
-            near: Vec::new(),
-            near_len: 0,
-            near_ids: Vec::new(),
+            gathered: Gathered {
+                points: Vec::new(),
+                len: 0,
+                ids: Vec::new(),
+                on: false,
+            },
             shell: ShellBuffer::new(s.radius, shell_rng),
-            use_gather: false,
-            recent: [[f64::INFINITY; N]; RECENT],
-            recent_next: 0,
-            region: None,
-            fast,
-            draw_lo,
-            draw_extent,
-            halo: 0,
-            reseed: 0,
+            recent: Recent {
+                points: [[f64::INFINITY; N]; RECENT],
+                next: 0,
+            },
+            area: Area {
+                region: None,
+                fast,
+                draw_lo,
+                draw_extent,
+                halo: 0,
+                reseed: 0,
+            },
         };
         if let Layout::Slot { pick, .. } = &run.layout
             && !pick.offsets.is_empty()
         {
-            run.use_gather = s.k >= gather_min_k(s.algorithm);
+            run.gathered.on = s.k >= gather_min_k(s.algorithm);
             // One entry per cell of the window: a slot holds at most one sample.
-            run.near = vec![[0.0; N]; pick.offsets.len()];
-            run.near_ids = vec![0; pick.offsets.len()];
+            run.gathered.points = vec![[0.0; N]; pick.offsets.len()];
+            run.gathered.ids = vec![0; pick.offsets.len()];
         }
         run
     }
 
     /// Finds the starting sample (not yet inserted).
     pub(super) fn first_point(&mut self) -> Result<[f64; N]> {
-        let (lo, extent) = (&self.draw_lo, &self.draw_extent);
+        let (lo, extent) = (&self.area.draw_lo, &self.area.draw_extent);
         let rng = &mut self.rng;
         let shape = &self.shape;
         drive::first_point(
@@ -241,12 +249,12 @@ impl<const N: usize> Samples<N> {
     pub(super) fn inside(&self, p: &[f64; N]) -> bool {
         // Most candidates land in `fast`, a box wholly inside: the domain's box, or a tile
         // of a box domain.
-        self.fast.contains(p) || self.inside_slow(p)
+        self.area.fast.contains(p) || self.inside_slow(p)
     }
 
     #[inline(never)]
     fn inside_slow(&self, p: &[f64; N]) -> bool {
-        match &self.region {
+        match &self.area.region {
             None => !matches!(self.shape, Shape::Box(_)) && self.shape.contains(p),
             Some(r) if r.tile.contains(p) => self.shape.contains(p),
             Some(r) => r.allows(p) && self.shape.contains(p),
@@ -255,7 +263,7 @@ impl<const N: usize> Samples<N> {
 
     #[inline]
     pub(super) fn uniform_in_bounds(&mut self) -> [f64; N] {
-        let (lo, extent) = (&self.draw_lo, &self.draw_extent);
+        let (lo, extent) = (&self.area.draw_lo, &self.area.draw_extent);
         let rng = &mut self.rng;
         core::array::from_fn(|i| lo[i] + extent[i] * rng.next_f64())
     }
@@ -270,14 +278,14 @@ impl<const N: usize> Samples<N> {
     pub(super) fn front(&self) -> Vec<bool> {
         self.points()
             .iter()
-            .map(|p| self.region.as_ref().is_some_and(|r| !r.grows(p)))
+            .map(|p| self.area.region.as_ref().is_some_and(|r| !r.grows(p)))
             .collect()
     }
 
     /// Samples accepted so far, in order.
     #[must_use]
     pub fn points(&self) -> &[[f64; N]] {
-        &self.points[1 + self.halo..]
+        &self.points[1 + self.area.halo..]
     }
 
     /// Indices (into [`Samples::points`]) of the samples still active.
@@ -308,7 +316,7 @@ impl<const N: usize> Samples<N> {
     #[must_use]
     pub fn progress(&self) -> Progress {
         Progress {
-            samples: self.points.len() - 1 - self.halo,
+            samples: self.points.len() - 1 - self.area.halo,
             active: self.active.len(),
             candidates: self.candidates,
         }
@@ -318,7 +326,7 @@ impl<const N: usize> Samples<N> {
     #[must_use]
     pub fn into_points(self) -> Vec<[f64; N]> {
         let mut points = self.points;
-        points.drain(..1 + self.halo);
+        points.drain(..1 + self.area.halo);
         points
     }
 
@@ -344,7 +352,9 @@ impl<const N: usize> Samples<N> {
 
     pub(super) fn insert(&mut self, p: [f64; N]) -> usize {
         let idx = self.place(p);
-        if self.algorithm != Algorithm::Dart && self.region.as_ref().is_none_or(|k| k.grows(&p)) {
+        if self.rule.algorithm != Algorithm::Dart
+            && self.area.region.as_ref().is_none_or(|k| k.grows(&p))
+        {
             self.active.push(idx as u32);
         }
         idx
@@ -388,12 +398,12 @@ impl<const N: usize> Grow for Samples<N> {
 
     #[inline]
     fn algorithm(&self) -> Algorithm {
-        self.algorithm
+        self.rule.algorithm
     }
 
     #[inline]
     fn k(&self) -> usize {
-        self.k
+        self.rule.k
     }
 
     #[inline]
@@ -408,7 +418,7 @@ impl<const N: usize> Grow for Samples<N> {
 
     #[inline]
     fn reseed_fails(&self) -> usize {
-        self.reseed
+        self.area.reseed
     }
 
     #[inline]

@@ -116,7 +116,7 @@ impl<const N: usize> Samples<N> {
         let d = direction::<N>(&mut self.rng);
         let u = self.rng.next_f64();
         let n = N as f64;
-        let t = self.r * libm::pow(1.0 + u * (libm::pow(2.0, n) - 1.0), 1.0 / n);
+        let t = self.rule.r * libm::pow(1.0 + u * (libm::pow(2.0, n) - 1.0), 1.0 / n);
         d.map(|x| x * t)
     }
 }

@@ -55,27 +55,14 @@ pub(super) fn run<const N: usize>(
     progress: &mut dyn FnMut(&Progress),
     cancel: Option<&AtomicBool>,
 ) -> Result<usize> {
-    let bounds = validate(s)?;
-    // What a tiled run holds at once: the rows in flight and the two around them, each tile
-    // small enough for u32 indices.
-    let budget = super::checks::unchecked_budget(s, &bounds);
-    let tiles: f64 = plan.n.iter().map(|&n| n as f64).product();
-    let per_row = budget.est / plan.n[N - 1] as f64;
-    let held = per_row * (WINDOW_ROWS + 2) as f64 * budget.per_point;
-    if held > budget.bytes as f64 {
-        return Err(budget.over(held, "rows of tiles held while streaming"));
-    }
-    if budget.est / tiles > f64::from(u32::MAX / 4) {
-        return Err(budget.over(held, "samples in one tile past u32 indices"));
-    }
+    check_memory(s, plan)?;
     let threads = match s.threads {
         0 => std::thread::available_parallelism().map_or(1, usize::from),
         t => t,
     };
     let maximal = s.algorithm == Algorithm::Maximal;
     let mut kept: Vec<[f64; N]> = Vec::new();
-    let mut total = 0usize;
-    let mut candidates = 0u64;
+    let mut tally = Tally::default();
     let mut schedule = Schedule::new(plan, s.seed);
     let rows = plan.n[N - 1];
     let stop = AtomicBool::new(false);
@@ -85,29 +72,10 @@ pub(super) fn run<const N: usize>(
     let job_rx = std::sync::Mutex::new(job_rx);
     let (out_tx, out_rx) = std::sync::mpsc::channel::<Result<TileOut<N>>>();
     let result = std::thread::scope(|scope| -> Result<()> {
-        let workers = threads.max(1);
         if threads > 1 {
-            for _ in 0..workers {
-                let out_tx = out_tx.clone();
-                let job_rx = &job_rx;
-                let stopped = &stopped;
-                scope.spawn(move || {
-                    loop {
-                        let job = match job_rx.lock() {
-                            Ok(rx) => rx.recv(),
-                            Err(_) => break,
-                        };
-                        let Ok(job) = job else { break };
-                        let out = if stopped() {
-                            Err(crate::Error::Cancelled)
-                        } else {
-                            run_tile(s, plan, job, cancel)
-                        };
-                        if out_tx.send(out).is_err() {
-                            break;
-                        }
-                    }
-                });
+            for _ in 0..threads {
+                let (out_tx, job_rx, stopped) = (out_tx.clone(), &job_rx, &stopped);
+                scope.spawn(move || worker(s, plan, job_rx, &out_tx, stopped, cancel));
             }
         }
         let mut in_flight = 0usize;
@@ -119,43 +87,32 @@ pub(super) fn run<const N: usize>(
             {
                 queue.extend(schedule.enter_row());
             }
-            if outcome.is_ok() {
-                while let Some(job) = queue.pop_front() {
-                    if threads > 1 {
-                        in_flight += 1;
-                        if job_tx.send(job).is_err() {
-                            in_flight -= 1;
-                        }
-                    } else {
-                        let out = if stopped() {
-                            Err(crate::Error::Cancelled)
-                        } else {
-                            run_tile(s, plan, job, cancel)
-                        };
-                        // One thread: run each job here, in order, then schedule its release.
-                        match out {
-                            Ok(out) => {
-                                total += out.done.points.len();
-                                candidates += out.candidates;
-                                queue.extend(schedule.finish(out));
-                            }
-                            Err(e) => {
-                                outcome = Err(e);
-                                break;
-                            }
-                        }
+            while outcome.is_ok()
+                && let Some(job) = queue.pop_front()
+            {
+                if threads > 1 {
+                    in_flight += 1;
+                    if job_tx.send(job).is_err() {
+                        in_flight -= 1;
                     }
+                    continue;
+                }
+                // One thread: run each job here, in order, then schedule its release.
+                let out = if stopped() {
+                    Err(crate::Error::Cancelled)
+                } else {
+                    run_tile(s, plan, job, cancel)
+                };
+                match out {
+                    Ok(out) => queue.extend(tally.finish(&mut schedule, out)),
+                    Err(e) => outcome = Err(e),
                 }
             }
             if threads > 1 && in_flight > 0 {
                 let out = out_rx.recv().map_err(|_| crate::Error::Cancelled)?;
                 in_flight -= 1;
                 match out {
-                    Ok(out) if outcome.is_ok() => {
-                        total += out.done.points.len();
-                        candidates += out.candidates;
-                        queue.extend(schedule.finish(out));
-                    }
+                    Ok(out) if outcome.is_ok() => queue.extend(tally.finish(&mut schedule, out)),
                     Ok(_) => {}
                     Err(e) => {
                         stop.store(true, Ordering::Relaxed);
@@ -166,28 +123,13 @@ pub(super) fn run<const N: usize>(
                 }
             }
             if outcome.is_ok() {
-                let before = schedule.next.0;
-                let handed = schedule.hand_over(&mut |done| {
-                    let points = &done.points;
-                    if maximal {
-                        kept.extend_from_slice(points);
-                        Ok(())
-                    } else if points.is_empty() {
-                        Ok(())
-                    } else {
-                        sink(points)
-                    }
-                });
+                let (moved, handed) = hand_over(&mut schedule, maximal.then_some(&mut kept), sink);
                 if let Err(e) = handed {
                     stop.store(true, Ordering::Relaxed);
                     outcome = Err(e);
                 }
-                if schedule.next.0 > before {
-                    progress(&Progress {
-                        samples: total,
-                        active: 0,
-                        candidates,
-                    });
+                if moved {
+                    progress(&tally.progress());
                 }
             }
             let idle = in_flight == 0 && (queue.is_empty() || outcome.is_err());
@@ -207,15 +149,104 @@ pub(super) fn run<const N: usize>(
         drop(kept);
         drive(&mut fill, None, cancel)?;
         let points = fill.into_points();
-        total = points.len();
-        progress(&Progress {
-            samples: total,
-            active: 0,
-            candidates,
-        });
+        tally.total = points.len();
+        progress(&tally.progress());
         sink(&points)?;
     }
-    Ok(total)
+    Ok(tally.total)
+}
+
+/// Hands the tiles finished in order over: to `sink`, or into `kept` for maximal mode's fill.
+/// Returns whether any was handed over, and the first error of `sink`.
+fn hand_over<const N: usize>(
+    schedule: &mut Schedule<N>,
+    mut kept: Option<&mut Vec<[f64; N]>>,
+    sink: &mut dyn FnMut(&[[f64; N]]) -> Result<()>,
+) -> (bool, Result<()>) {
+    let before = schedule.next.0;
+    let handed = schedule.hand_over(&mut |done| {
+        let points = &done.points;
+        if let Some(kept) = kept.as_deref_mut() {
+            kept.extend_from_slice(points);
+            Ok(())
+        } else if points.is_empty() {
+            Ok(())
+        } else {
+            sink(points)
+        }
+    });
+    (schedule.next.0 > before, handed)
+}
+
+/// What a tiled run holds at once: the rows in flight and the two around them, each tile
+/// small enough for u32 indices.
+fn check_memory<const N: usize>(s: &Sampler<N>, plan: &Plan<N>) -> Result<()> {
+    let bounds = validate(s)?;
+    let budget = super::checks::unchecked_budget(s, &bounds);
+    let tiles: f64 = plan.n.iter().map(|&n| n as f64).product();
+    let per_row = budget.est / plan.n[N - 1] as f64;
+    let held = per_row * (WINDOW_ROWS + 2) as f64 * budget.per_point;
+    if held > budget.bytes as f64 {
+        return Err(budget.over(held, "rows of tiles held while streaming"));
+    }
+    if budget.est / tiles > f64::from(u32::MAX / 4) {
+        return Err(budget.over(held, "samples in one tile past u32 indices"));
+    }
+    Ok(())
+}
+
+/// A worker thread: runs the jobs it receives until the channel closes.
+fn worker<const N: usize>(
+    s: &Sampler<N>,
+    plan: &Plan<N>,
+    jobs: &std::sync::Mutex<std::sync::mpsc::Receiver<Job<N>>>,
+    out: &std::sync::mpsc::Sender<Result<TileOut<N>>>,
+    stopped: &dyn Fn() -> bool,
+    cancel: Option<&AtomicBool>,
+) {
+    loop {
+        let job = match jobs.lock() {
+            Ok(rx) => rx.recv(),
+            Err(_) => break,
+        };
+        let Ok(job) = job else { break };
+        let done = if stopped() {
+            Err(crate::Error::Cancelled)
+        } else {
+            run_tile(s, plan, job, cancel)
+        };
+        if out.send(done).is_err() {
+            break;
+        }
+    }
+}
+
+/// The samples and candidates of the tiles finished so far.
+#[derive(Default)]
+struct Tally {
+    total: usize,
+    candidates: u64,
+}
+
+impl Tally {
+    /// Counts a finished tile and hands it to the schedule; returns the jobs it releases.
+    fn finish<const N: usize>(
+        &mut self,
+        schedule: &mut Schedule<N>,
+        out: TileOut<N>,
+    ) -> Vec<Job<N>> {
+        self.total += out.done.points.len();
+        self.candidates += out.candidates;
+        schedule.finish(out)
+    }
+
+    fn progress(&self) -> Progress {
+        Progress {
+            samples: self.total,
+            active: 0,
+            candidates: self.candidates,
+        }
+    }
 }
 
 /// Runs one tile against the finished samples around it.

@@ -33,6 +33,49 @@ impl ControlsPanel {
                 .logarithmic(true)
                 .text("k"),
         );
+        self.shape_ui(ui, s);
+        egui::ComboBox::from_label("algorithm")
+            .selected_text(s.algorithm.clone())
+            .show_ui(ui, |ui| {
+                for a in poisson_core::Algorithm::ALL {
+                    ui.selectable_value(&mut s.algorithm, a.name().to_string(), a.name());
+                }
+            });
+        ui.horizontal(|ui| {
+            ui.add(egui::DragValue::new(&mut s.seed).prefix("seed "));
+            if ui.button("re-roll").clicked() {
+                s.seed = s
+                    .seed
+                    .wrapping_mul(6_364_136_223_846_793_005)
+                    .wrapping_add(1_442_695_040_888_963_407)
+                    >> 16;
+            }
+        });
+        ui.add_enabled(
+            s.shape == ShapeChoice::Rectangle,
+            egui::Checkbox::new(&mut s.periodic, "periodic"),
+        );
+        ui.add(egui::Slider::new(&mut s.dim, 1..=poisson_core::limits::MAX_DIM).text("dimension"));
+        if s.dim > 2 {
+            ui.horizontal(|ui| {
+                ui.label("axes");
+                ui.add(egui::DragValue::new(&mut s.axes.0).range(0..=s.dim - 1));
+                ui.add(egui::DragValue::new(&mut s.axes.1).range(0..=s.dim - 1));
+            });
+        }
+        ui.separator();
+        self.density_ui(ui, s);
+        ui.separator();
+        ui.heading("Display");
+        ui.checkbox(&mut s.disks, "disks of radius r/2");
+        ui.checkbox(&mut s.light, "light theme");
+        ui.checkbox(&mut s.by_order, "colour by order");
+        ui.checkbox(&mut s.grid, "grid when zoomed in");
+        ui.button("reset view").clicked()
+    }
+
+    /// The shape: the built-ins, a mask or GeoJSON file typed in, and initial points.
+    fn shape_ui(&mut self, ui: &mut egui::Ui, s: &mut Settings) {
         egui::ComboBox::from_label("shape")
             .selected_text(match &s.shape {
                 ShapeChoice::Rectangle => "rectangle".to_string(),
@@ -90,44 +133,6 @@ impl ControlsPanel {
                 s.initial = None;
             }
         });
-        egui::ComboBox::from_label("algorithm")
-            .selected_text(s.algorithm.clone())
-            .show_ui(ui, |ui| {
-                for a in poisson_core::Algorithm::ALL {
-                    ui.selectable_value(&mut s.algorithm, a.name().to_string(), a.name());
-                }
-            });
-        ui.horizontal(|ui| {
-            ui.add(egui::DragValue::new(&mut s.seed).prefix("seed "));
-            if ui.button("re-roll").clicked() {
-                s.seed = s
-                    .seed
-                    .wrapping_mul(6_364_136_223_846_793_005)
-                    .wrapping_add(1_442_695_040_888_963_407)
-                    >> 16;
-            }
-        });
-        ui.add_enabled(
-            s.shape == ShapeChoice::Rectangle,
-            egui::Checkbox::new(&mut s.periodic, "periodic"),
-        );
-        ui.add(egui::Slider::new(&mut s.dim, 1..=poisson_core::limits::MAX_DIM).text("dimension"));
-        if s.dim > 2 {
-            ui.horizontal(|ui| {
-                ui.label("axes");
-                ui.add(egui::DragValue::new(&mut s.axes.0).range(0..=s.dim - 1));
-                ui.add(egui::DragValue::new(&mut s.axes.1).range(0..=s.dim - 1));
-            });
-        }
-        ui.separator();
-        self.density_ui(ui, s);
-        ui.separator();
-        ui.heading("Display");
-        ui.checkbox(&mut s.disks, "disks of radius r/2");
-        ui.checkbox(&mut s.light, "light theme");
-        ui.checkbox(&mut s.by_order, "colour by order");
-        ui.checkbox(&mut s.grid, "grid when zoomed in");
-        ui.button("reset view").clicked()
     }
 
     /// The Density section: none, a gradient or a picture (built in, typed or dropped), the

@@ -211,7 +211,8 @@ fn export_png(s: &Settings, what: &Exported<'_>) -> String {
     }
 }
 
-/// Writes the set as SVG circles at each sample's radius ([`io::write_svg`]), atomically.
+/// Writes the set as SVG circles at each sample's radius
+/// ([`poisson_plot::svg::write_circles`]), atomically.
 fn export_svg(s: &Settings, what: &Exported<'_>) -> String {
     let (Some(set), Some(params)) = (what.set, &what.params) else {
         return "nothing to export yet".into();
@@ -219,9 +220,15 @@ fn export_svg(s: &Settings, what: &Exported<'_>) -> String {
     if set.dim != 2 {
         return format!("SVG needs a 2D set, this one is {}D", set.dim);
     }
+    let circles = match params.circles(set) {
+        Ok(c) => c,
+        Err(e) => return format!("cannot write the SVG: {e}"),
+    };
+    let b = params.bounds();
+    let bounds = [b[0], b[1]];
     let path = export_path(s, "poisson-lab.svg");
     match io::write_atomic(&path, |w| {
-        io::write_svg(set, params, 0.5, w).map_err(std::io::Error::other)
+        poisson_plot::svg::write_circles(circles.iter().copied(), bounds, 0.5, w)
     }) {
         Ok(()) => format!("{} circles saved to {}", set.len(), path.display()),
         Err(e) => format!("cannot write {}: {e}", path.display()),

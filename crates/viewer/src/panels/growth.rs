@@ -85,7 +85,7 @@ impl GrowthPanel {
                 Some(m) => worker::mask_sampler(&params, m),
                 None => params.sampler::<2>(),
             };
-            sampler.and_then(|s| s.iter()).map_err(|e| e.to_string())
+            Ok(sampler.and_then(|s| s.iter())?)
         });
         match started {
             Ok(run) => {
@@ -94,7 +94,7 @@ impl GrowthPanel {
                     playing: false,
                 });
             }
-            Err(e) => *message = Some(e),
+            Err(e) => *message = Some(e.to_string()),
         }
     }
 

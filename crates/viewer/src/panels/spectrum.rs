@@ -7,6 +7,7 @@
 //! algorithms and of random and jittered points at the same density.
 
 use crate::background::spawn;
+use crate::error::ViewerError;
 use crate::settings::{Settings, ShapeChoice};
 use poisson_core::{Algorithm, Params, ShapeKind, Spacing};
 use poisson_gpu::Gpu;
@@ -38,7 +39,7 @@ pub struct SpectrumPanel {
     pub show: bool,
     /// Whether the comparison curves are wanted.
     compare: bool,
-    pending: Option<(u64, Promise<Result<Computed, String>>)>,
+    pending: Option<(u64, Promise<Result<Computed, ViewerError>>)>,
     shown: Option<(u64, egui::TextureHandle, Computed)>,
     error: Option<String>,
     pending_cmp: Option<(u64, Promise<Curves>)>,
@@ -72,13 +73,18 @@ fn curve(an: &Analysis, values: &[f64], r: f64) -> Curve {
         .collect()
 }
 
-fn compute(points: &[[f64; 2]], d: Domain, r: f64, gpu: Option<&Gpu>) -> Result<Computed, String> {
+fn compute(
+    points: &[[f64; 2]],
+    d: Domain,
+    r: f64,
+    gpu: Option<&Gpu>,
+) -> Result<Computed, ViewerError> {
     let req = Request {
         domain: d,
         radius: Some(r),
         frequencies: None,
     };
-    let an = analyse(&[points.to_vec()], &req, gpu).map_err(|e| e.to_string())?;
+    let an = analyse(&[points.to_vec()], &req, gpu)?;
     let img = an.image();
     Ok(Computed {
         image: egui::ColorImage::from_rgba_unmultiplied(
@@ -165,7 +171,7 @@ impl SpectrumPanel {
                     self.shown = Some((got, tex, c));
                     self.error = None;
                 }
-                Ok(Err(e)) => self.error = Some(e),
+                Ok(Err(e)) => self.error = Some(e.to_string()),
                 Err(promise) => self.pending = Some((got, promise)),
             }
         }

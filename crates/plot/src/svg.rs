@@ -1,0 +1,92 @@
+//! SVG circles for 2D sets: one `<circle>` a sample, ready for a pen plotter or a vector
+//! editor.
+
+use std::io::Write;
+
+/// Writes `circles` (centre x, y and radius, in the data's units) as SVG, in their order: each
+/// drawn at `dot_scale` times its radius, which it also carries in `data-r`. `bounds` (x, then
+/// y) map to a canvas 1000 units on its longer side, y up as in the data, black circles on a
+/// white rectangle. 0.5 gives each sample's disk of half the minimum distance, and such disks
+/// never overlap.
+///
+/// # Errors
+/// [`std::io::ErrorKind::InvalidInput`] naming `dot_scale` for a scale that is not finite and
+/// positive, and the writer's errors.
+pub fn write_circles(
+    circles: impl IntoIterator<Item = [f64; 3]>,
+    bounds: [(f64, f64); 2],
+    dot_scale: f64,
+    w: &mut dyn Write,
+) -> std::io::Result<()> {
+    if !(dot_scale.is_finite() && dot_scale > 0.0) {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            format!("dot_scale must be a finite number > 0, got {dot_scale}"),
+        ));
+    }
+    let [(x0, x1), (y0, y1)] = bounds;
+    let (ex, ey) = (x1 - x0, y1 - y0);
+    let scale = 1000.0 / ex.max(ey);
+    let (width, height) = (ex * scale, ey * scale);
+    let mut out = std::io::BufWriter::new(w);
+    writeln!(
+        out,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.3}\" height=\"{height:.3}\" \
+         viewBox=\"0 0 {width:.3} {height:.3}\">"
+    )?;
+    writeln!(
+        out,
+        "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g fill=\"black\">"
+    )?;
+    for [x, y, r] in circles {
+        writeln!(
+            out,
+            "<circle cx=\"{:.4}\" cy=\"{:.4}\" r=\"{:.4}\" data-r=\"{r:e}\"/>",
+            (x - x0) * scale,
+            (y1 - y) * scale,
+            r * dot_scale * scale
+        )?;
+    }
+    writeln!(out, "</g>\n</svg>")?;
+    out.flush()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn circles_map_to_the_canvas_with_y_up() {
+        let mut out = Vec::new();
+        let circles = [[0.25, 0.75, 0.1], [1.0, 0.0, 0.2]];
+        write_circles(circles, [(0.0, 1.0), (0.0, 0.5)], 0.5, &mut out).unwrap();
+        let text = String::from_utf8(out).unwrap();
+        assert!(
+            text.contains("width=\"1000.000\" height=\"500.000\""),
+            "{text}"
+        );
+        // y up: 0.75 is 250 units above the top of a 0.5-tall box, in canvas units.
+        assert!(
+            text.contains(
+                "<circle cx=\"250.0000\" cy=\"-250.0000\" r=\"50.0000\" data-r=\"1e-1\"/>"
+            ),
+            "{text}"
+        );
+        assert!(
+            text.contains(
+                "<circle cx=\"1000.0000\" cy=\"500.0000\" r=\"100.0000\" data-r=\"2e-1\"/>"
+            ),
+            "{text}"
+        );
+        assert_eq!(text.matches("<circle").count(), 2);
+    }
+
+    #[test]
+    fn a_bad_dot_scale_names_it() {
+        for s in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            let e = write_circles([], [(0.0, 1.0); 2], s, &mut Vec::new()).unwrap_err();
+            assert_eq!(e.kind(), std::io::ErrorKind::InvalidInput);
+            assert!(e.to_string().starts_with("dot_scale"), "{e}");
+        }
+    }
+}

@@ -1,0 +1,65 @@
+//! The viewer's errors: what a run, a file or a panel's computation can fail with. Each reads
+//! as the message the viewer shows.
+
+/// What the viewer's work can fail with.
+#[derive(Debug, thiserror::Error)]
+pub enum ViewerError {
+    /// The sampler's or a measure's error (a bad parameter, cancellation, ...).
+    #[error(transparent)]
+    Core(#[from] poisson_core::Error),
+    /// The GPU's error (the spectrum panel on the GPU).
+    #[error(transparent)]
+    Gpu(#[from] poisson_gpu::GpuError),
+    /// A file that could not be read: what it was for, its path and why.
+    #[error("{what} {path:?}: {source}")]
+    Read {
+        /// What the file was for (`mask`, `picture`, `polygon`, `initial points`).
+        what: &'static str,
+        /// The path as given.
+        path: String,
+        /// The I/O error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A file that was read but holds no valid content for its use.
+    #[error("{prefix}{path:?}: {source}")]
+    Content {
+        /// Printed before the path (`initial points `, or nothing).
+        prefix: &'static str,
+        /// The path as given.
+        path: String,
+        /// What is wrong with it.
+        #[source]
+        source: Box<ViewerError>,
+    },
+    /// A built-in asset that does not exist.
+    #[error("no built-in {what} {name:?}")]
+    NoBuiltin {
+        /// `mask` or `picture`.
+        what: &'static str,
+        /// The name asked for.
+        name: String,
+    },
+    /// A mask whose format cannot be guessed.
+    #[error("mask: {0}")]
+    MaskFormat(#[source] std::io::Error),
+    /// A mask that does not decode.
+    #[error("mask is not a readable image: {0}")]
+    MaskImage(#[source] image::ImageError),
+    /// A mask of no pixels or too many.
+    #[error("mask must be between 1x1 and {max}x{max} pixels, got {width}x{height}")]
+    MaskSize {
+        /// The largest side accepted ([`MAX_MASK_SIDE`](crate::mask::MAX_MASK_SIDE)).
+        max: u32,
+        /// Its width in pixels.
+        width: u32,
+        /// Its height in pixels.
+        height: u32,
+    },
+    /// A mask with no inside pixel.
+    #[error("mask has no dark pixels: nothing to sample (dark, opaque pixels are inside)")]
+    MaskEmpty,
+}
+
+/// The viewer's results.
+pub type Result<T> = core::result::Result<T, ViewerError>;
