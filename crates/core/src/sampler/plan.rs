@@ -68,3 +68,44 @@ pub(super) fn plan<const N: usize>(s: &Sampler<N>) -> Result<RunPlan<'_, N>> {
         None => RunPlan::OneGrid,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::RunKind;
+    use crate::domain::Aabb;
+    use crate::field::{LinearGradient, RadiusMap};
+    use crate::sampler::Sampler;
+
+    /// Every entry point sees the one plan: a tiled kind exactly when `tile_counts` has tiles,
+    /// and the lazy run refused for the kinds it cannot follow.
+    #[test]
+    fn every_entry_point_matches_the_one_plan() {
+        let big = Sampler::<2>::new(0.002).with_seed(1);
+        let small = Sampler::<2>::new(0.1).with_seed(1);
+        let gradient = LinearGradient::along(0, &Aabb::UNIT, RadiusMap::new(0.02, 0.05)).unwrap();
+        let cases = [
+            (big.clone(), RunKind::Tiled),
+            (small.clone(), RunKind::OneGrid),
+            (big.clone().with_initial(vec![[0.5, 0.5]]), RunKind::OneGrid),
+            (big.clone().with_count(100), RunKind::Counted),
+            (small.clone().with_progressive(true), RunKind::Counted),
+            (small.clone().with_axis_radii([0.1, 0.2]), RunKind::Counted),
+            (
+                small.clone().with_radius_field(gradient, 0.02, 0.05),
+                RunKind::Field,
+            ),
+        ];
+        for (s, kind) in cases {
+            assert_eq!(s.run_kind().unwrap(), kind, "{s:?}");
+            assert_eq!(s.tile_counts().is_some(), kind == RunKind::Tiled, "{s:?}");
+            let lazy = s.iter();
+            match kind {
+                RunKind::Counted | RunKind::Field => assert!(lazy.is_err(), "{s:?}"),
+                RunKind::Tiled | RunKind::OneGrid => assert!(lazy.is_ok(), "{s:?}"),
+            }
+        }
+        // A plain run's parameters are checked once, by the plan.
+        assert!(Sampler::<2>::new(-1.0).run_kind().is_err());
+        assert!(Sampler::<2>::new(-1.0).tile_counts().is_none());
+    }
+}
