@@ -351,6 +351,32 @@ def check_string_errors(meta):
     report("no `Result<_, String>` in sources", not found, f"{len(found)} in {sorted(set(found))}", True)
 
 
+def check_inherent(meta):
+    """Inherent `impl T` blocks outside the file that defines T (a name defined twice in a
+    crate is skipped: the check cannot tell which one an impl is for)."""
+    found = []
+    for p in meta["packages"]:
+        src = Path(p["manifest_path"]).parent / "src"
+        if not src.is_dir():
+            continue
+        defs, impls = defaultdict(list), defaultdict(set)
+        for f in sorted(src.rglob("*.rs")):
+            text = "\n".join(strip_tests(f.read_text()))
+            for m in re.finditer(r"^\s*(?:pub(?:\([^)]*\))? )?(?:struct|enum) (\w+)", text, re.M):
+                defs[m.group(1)].append(f)
+            for m in re.finditer(r"^impl(?:<[^>]*>)? (\w+)(?:<[^>]*>)? \{", text, re.M):
+                impls[m.group(1)].add(f)
+        for name, files in sorted(impls.items()):
+            if len(defs.get(name, [])) == 1:
+                found += [f"{name}: {f.relative_to(ROOT)}" for f in sorted(files) if f != defs[name][0]]
+    report(
+        "each type's inherent methods in the file that defines it",
+        not found,
+        f"{len(found)} impl blocks elsewhere {found}",
+        False,
+    )
+
+
 def check_architecture_files():
     text = (ROOT / "ARCHITECTURE.md").read_text()
     named = set(re.findall(r"`([\w./-]+\.(?:rs|wgsl|py|sh|toml|md|txt))`", text))
@@ -378,6 +404,7 @@ def main():
     check_literals()
     check_structs(sources)
     check_string_errors(meta)
+    check_inherent(meta)
     if failures:
         print(f"error: {len(failures)} structural rule(s) broken: {failures}")
         return 1

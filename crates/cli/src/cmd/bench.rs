@@ -14,7 +14,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     if a.reps == 0 {
         bail!("{REPS} must be at least 1, got 0");
     }
-    let params = a.sample.params()?;
+    let params = crate::flags::sample_params(&a.sample)?;
     let (warm, mut got, _) = timed_counted(&params)?;
     let mut times = Vec::with_capacity(a.reps);
     let mut samples = warm.len();

@@ -16,7 +16,7 @@ use std::time::Instant;
 /// # Errors
 /// Bad parameters, an unwritable output.
 pub fn run(a: &GenerateArgs) -> Result<()> {
-    let params = a.sample.params()?;
+    let params = crate::flags::sample_params(&a.sample)?;
     let format = match (a.format, &a.out) {
         (Some(f), _) => f,
         (None, Some(out)) => {

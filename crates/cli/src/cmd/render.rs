@@ -62,7 +62,7 @@ fn read_input(a: &RenderArgs, file: &str) -> Result<Input> {
 
 /// A generated set with its bounds, the radius it achieved and its parameters.
 fn generate(a: &RenderArgs) -> Result<Input> {
-    let params = a.sample.params()?;
+    let params = crate::flags::sample_params(&a.sample)?;
     let (i, j) = a.axes;
     if params.dim > 1 && (i >= params.dim || j >= params.dim || i == j) {
         bail!(

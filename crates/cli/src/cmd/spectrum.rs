@@ -41,7 +41,7 @@ fn inputs(a: &SpectrumArgs) -> Result<Inputs> {
             (vec![set], dim, bounds, radius)
         }
         None => {
-            let params = a.sample.params()?;
+            let params = crate::flags::sample_params(&a.sample)?;
             let mut sets = Vec::with_capacity(a.sets);
             // Under --count, the frequency range follows the radius the search achieved
             // (the smallest over the sets), not the placeholder.

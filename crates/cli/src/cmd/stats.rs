@@ -38,7 +38,7 @@ pub fn run(a: &StatsArgs) -> Result<()> {
         let dim = set.dim;
         (Some(set), dim)
     };
-    let params = a.params(dim)?;
+    let params = crate::flags::stats_params(a, dim)?;
     let (st, halo) = match &set {
         Some(set) => (
             poisson_measure::stats(set, &params, a.probes).map_err(|e| user_error(&e))?,

@@ -33,97 +33,94 @@ pub fn parse_bounds(s: &str, dim: usize) -> anyhow::Result<Vec<(f64, f64)>> {
     Ok(out)
 }
 
-impl SampleArgs {
-    /// The core parameters.
-    ///
-    /// # Errors
-    /// A bad `--bounds`.
-    pub fn params(&self) -> anyhow::Result<Params> {
-        let bounds = match &self.bounds {
-            Some(b) => parse_bounds(b, self.dim)?,
-            None => Vec::new(),
-        };
-        let density = self.field.density(self.dim)?;
-        let count = match self.count {
-            Some(n) if n < 1 => {
-                return Err(anyhow!(
-                    "--count must be a whole number of samples, at least 1, got {n}"
-                ));
-            }
-            Some(n) => Some(usize::try_from(n).map_err(|_| anyhow!("--count: {n} is too large"))?),
-            None => None,
-        };
-        let spacing = match (density, &self.radius, count) {
-            (Some(d), _, _) => Spacing::Field(d),
-            (None, Some(r), _) if r.0.len() > 1 => Spacing::AxisRadii(r.0.clone()),
-            (None, Some(r), _) => Spacing::Radius(r.smallest()),
-            (None, None, Some(n)) => Spacing::Count(n),
-            (None, None, None) => {
-                return Err(anyhow!(
-                    "--radius is required: the minimum distance between samples, a \
-                            number > 0 (or --count N, or --density with --rmin and --rmax)"
-                ));
-            }
-        };
-        let initial = match &self.initial {
-            Some(file) => Some(read_points("--initial", file)?),
-            None => None,
-        };
-        let (shape, polygon) = polygon_shape(self.shape, self.polygon.as_deref(), self.dim)?;
-        let mut p = Params::new(self.dim, spacing);
-        if let (Some(n), None) = (count, p.count) {
-            // A count over per-axis radii or a field: their shape kept, the scale searched.
-            p = p.with_count(n);
+/// The core parameters of the sampling flags (`SampleArgs`): the spacing through
+/// [`Params::new`], then every other flag.
+///
+/// # Errors
+/// A bad `--bounds`.
+pub fn sample_params(a: &SampleArgs) -> anyhow::Result<Params> {
+    let bounds = match &a.bounds {
+        Some(b) => parse_bounds(b, a.dim)?,
+        None => Vec::new(),
+    };
+    let density = a.field.density(a.dim)?;
+    let count = match a.count {
+        Some(n) if n < 1 => {
+            return Err(anyhow!(
+                "--count must be a whole number of samples, at least 1, got {n}"
+            ));
         }
-        if let Some(a) = self.algorithm {
-            p.algorithm = a;
+        Some(n) => Some(usize::try_from(n).map_err(|_| anyhow!("--count: {n} is too large"))?),
+        None => None,
+    };
+    let spacing = match (density, &a.radius, count) {
+        (Some(d), _, _) => Spacing::Field(d),
+        (None, Some(r), _) if r.0.len() > 1 => Spacing::AxisRadii(r.0.clone()),
+        (None, Some(r), _) => Spacing::Radius(r.smallest()),
+        (None, None, Some(n)) => Spacing::Count(n),
+        (None, None, None) => {
+            return Err(anyhow!(
+                "--radius is required: the minimum distance between samples, a \
+                        number > 0 (or --count N, or --density with --rmin and --rmax)"
+            ));
         }
-        p.k = self.k;
-        p.seed = self.seed;
-        p.shape = shape;
-        p.bounds = bounds;
-        p.periodic = self.periodic;
-        p.resources.memory_budget = self.memory_mib.saturating_mul(1 << 20);
-        p.resources.threads = self.threads;
-        p.resources.tile_size = self.tile_size;
-        p.progressive = self.progressive;
-        p.initial = initial;
-        p.polygon = polygon;
-        Ok(p)
+    };
+    let initial = match &a.initial {
+        Some(file) => Some(read_points("--initial", file)?),
+        None => None,
+    };
+    let (shape, polygon) = polygon_shape(a.shape, a.polygon.as_deref(), a.dim)?;
+    let mut p = Params::new(a.dim, spacing);
+    if let (Some(n), None) = (count, p.count) {
+        // A count over per-axis radii or a field: their shape kept, the scale searched.
+        p = p.with_count(n);
     }
+    if let Some(a) = a.algorithm {
+        p.algorithm = a;
+    }
+    p.k = a.k;
+    p.seed = a.seed;
+    p.shape = shape;
+    p.bounds = bounds;
+    p.periodic = a.periodic;
+    p.resources.memory_budget = a.memory_mib.saturating_mul(1 << 20);
+    p.resources.threads = a.threads;
+    p.resources.tile_size = a.tile_size;
+    p.progressive = a.progressive;
+    p.initial = initial;
+    p.polygon = polygon;
+    Ok(p)
 }
 
-impl StatsArgs {
-    /// The parameters a point file of dimension `dim` is measured against: its radius (one,
-    /// one per axis, or a field's), its domain and the memory budget.
-    ///
-    /// # Errors
-    /// A bad `--bounds`, `--density` or `--polygon`, or no radius at all.
-    pub fn params(&self, dim: usize) -> anyhow::Result<Params> {
-        let bounds = match &self.bounds {
-            Some(b) => parse_bounds(b, dim)?,
-            None => vec![(0.0, 1.0); dim],
-        };
-        let spacing = match (self.field.density(dim)?, &self.radius) {
-            (Some(d), _) => Spacing::Field(d),
-            (None, Some(r)) if r.0.len() > 1 => Spacing::AxisRadii(r.0.clone()),
-            (None, Some(r)) => Spacing::Radius(r.smallest()),
-            (None, None) => {
-                return Err(anyhow!(
-                    "--radius is required: the radius to test against (or --density \
-                            with --rmin and --rmax)"
-                ));
-            }
-        };
-        let (shape, polygon) = polygon_shape(self.shape, self.polygon.as_deref(), dim)?;
-        let mut p = Params::new(dim, spacing);
-        p.shape = shape;
-        p.polygon = polygon;
-        p.bounds = bounds;
-        p.periodic = self.periodic;
-        p.resources.memory_budget = self.memory_mib.saturating_mul(1 << 20);
-        Ok(p)
-    }
+/// The parameters a point file of dimension `dim` is measured against: its radius (one,
+/// one per axis, or a field's), its domain and the memory budget.
+///
+/// # Errors
+/// A bad `--bounds`, `--density` or `--polygon`, or no radius at all.
+pub fn stats_params(a: &StatsArgs, dim: usize) -> anyhow::Result<Params> {
+    let bounds = match &a.bounds {
+        Some(b) => parse_bounds(b, dim)?,
+        None => vec![(0.0, 1.0); dim],
+    };
+    let spacing = match (a.field.density(dim)?, &a.radius) {
+        (Some(d), _) => Spacing::Field(d),
+        (None, Some(r)) if r.0.len() > 1 => Spacing::AxisRadii(r.0.clone()),
+        (None, Some(r)) => Spacing::Radius(r.smallest()),
+        (None, None) => {
+            return Err(anyhow!(
+                "--radius is required: the radius to test against (or --density \
+                        with --rmin and --rmax)"
+            ));
+        }
+    };
+    let (shape, polygon) = polygon_shape(a.shape, a.polygon.as_deref(), dim)?;
+    let mut p = Params::new(dim, spacing);
+    p.shape = shape;
+    p.polygon = polygon;
+    p.bounds = bounds;
+    p.periodic = a.periodic;
+    p.resources.memory_budget = a.memory_mib.saturating_mul(1 << 20);
+    Ok(p)
 }
 
 /// Reads a point file (CSV, JSON or .npy, by extension or by sniffing) for `flag`.

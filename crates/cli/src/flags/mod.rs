@@ -9,7 +9,7 @@ mod defs;
 mod density;
 pub mod names;
 
-pub use convert::{parse_bounds, polygon_shape, read_points};
+pub use convert::{parse_bounds, polygon_shape, read_points, sample_params, stats_params};
 pub use defs::*;
 pub use density::DensityArgs;
 pub use names::{FLAGS, Named, flag, message, user_error};
