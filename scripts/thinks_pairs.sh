@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Five alternated pairs, one thread each, of this project's sampler against thinks' C++ header
+# (../shared/peers/thinks), the fastest peer: ours is the probe example with THREADS=1
+# (`Sampler::generate` on one thread), theirs the header's driver, medians of REPS runs each.
+# Prints samples/s and the ratio per pair, for issue 30's targets (2D r = 0.0025 and 0.0008,
+# 3D r = 0.014, 4D r = 0.054). Usage: bash scripts/thinks_pairs.sh [REPS] (default 3).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+reps="${1:-3}"
+peer=../shared/peers/thinks
+[ -d "$peer/include" ] || { echo "error: $peer not found (the peer's header)" >&2; exit 1; }
+g++ -O3 -march=native -std=c++17 -I"$peer/include" "$peer/driver.cpp" -o target/thinks
+cargo build --release -q -p poisson-core --example probe
+lscpu | grep -E "Model name|L2 cache|L3 cache" || true
+for cfg in "2 0.0025" "2 0.0008" "3 0.014" "4 0.054"; do
+  set -- $cfg
+  for i in 1 2 3 4 5; do
+    ours=$(THREADS=1 target/release/examples/probe "$1" "$2" "$reps" | sed -E 's/.*median ns\/sample ([0-9]+).*/\1/')
+    theirs=$(target/thinks "$1" "$2" "$reps" | sed -E 's/.*"samples_per_s":([0-9.]+).*/\1/')
+    python3 -c "o = 1e9 / $ours; t = $theirs; print(f'$1D r=$2 pair $i: ours {o:,.0f}/s thinks {t:,.0f}/s ratio {o / t:.2f}')"
+  done
+done
