@@ -70,7 +70,7 @@ pub fn check_out_dir(flag: &str, path: &str) -> Result<()> {
 }
 
 /// Writes `path` through `fill`, atomically (a temporary file beside the target, then a
-/// rename, [`poisson_core::io::write_atomic`]), so a failed run leaves no partial file.
+/// rename, [`poisson_io::write_atomic`]), so a failed run leaves no partial file.
 ///
 /// # Errors
 /// When the directory is not writable or `fill` fails, naming `flag`; the temporary file is
@@ -85,7 +85,7 @@ pub fn write_atomic(
         bail!("{flag} {path:?}: not a file name");
     }
     let mut inner = None;
-    let result = poisson_core::io::write_atomic(target, |w| {
+    let result = poisson_io::write_atomic(target, |w| {
         fill(w).map_err(|e| {
             let msg = e.to_string();
             inner = Some(e);

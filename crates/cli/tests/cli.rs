@@ -3,7 +3,7 @@
 mod common;
 
 use common::*;
-use poisson_core::io::{Format, read};
+use poisson_io::{Format, read};
 
 #[test]
 fn generate_every_format_round_trips() {

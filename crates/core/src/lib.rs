@@ -39,7 +39,6 @@ mod eliminate;
 mod error;
 pub mod field;
 mod grid;
-pub mod io;
 pub mod limits;
 pub mod packing;
 mod params;

@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use crate::cover::covering_radius_2d;
 use crate::metrics::{count_close_pairs, coverage_counts, min_distance, rho};
 use crate::stats::{Stats, check_dim, check_domain, stats};
-use poisson_core::io::{Format, NpyLayout, npy_layout, npy_value, read_npy_head};
+use poisson_io::{Format, NpyLayout, npy_layout, npy_value, read_npy_head};
 use poisson_core::{Aabb, Error, Params, Result, Shape, ShapeKind, limits::check_radius};
 
 /// Bytes a point costs while its band is measured, besides its coordinates: the grids of the
@@ -62,7 +62,7 @@ pub fn stats_npy_file(path: &Path, params: &Params, probes: usize) -> Result<Ban
     let wanted = need.div_ceil(budget).max(1);
     if wanted <= 1 || layout.rows < 2 {
         let bytes = std::fs::read(path).map_err(file_err)?;
-        let set = poisson_core::io::read(&bytes, Some(Format::Npy))?;
+        let set = poisson_io::read(&bytes, Some(Format::Npy))?;
         return Ok(BandWalk {
             stats: stats(&set, params, probes)?,
             bands: 1,

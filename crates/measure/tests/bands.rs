@@ -1,7 +1,8 @@
 //! A .npy file measured in bands (as one larger than memory is) gives the measures of the
 //! whole set read at once.
 
-use poisson_core::{Params, PointSet, Rng, Sampler, ShapeKind, Spacing, io};
+use poisson_core::{Params, PointSet, Rng, Sampler, ShapeKind, Spacing};
+use poisson_io as io;
 use poisson_measure::{stats, stats_npy_file};
 use std::path::PathBuf;
 

@@ -1,5 +1,5 @@
 //! PNG out, written once: encoding to any [`Write`] or to bytes. Files are written through
-//! `poisson_core::io::write_atomic` by the callers (a temporary file beside the target, then a
+//! `poisson_io::write_atomic` by the callers (a temporary file beside the target, then a
 //! rename, so a failed run leaves no partial file); this crate stays a leaf.
 
 use image::codecs::png::PngEncoder;
@@ -18,7 +18,7 @@ where
 }
 
 /// [`encode`] as the fill of an atomic file write, with encoding errors as I/O errors:
-/// `poisson_core::io::write_atomic(path, png::fill(&img))` is the one way a PNG file is
+/// `poisson_io::write_atomic(path, png::fill(&img))` is the one way a PNG file is
 /// written without a partial file on failure.
 pub fn fill<P>(
     img: &ImageBuffer<P, Vec<u8>>,

@@ -1,7 +1,7 @@
 //! The sweep's outputs: `sweep.csv`, `integration.csv`, PNG plots and `summary.md`.
 
 use crate::sweep::{IntegrationRow, Report, Row};
-use poisson_core::io::{write_atomic, write_file_atomic};
+use poisson_io::{write_atomic, write_file_atomic};
 use poisson_measure::median;
 use poisson_plot::chart::{Chart, Mark, Scale, grid, log_log_fit};
 use std::collections::BTreeMap;

@@ -299,7 +299,7 @@ pub fn write(
     let mut written = Vec::new();
     for (name, bytes) in &files {
         let path = dir.join(name);
-        poisson_core::io::write_file_atomic(&path, bytes).map_err(file(&path))?;
+        poisson_io::write_file_atomic(&path, bytes).map_err(file(&path))?;
         written.push(path);
     }
     Ok(written)

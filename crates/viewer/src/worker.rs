@@ -191,7 +191,7 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), ViewerError> {
     };
     if let Some(path) = &s.initial {
         let bytes = std::fs::read(path).map_err(|e| read_error("initial points", path, e))?;
-        let set = poisson_core::io::read(&bytes, poisson_core::io::Format::from_path(path))
+        let set = poisson_io::read(&bytes, poisson_io::Format::from_path(path))
             .map_err(|e| content("initial points ", path, e))?;
         params.dim = set.dim;
         params.initial = Some(set);

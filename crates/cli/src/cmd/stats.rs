@@ -6,7 +6,7 @@ use crate::flags::names::MEMORY_MIB;
 use crate::flags::user_error;
 use crate::flags::{Radii, StatsArgs};
 use anyhow::{Context, Result, anyhow};
-use poisson_core::io;
+use poisson_io as io;
 use std::path::Path;
 
 /// The dimension of a .npy file, from its header.

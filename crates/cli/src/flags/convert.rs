@@ -129,7 +129,7 @@ pub fn stats_params(a: &StatsArgs, dim: usize) -> anyhow::Result<Params> {
 /// A message naming `flag` and the file: unreadable or not a point file.
 pub fn read_points(flag: &str, file: &str) -> anyhow::Result<poisson_core::PointSet> {
     let bytes = std::fs::read(file).map_err(|e| anyhow!("{flag} {file:?}: cannot read: {e}"))?;
-    poisson_core::io::read(&bytes, poisson_core::io::Format::from_path(file))
+    poisson_io::read(&bytes, poisson_io::Format::from_path(file))
         .map_err(|e| anyhow!("{flag} {file:?}: {e}"))
 }
 

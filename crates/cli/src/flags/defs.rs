@@ -3,7 +3,8 @@
 use super::density::DensityArgs;
 use anyhow::anyhow;
 use clap::{Args, Parser, Subcommand};
-use poisson_core::{Algorithm, ShapeKind, io::Format};
+use poisson_core::{Algorithm, ShapeKind};
+use poisson_io::Format;
 
 /// Poisson-disk sampling in any dimension: generate, measure, benchmark, render, view.
 #[derive(Debug, Parser)]

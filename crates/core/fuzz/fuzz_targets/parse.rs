@@ -3,7 +3,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use poisson_core::io::{Format, read};
+use poisson_io::{Format, read};
 use poisson_core::{Aabb, Shape};
 use poisson_measure::{count_close_pairs, coverage, covering_radius_2d, min_distance};
 

@@ -1,7 +1,9 @@
 //! Point files: CSV (header `x0,x1,...`), JSON (`{"dim": D, "points": [[..], ..]}`) and
 //! NumPy `.npy` (float64, shape `(N, D)`), written and read; atomic writes (SVG pictures of a
 //! set are `poisson-plot`'s). One file a format (`csv.rs`, `json.rs`, `npy.rs`), the streamed writer
-//! (`writer.rs`) and the atomic write (`atomic.rs`); every item is reached as `io::NAME`.
+//! (`writer.rs`) and the atomic write (`atomic.rs`); every item is reached as
+//! `poisson_io::NAME`. Its own crate, beside the sampler: nothing in `poisson-core` reads or
+//! writes a file.
 
 mod atomic;
 mod csv;
@@ -13,8 +15,7 @@ pub use atomic::{write_atomic, write_atomic_file, write_file_atomic};
 pub use npy::{NpyLayout, npy_dim, npy_header, npy_layout, npy_value, read_npy_head};
 pub use writer::{Writer, write_streamed};
 
-use crate::error::{Error, Result};
-use crate::pointset::PointSet;
+use poisson_core::{Error, PointSet, Result};
 use std::io::Write;
 
 /// A point-file format.
