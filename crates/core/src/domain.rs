@@ -167,6 +167,14 @@ pub trait Domain<const N: usize>: Send + Sync {
     fn seeds(&self) -> Vec<[f64; N]> {
         Vec::new()
     }
+    /// Points inside the domain and the box `[lo, hi)` that a tile of a tiled run of radius
+    /// `r` starts from once its darts fail, so that each piece of the domain in the tile is
+    /// reached; by default the [`Domain::seeds`] in the box.
+    fn seeds_in_box(&self, lo: &[f64; N], hi: &[f64; N], r: f64) -> Vec<[f64; N]> {
+        let _ = r;
+        let b = Aabb::new(*lo, *hi);
+        self.seeds().into_iter().filter(|p| b.contains(p)).collect()
+    }
     /// Points whose convex hull holds the domain's part of the box `[lo, hi]` (its vertices
     /// there, for a polygon), empty when the domain misses the box; `None` where the domain
     /// cannot tell, and maximal mode then judges small boxes by their corners.

@@ -4,13 +4,18 @@
 use poisson_core::{Algorithm, Domain, Polygon, Sampler};
 use poisson_measure::coverage;
 
-fn outline() -> Polygon {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../assets/polygons/outline.geojson"
-    ))
-    .expect("the shipped outline");
+/// A polygon shipped in `assets/polygons`.
+fn asset(name: &str) -> Polygon {
+    let path = format!(
+        "{}/../../assets/polygons/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(&path).expect("a shipped polygon");
     Polygon::from_geojson(&text).expect("parses")
+}
+
+fn outline() -> Polygon {
+    asset("outline.geojson")
 }
 
 /// A triangle, one part without holes.
@@ -284,4 +289,60 @@ fn maximal_mode_at_shared_edges_and_subnormal_scales() {
             pts.len()
         );
     }
+}
+
+fn world() -> Polygon {
+    asset("world-110m.geojson")
+}
+
+#[test]
+fn every_country_is_reached_on_any_thread_count() {
+    // The 177 countries (287 parts): a tiled run reaches each part bigger than a disk, also
+    // an island that a tile cuts or that covers little of its tile (Cuba, Novaya Zemlya:
+    // missed before the tiles tried the polygon's own points), and the same bits on 1, 2
+    // and 8 threads.
+    let map = world();
+    assert_eq!(map.parts().len(), 287);
+    let r = 0.5;
+    let run = |t: usize| {
+        Sampler::<2>::new(r)
+            .with_threads(t)
+            .with_domain(map.clone())
+            .generate()
+            .expect("world")
+    };
+    let pts = run(1);
+    assert_eq!(pts, run(2));
+    assert_eq!(pts, run(8));
+    assert!(pts.iter().all(|p| map.contains(p)));
+    for (i, part) in map.parts().iter().enumerate() {
+        let one = Polygon::new(vec![part.clone()]).expect("a part");
+        if one.area() > r * r {
+            assert!(
+                pts.iter().any(|p| one.contains(p)),
+                "part {i} (area {}) has no sample",
+                one.area()
+            );
+        }
+    }
+}
+
+#[test]
+fn a_snowflake_of_many_edges_fills_exactly() {
+    // Koch level 6 (12,288 edges, indexed): samples inside, r apart, and maximal mode's
+    // covering radius at most r, measured exactly.
+    let koch = Polygon::koch_snowflake(6).expect("koch");
+    let r = 0.01;
+    let pts = Sampler::<2>::new(r)
+        .with_domain(koch.clone())
+        .with_algorithm(Algorithm::Maximal)
+        .generate()
+        .expect("maximal");
+    assert!(pts.len() > 3000, "{}", pts.len());
+    assert!(pts.iter().all(|p| koch.contains(p)));
+    assert!(min_dist(&pts) >= r);
+    let flat: Vec<f64> = pts.iter().flatten().copied().collect();
+    let cover = poisson_measure::covering_radius_polygon(&flat, &koch).expect("cover");
+    assert!(cover <= r, "covering radius {cover} > {r}");
+    assert!(Polygon::koch_snowflake(12).is_err());
 }

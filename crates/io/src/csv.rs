@@ -1,8 +1,8 @@
 //! CSV point files: a header line `x0,x1,...`, then one point a line (commas, semicolons
 //! or white space between values; `#` starts a comment line).
 
-use poisson_core::{Error, Result};
 use poisson_core::PointSet;
+use poisson_core::{Error, Result};
 
 /// Reads a CSV point set.
 pub(super) fn read(bytes: &[u8]) -> Result<PointSet> {

@@ -1,7 +1,7 @@
 //! JSON point files: `{"dim": D, "points": [[..], ..]}` or a bare array of points.
 
-use poisson_core::{Error, Result};
 use poisson_core::PointSet;
+use poisson_core::{Error, Result};
 
 /// Reads a JSON point set.
 pub(super) fn read(bytes: &[u8]) -> Result<PointSet> {

@@ -1,7 +1,7 @@
 //! NumPy `.npy` files: the header written and read, the layout of a file's data.
 
-use poisson_core::{Error, Result};
 use poisson_core::PointSet;
+use poisson_core::{Error, Result};
 
 /// The `.npy` header of an `(n, dim)` float64 array: 128 bytes for every `n` up to u64::MAX
 /// and `dim` up to 99, so a streamed file's header is rewritten in place once `n` is known.

@@ -12,8 +12,8 @@ use std::path::{Path, PathBuf};
 use crate::cover::covering_radius_2d;
 use crate::metrics::{count_close_pairs, coverage_counts, min_distance, rho};
 use crate::stats::{Stats, check_dim, check_domain, stats};
-use poisson_io::{Format, NpyLayout, npy_layout, npy_value, read_npy_head};
 use poisson_core::{Aabb, Error, Params, Result, Shape, ShapeKind, limits::check_radius};
+use poisson_io::{Format, NpyLayout, npy_layout, npy_value, read_npy_head};
 
 /// Bytes a point costs while its band is measured, besides its coordinates: the grids of the
 /// pair and coverage passes and, in 2D, the covering radius's triangulation (measured on

@@ -9,9 +9,9 @@ use crate::flags::user_error;
 use crate::flags::{RenderArgs, parse_bounds};
 use anyhow::{Context, Result, anyhow, bail};
 use poisson_core::{Params, PointSet, ShapeKind, Spacing};
-use poisson_io as io;
 use poisson_gpu::spectrum::analyse;
 use poisson_gpu::{PointRenderer, View, project};
+use poisson_io as io;
 use poisson_measure::psa::{Domain, Request};
 use std::time::Instant;
 

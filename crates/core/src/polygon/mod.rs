@@ -7,18 +7,57 @@
 //! filter, then expansion arithmetic after Shewchuk, "Adaptive Precision Floating-Point
 //! Arithmetic and Fast Robust Geometric Predicates", 1997). Each part is its outer ring minus
 //! its holes; the domain is the union of the parts.
+//!
+//! A polygon of many edges carries an index of them (`index.rs`): cells of a grid over its
+//! box, each wholly inside, wholly outside or on the boundary with its edges listed, so a
+//! test costs the edges near the point rather than all of them, and gives the same answer.
 
 use crate::domain::{Aabb, Domain};
 use crate::error::{Error, Result};
+use exact::orient;
+use index::EdgeIndex;
+use std::sync::Arc;
+
+mod exact;
+mod index;
+
+/// The most horizontal lines per box in [`Polygon::points_in_box`].
+const MAX_BOX_LINES: usize = 4096;
 
 /// A union of polygons with holes.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Clone)]
 pub struct Polygon {
     /// Each part: its outer ring, then its holes; rings are open (the last vertex is not the
     /// first repeated).
     parts: Vec<Vec<Vec<[f64; 2]>>>,
     bounds: Aabb<2>,
     area: f64,
+    /// The edges by cell, for polygons of many edges; made from `parts`.
+    index: Option<Arc<EdgeIndex>>,
+    /// One point inside each part, found once ([`Polygon::interior_points`]).
+    seeds: Arc<Vec<[f64; 2]>>,
+}
+
+impl PartialEq for Polygon {
+    /// The same parts (the box, the area and the index follow from them).
+    fn eq(&self, other: &Self) -> bool {
+        self.parts == other.parts
+    }
+}
+
+impl core::fmt::Debug for Polygon {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Polygon")
+            .field("parts", &self.parts.len())
+            .field(
+                "edges",
+                &self.parts.iter().flatten().map(Vec::len).sum::<usize>(),
+            )
+            .field("bounds", &self.bounds)
+            .field("area", &self.area)
+            .field("indexed", &self.index.is_some())
+            .finish()
+    }
 }
 
 impl Polygon {
@@ -90,11 +129,17 @@ impl Polygon {
         // The box is half-open: nudge the upper corner so the outer rings' top and right
         // edges stay inside it.
         let hi = hi.map(f64::next_up);
-        Ok(Self {
+        let bounds = Aabb::new(lo, hi);
+        let index = EdgeIndex::build(&out, &bounds).map(Arc::new);
+        let mut poly = Self {
             parts: out,
-            bounds: Aabb::new(lo, hi),
+            bounds,
             area,
-        })
+            index,
+            seeds: Arc::default(),
+        };
+        poly.seeds = Arc::new(poly.find_interior_points());
+        Ok(poly)
     }
 
     /// Reads GeoJSON text: a Polygon or MultiPolygon geometry, a Feature holding one, or a
@@ -147,6 +192,50 @@ impl Polygon {
         Self::new(parts)
     }
 
+    /// A Koch snowflake of `level` (3 * 4^level vertices, counter-clockwise), fitted into the
+    /// unit square: a shape of many short edges at every scale, for tests and benchmarks.
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] (`level`) above 11 (12.6M vertices).
+    pub fn koch_snowflake(level: u32) -> Result<Self> {
+        if level > 11 {
+            return Err(Error::parameter_error(
+                "level",
+                format!("must be at most 11 (12.6M vertices), got {level}"),
+            ));
+        }
+        let h = 3f64.sqrt() / 2.0;
+        let mut ring = vec![[0.0, 0.0], [1.0, 0.0], [0.5, h]];
+        for _ in 0..level {
+            let mut next = Vec::with_capacity(ring.len() * 4);
+            for (a, b) in edges(&ring) {
+                let d = [b[0] - a[0], b[1] - a[1]];
+                // The bump points right of the edge: outwards for a counter-clockwise ring.
+                let k = 3f64.sqrt() / 6.0;
+                next.push(*a);
+                next.push([a[0] + d[0] / 3.0, a[1] + d[1] / 3.0]);
+                next.push([a[0] + d[0] / 2.0 + k * d[1], a[1] + d[1] / 2.0 - k * d[0]]);
+                next.push([a[0] + 2.0 * d[0] / 3.0, a[1] + 2.0 * d[1] / 3.0]);
+            }
+            ring = next;
+        }
+        let (lo, hi) = ring.iter().fold(
+            ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+            |(lo, hi), p| {
+                (
+                    [lo[0].min(p[0]), lo[1].min(p[1])],
+                    [hi[0].max(p[0]), hi[1].max(p[1])],
+                )
+            },
+        );
+        let s = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+        let ring = ring
+            .iter()
+            .map(|p| [(p[0] - lo[0]) / s, (p[1] - lo[1]) / s])
+            .collect();
+        Self::new(vec![vec![ring]])
+    }
+
     /// The parts: each an outer ring followed by its holes (open rings).
     #[must_use]
     pub fn parts(&self) -> &[Vec<Vec<[f64; 2]>>] {
@@ -163,9 +252,13 @@ impl Polygon {
     /// piece that no path of samples can reach still gets its samples.
     #[must_use]
     pub fn interior_points(&self) -> Vec<[f64; 2]> {
+        self.seeds.to_vec()
+    }
+
+    fn find_interior_points(&self) -> Vec<[f64; 2]> {
         const LINES: usize = 64;
         let mut out = Vec::new();
-        for part in &self.parts {
+        for (pi, part) in self.parts.iter().enumerate() {
             let (lo, hi) = part[0]
                 .iter()
                 .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
@@ -187,7 +280,7 @@ impl Polygon {
                 for w in xs.chunks_exact(2) {
                     let p = [0.5 * (w[0] + w[1]), y];
                     let width = w[1] - w[0];
-                    if best.is_none_or(|(_, bw)| width > bw) && in_part(part, &p) {
+                    if best.is_none_or(|(_, bw)| width > bw) && self.in_part(pi, &p) {
                         best = Some((p, width));
                     }
                 }
@@ -199,8 +292,13 @@ impl Polygon {
 }
 
 impl Domain<2> for Polygon {
+    #[inline]
     fn contains(&self, p: &[f64; 2]) -> bool {
-        self.bounds.contains(p) && self.parts.iter().any(|part| in_part(part, p))
+        self.bounds.contains(p)
+            && match self.index.as_ref().and_then(|ix| ix.contains(p)) {
+                Some(inside) => inside,
+                None => self.parts.iter().any(|part| in_part(part, p)),
+            }
     }
     fn bounds(&self) -> Aabb<2> {
         self.bounds
@@ -211,12 +309,102 @@ impl Domain<2> for Polygon {
     fn seeds(&self) -> Vec<[f64; 2]> {
         self.interior_points()
     }
+    fn seeds_in_box(&self, lo: &[f64; 2], hi: &[f64; 2], r: f64) -> Vec<[f64; 2]> {
+        self.points_in_box(lo, hi, r)
+    }
     fn hull_in_box(&self, lo: &[f64; 2], hi: &[f64; 2]) -> Option<Vec<[f64; 2]>> {
         Some(self.vertices_in_box(lo, hi))
     }
 }
 
 impl Polygon {
+    /// A point inside in each piece of the polygon's part of the box `[lo, hi)` that a
+    /// horizontal line crosses, lines `step / 2` apart (at most [`MAX_BOX_LINES`]): the
+    /// middle of each inside stretch of each line, and the part seeds in the box. A tile of
+    /// a tiled run of radius `step` tries them once its darts fail, so it reaches every
+    /// piece of an island that it cuts, whichever tile holds the island's own seed.
+    #[must_use]
+    pub fn points_in_box(&self, lo: &[f64; 2], hi: &[f64; 2], step: f64) -> Vec<[f64; 2]> {
+        let b = Aabb::new(*lo, *hi);
+        let mut out: Vec<[f64; 2]> = self
+            .seeds
+            .iter()
+            .copied()
+            .filter(|p| b.contains(p))
+            .collect();
+        let (y0, y1) = (lo[1].max(self.bounds.min[1]), hi[1].min(self.bounds.max[1]));
+        let (x0, x1) = (lo[0].max(self.bounds.min[0]), hi[0].min(self.bounds.max[0]));
+        if !(y0 < y1 && x0 < x1) {
+            return out;
+        }
+        let mut xs: Vec<f64> = Vec::new();
+        let lines = ((y1 - y0) / (0.5 * step)).ceil();
+        let lines = if lines >= 1.0 {
+            (lines as usize).min(MAX_BOX_LINES)
+        } else {
+            1
+        };
+        for i in 0..lines {
+            let y = y0 + (y1 - y0) * (i as f64 + 0.5) / lines as f64;
+            xs.clear();
+            xs.push(x0);
+            xs.push(x1);
+            for (a, c) in self.edges_meeting(&[x0, y], &[x1, y]) {
+                if (a[1] > y) != (c[1] > y) {
+                    let x = a[0] + (y - a[1]) / (c[1] - a[1]) * (c[0] - a[0]);
+                    if x > x0 && x < x1 {
+                        xs.push(x);
+                    }
+                }
+            }
+            xs.sort_by(f64::total_cmp);
+            for w in xs.windows(2) {
+                let p = [0.5 * (w[0] + w[1]), y];
+                if w[1] > w[0] && b.contains(&p) && self.contains(&p) {
+                    out.push(p);
+                }
+            }
+        }
+        out
+    }
+
+    /// Whether `p` is in part `pi` (its outer ring, none of its holes).
+    fn in_part(&self, pi: usize, p: &[f64; 2]) -> bool {
+        let indexed = match &self.index {
+            Some(ix) if self.bounds.contains(p) => ix.in_part(pi, p),
+            _ => None,
+        };
+        indexed.unwrap_or_else(|| in_part(&self.parts[pi], p))
+    }
+
+    /// The edges `(a, b)` whose boxes meet the closed box `[lo, hi]`, in the order of the
+    /// parts, their rings and their vertices (and through the index where the polygon has
+    /// one, so the cost follows the edges near the box, not all of them).
+    #[must_use]
+    pub fn edges_meeting(&self, lo: &[f64; 2], hi: &[f64; 2]) -> Vec<([f64; 2], [f64; 2])> {
+        let meets = |a: &[f64; 2], b: &[f64; 2]| {
+            a[0].min(b[0]) <= hi[0]
+                && a[0].max(b[0]) >= lo[0]
+                && a[1].min(b[1]) <= hi[1]
+                && a[1].max(b[1]) >= lo[1]
+        };
+        match &self.index {
+            Some(ix) => ix
+                .edges_near(lo, hi)
+                .into_iter()
+                .filter(|(a, b)| meets(a, b))
+                .collect(),
+            None => self
+                .parts
+                .iter()
+                .flatten()
+                .flat_map(|r| edges(r))
+                .filter(|(a, b)| meets(a, b))
+                .map(|(a, b)| (*a, *b))
+                .collect(),
+        }
+    }
+
     /// The vertices of the polygon's part of the box `[lo, hi]`: the box's corners inside,
     /// the polygon's vertices in the box, and the edges' crossings with the box's sides.
     #[must_use]
@@ -239,33 +427,24 @@ impl Polygon {
             }
         }
         let in_box = |p: &[f64; 2]| (0..2).all(|i| p[i] >= lo[i] && p[i] <= hi[i]);
-        for r in self.parts.iter().flatten() {
-            for (a, b) in edges(r) {
-                if a[0].min(b[0]) > hi[0]
-                    || a[0].max(b[0]) < lo[0]
-                    || a[1].min(b[1]) > hi[1]
-                    || a[1].max(b[1]) < lo[1]
-                {
+        for (a, b) in self.edges_meeting(lo, hi) {
+            if in_box(&a) {
+                keep(a, &mut out);
+            }
+            for axis in 0..2 {
+                let d = b[axis] - a[axis];
+                if d == 0.0 {
                     continue;
                 }
-                if in_box(a) {
-                    keep(*a, &mut out);
-                }
-                for axis in 0..2 {
-                    let d = b[axis] - a[axis];
-                    if d == 0.0 {
-                        continue;
-                    }
-                    for side in [lo[axis], hi[axis]] {
-                        let t = (side - a[axis]) / d;
-                        let o = 1 - axis;
-                        let x = a[o] + t * (b[o] - a[o]);
-                        if (0.0..=1.0).contains(&t) && (lo[o]..=hi[o]).contains(&x) {
-                            let mut p = [0.0; 2];
-                            p[axis] = side;
-                            p[o] = x;
-                            keep(p, &mut out);
-                        }
+                for side in [lo[axis], hi[axis]] {
+                    let t = (side - a[axis]) / d;
+                    let o = 1 - axis;
+                    let x = a[o] + t * (b[o] - a[o]);
+                    if (0.0..=1.0).contains(&t) && (lo[o]..=hi[o]).contains(&x) {
+                        let mut p = [0.0; 2];
+                        p[axis] = side;
+                        p[o] = x;
+                        keep(p, &mut out);
                     }
                 }
             }
@@ -289,43 +468,37 @@ impl Polygon {
             .max(4096.0 * f64::EPSILON * p[0].abs().max(p[1].abs()))
             .max(libm::scalbn(1.0, -1060));
         let tilt = 1.0 / 1024.0;
-        for r in self.parts.iter().flatten() {
-            for (a, b) in edges(r) {
-                if a[0].min(b[0]) > p[0] + 2.0 * h
-                    || a[0].max(b[0]) < p[0] - 2.0 * h
-                    || a[1].min(b[1]) > p[1] + 2.0 * h
-                    || a[1].max(b[1]) < p[1] - 2.0 * h
-                {
-                    continue;
-                }
-                // The edge's direction and normal, in units that neither overflow nor
-                // underflow.
-                let d = [b[0] - a[0], b[1] - a[1]];
-                let s = d[0].abs().max(d[1].abs());
-                if !(s > 0.0 && s.is_finite()) {
-                    continue;
-                }
-                let len = libm::hypot(d[0] / s, d[1] / s);
-                let u = [d[0] / s / len, d[1] / s / len];
-                let n = [-u[1], u[0]];
-                let w = [p[0] - a[0], p[1] - a[1]];
-                if (u[0] * w[1] - u[1] * w[0]).abs() > 2.0 * h {
-                    continue;
-                }
-                let along = |t: f64, side: f64| {
-                    [p[0] + t * u[0] + side * n[0], p[1] + t * u[1] + side * n[1]]
-                };
-                let probes = if libm::hypot(w[0], w[1]) <= 2.0 * h {
-                    // At the edge's start: just off its first stretch, either side.
-                    [along(h, tilt * h), along(h, -tilt * h)]
-                } else if libm::hypot(p[0] - b[0], p[1] - b[1]) <= 2.0 * h {
-                    [along(-h, tilt * h), along(-h, -tilt * h)]
-                } else {
-                    [along(0.0, h), along(0.0, -h)]
-                };
-                if probes.iter().any(|q| self.contains(q)) {
-                    return true;
-                }
+        let near = self.edges_meeting(
+            &[p[0] - 2.0 * h, p[1] - 2.0 * h],
+            &[p[0] + 2.0 * h, p[1] + 2.0 * h],
+        );
+        for (a, b) in &near {
+            // The edge's direction and normal, in units that neither overflow nor
+            // underflow.
+            let d = [b[0] - a[0], b[1] - a[1]];
+            let s = d[0].abs().max(d[1].abs());
+            if !(s > 0.0 && s.is_finite()) {
+                continue;
+            }
+            let len = libm::hypot(d[0] / s, d[1] / s);
+            let u = [d[0] / s / len, d[1] / s / len];
+            let n = [-u[1], u[0]];
+            let w = [p[0] - a[0], p[1] - a[1]];
+            if (u[0] * w[1] - u[1] * w[0]).abs() > 2.0 * h {
+                continue;
+            }
+            let along =
+                |t: f64, side: f64| [p[0] + t * u[0] + side * n[0], p[1] + t * u[1] + side * n[1]];
+            let probes = if libm::hypot(w[0], w[1]) <= 2.0 * h {
+                // At the edge's start: just off its first stretch, either side.
+                [along(h, tilt * h), along(h, -tilt * h)]
+            } else if libm::hypot(p[0] - b[0], p[1] - b[1]) <= 2.0 * h {
+                [along(-h, tilt * h), along(-h, -tilt * h)]
+            } else {
+                [along(0.0, h), along(0.0, -h)]
+            };
+            if probes.iter().any(|q| self.contains(q)) {
+                return true;
             }
         }
         false
@@ -368,179 +541,5 @@ fn ring_area(r: &[[f64; 2]]) -> f64 {
         * 0.5
 }
 
-/// The exact sign of `(b - a) x (p - a)`: positive when `p` is left of `a -> b`.
-fn orient(a: &[f64; 2], b: &[f64; 2], p: &[f64; 2]) -> i8 {
-    let l = (b[0] - a[0]) * (p[1] - a[1]);
-    let r = (b[1] - a[1]) * (p[0] - a[0]);
-    let det = l - r;
-    // Shewchuk's bound for the rounded determinant (orient2d, ccwerrboundA), with margin.
-    let bound = 4.0 * f64::EPSILON * (l.abs() + r.abs());
-    if det > bound {
-        return 1;
-    }
-    if det < -bound {
-        return -1;
-    }
-    exact_orient(a, b, p)
-}
-
-/// `x + y` as a rounded sum and its exact error (Knuth's two-sum).
-fn two_sum(x: f64, y: f64) -> (f64, f64) {
-    let s = x + y;
-    let bv = s - x;
-    let av = s - bv;
-    (s, (x - av) + (y - bv))
-}
-
-/// `x * y` as a rounded product and its exact error (through a fused multiply-add).
-fn two_product(x: f64, y: f64) -> (f64, f64) {
-    let p = x * y;
-    (p, x.mul_add(y, -p))
-}
-
-/// The exact sign of the orientation determinant, in expansion arithmetic.
-fn exact_orient(a: &[f64; 2], b: &[f64; 2], p: &[f64; 2]) -> i8 {
-    // Each difference is exactly hi + lo.
-    let d = |x: f64, y: f64| two_sum(x, -y);
-    let (bx, by, px, py) = (d(b[0], a[0]), d(b[1], a[1]), d(p[0], a[0]), d(p[1], a[1]));
-    // The sign is unchanged by a power-of-two scale, which is exact: bring the differences
-    // near 1 so that no product underflows (subnormal coordinates) or overflows.
-    let m = [bx, by, px, py]
-        .iter()
-        .fold(0.0f64, |m, &(h, _)| m.max(h.abs()));
-    let k = if m > 0.0 { libm::ilogb(m) } else { 0 };
-    let (bx, by, px, py) = if (-500..=500).contains(&k) {
-        (bx, by, px, py)
-    } else {
-        let s = |(h, l): (f64, f64)| (libm::scalbn(h, -k), libm::scalbn(l, -k));
-        (s(bx), s(by), s(px), s(py))
-    };
-    // Grow a nonoverlapping expansion term by term, in place (at most 16 components: one per
-    // term); its sign is its largest component's. No allocation: this runs wherever the
-    // filter cannot decide, which for subnormal coordinates is nearly every call.
-    let mut e = [0.0f64; 16];
-    let mut len = 0;
-    for (u, v, sign) in [(bx, py, 1.0), (by, px, -1.0)] {
-        for x in [u.0, u.1] {
-            for y in [v.0, v.1] {
-                let (h, l) = two_product(x, y);
-                for t in [sign * h, sign * l] {
-                    let mut q = t;
-                    let mut kept = 0;
-                    for i in 0..len {
-                        let (s, err) = two_sum(q, e[i]);
-                        if err != 0.0 {
-                            e[kept] = err;
-                            kept += 1;
-                        }
-                        q = s;
-                    }
-                    if q != 0.0 {
-                        e[kept] = q;
-                        kept += 1;
-                    }
-                    len = kept;
-                }
-            }
-        }
-    }
-    match e[..len].last() {
-        Some(x) if *x > 0.0 => 1,
-        Some(x) if *x < 0.0 => -1,
-        _ => 0,
-    }
-}
-
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn vertices_edges_and_holes() {
-        let sq = vec![vec![
-            [0.0, 0.0],
-            [1.0, 0.0],
-            [1.0, 1.0],
-            [0.0, 1.0],
-            [0.0, 0.0],
-        ]];
-        let p = Polygon::new(vec![sq.clone()]).unwrap();
-        assert_eq!(p.area(), 1.0);
-        assert!(p.contains(&[0.5, 0.5]));
-        assert!(
-            p.contains(&[0.0, 0.0]),
-            "the lower-left vertex is inside (half-open)"
-        );
-        assert!(
-            !p.contains(&[1.0, 0.5]),
-            "the right edge is outside (half-open)"
-        );
-        assert!(!p.contains(&[1.5, 0.5]) && !p.contains(&[-0.1, 0.5]));
-        // A hole touching the outer ring at a vertex.
-        let mut holed = sq;
-        holed.push(vec![[0.0, 0.0], [0.5, 0.0], [0.5, 0.5]]);
-        let h = Polygon::new(vec![holed]).unwrap();
-        assert!((h.area() - 0.875).abs() < 1e-15);
-        assert!(!h.contains(&[0.4, 0.1]) && h.contains(&[0.1, 0.4]));
-        // Near-collinear points decided exactly: one ulp left or right of a long diagonal.
-        let tri = Polygon::new(vec![vec![vec![
-            [0.0, 0.0],
-            [1e15, 1e15 + 1.0],
-            [0.0, 1e15],
-        ]]])
-        .unwrap();
-        let y = 0.3e15;
-        assert!(tri.contains(&[0.0, y]));
-        let (a, b) = ([0.5, 0.5], [12.0, 12.0]);
-        let on = [24.0, 24.0];
-        assert_eq!(orient(&a, &b, &on), 0);
-        assert_eq!(orient(&a, &b, &[24.0, 24.0f64.next_up()]), 1);
-        assert_eq!(orient(&a, &b, &[24.0, 24.0f64.next_down()]), -1);
-    }
-
-    #[test]
-    fn the_exact_path_agrees_with_integer_arithmetic() {
-        // Small integers scaled by a power of two: the determinant is exact in i64, and the
-        // expansion path must give its sign (also at subnormal scales).
-        let mut rng = crate::Rng::new(7);
-        for scale in [1.0, libm::scalbn(1.0, -1060), libm::scalbn(1.0, 600)] {
-            for _ in 0..2000 {
-                let v: Vec<i64> = (0..6).map(|_| rng.below(9) as i64 - 4).collect();
-                let want = ((v[2] - v[0]) * (v[5] - v[1]) - (v[3] - v[1]) * (v[4] - v[0])).signum();
-                let f = |i: usize| v[i] as f64 * scale;
-                let got = exact_orient(&[f(0), f(1)], &[f(2), f(3)], &[f(4), f(5)]);
-                assert_eq!(i64::from(got), want, "{v:?} at scale {scale:e}");
-            }
-        }
-    }
-
-    #[test]
-    fn degenerate_and_malformed_input() {
-        for parts in [
-            vec![],
-            vec![vec![vec![[0.0, 0.0], [1.0, 1.0]]]],
-            vec![vec![vec![[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]]],
-            vec![vec![vec![[0.0, 0.0], [1.0, 0.0], [f64::NAN, 1.0]]]],
-            vec![vec![vec![[0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0]]]],
-        ] {
-            let e = Polygon::new(parts).unwrap_err();
-            assert_eq!(e.parameter(), Some("polygon"), "{e}");
-        }
-        for text in [
-            "",
-            "{",
-            r#"{"type":"Point","coordinates":[0,0]}"#,
-            r#"{"type":"Polygon","coordinates":[[[0,0],[1,0]]]}"#,
-            r#"{"type":"FeatureCollection","features":[]}"#,
-        ] {
-            let e = Polygon::from_geojson(text).unwrap_err();
-            assert_eq!(e.parameter(), Some("polygon"), "{text}: {e}");
-        }
-        let ok = Polygon::from_geojson(
-            r#"{"type":"Feature","properties":{},"geometry":{"type":"MultiPolygon","coordinates":[[[[0,0],[1,0],[1,1],[0,0]]],[[[2,0],[3,0],[3,1],[2,0]]]]}}"#,
-        )
-        .unwrap();
-        assert_eq!(ok.parts().len(), 2);
-        assert_eq!(ok.interior_points().len(), 2);
-    }
-}
+mod tests;

@@ -1,11 +1,13 @@
 //! Bridson's growth: the one-by-one candidate loop and the grouped one (2D, a parent's
 //! gathered neighbourhood tested [`GROUP`] candidates at a time). The two must take exactly
 //! the same candidate, so a seed gives the same bits either way; the test at the end of this
-//! file runs both and compares them.
+//! file runs both and compares them. The uniform run's `Grow` (the one growth driver's view
+//! of it) is here too.
 
+use super::drive::Grow;
 use super::query::euclid2;
 use super::shell::direction;
-use super::{GROUP, SURFACE_EPS, Samples};
+use super::{GROUP, Progress, SURFACE_EPS, Samples};
 use crate::sampler::Algorithm;
 
 impl<const N: usize> Samples<N> {
@@ -53,7 +55,14 @@ impl<const N: usize> Samples<N> {
                 }
                 self.candidates += 1;
                 self.geom.wrap(&mut p);
-                if self.inside(&p) && !self.conflicts_recent(&p) {
+                // Outside the box wholly inside, the distances first: they are cheaper than
+                // a polygon's test, and the candidate taken is the same.
+                let free = if self.area.fast.contains(&p) {
+                    !self.conflicts_recent(&p)
+                } else {
+                    !self.conflicts_recent(&p) && self.inside_slow(&p)
+                };
+                if free {
                     return Some(self.insert(p));
                 }
             }
@@ -89,14 +98,17 @@ impl<const N: usize> Samples<N> {
             }
             let g = &self.geom;
             let mut cand = [*parent; GROUP];
-            let mut inside = 0u32;
+            // Candidates in the box wholly inside; the others are tested against the domain
+            // only if they are free, first one first (a polygon's test costs more than the
+            // distances).
+            let mut fast = 0u32;
             for (j, v) in offs[..m].iter().enumerate() {
                 let p = &mut cand[j];
                 for i in 0..N {
                     p[i] += v[i];
                 }
                 g.wrap(p);
-                inside |= u32::from(self.inside(p)) << j;
+                fast |= u32::from(self.area.fast.contains(p)) << j;
             }
             let r2 = g.r2;
             let mut blocked = [false; GROUP];
@@ -114,12 +126,22 @@ impl<const N: usize> Samples<N> {
                     }
                 }
             }
-            let mut free = inside;
+            let mut unblocked = (1u32 << m) - 1;
             for j in 0..m {
-                free &= !(u32::from(blocked[j]) << j);
+                unblocked &= !(u32::from(blocked[j]) << j);
             }
-            if free != 0 {
-                let j = free.trailing_zeros() as usize;
+            // The first free candidate inside: in `fast`, or else by the domain's own test.
+            let mut taken = None;
+            let mut rest = unblocked;
+            while rest != 0 {
+                let j = rest.trailing_zeros() as usize;
+                if fast & (1 << j) != 0 || self.inside_slow(&cand[j]) {
+                    taken = Some(j);
+                    break;
+                }
+                rest &= rest - 1;
+            }
+            if let Some(j) = taken {
                 if surface.is_none() {
                     self.shell.consume(j + 1);
                 }
@@ -133,6 +155,52 @@ impl<const N: usize> Samples<N> {
             left -= m;
         }
         None
+    }
+}
+
+/// The uniform run under the one growth driver: a tile's growth that runs dry is restarted
+/// by darts into the tile, until [`Samples::reseed`] in a row fail (0, never, in a
+/// whole-domain run).
+impl<const N: usize> Grow for Samples<N> {
+    type Error = core::convert::Infallible;
+
+    #[inline]
+    fn algorithm(&self) -> Algorithm {
+        self.rule.algorithm
+    }
+
+    #[inline]
+    fn k(&self) -> usize {
+        self.rule.k
+    }
+
+    #[inline]
+    fn parent_turn(&mut self) -> core::result::Result<Option<usize>, Self::Error> {
+        Ok(self.grow())
+    }
+
+    #[inline]
+    fn throw_darts(&mut self, limit: usize) -> core::result::Result<Option<usize>, Self::Error> {
+        Ok(self.darts(limit))
+    }
+
+    #[inline]
+    fn reseed_fails(&self) -> usize {
+        self.area.reseed
+    }
+
+    #[inline]
+    fn fill_gap(&mut self) -> core::result::Result<Option<usize>, Self::Error> {
+        Ok(self.fill())
+    }
+
+    fn progress(&self) -> Progress {
+        Samples::progress(self)
+    }
+
+    #[inline]
+    fn advance(&mut self) -> core::result::Result<bool, Self::Error> {
+        Ok(self.next_index().is_some())
     }
 }
 

@@ -551,6 +551,9 @@ struct Area<const N: usize> {
     /// In a tile, growth that runs dry is restarted from a dart until this many darts in a
     /// row fail, so every part of the tile's domain is reached; 0 in a whole-domain run.
     reseed: usize,
+    /// In a tile, the domain's seeds inside it (one per polygon part there), tried once the
+    /// darts fail, so a small island is reached however little of the tile it covers.
+    seeds: Vec<[f64; N]>,
 }
 
 impl<const N: usize> core::fmt::Debug for Samples<N> {

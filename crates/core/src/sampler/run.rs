@@ -2,7 +2,7 @@
 //! dart throwing.
 
 use super::checks::{Budget, budget, check_initial, validate};
-use super::drive::{self, Grow};
+use super::drive;
 use super::query::gather_reach2;
 use super::{
     Algorithm, Area, Fill, Gathered, Layout, MAX_SLOT_DIM, Progress, RECENT, Recent, Rule, Sampler,
@@ -153,6 +153,14 @@ impl<const N: usize> Samples<N> {
         }
         run.area.halo = halo.len();
         run.area.reseed = TILE_RESEED_FAILS;
+        if let Shape::Custom(d) = &s.shape {
+            run.area.seeds = d
+                .seeds_in_box(&tile.min, &tile.max, s.radius)
+                .into_iter()
+                .filter(|p| tile.contains(p))
+                .collect();
+            run.area.seeds.reverse();
+        }
         if !run.active.is_empty() {
             run.state = State::Running;
             return Some(run);
@@ -162,6 +170,18 @@ impl<const N: usize> Samples<N> {
             if run.inside(&p) && !run.conflicts(&p) {
                 run.state = State::Fresh(p);
                 return Some(run);
+            }
+        }
+        let p = run.free_seed()?;
+        run.state = State::Fresh(p);
+        Some(run)
+    }
+
+    /// The next of the tile's seeds that is inside and free, if any is left.
+    fn free_seed(&mut self) -> Option<[f64; N]> {
+        while let Some(p) = self.area.seeds.pop() {
+            if self.inside(&p) && !self.conflicts(&p) {
+                return Some(p);
             }
         }
         None
@@ -220,6 +240,7 @@ impl<const N: usize> Samples<N> {
                 draw_extent,
                 halo: 0,
                 reseed: 0,
+                seeds: Vec::new(),
             },
         };
         if let Layout::Slot { pick, .. } = &run.layout
@@ -253,7 +274,7 @@ impl<const N: usize> Samples<N> {
     }
 
     #[inline(never)]
-    fn inside_slow(&self, p: &[f64; N]) -> bool {
+    pub(super) fn inside_slow(&self, p: &[f64; N]) -> bool {
         match &self.area.region {
             None => !matches!(self.shape, Shape::Box(_)) && self.shape.contains(p),
             Some(r) if r.tile.contains(p) => self.shape.contains(p),
@@ -376,7 +397,7 @@ impl<const N: usize> Samples<N> {
     }
 
     /// Throws darts until one is accepted or `limit` in a row have failed.
-    fn darts(&mut self, limit: usize) -> Option<usize> {
+    pub(super) fn darts(&mut self, limit: usize) -> Option<usize> {
         while self.fails < limit {
             let p = self.uniform_in_bounds();
             self.candidates += 1;
@@ -386,53 +407,10 @@ impl<const N: usize> Samples<N> {
             }
             self.fails += 1;
         }
-        None
-    }
-}
-
-/// The uniform run under the one growth driver: a tile's growth that runs dry is restarted
-/// by darts into the tile, until [`Samples::reseed`] in a row fail (0, never, in a
-/// whole-domain run).
-impl<const N: usize> Grow for Samples<N> {
-    type Error = core::convert::Infallible;
-
-    #[inline]
-    fn algorithm(&self) -> Algorithm {
-        self.rule.algorithm
-    }
-
-    #[inline]
-    fn k(&self) -> usize {
-        self.rule.k
-    }
-
-    #[inline]
-    fn parent_turn(&mut self) -> core::result::Result<Option<usize>, Self::Error> {
-        Ok(self.grow())
-    }
-
-    #[inline]
-    fn throw_darts(&mut self, limit: usize) -> core::result::Result<Option<usize>, Self::Error> {
-        Ok(self.darts(limit))
-    }
-
-    #[inline]
-    fn reseed_fails(&self) -> usize {
-        self.area.reseed
-    }
-
-    #[inline]
-    fn fill_gap(&mut self) -> core::result::Result<Option<usize>, Self::Error> {
-        Ok(self.fill())
-    }
-
-    fn progress(&self) -> Progress {
-        Samples::progress(self)
-    }
-
-    #[inline]
-    fn advance(&mut self) -> core::result::Result<bool, Self::Error> {
-        Ok(self.next_index().is_some())
+        // Then the seeds of the parts that the darts may have missed; each starts afresh.
+        let p = self.free_seed()?;
+        self.fails = 0;
+        Some(self.insert(p))
     }
 }
 

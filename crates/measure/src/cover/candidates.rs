@@ -151,22 +151,7 @@ pub(super) fn polygon_candidates(s: &[P], rect: [f64; 4], poly: &Polygon, out: &
     let in_rect =
         |p: &P| p[0] >= x0 - tol && p[0] <= x1 + tol && p[1] >= y0 - tol && p[1] <= y1 + tol;
     // Closed: inside, or on an edge (the polygon's containment is half-open).
-    let edges: Vec<(P, P)> = poly
-        .parts()
-        .iter()
-        .flatten()
-        .flat_map(|r| {
-            r.iter()
-                .zip(r.iter().cycle().skip(1))
-                .map(|(a, b)| (*a, *b))
-        })
-        .filter(|(a, b)| {
-            a[0].min(b[0]) <= x1 + tol
-                && a[0].max(b[0]) >= x0 - tol
-                && a[1].min(b[1]) <= y1 + tol
-                && a[1].max(b[1]) >= y0 - tol
-        })
-        .collect();
+    let edges = poly.edges_meeting(&[x0 - tol, y0 - tol], &[x1 + tol, y1 + tol]);
     let scale = tol.max(1e-12 * (x0.abs() + y0.abs()));
     let on_edge = |p: &P| {
         edges.iter().any(|(a, b)| {

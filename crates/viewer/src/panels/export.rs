@@ -1,9 +1,9 @@
 //! Export: screenshots of the window, the canvas as a PNG at any size, and point files.
 
 use crate::settings::Settings;
-use poisson_core::{PointSet};
-use poisson_io as io;
+use poisson_core::PointSet;
 use poisson_gpu::{Gpu, PointRenderer, RenderOptions, View};
+use poisson_io as io;
 use poisson_plot::png;
 use std::path::PathBuf;
 use std::sync::mpsc;

@@ -1,0 +1,107 @@
+//! The exact sign of the orientation determinant: an error-bound filter, then expansion
+//! arithmetic (Shewchuk, "Adaptive Precision Floating-Point Arithmetic and Fast Robust
+//! Geometric Predicates", 1997).
+
+/// The exact sign of `(b - a) x (p - a)`: positive when `p` is left of `a -> b`.
+pub(super) fn orient(a: &[f64; 2], b: &[f64; 2], p: &[f64; 2]) -> i8 {
+    let l = (b[0] - a[0]) * (p[1] - a[1]);
+    let r = (b[1] - a[1]) * (p[0] - a[0]);
+    let det = l - r;
+    // Shewchuk's bound for the rounded determinant (orient2d, ccwerrboundA), with margin.
+    let bound = 4.0 * f64::EPSILON * (l.abs() + r.abs());
+    if det > bound {
+        return 1;
+    }
+    if det < -bound {
+        return -1;
+    }
+    exact_orient(a, b, p)
+}
+
+/// `x + y` as a rounded sum and its exact error (Knuth's two-sum).
+fn two_sum(x: f64, y: f64) -> (f64, f64) {
+    let s = x + y;
+    let bv = s - x;
+    let av = s - bv;
+    (s, (x - av) + (y - bv))
+}
+
+/// `x * y` as a rounded product and its exact error (through a fused multiply-add).
+fn two_product(x: f64, y: f64) -> (f64, f64) {
+    let p = x * y;
+    (p, x.mul_add(y, -p))
+}
+
+/// The exact sign of the orientation determinant, in expansion arithmetic.
+fn exact_orient(a: &[f64; 2], b: &[f64; 2], p: &[f64; 2]) -> i8 {
+    // Each difference is exactly hi + lo.
+    let d = |x: f64, y: f64| two_sum(x, -y);
+    let (bx, by, px, py) = (d(b[0], a[0]), d(b[1], a[1]), d(p[0], a[0]), d(p[1], a[1]));
+    // The sign is unchanged by a power-of-two scale, which is exact: bring the differences
+    // near 1 so that no product underflows (subnormal coordinates) or overflows.
+    let m = [bx, by, px, py]
+        .iter()
+        .fold(0.0f64, |m, &(h, _)| m.max(h.abs()));
+    let k = if m > 0.0 { libm::ilogb(m) } else { 0 };
+    let (bx, by, px, py) = if (-500..=500).contains(&k) {
+        (bx, by, px, py)
+    } else {
+        let s = |(h, l): (f64, f64)| (libm::scalbn(h, -k), libm::scalbn(l, -k));
+        (s(bx), s(by), s(px), s(py))
+    };
+    // Grow a nonoverlapping expansion term by term, in place (at most 16 components: one per
+    // term); its sign is its largest component's. No allocation: this runs wherever the
+    // filter cannot decide, which for subnormal coordinates is nearly every call.
+    let mut e = [0.0f64; 16];
+    let mut len = 0;
+    for (u, v, sign) in [(bx, py, 1.0), (by, px, -1.0)] {
+        for x in [u.0, u.1] {
+            for y in [v.0, v.1] {
+                let (h, l) = two_product(x, y);
+                for t in [sign * h, sign * l] {
+                    let mut q = t;
+                    let mut kept = 0;
+                    for i in 0..len {
+                        let (s, err) = two_sum(q, e[i]);
+                        if err != 0.0 {
+                            e[kept] = err;
+                            kept += 1;
+                        }
+                        q = s;
+                    }
+                    if q != 0.0 {
+                        e[kept] = q;
+                        kept += 1;
+                    }
+                    len = kept;
+                }
+            }
+        }
+    }
+    match e[..len].last() {
+        Some(x) if *x > 0.0 => 1,
+        Some(x) if *x < 0.0 => -1,
+        _ => 0,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_exact_path_agrees_with_integer_arithmetic() {
+        // Small integers scaled by a power of two: the determinant is exact in i64, and the
+        // expansion path must give its sign (also at subnormal scales).
+        let mut rng = crate::Rng::new(7);
+        for scale in [1.0, libm::scalbn(1.0, -1060), libm::scalbn(1.0, 600)] {
+            for _ in 0..2000 {
+                let v: Vec<i64> = (0..6).map(|_| rng.below(9) as i64 - 4).collect();
+                let want = ((v[2] - v[0]) * (v[5] - v[1]) - (v[3] - v[1]) * (v[4] - v[0])).signum();
+                let f = |i: usize| v[i] as f64 * scale;
+                let got = exact_orient(&[f(0), f(1)], &[f(2), f(3)], &[f(4), f(5)]);
+                assert_eq!(i64::from(got), want, "{v:?} at scale {scale:e}");
+            }
+        }
+    }
+}

@@ -1,0 +1,196 @@
+//! Polygon containment against hand-made cases, and the index against the edge-by-edge test.
+
+use super::*;
+
+#[test]
+fn vertices_edges_and_holes() {
+    let sq = vec![vec![
+        [0.0, 0.0],
+        [1.0, 0.0],
+        [1.0, 1.0],
+        [0.0, 1.0],
+        [0.0, 0.0],
+    ]];
+    let p = Polygon::new(vec![sq.clone()]).unwrap();
+    assert_eq!(p.area(), 1.0);
+    assert!(p.contains(&[0.5, 0.5]));
+    assert!(
+        p.contains(&[0.0, 0.0]),
+        "the lower-left vertex is inside (half-open)"
+    );
+    assert!(
+        !p.contains(&[1.0, 0.5]),
+        "the right edge is outside (half-open)"
+    );
+    assert!(!p.contains(&[1.5, 0.5]) && !p.contains(&[-0.1, 0.5]));
+    // A hole touching the outer ring at a vertex.
+    let mut holed = sq;
+    holed.push(vec![[0.0, 0.0], [0.5, 0.0], [0.5, 0.5]]);
+    let h = Polygon::new(vec![holed]).unwrap();
+    assert!((h.area() - 0.875).abs() < 1e-15);
+    assert!(!h.contains(&[0.4, 0.1]) && h.contains(&[0.1, 0.4]));
+    // Near-collinear points decided exactly: one ulp left or right of a long diagonal.
+    let tri = Polygon::new(vec![vec![vec![
+        [0.0, 0.0],
+        [1e15, 1e15 + 1.0],
+        [0.0, 1e15],
+    ]]])
+    .unwrap();
+    let y = 0.3e15;
+    assert!(tri.contains(&[0.0, y]));
+    let (a, b) = ([0.5, 0.5], [12.0, 12.0]);
+    let on = [24.0, 24.0];
+    assert_eq!(orient(&a, &b, &on), 0);
+    assert_eq!(orient(&a, &b, &[24.0, 24.0f64.next_up()]), 1);
+    assert_eq!(orient(&a, &b, &[24.0, 24.0f64.next_down()]), -1);
+}
+
+/// Points where the index could go wrong: every vertex and its neighbours one ulp away,
+/// edge midpoints, the grid's sides, and random points of the box.
+fn probes(poly: &Polygon, seed: u64) -> Vec<[f64; 2]> {
+    let mut rng = crate::Rng::new(seed);
+    let b = poly.bounds;
+    let mut out = Vec::new();
+    for r in poly.parts.iter().flatten() {
+        for (a, c) in edges(r) {
+            out.push(*a);
+            out.push([a[0].next_up(), a[1]]);
+            out.push([a[0].next_down(), a[1]]);
+            out.push([a[0], a[1].next_up()]);
+            out.push([a[0], a[1].next_down()]);
+            out.push([0.5 * (a[0] + c[0]), 0.5 * (a[1] + c[1])]);
+        }
+    }
+    let (xs, ys) = poly.index.as_ref().expect("indexed").sides();
+    for _ in 0..4000 {
+        let u = [rng.next_f64(), rng.next_f64()];
+        let p = [
+            b.min[0] + u[0] * (b.max[0] - b.min[0]),
+            b.min[1] + u[1] * (b.max[1] - b.min[1]),
+        ];
+        out.push(p);
+        out.push([xs[rng.below(xs.len())], p[1]]);
+        out.push([p[0], ys[rng.below(ys.len())]]);
+        out.push([xs[rng.below(xs.len())], ys[rng.below(ys.len())]]);
+    }
+    out
+}
+
+fn square(c: [f64; 2], h: f64, n: usize) -> Vec<[f64; 2]> {
+    // n points per side, counter-clockwise.
+    let mut r = Vec::new();
+    for k in 0..4 {
+        for i in 0..n {
+            let t = -h + 2.0 * h * i as f64 / n as f64;
+            r.push(match k {
+                0 => [c[0] + t, c[1] - h],
+                1 => [c[0] + h, c[1] + t],
+                2 => [c[0] - t, c[1] + h],
+                _ => [c[0] - h, c[1] - t],
+            });
+        }
+    }
+    r
+}
+
+#[test]
+fn the_index_gives_the_edge_by_edge_answer() {
+    let koch = Polygon::koch_snowflake(4).expect("koch").parts[0][0].clone();
+    let inner: Vec<[f64; 2]> = koch
+        .iter()
+        .rev()
+        .map(|p| [0.3 + 0.4 * p[0], 0.3 + 0.4 * p[1]])
+        .collect();
+    let shapes = [
+        Polygon::koch_snowflake(4).expect("koch"),
+        // A snowflake with a snowflake hole, and a second part overlapping both.
+        Polygon::new(vec![
+            vec![koch.clone(), inner],
+            vec![square([0.5, 0.5], 0.25, 20)],
+        ])
+        .expect("holed"),
+        // A hole sharing edges with its outer ring, on grid-like coordinates.
+        Polygon::new(vec![vec![
+            square([0.5, 0.5], 0.5, 40),
+            square([0.25, 0.5], 0.25, 20),
+        ]])
+        .expect("edge hole"),
+        // 30 nested squares, more than a walk tracks.
+        Polygon::new(
+            (1..=30)
+                .map(|i| vec![square([0.0, 0.0], f64::from(i), 3)])
+                .collect(),
+        )
+        .expect("nested"),
+    ];
+    for (k, poly) in shapes.iter().enumerate() {
+        assert!(poly.index.is_some(), "shape {k} is indexed");
+        for p in probes(poly, k as u64) {
+            let brute = poly.bounds.contains(&p) && poly.parts.iter().any(|q| in_part(q, &p));
+            assert_eq!(poly.contains(&p), brute, "shape {k} at {p:?}");
+            if poly.bounds.contains(&p) {
+                for pi in 0..poly.parts.len() {
+                    assert_eq!(poly.in_part(pi, &p), in_part(&poly.parts[pi], &p));
+                }
+            }
+        }
+        // The edges near a box, against a filter of all of them.
+        let mut rng = crate::Rng::new(99);
+        let b = poly.bounds;
+        for _ in 0..200 {
+            let at = |rng: &mut crate::Rng, i: usize| {
+                b.min[i] + (1.2 * rng.next_f64() - 0.1) * (b.max[i] - b.min[i])
+            };
+            let lo = [at(&mut rng, 0), at(&mut rng, 1)];
+            let hi = [lo[0] + 0.1 * rng.next_f64(), lo[1] + 0.1 * rng.next_f64()];
+            let want: Vec<_> = poly
+                .parts
+                .iter()
+                .flatten()
+                .flat_map(|r| edges(r))
+                .filter(|(a, c)| {
+                    a[0].min(c[0]) <= hi[0]
+                        && a[0].max(c[0]) >= lo[0]
+                        && a[1].min(c[1]) <= hi[1]
+                        && a[1].max(c[1]) >= lo[1]
+                })
+                .map(|(a, c)| (*a, *c))
+                .collect();
+            assert_eq!(
+                poly.edges_meeting(&lo, &hi),
+                want,
+                "shape {k} box {lo:?} {hi:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn degenerate_and_malformed_input() {
+    for parts in [
+        vec![],
+        vec![vec![vec![[0.0, 0.0], [1.0, 1.0]]]],
+        vec![vec![vec![[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]]],
+        vec![vec![vec![[0.0, 0.0], [1.0, 0.0], [f64::NAN, 1.0]]]],
+        vec![vec![vec![[0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0]]]],
+    ] {
+        let e = Polygon::new(parts).unwrap_err();
+        assert_eq!(e.parameter(), Some("polygon"), "{e}");
+    }
+    for text in [
+        "",
+        "{",
+        r#"{"type":"Point","coordinates":[0,0]}"#,
+        r#"{"type":"Polygon","coordinates":[[[0,0],[1,0]]]}"#,
+        r#"{"type":"FeatureCollection","features":[]}"#,
+    ] {
+        let e = Polygon::from_geojson(text).unwrap_err();
+        assert_eq!(e.parameter(), Some("polygon"), "{text}: {e}");
+    }
+    let ok = Polygon::from_geojson(
+        r#"{"type":"Feature","properties":{},"geometry":{"type":"MultiPolygon","coordinates":[[[[0,0],[1,0],[1,1],[0,0]]],[[[2,0],[3,0],[3,1],[2,0]]]]}}"#,
+    )
+    .unwrap();
+    assert_eq!(ok.parts().len(), 2);
+    assert_eq!(ok.interior_points().len(), 2);
+}
