@@ -389,6 +389,25 @@ impl EdgeIndex {
         )
     }
 
+    /// Whether the closed box `[lo, hi]` is wholly inside (`Some(true)`) or wholly outside
+    /// (`Some(false)`); `None` where a cell it meets is a boundary cell, or both kinds meet.
+    pub(super) fn box_state(&self, lo: &[f64; 2], hi: &[f64; 2]) -> Option<bool> {
+        let g = &self.grid;
+        // The polygon's box is half-open: a point beyond it is outside.
+        let beyond = (0..2).any(|i| lo[i] < g.lo[i] || hi[i] >= g.hi[i]);
+        let mut state = beyond.then_some(OUTSIDE);
+        for j in g.span(1, lo[1], hi[1]) {
+            for i in g.span(0, lo[0], hi[0]) {
+                let s = self.state[j * g.dims[0] + i];
+                if s == BOUNDARY || state.is_some_and(|t| t != s) {
+                    return None;
+                }
+                state = Some(s);
+            }
+        }
+        Some(state.unwrap_or(OUTSIDE) == INSIDE)
+    }
+
     /// The edges whose boxes meet the closed box `[lo, hi]` (and perhaps a few more whose
     /// boxes meet its cells), in the polygon's order.
     pub(super) fn edges_near(&self, lo: &[f64; 2], hi: &[f64; 2]) -> Vec<([f64; 2], [f64; 2])> {

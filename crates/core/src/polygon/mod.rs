@@ -319,7 +319,7 @@ impl Domain<2> for Polygon {
 
 impl Polygon {
     /// A point inside in each piece of the polygon's part of the box `[lo, hi)` that a
-    /// horizontal line crosses, lines `step / 2` apart (at most [`MAX_BOX_LINES`]): the
+    /// horizontal line crosses, lines `step / 2` apart (at most 4096): the
     /// middle of each inside stretch of each line, and the part seeds in the box. A tile of
     /// a tiled run of radius `step` tries them once its darts fail, so it reaches every
     /// piece of an island that it cuts, whichever tile holds the island's own seed.
@@ -375,6 +375,15 @@ impl Polygon {
             _ => None,
         };
         indexed.unwrap_or_else(|| in_part(&self.parts[pi], p))
+    }
+
+    /// Whether the closed box `[lo, hi]` lies wholly inside (`Some(true)`) or wholly outside
+    /// (`Some(false)`) the polygon, as its index of edges tells (every point of the box gets
+    /// that answer from [`Domain::contains`]); `None` where the box meets the boundary's
+    /// cells, or the polygon has too few edges to carry an index.
+    #[must_use]
+    pub fn box_state(&self, lo: &[f64; 2], hi: &[f64; 2]) -> Option<bool> {
+        self.index.as_ref()?.box_state(lo, hi)
     }
 
     /// The edges `(a, b)` whose boxes meet the closed box `[lo, hi]`, in the order of the

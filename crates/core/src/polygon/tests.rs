@@ -137,12 +137,14 @@ fn the_index_gives_the_edge_by_edge_answer() {
         // The edges near a box, against a filter of all of them.
         let mut rng = crate::Rng::new(99);
         let b = poly.bounds;
-        for _ in 0..200 {
+        let mut clean = 0;
+        for _ in 0..400 {
             let at = |rng: &mut crate::Rng, i: usize| {
                 b.min[i] + (1.2 * rng.next_f64() - 0.1) * (b.max[i] - b.min[i])
             };
             let lo = [at(&mut rng, 0), at(&mut rng, 1)];
-            let hi = [lo[0] + 0.1 * rng.next_f64(), lo[1] + 0.1 * rng.next_f64()];
+            let size = if rng.below(2) == 0 { 0.1 } else { 0.002 };
+            let hi = [lo[0] + size * rng.next_f64(), lo[1] + size * rng.next_f64()];
             let want: Vec<_> = poly
                 .parts
                 .iter()
@@ -161,7 +163,24 @@ fn the_index_gives_the_edge_by_edge_answer() {
                 want,
                 "shape {k} box {lo:?} {hi:?}"
             );
+            // A box said to be wholly inside or outside: its sides, corner and random points
+            // agree, and no edge meets it.
+            if let Some(state) = poly.box_state(&lo, &hi) {
+                assert!(want.is_empty(), "shape {k}: edges in a clean box");
+                for _ in 0..50 {
+                    let t = [rng.next_f64(), rng.next_f64()];
+                    let (x, y) = (
+                        lo[0] + t[0] * (hi[0] - lo[0]),
+                        lo[1] + t[1] * (hi[1] - lo[1]),
+                    );
+                    for q in [[x, y], [lo[0], y], [hi[0], y], [x, hi[1]], hi] {
+                        assert_eq!(poly.contains(&q), state, "shape {k} at {q:?}");
+                    }
+                }
+                clean += 1;
+            }
         }
+        assert!(clean > 20, "shape {k}: only {clean} boxes found clean");
     }
 }
 

@@ -143,11 +143,17 @@ fn circumcentre(a: &P, b: &P, c: &P) -> Option<P> {
     ])
 }
 
+/// How far outside a cell the polygon's edges still count for it.
+pub(super) fn tolerance(rect: [f64; 4]) -> f64 {
+    let [x0, y0, x1, y1] = rect;
+    1e-12 * (x1 - x0).abs().max((y1 - y0).abs()).max(1e-300)
+}
+
 /// Cuts the candidates of a cell down to the polygon and adds the polygon's own: its vertices
 /// in the cell, its edges' crossings with the cell's sides and with every bisector of `s`.
 pub(super) fn polygon_candidates(s: &[P], rect: [f64; 4], poly: &Polygon, out: &mut Vec<P>) {
     let [x0, y0, x1, y1] = rect;
-    let tol = 1e-12 * (x1 - x0).abs().max((y1 - y0).abs()).max(1e-300);
+    let tol = tolerance(rect);
     let in_rect =
         |p: &P| p[0] >= x0 - tol && p[0] <= x1 + tol && p[1] >= y0 - tol && p[1] <= y1 + tol;
     // Closed: inside, or on an edge (the polygon's containment is half-open).

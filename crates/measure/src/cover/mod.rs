@@ -14,7 +14,7 @@
 use poisson_core::{Aabb, Domain, Error, Polygon, Result, Shape};
 
 mod candidates;
-use candidates::{candidates, polygon_candidates};
+use candidates::{candidates, polygon_candidates, tolerance};
 
 type P = [f64; 2];
 
@@ -313,6 +313,18 @@ fn covering_at_scale(
                     continue;
                 }
             }
+            // A cell wholly outside the polygon (within the edges' tolerance) holds no point
+            // of it; one wholly inside needs none of the polygon's own candidates (it has no
+            // edge near, and every candidate is inside): the same answer, sooner.
+            let mut poly_here = poly;
+            if let Some(p) = poly {
+                let t = tolerance(rect);
+                match p.box_state(&[x0 - t, y0 - t], &[x1 + t, y1 + t]) {
+                    Some(false) => continue,
+                    Some(true) => poly_here = None,
+                    None => {}
+                }
+            }
             let mid = [0.5 * (x0 + x1), 0.5 * (y0 + y1)];
             let half_diag = 0.5 * libm::hypot(x1 - x0, y1 - y0);
             // f is 1-Lipschitz: f <= f(mid) + half_diag on the cell, so a sample nearest to
@@ -326,7 +338,7 @@ fn covering_at_scale(
                 }
             });
             candidates(&near, rect, disk, &mut cand);
-            if let Some(poly) = poly {
+            if let Some(poly) = poly_here {
                 polygon_candidates(&near, rect, poly, &mut cand);
             }
             for x in &cand {
