@@ -8,7 +8,7 @@
 //! where every parity is even). Each ring's parity at `p` is its parity at `q` changed by
 //! the edges whose term of the ray test differs between `p` and `q`; such an edge crosses
 //! the segment `pq`, so it is listed in a cell of the walk, and each term is decided by the
-//! same exact predicate as the edge-by-edge test ([`super::in_ring`]). Summed step by step
+//! same exact predicate as the edge-by-edge test ([`super::rings::in_ring`]). Summed step by step
 //! over the walk's cells (each step's segment lies in its closed cell), the differences
 //! telescope, so no edge needs to be counted once only. The answer is therefore the
 //! edge-by-edge test's for every point, on an edge, a vertex or a cell's side included.
@@ -42,7 +42,7 @@ struct Edge {
 }
 
 impl Edge {
-    /// The edge's term in the ray test of [`super::in_ring`]: it spans `p`'s y (half-open)
+    /// The edge's term in the ray test of [`super::rings::in_ring`]: it spans `p`'s y (half-open)
     /// and crosses the ray from `p` towards +x.
     #[inline]
     fn crosses(&self, p: &[f64; 2]) -> bool {
@@ -188,7 +188,7 @@ impl EdgeIndex {
             for r in part {
                 let ring = ring_part.len() as u32;
                 ring_part.push(pi as u32);
-                edges.extend(super::edges(r).map(|(a, b)| Edge { a: *a, b: *b, ring }));
+                edges.extend(super::rings::edges(r).map(|(a, b)| Edge { a: *a, b: *b, ring }));
             }
         }
         let (lo, hi) = (bounds.min, bounds.max);

@@ -14,12 +14,13 @@
 
 use crate::domain::{Aabb, Domain};
 use crate::error::{Error, Result};
-use exact::orient;
 use index::EdgeIndex;
+use rings::{edges, in_part, ring_area};
 use std::sync::Arc;
 
 mod exact;
 mod index;
+mod rings;
 
 /// The most horizontal lines per box in [`Polygon::points_in_box`].
 const MAX_BOX_LINES: usize = 4096;
@@ -512,42 +513,6 @@ impl Polygon {
         }
         false
     }
-}
-
-/// Inside the outer ring and outside every hole.
-fn in_part(part: &[Vec<[f64; 2]>], p: &[f64; 2]) -> bool {
-    in_ring(&part[0], p) && !part[1..].iter().any(|h| in_ring(h, p))
-}
-
-fn edges(r: &[[f64; 2]]) -> impl Iterator<Item = (&[f64; 2], &[f64; 2])> {
-    r.iter().zip(r.iter().cycle().skip(1))
-}
-
-/// Crossing parity of a ray from `p` towards +x, exact.
-fn in_ring(r: &[[f64; 2]], p: &[f64; 2]) -> bool {
-    let mut inside = false;
-    for (a, b) in edges(r) {
-        // Half-open in y: an edge counts when it spans p's y with one end above, one not.
-        if (a[1] > p[1]) != (b[1] > p[1]) {
-            // The crossing is right of p when p is left of the upward edge (right of the
-            // downward one).
-            let o = orient(a, b, p);
-            if (b[1] > a[1] && o > 0) || (b[1] < a[1] && o < 0) {
-                inside = !inside;
-            }
-        }
-    }
-    inside
-}
-
-/// The signed area of a ring (shoelace), taken about its first vertex so that rings far
-/// from the origin (1e15) keep their digits.
-fn ring_area(r: &[[f64; 2]]) -> f64 {
-    let o = r[0];
-    edges(r)
-        .map(|(a, b)| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]))
-        .sum::<f64>()
-        * 0.5
 }
 
 #[cfg(test)]

@@ -1,5 +1,6 @@
 //! Polygon containment against hand-made cases, and the index against the edge-by-edge test.
 
+use super::exact::orient;
 use super::*;
 
 #[test]
