@@ -12,20 +12,8 @@ use poisson_core::{Aabb, Algorithm, Domain, Polygon, Sampler, Shape};
 use poisson_measure::{covering_radius_2d, covering_radius_polygon};
 use std::time::Instant;
 
-fn hash(points: &[[f64; 2]]) -> u64 {
-    let mut h = 0xcbf2_9ce4_8422_2325u64;
-    for x in points.iter().flatten() {
-        for b in x.to_bits().to_le_bytes() {
-            h = (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3);
-        }
-    }
-    h
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
+mod common;
+use common::{hash, median};
 
 /// One timed run: (samples, seconds, hash).
 fn run(s: &Sampler<2>) -> (usize, f64, u64) {

@@ -191,13 +191,41 @@ fn initial_points_come_first_and_are_respected() {
     let init3 = [[0.2, 0.2, 0.2], [0.7, 0.1, 0.4]];
     check_initial(Sampler::<3>::new(0.1), &init3, None);
     check_initial(Sampler::<4>::new(0.25), &[[0.5; 4]], None);
-    // Large enough to tile without initial points: one grid with them, same rule.
+    // Large enough to tile: each tile holds the initial points in its reach, so the rule
+    // holds across tile edges (a line of them crosses every tile of a row; some sit on a
+    // tile edge, pairs straddle one, and 2000 are scattered), the same bits on any thread
+    // count. Maximal mode and periodic axes keep one grid.
     let big = Sampler::<2>::new(0.004);
     assert!(big.tile_counts().is_some());
-    let init: Vec<[f64; 2]> = (0..50).map(|i| [i as f64 / 50.0, 0.5]).collect();
+    let mut init: Vec<[f64; 2]> = (0..50).map(|i| [i as f64 / 50.0, 0.5]).collect();
+    let (nx, _) = {
+        let t = big.tile_counts().expect("tiles");
+        (t[0], t[1])
+    };
+    for k in 1..nx {
+        let x = k as f64 / nx as f64;
+        init.extend([[x, 0.25], [x - 0.001, 0.75], [x + 0.001, 0.75]]);
+    }
+    let mut rng = poisson_core::Rng::new(11);
+    init.extend((0..2000).map(|_| [rng.next_f64(), rng.next_f64()]));
     let with = big.clone().with_initial(init.clone());
-    assert!(with.tile_counts().is_none());
+    assert!(with.tile_counts().is_some());
     check_initial(big.clone().with_threads(1), &init, None);
+    let one = with.clone().with_threads(1).generate().expect("1 thread");
+    for t in [2, 3, 8] {
+        assert_eq!(
+            one,
+            with.clone().with_threads(t).generate().expect("threads"),
+            "{t}"
+        );
+    }
+    assert!(
+        big.clone()
+            .with_initial(init.clone())
+            .with_algorithm(Algorithm::Maximal)
+            .tile_counts()
+            .is_none()
+    );
     // Maximal mode fills around them: the exact covering radius stays within r.
     let pts = Sampler::<2>::new(0.05)
         .with_algorithm(Algorithm::Maximal)

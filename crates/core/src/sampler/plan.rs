@@ -2,7 +2,7 @@
 //! `generate`, `stream`, `tile_counts`, the lazy run (`iter`) and `run_kind`.
 
 use super::variable::FieldSpec;
-use super::{Sampler, checks, tiling};
+use super::{Algorithm, Sampler, checks, tiling};
 use crate::domain::Aabb;
 use crate::error::Result;
 
@@ -47,7 +47,8 @@ impl<const N: usize> RunPlan<'_, N> {
 
 /// The one place the kind of a run is decided. A count, a progressive order or per-axis
 /// radii wrap whole runs (of any other kind) and come first; then a field; initial points
-/// need one grid; anything else is tiled where the domain holds enough tiles.
+/// with maximal mode or a periodic axis need one grid; anything else is tiled where the
+/// domain holds enough tiles (initial points too: each tile holds those in its reach).
 ///
 /// # Errors
 /// The parameter checks of a plain run ([`checks::validate`]); the other kinds check their
@@ -59,7 +60,7 @@ pub(super) fn plan<const N: usize>(s: &Sampler<N>) -> Result<RunPlan<'_, N>> {
     if let Some(spec) = &s.field {
         return Ok(RunPlan::Field(spec));
     }
-    if s.initial.is_some() {
+    if s.initial.is_some() && (s.algorithm == Algorithm::Maximal || s.periodic.contains(&true)) {
         return Ok(RunPlan::OneGrid);
     }
     let bounds = checks::validate(s)?;
@@ -74,7 +75,7 @@ mod tests {
     use super::RunKind;
     use crate::domain::Aabb;
     use crate::field::{LinearGradient, RadiusMap};
-    use crate::sampler::Sampler;
+    use crate::sampler::{Algorithm, Sampler};
 
     /// Every entry point sees the one plan: a tiled kind exactly when `tile_counts` has tiles,
     /// and the lazy run refused for the kinds it cannot follow.
@@ -86,7 +87,19 @@ mod tests {
         let cases = [
             (big.clone(), RunKind::Tiled),
             (small.clone(), RunKind::OneGrid),
-            (big.clone().with_initial(vec![[0.5, 0.5]]), RunKind::OneGrid),
+            (big.clone().with_initial(vec![[0.5, 0.5]]), RunKind::Tiled),
+            (
+                big.clone()
+                    .with_initial(vec![[0.5, 0.5]])
+                    .with_algorithm(Algorithm::Maximal),
+                RunKind::OneGrid,
+            ),
+            (
+                big.clone()
+                    .with_initial(vec![[0.5, 0.5]])
+                    .with_periodic_axes([true, false]),
+                RunKind::OneGrid,
+            ),
             (big.clone().with_count(100), RunKind::Counted),
             (small.clone().with_progressive(true), RunKind::Counted),
             (small.clone().with_axis_radii([0.1, 0.2]), RunKind::Counted),

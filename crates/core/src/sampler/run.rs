@@ -66,13 +66,14 @@ impl<const N: usize> Samples<N> {
     /// A run over one tile of a tiled run: candidates must lie in `region` (the tile and
     /// the near part of its later neighbours) and in the domain; the grid covers `grid`,
     /// which holds `halo`, the finished samples around it. The earlier tiles' front samples
-    /// inside this tile start as active parents; a tile without any starts from a dart.
-    /// `None` when nothing can start.
+    /// inside this tile start as active parents, and so do `own`, the run's initial points in
+    /// the tile; a tile without any starts from a dart. `None` when nothing can start.
     pub(super) fn start_tile(
         s: &Sampler<N>,
         region: super::tiling::Region<N>,
         grid: &Aabb<N>,
         halo: &[([f64; N], bool)],
+        own: &[[f64; N]],
         seed: u64,
     ) -> Option<Self> {
         let tile = region.tile;
@@ -153,6 +154,10 @@ impl<const N: usize> Samples<N> {
         }
         run.area.halo = halo.len();
         run.area.reseed = TILE_RESEED_FAILS;
+        // The run's initial points in this tile come first, parents as in one grid.
+        for p in own {
+            run.insert(*p);
+        }
         if let Shape::Custom(d) = &s.shape {
             run.area.seeds = d
                 .seeds_in_box(&tile.min, &tile.max, s.radius)
@@ -161,7 +166,7 @@ impl<const N: usize> Samples<N> {
                 .collect();
             run.area.seeds.reverse();
         }
-        if !run.active.is_empty() {
+        if !run.active.is_empty() || !own.is_empty() {
             run.state = State::Running;
             return Some(run);
         }
@@ -471,7 +476,8 @@ fn layout<const N: usize>(
 /// samples across a periodic seam, shifted by the period).
 fn tile_layout<const N: usize>(s: &Sampler<N>, grid: &Aabb<N>) -> (Geom<N>, Layout<N>) {
     let r = s.radius;
-    if N <= MAX_SLOT_DIM {
+    // Initial points closer than r may share a slot: buckets, as in one grid.
+    if N <= MAX_SLOT_DIM && s.initial.is_none() {
         let side = r / (N as f64).sqrt() * (1.0 - 1.0 / 256.0);
         let geom = Geom::new(grid, [false; N], r, side, false);
         let layout = slot_layout(s, &geom);

@@ -20,6 +20,9 @@ pub(super) type Finished<const N: usize> = std::sync::Arc<Done<N>>;
 pub(super) struct Done<const N: usize> {
     pub(super) points: Vec<[f64; N]>,
     pub(super) front: Vec<bool>,
+    /// The first `given` points are the run's initial points in this tile: they block and
+    /// grow like its samples, but were output before every tile.
+    pub(super) given: usize,
 }
 
 /// A tile to run: where it is, and the finished samples of the neighbours before it (each

@@ -75,8 +75,9 @@ impl<const N: usize> Sampler<N> {
 
     /// Points already placed: they come first in the output, bit for bit, and every new
     /// sample keeps the radius from them (they are also parents, so Bridson grows from them).
-    /// They must lie in the domain; pairs of them closer than the radius are kept. A run with
-    /// initial points is one grid on one thread.
+    /// They must lie in the domain; pairs of them closer than the radius are kept. A large
+    /// domain is tiled and threaded as without them (each tile holds those in its reach;
+    /// the same set on any thread count); maximal mode and periodic axes keep one grid.
     #[must_use]
     pub fn with_initial(mut self, points: Vec<[f64; N]>) -> Self {
         self.initial = if points.is_empty() {

@@ -17,8 +17,12 @@
 //! before it in this fixed order, never on the thread count or the scheduling, and the
 //! output is the tiles' samples in that order. Maximal mode fills the remaining gaps once
 //! over the whole domain after the tiles.
+//!
+//! Initial points are output first; each tile holds those in it as its first samples (active
+//! parents, in its finished set for the later tiles' halos but not output again) and those in
+//! its later neighbours as blockers, so no sample comes within r of any of them.
 
-use super::checks::validate;
+use super::checks::{check_initial, validate};
 use super::drive::drive;
 use super::schedule::{Done, Job, Schedule, TileOut, WINDOW_ROWS};
 use super::tiling::{Plan, Region, tile_seed};
@@ -26,6 +30,67 @@ use super::{Algorithm, Progress, Sampler, Samples};
 use crate::domain::{Aabb, Shape};
 use crate::error::Result;
 use std::sync::atomic::{AtomicBool, Ordering};
+
+/// A run's initial points by the tile that holds them.
+#[derive(Default)]
+struct Given<const N: usize> {
+    by_tile: std::collections::HashMap<[usize; N], Vec<[f64; N]>>,
+}
+
+impl<const N: usize> Given<N> {
+    fn new(plan: &Plan<N>, points: &[[f64; N]]) -> Self {
+        let mut by_tile: std::collections::HashMap<[usize; N], Vec<[f64; N]>> = Default::default();
+        for p in points {
+            by_tile.entry(plan.tile_of(p)).or_default().push(*p);
+        }
+        Self { by_tile }
+    }
+
+    fn in_tile(&self, c: &[usize; N]) -> &[[f64; N]] {
+        self.by_tile.get(c).map_or(&[], Vec::as_slice)
+    }
+
+    /// The initial points of the later neighbours of tile `c` that lie in `grid`: blockers
+    /// for its run (the earlier neighbours' come with their finished samples).
+    fn later_around(
+        &self,
+        plan: &Plan<N>,
+        c: &[usize; N],
+        later_or_own: &[bool],
+        grid: &Aabb<N>,
+        out: &mut Vec<([f64; N], bool)>,
+    ) {
+        if self.by_tile.is_empty() {
+            return;
+        }
+        for (code, &later) in later_or_own.iter().enumerate() {
+            let mut nc = *c;
+            let mut rem = code;
+            let mut own = true;
+            let mut inside = true;
+            for i in 0..N {
+                let digit = rem % 3;
+                rem /= 3;
+                own &= digit == 1;
+                match (digit, c[i]) {
+                    (0, 0) => inside = false,
+                    (0, k) => nc[i] = k - 1,
+                    (2, k) if k + 1 >= plan.n[i] => inside = false,
+                    (2, k) => nc[i] = k + 1,
+                    _ => {}
+                }
+            }
+            if later && !own && inside {
+                out.extend(
+                    self.in_tile(&nc)
+                        .iter()
+                        .filter(|p| grid.contains(p))
+                        .map(|p| (*p, false)),
+                );
+            }
+        }
+    }
+}
 
 /// Whether any part of the domain can lie in `tile`.
 fn may_meet<const N: usize>(shape: &Shape<N>, tile: &Aabb<N>) -> bool {
@@ -56,13 +121,19 @@ pub(super) fn run<const N: usize>(
     cancel: Option<&AtomicBool>,
 ) -> Result<usize> {
     check_memory(s, plan)?;
+    check_initial(s)?;
+    let given = Given::new(plan, s.initial());
     let threads = match s.threads {
         0 => std::thread::available_parallelism().map_or(1, usize::from),
         t => t,
     };
     let maximal = s.algorithm == Algorithm::Maximal;
     let mut kept: Vec<[f64; N]> = Vec::new();
-    let mut tally = Tally::default();
+    // The initial points come first, once.
+    let mut tally = Tally {
+        total: emit_initial(s, sink)?,
+        candidates: 0,
+    };
     let mut schedule = Schedule::new(plan, s.seed);
     let rows = plan.n[N - 1];
     let stop = AtomicBool::new(false);
@@ -74,8 +145,8 @@ pub(super) fn run<const N: usize>(
     let result = std::thread::scope(|scope| -> Result<()> {
         if threads > 1 {
             for _ in 0..threads {
-                let (out_tx, job_rx, stopped) = (out_tx.clone(), &job_rx, &stopped);
-                scope.spawn(move || worker(s, plan, job_rx, &out_tx, stopped, cancel));
+                let (out_tx, job_rx, stopped, given) = (out_tx.clone(), &job_rx, &stopped, &given);
+                scope.spawn(move || worker(s, plan, given, job_rx, &out_tx, stopped, cancel));
             }
         }
         let mut in_flight = 0usize;
@@ -101,7 +172,7 @@ pub(super) fn run<const N: usize>(
                 let out = if stopped() {
                     Err(crate::Error::Cancelled)
                 } else {
-                    run_tile(s, plan, job, cancel)
+                    run_tile(s, plan, &given, job, cancel)
                 };
                 match out {
                     Ok(out) => queue.extend(tally.finish(&mut schedule, out)),
@@ -145,15 +216,37 @@ pub(super) fn run<const N: usize>(
         return Err(crate::Error::Cancelled);
     }
     if maximal {
-        let mut fill = Samples::start_filled(s, &kept)?;
-        drop(kept);
-        drive(&mut fill, None, cancel)?;
-        let points = fill.into_points();
-        tally.total = points.len();
+        tally.total = fill_gaps(s, kept, cancel, sink)?;
         progress(&tally.progress());
-        sink(&points)?;
     }
     Ok(tally.total)
+}
+
+/// Hands the run's initial points to `sink` (where there are any); returns how many.
+fn emit_initial<const N: usize>(
+    s: &Sampler<N>,
+    sink: &mut dyn FnMut(&[[f64; N]]) -> Result<()>,
+) -> Result<usize> {
+    if !s.initial().is_empty() {
+        sink(s.initial())?;
+    }
+    Ok(s.initial().len())
+}
+
+/// Maximal mode after the tiles: fills the gaps once over the whole domain holding `kept`,
+/// the tiles' samples, and hands the whole set to `sink`; returns its size.
+fn fill_gaps<const N: usize>(
+    s: &Sampler<N>,
+    kept: Vec<[f64; N]>,
+    cancel: Option<&AtomicBool>,
+    sink: &mut dyn FnMut(&[[f64; N]]) -> Result<()>,
+) -> Result<usize> {
+    let mut fill = Samples::start_filled(s, &kept)?;
+    drop(kept);
+    drive(&mut fill, None, cancel)?;
+    let points = fill.into_points();
+    sink(&points)?;
+    Ok(points.len())
 }
 
 /// Hands the tiles finished in order over: to `sink`, or into `kept` for maximal mode's fill.
@@ -165,7 +258,7 @@ fn hand_over<const N: usize>(
 ) -> (bool, Result<()>) {
     let before = schedule.next.0;
     let handed = schedule.hand_over(&mut |done| {
-        let points = &done.points;
+        let points = &done.points[done.given..];
         if let Some(kept) = kept.as_deref_mut() {
             kept.extend_from_slice(points);
             Ok(())
@@ -199,6 +292,7 @@ fn check_memory<const N: usize>(s: &Sampler<N>, plan: &Plan<N>) -> Result<()> {
 fn worker<const N: usize>(
     s: &Sampler<N>,
     plan: &Plan<N>,
+    given: &Given<N>,
     jobs: &std::sync::Mutex<std::sync::mpsc::Receiver<Job<N>>>,
     out: &std::sync::mpsc::Sender<Result<TileOut<N>>>,
     stopped: &dyn Fn() -> bool,
@@ -213,7 +307,7 @@ fn worker<const N: usize>(
         let done = if stopped() {
             Err(crate::Error::Cancelled)
         } else {
-            run_tile(s, plan, job, cancel)
+            run_tile(s, plan, given, job, cancel)
         };
         if out.send(done).is_err() {
             break;
@@ -235,7 +329,7 @@ impl Tally {
         schedule: &mut Schedule<N>,
         out: TileOut<N>,
     ) -> Vec<Job<N>> {
-        self.total += out.done.points.len();
+        self.total += out.done.points.len() - out.done.given;
         self.candidates += out.candidates;
         schedule.finish(out)
     }
@@ -253,6 +347,7 @@ impl Tally {
 fn run_tile<const N: usize>(
     s: &Sampler<N>,
     plan: &Plan<N>,
+    given: &Given<N>,
     job: Job<N>,
     cancel: Option<&AtomicBool>,
 ) -> Result<TileOut<N>> {
@@ -270,7 +365,7 @@ fn run_tile<const N: usize>(
     // come later, and samples up to ACTIVE_R radii into them grow on: the tile's front
     // passes its edge as one grid's would, with no wall to pack a layer of samples against,
     // and the later tile resumes growth from that front. Every sample placed is kept.
-    let region = Region::new(&tile, job.later_or_own, s.radius);
+    let region = Region::new(&tile, job.later_or_own.clone(), s.radius);
     // The halo: every finished sample within r of a candidate, and the parents within 2r
     // of the tile that grow into it, plus a hair for rounding.
     // Per side: as far as candidates may go there, plus r; at least 2r for the parents.
@@ -299,11 +394,13 @@ fn run_tile<const N: usize>(
             halo.push((q, front));
         }
     }
+    given.later_around(plan, c, &job.later_or_own, &grid, &mut halo);
+    let own = given.in_tile(c);
     let index = (0..N)
         .rev()
         .fold(0u64, |t, i| t * plan.n[i] as u64 + c[i] as u64);
-    let Some(mut run) = Samples::start_tile(s, region, &grid, &halo, tile_seed(s.seed, index))
-    else {
+    let seed = tile_seed(s.seed, index);
+    let Some(mut run) = Samples::start_tile(s, region, &grid, &halo, own, seed) else {
         return Ok(empty);
     };
     drive(&mut run, None, cancel)?;
@@ -316,7 +413,11 @@ fn run_tile<const N: usize>(
     }
     Ok(TileOut {
         key: job.key,
-        done: Done { points, front },
+        done: Done {
+            points,
+            front,
+            given: own.len(),
+        },
         candidates,
     })
 }

@@ -91,6 +91,24 @@ impl<const N: usize> Plan<N> {
         }
     }
 
+    /// The tile holding `p` (a point of the bounds): on each axis the `k` with
+    /// `edge(k) <= p < edge(k + 1)`, found among the same edges as [`Plan::tile_box`]'s.
+    pub(super) fn tile_of(&self, p: &[f64; N]) -> [usize; N] {
+        core::array::from_fn(|i| {
+            let (mut lo, mut hi) = (0, self.n[i]);
+            // The last k in 0..n with edge(k) <= p (edge(0) is the bounds' min).
+            while hi - lo > 1 {
+                let mid = (lo + hi) / 2;
+                if self.edge(i, mid) <= p[i] {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            lo
+        })
+    }
+
     /// The box of tile `c`, half-open like the domain's.
     pub(super) fn tile_box(&self, c: &[usize; N]) -> Aabb<N> {
         Aabb {
