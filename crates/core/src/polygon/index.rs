@@ -4,8 +4,8 @@
 //! the closed cell are listed).
 //!
 //! A point in a clean cell is answered from the cell. A point `p` in a boundary cell walks
-//! right along its row to the next clean cell's left side `q` (or the grid's right side,
-//! where every parity is even). Each ring's parity at `p` is its parity at `q` changed by
+//! along its row to the nearest clean cell's side `q` (right, or to the grid's right side,
+//! where every parity is even; or left, where fewer edges lie that way). Each ring's parity at `p` is its parity at `q` changed by
 //! the edges whose term of the ray test differs between `p` and `q`; such an edge crosses
 //! the segment `pq`, so it is listed in a cell of the walk, and each term is decided by the
 //! same exact predicate as the edge-by-edge test ([`super::rings::in_ring`]). Summed step by step
@@ -32,6 +32,9 @@ const MAX_RINGS: usize = 24;
 const OUTSIDE: u8 = 0;
 const INSIDE: u8 = 1;
 const BOUNDARY: u8 = 2;
+/// A boundary cell whose walk goes left: fewer edges lie between it and the clean cell on
+/// its left than on its right.
+const BOUNDARY_LEFT: u8 = 3;
 
 /// One edge of a ring, `a -> b`.
 #[derive(Debug, Clone, Copy)]
@@ -160,7 +163,7 @@ impl Grid {
 #[derive(Debug, Clone)]
 pub(super) struct EdgeIndex {
     grid: Grid,
-    /// Per cell (row by row): [`OUTSIDE`], [`INSIDE`] or [`BOUNDARY`].
+    /// Per cell (row by row): [`OUTSIDE`], [`INSIDE`], [`BOUNDARY`] or [`BOUNDARY_LEFT`].
     state: Vec<u8>,
     /// Per cell, where its edges start in `lists` (one entry more than cells).
     starts: Vec<u32>,
@@ -220,6 +223,7 @@ impl EdgeIndex {
         };
         index.list_edges();
         index.classify();
+        index.choose_walks();
         Some(index)
     }
 
@@ -314,6 +318,39 @@ impl EdgeIndex {
         self.odd = flat;
     }
 
+    /// Marks the boundary cells whose walk to a clean cell crosses fewer listed edges going
+    /// left than going right (the right walk may end at the grid's side; the left one needs
+    /// a clean cell, as the grid's left side can hold vertices).
+    fn choose_walks(&mut self) {
+        let [nx, ny] = self.grid.dims;
+        let mut right = vec![0usize; nx];
+        for j in 0..ny {
+            let row = j * nx;
+            for i in (0..nx).rev() {
+                let (c, len) = (row + i, self.list(row + i).len());
+                right[i] = match self.state[c] {
+                    BOUNDARY if i + 1 < nx => len + right[i + 1],
+                    BOUNDARY => len,
+                    _ => 0,
+                };
+            }
+            let mut left = usize::MAX;
+            for i in 0..nx {
+                let c = row + i;
+                if self.state[c] < BOUNDARY {
+                    left = 0;
+                    continue;
+                }
+                left = left.saturating_add(self.list(c).len());
+                // The right walk counts a clean cell's 0 past its end; both count this cell.
+                let r = right[i];
+                if left < r {
+                    self.state[c] = BOUNDARY_LEFT;
+                }
+            }
+        }
+    }
+
     #[inline]
     fn list(&self, cell: usize) -> &[u32] {
         &self.lists[self.starts[cell] as usize..self.starts[cell + 1] as usize]
@@ -339,8 +376,28 @@ impl EdgeIndex {
         let nx = g.dims[0];
         let mut rings = Rings::new();
         let mut c = i;
+        if self.state[j * nx + c] == BOUNDARY_LEFT {
+            // Left to the clean cell's right side, where its parities hold too (no edge meets
+            // the closed cell).
+            let mut x1 = p[0];
+            loop {
+                let x0 = g.side(0, c);
+                for &id in self.list(j * nx + c) {
+                    let e = &self.edges[id as usize];
+                    if e.flips(x0, x1, p[1]) && !rings.toggle(e.ring) {
+                        return None;
+                    }
+                }
+                x1 = x0;
+                c -= 1;
+                if self.state[j * nx + c] < BOUNDARY {
+                    break;
+                }
+            }
+            return self.add_snapshot(rings, j * nx + c);
+        }
         let mut x0 = p[0];
-        while c < nx && self.state[j * nx + c] == BOUNDARY {
+        while c < nx && self.state[j * nx + c] >= BOUNDARY {
             let x1 = g.side(0, c + 1);
             for &id in self.list(j * nx + c) {
                 let e = &self.edges[id as usize];
@@ -352,12 +409,17 @@ impl EdgeIndex {
             c += 1;
         }
         if c < nx {
-            let cell = j * nx + c;
-            let s = &self.odd[self.odd_starts[cell] as usize..self.odd_starts[cell + 1] as usize];
-            for &r in s {
-                if !rings.toggle(r) {
-                    return None;
-                }
+            return self.add_snapshot(rings, j * nx + c);
+        }
+        Some(rings)
+    }
+
+    /// `rings` changed by the odd rings of clean cell `cell`.
+    fn add_snapshot(&self, mut rings: Rings, cell: usize) -> Option<Rings> {
+        let s = &self.odd[self.odd_starts[cell] as usize..self.odd_starts[cell + 1] as usize];
+        for &r in s {
+            if !rings.toggle(r) {
+                return None;
             }
         }
         Some(rings)
@@ -399,7 +461,7 @@ impl EdgeIndex {
         for j in g.span(1, lo[1], hi[1]) {
             for i in g.span(0, lo[0], hi[0]) {
                 let s = self.state[j * g.dims[0] + i];
-                if s == BOUNDARY || state.is_some_and(|t| t != s) {
+                if s >= BOUNDARY || state.is_some_and(|t| t != s) {
                     return None;
                 }
                 state = Some(s);
