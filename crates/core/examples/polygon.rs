@@ -45,7 +45,7 @@ fn main() {
     ))
     .expect("the world map in assets/polygons");
     let t = Instant::now();
-    let world = Polygon::from_geojson(&text).expect("parses");
+    let world = poisson_io::read_geojson(&text).expect("parses");
     let build = t.elapsed().as_secs_f64();
     let b = Domain::<2>::bounds(&world);
     let on_map = Sampler::<2>::new(0.5)

@@ -11,7 +11,7 @@ fn asset(name: &str) -> Polygon {
         env!("CARGO_MANIFEST_DIR")
     );
     let text = std::fs::read_to_string(&path).expect("a shipped polygon");
-    Polygon::from_geojson(&text).expect("parses")
+    poisson_io::read_geojson(&text).expect("parses")
 }
 
 fn outline() -> Polygon {

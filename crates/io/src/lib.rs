@@ -2,16 +2,18 @@
 //! NumPy `.npy` (float64, shape `(N, D)`), written and read; atomic writes (SVG pictures of a
 //! set are `poisson-plot`'s). One file a format (`csv.rs`, `json.rs`, `npy.rs`), the streamed writer
 //! (`writer.rs`) and the atomic write (`atomic.rs`); every item is reached as
-//! `poisson_io::NAME`. Its own crate, beside the sampler: nothing in `poisson-core` reads or
-//! writes a file.
+//! `poisson_io::NAME`; GeoJSON polygons (`geojson.rs`, [`read_geojson`]). Its own crate,
+//! beside the sampler: nothing in `poisson-core` reads or writes a file or parses one.
 
 mod atomic;
 mod csv;
+mod geojson;
 mod json;
 mod npy;
 mod writer;
 
 pub use atomic::{write_atomic, write_atomic_file, write_file_atomic};
+pub use geojson::read_geojson;
 pub use npy::{NpyLayout, npy_dim, npy_header, npy_layout, npy_value, read_npy_head};
 pub use writer::{Writer, write_streamed};
 

@@ -107,10 +107,10 @@ pub const OUTLINE: &str = include_str!("../../../assets/polygons/outline.geojson
 /// A file that cannot be read, or is not a polygon.
 pub fn polygon(name: &str) -> Result<Polygon, ViewerError> {
     if name == "outline" {
-        return Ok(Polygon::from_geojson(OUTLINE)?);
+        return Ok(poisson_io::read_geojson(OUTLINE)?);
     }
     let text = std::fs::read_to_string(name).map_err(|e| read_error("polygon", name, e))?;
-    let poly = Polygon::from_geojson(&text).map_err(|e| content("", name, e))?;
+    let poly = poisson_io::read_geojson(&text).map_err(|e| content("", name, e))?;
     let b = poisson_core::Domain::<2>::bounds(&poly);
     let side = (b.max[0] - b.min[0]).max(b.max[1] - b.min[1]);
     let fit = |p: &[f64; 2]| {

@@ -160,7 +160,7 @@ pub fn polygon_shape(
     }
     let text = std::fs::read_to_string(file)
         .map_err(|e| anyhow!("--polygon {file:?}: cannot read: {e}"))?;
-    let poly = poisson_core::Polygon::from_geojson(&text).map_err(|e| {
+    let poly = poisson_io::read_geojson(&text).map_err(|e| {
         anyhow!(
             "--polygon {file:?}: {}",
             e.to_string().trim_start_matches("polygon ")

@@ -28,7 +28,7 @@ const BUDGET: u64 = 1 << 21;
 
 fuzz_target!(|input: Input| {
     let poly = if input.rings.is_empty() {
-        Polygon::from_geojson(&input.text)
+        poisson_io::read_geojson(&input.text)
     } else {
         Polygon::new(vec![
             input

@@ -1,5 +1,4 @@
-//! Polygons with holes as a 2D domain, read from GeoJSON (a Polygon or MultiPolygon, bare, in
-//! a Feature or in a FeatureCollection).
+//! Polygons with holes as a 2D domain (GeoJSON is read by `poisson_io::read_geojson`).
 //!
 //! Containment is exact in f64: a point is inside a ring when a ray towards +x crosses it an
 //! odd number of times, each edge taken half-open in y (so a vertex is counted once) and the
@@ -141,56 +140,6 @@ impl Polygon {
         };
         poly.seeds = Arc::new(poly.find_interior_points());
         Ok(poly)
-    }
-
-    /// Reads GeoJSON text: a Polygon or MultiPolygon geometry, a Feature holding one, or a
-    /// FeatureCollection of them (every polygon of every feature).
-    ///
-    /// # Errors
-    /// [`Error::Parameter`] (`polygon`): malformed JSON or GeoJSON, another geometry type, and
-    /// [`Polygon::new`]'s.
-    pub fn from_geojson(text: &str) -> Result<Self> {
-        use geojson::{GeoJson, Geometry, GeometryValue};
-        let bad = |m: String| Error::parameter_error("polygon", m);
-        let gj: GeoJson = text
-            .parse()
-            .map_err(|e| bad(format!("is not valid GeoJSON: {e}")))?;
-        let mut geoms: Vec<Geometry> = Vec::new();
-        match gj {
-            GeoJson::Geometry(g) => geoms.push(g),
-            GeoJson::Feature(f) => geoms.extend(f.geometry),
-            GeoJson::FeatureCollection(c) => {
-                geoms.extend(c.features.into_iter().filter_map(|f| f.geometry));
-            }
-        }
-        let ring = |r: &Vec<geojson::Position>| -> Result<Vec<[f64; 2]>> {
-            r.iter()
-                .map(|p| match p.as_slice() {
-                    [x, y, ..] => Ok([*x, *y]),
-                    _ => Err(bad("has a position with fewer than two coordinates".into())),
-                })
-                .collect()
-        };
-        let mut parts = Vec::new();
-        for g in &geoms {
-            match &g.value {
-                GeometryValue::Polygon { coordinates } => {
-                    parts.push(coordinates.iter().map(ring).collect::<Result<_>>()?);
-                }
-                GeometryValue::MultiPolygon { coordinates } => {
-                    for poly in coordinates {
-                        parts.push(poly.iter().map(ring).collect::<Result<_>>()?);
-                    }
-                }
-                other => {
-                    return Err(bad(format!(
-                        "holds a {}; only Polygon and MultiPolygon are areas",
-                        other.type_name()
-                    )));
-                }
-            }
-        }
-        Self::new(parts)
     }
 
     /// A Koch snowflake of `level` (3 * 4^level vertices, counter-clockwise), fitted into the

@@ -197,20 +197,4 @@ fn degenerate_and_malformed_input() {
         let e = Polygon::new(parts).unwrap_err();
         assert_eq!(e.parameter(), Some("polygon"), "{e}");
     }
-    for text in [
-        "",
-        "{",
-        r#"{"type":"Point","coordinates":[0,0]}"#,
-        r#"{"type":"Polygon","coordinates":[[[0,0],[1,0]]]}"#,
-        r#"{"type":"FeatureCollection","features":[]}"#,
-    ] {
-        let e = Polygon::from_geojson(text).unwrap_err();
-        assert_eq!(e.parameter(), Some("polygon"), "{text}: {e}");
-    }
-    let ok = Polygon::from_geojson(
-        r#"{"type":"Feature","properties":{},"geometry":{"type":"MultiPolygon","coordinates":[[[[0,0],[1,0],[1,1],[0,0]]],[[[2,0],[3,0],[3,1],[2,0]]]]}}"#,
-    )
-    .unwrap();
-    assert_eq!(ok.parts().len(), 2);
-    assert_eq!(ok.interior_points().len(), 2);
 }
