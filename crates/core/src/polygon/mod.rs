@@ -247,7 +247,7 @@ impl Domain<2> for Polygon {
         self.bounds.contains(p)
             && match self.index.as_ref().and_then(|ix| ix.contains(p)) {
                 Some(inside) => inside,
-                None => self.parts.iter().any(|part| in_part(part, p)),
+                None => self.contains_by_edges(p),
             }
     }
     fn bounds(&self) -> Aabb<2> {
@@ -316,6 +316,13 @@ impl Polygon {
             }
         }
         out
+    }
+
+    /// The edge-by-edge containment test: the reference the index is checked against (every
+    /// point gets the same answer as [`Domain::contains`]), at the cost of every edge.
+    #[must_use]
+    pub fn contains_by_edges(&self, p: &[f64; 2]) -> bool {
+        self.bounds.contains(p) && self.parts.iter().any(|part| in_part(part, p))
     }
 
     /// Whether `p` is in part `pi` (its outer ring, none of its holes).
