@@ -181,7 +181,7 @@ pub(super) struct EdgeIndex {
 }
 
 impl EdgeIndex {
-    /// The index of `parts` (open rings) within `bounds`, or `None` for a polygon too small
+    /// The index of `parts` (open rings) over `bounds` and every ring's box, or `None` for a polygon too small
     /// to need one or whose box the grid cannot resolve (extents outside 1e-150..1e150).
     pub(super) fn build(parts: &[Vec<Vec<[f64; 2]>>], bounds: &Aabb<2>) -> Option<Self> {
         let mut edges = Vec::new();
@@ -194,7 +194,17 @@ impl EdgeIndex {
                 edges.extend(super::rings::edges(r).map(|(a, b)| Edge { a: *a, b: *b, ring }));
             }
         }
-        let (lo, hi) = (bounds.min, bounds.max);
+        // Over every ring, holes included: a hole may reach past its outer ring (the walk's
+        // right end must lie right of every edge), and the grid must hold the polygon's box.
+        let (mut lo, mut hi) = (bounds.min, bounds.max);
+        for e in &edges {
+            for v in [e.a, e.b] {
+                for i in 0..2 {
+                    lo[i] = lo[i].min(v[i]);
+                    hi[i] = hi[i].max(v[i].next_up());
+                }
+            }
+        }
         let w = [hi[0] - lo[0], hi[1] - lo[1]];
         let mag = lo.iter().chain(&hi).fold(0.0f64, |m, x| m.max(x.abs()));
         let resolvable = w.iter().all(|&x| x > 1e-150 && x < 1e150) && mag < 1e150;

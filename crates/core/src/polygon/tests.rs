@@ -116,6 +116,14 @@ fn the_index_gives_the_edge_by_edge_answer() {
             square([0.25, 0.5], 0.25, 20),
         ]])
         .expect("edge hole"),
+        // A hole that reaches past its outer ring, to the right and below (found by the
+        // polygon_index fuzz target: the grid covered the outer rings only, so the walk's
+        // right end missed the hole's edges beyond it).
+        Polygon::new(vec![vec![
+            square([0.5, 0.5], 0.5, 20),
+            square([1.2, 0.3], 0.35, 10),
+        ]])
+        .expect("hole past its ring"),
         // 30 nested squares, more than a walk tracks.
         Polygon::new(
             (1..=30)
