@@ -2,18 +2,28 @@
 //! arithmetic (Shewchuk, "Adaptive Precision Floating-Point Arithmetic and Fast Robust
 //! Geometric Predicates", 1997).
 
+/// Products below this (2^-960) skip the filter: its relative bound is then smaller than a
+/// subnormal product's absolute rounding error.
+const TINY: f64 = f64::MIN_POSITIVE * 4_611_686_018_427_387_904.0;
+
 /// The exact sign of `(b - a) x (p - a)`: positive when `p` is left of `a -> b`.
 pub(super) fn orient(a: &[f64; 2], b: &[f64; 2], p: &[f64; 2]) -> i8 {
     let l = (b[0] - a[0]) * (p[1] - a[1]);
     let r = (b[1] - a[1]) * (p[0] - a[0]);
     let det = l - r;
-    // Shewchuk's bound for the rounded determinant (orient2d, ccwerrboundA), with margin.
-    let bound = 4.0 * f64::EPSILON * (l.abs() + r.abs());
-    if det > bound {
-        return 1;
-    }
-    if det < -bound {
-        return -1;
+    // Shewchuk's bound for the rounded determinant (orient2d, ccwerrboundA), with margin. It
+    // bounds relative errors only: where the products come near the subnormal range, their
+    // absolute rounding error (half a subnormal ulp) can exceed it, so those go exact (found
+    // by the polygon_index fuzz target: a vertex at y = 5.6e-293 judged on its edge's side).
+    let sum = l.abs() + r.abs();
+    if sum >= TINY {
+        let bound = 4.0 * f64::EPSILON * sum;
+        if det > bound {
+            return 1;
+        }
+        if det < -bound {
+            return -1;
+        }
     }
     exact_orient(a, b, p)
 }
@@ -37,18 +47,17 @@ fn exact_orient(a: &[f64; 2], b: &[f64; 2], p: &[f64; 2]) -> i8 {
     // Each difference is exactly hi + lo.
     let d = |x: f64, y: f64| two_sum(x, -y);
     let (bx, by, px, py) = (d(b[0], a[0]), d(b[1], a[1]), d(p[0], a[0]), d(p[1], a[1]));
-    // The sign is unchanged by a power-of-two scale, which is exact: bring the differences
-    // near 1 so that no product underflows (subnormal coordinates) or overflows.
-    let m = [bx, by, px, py]
-        .iter()
-        .fold(0.0f64, |m, &(h, _)| m.max(h.abs()));
-    let k = if m > 0.0 { libm::ilogb(m) } else { 0 };
-    let (bx, by, px, py) = if (-500..=500).contains(&k) {
-        (bx, by, px, py)
-    } else {
+    // Both terms are one factor from (bx, by) times one from (px, py), so scaling each pair by
+    // its own power of two scales both terms alike (exact, and the sign is unchanged). Bring
+    // each pair near 1, so that no product underflows (a subnormal difference against one of
+    // 1e-72, found by the polygon_index fuzz target) or overflows.
+    let near_one = |u: (f64, f64), v: (f64, f64)| {
+        let m = u.0.abs().max(v.0.abs());
+        let k = if m > 0.0 { libm::ilogb(m) } else { 0 };
         let s = |(h, l): (f64, f64)| (libm::scalbn(h, -k), libm::scalbn(l, -k));
-        (s(bx), s(by), s(px), s(py))
+        (s(u), s(v))
     };
+    let ((bx, by), (px, py)) = (near_one(bx, by), near_one(px, py));
     // Grow a nonoverlapping expansion term by term, in place (at most 16 components: one per
     // term); its sign is its largest component's. No allocation: this runs wherever the
     // filter cannot decide, which for subnormal coordinates is nearly every call.
@@ -101,6 +110,27 @@ mod tests {
                 let f = |i: usize| v[i] as f64 * scale;
                 let got = exact_orient(&[f(0), f(1)], &[f(2), f(3)], &[f(4), f(5)]);
                 assert_eq!(i64::from(got), want, "{v:?} at scale {scale:e}");
+            }
+        }
+    }
+    #[test]
+    fn mixed_scales_keep_the_sign() {
+        // The edge's differences at one scale and the point's at another: products of the two
+        // fall below the subnormal range, where neither the filter's relative bound nor an
+        // unscaled expansion holds (the polygon_index fuzz target's find).
+        let mut rng = crate::Rng::new(8);
+        for (s1, s2) in [(-240, -1040), (-1040, -240), (-1000, -74), (600, -900)] {
+            let (s1, s2) = (libm::scalbn(1.0, s1), libm::scalbn(1.0, s2));
+            for _ in 0..2000 {
+                let v: Vec<i64> = (0..4).map(|_| rng.below(9) as i64 - 4).collect();
+                let want = (v[0] * v[3] - v[1] * v[2]).signum();
+                let b = [v[0] as f64 * s1, v[1] as f64 * s1];
+                let p = [v[2] as f64 * s2, v[3] as f64 * s2];
+                assert_eq!(
+                    i64::from(orient(&[0.0, 0.0], &b, &p)),
+                    want,
+                    "{v:?} at {s1:e}, {s2:e}"
+                );
             }
         }
     }
