@@ -42,22 +42,56 @@ fn two_product(x: f64, y: f64) -> (f64, f64) {
     (p, x.mul_add(y, -p))
 }
 
+/// The binary exponents of the nonzero parts of a pair of expansions, least and greatest.
+fn exponents(u: (f64, f64), v: (f64, f64)) -> Option<(i32, i32)> {
+    [u.0, u.1, v.0, v.1]
+        .into_iter()
+        .filter(|x| *x != 0.0)
+        .map(libm::ilogb)
+        .fold(None, |r, e| match r {
+            None => Some((e, e)),
+            Some((lo, hi)) => Some((lo.min(e), hi.max(e))),
+        })
+}
+
+/// The two pairs of `bx * py - by * px`, each scaled by its own power of two so that the
+/// larger product is near 1 and every part stays representable; `None` when the
+/// determinant is 0 for want of a nonzero product.
+#[allow(clippy::type_complexity)] // four hi-lo pairs, named by position
+fn centred(
+    bx: (f64, f64),
+    by: (f64, f64),
+    px: (f64, f64),
+    py: (f64, f64),
+) -> Option<(((f64, f64), (f64, f64)), ((f64, f64), (f64, f64)))> {
+    let term = |u: f64, v: f64| (u != 0.0 && v != 0.0).then(|| libm::ilogb(u) + libm::ilogb(v));
+    let big = term(bx.0, py.0).max(term(by.0, px.0))?;
+    let (b_lo, b_hi) = exponents(bx, by)?;
+    let (p_lo, p_hi) = exponents(px, py)?;
+    // Each pair's shift keeps its parts between 2^-1060 and 2^1000.
+    let (b_min, b_max) = (-1060 - b_lo, 1000 - b_hi);
+    let (p_min, p_max) = (-1060 - p_lo, 1000 - p_hi);
+    let want = -big;
+    let sb = (want / 2).clamp(b_min, b_max.max(b_min));
+    let sp = (want - sb).clamp(p_min, p_max.max(p_min));
+    let sb = (want - sp).clamp(b_min, b_max.max(b_min));
+    let s = |(h, l): (f64, f64), k: i32| (libm::scalbn(h, k), libm::scalbn(l, k));
+    Some(((s(bx, sb), s(by, sb)), (s(px, sp), s(py, sp))))
+}
+
 /// The exact sign of the orientation determinant, in expansion arithmetic.
 fn exact_orient(a: &[f64; 2], b: &[f64; 2], p: &[f64; 2]) -> i8 {
     // Each difference is exactly hi + lo.
     let d = |x: f64, y: f64| two_sum(x, -y);
     let (bx, by, px, py) = (d(b[0], a[0]), d(b[1], a[1]), d(p[0], a[0]), d(p[1], a[1]));
     // Both terms are one factor from (bx, by) times one from (px, py), so scaling each pair by
-    // its own power of two scales both terms alike (exact, and the sign is unchanged). Bring
-    // each pair near 1, so that no product underflows (a subnormal difference against one of
-    // 1e-72, found by the polygon_index fuzz target) or overflows.
-    let near_one = |u: (f64, f64), v: (f64, f64)| {
-        let m = u.0.abs().max(v.0.abs());
-        let k = if m > 0.0 { libm::ilogb(m) } else { 0 };
-        let s = |(h, l): (f64, f64)| (libm::scalbn(h, -k), libm::scalbn(l, -k));
-        (s(u), s(v))
+    // its own power of two scales both terms alike (exact, and the sign is unchanged). Shift
+    // the larger product to about 1 (so a subnormal difference against one of 1e-72 does not
+    // underflow, nor do huge ones overflow), splitting the shift between the pairs so that no
+    // difference leaves the representable range (a pair may span 1e-311 to 1e57).
+    let Some(((bx, by), (px, py))) = centred(bx, by, px, py) else {
+        return 0;
     };
-    let ((bx, by), (px, py)) = (near_one(bx, by), near_one(px, py));
     // Grow a nonoverlapping expansion term by term, in place (at most 16 components: one per
     // term); its sign is its largest component's. No allocation: this runs wherever the
     // filter cannot decide, which for subnormal coordinates is nearly every call.
@@ -132,6 +166,18 @@ mod tests {
                     "{v:?} at {s1:e}, {s2:e}"
                 );
             }
+        }
+        // Each pair spanning 1e-311 to 1e57 (the fuzz target's next find: scaling a pair's
+        // larger part to 1 flushed its smaller one).
+        let (tiny, huge) = (libm::scalbn(1.0, -1030), libm::scalbn(1.0, 190));
+        for _ in 0..2000 {
+            let v: Vec<i64> = (0..4).map(|_| rng.below(9) as i64 - 4).collect();
+            let want = (v[0] * v[3] - v[1] * v[2]).signum();
+            let b = [v[0] as f64 * tiny, v[1] as f64 * huge];
+            let p = [v[2] as f64 * tiny, v[3] as f64 * huge];
+            let exact = exact_orient(&[0.0, 0.0], &b, &p);
+            assert_eq!(i64::from(exact), want, "{v:?}");
+            assert_eq!(orient(&[0.0, 0.0], &b, &p), exact, "{v:?}");
         }
     }
 }
