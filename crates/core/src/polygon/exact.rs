@@ -42,15 +42,21 @@ fn two_product(x: f64, y: f64) -> (f64, f64) {
     (p, x.mul_add(y, -p))
 }
 
-/// The binary exponents of the nonzero parts of a pair of expansions, least and greatest.
-fn exponents(u: (f64, f64), v: (f64, f64)) -> Option<(i32, i32)> {
+/// The shifts by a power of two that keep every part of a pair exact and finite: at least
+/// the most any part needs so that no bit falls below 2^-1074 (a normal part of exponent e may
+/// go down to -1022 - e; a subnormal one may not go down), at most what keeps every part under
+/// 2^1000. `None` when every part is zero.
+fn shifts(u: (f64, f64), v: (f64, f64)) -> Option<(i32, i32)> {
     [u.0, u.1, v.0, v.1]
         .into_iter()
         .filter(|x| *x != 0.0)
-        .map(libm::ilogb)
-        .fold(None, |r, e| match r {
-            None => Some((e, e)),
-            Some((lo, hi)) => Some((lo.min(e), hi.max(e))),
+        .map(|x| {
+            let e = libm::ilogb(x);
+            ((-1022 - e).min(0), 1000 - e)
+        })
+        .fold(None, |r, (lo, hi)| match r {
+            None => Some((lo, hi)),
+            Some((a, b)) => Some((a.max(lo), b.min(hi))),
         })
 }
 
@@ -66,11 +72,8 @@ fn centred(
 ) -> Option<(((f64, f64), (f64, f64)), ((f64, f64), (f64, f64)))> {
     let term = |u: f64, v: f64| (u != 0.0 && v != 0.0).then(|| libm::ilogb(u) + libm::ilogb(v));
     let big = term(bx.0, py.0).max(term(by.0, px.0))?;
-    let (b_lo, b_hi) = exponents(bx, by)?;
-    let (p_lo, p_hi) = exponents(px, py)?;
-    // Each pair's shift keeps its parts between 2^-1060 and 2^1000.
-    let (b_min, b_max) = (-1060 - b_lo, 1000 - b_hi);
-    let (p_min, p_max) = (-1060 - p_lo, 1000 - p_hi);
+    let (b_min, b_max) = shifts(bx, by)?;
+    let (p_min, p_max) = shifts(px, py)?;
     let want = -big;
     let sb = (want / 2).clamp(b_min, b_max.max(b_min));
     let sp = (want - sb).clamp(p_min, p_max.max(p_min));
@@ -88,7 +91,8 @@ fn exact_orient(a: &[f64; 2], b: &[f64; 2], p: &[f64; 2]) -> i8 {
     // its own power of two scales both terms alike (exact, and the sign is unchanged). Shift
     // the larger product to about 1 (so a subnormal difference against one of 1e-72 does not
     // underflow, nor do huge ones overflow), splitting the shift between the pairs so that no
-    // difference leaves the representable range (a pair may span 1e-311 to 1e57).
+    // difference loses a bit or leaves the range (a pair may span 1e-311 to 1e57, and a
+    // subnormal part must not be shifted down: the fuzz target's third find).
     let Some(((bx, by), (px, py))) = centred(bx, by, px, py) else {
         return 0;
     };
