@@ -52,7 +52,10 @@ fn shifts(u: (f64, f64), v: (f64, f64)) -> Option<(i32, i32)> {
         .filter(|x| *x != 0.0)
         .map(|x| {
             let e = libm::ilogb(x);
-            ((-1022 - e).min(0), 1000 - e)
+            (
+                (-1022i32).saturating_sub(e).min(0),
+                1000i32.saturating_sub(e),
+            )
         })
         .fold(None, |r, (lo, hi)| match r {
             None => Some((lo, hi)),
@@ -70,14 +73,18 @@ fn centred(
     px: (f64, f64),
     py: (f64, f64),
 ) -> Option<(((f64, f64), (f64, f64)), ((f64, f64), (f64, f64)))> {
-    let term = |u: f64, v: f64| (u != 0.0 && v != 0.0).then(|| libm::ilogb(u) + libm::ilogb(v));
+    // Saturating: a difference may overflow to infinity (ilogb i32::MAX) for coordinates
+    // near f64::MAX.
+    let term = |u: f64, v: f64| {
+        (u != 0.0 && v != 0.0).then(|| libm::ilogb(u).saturating_add(libm::ilogb(v)))
+    };
     let big = term(bx.0, py.0).max(term(by.0, px.0))?;
     let (b_min, b_max) = shifts(bx, by)?;
     let (p_min, p_max) = shifts(px, py)?;
-    let want = -big;
+    let want = big.saturating_neg();
     let sb = (want / 2).clamp(b_min, b_max.max(b_min));
-    let sp = (want - sb).clamp(p_min, p_max.max(p_min));
-    let sb = (want - sp).clamp(b_min, b_max.max(b_min));
+    let sp = want.saturating_sub(sb).clamp(p_min, p_max.max(p_min));
+    let sb = want.saturating_sub(sp).clamp(b_min, b_max.max(b_min));
     let s = |(h, l): (f64, f64), k: i32| (libm::scalbn(h, k), libm::scalbn(l, k));
     Some(((s(bx, sb), s(by, sb)), (s(px, sp), s(py, sp))))
 }
