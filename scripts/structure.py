@@ -104,10 +104,14 @@ def strip_comments(lines):
 
 
 def strip_tests(text):
-    """The source without its `#[cfg(test)]` modules (a module ends at its closing brace)."""
+    """The source without its `#[cfg(test)]` modules (a module ends at its closing brace;
+    `#[cfg(test)] mod name;` is one line, its file is left out by `test_only_files`)."""
     lines = text.split("\n")
     out, i = [], 0
     while i < len(lines):
+        if lines[i].strip() == "#[cfg(test)]" and i + 1 < len(lines) and lines[i + 1].strip().endswith(";"):
+            i += 2
+            continue
         if lines[i].strip() == "#[cfg(test)]":
             depth, started = 0, False
             while i < len(lines):
@@ -119,6 +123,16 @@ def strip_tests(text):
             continue
         out.append(lines[i])
         i += 1
+    return out
+
+
+def test_only_files(files):
+    """The module files declared `#[cfg(test)] mod name;` by one of `files`: tests, not library code."""
+    out = set()
+    for f in files:
+        for name in re.findall(r"#\[cfg\(test\)\]\s*\n\s*mod (\w+);", f.read_text()):
+            base = f.parent if f.name in ("mod.rs", "lib.rs", "main.rs") else f.parent / f.stem
+            out |= {base / f"{name}.rs", base / name / "mod.rs"}
     return out
 
 
@@ -177,7 +191,11 @@ def check_edges(meta):
 def check_share(meta, sources):
     lib_kinds = {"lib", "rlib", "cdylib"}
     libs = {p["name"] for p in meta["packages"] if any(lib_kinds & set(t["kind"]) for t in p["targets"])}
-    lines = {n: sum(code_lines(strip_tests(f.read_text())) for f in fs) for n, fs in sources.items() if n in libs}
+    lines = {
+        n: sum(code_lines(strip_tests(f.read_text())) for f in fs if f not in test_only_files(fs))
+        for n, fs in sources.items()
+        if n in libs
+    }
     total = sum(lines.values()) or 1
     top = max(lines, key=lines.get)
     share = lines[top] / total

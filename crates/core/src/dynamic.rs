@@ -65,8 +65,9 @@ pub fn generate_dyn(
     with_sampler(params, Generate { progress, cancel })?
 }
 
-/// [`Sampler::stream_with`] for a runtime dimension: `sink` receives each finished tile's
-/// coordinates, flat (`dim` per sample), in [`generate_dyn`]'s order; returns the count.
+/// [`Sampler::stream_counted`] for a runtime dimension: `sink` receives each finished tile's
+/// coordinates, flat (`dim` per sample), in [`generate_dyn`]'s order; returns the count and
+/// what the run achieved (under a count, the radius searched).
 ///
 /// # Errors
 /// As [`generate_dyn`], and whatever `sink` returns.
@@ -75,16 +76,16 @@ pub fn stream_dyn(
     sink: impl FnMut(&[f64]) -> Result<()>,
     progress: impl FnMut(&Progress),
     cancel: Option<&AtomicBool>,
-) -> Result<usize> {
+) -> Result<(usize, Achieved)> {
     struct Stream<'a, S, F> {
         sink: S,
         progress: F,
         cancel: Option<&'a AtomicBool>,
     }
     impl<S: FnMut(&[f64]) -> Result<()>, F: FnMut(&Progress)> WithSampler for Stream<'_, S, F> {
-        type Output = Result<usize>;
-        fn run<const N: usize>(mut self, sampler: Sampler<N>) -> Result<usize> {
-            sampler.stream_with(
+        type Output = Result<(usize, Achieved)>;
+        fn run<const N: usize>(mut self, sampler: Sampler<N>) -> Self::Output {
+            sampler.stream_counted(
                 |tile| (self.sink)(tile.as_flattened()),
                 self.progress,
                 self.cancel,

@@ -44,7 +44,6 @@ pub mod packing;
 mod params;
 mod pointset;
 mod polygon;
-pub mod reference;
 mod rng;
 mod sampler;
 mod spacing;

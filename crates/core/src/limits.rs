@@ -22,6 +22,12 @@ pub const DEFAULT_TILE_SAMPLES: usize = 4096;
 /// maximal`), so 5D and up are refused.
 pub const MAXIMAL_MAX_DIM: usize = 4;
 
+/// Counts from this many samples up stream ([`RunKind::CountStream`](crate::RunKind)):
+/// the radius is searched on tiled runs that only count, and each tile of the final run
+/// trims its share of the surplus; smaller counts are searched on whole runs and trimmed as
+/// a whole ([`Sampler::with_count`](crate::Sampler::with_count)).
+pub const STREAM_COUNT_FROM: usize = 1 << 21;
+
 /// Radii and coordinates are kept within `[SCALE_MIN, SCALE_MAX]` so that their squares are
 /// normal f64 numbers: r^2 for r < 1e-154 underflows to a subnormal or to 0, and distances
 /// squared above 1e308 overflow, either of which would break the conflict test.

@@ -73,7 +73,9 @@ impl PointSet {
     }
 }
 
-/// What a run achieved, for a runtime dimension ([`crate::Counted`] without the points).
+/// What a run achieved ([`crate::Counted`] without the points): from
+/// [`generate_counted_dyn`](crate::generate_counted_dyn) and
+/// [`Sampler::stream_counted`](crate::Sampler::stream_counted).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Achieved {
     /// The minimum distance every pair keeps (the searched radius under a count; with

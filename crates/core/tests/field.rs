@@ -65,7 +65,8 @@ fn algorithm() -> impl Strategy<Value = Algorithm> {
 }
 
 /// One random case: the rule holds by brute force, every sample is in the domain, and the
-/// same seed gives the same bits.
+/// same seed gives the same bits (on another thread count). `tiled`: tiles of 16 expected
+/// samples at r_max, so even these small domains are tiled.
 #[allow(clippy::too_many_arguments)]
 fn check<const N: usize>(
     seed: u64,
@@ -76,6 +77,7 @@ fn check<const N: usize>(
     ball: bool,
     periodic: bool,
     algo: Algorithm,
+    tiled: bool,
 ) -> Result<(), TestCaseError> {
     let r_max = r_min * ratio;
     let field: Field<N> = if stepped {
@@ -88,6 +90,9 @@ fn check<const N: usize>(
         .with_seed(seed)
         .with_algorithm(algo)
         .with_shared_field(Arc::new(move |p: &[f64; N]| f2(p)), r_min, r_max);
+    if tiled {
+        s = s.with_tile_size(16);
+    }
     let periodic = periodic && !ball;
     if ball {
         s = s.with_ball([0.5; N], 0.5);
@@ -114,16 +119,16 @@ proptest! {
 
     #[test]
     fn the_rule_holds_in_1d_and_2d(seed: u64, ratio in 1.0..30.0f64, stepped: bool, at in 0.0..1.0f64,
-                                    ball: bool, periodic: bool, algo in algorithm()) {
-        check::<1>(seed, 0.004, ratio, stepped, at, ball, periodic, algo)?;
-        check::<2>(seed, 0.015, ratio.min(8.0), stepped, at, ball, periodic, algo)?;
+                                    ball: bool, periodic: bool, algo in algorithm(), tiled: bool) {
+        check::<1>(seed, 0.004, ratio, stepped, at, ball, periodic, algo, tiled)?;
+        check::<2>(seed, 0.015, ratio.min(8.0), stepped, at, ball, periodic, algo, tiled)?;
     }
 
     #[test]
     fn the_rule_holds_in_3d_and_4d(seed: u64, ratio in 1.0..4.0f64, stepped: bool, at in 0.0..1.0f64,
-                                    ball: bool, periodic: bool, algo in algorithm()) {
-        check::<3>(seed, 0.07, ratio, stepped, at, ball, periodic, algo)?;
-        check::<4>(seed, 0.16, ratio.min(2.5), stepped, at, ball, periodic, algo)?;
+                                    ball: bool, periodic: bool, algo in algorithm(), tiled: bool) {
+        check::<3>(seed, 0.07, ratio, stepped, at, ball, periodic, algo, tiled)?;
+        check::<4>(seed, 0.16, ratio.min(2.5), stepped, at, ball, periodic, algo, tiled)?;
     }
 }
 
@@ -385,5 +390,51 @@ fn radii_far_larger_than_the_domain_keep_the_rule() {
             "{algo}: {} samples",
             pts.len()
         );
+    }
+}
+
+/// A tiled field run (`RunKind::FieldTiled`): many tiles, the rule by brute force, every
+/// sample inside, and the same bits on 1, 2, 3 and 8 threads, with and without periodic
+/// axes, in a box and a disk; streamed tile by tile.
+#[test]
+fn a_tiled_field_is_the_same_on_every_thread_count() {
+    let (r_min, r_max) = (0.004, 0.012);
+    let field = smooth::<2>([7.0, 4.0], 0.3, r_min, r_max);
+    for (periodic, ball) in [(false, false), (true, false), (false, true)] {
+        let f = field.clone();
+        let mut s = Sampler::<2>::new(r_min)
+            .with_seed(12)
+            .with_tile_size(200)
+            .with_shared_field(Arc::new(move |p: &[f64; 2]| f(p)), r_min, r_max);
+        s = if ball {
+            s.with_ball([0.5, 0.5], 0.45)
+        } else {
+            s.with_periodic(periodic)
+        };
+        assert_eq!(s.run_kind().unwrap(), poisson_core::RunKind::FieldTiled);
+        let tiles = s.tile_counts().expect("tiled");
+        assert!(tiles[0] * tiles[1] >= 16, "{tiles:?}");
+        let one = s.clone().with_threads(1).generate().unwrap();
+        for threads in [2, 3, 8] {
+            let other = s.clone().with_threads(threads).generate().unwrap();
+            assert!(
+                other == one,
+                "periodic {periodic} ball {ball}: {threads} threads differ"
+            );
+        }
+        assert!(one.len() > 2000, "{} samples", one.len());
+        assert!(one.iter().all(|p| s.shape().contains(p)));
+        let torus = periodic.then_some([1.0; 2]);
+        let bad = brute_conflicts(&one, &|p| field(p), torus);
+        assert_eq!(bad, 0, "periodic {periodic} ball {ball}: {bad} conflicts");
+        let mut streamed = Vec::new();
+        let mut calls = 0;
+        s.stream(|tile| {
+            calls += 1;
+            streamed.extend_from_slice(tile);
+            Ok(())
+        })
+        .unwrap();
+        assert!(streamed == one && calls > 4, "{calls} tiles streamed");
     }
 }

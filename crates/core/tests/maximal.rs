@@ -4,7 +4,7 @@
 use poisson_core::{
     Aabb, Algorithm, Ball, Error, PointSet, Sampler, Shape, limits::MAXIMAL_MAX_DIM,
 };
-use poisson_measure::{coverage, covering_radius_2d, min_distance};
+use poisson_measure::{coverage, covering_radius_2d, covering_radius_polygon, min_distance};
 
 fn flat<const N: usize>(pts: &[[f64; N]]) -> Vec<f64> {
     PointSet::from_points(pts).coords
@@ -68,6 +68,70 @@ fn maximal_2d_disk_and_offset_box() {
     );
     let cover = covering_radius_2d(&pts, &Shape::Box(b), [false; 2]).unwrap();
     assert!(cover <= r * (1.0 + 1e-12), "offset box: {cover}");
+}
+
+/// Tiled maximal mode (each tile fills its own box's gaps, `tiled.rs`): exactly maximal in
+/// 2D over many small tiles of a box, a periodic box, a disk and a polygon with a hole, and
+/// the same set on 1 and 3 threads.
+#[test]
+fn tiled_maximal_is_exactly_maximal_on_every_thread_count() {
+    let r = 0.01;
+    let ring = vec![[0.05, 0.1], [0.95, 0.05], [0.8, 0.9], [0.3, 0.97]];
+    let hole = vec![[0.4, 0.4], [0.45, 0.6], [0.6, 0.5]];
+    let polygon = poisson_core::Polygon::new(vec![vec![ring, hole]]).expect("polygon");
+    let disk = Shape::Ball(Ball {
+        center: [0.5, 0.5],
+        radius: 0.45,
+    });
+    let cases: [(&str, Sampler<2>, Option<Shape<2>>, bool); 4] = [
+        (
+            "box",
+            Sampler::<2>::new(r),
+            Some(Shape::Box(Aabb::UNIT)),
+            false,
+        ),
+        (
+            "periodic box",
+            Sampler::<2>::new(r).with_periodic(true),
+            Some(Shape::Box(Aabb::UNIT)),
+            true,
+        ),
+        (
+            "disk",
+            Sampler::<2>::new(r).with_shape(disk.clone()),
+            Some(disk),
+            false,
+        ),
+        (
+            "polygon",
+            Sampler::<2>::new(r).with_domain(polygon.clone()),
+            None,
+            false,
+        ),
+    ];
+    for (what, s, shape, periodic) in cases {
+        let s = s
+            .with_tile_size(150)
+            .with_seed(5)
+            .with_algorithm(Algorithm::Maximal);
+        let tiles = s.tile_counts().expect("tiled");
+        assert!(tiles[0] * tiles[1] >= 9, "{what}: {tiles:?}");
+        let pts = s.clone().with_threads(1).generate().unwrap();
+        let three = s.clone().with_threads(3).generate().unwrap();
+        assert!(pts == three, "{what}: 1 and 3 threads differ");
+        let pts = flat(&pts);
+        let cover = match &shape {
+            Some(shape) => covering_radius_2d(&pts, shape, [periodic; 2]).unwrap(),
+            None => covering_radius_polygon(&pts, &polygon).unwrap(),
+        };
+        assert!(
+            cover <= r * (1.0 + 1e-12),
+            "{what}: covering radius {cover} > r {r}"
+        );
+        let torus = [(0.0, 1.0), (0.0, 1.0)];
+        let md = min_distance(&pts, 2, periodic.then_some(&torus[..])).unwrap();
+        assert!(md >= r, "{what}: min distance {md}");
+    }
 }
 
 fn probe<const N: usize>(r: f64, periodic: bool, ball: bool) {

@@ -177,9 +177,8 @@ fn streaming_hands_over_the_generated_set() {
         let all = s.generate().unwrap();
         assert_eq!(n, all.len());
         assert_eq!(bits(&streamed), bits(&all), "{algorithm}");
-        if algorithm != Algorithm::Maximal {
-            assert!(calls > 4, "{algorithm}: {calls} tiles handed over");
-        }
+        // Maximal mode too: each tile fills its own gaps, so it streams tile by tile.
+        assert!(calls > 4, "{algorithm}: {calls} tiles handed over");
     }
     // A failing sink stops the run with its error.
     let err = Sampler::<2>::new(0.02)

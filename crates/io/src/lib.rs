@@ -2,7 +2,8 @@
 //! NumPy `.npy` (float64, shape `(N, D)`), written and read; atomic writes (SVG pictures of a
 //! set are `poisson-plot`'s). One file a format (`csv.rs`, `json.rs`, `npy.rs`), the streamed writer
 //! (`writer.rs`) and the atomic write (`atomic.rs`); every item is reached as
-//! `poisson_io::NAME`; GeoJSON polygons (`geojson.rs`, [`read_geojson`]). Its own crate,
+//! `poisson_io::NAME`; GeoJSON polygons (`geojson.rs`, [`read_geojson`]) and density
+//! pictures (`picture.rs`, [`read_picture`]). Its own crate,
 //! beside the sampler: nothing in `poisson-core` reads or writes a file or parses one.
 
 mod atomic;
@@ -10,11 +11,13 @@ mod csv;
 mod geojson;
 mod json;
 mod npy;
+mod picture;
 mod writer;
 
 pub use atomic::{write_atomic, write_atomic_file, write_file_atomic};
 pub use geojson::read_geojson;
 pub use npy::{NpyLayout, npy_dim, npy_header, npy_layout, npy_value, read_npy_head};
+pub use picture::{MAX_PICTURE_SIDE, read_picture};
 pub use writer::{Writer, write_streamed};
 
 use poisson_core::{Error, PointSet, Result};

@@ -5,7 +5,9 @@
 //! rho, and the density in bands of width r centred on the tile edges over the density
 //! elsewhere in the interior (1 means no seam). "one grid" is the same sampler with tiling
 //! off; "union" glues 4 pieces per axis generated independently, the seams a tiling must not
-//! leave.
+//! leave. `FIELD=RATIO` takes a radius field instead, r(p) = R (1 + (RATIO - 1) p_0) (a
+//! gradient from R to RATIO R along the first axis, tiled in its r_max; the union's pieces
+//! take the same field).
 
 use poisson_core::Sampler;
 use poisson_measure::{marginal_periodogram, rho};
@@ -25,13 +27,34 @@ fn main() {
     }
 }
 
+/// The sampler of every kind: uniform at `r`, or the `FIELD` gradient from `r`.
+fn sampler<const N: usize>(r: f64) -> Sampler<N> {
+    let ratio: f64 = std::env::var("FIELD")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1.0);
+    let s = Sampler::<N>::new(r);
+    if ratio > 1.0 {
+        s.with_radius_field(
+            move |p: &[f64; N]| r * (1.0 + (ratio - 1.0) * p[0]),
+            r,
+            r * ratio,
+        )
+    } else {
+        s
+    }
+}
+
 fn report<const N: usize>(r: f64, sets: u64) {
-    let tiled = Sampler::<N>::new(r);
+    let tiled = sampler::<N>(r);
     let Some(n) = tiled.tile_counts() else {
         eprintln!("seams: r = {r} is one tile; take a smaller radius");
         std::process::exit(2);
     };
-    println!("{N}D r {r}: tiles {n:?}, {sets} sets each");
+    println!(
+        "{N}D r {r}: tiles {n:?}, {sets} sets each, {:?}",
+        tiled.run_kind().expect("valid parameters")
+    );
     println!("kind      periodogram  rho     edge-band density / interior");
     for kind in ["one grid", "tiled", "union"] {
         let (mut p, mut q, mut band) = (Vec::new(), Vec::new(), Vec::new());
@@ -73,7 +96,7 @@ fn union<const N: usize>(r: f64, seed: u64) -> Vec<[f64; N]> {
         let lo: [f64; N] = core::array::from_fn(|i| c[i] as f64 / 4.0);
         let hi: [f64; N] = core::array::from_fn(|i| lo[i] + 0.25);
         out.extend(
-            Sampler::<N>::new(r)
+            sampler::<N>(r)
                 .with_box(lo, hi)
                 .with_seed(seed * 1000 + code as u64)
                 .generate()

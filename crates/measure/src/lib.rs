@@ -5,8 +5,10 @@
 //! exact 2D covering radius in a box, a ball or a polygon ([`covering_radius_2d`]), the
 //! `stats` summary ([`stats()`]) and its out-of-core twin over a `.npy` larger than memory
 //! ([`stats_npy_file`]), the fidelity of a set to a radius field ([`FieldStats`]), the
-//! marginal periodogram that detects tile seams ([`marginal_periodogram`]) and PSA's spectral analysis ([`psa`]) over the CPU
-//! periodogram ([`spectrum`], the twin of the shader that `poisson-gpu` drives). No GPU
+//! marginal periodogram that detects tile seams ([`marginal_periodogram`]), PSA's spectral
+//! analysis ([`psa`]) over the CPU periodogram ([`spectrum`], the twin of the shader that
+//! `poisson-gpu` drives), and the reference sets blue noise is compared with ([`reference`]:
+//! random, jittered, Owen-scrambled Sobol). No GPU
 //! dependency: a Python build or a CI job measures without wgpu.
 //!
 //! ```
@@ -21,6 +23,7 @@ mod cover;
 mod field_stats;
 mod metrics;
 pub mod psa;
+pub mod reference;
 mod seams;
 pub mod spectrum;
 mod stats;

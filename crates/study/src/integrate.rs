@@ -1,5 +1,5 @@
 //! Monte Carlo integration on the unit square: integrands with known values and the RMSE of
-//! their estimates; the reference point sets are `poisson_core::reference`.
+//! their estimates; the reference point sets are `poisson_measure::reference`.
 
 /// A test integrand on `[0, 1)^2` with a known integral.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -2,10 +2,10 @@
 //! integration study at matched sample counts.
 
 use crate::integrate::{Integrand, rmse};
-use poisson_core::reference::Reference;
 use poisson_core::{
     Algorithm, Error, Params, PointSet, Sampler, Spacing, WithSampler, with_sampler,
 };
+use poisson_measure::reference::Reference;
 use poisson_measure::{count_close_pairs, coverage, min_distance, rho};
 use std::time::Instant;
 

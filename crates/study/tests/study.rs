@@ -1,7 +1,7 @@
 //! Known answers of the accuracy study.
 
 use poisson_core::Rng;
-use poisson_core::reference::{Reference, owen, sobol2};
+use poisson_measure::reference::{Reference, owen, sobol2};
 use poisson_measure::{min_distance, rho};
 use poisson_plot::chart::log_log_fit;
 use poisson_study::integrate::{Integrand, rmse};

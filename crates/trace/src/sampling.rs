@@ -1,8 +1,8 @@
 //! Sample vectors for the renderer: `spp` vectors of the scene's dimension per pixel, from one
 //! of five samplers.
 
-use poisson_core::reference::{owen, sobol2};
 use poisson_core::{Algorithm, Params, Rng, Spacing, generate_dyn};
+use poisson_measure::reference::{owen, sobol2};
 
 /// How sample vectors are made.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

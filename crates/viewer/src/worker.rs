@@ -5,7 +5,7 @@ use crate::mask::Mask;
 use crate::settings::{DensityChoice, Settings, ShapeChoice};
 use poisson_core::{
     Algorithm, Params, PointSet, Polygon, Sampler, Shape, ShapeKind, Spacing, field::Density,
-    field::DensitySource, field::Luma, field::RadiusMap,
+    field::DensitySource, field::RadiusMap,
 };
 use poisson_measure::FieldStats;
 use poll_promise::Promise;
@@ -79,11 +79,12 @@ pub fn density(s: &Settings) -> Result<Option<Density>, ViewerError> {
                     name: name.clone(),
                 })?
                 .1;
-            DensitySource::Image(Arc::new(Luma::decode(bytes)?))
+            DensitySource::Image(Arc::new(poisson_io::read_picture(bytes)?))
         }
         DensityChoice::ImageFile(path) => {
             let bytes = std::fs::read(path).map_err(|e| read_error("picture", path, e))?;
-            let luma = Luma::decode(&bytes).map_err(|e| content("picture ", path, e))?;
+            let luma =
+                poisson_io::read_picture(&bytes).map_err(|e| content("picture ", path, e))?;
             DensitySource::Image(Arc::new(luma))
         }
     };

@@ -44,9 +44,10 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
         summary(&params, set.len(), secs, Some(&got));
         return Ok(());
     }
-    let (count, secs) = match &a.out {
+    let (count, secs, got) = match &a.out {
         Some(out) => {
             let t = Instant::now();
+            let mut got = None;
             let ((), n) = io::write_streamed(
                 Path::new(out),
                 format,
@@ -68,21 +69,26 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
                     match (run, failed) {
                         (_, Some(e)) => Err(anyhow!("{OUT} {out:?}: cannot write: {e}")),
                         (Err(e), None) => Err(user_error(&e)),
-                        (Ok(_), None) => Ok(()),
+                        (Ok((_, achieved)), None) => {
+                            got = Some(achieved);
+                            Ok(())
+                        }
                     }
                 },
             )?;
-            (n as usize, t.elapsed().as_secs_f64())
+            (n as usize, t.elapsed().as_secs_f64(), got)
         }
         None => {
-            let (set, secs) = timed(&params)?;
+            let (set, got, secs) = timed_counted(&params)?;
             let stdout = std::io::stdout();
             let mut lock = stdout.lock();
             io::write(&set, format, &mut lock).context("writing to stdout")?;
-            (set.len(), secs)
+            (set.len(), secs, Some(got))
         }
     };
-    summary(&params, count, secs, None);
+    // A count streamed reports the radius it searched.
+    let got = got.filter(|_| params.count.is_some());
+    summary(&params, count, secs, got.as_ref());
     Ok(())
 }
 
@@ -134,7 +140,7 @@ fn svg(a: &GenerateArgs, params: &poisson_core::Params) -> Result<()> {
         ));
     }
     // Under --count the circles take the radius the search achieved, not the placeholder.
-    let (set, got, secs) = if in_memory(params) {
+    let (set, got, secs) = if in_memory(params) || params.count.is_some() {
         let (set, got, secs) = timed_counted(params)?;
         (set, Some(got), secs)
     } else {

@@ -4,7 +4,7 @@
 use super::names::message;
 use anyhow::anyhow;
 use clap::Args;
-use poisson_core::{field::Density, field::DensitySource, field::Luma, field::RadiusMap};
+use poisson_core::{field::Density, field::DensitySource, field::RadiusMap};
 use std::sync::Arc;
 
 /// The density options, shared by the commands that sample or measure.
@@ -78,7 +78,8 @@ impl DensityArgs {
             }
             let bytes = std::fs::read(spec)
                 .map_err(|e| anyhow!("--density {spec:?}: cannot read the picture: {e}"))?;
-            let luma = Luma::decode(&bytes).map_err(|e| anyhow!("--density {spec:?}: {e}"))?;
+            let luma =
+                poisson_io::read_picture(&bytes).map_err(|e| anyhow!("--density {spec:?}: {e}"))?;
             DensitySource::Image(Arc::new(luma))
         };
         Ok(Some(Density { source, map }))

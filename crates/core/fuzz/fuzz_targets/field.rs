@@ -2,12 +2,14 @@
 //! waves, a gradient, or a picture decoded from the input's bytes), any box, periodic axes,
 //! algorithm, k and seed, in 1D to 3D. A run may return an error (a bad range, a field value
 //! outside it, the memory budget) but must not panic or hang, and every set it returns must
-//! lie in its box with no pair closer than the larger of their two radii.
+//! lie in its box with no pair closer than the larger of their two radii. Small tile sizes
+//! tile even these small boxes (the tiled field run): a tiled run must give the same bits
+//! on one thread as on several.
 #![no_main]
 
 use arbitrary::Arbitrary;
 use libfuzzer_sys::fuzz_target;
-use poisson_core::{Aabb, Algorithm, field::Density, field::DensitySource, field::Luma, field::RadiusField, field::RadiusMap, Sampler};
+use poisson_core::{Aabb, Algorithm, field::Density, field::DensitySource, field::RadiusField, field::RadiusMap, Sampler};
 use std::sync::Arc;
 
 #[derive(Debug, Arbitrary)]
@@ -26,6 +28,9 @@ struct Input {
     knots: [f64; 4],
     gamma: f64,
     invert: bool,
+    /// Expected samples per tile at r_max (0: the default): small values tile small boxes.
+    tile: u8,
+    threads: u8,
     /// A picture file (2D), decoded with the same code as `--density`.
     picture: Vec<u8>,
 }
@@ -66,7 +71,7 @@ fn run<const N: usize>(input: &Input) {
             }
         }
         _ => {
-            let Ok(luma) = Luma::decode(&input.picture) else {
+            let Ok(luma) = poisson_io::read_picture(&input.picture) else {
                 return;
             };
             if luma.width() * luma.height() > 1 << 16 {
@@ -91,7 +96,7 @@ fn run<const N: usize>(input: &Input) {
         return;
     }
     let algorithm = Algorithm::ALL[usize::from(input.algorithm) % Algorithm::ALL.len()];
-    let s = Sampler::<N>::new(a)
+    let mut s = Sampler::<N>::new(a)
         .with_box(min, max)
         .with_periodic_axes(periodic)
         .with_k(usize::from(input.k))
@@ -99,9 +104,20 @@ fn run<const N: usize>(input: &Input) {
         .with_algorithm(algorithm)
         .with_memory_budget(BUDGET)
         .with_shared_field(field.clone(), a, b);
-    let Ok(points) = s.generate() else {
+    if input.tile > 0 {
+        s = s.with_tile_size(usize::from(input.tile));
+    }
+    let Ok(points) = s.clone().with_threads(1).generate() else {
         return;
     };
+    if s.tile_counts().is_some() {
+        let threads = 2 + usize::from(input.threads % 7);
+        let other = s.clone().with_threads(threads).generate();
+        assert!(
+            other.as_ref().is_ok_and(|o| *o == points),
+            "a tiled field run differs on {threads} threads"
+        );
+    }
     assert!(!points.is_empty(), "a successful run has at least one sample");
     for p in &points {
         assert!(bounds.contains(p), "{p:?} outside {bounds:?}");

@@ -2,9 +2,6 @@
 
 use crate::error::{Error, Result};
 
-/// The largest side of a picture `Luma::decode` (feature `image`) accepts, in pixels.
-pub const MAX_PICTURE_SIDE: u32 = 16384;
-
 /// A picture's luminance, `v` in `[0, 1]` per pixel, row 0 at the top.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Luma {
@@ -80,50 +77,6 @@ impl Luma {
             ));
         }
         Self::new(width, height, pixels.chunks_exact(3).map(rec709).collect())
-    }
-
-    /// Decodes a picture file (PNG; the `image` feature): 8- and 16-bit grey as they are,
-    /// colour through [`Luma::from_rgb8`]'s Rec. 709 weights; alpha is ignored.
-    ///
-    /// # Errors
-    /// [`Error::Parameter`] (`image`) for bytes that are not a picture, and as
-    /// [`Luma::new`].
-    #[cfg(feature = "image")]
-    pub fn decode(bytes: &[u8]) -> Result<Self> {
-        use image::DynamicImage;
-        let bad = |e: image::ImageError| {
-            Error::parameter_error("image", format!("cannot be decoded as a picture: {e}"))
-        };
-        // The size first: a small file can claim a huge picture.
-        let (w, h) = image::ImageReader::new(std::io::Cursor::new(bytes))
-            .with_guessed_format()
-            .map_err(|e| bad(image::ImageError::IoError(e)))?
-            .into_dimensions()
-            .map_err(bad)?;
-        if w == 0 || h == 0 || w > MAX_PICTURE_SIDE || h > MAX_PICTURE_SIDE {
-            return Err(Error::parameter_error(
-                "image",
-                format!(
-                    "must be between 1x1 and {MAX_PICTURE_SIDE}x{MAX_PICTURE_SIDE} pixels, got \
-                     {w}x{h}"
-                ),
-            ));
-        }
-        let img = image::load_from_memory(bytes).map_err(bad)?;
-        let (w, h) = (img.width() as usize, img.height() as usize);
-        match img {
-            DynamicImage::ImageLuma8(g) => Self::from_grey8(w, h, g.as_raw()),
-            DynamicImage::ImageLuma16(g) => Self::new(
-                w,
-                h,
-                g.as_raw().iter().map(|&v| f64::from(v) / 65535.0).collect(),
-            ),
-            DynamicImage::ImageLumaA8(g) => {
-                let grey: Vec<u8> = g.as_raw().chunks_exact(2).map(|p| p[0]).collect();
-                Self::from_grey8(w, h, &grey)
-            }
-            other => Self::from_rgb8(w, h, other.to_rgb8().as_raw()),
-        }
     }
 
     /// Width in pixels.

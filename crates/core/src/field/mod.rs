@@ -12,7 +12,7 @@ use crate::error::{Error, Result};
 use std::sync::Arc;
 
 mod luma;
-pub use luma::{Luma, MAX_PICTURE_SIDE};
+pub use luma::Luma;
 
 /// The minimum distance wanted at each point of the domain.
 ///
@@ -415,23 +415,6 @@ mod tests {
             ..RadiusMap::new(0.1, 0.2)
         };
         assert_eq!(g.validate().unwrap_err().parameter(), Some("gamma"));
-    }
-
-    #[cfg(feature = "image")]
-    #[test]
-    fn pictures_decode_from_png() {
-        let mut png = Vec::new();
-        let img = image::GrayImage::from_raw(2, 1, vec![0, 255]).unwrap();
-        img.write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
-            .unwrap();
-        let l = Luma::decode(&png).unwrap();
-        assert_eq!(
-            (l.width(), l.height(), l.pixel(0, 0), l.pixel(1, 0)),
-            (2, 1, 0.0, 1.0)
-        );
-        let e = Luma::decode(b"not a picture").unwrap_err();
-        assert_eq!(e.parameter(), Some("image"));
-        assert!(Luma::decode(&png[..png.len() / 2]).is_err());
     }
 
     #[test]

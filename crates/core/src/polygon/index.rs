@@ -392,11 +392,8 @@ impl EdgeIndex {
             let mut x1 = p[0];
             loop {
                 let x0 = g.side(0, c);
-                for &id in self.list(j * nx + c) {
-                    let e = &self.edges[id as usize];
-                    if e.flips(x0, x1, p[1]) && !rings.toggle(e.ring) {
-                        return None;
-                    }
+                if !self.cross(&mut rings, j * nx + c, x0, x1, p[1]) {
+                    return None;
                 }
                 x1 = x0;
                 c -= 1;
@@ -409,11 +406,8 @@ impl EdgeIndex {
         let mut x0 = p[0];
         while c < nx && self.state[j * nx + c] >= BOUNDARY {
             let x1 = g.side(0, c + 1);
-            for &id in self.list(j * nx + c) {
-                let e = &self.edges[id as usize];
-                if e.flips(x0, x1, p[1]) && !rings.toggle(e.ring) {
-                    return None;
-                }
+            if !self.cross(&mut rings, j * nx + c, x0, x1, p[1]) {
+                return None;
             }
             x0 = x1;
             c += 1;
@@ -424,15 +418,19 @@ impl EdgeIndex {
         Some(rings)
     }
 
+    /// Toggles in `rings` the ring of each edge listed in `cell` that the stretch from `x0`
+    /// to `x1` at height `y` crosses; false once `rings` is full.
+    fn cross(&self, rings: &mut Rings, cell: usize, x0: f64, x1: f64, y: f64) -> bool {
+        self.list(cell).iter().all(|&id| {
+            let e = &self.edges[id as usize];
+            !e.flips(x0, x1, y) || rings.toggle(e.ring)
+        })
+    }
+
     /// `rings` changed by the odd rings of clean cell `cell`.
     fn add_snapshot(&self, mut rings: Rings, cell: usize) -> Option<Rings> {
         let s = &self.odd[self.odd_starts[cell] as usize..self.odd_starts[cell + 1] as usize];
-        for &r in s {
-            if !rings.toggle(r) {
-                return None;
-            }
-        }
-        Some(rings)
+        s.iter().all(|&r| rings.toggle(r)).then_some(rings)
     }
 
     /// Whether `p` (in the polygon's box) is inside, or `None` to test edge by edge.

@@ -156,12 +156,13 @@ impl Polygon {
         }
         let h = 3f64.sqrt() / 2.0;
         let mut ring = vec![[0.0, 0.0], [1.0, 0.0], [0.5, h]];
+        // The bump's height over an edge's length; it points right of the edge: outwards
+        // for a counter-clockwise ring.
+        let k = 3f64.sqrt() / 6.0;
         for _ in 0..level {
             let mut next = Vec::with_capacity(ring.len() * 4);
             for (a, b) in edges(&ring) {
                 let d = [b[0] - a[0], b[1] - a[1]];
-                // The bump points right of the edge: outwards for a counter-clockwise ring.
-                let k = 3f64.sqrt() / 6.0;
                 next.push(*a);
                 next.push([a[0] + d[0] / 3.0, a[1] + d[1] / 3.0]);
                 next.push([a[0] + d[0] / 2.0 + k * d[1], a[1] + d[1] / 2.0 - k * d[0]]);
@@ -247,7 +248,7 @@ impl Domain<2> for Polygon {
         self.bounds.contains(p)
             && match self.index.as_ref().and_then(|ix| ix.contains(p)) {
                 Some(inside) => inside,
-                None => self.contains_by_edges(p),
+                None => self.parts.iter().any(|part| in_part(part, p)),
             }
     }
     fn bounds(&self) -> Aabb<2> {
@@ -348,6 +349,23 @@ impl Polygon {
     /// one, so the cost follows the edges near the box, not all of them).
     #[must_use]
     pub fn edges_meeting(&self, lo: &[f64; 2], hi: &[f64; 2]) -> Vec<([f64; 2], [f64; 2])> {
+        let mut out = Vec::new();
+        self.find_edge_meeting(lo, hi, |a, b| {
+            out.push((*a, *b));
+            false
+        });
+        out
+    }
+
+    /// Visits the edges of [`Polygon::edges_meeting`] in its order until `f` returns true;
+    /// whether it did. No allocation without an index (maximal mode's gap tests call it
+    /// for every cube).
+    fn find_edge_meeting(
+        &self,
+        lo: &[f64; 2],
+        hi: &[f64; 2],
+        mut f: impl FnMut(&[f64; 2], &[f64; 2]) -> bool,
+    ) -> bool {
         let meets = |a: &[f64; 2], b: &[f64; 2]| {
             a[0].min(b[0]) <= hi[0]
                 && a[0].max(b[0]) >= lo[0]
@@ -357,17 +375,14 @@ impl Polygon {
         match &self.index {
             Some(ix) => ix
                 .edges_near(lo, hi)
-                .into_iter()
-                .filter(|(a, b)| meets(a, b))
-                .collect(),
+                .iter()
+                .any(|(a, b)| meets(a, b) && f(a, b)),
             None => self
                 .parts
                 .iter()
                 .flatten()
                 .flat_map(|r| edges(r))
-                .filter(|(a, b)| meets(a, b))
-                .map(|(a, b)| (*a, *b))
-                .collect(),
+                .any(|(a, b)| meets(a, b) && f(a, b)),
         }
     }
 
@@ -393,7 +408,7 @@ impl Polygon {
             }
         }
         let in_box = |p: &[f64; 2]| (0..2).all(|i| p[i] >= lo[i] && p[i] <= hi[i]);
-        for (a, b) in self.edges_meeting(lo, hi) {
+        self.find_edge_meeting(lo, hi, |&a, &b| {
             if in_box(&a) {
                 keep(a, &mut out);
             }
@@ -414,7 +429,8 @@ impl Polygon {
                     }
                 }
             }
-        }
+            false
+        });
         out
     }
 
@@ -434,24 +450,24 @@ impl Polygon {
             .max(4096.0 * f64::EPSILON * p[0].abs().max(p[1].abs()))
             .max(libm::scalbn(1.0, -1060));
         let tilt = 1.0 / 1024.0;
-        let near = self.edges_meeting(
-            &[p[0] - 2.0 * h, p[1] - 2.0 * h],
-            &[p[0] + 2.0 * h, p[1] + 2.0 * h],
+        let (lo, hi) = (
+            [p[0] - 2.0 * h, p[1] - 2.0 * h],
+            [p[0] + 2.0 * h, p[1] + 2.0 * h],
         );
-        for (a, b) in &near {
+        self.find_edge_meeting(&lo, &hi, |a, b| {
             // The edge's direction and normal, in units that neither overflow nor
             // underflow.
             let d = [b[0] - a[0], b[1] - a[1]];
             let s = d[0].abs().max(d[1].abs());
             if !(s > 0.0 && s.is_finite()) {
-                continue;
+                return false;
             }
             let len = libm::hypot(d[0] / s, d[1] / s);
             let u = [d[0] / s / len, d[1] / s / len];
             let n = [-u[1], u[0]];
             let w = [p[0] - a[0], p[1] - a[1]];
             if (u[0] * w[1] - u[1] * w[0]).abs() > 2.0 * h {
-                continue;
+                return false;
             }
             let along =
                 |t: f64, side: f64| [p[0] + t * u[0] + side * n[0], p[1] + t * u[1] + side * n[1]];
@@ -463,11 +479,8 @@ impl Polygon {
             } else {
                 [along(0.0, h), along(0.0, -h)]
             };
-            if probes.iter().any(|q| self.contains(q)) {
-                return true;
-            }
-        }
-        false
+            probes.iter().any(|q| self.contains(q))
+        })
     }
 }
 

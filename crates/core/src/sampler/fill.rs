@@ -16,7 +16,7 @@
 //! and centre that lie inside are, so gaps thinner than that cube can remain at its edges.
 
 use super::{Layout, Samples};
-use crate::domain::Shape;
+use crate::domain::{Aabb, Shape};
 use crate::grid::ulp;
 
 /// Dart passes over the cubes of a level before the survivors are split.
@@ -99,9 +99,13 @@ impl<const N: usize> Samples<N> {
         // axis ([`Samples::split_axes`]).
         f.min_side =
             core::array::from_fn(|i| 64.0 * ulp(self.geom.lo[i].abs().max(self.geom.hi[i].abs())));
+        let mut verts = core::mem::take(&mut f.verts);
+        if let Some(b) = self.area.fill_box {
+            self.start_tile_fill(f, &b, &mut verts);
+            return;
+        }
         let dims = self.geom.dims;
         let total: u64 = dims.iter().product();
-        let mut verts = core::mem::take(&mut f.verts);
         for idx in 0..total {
             let mut rem = idx;
             let mut c = [0u64; N];
@@ -121,6 +125,39 @@ impl<const N: usize> Samples<N> {
             }
         }
         f.verts = verts;
+        self.rng.shuffle(&mut f.cubes);
+        f.done = f.cubes.is_empty();
+    }
+
+    /// A tile's first level: cubes of at most a grid cell that tile `b`, the tile's part of
+    /// the domain's bounds, exactly (the last cube on an axis ends at or a few ulps past its
+    /// side, never short of it), so the tile fills its own gaps and no one else's. Every
+    /// point of `b` in the domain is then within r of a sample known to the tile: its halo
+    /// holds every finished sample within 2r of it, and later tiles only add samples.
+    fn start_tile_fill(&mut self, f: &mut Fill<N>, b: &Aabb<N>, verts: &mut Vec<[f64; N]>) {
+        let ext = b.extent();
+        let mut n = [1u64; N];
+        for i in 0..N {
+            n[i] = ((ext[i] / self.geom.cell[i]).ceil() as u64).max(1);
+            let mut side = ext[i] / n[i] as f64;
+            while b.min[i] + n[i] as f64 * side < b.max[i] {
+                side = side.next_up();
+            }
+            f.side[i] = side;
+        }
+        let total: u64 = n.iter().product();
+        for idx in 0..total {
+            let mut rem = idx;
+            let lo = core::array::from_fn(|i| {
+                let c = rem % n[i];
+                rem /= n[i];
+                b.min[i] + c as f64 * f.side[i]
+            });
+            if self.region(&lo, &f.side, 0, verts).open() {
+                f.cubes.push(lo);
+            }
+        }
+        f.verts = core::mem::take(verts);
         self.rng.shuffle(&mut f.cubes);
         f.done = f.cubes.is_empty();
     }

@@ -17,6 +17,7 @@ use crate::limits::{
     DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, MAXIMAL_MAX_DIM, SCALE_MAX,
     SURFACE_EPS, check_radius,
 };
+use crate::pointset::Achieved;
 use crate::rng::Rng;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -58,12 +59,14 @@ const RECENT: usize = 8;
 mod algorithm;
 mod candidates;
 mod checks;
+mod count;
 mod drive;
 mod fill;
 mod levels;
 mod plan;
 mod query;
 mod run;
+use run::Area;
 mod schedule;
 mod shell;
 mod terms;
@@ -241,9 +244,9 @@ impl<const N: usize> Sampler<N> {
     /// ratios.
     ///
     /// Bridson, the surface variant and dart throwing take a field; maximal mode does not
-    /// ([`Error::Unsupported`]). A field run is one grid over the whole domain on one thread:
-    /// [`Sampler::tile_counts`] is `None`, and [`Sampler::stream`] hands the set over at the
-    /// end.
+    /// ([`Error::Unsupported`]). A large domain is tiled with distances in `r_max`, on
+    /// every thread, and streamed ([`RunKind::FieldTiled`]; the same set on any thread
+    /// count); a small domain, or one with initial points, is one grid on one thread.
     #[must_use]
     pub fn with_radius_field(
         self,
@@ -296,7 +299,7 @@ impl<const N: usize> Sampler<N> {
     #[must_use]
     pub fn tile_counts(&self) -> Option<[usize; N]> {
         match plan::plan(self).ok()? {
-            RunPlan::Tiled(_, p) => Some(p.n),
+            RunPlan::Tiled(_, p) | RunPlan::FieldTiled(_, p) => Some(p.n),
             _ => None,
         }
     }
@@ -350,10 +353,10 @@ impl<const N: usize> Sampler<N> {
     /// A sampler with a radius field has no lazy run: [`Error::Unsupported`].
     pub fn iter(&self) -> Result<Samples<N>> {
         match plan::plan(self)? {
-            RunPlan::Field(_) => Err(Error::Unsupported {
+            RunPlan::Field(_) | RunPlan::FieldTiled(..) => Err(Error::Unsupported {
                 what: "a lazy run (iter) with a radius field",
             }),
-            RunPlan::Counted => Err(Error::Unsupported {
+            RunPlan::Counted | RunPlan::CountStream(_) => Err(Error::Unsupported {
                 what: "a lazy run (iter) with a count, a progressive order or per-axis radii",
             }),
             RunPlan::Tiled(..) | RunPlan::OneGrid => Samples::start(self),
@@ -381,10 +384,20 @@ impl<const N: usize> Sampler<N> {
         cancel: Option<&AtomicBool>,
     ) -> Result<Vec<[f64; N]>> {
         match plan::plan(self)? {
-            RunPlan::Counted => self
+            RunPlan::Counted | RunPlan::CountStream(_) => self
                 .generate_counted(progress, cancel)
                 .map(|run| run.points),
             RunPlan::Field(spec) => variable::generate(self, spec, &mut progress, cancel),
+            RunPlan::FieldTiled(spec, plan) => {
+                variable::check_tiled(self, spec, None)?;
+                let mut out = Vec::new();
+                let mut keep = |tile: &[[f64; N]]| {
+                    out.extend_from_slice(tile);
+                    Ok(())
+                };
+                tiled::run(self, &plan, &mut keep, &mut progress, cancel)?;
+                Ok(out)
+            }
             RunPlan::Tiled(bounds, plan) => {
                 // Only the samples stay in memory (each tile's grid is small).
                 let est = checks::budget(self, &bounds).map_or(f64::INFINITY, |b| b.est);
@@ -421,8 +434,9 @@ impl<const N: usize> Sampler<N> {
     /// Runs to completion handing the samples to `sink` as they are finished, in
     /// [`Sampler::generate`]'s order, and returns how many there were. A tiled run holds only
     /// two rows of tiles at a time (and the first row, on a periodic last axis), so sets
-    /// larger than memory go straight to a file; a one-grid run, and maximal mode, hand
-    /// over the whole set at the end. An error from `sink` stops the run and is returned.
+    /// larger than memory go straight to a file (maximal mode too, and a count of
+    /// [`STREAM_COUNT_FROM`](crate::limits::STREAM_COUNT_FROM) or more); a one-grid run hands over the whole set at the end.
+    /// An error from `sink` stops the run and is returned.
     ///
     /// ```
     /// let s = poisson_core::Sampler::<2>::new(0.002).with_seed(3);
@@ -444,16 +458,57 @@ impl<const N: usize> Sampler<N> {
     /// As [`Sampler::stream`].
     pub fn stream_with(
         &self,
+        sink: impl FnMut(&[[f64; N]]) -> Result<()>,
+        progress: impl FnMut(&Progress),
+        cancel: Option<&AtomicBool>,
+    ) -> Result<usize> {
+        self.stream_counted(sink, progress, cancel).map(|got| got.0)
+    }
+
+    /// [`Sampler::stream_with`] that also reports what the run achieved: the samples
+    /// handed over and, under [`Sampler::with_count`], the radius searched and the runs
+    /// made (the radius given and 1 run otherwise).
+    ///
+    /// ```
+    /// let s = poisson_core::Sampler::<2>::new(0.1).with_count(500).with_seed(1);
+    /// let (n, got) = s.stream_counted(|_| Ok(()), |_| {}, None).unwrap();
+    /// assert_eq!(n, 500);
+    /// assert!(got.radius > 0.02 && got.radius < 0.06);
+    /// ```
+    ///
+    /// # Errors
+    /// As [`Sampler::stream`].
+    pub fn stream_counted(
+        &self,
         mut sink: impl FnMut(&[[f64; N]]) -> Result<()>,
         mut progress: impl FnMut(&Progress),
         cancel: Option<&AtomicBool>,
-    ) -> Result<usize> {
-        if let RunPlan::Tiled(_, plan) = plan::plan(self)? {
-            return tiled::run(self, &plan, &mut sink, &mut progress, cancel);
+    ) -> Result<(usize, Achieved)> {
+        let got = |radius: f64, axis_radii: [f64; N], runs| Achieved {
+            radius,
+            axis_radii: axis_radii.to_vec(),
+            runs,
+        };
+        let plain = |samples| (samples, got(self.radius, [self.radius; N], 1));
+        match plan::plan(self)? {
+            RunPlan::CountStream(n) => {
+                let (samples, r, runs) = count::stream(self, n, &mut sink, &mut progress, cancel)?;
+                Ok((samples, got(r, [r; N], runs)))
+            }
+            RunPlan::Tiled(_, plan) | RunPlan::FieldTiled(_, plan) => {
+                tiled::run(self, &plan, &mut sink, &mut progress, cancel).map(plain)
+            }
+            RunPlan::Counted => {
+                let run = self.generate_counted(progress, cancel)?;
+                sink(&run.points)?;
+                Ok((run.points.len(), got(run.radius, run.axis_radii, run.runs)))
+            }
+            RunPlan::Field(_) | RunPlan::OneGrid => {
+                let points = self.generate_with(progress, cancel)?;
+                sink(&points)?;
+                Ok(plain(points.len()))
+            }
         }
-        let points = self.generate_with(progress, cancel)?;
-        sink(&points)?;
-        Ok(points.len())
     }
 }
 
@@ -532,28 +587,6 @@ struct Gathered<const N: usize> {
 struct Recent<const N: usize> {
     points: [[f64; N]; RECENT],
     next: usize,
-}
-
-/// Where a run places samples and draws darts.
-struct Area<const N: usize> {
-    /// In a tile's run, where candidates may go: the tile and the near part of the
-    /// neighbours that come later (see `tiled.rs`); `None` in a whole-domain run.
-    region: Option<tiling::Region<N>>,
-    /// A box wholly inside the domain (and the tile's region), tested first.
-    fast: Aabb<N>,
-    /// Where first points and darts are drawn: the grid's box in a whole-domain run, the
-    /// tile's part of the domain's bounds in a tile.
-    draw_lo: [f64; N],
-    draw_extent: [f64; N],
-    /// Samples of finished neighbouring tiles held in the grid ahead of this run's own
-    /// (`points[1..=halo]`): they block candidates but are neither active nor output.
-    halo: usize,
-    /// In a tile, growth that runs dry is restarted from a dart until this many darts in a
-    /// row fail, so every part of the tile's domain is reached; 0 in a whole-domain run.
-    reseed: usize,
-    /// In a tile, the domain's seeds inside it (one per polygon part there), tried once the
-    /// darts fail, so a small island is reached however little of the tile it covers.
-    seeds: Vec<[f64; N]>,
 }
 
 impl<const N: usize> core::fmt::Debug for Samples<N> {

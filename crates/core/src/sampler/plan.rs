@@ -1,7 +1,7 @@
 //! The kind of run a sampler makes, decided once ([`plan`]) and matched by every entry point:
 //! `generate`, `stream`, `tile_counts`, the lazy run (`iter`) and `run_kind`.
 
-use super::variable::FieldSpec;
+use super::variable::{self, FieldSpec};
 use super::{Algorithm, Sampler, checks, tiling};
 use crate::domain::Aabb;
 use crate::error::Result;
@@ -12,8 +12,16 @@ pub enum RunKind {
     /// A count, a progressive order or per-axis radii: whole runs, wrapped; the result
     /// reports the spacing achieved ([`Sampler::generate_counted`]).
     Counted,
-    /// A radius field ([`Sampler::with_radius_field`]): one grid of levels, on one thread.
+    /// A large count alone ([`STREAM_COUNT_FROM`](super::STREAM_COUNT_FROM) samples up, no
+    /// other wrapping): the radius searched on tiled runs that only count, then a tiled run
+    /// streamed, each tile trimming its share of the surplus (`count.rs`).
+    CountStream,
+    /// A radius field ([`Sampler::with_radius_field`]) on one grid of levels, on one thread:
+    /// a small domain, or initial points.
     Field,
+    /// A radius field in tiles measured in its `r_max`, each its own small level grids, on
+    /// every thread, streamed as they finish.
+    FieldTiled,
     /// Tiles, each its own small grid, on every thread, streamed as they finish.
     Tiled,
     /// One grid over the whole domain: a small domain, a short periodic axis, or initial
@@ -25,8 +33,12 @@ pub enum RunKind {
 pub(super) enum RunPlan<'a, const N: usize> {
     /// See [`RunKind::Counted`].
     Counted,
+    /// See [`RunKind::CountStream`]: the count.
+    CountStream(usize),
     /// See [`RunKind::Field`].
     Field(&'a FieldSpec<N>),
+    /// See [`RunKind::FieldTiled`]: the field and the tiling.
+    FieldTiled(&'a FieldSpec<N>, tiling::Plan<N>),
     /// See [`RunKind::Tiled`]: the domain's bounds and the tiling.
     Tiled(Aabb<N>, tiling::Plan<N>),
     /// See [`RunKind::OneGrid`].
@@ -38,7 +50,9 @@ impl<const N: usize> RunPlan<'_, N> {
     pub(super) fn kind(&self) -> RunKind {
         match self {
             Self::Counted => RunKind::Counted,
+            Self::CountStream(_) => RunKind::CountStream,
             Self::Field(_) => RunKind::Field,
+            Self::FieldTiled(..) => RunKind::FieldTiled,
             Self::Tiled(..) => RunKind::Tiled,
             Self::OneGrid => RunKind::OneGrid,
         }
@@ -46,7 +60,8 @@ impl<const N: usize> RunPlan<'_, N> {
 }
 
 /// The one place the kind of a run is decided. A count, a progressive order or per-axis
-/// radii wrap whole runs (of any other kind) and come first; then a field; initial points
+/// radii wrap whole runs (of any other kind) and come first, a large count alone streamed;
+/// then a field, tiled at its r_max unless the domain is small or has initial points; initial points
 /// with maximal mode or a periodic axis need one grid; anything else is tiled where the
 /// domain holds enough tiles (initial points too: each tile holds those in its reach).
 ///
@@ -55,16 +70,30 @@ impl<const N: usize> RunPlan<'_, N> {
 /// own when they start.
 pub(super) fn plan<const N: usize>(s: &Sampler<N>) -> Result<RunPlan<'_, N>> {
     if s.has_terms() {
-        return Ok(RunPlan::Counted);
+        return Ok(match s.count {
+            Some(n) if super::count::streams(s) => RunPlan::CountStream(n),
+            _ => RunPlan::Counted,
+        });
     }
     if let Some(spec) = &s.field {
-        return Ok(RunPlan::Field(spec));
+        // Tiled at r_max where the domain holds enough tiles; a field whose parameters are
+        // bad runs as one grid, which reports them.
+        let tiled = s
+            .initial
+            .is_none()
+            .then(|| variable::validate(s, spec).ok())
+            .flatten()
+            .and_then(|b| tiling::Plan::new(s, &b, spec.r_max));
+        return Ok(match tiled {
+            Some(p) => RunPlan::FieldTiled(spec, p),
+            None => RunPlan::Field(spec),
+        });
     }
     if s.initial.is_some() && (s.algorithm == Algorithm::Maximal || s.periodic.contains(&true)) {
         return Ok(RunPlan::OneGrid);
     }
     let bounds = checks::validate(s)?;
-    Ok(match tiling::Plan::new(s, &bounds) {
+    Ok(match tiling::Plan::new(s, &bounds, s.radius) {
         Some(p) => RunPlan::Tiled(bounds, p),
         None => RunPlan::OneGrid,
     })
@@ -84,6 +113,7 @@ mod tests {
         let big = Sampler::<2>::new(0.002).with_seed(1);
         let small = Sampler::<2>::new(0.1).with_seed(1);
         let gradient = LinearGradient::along(0, &Aabb::UNIT, RadiusMap::new(0.02, 0.05)).unwrap();
+        let fine = LinearGradient::along(0, &Aabb::UNIT, RadiusMap::new(0.002, 0.005)).unwrap();
         let cases = [
             (big.clone(), RunKind::Tiled),
             (small.clone(), RunKind::OneGrid),
@@ -101,19 +131,37 @@ mod tests {
                 RunKind::OneGrid,
             ),
             (big.clone().with_count(100), RunKind::Counted),
+            (small.clone().with_count(3_000_000), RunKind::CountStream),
+            (
+                small.clone().with_count(3_000_000).with_progressive(true),
+                RunKind::Counted,
+            ),
             (small.clone().with_progressive(true), RunKind::Counted),
             (small.clone().with_axis_radii([0.1, 0.2]), RunKind::Counted),
             (
                 small.clone().with_radius_field(gradient, 0.02, 0.05),
                 RunKind::Field,
             ),
+            (
+                big.clone().with_radius_field(fine, 0.002, 0.005),
+                RunKind::FieldTiled,
+            ),
+            (
+                big.clone()
+                    .with_radius_field(fine, 0.002, 0.005)
+                    .with_initial(vec![[0.5, 0.5]]),
+                RunKind::Field,
+            ),
         ];
         for (s, kind) in cases {
             assert_eq!(s.run_kind().unwrap(), kind, "{s:?}");
-            assert_eq!(s.tile_counts().is_some(), kind == RunKind::Tiled, "{s:?}");
+            let tiled = matches!(kind, RunKind::Tiled | RunKind::FieldTiled);
+            assert_eq!(s.tile_counts().is_some(), tiled, "{s:?}");
             let lazy = s.iter();
             match kind {
-                RunKind::Counted | RunKind::Field => assert!(lazy.is_err(), "{s:?}"),
+                RunKind::Counted | RunKind::CountStream | RunKind::Field | RunKind::FieldTiled => {
+                    assert!(lazy.is_err(), "{s:?}");
+                }
                 RunKind::Tiled | RunKind::OneGrid => assert!(lazy.is_ok(), "{s:?}"),
             }
         }

@@ -5,7 +5,7 @@ use super::checks::{Budget, budget, check_initial, validate};
 use super::drive;
 use super::query::gather_reach2;
 use super::{
-    Algorithm, Area, Fill, Gathered, Layout, MAX_SLOT_DIM, Progress, RECENT, Recent, Rule, Sampler,
+    Algorithm, Fill, Gathered, Layout, MAX_SLOT_DIM, Progress, RECENT, Recent, Rule, Sampler,
     Samples, ShellBuffer, State, TILE_FIRST_TRIES, TILE_RESEED_FAILS, gather_min_k,
 };
 use crate::domain::{Aabb, Shape};
@@ -46,20 +46,6 @@ impl<const N: usize> Samples<N> {
             }
             run.state = State::Running;
         }
-        Ok(run)
-    }
-
-    /// A run over the whole domain holding `points` already (not active, not re-output):
-    /// maximal mode's gap filling after a tiled Bridson run.
-    pub(super) fn start_filled(s: &Sampler<N>, points: &[[f64; N]]) -> Result<Self> {
-        let bounds = validate(s)?;
-        let budget = budget(s, &bounds)?;
-        let (geom, layout) = layout(s, &bounds, &budget)?;
-        let mut run = Self::assemble(s, s.shape.clone(), geom, layout, s.seed);
-        for p in points {
-            run.place(*p);
-        }
-        run.state = State::Running;
         Ok(run)
     }
 
@@ -127,10 +113,6 @@ impl<const N: usize> Samples<N> {
         };
         let bounds = s.shape.bounds();
         let mut run = Self::assemble(s, shape, geom, layout, seed);
-        if run.rule.algorithm == Algorithm::Maximal {
-            // Gap filling runs once over the whole domain after the tiles.
-            run.rule.algorithm = Algorithm::Bridson;
-        }
         // First samples and darts go into the tile itself.
         let lo: [f64; N] = core::array::from_fn(|i| tile.min[i].max(bounds.min[i]));
         let hi: [f64; N] = core::array::from_fn(|i| tile.max[i].min(bounds.max[i]));
@@ -138,6 +120,12 @@ impl<const N: usize> Samples<N> {
             return None;
         }
         let (lo, hi) = part.unwrap_or((lo, hi));
+        let maximal = run.rule.algorithm == Algorithm::Maximal;
+        if maximal {
+            // Maximal mode fills the gaps of the tile's part of the domain once its growth
+            // ends, before any later tile runs (`fill.rs`).
+            run.area.fill_box = Some(Aabb { min: lo, max: hi });
+        }
         run.area.draw_lo = lo;
         run.area.draw_extent = core::array::from_fn(|i| hi[i] - lo[i]);
         if matches!(s.shape, Shape::Box(_)) {
@@ -177,8 +165,12 @@ impl<const N: usize> Samples<N> {
                 return Some(run);
             }
         }
-        let p = run.free_seed()?;
-        run.state = State::Fresh(p);
+        match run.free_seed() {
+            Some(p) => run.state = State::Fresh(p),
+            // No dart found the domain's part of the tile: gap filling still searches it.
+            None if maximal => run.state = State::Running,
+            None => return None,
+        }
         Some(run)
     }
 
@@ -246,6 +238,7 @@ impl<const N: usize> Samples<N> {
                 halo: 0,
                 reseed: 0,
                 seeds: Vec::new(),
+                fill_box: None,
             },
         };
         if let Layout::Slot { pick, .. } = &run.layout
@@ -510,4 +503,29 @@ fn slot_layout<const N: usize>(s: &Sampler<N>, geom: &Geom<N>) -> Layout<N> {
         Offsets::default()
     };
     Layout::Slot { slots, offs, pick }
+}
+
+/// Where a run places samples and draws darts.
+pub(super) struct Area<const N: usize> {
+    /// In a tile's run, where candidates may go: the tile and the near part of the
+    /// neighbours that come later (see `tiled.rs`); `None` in a whole-domain run.
+    pub(super) region: Option<super::tiling::Region<N>>,
+    /// A box wholly inside the domain (and the tile's region), tested first.
+    pub(super) fast: Aabb<N>,
+    /// Where first points and darts are drawn: the grid's box in a whole-domain run, the
+    /// tile's part of the domain's bounds in a tile.
+    pub(super) draw_lo: [f64; N],
+    pub(super) draw_extent: [f64; N],
+    /// Samples of finished neighbouring tiles held in the grid ahead of this run's own
+    /// (`points[1..=halo]`): they block candidates but are neither active nor output.
+    pub(super) halo: usize,
+    /// In a tile, growth that runs dry is restarted from a dart until this many darts in a
+    /// row fail, so every part of the tile's domain is reached; 0 in a whole-domain run.
+    pub(super) reseed: usize,
+    /// In a tile, the domain's seeds inside it (one per polygon part there), tried once the
+    /// darts fail, so a small island is reached however little of the tile it covers.
+    pub(super) seeds: Vec<[f64; N]>,
+    /// In a tile of maximal mode, the box whose gaps the tile fills (its part of the
+    /// domain's bounds); `None`: the whole grid's.
+    pub(super) fill_box: Option<Aabb<N>>,
 }

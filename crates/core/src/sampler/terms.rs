@@ -138,6 +138,22 @@ impl<const N: usize> Sampler<N> {
         if let Some(radii) = self.axis_radii {
             return self.scaled(radii, progress, cancel);
         }
+        if let Some(n) = self.count
+            && super::count::streams(self)
+        {
+            let mut points = Vec::new();
+            let mut keep = |tile: &[[f64; N]]| {
+                points.extend_from_slice(tile);
+                Ok(())
+            };
+            let (_, radius, runs) = super::count::stream(self, n, &mut keep, progress, cancel)?;
+            return Ok(Counted {
+                points,
+                radius,
+                axis_radii: [radius; N],
+                runs,
+            });
+        }
         let (mut points, radius, runs) = match self.count {
             Some(n) => self.search(n, progress, cancel)?,
             None => (
@@ -171,7 +187,7 @@ impl<const N: usize> Sampler<N> {
     }
 
     /// This sampler without the wrapping: a plain run at its radius.
-    fn plain(&self) -> Self {
+    pub(super) fn plain(&self) -> Self {
         let mut s = self.clone();
         s.count = None;
         s.progressive = false;
@@ -199,6 +215,32 @@ impl<const N: usize> Sampler<N> {
         (bounds, volume)
     }
 
+    /// The radius that should give `overshoot` more than `n` samples, and the domain's
+    /// volume: spacing over the densest packing's at a given radius, by algorithm, measured
+    /// at 100k samples in 2D and 3D (`cargo run --release -p poisson-core --example count`);
+    /// the search corrects the rest. At most twice the bounds' longest side.
+    pub(super) fn count_guess(&self, n: usize, overshoot: f64) -> (f64, f64) {
+        let (bounds, volume) = self.measure();
+        let rho = match (self.algorithm, N) {
+            (super::Algorithm::Surface, 3) => 0.81,
+            (super::Algorithm::Surface, _) => 0.875,
+            (super::Algorithm::Dart, _) => 0.62,
+            (_, 3) => 0.747,
+            _ => 0.73,
+        };
+        let goal = (n as f64 * (1.0 + overshoot)).ceil() as usize + 1;
+        let r = crate::packing::r_max(goal, volume, N).map_or_else(
+            || libm::pow(volume / goal as f64, 1.0 / N as f64),
+            |m| m * rho,
+        );
+        let cap = bounds.extent().iter().fold(0.0f64, |m, &e| m.max(e)) * 2.0;
+        if r.is_finite() && r > 0.0 && r <= cap {
+            (r, volume)
+        } else {
+            (cap, volume)
+        }
+    }
+
     /// The radius search of [`Sampler::with_count`]: the trimmed set, its radius and the runs.
     fn search(
         &self,
@@ -213,27 +255,10 @@ impl<const N: usize> Sampler<N> {
                 format!("must be at least 1 and at least the {fixed} initial points, got {n}"),
             ));
         }
-        let (bounds, volume) = self.measure();
-        // Spacing over the densest packing's at a given radius, by algorithm, measured at
-        // 100k samples in 2D and 3D (`cargo run --release -p poisson-core --example count`);
-        // the search corrects the rest.
-        let rho = match (self.algorithm, N) {
-            (super::Algorithm::Surface, 3) => 0.81,
-            (super::Algorithm::Surface, _) => 0.875,
-            (super::Algorithm::Dart, _) => 0.62,
-            (_, 3) => 0.747,
-            _ => 0.73,
-        };
+        let bounds = self.shape.bounds();
+        let (mut r, volume) = self.count_guess(n, OVERSHOOT);
         let goal = (n as f64 * (1.0 + OVERSHOOT)).ceil() as usize + 1;
         let upto = (n as f64 * (1.0 + ACCEPT)).ceil() as usize + 2;
-        let mut r = crate::packing::r_max(goal, volume, N).map_or_else(
-            || libm::pow(volume / goal as f64, 1.0 / N as f64),
-            |m| m * rho,
-        );
-        let cap = bounds.extent().iter().fold(0.0f64, |m, &e| m.max(e)) * 2.0;
-        if !(r.is_finite() && r > 0.0) || r > cap {
-            r = cap;
-        }
         // The largest radius known to give at least n, the smallest known to give fewer.
         let (mut enough, mut short): (Option<f64>, Option<f64>) = (None, None);
         let mut best: Option<(Vec<[f64; N]>, f64)> = None;

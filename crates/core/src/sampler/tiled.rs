@@ -15,8 +15,10 @@
 //! from darts until [`TILE_RESEED_FAILS`] darts in a row fail, so every part of the tile's
 //! domain is reached. A tile's samples depend only on the seed and on the tiles finished
 //! before it in this fixed order, never on the thread count or the scheduling, and the
-//! output is the tiles' samples in that order. Maximal mode fills the remaining gaps once
-//! over the whole domain after the tiles.
+//! output is the tiles' samples in that order. In maximal mode each tile fills the gaps of
+//! its own box once its growth ends (Ebeida et al.'s cubes, `fill.rs`), against its halo:
+//! every point of the box is then within r of a sample, and the later tiles only add
+//! samples, so the union is maximal and streams like any tiled run.
 //!
 //! Initial points are output first; each tile holds those in it as its first samples (active
 //! parents, in its finished set for the later tiles' halos but not output again) and those in
@@ -26,7 +28,7 @@ use super::checks::{check_initial, validate};
 use super::drive::drive;
 use super::schedule::{Done, Job, Schedule, TileOut, WINDOW_ROWS};
 use super::tiling::{Plan, Region, tile_seed};
-use super::{Algorithm, Progress, Sampler, Samples};
+use super::{Progress, Sampler, Samples};
 use crate::domain::{Aabb, Shape};
 use crate::error::Result;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -120,15 +122,16 @@ pub(super) fn run<const N: usize>(
     progress: &mut dyn FnMut(&Progress),
     cancel: Option<&AtomicBool>,
 ) -> Result<usize> {
-    check_memory(s, plan)?;
+    match &s.field {
+        Some(spec) => super::variable::check_tiled(s, spec, Some(plan))?,
+        None => check_memory(s, plan)?,
+    }
     check_initial(s)?;
     let given = Given::new(plan, s.initial());
     let threads = match s.threads {
         0 => std::thread::available_parallelism().map_or(1, usize::from),
         t => t,
     };
-    let maximal = s.algorithm == Algorithm::Maximal;
-    let mut kept: Vec<[f64; N]> = Vec::new();
     // The initial points come first, once.
     let mut tally = Tally {
         total: emit_initial(s, sink)?,
@@ -194,7 +197,7 @@ pub(super) fn run<const N: usize>(
                 }
             }
             if outcome.is_ok() {
-                let (moved, handed) = hand_over(&mut schedule, maximal.then_some(&mut kept), sink);
+                let (moved, handed) = hand_over(&mut schedule, sink);
                 if let Err(e) = handed {
                     stop.store(true, Ordering::Relaxed);
                     outcome = Err(e);
@@ -215,10 +218,6 @@ pub(super) fn run<const N: usize>(
     if stopped() {
         return Err(crate::Error::Cancelled);
     }
-    if maximal {
-        tally.total = fill_gaps(s, kept, cancel, sink)?;
-        progress(&tally.progress());
-    }
     Ok(tally.total)
 }
 
@@ -233,36 +232,16 @@ fn emit_initial<const N: usize>(
     Ok(s.initial().len())
 }
 
-/// Maximal mode after the tiles: fills the gaps once over the whole domain holding `kept`,
-/// the tiles' samples, and hands the whole set to `sink`; returns its size.
-fn fill_gaps<const N: usize>(
-    s: &Sampler<N>,
-    kept: Vec<[f64; N]>,
-    cancel: Option<&AtomicBool>,
-    sink: &mut dyn FnMut(&[[f64; N]]) -> Result<()>,
-) -> Result<usize> {
-    let mut fill = Samples::start_filled(s, &kept)?;
-    drop(kept);
-    drive(&mut fill, None, cancel)?;
-    let points = fill.into_points();
-    sink(&points)?;
-    Ok(points.len())
-}
-
-/// Hands the tiles finished in order over: to `sink`, or into `kept` for maximal mode's fill.
-/// Returns whether any was handed over, and the first error of `sink`.
+/// Hands the tiles finished in order over to `sink`. Returns whether any was handed over,
+/// and the first error of `sink`.
 fn hand_over<const N: usize>(
     schedule: &mut Schedule<N>,
-    mut kept: Option<&mut Vec<[f64; N]>>,
     sink: &mut dyn FnMut(&[[f64; N]]) -> Result<()>,
 ) -> (bool, Result<()>) {
     let before = schedule.next.0;
     let handed = schedule.hand_over(&mut |done| {
         let points = &done.points[done.given..];
-        if let Some(kept) = kept.as_deref_mut() {
-            kept.extend_from_slice(points);
-            Ok(())
-        } else if points.is_empty() {
+        if points.is_empty() {
             Ok(())
         } else {
             sink(points)
@@ -365,12 +344,15 @@ fn run_tile<const N: usize>(
     // come later, and samples up to ACTIVE_R radii into them grow on: the tile's front
     // passes its edge as one grid's would, with no wall to pack a layer of samples against,
     // and the later tile resumes growth from that front. Every sample placed is kept.
-    let region = Region::new(&tile, job.later_or_own.clone(), s.radius);
+    // Distances are in the plan's radius: r, or a field's r_max (the bigger-disks rule never
+    // reaches farther).
+    let r = plan.radius;
+    let region = Region::new(&tile, job.later_or_own.clone(), r);
     // The halo: every finished sample within r of a candidate, and the parents within 2r
     // of the tile that grow into it, plus a hair for rounding.
     // Per side: as far as candidates may go there, plus r; at least 2r for the parents.
     let reach = region.reach();
-    let side = |ext: f64| (ext + s.radius).max(2.0 * s.radius) * (1.0 + 1.0 / 512.0);
+    let side = |ext: f64| (ext + r).max(2.0 * r) * (1.0 + 1.0 / 512.0);
     let lo: [f64; N] = core::array::from_fn(|i| tile.min[i] - side(reach[i][0]));
     let hi: [f64; N] = core::array::from_fn(|i| tile.max[i] + side(reach[i][1]));
     let grid = Aabb { min: lo, max: hi };
@@ -400,13 +382,23 @@ fn run_tile<const N: usize>(
         .rev()
         .fold(0u64, |t, i| t * plan.n[i] as u64 + c[i] as u64);
     let seed = tile_seed(s.seed, index);
-    let Some(mut run) = Samples::start_tile(s, region, &grid, &halo, own, seed) else {
-        return Ok(empty);
+    let (mut points, front, candidates) = if let Some(spec) = &s.field {
+        let start = super::variable::TileStart {
+            plan,
+            region,
+            grid,
+            halo,
+            seed,
+        };
+        super::variable::run_tile(s, spec, start, cancel)?
+    } else {
+        let Some(mut run) = Samples::start_tile(s, region, &grid, &halo, own, seed) else {
+            return Ok(empty);
+        };
+        drive(&mut run, None, cancel)?;
+        let (candidates, front) = (run.candidates(), run.front());
+        (run.into_points(), front, candidates)
     };
-    drive(&mut run, None, cancel)?;
-    let candidates = run.candidates();
-    let front = run.front();
-    let mut points = run.into_points();
     // Back into the domain's coordinates across a periodic seam.
     for p in &mut points {
         plan.wrap(p);

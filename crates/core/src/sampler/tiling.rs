@@ -29,6 +29,8 @@ pub(super) struct Plan<const N: usize> {
     /// Tiles along each axis.
     pub(super) n: [usize; N],
     pub(super) periodic: [bool; N],
+    /// The radius the tiles are measured in: the run's, or a field's largest.
+    pub(super) radius: f64,
 }
 
 /// Samples per volume r^N at the densest known packing (an upper estimate of a set's density).
@@ -38,11 +40,12 @@ pub(super) fn samples_per_r_volume(dim: usize) -> f64 {
 }
 
 impl<const N: usize> Plan<N> {
-    /// The tiling of a validated sampler, or `None` when the run is one tile: the domain
-    /// holds about one tile, or a periodic axis is shorter than two tiles.
-    pub(super) fn new(s: &Sampler<N>, bounds: &Aabb<N>) -> Option<Self> {
+    /// The tiling of a validated sampler at radius `r` (a field's `r_max`), or `None` when
+    /// the run is one tile: the domain holds about one tile, or a periodic axis is shorter
+    /// than two tiles.
+    pub(super) fn new(s: &Sampler<N>, bounds: &Aabb<N>, r: f64) -> Option<Self> {
         let per_tile = s.tile_samples as f64 / samples_per_r_volume(N);
-        let side = s.radius * libm::pow(per_tile, 1.0 / N as f64).max(MIN_TILE_R);
+        let side = r * libm::pow(per_tile, 1.0 / N as f64).max(MIN_TILE_R);
         let extent = bounds.extent();
         let mut n = [1usize; N];
         for i in 0..N {
@@ -78,6 +81,7 @@ impl<const N: usize> Plan<N> {
             bounds: *bounds,
             n,
             periodic: s.periodic,
+            radius: r,
         })
     }
 

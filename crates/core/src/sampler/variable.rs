@@ -5,8 +5,15 @@
 //! `p` proposes k candidates uniform in the shell `[r(p), 2 r(p))`, and the first one that
 //! conflicts with no sample (`|p - q| < max(r(p), r(q))`) is taken. A candidate's radius is
 //! read from the field where it lands. When growth runs dry, darts restart it until
-//! [`RESEED_FAILS`] in a row fail, so islands of a mask are reached. A run is one grid over
-//! the whole domain, on one thread (the set does not depend on the thread count).
+//! [`RESEED_FAILS`] in a row fail, so islands of a mask are reached.
+//!
+//! A large domain is tiled as a uniform run is (`tiled.rs`), with distances measured in the
+//! field's `r_max`: no two samples conflict farther apart than the larger radius, and a
+//! candidate lands within `2 r(p) <= 2 r_max` of its parent, so a tile's halo and the reach
+//! of its candidates into its later neighbours are those of a uniform run at `r_max`. Each
+//! tile has its own level grids, draws from its own generator, and reads each halo sample's
+//! radius from the field again, so the set depends on the seed alone, never on the threads.
+//! A small domain, or one with initial points, is one grid on one thread.
 
 use super::drive::{self, Grow, drive, step};
 use super::levels::{self, Levels, Near};
@@ -18,6 +25,10 @@ use crate::field::{RadiusField, check_radii};
 use crate::rng::Rng;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
+use tile::TileArea;
+pub(super) use tile::{TileStart, check_tiled, run_tile};
+
+mod tile;
 
 /// Growth that runs dry restarts from darts until this many in a row fail.
 const RESEED_FAILS: usize = 32;
@@ -75,7 +86,7 @@ fn fmt_point(p: &[f64]) -> String {
 }
 
 /// Checks a field run's parameters; returns the domain's bounds.
-fn validate<const N: usize>(s: &Sampler<N>, spec: &FieldSpec<N>) -> Result<Aabb<N>> {
+pub(super) fn validate<const N: usize>(s: &Sampler<N>, spec: &FieldSpec<N>) -> Result<Aabb<N>> {
     check_radii(spec.r_min, spec.r_max)?;
     if s.k == 0 {
         return Err(Error::InvalidK(0));
@@ -154,6 +165,7 @@ pub(super) fn generate<const N: usize>(
         max_samples,
         per_sample,
         grid_bytes,
+        tile: None,
     };
     super::checks::check_initial(s)?;
     if s.initial().is_empty() {
@@ -188,6 +200,8 @@ struct Run<'a, const N: usize> {
     max_samples: f64,
     per_sample: f64,
     grid_bytes: f64,
+    /// In a tile of a tiled run, where candidates may go; `None` in a one-grid run.
+    tile: Option<TileArea<'a, N>>,
 }
 
 /// The error of a field run over its budget: named after r_min, the radius that sets the
@@ -254,7 +268,7 @@ impl<const N: usize> Grow for Run<'_, N> {
 impl<const N: usize> Run<'_, N> {
     fn progress(&self) -> Progress {
         Progress {
-            samples: self.lv.count(),
+            samples: self.lv.count() - self.tile.as_ref().map_or(0, |t| t.halo),
             active: self.active.len(),
             candidates: self.candidates,
         }
@@ -278,14 +292,39 @@ impl<const N: usize> Run<'_, N> {
 
     fn insert(&mut self, p: [f64; N], r: f64) {
         let idx = self.lv.insert(p, r);
-        if self.s.algorithm != Algorithm::Dart {
+        if self.s.algorithm != Algorithm::Dart
+            && self.tile.as_ref().is_none_or(|t| t.region.grows(&p))
+        {
             self.active.push(idx as u32);
         }
     }
 
-    /// `q` wrapped onto the periodic axes.
+    /// `q` in the domain's coordinates: a tile's grid holds its halo across a periodic seam
+    /// one period away, so the field and the domain are asked at the image in the bounds.
+    #[inline]
+    fn image(&self, q: &[f64; N]) -> [f64; N] {
+        let mut p = *q;
+        if let Some(t) = &self.tile {
+            t.plan.wrap(&mut p);
+        }
+        p
+    }
+
+    /// Whether a candidate at `q` (wrapped) lies in the domain, and in the tile's region.
+    #[inline]
+    fn inside(&self, q: &[f64; N]) -> bool {
+        match &self.tile {
+            None => self.s.shape.contains(q),
+            Some(t) => t.region.allows(q) && self.s.shape.contains(&self.image(q)),
+        }
+    }
+
+    /// `q` wrapped onto the periodic axes (in a tile, whose grid is not periodic, as is).
     #[inline]
     fn wrap(&self, mut q: [f64; N]) -> [f64; N] {
+        if self.tile.is_some() {
+            return q;
+        }
         for i in 0..N {
             if self.s.periodic[i] {
                 let (lo, hi) = (self.bounds.min[i], self.bounds.max[i]);
@@ -301,7 +340,7 @@ impl<const N: usize> Run<'_, N> {
     fn try_place(&mut self, q: [f64; N], near: Option<f64>) -> Result<Option<([f64; N], f64)>> {
         self.candidates += 1;
         let q = self.wrap(q);
-        if !self.s.shape.contains(&q) {
+        if !self.inside(&q) {
             return Ok(None);
         }
         // Inside a gathered sample's own disk is a conflict whatever the field says here:
@@ -309,7 +348,7 @@ impl<const N: usize> Run<'_, N> {
         if near.is_some() && self.near.covered(&q) {
             return Ok(None);
         }
-        let rq = self.spec.at(&q)?;
+        let rq = self.spec.at(&self.image(&q))?;
         let hit = match near {
             Some(rho) if rq <= rho => self.near.within(&q, rq),
             _ => self.lv.conflicts(&q, rq),
@@ -390,10 +429,10 @@ impl<const N: usize> Run<'_, N> {
         let at = |dist: f64| -> [f64; N] { core::array::from_fn(|i| p[i] + dist * d[i]) };
         let near = rp * (1.0 + SURFACE_EPS);
         let q = self.wrap(at(near));
-        if !self.s.shape.contains(&q) {
+        if !self.inside(&q) {
             return Ok(q);
         }
-        let rq = self.spec.at(&q)?;
+        let rq = self.spec.at(&self.image(&q))?;
         Ok(if rq > near {
             at((rq * (1.0 + SURFACE_EPS)).min(2.0 * rp))
         } else {

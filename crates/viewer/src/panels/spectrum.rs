@@ -140,8 +140,8 @@ fn comparison(s: &Settings, n: usize) -> Curves {
     };
     let m = ((n as f64 / area).round() as usize).max(2);
     for reference in [
-        poisson_core::reference::Reference::Random,
-        poisson_core::reference::Reference::Jittered,
+        poisson_measure::reference::Reference::Random,
+        poisson_measure::reference::Reference::Jittered,
     ] {
         let flat = reference.points(m, s.seed);
         let pts = flat.chunks_exact(2).map(|c| [c[0], c[1]]).collect();

@@ -2,7 +2,7 @@
 //! random points, a jittered grid and the Owen-scrambled 2D Sobol sequence. The accuracy
 //! study integrates with them, the viewer compares spectra and the tracer samples with them.
 
-use crate::rng::Rng;
+use poisson_core::Rng;
 
 /// A reference point set of `n` points on the unit square.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
