@@ -4,6 +4,9 @@
 //!
 //! `cargo run --release -p poisson-core --example field_tiled [REPS] [R_MIN] [R_MAX]`
 //!
+//! `ONE_GRID=1` times the same field on one grid instead (tiling off: the run before
+//! tiles), 1 thread against 2 as well.
+//!
 //! `STREAM=1` streams one set instead (every core) to a sink that only counts and hashes,
 //! and prints the time and the peak resident memory (VmHWM): `STREAM=1 cargo run --release
 //! -p poisson-core --example field_tiled 1 0.00005 0.00014` is about 1e8 samples.
@@ -19,9 +22,12 @@ fn main() {
     let (reps, r_min, r_max) = (arg(1, 3usize), arg(2, 0.0005f64), arg(3, 0.0014f64));
     let map = RadiusMap::new(r_min, r_max);
     let field = LinearGradient::along(0, &poisson_core::Aabb::UNIT, map).expect("gradient");
-    let s = Sampler::<2>::new(r_min)
+    let mut s = Sampler::<2>::new(r_min)
         .with_seed(1)
         .with_radius_field(field, r_min, r_max);
+    if std::env::var_os("ONE_GRID").is_some() {
+        s = s.with_tile_size(usize::MAX);
+    }
     let kind = s.run_kind().expect("parameters");
     let what = format!(
         "gradient {r_min} to {r_max} ({kind:?}, tiles {:?})",
