@@ -7,7 +7,7 @@
 //! ([`stats_npy_file`]), the fidelity of a set to a radius field ([`FieldStats`]), the
 //! marginal periodogram that detects tile seams ([`marginal_periodogram`]), PSA's spectral
 //! analysis ([`psa`]) over the CPU periodogram ([`spectrum`], the twin of the shader that
-//! `poisson-gpu` drives), and the reference sets blue noise is compared with ([`reference`]:
+//! `poisson-gpu` drives), and the reference sets blue noise is compared with ([`mod@reference`]:
 //! random, jittered, Owen-scrambled Sobol). No GPU
 //! dependency: a Python build or a CI job measures without wgpu.
 //!

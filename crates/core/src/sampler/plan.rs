@@ -12,7 +12,7 @@ pub enum RunKind {
     /// A count, a progressive order or per-axis radii: whole runs, wrapped; the result
     /// reports the spacing achieved ([`Sampler::generate_counted`]).
     Counted,
-    /// A large count alone ([`STREAM_COUNT_FROM`](super::STREAM_COUNT_FROM) samples up, no
+    /// A large count alone ([`STREAM_COUNT_FROM`](crate::limits::STREAM_COUNT_FROM) samples up, no
     /// other wrapping): the radius searched on tiled runs that only count, then a tiled run
     /// streamed, each tile trimming its share of the surplus (`count.rs`).
     CountStream,
