@@ -10,6 +10,18 @@ fn flat<const N: usize>(pts: &[[f64; N]]) -> Vec<f64> {
     PointSet::from_points(pts).coords
 }
 
+/// A 2D maximal set in the unit square's bounds: its exact covering radius `cover` is at
+/// most r, and no pair is closer than r (toroidally when `periodic`).
+fn assert_maximal_2d(what: &str, pts: &[f64], cover: f64, r: f64, periodic: bool) {
+    assert!(
+        cover <= r * (1.0 + 1e-12),
+        "{what}: covering radius {cover} > r {r}"
+    );
+    let torus = [(0.0, 1.0), (0.0, 1.0)];
+    let md = min_distance(pts, 2, periodic.then_some(&torus[..])).expect("two samples or more");
+    assert!(md >= r, "{what}: min distance {md}");
+}
+
 #[test]
 fn maximal_2d_box_is_exactly_maximal() {
     for (seed, periodic) in [(1u64, false), (2, true), (3, false)] {
@@ -21,13 +33,7 @@ fn maximal_2d_box_is_exactly_maximal() {
         let pts = flat(&s.generate().unwrap());
         let shape = Shape::Box(Aabb::UNIT);
         let cover = covering_radius_2d(&pts, &shape, [periodic; 2]).unwrap();
-        assert!(
-            cover <= r * (1.0 + 1e-12),
-            "seed {seed}: covering radius {cover} > r {r}"
-        );
-        let torus = [(0.0, 1.0), (0.0, 1.0)];
-        let md = min_distance(&pts, 2, periodic.then_some(&torus[..])).unwrap();
-        assert!(md >= r, "seed {seed}: min distance {md}");
+        assert_maximal_2d(&format!("seed {seed}"), &pts, cover, r, periodic);
         // Classic Bridson on the same seed leaves gaps: the check can fail.
         let classic = flat(
             &s.clone()
@@ -124,13 +130,7 @@ fn tiled_maximal_is_exactly_maximal_on_every_thread_count() {
             Some(shape) => covering_radius_2d(&pts, shape, [periodic; 2]).unwrap(),
             None => covering_radius_polygon(&pts, &polygon).unwrap(),
         };
-        assert!(
-            cover <= r * (1.0 + 1e-12),
-            "{what}: covering radius {cover} > r {r}"
-        );
-        let torus = [(0.0, 1.0), (0.0, 1.0)];
-        let md = min_distance(&pts, 2, periodic.then_some(&torus[..])).unwrap();
-        assert!(md >= r, "{what}: min distance {md}");
+        assert_maximal_2d(what, &pts, cover, r, periodic);
     }
 }
 

@@ -310,13 +310,15 @@ impl<const N: usize> Run<'_, N> {
         p
     }
 
-    /// Whether a candidate at `q` (wrapped) lies in the domain, and in the tile's region.
+    /// Where a candidate at `q` (wrapped) lies in the domain and in the tile's region, its
+    /// image in the domain ([`Run::image`], taken once for the domain and the field).
     #[inline]
-    fn inside(&self, q: &[f64; N]) -> bool {
-        match &self.tile {
-            None => self.s.shape.contains(q),
-            Some(t) => t.region.allows(q) && self.s.shape.contains(&self.image(q)),
+    fn inside(&self, q: &[f64; N]) -> Option<[f64; N]> {
+        if self.tile.as_ref().is_some_and(|t| !t.region.allows(q)) {
+            return None;
         }
+        let at = self.image(q);
+        self.s.shape.contains(&at).then_some(at)
     }
 
     /// `q` wrapped onto the periodic axes (in a tile, whose grid is not periodic, as is).
@@ -340,15 +342,15 @@ impl<const N: usize> Run<'_, N> {
     fn try_place(&mut self, q: [f64; N], near: Option<f64>) -> Result<Option<([f64; N], f64)>> {
         self.candidates += 1;
         let q = self.wrap(q);
-        if !self.inside(&q) {
+        let Some(at) = self.inside(&q) else {
             return Ok(None);
-        }
+        };
         // Inside a gathered sample's own disk is a conflict whatever the field says here:
         // most candidates end there, without asking the field.
         if near.is_some() && self.near.covered(&q) {
             return Ok(None);
         }
-        let rq = self.spec.at(&self.image(&q))?;
+        let rq = self.spec.at(&at)?;
         let hit = match near {
             Some(rho) if rq <= rho => self.near.within(&q, rq),
             _ => self.lv.conflicts(&q, rq),
@@ -429,10 +431,10 @@ impl<const N: usize> Run<'_, N> {
         let at = |dist: f64| -> [f64; N] { core::array::from_fn(|i| p[i] + dist * d[i]) };
         let near = rp * (1.0 + SURFACE_EPS);
         let q = self.wrap(at(near));
-        if !self.inside(&q) {
+        let Some(image) = self.inside(&q) else {
             return Ok(q);
-        }
-        let rq = self.spec.at(&self.image(&q))?;
+        };
+        let rq = self.spec.at(&image)?;
         Ok(if rq > near {
             at((rq * (1.0 + SURFACE_EPS)).min(2.0 * rp))
         } else {
