@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 cargo fmt --all -- --check
 # The layout rules of ARCHITECTURE.md: only the CLI spells flags.
 if grep -rnE '"[^"]*--[a-z]' crates/core/src crates/measure/src crates/plot/src crates/gpu/src \
-  crates/viewer/src crates/study/src crates/trace/src; then
+  crates/viewer/src crates/study/src crates/trace/src crates/noise/src; then
   echo "error: a library crate spells a command-line flag (only crates/cli may)"; exit 1
 fi
 # The structural rules (ARCHITECTURE.md): crate edges, shares, unused dependencies, file

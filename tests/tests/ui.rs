@@ -333,3 +333,42 @@ fn polygons_and_initial_points() {
         ShapeChoice::Polygon(tri.to_string_lossy().into_owned())
     );
 }
+
+/// The Noise window: a 64x64 mask made in the background, its low-band energy listed, the
+/// pattern at a threshold, a dithered gradient and the spectrum shown; the mask is the one
+/// `poisson-lab noise` makes for the same settings.
+#[test]
+fn noise_window_makes_and_shows_a_mask() {
+    let Some(mut h) = harness_sized(Settings::default(), egui::vec2(1280.0, 800.0)) else {
+        return;
+    };
+    wait_for_set(&mut h, 1);
+    h.get_by_label("noise masks (window)").click();
+    let mut text = None;
+    for _ in 0..1000 {
+        h.step();
+        if let Some(n) = h.query_by_label_contains("low band (white noise 1): ") {
+            text = n.value();
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let text = text.expect("the Noise window lists the low band of its mask");
+    // "5%: 0.065, 25%: 0.037, ..." : every level blue.
+    for part in text
+        .trim_start_matches("low band (white noise 1): ")
+        .split(", ")
+    {
+        let v: f64 = part
+            .split(": ")
+            .nth(1)
+            .expect("level: value")
+            .parse()
+            .expect("a number");
+        assert!(v < 0.12, "{part}");
+    }
+    h.get_by_label_contains("pattern below 25%");
+    h.get_by_label("a gradient dithered with the mask (tiled)");
+    h.run();
+    snapshot(&mut h, "viewer_noise");
+}

@@ -21,6 +21,7 @@
 mod bands;
 mod cover;
 mod field_stats;
+pub mod mask;
 mod metrics;
 pub mod psa;
 pub mod reference;

@@ -42,6 +42,15 @@ where
     Ok(buf)
 }
 
+/// Encodes an image of any pixel type the `image` crate holds (16-bit grey and colour
+/// among them, for masks) as PNG into `out`.
+///
+/// # Errors
+/// The encoder's or the writer's error.
+pub fn encode_any(img: &image::DynamicImage, out: impl Write) -> image::ImageResult<()> {
+    img.write_with_encoder(PngEncoder::new(out))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -52,6 +61,16 @@ mod tests {
         let mut out = Vec::new();
         fill(&rgb)(&mut out).unwrap();
         assert_eq!(out, to_bytes(&rgb).unwrap());
+    }
+
+    #[test]
+    fn sixteen_bit_grey_round_trips() {
+        let g = image::ImageBuffer::<image::Luma<u16>, Vec<u16>>::from_fn(4, 3, |x, y| {
+            image::Luma([(x * 3000 + y * 17) as u16])
+        });
+        let mut out = Vec::new();
+        encode_any(&image::DynamicImage::ImageLuma16(g.clone()), &mut out).unwrap();
+        assert_eq!(image::load_from_memory(&out).unwrap().to_luma16(), g);
     }
 
     #[test]

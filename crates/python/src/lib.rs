@@ -320,12 +320,71 @@ impl Engine {
     }
 }
 
+/// A blue-noise mask's ranks (a permutation of `0..n`) in NumPy order: `shape` is the
+/// array's shape, slowest axis first (`(h, w)`, `(t, h, w)`).
+#[pyfunction]
+#[pyo3(signature = (shape, kind, sigma, time_sigma, seed, threads))]
+fn blue_noise<'py>(
+    py: Python<'py>,
+    shape: Vec<usize>,
+    kind: &str,
+    sigma: Option<f64>,
+    time_sigma: Option<f64>,
+    seed: u64,
+    threads: usize,
+) -> PyResult<Bound<'py, numpy::PyArrayDyn<u32>>> {
+    use poisson_noise::{Kind, Settings};
+    let kind = match kind {
+        "void-cluster" => Kind::VoidCluster,
+        "stbn" => Kind::Stbn,
+        other => {
+            return Err(value_error(format!(
+                "kind must be void-cluster or stbn, got {other:?}"
+            )));
+        }
+    };
+    let dims: Vec<usize> = shape.iter().rev().copied().collect();
+    let mut settings = Settings::new(&dims, kind).map_err(value_error)?;
+    if let Some(s) = sigma {
+        settings = settings.with_sigma(s).map_err(value_error)?;
+    }
+    if let Some(t) = time_sigma {
+        settings = settings.with_time_sigma(t).map_err(value_error)?;
+    }
+    let settings = settings.with_seed(seed);
+    let mask = cancellable(py, |_| poisson_noise::generate(&settings, threads.max(1)))?
+        .map_err(value_error)?;
+    let array = numpy::ndarray::ArrayD::from_shape_vec(
+        numpy::ndarray::IxDyn(&shape),
+        mask.ranks().to_vec(),
+    )
+    .map_err(value_error)?;
+    Ok(array.into_pyarray(py))
+}
+
+/// One level of [`mask_spectrum`]: the level, the pixels below it, the low band, the rings.
+type Level = (f64, usize, f64, Vec<f64>);
+
+/// `spectrum --mask`'s level measures of a mask of ranks (NumPy order shape, flattened C
+/// order): `(level, ones, low_band, radial)` a level.
+#[pyfunction]
+fn mask_spectrum(shape: Vec<usize>, ranks: Vec<u32>, levels: Vec<f64>) -> PyResult<Vec<Level>> {
+    let dims: Vec<usize> = shape.iter().rev().copied().collect();
+    let out = poisson_measure::mask::mask_levels(&dims, &ranks, &levels).map_err(value_error)?;
+    Ok(out
+        .into_iter()
+        .map(|s| (s.level, s.ones, s.low_band, s.radial))
+        .collect())
+}
+
 /// The extension module.
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(generate, m)?)?;
     m.add_function(wrap_pyfunction!(stats, m)?)?;
     m.add_function(wrap_pyfunction!(spectrum, m)?)?;
+    m.add_function(wrap_pyfunction!(blue_noise, m)?)?;
+    m.add_function(wrap_pyfunction!(mask_spectrum, m)?)?;
     m.add_class::<Engine>()?;
     m.add("MAX_DIM", poisson_core::limits::MAX_DIM)?;
     Ok(())

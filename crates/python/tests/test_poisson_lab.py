@@ -226,3 +226,54 @@ class TestDropIn:
         for rng in range(3):
             s = PoissonDisk(d, radius=radius, rng=rng).fill_space()
             assert min_dist(s) >= radius
+
+
+# ---- blue-noise masks (issue 27) -------------------------------------------------------
+
+
+def _numpy_low_band(ranks, level):
+    """An independent periodogram of the pattern below ``level``, normalised so white noise
+    is 1, averaged over 0 < |f| < 0.35 sqrt(min(t, 1 - t)) cycles per pixel (2D)."""
+    n = ranks.size
+    ones = int(round(level * n))
+    p = ones / n
+    b = (ranks < ones).astype(np.float64) - p
+    power = np.abs(np.fft.fftn(b)) ** 2 / (n * p * (1 - p))
+    fy = np.fft.fftfreq(ranks.shape[0])[:, None]
+    fx = np.fft.fftfreq(ranks.shape[1])[None, :]
+    f = np.sqrt(fx ** 2 + fy ** 2)
+    cut = 0.35 * (min(ones, n - ones) / n) ** 0.5
+    band = (f > 0) & (f < cut)
+    return power[band].mean()
+
+
+def test_blue_noise_is_a_permutation_the_same_on_any_thread_count():
+    ranks = poisson_lab.blue_noise((32, 48), output="ranks", seed=4)
+    assert ranks.shape == (32, 48) and ranks.dtype == np.uint32
+    assert np.array_equal(np.sort(ranks.ravel()), np.arange(32 * 48))
+    assert np.array_equal(ranks, poisson_lab.blue_noise((32, 48), output="ranks", seed=4, threads=2))
+    f = poisson_lab.blue_noise((32, 48), seed=4)
+    assert f.dtype == np.float32 and f.min() == 0.0 and f.max() < 1.0
+    assert np.array_equal(np.argsort(f.ravel()), np.argsort(ranks.ravel()))
+
+
+def test_blue_noise_levels_are_blue_and_numpy_agrees():
+    ranks = poisson_lab.blue_noise((64, 64), output="ranks", seed=1)
+    ours = poisson_lab.mask_spectrum(ranks, levels=[0.05, 0.25, 0.5, 0.75, 0.95])
+    for s in ours:
+        theirs = _numpy_low_band(ranks, s["level"])
+        assert abs(s["low_band"] - theirs) < 1e-9 * max(1.0, theirs), (s["level"], s["low_band"], theirs)
+        assert s["low_band"] < 0.12, s
+    white = np.random.default_rng(3).permutation(64 * 64).reshape(64, 64)
+    assert 0.7 < poisson_lab.mask_spectrum(white, levels=[0.5])[0]["low_band"] < 1.3
+
+
+def test_blue_noise_stbn_and_bad_input():
+    st = poisson_lab.blue_noise((4, 16, 16), kind="stbn", output="ranks")
+    assert st.shape == (4, 16, 16)
+    for bad in [dict(shape=(0, 8)), dict(shape=(8, 8), sigma=float("nan")),
+                dict(shape=(8, 8), sigma=-1.0), dict(shape=(8, 8), kind="stbn"),
+                dict(shape=(8, 8), kind="bayer"), dict(shape=(8, 8), output="png"),
+                dict(shape=(1 << 13, 1 << 13))]:
+        with pytest.raises(ValueError):
+            poisson_lab.blue_noise(**bad)

@@ -6,6 +6,7 @@ use crate::panels::accuracy::AccuracyPanel;
 use crate::panels::controls::ControlsPanel;
 use crate::panels::export::{ExportPanel, Exported};
 use crate::panels::growth::GrowthPanel;
+use crate::panels::noise::NoisePanel;
 use crate::panels::spectrum::SpectrumPanel;
 use crate::panels::stats;
 use crate::settings::{DensityChoice, Settings};
@@ -21,6 +22,7 @@ struct Panels {
     export: ExportPanel,
     spectrum: SpectrumPanel,
     accuracy: AccuracyPanel,
+    noise: NoisePanel,
 }
 
 /// The viewer.
@@ -280,6 +282,7 @@ impl ViewerApp {
             &self.settings,
             self.gpu.as_ref(),
         );
+        self.panels.noise.ui(&ctx, self.hide_timings);
         if self.busy() || self.panels.growth.playing() {
             ctx.request_repaint();
         }
@@ -328,6 +331,7 @@ impl ViewerApp {
         ui.separator();
         ui.checkbox(&mut self.panels.spectrum.show, "spectrum (window)");
         ui.checkbox(&mut self.panels.accuracy.show, "accuracy vs time");
+        ui.checkbox(&mut self.panels.noise.show, "noise masks (window)");
         if self.panels.accuracy.show {
             self.panels.accuracy.ui(ui, &self.settings);
         }

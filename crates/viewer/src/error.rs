@@ -10,6 +10,9 @@ pub enum ViewerError {
     /// The GPU's error (the spectrum panel on the GPU).
     #[error(transparent)]
     Gpu(#[from] poisson_gpu::GpuError),
+    /// A blue-noise mask's settings.
+    #[error(transparent)]
+    Noise(#[from] poisson_noise::NoiseError),
     /// A file that could not be read: what it was for, its path and why.
     #[error("{what} {path:?}: {source}")]
     Read {

@@ -3,7 +3,10 @@
 pub mod bench;
 pub mod bench_gpu;
 pub mod demo;
+pub mod dither;
 pub mod generate;
+pub mod mask_file;
+pub mod noise;
 pub mod render;
 pub mod spectrum;
 pub mod stats;
@@ -33,5 +36,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Some(Command::Trace(a)) => trace::run(&a),
         Some(Command::TraceStudy(a)) => trace_study::run(&a),
         Some(Command::Spectrum(a)) => spectrum::run(&a),
+        Some(Command::Noise(a)) => noise::run(&a),
+        Some(Command::Dither(a)) => dither::run(&a),
     }
 }

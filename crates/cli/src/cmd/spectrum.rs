@@ -94,6 +94,9 @@ fn csv(an: &Analysis) -> String {
 /// # Errors
 /// Bad input, no adapter (without `--cpu`), unwritable outputs.
 pub fn run(a: &SpectrumArgs) -> Result<()> {
+    if let Some(mask) = &a.mask {
+        return super::mask_file::spectrum(a, mask);
+    }
     let Inputs {
         sets,
         domain,

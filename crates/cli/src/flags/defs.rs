@@ -46,6 +46,61 @@ pub enum Command {
     /// (white noise = 1), anisotropy, effective Nyquist frequency and oscillation. Bounded
     /// domains are analysed in Hann-windowed square crops inside them.
     Spectrum(SpectrumArgs),
+    /// Make a blue-noise mask (void-and-cluster or spatiotemporal), toroidal, as PNG or .npy.
+    Noise(NoiseArgs),
+    /// Dither a picture with a blue-noise mask (tiled over it).
+    Dither(DitherArgs),
+}
+
+/// `noise`.
+#[derive(Debug, Args)]
+pub struct NoiseArgs {
+    /// The mask's size: W, WxH or WxHxDEPTH pixels.
+    #[arg(long, default_value = "64x64")]
+    pub size: String,
+    /// void-cluster (blue over every axis) or stbn (spatiotemporal: WxHxDEPTH, each slice
+    /// blue, each pixel's values over the slices blue).
+    #[arg(long, default_value = "void-cluster")]
+    pub kind: String,
+    /// Independent masks, one a channel (1 to 4: grey, grey+alpha, RGB, RGBA).
+    #[arg(long, default_value_t = 1)]
+    pub channels: usize,
+    /// The energy kernel's sigma in pixels (1.5 as Ulichney; 1.9 is also common).
+    #[arg(long, default_value_t = poisson_noise::DEFAULT_SIGMA, allow_negative_numbers = true)]
+    pub sigma: f64,
+    /// The temporal sigma of an stbn mask, in slices.
+    #[arg(long, default_value_t = poisson_noise::DEFAULT_SIGMA, allow_negative_numbers = true)]
+    pub time_sigma: f64,
+    /// The seed (channel c uses seed + c).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Bits a value in a PNG (8 or 16; a 16-bit PNG keeps every rank of up to 65,536 pixels).
+    #[arg(long, default_value_t = 8)]
+    pub bits: u32,
+    /// Threads (0: every core). The mask does not depend on it.
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// mask.png (1D or 2D), a folder (3D: one PNG a slice) or mask.npy (the exact ranks as
+    /// uint32, shape (DEPTH, H, W[, CHANNELS])).
+    #[arg(long)]
+    pub out: String,
+}
+
+/// `dither`.
+#[derive(Debug, Args)]
+pub struct DitherArgs {
+    /// The picture (PNG or another format of the image crate; colour is taken as its luminance).
+    pub image: String,
+    /// The mask: a 2D mask PNG (8- or 16-bit grey) or a 2D .npy of ranks, no larger than the
+    /// picture.
+    #[arg(long)]
+    pub mask: String,
+    /// Grey levels of the output (2 to 256).
+    #[arg(long, default_value_t = 2)]
+    pub levels: u32,
+    /// The dithered picture (PNG, 8-bit grey).
+    #[arg(long)]
+    pub out: String,
 }
 
 /// `spectrum`.
@@ -80,6 +135,13 @@ pub struct SpectrumArgs {
     /// Use the first adapter whose name contains NAME.
     #[arg(long)]
     pub adapter: Option<String>,
+    /// A mask (PNG, a folder of PNG slices, or .npy) in place of a point set: the spectrum of
+    /// its thresholded patterns, and for a 3D mask the temporal spectrum of each pixel.
+    #[arg(long)]
+    pub mask: Option<String>,
+    /// The mask's threshold levels, comma-separated shares in (0, 1).
+    #[arg(long, default_value = "0.05,0.25,0.5")]
+    pub levels: String,
 }
 
 /// `trace-study`.

@@ -44,6 +44,11 @@ pub const FLAGS: &[(&str, &str)] = &[
     ("algorithms", "--algorithms"),
     ("ks", "--ks"),
     ("seeds", "--seeds"),
+    ("sigma", "--sigma"),
+    ("time_sigma", "--time-sigma"),
+    ("kind", "--kind"),
+    ("mask", "--mask"),
+    ("levels", "--levels"),
 ];
 
 // The flags the commands name in their own messages; `NAMED` lists them for the test that
@@ -104,6 +109,16 @@ pub const SIZE: &str = "--size";
 pub const SPECTRUM: &str = "--spectrum";
 /// `--spp`.
 pub const SPP: &str = "--spp";
+/// `--kind`.
+pub const KIND: &str = "--kind";
+/// `--channels`.
+pub const CHANNELS: &str = "--channels";
+/// `--bits`.
+pub const BITS: &str = "--bits";
+/// `--mask`.
+pub const MASK: &str = "--mask";
+/// `--levels`.
+pub const LEVELS: &str = "--levels";
 
 /// Every flag constant above.
 pub const NAMED: &[&str] = &[
@@ -135,6 +150,11 @@ pub const NAMED: &[&str] = &[
     SIZE,
     SPECTRUM,
     SPP,
+    KIND,
+    CHANNELS,
+    BITS,
+    MASK,
+    LEVELS,
 ];
 
 /// The flag of a library parameter.
@@ -152,6 +172,12 @@ pub trait Named: Display {
 impl Named for poisson_core::Error {
     fn parameter(&self) -> Option<&'static str> {
         poisson_core::Error::parameter(self)
+    }
+}
+
+impl Named for poisson_noise::NoiseError {
+    fn parameter(&self) -> Option<&'static str> {
+        poisson_noise::NoiseError::parameter(self)
     }
 }
 

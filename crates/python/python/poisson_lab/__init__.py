@@ -21,7 +21,7 @@ import numpy as np
 from . import _core
 from . import qmc
 
-__all__ = ["generate", "stats", "spectrum", "qmc", "MAX_DIM"]
+__all__ = ["generate", "stats", "spectrum", "blue_noise", "mask_spectrum", "qmc", "MAX_DIM"]
 
 MAX_DIM = _core.MAX_DIM
 
@@ -190,3 +190,58 @@ def spectrum(
         bool(gpu),
     )
     return json.loads(text)
+
+
+def blue_noise(shape, *, kind="void-cluster", sigma=None, time_sigma=None, seed=0,
+               output="float", threads=1):
+    """A blue-noise mask (``poisson-lab noise``): void-and-cluster over every axis of
+    ``shape`` (1 to 3 axes, NumPy order: ``(h, w)``, ``(d, h, w)``), or ``kind="stbn"``, a
+    spatiotemporal mask of shape ``(t, h, w)`` (each slice blue, each pixel blue over t).
+    Toroidal, so it tiles. ``sigma`` is the kernel's width in pixels (default 1.5, Ulichney's),
+    ``time_sigma`` the temporal one of an stbn mask (default 1.5).
+
+    ``output="float"`` (default) gives float32 thresholds rank / n in [0, 1);
+    ``output="ranks"`` the exact ranks as uint32, a permutation of 0..n-1. The mask is the
+    same for any ``threads``.
+    """
+    if isinstance(shape, (int, np.integer)):
+        shape = (int(shape),)
+    try:
+        dims = tuple(int(s) for s in shape)
+    except TypeError:
+        raise ValueError(f"shape must be a tuple of 1 to 3 whole numbers, got {shape!r}") from None
+    if any(not isinstance(s, (int, np.integer)) or s < 1 for s in shape):
+        raise ValueError(f"shape must be whole numbers >= 1, got {shape!r}")
+    if output not in ("float", "ranks"):
+        raise ValueError(f"output must be 'float' or 'ranks', got {output!r}")
+    if not isinstance(threads, (int, np.integer)) or threads < 1:
+        raise ValueError(f"threads must be a whole number >= 1, got {threads!r}")
+    ranks = _core.blue_noise(
+        list(dims),
+        str(kind),
+        None if sigma is None else float(sigma),
+        None if time_sigma is None else float(time_sigma),
+        _seed(seed),
+        int(threads),
+    )
+    if output == "ranks":
+        return ranks
+    return (ranks.astype(np.float64) / ranks.size).astype(np.float32)
+
+
+def mask_spectrum(mask, levels=(0.05, 0.25, 0.5)):
+    """The measures of ``poisson-lab spectrum --mask`` for a mask array (any values: pixels
+    are ranked by value, ties by position): for each level t, the periodogram of the pattern
+    of the ``round(t * n)`` lowest pixels on the torus (white noise 1), its mean over the low
+    band (0 < |f| < 0.35 f0, f0 = (min(t, 1 - t))^(1/D) cycles per pixel) and the radial
+    profile in rings of one cycle per tile. Returns a list of dicts with ``level``, ``ones``,
+    ``low_band`` and ``radial``.
+    """
+    a = np.asarray(mask)
+    if a.ndim < 1 or a.ndim > 3 or a.size == 0:
+        raise ValueError(f"mask must be an array of 1 to 3 axes, got shape {a.shape}")
+    order = np.argsort(a.ravel(), kind="stable")
+    ranks = np.empty(a.size, dtype=np.uint32)
+    ranks[order] = np.arange(a.size, dtype=np.uint32)
+    out = _core.mask_spectrum(list(a.shape), ranks.tolist(), [float(t) for t in levels])
+    return [dict(level=l, ones=o, low_band=b, radial=r) for (l, o, b, r) in out]

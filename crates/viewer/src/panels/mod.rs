@@ -6,11 +6,13 @@
 //! - `export`: screenshots, PNG and point files;
 //! - `stats`: the statistics of the current set;
 //! - `spectrum`: the periodogram and its radial profile, computed off the UI thread;
-//! - `accuracy`: rho and time against k.
+//! - `accuracy`: rho and time against k;
+//! - `noise`: blue-noise masks, their patterns, spectrum and a dithered gradient.
 
 pub mod accuracy;
 pub mod controls;
 pub mod export;
 pub mod growth;
+pub mod noise;
 pub mod spectrum;
 pub mod stats;

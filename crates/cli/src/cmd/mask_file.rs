@@ -1,0 +1,284 @@
+//! Mask files: written by `noise` (PNG, a folder of PNG slices, or .npy of exact ranks) and
+//! read back by `dither` and `spectrum --mask`.
+
+use crate::common::write_atomic;
+use anyhow::{Context, Result, anyhow, bail};
+use image::DynamicImage;
+use poisson_noise::Mask;
+use std::path::Path;
+
+/// A mask as read from a file: its size (x fastest) and each pixel's value, of `scale`
+/// possible values (2^bits for a PNG, the pixel count for ranks).
+pub struct MaskFile {
+    /// Axis lengths, x first.
+    pub dims: Vec<usize>,
+    /// Each pixel's value (channel 0), x fastest.
+    pub values: Vec<u32>,
+    /// How many values there can be: thresholds are (value + 1/2) / scale.
+    pub scale: f64,
+}
+
+fn grey_image(flag: &str, path: &Path) -> Result<(usize, usize, Vec<u32>, f64)> {
+    let img =
+        image::open(path).map_err(|e| anyhow!("{flag} {}: not a picture: {e}", path.display()))?;
+    let (w, h) = (img.width() as usize, img.height() as usize);
+    Ok(match img {
+        DynamicImage::ImageLuma16(_)
+        | DynamicImage::ImageLumaA16(_)
+        | DynamicImage::ImageRgb16(_)
+        | DynamicImage::ImageRgba16(_) => {
+            let g = img.to_luma16();
+            (
+                w,
+                h,
+                g.as_raw().iter().map(|&v| u32::from(v)).collect(),
+                65536.0,
+            )
+        }
+        other => {
+            // Channel 0 of 8-bit masks (every channel of `noise --channels` is its own mask).
+            let rgba = other.to_rgba8();
+            (
+                w,
+                h,
+                rgba.as_raw()
+                    .chunks_exact(4)
+                    .map(|p| u32::from(p[0]))
+                    .collect(),
+                256.0,
+            )
+        }
+    })
+}
+
+/// Reads a mask from `path`: a .npy of ranks, a PNG, or a folder of PNG slices.
+///
+/// # Errors
+/// A message naming `flag` and the file.
+pub fn read(flag: &str, path: &str) -> Result<MaskFile> {
+    let p = Path::new(path);
+    if p.is_dir() {
+        let mut slices: Vec<_> = std::fs::read_dir(p)
+            .with_context(|| format!("{flag} {path:?}: cannot list"))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|f| f.extension().is_some_and(|x| x.eq_ignore_ascii_case("png")))
+            .collect();
+        slices.sort();
+        if slices.is_empty() {
+            bail!("{flag} {path:?}: a folder of mask slices must hold PNG files, found none");
+        }
+        let (mut dims, mut values, mut scale) = (Vec::new(), Vec::new(), 0.0);
+        for s in &slices {
+            let (w, h, v, sc) = grey_image(flag, s)?;
+            if dims.is_empty() {
+                dims = vec![w, h];
+                scale = sc;
+            } else if dims != [w, h] || sc != scale {
+                bail!(
+                    "{flag} {path:?}: slice {} is {w}x{h}, the first is {}x{}",
+                    s.display(),
+                    dims[0],
+                    dims[1]
+                );
+            }
+            values.extend(v);
+        }
+        dims.push(slices.len());
+        return Ok(MaskFile {
+            dims,
+            values,
+            scale,
+        });
+    }
+    let bytes = std::fs::read(p).with_context(|| format!("{flag} {path:?}: cannot read"))?;
+    if path.to_ascii_lowercase().ends_with(".npy") {
+        let (shape, values) =
+            poisson_io::read_mask_npy(&bytes).map_err(|e| anyhow!("{flag} {path:?}: {e}"))?;
+        let dims: Vec<usize> = shape.iter().rev().copied().collect();
+        let scale = values.iter().max().map_or(1.0, |&m| f64::from(m) + 1.0);
+        return Ok(MaskFile {
+            dims,
+            values,
+            scale,
+        });
+    }
+    let (w, h, values, scale) = grey_image(flag, p)?;
+    let dims = if h == 1 { vec![w] } else { vec![w, h] };
+    Ok(MaskFile {
+        dims,
+        values,
+        scale,
+    })
+}
+
+/// One 2D image of channel masks (interleaved), 8 or 16 bits.
+fn image_of(w: usize, h: usize, channels: &[Vec<u16>], bits: u32, offset: usize) -> DynamicImage {
+    let (w32, h32) = (w as u32, h as u32);
+    let px = |c: usize, i: usize| channels[c][offset + i];
+    let n = w * h;
+    let inter16: Vec<u16> = (0..n)
+        .flat_map(|i| (0..channels.len()).map(move |c| px(c, i)))
+        .collect();
+    if bits == 16 {
+        match channels.len() {
+            1 => DynamicImage::ImageLuma16(
+                image::ImageBuffer::from_raw(w32, h32, inter16).expect("sized"),
+            ),
+            2 => DynamicImage::ImageLumaA16(
+                image::ImageBuffer::from_raw(w32, h32, inter16).expect("sized"),
+            ),
+            3 => DynamicImage::ImageRgb16(
+                image::ImageBuffer::from_raw(w32, h32, inter16).expect("sized"),
+            ),
+            _ => DynamicImage::ImageRgba16(
+                image::ImageBuffer::from_raw(w32, h32, inter16).expect("sized"),
+            ),
+        }
+    } else {
+        let inter8: Vec<u8> = inter16.iter().map(|&v| v as u8).collect();
+        match channels.len() {
+            1 => DynamicImage::ImageLuma8(
+                image::ImageBuffer::from_raw(w32, h32, inter8).expect("sized"),
+            ),
+            2 => DynamicImage::ImageLumaA8(
+                image::ImageBuffer::from_raw(w32, h32, inter8).expect("sized"),
+            ),
+            3 => DynamicImage::ImageRgb8(
+                image::ImageBuffer::from_raw(w32, h32, inter8).expect("sized"),
+            ),
+            _ => DynamicImage::ImageRgba8(
+                image::ImageBuffer::from_raw(w32, h32, inter8).expect("sized"),
+            ),
+        }
+    }
+}
+
+fn save(flag: &str, path: &str, img: &DynamicImage) -> Result<()> {
+    write_atomic(flag, path, |w| {
+        poisson_plot::png::encode_any(img, w)
+            .with_context(|| format!("{flag} {path:?}: PNG encoding failed"))
+    })
+}
+
+/// Checks, before any work, that a mask of `axes` axes can be written to `out`.
+///
+/// # Errors
+/// As [`write`]'s checks: an unknown extension, a 3D mask to one PNG, a folder for a 1D or
+/// 2D mask, a missing directory.
+pub fn check_out(flag: &str, out: &str, axes: usize) -> Result<()> {
+    let lower = out.to_ascii_lowercase();
+    if lower.ends_with(".npy") || (lower.ends_with(".png") && axes < 3) {
+        return crate::common::check_out_dir(flag, out);
+    }
+    if lower.ends_with(".png") {
+        bail!(
+            "{flag} {out:?}: a 3D mask is written as a folder of PNG slices (a path without .png) or as .npy"
+        );
+    }
+    if Path::new(out).extension().is_some() {
+        bail!(
+            "{flag} {out:?}: write .png, .npy or (3D) a folder; other formats (.exr) are not supported"
+        );
+    }
+    if axes != 3 {
+        bail!(
+            "{flag} {out:?}: a folder of slices is for 3D masks; write a 1D or 2D mask as .png or .npy"
+        );
+    }
+    Ok(())
+}
+
+/// Writes `masks` (one a channel) to `out`: .npy (exact ranks), .png (1D or 2D) or, for 3D,
+/// a folder of PNG slices `slice-000.png`, ...
+///
+/// # Errors
+/// A message naming `flag`: an unknown extension, a 3D mask to one PNG, a write failure.
+pub fn write(flag: &str, out: &str, masks: &[Mask], bits: u32) -> Result<Vec<String>> {
+    let shape = masks[0].shape();
+    let lower = out.to_ascii_lowercase();
+    if lower.ends_with(".npy") {
+        let mut np: Vec<usize> = shape.dims().iter().rev().copied().collect();
+        if masks.len() > 1 {
+            np.push(masks.len());
+        }
+        let n = shape.pixels();
+        let data: Vec<u32> = (0..n)
+            .flat_map(|i| masks.iter().map(move |m| m.ranks()[i]))
+            .collect();
+        let bytes = poisson_io::mask_npy(&np, &data);
+        write_atomic(flag, out, |w| w.write_all(&bytes).map_err(Into::into))?;
+        return Ok(vec![out.to_string()]);
+    }
+    let q: Vec<Vec<u16>> = masks.iter().map(|m| m.quantised(bits)).collect();
+    let (w, h) = (shape.len(0), shape.len(1));
+    check_out(flag, out, shape.axes())?;
+    if lower.ends_with(".png") {
+        save(flag, out, &image_of(w, h, &q, bits, 0))?;
+        return Ok(vec![out.to_string()]);
+    }
+    std::fs::create_dir_all(out)
+        .with_context(|| format!("{flag} {out:?}: cannot create the folder"))?;
+    let mut files = Vec::new();
+    for z in 0..shape.len(2) {
+        let f = Path::new(out)
+            .join(format!("slice-{z:03}.png"))
+            .to_string_lossy()
+            .into_owned();
+        save(flag, &f, &image_of(w, h, &q, bits, z * w * h))?;
+        files.push(f);
+    }
+    Ok(files)
+}
+
+/// `spectrum --mask`: each level's low-band energy (white noise 1) and radial profile, and
+/// for a 3D mask each pixel's temporal spectrum, as text or one JSON object.
+///
+/// # Errors
+/// An unreadable mask or a bad level list, naming its flag.
+pub fn spectrum(a: &crate::flags::SpectrumArgs, path: &str) -> Result<()> {
+    use crate::flags::names::{LEVELS, MASK};
+    use poisson_measure::mask::{mask_levels, temporal};
+    let levels: Vec<f64> = crate::common::list(LEVELS, &a.levels)?;
+    let m = read(MASK, path)?;
+    let ranks = poisson_measure::mask::ranks_of(&m.values);
+    let spectra = mask_levels(&m.dims, &ranks, &levels)
+        .map_err(|e| anyhow!("{}", crate::flags::message(&e)))?;
+    let time = if m.dims.len() == 3 {
+        Some(temporal(&m.dims, &ranks).map_err(|e| anyhow!("{}", crate::flags::message(&e)))?)
+    } else {
+        None
+    };
+    if a.json {
+        let levels: Vec<serde_json::Value> = spectra
+            .iter()
+            .map(|s| serde_json::json!({"level": s.level, "ones": s.ones, "low_band": s.low_band, "radial": s.radial}))
+            .collect();
+        let mut doc = serde_json::json!({"mask": path, "size": m.dims, "pixels": m.values.len(), "levels": levels});
+        if let Some(t) = &time {
+            doc["temporal"] = serde_json::json!({"low_band": t.low_band, "worst_pixel": t.worst_pixel, "power": t.power});
+        }
+        println!("{doc}");
+        return Ok(());
+    }
+    let dims: Vec<String> = m.dims.iter().map(ToString::to_string).collect();
+    println!(
+        "mask {path}: {} ({} pixels); low band = mean power below 0.35 of the principal frequency (white noise 1)",
+        dims.join("x"),
+        m.values.len()
+    );
+    for s in &spectra {
+        println!(
+            "  level {:>5.1}%: {:>8} pixels, low band {:.4}",
+            s.level * 100.0,
+            s.ones,
+            s.low_band
+        );
+    }
+    if let Some(t) = time {
+        println!(
+            "  temporal (each pixel over the last axis): low band {:.4}, worst pixel {:.4}",
+            t.low_band, t.worst_pixel
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,77 @@
+//! `noise`: a blue-noise mask (void-and-cluster or spatiotemporal) written as PNG, a folder of
+//! PNG slices or .npy.
+
+use super::mask_file;
+use crate::flags::names::{BITS, CHANNELS, KIND, OUT, SIZE};
+use crate::flags::{NoiseArgs, user_error};
+use anyhow::{Result, bail};
+use poisson_noise::{Kind, Settings, generate_channels};
+use std::time::Instant;
+
+/// Parses `W`, `WxH` or `WxHxD`.
+fn parse_size(s: &str) -> Result<Vec<usize>> {
+    let dims: Option<Vec<usize>> = s.split(['x', 'X']).map(|p| p.trim().parse().ok()).collect();
+    match dims {
+        Some(d) if (1..=3).contains(&d.len()) => Ok(d),
+        _ => bail!("{SIZE} must be W, WxH or WxHxDEPTH in whole pixels, got {s:?}"),
+    }
+}
+
+/// The settings the flags describe.
+///
+/// # Errors
+/// A bad size, kind, sigma, channel count or bit depth, naming its flag.
+pub fn settings(a: &NoiseArgs) -> Result<Settings> {
+    let kind = match a.kind.as_str() {
+        "void-cluster" => Kind::VoidCluster,
+        "stbn" => Kind::Stbn,
+        other => bail!("{KIND} must be void-cluster or stbn, got {other:?}"),
+    };
+    if !(1..=4).contains(&a.channels) {
+        bail!("{CHANNELS} must be 1 to 4, got {}", a.channels);
+    }
+    if a.bits != 8 && a.bits != 16 {
+        bail!("{BITS} must be 8 or 16, got {}", a.bits);
+    }
+    let e = |e: poisson_noise::NoiseError| user_error(&e);
+    let mut s = Settings::new(&parse_size(&a.size)?, kind)
+        .map_err(e)?
+        .with_sigma(a.sigma)
+        .map_err(e)?;
+    if kind == Kind::Stbn {
+        s = s.with_time_sigma(a.time_sigma).map_err(e)?;
+    }
+    Ok(s.with_seed(a.seed))
+}
+
+/// Runs `noise`.
+///
+/// # Errors
+/// Bad flags or a failed write; no file is left on failure.
+pub fn run(a: &NoiseArgs) -> Result<()> {
+    let s = settings(a)?;
+    mask_file::check_out(OUT, &a.out, s.shape().axes())?;
+    let threads = if a.threads == 0 {
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    } else {
+        a.threads
+    };
+    let t = Instant::now();
+    let masks = generate_channels(&s, a.channels, threads).map_err(|e| user_error(&e))?;
+    let secs = t.elapsed().as_secs_f64();
+    let files = mask_file::write(OUT, &a.out, &masks, a.bits)?;
+    println!(
+        "{} {} mask, {} channel(s), {} ranks each in {secs:.3} s on {threads} thread(s) -> {}{}",
+        s.shape(),
+        s.kind().name(),
+        masks.len(),
+        s.shape().pixels(),
+        files[0],
+        if files.len() > 1 {
+            format!(" (+{} slices)", files.len() - 1)
+        } else {
+            String::new()
+        }
+    );
+    Ok(())
+}

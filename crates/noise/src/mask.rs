@@ -1,0 +1,154 @@
+//! A mask (every pixel's rank) and how one is made.
+
+use crate::dither::Plane;
+use crate::error::{NoiseError, Result};
+use crate::settings::{Kind, Settings};
+use crate::shape::Shape;
+use crate::{kernel, rank};
+
+/// A mask: every pixel's rank, a permutation of `0..n`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Mask {
+    shape: Shape,
+    ranks: Vec<u32>,
+}
+
+impl Mask {
+    /// A mask from ranks that are a permutation of `0..shape.pixels()`.
+    ///
+    /// # Errors
+    /// [`NoiseError::Mismatch`] when the ranks are not such a permutation.
+    pub fn from_ranks(shape: Shape, ranks: Vec<u32>) -> Result<Self> {
+        let n = shape.pixels();
+        let mut seen = vec![false; n];
+        let bad = |detail: String| NoiseError::Mismatch {
+            what: "mask",
+            detail,
+        };
+        if ranks.len() != n {
+            return Err(bad(format!("{} ranks for {shape} pixels", ranks.len())));
+        }
+        for &r in &ranks {
+            let slot = seen
+                .get_mut(r as usize)
+                .ok_or_else(|| bad(format!("rank {r} >= {n}")))?;
+            if *slot {
+                return Err(bad(format!("rank {r} appears twice")));
+            }
+            *slot = true;
+        }
+        Ok(Self { shape, ranks })
+    }
+
+    /// The shape.
+    #[must_use]
+    pub fn shape(&self) -> Shape {
+        self.shape
+    }
+
+    /// Every pixel's rank, x fastest.
+    #[must_use]
+    pub fn ranks(&self) -> &[u32] {
+        &self.ranks
+    }
+
+    /// Every pixel's threshold in [0, 1): rank / n.
+    #[must_use]
+    pub fn unit(&self) -> Vec<f32> {
+        let n = self.ranks.len() as f64;
+        self.ranks
+            .iter()
+            .map(|&r| (f64::from(r) / n) as f32)
+            .collect()
+    }
+
+    /// Ranks quantised to `bits` (1 to 16): floor(rank * 2^bits / n). When n <= 2^bits the
+    /// values are still distinct; otherwise each value is taken by n / 2^bits pixels.
+    #[must_use]
+    pub fn quantised(&self, bits: u32) -> Vec<u16> {
+        let n = self.ranks.len() as u64;
+        self.ranks
+            .iter()
+            .map(|&r| ((u64::from(r) << bits) / n) as u16)
+            .collect()
+    }
+}
+
+impl Mask {
+    /// The thresholds of a 2D mask as a plane: (rank + 1/2) / n, so the n thresholds split
+    /// [0, 1] evenly.
+    ///
+    /// # Errors
+    /// [`NoiseError::Mismatch`] for a mask that is not 2D.
+    pub fn plane(&self) -> Result<Plane> {
+        let s = self.shape();
+        if s.axes() != 2 {
+            return Err(NoiseError::Mismatch {
+                what: "mask",
+                detail: format!("must be 2D to dither a picture, got {s}"),
+            });
+        }
+        let n = self.ranks().len() as f64;
+        let values = self
+            .ranks()
+            .iter()
+            .map(|&r| ((f64::from(r) + 0.5) / n) as f32)
+            .collect();
+        Ok(Plane {
+            width: s.len(0),
+            height: s.len(1),
+            values,
+        })
+    }
+}
+
+/// Makes the mask `settings` describes. `threads` (at least 1) only changes the time: the
+/// ranks are the same on any count.
+///
+/// # Errors
+/// None beyond those of building `settings`; the result keeps the signature of the other
+/// front-end calls.
+pub fn generate(settings: &Settings, threads: usize) -> Result<Mask> {
+    let shape = settings.shape;
+    let st = settings.kind == Kind::Stbn;
+    let k = if st {
+        kernel::Kernel::spatiotemporal(&shape, settings.sigma, settings.time_sigma)
+    } else {
+        kernel::Kernel::gaussian(&shape, settings.sigma)
+    };
+    let ranks = rank::void_and_cluster(shape, &k, st, settings.seed, threads.max(1));
+    Ok(Mask { shape, ranks })
+}
+
+/// `channels` independent masks (seeds `seed`, `seed + 1`, ...), made side by side on up to
+/// `threads` threads; the same masks on any count.
+///
+/// # Errors
+/// As [`generate`].
+pub fn generate_channels(
+    settings: &Settings,
+    channels: usize,
+    threads: usize,
+) -> Result<Vec<Mask>> {
+    let threads = threads.max(1);
+    let each =
+        |c: usize, t: usize| generate(&settings.with_seed(settings.seed.wrapping_add(c as u64)), t);
+    if threads == 1 || channels <= 1 {
+        return (0..channels).map(|c| each(c, threads)).collect();
+    }
+    let mut out: Vec<Option<Result<Mask>>> = vec![None; channels];
+    std::thread::scope(|s| {
+        for group in out.chunks_mut(channels.div_ceil(threads)).enumerate() {
+            let (g, slots) = group;
+            let first = g * channels.div_ceil(threads);
+            s.spawn(move || {
+                for (j, slot) in slots.iter_mut().enumerate() {
+                    *slot = Some(each(first + j, 1));
+                }
+            });
+        }
+    });
+    out.into_iter()
+        .map(|m| m.expect("every channel is made"))
+        .collect()
+}
