@@ -88,6 +88,34 @@ fn a_sixteen_bit_png_keeps_every_rank_and_its_histogram_is_flat() {
 }
 
 #[test]
+fn stats_of_a_mask_sees_a_flat_histogram_and_a_permutation() {
+    let npy = tmp("st.npy");
+    assert!(
+        run(&["noise", "--size", "32x32", "--out", npy.to_str().unwrap()])
+            .status
+            .success()
+    );
+    let o = run(&["stats", npy.to_str().unwrap(), "--mask", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&text(&o.stdout)).expect("one JSON object");
+    assert_eq!(v["permutation"], true);
+    assert_eq!(v["flat"], true);
+    assert_eq!(v["values"], 1024);
+    assert!(v["low_band_25"].as_f64().unwrap() < 0.12, "{v}");
+    // A picture that is not a mask: one value everywhere but one pixel.
+    let flat = tmp("notmask.png");
+    let mut img = image::GrayImage::from_pixel(16, 16, image::Luma([9]));
+    img.put_pixel(3, 3, image::Luma([200]));
+    img.save(&flat).unwrap();
+    let o = run(&["stats", flat.to_str().unwrap(), "--mask", "--json"]);
+    let v: serde_json::Value = serde_json::from_str(&text(&o.stdout)).expect("JSON");
+    assert_eq!(
+        (v["flat"].clone(), v["permutation"].clone()),
+        (serde_json::json!(false), serde_json::json!(false))
+    );
+}
+
+#[test]
 fn stbn_slices_and_the_mask_spectrum() {
     let dir = tmp("stbn");
     let o = run(&[

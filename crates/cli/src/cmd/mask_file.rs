@@ -282,3 +282,76 @@ pub fn spectrum(a: &crate::flags::SpectrumArgs, path: &str) -> Result<()> {
     }
     Ok(())
 }
+
+/// `stats FILE --mask`: the value histogram (flat when every value is held by the same number
+/// of pixels), whether the values are an exact permutation of 0..n, and the level and
+/// temporal low bands of [`spectrum`].
+///
+/// # Errors
+/// An unreadable mask.
+pub fn stats(path: &str, json: bool) -> Result<()> {
+    use crate::flags::names::MASK;
+    use poisson_measure::mask::{mask_levels, ranks_of, temporal};
+    let m = read(MASK, path)?;
+    let mut counts = std::collections::BTreeMap::new();
+    for &v in &m.values {
+        *counts.entry(v).or_insert(0usize) += 1;
+    }
+    let (lo, hi) = (
+        counts.values().min().copied().unwrap_or(0),
+        counts.values().max().copied().unwrap_or(0),
+    );
+    let n = m.values.len();
+    let permutation = counts.len() == n
+        && counts
+            .keys()
+            .next_back()
+            .is_some_and(|&k| k as usize == n - 1);
+    let ranks = ranks_of(&m.values);
+    let message = |e: poisson_core::Error| anyhow!("{}", crate::flags::message(&e));
+    let bands: Vec<f64> = mask_levels(&m.dims, &ranks, &[0.05, 0.25, 0.5])
+        .map_err(message)?
+        .iter()
+        .map(|s| s.low_band)
+        .collect();
+    let time = if m.dims.len() == 3 {
+        Some(temporal(&m.dims, &ranks).map_err(message)?.low_band)
+    } else {
+        None
+    };
+    if json {
+        let mut doc = serde_json::json!({
+            "mask": path, "size": m.dims, "pixels": n, "values": counts.len(),
+            "histogram_min": lo, "histogram_max": hi, "flat": lo == hi, "permutation": permutation,
+            "low_band_5": bands[0], "low_band_25": bands[1], "low_band_50": bands[2],
+        });
+        if let Some(t) = time {
+            doc["temporal_low_band"] = serde_json::json!(t);
+        }
+        println!("{doc}");
+        return Ok(());
+    }
+    let dims: Vec<String> = m.dims.iter().map(ToString::to_string).collect();
+    println!(
+        "mask {path}: {} ({n} pixels), {} distinct values",
+        dims.join("x"),
+        counts.len()
+    );
+    println!(
+        "  histogram: {lo} to {hi} pixels a value ({}){}",
+        if lo == hi { "flat" } else { "not flat" },
+        if permutation {
+            "; an exact permutation of 0..n"
+        } else {
+            ""
+        }
+    );
+    println!(
+        "  low band (white noise 1): 5% {:.4}, 25% {:.4}, 50% {:.4}",
+        bands[0], bands[1], bands[2]
+    );
+    if let Some(t) = time {
+        println!("  temporal low band: {t:.4}");
+    }
+    Ok(())
+}

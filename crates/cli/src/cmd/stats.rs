@@ -22,6 +22,9 @@ fn npy_dim(file: &str) -> Result<usize> {
 /// # Errors
 /// Bad parameters, an unreadable file.
 pub fn run(a: &StatsArgs) -> Result<()> {
+    if a.mask {
+        return super::mask_file::stats(&a.file, a.json);
+    }
     let axis_radii = a.radius.as_ref().map(Radii::per_axis).unwrap_or_default();
     if let Some(r) = &a.radius
         && axis_radii.is_empty()

@@ -541,6 +541,11 @@ pub struct StatsArgs {
     /// Print one JSON object.
     #[arg(long)]
     pub json: bool,
+    /// FILE is a blue-noise mask (PNG, a folder of PNG slices or .npy): its value histogram,
+    /// whether its values are an exact permutation, the low band at 5%, 25% and 50%, and for
+    /// a 3D mask the temporal low band.
+    #[arg(long)]
+    pub mask: bool,
 }
 
 /// `bench`.
