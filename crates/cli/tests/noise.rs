@@ -231,6 +231,60 @@ fn a_gradient_dithers_to_its_grey_column_by_column() {
 }
 
 #[test]
+fn unit_vector_masks_as_npy_and_png() {
+    let npy = tmp("u3.npy");
+    let o = run(&[
+        "noise",
+        "--size",
+        "16x16x4",
+        "--kind",
+        "stbn",
+        "--values",
+        "unit3",
+        "--out",
+        npy.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let bytes = std::fs::read(&npy).unwrap();
+    let head = String::from_utf8_lossy(&bytes[..128]).into_owned();
+    assert!(
+        head.contains("'<f4'") && head.contains("(4, 16, 16, 3)"),
+        "{head}"
+    );
+    let hlen = usize::from(u16::from_le_bytes([bytes[8], bytes[9]]));
+    let v: Vec<f32> = bytes[10 + hlen..]
+        .chunks_exact(4)
+        .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+        .collect();
+    assert_eq!(v.len(), 16 * 16 * 4 * 3);
+    for p in v.chunks_exact(3) {
+        assert!(((p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt() - 1.0).abs() < 1e-5);
+    }
+    let png = tmp("u2.png");
+    assert!(
+        run(&[
+            "noise",
+            "--size",
+            "16x16",
+            "--values",
+            "unit2",
+            "--out",
+            png.to_str().unwrap()
+        ])
+        .status
+        .success()
+    );
+    let img = image::open(&png).unwrap().to_rgb8();
+    for p in img.pixels() {
+        let (x, y) = (f64::from(p[0]) / 127.5 - 1.0, f64::from(p[1]) / 127.5 - 1.0);
+        assert!(
+            ((x * x + y * y).sqrt() - 1.0).abs() < 0.02 && p[2] == 0,
+            "{p:?}"
+        );
+    }
+}
+
+#[test]
 fn bad_input_is_one_line_exit_2_and_no_file() {
     let out = tmp("bad.png");
     let o = out.to_str().unwrap();

@@ -6,25 +6,36 @@ use poisson_core::{Error, Result};
 /// The `.npy` bytes of a C-order '<u4' array of `shape` (slowest axis first).
 #[must_use]
 pub fn mask_npy(shape: &[usize], data: &[u32]) -> Vec<u8> {
+    let bytes: Vec<u8> = data.iter().flat_map(|v| v.to_le_bytes()).collect();
+    array_npy("<u4", shape, &bytes)
+}
+
+/// The `.npy` bytes of a C-order '<f4' array of `shape` (slowest axis first): a
+/// unit-vector mask, the vector's components on the last axis.
+#[must_use]
+pub fn float_npy(shape: &[usize], data: &[f32]) -> Vec<u8> {
+    let bytes: Vec<u8> = data.iter().flat_map(|v| v.to_le_bytes()).collect();
+    array_npy("<f4", shape, &bytes)
+}
+
+fn array_npy(descr: &str, shape: &[usize], data: &[u8]) -> Vec<u8> {
     let dims: Vec<String> = shape.iter().map(ToString::to_string).collect();
     let tuple = if dims.len() == 1 {
         format!("({},)", dims[0])
     } else {
         format!("({})", dims.join(", "))
     };
-    let dict = format!("{{'descr': '<u4', 'fortran_order': False, 'shape': {tuple}, }}");
+    let dict = format!("{{'descr': '{descr}', 'fortran_order': False, 'shape': {tuple}, }}");
     let unpadded = 10 + dict.len() + 1;
     let pad = (64 - unpadded % 64) % 64;
     let hlen = dict.len() + pad + 1;
-    let mut out = Vec::with_capacity(10 + hlen + 4 * data.len());
+    let mut out = Vec::with_capacity(10 + hlen + data.len());
     out.extend_from_slice(b"\x93NUMPY\x01\x00");
     out.extend_from_slice(&(hlen as u16).to_le_bytes());
     out.extend_from_slice(dict.as_bytes());
     out.resize(out.len() + pad, b' ');
     out.push(b'\n');
-    for v in data {
-        out.extend_from_slice(&v.to_le_bytes());
-    }
+    out.extend_from_slice(data);
     out
 }
 

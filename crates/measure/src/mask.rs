@@ -213,3 +213,83 @@ pub fn temporal(dims: &[usize], ranks: &[u32]) -> Result<TemporalSpectrum> {
         worst_pixel: worst,
     })
 }
+
+/// The low band of a real-valued mask (each pixel a value, such as one component of a
+/// unit-vector mask): the periodogram of each 2D slice (the first two axes) with the mean
+/// removed, normalised by n times the variance of all values (white noise 1), averaged over
+/// 0 < |f| < 0.35 sqrt(1/2) cycles per pixel (the band of a scalar mask's 50% level) and over
+/// the slices.
+///
+/// # Errors
+/// [`Error::Parameter`] (`mask`) when `dims` does not describe `values`, has one axis, or the
+/// values are constant.
+pub fn field_low_band(dims: &[usize], values: &[f64]) -> Result<f64> {
+    check(dims, values.len())?;
+    if dims.len() < 2 {
+        return Err(Error::parameter_error(
+            "mask",
+            format!("needs 2 or 3 axes, got {dims:?}"),
+        ));
+    }
+    let (w, h) = (dims[0], dims[1]);
+    let mean = values.iter().sum::<f64>() / values.len() as f64;
+    let var = values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / values.len() as f64;
+    if var <= 0.0 {
+        return Err(Error::parameter_error(
+            "mask",
+            "has constant values".to_string(),
+        ));
+    }
+    let cut = LOW_BAND * 0.5f64.sqrt();
+    let (mut low, mut count) = (0.0, 0usize);
+    for slice in values.chunks_exact(w * h) {
+        let m = slice.iter().sum::<f64>() / slice.len() as f64;
+        let mut data: Vec<Complex<f64>> = slice.iter().map(|&v| Complex::new(v - m, 0.0)).collect();
+        fft(&[w, h], &mut data);
+        for (i, v) in data.iter().enumerate().skip(1) {
+            let (fx, fy) = (signed(i % w, w) / w as f64, signed(i / w, h) / h as f64);
+            if (fx * fx + fy * fy).sqrt() < cut {
+                low += v.norm_sqr() / ((w * h) as f64 * var);
+                count += 1;
+            }
+        }
+    }
+    Ok(if count == 0 { 0.0 } else { low / count as f64 })
+}
+
+/// The temporal low band of a real-valued mask whose last axis is time: each pixel's series
+/// with its mean removed, periodogram normalised by T times the variance of all values (white
+/// noise 1), averaged over 0 < |k| < 0.35 T / 2 and the pixels.
+///
+/// # Errors
+/// As [`temporal`].
+pub fn field_temporal(dims: &[usize], values: &[f64]) -> Result<f64> {
+    check(dims, values.len())?;
+    let t = *dims.last().unwrap_or(&0);
+    if dims.len() < 2 || t < 2 {
+        return Err(Error::parameter_error(
+            "mask",
+            format!("needs a time axis of 2 or more slices, got {dims:?}"),
+        ));
+    }
+    let n = values.len();
+    let mean = values.iter().sum::<f64>() / n as f64;
+    let var = values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n as f64;
+    let pixels = n / t;
+    let plan = FftPlanner::new().plan_fft_forward(t);
+    let mut line = vec![Complex::new(0.0, 0.0); t];
+    let (mut low, mut count) = (0.0, 0usize);
+    for px in 0..pixels {
+        for (z, v) in line.iter_mut().enumerate() {
+            *v = Complex::new(values[px + z * pixels], 0.0);
+        }
+        plan.process(&mut line);
+        for (k, v) in line.iter().enumerate().skip(1) {
+            if signed(k, t).abs() < LOW_BAND * t as f64 / 2.0 {
+                low += v.norm_sqr() / (t as f64 * var);
+                count += 1;
+            }
+        }
+    }
+    Ok(if count == 0 { 0.0 } else { low / count as f64 })
+}

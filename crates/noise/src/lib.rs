@@ -22,12 +22,14 @@ mod mask;
 mod rank;
 mod settings;
 mod shape;
+mod vector;
 
 pub use dither::{Plane, dither};
 pub use error::{NoiseError, Result};
 pub use mask::{Mask, generate, generate_channels};
 pub use settings::{Kind, Settings};
 pub use shape::Shape;
+pub use vector::{DEFAULT_SWEEPS, VectorMask, generate_vectors, vector_energy};
 
 /// The most pixels a mask holds (the tie-break priority takes 24 bits of a key).
 pub const MAX_PIXELS: usize = 1 << field::PRIO_BITS;

@@ -189,3 +189,56 @@ fn the_mask_tiles_without_a_seam() {
         );
     }
 }
+
+/// Each component of `mask` as a real-valued mask: (spatial low band, temporal low band).
+fn component_bands(mask: &poisson_noise::VectorMask) -> Vec<(f64, Option<f64>)> {
+    use poisson_measure::mask::{field_low_band, field_temporal};
+    let dims = mask.shape().dims().to_vec();
+    let d = mask.dim();
+    (0..d)
+        .map(|c| {
+            let comp: Vec<f64> = mask
+                .values()
+                .iter()
+                .skip(c)
+                .step_by(d)
+                .map(|&v| f64::from(v))
+                .collect();
+            let t = (dims.len() == 3).then(|| field_temporal(&dims, &comp).expect("a 3D mask"));
+            (field_low_band(&dims, &comp).expect("a 2D or 3D mask"), t)
+        })
+        .collect()
+}
+
+#[test]
+fn unit_vector_masks_are_blue_in_space_and_time() {
+    use poisson_noise::{DEFAULT_SWEEPS, generate_vectors, vector_energy};
+    let plane = Settings::new(&[48, 48], Kind::VoidCluster)
+        .unwrap()
+        .with_seed(4);
+    let m = generate_vectors(&plane, 2, DEFAULT_SWEEPS).unwrap();
+    assert_eq!(
+        m,
+        generate_vectors(&plane, 2, DEFAULT_SWEEPS).unwrap(),
+        "deterministic"
+    );
+    for v in m.values().chunks_exact(2) {
+        let len = (v[0] * v[0] + v[1] * v[1]).sqrt();
+        assert!((len - 1.0).abs() < 1e-6, "a unit vector: {len}");
+    }
+    assert!(vector_energy(&plane, 2, DEFAULT_SWEEPS) < 0.95 * vector_energy(&plane, 2, 0));
+    for (c, (space, _)) in component_bands(&m).into_iter().enumerate() {
+        println!("unit2 48x48 component {c}: low band {space:.4}");
+        assert!(space < 0.3, "component {c}: {space}");
+    }
+    let st = Settings::new(&[24, 24, 8], Kind::Stbn).unwrap();
+    let m = generate_vectors(&st, 3, DEFAULT_SWEEPS).unwrap();
+    for (c, (space, time)) in component_bands(&m).into_iter().enumerate() {
+        let time = time.unwrap();
+        println!("unit3 stbn 24x24x8 component {c}: space {space:.4}, time {time:.4}");
+        assert!(
+            space < 0.5 && time < 0.6,
+            "component {c}: space {space}, time {time}"
+        );
+    }
+}

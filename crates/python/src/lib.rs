@@ -320,19 +320,13 @@ impl Engine {
     }
 }
 
-/// A blue-noise mask's ranks (a permutation of `0..n`) in NumPy order: `shape` is the
-/// array's shape, slowest axis first (`(h, w)`, `(t, h, w)`).
-#[pyfunction]
-#[pyo3(signature = (shape, kind, sigma, time_sigma, seed, threads))]
-fn blue_noise<'py>(
-    py: Python<'py>,
-    shape: Vec<usize>,
+/// A mask's settings from the Python arguments (`shape` in NumPy order).
+fn noise_settings(
+    shape: &[usize],
     kind: &str,
     sigma: Option<f64>,
     time_sigma: Option<f64>,
-    seed: u64,
-    threads: usize,
-) -> PyResult<Bound<'py, numpy::PyArrayDyn<u32>>> {
+) -> PyResult<poisson_noise::Settings> {
     use poisson_noise::{Kind, Settings};
     let kind = match kind {
         "void-cluster" => Kind::VoidCluster,
@@ -351,6 +345,55 @@ fn blue_noise<'py>(
     if let Some(t) = time_sigma {
         settings = settings.with_time_sigma(t).map_err(value_error)?;
     }
+    Ok(settings)
+}
+
+/// A unit-vector mask (`dim` 2 or 3 components) in NumPy order, the components last.
+#[pyfunction]
+#[pyo3(signature = (shape, kind, sigma, time_sigma, seed, dim, sweeps))]
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the keyword arguments of blue_noise"
+)]
+fn blue_noise_vectors<'py>(
+    py: Python<'py>,
+    shape: Vec<usize>,
+    kind: &str,
+    sigma: Option<f64>,
+    time_sigma: Option<f64>,
+    seed: u64,
+    dim: usize,
+    sweeps: usize,
+) -> PyResult<Bound<'py, numpy::PyArrayDyn<f32>>> {
+    let settings = noise_settings(&shape, kind, sigma, time_sigma)?.with_seed(seed);
+    let mask = cancellable(py, |_| {
+        poisson_noise::generate_vectors(&settings, dim, sweeps)
+    })?
+    .map_err(value_error)?;
+    let mut full = shape.clone();
+    full.push(dim);
+    let array = numpy::ndarray::ArrayD::from_shape_vec(
+        numpy::ndarray::IxDyn(&full),
+        mask.values().to_vec(),
+    )
+    .map_err(value_error)?;
+    Ok(array.into_pyarray(py))
+}
+
+/// A blue-noise mask's ranks (a permutation of `0..n`) in NumPy order: `shape` is the
+/// array's shape, slowest axis first (`(h, w)`, `(t, h, w)`).
+#[pyfunction]
+#[pyo3(signature = (shape, kind, sigma, time_sigma, seed, threads))]
+fn blue_noise<'py>(
+    py: Python<'py>,
+    shape: Vec<usize>,
+    kind: &str,
+    sigma: Option<f64>,
+    time_sigma: Option<f64>,
+    seed: u64,
+    threads: usize,
+) -> PyResult<Bound<'py, numpy::PyArrayDyn<u32>>> {
+    let settings = noise_settings(&shape, kind, sigma, time_sigma)?;
     let settings = settings.with_seed(seed);
     let mask = cancellable(py, |_| poisson_noise::generate(&settings, threads.max(1)))?
         .map_err(value_error)?;
@@ -384,6 +427,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(stats, m)?)?;
     m.add_function(wrap_pyfunction!(spectrum, m)?)?;
     m.add_function(wrap_pyfunction!(blue_noise, m)?)?;
+    m.add_function(wrap_pyfunction!(blue_noise_vectors, m)?)?;
     m.add_function(wrap_pyfunction!(mask_spectrum, m)?)?;
     m.add_class::<Engine>()?;
     m.add("MAX_DIM", poisson_core::limits::MAX_DIM)?;

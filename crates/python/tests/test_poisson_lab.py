@@ -277,3 +277,14 @@ def test_blue_noise_stbn_and_bad_input():
                 dict(shape=(1 << 13, 1 << 13))]:
         with pytest.raises(ValueError):
             poisson_lab.blue_noise(**bad)
+
+
+def test_blue_noise_unit_vectors():
+    v = poisson_lab.blue_noise((32, 32), values="unit2", seed=2)
+    assert v.shape == (32, 32, 2) and v.dtype == np.float32
+    assert np.allclose(np.linalg.norm(v, axis=-1), 1.0, atol=1e-6)
+    assert np.array_equal(v, poisson_lab.blue_noise((32, 32), values="unit2", seed=2))
+    st = poisson_lab.blue_noise((4, 16, 16), kind="stbn", values="unit3")
+    assert st.shape == (4, 16, 16, 3)
+    with pytest.raises(ValueError):
+        poisson_lab.blue_noise((8, 8), values="unit4")

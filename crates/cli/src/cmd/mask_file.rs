@@ -195,21 +195,74 @@ pub fn check_out(flag: &str, out: &str, axes: usize) -> Result<()> {
 /// A message naming `flag`: an unknown extension, a 3D mask to one PNG, a write failure.
 pub fn write(flag: &str, out: &str, masks: &[Mask], bits: u32) -> Result<Vec<String>> {
     let shape = masks[0].shape();
-    let lower = out.to_ascii_lowercase();
-    if lower.ends_with(".npy") {
+    let npy = || {
         let mut np: Vec<usize> = shape.dims().iter().rev().copied().collect();
         if masks.len() > 1 {
             np.push(masks.len());
         }
-        let n = shape.pixels();
-        let data: Vec<u32> = (0..n)
+        let data: Vec<u32> = (0..shape.pixels())
             .flat_map(|i| masks.iter().map(move |m| m.ranks()[i]))
             .collect();
-        let bytes = poisson_io::mask_npy(&np, &data);
+        poisson_io::mask_npy(&np, &data)
+    };
+    let planes = || masks.iter().map(|m| m.quantised(bits)).collect();
+    write_planes(flag, out, shape, npy, planes, bits)
+}
+
+/// Writes a unit-vector mask to `out`: .npy (float32, the components on the last axis), or
+/// PNG (one a slice in a folder for 3D) with each component c as (c + 1) / 2 in red, green
+/// (and blue for 3D vectors; blue 0 for 2D ones).
+///
+/// # Errors
+/// As [`write`].
+pub fn write_vectors(
+    flag: &str,
+    out: &str,
+    mask: &poisson_noise::VectorMask,
+    bits: u32,
+) -> Result<Vec<String>> {
+    let shape = mask.shape();
+    let dim = mask.dim();
+    let npy = || {
+        let mut np: Vec<usize> = shape.dims().iter().rev().copied().collect();
+        np.push(dim);
+        poisson_io::float_npy(&np, mask.values())
+    };
+    let planes = || {
+        let top = f64::from((1u32 << bits) - 1);
+        (0..3)
+            .map(|c| {
+                (0..shape.pixels())
+                    .map(|i| {
+                        if c < dim {
+                            ((f64::from(mask.values()[i * dim + c]) + 1.0) / 2.0 * top).round()
+                                as u16
+                        } else {
+                            0
+                        }
+                    })
+                    .collect()
+            })
+            .collect()
+    };
+    write_planes(flag, out, shape, npy, planes, bits)
+}
+
+fn write_planes(
+    flag: &str,
+    out: &str,
+    shape: poisson_noise::Shape,
+    npy: impl FnOnce() -> Vec<u8>,
+    planes: impl FnOnce() -> Vec<Vec<u16>>,
+    bits: u32,
+) -> Result<Vec<String>> {
+    let lower = out.to_ascii_lowercase();
+    if lower.ends_with(".npy") {
+        let bytes = npy();
         write_atomic(flag, out, |w| w.write_all(&bytes).map_err(Into::into))?;
         return Ok(vec![out.to_string()]);
     }
-    let q: Vec<Vec<u16>> = masks.iter().map(|m| m.quantised(bits)).collect();
+    let q = planes();
     let (w, h) = (shape.len(0), shape.len(1));
     check_out(flag, out, shape.axes())?;
     if lower.ends_with(".png") {

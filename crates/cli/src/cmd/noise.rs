@@ -2,7 +2,7 @@
 //! PNG slices or .npy.
 
 use super::mask_file;
-use crate::flags::names::{BITS, CHANNELS, KIND, OUT, SIZE};
+use crate::flags::names::{BITS, CHANNELS, KIND, OUT, SIZE, VALUES};
 use crate::flags::{NoiseArgs, user_error};
 use anyhow::{Result, bail};
 use poisson_noise::{Kind, Settings, generate_channels};
@@ -56,6 +56,34 @@ pub fn run(a: &NoiseArgs) -> Result<()> {
     } else {
         a.threads
     };
+    let vector = match a.values.as_str() {
+        "scalar" => None,
+        "unit2" => Some(2),
+        "unit3" => Some(3),
+        other => bail!("{VALUES} must be scalar, unit2 or unit3, got {other:?}"),
+    };
+    if let Some(dim) = vector {
+        if a.channels != 1 {
+            bail!(
+                "{CHANNELS}: a unit-vector mask ({VALUES} {}) has its components as channels; give 1, got {}",
+                a.values,
+                a.channels
+            );
+        }
+        let t = Instant::now();
+        let mask =
+            poisson_noise::generate_vectors(&s, dim, a.sweeps).map_err(|e| user_error(&e))?;
+        let secs = t.elapsed().as_secs_f64();
+        let files = mask_file::write_vectors(OUT, &a.out, &mask, a.bits)?;
+        println!(
+            "{} {} mask of unit vectors in {dim}D, {} swap trials a pixel, in {secs:.3} s -> {}",
+            s.shape(),
+            s.kind().name(),
+            a.sweeps,
+            files[0]
+        );
+        return Ok(());
+    }
     let t = Instant::now();
     let masks = generate_channels(&s, a.channels, threads).map_err(|e| user_error(&e))?;
     let secs = t.elapsed().as_secs_f64();

@@ -77,6 +77,14 @@ pub struct NoiseArgs {
     /// Bits a value in a PNG (8 or 16; a 16-bit PNG keeps every rank of up to 65,536 pixels).
     #[arg(long, default_value_t = 8)]
     pub bits: u32,
+    /// scalar (a rank a pixel), unit2 or unit3 (a unit vector a pixel, arranged by
+    /// blue-noise dithered sampling's energy; PNG: (c + 1) / 2 in red, green, blue; .npy:
+    /// float32 with the components last).
+    #[arg(long, default_value = "scalar")]
+    pub values: String,
+    /// Swap trials a pixel for unit-vector masks.
+    #[arg(long, default_value_t = poisson_noise::DEFAULT_SWEEPS)]
+    pub sweeps: usize,
     /// Threads (0: every core). The mask does not depend on it.
     #[arg(long, default_value_t = 0)]
     pub threads: usize,

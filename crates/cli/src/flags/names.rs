@@ -49,6 +49,7 @@ pub const FLAGS: &[(&str, &str)] = &[
     ("kind", "--kind"),
     ("mask", "--mask"),
     ("levels", "--levels"),
+    ("values", "--values"),
 ];
 
 // The flags the commands name in their own messages; `NAMED` lists them for the test that
@@ -119,6 +120,8 @@ pub const BITS: &str = "--bits";
 pub const MASK: &str = "--mask";
 /// `--levels`.
 pub const LEVELS: &str = "--levels";
+/// `--values`.
+pub const VALUES: &str = "--values";
 
 /// Every flag constant above.
 pub const NAMED: &[&str] = &[
@@ -155,6 +158,7 @@ pub const NAMED: &[&str] = &[
     BITS,
     MASK,
     LEVELS,
+    VALUES,
 ];
 
 /// The flag of a library parameter.

@@ -193,7 +193,7 @@ def spectrum(
 
 
 def blue_noise(shape, *, kind="void-cluster", sigma=None, time_sigma=None, seed=0,
-               output="float", threads=1):
+               output="float", threads=1, values="scalar", sweeps=16):
     """A blue-noise mask (``poisson-lab noise``): void-and-cluster over every axis of
     ``shape`` (1 to 3 axes, NumPy order: ``(h, w)``, ``(d, h, w)``), or ``kind="stbn"``, a
     spatiotemporal mask of shape ``(t, h, w)`` (each slice blue, each pixel blue over t).
@@ -203,6 +203,10 @@ def blue_noise(shape, *, kind="void-cluster", sigma=None, time_sigma=None, seed=
     ``output="float"`` (default) gives float32 thresholds rank / n in [0, 1);
     ``output="ranks"`` the exact ranks as uint32, a permutation of 0..n-1. The mask is the
     same for any ``threads``.
+
+    ``values="unit2"`` or ``"unit3"`` gives a unit-vector mask instead: float32 of shape
+    ``shape + (2,)`` or ``shape + (3,)``, a unit vector a pixel arranged by blue-noise dithered
+    sampling's energy with ``sweeps`` swap trials a pixel (``output`` does not apply).
     """
     if isinstance(shape, (int, np.integer)):
         shape = (int(shape),)
@@ -212,6 +216,17 @@ def blue_noise(shape, *, kind="void-cluster", sigma=None, time_sigma=None, seed=
         raise ValueError(f"shape must be a tuple of 1 to 3 whole numbers, got {shape!r}") from None
     if any(not isinstance(s, (int, np.integer)) or s < 1 for s in shape):
         raise ValueError(f"shape must be whole numbers >= 1, got {shape!r}")
+    if values not in ("scalar", "unit2", "unit3"):
+        raise ValueError(f"values must be 'scalar', 'unit2' or 'unit3', got {values!r}")
+    if values != "scalar":
+        if not isinstance(sweeps, (int, np.integer)) or sweeps < 0:
+            raise ValueError(f"sweeps must be a whole number >= 0, got {sweeps!r}")
+        return _core.blue_noise_vectors(
+            list(dims), str(kind),
+            None if sigma is None else float(sigma),
+            None if time_sigma is None else float(time_sigma),
+            _seed(seed), 2 if values == "unit2" else 3, int(sweeps),
+        )
     if output not in ("float", "ranks"):
         raise ValueError(f"output must be 'float' or 'ranks', got {output!r}")
     if not isinstance(threads, (int, np.integer)) or threads < 1:
