@@ -202,6 +202,27 @@ fn a_gradient_dithers_to_its_grey_column_by_column() {
             "block {block}: {white} white for grey {grey}"
         );
     }
+    // The GPU (lavapipe in CI) gives the same picture.
+    if std::env::var_os("POISSON_LAB_SKIP_GPU").is_none_or(|v| v != "1") {
+        let on_gpu = tmp("dithered-gpu.png");
+        let o = run(&[
+            "dither",
+            ramp.to_str().unwrap(),
+            "--mask",
+            mask.to_str().unwrap(),
+            "--gpu",
+            "--out",
+            on_gpu.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert_eq!(
+            image::open(&on_gpu).unwrap().to_luma8(),
+            d,
+            "GPU and CPU dither alike"
+        );
+    } else {
+        eprintln!("SKIPPED: POISSON_LAB_SKIP_GPU=1, the GPU dither did not run");
+    }
     let four = tmp("dithered4.png");
     assert!(
         run(&[

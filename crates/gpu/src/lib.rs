@@ -7,6 +7,7 @@
 //! the viewer uses the same renderer inside egui.
 
 mod context;
+pub mod dither;
 mod error;
 pub mod render;
 pub mod shaders;

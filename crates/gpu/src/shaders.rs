@@ -5,12 +5,16 @@ pub const POINTS: &str = include_str!("../../../shaders/points.wgsl");
 /// `shaders/spectrum.wgsl`: the periodogram compute shader.
 pub const SPECTRUM: &str = include_str!("../../../shaders/spectrum.wgsl");
 
+/// `shaders/dither.wgsl`: ordered dithering with a tiled blue-noise mask (compute).
+pub const DITHER: &str = include_str!("../../../shaders/dither.wgsl");
+
 /// `shaders/trace.wgsl`: the distribution ray tracer (compute).
 pub const TRACE: &str = include_str!("../../../shaders/trace.wgsl");
 
 /// Every shipped shader as `(file name, source)`, for validation.
-pub const ALL: [(&str, &str); 3] = [
+pub const ALL: [(&str, &str); 4] = [
     ("points.wgsl", POINTS),
+    ("dither.wgsl", DITHER),
     ("spectrum.wgsl", SPECTRUM),
     ("trace.wgsl", TRACE),
 ];

@@ -24,7 +24,7 @@ mod settings;
 mod shape;
 mod vector;
 
-pub use dither::{Plane, dither};
+pub use dither::{Grey, Thresholds, check_dither, dither, dither_pixel};
 pub use error::{NoiseError, Result};
 pub use mask::{Mask, generate, generate_channels};
 pub use settings::{Kind, Settings};

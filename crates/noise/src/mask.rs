@@ -1,6 +1,6 @@
 //! A mask (every pixel's rank) and how one is made.
 
-use crate::dither::Plane;
+use crate::dither::Thresholds;
 use crate::error::{NoiseError, Result};
 use crate::settings::{Kind, Settings};
 use crate::shape::Shape;
@@ -75,12 +75,12 @@ impl Mask {
 }
 
 impl Mask {
-    /// The thresholds of a 2D mask as a plane: (rank + 1/2) / n, so the n thresholds split
-    /// [0, 1] evenly.
+    /// The thresholds of a 2D mask for [`dither`](crate::dither), 16 bits each:
+    /// floor(rank * 65536 / n), exact ranks for masks of up to 65,536 pixels.
     ///
     /// # Errors
     /// [`NoiseError::Mismatch`] for a mask that is not 2D.
-    pub fn plane(&self) -> Result<Plane> {
+    pub fn thresholds(&self) -> Result<Thresholds> {
         let s = self.shape();
         if s.axes() != 2 {
             return Err(NoiseError::Mismatch {
@@ -88,16 +88,10 @@ impl Mask {
                 detail: format!("must be 2D to dither a picture, got {s}"),
             });
         }
-        let n = self.ranks().len() as f64;
-        let values = self
-            .ranks()
-            .iter()
-            .map(|&r| ((f64::from(r) + 0.5) / n) as f32)
-            .collect();
-        Ok(Plane {
+        Ok(Thresholds {
             width: s.len(0),
             height: s.len(1),
-            values,
+            values: self.quantised(16),
         })
     }
 }

@@ -109,6 +109,12 @@ pub struct DitherArgs {
     /// The dithered picture (PNG, 8-bit grey).
     #[arg(long)]
     pub out: String,
+    /// Dither on the GPU (the `dither` shader; the same bytes as on the CPU).
+    #[arg(long)]
+    pub gpu: bool,
+    /// With --gpu: the first adapter whose name contains NAME.
+    #[arg(long)]
+    pub adapter: Option<String>,
 }
 
 /// `spectrum`.

@@ -3,7 +3,7 @@
 //! dithered with it; exported as PNG.
 
 use poisson_measure::mask::{LevelSpectrum, mask_levels};
-use poisson_noise::{Kind, Mask, Plane, Settings, dither};
+use poisson_noise::{Grey, Kind, Mask, Settings, Thresholds, dither};
 use poll_promise::Promise;
 
 /// The levels whose low-band energy the window lists.
@@ -184,20 +184,20 @@ impl NoisePanel {
             .iter()
             .map(|&r| if (r as usize) < ones { 0 } else { 255 })
             .collect();
-        let plane = Plane {
+        let plane = Thresholds {
             width: side,
             height: side,
             values: ranks
                 .iter()
-                .map(|&r| ((f64::from(r) + 0.5) / n as f64) as f32)
+                .map(|&r| ((u64::from(r) << 16) / n as u64) as u16)
                 .collect(),
         };
         let (gw, gh) = (side * 4, side);
-        let ramp = Plane {
+        let ramp = Grey {
             width: gw,
             height: gh,
             values: (0..gw * gh)
-                .map(|i| (i % gw) as f32 / (gw - 1) as f32)
+                .map(|i| ((i % gw) * 255 / (gw - 1)) as u8)
                 .collect(),
         };
         let Ok(dithered) = dither(&ramp, &plane, 2) else {
