@@ -116,6 +116,33 @@ fn stats_of_a_mask_sees_a_flat_histogram_and_a_permutation() {
 }
 
 #[test]
+fn an_exr_mask_holds_rank_over_n() {
+    let exr = tmp("m.exr");
+    let npy = tmp("m-exr.npy");
+    for out in [&exr, &npy] {
+        assert!(
+            run(&[
+                "noise",
+                "--size",
+                "32x16",
+                "--seed",
+                "3",
+                "--out",
+                out.to_str().unwrap()
+            ])
+            .status
+            .success()
+        );
+    }
+    let img = image::open(&exr).expect("an EXR").to_rgb32f();
+    let (_, ranks) = npy_ranks(&npy);
+    for (p, r) in img.pixels().zip(&ranks) {
+        assert_eq!(p[0], (f64::from(*r) / 512.0) as f32);
+        assert_eq!((p[1], p[2]), (p[0], p[0]));
+    }
+}
+
+#[test]
 fn stbn_slices_and_the_mask_spectrum() {
     let dir = tmp("stbn");
     let o = run(&[
@@ -330,8 +357,14 @@ fn bad_input_is_one_line_exit_2_and_no_file() {
         "--channels",
         &out,
     );
-    let exr = tmp("bad.exr");
-    fails_cleanly(&["noise", "--out", exr.to_str().unwrap()], "--out", &exr);
+    let tiff = tmp("bad.tiff");
+    fails_cleanly(&["noise", "--out", tiff.to_str().unwrap()], "--out", &tiff);
+    let exr3 = tmp("bad3.exr");
+    fails_cleanly(
+        &["noise", "--size", "8x8x2", "--out", exr3.to_str().unwrap()],
+        "--out",
+        &exr3,
+    );
     let small = tmp("small.png");
     image::GrayImage::from_pixel(32, 32, image::Luma([128]))
         .save(&small)

@@ -51,6 +51,29 @@ pub fn encode_any(img: &image::DynamicImage, out: impl Write) -> image::ImageRes
     img.write_with_encoder(PngEncoder::new(out))
 }
 
+/// The OpenEXR bytes of 32-bit float pixels, 3 (RGB) or 4 (RGBA) values a pixel: masks as
+/// thresholds in [0, 1) or vectors' components.
+///
+/// # Errors
+/// The encoder's error, or values that do not fill `width * height * channels`.
+pub fn exr_bytes(
+    width: u32,
+    height: u32,
+    channels: usize,
+    values: &[f32],
+) -> image::ImageResult<Vec<u8>> {
+    use image::codecs::openexr::OpenExrEncoder;
+    let bytes: &[u8] = bytemuck::cast_slice(values);
+    let color = if channels == 4 {
+        image::ExtendedColorType::Rgba32F
+    } else {
+        image::ExtendedColorType::Rgb32F
+    };
+    let mut out = std::io::Cursor::new(Vec::new());
+    OpenExrEncoder::new(&mut out).write_image(bytes, width, height, color)?;
+    Ok(out.into_inner())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -61,6 +84,14 @@ mod tests {
         let mut out = Vec::new();
         fill(&rgb)(&mut out).unwrap();
         assert_eq!(out, to_bytes(&rgb).unwrap());
+    }
+
+    #[test]
+    fn exr_round_trips_floats() {
+        let values: Vec<f32> = (0..4 * 3 * 3).map(|i| i as f32 / 36.0).collect();
+        let bytes = exr_bytes(4, 3, 3, &values).unwrap();
+        let back = image::load_from_memory(&bytes).unwrap().to_rgb32f();
+        assert_eq!(back.as_raw(), &values);
     }
 
     #[test]

@@ -167,7 +167,8 @@ fn save(flag: &str, path: &str, img: &DynamicImage) -> Result<()> {
 /// 2D mask, a missing directory.
 pub fn check_out(flag: &str, out: &str, axes: usize) -> Result<()> {
     let lower = out.to_ascii_lowercase();
-    if lower.ends_with(".npy") || (lower.ends_with(".png") && axes < 3) {
+    if lower.ends_with(".npy") || ((lower.ends_with(".png") || lower.ends_with(".exr")) && axes < 3)
+    {
         return crate::common::check_out_dir(flag, out);
     }
     if lower.ends_with(".png") {
@@ -206,7 +207,18 @@ pub fn write(flag: &str, out: &str, masks: &[Mask], bits: u32) -> Result<Vec<Str
         poisson_io::mask_npy(&np, &data)
     };
     let planes = || masks.iter().map(|m| m.quantised(bits)).collect();
-    write_planes(flag, out, shape, npy, planes, bits)
+    let floats = || masks.iter().map(Mask::unit).collect();
+    write_planes(
+        flag,
+        out,
+        shape,
+        Encoders {
+            npy,
+            planes,
+            floats,
+        },
+        bits,
+    )
 }
 
 /// Writes a unit-vector mask to `out`: .npy (float32, the components on the last axis), or
@@ -245,20 +257,76 @@ pub fn write_vectors(
             })
             .collect()
     };
-    write_planes(flag, out, shape, npy, planes, bits)
+    let floats = || {
+        (0..dim)
+            .map(|c| mask.values().iter().skip(c).step_by(dim).copied().collect())
+            .collect()
+    };
+    write_planes(
+        flag,
+        out,
+        shape,
+        Encoders {
+            npy,
+            planes,
+            floats,
+        },
+        bits,
+    )
 }
 
-fn write_planes(
+/// The three encodings of a mask: .npy bytes, PNG planes of 8 or 16 bits, EXR float planes.
+struct Encoders<N, P, F> {
+    npy: N,
+    planes: P,
+    floats: F,
+}
+
+fn write_planes<N, P, F>(
     flag: &str,
     out: &str,
     shape: poisson_noise::Shape,
-    npy: impl FnOnce() -> Vec<u8>,
-    planes: impl FnOnce() -> Vec<Vec<u16>>,
+    enc: Encoders<N, P, F>,
     bits: u32,
-) -> Result<Vec<String>> {
+) -> Result<Vec<String>>
+where
+    N: FnOnce() -> Vec<u8>,
+    P: FnOnce() -> Vec<Vec<u16>>,
+    F: FnOnce() -> Vec<Vec<f32>>,
+{
+    let Encoders {
+        npy,
+        planes,
+        floats,
+    } = enc;
     let lower = out.to_ascii_lowercase();
     if lower.ends_with(".npy") {
         let bytes = npy();
+        write_atomic(flag, out, |w| w.write_all(&bytes).map_err(Into::into))?;
+        return Ok(vec![out.to_string()]);
+    }
+    if lower.ends_with(".exr") {
+        check_out(flag, out, shape.axes())?;
+        let planes = floats();
+        // One plane fills R, G and B; two fill R and G (B 0); three RGB; four RGBA.
+        let channels = if planes.len() == 4 { 4 } else { 3 };
+        let values: Vec<f32> = (0..shape.pixels())
+            .flat_map(|i| {
+                let planes = &planes;
+                (0..channels).map(move |c| match planes.len() {
+                    1 => planes[0][i],
+                    2 if c == 2 => 0.0,
+                    _ => planes[c][i],
+                })
+            })
+            .collect();
+        let bytes = poisson_plot::png::exr_bytes(
+            shape.len(0) as u32,
+            shape.len(1) as u32,
+            channels,
+            &values,
+        )
+        .with_context(|| format!("{flag} {out:?}: EXR encoding failed"))?;
         write_atomic(flag, out, |w| w.write_all(&bytes).map_err(Into::into))?;
         return Ok(vec![out.to_string()]);
     }
