@@ -46,7 +46,8 @@ pub enum Command {
     /// (white noise = 1), anisotropy, effective Nyquist frequency and oscillation. Bounded
     /// domains are analysed in Hann-windowed square crops inside them.
     Spectrum(SpectrumArgs),
-    /// Make a blue-noise mask (void-and-cluster or spatiotemporal), toroidal, as PNG or .npy.
+    /// Make a blue-noise mask (void-and-cluster or spatiotemporal), toroidal, as PNG, EXR or
+    /// .npy.
     Noise(NoiseArgs),
     /// Dither a picture with a blue-noise mask (tiled over it).
     Dither(DitherArgs),
@@ -88,8 +89,8 @@ pub struct NoiseArgs {
     /// Threads (0: every core). The mask does not depend on it.
     #[arg(long, default_value_t = 0)]
     pub threads: usize,
-    /// mask.png (1D or 2D), a folder (3D: one PNG a slice) or mask.npy (the exact ranks as
-    /// uint32, shape (DEPTH, H, W[, CHANNELS])).
+    /// mask.png or mask.exr (1D or 2D; EXR: rank / n as 32-bit floats), a folder (3D: one PNG
+    /// a slice) or mask.npy (the exact ranks as uint32, shape (DEPTH, H, W[, CHANNELS])).
     #[arg(long)]
     pub out: String,
 }
