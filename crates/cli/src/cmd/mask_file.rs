@@ -113,43 +113,32 @@ pub fn read(flag: &str, path: &str) -> Result<MaskFile> {
 
 /// One 2D image of channel masks (interleaved), 8 or 16 bits.
 fn image_of(w: usize, h: usize, channels: &[Vec<u16>], bits: u32, offset: usize) -> DynamicImage {
-    let (w32, h32) = (w as u32, h as u32);
-    let px = |c: usize, i: usize| channels[c][offset + i];
-    let n = w * h;
-    let inter16: Vec<u16> = (0..n)
-        .flat_map(|i| (0..channels.len()).map(move |c| px(c, i)))
+    use image::{ImageBuffer, Pixel};
+    // The buffer of `data`, interleaved and sized for w x h pixels by construction.
+    fn raw<P: Pixel>(
+        w: usize,
+        h: usize,
+        data: Vec<P::Subpixel>,
+    ) -> ImageBuffer<P, Vec<P::Subpixel>> {
+        ImageBuffer::from_raw(w as u32, h as u32, data).expect("sized")
+    }
+    let inter16: Vec<u16> = (0..w * h)
+        .flat_map(|i| channels.iter().map(move |c| c[offset + i]))
         .collect();
     if bits == 16 {
-        match channels.len() {
-            1 => DynamicImage::ImageLuma16(
-                image::ImageBuffer::from_raw(w32, h32, inter16).expect("sized"),
-            ),
-            2 => DynamicImage::ImageLumaA16(
-                image::ImageBuffer::from_raw(w32, h32, inter16).expect("sized"),
-            ),
-            3 => DynamicImage::ImageRgb16(
-                image::ImageBuffer::from_raw(w32, h32, inter16).expect("sized"),
-            ),
-            _ => DynamicImage::ImageRgba16(
-                image::ImageBuffer::from_raw(w32, h32, inter16).expect("sized"),
-            ),
-        }
-    } else {
-        let inter8: Vec<u8> = inter16.iter().map(|&v| v as u8).collect();
-        match channels.len() {
-            1 => DynamicImage::ImageLuma8(
-                image::ImageBuffer::from_raw(w32, h32, inter8).expect("sized"),
-            ),
-            2 => DynamicImage::ImageLumaA8(
-                image::ImageBuffer::from_raw(w32, h32, inter8).expect("sized"),
-            ),
-            3 => DynamicImage::ImageRgb8(
-                image::ImageBuffer::from_raw(w32, h32, inter8).expect("sized"),
-            ),
-            _ => DynamicImage::ImageRgba8(
-                image::ImageBuffer::from_raw(w32, h32, inter8).expect("sized"),
-            ),
-        }
+        return match channels.len() {
+            1 => DynamicImage::ImageLuma16(raw(w, h, inter16)),
+            2 => DynamicImage::ImageLumaA16(raw(w, h, inter16)),
+            3 => DynamicImage::ImageRgb16(raw(w, h, inter16)),
+            _ => DynamicImage::ImageRgba16(raw(w, h, inter16)),
+        };
+    }
+    let inter8: Vec<u8> = inter16.iter().map(|&v| v as u8).collect();
+    match channels.len() {
+        1 => DynamicImage::ImageLuma8(raw(w, h, inter8)),
+        2 => DynamicImage::ImageLumaA8(raw(w, h, inter8)),
+        3 => DynamicImage::ImageRgb8(raw(w, h, inter8)),
+        _ => DynamicImage::ImageRgba8(raw(w, h, inter8)),
     }
 }
 
