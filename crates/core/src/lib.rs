@@ -42,6 +42,7 @@ mod grid;
 pub mod limits;
 pub mod packing;
 mod params;
+pub mod phases;
 mod pointset;
 mod polygon;
 mod rng;

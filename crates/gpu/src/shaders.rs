@@ -8,15 +8,19 @@ pub const SPECTRUM: &str = include_str!("../../../shaders/spectrum.wgsl");
 /// `shaders/dither.wgsl`: ordered dithering with a tiled blue-noise mask (compute).
 pub const DITHER: &str = include_str!("../../../shaders/dither.wgsl");
 
+/// `shaders/phases.wgsl`: one step of the exact phases sampler (compute).
+pub const PHASES: &str = include_str!("../../../shaders/phases.wgsl");
+
 /// `shaders/trace.wgsl`: the distribution ray tracer (compute).
 pub const TRACE: &str = include_str!("../../../shaders/trace.wgsl");
 
 /// Every shipped shader as `(file name, source)`, for validation.
-pub const ALL: [(&str, &str); 4] = [
+pub const ALL: [(&str, &str); 5] = [
     ("points.wgsl", POINTS),
     ("dither.wgsl", DITHER),
     ("spectrum.wgsl", SPECTRUM),
     ("trace.wgsl", TRACE),
+    ("phases.wgsl", PHASES),
 ];
 
 /// A shader module from one of the sources above.

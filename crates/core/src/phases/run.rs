@@ -1,0 +1,284 @@
+//! The CPU twin of `shaders/phases.wgsl`: the same steps, darts, searches and integers.
+
+use super::{EMPTY, Lattice, PhasePlan, REACH, SETTLE, SETTLE_STREAM, Step, draw, scale};
+
+/// Below this many cells a step runs on the calling thread.
+const THREADED_FROM: u64 = 4096;
+
+/// Runs every step of `plan` over a fresh grid.
+pub(super) fn run(plan: &PhasePlan, threads: usize) -> Vec<u32> {
+    let l = &plan.lattice;
+    let mut grid = vec![EMPTY; plan.cell_count() * l.dim];
+    let threads = match threads {
+        0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        t => t,
+    };
+    for step in plan.steps() {
+        let n = step.len();
+        let found: Vec<(u32, [u32; 3])> = if threads == 1 || n < THREADED_FROM {
+            cells(plan, &grid, &step, 0, n)
+        } else {
+            let chunk = n.div_ceil(threads as u64);
+            let grid = &grid;
+            std::thread::scope(|s| {
+                let parts: Vec<_> = (0..threads as u64)
+                    .map(|t| {
+                        let (a, b) = ((t * chunk).min(n), ((t + 1) * chunk).min(n));
+                        s.spawn(move || cells(plan, grid, &step, a, b))
+                    })
+                    .collect();
+                parts
+                    .into_iter()
+                    .flat_map(|p| p.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+                    .collect()
+            })
+        };
+        // No cell of the colour reads another's slot, so writing after the step is the
+        // same as writing as each finishes (what the GPU does).
+        for (id, p) in found {
+            let at = id as usize * l.dim;
+            grid[at..at + l.dim].copy_from_slice(&p[..l.dim]);
+        }
+    }
+    grid
+}
+
+/// The samples placed by the `a..b`-th cells of `step`.
+fn cells(plan: &PhasePlan, grid: &[u32], step: &Step, a: u64, b: u64) -> Vec<(u32, [u32; 3])> {
+    let l = &plan.lattice;
+    let mut out = Vec::new();
+    let mut near = Vec::with_capacity(125);
+    for t in a..b {
+        let j = [
+            (t % u64::from(step.span[0])) as u32,
+            ((t / u64::from(step.span[0])) % u64::from(step.span[1])) as u32,
+            (t / (u64::from(step.span[0]) * u64::from(step.span[1]))) as u32,
+        ];
+        let c: [u32; 3] = core::array::from_fn(|i| l.cell_of(i, step.colour[i], j[i]));
+        let id = l.index(c);
+        if grid[id as usize * l.dim] != EMPTY {
+            continue;
+        }
+        gather(l, grid, c, &mut near);
+        let ext: [u32; 3] = core::array::from_fn(|i| l.cell_extent(i, c[i]));
+        let got = if step.pass == SETTLE {
+            settle(plan, id, ext, &near)
+        } else {
+            let p: [u32; 3] = core::array::from_fn(|i| {
+                scale(draw(plan.keys, id, step.pass * 4 + i as u32), ext[i])
+            });
+            free(l, p, &near).then_some(p)
+        };
+        if let Some(p) = got {
+            out.push((id, p));
+        }
+    }
+    out
+}
+
+/// The samples of the cells within [`REACH`] of cell `c`, in steps from its corner (on a
+/// periodic axis, the image on the side the neighbour was reached from).
+fn gather(l: &Lattice, grid: &[u32], c: [u32; 3], near: &mut Vec<[i32; 3]>) {
+    near.clear();
+    let span = |i: usize| if i < l.dim { -REACH..=REACH } else { 0..=0 };
+    for o2 in span(2) {
+        for o1 in span(1) {
+            for o0 in span(0) {
+                let o = [o0, o1, o2];
+                let mut n = [0u32; 3];
+                let mut shift = [0u32; 3];
+                let mut inside = true;
+                for i in 0..3 {
+                    let cells = l.cells[i] as i32;
+                    let mut v = c[i] as i32 + o[i];
+                    if v < 0 || v >= cells {
+                        if !l.periodic[i] {
+                            inside = false;
+                            break;
+                        }
+                        // One period back or on: the extent, not cells * width.
+                        let period = l.extent[i];
+                        shift[i] = if v < 0 { period.wrapping_neg() } else { period };
+                        v = if v < 0 { v + cells } else { v - cells };
+                    }
+                    n[i] = v as u32;
+                }
+                if !inside {
+                    continue;
+                }
+                let at = l.index(n) as usize * l.dim;
+                if grid[at] == EMPTY {
+                    continue;
+                }
+                // Wrapping u32 sums, as the shader's: the true value is small.
+                near.push(core::array::from_fn(|i| {
+                    if i < l.dim {
+                        l.corner(i, n[i])
+                            .wrapping_add(grid[at + i])
+                            .wrapping_add(shift[i])
+                            .wrapping_sub(l.corner(i, c[i])) as i32
+                    } else {
+                        0
+                    }
+                }));
+            }
+        }
+    }
+}
+
+/// Whether `p` (steps from the cell's corner) is at least `radius` from every sample near.
+fn free(l: &Lattice, p: [u32; 3], near: &[[i32; 3]]) -> bool {
+    near.iter().all(|q| {
+        let mut sum = 0u32;
+        for i in 0..l.dim {
+            let d = (p[i] as i32 - q[i]).unsigned_abs();
+            let sq = d.saturating_mul(d);
+            if sq >= l.conflict {
+                return true;
+            }
+            sum += sq;
+        }
+        sum >= l.conflict
+    })
+}
+
+/// Whether one sample near covers the whole box `[lo, hi]`: its farthest corner within
+/// `cover`.
+fn covered(l: &Lattice, lo: [u32; 3], hi: [u32; 3], near: &[[i32; 3]]) -> bool {
+    near.iter().any(|q| {
+        let mut sum = 0u32;
+        for i in 0..l.dim {
+            let d = (lo[i] as i32 - q[i])
+                .unsigned_abs()
+                .max((hi[i] as i32 - q[i]).unsigned_abs());
+            let sq = d.saturating_mul(d);
+            if sq > l.cover {
+                return false;
+            }
+            sum += sq;
+        }
+        sum <= l.cover
+    })
+}
+
+/// Where a settling search stands: the next box to visit (its corner, in steps from the
+/// cell's, and its halvings left) and the darts thrown so far. The search is a depth-first
+/// walk of the boxes in preorder, children in the order of their corner bits (axis 0 the
+/// lowest), held without a stack: the next box follows from the current one. So a GPU lane
+/// can stop after any number of visits and go on in a later dispatch (lavapipe ends a
+/// lane's loops after 65,535 iterations in all).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Search {
+    /// The next box's corner.
+    pub(crate) x: [u32; 3],
+    /// The next box's halvings left.
+    pub(crate) j: u32,
+    /// Darts thrown.
+    pub(crate) tries: u32,
+}
+
+/// What one visit of a box gave.
+pub(crate) enum Visit {
+    /// A free lattice point: the cell's sample.
+    Found([u32; 3]),
+    /// The walk goes on.
+    Next,
+    /// Every box has been visited: the cell is covered (up to the lattice).
+    End,
+}
+
+impl Search {
+    /// The walk's start: the root box `[0, 2^levels)`.
+    pub(crate) fn new(levels: u32) -> Self {
+        Self {
+            x: [0; 3],
+            j: levels,
+            tries: 0,
+        }
+    }
+
+    /// Visits the next box of cell `id` (extent `ext`): skipped when outside the cell or
+    /// covered by one sample near; otherwise one dart, kept when free, and the walk goes
+    /// into the box's first child (a point's box has none).
+    pub(crate) fn visit(
+        &mut self,
+        plan: &PhasePlan,
+        id: u32,
+        ext: [u32; 3],
+        near: &[[i32; 3]],
+    ) -> Visit {
+        let l = &plan.lattice;
+        let d = l.dim;
+        let x = self.x;
+        let j = self.j;
+        if (0..d).all(|i| x[i] < ext[i]) {
+            let hi: [u32; 3] = core::array::from_fn(|i| {
+                if i < d {
+                    (x[i] + (1 << j)).min(ext[i])
+                } else {
+                    0
+                }
+            });
+            if !covered(l, x, hi, near) {
+                let stream = SETTLE_STREAM.wrapping_add(self.tries.wrapping_mul(4));
+                self.tries = self.tries.wrapping_add(1);
+                let p: [u32; 3] = core::array::from_fn(|i| {
+                    if i < d {
+                        x[i] + scale(
+                            draw(plan.keys, id, stream.wrapping_add(i as u32)),
+                            hi[i] - x[i],
+                        )
+                    } else {
+                        0
+                    }
+                });
+                if free(l, p, near) {
+                    return Visit::Found(p);
+                }
+                if j > 0 {
+                    self.j = j - 1;
+                    return Visit::Next;
+                }
+            }
+        }
+        if self.advance(l.levels, d) {
+            Visit::Next
+        } else {
+            Visit::End
+        }
+    }
+
+    /// Moves to the box after the current one's subtree: its next sibling, or its nearest
+    /// ancestor's; false past the root.
+    fn advance(&mut self, levels: u32, d: usize) -> bool {
+        while self.j < levels {
+            let j = self.j;
+            let b: u32 = (0..d).map(|i| ((self.x[i] >> j) & 1) << i).sum();
+            let parent = !((2u32 << j) - 1);
+            for i in 0..d {
+                self.x[i] &= parent;
+            }
+            if b + 1 < 1 << d {
+                for i in 0..d {
+                    self.x[i] += (((b + 1) >> i) & 1) << j;
+                }
+                return true;
+            }
+            self.j = j + 1;
+        }
+        false
+    }
+}
+
+/// The settling search of an empty cell `id` of extent `ext`, to its end: a free lattice
+/// point, or none when every part of the cell is covered or a single point in conflict.
+fn settle(plan: &PhasePlan, id: u32, ext: [u32; 3], near: &[[i32; 3]]) -> Option<[u32; 3]> {
+    let mut search = Search::new(plan.lattice.levels);
+    loop {
+        match search.visit(plan, id, ext, near) {
+            Visit::Found(p) => return Some(p),
+            Visit::Next => {}
+            Visit::End => return None,
+        }
+    }
+}
