@@ -92,46 +92,76 @@ fn reach(i: u32) -> i32 {
     return select(0, REACH, i < P.cells.w);
 }
 
+// Axis i of the neighbour at offset o from cell coordinate c: w = 1 when inside the grid,
+// x the neighbour's coordinate, y the shift of its image (a period on a wrap).
+fn axis_of(i: u32, c: u32, o: i32) -> vec3<u32> {
+    let cells = i32(P.cells[i]);
+    let v = i32(c) + o;
+    if v >= 0 && v < cells {
+        return vec3<u32>(u32(v), 0u, 1u);
+    }
+    if P.periodic[i] == 0u {
+        return vec3<u32>(0u);
+    }
+    let period = P.extent[i];
+    return vec3<u32>(u32(select(v - cells, v + cells, v < 0)), select(period, 0u - period, v < 0), 1u);
+}
+
+// The sample of the cell at offset o from cell c, in steps from c's corner; [3] = 1 when
+// there is one.
+fn neighbour(c: array<u32, 3>, o0: i32, o1: i32, o2: i32) -> array<i32, 4> {
+    let a0 = axis_of(0u, c[0], o0);
+    let a1 = axis_of(1u, c[1], o1);
+    let a2 = axis_of(2u, c[2], o2);
+    var none = array<i32, 4>(0, 0, 0, 0);
+    if a0.z == 0u || a1.z == 0u || a2.z == 0u {
+        return none;
+    }
+    let d = P.cells.w;
+    let at = index(array<u32, 3>(a0.x, a1.x, a2.x)) * d;
+    if grid[at] == EMPTY {
+        return none;
+    }
+    // Wrapping u32 sums, as the twin's: the true value is small.
+    var q = array<i32, 4>(0, 0, 0, 1);
+    q[0] = i32(corner(0u, a0.x) + grid[at] + a0.y - corner(0u, c[0]));
+    if d > 1u {
+        q[1] = i32(corner(1u, a1.x) + grid[at + 1u] + a1.y - corner(1u, c[1]));
+    }
+    if d > 2u {
+        q[2] = i32(corner(2u, a2.x) + grid[at + 2u] + a2.y - corner(2u, c[2]));
+    }
+    return q;
+}
+
 fn gather(c: array<u32, 3>) {
     count = 0u;
-    let d = P.cells.w;
     for (var o2 = -reach(2u); o2 <= reach(2u); o2++) {
         for (var o1 = -reach(1u); o1 <= reach(1u); o1++) {
             for (var o0 = -reach(0u); o0 <= reach(0u); o0++) {
-                var o = array<i32, 3>(o0, o1, o2);
-                var n = array<u32, 3>(0u, 0u, 0u);
-                var shift = array<u32, 3>(0u, 0u, 0u);
-                var inside = true;
-                for (var i = 0u; i < 3u; i++) {
-                    let cells = i32(P.cells[i]);
-                    var v = i32(c[i]) + o[i];
-                    if v < 0 || v >= cells {
-                        if P.periodic[i] == 0u {
-                            inside = false;
-                            break;
-                        }
-                        let period = P.extent[i];
-                        shift[i] = select(period, 0u - period, v < 0);
-                        v = select(v - cells, v + cells, v < 0);
-                    }
-                    n[i] = u32(v);
+                let q = neighbour(c, o0, o1, o2);
+                if q[3] == 1 {
+                    near[count] = array<i32, 3>(q[0], q[1], q[2]);
+                    count += 1u;
                 }
-                if !inside {
-                    continue;
-                }
-                let at = index(n) * d;
-                if grid[at] == EMPTY {
-                    continue;
-                }
-                var q = array<i32, 3>(0, 0, 0);
-                for (var i = 0u; i < d; i++) {
-                    q[i] = i32(corner(i, n[i]) + grid[at + i] + shift[i] - corner(i, c[i]));
-                }
-                near[count] = q;
-                count += 1u;
             }
         }
     }
+}
+
+// Whether p is free of every sample within reach of cell c, read straight from the grid
+// (a dart pass tests one point: no list is gathered).
+fn free_at(c: array<u32, 3>, p: array<u32, 3>) -> bool {
+    var ok = true;
+    for (var o2 = -reach(2u); o2 <= reach(2u) && ok; o2++) {
+        for (var o1 = -reach(1u); o1 <= reach(1u) && ok; o1++) {
+            for (var o0 = -reach(0u); o0 <= reach(0u) && ok; o0++) {
+                let q = neighbour(c, o0, o1, o2);
+                ok = q[3] == 0 || dist2(p, array<i32, 3>(q[0], q[1], q[2])) >= P.misc.x;
+            }
+        }
+    }
+    return ok;
 }
 
 // Unused axes are 0 in both points, and |p - q| < 2^15, so the three squares never wrap
@@ -258,7 +288,6 @@ fn step(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     if grid[id * d] != EMPTY {
         return;
     }
-    gather(c);
     var ext = array<u32, 3>(cell_extent(0u, c[0]), cell_extent(1u, c[1]), cell_extent(2u, c[2]));
     var got = array<u32, 4>(0u, 0u, 0u, 0u);
     if P.span.w == SETTLE {
@@ -266,6 +295,7 @@ fn step(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         if (s1 & ENDED) != 0u {
             return;
         }
+        gather(c);
         if (s1 & STARTED) == 0u {
             sx = array<u32, 3>(0u, 0u, 0u);
             sj = P.base.w;
@@ -298,7 +328,7 @@ fn step(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         for (var i = 0u; i < d; i++) {
             p[i] = scale(draw(id, P.span.w * 4u + i), ext[i]);
         }
-        got = array<u32, 4>(p[0], p[1], p[2], select(0u, 1u, free(p)));
+        got = array<u32, 4>(p[0], p[1], p[2], select(0u, 1u, free_at(c, p)));
     }
     if got[3] == 1u {
         if d > 2u {

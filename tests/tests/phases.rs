@@ -10,7 +10,9 @@ fn compare<const N: usize>(gpu: &poisson_gpu::Gpu, r: f64, periodic: bool, seeds
         let plan = PhasePlan::new([0.0; N], [1.0; N], r, [periodic; N], seed, DEFAULT_PASSES)
             .expect("a plan");
         let twin = plan.run(2);
-        let got = poisson_gpu::phases::run(gpu, &plan).expect("a GPU run");
+        let got = poisson_gpu::phases::run(gpu, &plan)
+            .expect("a GPU run")
+            .grid;
         let differ: Vec<usize> = (0..twin.len() / N)
             .filter(|&c| got[c * N..c * N + N] != twin[c * N..c * N + N])
             .collect();
@@ -50,8 +52,8 @@ fn two_gpu_runs_of_one_seed_are_equal_and_large_sets_match() {
         return;
     };
     let plan = PhasePlan::new([0.0; 2], [1.0; 2], 0.002, [false; 2], 9, DEFAULT_PASSES).unwrap();
-    let a = poisson_gpu::phases::run(&gpu, &plan).unwrap();
-    let b = poisson_gpu::phases::run(&gpu, &plan).unwrap();
+    let a = poisson_gpu::phases::run(&gpu, &plan).unwrap().grid;
+    let b = poisson_gpu::phases::run(&gpu, &plan).unwrap().grid;
     assert_eq!(a, b);
     assert_eq!(a, plan.run(2));
 }

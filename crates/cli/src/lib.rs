@@ -4,6 +4,7 @@
 //! - `flags`: the one table from library parameter names to flags, and the user's message;
 //! - `common`: what the subcommands share (timing, atomic output, PNGs, the GPU);
 //! - `density`: the radius-field flags and SVG output;
+//! - `device`: `--device gpu`, the phases algorithm on a GPU;
 //! - `cmd`: one module per subcommand.
 //!
 //! Every subcommand reports bad input as one line on stderr, `error: ...`, naming the
@@ -11,6 +12,7 @@
 
 mod cmd;
 mod common;
+mod device;
 pub mod flags;
 
 pub use flags::Cli;

@@ -138,7 +138,7 @@ fn domain_smaller_than_r_on_one_axis_and_r_equal_to_extent() {
     // r equal to the extent of [0, 1): two points of a half-open unit interval are always
     // closer than 1, so exactly one sample in 1D, in every algorithm. In 2D and 3D opposite
     // corners are sqrt(d) apart, so up to 2^d samples fit, and maximal mode still covers.
-    for algo in Algorithm::ALL {
+    for algo in Algorithm::GROWTH {
         for dim in [1usize, 2, 3] {
             let set = generate_dyn(
                 &Params {

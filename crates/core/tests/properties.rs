@@ -207,7 +207,7 @@ fn isotropic_in_every_orthant() {
 
 #[test]
 fn domain_smaller_than_r_holds_one_sample() {
-    for algo in Algorithm::ALL {
+    for algo in Algorithm::GROWTH {
         let pts = Sampler::<2>::new(1.0)
             .with_box([0.0, 0.0], [0.5, 0.3])
             .with_algorithm(algo)
@@ -410,7 +410,7 @@ fn million_seed_sweep() {
         .unwrap_or(1_000_000);
     let mut samples = 0u64;
     for seed in 0..seeds {
-        let algo = Algorithm::ALL[(seed % 4) as usize];
+        let algo = Algorithm::GROWTH[(seed % 4) as usize];
         let periodic = seed % 3 == 0;
         let disk = seed % 3 == 1;
         let mut s = Sampler::<2>::new(0.2)

@@ -24,7 +24,7 @@ fn every_dimension_holds_the_radius() {
     macro_rules! dims {
         ($($n:literal => $r:expr),*) => {$(
             // Maximal mode is covered by tests/maximal.rs (and refused above 4D).
-            for algo in Algorithm::ALL.into_iter().filter(|&a| $n <= 3 || a != Algorithm::Maximal) {
+            for algo in Algorithm::GROWTH.into_iter().filter(|&a| $n <= 3 || a != Algorithm::Maximal) {
                 let pts = Sampler::<$n>::new($r).with_box([0.0; $n], [2.0; $n]).with_seed(9).with_algorithm(algo).generate().unwrap();
                 let set = PointSet::from_points(&pts);
                 assert!(pts.len() > 10, "{} {algo}: {}", $n, pts.len());

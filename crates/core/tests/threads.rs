@@ -79,7 +79,7 @@ fn cases<const N: usize>(r: f64, along: f64, across: f64) {
         }
     });
     let ends: [bool; N] = core::array::from_fn(|i| i == 0 || i == N - 1);
-    for algorithm in Algorithm::ALL {
+    for algorithm in Algorithm::GROWTH {
         if algorithm == Algorithm::Maximal && N > 4 {
             continue;
         }
@@ -160,7 +160,7 @@ fn small_runs_are_one_grid_and_match_iter() {
 
 #[test]
 fn streaming_hands_over_the_generated_set() {
-    for algorithm in Algorithm::ALL {
+    for algorithm in Algorithm::GROWTH {
         let s = Sampler::<2>::new(0.02)
             .with_tile_size(40)
             .with_algorithm(algorithm)

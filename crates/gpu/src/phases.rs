@@ -187,11 +187,20 @@ impl Buffers {
     }
 }
 
-/// Runs `plan` on `gpu` and returns its grid, the same words as [`PhasePlan::run`].
+/// What a run on the device gave.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Run {
+    /// The grid, the same words as [`PhasePlan::run`].
+    pub grid: Vec<u32>,
+    /// Dispatches made: one per dart step, and each settling step's rounds.
+    pub dispatches: usize,
+}
+
+/// Runs `plan` on `gpu`: its grid, the same words as [`PhasePlan::run`].
 ///
 /// # Errors
 /// [`check_limits`], and the device's validation or readback errors.
-pub fn run(gpu: &Gpu, plan: &PhasePlan) -> Result<Vec<u32>> {
+pub fn run(gpu: &Gpu, plan: &PhasePlan) -> Result<Run> {
     check_limits(gpu, plan)?;
     let device = &gpu.device;
     let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
@@ -224,13 +233,16 @@ pub fn run(gpu: &Gpu, plan: &PhasePlan) -> Result<Vec<u32>> {
         pass.dispatch_workgroups(groups.min(ROW) as u32, groups.div_ceil(ROW) as u32, 1);
     };
     let mut enc = encoder();
+    let mut dispatches = 0;
     for (step, bind) in steps.iter().zip(&binds) {
         if step.pass != SETTLE {
             dispatch(&mut enc, step, bind);
+            dispatches += 1;
             continue;
         }
         // A settling step: dispatched until no lane is left searching.
         loop {
+            dispatches += ROUNDS;
             for _ in 0..ROUNDS {
                 enc.clear_buffer(&b.searching, 0, None);
                 dispatch(&mut enc, step, bind);
@@ -251,5 +263,8 @@ pub fn run(gpu: &Gpu, plan: &PhasePlan) -> Result<Vec<u32>> {
         return Err(GpuError::Validation(e.to_string()));
     }
     let bytes = gpu.read_buffer(&b.grid_back)?;
-    Ok(bytemuck::cast_slice(&bytes).to_vec())
+    Ok(Run {
+        grid: bytemuck::cast_slice(&bytes).to_vec(),
+        dispatches,
+    })
 }

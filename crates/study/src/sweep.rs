@@ -72,7 +72,7 @@ impl Config {
         Self {
             scaling: dims.iter().map(|&d| scaling_radii(d, false)).collect(),
             dims,
-            algorithms: Algorithm::ALL.to_vec(),
+            algorithms: Algorithm::GROWTH.to_vec(),
             ks: vec![1, 2, 4, 8, 15, 30, 60, 120],
             seeds: 3,
             seed: 1,
@@ -91,7 +91,7 @@ impl Config {
         Self {
             scaling: dims.iter().map(|&d| scaling_radii(d, true)).collect(),
             dims,
-            algorithms: Algorithm::ALL.to_vec(),
+            algorithms: Algorithm::GROWTH.to_vec(),
             ks: vec![1, 4, 30],
             seeds: 2,
             seed: 1,

@@ -1,8 +1,8 @@
 //! `bench`: the median generation time in process, after a warm-up.
 
 use crate::common::{fmt_opt, timed_counted};
-use crate::flags::BenchArgs;
 use crate::flags::names::REPS;
+use crate::flags::{BenchArgs, Device};
 use anyhow::{Result, bail};
 use poisson_measure::rho;
 
@@ -13,6 +13,9 @@ use poisson_measure::rho;
 pub fn run(a: &BenchArgs) -> Result<()> {
     if a.reps == 0 {
         bail!("{REPS} must be at least 1, got 0");
+    }
+    if a.device.device == Device::Gpu {
+        return on_gpu(a);
     }
     let params = crate::flags::sample_params(&a.sample)?;
     let (warm, mut got, _) = timed_counted(&params)?;
@@ -52,6 +55,46 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         if params.count.is_some() {
             println!("radius: {}\nruns: {}", got.radius, got.runs);
         }
+    }
+    Ok(())
+}
+
+/// `bench --device gpu`: the median of the GPU runs after a warm-up (which builds the
+/// pipeline), readback included; the JSON adds the adapter, dispatches and passes.
+fn on_gpu(a: &BenchArgs) -> Result<()> {
+    let params = crate::device::params(&a.sample)?;
+    let device = crate::device::OnGpu::open(&params, a.device.adapter.as_deref())?;
+    let (mut set, mut dispatches, _) = device.run()?;
+    let mut times = Vec::with_capacity(a.reps);
+    for _ in 0..a.reps {
+        let (s, d, secs) = device.run()?;
+        (set, dispatches) = (s, d);
+        times.push(secs);
+    }
+    let median = poisson_measure::median(&times);
+    let samples = set.len();
+    let per_s = samples as f64 / median.max(1e-12);
+    let rho = rho(params.radius, samples, params.volume(), params.dim);
+    let adapter = device.adapter();
+    let passes = device.plan.passes;
+    if a.json {
+        let v = serde_json::json!({
+            "samples": samples,
+            "median_s": median,
+            "samples_per_s": per_s,
+            "rho": rho,
+            "device": "gpu",
+            "adapter": adapter,
+            "passes": passes,
+            "dispatches": dispatches,
+        });
+        println!("{v}");
+    } else {
+        println!(
+            "samples: {samples}\nmedian_s: {median:.6}\nsamples_per_s: {per_s:.0}\nrho: {}\n\
+             adapter: {adapter}\npasses: {passes}\ndispatches: {dispatches}",
+            fmt_opt(rho)
+        );
     }
     Ok(())
 }

@@ -1,8 +1,9 @@
-//! `bench-gpu`: the spectrum shader against its CPU twin, and points to PNG.
+//! `bench-gpu`: the spectrum shader against its CPU twin, generation by the phases
+//! algorithm on the GPU against its CPU twin, and points to PNG.
 
 use crate::common::{list, median_time, open_gpu, timed};
 use crate::flags::BenchGpuArgs;
-use crate::flags::names::{FREQUENCIES, POINTS};
+use crate::flags::names::{FREQUENCIES, PHASES, POINTS};
 use crate::flags::user_error;
 use anyhow::Result;
 use poisson_core::{Params, Spacing};
@@ -51,6 +52,9 @@ pub fn run(a: &BenchGpuArgs) -> Result<()> {
             println!("| {n} | {k}x{k} | {g:.4} | {c:.4} | {:.2}x |", c / g);
         }
     }
+    if !a.phases.trim().is_empty() {
+        phases(a, &gpu)?;
+    }
     if a.render_points > 0 {
         // About the requested count: Bridson at rho ~0.73 in the unit square.
         let r = (0.623 / a.render_points as f64).sqrt();
@@ -80,6 +84,49 @@ pub fn run(a: &BenchGpuArgs) -> Result<()> {
             "\npoints to PNG: {} points at {w}x{h}: median {s:.3} s (render, readback, PNG encode; {} bytes); generation took {gen_s:.3} s",
             points.len(),
             png.len()
+        );
+    }
+    Ok(())
+}
+
+/// The phases table: each count's median GPU run (readback included) against the CPU twin on
+/// every core, the same set.
+fn phases(a: &BenchGpuArgs, gpu: &poisson_gpu::Gpu) -> Result<()> {
+    let ns: Vec<usize> = list(PHASES, &a.phases)?;
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    println!(
+        "\n| samples (2D, phases) | GPU median s | GPU samples/s | dispatches | CPU twin median s ({threads} threads) | CPU / GPU |"
+    );
+    println!("|---:|---:|---:|---:|---:|---:|");
+    for n in ns {
+        // rho ~0.78 for the phases algorithm: r = rho * sqrt(2 / (sqrt(3) n)).
+        let r = 0.78 * (2.0 / (3f64.sqrt() * n.max(1) as f64)).sqrt();
+        let mut params = Params::new(2, Spacing::Radius(r));
+        params.algorithm = poisson_core::Algorithm::Phases;
+        let plan = poisson_core::phase_plan_dyn(&params).map_err(|e| user_error(&e))?;
+        poisson_gpu::phases::check_limits(gpu, &plan).map_err(|e| user_error(&e))?;
+        let mut got = (0, 0);
+        let g = median_time(
+            || {
+                let run = poisson_gpu::phases::run(gpu, &plan).map_err(|e| user_error(&e))?;
+                got = (plan.set(&run.grid).len(), run.dispatches);
+                Ok(())
+            },
+            a.reps,
+        )?;
+        let c = median_time(
+            || {
+                std::hint::black_box(plan.run(0));
+                Ok(())
+            },
+            a.reps,
+        )?;
+        println!(
+            "| {} | {g:.4} | {:.0} | {} | {c:.4} | {:.2}x |",
+            got.0,
+            got.0 as f64 / g,
+            got.1,
+            c / g
         );
     }
     Ok(())

@@ -2,10 +2,10 @@
 //! as the tiles finish (streamed: only a band of tiles is in memory), atomically.
 
 use crate::common::{check_out_dir, fmt_opt, in_memory, timed, timed_counted, write_atomic};
-use crate::flags::names::{DIM, DOT_SCALE, FORMAT, INITIAL, OUT};
+use crate::flags::names::{DEVICE, DIM, DOT_SCALE, FORMAT, INITIAL, OUT};
 use crate::flags::user_error;
-use crate::flags::{GenerateArgs, OutFormat};
-use anyhow::{Context, Result, anyhow};
+use crate::flags::{Device, GenerateArgs, OutFormat};
+use anyhow::{Context, Result, anyhow, bail};
 use poisson_core::{Achieved, stream_dyn};
 use poisson_io as io;
 use poisson_measure::rho;
@@ -17,7 +17,12 @@ use std::time::Instant;
 /// # Errors
 /// Bad parameters, an unwritable output.
 pub fn run(a: &GenerateArgs) -> Result<()> {
-    let params = crate::flags::sample_params(&a.sample)?;
+    let gpu = a.device.device == Device::Gpu;
+    let params = if gpu {
+        crate::device::params(&a.sample)?
+    } else {
+        crate::flags::sample_params(&a.sample)?
+    };
     let format = match (a.format, &a.out) {
         (Some(f), _) => f,
         (None, Some(out)) => {
@@ -29,9 +34,13 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
         check_out_dir(OUT, out)?;
     }
     let format = match format {
+        OutFormat::Svg if gpu => bail!("{FORMAT} svg is not made with {DEVICE} gpu"),
         OutFormat::Svg => return svg(a, &params),
         OutFormat::Points(f) => f,
     };
+    if gpu {
+        return on_gpu(a, &params, format);
+    }
     if in_memory(&params) {
         let (set, got, secs) = timed_counted(&params)?;
         let write =
@@ -89,6 +98,25 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
     // A count streamed reports the radius it searched.
     let got = got.filter(|_| params.count.is_some());
     summary(&params, count, secs, got.as_ref());
+    Ok(())
+}
+
+/// `--device gpu`: the set made on the GPU, written as the CPU's in-memory sets are.
+fn on_gpu(a: &GenerateArgs, params: &poisson_core::Params, format: io::Format) -> Result<()> {
+    let device = crate::device::OnGpu::open(params, a.device.adapter.as_deref())?;
+    let (set, dispatches, secs) = device.run()?;
+    let write =
+        |w: &mut dyn std::io::Write| io::write(&set, format, w).map_err(anyhow::Error::from);
+    match &a.out {
+        Some(out) => write_atomic(OUT, out, write)?,
+        None => write(&mut std::io::stdout().lock()).context("writing to stdout")?,
+    }
+    summary(params, set.len(), secs, None);
+    eprintln!(
+        "on the GPU: {} ({dispatches} dispatches, {} dart passes)",
+        device.adapter(),
+        device.plan.passes
+    );
     Ok(())
 }
 

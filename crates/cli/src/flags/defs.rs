@@ -272,6 +272,9 @@ pub struct BenchGpuArgs {
     /// Use the first adapter whose name contains NAME.
     #[arg(long)]
     pub adapter: Option<String>,
+    /// Sample counts for the phases generation timing, 2D (comma-separated; empty skips it).
+    #[arg(long, default_value = "100000,1000000")]
+    pub phases: String,
 }
 
 /// Parses `WxH`.
@@ -415,8 +418,9 @@ pub struct SampleArgs {
     /// Make every axis periodic (toroidal; boxes only).
     #[arg(long)]
     pub periodic: bool,
-    /// Candidate scheme: bridson, surface, dart, or maximal (Bridson, then every gap filled;
-    /// up to 4D). Default bridson; surface with --count.
+    /// Candidate scheme: bridson, surface, dart, maximal (Bridson, then every gap filled;
+    /// up to 4D), or phases (exact and maximal by phase groups on an integer lattice, the
+    /// GPU's algorithm; boxes in 1 to 3D). Default bridson; surface with --count.
     #[arg(long, value_parser = parse_algorithm)]
     pub algorithm: Option<Algorithm>,
     /// Memory budget for one run, in MiB.
@@ -503,12 +507,45 @@ fn parse_out_format(s: &str) -> anyhow::Result<OutFormat> {
         .map_err(|_| anyhow!("--format must be csv, json, npy or svg, got {s:?}"))
 }
 
+/// Where a set is made.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Device {
+    /// On the CPU.
+    #[default]
+    Cpu,
+    /// On a GPU: the phases algorithm.
+    Gpu,
+}
+
+fn parse_device(s: &str) -> anyhow::Result<Device> {
+    match s {
+        "cpu" => Ok(Device::Cpu),
+        "gpu" => Ok(Device::Gpu),
+        _ => Err(anyhow!("must be cpu or gpu, got {s:?}")),
+    }
+}
+
+/// `--device` and `--adapter`.
+#[derive(Debug, Clone, Args)]
+pub struct DeviceArgs {
+    /// cpu, or gpu: the phases algorithm on the GPU (implied), the same bytes as
+    /// `--algorithm phases` on the CPU.
+    #[arg(long, default_value = "cpu", value_parser = parse_device)]
+    pub device: Device,
+    /// With --device gpu: the first adapter whose name contains NAME.
+    #[arg(long)]
+    pub adapter: Option<String>,
+}
+
 /// `generate`.
 #[derive(Debug, Args)]
 pub struct GenerateArgs {
     /// The run.
     #[command(flatten)]
     pub sample: SampleArgs,
+    /// Where the set is made.
+    #[command(flatten)]
+    pub device: DeviceArgs,
     /// Output format: csv, json, npy, or svg (one circle per sample, 2D; default: from the
     /// --out extension, else csv).
     #[arg(long, value_parser = parse_out_format)]
@@ -569,6 +606,9 @@ pub struct BenchArgs {
     /// The run.
     #[command(flatten)]
     pub sample: SampleArgs,
+    /// Where the set is made.
+    #[command(flatten)]
+    pub device: DeviceArgs,
     /// Timed runs after one warm-up.
     #[arg(long, default_value_t = 5)]
     pub reps: usize,

@@ -50,14 +50,19 @@ pub const FLAGS: &[(&str, &str)] = &[
     ("mask", "--mask"),
     ("levels", "--levels"),
     ("values", "--values"),
+    ("device", "--device"),
 ];
 
 // The flags the commands name in their own messages; `NAMED` lists them for the test that
 // checks each against clap's command tree.
 /// `--adapter`.
 pub const ADAPTER: &str = "--adapter";
+/// `--algorithm`.
+pub const ALGORITHM: &str = "--algorithm";
 /// `--algorithms`.
 pub const ALGORITHMS: &str = "--algorithms";
+/// `--device`.
+pub const DEVICE: &str = "--device";
 /// `--axes`.
 pub const AXES: &str = "--axes";
 /// `--density`.
@@ -86,6 +91,8 @@ pub const MEMORY_MIB: &str = "--memory-mib";
 pub const OUT: &str = "--out";
 /// `--periodic`.
 pub const PERIODIC: &str = "--periodic";
+/// `--phases`.
+pub const PHASES: &str = "--phases";
 /// `--points`.
 pub const POINTS: &str = "--points";
 /// `--radial`.
@@ -126,6 +133,8 @@ pub const VALUES: &str = "--values";
 /// Every flag constant above.
 pub const NAMED: &[&str] = &[
     ADAPTER,
+    ALGORITHM,
+    DEVICE,
     ALGORITHMS,
     AXES,
     DENSITY,
@@ -141,6 +150,7 @@ pub const NAMED: &[&str] = &[
     MEMORY_MIB,
     OUT,
     PERIODIC,
+    PHASES,
     POINTS,
     RADIAL,
     RADIUS,

@@ -95,7 +95,7 @@ fn run<const N: usize>(input: &Input) {
     if !(cells <= 4096.0) {
         return;
     }
-    let algorithm = Algorithm::ALL[usize::from(input.algorithm) % Algorithm::ALL.len()];
+    let algorithm = Algorithm::GROWTH[usize::from(input.algorithm) % Algorithm::GROWTH.len()];
     let mut s = Sampler::<N>::new(a)
         .with_box(min, max)
         .with_periodic_axes(periodic)

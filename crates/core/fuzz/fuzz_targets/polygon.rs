@@ -47,7 +47,7 @@ fuzz_target!(|input: Input| {
     } else {
         extent / 16.0
     };
-    let algorithm = Algorithm::ALL[usize::from(input.algorithm) % Algorithm::ALL.len()];
+    let algorithm = Algorithm::GROWTH[usize::from(input.algorithm) % Algorithm::GROWTH.len()];
     let initial: Vec<[f64; 2]> = input
         .initial
         .iter()

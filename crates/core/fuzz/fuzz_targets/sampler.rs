@@ -36,7 +36,7 @@ fn run<const N: usize>(input: &Input) {
     let min: [f64; N] = core::array::from_fn(|i| input.lo[i]);
     let max: [f64; N] = core::array::from_fn(|i| input.lo[i] + input.extent[i]);
     let periodic: [bool; N] = core::array::from_fn(|i| input.periodic >> i & 1 == 1);
-    let algorithm = Algorithm::ALL[usize::from(input.algorithm) % Algorithm::ALL.len()];
+    let algorithm = Algorithm::GROWTH[usize::from(input.algorithm) % Algorithm::GROWTH.len()];
     let shape = if input.ball {
         Shape::Ball(Ball {
             center: min,

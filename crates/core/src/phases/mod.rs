@@ -35,6 +35,7 @@
 mod run;
 
 use crate::error::{Error, Result};
+use crate::pointset::PointSet;
 
 /// The most dimensions the phases sampler runs in: 3 cells between two cells of one colour
 /// must be wider than the radius, `2 * width >= radius / unit`, which holds up to 3D.
@@ -172,7 +173,8 @@ impl PhasePlan {
     /// Plans a run over the box `[lo, hi)` with minimum distance `radius`.
     ///
     /// # Errors
-    /// [`Error::Parameter`] naming `dimension` (over [`MAX_DIM`]), `radius` (not finite and
+    /// [`Error::AlgorithmDimension`] over [`MAX_DIM`]; [`Error::InvalidRadius`];
+    /// [`Error::Parameter`] naming `radius` (not finite and
     /// positive, or so small the grid would pass [`MAX_CELLS`]), `bounds` (not finite, empty,
     /// or so far from the origin that f64 cannot hold a cell of [`MIN_WIDTH`] steps),
     /// `periodic` (a periodic axis shorter than 5 cells) or `passes`.
@@ -252,16 +254,33 @@ impl PhasePlan {
     /// The samples of a grid, cell by cell (axis 0 fastest), as exact f64 coordinates.
     #[must_use]
     pub fn points<const N: usize>(&self, grid: &[u32]) -> Vec<[f64; N]> {
+        debug_assert_eq!(N, self.lattice.dim);
+        self.coords(grid)
+            .chunks_exact(N)
+            .map(|p| core::array::from_fn(|i| p[i]))
+            .collect()
+    }
+
+    /// [`PhasePlan::points`] as a [`PointSet`], for any dimension.
+    #[must_use]
+    pub fn set(&self, grid: &[u32]) -> PointSet {
+        PointSet {
+            dim: self.lattice.dim,
+            coords: self.coords(grid),
+        }
+    }
+
+    /// The samples' coordinates, `dim` a sample.
+    fn coords(&self, grid: &[u32]) -> Vec<f64> {
         let l = &self.lattice;
         let d = l.dim;
-        debug_assert_eq!(N, d);
         let mut out = Vec::new();
         for (id, cell) in grid.chunks_exact(d).enumerate() {
             if cell[0] == EMPTY {
                 continue;
             }
             let c = l.coords(id as u32);
-            out.push(core::array::from_fn(|i| {
+            out.extend((0..d).map(|i| {
                 let g = l.origin[i] + i64::from(l.corner(i, c[i])) + i64::from(cell[i]);
                 g as f64 * l.unit
             }));
@@ -274,10 +293,11 @@ impl PhasePlan {
 fn check_inputs(lo: &[f64], hi: &[f64], radius: f64, passes: u32) -> Result<()> {
     let n = lo.len();
     if n == 0 || n > MAX_DIM {
-        return Err(Error::parameter_error(
-            "dimension",
-            format!("the phases algorithm runs in 1 to {MAX_DIM} dimensions, got {n}"),
-        ));
+        return Err(Error::AlgorithmDimension {
+            algorithm: "phases",
+            got: n,
+            max: MAX_DIM,
+        });
     }
     if !(radius.is_finite() && radius > 0.0) {
         return Err(Error::InvalidRadius(radius));

@@ -83,7 +83,7 @@ fn bad_parameters_name_themselves() {
     let e = PhasePlan::new([0.0; 2], [1.0; 2], 0.4, [true, false], 0, 8).unwrap_err();
     assert!(e.to_string().contains("periodic"), "{e}");
     let e = PhasePlan::new([0.0; 4], [1.0; 4], 0.3, [false; 4], 0, 8).unwrap_err();
-    assert!(e.to_string().contains("dimension"), "{e}");
+    assert_eq!(e.parameter(), Some("algorithm"), "{e}");
     let e = PhasePlan::new([0.0; 2], [1.0; 2], 1e-6, [false; 2], 0, 8).unwrap_err();
     assert!(e.to_string().contains("radius"), "{e}");
     assert!(PhasePlan::new([0.0; 2], [1.0; 2], f64::NAN, [false; 2], 0, 8).is_err());

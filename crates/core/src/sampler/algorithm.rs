@@ -19,11 +19,26 @@ pub enum Algorithm {
     /// uncovered grid cells are subdivided until no point of the domain is farther than r from
     /// a sample. Dimensions 1 to [`MAXIMAL_MAX_DIM`](crate::limits::MAXIMAL_MAX_DIM).
     Maximal,
+    /// Exact and maximal by phase groups on an integer lattice, made for compute shaders
+    /// ([`phases`](crate::phases), Wei 2008 and Ebeida et al. 2012); its twin runs on the GPU
+    /// with the same output. Boxes (periodic axes too) in 1 to 3 dimensions; `k` is unused.
+    Phases,
 }
 
 impl Algorithm {
     /// Every algorithm, in a stable order.
-    pub const ALL: [Self; 4] = [Self::Bridson, Self::Surface, Self::Dart, Self::Maximal];
+    pub const ALL: [Self; 5] = [
+        Self::Bridson,
+        Self::Surface,
+        Self::Dart,
+        Self::Maximal,
+        Self::Phases,
+    ];
+
+    /// The algorithms grown by Bridson's machinery, which take every option (shapes, fields,
+    /// counts, initial points) in any dimension ([`Algorithm::Maximal`] up to
+    /// [`MAXIMAL_MAX_DIM`](crate::limits::MAXIMAL_MAX_DIM)).
+    pub const GROWTH: [Self; 4] = [Self::Bridson, Self::Surface, Self::Dart, Self::Maximal];
 
     /// The name used on the command line.
     #[must_use]
@@ -33,6 +48,7 @@ impl Algorithm {
             Self::Surface => "surface",
             Self::Dart => "dart",
             Self::Maximal => "maximal",
+            Self::Phases => "phases",
         }
     }
 }
@@ -46,7 +62,7 @@ impl core::str::FromStr for Algorithm {
             .ok_or_else(|| {
                 Error::parameter_error(
                     "algorithm",
-                    format!("must be one of bridson, surface, dart, maximal, got {s:?}"),
+                    format!("must be one of bridson, surface, dart, maximal, phases, got {s:?}"),
                 )
             })
     }

@@ -7,8 +7,38 @@
 use super::drive::Grow;
 use super::query::euclid2;
 use super::shell::direction;
-use super::{GROUP, Progress, SURFACE_EPS, Samples};
+use super::{GROUP, Progress, RECENT, SURFACE_EPS, Samples};
 use crate::sampler::Algorithm;
+
+/// How a run proposes candidates.
+#[derive(Clone, Copy)]
+pub(super) struct Rule {
+    pub(super) k: usize,
+    pub(super) r: f64,
+    pub(super) algorithm: Algorithm,
+    /// cos and sin of the surface variant's angle step 2 pi / k.
+    pub(super) step: (f64, f64),
+}
+
+/// The samples within [`gather_reach2`](super::query::gather_reach2) of the current parent (2D only).
+pub(super) struct Gathered<const N: usize> {
+    /// The first `len` entries are valid; the buffer holds one per offset of the parent's
+    /// window.
+    pub(super) points: Vec<[f64; N]>,
+    pub(super) len: usize,
+    /// The occupied cells of the parent's window, the first pass of [`Samples::gather`].
+    pub(super) ids: Vec<u32>,
+    /// Whether each parent's neighbourhood is gathered and its candidates tested in groups
+    /// (2D, k >= [`gather_min_k`](super::gather_min_k)); the result is the same either way.
+    pub(super) on: bool,
+}
+
+/// The samples that blocked the latest candidates (at infinity until filled), a ring whose
+/// next slot is `next`.
+pub(super) struct Recent<const N: usize> {
+    pub(super) points: [[f64; N]; RECENT],
+    pub(super) next: usize,
+}
 
 impl<const N: usize> Samples<N> {
     pub(super) fn grow(&mut self) -> Option<usize> {

@@ -60,6 +60,8 @@ pub(super) fn step<G: Grow + ?Sized>(g: &mut G) -> core::result::Result<Option<u
             None => g.fill_gap(),
             found => Ok(found),
         },
+        // Never grown: the plan runs it apart (`plan.rs`); a growth run of it ends at once.
+        Algorithm::Phases => Ok(None),
     }
 }
 

@@ -63,6 +63,7 @@ mod count;
 mod drive;
 mod fill;
 mod levels;
+mod phases;
 mod plan;
 mod query;
 mod run;
@@ -75,6 +76,7 @@ mod tiling;
 mod variable;
 use crate::field::RadiusField;
 pub use algorithm::Algorithm;
+use candidates::{Gathered, Recent, Rule};
 use fill::Fill;
 pub use levels::Levels;
 pub use plan::RunKind;
@@ -359,6 +361,9 @@ impl<const N: usize> Sampler<N> {
             RunPlan::Counted | RunPlan::CountStream(_) => Err(Error::Unsupported {
                 what: "a lazy run (iter) with a count, a progressive order or per-axis radii",
             }),
+            RunPlan::Phases(_) => Err(Error::Unsupported {
+                what: "a lazy run (iter) with the phases algorithm",
+            }),
             RunPlan::Tiled(..) | RunPlan::OneGrid => Samples::start(self),
         }
     }
@@ -388,6 +393,7 @@ impl<const N: usize> Sampler<N> {
                 .generate_counted(progress, cancel)
                 .map(|run| run.points),
             RunPlan::Field(spec) => variable::generate(self, spec, &mut progress, cancel),
+            RunPlan::Phases(plan) => Ok(phases::generate(self, &plan)),
             RunPlan::FieldTiled(spec, plan) => {
                 variable::check_tiled(self, spec, None)?;
                 let mut out = Vec::new();
@@ -503,7 +509,7 @@ impl<const N: usize> Sampler<N> {
                 sink(&run.points)?;
                 Ok((run.points.len(), got(run.radius, run.axis_radii, run.runs)))
             }
-            RunPlan::Field(_) | RunPlan::OneGrid => {
+            RunPlan::Field(_) | RunPlan::OneGrid | RunPlan::Phases(_) => {
                 let points = self.generate_with(progress, cancel)?;
                 sink(&points)?;
                 Ok(plain(points.len()))
@@ -557,36 +563,6 @@ pub struct Samples<const N: usize> {
     recent: Recent<N>,
     /// Where the run may place samples and draw darts.
     area: Area<N>,
-}
-
-/// How a run proposes candidates.
-#[derive(Clone, Copy)]
-struct Rule {
-    k: usize,
-    r: f64,
-    algorithm: Algorithm,
-    /// cos and sin of the surface variant's angle step 2 pi / k.
-    step: (f64, f64),
-}
-
-/// The samples within [`gather_reach2`] of the current parent (2D only).
-struct Gathered<const N: usize> {
-    /// The first `len` entries are valid; the buffer holds one per offset of the parent's
-    /// window.
-    points: Vec<[f64; N]>,
-    len: usize,
-    /// The occupied cells of the parent's window, the first pass of [`Samples::gather`].
-    ids: Vec<u32>,
-    /// Whether each parent's neighbourhood is gathered and its candidates tested in groups
-    /// (2D, k >= [`gather_min_k`]); the result is the same either way.
-    on: bool,
-}
-
-/// The samples that blocked the latest candidates (at infinity until filled), a ring whose
-/// next slot is `next`.
-struct Recent<const N: usize> {
-    points: [[f64; N]; RECENT],
-    next: usize,
 }
 
 impl<const N: usize> core::fmt::Debug for Samples<N> {

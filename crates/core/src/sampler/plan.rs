@@ -5,6 +5,7 @@ use super::variable::{self, FieldSpec};
 use super::{Algorithm, Sampler, checks, tiling};
 use crate::domain::Aabb;
 use crate::error::Result;
+use crate::phases::PhasePlan;
 
 /// The kind of run a [`Sampler`] makes ([`Sampler::run_kind`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -27,6 +28,9 @@ pub enum RunKind {
     /// One grid over the whole domain: a small domain, a short periodic axis, or initial
     /// points.
     OneGrid,
+    /// [`Algorithm::Phases`]: its own lattice and grid, every colour of cells on every
+    /// thread (or on a GPU, with the same output).
+    Phases,
 }
 
 /// A run's plan: its kind, with what the kind needs.
@@ -43,6 +47,8 @@ pub(super) enum RunPlan<'a, const N: usize> {
     Tiled(Aabb<N>, tiling::Plan<N>),
     /// See [`RunKind::OneGrid`].
     OneGrid,
+    /// See [`RunKind::Phases`]: the lattice and grid.
+    Phases(PhasePlan),
 }
 
 impl<const N: usize> RunPlan<'_, N> {
@@ -55,11 +61,12 @@ impl<const N: usize> RunPlan<'_, N> {
             Self::FieldTiled(..) => RunKind::FieldTiled,
             Self::Tiled(..) => RunKind::Tiled,
             Self::OneGrid => RunKind::OneGrid,
+            Self::Phases(_) => RunKind::Phases,
         }
     }
 }
 
-/// The one place the kind of a run is decided. A count, a progressive order or per-axis
+/// The one place the kind of a run is decided. The phases algorithm has its own plan; a count, a progressive order or per-axis
 /// radii wrap whole runs (of any other kind) and come first, a large count alone streamed;
 /// then a field, tiled at its r_max unless the domain is small or has initial points; initial points
 /// with maximal mode or a periodic axis need one grid; anything else is tiled where the
@@ -69,6 +76,9 @@ impl<const N: usize> RunPlan<'_, N> {
 /// The parameter checks of a plain run ([`checks::validate`]); the other kinds check their
 /// own when they start.
 pub(super) fn plan<const N: usize>(s: &Sampler<N>) -> Result<RunPlan<'_, N>> {
+    if s.algorithm == Algorithm::Phases {
+        return super::phases::plan(s).map(RunPlan::Phases);
+    }
     if s.has_terms() {
         return Ok(match s.count {
             Some(n) if super::count::streams(s) => RunPlan::CountStream(n),
@@ -131,6 +141,10 @@ mod tests {
                 RunKind::OneGrid,
             ),
             (big.clone().with_count(100), RunKind::Counted),
+            (
+                big.clone().with_algorithm(Algorithm::Phases),
+                RunKind::Phases,
+            ),
             (small.clone().with_count(3_000_000), RunKind::CountStream),
             (
                 small.clone().with_count(3_000_000).with_progressive(true),
@@ -163,6 +177,7 @@ mod tests {
                     assert!(lazy.is_err(), "{s:?}");
                 }
                 RunKind::Tiled | RunKind::OneGrid => assert!(lazy.is_ok(), "{s:?}"),
+                RunKind::Phases => assert!(lazy.is_err(), "{s:?}"),
             }
         }
         // A plain run's parameters are checked once, by the plan.
