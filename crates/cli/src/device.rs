@@ -5,7 +5,8 @@ use crate::flags::names::{ADAPTER, ALGORITHM, DEVICE};
 use crate::flags::{SampleArgs, sample_params, user_error};
 use anyhow::{Result, anyhow, bail};
 use poisson_core::phases::PhasePlan;
-use poisson_core::{Algorithm, Params, PointSet, phase_plan_dyn};
+use poisson_core::phases::plan_dyn;
+use poisson_core::{Algorithm, Params, PointSet};
 use std::time::Instant;
 
 /// The parameters of a GPU run: `--algorithm phases`, implied when absent.
@@ -36,7 +37,7 @@ impl OnGpu {
     /// # Errors
     /// The plan's parameter errors, no adapter, an adapter whose limits the grid passes.
     pub fn open(params: &Params, adapter: Option<&str>) -> Result<Self> {
-        let plan = phase_plan_dyn(params).map_err(|e| user_error(&e))?;
+        let plan = plan_dyn(params).map_err(|e| user_error(&e))?;
         let gpu = poisson_gpu::Gpu::new(adapter).map_err(|e| match adapter {
             Some(a) => anyhow!("{DEVICE} gpu {ADAPTER} {a:?}: {e}"),
             None => anyhow!("{DEVICE} gpu: {e}"),

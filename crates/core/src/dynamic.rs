@@ -34,22 +34,6 @@ pub fn with_sampler<W: WithSampler>(params: &Params, work: W) -> Result<W::Outpu
     with_dim(params.dim, Build(params, work))?
 }
 
-/// The phases plan of `params` ([`Sampler::phase_plan`]) in the dimension `params.dim`: what
-/// `poisson_gpu::phases::run` runs on a device.
-///
-/// # Errors
-/// As [`Sampler::phase_plan`], plus [`Params::validate`]'s.
-pub fn phase_plan_dyn(params: &Params) -> Result<crate::phases::PhasePlan> {
-    struct Plan;
-    impl WithSampler for Plan {
-        type Output = Result<crate::phases::PhasePlan>;
-        fn run<const N: usize>(self, sampler: Sampler<N>) -> Self::Output {
-            sampler.phase_plan()
-        }
-    }
-    with_sampler(params, Plan)?
-}
-
 /// Generates a set in the dimension `params.dim`, calling `progress` as it goes and stopping
 /// when `cancel` becomes true.
 ///

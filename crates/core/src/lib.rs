@@ -51,9 +51,7 @@ mod spacing;
 
 pub use dispatch::{WithDim, with_dim};
 pub use domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
-pub use dynamic::{
-    WithSampler, generate_counted_dyn, generate_dyn, phase_plan_dyn, stream_dyn, with_sampler,
-};
+pub use dynamic::{WithSampler, generate_counted_dyn, generate_dyn, stream_dyn, with_sampler};
 pub use error::{Error, Result};
 pub use grid::ulp;
 pub use params::{Params, Resources, ShapeKind};

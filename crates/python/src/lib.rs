@@ -94,7 +94,7 @@ fn array(py: Python<'_>, set: PointSet) -> PyResult<Bound<'_, PyArray2<f64>>> {
 
 /// Generates one set; see `poisson_lab.generate`.
 #[pyfunction]
-#[pyo3(signature = (dim, radius, k, seed, shape, bounds, periodic, algorithm, count = None, progressive = false))]
+#[pyo3(signature = (dim, radius, k, seed, shape, bounds, periodic, algorithm, count = None, progressive = false, threads = 0, device = "cpu", adapter = None))]
 #[allow(
     clippy::too_many_arguments,
     reason = "the keyword arguments of generate"
@@ -111,6 +111,9 @@ fn generate<'py>(
     algorithm: Option<&str>,
     count: Option<usize>,
     progressive: bool,
+    threads: usize,
+    device: &str,
+    adapter: Option<&str>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let spacing = match (count, radius) {
         (Some(_), Some(_)) => return Err(value_error("count and radius are exclusive: give one")),
@@ -122,13 +125,59 @@ fn generate<'py>(
             ));
         }
     };
+    let gpu = match device {
+        "cpu" => false,
+        "gpu" => true,
+        _ => {
+            return Err(value_error(format!(
+                "device must be \"cpu\" or \"gpu\", got {device:?}"
+            )));
+        }
+    };
+    let algorithm = match (gpu, algorithm) {
+        (true, None | Some("phases")) => Some("phases"),
+        (true, Some(other)) => {
+            return Err(value_error(format!(
+                "device \"gpu\" runs algorithm \"phases\" only, got algorithm {other:?}"
+            )));
+        }
+        (false, a) => a,
+    };
     let mut p = params(dim, spacing, k, seed, shape, bounds, periodic, algorithm)?;
     p.progressive = progressive;
+    p.resources.threads = threads;
+    if gpu {
+        let set = on_gpu(py, &p, adapter)?;
+        return array(py, set);
+    }
     let set = cancellable(py, |cancel| {
         poisson_core::generate_dyn(&p, |_| {}, Some(cancel))
     })?
     .map_err(value_error)?;
     array(py, set)
+}
+
+/// `device="gpu"`: the phases algorithm on the adapter (the first whose name contains
+/// `adapter`), the CPU's points; refused, naming the feature, in a build without `gpu`.
+fn on_gpu(py: Python<'_>, p: &Params, adapter: Option<&str>) -> PyResult<PointSet> {
+    #[cfg(feature = "gpu")]
+    {
+        let plan = poisson_core::phases::plan_dyn(p).map_err(value_error)?;
+        let gpu =
+            poisson_gpu::Gpu::new(adapter).map_err(|e| value_error(format!("device: {e}")))?;
+        let run = py
+            .detach(|| poisson_gpu::phases::run(&gpu, &plan))
+            .map_err(|e| value_error(format!("device: {e}")))?;
+        Ok(plan.set(&run.grid))
+    }
+    #[cfg(not(feature = "gpu"))]
+    {
+        let _ = (py, p, adapter);
+        Err(value_error(
+            "device must be \"cpu\": this build of poisson_lab has no GPU support (build it \
+             with `maturin develop --features gpu`)",
+        ))
+    }
 }
 
 /// Flat row-major coordinates of an `(n, d)` array.

@@ -288,3 +288,36 @@ def test_blue_noise_unit_vectors():
     assert st.shape == (4, 16, 16, 3)
     with pytest.raises(ValueError):
         poisson_lab.blue_noise((8, 8), values="unit4")
+
+
+def test_phases_is_exact_and_maximal_and_ignores_threads():
+    for dim, radius, periodic in [(2, 0.03, False), (2, 0.04, True), (3, 0.15, False)]:
+        p = poisson_lab.generate(dim, radius=radius, algorithm="phases", seed=3,
+                                 periodic=periodic)
+        if not periodic:
+            assert min_dist(p) >= radius
+        s = poisson_lab.stats(p, radius, periodic=periodic, probes=1000)
+        assert s["pairs_closer_than_radius"] == 0
+        for t in (1, 2, 3):
+            q = poisson_lab.generate(dim, radius=radius, algorithm="phases", seed=3,
+                                     periodic=periodic, threads=t)
+            assert np.array_equal(p, q)
+    p = poisson_lab.generate(2, radius=0.02, algorithm="phases", seed=1)
+    assert poisson_lab.stats(p, 0.02 * (1 + 1 / 4096), probes=1000)["maximal"] is True
+
+
+def test_device_gpu_is_the_cpu_set_or_a_clear_error():
+    cpu = poisson_lab.generate(2, radius=0.03, algorithm="phases", seed=5)
+    try:
+        gpu = poisson_lab.generate(2, radius=0.03, seed=5, device="gpu")
+    except ValueError as e:
+        # A build without the gpu feature (the test venv's) says so, naming the argument.
+        assert "device" in str(e) and "--features gpu" in str(e)
+    else:
+        assert np.array_equal(cpu, gpu)
+    with pytest.raises(ValueError, match="device"):
+        poisson_lab.generate(2, radius=0.03, device="tpu")
+    with pytest.raises(ValueError, match="algorithm"):
+        poisson_lab.generate(2, radius=0.03, device="gpu", algorithm="bridson")
+    with pytest.raises(ValueError, match="algorithm"):
+        poisson_lab.generate(4, radius=0.3, algorithm="phases")

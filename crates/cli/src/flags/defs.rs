@@ -1,6 +1,7 @@
 //! The declarations: every subcommand's flags (clap derive) and the value parsers clap calls.
 
 use super::density::DensityArgs;
+use super::device::DeviceArgs;
 use anyhow::anyhow;
 use clap::{Args, Parser, Subcommand};
 use poisson_core::{Algorithm, ShapeKind};
@@ -505,36 +506,6 @@ fn parse_out_format(s: &str) -> anyhow::Result<OutFormat> {
     s.parse()
         .map(OutFormat::Points)
         .map_err(|_| anyhow!("--format must be csv, json, npy or svg, got {s:?}"))
-}
-
-/// Where a set is made.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Device {
-    /// On the CPU.
-    #[default]
-    Cpu,
-    /// On a GPU: the phases algorithm.
-    Gpu,
-}
-
-fn parse_device(s: &str) -> anyhow::Result<Device> {
-    match s {
-        "cpu" => Ok(Device::Cpu),
-        "gpu" => Ok(Device::Gpu),
-        _ => Err(anyhow!("must be cpu or gpu, got {s:?}")),
-    }
-}
-
-/// `--device` and `--adapter`.
-#[derive(Debug, Clone, Args)]
-pub struct DeviceArgs {
-    /// cpu, or gpu: the phases algorithm on the GPU (implied), the same bytes as
-    /// `--algorithm phases` on the CPU.
-    #[arg(long, default_value = "cpu", value_parser = parse_device)]
-    pub device: Device,
-    /// With --device gpu: the first adapter whose name contains NAME.
-    #[arg(long)]
-    pub adapter: Option<String>,
 }
 
 /// `generate`.

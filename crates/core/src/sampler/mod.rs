@@ -17,6 +17,7 @@ use crate::limits::{
     DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, MAXIMAL_MAX_DIM, SCALE_MAX,
     SURFACE_EPS, check_radius,
 };
+use crate::phases::PhasePlan;
 use crate::pointset::Achieved;
 use crate::rng::Rng;
 use std::sync::Arc;
@@ -320,6 +321,24 @@ impl<const N: usize> Sampler<N> {
     /// As [`Sampler::iter`], for a plain run's parameters.
     pub fn run_kind(&self) -> Result<RunKind> {
         plan::plan(self).map(|p| p.kind())
+    }
+
+    /// The plan of the phases algorithm over this sampler's box, radius, periodic axes and
+    /// seed (whatever its own algorithm): what `poisson_gpu::phases::run` runs on a device,
+    /// with the output [`Algorithm::Phases`](super::Algorithm::Phases) gives here.
+    ///
+    /// ```
+    /// use poisson_core::{Algorithm, PointSet, Sampler};
+    /// let s = Sampler::<2>::new(0.05).with_seed(4).with_algorithm(Algorithm::Phases);
+    /// let plan = s.phase_plan().unwrap();
+    /// let grid = plan.run(1);
+    /// assert_eq!(plan.set(&grid), PointSet::from_points(&s.generate().unwrap()));
+    /// ```
+    ///
+    /// # Errors
+    /// As [`Sampler::generate`] with [`Algorithm::Phases`](super::Algorithm::Phases).
+    pub fn phase_plan(&self) -> Result<PhasePlan> {
+        phases::plan(self)
     }
 
     /// The minimum distance.

@@ -53,23 +53,3 @@ pub(super) fn plan<const N: usize>(s: &Sampler<N>) -> Result<PhasePlan> {
 pub(super) fn generate<const N: usize>(s: &Sampler<N>, plan: &PhasePlan) -> Vec<[f64; N]> {
     plan.points(&plan.run(s.threads))
 }
-
-impl<const N: usize> Sampler<N> {
-    /// The plan of the phases algorithm over this sampler's box, radius, periodic axes and
-    /// seed (whatever its own algorithm): what `poisson_gpu::phases::run` runs on a device,
-    /// with the output [`Algorithm::Phases`](super::Algorithm::Phases) gives here.
-    ///
-    /// ```
-    /// use poisson_core::{Algorithm, PointSet, Sampler};
-    /// let s = Sampler::<2>::new(0.05).with_seed(4).with_algorithm(Algorithm::Phases);
-    /// let plan = s.phase_plan().unwrap();
-    /// let grid = plan.run(1);
-    /// assert_eq!(plan.set(&grid), PointSet::from_points(&s.generate().unwrap()));
-    /// ```
-    ///
-    /// # Errors
-    /// As [`Sampler::generate`] with [`Algorithm::Phases`](super::Algorithm::Phases).
-    pub fn phase_plan(&self) -> Result<PhasePlan> {
-        plan(self)
-    }
-}

@@ -59,6 +59,8 @@ def generate(
     algorithm=None,
     threads=None,
     progressive=False,
+    device="cpu",
+    adapter=None,
 ):
     """A Poisson-disk set: no two points closer than ``radius``.
 
@@ -81,14 +83,20 @@ def generate(
         Per axis; default ``(0, 1)`` on every axis.
     periodic : bool
         Every axis periodic (boxes only).
-    algorithm : {"bridson", "surface", "dart", "maximal"}, optional
-        The candidate scheme (maximal: up to 4D, no gap left); default ``"bridson"``, or
+    algorithm : {"bridson", "surface", "dart", "maximal", "phases"}, optional
+        The candidate scheme (maximal: up to 4D, no gap left; phases: exact and maximal on an
+        integer lattice, boxes in 1 to 3D, the GPU's algorithm); default ``"bridson"``, or
         ``"surface"`` with ``count``.
     progressive : bool
         Order the points so that every prefix is well spread.
     threads : int, optional
-        Accepted for forward compatibility (0 or None: all cores); generation currently
-        runs on one thread and its output will not depend on this value.
+        Threads (0 or None: every core); the points do not depend on it.
+    device : {"cpu", "gpu"}
+        ``"gpu"`` runs the phases algorithm on a GPU (implied), the same points as
+        ``algorithm="phases"`` on the CPU; it needs a build with the ``gpu`` feature
+        (``maturin develop --features gpu``).
+    adapter : str, optional
+        With ``device="gpu"``: the first adapter whose name contains it.
 
     Returns
     -------
@@ -122,6 +130,9 @@ def generate(
         None if algorithm is None else str(algorithm),
         None if count is None else int(count),
         bool(progressive),
+        0 if threads is None else int(threads),
+        str(device),
+        None if adapter is None else str(adapter),
     )
 
 
