@@ -3,7 +3,7 @@
 # exactness of the phases algorithm at 1e6 and 1e7 samples (2D, 3D, box, periodic) by
 # `stats`, its speed beside `bridson` (both on 2 threads) and on the GPU (lavapipe here, the
 # same cores), and its spectrum. Release build: `cargo build --release -p poisson-lab`.
-# SIZES="1e6" limits the exactness runs (default "1e6 1e7").
+# SIZES="1e6" limits the exactness runs (default "1e6 1e7"; 3D at 1e7 takes minutes).
 set -euo pipefail
 B=${B:-target/release/poisson-lab}
 T=$(mktemp -d)
@@ -36,5 +36,5 @@ for alg in bridson maximal phases; do
 done
 echo "## spectrum (2D, r = 0.01, 16 sets): low band, white noise = 1"
 for alg in bridson maximal phases; do
-  echo "$alg: $("$B" spectrum --algorithm $alg --radius 0.01 --sets 16 2>/dev/null | grep 'low band')"
+  echo "$alg: $("$B" spectrum --algorithm $alg --radius 0.01 --sets 16 --cpu 2>/dev/null | grep 'low band')"
 done
