@@ -438,3 +438,38 @@ fn a_tiled_field_is_the_same_on_every_thread_count() {
         assert!(streamed == one && calls > 4, "{calls} tiles streamed");
     }
 }
+
+#[test]
+fn a_count_over_a_field_scales_the_field_and_keeps_its_shape() {
+    // The field as given holds far fewer (or far more) than the count: the search scales
+    // it, so the count is exact, the rule holds at the scaled radii, and the density keeps
+    // the field's shape (finer on the left).
+    let shape = |p: &[f64; 2]| 0.01 + 0.03 * p[0];
+    for (n, r_min) in [(3000, 0.01), (400, 0.01), (3000, 0.002)] {
+        let k = r_min / 0.01;
+        let counted = Sampler::<2>::new(r_min)
+            .with_radius_field(move |p: &[f64; 2]| shape(p) * k, r_min, 0.04 * k)
+            .with_count(n)
+            .with_seed(3)
+            .generate_counted(|_| {}, None)
+            .unwrap();
+        assert_eq!(counted.points.len(), n, "count {n} from r_min {r_min}");
+        let scale = counted.radius / r_min;
+        let scaled = |p: &[f64; 2]| (shape(p) * k * scale).clamp(counted.radius, 0.04 * k * scale);
+        assert_eq!(brute_conflicts(&counted.points, &scaled, None), 0);
+        let left = counted.points.iter().filter(|p| p[0] < 0.5).count();
+        assert!(left > 2 * (n - left), "{left} of {n} on the left");
+    }
+    // The same through Params (the front ends' path): exact, and deterministic.
+    let mut p = Params::new(
+        2,
+        poisson_core::Spacing::Field(Density {
+            source: DensitySource::Gradient { axis: 1 },
+            map: RadiusMap::new(0.02, 0.06),
+        }),
+    );
+    p = p.with_count(1234);
+    let a = poisson_core::generate_dyn(&p, |_| {}, None).unwrap();
+    assert_eq!(a.len(), 1234);
+    assert_eq!(a, poisson_core::generate_dyn(&p, |_| {}, None).unwrap());
+}

@@ -186,6 +186,25 @@ impl<const N: usize> Sampler<N> {
         self.count.is_some() || self.progressive || self.axis_radii.is_some()
     }
 
+    /// The plain run a count's search makes at `r`: the uniform radius `r`, or under a field
+    /// the field scaled so that its smallest radius is `r` (its shape kept, as
+    /// [`Params::new`](crate::Params::new) promises for a count over a field).
+    fn at_radius(&self, r: f64) -> Self {
+        let mut s = self.plain();
+        s.radius = r;
+        if let Some(f) = &self.field {
+            let k = r / f.r_min;
+            let (inner, r_max) = (f.field.clone(), f.r_max * k);
+            let scaled = move |p: &[f64; N]| (inner.radius(p) * k).clamp(r, r_max);
+            s.field = Some(super::variable::FieldSpec {
+                field: Arc::new(scaled),
+                r_min: r,
+                r_max,
+            });
+        }
+        s
+    }
+
     /// This sampler without the wrapping: a plain run at its radius.
     pub(super) fn plain(&self) -> Self {
         let mut s = self.clone();
@@ -257,6 +276,11 @@ impl<const N: usize> Sampler<N> {
         }
         let bounds = self.shape.bounds();
         let (mut r, volume) = self.count_guess(n, OVERSHOOT);
+        if let Some(f) = &self.field {
+            // A field is first run as given: a caller who scaled it for the count (as
+            // `poisson_lab.mri` does) pays one run; any other converges as a radius does.
+            r = f.r_min;
+        }
         let goal = (n as f64 * (1.0 + OVERSHOOT)).ceil() as usize + 1;
         let upto = (n as f64 * (1.0 + ACCEPT)).ceil() as usize + 2;
         // The largest radius known to give at least n, the smallest known to give fewer.
@@ -264,9 +288,8 @@ impl<const N: usize> Sampler<N> {
         let mut best: Option<(Vec<[f64; N]>, f64)> = None;
         let mut runs = 0;
         while runs < MAX_RUNS {
-            let mut s = self.plain();
-            s.radius = r;
-            let pts = s
+            let pts = self
+                .at_radius(r)
                 .generate_with(&mut *progress, cancel)
                 .map_err(|e| match e {
                     Error::Cancelled => e,
