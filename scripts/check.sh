@@ -15,4 +15,7 @@ python3 scripts/structure.py
 cargo clippy --workspace --all-targets --locked -- -D warnings
 # Broken or ambiguous intra-doc links fail too.
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked
-cargo test --workspace --locked
+# Unit and integration tests, then the doctests; the examples are left out of the test build
+# (clippy's --all-targets above already checks that they compile), which saves their links.
+cargo test --workspace --locked --tests
+cargo test --workspace --locked --doc

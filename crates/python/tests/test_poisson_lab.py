@@ -4,6 +4,7 @@ force in 1-8D, stats against numpy, the drop-in's behaviour, every error, and Ct
 import _thread
 import itertools
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -149,14 +150,35 @@ def test_exact_counts_and_progressive_order():
 
 
 def test_ctrl_c_cancels_a_long_run():
-    # About 7 million samples, several seconds: a KeyboardInterrupt after 0.3 s stops it.
-    timer = threading.Timer(0.3, _thread.interrupt_main)
-    timer.start()
+    # About 7 million samples, several seconds: a KeyboardInterrupt from 0.3 s on stops it.
+    # The interrupt is repeated every 0.2 s until the call ends (one CI run saw the call end
+    # normally with a single interrupt); a normal end fails with how long it took and how
+    # many points it made, so a run too fast for the test shows as that.
+    done = threading.Event()
+    sent = []
+
+    def interrupt():
+        if done.wait(0.3):
+            return
+        while not done.is_set() and len(sent) < 50:
+            sent.append(time.perf_counter())
+            _thread.interrupt_main()
+            done.wait(0.2)
+
+    start = time.perf_counter()
+    thread = threading.Thread(target=interrupt, daemon=True)
+    thread.start()
     try:
-        with pytest.raises(KeyboardInterrupt):
-            poisson_lab.generate(2, radius=0.0003)
+        pts = poisson_lab.generate(2, radius=0.0003)
+    except KeyboardInterrupt:
+        elapsed = time.perf_counter() - start
+        assert elapsed < 0.3 + 0.2 * len(sent) + 2.0, (elapsed, len(sent))
+    else:
+        pytest.fail(f"the run ended normally after {time.perf_counter() - start:.2f} s with "
+                    f"{len(pts)} points ({len(sent)} interrupts sent)")
     finally:
-        timer.cancel()
+        done.set()
+        thread.join()
 
 
 class TestDropIn:
