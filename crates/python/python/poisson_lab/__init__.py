@@ -5,8 +5,8 @@
 >>> pts.shape[1], pts.dtype
 (2, dtype('float64'))
 
-``generate`` returns an ``(n, dim)`` float64 array; ``stats`` and ``spectrum`` return the
-dicts that ``poisson-lab stats --json`` and ``poisson-lab spectrum --json`` print;
+``generate`` returns an ``(n, dim)`` float64 array; ``stats`` and ``spectrum`` return dicts
+with the keys of ``poisson-lab stats --json`` and ``poisson-lab spectrum --json``;
 ``poisson_lab.qmc.PoissonDisk`` is a drop-in for ``scipy.stats.qmc.PoissonDisk``. Every call
 releases the GIL while it works, raises ``ValueError`` with the library's message for bad
 input, and stops on Ctrl-C (``KeyboardInterrupt``).
@@ -14,71 +14,66 @@ input, and stops on Ctrl-C (``KeyboardInterrupt``).
 
 from __future__ import annotations
 
-import json
+from typing import Any, Dict, List, Optional, Sequence, Union
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
-from . import _core
-from . import qmc
+from . import _args, _core, mri, qmc
+from ._args import Bounds, DensityArg, Radius
 
-__all__ = ["generate", "stats", "spectrum", "blue_noise", "mask_spectrum", "qmc", "MAX_DIM"]
+__all__ = [
+    "generate", "stats", "spectrum", "blue_noise", "mask_spectrum", "mri", "qmc", "MAX_DIM",
+]
 
-MAX_DIM = _core.MAX_DIM
-
-
-def _bounds(bounds, dim):
-    """``None``, one ``(min, max)`` pair for every axis, or one pair per axis."""
-    if bounds is None:
-        return None
-    b = np.asarray(bounds, dtype=np.float64)
-    if b.shape == (2,):
-        b = np.broadcast_to(b, (dim, 2))
-    if b.ndim != 2 or b.shape[1] != 2:
-        raise ValueError(
-            f"bounds must be one (min, max) pair or one per axis, got shape {b.shape}"
-        )
-    return [(float(lo), float(hi)) for lo, hi in b]
-
-
-def _seed(seed):
-    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)):
-        raise ValueError(f"seed must be an integer, got {seed!r}")
-    return int(seed) % (1 << 64)
+MAX_DIM: int = _core.MAX_DIM
 
 
 def generate(
-    dim,
-    radius=None,
+    dim: int,
+    radius: Optional[Radius] = None,
     *,
-    count=None,
-    k=30,
-    seed=0,
-    shape="box",
-    bounds=None,
-    periodic=False,
-    algorithm=None,
-    threads=None,
-    progressive=False,
-    device="cpu",
-    adapter=None,
-):
+    count: Optional[int] = None,
+    k: int = 30,
+    seed: int = 0,
+    shape: str = "box",
+    bounds: Optional[Bounds] = None,
+    periodic: bool = False,
+    algorithm: Optional[str] = None,
+    threads: Optional[int] = None,
+    progressive: bool = False,
+    density: Optional[DensityArg] = None,
+    rmin: Optional[float] = None,
+    rmax: Optional[float] = None,
+    gamma: float = 1.0,
+    invert: bool = False,
+    initial: Optional[ArrayLike] = None,
+    polygon: Any = None,
+    device: str = "cpu",
+    adapter: Optional[str] = None,
+) -> NDArray[np.float64]:
     """A Poisson-disk set: no two points closer than ``radius``.
+
+    The same options give the same points as ``poisson-lab generate`` with the same flags.
 
     Parameters
     ----------
     dim : int
         Dimension, 1 to ``MAX_DIM``.
-    radius : float
-        The minimum distance.
+    radius : float or sequence of float
+        The minimum distance; one value per axis makes the exclusion region an axis-aligned
+        ellipsoid (the CLI's ``--radius 0.01,0.04``).
     count : int, optional
-        Exactly this many points, in place of ``radius``: the radius is searched and the
-        surplus removed by weighted sample elimination (the CLI's ``--count``).
+        Exactly this many points (``initial`` included), in place of ``radius``: the radius
+        is searched and the surplus removed by weighted sample elimination (the CLI's
+        ``--count``). With ``density`` or per-axis radii, their shape is kept and their
+        scale searched.
     k : int
         Candidates per active sample (Bridson's k).
     seed : int
         The same seed gives the same points on every platform.
-    shape : {"box", "ball"}
-        The box of the bounds, or the ball inscribed in it.
+    shape : {"box", "ball", "polygon"}
+        The box of the bounds, the ball inscribed in it, or ``polygon``'s domain.
     bounds : (min, max) or sequence of them, optional
         Per axis; default ``(0, 1)`` on every axis.
     periodic : bool
@@ -87,10 +82,35 @@ def generate(
         The candidate scheme (maximal: up to 4D, no gap left; phases: exact and maximal on an
         integer lattice, boxes in 1 to 3D, the GPU's algorithm); default ``"bridson"``, or
         ``"surface"`` with ``count``.
-    progressive : bool
-        Order the points so that every prefix is well spread.
     threads : int, optional
         Threads (0 or None: every core); the points do not depend on it.
+    progressive : bool
+        Order the points so that every prefix is well spread.
+    density : array, callable or str, optional
+        A radius field in place of ``radius``, mapped through
+        ``r = rmin + (rmax - rmin) * v**gamma`` (``1 - v`` when ``invert``), so 0 is dense:
+        an ``(h, w)`` picture stretched over the bounds, row 0 at the top (uint8 is read as
+        the CLI reads a grey PNG, ``v = value / 255``; float holds ``v`` in [0, 1]; an
+        ``(h, w, 3)`` uint8 array is RGB, through Rec. 709's weights as the CLI); a callable
+        of an ``(m, 2)`` array returning ``(m,)`` radii, evaluated in batches at the centres
+        of a picture with pixels ``rmin / 2`` wide (at most 2048 a side) and read as one
+        (``rmin`` and ``rmax`` default to the smallest and largest radius it gives); or
+        ``"gradient"`` / ``"gradient:AXIS"``, ``rmin`` at the lower face of AXIS to ``rmax``
+        at the upper one, in any dimension. Pictures and callables are 2D.
+    rmin, rmax : float
+        The radii where the field's value is 0 and 1 (needed with a picture or gradient).
+    gamma : float
+        The exponent on the field's value.
+    invert : bool
+        Use ``1 - v``: light is dense.
+    initial : (m, dim) array, optional
+        Points already placed: first in the output, unchanged, and kept at the radius from
+        every new sample (the CLI's ``--initial``).
+    polygon : mapping, optional
+        A GeoJSON Polygon or MultiPolygon (bare, a Feature or a FeatureCollection; holes
+        honoured), any object with ``__geo_interface__`` (shapely geometries), or GeoJSON
+        text: the domain (2D; implies ``shape="polygon"``; its bounding box replaces
+        ``bounds``).
     device : {"cpu", "gpu"}
         ``"gpu"`` runs the phases algorithm on a GPU (implied), the same points as
         ``algorithm="phases"`` on the CPU; it needs a build with the ``gpu`` feature
@@ -103,108 +123,122 @@ def generate(
     numpy.ndarray
         ``(n, dim)`` float64, in the order the samples were accepted.
     """
-    if count is not None:
-        if radius is not None:
-            raise ValueError("count and radius are exclusive: give one")
-        if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 1:
-            raise ValueError(f"count must be a whole number >= 1, got {count!r}")
-    elif radius is None:
-        raise ValueError("radius is required: the minimum distance, a number > 0 (or count)")
-    # Without an algorithm the core picks the spacing's default (surface for a count).
-    if threads is not None and (not isinstance(threads, (int, np.integer)) or threads < 0):
-        raise ValueError(f"threads must be a whole number >= 0, got {threads!r}")
-    if not isinstance(dim, (int, np.integer)) or isinstance(dim, bool):
-        raise ValueError(f"dim must be an integer, got {dim!r}")
-    if not isinstance(k, (int, np.integer)) or k < 1:
-        raise ValueError(f"k must be at least 1, got {k!r}")
-    if dim < 1:
-        raise ValueError(f"dimension must be between 1 and {MAX_DIM}, got {dim}")
-    return _core.generate(
-        int(dim),
-        None if radius is None else float(radius),
-        int(k),
-        _seed(seed),
-        str(shape),
-        _bounds(bounds, int(dim)),
-        bool(periodic),
-        None if algorithm is None else str(algorithm),
-        None if count is None else int(count),
-        bool(progressive),
-        0 if threads is None else int(threads),
-        str(device),
-        None if adapter is None else str(adapter),
+    if count is not None and radius is not None:
+        raise ValueError("count and radius are exclusive: give one")
+    if count is None and radius is None and density is None:
+        raise ValueError("radius is required: the minimum distance, a number > 0 (or count, "
+                         "or density with rmin and rmax)")
+    d, picture = _args.spec(
+        dim, radius_=radius, count=count, k=k, seed_=seed, shape=shape, bounds_=bounds,
+        periodic=periodic, algorithm=algorithm, progressive=progressive, threads=threads,
+        density_=density, rmin=rmin, rmax=rmax, gamma=gamma, invert=invert, polygon_=polygon,
     )
+    start = None
+    if initial is not None:
+        start = _args.points(initial, "initial")
+        if start.shape[1] != d["dim"] and len(start):
+            raise ValueError(f"initial must be an (m, {d['dim']}) array for dim {d['dim']}, got "
+                             f"shape {start.shape}")
+        start = start.reshape(-1, d["dim"])
+    if not isinstance(device, str):
+        raise ValueError(f"device must be \"cpu\" or \"gpu\", got {device!r}")
+    out: NDArray[np.float64] = _core.generate(
+        d, picture, start, device, None if adapter is None else str(adapter)
+    )
+    return out
 
 
-def _points(points):
-    a = np.ascontiguousarray(points, dtype=np.float64)
-    if a.ndim == 1:
-        a = a.reshape(-1, 1)
-    if a.ndim != 2:
-        raise ValueError(f"points must be an (n, dim) array, got shape {a.shape}")
-    if not np.all(np.isfinite(a)):
-        raise ValueError("points must be finite numbers")
-    return a
-
-
-def stats(points, radius, *, bounds=None, shape="box", periodic=False, probes=1_000_000):
-    """The measures of ``poisson-lab stats --json`` for any ``(n, dim)`` point array.
-
-    Returns a dict with ``count``, ``dim``, ``min_distance`` (exact), ``pairs_closer_than_radius``,
-    ``rho``, ``uncovered_fraction``, ``uncovered_std_error``, ``probes`` and, in 2D,
-    ``covering_radius`` (exact) and ``maximal``.
+def stats(
+    points: ArrayLike,
+    radius: Optional[Radius] = None,
+    *,
+    density: Optional[DensityArg] = None,
+    rmin: Optional[float] = None,
+    rmax: Optional[float] = None,
+    gamma: float = 1.0,
+    invert: bool = False,
+    bounds: Optional[Bounds] = None,
+    shape: str = "box",
+    periodic: bool = False,
+    polygon: Any = None,
+    probes: int = 1_000_000,
+) -> Dict[str, Any]:
+    """The measures of ``poisson-lab stats --json`` for any ``(n, dim)`` point array, as a
+    dict with the same keys: ``count``, ``dim``, ``min_distance`` (exact),
+    ``pairs_closer_than_radius``, ``rho``, ``uncovered_fraction``, ``uncovered_std_error``,
+    ``probes``, in 2D ``covering_radius`` (exact) and ``maximal``, and under a density
+    ``density_fidelity`` (a dict). Missing numbers are ``None``. ``radius``, ``density``
+    (with ``rmin``, ``rmax``, ``gamma``, ``invert``) and ``polygon`` are read as by
+    ``generate``; per-axis radii measure in the space where each axis is divided by its
+    radius.
     """
-    a = _points(points)
-    if not isinstance(probes, (int, np.integer)) or probes < 0:
-        raise ValueError(f"probes must be a whole number >= 0, got {probes!r}")
-    text = _core.stats(
-        a, float(radius), _bounds(bounds, a.shape[1]), str(shape), bool(periodic), int(probes)
+    a = _args.points(points)
+    probes = _args.whole(probes, "probes")
+    if radius is None and density is None:
+        raise ValueError("radius is required: the radius to test against (or density with "
+                         "rmin and rmax)")
+    d, picture = _args.spec(
+        a.shape[1], radius_=radius, shape=shape, bounds_=bounds, periodic=periodic,
+        density_=density, rmin=rmin, rmax=rmax, gamma=gamma, invert=invert, polygon_=polygon,
     )
-    return json.loads(text)
+    if d["domain"]["bounds"] is None:
+        d["domain"]["bounds"] = [(0.0, 1.0)] * a.shape[1]
+    out: Dict[str, Any] = _core.stats(a, d, picture, probes)
+    return out
 
 
 def spectrum(
-    points,
-    radius=None,
+    points: Union[ArrayLike, Sequence[ArrayLike]],
+    radius: Optional[float] = None,
     *,
-    bounds=None,
-    shape="box",
-    periodic=False,
-    frequencies=None,
-    gpu=False,
-):
+    bounds: Optional[Bounds] = None,
+    shape: str = "box",
+    periodic: bool = False,
+    frequencies: Optional[int] = None,
+    gpu: bool = False,
+) -> Dict[str, Any]:
     """The measures of ``poisson-lab spectrum --json`` for one ``(n, 2)`` array or a list of
-    them (averaged): radial power (white noise = 1), anisotropy in dB, effective Nyquist
-    frequency and oscillation, frequencies in cycles per unit length. Bounded domains are
+    them (averaged), as a dict with the same keys: ``frequencies``, ``radial`` (white noise =
+    1) and ``anisotropy_db`` as float64 arrays of one length, ``effective_nyquist``,
+    ``oscillation``, ``n``, ``sets``, ``squares``, ``side``, ``radius``, ``windowed`` and
+    ``frequencies_per_axis``; frequencies in cycles per unit length. Bounded domains are
     analysed in Hann-windowed crops inside them. ``gpu=True`` uses the GPU (CPU twin by
     default; the numbers agree), in a package built with the ``gpu`` feature
     (``maturin develop --features gpu``); other builds raise ValueError for it.
     """
-    sets = points if isinstance(points, (list, tuple)) else [points]
-    arrays = [_points(s) for s in sets]
+    sets: List[Any] = list(points) if isinstance(points, (list, tuple)) else [points]
+    arrays = [_args.points(s) for s in sets]
     if shape not in ("box", "ball"):
         raise ValueError(f"shape must be box or ball, got {shape!r}")
-    b = _bounds(bounds, 2)
+    b = _args.bounds(bounds, 2)
     if b is not None and len(b) != 2:
         raise ValueError(f"bounds must give 2 axes for a spectrum, got {len(b)}")
-    if frequencies is not None and (
-        not isinstance(frequencies, (int, np.integer)) or frequencies < 0
-    ):
-        raise ValueError(f"frequencies must be even and between 2 and 4096, got {frequencies!r}")
-    text = _core.spectrum(
+    if frequencies is not None:
+        frequencies = _args.whole(frequencies, "frequencies")
+    out: Dict[str, Any] = _core.spectrum(
         arrays,
-        None if radius is None else float(radius),
+        None if radius is None else _args.number(radius, "radius"),
         None if b is None else (b[0], b[1]),
         shape == "ball",
         bool(periodic),
-        None if frequencies is None else int(frequencies),
+        frequencies,
         bool(gpu),
     )
-    return json.loads(text)
+    return out
 
 
-def blue_noise(shape, *, kind="void-cluster", sigma=None, time_sigma=None, seed=0,
-               output="float", threads=1, values="scalar", sweeps=16):
+def blue_noise(
+    shape: Union[int, Sequence[int]],
+    *,
+    kind: str = "void-cluster",
+    sigma: Optional[float] = None,
+    time_sigma: Optional[float] = None,
+    seed: int = 0,
+    output: str = "float",
+    threads: int = 1,
+    values: str = "scalar",
+    sweeps: int = 16,
+) -> NDArray[Any]:
     """A blue-noise mask (``poisson-lab noise``): void-and-cluster over every axis of
     ``shape`` (1 to 3 axes, NumPy order: ``(h, w)``, ``(d, h, w)``), or ``kind="stbn"``, a
     spatiotemporal mask of shape ``(t, h, w)`` (each slice blue, each pixel blue over t).
@@ -236,7 +270,7 @@ def blue_noise(shape, *, kind="void-cluster", sigma=None, time_sigma=None, seed=
             list(dims), str(kind),
             None if sigma is None else float(sigma),
             None if time_sigma is None else float(time_sigma),
-            _seed(seed), 2 if values == "unit2" else 3, int(sweeps),
+            _args.seed(seed), 2 if values == "unit2" else 3, int(sweeps),
         )
     if output not in ("float", "ranks"):
         raise ValueError(f"output must be 'float' or 'ranks', got {output!r}")
@@ -247,7 +281,7 @@ def blue_noise(shape, *, kind="void-cluster", sigma=None, time_sigma=None, seed=
         str(kind),
         None if sigma is None else float(sigma),
         None if time_sigma is None else float(time_sigma),
-        _seed(seed),
+        _args.seed(seed),
         int(threads),
     )
     if output == "ranks":
@@ -255,7 +289,9 @@ def blue_noise(shape, *, kind="void-cluster", sigma=None, time_sigma=None, seed=
     return (ranks.astype(np.float64) / ranks.size).astype(np.float32)
 
 
-def mask_spectrum(mask, levels=(0.05, 0.25, 0.5)):
+def mask_spectrum(
+    mask: ArrayLike, levels: Sequence[float] = (0.05, 0.25, 0.5)
+) -> List[Dict[str, Any]]:
     """The measures of ``poisson-lab spectrum --mask`` for a mask array (any values: pixels
     are ranked by value, ties by position): for each level t, the periodogram of the pattern
     of the ``round(t * n)`` lowest pixels on the torus (white noise 1), its mean over the low

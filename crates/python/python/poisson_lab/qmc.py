@@ -13,7 +13,10 @@ than scipy's (the same seed always gives the same points here).
 
 from __future__ import annotations
 
+from typing import Any, Callable, Optional, Tuple
+
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _core
 
@@ -23,7 +26,9 @@ _HYPERSPHERE = {"volume": "bridson", "surface": "surface"}
 _OPTIMIZERS = ("random-cd", "lloyd")
 
 
-def _validate_bounds(l_bounds, u_bounds, d):
+def _validate_bounds(
+    l_bounds: ArrayLike, u_bounds: ArrayLike, d: int
+) -> Tuple[NDArray[np.float64], NDArray[np.float64]]:
     """scipy's bounds validation, with scipy's messages."""
     try:
         lower = np.broadcast_to(l_bounds, d)
@@ -39,7 +44,7 @@ def _validate_bounds(l_bounds, u_bounds, d):
     return lower.astype(np.float64), upper.astype(np.float64)
 
 
-def _seed_of(rng):
+def _seed_of(rng: Any) -> int:
     """A 64-bit seed from scipy's ``rng`` argument: None (fresh entropy), an integer, a
     numpy ``Generator`` or ``RandomState`` (one draw is consumed, so engines made one after
     another from the same generator differ)."""
@@ -56,7 +61,7 @@ def _seed_of(rng):
     raise ValueError(f"rng must be None, an integer or a numpy Generator, got {rng!r}")
 
 
-def _optimizer(optimization, seed):
+def _optimizer(optimization: Optional[str], seed: int) -> Optional[Callable[..., Any]]:
     """scipy's optimiser for ``optimization``, or None."""
     if optimization is None:
         return None
@@ -67,7 +72,7 @@ def _optimizer(optimization, seed):
             f" {set(_OPTIMIZERS)!r}"
         )
     try:
-        from scipy.stats._qmc import _select_optimizer
+        from scipy.stats._qmc import _select_optimizer  # type: ignore[import-untyped]
     except ImportError as exc:
         raise ImportError(
             f"optimization={optimization!r} uses scipy's optimisers: install scipy"
@@ -81,7 +86,8 @@ def _optimizer(optimization, seed):
         "maxiter": 10,
         "qhull_options": None,
     }
-    return _select_optimizer(name, config)
+    chosen: Callable[..., Any] = _select_optimizer(name, config)
+    return chosen
 
 
 class PoissonDisk:
@@ -108,17 +114,17 @@ class PoissonDisk:
 
     def __init__(
         self,
-        d,
+        d: int,
         *,
-        radius=0.05,
-        hypersphere="volume",
-        ncandidates=30,
-        optimization=None,
-        rng=None,
-        l_bounds=None,
-        u_bounds=None,
-        seed=None,
-    ):
+        radius: float = 0.05,
+        hypersphere: str = "volume",
+        ncandidates: int = 30,
+        optimization: Optional[str] = None,
+        rng: Any = None,
+        l_bounds: Optional[ArrayLike] = None,
+        u_bounds: Optional[ArrayLike] = None,
+        seed: Any = None,
+    ) -> None:
         if not np.issubdtype(type(d), np.integer) or d < 0:
             raise ValueError("d must be a non-negative integer value")
         self.d = int(d)
@@ -143,7 +149,9 @@ class PoissonDisk:
             l_bounds = np.zeros(self.d)
         self.l_bounds, self.u_bounds = _validate_bounds(l_bounds, u_bounds, self.d)
         self.num_generated = 0
-        self._engine = None
+        self._engine: Optional[_core.Engine] = None
+        self._cube = True
+        self._scale = 1.0
         if self.d > 0:
             extent = self.u_bounds - self.l_bounds
             # A hypercube is sampled as the unit cube, scaled: bounds then only shift and
@@ -160,13 +168,14 @@ class PoissonDisk:
                 self.d, unit_radius, self.ncandidates, self._seed, algorithm, bounds
             )
 
-    def _take(self, n):
+    def _take(self, n: int) -> NDArray[np.float64]:
+        assert self._engine is not None
         sample = self._engine.take(int(n))
         if self._cube:
             sample = sample * self._scale + self.l_bounds
         return sample
 
-    def random(self, n=1, *, workers=1):
+    def random(self, n: int = 1, *, workers: int = 1) -> NDArray[np.float64]:
         """Up to ``n`` more samples of the same set in ``[l_bounds, u_bounds]`` (fewer once
         the space is full), as an ``(m, d)`` array."""
         if not np.issubdtype(type(n), np.integer) or n < 0:
@@ -179,7 +188,7 @@ class PoissonDisk:
         self.num_generated += len(sample)
         return sample
 
-    def fill_space(self):
+    def fill_space(self) -> NDArray[np.float64]:
         """Every remaining sample, until no point of the space can take one more."""
         if self.d == 0:
             return np.empty((0, 0))
@@ -193,19 +202,27 @@ class PoissonDisk:
         self.num_generated += len(sample)
         return sample
 
-    def reset(self):
+    def reset(self) -> PoissonDisk:
         """Back to the base state: the same samples again."""
         if self._engine is not None:
             self._engine.reset()
         self.num_generated = 0
         return self
 
-    def fast_forward(self, n):
+    def fast_forward(self, n: int) -> PoissonDisk:
         """Skip ``n`` samples."""
         self.random(n)
         return self
 
-    def integers(self, l_bounds, *, u_bounds=None, n=1, endpoint=False, workers=1):
+    def integers(
+        self,
+        l_bounds: ArrayLike,
+        *,
+        u_bounds: Optional[ArrayLike] = None,
+        n: int = 1,
+        endpoint: bool = False,
+        workers: int = 1,
+    ) -> NDArray[np.int64]:
         """``n`` integer points from ``l_bounds`` (inclusive) to ``u_bounds`` (exclusive,
         inclusive with ``endpoint``), as scipy's ``QMCEngine.integers``: the unit sample
         scaled, then floored."""

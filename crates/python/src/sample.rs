@@ -1,0 +1,273 @@
+//! `generate`: the Python arguments become core [`Params`], as the CLI's flags do in
+//! `poisson_cli::flags::convert` (the same spacing rules, so the same options give the same
+//! points), then one run on the CPU or the GPU.
+
+use crate::bridge::{array, cancellable, value_error};
+use numpy::{PyArray2, PyReadonlyArray2};
+use poisson_core::field::{Density, DensitySource, Luma, RadiusMap};
+use poisson_core::{Algorithm, Params, PointSet, ShapeKind, Spacing};
+use pyo3::prelude::*;
+use std::sync::Arc;
+
+/// The keyword arguments that describe a set, as the Python layer passes them: one dict
+/// with every key present (`None` where not given), the domain and the field in dicts of
+/// their own.
+#[derive(FromPyObject)]
+#[pyo3(from_item_all)]
+pub(crate) struct Spec {
+    /// Dimension.
+    dim: usize,
+    /// One minimum distance.
+    radius: Option<f64>,
+    /// One minimum distance per axis.
+    axis_radii: Option<Vec<f64>>,
+    /// Exactly this many samples.
+    count: Option<usize>,
+    /// Candidates per active sample.
+    k: usize,
+    /// Seed.
+    seed: u64,
+    /// The candidate scheme's name.
+    algorithm: Option<String>,
+    /// Prefix-spread order.
+    progressive: bool,
+    /// Threads (0: every core).
+    threads: usize,
+    /// Where the samples go.
+    domain: DomainArgs,
+    /// A radius field in place of the radius.
+    field: FieldArgs,
+}
+
+/// The domain's keyword arguments.
+#[derive(FromPyObject)]
+#[pyo3(from_item_all)]
+pub(crate) struct DomainArgs {
+    /// `box`, `ball` or `polygon`.
+    shape: String,
+    /// `(min, max)` per axis.
+    bounds: Option<Vec<(f64, f64)>>,
+    /// Every axis periodic.
+    periodic: bool,
+    /// GeoJSON text of the polygon domain.
+    polygon: Option<String>,
+}
+
+/// The radius field's keyword arguments (the picture itself comes as an array).
+#[derive(FromPyObject)]
+#[pyo3(from_item_all)]
+pub(crate) struct FieldArgs {
+    /// A gradient field along this axis (`density="gradient:AXIS"`).
+    gradient: Option<usize>,
+    /// The radius where the field's value is 0.
+    rmin: Option<f64>,
+    /// The radius where the field's value is 1.
+    rmax: Option<f64>,
+    /// The exponent on the field's value.
+    gamma: f64,
+    /// Use `1 - v`.
+    invert: bool,
+}
+
+/// The set `spec` describes, with a picture's values (`density`, row 0 at the top, in
+/// `[0, 1]`) and points already placed (`initial`).
+pub(crate) fn params(
+    spec: &Spec,
+    density: Option<&PyReadonlyArray2<'_, f64>>,
+    initial: Option<&PyReadonlyArray2<'_, f64>>,
+) -> PyResult<Params> {
+    let field = field(spec, density)?;
+    let spacing = match (field, &spec.axis_radii, spec.radius, spec.count) {
+        (Some(d), _, _, _) => Spacing::Field(d),
+        (None, Some(v), _, _) => Spacing::AxisRadii(v.clone()),
+        (None, None, Some(r), _) => Spacing::Radius(r),
+        (None, None, None, Some(n)) => Spacing::Count(n),
+        (None, None, None, None) => {
+            return Err(value_error(
+                "radius is required: the minimum distance, a number > 0 (or count, or density \
+                 with rmin and rmax)",
+            ));
+        }
+    };
+    let mut p = Params::new(spec.dim, spacing);
+    if let (Some(n), None) = (spec.count, p.count) {
+        // A count over per-axis radii or a field: their shape kept, the scale searched.
+        p = p.with_count(n);
+    }
+    if let Some(a) = &spec.algorithm {
+        p.algorithm = a.parse::<Algorithm>().map_err(value_error)?;
+    }
+    p.shape = spec
+        .domain
+        .shape
+        .parse::<ShapeKind>()
+        .map_err(value_error)?;
+    if let Some(text) = &spec.domain.polygon {
+        if !matches!(p.shape, ShapeKind::Box | ShapeKind::Polygon) {
+            return Err(value_error(format!(
+                "polygon: the shape is the polygon, not shape {:?}",
+                spec.domain.shape
+            )));
+        }
+        if spec.dim != 2 {
+            return Err(value_error(format!(
+                "polygon: polygons are 2D, got dim {}",
+                spec.dim
+            )));
+        }
+        let poly = poisson_io::read_geojson(text).map_err(|e| {
+            value_error(format!(
+                "polygon: {}",
+                e.to_string().trim_start_matches("polygon ")
+            ))
+        })?;
+        p.shape = ShapeKind::Polygon;
+        p.polygon = Some(Arc::new(poly));
+    } else if p.shape == ShapeKind::Polygon {
+        return Err(value_error(
+            "shape \"polygon\" needs polygon= (a GeoJSON mapping)",
+        ));
+    }
+    p.k = spec.k;
+    p.seed = spec.seed;
+    p.bounds = spec.domain.bounds.clone().unwrap_or_default();
+    p.periodic = spec.domain.periodic;
+    p.progressive = spec.progressive;
+    p.resources.threads = spec.threads;
+    p.initial = initial.map(points).transpose()?;
+    p.validate().map_err(value_error)?;
+    Ok(p)
+}
+
+/// The radius field of `spec`: a picture or a gradient mapped through `rmin..rmax`.
+fn field(spec: &Spec, density: Option<&PyReadonlyArray2<'_, f64>>) -> PyResult<Option<Density>> {
+    let source = match (density, spec.field.gradient) {
+        (None, None) => return Ok(None),
+        (Some(values), _) => {
+            if spec.dim != 2 {
+                return Err(value_error(format!(
+                    "density: a picture (or a callable) sets the density in 2D only, got dim \
+                     {}; use density=\"gradient:AXIS\" in other dimensions",
+                    spec.dim
+                )));
+            }
+            let a = values.as_array();
+            let (h, w) = a.dim();
+            let luma = Luma::new(w, h, a.iter().copied().collect())
+                .map_err(|e| value_error(format!("density: {e}")))?;
+            DensitySource::Image(Arc::new(luma))
+        }
+        (None, Some(axis)) => {
+            if axis >= spec.dim {
+                return Err(value_error(format!(
+                    "density: the gradient axis must be below dim {}, got {axis}",
+                    spec.dim
+                )));
+            }
+            DensitySource::Gradient { axis }
+        }
+    };
+    if spec.radius.is_some() || spec.axis_radii.is_some() {
+        return Err(value_error(
+            "density and radius are exclusive: the field gives the radius (give rmin and rmax)",
+        ));
+    }
+    let (Some(r_min), Some(r_max)) = (spec.field.rmin, spec.field.rmax) else {
+        return Err(value_error(
+            "density needs rmin and rmax: the radii where the field's value is 0 and 1",
+        ));
+    };
+    let map = RadiusMap {
+        r_min,
+        r_max,
+        gamma: spec.field.gamma,
+        invert: spec.field.invert,
+    };
+    map.validate().map_err(|e| {
+        value_error(
+            e.to_string()
+                .replace("r_min", "rmin")
+                .replace("r_max", "rmax"),
+        )
+    })?;
+    Ok(Some(Density { source, map }))
+}
+
+/// Flat row-major coordinates of an `(n, d)` array.
+pub(crate) fn points(a: &PyReadonlyArray2<'_, f64>) -> PyResult<PointSet> {
+    let a = a.as_array();
+    let coords: Vec<f64> = match a.as_slice() {
+        Some(s) => s.to_vec(),
+        None => a.iter().copied().collect(),
+    };
+    Ok(PointSet {
+        dim: a.ncols(),
+        coords,
+    })
+}
+
+/// Generates one set; see `poisson_lab.generate`.
+#[pyfunction]
+#[pyo3(signature = (spec, density, initial, device, adapter))]
+pub(crate) fn generate<'py>(
+    py: Python<'py>,
+    spec: Spec,
+    density: Option<PyReadonlyArray2<'py, f64>>,
+    initial: Option<PyReadonlyArray2<'py, f64>>,
+    device: &str,
+    adapter: Option<&str>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    if spec.count.is_some() && (spec.radius.is_some() || spec.axis_radii.is_some()) {
+        return Err(value_error("count and radius are exclusive: give one"));
+    }
+    let gpu = match device {
+        "cpu" => false,
+        "gpu" => true,
+        _ => {
+            return Err(value_error(format!(
+                "device must be \"cpu\" or \"gpu\", got {device:?}"
+            )));
+        }
+    };
+    let mut p = params(&spec, density.as_ref(), initial.as_ref())?;
+    if gpu {
+        match spec.algorithm.as_deref() {
+            None | Some("phases") => p.algorithm = Algorithm::Phases,
+            Some(other) => {
+                return Err(value_error(format!(
+                    "device \"gpu\" runs algorithm \"phases\" only, got algorithm {other:?}"
+                )));
+            }
+        }
+        let set = on_gpu(py, &p, adapter)?;
+        return array(py, set);
+    }
+    let set = cancellable(py, |cancel| {
+        poisson_core::generate_dyn(&p, |_| {}, Some(cancel))
+    })?
+    .map_err(value_error)?;
+    array(py, set)
+}
+
+/// `device="gpu"`: the phases algorithm on the adapter (the first whose name contains
+/// `adapter`), the CPU's points; refused, naming the feature, in a build without `gpu`.
+fn on_gpu(py: Python<'_>, p: &Params, adapter: Option<&str>) -> PyResult<PointSet> {
+    #[cfg(feature = "gpu")]
+    {
+        let plan = poisson_core::phases::plan_dyn(p).map_err(value_error)?;
+        let gpu =
+            poisson_gpu::Gpu::new(adapter).map_err(|e| value_error(format!("device: {e}")))?;
+        let run = py
+            .detach(|| poisson_gpu::phases::run(&gpu, &plan))
+            .map_err(|e| value_error(format!("device: {e}")))?;
+        Ok(plan.set(&run.grid))
+    }
+    #[cfg(not(feature = "gpu"))]
+    {
+        let _ = (py, p, adapter);
+        Err(value_error(
+            "device must be \"cpu\": this build of poisson_lab has no GPU support (build it \
+             with `maturin develop --features gpu`)",
+        ))
+    }
+}
