@@ -278,3 +278,26 @@ fn pictures_of_one_pixel_and_of_one_row() {
     let left = pts.iter().filter(|p| p[0] < 0.5).count();
     assert!(left > 2 * (pts.len() - left));
 }
+
+#[test]
+fn a_count_over_a_field_is_exact_and_keeps_the_field_s_shape() {
+    // --count with --density: exactly N samples, denser where the field is finer.
+    let out = tmp("counted_field.csv");
+    ok(&[
+        "generate",
+        "--count",
+        "700",
+        "--density",
+        "gradient",
+        "--rmin",
+        "0.01",
+        "--rmax",
+        "0.05",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let pts = csv_points(&std::fs::read(&out).unwrap());
+    assert_eq!(pts.len(), 700);
+    let left = pts.iter().filter(|p| p[0] < 0.5).count();
+    assert!(left > 2 * (700 - left), "finer on the left: {left} of 700");
+}

@@ -76,6 +76,12 @@ def test_density_picture_equals_the_cli(cli, tmp_path):
                  "--gamma", gamma, "--seed", 3] + (["--invert"] if invert else [])
         assert np.array_equal(ours, cli_points(cli, tmp_path, *flags))
         assert len(ours) > 300
+    # An exact count over the picture: its shape kept, its scale searched (--count N).
+    counted = poisson_lab.generate(2, count=500, density=img, rmin=0.01, rmax=0.05, seed=3)
+    assert counted.shape == (500, 2)
+    flags = ["--count", 500, "--density", tmp_path / "d.png", "--rmin", 0.01, "--rmax", 0.05,
+             "--seed", 3]
+    assert np.array_equal(counted, cli_points(cli, tmp_path, *flags))
     # A float picture holds v itself: value / 255 is the same field.
     as_float = poisson_lab.generate(2, density=img / 255.0, rmin=0.01, rmax=0.05, seed=3)
     assert np.array_equal(as_float, poisson_lab.generate(2, density=img, rmin=0.01,

@@ -3,6 +3,7 @@ force in 1-8D, stats against numpy, the drop-in's behaviour, every error, and Ct
 
 import _thread
 import itertools
+import signal
 import threading
 import time
 
@@ -151,9 +152,8 @@ def test_exact_counts_and_progressive_order():
 
 def test_ctrl_c_cancels_a_long_run():
     # About 7 million samples, several seconds: a KeyboardInterrupt from 0.3 s on stops it.
-    # The interrupt is repeated every 0.2 s until the call ends (one CI run saw the call end
-    # normally with a single interrupt); a normal end fails with how long it took and how
-    # many points it made, so a run too fast for the test shows as that.
+    # The interrupt is repeated every 0.2 s until the call ends; a normal end fails with how
+    # long it took and how many points it made.
     done = threading.Event()
     sent = []
 
@@ -165,6 +165,10 @@ def test_ctrl_c_cancels_a_long_run():
             _thread.interrupt_main()
             done.wait(0.2)
 
+    # A process started in the background by a shell without job control inherits SIGINT
+    # ignored, and then interrupt_main does nothing (Python 3.10+): the CI scripts run so, so
+    # the test installs Python's own handler for its duration.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     start = time.perf_counter()
     thread = threading.Thread(target=interrupt, daemon=True)
     thread.start()
@@ -179,6 +183,7 @@ def test_ctrl_c_cancels_a_long_run():
     finally:
         done.set()
         thread.join()
+        signal.signal(signal.SIGINT, previous)
 
 
 class TestDropIn:

@@ -386,9 +386,10 @@ pub struct SampleArgs {
     #[arg(long, allow_hyphen_values = true, value_parser = parse_radii)]
     pub radius: Option<Radii>,
     /// Exactly this many samples (the initial points included), in place of --radius: the
-    /// radius is searched and the surplus removed by weighted sample elimination. The
-    /// default algorithm is then the surface variant.
-    #[arg(long, conflicts_with_all = ["radius", "density"], allow_negative_numbers = true)]
+    /// radius is searched and the surplus removed by weighted sample elimination. With
+    /// --density the field's shape is kept and its scale searched. The default algorithm is
+    /// then the surface variant.
+    #[arg(long, conflicts_with = "radius", allow_negative_numbers = true)]
     pub count: Option<i64>,
     /// Order the output so that every prefix is well spread (the first quarter is itself a
     /// Poisson-disk set at about twice the radius).
