@@ -1,47 +1,47 @@
 //! `stats` and `spectrum`: the measures of `poisson-lab stats --json` and `spectrum --json`,
-//! as dicts built here with the same keys (numpy arrays for the radial profiles; a missing or
-//! non-finite number is `None`, as the JSON's null).
+//! as dicts built here from the same JSON objects, so the keys are the CLI's by construction
+//! (numpy arrays for the radial profiles; a missing or non-finite number is `None`, as the
+//! JSON's null).
 
 use crate::bridge::value_error;
 use crate::sample::{Spec, params, points};
 use numpy::{IntoPyArray, PyReadonlyArray2};
-use poisson_measure::{FieldStats, Stats};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyList, PyString};
+use serde_json::Value;
 
-/// A float as the JSON prints it: `None` when missing or not finite.
-fn number(x: Option<f64>) -> Option<f64> {
-    x.filter(|v| v.is_finite())
-}
-
-/// The dict of `stats --json`.
-fn stats_dict<'py>(py: Python<'py>, s: &Stats) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    d.set_item("count", s.count)?;
-    d.set_item("covering_radius", number(s.covering_radius))?;
-    d.set_item("maximal", s.maximal)?;
-    d.set_item("dim", s.dim)?;
-    d.set_item("min_distance", number(s.min_distance))?;
-    d.set_item("pairs_closer_than_radius", s.pairs_closer_than_radius)?;
-    d.set_item("rho", number(s.rho))?;
-    d.set_item("uncovered_fraction", number(Some(s.uncovered_fraction)))?;
-    d.set_item("uncovered_std_error", number(Some(s.uncovered_std_error)))?;
-    d.set_item("probes", s.probes)?;
-    let fidelity = s.density.as_ref().map(|f| field_dict(py, f)).transpose()?;
-    d.set_item("density_fidelity", fidelity)?;
-    Ok(d)
-}
-
-/// The dict under `density_fidelity`.
-fn field_dict<'py>(py: Python<'py>, f: &FieldStats) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    d.set_item("r_min_at_samples", number(Some(f.radius_range.0)))?;
-    d.set_item("r_max_at_samples", number(Some(f.radius_range.1)))?;
-    d.set_item("cells_per_axis", f.cells)?;
-    d.set_item("cells_used", f.cells_used)?;
-    d.set_item("max_relative_error", number(Some(f.max_relative_error)))?;
-    d.set_item("rms_relative_error", number(Some(f.rms_relative_error)))?;
-    Ok(d)
+/// A measure's JSON object (`Stats::to_json`, `Analysis::to_json`: the one place that names
+/// the keys) as Python objects, no text between: objects become dicts, arrays of numbers
+/// float64 arrays (null as NaN), other arrays lists, whole numbers ints, null `None`.
+fn to_python<'py>(py: Python<'py>, v: &Value) -> PyResult<Bound<'py, PyAny>> {
+    Ok(match v {
+        Value::Null => py.None().into_bound(py),
+        Value::Bool(b) => b.into_pyobject(py)?.to_owned().into_any(),
+        Value::Number(n) => match (n.as_u64(), n.as_i64()) {
+            (Some(u), _) => u.into_pyobject(py)?.into_any(),
+            (None, Some(i)) => i.into_pyobject(py)?.into_any(),
+            (None, None) => n.as_f64().unwrap_or(f64::NAN).into_pyobject(py)?.into_any(),
+        },
+        Value::String(s) => PyString::new(py, s).into_any(),
+        Value::Array(a) if a.iter().all(|x| x.is_number() || x.is_null()) => {
+            let values: Vec<f64> = a.iter().map(|x| x.as_f64().unwrap_or(f64::NAN)).collect();
+            values.into_pyarray(py).into_any()
+        }
+        Value::Array(a) => {
+            let list = PyList::empty(py);
+            for x in a {
+                list.append(to_python(py, x)?)?;
+            }
+            list.into_any()
+        }
+        Value::Object(m) => {
+            let dict = PyDict::new(py);
+            for (k, x) in m {
+                dict.set_item(k, to_python(py, x)?)?;
+            }
+            dict.into_any()
+        }
+    })
 }
 
 /// The measures of `stats --json` as a dict; see `poisson_lab.stats`.
@@ -53,7 +53,7 @@ pub(crate) fn stats<'py>(
     spec: Spec,
     density: Option<PyReadonlyArray2<'py, f64>>,
     probes: usize,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyAny>> {
     let set = points(&points_)?;
     if set.dim == 0 {
         return Err(value_error("points must have at least one column"));
@@ -62,7 +62,7 @@ pub(crate) fn stats<'py>(
     let st = py
         .detach(|| poisson_measure::stats(&set, &p, probes))
         .map_err(value_error)?;
-    stats_dict(py, &st)
+    to_python(py, &st.to_json())
 }
 
 /// The measures of `spectrum --json` as a dict; see `poisson_lab.spectrum`.
@@ -81,7 +81,7 @@ pub(crate) fn spectrum<'py>(
     periodic: bool,
     frequencies: Option<usize>,
     gpu: bool,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyAny>> {
     use poisson_measure::psa::{Domain, Request};
     let sets: Vec<Vec<[f64; 2]>> = sets
         .iter()
@@ -106,20 +106,7 @@ pub(crate) fn spectrum<'py>(
         frequencies,
     };
     let an = py.detach(|| analyse(&sets, &request, gpu))?;
-    let d = PyDict::new(py);
-    d.set_item("n", an.n)?;
-    d.set_item("sets", an.sets)?;
-    d.set_item("frequencies", an.frequencies.clone().into_pyarray(py))?;
-    d.set_item("radial", an.radial.clone().into_pyarray(py))?;
-    d.set_item("anisotropy_db", an.anisotropy_db.clone().into_pyarray(py))?;
-    d.set_item("effective_nyquist", number(Some(an.effective_nyquist)))?;
-    d.set_item("oscillation", number(Some(an.oscillation)))?;
-    d.set_item("squares", an.squares)?;
-    d.set_item("side", number(Some(an.side)))?;
-    d.set_item("radius", number(Some(an.radius)))?;
-    d.set_item("windowed", an.windowed)?;
-    d.set_item("frequencies_per_axis", an.spectrum.size)?;
-    Ok(d)
+    to_python(py, &an.to_json())
 }
 
 /// PSA's analysis: on the GPU when `gpu` (refused, naming the feature, in a build without

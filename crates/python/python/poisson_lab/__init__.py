@@ -123,11 +123,7 @@ def generate(
     numpy.ndarray
         ``(n, dim)`` float64, in the order the samples were accepted.
     """
-    if count is not None and radius is not None:
-        raise ValueError("count and radius are exclusive: give one")
-    if count is None and radius is None and density is None:
-        raise ValueError("radius is required: the minimum distance, a number > 0 (or count, "
-                         "or density with rmin and rmax)")
+    # count with radius, and no spacing at all, are refused by _core with the same messages.
     d, picture = _args.spec(
         dim, radius_=radius, count=count, k=k, seed_=seed, shape=shape, bounds_=bounds,
         periodic=periodic, algorithm=algorithm, progressive=progressive, threads=threads,

@@ -286,7 +286,11 @@ def spec(
         raise ValueError(f"shape must be box, ball or polygon, got {shape!r}")
     poly = polygon(polygon_)
     b = bounds(bounds_, dim)
-    box = polygon_bounds(poly) if poly is not None else (b or [(0.0, 1.0)] * dim)
+    # The box a callable's picture covers (a polygon's bounding box replaces the bounds);
+    # only a callable needs it.
+    box = b or [(0.0, 1.0)] * dim
+    if poly is not None and callable(density_):
+        box = polygon_bounds(poly)
     lo = None if rmin is None else number(rmin, "rmin")
     hi = None if rmax is None else number(rmax, "rmax")
     picture, gradient, lo, hi = density(density_, dim, box, lo, hi)

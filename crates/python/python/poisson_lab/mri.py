@@ -251,11 +251,11 @@ def _sample(
     ix = np.clip(np.floor(pts[:, 0]).astype(np.int64), 0, nx - 1)
     iy = np.clip(np.floor(pts[:, 1]).astype(np.int64), 0, ny - 1)
     flat = iy * nx + ix
-    ok = allowed.ravel()[flat]
-    _, first = np.unique(np.where(ok, flat, -1 - np.arange(len(flat))), return_index=True)
+    # The first point in each allowed pixel keeps it; the others move.
+    inside = np.flatnonzero(allowed.ravel()[flat])
+    _, first = np.unique(flat[inside], return_index=True)
     keep = np.zeros(len(flat), dtype=bool)
-    keep[first] = True
-    keep &= ok
+    keep[inside[first]] = True
     taken = np.zeros(ny * nx, dtype=bool)
     taken[flat[keep]] = True
     free = allowed.ravel() & ~taken
