@@ -52,6 +52,8 @@ def test_accel_within_one_percent(shape, calib):
     for accel in range(2, 13):
         mask = mri.poisson(shape, accel=accel, calib=calib, seed=1)
         assert abs(accel_of(mask) / accel - 1) < 0.01, (shape, calib, accel, accel_of(mask))
+        # In fact exact: the nearest whole number of pixels (the README's claim).
+        assert np.abs(mask).sum() == round(mask.size / accel)
         ny, nx = shape
         rows = slice(int(ny / 2 - calib[0] / 2), int(ny / 2 + calib[0] / 2))
         cols = slice(int(nx / 2 - calib[1] / 2), int(nx / 2 + calib[1] / 2))
