@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The Python package's tests: a venv in .venv (made when missing) with maturin, numpy, scipy,
-# pytest and mypy; the extension built into it with `maturin develop` (the workspace's dev
+# pytest, mypy, and dask + distributed (poisson_lab.dask's tests on a local cluster); the extension built into it with `maturin develop` (the workspace's dev
 # profile, so it reuses the Rust build); `mypy --strict` over the typed use of every function;
 # pytest over crates/python/tests (the CLI comparisons use target/debug/poisson-lab, which
 # `cargo test` builds first); then the wheel, built once and installed into a fresh venv with
@@ -11,7 +11,8 @@ PY="${PYTHON:-python3}"
 if [ ! -x .venv/bin/python ]; then
   "$PY" -m venv .venv
 fi
-.venv/bin/python -m pip install -q --disable-pip-version-check "maturin>=1.5,<2" numpy scipy pytest mypy
+.venv/bin/python -m pip install -q --disable-pip-version-check "maturin>=1.5,<2" numpy scipy pytest mypy \
+  "dask[dataframe]>=2024.1" "distributed>=2024.1"
 VIRTUAL_ENV="$PWD/.venv" .venv/bin/maturin develop -q -m crates/python/Cargo.toml
 # CI: `cargo test` has just built it; alone, build it once (a stale one compares old points).
 [ -x target/debug/poisson-lab ] || cargo build -q -p poisson-lab --locked

@@ -48,6 +48,7 @@ mod polygon;
 mod rng;
 mod sampler;
 mod spacing;
+pub mod tiles;
 
 pub use dispatch::{WithDim, with_dim};
 pub use domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};

@@ -5,6 +5,7 @@
 
 #![allow(clippy::disallowed_methods, reason = "tests may use std arithmetic")]
 
+use poisson_core::tiles::TileGraph;
 use poisson_core::{Algorithm, Error, Sampler};
 use poisson_measure::marginal_periodogram;
 use std::sync::atomic::AtomicBool;
@@ -292,3 +293,106 @@ fn tiled_golden_hash_is_stable() {
     assert_eq!(got, TILED_GOLDEN, "the tiled sample stream changed");
 }
 const TILED_GOLDEN: [u64; 2] = [11_739_656_984_669_370_667, 14_232_006_798_626_207_482];
+
+/// Runs every tile of `s`'s graph in a shuffled order that respects the dependencies (a
+/// tile runs once all it reads are done, picked at random from those ready) and joins the
+/// outputs in id order: the set another engine would assemble.
+fn through_the_graph<const N: usize>(s: &Sampler<N>, shuffle: u64) -> Vec<[f64; N]> {
+    use std::sync::Arc;
+    let graph = TileGraph::new(s).expect("valid").expect("tiled");
+    let mut rng = poisson_core::Rng::new(shuffle);
+    let mut outs: Vec<Option<Arc<poisson_core::tiles::TileOutput<N>>>> = vec![None; graph.len()];
+    let mut left: Vec<usize> = (0..graph.len()).collect();
+    while !left.is_empty() {
+        let ready: Vec<usize> = (0..left.len())
+            .filter(|&i| graph.before(left[i]).iter().all(|&j| outs[j].is_some()))
+            .collect();
+        let pick = ready[rng.below(ready.len())];
+        let id = left.swap_remove(pick);
+        assert!(
+            graph.before(id).iter().all(|&j| j < id),
+            "tile {id} reads a later tile"
+        );
+        let before: Vec<_> = graph
+            .before(id)
+            .iter()
+            .map(|&j| outs[j].clone().expect("done"))
+            .collect();
+        outs[id] = Some(Arc::new(graph.run(id, &before, None).expect("tile")));
+    }
+    let mut set = graph.initial().to_vec();
+    for out in outs {
+        set.extend_from_slice(out.expect("every tile ran").samples());
+    }
+    set
+}
+
+#[test]
+fn the_tile_graph_run_in_any_order_is_the_generated_set() {
+    let uniform = Sampler::<2>::new(0.006).with_seed(5).with_tile_size(300);
+    let cases2: Vec<(&str, Sampler<2>)> = vec![
+        ("2D box", uniform.clone()),
+        ("2D periodic", uniform.clone().with_periodic(true)),
+        (
+            "2D field",
+            Sampler::<2>::new(0.004)
+                .with_seed(2)
+                .with_tile_size(300)
+                .with_radius_field(|p: &[f64; 2]| 0.004 + 0.008 * p[0], 0.004, 0.012),
+        ),
+        (
+            "2D initial points",
+            uniform
+                .clone()
+                .with_initial(vec![[0.5, 0.5], [0.1, 0.9], [0.93, 0.07]]),
+        ),
+        (
+            "2D maximal",
+            uniform.clone().with_algorithm(Algorithm::Maximal),
+        ),
+        ("2D ball", uniform.clone().with_ball([0.5, 0.5], 0.5)),
+    ];
+    for (what, s) in &cases2 {
+        let want = s.generate().expect(what);
+        for shuffle in 0..2 {
+            assert!(
+                bits(&through_the_graph(s, shuffle)) == bits(&want),
+                "{what}: the graph's set differs (order {shuffle})"
+            );
+        }
+    }
+    let three = Sampler::<3>::new(0.03).with_seed(9).with_tile_size(200);
+    for (what, s) in [
+        ("3D box", three.clone()),
+        ("3D periodic", three.with_periodic(true)),
+    ] {
+        let want = s.generate().expect(what);
+        assert!(
+            bits(&through_the_graph(&s, 7)) == bits(&want),
+            "{what}: differs"
+        );
+    }
+}
+
+#[test]
+fn the_tile_graph_refuses_wrong_inputs_and_is_none_for_one_grid() {
+    let none = TileGraph::new(&Sampler::<2>::new(0.2)).expect("valid");
+    assert!(none.is_none());
+    let g = TileGraph::new(&Sampler::<2>::new(0.003))
+        .expect("valid")
+        .expect("tiled");
+    let e = g
+        .run(g.len(), &[], None)
+        .expect_err("out of range")
+        .to_string();
+    assert!(e.contains("must be below"), "{e}");
+    let late = (0..g.len())
+        .find(|&i| !g.before(i).is_empty())
+        .expect("a tile reads another");
+    let e = g
+        .run(late, &[], None)
+        .expect_err("missing outputs")
+        .to_string();
+    assert!(e.contains("earlier tiles, got 0 outputs"), "{e}");
+    assert!(TileGraph::new(&Sampler::<2>::new(-1.0)).is_err());
+}

@@ -56,11 +56,7 @@ pub fn stats_npy_file(path: &Path, params: &Params, probes: usize) -> Result<Ban
     let head = read_npy_head(&mut f).map_err(file_err)?;
     let layout = npy_layout(&head)?;
     let dim = layout.cols;
-    let bytes_per_point = 8 * dim as u64 + OVERHEAD_PER_POINT;
-    let need = (layout.rows as u64).saturating_mul(bytes_per_point);
-    let budget = params.resources.memory_budget.max(1);
-    let wanted = need.div_ceil(budget).max(1);
-    if wanted <= 1 || layout.rows < 2 {
+    let Some((edges, mut halo)) = band_edges(params, layout.rows, dim) else {
         let bytes = std::fs::read(path).map_err(file_err)?;
         let set = poisson_io::read(&bytes, Some(Format::Npy))?;
         return Ok(BandWalk {
@@ -68,7 +64,7 @@ pub fn stats_npy_file(path: &Path, params: &Params, probes: usize) -> Result<Ban
             bands: 1,
             halo: 0.0,
         });
-    }
+    };
     check(params, dim)?;
     if layout.fortran {
         return Err(Error::Parameter {
@@ -80,26 +76,20 @@ pub fn stats_npy_file(path: &Path, params: &Params, probes: usize) -> Result<Ban
             ),
         });
     }
-    let bounds = params.bounds();
-    let (lo, hi) = bounds[0];
-    // Each band at least a halo wide, so a halo holds points of the next band only.
-    let mut halo = 2.0 * params.radius;
-    let most = ((hi - lo) / halo).floor().max(1.0) as usize;
-    let bands = usize::try_from(wanted)
-        .unwrap_or(usize::MAX)
-        .min(MAX_BANDS)
-        .min(most);
-    let edges: Vec<f64> = (0..=bands)
-        .map(|b| lo + (hi - lo) * b as f64 / bands as f64)
-        .collect();
+    let bands = edges.len() - 1;
     loop {
         let spill = Spill::split(path, &layout, &edges, halo)?;
-        let walk = measure(&spill, params, &edges, halo, probes, layout.rows)?;
-        // Every pair closer than the halo was seen: a larger minimum needs a wider halo
-        // (a sparse set), once.
-        match walk.min_distance {
-            Some(m) if m > halo && m < (hi - lo) / bands as f64 => halo = m * (1.0 + 1e-9),
-            _ => {
+        let mut parts = Vec::with_capacity(bands);
+        for b in 0..bands {
+            let (own, left, right) = spill.load(b)?;
+            parts.push(measure_band(
+                own, &left, &right, dim, params, &edges, b, probes,
+            )?);
+        }
+        let walk = merge_bands(&parts, params, dim, layout.rows, halo);
+        match wider_halo(walk.min_distance, halo, &edges) {
+            Some(wider) => halo = wider,
+            None => {
                 return Ok(BandWalk {
                     stats: walk,
                     bands,
@@ -257,57 +247,142 @@ impl Drop for Spill {
 }
 
 /// The band of first coordinate `x`: `edges[b] <= x < edges[b + 1]`, the outer bands open.
-fn band_of(edges: &[f64], x: f64) -> usize {
+#[must_use]
+pub fn band_of(edges: &[f64], x: f64) -> usize {
     let bands = edges.len() - 1;
     edges[1..bands].partition_point(|&e| e <= x)
 }
 
-/// Measures every band of `spill` and adds the parts up.
-fn measure(
-    spill: &Spill,
+/// How [`stats_npy_file`] cuts a set of `rows` points of `dim` coordinates along the first
+/// axis for `params` (its memory budget and bounds): the band edges and the first halo, 2r;
+/// `None` when the set fits the budget and is read whole (measured by [`stats`]).
+#[must_use]
+pub fn band_edges(params: &Params, rows: usize, dim: usize) -> Option<(Vec<f64>, f64)> {
+    let bytes_per_point = 8 * dim as u64 + OVERHEAD_PER_POINT;
+    let need = (rows as u64).saturating_mul(bytes_per_point);
+    let budget = params.resources.memory_budget.max(1);
+    let wanted = need.div_ceil(budget).max(1);
+    if wanted <= 1 || rows < 2 {
+        return None;
+    }
+    let bounds = params.bounds();
+    let (lo, hi) = bounds.first().copied().unwrap_or((0.0, 1.0));
+    let halo = 2.0 * params.radius;
+    // Each band at least a halo wide, so a halo holds points of the next band only.
+    let most = ((hi - lo) / halo).floor().max(1.0) as usize;
+    let bands = usize::try_from(wanted)
+        .unwrap_or(usize::MAX)
+        .min(MAX_BANDS)
+        .min(most);
+    let edges = (0..=bands)
+        .map(|b| lo + (hi - lo) * b as f64 / bands as f64)
+        .collect();
+    Some((edges, halo))
+}
+
+/// One band's share of the measures ([`measure_band`]); [`merge_bands`] adds them up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BandPart {
+    /// Pairs closer than r whose left point is in the band.
+    pub pairs: u64,
+    /// The smallest distance over the band and its right halo.
+    pub min_distance: Option<f64>,
+    /// Coverage probes in the domain owned by the band.
+    pub inside: usize,
+    /// Of those, the ones farther than r from every point.
+    pub far: usize,
+    /// The band slab's covering radius (2D boxes), else `None`.
+    pub cover: Option<f64>,
+}
+
+/// Measures band `b` of `edges` from its own points and the points of its halo left and
+/// right of it (flat, `dim` a point, each in the set's order), as [`stats_npy_file`] does
+/// with each band it splits off: the parts of every band, merged by [`merge_bands`], are
+/// that function's measures.
+///
+/// # Errors
+/// What bands cannot measure ([`Error::Parameter`] naming `periodic`, `density` or
+/// `radius`), and the covering radius's errors.
+#[allow(
+    clippy::too_many_arguments,
+    reason = "a band and its two halos, each named"
+)]
+pub fn measure_band(
+    own: Vec<f64>,
+    left: &[f64],
+    right: &[f64],
+    dim: usize,
     params: &Params,
     edges: &[f64],
-    halo: f64,
+    b: usize,
     probes: usize,
-    count: usize,
-) -> Result<Stats> {
-    let dim = spill.dim;
+) -> Result<BandPart> {
+    check(params, dim)?;
     let bounds = params.bounds();
     let r = params.radius;
-    let bands = edges.len() - 1;
+    let mut ahead = own;
+    ahead.extend_from_slice(right);
+    // A pair is counted in the band of its left point: its own pairs and those reaching
+    // right, less the right halo's own (the next band's).
+    let pairs = count_close_pairs(&ahead, dim, r, None) - count_close_pairs(right, dim, r, None);
+    let min_distance = min_distance(&ahead, dim, None);
+    let mut all = ahead;
+    all.extend_from_slice(left);
+    let owned = |p: &[f64]| band_of(edges, p[0]) == b;
+    let (inside, far) = coverage_counts(
+        &all,
+        dim,
+        r,
+        &bounds,
+        false,
+        &|p| params.contains(p),
+        &owned,
+        probes,
+        0x5eed,
+    );
+    let cover = if dim == 2 && params.shape == ShapeKind::Box {
+        let slab = Aabb::new([edges[b], bounds[1].0], [edges[b + 1], bounds[1].1]);
+        Some(covering_radius_2d(&all, &Shape::Box(slab), [false; 2])?)
+    } else {
+        None
+    };
+    Ok(BandPart {
+        pairs,
+        min_distance,
+        inside,
+        far,
+        cover,
+    })
+}
+
+/// The measures of a set of `count` points of `dim` coordinates from the parts of all its
+/// bands ([`measure_band`]) measured with `halo`: what [`stats_npy_file`] reports. Where
+/// the minimum distance exceeds the halo (and a band's width), it measures again with a
+/// halo of that distance times (1 + 1e-9): see [`wider_halo`].
+#[must_use]
+pub fn merge_bands(
+    parts: &[BandPart],
+    params: &Params,
+    dim: usize,
+    count: usize,
+    halo: f64,
+) -> Stats {
+    let r = params.radius;
     let (mut pairs, mut min_d, mut inside, mut far) = (0u64, None::<f64>, 0usize, 0usize);
     let box_2d = dim == 2 && params.shape == ShapeKind::Box;
     let mut cover = Some(0.0f64);
-    for b in 0..bands {
-        let (own, left, right) = spill.load(b)?;
-        let mut ahead = own;
-        ahead.extend_from_slice(&right);
-        // A pair is counted in the band of its left point: its own pairs and those reaching
-        // right, less the right halo's own (the next band's).
-        pairs += count_close_pairs(&ahead, dim, r, None) - count_close_pairs(&right, dim, r, None);
-        if let Some(m) = min_distance(&ahead, dim, None) {
+    for part in parts {
+        pairs += part.pairs;
+        if let Some(m) = part.min_distance {
             min_d = Some(min_d.map_or(m, |d: f64| d.min(m)));
         }
-        let mut all = ahead;
-        all.extend_from_slice(&left);
-        let owned = |p: &[f64]| band_of(edges, p[0]) == b;
-        let (i, f) = coverage_counts(
-            &all,
-            dim,
-            r,
-            &bounds,
-            false,
-            &|p| params.contains(p),
-            &owned,
-            probes,
-            0x5eed,
-        );
-        inside += i;
-        far += f;
+        inside += part.inside;
+        far += part.far;
         if box_2d {
-            let slab = Aabb::new([edges[b], bounds[1].0], [edges[b + 1], bounds[1].1]);
-            let c = covering_radius_2d(&all, &Shape::Box(slab), [false; 2])?;
-            cover = cover.map(|m| m.max(c));
+            cover = match (cover, part.cover) {
+                (Some(m), Some(c)) => Some(m.max(c)),
+                _ => None,
+            };
         }
     }
     let u = if inside == 0 {
@@ -319,7 +394,7 @@ fn measure(
     // over the halo is known (and so over r: not maximal).
     let maximal = box_2d.then(|| cover.is_some_and(|c| c <= r));
     let covering_radius = cover.filter(|&c| box_2d && c <= halo && c.is_finite());
-    Ok(Stats {
+    Stats {
         count,
         dim,
         min_distance: min_d,
@@ -335,5 +410,18 @@ fn measure(
         covering_radius,
         maximal,
         density: None,
-    })
+    }
+}
+
+/// The halo to measure again with, when the merged minimum distance `m` of bands `edges`
+/// measured with `halo` exceeds it while under a band's width (every pair closer than the
+/// halo was seen; a sparser set needs a wider one, once); `None` when the measures stand.
+#[must_use]
+pub fn wider_halo(min_distance: Option<f64>, halo: f64, edges: &[f64]) -> Option<f64> {
+    let bands = edges.len().saturating_sub(1).max(1);
+    let width = (edges[edges.len() - 1] - edges[0]) / bands as f64;
+    match min_distance {
+        Some(m) if m > halo && m < width => Some(m * (1.0 + 1e-9)),
+        _ => None,
+    }
 }

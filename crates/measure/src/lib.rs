@@ -29,7 +29,9 @@ mod seams;
 pub mod spectrum;
 mod stats;
 
-pub use bands::{BandWalk, stats_npy_file};
+pub use bands::{
+    BandPart, BandWalk, band_edges, band_of, measure_band, merge_bands, stats_npy_file, wider_halo,
+};
 pub use cover::{covering_radius_2d, covering_radius_polygon};
 pub use field_stats::FieldStats;
 pub use metrics::{Coverage, Periodic, count_close_pairs, coverage, median, min_distance, rho};

@@ -14,6 +14,7 @@ mod engine;
 mod measures;
 mod noise;
 mod sample;
+mod tiles;
 
 /// The extension module.
 #[pymodule]
@@ -21,10 +22,16 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sample::generate, m)?)?;
     m.add_function(wrap_pyfunction!(measures::stats, m)?)?;
     m.add_function(wrap_pyfunction!(measures::spectrum, m)?)?;
+    m.add_function(wrap_pyfunction!(measures::stats_band_edges, m)?)?;
+    m.add_function(wrap_pyfunction!(measures::stats_band, m)?)?;
+    m.add_function(wrap_pyfunction!(measures::stats_merge, m)?)?;
     m.add_function(wrap_pyfunction!(noise::blue_noise, m)?)?;
     m.add_function(wrap_pyfunction!(noise::blue_noise_vectors, m)?)?;
     m.add_function(wrap_pyfunction!(noise::mask_spectrum, m)?)?;
     m.add_class::<engine::Engine>()?;
+    m.add_function(wrap_pyfunction!(tiles::tile_graph, m)?)?;
+    m.add_class::<tiles::TileGraph>()?;
+    m.add_function(wrap_pyfunction!(tiles::npy_header, m)?)?;
     m.add("MAX_DIM", poisson_core::limits::MAX_DIM)?;
     Ok(())
 }

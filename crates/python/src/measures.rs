@@ -131,3 +131,111 @@ fn analyse(
     poisson_measure::psa::analyse(sets, request, &poisson_measure::spectrum::Cpu)
         .map_err(value_error)
 }
+
+/// A band's share of the measures as Python holds it: `(pairs, min_distance, inside, far,
+/// cover)` ([`poisson_measure::BandPart`]).
+type Share = (u64, Option<f64>, usize, usize, Option<f64>);
+
+/// `stats`'s parameters for `spec` with a memory budget of `memory_mib` MiB (the CLI's
+/// `--memory-mib`).
+fn band_params(spec: &Spec, memory_mib: u64) -> PyResult<poisson_core::Params> {
+    let mut p = params(spec, None, None)?;
+    p.resources.memory_budget = memory_mib.saturating_mul(1 << 20);
+    Ok(p)
+}
+
+/// How `stats FILE` cuts `rows` points of `dim` coordinates into bands along the first
+/// axis under `memory_mib`: `(edges, halo)`, or `None` when it reads them whole.
+#[pyfunction]
+#[pyo3(signature = (spec, rows, dim, memory_mib))]
+pub(crate) fn stats_band_edges(
+    spec: Spec,
+    rows: usize,
+    dim: usize,
+    memory_mib: u64,
+) -> PyResult<Option<(Vec<f64>, f64)>> {
+    let p = band_params(&spec, memory_mib)?;
+    // The radius checked here, before any task, as `stats` checks it.
+    poisson_core::limits::check_radius(p.radius).map_err(value_error)?;
+    Ok(poisson_measure::band_edges(&p, rows, dim))
+}
+
+/// One band's share of the measures, `(pairs, min_distance, inside, far, cover)`, from its
+/// own points and its halo's left and right of it, each in the file's order.
+#[pyfunction]
+#[pyo3(signature = (own, left, right, spec, edges, band, probes))]
+#[allow(
+    clippy::too_many_arguments,
+    reason = "a band, its two halos and where it is"
+)]
+pub(crate) fn stats_band(
+    py: Python<'_>,
+    own: PyReadonlyArray2<'_, f64>,
+    left: PyReadonlyArray2<'_, f64>,
+    right: PyReadonlyArray2<'_, f64>,
+    spec: Spec,
+    edges: Vec<f64>,
+    band: usize,
+    probes: usize,
+) -> PyResult<Share> {
+    if edges.len() < 2 || band + 1 >= edges.len() {
+        return Err(value_error(format!(
+            "band must be below {} (the bands), got {band}",
+            edges.len().saturating_sub(1)
+        )));
+    }
+    let p = params(&spec, None, None)?;
+    let (own, left, right) = (points(&own)?, points(&left)?, points(&right)?);
+    let dim = p.dim;
+    let part = py
+        .detach(|| {
+            poisson_measure::measure_band(
+                own.coords,
+                &left.coords,
+                &right.coords,
+                dim,
+                &p,
+                &edges,
+                band,
+                probes,
+            )
+        })
+        .map_err(value_error)?;
+    Ok((
+        part.pairs,
+        part.min_distance,
+        part.inside,
+        part.far,
+        part.cover,
+    ))
+}
+
+/// The measures of `count` points from every band's share (`stats_band`), as `stats`'s dict,
+/// and the wider halo to measure again with where the minimum distance exceeds `halo`.
+#[pyfunction]
+#[pyo3(signature = (parts, spec, count, edges, halo))]
+pub(crate) fn stats_merge<'py>(
+    py: Python<'py>,
+    parts: Vec<Share>,
+    spec: Spec,
+    count: usize,
+    edges: Vec<f64>,
+    halo: f64,
+) -> PyResult<(Bound<'py, PyAny>, Option<f64>)> {
+    let p = params(&spec, None, None)?;
+    let parts: Vec<poisson_measure::BandPart> = parts
+        .into_iter()
+        .map(
+            |(pairs, min_distance, inside, far, cover)| poisson_measure::BandPart {
+                pairs,
+                min_distance,
+                inside,
+                far,
+                cover,
+            },
+        )
+        .collect();
+    let st = poisson_measure::merge_bands(&parts, &p, p.dim, count, halo);
+    let wider = poisson_measure::wider_halo(st.min_distance, halo, &edges);
+    Ok((to_python(py, &st.to_json())?, wider))
+}

@@ -33,6 +33,8 @@ pub(crate) struct Spec {
     progressive: bool,
     /// Threads (0: every core).
     threads: usize,
+    /// Expected samples per tile of a tiled run (`None`: the core's default).
+    tile_size: Option<usize>,
     /// Where the samples go.
     domain: DomainArgs,
     /// A radius field in place of the radius.
@@ -76,6 +78,9 @@ pub(crate) fn params(
     density: Option<&PyReadonlyArray2<'_, f64>>,
     initial: Option<&PyReadonlyArray2<'_, f64>>,
 ) -> PyResult<Params> {
+    if spec.count.is_some() && (spec.radius.is_some() || spec.axis_radii.is_some()) {
+        return Err(value_error("count and radius are exclusive: give one"));
+    }
     let field = field(spec, density)?;
     let spacing = match (field, &spec.axis_radii, spec.radius, spec.count) {
         (Some(d), _, _, _) => Spacing::Field(d),
@@ -134,6 +139,9 @@ pub(crate) fn params(
     p.periodic = spec.domain.periodic;
     p.progressive = spec.progressive;
     p.resources.threads = spec.threads;
+    if let Some(t) = spec.tile_size {
+        p.resources.tile_size = t;
+    }
     p.initial = initial.map(points).transpose()?;
     p.validate().map_err(value_error)?;
     Ok(p)
@@ -217,9 +225,6 @@ pub(crate) fn generate<'py>(
     device: &str,
     adapter: Option<&str>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    if spec.count.is_some() && (spec.radius.is_some() || spec.axis_radii.is_some()) {
-        return Err(value_error("count and radius are exclusive: give one"));
-    }
     let gpu = match device {
         "cpu" => false,
         "gpu" => true,

@@ -9,26 +9,18 @@ with how to build it.
 """
 
 import json
-import os
 import struct
 import subprocess
 import zlib
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 import poisson_lab
 
-ROOT = Path(__file__).resolve().parents[3]
-
-
 @pytest.fixture(scope="module")
-def cli():
-    exe = os.environ.get("POISSON_LAB_BIN") or str(ROOT / "target" / "debug" / "poisson-lab")
-    if not Path(exe).is_file():
-        pytest.fail(f"no CLI at {exe}: build it with `cargo build -p poisson-lab` or set "
-                    "POISSON_LAB_BIN to a poisson-lab binary")
+def cli(cli_exe):
+    exe = cli_exe
 
     def run(*args):
         out = subprocess.run([exe, *map(str, args)], capture_output=True, text=True)

@@ -12,17 +12,28 @@ use std::collections::BTreeMap;
 pub(super) type Key = (usize, usize, usize);
 
 /// A finished tile's samples, shared with the tiles that read them as a halo.
-pub(super) type Finished<const N: usize> = std::sync::Arc<Done<N>>;
+pub(super) type Finished<const N: usize> = std::sync::Arc<TileOutput<N>>;
 
-/// A finished tile: its samples, and which of them are its front (placed in a later
-/// neighbour past `ACTIVE_R`, never grown from), where the later tiles resume growth.
-#[derive(Debug, Default)]
-pub(super) struct Done<const N: usize> {
-    pub(super) points: Vec<[f64; N]>,
-    pub(super) front: Vec<bool>,
+/// A finished tile ([`TileGraph::run`](super::TileGraph::run)): its samples, and which of
+/// them are its front (placed in a later neighbour past the growth reach, never grown
+/// from), where the later tiles resume growth. The later neighbours read all of it.
+#[derive(Debug, Default, Clone, PartialEq)]
+pub struct TileOutput<const N: usize> {
+    /// Every sample the tile holds, its initial points first.
+    pub points: Vec<[f64; N]>,
+    /// Per point, whether it is on the front.
+    pub front: Vec<bool>,
     /// The first `given` points are the run's initial points in this tile: they block and
     /// grow like its samples, but were output before every tile.
-    pub(super) given: usize,
+    pub given: usize,
+}
+
+impl<const N: usize> TileOutput<N> {
+    /// The samples this tile adds to the set (its points after the initial ones).
+    #[must_use]
+    pub fn samples(&self) -> &[[f64; N]] {
+        &self.points[self.given.min(self.points.len())..]
+    }
 }
 
 /// A tile to run: where it is, and the finished samples of the neighbours before it (each
@@ -39,7 +50,7 @@ pub(super) struct Job<const N: usize> {
 /// What one tile produced.
 pub(super) struct TileOut<const N: usize> {
     pub(super) key: Key,
-    pub(super) done: Done<N>,
+    pub(super) done: TileOutput<N>,
     pub(super) candidates: u64,
 }
 
@@ -49,8 +60,8 @@ pub(super) const WINDOW_ROWS: usize = 3;
 
 /// The scheduler's view of the tiles: which have finished, which wait on how many
 /// neighbours, and the order they are handed over in.
-pub(super) struct Schedule<'p, const N: usize> {
-    plan: &'p Plan<N>,
+pub(super) struct Schedule<const N: usize> {
+    plan: Plan<N>,
     /// Per row, the position of each phase in the row's order.
     pos: Vec<Vec<usize>>,
     /// Per row, the row's tile indices in key order.
@@ -69,8 +80,8 @@ pub(super) struct Schedule<'p, const N: usize> {
     closed: usize,
 }
 
-impl<'p, const N: usize> Schedule<'p, N> {
-    pub(super) fn new(plan: &'p Plan<N>, seed: u64) -> Self {
+impl<const N: usize> Schedule<N> {
+    pub(super) fn new(plan: Plan<N>, seed: u64) -> Self {
         let rows = plan.n[N - 1];
         let phases = 1usize << (N - 1).min(20);
         let mut pos = Vec::with_capacity(rows);
@@ -113,7 +124,7 @@ impl<'p, const N: usize> Schedule<'p, N> {
 
     /// The distinct neighbours of tile `c` that come before it (`before`) or after it,
     /// sorted.
-    fn ordered_neighbours(&self, c: &[usize; N], before: bool) -> Vec<[usize; N]> {
+    pub(super) fn ordered_neighbours(&self, c: &[usize; N], before: bool) -> Vec<[usize; N]> {
         let key = self.key(c);
         let mut out: Vec<[usize; N]> = self
             .neighbours(c)
@@ -130,7 +141,7 @@ impl<'p, const N: usize> Schedule<'p, N> {
     /// periodic seam (a tile can neighbour another twice, once each way round a short
     /// periodic axis).
     fn neighbours(&self, c: &[usize; N]) -> Vec<([usize; N], [f64; N])> {
-        let plan = self.plan;
+        let plan = &self.plan;
         let extent = plan.bounds.extent();
         let mut out = Vec::new();
         'next: for code in 0..3usize.pow(N as u32) {
@@ -185,12 +196,18 @@ impl<'p, const N: usize> Schedule<'p, N> {
 
     /// The job of tile `c`, whose earlier neighbours have all finished.
     fn job(&self, c: [usize; N]) -> Job<N> {
-        let key = self.key(&c);
         let before = self
             .ordered_neighbours(&c, true)
             .iter()
             .map(|nc| self.finished[&self.id(nc)].clone())
             .collect();
+        self.job_with(c, before)
+    }
+
+    /// The job of tile `c` over `before`, the outputs of its earlier neighbours in
+    /// [`Schedule::ordered_neighbours`]'s order.
+    pub(super) fn job_with(&self, c: [usize; N], before: Vec<Finished<N>>) -> Job<N> {
+        let key = self.key(&c);
         let mut later_or_own = vec![false; 3usize.pow(N as u32)];
         for (code, slot) in later_or_own.iter_mut().enumerate() {
             let mut rem = code;
@@ -278,6 +295,14 @@ impl<'p, const N: usize> Schedule<'p, N> {
             self.closed += 1;
         }
         Ok(())
+    }
+
+    /// Every tile in the fixed order: row by row, each row in its phases' shuffled order.
+    pub(super) fn in_order(&self) -> impl Iterator<Item = [usize; N]> + '_ {
+        self.order
+            .iter()
+            .enumerate()
+            .flat_map(move |(row, tiles)| tiles.iter().map(move |&t| self.plan.coords(row, t)))
     }
 
     /// The first row with an unfinished tile.

@@ -26,7 +26,7 @@
 
 use super::checks::{check_initial, validate};
 use super::drive::drive;
-use super::schedule::{Done, Job, Schedule, TileOut, WINDOW_ROWS};
+use super::schedule::{Job, Schedule, TileOut, TileOutput, WINDOW_ROWS};
 use super::tiling::{Plan, Region, tile_seed};
 use super::{Progress, Sampler, Samples};
 use crate::domain::{Aabb, Shape};
@@ -35,12 +35,12 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 /// A run's initial points by the tile that holds them.
 #[derive(Default)]
-struct Given<const N: usize> {
+pub(super) struct Given<const N: usize> {
     by_tile: std::collections::HashMap<[usize; N], Vec<[f64; N]>>,
 }
 
 impl<const N: usize> Given<N> {
-    fn new(plan: &Plan<N>, points: &[[f64; N]]) -> Self {
+    pub(super) fn new(plan: &Plan<N>, points: &[[f64; N]]) -> Self {
         let mut by_tile: std::collections::HashMap<[usize; N], Vec<[f64; N]>> = Default::default();
         for p in points {
             by_tile.entry(plan.tile_of(p)).or_default().push(*p);
@@ -137,7 +137,7 @@ pub(super) fn run<const N: usize>(
         total: emit_initial(s, sink)?,
         candidates: 0,
     };
-    let mut schedule = Schedule::new(plan, s.seed);
+    let mut schedule = Schedule::new(plan.clone(), s.seed);
     let rows = plan.n[N - 1];
     let stop = AtomicBool::new(false);
     let stopped =
@@ -252,7 +252,7 @@ fn hand_over<const N: usize>(
 
 /// What a tiled run holds at once: the rows in flight and the two around them, each tile
 /// small enough for u32 indices.
-fn check_memory<const N: usize>(s: &Sampler<N>, plan: &Plan<N>) -> Result<()> {
+pub(super) fn check_memory<const N: usize>(s: &Sampler<N>, plan: &Plan<N>) -> Result<()> {
     let bounds = validate(s)?;
     let budget = super::checks::unchecked_budget(s, &bounds);
     let tiles: f64 = plan.n.iter().map(|&n| n as f64).product();
@@ -323,7 +323,7 @@ impl Tally {
 }
 
 /// Runs one tile against the finished samples around it.
-fn run_tile<const N: usize>(
+pub(super) fn run_tile<const N: usize>(
     s: &Sampler<N>,
     plan: &Plan<N>,
     given: &Given<N>,
@@ -334,7 +334,7 @@ fn run_tile<const N: usize>(
     let tile = plan.tile_box(c);
     let empty = TileOut {
         key: job.key,
-        done: Done::default(),
+        done: TileOutput::default(),
         candidates: 0,
     };
     if !may_meet(&s.shape, &tile) {
@@ -405,7 +405,7 @@ fn run_tile<const N: usize>(
     }
     Ok(TileOut {
         key: job.key,
-        done: Done {
+        done: TileOutput {
             points,
             front,
             given: own.len(),

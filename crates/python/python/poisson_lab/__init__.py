@@ -14,7 +14,7 @@ input, and stops on Ctrl-C (``KeyboardInterrupt``).
 
 from __future__ import annotations
 
-from typing import Any, Dict, List, Optional, Sequence, Union
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -41,6 +41,7 @@ def generate(
     periodic: bool = False,
     algorithm: Optional[str] = None,
     threads: Optional[int] = None,
+    tile_size: Optional[int] = None,
     progressive: bool = False,
     density: Optional[DensityArg] = None,
     rmin: Optional[float] = None,
@@ -84,6 +85,9 @@ def generate(
         ``"surface"`` with ``count``.
     threads : int, optional
         Threads (0 or None: every core); the points do not depend on it.
+    tile_size : int, optional
+        Expected samples per tile of a tiled run (default 4096; the CLI's ``--tile-size``):
+        a parameter of the set, like the seed.
     progressive : bool
         Order the points so that every prefix is well spread.
     density : array, callable or str, optional
@@ -124,10 +128,29 @@ def generate(
         ``(n, dim)`` float64, in the order the samples were accepted.
     """
     # count with radius, and no spacing at all, are refused by _core with the same messages.
-    d, picture = _args.spec(
-        dim, radius_=radius, count=count, k=k, seed_=seed, shape=shape, bounds_=bounds,
+    d, picture, start = _request(
+        dim, radius=radius, count=count, k=k, seed=seed, shape=shape, bounds=bounds,
         periodic=periodic, algorithm=algorithm, progressive=progressive, threads=threads,
-        density_=density, rmin=rmin, rmax=rmax, gamma=gamma, invert=invert, polygon_=polygon,
+        tile_size=tile_size, density=density, rmin=rmin, rmax=rmax, gamma=gamma, invert=invert,
+        polygon=polygon, initial=initial,
+    )
+    if not isinstance(device, str):
+        raise ValueError(f"device must be \"cpu\" or \"gpu\", got {device!r}")
+    out: NDArray[np.float64] = _core.generate(
+        d, picture, start, device, None if adapter is None else str(adapter)
+    )
+    return out
+
+
+def _request(
+    dim: int, *, initial: Optional[ArrayLike] = None, **options: Any
+) -> Tuple[Dict[str, Any], Optional[NDArray[np.float64]], Optional[NDArray[np.float64]]]:
+    """``generate``'s arguments checked and read: the spec dict ``_core`` reads, the density's
+    picture and the initial points (shared with ``poisson_lab.dask.generate``)."""
+    d, picture = _args.spec(
+        dim, radius_=options.pop("radius"), seed_=options.pop("seed"),
+        bounds_=options.pop("bounds"), density_=options.pop("density"),
+        polygon_=options.pop("polygon"), **options,
     )
     start = None
     if initial is not None:
@@ -136,12 +159,7 @@ def generate(
             raise ValueError(f"initial must be an (m, {d['dim']}) array for dim {d['dim']}, got "
                              f"shape {start.shape}")
         start = start.reshape(-1, d["dim"])
-    if not isinstance(device, str):
-        raise ValueError(f"device must be \"cpu\" or \"gpu\", got {device!r}")
-    out: NDArray[np.float64] = _core.generate(
-        d, picture, start, device, None if adapter is None else str(adapter)
-    )
-    return out
+    return d, picture, start
 
 
 def stats(

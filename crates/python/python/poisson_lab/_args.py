@@ -67,9 +67,10 @@ def bounds(value: Optional[Bounds], dim: int) -> Optional[List[Tuple[float, floa
 
 
 def points(value: ArrayLike, name: str = "points") -> NDArray[np.float64]:
-    """A C-contiguous ``(n, d)`` float64 array of finite numbers (a 1-D array is one column)."""
+    """A C-contiguous, aligned ``(n, d)`` float64 array of finite numbers (a 1-D array is one
+    column): what the core reads in place (an unpickled array may be unaligned)."""
     try:
-        a = np.ascontiguousarray(value, dtype=np.float64)
+        a = np.require(np.asarray(value, dtype=np.float64), requirements=["C", "A"])
     except (TypeError, ValueError):
         raise ValueError(f"{name} must be an (n, dim) array of numbers") from None
     if a.ndim == 1:
@@ -264,6 +265,7 @@ def spec(
     algorithm: Optional[str] = None,
     progressive: bool = False,
     threads: Optional[int] = None,
+    tile_size: Optional[int] = None,
     density_: Optional[DensityArg] = None,
     rmin: Optional[float] = None,
     rmax: Optional[float] = None,
@@ -280,6 +282,8 @@ def spec(
         count = whole(count, "count", 1)
     if threads is not None:
         threads = whole(threads, "threads")
+    if tile_size is not None:
+        tile_size = whole(tile_size, "tile_size", 1)
     if algorithm is not None and not isinstance(algorithm, str):
         raise ValueError(f"algorithm must be a name, got {algorithm!r}")
     if not isinstance(shape, str):
@@ -304,6 +308,7 @@ def spec(
         "algorithm": algorithm,
         "progressive": bool(progressive),
         "threads": 0 if threads is None else threads,
+        "tile_size": tile_size,
         "domain": {"shape": shape, "bounds": b, "periodic": bool(periodic), "polygon": poly},
         "field": {
             "gradient": gradient,
