@@ -42,8 +42,9 @@ __all__ = ["generate", "to_npy", "stats", "Plan"]
 # A tile's output as the tasks pass it: (points (m, dim) float64, front (m,) bool, given).
 TileOut = Tuple[NDArray[np.float64], NDArray[np.bool_], int]
 
-# dask.dataframe is untyped.
+# dask.dataframe and Delayed's constructor are untyped.
 _from_delayed: Any = dd.from_delayed
+_Delayed: Any = Delayed
 
 # Per process, the tile graphs of the last few sets, so each worker builds a set's graph
 # once however many of its tiles it runs (the graph is read-only and shared by threads).
@@ -250,8 +251,8 @@ def _submit_tiles(
         gates.append(task(f"{name}-gate-{r}", _gate, rows[-1]))
     if not lazy:
         return rows
-    layers = HighLevelGraph.from_collections(name, dsk, dependencies=())
-    return [Delayed(key, layers, layer=name) for key in rows]
+    layers = HighLevelGraph.from_collections(name, cast(Any, dsk), dependencies=())
+    return [_Delayed(key, layers, layer=name) for key in rows]
 
 
 def _write_part(frame: pd.DataFrame, folder: str, i: int) -> int:
