@@ -52,6 +52,12 @@ _GRAPHS: "OrderedDict[str, Any]" = OrderedDict()
 _KEEP_GRAPHS = 4
 
 
+def _aligned(a: Any) -> NDArray[np.float64]:
+    """``a`` as a C-ordered, aligned float64 array, the form the core reads in place
+    (copied only when it is not one already)."""
+    return np.require(a, np.float64, ["C", "A"])
+
+
 class Plan:
     """What every task of one set reads: the checked arguments of ``generate`` (the spec
     dict, the density's picture, the initial points) and a token naming the set. Pickled to
@@ -76,16 +82,19 @@ class Plan:
         """The dimension."""
         return int(self.spec["dim"])
 
+    def arrays(self) -> Tuple[Optional[NDArray[np.float64]], Optional[NDArray[np.float64]]]:
+        """The picture and the initial points as the core reads them in place (unpickled
+        arrays may be unaligned)."""
+        return (None if self.picture is None else _aligned(self.picture),
+                None if self.initial is None else _aligned(self.initial))
+
     def graph(self) -> Any:
         """The set's ``_core.TileGraph`` (``None`` for a run that is not tiled), built once
         per process."""
         if self.token in _GRAPHS:
             _GRAPHS.move_to_end(self.token)
             return _GRAPHS[self.token]
-        # Unpickled arrays may be unaligned; the core reads aligned ones in place.
-        picture, initial = (None if a is None else np.require(a, np.float64, ["C", "A"])
-                            for a in (self.picture, self.initial))
-        graph = _core.tile_graph(self.spec, picture, initial)
+        graph = _core.tile_graph(self.spec, *self.arrays())
         _GRAPHS[self.token] = graph
         while len(_GRAPHS) > _KEEP_GRAPHS:
             _GRAPHS.popitem(last=False)
@@ -99,7 +108,7 @@ def _same(plan: Plan) -> Plan:
 def _tile(plan: Plan, tile: int, gate: None, *before: TileOut) -> TileOut:
     """One tile over the outputs of the tiles it reads (as arrays the core reads in place:
     a transport may hand them over unaligned); `gate` only orders it."""
-    ready = [(np.require(p, np.float64, ["C", "A"]), np.require(f, np.bool_, ["C", "A"]), g)
+    ready = [(_aligned(p), np.require(f, np.bool_, ["C", "A"]), g)
              for p, f, g in before]
     out: TileOut = plan.graph().run(tile, ready)
     return out
@@ -124,9 +133,7 @@ def _row(plan: Plan, row: int, *outs: TileOut) -> pd.DataFrame:
 
 def _whole(plan: Plan) -> pd.DataFrame:
     """A run that is not tiled (one grid, a count, a progressive order): one task."""
-    picture, initial = (None if a is None else np.require(a, np.float64, ["C", "A"])
-                        for a in (plan.picture, plan.initial))
-    pts = _core.generate(plan.spec, picture, initial, "cpu", None)
+    pts = _core.generate(plan.spec, *plan.arrays(), "cpu", None)
     return _frame(pts, 0)
 
 
@@ -205,10 +212,9 @@ def generate(
 
 
 def _submit_whole(plan: Plan, client: Any) -> List[Any]:
-    name = f"poisson-whole-{plan.token}"
     if client is None:
         return [delayed(_whole, pure=True)(plan, dask_key_name=f"poisson-lazy-whole-{plan.token}")]
-    return [client.submit(_whole, plan, key=name)]
+    return [client.submit(_whole, plan, key=f"poisson-whole-{plan.token}")]
 
 
 def _gate(row: pd.DataFrame) -> None:
@@ -322,11 +328,11 @@ _READ_ROWS = 1 << 21
 def _read_rows(path: str, start: int, stop: int) -> NDArray[np.float64]:
     """Rows ``start..stop`` of the ``.npy`` at ``path`` (the workers read the file)."""
     a = np.load(path, mmap_mode="r")
-    return np.require(a[start:stop], np.float64, ["C", "A"])
+    return _aligned(a[start:stop])
 
 
 def _as_points(frame: pd.DataFrame) -> NDArray[np.float64]:
-    return np.require(frame.to_numpy(dtype=np.float64), np.float64, ["C", "A"])
+    return _aligned(frame.to_numpy(dtype=np.float64))
 
 
 def _split(points: NDArray[np.float64], edges: List[float], halo: float) -> List[Any]:
@@ -362,7 +368,7 @@ def _band(spec: Dict[str, Any], edges: List[float], b: int, probes: int,
         parts = [p[i] for p in pieces if len(p[i])]
         if not parts:
             return np.empty((0, dim))
-        return np.require(np.concatenate(parts), np.float64, ["C", "A"])
+        return _aligned(np.concatenate(parts))
 
     part: Tuple[int, Optional[float], int, int, Optional[float]] = _core.stats_band(
         join(0), join(1), join(2), spec, edges, b, probes)
@@ -372,7 +378,7 @@ def _band(spec: Dict[str, Any], edges: List[float], b: int, probes: int,
 def _whole_stats(spec: Dict[str, Any], probes: int, *parts: NDArray[np.float64]) -> Any:
     """A set that fits the budget: read whole and measured in one task, as ``stats FILE``."""
     pts = np.concatenate(parts) if parts else np.empty((0, int(spec["dim"])))
-    return _core.stats(np.require(pts, np.float64, ["C", "A"]), spec, None, probes)
+    return _core.stats(_aligned(pts), spec, None, probes)
 
 
 def stats(
