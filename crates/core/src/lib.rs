@@ -40,6 +40,7 @@ mod error;
 pub mod field;
 mod grid;
 pub mod limits;
+pub mod mesh;
 pub mod packing;
 mod params;
 pub mod phases;

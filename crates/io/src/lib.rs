@@ -2,8 +2,9 @@
 //! NumPy `.npy` (float64, shape `(N, D)`), written and read; atomic writes (SVG pictures of a
 //! set are `poisson-plot`'s). One file a format (`csv.rs`, `json.rs`, `npy.rs`), the streamed writer
 //! (`writer.rs`) and the atomic write (`atomic.rs`); every item is reached as
-//! `poisson_io::NAME`; GeoJSON polygons (`geojson.rs`, [`read_geojson`]) and density
-//! pictures (`picture.rs`, [`read_picture`]). Its own crate,
+//! `poisson_io::NAME`; GeoJSON polygons (`geojson.rs`, [`read_geojson`]) density
+//! pictures (`picture.rs`, [`read_picture`]) and triangle meshes (`mesh.rs`, [`read_mesh`]:
+//! OBJ, PLY, STL). Its own crate,
 //! beside the sampler: nothing in `poisson-core` reads or writes a file or parses one.
 
 mod atomic;
@@ -11,6 +12,7 @@ mod csv;
 mod geojson;
 mod json;
 mod mask;
+mod mesh;
 mod npy;
 mod picture;
 mod writer;
@@ -18,6 +20,7 @@ mod writer;
 pub use atomic::{write_atomic, write_atomic_file, write_file_atomic};
 pub use geojson::read_geojson;
 pub use mask::{float_npy, mask_npy, read_mask_npy};
+pub use mesh::{MeshFormat, read_mesh};
 pub use npy::{NpyLayout, npy_dim, npy_header, npy_layout, npy_value, read_npy_head};
 pub use picture::{MAX_PICTURE_SIDE, read_picture};
 pub use writer::{Writer, write_streamed};

@@ -22,6 +22,7 @@ mod bands;
 mod cover;
 mod field_stats;
 pub mod mask;
+mod mesh;
 mod metrics;
 pub mod psa;
 pub mod reference;
@@ -34,6 +35,7 @@ pub use bands::{
 };
 pub use cover::{covering_radius_2d, covering_radius_polygon};
 pub use field_stats::FieldStats;
+pub use mesh::{MeshStats, mesh_stats};
 pub use metrics::{Coverage, Periodic, count_close_pairs, coverage, median, min_distance, rho};
 pub use seams::marginal_periodogram;
 pub use stats::{Stats, stats};

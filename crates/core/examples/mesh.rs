@@ -1,0 +1,59 @@
+//! Issue 26's figures: a sphere of about 1e5 triangles sampled at about 1e5 samples, on one
+//! and on two threads (median of 5 runs each), with rho and the largest gap over r.
+//!
+//! `cargo run --release -p poisson-core --example mesh [-- RINGS SEGMENTS RADIUS]`
+
+mod common;
+#[path = "../tests/shapes/mod.rs"]
+mod shapes;
+
+use poisson_core::Spacing;
+use poisson_core::mesh::{Mesh, MeshSampler};
+use std::time::Instant;
+
+fn main() {
+    let args: Vec<f64> = std::env::args()
+        .skip(1)
+        .filter_map(|a| a.parse().ok())
+        .collect();
+    let (rings, segments, r) = match args[..] {
+        [a, b, c] => (a as u32, b as u32, c),
+        _ => (224, 224, 0.009),
+    };
+    let (v, t) = shapes::sphere(1.0, rings, segments);
+    let mesh = Mesh::new(v, t).expect("a sphere is a mesh");
+    println!(
+        "sphere: {} triangles ({} degenerate), area {:.4}, r = {r}",
+        mesh.triangles().len(),
+        mesh.degenerate(),
+        mesh.area()
+    );
+    let args_k = std::env::var("MESH_K").ok().and_then(|k| k.parse().ok());
+    for k in args_k.map_or(vec![10, 30], |k| vec![k]) {
+        for threads in [1, 2] {
+            let sampler = MeshSampler::new(&mesh, Spacing::Radius(r))
+                .with_k(k)
+                .with_threads(threads);
+            let mut times = Vec::new();
+            let mut set = None;
+            for _ in 0..5 {
+                let t0 = Instant::now();
+                set = Some(sampler.generate().expect("the run"));
+                times.push(t0.elapsed().as_secs_f64());
+            }
+            let set = set.expect("five runs");
+            let stats = poisson_measure::mesh_stats(&mesh, &set.points, r, 20 * set.points.len())
+                .expect("the measures");
+            println!(
+                "k {k:2}, {threads} thread(s): {} samples in {:.3} s (median of 5), {:.2e} \
+                 samples/s, rho {:.3}, largest gap {:.3} r, pairs under r {}",
+                set.points.len(),
+                common::median(times.clone()),
+                set.points.len() as f64 / common::median(times),
+                stats.rho.unwrap_or(f64::NAN),
+                stats.largest_gap.unwrap_or(f64::NAN) / r,
+                stats.pairs_closer_than_radius
+            );
+        }
+    }
+}

@@ -1,0 +1,493 @@
+//! Poisson-disk sets on a mesh: area-weighted dart throwing on the surface, every dart tested
+//! against the samples within reach in 3D.
+//!
+//! A dart is a uniform random point of the surface (a triangle by Walker's alias table, then
+//! a uniform point of it); it becomes a sample when no sample is closer than the radius, by
+//! the Euclidean distance in 3D. Darts come in chunks of [`CHUNK`], each chunk from its own
+//! generator seeded by the run's seed and the chunk's number, so a chunk can be drawn by any
+//! thread. Threads only pre-test a batch of chunks against the samples placed before the
+//! batch (a dart that fails there fails in any order); the darts that pass are then tested
+//! again and placed one by one in chunk order. The set is therefore the serial one for any
+//! thread count. The run stops after the first batch at whose end `k` darts or more have been
+//! thrown per sample placed.
+
+use super::cells::Cells;
+use super::{Mesh, closest};
+use crate::error::{Error, Result};
+use crate::field::RadiusField;
+use crate::grid::ulp;
+use crate::limits::{DEFAULT_MEMORY_BUDGET, check_radius};
+use crate::rng::Rng;
+use crate::spacing::Spacing;
+use std::sync::Arc;
+
+/// Darts per sample placed at which a run stops unless told otherwise. On a sphere of 1e5
+/// triangles at 9e4 samples (`cargo run --release -p poisson-core --example mesh`), 10 gives
+/// rho 0.695 and a largest gap of 1.41 r in 0.32 s on one thread; 30 gives rho 0.732 and 1.23 r
+/// in 1.1 s. Ten is the cheapest that clears rho 0.65 with room.
+pub const DEFAULT_DARTS_PER_SAMPLE: usize = 10;
+
+/// Darts per chunk: one generator each.
+const CHUNK: usize = 1024;
+/// Chunks per batch: the unit of the stopping rule and of the threads' pre-test.
+const BATCH: usize = 16;
+/// An initial point must lie within this share of the mesh's scale from the surface.
+const ON_SURFACE: f64 = 1e-9;
+
+/// How the radius varies over the surface.
+#[derive(Clone)]
+enum Field {
+    /// One value per vertex, interpolated with the barycentric coordinates.
+    Vertex(Arc<[f64]>),
+    /// A function of the 3D position.
+    Position(Arc<dyn RadiusField<3>>, f64, f64),
+}
+
+/// Poisson-disk sampling of a [`Mesh`]'s surface: no two samples closer than the radius in 3D.
+///
+/// With a radius field the bigger-disks rule of [`RadiusField`] applies: `p` and `q` conflict
+/// when `|p - q| < max(r(p), r(q))`.
+#[derive(Clone)]
+pub struct MeshSampler<'m> {
+    mesh: &'m Mesh,
+    spacing: Spacing,
+    field: Option<Field>,
+    seed: u64,
+    k: usize,
+    threads: usize,
+    initial: Vec<[f64; 3]>,
+    budget: u64,
+}
+
+impl core::fmt::Debug for MeshSampler<'_> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("MeshSampler")
+            .field("spacing", &self.spacing)
+            .field("seed", &self.seed)
+            .field("k", &self.k)
+            .finish_non_exhaustive()
+    }
+}
+
+/// A Poisson-disk set on a mesh.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshSamples {
+    /// The samples: the initial points first, then the rest in the order they were placed.
+    pub points: Vec<[f64; 3]>,
+    /// Each sample's triangle, an index into [`Mesh::triangles`].
+    pub faces: Vec<u32>,
+    /// Each sample's barycentric `(u, v)`: the sample is `a + u (b - a) + v (c - a)` for its
+    /// triangle `[a, b, c]` ([`Mesh::point`]).
+    pub barycentric: Vec<[f64; 2]>,
+    /// The radius: the one given, a field's smallest, or the radius a count was reached at.
+    pub radius: f64,
+    /// The darts thrown (by the last run, for a count).
+    pub darts: u64,
+}
+
+/// One dart: its triangle slot, barycentric coordinates, position and radius.
+#[derive(Clone, Copy)]
+struct Dart {
+    slot: u32,
+    uv: [f64; 2],
+    p: [f64; 3],
+    r: f64,
+}
+
+/// The conflict rule of one run.
+enum Rule<'f> {
+    One(f64),
+    Field(&'f Field, f64, f64),
+}
+
+impl Rule<'_> {
+    /// The smallest radius and the farthest a conflict reaches.
+    fn range(&self) -> (f64, f64) {
+        match self {
+            Self::One(r) => (*r, *r),
+            Self::Field(_, lo, hi) => (*lo, *hi),
+        }
+    }
+
+    /// The radius at a point of live triangle `slot`.
+    fn at(&self, mesh: &Mesh, slot: usize, uv: [f64; 2], p: &[f64; 3]) -> Result<f64> {
+        let (field, lo, hi) = match self {
+            Self::One(r) => return Ok(*r),
+            Self::Field(f, lo, hi) => (f, *lo, *hi),
+        };
+        let r = match field {
+            Field::Vertex(values) => {
+                let [a, b, c] = mesh.triangles[mesh.live[slot] as usize];
+                let [u, v] = uv;
+                (1.0 - u - v) * values[a as usize] + u * values[b as usize] + v * values[c as usize]
+            }
+            Field::Position(f, ..) => f.radius(p),
+        };
+        if r.is_finite() && r >= lo && r <= hi {
+            Ok(r)
+        } else {
+            Err(Error::parameter_error(
+                "radius_field",
+                format!(
+                    "gave {r} at ({}, {}, {}); it must be finite and within {lo}..={hi}",
+                    p[0], p[1], p[2]
+                ),
+            ))
+        }
+    }
+
+    /// Whether a sample of `cells` conflicts with a dart.
+    #[inline]
+    fn blocked(&self, cells: &Cells, d: &Dart) -> bool {
+        match self {
+            Self::One(r) => {
+                let r2 = r * r;
+                cells.any_near(&d.p, *r, |_, d2| d2 < r2)
+            }
+            Self::Field(.., hi) => cells.any_near(&d.p, *hi, |i, d2| {
+                let m = d.r.max(cells.radii[i]);
+                d2 < m * m
+            }),
+        }
+    }
+}
+
+impl<'m> MeshSampler<'m> {
+    /// A sampler of `mesh` with this spacing ([`Spacing::Radius`], [`Spacing::Field`] over
+    /// the mesh's bounds, or [`Spacing::Count`]), seed 0,
+    /// `k` = [`DEFAULT_DARTS_PER_SAMPLE`], one thread.
+    #[must_use]
+    pub fn new(mesh: &'m Mesh, spacing: Spacing) -> Self {
+        Self {
+            mesh,
+            spacing,
+            field: None,
+            seed: 0,
+            k: DEFAULT_DARTS_PER_SAMPLE,
+            threads: 1,
+            initial: Vec::new(),
+            budget: DEFAULT_MEMORY_BUDGET,
+        }
+    }
+
+    /// The seed: the same mesh, parameters and seed give the same bits.
+    #[must_use]
+    pub fn with_seed(mut self, seed: u64) -> Self {
+        self.seed = seed;
+        self
+    }
+
+    /// Darts per sample: the run stops once it has thrown `k` darts per sample placed. More
+    /// gives a fuller set (a higher rho, smaller gaps) in proportionally more time.
+    #[must_use]
+    pub fn with_k(mut self, k: usize) -> Self {
+        self.k = k;
+        self
+    }
+
+    /// Threads a run may use; 0 uses every core. Any thread count gives the same bits.
+    #[must_use]
+    pub fn with_threads(mut self, threads: usize) -> Self {
+        self.threads = threads;
+        self
+    }
+
+    /// Points that are part of the set before any is placed, each on the surface (within
+    /// 1e-9 of the mesh's scale; it is kept as given, and its triangle is the nearest one).
+    #[must_use]
+    pub fn with_initial(mut self, points: Vec<[f64; 3]>) -> Self {
+        self.initial = points;
+        self
+    }
+
+    /// A radius per vertex, interpolated over each triangle with the barycentric coordinates.
+    /// It replaces the spacing's radius.
+    #[must_use]
+    pub fn with_vertex_radii(mut self, radii: Vec<f64>) -> Self {
+        self.field = Some(Field::Vertex(radii.into()));
+        self
+    }
+
+    /// A radius that is a function of the 3D position, within `r_min..=r_max`. It replaces
+    /// the spacing's radius.
+    #[must_use]
+    pub fn with_radius_field(
+        mut self,
+        field: impl RadiusField<3> + 'static,
+        r_min: f64,
+        r_max: f64,
+    ) -> Self {
+        self.field = Some(Field::Position(Arc::new(field), r_min, r_max));
+        self
+    }
+
+    /// The memory budget in bytes (default [`DEFAULT_MEMORY_BUDGET`]).
+    #[must_use]
+    pub fn with_memory_budget(mut self, bytes: u64) -> Self {
+        self.budget = bytes;
+        self
+    }
+
+    /// The set.
+    ///
+    /// # Errors
+    /// An invalid radius, field, `k` or initial point; per-axis radii (a surface has no
+    /// axes of its own); a radius too small for the mesh's coordinates or the memory budget.
+    pub fn generate(&self) -> Result<MeshSamples> {
+        if self.k == 0 {
+            return Err(Error::InvalidK(0));
+        }
+        let position;
+        match (&self.field, &self.spacing) {
+            (Some(field), _) => {
+                let (lo, hi) = self.field_range(field)?;
+                self.run(&Rule::Field(field, lo, hi))
+            }
+            (None, Spacing::Radius(r)) => {
+                check_radius(*r)?;
+                self.run(&Rule::One(*r))
+            }
+            (None, Spacing::Field(density)) => {
+                let map = density.map;
+                position =
+                    Field::Position(density.field::<3>(&self.mesh.bounds)?, map.r_min, map.r_max);
+                self.run(&Rule::Field(&position, map.r_min, map.r_max))
+            }
+            (None, Spacing::Count(n)) => self.counted(*n),
+            (None, Spacing::AxisRadii(_)) => Err(Error::Unsupported {
+                what: "per-axis radii on a mesh",
+            }),
+        }
+    }
+
+    fn field_range(&self, field: &Field) -> Result<(f64, f64)> {
+        match field {
+            Field::Vertex(values) => {
+                if values.len() != self.mesh.vertices.len() {
+                    return Err(Error::DimensionMismatch {
+                        what: "vertex_radii",
+                        expected: self.mesh.vertices.len(),
+                        got: values.len(),
+                    });
+                }
+                let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
+                let hi = values.iter().copied().fold(0.0, f64::max);
+                for &r in values.iter() {
+                    check_radius(r).map_err(|_| {
+                        Error::parameter_error(
+                            "vertex_radii",
+                            format!("has {r}; every radius must be a finite number > 0"),
+                        )
+                    })?;
+                }
+                Ok((lo, hi))
+            }
+            Field::Position(_, lo, hi) => {
+                crate::field::check_radii(*lo, *hi)?;
+                Ok((*lo, *hi))
+            }
+        }
+    }
+
+    /// Exactly `n` samples: runs at radii found from the area until one gives `n` or a few
+    /// more, and keeps the first `n` placed (the last placed fill the smallest gaps).
+    fn counted(&self, n: usize) -> Result<MeshSamples> {
+        if n <= self.initial.len() {
+            return Err(Error::parameter_error(
+                "count",
+                format!(
+                    "must exceed the {} initial points, got {n}",
+                    self.initial.len()
+                ),
+            ));
+        }
+        // Dart throwing near saturation reaches rho ~ 0.75 of the hexagonal spacing.
+        let hex = (2.0 * self.mesh.area / (3f64.sqrt() * n as f64)).sqrt();
+        let mut r = 0.75 * hex;
+        let mut best: Option<MeshSamples> = None;
+        for _ in 0..24 {
+            let set = self.run(&Rule::One(r))?;
+            let got = set.points.len();
+            if got >= n {
+                let close = got <= n + n / 50 + 2;
+                if best.as_ref().is_none_or(|b| set.radius > b.radius) {
+                    best = Some(set);
+                }
+                if close {
+                    break;
+                }
+            }
+            // A surface set's count goes as 1 / r^2; aim 1% over.
+            let ratio = (got.max(1) as f64 / (n as f64 * 1.01)).sqrt();
+            r *= ratio.clamp(0.5, 1.5);
+        }
+        let mut set = best.ok_or_else(|| {
+            Error::parameter_error(
+                "count",
+                format!("{n} samples were not reached on this mesh"),
+            )
+        })?;
+        set.points.truncate(n);
+        set.faces.truncate(n);
+        set.barycentric.truncate(n);
+        Ok(set)
+    }
+
+    /// One run under `rule`.
+    fn run(&self, rule: &Rule) -> Result<MeshSamples> {
+        let mesh = self.mesh;
+        let (r_min, reach) = rule.range();
+        self.check_scale(r_min, reach)?;
+        // Hexagonal packing bounds a surface set by 2 A / (sqrt(3) r^2) samples.
+        let most = 2.0 * mesh.area / (3f64.sqrt() * r_min * r_min);
+        let expected = (0.6 * most) as usize + self.initial.len();
+        let mut cells = Cells::new(mesh.bounds.min, 2.0 * reach, expected);
+        let mut faces = Vec::with_capacity(expected);
+        let mut barycentric = Vec::with_capacity(expected);
+        let field = matches!(rule, Rule::Field(..));
+        let tolerance = ON_SURFACE * mesh.scale();
+        for (i, p) in self.initial.iter().enumerate() {
+            let (slot, uv, d2) = closest::nearest(mesh, p);
+            if !(d2 <= tolerance * tolerance) {
+                return Err(Error::parameter_error(
+                    "initial",
+                    format!(
+                        "point {i} ({}, {}, {}) is {:e} from the mesh; it must lie on the \
+                         surface (within {tolerance:e})",
+                        p[0],
+                        p[1],
+                        p[2],
+                        d2.sqrt()
+                    ),
+                ));
+            }
+            let r = rule.at(mesh, slot, uv, p)?;
+            cells.insert(*p, field.then_some(r));
+            faces.push(mesh.live[slot]);
+            barycentric.push(uv);
+        }
+        let threads = match self.threads {
+            0 => std::thread::available_parallelism().map_or(1, usize::from),
+            t => t,
+        };
+        let k = self.k as u64;
+        let mut darts = 0u64;
+        let mut chunk = 0u64;
+        loop {
+            let batch = self.batch(rule, &cells, chunk, threads)?;
+            for dart in batch.iter().flatten() {
+                if !rule.blocked(&cells, dart) {
+                    cells.insert(dart.p, field.then_some(dart.r));
+                    faces.push(mesh.live[dart.slot as usize]);
+                    barycentric.push(dart.uv);
+                }
+            }
+            darts += (BATCH * CHUNK) as u64;
+            chunk += BATCH as u64;
+            let placed = (cells.len() - self.initial.len()) as u64;
+            if darts >= k * (placed + 1) {
+                break;
+            }
+        }
+        Ok(MeshSamples {
+            points: cells.points,
+            faces,
+            barycentric,
+            radius: r_min,
+            darts,
+        })
+    }
+
+    /// Refuses radii the coordinates cannot resolve or the memory budget cannot hold.
+    fn check_scale(&self, r_min: f64, reach: f64) -> Result<()> {
+        let mesh = self.mesh;
+        let magnitude = mesh.bounds.magnitude();
+        let spacing = ulp(magnitude);
+        if r_min < 4096.0 * spacing {
+            return Err(Error::Unresolvable {
+                radius: r_min,
+                magnitude,
+                ulp: spacing,
+                min_radius: 4096.0 * spacing,
+            });
+        }
+        let most = 2.0 * mesh.area / (3f64.sqrt() * r_min * r_min) + self.initial.len() as f64;
+        // A point, its list link, face, barycentrics and (with a field) radius.
+        let needed = most * 72.0;
+        let extent = mesh.bounds.extent().into_iter().fold(0.0, f64::max);
+        if needed > self.budget as f64 || extent / (2.0 * reach) > f64::from(1u32 << 30) {
+            return Err(Error::OverBudget {
+                radius: r_min,
+                needed_bytes: needed as u128,
+                budget_bytes: self.budget,
+                what: "the samples of the mesh",
+            });
+        }
+        Ok(())
+    }
+
+    /// The darts of chunks `first..first + BATCH`, each chunk's in its order, without those
+    /// that a sample of `cells` already blocks.
+    fn batch(
+        &self,
+        rule: &Rule,
+        cells: &Cells,
+        first: u64,
+        threads: usize,
+    ) -> Result<Vec<Vec<Dart>>> {
+        let draw = |c: u64, filter: bool| -> Result<Vec<Dart>> {
+            let mut rng = Rng::new(chunk_seed(self.seed, first + c));
+            let mut out = Vec::with_capacity(CHUNK);
+            for _ in 0..CHUNK {
+                let (slot, uv, p) = self.mesh.dart(&mut rng);
+                let r = rule.at(self.mesh, slot as usize, uv, &p)?;
+                let dart = Dart { slot, uv, p, r };
+                if !(filter && rule.blocked(cells, &dart)) {
+                    out.push(dart);
+                }
+            }
+            Ok(out)
+        };
+        if threads <= 1 {
+            return (0..BATCH as u64).map(|c| draw(c, false)).collect();
+        }
+        let mut slots: Vec<Option<Result<Vec<Dart>>>> = vec![None; BATCH];
+        std::thread::scope(|scope| {
+            let draw = &draw;
+            let handles: Vec<_> = (0..threads.min(BATCH))
+                .map(|t| {
+                    scope.spawn(move || {
+                        (t..BATCH)
+                            .step_by(threads)
+                            .map(|c| (c, draw(c as u64, true)))
+                            .collect::<Vec<_>>()
+                    })
+                })
+                .collect();
+            for h in handles {
+                let done = h.join().unwrap_or_else(|e| std::panic::resume_unwind(e));
+                for (c, darts) in done {
+                    slots[c] = Some(darts);
+                }
+            }
+        });
+        slots
+            .into_iter()
+            .map(|s| {
+                // Every chunk has a thread: none is left empty.
+                s.unwrap_or(Err(Error::Unsupported {
+                    what: "a lost thread",
+                }))
+            })
+            .collect()
+    }
+}
+
+/// The seed of chunk `chunk`'s generator: the SplitMix64 finaliser of the run's seed mixed
+/// with the chunk number, so neighbouring chunks' streams are unrelated.
+fn chunk_seed(seed: u64, chunk: u64) -> u64 {
+    let mut z = seed ^ chunk.wrapping_add(1).wrapping_mul(0xD1B5_4A32_D192_ED03);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
