@@ -3,8 +3,8 @@
 //! set are `poisson-plot`'s). One file a format (`csv.rs`, `json.rs`, `npy.rs`), the streamed writer
 //! (`writer.rs`) and the atomic write (`atomic.rs`); every item is reached as
 //! `poisson_io::NAME`; GeoJSON polygons (`geojson.rs`, [`read_geojson`]) density
-//! pictures (`picture.rs`, [`read_picture`]) and triangle meshes (`mesh.rs`, [`read_mesh`]:
-//! OBJ, PLY, STL). Its own crate,
+//! pictures (`picture.rs`, [`read_picture`]) triangle meshes (`mesh.rs`, [`read_mesh`]:
+//! OBJ, PLY, STL) and sets on them (`surface.rs`, [`write_surface`]). Its own crate,
 //! beside the sampler: nothing in `poisson-core` reads or writes a file or parses one.
 
 mod atomic;
@@ -15,6 +15,7 @@ mod mask;
 mod mesh;
 mod npy;
 mod picture;
+mod surface;
 mod writer;
 
 pub use atomic::{write_atomic, write_atomic_file, write_file_atomic};
@@ -23,6 +24,7 @@ pub use mask::{float_npy, mask_npy, read_mask_npy};
 pub use mesh::{MeshFormat, read_mesh};
 pub use npy::{NpyLayout, npy_dim, npy_header, npy_layout, npy_value, read_npy_head};
 pub use picture::{MAX_PICTURE_SIDE, read_picture};
+pub use surface::{SurfaceFormat, read_ply_points, write_surface};
 pub use writer::{Writer, write_streamed};
 
 use poisson_core::{Error, PointSet, Result};

@@ -117,7 +117,8 @@ fn obj(bytes: &[u8]) -> Result<Soup> {
     Ok((vertices, triangles))
 }
 
-fn ply(bytes: &[u8]) -> Result<Soup> {
+/// The vertices and (fanned) faces of a PLY file.
+pub(crate) fn ply(bytes: &[u8]) -> Result<Soup> {
     use ply_rs_bw::parser::Parser;
     use ply_rs_bw::ply::{DefaultElement, Property};
     let parsed = Parser::<DefaultElement>::new()

@@ -12,6 +12,7 @@ use pyo3::prelude::*;
 mod bridge;
 mod engine;
 mod measures;
+mod mesh;
 mod noise;
 mod sample;
 mod tiles;
@@ -25,6 +26,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(measures::stats_band_edges, m)?)?;
     m.add_function(wrap_pyfunction!(measures::stats_band, m)?)?;
     m.add_function(wrap_pyfunction!(measures::stats_merge, m)?)?;
+    m.add_function(wrap_pyfunction!(mesh::sample_mesh, m)?)?;
+    m.add_function(wrap_pyfunction!(mesh::mesh_stats, m)?)?;
     m.add_function(wrap_pyfunction!(noise::blue_noise, m)?)?;
     m.add_function(wrap_pyfunction!(noise::blue_noise_vectors, m)?)?;
     m.add_function(wrap_pyfunction!(noise::mask_spectrum, m)?)?;

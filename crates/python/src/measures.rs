@@ -13,7 +13,7 @@ use serde_json::Value;
 /// A measure's JSON object (`Stats::to_json`, `Analysis::to_json`: the one place that names
 /// the keys) as Python objects, no text between: objects become dicts, arrays of numbers
 /// float64 arrays (null as NaN), other arrays lists, whole numbers ints, null `None`.
-fn to_python<'py>(py: Python<'py>, v: &Value) -> PyResult<Bound<'py, PyAny>> {
+pub(crate) fn to_python<'py>(py: Python<'py>, v: &Value) -> PyResult<Bound<'py, PyAny>> {
     Ok(match v {
         Value::Null => py.None().into_bound(py),
         Value::Bool(b) => b.into_pyobject(py)?.to_owned().into_any(),

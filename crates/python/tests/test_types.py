@@ -15,6 +15,13 @@ from poisson_lab.qmc import PoissonDisk
 
 def test_every_function_with_its_types() -> None:
     pts: NDArray[np.float64] = poisson_lab.generate(2, 0.05, seed=1, threads=1)
+    corners = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], dtype=np.float64)
+    tri = np.array([[0, 1, 2]])
+    on_mesh: NDArray[np.float64] = poisson_lab.sample_mesh(corners, tri, 0.1, seed=1)
+    faced, face, uv = poisson_lab.sample_mesh(corners, tri, count=20, return_faces=True)
+    face_ids: NDArray[np.int64] = face
+    mesh_measures: Dict[str, Any] = poisson_lab.mesh_stats(on_mesh, corners, tri, 0.1)
+    assert len(faced) == len(face_ids) == len(uv) == 20 and mesh_measures["count"] > 5
     axes: NDArray[np.float64] = poisson_lab.generate(2, [0.03, 0.06], seed=1)
     counted: NDArray[np.float64] = poisson_lab.generate(3, count=100, progressive=True)
     picture = np.full((16, 16), 128, dtype=np.uint8)

@@ -2,7 +2,7 @@
 //! as the tiles finish (streamed: only a band of tiles is in memory), atomically.
 
 use crate::common::{check_out_dir, fmt_opt, in_memory, timed, timed_counted, write_atomic};
-use crate::flags::names::{DEVICE, DIM, DOT_SCALE, FORMAT, INITIAL, OUT};
+use crate::flags::names::{DEVICE, DIM, DOT_SCALE, FORMAT, INITIAL, MESH, OUT};
 use crate::flags::user_error;
 use crate::flags::{Device, GenerateArgs, OutFormat};
 use anyhow::{Context, Result, anyhow, bail};
@@ -17,6 +17,9 @@ use std::time::Instant;
 /// # Errors
 /// Bad parameters, an unwritable output.
 pub fn run(a: &GenerateArgs) -> Result<()> {
+    if let Some(mesh) = &a.surface.mesh {
+        return super::mesh::generate(a, mesh);
+    }
     let gpu = a.device.device == Device::Gpu;
     let params = if gpu {
         crate::device::params(&a.sample)?
@@ -36,6 +39,7 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
     let format = match format {
         OutFormat::Svg if gpu => bail!("{FORMAT} svg is not made with {DEVICE} gpu"),
         OutFormat::Svg => return svg(a, &params),
+        OutFormat::Ply => bail!("{FORMAT} ply writes sets on a mesh (with {MESH})"),
         OutFormat::Points(f) => f,
     };
     if gpu {

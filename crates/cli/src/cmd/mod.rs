@@ -6,6 +6,7 @@ pub mod demo;
 pub mod dither;
 pub mod generate;
 pub mod mask_file;
+pub mod mesh;
 pub mod noise;
 pub mod render;
 pub mod spectrum;

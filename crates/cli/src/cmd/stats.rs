@@ -25,6 +25,9 @@ pub fn run(a: &StatsArgs) -> Result<()> {
     if a.mask {
         return super::mask_file::stats(&a.file, a.json);
     }
+    if let Some(mesh) = &a.mesh {
+        return super::mesh::stats(a, mesh);
+    }
     let axis_radii = a.radius.as_ref().map(Radii::per_axis).unwrap_or_default();
     if let Some(r) = &a.radius
         && axis_radii.is_empty()

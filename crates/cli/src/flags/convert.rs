@@ -33,17 +33,13 @@ pub fn parse_bounds(s: &str, dim: usize) -> anyhow::Result<Vec<(f64, f64)>> {
     Ok(out)
 }
 
-/// The core parameters of the sampling flags (`SampleArgs`): the spacing through
-/// [`Params::new`], then every other flag.
+/// The spacing the flags ask for in `dim` dimensions (one of `--density`, `--radius`,
+/// `--count`), and the `--count` given beside another spacing.
 ///
 /// # Errors
-/// A bad `--bounds`.
-pub fn sample_params(a: &SampleArgs) -> anyhow::Result<Params> {
-    let bounds = match &a.bounds {
-        Some(b) => parse_bounds(b, a.dim)?,
-        None => Vec::new(),
-    };
-    let density = a.field.density(a.dim)?;
+/// A bad `--count` or `--density`, or no spacing at all.
+pub fn spacing(a: &SampleArgs, dim: usize) -> anyhow::Result<(Spacing, Option<usize>)> {
+    let density = a.field.density(dim)?;
     let count = match a.count {
         Some(n) if n < 1 => {
             return Err(anyhow!(
@@ -65,6 +61,20 @@ pub fn sample_params(a: &SampleArgs) -> anyhow::Result<Params> {
             ));
         }
     };
+    Ok((spacing, count))
+}
+
+/// The core parameters of the sampling flags (`SampleArgs`): the spacing through
+/// [`Params::new`], then every other flag.
+///
+/// # Errors
+/// A bad `--bounds`.
+pub fn sample_params(a: &SampleArgs) -> anyhow::Result<Params> {
+    let bounds = match &a.bounds {
+        Some(b) => parse_bounds(b, a.dim)?,
+        None => Vec::new(),
+    };
+    let (spacing, count) = spacing(a, a.dim)?;
     let initial = match &a.initial {
         Some(file) => Some(read_points("--initial", file)?),
         None => None,
@@ -78,7 +88,7 @@ pub fn sample_params(a: &SampleArgs) -> anyhow::Result<Params> {
     if let Some(a) = a.algorithm {
         p.algorithm = a;
     }
-    p.k = a.k;
+    p.k = a.k.unwrap_or(poisson_core::limits::DEFAULT_K);
     p.seed = a.seed;
     p.shape = shape;
     p.bounds = bounds;

@@ -2,6 +2,7 @@
 
 use super::density::DensityArgs;
 use super::device::DeviceArgs;
+use super::noise::{DitherArgs, NoiseArgs};
 use anyhow::anyhow;
 use clap::{Args, Parser, Subcommand};
 use poisson_core::{Algorithm, ShapeKind};
@@ -52,71 +53,6 @@ pub enum Command {
     Noise(NoiseArgs),
     /// Dither a picture with a blue-noise mask (tiled over it).
     Dither(DitherArgs),
-}
-
-/// `noise`.
-#[derive(Debug, Args)]
-pub struct NoiseArgs {
-    /// The mask's size: W, WxH or WxHxDEPTH pixels.
-    #[arg(long, default_value = "64x64")]
-    pub size: String,
-    /// void-cluster (blue over every axis) or stbn (spatiotemporal: WxHxDEPTH, each slice
-    /// blue, each pixel's values over the slices blue).
-    #[arg(long, default_value = "void-cluster")]
-    pub kind: String,
-    /// Independent masks, one a channel (1 to 4: grey, grey+alpha, RGB, RGBA).
-    #[arg(long, default_value_t = 1)]
-    pub channels: usize,
-    /// The energy kernel's sigma in pixels (1.5 as Ulichney; 1.9 is also common).
-    #[arg(long, default_value_t = poisson_noise::DEFAULT_SIGMA, allow_negative_numbers = true)]
-    pub sigma: f64,
-    /// The temporal sigma of an stbn mask, in slices.
-    #[arg(long, default_value_t = poisson_noise::DEFAULT_SIGMA, allow_negative_numbers = true)]
-    pub time_sigma: f64,
-    /// The seed (channel c uses seed + c).
-    #[arg(long, default_value_t = 0)]
-    pub seed: u64,
-    /// Bits a value in a PNG (8 or 16; a 16-bit PNG keeps every rank of up to 65,536 pixels).
-    #[arg(long, default_value_t = 8)]
-    pub bits: u32,
-    /// scalar (a rank a pixel), unit2 or unit3 (a unit vector a pixel, arranged by
-    /// blue-noise dithered sampling's energy; PNG: (c + 1) / 2 in red, green, blue; .npy:
-    /// float32 with the components last).
-    #[arg(long, default_value = "scalar")]
-    pub values: String,
-    /// Swap trials a pixel for unit-vector masks.
-    #[arg(long, default_value_t = poisson_noise::DEFAULT_SWEEPS)]
-    pub sweeps: usize,
-    /// Threads (0: every core). The mask does not depend on it.
-    #[arg(long, default_value_t = 0)]
-    pub threads: usize,
-    /// mask.png or mask.exr (1D or 2D; EXR: rank / n as 32-bit floats), a folder (3D: one PNG
-    /// a slice) or mask.npy (the exact ranks as uint32, shape (DEPTH, H, W[, CHANNELS])).
-    #[arg(long)]
-    pub out: String,
-}
-
-/// `dither`.
-#[derive(Debug, Args)]
-pub struct DitherArgs {
-    /// The picture (PNG or another format of the image crate; colour is taken as its luminance).
-    pub image: String,
-    /// The mask: a 2D mask PNG (8- or 16-bit grey) or a 2D .npy of ranks, no larger than the
-    /// picture.
-    #[arg(long)]
-    pub mask: String,
-    /// Grey levels of the output (2 to 256).
-    #[arg(long, default_value_t = 2)]
-    pub levels: u32,
-    /// The dithered picture (PNG, 8-bit grey).
-    #[arg(long)]
-    pub out: String,
-    /// Dither on the GPU (the `dither` shader; the same bytes as on the CPU).
-    #[arg(long)]
-    pub gpu: bool,
-    /// With --gpu: the first adapter whose name contains NAME.
-    #[arg(long)]
-    pub adapter: Option<String>,
 }
 
 /// `spectrum`.
@@ -399,9 +335,10 @@ pub struct SampleArgs {
     /// the radius from every new sample.
     #[arg(long)]
     pub initial: Option<String>,
-    /// Candidates per active sample.
-    #[arg(long, default_value_t = poisson_core::limits::DEFAULT_K)]
-    pub k: usize,
+    /// Candidates per active sample (default 30); with --mesh, darts per sample placed
+    /// (default 10).
+    #[arg(long)]
+    pub k: Option<usize>,
     /// Random seed: the same seed gives the same points everywhere.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -487,26 +424,50 @@ pub enum OutFormat {
     Points(Format),
     /// One `<circle>` per sample (2D).
     Svg,
+    /// A binary PLY point cloud (with --mesh).
+    Ply,
 }
 
 impl OutFormat {
     /// The format for an output path's extension.
     #[must_use]
     pub fn from_path(path: &str) -> Option<Self> {
-        if path.to_ascii_lowercase().ends_with(".svg") {
+        let lower = path.to_ascii_lowercase();
+        if lower.ends_with(".svg") {
             return Some(Self::Svg);
+        }
+        if lower.ends_with(".ply") {
+            return Some(Self::Ply);
         }
         Format::from_path(path).map(Self::Points)
     }
 }
 
 fn parse_out_format(s: &str) -> anyhow::Result<OutFormat> {
-    if s == "svg" {
-        return Ok(OutFormat::Svg);
+    match s {
+        "svg" => return Ok(OutFormat::Svg),
+        "ply" => return Ok(OutFormat::Ply),
+        _ => {}
     }
     s.parse()
         .map(OutFormat::Points)
-        .map_err(|_| anyhow!("--format must be csv, json, npy or svg, got {s:?}"))
+        .map_err(|_| anyhow!("--format must be csv, json, npy, svg or ply, got {s:?}"))
+}
+
+/// The mesh flags of `generate`.
+#[derive(Debug, Args)]
+pub struct MeshArgs {
+    /// A triangle mesh (OBJ, PLY or STL, ASCII or binary): sample its surface, no two samples
+    /// closer than the radius in 3D (so both sides of a thin fold keep it). --radius, --count
+    /// or --density (over the mesh's bounds) set the spacing, --k the darts per sample;
+    /// --bounds, --shape, --polygon, --periodic, --algorithm and --progressive do not apply.
+    #[arg(long)]
+    pub mesh: Option<String>,
+    /// With --mesh: also write each sample's triangle and barycentric coordinates (CSV
+    /// columns x0,x1,x2,face,u,v, a .npy of shape (N, 6), JSON "faces" and "barycentric",
+    /// PLY properties face, u, v).
+    #[arg(long, requires = "mesh")]
+    pub with_faces: bool,
 }
 
 /// `generate`.
@@ -518,8 +479,11 @@ pub struct GenerateArgs {
     /// Where the set is made.
     #[command(flatten)]
     pub device: DeviceArgs,
-    /// Output format: csv, json, npy, or svg (one circle per sample, 2D; default: from the
-    /// --out extension, else csv).
+    /// The surface of a mesh in place of a box, ball or polygon.
+    #[command(flatten)]
+    pub surface: MeshArgs,
+    /// Output format: csv, json, npy, svg (one circle per sample, 2D) or ply (with --mesh;
+    /// default: from the --out extension, else csv).
     #[arg(long, value_parser = parse_out_format)]
     pub format: Option<OutFormat>,
     /// Output file (stdout when absent). Written to a temporary file, then renamed.
@@ -555,6 +519,9 @@ pub struct StatsArgs {
     /// Measure distances on the torus of the bounds.
     #[arg(long)]
     pub periodic: bool,
+    /// The mesh (OBJ, PLY, STL) the set lies on: rho on its area, the gap over its surface.
+    #[arg(long)]
+    pub mesh: Option<String>,
     /// Random probes for the coverage estimate.
     #[arg(long, default_value_t = 1_000_000)]
     pub probes: usize,

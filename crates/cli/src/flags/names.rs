@@ -51,6 +51,8 @@ pub const FLAGS: &[(&str, &str)] = &[
     ("levels", "--levels"),
     ("values", "--values"),
     ("device", "--device"),
+    ("mesh", "--mesh"),
+    ("vertex_radii", "--mesh"),
 ];
 
 // The flags the commands name in their own messages; `NAMED` lists them for the test that
@@ -85,6 +87,10 @@ pub const INPUT: &str = "--input";
 pub const K: &str = "--k";
 /// `--ks`.
 pub const KS: &str = "--ks";
+/// `--mesh`.
+pub const MESH: &str = "--mesh";
+/// `--with-faces`.
+pub const WITH_FACES: &str = "--with-faces";
 /// `--memory-mib`.
 pub const MEMORY_MIB: &str = "--memory-mib";
 /// `--out`.
@@ -148,6 +154,8 @@ pub const NAMED: &[&str] = &[
     K,
     KS,
     MEMORY_MIB,
+    MESH,
+    WITH_FACES,
     OUT,
     PERIODIC,
     PHASES,

@@ -20,6 +20,7 @@ use crate::limits::{DEFAULT_MEMORY_BUDGET, check_radius};
 use crate::rng::Rng;
 use crate::spacing::Spacing;
 use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Darts per sample placed at which a run stops unless told otherwise. On a sphere of 1e5
 /// triangles at 9e4 samples (`cargo run --release -p poisson-core --example mesh`), 10 gives
@@ -57,6 +58,7 @@ pub struct MeshSampler<'m> {
     threads: usize,
     initial: Vec<[f64; 3]>,
     budget: u64,
+    cancel: Option<&'m AtomicBool>,
 }
 
 impl core::fmt::Debug for MeshSampler<'_> {
@@ -119,7 +121,11 @@ impl Rule<'_> {
             Field::Vertex(values) => {
                 let [a, b, c] = mesh.triangles[mesh.live[slot] as usize];
                 let [u, v] = uv;
-                (1.0 - u - v) * values[a as usize] + u * values[b as usize] + v * values[c as usize]
+                let r = (1.0 - u - v) * values[a as usize]
+                    + u * values[b as usize]
+                    + v * values[c as usize];
+                // A mix of values in range is in range, up to rounding.
+                return Ok(r.clamp(lo, hi));
             }
             Field::Position(f, ..) => f.radius(p),
         };
@@ -167,6 +173,7 @@ impl<'m> MeshSampler<'m> {
             threads: 1,
             initial: Vec::new(),
             budget: DEFAULT_MEMORY_BUDGET,
+            cancel: None,
         }
     }
 
@@ -225,6 +232,14 @@ impl<'m> MeshSampler<'m> {
     #[must_use]
     pub fn with_memory_budget(mut self, bytes: u64) -> Self {
         self.budget = bytes;
+        self
+    }
+
+    /// A flag that stops the run (with [`Error::Cancelled`]) when set, checked between
+    /// batches of darts.
+    #[must_use]
+    pub fn with_cancel(mut self, flag: &'m AtomicBool) -> Self {
+        self.cancel = Some(flag);
         self
     }
 
@@ -374,6 +389,9 @@ impl<'m> MeshSampler<'m> {
         let mut darts = 0u64;
         let mut chunk = 0u64;
         loop {
+            if self.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                return Err(Error::Cancelled);
+            }
             let batch = self.batch(rule, &cells, chunk, threads)?;
             for dart in batch.iter().flatten() {
                 if !rule.blocked(&cells, dart) {

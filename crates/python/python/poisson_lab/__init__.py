@@ -7,6 +7,7 @@
 
 ``generate`` returns an ``(n, dim)`` float64 array; ``stats`` and ``spectrum`` return dicts
 with the keys of ``poisson-lab stats --json`` and ``poisson-lab spectrum --json``;
+``sample_mesh`` scatters on a triangle mesh (``mesh_stats`` measures it);
 ``poisson_lab.qmc.PoissonDisk`` is a drop-in for ``scipy.stats.qmc.PoissonDisk``. Every call
 releases the GIL while it works, raises ``ValueError`` with the library's message for bad
 input, and stops on Ctrl-C (``KeyboardInterrupt``).
@@ -21,9 +22,11 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _args, _core, mri, qmc
 from ._args import Bounds, DensityArg, Radius
+from .mesh import mesh_stats, sample_mesh
 
 __all__ = [
-    "generate", "stats", "spectrum", "blue_noise", "mask_spectrum", "mri", "qmc", "MAX_DIM",
+    "generate", "stats", "spectrum", "blue_noise", "mask_spectrum", "sample_mesh", "mesh_stats",
+    "mri", "qmc", "MAX_DIM",
 ]
 
 MAX_DIM: int = _core.MAX_DIM

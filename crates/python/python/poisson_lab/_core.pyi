@@ -86,6 +86,24 @@ def tile_graph(
     initial: Optional[NDArray[np.float64]],
 ) -> Optional[TileGraph]: ...
 def npy_header(n: int, dim: int) -> bytes: ...
+def sample_mesh(
+    vertices: NDArray[np.float64],
+    faces: NDArray[np.int64],
+    radius: Optional[float],
+    count: Optional[int],
+    seed: int,
+    k: Optional[int],
+    threads: int,
+    vertex_radii: Optional[NDArray[np.float64]],
+    initial: Optional[NDArray[np.float64]],
+) -> Tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.float64], float]: ...
+def mesh_stats(
+    points: NDArray[np.float64],
+    vertices: NDArray[np.float64],
+    faces: NDArray[np.int64],
+    radius: float,
+    probes: int,
+) -> Dict[str, Any]: ...
 def stats_band_edges(
     spec: Dict[str, Any], rows: int, dim: int, memory_mib: int
 ) -> Optional[Tuple[List[float], float]]: ...

@@ -1,0 +1,124 @@
+//! `generate --mesh` and `stats --mesh`: sets on the surface of a triangle mesh.
+
+use crate::common::{check_out_dir, check_radius, fmt_opt, write_atomic};
+use crate::flags::names::{DEVICE, FORMAT, MESH, OUT, RADIUS};
+use crate::flags::{
+    Device, GenerateArgs, OutFormat, StatsArgs, mesh_sampler, read_mesh, user_error,
+};
+use anyhow::{Context, Result, anyhow, bail};
+use poisson_io::{self as io, Format, SurfaceFormat};
+use std::time::Instant;
+
+/// `generate --mesh FILE`: the set, written as CSV, JSON, `.npy` or PLY, and its summary.
+///
+/// # Errors
+/// Bad parameters or mesh, an unwritable output.
+pub fn generate(a: &GenerateArgs, file: &str) -> Result<()> {
+    if a.device.device == Device::Gpu {
+        bail!("{DEVICE} gpu does not apply with {MESH}: sets on a mesh are made on the CPU");
+    }
+    let format = match (a.format, &a.out) {
+        (Some(f), _) => f,
+        (None, Some(out)) => OutFormat::from_path(out).unwrap_or(OutFormat::Points(Format::Csv)),
+        (None, None) => OutFormat::Points(Format::Csv),
+    };
+    let format = match format {
+        OutFormat::Points(f) => SurfaceFormat::Points(f),
+        OutFormat::Ply => SurfaceFormat::Ply,
+        OutFormat::Svg => {
+            bail!("{FORMAT} svg draws 2D sets; a set on a mesh is 3D (csv, json, npy or ply)")
+        }
+    };
+    if let Some(out) = &a.out {
+        check_out_dir(OUT, out)?;
+    }
+    let mesh = read_mesh(file)?;
+    let sampler = mesh_sampler(&a.sample, &mesh)?;
+    let t = Instant::now();
+    let set = sampler.generate().map_err(|e| user_error(&e))?;
+    let secs = t.elapsed().as_secs_f64();
+    let write = |w: &mut dyn std::io::Write| {
+        io::write_surface(&set, format, a.surface.with_faces, w).map_err(anyhow::Error::from)
+    };
+    match &a.out {
+        Some(out) => write_atomic(OUT, out, write)?,
+        None => write(&mut std::io::stdout().lock()).context("writing to stdout")?,
+    }
+    let n = set.points.len();
+    let rho = fmt_opt(poisson_measure::rho(set.radius, n, mesh.area(), 2));
+    let radius = match a.sample.count {
+        Some(_) if a.sample.field.density.is_none() => {
+            format!("radius achieved {}, rho = {rho}", set.radius)
+        }
+        _ if a.sample.radius.is_none() => format!("radius field from {}", set.radius),
+        _ => format!("rho = {rho}"),
+    };
+    eprintln!(
+        "generated {n} samples on {} triangles ({} degenerate, ignored; area {:.6}) in {secs:.4} \
+         s ({:.0} samples/s, {} darts), {radius}",
+        mesh.triangles().len(),
+        mesh.degenerate(),
+        mesh.area(),
+        n as f64 / secs.max(1e-12),
+        set.darts,
+    );
+    Ok(())
+}
+
+/// `stats FILE --mesh M --radius R`: the measures of a set on a mesh.
+///
+/// # Errors
+/// Bad parameters, an unreadable file or mesh.
+pub fn stats(a: &StatsArgs, file: &str) -> Result<()> {
+    let radius = match &a.radius {
+        Some(r) if r.0.len() == 1 => r.smallest(),
+        Some(_) => bail!("{RADIUS}: one radius on a mesh (a surface has no axes of its own)"),
+        None => bail!("{RADIUS} is required with {MESH}: the distance the set was made at"),
+    };
+    check_radius(radius)?;
+    let mesh = read_mesh(file)?;
+    let bytes = std::fs::read(&a.file).with_context(|| format!("cannot read {:?}", a.file))?;
+    let set = if a.file.to_ascii_lowercase().ends_with(".ply") {
+        io::read_ply_points(&bytes)
+    } else {
+        io::read(&bytes, Format::from_path(&a.file))
+    }
+    .map_err(|e| anyhow!("{:?}: {e}", a.file))?;
+    // A file written with --with-faces has x, y, z, face, u, v.
+    let points: Vec<[f64; 3]> = match set.dim {
+        3 | 6 => set
+            .coords
+            .chunks_exact(set.dim)
+            .map(|p| [p[0], p[1], p[2]])
+            .collect(),
+        d => bail!(
+            "{:?}: points on a mesh have 3 coordinates (6 with faces), got {d}",
+            a.file
+        ),
+    };
+    let st = poisson_measure::mesh_stats(&mesh, &points, radius, a.probes)
+        .map_err(|e| user_error(&e))?;
+    if a.json {
+        println!("{}", st.to_json());
+        return Ok(());
+    }
+    println!("count: {}", st.count);
+    println!(
+        "mesh: {} triangles ({} degenerate), area {}",
+        st.triangles, st.degenerate_triangles, st.area
+    );
+    println!(
+        "min_distance: {}",
+        st.min_distance
+            .map_or_else(|| "n/a (fewer than 2 points)".into(), |m| format!("{m}"))
+    );
+    println!("pairs_closer_than_radius: {}", st.pairs_closer_than_radius);
+    println!("rho: {}", fmt_opt(st.rho));
+    println!(
+        "largest_gap: {} ({} r; probe estimate, {} probes)",
+        fmt_opt(st.largest_gap),
+        fmt_opt(st.largest_gap.map(|g| g / radius)),
+        st.probes
+    );
+    Ok(())
+}

@@ -1,0 +1,62 @@
+//! `--mesh`: the reading of the mesh file, and the sampling flags turned into a
+//! [`MeshSampler`] (the flags are declared in `defs.rs`, [`MeshArgs`](super::MeshArgs)).
+
+use super::convert::{read_points, spacing};
+use super::defs::SampleArgs;
+use super::names::{INITIAL, MESH, user_error};
+use anyhow::{anyhow, bail};
+use poisson_core::mesh::{DEFAULT_DARTS_PER_SAMPLE, Mesh, MeshSampler};
+use poisson_core::{ShapeKind, Spacing};
+
+/// Reads the mesh of `--mesh FILE`.
+///
+/// # Errors
+/// An unreadable file, one that is not a mesh, or a mesh with no area.
+pub fn read_mesh(file: &str) -> anyhow::Result<Mesh> {
+    let bytes = std::fs::read(file).map_err(|e| anyhow!("{MESH} {file:?}: cannot read: {e}"))?;
+    poisson_io::read_mesh(&bytes, file).map_err(|e| user_error(&e))
+}
+
+/// The sampler of `mesh` that the sampling flags ask for.
+///
+/// # Errors
+/// A flag that does not apply to a mesh, a bad spacing, `--initial` points that are not 3D.
+pub fn mesh_sampler<'m>(a: &SampleArgs, mesh: &'m Mesh) -> anyhow::Result<MeshSampler<'m>> {
+    let unused = [
+        ("--bounds", a.bounds.is_some()),
+        ("--shape", a.shape != ShapeKind::Box),
+        ("--polygon", a.polygon.is_some()),
+        ("--periodic", a.periodic),
+        ("--algorithm", a.algorithm.is_some()),
+        ("--progressive", a.progressive),
+    ];
+    if let Some((flag, _)) = unused.iter().find(|(_, given)| *given) {
+        bail!("{flag} does not apply with {MESH}: the mesh's surface is the domain");
+    }
+    let (spacing, count) = spacing(a, 3)?;
+    if let (Some(_), Spacing::Field(_)) = (count, &spacing) {
+        bail!("--count with --density is not supported with {MESH}: give one of them");
+    }
+    let initial = match &a.initial {
+        Some(file) => {
+            let set = read_points(INITIAL, file)?;
+            if set.dim != 3 {
+                bail!(
+                    "{INITIAL} {file:?}: points on a mesh have 3 coordinates, got {}",
+                    set.dim
+                );
+            }
+            set.coords
+                .chunks_exact(3)
+                .map(|p| [p[0], p[1], p[2]])
+                .collect()
+        }
+        None => Vec::new(),
+    };
+    Ok(MeshSampler::new(mesh, spacing)
+        .with_seed(a.seed)
+        .with_k(a.k.unwrap_or(DEFAULT_DARTS_PER_SAMPLE))
+        .with_threads(a.threads)
+        .with_initial(initial)
+        .with_memory_budget(a.memory_mib.saturating_mul(1 << 20)))
+}

@@ -1,0 +1,183 @@
+//! `--mesh`: sets on a triangle mesh from OBJ, PLY and STL files, their faces, `stats --mesh`,
+//! and every bad input as one line with no file written.
+
+mod common;
+
+use common::{fails_cleanly, run, stderr, text, tmp};
+use std::path::Path;
+
+const BUNNY: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/meshes/bunny.obj");
+
+fn ok(args: &[&str]) -> std::process::Output {
+    let o = run(args);
+    assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+    o
+}
+
+/// A unit cube as binary STL.
+fn cube_stl(path: &Path) {
+    let corner = |i: usize| [(i & 1) as f32, ((i >> 1) & 1) as f32, ((i >> 2) & 1) as f32];
+    let quads = [
+        [0, 2, 3, 1],
+        [4, 5, 7, 6],
+        [0, 1, 5, 4],
+        [2, 6, 7, 3],
+        [0, 4, 6, 2],
+        [1, 3, 7, 5],
+    ];
+    let mut b = vec![0u8; 80];
+    b.extend(12u32.to_le_bytes());
+    for q in quads {
+        for t in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
+            b.extend([0u8; 12]);
+            for i in t {
+                for x in corner(i) {
+                    b.extend(x.to_le_bytes());
+                }
+            }
+            b.extend([0u8; 2]);
+        }
+    }
+    std::fs::write(path, b).expect("write the STL");
+}
+
+#[test]
+fn the_built_in_mesh_is_sampled_exactly_and_measured() {
+    let out = tmp("bunny.csv");
+    let o = ok(&[
+        "generate",
+        "--mesh",
+        BUNNY,
+        "--radius",
+        "0.04",
+        "--seed",
+        "3",
+        "--with-faces",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    let summary = stderr(&o);
+    assert!(
+        summary.contains("3896 triangles (0 degenerate"),
+        "{summary}"
+    );
+    let csv = text(&std::fs::read(&out).expect("the set"));
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("x0,x1,x2,face,u,v"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().expect("a number")).collect())
+        .collect();
+    assert!(rows.len() > 5000, "{}", rows.len());
+    assert!(
+        rows.iter()
+            .all(|r| r.len() == 6 && r[3] >= 0.0 && r[3] < 3896.0)
+    );
+    let st = ok(&[
+        "stats",
+        out.to_str().expect("utf-8"),
+        "--mesh",
+        BUNNY,
+        "--radius",
+        "0.04",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&st.stdout).expect("JSON");
+    assert_eq!(v["count"], rows.len());
+    assert_eq!(v["pairs_closer_than_radius"], 0);
+    assert!(v["min_distance"].as_f64().expect("a distance") >= 0.04);
+    assert!(v["rho"].as_f64().expect("rho") >= 0.65, "{v}");
+    assert!(v["largest_gap"].as_f64().expect("a gap") < 0.08, "{v}");
+}
+
+#[test]
+fn every_format_in_and_out_gives_the_same_set() {
+    let stl = tmp("cube.stl");
+    cube_stl(&stl);
+    let stl = stl.to_str().expect("utf-8");
+    let mut sets = Vec::new();
+    for ext in ["csv", "npy", "json", "ply"] {
+        let out = tmp(&format!("cube.{ext}"));
+        let out = out.to_str().expect("utf-8");
+        ok(&["generate", "--mesh", stl, "--radius", "0.05", "--out", out]);
+        let st = ok(&["stats", out, "--mesh", stl, "--radius", "0.05", "--json"]);
+        let v: serde_json::Value = serde_json::from_slice(&st.stdout).expect("JSON");
+        assert_eq!(v["pairs_closer_than_radius"], 0, "{ext}");
+        assert!((v["area"].as_f64().expect("area") - 6.0).abs() < 1e-9);
+        sets.push((v["count"].clone(), v["min_distance"].clone()));
+    }
+    assert!(sets.windows(2).all(|w| w[0] == w[1]), "{sets:?}");
+    // A count is exact.
+    let o = ok(&["generate", "--mesh", stl, "--count", "700"]);
+    assert_eq!(text(&o.stdout).lines().count(), 701);
+    assert!(stderr(&o).contains("radius achieved"));
+}
+
+#[test]
+fn bad_meshes_and_flags_are_one_line_and_no_file() {
+    let out = tmp("never.csv");
+    let o = out.to_str().expect("utf-8");
+    let junk = tmp("junk.obj");
+    std::fs::write(&junk, "v 0 0 0\nv 1 0 0\nv 0 1 nan\nf 1 2 3\n").expect("write");
+    let range = tmp("range.obj");
+    std::fs::write(&range, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n").expect("write");
+    let empty = tmp("empty.obj");
+    std::fs::write(&empty, "# nothing\n").expect("write");
+    let text_file = tmp("notes.txt");
+    std::fs::write(&text_file, "hello").expect("write");
+    let stl = tmp("cut.stl");
+    cube_stl(&stl);
+    let bytes = std::fs::read(&stl).expect("read");
+    std::fs::write(&stl, &bytes[..bytes.len() - 20]).expect("write");
+    let ply = tmp("cut.ply");
+    std::fs::write(
+        &ply,
+        b"ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\n\
+          property double y\nproperty double z\nend_header\n\0\0\0\0",
+    )
+    .expect("write");
+    for (mesh, want) in [
+        (junk.to_str(), "vertex 2"),
+        (range.to_str(), "--mesh"),
+        (empty.to_str(), "no triangles"),
+        (text_file.to_str(), "not a mesh file"),
+        (stl.to_str(), "not a valid STL"),
+        (ply.to_str(), "not a valid PLY"),
+        (Some("/nonexistent.obj"), "cannot read"),
+    ] {
+        let mesh = mesh.expect("utf-8");
+        fails_cleanly(
+            &["generate", "--mesh", mesh, "--radius", "0.1", "--out", o],
+            want,
+            &out,
+        );
+        fails_cleanly(
+            &["generate", "--mesh", mesh, "--radius", "0.1", "--out", o],
+            "--mesh",
+            &out,
+        );
+    }
+    for (extra, want) in [
+        (&["--radius", "-1"][..], "--radius"),
+        (
+            &["--radius", "0.1", "--bounds", "0:2"][..],
+            "--bounds does not apply",
+        ),
+        (
+            &["--radius", "0.1", "--periodic"][..],
+            "--periodic does not apply",
+        ),
+        (&["--radius", "0.1,0.2"][..], "per-axis"),
+        (&["--radius", "0.1", "--k", "0"][..], "--k"),
+        (&["--radius", "0.1", "--format", "svg"][..], "--format svg"),
+        (&["--radius", "1e-9"][..], "memory budget"),
+    ] {
+        let mut args = vec!["generate", "--mesh", BUNNY, "--out", o];
+        args.extend_from_slice(extra);
+        fails_cleanly(&args, want, &out);
+    }
+    fails_cleanly(
+        &["generate", "--radius", "0.1", "--format", "ply", "--out", o],
+        "--mesh",
+        &out,
+    );
+}

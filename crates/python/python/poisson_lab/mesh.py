@@ -1,0 +1,139 @@
+"""Poisson-disk sets on triangle meshes: no two samples closer than ``radius`` in 3D.
+
+>>> import numpy as np, poisson_lab
+>>> v = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], dtype=float)
+>>> f = np.array([[0, 1, 2], [0, 2, 3]])
+>>> pts, faces, uv = poisson_lab.sample_mesh(v, f, 0.05, seed=1, return_faces=True)
+>>> pts.shape[1], faces.shape == (len(pts),), uv.shape == (len(pts), 2)
+(3, True, True)
+
+``vertices`` and ``faces`` are what ``trimesh.Trimesh.vertices`` and ``.faces`` hold (or
+Open3D's ``np.asarray(mesh.vertices)`` and ``np.asarray(mesh.triangles)``); trimesh is not a
+dependency. Degenerate (zero-area) triangles are never sampled.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Dict, Literal, Optional, Tuple, Union, overload
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _args, _core
+
+__all__ = ["sample_mesh", "mesh_stats"]
+
+Surface = Tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.float64]]
+
+
+def _mesh(vertices: ArrayLike, faces: ArrayLike) -> Tuple[NDArray[np.float64], NDArray[np.int64]]:
+    v = _args.points(getattr(vertices, "vertices", vertices), "vertices")
+    try:
+        f = np.require(np.asarray(getattr(faces, "faces", faces)), requirements=["C", "A"])
+    except (TypeError, ValueError):
+        raise ValueError("faces must be an (m, 3) array of vertex indices") from None
+    if f.size and not np.issubdtype(f.dtype, np.integer):
+        raise ValueError(f"faces must be whole vertex indices, got dtype {f.dtype}")
+    f = np.require(f.astype(np.int64, copy=False), requirements=["C", "A"]).reshape(-1, 3) \
+        if f.size else np.zeros((0, 3), dtype=np.int64)
+    return v, f
+
+
+@overload
+def sample_mesh(
+    vertices: ArrayLike, faces: ArrayLike, radius: Optional[float] = None, *,
+    count: Optional[int] = None, seed: int = 0, return_faces: Literal[False] = False,
+    k: Optional[int] = None, threads: Optional[int] = None,
+    vertex_radii: Optional[ArrayLike] = None, initial: Optional[ArrayLike] = None,
+) -> NDArray[np.float64]: ...
+
+
+@overload
+def sample_mesh(
+    vertices: ArrayLike, faces: ArrayLike, radius: Optional[float] = None, *,
+    count: Optional[int] = None, seed: int = 0, return_faces: Literal[True],
+    k: Optional[int] = None, threads: Optional[int] = None,
+    vertex_radii: Optional[ArrayLike] = None, initial: Optional[ArrayLike] = None,
+) -> Surface: ...
+
+
+def sample_mesh(
+    vertices: ArrayLike,
+    faces: ArrayLike,
+    radius: Optional[float] = None,
+    *,
+    count: Optional[int] = None,
+    seed: int = 0,
+    return_faces: bool = False,
+    k: Optional[int] = None,
+    threads: Optional[int] = None,
+    vertex_radii: Optional[ArrayLike] = None,
+    initial: Optional[ArrayLike] = None,
+) -> Union[NDArray[np.float64], Surface]:
+    """A Poisson-disk set on the surface of a triangle mesh, the same as ``poisson-lab
+    generate --mesh`` with the same options.
+
+    Parameters
+    ----------
+    vertices, faces
+        An ``(n, 3)`` float array and an ``(m, 3)`` integer array of vertex indices.
+    radius
+        The minimum distance between samples, measured in 3D (both sides of a thin fold keep
+        it). Give it, ``count`` or ``vertex_radii``.
+    count
+        Exactly this many samples: the radius is searched.
+    seed
+        The same mesh, options and seed give the same points everywhere.
+    return_faces
+        Also return each sample's triangle index and barycentric ``(u, v)``: the sample is
+        ``a + u (b - a) + v (c - a)`` for its triangle's vertices ``a, b, c``.
+    k
+        Darts thrown per sample placed before the run stops (default 10); more fills the
+        surface further.
+    threads
+        Threads (default every core); the set does not depend on it.
+    vertex_radii
+        A radius per vertex, interpolated over each triangle (denser where smaller).
+    initial
+        ``(m, 3)`` points on the surface that are part of the set before any is placed.
+
+    Returns
+    -------
+    The ``(n, 3)`` float64 points; with ``return_faces``, ``(points, face_index, uv)``.
+    """
+    v, f = _mesh(vertices, faces)
+    if radius is not None:
+        radius = _args.number(radius, "radius")
+    if count is not None:
+        count = _args.whole(count, "count", 1)
+    radii = None
+    if vertex_radii is not None:
+        radii = np.require(np.asarray(vertex_radii, dtype=np.float64).reshape(-1),
+                           requirements=["C", "A"])
+    start = None if initial is None else _args.points(initial, "initial")
+    pts, face, uv, _ = _core.sample_mesh(
+        v, f, radius, count, _args.seed(seed), None if k is None else _args.whole(k, "k", 1),
+        0 if threads is None else _args.whole(threads, "threads"), radii, start,
+    )
+    if return_faces:
+        return pts, face, uv
+    return pts
+
+
+def mesh_stats(
+    points: ArrayLike,
+    vertices: ArrayLike,
+    faces: ArrayLike,
+    radius: float,
+    *,
+    probes: int = 1_000_000,
+) -> Dict[str, Any]:
+    """The measures of ``poisson-lab stats --mesh --json`` for an ``(n, 3)`` set on a mesh:
+    ``count``, ``area``, ``triangles``, ``degenerate_triangles``, ``min_distance`` (exact,
+    3D), ``pairs_closer_than_radius``, ``rho`` (normalised with the area), ``largest_gap``
+    (the farthest a surface probe is from its nearest sample) and ``probes``."""
+    v, f = _mesh(vertices, faces)
+    a = _args.points(points)
+    out: Dict[str, Any] = _core.mesh_stats(
+        a, v, f, _args.number(radius, "radius"), _args.whole(probes, "probes"))
+    return out

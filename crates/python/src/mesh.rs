@@ -1,0 +1,153 @@
+//! Sets on triangle meshes: `sample_mesh` and `mesh_stats` over numpy arrays of vertices and
+//! faces (what `trimesh.Trimesh.vertices` and `.faces` hold).
+
+use crate::bridge::{cancellable, value_error};
+use crate::measures::to_python;
+use numpy::ndarray::{Array1, Array2};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
+use poisson_core::Spacing;
+use poisson_core::mesh::{DEFAULT_DARTS_PER_SAMPLE, Mesh, MeshSampler};
+use pyo3::prelude::*;
+
+/// The mesh of an `(n, 3)` float64 vertex array and an `(m, 3)` int64 face array.
+fn mesh(vertices: &PyReadonlyArray2<'_, f64>, faces: &PyReadonlyArray2<'_, i64>) -> PyResult<Mesh> {
+    let v = vertices.as_array();
+    let f = faces.as_array();
+    if v.ncols() != 3 {
+        return Err(value_error(format!(
+            "vertices must be an (n, 3) array, got shape {:?}",
+            v.shape()
+        )));
+    }
+    if f.ncols() != 3 {
+        return Err(value_error(format!(
+            "faces must be an (m, 3) array of vertex indices (triangles), got shape {:?}",
+            f.shape()
+        )));
+    }
+    let vertices: Vec<[f64; 3]> = v.rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect();
+    let mut triangles = Vec::with_capacity(f.nrows());
+    for (t, row) in f.rows().into_iter().enumerate() {
+        let mut tri = [0u32; 3];
+        for (slot, &i) in tri.iter_mut().zip(row) {
+            *slot = u32::try_from(i).map_err(|_| {
+                value_error(format!(
+                    "faces: triangle {t} uses vertex {i}, but there are {} vertices (indices \
+                     0..{})",
+                    vertices.len(),
+                    vertices.len()
+                ))
+            })?;
+        }
+        triangles.push(tri);
+    }
+    Mesh::new(vertices, triangles).map_err(value_error)
+}
+
+/// The points, faces, barycentric coordinates and radius of a set on a mesh
+/// (`poisson_lab.sample_mesh`).
+type Surface<'py> = (
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray1<i64>>,
+    Bound<'py, PyArray2<f64>>,
+    f64,
+);
+
+/// A Poisson-disk set on a mesh; see `poisson_lab.sample_mesh`.
+#[pyfunction]
+#[pyo3(signature = (vertices, faces, radius, count, seed, k, threads, vertex_radii, initial))]
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the keyword arguments of sample_mesh"
+)]
+pub(crate) fn sample_mesh<'py>(
+    py: Python<'py>,
+    vertices: PyReadonlyArray2<'py, f64>,
+    faces: PyReadonlyArray2<'py, i64>,
+    radius: Option<f64>,
+    count: Option<usize>,
+    seed: u64,
+    k: Option<usize>,
+    threads: usize,
+    vertex_radii: Option<PyReadonlyArray1<'py, f64>>,
+    initial: Option<PyReadonlyArray2<'py, f64>>,
+) -> PyResult<Surface<'py>> {
+    let m = mesh(&vertices, &faces)?;
+    let spacing = match (radius, count, &vertex_radii) {
+        (Some(r), None, None) => Spacing::Radius(r),
+        (None, Some(n), None) => Spacing::Count(n),
+        // The field replaces the radius.
+        (None, None, Some(_)) => Spacing::Radius(1.0),
+        _ => {
+            return Err(value_error(
+                "give one of radius, count or vertex_radii (the minimum distance, a number of \
+                 samples, or a radius per vertex)",
+            ));
+        }
+    };
+    let radii: Option<Vec<f64>> = vertex_radii.map(|r| r.as_array().to_vec());
+    let start: Vec<[f64; 3]> = match &initial {
+        Some(a) => {
+            let a = a.as_array();
+            if a.ncols() != 3 && a.nrows() > 0 {
+                return Err(value_error(format!(
+                    "initial must be an (m, 3) array of points on the mesh, got shape {:?}",
+                    a.shape()
+                )));
+            }
+            a.rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect()
+        }
+        None => Vec::new(),
+    };
+    let set = cancellable(py, |cancel| {
+        let mut s = MeshSampler::new(&m, spacing)
+            .with_seed(seed)
+            .with_k(k.unwrap_or(DEFAULT_DARTS_PER_SAMPLE))
+            .with_threads(threads)
+            .with_initial(start)
+            .with_cancel(cancel);
+        if let Some(r) = radii {
+            s = s.with_vertex_radii(r);
+        }
+        s.generate()
+    })?
+    .map_err(value_error)?;
+    let n = set.points.len();
+    let points = Array2::from_shape_vec((n, 3), set.points.into_iter().flatten().collect())
+        .map_err(value_error)?;
+    let faces = Array1::from_vec(set.faces.into_iter().map(i64::from).collect());
+    let bary = Array2::from_shape_vec((n, 2), set.barycentric.into_iter().flatten().collect())
+        .map_err(value_error)?;
+    Ok((
+        points.into_pyarray(py),
+        faces.into_pyarray(py),
+        bary.into_pyarray(py),
+        set.radius,
+    ))
+}
+
+/// The measures of `stats --mesh --json` as a dict; see `poisson_lab.mesh_stats`.
+#[pyfunction]
+#[pyo3(signature = (points, vertices, faces, radius, probes))]
+pub(crate) fn mesh_stats<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArray2<'py, f64>,
+    vertices: PyReadonlyArray2<'py, f64>,
+    faces: PyReadonlyArray2<'py, i64>,
+    radius: f64,
+    probes: usize,
+) -> PyResult<Bound<'py, PyAny>> {
+    let m = mesh(&vertices, &faces)?;
+    let a = points.as_array();
+    if a.ncols() != 3 && a.nrows() > 0 {
+        return Err(value_error(format!(
+            "points must be an (n, 3) array, got shape {:?}",
+            a.shape()
+        )));
+    }
+    let pts: Vec<[f64; 3]> = a.rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect();
+    let st = py
+        .detach(|| poisson_measure::mesh_stats(&m, &pts, radius, probes))
+        .map_err(value_error)?;
+    to_python(py, &st.to_json())
+}
