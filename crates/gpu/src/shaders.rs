@@ -14,8 +14,12 @@ pub const PHASES: &str = include_str!("../../../shaders/phases.wgsl");
 /// `shaders/trace.wgsl`: the distribution ray tracer (compute).
 pub const TRACE: &str = include_str!("../../../shaders/trace.wgsl");
 
+/// `shaders/surface.wgsl`: a shaded mesh and depth-shaded dots on it (the 3D view).
+pub const SURFACE: &str = include_str!("../../../shaders/surface.wgsl");
+
 /// Every shipped shader as `(file name, source)`, for validation.
-pub const ALL: [(&str, &str); 5] = [
+pub const ALL: [(&str, &str); 6] = [
+    ("surface.wgsl", SURFACE),
     ("points.wgsl", POINTS),
     ("dither.wgsl", DITHER),
     ("spectrum.wgsl", SPECTRUM),

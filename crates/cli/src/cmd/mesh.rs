@@ -1,11 +1,14 @@
-//! `generate --mesh` and `stats --mesh`: sets on the surface of a triangle mesh.
+//! `generate --mesh`, `stats --mesh` and `render --mesh`: sets on the surface of a triangle
+//! mesh.
 
-use crate::common::{check_out_dir, check_radius, fmt_opt, write_atomic};
+use crate::common::{check_out_dir, check_radius, fmt_opt, save_png, write_atomic};
 use crate::flags::names::{DEVICE, FORMAT, MESH, OUT, RADIUS};
 use crate::flags::{
-    Device, GenerateArgs, OutFormat, StatsArgs, mesh_sampler, read_mesh, user_error,
+    Device, GenerateArgs, OutFormat, RenderArgs, StatsArgs, mesh_sampler, read_mesh, user_error,
 };
 use anyhow::{Context, Result, anyhow, bail};
+use poisson_gpu::Style;
+use poisson_gpu::render::surface::{Camera, SurfaceOptions, SurfaceRenderer};
 use poisson_io::{self as io, Format, SurfaceFormat};
 use std::time::Instant;
 
@@ -65,6 +68,87 @@ pub fn generate(a: &GenerateArgs, file: &str) -> Result<()> {
     Ok(())
 }
 
+/// `render --mesh M`: the set (generated on the mesh, or `--input`) drawn on the shaded mesh.
+///
+/// # Errors
+/// Bad parameters, an unreadable file or mesh, an unwritable output.
+pub fn render(a: &RenderArgs, gpu: &poisson_gpu::Gpu, file: &str) -> Result<()> {
+    let mesh = read_mesh(file)?;
+    let (points, radius) = match &a.input {
+        Some(input) => {
+            let points = read_surface_points(input)?;
+            let flat: Vec<f64> = points.iter().flatten().copied().collect();
+            let radius = match &a.sample.radius {
+                Some(r) => r.smallest(),
+                None => poisson_measure::min_distance(&flat, 3, None).unwrap_or(0.01),
+            };
+            (points, radius)
+        }
+        None => {
+            let set = mesh_sampler(&a.sample, &mesh)?
+                .generate()
+                .map_err(|e| user_error(&e))?;
+            (set.points, set.radius)
+        }
+    };
+    let b = mesh.bounds();
+    let camera = Camera::fit(b.min, b.max);
+    let (width, height) = a.draw.size;
+    // A sample's disk (r / 2) in pixels at the target's distance; dots are smaller, so the
+    // surface shows between them.
+    let px = 0.5 * radius as f32 * height as f32 / (2.0 * camera.distance * 0.35f32.tan());
+    let dot_px = match a.draw.style {
+        Style::Disks => px,
+        Style::Dots => (0.55 * px).max(1.0),
+    };
+    let opts = SurfaceOptions {
+        width,
+        height,
+        theme: a.draw.theme,
+        dot_px,
+    };
+    let t = Instant::now();
+    let img = SurfaceRenderer::render(
+        gpu,
+        mesh.vertices(),
+        mesh.triangles(),
+        &points,
+        &camera,
+        &opts,
+    )
+    .map_err(|e| user_error(&e))?;
+    save_png(OUT, &a.out, &img)?;
+    eprintln!(
+        "rendered {} points on {} triangles to {} ({width}x{height}) in {:.3} s on {}",
+        points.len(),
+        mesh.triangles().len(),
+        a.out,
+        t.elapsed().as_secs_f64(),
+        poisson_gpu::adapter_summary(&gpu.info)
+    );
+    Ok(())
+}
+
+/// A set on a mesh from a point file (CSV, JSON, `.npy` or PLY; 3 columns, or 6 with faces).
+fn read_surface_points(path: &str) -> Result<Vec<[f64; 3]>> {
+    let bytes = std::fs::read(path).with_context(|| format!("cannot read {path:?}"))?;
+    let set = if path.to_ascii_lowercase().ends_with(".ply") {
+        io::read_ply_points(&bytes)
+    } else {
+        io::read(&bytes, Format::from_path(path))
+    }
+    .map_err(|e| anyhow!("{path:?}: {e}"))?;
+    // A file written with --with-faces has x, y, z, face, u, v.
+    match set.dim {
+        3 | 6 => Ok(set
+            .coords
+            .chunks_exact(set.dim)
+            .map(|p| [p[0], p[1], p[2]])
+            .collect()),
+        d => bail!("{path:?}: points on a mesh have 3 coordinates (6 with faces), got {d}"),
+    }
+}
+
 /// `stats FILE --mesh M --radius R`: the measures of a set on a mesh.
 ///
 /// # Errors
@@ -77,25 +161,7 @@ pub fn stats(a: &StatsArgs, file: &str) -> Result<()> {
     };
     check_radius(radius)?;
     let mesh = read_mesh(file)?;
-    let bytes = std::fs::read(&a.file).with_context(|| format!("cannot read {:?}", a.file))?;
-    let set = if a.file.to_ascii_lowercase().ends_with(".ply") {
-        io::read_ply_points(&bytes)
-    } else {
-        io::read(&bytes, Format::from_path(&a.file))
-    }
-    .map_err(|e| anyhow!("{:?}: {e}", a.file))?;
-    // A file written with --with-faces has x, y, z, face, u, v.
-    let points: Vec<[f64; 3]> = match set.dim {
-        3 | 6 => set
-            .coords
-            .chunks_exact(set.dim)
-            .map(|p| [p[0], p[1], p[2]])
-            .collect(),
-        d => bail!(
-            "{:?}: points on a mesh have 3 coordinates (6 with faces), got {d}",
-            a.file
-        ),
-    };
+    let points = read_surface_points(&a.file)?;
     let st = poisson_measure::mesh_stats(&mesh, &points, radius, a.probes)
         .map_err(|e| user_error(&e))?;
     if a.json {

@@ -4,7 +4,7 @@
 use crate::common::{
     check_out_dir, check_radius, open_gpu, render_options, save_png, timed, timed_achieved,
 };
-use crate::flags::names::{AXES, INPUT, OUT, RADIAL, SETS, SPECTRUM};
+use crate::flags::names::{AXES, INPUT, MESH, OUT, RADIAL, SETS, SPECTRUM};
 use crate::flags::user_error;
 use crate::flags::{RenderArgs, parse_bounds};
 use anyhow::{Context, Result, anyhow, bail};
@@ -102,6 +102,12 @@ pub fn run(a: &RenderArgs) -> Result<()> {
         poisson_measure::spectrum::check_size(a.frequencies).map_err(|e| user_error(&e))?;
     }
     let gpu = open_gpu(a.draw.adapter.as_deref())?;
+    if let Some(mesh) = &a.mesh {
+        if wants_spectrum {
+            bail!("{SPECTRUM} and {RADIAL} analyse 2D sets, not a set on {MESH}");
+        }
+        return super::mesh::render(a, &gpu, mesh);
+    }
     let (set, bounds, radius, params) = match &a.input {
         Some(file) => read_input(a, file)?,
         None => generate(a)?,

@@ -264,6 +264,10 @@ pub struct RenderArgs {
     /// Draw this point file instead of generating a set.
     #[arg(long)]
     pub input: Option<String>,
+    /// Draw the set on this mesh (OBJ, PLY, STL), shaded, in 3D: generated on its surface,
+    /// or --input read.
+    #[arg(long)]
+    pub mesh: Option<String>,
     /// Drawing options.
     #[command(flatten)]
     pub draw: DrawArgs,

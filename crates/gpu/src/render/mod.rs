@@ -10,6 +10,7 @@ use poisson_core::PointSet;
 
 mod readback;
 mod style;
+pub mod surface;
 use readback::read_texture;
 use style::linear;
 pub use style::{RenderOptions, Style, Theme, View};
