@@ -372,3 +372,67 @@ fn noise_window_makes_and_shows_a_mask() {
     h.run();
     snapshot(&mut h, "viewer_noise");
 }
+
+/// The built-in mesh in the 3D view: every sample on the surface and r apart in 3D, the
+/// picture snapshotted, a drag that orbits the camera (the picture changes), and an STL
+/// dropped on the window becoming the shape.
+#[test]
+fn a_mesh_in_the_3d_view() {
+    let Some(mut h) = harness(Settings {
+        shape: ShapeChoice::Mesh("bunny".into()),
+        radius: 0.04,
+        k: 10,
+        ..Settings::default()
+    }) else {
+        return;
+    };
+    wait_for_set(&mut h, 1);
+    let g = h.state().current.clone().expect("a set");
+    assert_eq!(g.set.dim, 3);
+    assert!(g.mesh.is_some() && g.set.len() > 5000, "{}", g.set.len());
+    assert!(g.min_distance.expect("measured") >= 0.04);
+    assert!(g.rho.expect("rho") >= 0.65);
+    h.run();
+    snapshot(&mut h, "viewer_mesh_3d");
+    let before = h.render().expect("a frame");
+    // Drag across the middle of the view: the camera turns.
+    let centre = egui::pos2(550.0, 350.0);
+    h.hover_at(centre);
+    h.step();
+    h.drag_at(centre);
+    h.step();
+    for i in 1..=6 {
+        h.hover_at(centre + egui::vec2(20.0 * i as f32, 6.0 * i as f32));
+        h.step();
+    }
+    h.drop_at(centre + egui::vec2(120.0, 36.0));
+    h.run();
+    let after = h.render().expect("a frame");
+    let changed = before
+        .pixels()
+        .zip(after.pixels())
+        .filter(|(a, b)| a != b)
+        .count();
+    assert!(changed > 10_000, "orbiting changed {changed} pixels");
+    // An STL dropped on the window becomes the shape.
+    let dir = std::env::temp_dir().join(format!("poisson-ui-mesh-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let stl = dir.join("tri.stl");
+    std::fs::write(
+        &stl,
+        "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n\
+         endloop\nendfacet\nendsolid t\n",
+    )
+    .expect("write");
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(stl.clone())));
+    h.step();
+    assert_eq!(
+        h.state().settings.shape,
+        ShapeChoice::Mesh(stl.to_string_lossy().into_owned())
+    );
+    wait_for_set(&mut h, 2);
+    let tri = h.state().current.clone().expect("a set");
+    assert!(tri.set.iter().all(|p| p[2] == 0.0 && p[0] + p[1] <= 1.0));
+}

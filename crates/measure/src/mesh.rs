@@ -32,6 +32,9 @@ pub struct MeshStats {
     /// The largest distance from a probe of the surface to its nearest sample; `None` with no
     /// sample.
     pub largest_gap: Option<f64>,
+    /// The fraction of the random probes (the vertices left out) farther than the radius
+    /// from every sample: where one more sample would fit.
+    pub uncovered_fraction: f64,
     /// Probes used for the gap.
     pub probes: usize,
 }
@@ -50,6 +53,7 @@ impl MeshStats {
             "pairs_closer_than_radius": self.pairs_closer_than_radius,
             "rho": self.rho,
             "largest_gap": self.largest_gap,
+            "uncovered_fraction": self.uncovered_fraction,
             "probes": self.probes,
         })
     }
@@ -70,6 +74,10 @@ pub fn mesh_stats(
     let flat: Vec<f64> = points.iter().flatten().copied().collect();
     let mut probe_points = mesh.random_points(probes, 0x9E37_79B9);
     probe_points.extend_from_slice(mesh.vertices());
+    // The grid's side is the set's mean spacing, whatever radius it is measured against.
+    let side = (mesh.area() / points.len().max(1) as f64).sqrt();
+    let gaps = gaps(points, &probe_points, side, mesh.scale());
+    let far = gaps[..probes].iter().filter(|&&g| g > radius).count();
     Ok(MeshStats {
         count: points.len(),
         area: mesh.area(),
@@ -78,16 +86,18 @@ pub fn mesh_stats(
         min_distance: min_distance(&flat, 3, None),
         pairs_closer_than_radius: count_close_pairs(&flat, 3, radius, None),
         rho: rho(radius, points.len(), mesh.area(), 2),
-        largest_gap: largest_gap(points, &probe_points, radius, mesh.scale()),
+        largest_gap: (!points.is_empty()).then(|| gaps.iter().copied().fold(0.0, f64::max)),
+        uncovered_fraction: far as f64 / probes.max(1) as f64,
         probes: probe_points.len(),
     })
 }
 
-/// The largest distance from a probe to its nearest point, by a hash grid of side `side` over
-/// the points; distances are searched out to `limit` (the mesh's scale).
-fn largest_gap(points: &[[f64; 3]], probes: &[[f64; 3]], side: f64, limit: f64) -> Option<f64> {
+/// Each probe's distance to its nearest point, by a hash grid of side `side` over the points;
+/// distances are searched out to `limit` (the mesh's scale), farther ones reported as the
+/// search's reach. Infinite everywhere when there is no point.
+fn gaps(points: &[[f64; 3]], probes: &[[f64; 3]], side: f64, limit: f64) -> Vec<f64> {
     if points.is_empty() {
-        return None;
+        return vec![f64::INFINITY; probes.len()];
     }
     let key = |p: &[f64; 3]| p.map(|x| (x / side).floor() as i64);
     // Looked up only, never iterated: the answer does not depend on the map's order.
@@ -96,7 +106,7 @@ fn largest_gap(points: &[[f64; 3]], probes: &[[f64; 3]], side: f64, limit: f64) 
         cells.entry(key(p)).or_default().push(i as u32);
     }
     let max_reach = ((limit / side).ceil() as i64).clamp(1, 64);
-    let mut worst: f64 = 0.0;
+    let mut out = Vec::with_capacity(probes.len());
     for p in probes {
         let c = key(p);
         let mut best2 = f64::INFINITY;
@@ -128,12 +138,12 @@ fn largest_gap(points: &[[f64; 3]], probes: &[[f64; 3]], side: f64, limit: f64) 
             }
             reach += 1;
         }
-        if best2.is_finite() {
-            worst = worst.max(best2.sqrt());
+        out.push(if best2.is_finite() {
+            best2.sqrt()
         } else {
             // Farther than the search: at least its radius.
-            worst = worst.max(max_reach as f64 * side);
-        }
+            max_reach as f64 * side
+        });
     }
-    Some(worst)
+    out
 }

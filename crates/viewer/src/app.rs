@@ -10,6 +10,7 @@ use crate::panels::noise::NoisePanel;
 use crate::panels::spectrum::SpectrumPanel;
 use crate::panels::stats;
 use crate::settings::{DensityChoice, Settings};
+use crate::surface::View3d;
 use crate::worker::{self, Generated, Worker};
 use poisson_gpu::{Gpu, PointRenderer, RenderOptions, Style, Theme, View};
 use std::sync::Arc;
@@ -41,6 +42,8 @@ pub struct ViewerApp {
     /// Show timings as fixed text, so UI snapshots do not depend on the clock.
     pub hide_timings: bool,
     canvas: Canvas,
+    /// The 3D view, for sets on a mesh and (when chosen) 3D sets.
+    view3d: View3d,
     /// The current set projected on the shown axes, with the set id and axes it was made
     /// for: made once per set (or change of axes), not on every frame.
     projected: (u64, (usize, usize), Vec<[f64; 2]>),
@@ -91,6 +94,7 @@ impl ViewerApp {
             message: None,
             hide_timings: false,
             canvas: Canvas::default(),
+            view3d: View3d::default(),
             projected: (0, (0, 1), Vec::new()),
             panels: Panels::default(),
             changed_at: None,
@@ -161,10 +165,12 @@ impl ViewerApp {
         }
         self.run_key = key;
         self.changed_at = Some(std::time::Instant::now());
-        match worker::plan(&self.settings) {
-            Ok((params, mask)) => {
+        match worker::plan(&self.settings)
+            .and_then(|(params, mask)| Ok((params, mask, worker::mesh_of(&self.settings)?)))
+        {
+            Ok((params, mask, mesh)) => {
                 self.message = None;
-                self.worker.start(ctx, params, mask);
+                self.worker.start(ctx, params, mask, mesh);
             }
             Err(e) => self.message = Some(e.to_string()),
         }
@@ -255,26 +261,23 @@ impl ViewerApp {
             .and_then(|g| g.params.polygon.as_ref())
             .map(|p| p.parts().iter().flatten().cloned().collect())
             .unwrap_or_default();
-        egui::CentralPanel::default_margins().show(ui, |ui| {
-            let frame = Frame {
-                outline: &outline,
-                id: self.set_id,
-                options: self.render_options(),
-                dim: self.settings.dim,
-                grid: self.settings.grid,
-                wgpu: self.gpu.is_some(),
-                points: &self.projected.2,
-                growth: &self.panels.growth,
-            };
-            let drew_set = self.canvas.show(ui, &frame);
-            if drew_set
-                && let Some(t) = self
-                    .changed_at
-                    .take_if(|_| self.current.is_some() && !self.worker.generating())
-            {
-                self.latency = Some(t.elapsed().as_secs_f64());
+        let in_3d = self
+            .current
+            .as_ref()
+            .filter(|g| g.mesh.is_some() || (self.settings.view3d && g.set.dim == 3));
+        if let Some(g) = in_3d {
+            let (id, light) = (self.set_id, self.settings.light);
+            let view = &mut self.view3d;
+            let gpu = self.gpu.as_deref();
+            egui::CentralPanel::default_margins().show(ui, |ui| {
+                view.show(ui, g, id, gpu, light);
+            });
+            if self.changed_at.is_some() && !self.worker.generating() {
+                self.latency = self.changed_at.take().map(|t| t.elapsed().as_secs_f64());
             }
-        });
+        } else {
+            self.central(ui, &outline);
+        }
         self.panels.spectrum.ui(
             &ctx,
             self.set_id,
@@ -294,10 +297,35 @@ impl ViewerApp {
         );
     }
 
+    /// The 2D canvas in the central panel (the point renderer, pan and zoom).
+    fn central(&mut self, ui: &mut egui::Ui, outline: &[Vec<[f64; 2]>]) {
+        egui::CentralPanel::default_margins().show(ui, |ui| {
+            let frame = Frame {
+                outline,
+                id: self.set_id,
+                options: self.render_options(),
+                dim: self.settings.dim,
+                grid: self.settings.grid,
+                wgpu: self.gpu.is_some(),
+                points: &self.projected.2,
+                growth: &self.panels.growth,
+            };
+            let drew_set = self.canvas.show(ui, &frame);
+            if drew_set
+                && let Some(t) = self
+                    .changed_at
+                    .take_if(|_| self.current.is_some() && !self.worker.generating())
+            {
+                self.latency = Some(t.elapsed().as_secs_f64());
+            }
+        });
+    }
+
     /// The left column: settings, growth and export.
     fn left(&mut self, ui: &mut egui::Ui) {
         if self.panels.controls.ui(ui, &mut self.settings) {
             self.canvas.reset();
+            self.view3d.reset();
         }
         ui.separator();
         self.panels

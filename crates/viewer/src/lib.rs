@@ -2,16 +2,18 @@
 //!
 //! The interactive viewer: sliders for radius, k, shape and algorithm; generation off the UI
 //! thread, cancelled when a control moves; the wgpu point renderer inside egui with pan and
-//! zoom; live statistics, the spectrum, an accuracy-versus-time plot, animated growth, and
+//! zoom; sets on a mesh and 3D sets in an orbiting 3D view; live statistics, the spectrum, an accuracy-versus-time plot, animated growth, and
 //! export of screenshots, PNGs and point files. The app is a library so tests drive it.
 
 mod app;
 mod background;
 mod canvas;
 pub mod error;
+mod generated;
 pub mod mask;
 mod panels;
 pub mod settings;
+pub mod surface;
 pub mod worker;
 
 pub use app::ViewerApp;

@@ -15,6 +15,9 @@ pub enum ShapeChoice {
     MaskFile(String),
     /// A GeoJSON polygon: `outline` (built in) or a file, fitted to the unit square.
     Polygon(String),
+    /// The surface of a triangle mesh: `bunny` (built in) or an OBJ, PLY or STL file; the
+    /// set is 3D and drawn in the 3D view.
+    Mesh(String),
 }
 
 /// Where the radius comes from.
@@ -76,6 +79,9 @@ pub struct Settings {
     pub invert: bool,
     /// A point file whose points come first and are kept (typed, or dropped on the window).
     pub initial: Option<String>,
+    /// Draw 3D sets in the 3D view (orbit, zoom) rather than projected on two axes; sets on
+    /// a mesh always are.
+    pub view3d: bool,
 }
 
 impl Default for Settings {
@@ -103,6 +109,7 @@ impl Default for Settings {
             gamma: 1.0,
             invert: false,
             initial: None,
+            view3d: false,
         }
     }
 }

@@ -1,42 +1,18 @@
 //! Generation off the UI thread: one run at a time, cancelled when the settings change.
 
 use crate::error::ViewerError;
+pub use crate::generated::{Generated, Measured};
 use crate::mask::Mask;
 use crate::settings::{DensityChoice, Settings, ShapeChoice};
+use poisson_core::mesh::Mesh;
 use poisson_core::{
     Algorithm, Params, PointSet, Polygon, Sampler, Shape, ShapeKind, Spacing, field::Density,
     field::DensitySource, field::RadiusMap,
 };
-use poisson_measure::FieldStats;
 use poll_promise::Promise;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
-
-/// A finished run and its statistics.
-#[derive(Debug, Clone)]
-pub struct Generated {
-    /// The samples.
-    pub set: PointSet,
-    /// Generation time in seconds.
-    pub secs: f64,
-    /// Normalized radius.
-    pub rho: Option<f64>,
-    /// Exact minimum distance (measured after the set is shown).
-    pub min_distance: Option<f64>,
-    /// Uncovered fraction and its standard error (measured after the set is shown).
-    pub coverage: Option<(f64, f64)>,
-    /// The radius used (under a density, its r_min).
-    pub radius: f64,
-    /// Under a density: each sample's radius over `radius`, for disks drawn at their own
-    /// size; empty otherwise.
-    pub scales: Vec<f32>,
-    /// Under a density (measured after the set is shown): pairs closer than the larger of
-    /// their radii, and how closely the density follows the field.
-    pub field: Option<(u64, FieldStats)>,
-    /// The parameters of the run (for exports that need the radii or the bounds).
-    pub params: Params,
-}
 
 /// The pictures shipped in `assets/images/`, for the density.
 pub const PICTURES: [(&str, &[u8]); 3] = [
@@ -50,17 +26,6 @@ pub const PICTURES: [(&str, &[u8]); 3] = [
         include_bytes!("../../../assets/images/everything.png"),
     ),
 ];
-
-/// The slower statistics, computed after the set is on screen.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Measured {
-    /// Exact minimum distance.
-    pub min_distance: Option<f64>,
-    /// Uncovered fraction and its standard error.
-    pub coverage: (f64, f64),
-    /// Under a density: pairs closer than the larger of their radii, and the fidelity.
-    pub field: Option<(u64, FieldStats)>,
-}
 
 /// The density of the settings, `None` for one radius.
 ///
@@ -189,6 +154,11 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), ViewerError> {
             params.dim = 2;
             None
         }
+        // The surface run reads the spacing, seed and k; the set is 3D.
+        ShapeChoice::Mesh(_) => {
+            params.dim = 3;
+            None
+        }
     };
     if let Some(path) = &s.initial {
         let bytes = std::fs::read(path).map_err(|e| read_error("initial points", path, e))?;
@@ -204,6 +174,17 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), ViewerError> {
         params.dim = 2;
     }
     Ok((params, mask))
+}
+
+/// The mesh of the settings' shape, `None` unless it is a mesh.
+///
+/// # Errors
+/// A mesh file that cannot be read or is not a mesh.
+pub fn mesh_of(s: &Settings) -> Result<Option<Arc<Mesh>>, ViewerError> {
+    match &s.shape {
+        ShapeChoice::Mesh(name) => Ok(Some(Arc::new(crate::surface::mesh(name)?))),
+        _ => Ok(None),
+    }
 }
 
 /// The 2D sampler of `params` over a mask: the one place a mask becomes a domain.
@@ -259,6 +240,7 @@ pub fn generate(
         scales,
         field: None,
         params: params.clone(),
+        mesh: None,
     })
 }
 
@@ -321,7 +303,13 @@ impl core::fmt::Debug for Worker {
 impl Worker {
     /// Cancels the run in flight and starts `params` (with `mask`). The promises of the old
     /// run are dropped, so whatever it still sends is lost.
-    pub fn start(&mut self, ctx: &egui::Context, params: Params, mask: Option<Arc<Mask>>) {
+    pub fn start(
+        &mut self,
+        ctx: &egui::Context,
+        params: Params,
+        mask: Option<Arc<Mask>>,
+        mesh: Option<Arc<Mesh>>,
+    ) {
         if let Some(c) = self.cancel.take() {
             c.store(true, Ordering::Relaxed);
         }
@@ -334,7 +322,10 @@ impl Worker {
         self.measured = Some(measured_promise);
         let (progress, ctx) = (self.progress.clone(), ctx.clone());
         std::thread::spawn(move || {
-            let out = generate(&params, mask.as_ref(), &progress, &cancel);
+            let out = match &mesh {
+                Some(m) => crate::surface::generate(&params, m, &cancel),
+                None => generate(&params, mask.as_ref(), &progress, &cancel),
+            };
             // The set goes on screen first; the slower statistics follow. Both promises get
             // a value on every path: a sender dropped unsent would panic the poll.
             let done = out.as_ref().ok().cloned();
@@ -342,7 +333,17 @@ impl Worker {
             ctx.request_repaint();
             let m = done
                 .filter(|_| !cancel.load(Ordering::Relaxed))
-                .map(|g| measure(&g, &params, mask.as_deref()));
+                .map(|g| match &mesh {
+                    Some(m) => {
+                        let (min_distance, coverage) = crate::surface::measure(&g, m);
+                        Measured {
+                            min_distance,
+                            coverage,
+                            field: None,
+                        }
+                    }
+                    None => measure(&g, &params, mask.as_deref()),
+                });
             measured.send(m);
             ctx.request_repaint();
         });

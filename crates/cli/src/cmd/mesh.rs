@@ -180,6 +180,7 @@ pub fn stats(a: &StatsArgs, file: &str) -> Result<()> {
     );
     println!("pairs_closer_than_radius: {}", st.pairs_closer_than_radius);
     println!("rho: {}", fmt_opt(st.rho));
+    println!("uncovered_fraction: {:.6}", st.uncovered_fraction);
     println!(
         "largest_gap: {} ({} r; probe estimate, {} probes)",
         fmt_opt(st.largest_gap),

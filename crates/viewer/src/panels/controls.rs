@@ -15,6 +15,8 @@ pub struct ControlsPanel {
     pub polygon_path: String,
     /// The path typed for "initial points".
     pub initial_path: String,
+    /// The path typed for "open mesh".
+    pub mesh_path: String,
 }
 
 impl ControlsPanel {
@@ -71,6 +73,10 @@ impl ControlsPanel {
         ui.checkbox(&mut s.light, "light theme");
         ui.checkbox(&mut s.by_order, "colour by order");
         ui.checkbox(&mut s.grid, "grid when zoomed in");
+        ui.add_enabled(
+            s.dim == 3 && !matches!(s.shape, ShapeChoice::Mesh(_)),
+            egui::Checkbox::new(&mut s.view3d, "3D view (drag to orbit, scroll to zoom)"),
+        );
         ui.button("reset view").clicked()
     }
 
@@ -83,6 +89,7 @@ impl ControlsPanel {
                 ShapeChoice::Mask(n) => format!("mask: {n}"),
                 ShapeChoice::MaskFile(p) => format!("file: {p}"),
                 ShapeChoice::Polygon(p) => format!("polygon: {p}"),
+                ShapeChoice::Mesh(p) => format!("mesh: {p}"),
             })
             .show_ui(ui, |ui| {
                 ui.selectable_value(&mut s.shape, ShapeChoice::Rectangle, "rectangle");
@@ -98,6 +105,11 @@ impl ControlsPanel {
                     &mut s.shape,
                     ShapeChoice::Polygon("outline".into()),
                     "polygon: outline",
+                );
+                ui.selectable_value(
+                    &mut s.shape,
+                    ShapeChoice::Mesh("bunny".into()),
+                    "mesh: bunny",
                 );
             });
         ui.horizontal(|ui| {
@@ -118,6 +130,16 @@ impl ControlsPanel {
             );
             if ui.button("open GeoJSON").clicked() && !self.polygon_path.is_empty() {
                 s.shape = ShapeChoice::Polygon(self.polygon_path.clone());
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.add(
+                egui::TextEdit::singleline(&mut self.mesh_path)
+                    .hint_text("mesh.obj / .ply / .stl")
+                    .desired_width(120.0),
+            );
+            if ui.button("open mesh").clicked() && !self.mesh_path.is_empty() {
+                s.shape = ShapeChoice::Mesh(self.mesh_path.clone());
             }
         });
         ui.horizontal(|ui| {
@@ -188,8 +210,8 @@ impl ControlsPanel {
         ui.checkbox(&mut s.invert, "invert (light is dense)");
     }
 
-    /// A file dropped on the window: a GeoJSON becomes the shape, a point file (CSV, JSON,
-    /// .npy) the initial points; a picture becomes the density picture while a picture is
+    /// A file dropped on the window: a GeoJSON or a mesh (OBJ, PLY, STL) becomes the shape, a
+    /// point file (CSV, JSON, .npy) the initial points; a picture becomes the density picture while a picture is
     /// the density, the mask otherwise.
     pub fn dropped_files(&mut self, ctx: &egui::Context, s: &mut Settings) {
         let dropped = ctx.input(|i| i.raw.dropped_files.clone());
@@ -209,6 +231,9 @@ impl ControlsPanel {
             {
                 self.polygon_path = p.clone();
                 s.shape = ShapeChoice::Polygon(p);
+            } else if matches!(ext.as_str(), "obj" | "ply" | "stl") {
+                self.mesh_path = p.clone();
+                s.shape = ShapeChoice::Mesh(p);
             } else if matches!(ext.as_str(), "csv" | "npy" | "json" | "txt") {
                 self.initial_path = p.clone();
                 s.initial = Some(p);
