@@ -78,7 +78,7 @@ def main():
         dist = st["min_distance"]
         rho = poisson_lab.mesh_stats(pts, v, f, dist, probes=1)["rho"]
         runs = ", ".join(f"{t:.3f}" for t in times)
-        print(f"| {label} | {secs:.3f} | {runs} | {st['count']} | {dist:.5f} ({dist / d:.2f}x "
+        print(f"| {label} | {secs:.3f} | {runs} | {st['count']} | {dist:.7f} ({dist / d:.4f}x "
               f"ours) | {rho:.3f} | {st['largest_gap'] / d:.2f} |")
 
 

@@ -303,6 +303,18 @@ fn hard_meshes_stay_exact() {
     let set = sample(&sliver, 0.01, 7);
     assert!(min_d2(&set.points, 0.01) >= 1e-4);
     assert!(set.points.len() >= 60, "{}", set.points.len());
+    // A thread 1e4 long and 1e-6 wide holds a sample per r of its length: 1e7 at r = 1e-3,
+    // though its area suggests 1e4. The memory check counts its length.
+    let thread = Mesh::new(
+        vec![[0.0, 0.0, 0.0], [1e4, 0.0, 0.0], [0.0, 1e-6, 0.0]],
+        vec![[0, 1, 2]],
+    )
+    .expect("a mesh");
+    let err = MeshSampler::new(&thread, Spacing::Radius(1e-3))
+        .with_memory_budget(64 << 20)
+        .generate()
+        .expect_err("over the budget");
+    assert!(err.to_string().contains("memory budget"), "{err}");
 }
 
 #[test]

@@ -20,7 +20,7 @@ fuzz_target!(|data: &[u8]| {
     let r = (mesh.area() / 2000.0).sqrt().max(mesh.scale() * 1e-6) * (1.0 + f64::from(first >> 2));
     let Ok(set) = MeshSampler::new(&mesh, Spacing::Radius(r))
         .with_k(3)
-        .with_memory_budget(64 << 20)
+        .with_memory_budget(4 << 20)
         .generate()
     else {
         return;

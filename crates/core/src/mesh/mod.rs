@@ -41,6 +41,8 @@ pub struct Mesh {
     /// Area-weighted choice of a live triangle.
     alias: Alias,
     area: f64,
+    /// The sum of the live triangles' perimeters.
+    perimeter: f64,
     bounds: Aabb<3>,
 }
 
@@ -83,6 +85,7 @@ impl Mesh {
         let mut live = Vec::with_capacity(triangles.len());
         let mut frames = Vec::with_capacity(triangles.len());
         let mut areas = Vec::with_capacity(triangles.len());
+        let mut perimeter = 0.0;
         let mut bounds = Aabb::<3>::EMPTY;
         for (t, tri) in triangles.iter().enumerate() {
             let [a, b, c] = tri.map(|i| vertices[i as usize]);
@@ -101,6 +104,7 @@ impl Mesh {
             live.push(t as u32);
             frames.push([a, e1, e2]);
             areas.push(area);
+            perimeter += norm(&e1) + norm(&e2) + norm(&sub(&c, &b));
         }
         if live.is_empty() {
             return Err(bad(format!(
@@ -117,6 +121,7 @@ impl Mesh {
             frames,
             alias,
             area,
+            perimeter,
             bounds,
         })
     }
@@ -137,6 +142,17 @@ impl Mesh {
     #[must_use]
     pub fn area(&self) -> f64 {
         self.area
+    }
+
+    /// The most samples `r` apart the surface can hold: each sample's disk of radius r/2 in
+    /// its triangle's plane lies in the triangle grown by r/2, whose area is
+    /// `A + P r / 2 + pi r^2 / 4`, so a triangle holds at most that over `pi r^2 / 4`. Summed
+    /// over the triangles it bounds meshes thinner than r too (they hold about a sample per
+    /// r of their length, far more than their area suggests).
+    #[must_use]
+    pub fn most_samples(&self, r: f64) -> f64 {
+        let disk = core::f64::consts::FRAC_PI_4 * r * r;
+        (self.area + 0.5 * r * self.perimeter) / disk + self.live.len() as f64
     }
 
     /// How many triangles have zero area and are never sampled.

@@ -429,7 +429,7 @@ impl<'m> MeshSampler<'m> {
                 min_radius: 4096.0 * spacing,
             });
         }
-        let most = 2.0 * mesh.area / (3f64.sqrt() * r_min * r_min) + self.initial.len() as f64;
+        let most = mesh.most_samples(r_min) + self.initial.len() as f64;
         // A point, its list link, face, barycentrics and (with a field) radius.
         let needed = most * 72.0;
         let extent = mesh.bounds.extent().into_iter().fold(0.0, f64::max);
