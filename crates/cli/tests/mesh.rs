@@ -181,3 +181,57 @@ fn bad_meshes_and_flags_are_one_line_and_no_file() {
         &out,
     );
 }
+
+#[test]
+fn render_draws_a_set_on_its_mesh() {
+    let (png, set) = (tmp("bunny.png"), tmp("bunny-set.npy"));
+    let (png_s, set_s) = (png.to_str().expect("utf-8"), set.to_str().expect("utf-8"));
+    let o = ok(&[
+        "render", "--mesh", BUNNY, "--radius", "0.05", "--size", "320x240", "--out", png_s,
+    ]);
+    assert!(stderr(&o).contains("on 3896 triangles"), "{}", stderr(&o));
+    let img = image::open(&png).expect("a PNG").to_rgba8();
+    assert_eq!(img.dimensions(), (320, 240));
+    // The mesh and the dots cover a good part of the picture, the background the rest.
+    let bg = *img.get_pixel(0, 0);
+    let drawn = img.pixels().filter(|p| **p != bg).count();
+    assert!(
+        drawn > 320 * 240 / 10 && drawn < 320 * 240 * 9 / 10,
+        "{drawn}"
+    );
+    // A set read back draws the same picture as the one generated.
+    ok(&[
+        "generate", "--mesh", BUNNY, "--radius", "0.05", "--out", set_s,
+    ]);
+    let again = tmp("again.png");
+    ok(&[
+        "render",
+        "--mesh",
+        BUNNY,
+        "--input",
+        set_s,
+        "--radius",
+        "0.05",
+        "--size",
+        "320x240",
+        "--out",
+        again.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(image::open(&again).expect("a PNG").to_rgba8(), img);
+    let spec = tmp("spec.png");
+    fails_cleanly(
+        &[
+            "render",
+            "--mesh",
+            BUNNY,
+            "--radius",
+            "0.05",
+            "--out",
+            png_s,
+            "--spectrum",
+            spec.to_str().expect("utf-8"),
+        ],
+        "--spectrum",
+        &spec,
+    );
+}

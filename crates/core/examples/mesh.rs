@@ -1,7 +1,10 @@
 //! Issue 26's figures: a sphere of about 1e5 triangles sampled at about 1e5 samples, on one
-//! and on two threads (median of 5 runs each), with rho and the largest gap over r.
+//! and on two threads (median of 5 runs each), with rho and the largest gap over r; then the
+//! test meshes (sphere, torus, cube, a fold, 10x triangle sizes, two parts of areas 1 and 4)
+//! with their measures.
 //!
 //! `cargo run --release -p poisson-core --example mesh [-- RINGS SEGMENTS RADIUS]`
+//! (`MESH_K=30` for one k only)
 
 mod common;
 #[path = "../tests/shapes/mod.rs"]
@@ -28,6 +31,7 @@ fn main() {
         mesh.degenerate(),
         mesh.area()
     );
+    shapes_table();
     let args_k = std::env::var("MESH_K").ok().and_then(|k| k.parse().ok());
     for k in args_k.map_or(vec![10, 30], |k| vec![k]) {
         for threads in [1, 2] {
@@ -56,4 +60,87 @@ fn main() {
             );
         }
     }
+}
+
+/// The test meshes' measures at k = 10 (`mesh_stats`, 40 probes a sample).
+fn shapes_table() {
+    let lin = |lo: f64, hi: f64, n: usize| shapes::lin(lo, hi, n);
+    let fold = {
+        let g = 0.005;
+        let strip = (
+            vec![
+                [1.0, 0.0, 0.0],
+                [1.0, 1.0, 0.0],
+                [1.0, 1.0, g],
+                [1.0, 0.0, g],
+            ],
+            vec![[0, 1, 2], [0, 2, 3]],
+        );
+        shapes::join(
+            shapes::join(
+                shapes::sheet(&lin(0.0, 1.0, 20), &lin(0.0, 1.0, 20), 0.0),
+                shapes::sheet(&lin(0.0, 1.0, 20), &lin(0.0, 1.0, 20), g),
+            ),
+            strip,
+        )
+    };
+    let widths: Vec<f64> = {
+        let w: Vec<f64> = (0..30)
+            .map(|i| libm::pow(10.0, f64::from(i) / 29.0))
+            .collect();
+        let total: f64 = w.iter().sum();
+        std::iter::once(0.0)
+            .chain(w.iter().scan(0.0, |s, x| {
+                *s += x / total;
+                Some(*s)
+            }))
+            .collect()
+    };
+    let two = shapes::join(
+        shapes::sheet(&lin(0.0, 1.0, 4), &lin(0.0, 1.0, 4), 0.0),
+        shapes::sheet(&lin(0.0, 2.0, 3), &lin(0.0, 2.0, 3), 5.0),
+    );
+    let cases: Vec<(&str, shapes::Soup, f64)> = vec![
+        ("sphere 60x120", shapes::sphere(1.0, 60, 120), 0.05),
+        ("torus 80x30", shapes::torus(1.0, 0.3, 80, 30), 0.03),
+        ("cube", shapes::cube(), 0.04),
+        ("fold 0.1 r apart", fold, 0.05),
+        (
+            "10x triangle sizes",
+            shapes::sheet(&widths, &lin(0.0, 1.0, 10), 0.0),
+            0.01,
+        ),
+        ("two parts, areas 1 and 4", two, 0.005),
+    ];
+    println!(
+        "| mesh | triangles | r | samples | pairs under r | rho | largest gap / r | uncovered |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
+    for (name, (v, t), r) in cases {
+        let mesh = Mesh::new(v, t).expect("a mesh");
+        let set = MeshSampler::new(&mesh, Spacing::Radius(r))
+            .with_seed(1)
+            .generate()
+            .expect("a set");
+        let st = poisson_measure::mesh_stats(&mesh, &set.points, r, 40 * set.points.len())
+            .expect("the measures");
+        println!(
+            "| {name} | {} | {r} | {} | {} | {:.3} | {:.3} | {:.5} |",
+            mesh.triangles().len(),
+            set.points.len(),
+            st.pairs_closer_than_radius,
+            st.rho.unwrap_or(f64::NAN),
+            st.largest_gap.unwrap_or(f64::NAN) / r,
+            st.uncovered_fraction,
+        );
+        if name.starts_with("two parts") {
+            let small = set.points.iter().filter(|p| p[2] < 1.0).count() as f64;
+            let big = set.points.len() as f64 - small;
+            println!(
+                "|  | counts {small} : {big} = 1 : {:.4} |  |  |  |  |  |  |",
+                big / small
+            );
+        }
+    }
+    println!();
 }
