@@ -26,5 +26,7 @@ from poisson_lab import mri
 p = poisson_lab.generate(2, radius=0.05, seed=1)
 assert p.shape[1] == 2 and poisson_lab.stats(p, 0.05, probes=100)['pairs_closer_than_radius'] == 0
 m = mri.poisson((64, 64), 4, seed=1)
-print(f'wheel ok: {poisson_lab.__file__}, {len(p)} points, mask accel {m.size / abs(m).sum():.3f}')
+s = poisson_lab.sample_mesh(np.eye(3), [[0, 1, 2]], 0.1, seed=1)
+assert s.shape[1] == 3 and len(s) > 20
+print(f'wheel ok: {poisson_lab.__file__}, {len(p)} points, mask accel {m.size / abs(m).sum():.3f}, {len(s)} on a triangle')
 ")
