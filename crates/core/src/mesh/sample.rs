@@ -24,8 +24,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Darts per sample placed at which a run stops unless told otherwise. On a sphere of 1e5
 /// triangles at 9e4 samples (`cargo run --release -p poisson-core --example mesh`), 10 gives
-/// rho 0.695 and a largest gap of 1.41 r in 0.32 s on one thread; 30 gives rho 0.732 and 1.23 r
-/// in 1.1 s. Ten is the cheapest that clears rho 0.65 with room.
+/// rho 0.695 and a largest gap of 1.41 r in 0.17-0.32 s on one thread; 30 gives rho 0.732
+/// and 1.23 r in 0.52-1.1 s (two runs). Ten clears rho 0.65 with room, at a third of the cost.
 pub const DEFAULT_DARTS_PER_SAMPLE: usize = 10;
 
 /// Darts per chunk: one generator each.
