@@ -165,6 +165,12 @@ pub fn fmt_opt(x: Option<f64>) -> String {
     x.map_or_else(|| "n/a".into(), |v| format!("{v:.4}"))
 }
 
+/// A minimum distance as `stats` prints it: the number, or why there is none.
+#[must_use]
+pub fn fmt_min_distance(x: Option<f64>) -> String {
+    x.map_or_else(|| "n/a (fewer than 2 points)".into(), |m| format!("{m}"))
+}
+
 /// The command line as typed, for a report to quote as the way to rerun it.
 #[must_use]
 pub fn command_line() -> String {

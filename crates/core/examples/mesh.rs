@@ -64,53 +64,18 @@ fn main() {
 
 /// The test meshes' measures at k = 10 (`mesh_stats`, 40 probes a sample).
 fn shapes_table() {
-    let lin = |lo: f64, hi: f64, n: usize| shapes::lin(lo, hi, n);
-    let fold = {
-        let g = 0.005;
-        let strip = (
-            vec![
-                [1.0, 0.0, 0.0],
-                [1.0, 1.0, 0.0],
-                [1.0, 1.0, g],
-                [1.0, 0.0, g],
-            ],
-            vec![[0, 1, 2], [0, 2, 3]],
-        );
-        shapes::join(
-            shapes::join(
-                shapes::sheet(&lin(0.0, 1.0, 20), &lin(0.0, 1.0, 20), 0.0),
-                shapes::sheet(&lin(0.0, 1.0, 20), &lin(0.0, 1.0, 20), g),
-            ),
-            strip,
-        )
-    };
-    let widths: Vec<f64> = {
-        let w: Vec<f64> = (0..30)
-            .map(|i| libm::pow(10.0, f64::from(i) / 29.0))
-            .collect();
-        let total: f64 = w.iter().sum();
-        std::iter::once(0.0)
-            .chain(w.iter().scan(0.0, |s, x| {
-                *s += x / total;
-                Some(*s)
-            }))
-            .collect()
-    };
-    let two = shapes::join(
-        shapes::sheet(&lin(0.0, 1.0, 4), &lin(0.0, 1.0, 4), 0.0),
-        shapes::sheet(&lin(0.0, 2.0, 3), &lin(0.0, 2.0, 3), 5.0),
-    );
+    let lin = shapes::lin;
     let cases: Vec<(&str, shapes::Soup, f64)> = vec![
         ("sphere 60x120", shapes::sphere(1.0, 60, 120), 0.05),
         ("torus 80x30", shapes::torus(1.0, 0.3, 80, 30), 0.03),
         ("cube", shapes::cube(), 0.04),
-        ("fold 0.1 r apart", fold, 0.05),
+        ("fold 0.1 r apart", shapes::fold(0.005), 0.05),
         (
             "10x triangle sizes",
-            shapes::sheet(&widths, &lin(0.0, 1.0, 10), 0.0),
+            shapes::sheet(&shapes::graded_columns(), &lin(0.0, 1.0, 10), 0.0),
             0.01,
         ),
-        ("two parts, areas 1 and 4", two, 0.005),
+        ("two parts, areas 1 and 4", shapes::two_parts(), 0.005),
     ];
     println!(
         "| mesh | triangles | r | samples | pairs under r | rho | largest gap / r | uncovered |"

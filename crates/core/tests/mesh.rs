@@ -5,7 +5,7 @@ use poisson_core::Spacing;
 use poisson_core::mesh::{Mesh, MeshSampler, MeshSamples};
 
 mod shapes;
-use shapes::{Soup, cube, join, lin, sheet, sphere, torus};
+use shapes::{Soup, cube, fold, graded_columns, lin, sheet, sphere, torus, two_parts};
 
 fn mesh(soup: Soup) -> Mesh {
     Mesh::new(soup.0, soup.1).expect("a valid mesh")
@@ -110,18 +110,7 @@ fn both_sides_of_a_fold_keep_their_distance() {
     let r = 0.05;
     let gap = 0.1 * r;
     // Two layers 0.1 r apart, joined by a strip along x = 1.
-    let lower = sheet(&lin(0.0, 1.0, 20), &lin(0.0, 1.0, 20), 0.0);
-    let upper = sheet(&lin(0.0, 1.0, 20), &lin(0.0, 1.0, 20), gap);
-    let strip = (
-        vec![
-            [1.0, 0.0, 0.0],
-            [1.0, 1.0, 0.0],
-            [1.0, 1.0, gap],
-            [1.0, 0.0, gap],
-        ],
-        vec![[0, 1, 2], [0, 2, 3]],
-    );
-    let m = mesh(join(join(lower, upper), strip));
+    let m = mesh(fold(gap));
     let set = sample(&m, r, 3);
     check_exact(&m, &set, r);
     // Both layers hold samples, and together about as many as one layer alone.
@@ -142,19 +131,7 @@ fn both_sides_of_a_fold_keep_their_distance() {
 #[test]
 fn triangles_ten_times_apart_in_size_are_sampled_by_area() {
     // Columns whose widths grow 10x across the square.
-    let xs: Vec<f64> = {
-        let w: Vec<f64> = (0..30)
-            .map(|i| libm::pow(10.0, f64::from(i) / 29.0))
-            .collect();
-        let total: f64 = w.iter().sum();
-        std::iter::once(0.0)
-            .chain(w.iter().scan(0.0, |s, x| {
-                *s += x / total;
-                Some(*s)
-            }))
-            .collect()
-    };
-    let m = mesh(sheet(&xs, &lin(0.0, 1.0, 10), 0.0));
+    let m = mesh(sheet(&graded_columns(), &lin(0.0, 1.0, 10), 0.0));
     let r = 0.01;
     let set = sample(&m, r, 4);
     check_exact(&m, &set, r);
@@ -165,9 +142,7 @@ fn triangles_ten_times_apart_in_size_are_sampled_by_area() {
 
 #[test]
 fn two_parts_of_areas_one_and_four_get_one_to_four() {
-    let small = sheet(&lin(0.0, 1.0, 4), &lin(0.0, 1.0, 4), 0.0);
-    let big = sheet(&lin(0.0, 2.0, 3), &lin(0.0, 2.0, 3), 5.0);
-    let m = mesh(join(small, big));
+    let m = mesh(two_parts());
     assert!((m.area() - 5.0).abs() < 1e-12);
     let set = sample(&m, 0.005, 5);
     let n_small = set.points.iter().filter(|p| p[2] < 1.0).count() as f64;

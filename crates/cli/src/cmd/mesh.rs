@@ -1,7 +1,9 @@
 //! `generate --mesh`, `stats --mesh` and `render --mesh`: sets on the surface of a triangle
 //! mesh.
 
-use crate::common::{check_out_dir, check_radius, fmt_opt, save_png, write_atomic};
+use crate::common::{
+    check_out_dir, check_radius, fmt_min_distance, fmt_opt, save_png, write_atomic,
+};
 use crate::flags::names::{DEVICE, FORMAT, MESH, OUT, RADIUS};
 use crate::flags::{
     Device, GenerateArgs, OutFormat, RenderArgs, StatsArgs, mesh_sampler, read_mesh, user_error,
@@ -173,11 +175,7 @@ pub fn stats(a: &StatsArgs, file: &str) -> Result<()> {
         "mesh: {} triangles ({} degenerate), area {}",
         st.triangles, st.degenerate_triangles, st.area
     );
-    println!(
-        "min_distance: {}",
-        st.min_distance
-            .map_or_else(|| "n/a (fewer than 2 points)".into(), |m| format!("{m}"))
-    );
+    println!("min_distance: {}", fmt_min_distance(st.min_distance));
     println!("pairs_closer_than_radius: {}", st.pairs_closer_than_radius);
     println!("rho: {}", fmt_opt(st.rho));
     println!("uncovered_fraction: {:.6}", st.uncovered_fraction);

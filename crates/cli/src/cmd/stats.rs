@@ -1,7 +1,7 @@
 //! `stats`: count, exact minimum distance, close pairs, rho, coverage and (2D) the exact
 //! covering radius of any point file.
 
-use crate::common::{check_radius, fmt_opt};
+use crate::common::{check_radius, fmt_min_distance, fmt_opt};
 use crate::flags::names::MEMORY_MIB;
 use crate::flags::user_error;
 use crate::flags::{Radii, StatsArgs};
@@ -71,11 +71,7 @@ pub fn run(a: &StatsArgs) -> Result<()> {
     } else {
         println!("count: {}", st.count);
         println!("dim: {}", st.dim);
-        println!(
-            "min_distance: {}",
-            st.min_distance
-                .map_or_else(|| "n/a (fewer than 2 points)".into(), |m| format!("{m}"))
-        );
+        println!("min_distance: {}", fmt_min_distance(st.min_distance));
         println!("pairs_closer_than_radius: {}", st.pairs_closer_than_radius);
         println!("rho: {}", fmt_opt(st.rho));
         println!(

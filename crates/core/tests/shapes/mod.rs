@@ -104,3 +104,45 @@ pub fn lin(lo: f64, hi: f64, n: usize) -> Vec<f64> {
         .map(|i| lo + (hi - lo) * i as f64 / n as f64)
         .collect()
 }
+
+/// The x coordinates of 30 columns over [0, 1] whose widths grow 10x from left to right.
+pub fn graded_columns() -> Vec<f64> {
+    let w: Vec<f64> = (0..30)
+        .map(|i| libm::pow(10.0, f64::from(i) / 29.0))
+        .collect();
+    let total: f64 = w.iter().sum();
+    std::iter::once(0.0)
+        .chain(w.iter().scan(0.0, |s, x| {
+            *s += x / total;
+            Some(*s)
+        }))
+        .collect()
+}
+
+/// Two unit squares `gap` apart (at z = 0 and z = gap), joined by a strip along x = 1.
+pub fn fold(gap: f64) -> Soup {
+    let strip = (
+        vec![
+            [1.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [1.0, 1.0, gap],
+            [1.0, 0.0, gap],
+        ],
+        vec![[0, 1, 2], [0, 2, 3]],
+    );
+    join(
+        join(
+            sheet(&lin(0.0, 1.0, 20), &lin(0.0, 1.0, 20), 0.0),
+            sheet(&lin(0.0, 1.0, 20), &lin(0.0, 1.0, 20), gap),
+        ),
+        strip,
+    )
+}
+
+/// A unit square at z = 0 and a 2 x 2 square at z = 5: parts of areas 1 and 4.
+pub fn two_parts() -> Soup {
+    join(
+        sheet(&lin(0.0, 1.0, 4), &lin(0.0, 1.0, 4), 0.0),
+        sheet(&lin(0.0, 2.0, 3), &lin(0.0, 2.0, 3), 5.0),
+    )
+}
