@@ -210,9 +210,10 @@ def test_stats_through_dask_is_the_clis_json(client, cli_exe, tmp_path, dim, r):
 def test_stats_refuses_bad_input_before_any_task(client, tmp_path):
     path = tmp_path / "p.npy"
     np.save(path, np.random.default_rng(1).random((100, 2)))
-    before = len(client.futures)
+    # The keys, not their count: futures of earlier tests may still be released meanwhile.
+    before = set(client.futures)
     with pytest.raises(ValueError, match="radius"):
         pld.stats(path, -1.0, client=client)
     with pytest.raises(ValueError, match="memory_mib"):
         pld.stats(path, 0.01, memory_mib=0, client=client)
-    assert len(client.futures) == before
+    assert set(client.futures) <= before, "a task was submitted"
