@@ -391,7 +391,7 @@ def check_inherent(meta):
         "each type's inherent methods in the file that defines it",
         not found,
         f"{len(found)} impl blocks elsewhere {found}",
-        False,
+        True,
     )
 
 

@@ -4,10 +4,12 @@
 //! file runs both and compares them. The uniform run's `Grow` (the one growth driver's view
 //! of it) is here too.
 
+use super::area::Area;
 use super::drive::Grow;
-use super::query::euclid2;
-use super::shell::direction;
-use super::{GROUP, Progress, RECENT, SURFACE_EPS, Samples};
+use super::query::{Gathered, RECENT, Recent, Store, euclid2};
+use super::shell::{GROUP, ShellBuffer, direction};
+use super::{Progress, SURFACE_EPS, Sampler, Samples};
+use crate::rng::Rng;
 use crate::sampler::Algorithm;
 
 /// How a run proposes candidates.
@@ -20,33 +22,63 @@ pub(super) struct Rule {
     pub(super) step: (f64, f64),
 }
 
-/// The samples within [`gather_reach2`](super::query::gather_reach2) of the current parent (2D only).
-pub(super) struct Gathered<const N: usize> {
-    /// The first `len` entries are valid; the buffer holds one per offset of the parent's
-    /// window.
-    pub(super) points: Vec<[f64; N]>,
-    pub(super) len: usize,
-    /// The occupied cells of the parent's window, the first pass of [`Samples::gather`].
-    pub(super) ids: Vec<u32>,
-    /// Whether each parent's neighbourhood is gathered and its candidates tested in groups
-    /// (2D, k >= [`gather_min_k`](super::gather_min_k)); the result is the same either way.
-    pub(super) on: bool,
+/// Bridson's growth: the active list, the parent, how candidates are proposed and what
+/// speeds their test up.
+pub(super) struct Growth<const N: usize> {
+    /// Indices (into the run's samples) of the samples still active.
+    pub(super) active: Vec<u32>,
+    /// The active sample whose candidates were tested last, if any.
+    pub(super) parent: Option<usize>,
+    /// How candidates are proposed.
+    pub(super) rule: Rule,
+    /// The current parent's gathered neighbourhood (2D).
+    pub(super) gathered: Gathered<N>,
+    /// Shell offsets drawn ahead in batches, from their own generator.
+    pub(super) shell: ShellBuffer<N>,
+    /// The samples that blocked the latest candidates.
+    pub(super) recent: Recent<N>,
+    /// The run's generator, which darts and gap filling draw from too (shell offsets have
+    /// their own, in `shell`).
+    pub(super) rng: Rng,
+    /// Candidates tested so far by the run (darts and gap filling count theirs here).
+    pub(super) candidates: u64,
 }
 
-/// The samples that blocked the latest candidates (at infinity until filled), a ring whose
-/// next slot is `next`.
-pub(super) struct Recent<const N: usize> {
-    pub(super) points: [[f64; N]; RECENT],
-    pub(super) next: usize,
-}
+impl<const N: usize> Growth<N> {
+    /// No parent yet, for a run of `s` over `store` drawing from `seed` (shell offsets from
+    /// a generator seeded by its first draw).
+    pub(super) fn new(s: &Sampler<N>, store: &Store<N>, seed: u64) -> Self {
+        let (sin, cos) = libm::sincos(core::f64::consts::TAU / s.k as f64);
+        let mut rng = Rng::new(seed);
+        let shell_rng = Rng::new(rng.next_u64());
+        Self {
+            active: Vec::new(),
+            parent: None,
+            rule: Rule {
+                k: s.k,
+                r: s.radius,
+                algorithm: s.algorithm,
+                step: (cos, sin),
+            },
+            gathered: store.gathered(s),
+            shell: ShellBuffer::new(s.radius, shell_rng),
+            recent: Recent {
+                points: [[f64::INFINITY; N]; RECENT],
+                next: 0,
+            },
+            rng,
+            candidates: 0,
+        }
+    }
 
-impl<const N: usize> Samples<N> {
-    pub(super) fn grow(&mut self) -> Option<usize> {
+    /// The next sample Bridson's growth accepts (not yet placed); `None` once no sample is
+    /// active.
+    pub(super) fn grow(&mut self, store: &Store<N>, area: &Area<N>) -> Option<[f64; N]> {
         while !self.active.is_empty() {
             let slot = self.rng.below(self.active.len());
             let parent_idx = self.active[slot] as usize;
             self.parent = Some(parent_idx);
-            let parent = self.points[parent_idx + 1];
+            let parent = store.points[parent_idx + 1];
             let surface = self.rule.algorithm == Algorithm::Surface;
             // Direction for the 2D surface variant, rotated by 2 pi / k per candidate.
             let (mut c, mut s) = if surface && N == 2 {
@@ -55,9 +87,10 @@ impl<const N: usize> Samples<N> {
             } else {
                 (1.0, 0.0)
             };
-            if self.gathered.on && self.gather(&parent) {
-                if let Some(i) = self.grow_grouped(&parent, surface.then_some((c, s))) {
-                    return Some(i);
+            if self.gathered.on && store.gather(&parent, self.rule.algorithm, &mut self.gathered) {
+                let dir = surface.then_some((c, s));
+                if let Some(p) = self.grow_grouped(&parent, dir, store, area) {
+                    return Some(p);
                 }
                 self.active.swap_remove(slot);
                 continue;
@@ -78,22 +111,22 @@ impl<const N: usize> Samples<N> {
                         }
                     }
                 } else {
-                    let v = self.shell_offset();
+                    let v = self.shell.offset(&mut self.rng);
                     for i in 0..N {
                         p[i] += v[i];
                     }
                 }
                 self.candidates += 1;
-                self.geom.wrap(&mut p);
+                store.geom.wrap(&mut p);
                 // Outside the box wholly inside, the distances first: they are cheaper than
                 // a polygon's test, and the candidate taken is the same.
-                let free = if self.area.fast.contains(&p) {
-                    !self.conflicts_recent(&p)
+                let free = if area.fast.contains(&p) {
+                    !store.conflicts_recent(&p, &mut self.recent)
                 } else {
-                    !self.conflicts_recent(&p) && self.inside_slow(&p)
+                    !store.conflicts_recent(&p, &mut self.recent) && area.inside_slow(&p)
                 };
                 if free {
-                    return Some(self.insert(p));
+                    return Some(p);
                 }
             }
             self.active.swap_remove(slot);
@@ -108,7 +141,13 @@ impl<const N: usize> Samples<N> {
     ///
     /// `surface` is the 2D surface variant's first direction (cos, sin); without it the
     /// offsets come from the shell buffer.
-    fn grow_grouped(&mut self, parent: &[f64; N], surface: Option<(f64, f64)>) -> Option<usize> {
+    fn grow_grouped(
+        &mut self,
+        parent: &[f64; N],
+        surface: Option<(f64, f64)>,
+        store: &Store<N>,
+        area: &Area<N>,
+    ) -> Option<[f64; N]> {
         let mut left = self.rule.k;
         let mut dir = surface.unwrap_or((1.0, 0.0));
         let rad = self.rule.r * (1.0 + SURFACE_EPS);
@@ -126,7 +165,7 @@ impl<const N: usize> Samples<N> {
             } else {
                 offs[..m].copy_from_slice(self.shell.peek(m));
             }
-            let g = &self.geom;
+            let g = &store.geom;
             let mut cand = [*parent; GROUP];
             // Candidates in the box wholly inside; the others are tested against the domain
             // only if they are free, first one first (a polygon's test costs more than the
@@ -138,7 +177,7 @@ impl<const N: usize> Samples<N> {
                     p[i] += v[i];
                 }
                 g.wrap(p);
-                fast |= u32::from(self.area.fast.contains(p)) << j;
+                fast |= u32::from(area.fast.contains(p)) << j;
             }
             let r2 = g.r2;
             let mut blocked = [false; GROUP];
@@ -165,7 +204,7 @@ impl<const N: usize> Samples<N> {
             let mut rest = unblocked;
             while rest != 0 {
                 let j = rest.trailing_zeros() as usize;
-                if fast & (1 << j) != 0 || self.inside_slow(&cand[j]) {
+                if fast & (1 << j) != 0 || area.inside_slow(&cand[j]) {
                     taken = Some(j);
                     break;
                 }
@@ -176,7 +215,7 @@ impl<const N: usize> Samples<N> {
                     self.shell.consume(j + 1);
                 }
                 self.candidates += j as u64 + 1;
-                return Some(self.insert(cand[j]));
+                return Some(cand[j]);
             }
             if surface.is_none() {
                 self.shell.consume(m);
@@ -189,24 +228,25 @@ impl<const N: usize> Samples<N> {
 }
 
 /// The uniform run under the one growth driver: a tile's growth that runs dry is restarted
-/// by darts into the tile, until [`Samples::reseed`] in a row fail (0, never, in a
+/// by darts into the tile, until [`Area::reseed`] in a row fail (0, never, in a
 /// whole-domain run).
 impl<const N: usize> Grow for Samples<N> {
     type Error = core::convert::Infallible;
 
     #[inline]
     fn algorithm(&self) -> Algorithm {
-        self.rule.algorithm
+        self.growth.rule.algorithm
     }
 
     #[inline]
     fn k(&self) -> usize {
-        self.rule.k
+        self.growth.rule.k
     }
 
     #[inline]
     fn parent_turn(&mut self) -> core::result::Result<Option<usize>, Self::Error> {
-        Ok(self.grow())
+        let found = self.growth.grow(&self.store, &self.area);
+        Ok(found.map(|p| self.insert(p)))
     }
 
     #[inline]
@@ -221,7 +261,14 @@ impl<const N: usize> Grow for Samples<N> {
 
     #[inline]
     fn fill_gap(&mut self) -> core::result::Result<Option<usize>, Self::Error> {
-        Ok(self.fill())
+        let found = self.fill.next(
+            &self.store,
+            &self.area,
+            &mut self.growth.rng,
+            &mut self.growth.candidates,
+        );
+        self.growth.parent = None;
+        Ok(found.map(|p| self.insert(p)))
     }
 
     fn progress(&self) -> Progress {
@@ -242,7 +289,7 @@ mod tests {
     /// Runs a sampler with the gathered, grouped test on or off.
     fn run<const N: usize>(s: &Sampler<N>, gather: bool) -> (Vec<[f64; N]>, u64) {
         let mut run = Samples::start(s).expect("valid");
-        run.gathered.on = gather;
+        run.growth.gathered.on = gather;
         while run.advance() {}
         let candidates = run.candidates();
         (run.into_points(), candidates)
@@ -295,14 +342,15 @@ mod tests {
         let mut blocked = 0;
         for p in &points {
             for _ in 0..12 {
-                let v = run.shell_offset();
+                let v = run.growth.shell.offset(&mut run.growth.rng);
                 let mut q = *p;
                 for i in 0..N {
                     q[i] += v[i] * (0.5 + rng.next_f64());
                 }
-                run.geom.wrap(&mut q);
-                let want = run.conflicts(&q);
-                assert_eq!(run.conflicts_recent(&q), want, "probe {q:?}");
+                run.store.geom.wrap(&mut q);
+                let want = run.store.conflicts(&q);
+                let recent = run.store.conflicts_recent(&q, &mut run.growth.recent);
+                assert_eq!(recent, want, "probe {q:?}");
                 blocked += usize::from(want);
             }
         }

@@ -5,7 +5,7 @@
 //! samples before it is handed on. Memory is the tiled run's band of rows, whatever the
 //! count; the count is hit exactly.
 
-use super::{Progress, Sampler};
+use super::{Progress, Sampler, terms};
 use crate::domain::Aabb;
 use crate::eliminate::eliminate;
 use crate::error::{Error, Result};
@@ -34,8 +34,8 @@ pub(super) fn streams<const N: usize>(s: &Sampler<N>) -> bool {
     {
         return false;
     }
-    let mut plain = s.plain();
-    plain.radius = s.count_guess(n, OVERSHOOT).0;
+    let mut plain = terms::plain(s);
+    plain.radius = terms::count_guess(s, n, OVERSHOOT).0;
     matches!(plain.run_kind(), Ok(super::RunKind::Tiled))
 }
 
@@ -55,11 +55,11 @@ pub(super) fn stream<const N: usize>(
     if n == 0 {
         return Err(Error::parameter_error("count", "must be at least 1, got 0"));
     }
-    let (mut r, volume) = s.count_guess(n, OVERSHOOT);
+    let (mut r, volume) = terms::count_guess(s, n, OVERSHOOT);
     let goal = n as f64 * (1.0 + OVERSHOOT);
     let upto = (n as f64 * (1.0 + ACCEPT)).ceil() as usize;
     let at = |r: f64| {
-        let mut p = s.plain();
+        let mut p = terms::plain(s);
         p.radius = r;
         p
     };

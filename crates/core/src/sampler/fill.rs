@@ -15,9 +15,12 @@
 //! [`CUSTOM_PROBE_LEVEL`] on, a cube that straddles its edge counts as covered when its corners
 //! and centre that lie inside are, so gaps thinner than that cube can remain at its edges.
 
-use super::{Layout, Samples};
+use super::area::Area;
+use super::layout::Layout;
+use super::query::Store;
 use crate::domain::{Aabb, Shape};
 use crate::grid::ulp;
+use crate::rng::Rng;
 
 /// Dart passes over the cubes of a level before the survivors are split.
 const PASSES: u8 = 2;
@@ -79,32 +82,50 @@ impl<const N: usize> Default for Fill<N> {
     }
 }
 
-impl<const N: usize> Samples<N> {
-    /// Inserts the next gap-filling sample, or returns `None` once no gap is left.
-    pub(super) fn fill(&mut self) -> Option<usize> {
-        let mut f = core::mem::take(&mut self.fill);
-        if !f.started {
-            self.start_fill(&mut f);
+/// What gap filling reads of a run: its samples in their grid, and its domain.
+#[derive(Clone, Copy)]
+struct Cover<'a, const N: usize> {
+    store: &'a Store<N>,
+    shape: &'a Shape<N>,
+}
+
+impl<const N: usize> Fill<N> {
+    /// The next gap-filling sample of the run over `store` and `area` (not yet placed),
+    /// drawing from `rng` and counting the darts; `None` once no gap is left.
+    pub(super) fn next(
+        &mut self,
+        store: &Store<N>,
+        area: &Area<N>,
+        rng: &mut Rng,
+        candidates: &mut u64,
+    ) -> Option<[f64; N]> {
+        let cx = Cover {
+            store,
+            shape: &area.shape,
+        };
+        if !self.started {
+            self.start(cx, area.fill_box, rng);
         }
-        let found = if f.done { None } else { self.fill_step(&mut f) };
-        self.fill = f;
-        self.parent = None;
-        found
+        if self.done {
+            return None;
+        }
+        self.step(cx, area, rng, candidates)
     }
 
-    fn start_fill(&mut self, f: &mut Fill<N>) {
-        f.started = true;
-        f.side = self.geom.cell;
+    fn start(&mut self, cx: Cover<'_, N>, fill_box: Option<Aabb<N>>, rng: &mut Rng) {
+        let geom = &cx.store.geom;
+        self.started = true;
+        self.side = geom.cell;
         // A side is split while it stays 64 ulps wide at the domain's coordinates, axis by
-        // axis ([`Samples::split_axes`]).
-        f.min_side =
-            core::array::from_fn(|i| 64.0 * ulp(self.geom.lo[i].abs().max(self.geom.hi[i].abs())));
-        let mut verts = core::mem::take(&mut f.verts);
-        if let Some(b) = self.area.fill_box {
-            self.start_tile_fill(f, &b, &mut verts);
+        // axis ([`Fill::split_axes`]).
+        self.min_side =
+            core::array::from_fn(|i| 64.0 * ulp(geom.lo[i].abs().max(geom.hi[i].abs())));
+        let mut verts = core::mem::take(&mut self.verts);
+        if let Some(b) = fill_box {
+            self.start_tile(cx, &b, &mut verts, rng);
             return;
         }
-        let dims = self.geom.dims;
+        let dims = geom.dims;
         let total: u64 = dims.iter().product();
         for idx in 0..total {
             let mut rem = idx;
@@ -114,19 +135,19 @@ impl<const N: usize> Samples<N> {
                 rem /= dims[i];
             }
             // A slot-grid cell's diagonal is shorter than r: its own sample covers it.
-            if let Layout::Slot { slots, .. } = &self.layout
+            if let Layout::Slot { slots, .. } = &cx.store.layout
                 && slots.get(&c) != 0
             {
                 continue;
             }
-            let lo = core::array::from_fn(|i| self.geom.lo[i] + c[i] as f64 * self.geom.cell[i]);
-            if self.region(&lo, &f.side, 0, &mut verts).open() {
-                f.cubes.push(lo);
+            let lo = core::array::from_fn(|i| geom.lo[i] + c[i] as f64 * geom.cell[i]);
+            if cx.region(&lo, &self.side, 0, &mut verts).open() {
+                self.cubes.push(lo);
             }
         }
-        f.verts = verts;
-        self.rng.shuffle(&mut f.cubes);
-        f.done = f.cubes.is_empty();
+        self.verts = verts;
+        rng.shuffle(&mut self.cubes);
+        self.done = self.cubes.is_empty();
     }
 
     /// A tile's first level: cubes of at most a grid cell that tile `b`, the tile's part of
@@ -134,16 +155,22 @@ impl<const N: usize> Samples<N> {
     /// side, never short of it), so the tile fills its own gaps and no one else's. Every
     /// point of `b` in the domain is then within r of a sample known to the tile: its halo
     /// holds every finished sample within 2r of it, and later tiles only add samples.
-    fn start_tile_fill(&mut self, f: &mut Fill<N>, b: &Aabb<N>, verts: &mut Vec<[f64; N]>) {
+    fn start_tile(
+        &mut self,
+        cx: Cover<'_, N>,
+        b: &Aabb<N>,
+        verts: &mut Vec<[f64; N]>,
+        rng: &mut Rng,
+    ) {
         let ext = b.extent();
         let mut n = [1u64; N];
         for i in 0..N {
-            n[i] = ((ext[i] / self.geom.cell[i]).ceil() as u64).max(1);
+            n[i] = ((ext[i] / cx.store.geom.cell[i]).ceil() as u64).max(1);
             let mut side = ext[i] / n[i] as f64;
             while b.min[i] + n[i] as f64 * side < b.max[i] {
                 side = side.next_up();
             }
-            f.side[i] = side;
+            self.side[i] = side;
         }
         let total: u64 = n.iter().product();
         for idx in 0..total {
@@ -151,54 +178,60 @@ impl<const N: usize> Samples<N> {
             let lo = core::array::from_fn(|i| {
                 let c = rem % n[i];
                 rem /= n[i];
-                b.min[i] + c as f64 * f.side[i]
+                b.min[i] + c as f64 * self.side[i]
             });
-            if self.region(&lo, &f.side, 0, verts).open() {
-                f.cubes.push(lo);
+            if cx.region(&lo, &self.side, 0, verts).open() {
+                self.cubes.push(lo);
             }
         }
-        f.verts = core::mem::take(verts);
-        self.rng.shuffle(&mut f.cubes);
-        f.done = f.cubes.is_empty();
+        self.verts = core::mem::take(verts);
+        rng.shuffle(&mut self.cubes);
+        self.done = self.cubes.is_empty();
     }
 
-    fn fill_step(&mut self, f: &mut Fill<N>) -> Option<usize> {
+    fn step(
+        &mut self,
+        cx: Cover<'_, N>,
+        area: &Area<N>,
+        rng: &mut Rng,
+        candidates: &mut u64,
+    ) -> Option<[f64; N]> {
         loop {
-            if f.pos == f.cubes.len() {
-                self.next_pass(f);
-                if f.done {
+            if self.pos == self.cubes.len() {
+                self.next_pass(cx, rng);
+                if self.done {
                     return None;
                 }
             }
-            let lo = f.cubes[f.pos];
-            f.pos += 1;
-            let region = self.region(&lo, &f.side, f.level, &mut f.verts);
+            let lo = self.cubes[self.pos];
+            self.pos += 1;
+            let region = cx.region(&lo, &self.side, self.level, &mut self.verts);
             if !region.open() {
                 continue;
             }
-            let side = f.side;
-            let part = matches!(region, Region::OpenPart).then_some(&f.verts[..]);
+            let side = self.side;
+            let part = matches!(region, Region::OpenPart).then_some(&self.verts[..]);
             let p = part
-                .and_then(|part| self.dart_in_part(part))
-                .unwrap_or_else(|| core::array::from_fn(|i| lo[i] + side[i] * self.rng.next_f64()));
-            self.candidates += 1;
-            if self.inside(&p) && !self.conflicts(&p) {
-                return Some(self.insert(p));
+                .and_then(|part| dart_in_part(rng, part))
+                .unwrap_or_else(|| core::array::from_fn(|i| lo[i] + side[i] * rng.next_f64()));
+            *candidates += 1;
+            if area.inside(&p) && !cx.store.conflicts(&p) {
+                return Some(p);
             }
         }
     }
 
     /// Ends a pass: keeps the open cubes, or splits them after the last pass of a level.
-    fn next_pass(&mut self, f: &mut Fill<N>) {
-        f.pos = 0;
-        f.pass += 1;
-        let (side, level) = (f.side, f.level);
-        let mut verts = core::mem::take(&mut f.verts);
-        let mut cubes = core::mem::take(&mut f.cubes);
-        if f.pass < PASSES {
-            cubes.retain(|lo| self.region(lo, &side, level, &mut verts).open());
-        } else if let Some(split) = self.split_axes(f) {
-            f.pass = 0;
+    fn next_pass(&mut self, cx: Cover<'_, N>, rng: &mut Rng) {
+        self.pos = 0;
+        self.pass += 1;
+        let (side, level) = (self.side, self.level);
+        let mut verts = core::mem::take(&mut self.verts);
+        let mut cubes = core::mem::take(&mut self.cubes);
+        if self.pass < PASSES {
+            cubes.retain(|lo| cx.region(lo, &side, level, &mut verts).open());
+        } else if let Some(split) = self.split_axes() {
+            self.pass = 0;
             let half: [f64; N] = core::array::from_fn(|i| {
                 if (split >> i) & 1 == 1 {
                     0.5 * side[i]
@@ -208,7 +241,7 @@ impl<const N: usize> Samples<N> {
             });
             let mut next = Vec::new();
             for lo in &cubes {
-                if !self.region(lo, &side, level, &mut verts).open() {
+                if !cx.region(lo, &side, level, &mut verts).open() {
                     continue;
                 }
                 for m in 0..(1usize << N) {
@@ -223,21 +256,21 @@ impl<const N: usize> Samples<N> {
                             lo[i]
                         }
                     });
-                    if self.region(&child, &half, level + 1, &mut verts).open() {
+                    if cx.region(&child, &half, level + 1, &mut verts).open() {
                         next.push(child);
                     }
                 }
             }
             cubes = next;
-            f.side = half;
-            f.level += 1;
+            self.side = half;
+            self.level += 1;
         } else {
             cubes.clear();
         }
-        self.rng.shuffle(&mut cubes);
-        f.cubes = cubes;
-        f.verts = verts;
-        f.done = f.cubes.is_empty();
+        rng.shuffle(&mut cubes);
+        self.cubes = cubes;
+        self.verts = verts;
+        self.done = self.cubes.is_empty();
     }
 
     /// The axes the next level halves, as a bit mask (bit i for axis i, the bits of a child's
@@ -248,21 +281,23 @@ impl<const N: usize> Samples<N> {
     /// splits at every level; a box one ulp wide (5e-324 at x = 1e-311) beside a long axis
     /// splits along the long axis alone, where one unsplittable axis used to stop every
     /// axis at level 0 and leave gaps of 1.2r (found by the sampler fuzz target).
-    fn split_axes(&self, f: &Fill<N>) -> Option<usize> {
-        if f.level >= MAX_LEVEL {
+    fn split_axes(&self) -> Option<usize> {
+        if self.level >= MAX_LEVEL {
             return None;
         }
-        let can: [bool; N] = core::array::from_fn(|i| 0.5 * f.side[i] >= f.min_side[i]);
+        let can: [bool; N] = core::array::from_fn(|i| 0.5 * self.side[i] >= self.min_side[i]);
         let longest = (0..N)
             .filter(|&i| can[i])
-            .map(|i| f.side[i])
+            .map(|i| self.side[i])
             .fold(0.0, f64::max);
         let split = (0..N)
-            .filter(|&i| can[i] && f.side[i] > 0.5 * longest)
+            .filter(|&i| can[i] && self.side[i] > 0.5 * longest)
             .fold(0usize, |m, i| m | 1 << i);
         (split != 0).then_some(split)
     }
+}
 
+impl<const N: usize> Cover<'_, N> {
     /// Classifies the cube `[lo, lo + side)` at `level`.
     fn region(
         &self,
@@ -271,7 +306,7 @@ impl<const N: usize> Samples<N> {
         level: u32,
         verts: &mut Vec<[f64; N]>,
     ) -> Region {
-        let g = &self.geom;
+        let g = &self.store.geom;
         let h: [f64; N] = core::array::from_fn(|i| 0.5 * side[i]);
         let m: [f64; N] = core::array::from_fn(|i| lo[i] + h[i]);
         let r2 = g.r2;
@@ -301,8 +336,8 @@ impl<const N: usize> Samples<N> {
                 Region::Open
             }
         };
-        match &self.shape {
-            Shape::Box(_) => open_unless(self.near_any(&m, covers_cube)),
+        match self.shape {
+            Shape::Box(_) => open_unless(self.store.near_any(&m, covers_cube)),
             Shape::Ball(b) => {
                 let (mut near2, mut far2) = (0.0, 0.0);
                 for i in 0..N {
@@ -316,7 +351,7 @@ impl<const N: usize> Samples<N> {
                     return Region::Outside;
                 }
                 if far2 <= rr {
-                    return open_unless(self.near_any(&m, covers_cube));
+                    return open_unless(self.store.near_any(&m, covers_cube));
                 }
                 ball_polytope(lo, side, &m, &b.center, b.radius, verts);
                 if verts.is_empty() {
@@ -327,10 +362,10 @@ impl<const N: usize> Samples<N> {
                 let inv = 1.0 / verts.len() as f64;
                 let q: [f64; N] =
                     core::array::from_fn(|i| verts.iter().map(|v| v[i]).sum::<f64>() * inv);
-                open_unless(self.near_any(&q, |s| covers_verts(verts, s)))
+                open_unless(self.store.near_any(&q, |s| covers_verts(verts, s)))
             }
             Shape::Custom(d) => {
-                if self.near_any(&m, covers_cube) {
+                if self.store.near_any(&m, covers_cube) {
                     return Region::Covered;
                 }
                 let hi: [f64; N] = core::array::from_fn(|i| lo[i] + side[i]);
@@ -344,7 +379,7 @@ impl<const N: usize> Samples<N> {
                     let inv = 1.0 / verts.len() as f64;
                     let q: [f64; N] =
                         core::array::from_fn(|i| verts.iter().map(|v| v[i]).sum::<f64>() * inv);
-                    return if self.near_any(&q, |s| covers_verts(verts, s)) {
+                    return if self.store.near_any(&q, |s| covers_verts(verts, s)) {
                         Region::Covered
                     } else {
                         Region::OpenPart
@@ -366,55 +401,53 @@ impl<const N: usize> Samples<N> {
                 let Some(&q) = verts.first() else {
                     return Region::Outside;
                 };
-                open_unless(self.near_any(&q, |s| covers_verts(verts, s)))
+                open_unless(self.store.near_any(&q, |s| covers_verts(verts, s)))
             }
         }
     }
 }
 
-impl<const N: usize> Samples<N> {
-    /// A dart uniform in the convex hull of `part`, a 2D domain's part of a cube (a
-    /// polygon's vertices there, [`Region::OpenPart`]): where that part is convex, as it is at
-    /// fine levels, the same as a dart uniform in the cube that lands inside, but it lands
-    /// inside however thin the part (a needle across a cube took 24 levels of splitting, 2^24
-    /// cubes, before a cube dart hit it). `None` outside 2D, or where the hull has no area:
-    /// the caller throws into the cube.
-    fn dart_in_part(&mut self, part: &[[f64; N]]) -> Option<[f64; N]> {
-        if N != 2 {
-            return None;
-        }
-        let hull = convex_hull(part.iter().map(|v| [v[0], v[1]]).collect());
-        // Fan triangles from the first vertex, each picked by its area.
-        let cross = |a: &[f64; 2], b: &[f64; 2], c: &[f64; 2]| {
-            (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
-        };
-        let areas: Vec<f64> = (1..hull.len().saturating_sub(1))
-            .map(|i| cross(&hull[0], &hull[i], &hull[i + 1]).abs())
-            .collect();
-        let total: f64 = areas.iter().sum();
-        if !(total > 0.0 && total.is_finite()) {
-            return None;
-        }
-        let mut pick = self.rng.next_f64() * total;
-        let mut t = areas.len() - 1;
-        for (i, a) in areas.iter().enumerate() {
-            if pick < *a {
-                t = i;
-                break;
-            }
-            pick -= a;
-        }
-        let (a, b, c) = (hull[0], hull[t + 1], hull[t + 2]);
-        let (mut u, mut v) = (self.rng.next_f64(), self.rng.next_f64());
-        if u + v > 1.0 {
-            (u, v) = (1.0 - u, 1.0 - v);
-        }
-        let q = [
-            a[0] + u * (b[0] - a[0]) + v * (c[0] - a[0]),
-            a[1] + u * (b[1] - a[1]) + v * (c[1] - a[1]),
-        ];
-        Some(core::array::from_fn(|i| q[i]))
+/// A dart uniform in the convex hull of `part`, a 2D domain's part of a cube (a
+/// polygon's vertices there, [`Region::OpenPart`]): where that part is convex, as it is at
+/// fine levels, the same as a dart uniform in the cube that lands inside, but it lands
+/// inside however thin the part (a needle across a cube took 24 levels of splitting, 2^24
+/// cubes, before a cube dart hit it). `None` outside 2D, or where the hull has no area:
+/// the caller throws into the cube.
+fn dart_in_part<const N: usize>(rng: &mut Rng, part: &[[f64; N]]) -> Option<[f64; N]> {
+    if N != 2 {
+        return None;
     }
+    let hull = convex_hull(part.iter().map(|v| [v[0], v[1]]).collect());
+    // Fan triangles from the first vertex, each picked by its area.
+    let cross = |a: &[f64; 2], b: &[f64; 2], c: &[f64; 2]| {
+        (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+    };
+    let areas: Vec<f64> = (1..hull.len().saturating_sub(1))
+        .map(|i| cross(&hull[0], &hull[i], &hull[i + 1]).abs())
+        .collect();
+    let total: f64 = areas.iter().sum();
+    if !(total > 0.0 && total.is_finite()) {
+        return None;
+    }
+    let mut pick = rng.next_f64() * total;
+    let mut t = areas.len() - 1;
+    for (i, a) in areas.iter().enumerate() {
+        if pick < *a {
+            t = i;
+            break;
+        }
+        pick -= a;
+    }
+    let (a, b, c) = (hull[0], hull[t + 1], hull[t + 2]);
+    let (mut u, mut v) = (rng.next_f64(), rng.next_f64());
+    if u + v > 1.0 {
+        (u, v) = (1.0 - u, 1.0 - v);
+    }
+    let q = [
+        a[0] + u * (b[0] - a[0]) + v * (c[0] - a[0]),
+        a[1] + u * (b[1] - a[1]) + v * (c[1] - a[1]),
+    ];
+    Some(core::array::from_fn(|i| q[i]))
 }
 
 /// The convex hull of `points`, counter-clockwise (Andrew's monotone chain).

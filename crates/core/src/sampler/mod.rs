@@ -1,75 +1,44 @@
 //! The sampler: Bridson's algorithm, the surface variant and dart throwing over one grid.
 //!
-//! This file is the public API ([`Sampler`], [`Algorithm`], [`Progress`]) and the state of a
-//! run ([`Samples`]); the run's parts live beside it:
-//! - `run.rs`: starting a run (validate, budget, layout), the first sample, insertion, darts;
-//! - `candidates.rs`: Bridson's growth, the one-by-one and the grouped candidate loops that
-//!   must stay bit-identical, and the test that holds them;
-//! - `shell.rs`: candidate generation (the [`ShellBuffer`](shell::ShellBuffer), directions);
-//! - `query.rs`: grid queries (conflicts, the gather, the bucket walks);
-//! - `fill.rs`: maximal mode's gap filling;
+//! This file is the public API ([`Sampler`], with every one of its methods, and
+//! [`Progress`]); the run over one grid ([`Samples`]) and its parts, each a type that owns
+//! its state, live beside it:
+//! - `run.rs`: [`Samples`]: starting a run (validate, budget, store), the first sample,
+//!   insertion, darts;
+//! - `query.rs`: `Store`, the samples in their background grid (conflicts, the gather,
+//!   the bucket walks), laid out as `layout.rs` decides (slots or buckets);
+//! - `area.rs`: `Area`, where samples may go and darts are drawn;
+//! - `candidates.rs`: `Growth`, Bridson's growth: the one-by-one and the grouped candidate
+//!   loops that must stay bit-identical, and the test that holds them;
+//! - `shell.rs`: candidate generation (`ShellBuffer`, directions);
+//! - `fill.rs`: `Fill`, maximal mode's gap filling;
 //! - `terms.rs`: exact counts, progressive order, initial points and per-axis radii.
 
 use crate::domain::{Aabb, Ball, Domain, Shape};
 use crate::error::{Error, Result};
-use crate::grid::{Cells, Geom, Offsets};
 use crate::limits::{
     DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, MAXIMAL_MAX_DIM, SCALE_MAX,
     SURFACE_EPS, check_radius,
 };
 use crate::phases::PhasePlan;
 use crate::pointset::Achieved;
-use crate::rng::Rng;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 
-/// A tile is at least this many radii on a side (see `tiled.rs`: tiles that are not
-/// neighbours must not meet).
-const MIN_TILE_R: f64 = 13.0;
-/// A tile's first sample: darts tried before the tile counts as outside the domain.
-const TILE_FIRST_TRIES: usize = 256;
-/// A tile's growth restarts from darts until this many in a row fail.
-const TILE_RESEED_FAILS: usize = 32;
-/// The slot grid serves dimensions up to this one; the bucket grid those above.
-const MAX_SLOT_DIM: usize = 3;
-/// In 2D from this k up, a parent's neighbourhood is gathered once and its k candidates are
-/// tested against that short list, [`GROUP`] at a time; below it (and in other dimensions)
-/// each candidate walks the grid itself. The gather pays off once enough candidates share
-/// it: from k = 12 for the shell (its 3r window holds about 86 cells), from k = 6 for the
-/// surface variant (2r, about 46 cells), measured with `K=k ALGO=.. cargo run --release -p
-/// poisson-core --example probe`. Gathering in 3D reads some 1400 cells per parent and was
-/// measured twice as slow as the walk at k = 30.
-fn gather_min_k(algorithm: Algorithm) -> usize {
-    if algorithm == Algorithm::Surface {
-        6
-    } else {
-        12
-    }
-}
-/// Up to this dimension shell offsets come from rejection in the cube, drawn ahead in a
-/// buffer (acceptance 0.29 in 4D, 0.16 in 5D); above it from a direction and the inverse CDF.
-const MAX_SHELL_DIM: usize = 4;
-/// Draws per refill of the shell buffer.
-const SHELL_BATCH: usize = 64;
-/// Candidates tested together against a parent's gathered neighbours.
-const GROUP: usize = 8;
-/// Samples that blocked recent candidates, tested before the grid walk (see
-/// `Samples::conflicts_recent`).
-const RECENT: usize = 8;
-
 mod algorithm;
+mod area;
 mod candidates;
 mod checks;
 mod count;
 mod drive;
 mod fill;
 mod graph;
+mod layout;
 mod levels;
 mod phases;
 mod plan;
 mod query;
 mod run;
-use run::Area;
 mod schedule;
 mod shell;
 mod terms;
@@ -78,13 +47,11 @@ mod tiling;
 mod variable;
 use crate::field::RadiusField;
 pub use algorithm::Algorithm;
-use candidates::{Gathered, Recent, Rule};
-use fill::Fill;
 pub use graph::{TileGraph, TileOutput};
 pub use levels::Levels;
 pub use plan::RunKind;
 use plan::RunPlan;
-use shell::ShellBuffer;
+pub use run::Samples;
 pub use terms::Counted;
 pub(crate) use variable::FieldSpec;
 
@@ -537,60 +504,89 @@ impl<const N: usize> Sampler<N> {
             }
         }
     }
-}
 
-enum Layout<const N: usize> {
-    /// `offs` reaches r around a candidate; `pick` reaches [`gather_reach2`] around a parent
-    /// (2D only, empty otherwise), which holds every sample that can conflict with any of its
-    /// candidates.
-    Slot {
-        slots: Cells<N>,
-        offs: Offsets<N>,
-        pick: Offsets<N>,
-    },
-    Bucket {
-        heads: Cells<N>,
-        next: Vec<u32>,
-    },
-}
+    /// Asks for exactly `n` samples (the initial points included) in place of a radius. The
+    /// radius is searched: a run at the radius that should give slightly more than `n`, runs
+    /// nearer until one lands between `n` and a few percent over it (usually the first), and
+    /// then weighted sample elimination (Yuksel 2015) removes the surplus, the most crowded
+    /// sample first. Every pair keeps the radius of the run that was trimmed, reported by
+    /// [`Sampler::generate_counted`]. The radius given to [`Sampler::new`] is not used.
+    ///
+    /// ```
+    /// let s = poisson_core::Sampler::<2>::new(0.1).with_count(1000).with_seed(2);
+    /// let run = s.generate_counted(|_| {}, None).unwrap();
+    /// assert_eq!(run.points.len(), 1000);
+    /// assert!(run.radius > 0.02 && run.radius < 0.04);
+    /// ```
+    #[must_use]
+    pub fn with_count(mut self, n: usize) -> Self {
+        self.count = Some(n);
+        self
+    }
 
-enum State<const N: usize> {
-    Fresh([f64; N]),
-    Running,
-    Done,
-}
+    /// Orders the output so that every prefix is well spread: the first quarter of the
+    /// samples is itself a Poisson-disk set at about twice the radius. The initial points
+    /// stay first. The set is the same; only its order changes.
+    #[must_use]
+    pub fn with_progressive(mut self, progressive: bool) -> Self {
+        self.progressive = progressive;
+        self
+    }
 
-/// A run in progress; an iterator over the samples as they are accepted.
-pub struct Samples<const N: usize> {
-    shape: Shape<N>,
-    geom: Geom<N>,
-    layout: Layout<N>,
-    points: Vec<[f64; N]>,
-    active: Vec<u32>,
-    rng: Rng,
-    /// How candidates are proposed.
-    rule: Rule,
-    state: State<N>,
-    fails: usize,
-    candidates: u64,
-    parent: Option<usize>,
-    /// The gap-filling phase of [`Algorithm::Maximal`].
-    fill: Fill<N>,
-    /// The current parent's gathered neighbourhood (2D).
-    gathered: Gathered<N>,
-    /// Shell offsets drawn ahead in batches, from their own generator.
-    shell: ShellBuffer<N>,
-    /// The samples that blocked the latest candidates.
-    recent: Recent<N>,
-    /// Where the run may place samples and draw darts.
-    area: Area<N>,
-}
+    /// Points already placed: they come first in the output, bit for bit, and every new
+    /// sample keeps the radius from them (they are also parents, so Bridson grows from them).
+    /// They must lie in the domain; pairs of them closer than the radius are kept. A large
+    /// domain is tiled and threaded as without them (each tile holds those in its reach;
+    /// the same set on any thread count); maximal mode and periodic axes keep one grid.
+    #[must_use]
+    pub fn with_initial(mut self, points: Vec<[f64; N]>) -> Self {
+        self.initial = if points.is_empty() {
+            None
+        } else {
+            Some(Arc::new(points))
+        };
+        self
+    }
 
-impl<const N: usize> core::fmt::Debug for Samples<N> {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.debug_struct("Samples")
-            .field("samples", &(self.points.len() - 1 - self.area.halo))
-            .field("active", &self.active.len())
-            .finish_non_exhaustive()
+    /// A radius per axis: the exclusion region is the axis-aligned ellipsoid with these
+    /// semi-axes, that is, distances are measured after dividing each coordinate by its
+    /// axis's radius. The radius given to [`Sampler::new`] is not used.
+    #[must_use]
+    pub fn with_axis_radii(mut self, radii: [f64; N]) -> Self {
+        self.axis_radii = Some(radii);
+        self
+    }
+
+    /// The count asked for by [`Sampler::with_count`].
+    #[must_use]
+    pub fn count(&self) -> Option<usize> {
+        self.count
+    }
+
+    /// The initial points of [`Sampler::with_initial`] (empty when none).
+    #[must_use]
+    pub fn initial(&self) -> &[[f64; N]] {
+        self.initial.as_deref().map_or(&[], Vec::as_slice)
+    }
+
+    /// The per-axis radii of [`Sampler::with_axis_radii`].
+    #[must_use]
+    pub fn axis_radii(&self) -> Option<[f64; N]> {
+        self.axis_radii
+    }
+
+    /// Runs to completion as [`Sampler::generate_with`] does, and reports the radius
+    /// achieved (the searched one under [`Sampler::with_count`]) and the runs it took.
+    ///
+    /// # Errors
+    /// As [`Sampler::generate_with`]; a count of 0 or below the initial points, bad
+    /// per-axis radii, and a count the domain cannot hold at any usable radius are
+    /// [`Error::Parameter`] (`count`, `radius`).
+    pub fn generate_counted(
+        &self,
+        mut progress: impl FnMut(&Progress),
+        cancel: Option<&AtomicBool>,
+    ) -> Result<Counted<N>> {
+        terms::counted(self, &mut progress, cancel)
     }
 }

@@ -79,7 +79,7 @@ pub(super) fn plan<const N: usize>(s: &Sampler<N>) -> Result<RunPlan<'_, N>> {
     if s.algorithm == Algorithm::Phases {
         return super::phases::plan(s).map(RunPlan::Phases);
     }
-    if s.has_terms() {
+    if super::terms::has_terms(s) {
         return Ok(match s.count {
             Some(n) if super::count::streams(s) => RunPlan::CountStream(n),
             _ => RunPlan::Counted,

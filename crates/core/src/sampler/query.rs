@@ -1,18 +1,60 @@
-//! Grid queries: the conflict test, a parent's gathered neighbourhood and the bucket walks.
+//! The accepted samples in their background grid ([`Store`]): the grid's layout, insertion
+//! and the queries (the conflict test, a parent's gathered neighbourhood, the bucket walks).
 
-use super::{Algorithm, Layout, RECENT, SURFACE_EPS, Samples};
+use super::checks::Budget;
+use super::layout::{Layout, gather_reach2, layout, tile_layout};
+use super::{Algorithm, Sampler};
+use crate::domain::Aabb;
+use crate::error::Result;
 use crate::grid::{Cells, Geom, linear};
 
-/// The squared reach of a parent's gathered neighbourhood: a candidate lies less than 2r
-/// from its parent (r(1 + eps) for the surface variant), so every sample that can conflict
-/// with it lies within 3r (or r(2 + eps)); `reach2` carries the rounding margin.
-pub(super) fn gather_reach2<const N: usize>(algorithm: Algorithm, g: &Geom<N>) -> f64 {
-    let factor = if algorithm == Algorithm::Surface {
-        2.0 + SURFACE_EPS
+/// Samples that blocked recent candidates, tested before the grid walk (see
+/// [`Store::conflicts_recent`]).
+pub(super) const RECENT: usize = 8;
+
+/// In 2D from this k up, a parent's neighbourhood is gathered once and its k candidates are
+/// tested against that short list, [`GROUP`] at a time; below it (and in other dimensions)
+/// each candidate walks the grid itself. The gather pays off once enough candidates share
+/// it: from k = 12 for the shell (its 3r window holds about 86 cells), from k = 6 for the
+/// surface variant (2r, about 46 cells), measured with `K=k ALGO=.. cargo run --release -p
+/// poisson-core --example probe`. Gathering in 3D reads some 1400 cells per parent and was
+/// measured twice as slow as the walk at k = 30.
+pub(super) fn gather_min_k(algorithm: Algorithm) -> usize {
+    if algorithm == Algorithm::Surface {
+        6
     } else {
-        3.0
-    };
-    factor * factor * g.reach2
+        12
+    }
+}
+
+/// The samples within [`gather_reach2`] of the current parent (2D only).
+pub(super) struct Gathered<const N: usize> {
+    /// The first `len` entries are valid; the buffer holds one per offset of the parent's
+    /// window.
+    pub(super) points: Vec<[f64; N]>,
+    pub(super) len: usize,
+    /// The occupied cells of the parent's window, the first pass of [`Store::gather`].
+    pub(super) ids: Vec<u32>,
+    /// Whether each parent's neighbourhood is gathered and its candidates tested in groups
+    /// (2D, k >= [`gather_min_k`]); the result is the same either way.
+    pub(super) on: bool,
+}
+
+/// The samples that blocked the latest candidates (at infinity until filled), a ring whose
+/// next slot is `next`.
+pub(super) struct Recent<const N: usize> {
+    pub(super) points: [[f64; N]; RECENT],
+    pub(super) next: usize,
+}
+
+/// The accepted samples and the background grid that finds them near a point.
+pub(super) struct Store<const N: usize> {
+    /// The grid's geometry: bounds, cells, the squared radius and its reach.
+    pub(super) geom: Geom<N>,
+    /// Slots or buckets.
+    pub(super) layout: Layout<N>,
+    /// Index 0 is a sentinel at infinity: slot value v reads `points[v]` unchecked.
+    pub(super) points: Vec<[f64; N]>,
 }
 
 /// Squared Euclidean distance, for sets with no periodic axis (else [`Geom::dist2`]).
@@ -21,11 +63,73 @@ pub(super) fn euclid2<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
     (0..N).map(|i| (a[i] - b[i]) * (a[i] - b[i])).sum()
 }
 
-impl<const N: usize> Samples<N> {
-    /// Collects into `near` every sample within [`gather_reach2`] of `parent`: a superset of
+impl<const N: usize> Store<N> {
+    /// The store of a whole-domain run over `bounds`: slots of side r / sqrt(d) up to 3D,
+    /// buckets of side r beyond (dense while they fit the budget, hashed past it).
+    pub(super) fn new(s: &Sampler<N>, bounds: &Aabb<N>, b: &Budget) -> Result<Self> {
+        let (geom, layout) = layout(s, bounds, b)?;
+        Ok(Self::with(geom, layout))
+    }
+
+    /// The store of a tile's run, whose grid covers `grid`: always dense (a tile is small),
+    /// never periodic (the halo holds the samples across a periodic seam, shifted by the
+    /// period).
+    pub(super) fn for_tile(s: &Sampler<N>, grid: &Aabb<N>) -> Self {
+        let (geom, layout) = tile_layout(s, grid);
+        Self::with(geom, layout)
+    }
+
+    fn with(geom: Geom<N>, layout: Layout<N>) -> Self {
+        Self {
+            geom,
+            layout,
+            points: vec![[f64::INFINITY; N]],
+        }
+    }
+
+    /// The gathered neighbourhood buffers this layout needs: one entry per cell of the 2D
+    /// window (a slot holds at most one sample), on from k = [`gather_min_k`].
+    pub(super) fn gathered(&self, s: &Sampler<N>) -> Gathered<N> {
+        let mut gathered = Gathered {
+            points: Vec::new(),
+            len: 0,
+            ids: Vec::new(),
+            on: false,
+        };
+        if let Layout::Slot { pick, .. } = &self.layout
+            && !pick.offsets.is_empty()
+        {
+            gathered.on = s.k >= gather_min_k(s.algorithm);
+            gathered.points = vec![[0.0; N]; pick.offsets.len()];
+            gathered.ids = vec![0; pick.offsets.len()];
+        }
+        gathered
+    }
+
+    /// Puts `p` in the grid and the point list; its index among the samples.
+    pub(super) fn place(&mut self, p: [f64; N]) -> usize {
+        let idx = self.points.len() - 1;
+        let c = self.geom.cell_of(&p);
+        match &mut self.layout {
+            Layout::Slot { slots, .. } => slots.set(&c, idx as u32 + 1),
+            Layout::Bucket { heads, next } => {
+                next.push(heads.get(&c));
+                heads.set(&c, idx as u32 + 1);
+            }
+        }
+        self.points.push(p);
+        idx
+    }
+
+    /// Collects into `out` every sample within [`gather_reach2`] of `parent`: a superset of
     /// the samples that can conflict with any of its candidates (triangle inequality; the
     /// margin in `reach2` covers rounding). False when the layout has no window (bucket grid).
-    pub(super) fn gather(&mut self, parent: &[f64; N]) -> bool {
+    pub(super) fn gather(
+        &self,
+        parent: &[f64; N],
+        algorithm: Algorithm,
+        out: &mut Gathered<N>,
+    ) -> bool {
         let Layout::Slot {
             slots: Cells::Dense { slots, strides },
             pick,
@@ -35,9 +139,9 @@ impl<const N: usize> Samples<N> {
             return false;
         };
         let g = &self.geom;
-        let lim = gather_reach2(self.rule.algorithm, g);
+        let lim = gather_reach2(algorithm, g);
         let c = g.cell_of(parent);
-        let ids: &mut [u32] = &mut self.gathered.ids;
+        let ids: &mut [u32] = &mut out.ids;
         let slots: &[u32] = slots;
         // Two passes without a data-dependent branch: the occupied cells of the window
         // (occupancy is a coin flip a branch would mispredict), then the samples among them
@@ -62,7 +166,7 @@ impl<const N: usize> Samples<N> {
                 n += usize::from(v != 0);
             }
         }
-        let near: &mut [[f64; N]] = &mut self.gathered.points;
+        let near: &mut [[f64; N]] = &mut out.points;
         let points: &[[f64; N]] = &self.points;
         let mut m = 0;
         if g.any_periodic {
@@ -78,7 +182,7 @@ impl<const N: usize> Samples<N> {
                 m += usize::from(euclid2(parent, &q) < lim);
             }
         }
-        self.gathered.len = m;
+        out.len = m;
         true
     }
 
@@ -94,15 +198,15 @@ impl<const N: usize> Samples<N> {
     /// grid's own: a remembered sample is in the grid, so it blocks only what the grid's
     /// test would block.
     #[inline]
-    pub(super) fn conflicts_recent(&mut self, p: &[f64; N]) -> bool {
+    pub(super) fn conflicts_recent(&self, p: &[f64; N], recent: &mut Recent<N>) -> bool {
         let g = &self.geom;
         let mut hit = false;
         if g.any_periodic {
-            for q in &self.recent.points {
+            for q in &recent.points {
                 hit |= g.dist2(p, q) < g.r2;
             }
         } else {
-            for q in &self.recent.points {
+            for q in &recent.points {
                 hit |= euclid2(p, q) < g.r2;
             }
         }
@@ -112,13 +216,15 @@ impl<const N: usize> Samples<N> {
         let Some(q) = self.blocker(p) else {
             return false;
         };
-        self.recent.points[self.recent.next] = q;
-        self.recent.next = (self.recent.next + 1) % RECENT;
+        recent.points[recent.next] = q;
+        recent.next = (recent.next + 1) % RECENT;
         true
     }
 
-    /// The conflict test: a sample closer than r to `p`, if there is one.
-    #[inline]
+    /// The conflict test: a sample closer than r to `p`, if there is one. Kept out of line:
+    /// inlined into the growth loop it was measured 9% slower in 3D (the walk's near-border
+    /// path then left it instead).
+    #[inline(never)]
     fn blocker(&self, p: &[f64; N]) -> Option<[f64; N]> {
         let g = &self.geom;
         let c = g.cell_of(p);

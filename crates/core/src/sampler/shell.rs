@@ -1,7 +1,14 @@
 //! Candidate generation: shell offsets drawn ahead in batches, and random directions.
 
-use super::{MAX_SHELL_DIM, SHELL_BATCH, Samples};
 use crate::rng::Rng;
+
+/// Up to this dimension shell offsets come from rejection in the cube, drawn ahead in a
+/// buffer (acceptance 0.29 in 4D, 0.16 in 5D); above it from a direction and the inverse CDF.
+pub(super) const MAX_SHELL_DIM: usize = 4;
+/// Draws per refill of the shell buffer.
+const SHELL_BATCH: usize = 64;
+/// Candidates tested together against a parent's gathered neighbours.
+pub(super) const GROUP: usize = 8;
 
 /// Shell offsets (d <= [`MAX_SHELL_DIM`]) drawn ahead in batches of [`SHELL_BATCH`] draws.
 ///
@@ -29,6 +36,20 @@ impl<const N: usize> ShellBuffer<N> {
         }
     }
 
+    /// An offset uniform over the volume of the shell r <= |v| < 2r: from the buffer up to
+    /// [`MAX_SHELL_DIM`], else from a direction and radius drawn from `rng`.
+    pub(super) fn offset(&mut self, rng: &mut Rng) -> [f64; N] {
+        if N <= MAX_SHELL_DIM {
+            return self.next();
+        }
+        // Radius by the inverse CDF of the shell's volume: F(t) = (t^N - r^N) / ((2r)^N - r^N).
+        let d = direction::<N>(rng);
+        let u = rng.next_f64();
+        let n = N as f64;
+        let t = self.r * libm::pow(1.0 + u * (libm::pow(2.0, n) - 1.0), 1.0 / n);
+        d.map(|x| x * t)
+    }
+
     /// The next offset.
     #[inline]
     pub(super) fn next(&mut self) -> [f64; N] {
@@ -40,7 +61,7 @@ impl<const N: usize> ShellBuffer<N> {
         v
     }
 
-    /// The next `m` (at most [`super::GROUP`]) offsets, without using them up: [`Self::consume`]
+    /// The next `m` (at most [`GROUP`]) offsets, without using them up: [`Self::consume`]
     /// says how many were used.
     #[inline]
     pub(super) fn peek(&mut self, m: usize) -> &[[f64; N]] {
@@ -67,8 +88,8 @@ impl<const N: usize> ShellBuffer<N> {
         let r = self.r;
         let (lo2, hi2) = (r * r, 4.0 * r * r);
         let scale = 4.0 * r / 4_294_967_296.0;
-        if self.buf.len() < SHELL_BATCH + super::GROUP {
-            self.buf = vec![[0.0; N]; SHELL_BATCH + super::GROUP];
+        if self.buf.len() < SHELL_BATCH + GROUP {
+            self.buf = vec![[0.0; N]; SHELL_BATCH + GROUP];
         }
         self.buf.copy_within(self.pos..self.len, 0);
         let mut n = self.len - self.pos;
@@ -103,20 +124,5 @@ pub(super) fn direction<const N: usize>(rng: &mut Rng) -> [f64; N] {
             let inv = 1.0 / n2.sqrt();
             return v.map(|x| x * inv);
         }
-    }
-}
-
-impl<const N: usize> Samples<N> {
-    /// An offset uniform over the volume of the shell r <= |v| < 2r.
-    pub(super) fn shell_offset(&mut self) -> [f64; N] {
-        if N <= MAX_SHELL_DIM {
-            return self.shell.next();
-        }
-        // Radius by the inverse CDF of the shell's volume: F(t) = (t^N - r^N) / ((2r)^N - r^N).
-        let d = direction::<N>(&mut self.rng);
-        let u = self.rng.next_f64();
-        let n = N as f64;
-        let t = self.rule.r * libm::pow(1.0 + u * (libm::pow(2.0, n) - 1.0), 1.0 / n);
-        d.map(|x| x * t)
     }
 }

@@ -1,7 +1,7 @@
 //! Tiled runs: every core, bounded memory, and a set that depends on the seed alone.
 //!
 //! The domain's bounding box is cut into tiles of about [`Sampler::with_tile_size`] expected
-//! samples (and at least [`MIN_TILE_R`] radii a side). Tiles are processed row by row along
+//! samples (and at least [`MIN_TILE_R`](super::tiling::MIN_TILE_R) radii a side). Tiles are processed row by row along
 //! the last axis; inside a row they fall into 2^(d-1) phases by the parity of their other
 //! coordinates, and the tiles of one phase are at least a tile apart, so they cannot
 //! interact and run in parallel (after Wei, "Parallel Poisson disk sampling", SIGGRAPH

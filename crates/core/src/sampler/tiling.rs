@@ -2,10 +2,14 @@
 //! seed, and the region a tile's candidates and growing samples may reach ([`Region`]).
 //! The run loop over the tiles is `tiled.rs`, their order and scheduling `schedule.rs`.
 
-use super::{MIN_TILE_R, Sampler};
+use super::Sampler;
 use crate::domain::Aabb;
 use crate::grid::wrap_coord;
 use crate::packing::packing_density;
+
+/// A tile is at least this many radii on a side (see `tiled.rs`: tiles that are not
+/// neighbours must not meet).
+pub(super) const MIN_TILE_R: f64 = 13.0;
 
 /// How far a tile's candidates may reach into its later neighbours, in radii: past the
 /// reach of any candidate of a growing sample (ACTIVE_R + 2), so no candidate meets that

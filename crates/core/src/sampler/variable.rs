@@ -407,7 +407,7 @@ impl<const N: usize> Run<'_, N> {
     /// ahead (rejection from the cube, as the uniform run) up to 4D, a direction and the
     /// inverse CDF of the radius above.
     fn in_shell(&mut self, p: &[f64; N], r: f64) -> [f64; N] {
-        if N <= super::MAX_SHELL_DIM {
+        if N <= super::shell::MAX_SHELL_DIM {
             let x = self.shell.next();
             return core::array::from_fn(|i| p[i] + r * x[i]);
         }

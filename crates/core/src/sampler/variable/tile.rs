@@ -8,10 +8,11 @@ use crate::error::Result;
 use crate::rng::Rng;
 use crate::sampler::drive::drive;
 use crate::sampler::levels::{Levels, Near};
+use crate::sampler::run::TILE_FIRST_TRIES;
 use crate::sampler::schedule::WINDOW_ROWS;
 use crate::sampler::shell::ShellBuffer;
 use crate::sampler::tiling::{Plan, Region};
-use crate::sampler::{Algorithm, Sampler, TILE_FIRST_TRIES};
+use crate::sampler::{Algorithm, Sampler};
 use std::sync::atomic::AtomicBool;
 
 /// A tile's part of a tiled field run: the tiling, the tile's region and the halo's size.
