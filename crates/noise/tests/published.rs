@@ -17,7 +17,7 @@ fn levels() -> Vec<f64> {
 /// The worst low band of a `side` x `side` mask over the levels.
 fn worst(side: usize, ranks: &[u32]) -> f64 {
     mask_levels(&[side, side], ranks, &levels())
-        .unwrap()
+        .expect("a square mask's levels")
         .iter()
         .map(|s| s.low_band)
         .fold(0.0, f64::max)
@@ -49,12 +49,12 @@ fn published(side: usize, i: u64) -> Vec<u32> {
 
 fn ours(side: usize, sigma: Option<f64>, seed: u64) -> Vec<u32> {
     let mut s = Settings::new(&[side, side], Kind::VoidCluster)
-        .unwrap()
+        .expect("a valid size")
         .with_seed(seed);
     if let Some(sigma) = sigma {
-        s = s.with_sigma(sigma).unwrap();
+        s = s.with_sigma(sigma).expect("a valid sigma");
     }
-    generate(&s, 2).unwrap().ranks().to_vec()
+    generate(&s, 2).expect("a mask").ranks().to_vec()
 }
 
 #[test]
