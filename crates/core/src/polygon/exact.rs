@@ -2,8 +2,11 @@
 //! arithmetic (Shewchuk, "Adaptive Precision Floating-Point Arithmetic and Fast Robust
 //! Geometric Predicates", 1997).
 
+use num_bigint::BigInt;
+
 /// Products below this (2^-960) skip the filter: its relative bound is then smaller than a
-/// subnormal product's absolute rounding error.
+/// subnormal product's absolute rounding error. Below it a product's rounding error may not
+/// be representable either, so the expansion path hands such a product to integers.
 const TINY: f64 = f64::MIN_POSITIVE * 4_611_686_018_427_387_904.0;
 
 /// The exact sign of `(b - a) x (p - a)`: positive when `p` is left of `a -> b`.
@@ -112,6 +115,13 @@ fn exact_orient(a: &[f64; 2], b: &[f64; 2], p: &[f64; 2]) -> i8 {
         for x in [u.0, u.1] {
             for y in [v.0, v.1] {
                 let (h, l) = two_product(x, y);
+                // A product near the subnormal range may have lost bits below 2^-1074 (its
+                // error term underflows), one past f64::MAX is infinite: neither is exact, so
+                // the determinant is taken in integers (hard case 59: a subnormal x beside
+                // edges of 1e49 to 1e52, where the scaled pair still spans 2^1200).
+                if x != 0.0 && y != 0.0 && !(h.abs() >= TINY && h.abs() <= f64::MAX) {
+                    return big_orient(a, b, p);
+                }
                 for t in [sign * h, sign * l] {
                     let mut q = t;
                     let mut kept = 0;
@@ -139,6 +149,32 @@ fn exact_orient(a: &[f64; 2], b: &[f64; 2], p: &[f64; 2]) -> i8 {
     }
 }
 
+/// `x` exactly, in units of 2^-1074 (the smallest subnormal): every finite f64 is an integer
+/// there, of at most 2,098 bits.
+fn scaled(x: f64) -> BigInt {
+    let bits = x.to_bits();
+    let exp = ((bits >> 52) & 0x7ff) as usize;
+    let frac = bits & ((1u64 << 52) - 1);
+    let mag = if exp == 0 {
+        BigInt::from(frac)
+    } else {
+        BigInt::from(frac | (1u64 << 52)) << (exp - 1)
+    };
+    if x.is_sign_negative() { -mag } else { mag }
+}
+
+/// The exact sign of the orientation determinant in integers: slow (some 70 words a
+/// product), and only reached where the expansion path cannot be exact.
+pub(super) fn big_orient(a: &[f64; 2], b: &[f64; 2], p: &[f64; 2]) -> i8 {
+    let [ax, ay, bx, by, px, py] = [a[0], a[1], b[0], b[1], p[0], p[1]].map(scaled);
+    let det = (&bx - &ax) * (&py - &ay) - (&by - &ay) * (&px - &ax);
+    match det.sign() {
+        num_bigint::Sign::Plus => 1,
+        num_bigint::Sign::Minus => -1,
+        num_bigint::Sign::NoSign => 0,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -158,6 +194,28 @@ mod tests {
             }
         }
     }
+    #[test]
+    fn integers_agree_with_the_expansion_path_where_both_are_exact() {
+        let mut rng = crate::Rng::new(9);
+        for scale in [
+            1.0,
+            libm::scalbn(1.0, -1060),
+            libm::scalbn(1.0, 600),
+            1e-300,
+        ] {
+            for _ in 0..500 {
+                let v: Vec<f64> = (0..6).map(|_| (rng.next_f64() - 0.5) * scale).collect();
+                let (a, b, p) = ([v[0], v[1]], [v[2], v[3]], [v[4], v[5]]);
+                assert_eq!(big_orient(&a, &b, &p), orient(&a, &b, &p), "{v:?}");
+                // Collinear: p on the line through a and b, exactly (a midpoint of a power
+                // of two apart is not always exact, so take p = a).
+                assert_eq!(big_orient(&a, &b, &a), 0);
+            }
+        }
+        assert_eq!(scaled(f64::MIN_POSITIVE / 4.0), BigInt::from(1u64 << 50));
+        assert_eq!(scaled(-1.0), -(BigInt::from(1u8) << 1074usize));
+    }
+
     #[test]
     fn mixed_scales_keep_the_sign() {
         // The edge's differences at one scale and the point's at another: products of the two

@@ -206,3 +206,53 @@ fn degenerate_and_malformed_input() {
         assert_eq!(e.parameter(), Some("polygon"), "{e}");
     }
 }
+
+#[test]
+fn a_subnormal_point_beside_huge_edges_gets_the_edge_by_edge_answer() {
+    // Hard case 59: a subnormal x one ulp left of the lowest vertex, at its height, in two
+    // parts of 96 edges spanning 1e49 to 1e52. The index walked the row with products of
+    // differences that underflowed in expansion arithmetic, and said outside where the edge
+    // by edge test said inside; the predicate now takes such determinants in integers.
+    let text = include_str!("hard_case_59.txt");
+    let hex = |w: &str| f64::from_bits(u64::from_str_radix(w, 16).expect("hex bits"));
+    let mut point = [0.0; 2];
+    let mut parts: Vec<Vec<Vec<[f64; 2]>>> = Vec::new();
+    for line in text.lines().filter(|l| !l.starts_with('#')) {
+        let words: Vec<&str> = line.split_whitespace().collect();
+        match words[0] {
+            "point" => point = [hex(words[1]), hex(words[2])],
+            _ => {
+                let part: usize = words[1].parse().expect("part index");
+                let ring = words[2..]
+                    .chunks(2)
+                    .map(|v| [hex(v[0]), hex(v[1])])
+                    .collect();
+                if parts.len() <= part {
+                    parts.push(Vec::new());
+                }
+                parts[part].push(ring);
+            }
+        }
+    }
+    let poly = Polygon::new(parts).expect("the fuzzer's polygon is valid");
+    assert!(poly.index.is_some(), "the case needs the index");
+    let mut probes = vec![point];
+    for r in poly.parts().iter().flatten() {
+        for a in r {
+            probes.extend([*a, [a[0].next_down(), a[1]], [a[0].next_up(), a[1]]]);
+        }
+    }
+    for p in &probes {
+        assert_eq!(poly.contains(p), poly.contains_by_edges(p), "at {p:?}");
+        for (a, b) in poly.parts().iter().flatten().flat_map(|r| rings::edges(r)) {
+            assert_eq!(
+                orient(a, b, p),
+                exact::big_orient(a, b, p),
+                "{a:?} {b:?} {p:?}"
+            );
+        }
+    }
+    // Outside both rings, as exact rational arithmetic says (Python's fractions, the same
+    // half-open ray test); the edge-by-edge test had said inside, the index outside.
+    assert!(!poly.contains_by_edges(&point), "the point is outside");
+}
