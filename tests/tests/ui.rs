@@ -436,3 +436,52 @@ fn a_mesh_in_the_3d_view() {
     let tri = h.state().current.clone().expect("a set");
     assert!(tri.set.iter().all(|p| p[2] == 0.0 && p[0] + p[1] <= 1.0));
 }
+
+#[test]
+fn generate_on_the_gpu_writes_the_cpu_phases_set() {
+    let Some(mut h) = harness(Settings {
+        shape: ShapeChoice::Rectangle,
+        radius: 0.02,
+        ..Settings::default()
+    }) else {
+        return;
+    };
+    wait_for_set(&mut h, 1);
+    h.get_by_label("generate on the GPU").click();
+    wait_for_set(&mut h, 2);
+    assert!(h.state().settings.gpu);
+    assert_eq!(h.state().settings.algorithm, "phases");
+    let twin = |params: &poisson_core::Params| {
+        let plan = poisson_core::phases::plan_dyn(params).expect("a phases plan");
+        plan.set(&plan.run(1))
+    };
+    let g = h.state().current.clone().expect("a set");
+    assert_eq!(g.params.algorithm, poisson_core::Algorithm::Phases);
+    assert!(g.set.len() > 1000, "{}", g.set.len());
+    assert!(
+        g.set == twin(&g.params),
+        "the GPU's set differs from the CPU twin's"
+    );
+    // Periodic and 3D: the device's set again.
+    h.state_mut().settings.periodic = true;
+    h.state_mut().settings.dim = 3;
+    h.state_mut().settings.radius = 0.1;
+    wait_for_set(&mut h, 3);
+    let g = h.state().current.clone().expect("a set");
+    assert_eq!((g.set.dim, g.params.periodic), (3, true));
+    assert!(
+        g.set == twin(&g.params),
+        "3D periodic: the GPU's set differs"
+    );
+    // A shape the phases algorithm does not take is a message, not a quiet run on the CPU.
+    h.state_mut().settings.shape = ShapeChoice::Mask("star".into());
+    for _ in 0..200 {
+        h.step();
+        if h.state().message.is_some() && !h.state().busy() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let message = h.state().message.clone().unwrap_or_default();
+    assert!(message.starts_with("generate on the GPU:"), "{message:?}");
+}

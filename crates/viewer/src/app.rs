@@ -170,7 +170,12 @@ impl ViewerApp {
         {
             Ok((params, mask, mesh)) => {
                 self.message = None;
-                self.worker.start(ctx, params, mask, mesh);
+                let device = if self.settings.gpu {
+                    worker::Device::Gpu(self.gpu.clone())
+                } else {
+                    worker::Device::Cpu
+                };
+                self.worker.start(ctx, params, mask, mesh, device);
             }
             Err(e) => self.message = Some(e.to_string()),
         }

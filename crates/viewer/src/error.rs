@@ -62,6 +62,9 @@ pub enum ViewerError {
     /// A mask with no inside pixel.
     #[error("mask has no dark pixels: nothing to sample (dark, opaque pixels are inside)")]
     MaskEmpty,
+    /// "Generate on the GPU" where it cannot run: no device, or a shape it does not take.
+    #[error("generate on the GPU: {0}")]
+    OnGpu(&'static str),
 }
 
 /// The viewer's results.

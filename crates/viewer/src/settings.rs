@@ -82,6 +82,9 @@ pub struct Settings {
     /// Draw 3D sets in the 3D view (orbit, zoom) rather than projected on two axes; sets on
     /// a mesh always are.
     pub view3d: bool,
+    /// Generate on the GPU: the phases algorithm on the window's own device, the same set as
+    /// phases on the CPU, byte for byte.
+    pub gpu: bool,
 }
 
 impl Default for Settings {
@@ -110,6 +113,7 @@ impl Default for Settings {
             invert: false,
             initial: None,
             view3d: false,
+            gpu: false,
         }
     }
 }
@@ -126,7 +130,7 @@ impl Settings {
             ),
         };
         format!(
-            "{}|{}|{:?}|{}|{}|{}|{}|{density}|{:?}",
+            "{}|{}|{:?}|{}|{}|{}|{}|{density}|{:?}|{}",
             self.radius,
             self.k,
             self.shape,
@@ -134,7 +138,8 @@ impl Settings {
             self.seed,
             self.periodic,
             self.dim,
-            self.initial
+            self.initial,
+            self.gpu
         )
     }
 }

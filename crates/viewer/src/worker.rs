@@ -9,6 +9,7 @@ use poisson_core::{
     Algorithm, Params, PointSet, Polygon, Sampler, Shape, ShapeKind, Spacing, field::Density,
     field::DensitySource, field::RadiusMap,
 };
+use poisson_gpu::Gpu;
 use poll_promise::Promise;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -129,7 +130,8 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), ViewerError> {
     params.k = s.k;
     params.seed = s.seed;
     params.periodic = s.periodic && s.shape == ShapeChoice::Rectangle;
-    params.algorithm = algorithm;
+    // The GPU runs the phases algorithm only (as the CLI's `--device gpu` implies it).
+    params.algorithm = if s.gpu { Algorithm::Phases } else { algorithm };
     let mask = match &s.shape {
         ShapeChoice::Rectangle => None,
         ShapeChoice::Circle => {
@@ -195,25 +197,62 @@ pub fn mask_sampler(params: &Params, mask: Arc<Mask>) -> poisson_core::Result<Sa
     Ok(params.sampler::<2>()?.with_shape(Shape::Custom(mask)))
 }
 
+/// Where a run generates its set.
+#[derive(Debug, Clone, Default)]
+pub enum Device {
+    /// On the CPU, every core.
+    #[default]
+    Cpu,
+    /// The phases algorithm on this device ("generate on the GPU"); `None` when the window
+    /// has none, which is an error, never a quiet run on the CPU.
+    Gpu(Option<Arc<Gpu>>),
+}
+
+/// The phases set of `params` on `gpu`: the bytes of the CPU twin
+/// ([`poisson_core::phases::PhasePlan::run`]). A box or periodic box in 1 to 3 dimensions;
+/// the plan's errors name the parameter, the device's its limit.
+///
+/// # Errors
+/// No device, a mask, and the plan's and the device's errors.
+pub fn generate_on_gpu(
+    params: &Params,
+    mask: Option<&Arc<Mask>>,
+    gpu: Option<&Gpu>,
+) -> Result<PointSet, ViewerError> {
+    let gpu = gpu.ok_or(ViewerError::OnGpu(
+        "this window has no wgpu device (start it with the wgpu renderer)",
+    ))?;
+    if mask.is_some() {
+        return Err(ViewerError::OnGpu(
+            "the phases algorithm takes a box or a periodic box, not a mask",
+        ));
+    }
+    let plan = poisson_core::phases::plan_dyn(params)?;
+    let run = poisson_gpu::phases::run(gpu, &plan)?;
+    Ok(plan.set(&run.grid))
+}
+
 /// Runs one generation; `Err` carries the message to show.
 ///
 /// # Errors
-/// Core errors and cancellation, as messages.
+/// Core and GPU errors and cancellation, as messages.
 pub fn generate(
     params: &Params,
     mask: Option<&Arc<Mask>>,
+    device: &Device,
     progress: &AtomicUsize,
     cancel: &AtomicBool,
 ) -> Result<Generated, ViewerError> {
     let t = Instant::now();
     let report = |p: &poisson_core::Progress| progress.store(p.samples, Ordering::Relaxed);
-    let set = match mask {
-        Some(m) => mask_sampler(params, Arc::clone(m)).and_then(|s| {
+    let set = match (device, mask) {
+        (Device::Gpu(gpu), _) => generate_on_gpu(params, mask, gpu.as_deref())?,
+        (Device::Cpu, Some(m)) => mask_sampler(params, Arc::clone(m)).and_then(|s| {
             s.generate_with(report, Some(cancel))
                 .map(|p| PointSet::from_points(&p))
-        }),
-        None => poisson_core::generate_dyn(params, report, Some(cancel)),
-    }?;
+        })?,
+        (Device::Cpu, None) => poisson_core::generate_dyn(params, report, Some(cancel))?,
+    };
     let secs = t.elapsed().as_secs_f64();
     let volume = mask.map_or_else(
         || params.volume(),
@@ -309,6 +348,7 @@ impl Worker {
         params: Params,
         mask: Option<Arc<Mask>>,
         mesh: Option<Arc<Mesh>>,
+        device: Device,
     ) {
         if let Some(c) = self.cancel.take() {
             c.store(true, Ordering::Relaxed);
@@ -324,7 +364,7 @@ impl Worker {
         std::thread::spawn(move || {
             let out = match &mesh {
                 Some(m) => crate::surface::generate(&params, m, &cancel),
-                None => generate(&params, mask.as_ref(), &progress, &cancel),
+                None => generate(&params, mask.as_ref(), &device, &progress, &cancel),
             };
             // The set goes on screen first; the slower statistics follow. Both promises get
             // a value on every path: a sender dropped unsent would panic the poll.

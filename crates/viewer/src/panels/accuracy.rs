@@ -40,7 +40,9 @@ impl AccuracyPanel {
                     let mut p = params.clone();
                     p.k = k;
                     let progress = std::sync::atomic::AtomicUsize::new(0);
-                    if let Ok(g) = worker::generate(&p, mask.as_ref(), &progress, &never) {
+                    if let Ok(g) =
+                        worker::generate(&p, mask.as_ref(), &worker::Device::Cpu, &progress, &never)
+                    {
                         rows.push((k, g.rho.unwrap_or(0.0), g.secs * 1e3));
                     }
                 }

@@ -36,13 +36,24 @@ impl ControlsPanel {
                 .text("k"),
         );
         self.shape_ui(ui, s);
-        egui::ComboBox::from_label("algorithm")
-            .selected_text(s.algorithm.clone())
-            .show_ui(ui, |ui| {
-                for a in poisson_core::Algorithm::ALL {
-                    ui.selectable_value(&mut s.algorithm, a.name().to_string(), a.name());
-                }
-            });
+        ui.add_enabled_ui(!s.gpu, |ui| {
+            egui::ComboBox::from_label("algorithm")
+                .selected_text(s.algorithm.clone())
+                .show_ui(ui, |ui| {
+                    for a in poisson_core::Algorithm::ALL {
+                        ui.selectable_value(&mut s.algorithm, a.name().to_string(), a.name());
+                    }
+                });
+        });
+        let gpu = ui
+            .checkbox(&mut s.gpu, "generate on the GPU")
+            .on_hover_text(
+                "The phases algorithm on this window's device (a box or a periodic box, \
+                 1 to 3 dimensions): the same set as phases on the CPU, byte for byte.",
+            );
+        if gpu.changed() && s.gpu {
+            s.algorithm = poisson_core::Algorithm::Phases.name().to_string();
+        }
         ui.horizontal(|ui| {
             ui.add(egui::DragValue::new(&mut s.seed).prefix("seed "));
             if ui.button("re-roll").clicked() {
