@@ -1,7 +1,8 @@
 //! Issue 26's figures: a sphere of about 1e5 triangles sampled at about 1e5 samples, on one
 //! and on two threads (median of 5 runs each), with rho and the largest gap over r; then the
 //! test meshes (sphere, torus, cube, a fold, 10x triangle sizes, two parts of areas 1 and 4)
-//! with their measures.
+//! with their measures; last, the set of one run given back as initial points (issue 30:
+//! each point's triangle found through the index of triangles by cell).
 //!
 //! `cargo run --release -p poisson-core --example mesh [-- RINGS SEGMENTS RADIUS]`
 //! (`MESH_K=30` for one k only)
@@ -60,6 +61,26 @@ fn main() {
             );
         }
     }
+    let set = MeshSampler::new(&mesh, Spacing::Radius(r))
+        .with_threads(1)
+        .generate()
+        .expect("the run");
+    let mut times = Vec::new();
+    for _ in 0..3 {
+        let t0 = Instant::now();
+        let again = MeshSampler::new(&mesh, Spacing::Radius(r))
+            .with_threads(1)
+            .with_initial(set.points.clone())
+            .generate()
+            .expect("the run from initial points");
+        times.push(t0.elapsed().as_secs_f64());
+        assert!(again.points.len() >= set.points.len());
+    }
+    println!(
+        "initial points: the {} samples given back, one thread, in {:.3} s (median of 3)",
+        set.points.len(),
+        common::median(times)
+    );
 }
 
 /// The test meshes' measures at k = 10 (`mesh_stats`, 40 probes a sample).

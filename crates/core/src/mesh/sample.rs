@@ -361,8 +361,16 @@ impl<'m> MeshSampler<'m> {
         let mut barycentric = Vec::with_capacity(expected);
         let field = matches!(rule, Rule::Field(..));
         let tolerance = ON_SURFACE * mesh.scale();
+        // Each initial point's triangle from an index of triangles by cell, built once (a
+        // scan of every triangle per point was 1e5 x 1e5 tests for 1e5 points).
+        let index = (!self.initial.is_empty())
+            .then(|| closest::TriangleIndex::new(mesh, tolerance))
+            .flatten();
         for (i, p) in self.initial.iter().enumerate() {
-            let (slot, uv, d2) = closest::nearest(mesh, p);
+            let (slot, uv, d2) = match &index {
+                Some(index) => index.nearest(mesh, p),
+                None => closest::nearest(mesh, p),
+            };
             if !(d2 <= tolerance * tolerance) {
                 return Err(Error::parameter_error(
                     "initial",
