@@ -141,6 +141,11 @@ impl<const N: usize> Growth<N> {
     ///
     /// `surface` is the 2D surface variant's first direction (cos, sin); without it the
     /// offsets come from the shell buffer.
+    ///
+    /// Kept out of line: inlined into [`Growth::grow`] its loop spilled more registers, and a
+    /// tiled one-thread run measured 5.7% slower than before the split into types (2.6%
+    /// out of line).
+    #[inline(never)]
     fn grow_grouped(
         &mut self,
         parent: &[f64; N],
