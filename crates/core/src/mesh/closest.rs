@@ -6,6 +6,10 @@
 
 use super::{Mesh, dot, sub};
 
+#[cfg(test)]
+#[path = "../../tests/shapes/mod.rs"]
+mod shapes;
+
 /// About this many cells per live triangle, at most [`MAX_CELLS`].
 const CELLS_PER_TRIANGLE: usize = 2;
 const MAX_CELLS: usize = 1 << 22;
@@ -153,20 +157,8 @@ impl TriangleIndex {
                 }
             }
         }
-        let mut starts = vec![0u32; total + 1];
-        for &(c, _) in &pairs {
-            starts[c as usize + 1] += 1;
-        }
-        for c in 0..total {
-            starts[c + 1] += starts[c];
-        }
-        let mut fill = starts.clone();
-        let mut slots = vec![0u32; pairs.len()];
         // Pairs come in slot order, so each cell's list is ascending.
-        for (c, slot) in pairs {
-            slots[fill[c as usize] as usize] = slot;
-            fill[c as usize] += 1;
-        }
+        let (starts, slots) = crate::grid::cell_lists(total, &pairs);
         Some(Self {
             starts,
             slots,
@@ -238,51 +230,14 @@ mod tests {
         assert!((u - 0.5).abs() < 1e-15 && (v - 0.5).abs() < 1e-15);
     }
 
-    /// A sphere of `n` x `2n` quads (two triangles each) and a flat grid beside it.
+    /// A latitude-longitude sphere (slivers at the poles) and a flat sheet, from the mesh
+    /// tests' shapes.
     fn meshes() -> Vec<Mesh> {
-        let mut out = Vec::new();
-        let n = 24;
-        let mut v = Vec::new();
-        for i in 0..=n {
-            for j in 0..2 * n {
-                let (t, f) = (
-                    core::f64::consts::PI * i as f64 / n as f64,
-                    core::f64::consts::PI * j as f64 / n as f64,
-                );
-                v.push([
-                    libm::sin(t) * libm::cos(f),
-                    libm::sin(t) * libm::sin(f),
-                    libm::cos(t),
-                ]);
-            }
-        }
-        let mut t = Vec::new();
-        for i in 0..n as u32 {
-            for j in 0..2 * n as u32 {
-                let (a, b) = (
-                    i * 2 * n as u32 + j,
-                    i * 2 * n as u32 + (j + 1) % (2 * n as u32),
-                );
-                let (c, d) = (a + 2 * n as u32, b + 2 * n as u32);
-                t.push([a, b, d]);
-                t.push([a, d, c]);
-            }
-        }
-        out.push(Mesh::new(v, t).expect("a sphere"));
-        let m = 40u32;
-        let v: Vec<[f64; 3]> = (0..=m)
-            .flat_map(|i| (0..=m).map(move |j| [f64::from(i) * 0.1, f64::from(j) * 0.1, 5.0]))
-            .collect();
-        let mut t = Vec::new();
-        for i in 0..m {
-            for j in 0..m {
-                let a = i * (m + 1) + j;
-                t.push([a, a + 1, a + m + 2]);
-                t.push([a, a + m + 2, a + m + 1]);
-            }
-        }
-        out.push(Mesh::new(v, t).expect("a plane"));
-        out
+        let xs = shapes::lin(0.0, 4.0, 41);
+        [shapes::sphere(1.0, 24, 48), shapes::sheet(&xs, &xs, 5.0)]
+            .into_iter()
+            .map(|(v, t)| Mesh::new(v, t).expect("a mesh"))
+            .collect()
     }
 
     #[test]
@@ -293,7 +248,7 @@ mod tests {
             let mut rng = crate::Rng::new(k as u64);
             let mut on = 0;
             for (i, p) in mesh.random_points(3000, 5).into_iter().enumerate() {
-                // On the surface, a few ulps off it, at a vertex, and well off it.
+                // On the surface, a few ulps off it, and well off it (the vertices follow).
                 let off = [0.0, 1e-12, 1e-3][i % 3] * (rng.next_f64() - 0.5);
                 let q = [p[0] + off, p[1] - off, p[2] + off];
                 let want = nearest(mesh, &q);

@@ -252,20 +252,8 @@ impl EdgeIndex {
             }
         }
         let cells = nx * g.dims[1];
-        let mut starts = vec![0u32; cells + 1];
-        for &(c, _) in &pairs {
-            starts[c as usize + 1] += 1;
-        }
-        for c in 0..cells {
-            starts[c + 1] += starts[c];
-        }
-        let mut fill = starts.clone();
-        let mut lists = vec![0u32; pairs.len()];
         // Pairs are in edge order, so each cell's list comes out ascending.
-        for (c, id) in pairs {
-            lists[fill[c as usize] as usize] = id;
-            fill[c as usize] += 1;
-        }
+        let (starts, lists) = crate::grid::cell_lists(cells, &pairs);
         self.state = (0..cells)
             .map(|c| {
                 if starts[c + 1] > starts[c] {
