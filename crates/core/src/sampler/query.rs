@@ -259,7 +259,12 @@ impl<const N: usize> Store<N> {
             Layout::Bucket { heads, next } => {
                 let (lists, lens) = self.bucket_lists(p, &c);
                 if let Cells::Dense { slots, strides } = heads {
-                    return match self.walk_dense(slots, strides, next, &lists, &lens, p) {
+                    let v = if N <= 4 {
+                        self.walk_dense4(slots, strides, next, &lists, &lens, p)
+                    } else {
+                        self.walk_dense(slots, strides, next, &lists, &lens, p)
+                    };
+                    return match v {
                         0 => None,
                         v => Some(self.points[v as usize]),
                     };
@@ -286,7 +291,7 @@ impl<const N: usize> Store<N> {
         p: &[f64; N],
     ) -> u32 {
         let g = &self.geom;
-        let (r2, reach2) = (g.r2, g.reach2);
+        let reach2 = g.reach2;
         let mut pos = [0usize; N];
         let mut acc = [0.0f64; N];
         let mut lin = [0u64; N];
@@ -304,12 +309,9 @@ impl<const N: usize> Store<N> {
                 if sum < reach2 {
                     let at = lin0 + cell * strides[axis];
                     if axis + 1 == N {
-                        let mut v = heads[at as usize];
-                        while v != 0 {
-                            if g.dist2(p, &self.points[v as usize]) < r2 {
-                                return v;
-                            }
-                            v = next[v as usize - 1];
+                        let v = self.first_in_bucket(heads[at as usize], next, p);
+                        if v != 0 {
+                            return v;
                         }
                     } else {
                         acc[axis] = sum;
@@ -324,6 +326,80 @@ impl<const N: usize> Store<N> {
                 axis -= 1;
             }
         }
+    }
+
+    /// The first sample of the bucket list starting at `head` closer than r to `p`, or 0: the
+    /// leaf of both dense walks. Always inlined: it is their innermost loop.
+    #[inline(always)]
+    fn first_in_bucket(&self, head: u32, next: &[u32], p: &[f64; N]) -> u32 {
+        let g = &self.geom;
+        let mut v = head;
+        while v != 0 {
+            if g.dist2(p, &self.points[v as usize]) < g.r2 {
+                return v;
+            }
+            v = next[v as usize - 1];
+        }
+        0
+    }
+
+    /// [`Self::walk_dense`] for up to four axes, as four nested loops (the missing leading
+    /// axes are one cell with no gap): the same cells in the same order, the same sums of
+    /// gaps (adding a zero is exact), so the same sample is found. The nested loops keep the
+    /// walk's state in registers, where the general walk indexes arrays by its axis; in 4D
+    /// that was 742 instructions and 17 mispredicted branches a test (cachegrind), most of
+    /// the run.
+    fn walk_dense4(
+        &self,
+        heads: &[u32],
+        strides: &[u64; N],
+        next: &[u32],
+        lists: &[[(u64, f64); 3]; N],
+        lens: &[usize; N],
+        p: &[f64; N],
+    ) -> u32 {
+        const ONE: [(u64, f64); 1] = [(0, 0.0)];
+        let g = &self.geom;
+        let reach2 = g.reach2;
+        let pad = 4 - N.min(4);
+        let axis = |i: usize| -> (&[(u64, f64)], u64) {
+            if i < pad {
+                (&ONE, 0)
+            } else {
+                (&lists[i - pad][..lens[i - pad]], strides[i - pad])
+            }
+        };
+        let ((l0, s0), (l1, s1), (l2, s2), (l3, s3)) = (axis(0), axis(1), axis(2), axis(3));
+        for &(c0, a0) in l0 {
+            if !(a0 < reach2) {
+                continue;
+            }
+            let b0 = c0 * s0;
+            for &(c1, g1) in l1 {
+                let a1 = a0 + g1;
+                if !(a1 < reach2) {
+                    continue;
+                }
+                let b1 = b0 + c1 * s1;
+                for &(c2, g2) in l2 {
+                    let a2 = a1 + g2;
+                    if !(a2 < reach2) {
+                        continue;
+                    }
+                    let b2 = b1 + c2 * s2;
+                    for &(c3, g3) in l3 {
+                        if !(a2 + g3 < reach2) {
+                            continue;
+                        }
+                        let v = self.first_in_bucket(heads[(b2 + c3 * s3) as usize], next, p);
+                        if v != 0 {
+                            return v;
+                        }
+                    }
+                }
+            }
+        }
+        0
     }
 
     /// Whether `pred` holds for some accepted sample that can be within r of `p` (every
@@ -353,8 +429,9 @@ impl<const N: usize> Store<N> {
     }
 
     /// Per axis of the bucket grid: the cell of `p` and each neighbour closer than r, with the
-    /// squared gap to it.
-    #[inline]
+    /// squared gap to it. Always inlined: returned by value from a call, its lists were a
+    /// `memcpy` per conflict test (5% of a 4D run's instructions under cachegrind).
+    #[inline(always)]
     fn bucket_lists(&self, p: &[f64; N], c: &[u64; N]) -> ([[(u64, f64); 3]; N], [usize; N]) {
         let g = &self.geom;
         let mut lists = [[(0u64, 0.0f64); 3]; N];
