@@ -196,6 +196,17 @@ pub struct Run {
     pub dispatches: usize,
 }
 
+/// The phases set of `plan` made on `gpu`: runs it ([`run`]) and writes the points from the
+/// grid, the same set as `--algorithm phases` on the CPU, byte for byte. The front ends that
+/// run once (the viewer, Python) call this; the ones that count dispatches call [`run`].
+///
+/// # Errors
+/// As [`run`].
+pub fn generate(gpu: &Gpu, plan: &PhasePlan) -> Result<poisson_core::PointSet> {
+    let run = run(gpu, plan)?;
+    Ok(plan.set(&run.grid))
+}
+
 /// Runs `plan` on `gpu`: its grid, the same words as [`PhasePlan::run`].
 ///
 /// # Errors

@@ -262,10 +262,8 @@ fn on_gpu(py: Python<'_>, p: &Params, adapter: Option<&str>) -> PyResult<PointSe
         let plan = poisson_core::phases::plan_dyn(p).map_err(value_error)?;
         let gpu =
             poisson_gpu::Gpu::new(adapter).map_err(|e| value_error(format!("device: {e}")))?;
-        let run = py
-            .detach(|| poisson_gpu::phases::run(&gpu, &plan))
-            .map_err(|e| value_error(format!("device: {e}")))?;
-        Ok(plan.set(&run.grid))
+        py.detach(|| poisson_gpu::phases::generate(&gpu, &plan))
+            .map_err(|e| value_error(format!("device: {e}")))
     }
     #[cfg(not(feature = "gpu"))]
     {

@@ -228,8 +228,7 @@ pub fn generate_on_gpu(
         ));
     }
     let plan = poisson_core::phases::plan_dyn(params)?;
-    let run = poisson_gpu::phases::run(gpu, &plan)?;
-    Ok(plan.set(&run.grid))
+    Ok(poisson_gpu::phases::generate(gpu, &plan)?)
 }
 
 /// Runs one generation; `Err` carries the message to show.
