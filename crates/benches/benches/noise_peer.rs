@@ -6,7 +6,7 @@
 //! `cargo bench -p poisson-benches --features blue-noise --bench noise_peer [-- SIDE ...]`
 
 use blue_noise::{BlueNoiseConfig, BlueNoiseGenerator};
-use poisson_measure::mask::{mask_levels, ranks_of};
+use poisson_measure::mask::{five_percent_steps, mask_levels, ranks_of};
 use poisson_noise::{Kind, Settings, generate};
 use std::time::Instant;
 
@@ -16,8 +16,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 fn worst(side: usize, ranks: &[u32]) -> f64 {
-    let levels: Vec<f64> = (1..20).map(|i| f64::from(i) * 0.05).collect();
-    mask_levels(&[side, side], ranks, &levels)
+    mask_levels(&[side, side], ranks, &five_percent_steps())
         .expect("a mask")
         .iter()
         .map(|s| s.low_band)

@@ -16,6 +16,13 @@ use rustfft::num_complex::Complex;
 /// The share of the principal frequency below which the low band lies.
 pub const LOW_BAND: f64 = 0.35;
 
+/// The threshold levels 5%, 10%, ..., 95%: every level a mask is held to be blue at (the
+/// levels the quality tests, the published-mask comparison and the peer benchmark measure).
+#[must_use]
+pub fn five_percent_steps() -> Vec<f64> {
+    (1..20).map(|i| f64::from(i) * 0.05).collect()
+}
+
 /// The spectrum of one threshold level of a mask.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LevelSpectrum {

@@ -4,19 +4,15 @@
 //! mask the figure is its worst low band over the levels 5%..95% (the measure, white
 //! noise 1); the medians over the 16 are compared.
 
-use poisson_measure::mask::{mask_levels, ranks_of};
+use poisson_measure::mask::{five_percent_steps, mask_levels, ranks_of};
 use poisson_noise::{Kind, Settings, generate};
 use std::path::PathBuf;
 
 const MASKS: u64 = 16;
 
-fn levels() -> Vec<f64> {
-    (1..20).map(|i| f64::from(i) * 0.05).collect()
-}
-
 /// The worst low band of a `side` x `side` mask over the levels.
 fn worst(side: usize, ranks: &[u32]) -> f64 {
-    mask_levels(&[side, side], ranks, &levels())
+    mask_levels(&[side, side], ranks, &five_percent_steps())
         .expect("a square mask's levels")
         .iter()
         .map(|s| s.low_band)

@@ -2,13 +2,8 @@
 //! mask is blue in each slice and along each pixel's time, the ranks are exact permutations,
 //! and the ranks are the same on every thread count.
 
-use poisson_measure::mask::{mask_levels, temporal};
+use poisson_measure::mask::{five_percent_steps, mask_levels, temporal};
 use poisson_noise::{Kind, Settings, generate, generate_channels};
-
-/// Levels 5%, 10%, ..., 95%.
-fn levels() -> Vec<f64> {
-    (1..20).map(|i| f64::from(i) * 0.05).collect()
-}
 
 fn is_permutation(ranks: &[u32]) -> bool {
     let mut seen = vec![false; ranks.len()];
@@ -28,7 +23,7 @@ fn every_level_of_a_2d_mask_is_blue() {
         )
         .unwrap();
         assert!(is_permutation(mask.ranks()), "{side}: not a permutation");
-        let spectra = mask_levels(&[side, side], mask.ranks(), &levels()).unwrap();
+        let spectra = mask_levels(&[side, side], mask.ranks(), &five_percent_steps()).unwrap();
         let worst = spectra.iter().map(|s| s.low_band).fold(0.0, f64::max);
         println!(
             "{side}x{side}: worst low band {worst:.4}: {:?}",
@@ -61,7 +56,7 @@ fn three_dimensional_masks_are_blue() {
     let dims = [32usize, 32, 32];
     let mask = generate(&Settings::new(&dims, Kind::VoidCluster).unwrap(), 1).unwrap();
     assert!(is_permutation(mask.ranks()));
-    let worst = mask_levels(&dims, mask.ranks(), &levels())
+    let worst = mask_levels(&dims, mask.ranks(), &five_percent_steps())
         .unwrap()
         .iter()
         .map(|s| s.low_band)
@@ -111,7 +106,7 @@ fn a_spatiotemporal_mask_is_blue_in_space_and_time() {
     for z in 0..16 {
         // Each slice as its own mask: its pixels ranked by their values.
         let ranks = poisson_measure::mask::ranks_of(&mask.ranks()[z * slice..(z + 1) * slice]);
-        for s in mask_levels(&[64, 64], &ranks, &levels()).unwrap() {
+        for s in mask_levels(&[64, 64], &ranks, &five_percent_steps()).unwrap() {
             worst = worst.max(s.low_band);
         }
     }

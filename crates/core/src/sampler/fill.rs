@@ -145,9 +145,7 @@ impl<const N: usize> Fill<N> {
                 self.cubes.push(lo);
             }
         }
-        self.verts = verts;
-        rng.shuffle(&mut self.cubes);
-        self.done = self.cubes.is_empty();
+        self.begin(verts, rng);
     }
 
     /// A tile's first level: cubes of at most a grid cell that tile `b`, the tile's part of
@@ -184,7 +182,15 @@ impl<const N: usize> Fill<N> {
                 self.cubes.push(lo);
             }
         }
-        self.verts = core::mem::take(verts);
+        let verts = core::mem::take(verts);
+        self.begin(verts, rng);
+    }
+
+    /// Starts a pass over the open cubes now held: gives back the scratch vertices,
+    /// shuffles the cubes (darts visit them in an order drawn from the run's generator) and
+    /// ends the fill when none is left.
+    fn begin(&mut self, verts: Vec<[f64; N]>, rng: &mut Rng) {
+        self.verts = verts;
         rng.shuffle(&mut self.cubes);
         self.done = self.cubes.is_empty();
     }
@@ -267,10 +273,8 @@ impl<const N: usize> Fill<N> {
         } else {
             cubes.clear();
         }
-        rng.shuffle(&mut cubes);
         self.cubes = cubes;
-        self.verts = verts;
-        self.done = self.cubes.is_empty();
+        self.begin(verts, rng);
     }
 
     /// The axes the next level halves, as a bit mask (bit i for axis i, the bits of a child's
