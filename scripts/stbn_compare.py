@@ -10,7 +10,9 @@ mask (Bevy reads the channels as independent random numbers), beside
 
 For each mask: the worst, over slices and the levels 5%..95%, of the slice pattern's mean
 periodogram over 0 < |f| < 0.35 sqrt(min(t, 1 - t)) cycles per pixel (white noise 1); and the
-mean over pixels of the temporal periodogram over 0 < |k| < 0.35 T / 2 (white noise 1).
+mean over pixels of the temporal periodogram over 0 < |k| < 0.35 T / 2 (white noise 1); and
+the values as a real field (each slice's periodogram below 0.35 sqrt(1/2) cycles per pixel,
+white noise 1), the measure a vector-valued texture is made for.
 
     python3 scripts/stbn_compare.py [path/to/poisson-lab]
 """
@@ -66,10 +68,28 @@ def temporal_low_band(volume):
     return power[band].mean()
 
 
+def field_low_band(volume):
+    """volume: (t, h, w) values; each slice as a real field with its mean removed, its
+    periodogram normalised by n times the variance of every value (white noise 1), averaged
+    over 0 < |f| < 0.35 sqrt(1/2) cycles per pixel (the band of a scalar mask's 50% level) and
+    over the slices: how blue the values are as numbers, not as thresholds."""
+    v = volume.astype(np.float64)
+    var = v.var()
+    fy = np.fft.fftfreq(v.shape[1])[:, None]
+    fx = np.fft.fftfreq(v.shape[2])[None, :]
+    f = np.sqrt(fx ** 2 + fy ** 2)
+    band = (f > 0) & (f < 0.35 * np.sqrt(0.5))
+    power = [
+        (np.abs(np.fft.fft2(s - s.mean())) ** 2 / (s.size * var))[band].mean() for s in v
+    ]
+    return float(np.mean(power))
+
+
 def measure(name, volume, scale):
     worst = max(slice_low_band(volume[z], lv) for z in range(volume.shape[0]) for lv in LEVELS)
     temporal = temporal_low_band(volume.astype(np.float64) / scale)
-    print(f"| {name} | {worst:.4f} | {temporal:.4f} |")
+    field = field_low_band(volume)
+    print(f"| {name} | {worst:.4f} | {temporal:.4f} | {field:.4f} |")
     return worst, temporal
 
 
@@ -80,8 +100,9 @@ def main():
     with tarfile.open(fileobj=io.BytesIO(crate), mode="r:gz") as tar:
         ktx = tar.extractfile(MEMBER).read()
     nvidia = read_ktx2(ktx)
-    print("| mask (128x128x32) | worst slice low band, levels 5%..95% | temporal low band |")
-    print("|---|---|---|")
+    print("| mask (128x128x32) | worst slice low band, levels 5%..95% | temporal low band"
+          " | values as a field, slice low band |")
+    print("|---|---|---|---|")
     for c, name in enumerate("RGB"):
         measure(f"NVIDIA STBN as shipped by bevy_pbr 0.17.0, channel {name}", nvidia[..., c], 256.0)
     with tempfile.TemporaryDirectory() as tmp:
