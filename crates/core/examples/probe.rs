@@ -3,7 +3,9 @@
 //! (defaults 2, 0.0025, 9; `K=..` sets k, `ALGO=..` the algorithm). `FRONT=1` prints the size of the active list
 //! instead. Without `THREADS` it times the one-grid run (`Sampler::iter`, as older commits
 //! did); `THREADS=n` times `Sampler::generate` on n threads (0: every core), tiled where the
-//! set is large enough, and `TILE=..` sets the tile size.
+//! set is large enough, and `TILE=..` sets the tile size. A first run (seed 0) warms up
+//! untimed, as the thinks driver's does; `WARMUP=0` skips it and
+//! `PER_RUN=1` prints each timed run's ns/sample.
 use poisson_core::Sampler;
 use std::time::Instant;
 
@@ -18,7 +20,11 @@ fn main() {
     }
     let mut per_sample = Vec::new();
     let mut per_candidate = 0.0;
-    for seed in 0..reps {
+    // The first run is a warm-up, not timed (as thinks' driver does): it pays for the
+    // allocator's first pages, which later runs reuse.
+    let warm = u64::from(std::env::var("WARMUP").map_or(true, |v| v != "0"));
+    for rep in (1 - warm)..=reps {
+        let seed = rep.saturating_sub(1);
         let (n, candidates, secs) = match dim {
             1 => run::<1>(r, seed),
             2 => run::<2>(r, seed),
@@ -29,8 +35,15 @@ fn main() {
                 std::process::exit(2);
             }
         };
+        if rep == 0 {
+            continue;
+        }
         per_sample.push(secs * 1e9 / n as f64);
         per_candidate = candidates as f64 / n as f64;
+    }
+    if std::env::var_os("PER_RUN").is_some() {
+        let runs: Vec<String> = per_sample.iter().map(|v| format!("{v:.0}")).collect();
+        println!("runs ns/sample: {}", runs.join(" "));
     }
     per_sample.sort_by(f64::total_cmp);
     println!(
