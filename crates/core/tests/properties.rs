@@ -468,3 +468,48 @@ fn million_seed_sweep() {
     }
     eprintln!("million-seed sweep: {seeds} seeds, {samples} 2D samples, no violation");
 }
+
+#[test]
+fn maximal_golden_hash_is_stable() {
+    // Maximal mode's streams: gap filling in the 2D and 3D slot grids and the 4D bucket
+    // grid, in 2D buckets (initial points closer than r share a cell) and in 3D tiles. Update only on a
+    // deliberate change of the stream, and say so in the changelog.
+    let maximal = Algorithm::Maximal;
+    let got = [
+        fnv(&Sampler::<2>::new(0.05)
+            .with_seed(2016)
+            .with_algorithm(maximal)
+            .generate()
+            .unwrap()),
+        fnv(&Sampler::<3>::new(0.2)
+            .with_seed(2016)
+            .with_algorithm(maximal)
+            .generate()
+            .unwrap()),
+        fnv(&Sampler::<4>::new(0.3)
+            .with_seed(2016)
+            .with_algorithm(maximal)
+            .generate()
+            .unwrap()),
+        fnv(&Sampler::<2>::new(0.05)
+            .with_seed(2016)
+            .with_algorithm(maximal)
+            .with_initial(vec![[0.5, 0.5], [0.52, 0.5], [0.1, 0.9]])
+            .generate()
+            .unwrap()),
+        fnv(&Sampler::<3>::new(0.04)
+            .with_seed(2016)
+            .with_algorithm(maximal)
+            .with_tile_size(256)
+            .generate()
+            .unwrap()),
+    ];
+    assert_eq!(got, MAXIMAL_GOLDEN, "a maximal stream changed");
+}
+const MAXIMAL_GOLDEN: [u64; 5] = [
+    2_144_766_450_556_180_193,
+    9_798_254_235_272_116_023,
+    13_042_368_686_594_896_455,
+    12_108_977_578_159_886_105,
+    14_301_519_645_663_946_539,
+];
