@@ -5,8 +5,9 @@
 //! of it) is here too.
 
 use super::area::Area;
+use super::buffers::{Gathered, RECENT, Recent};
 use super::drive::Grow;
-use super::query::{Gathered, RECENT, Recent, Store, euclid2};
+use super::query::{Store, euclid2};
 use super::shell::{GROUP, ShellBuffer, direction};
 use super::{Progress, SURFACE_EPS, Sampler, Samples};
 use crate::rng::Rng;

@@ -27,6 +27,7 @@ use std::sync::atomic::AtomicBool;
 
 mod algorithm;
 mod area;
+mod buffers;
 mod candidates;
 mod checks;
 mod count;

@@ -1,51 +1,13 @@
 //! The accepted samples in their background grid ([`Store`]): the grid's layout, insertion
 //! and the queries (the conflict test, a parent's gathered neighbourhood, the bucket walks).
 
+use super::buffers::{Gathered, RECENT, Recent, gather_min_k};
 use super::checks::Budget;
 use super::layout::{Layout, gather_reach2, layout, tile_layout};
 use super::{Algorithm, Sampler};
 use crate::domain::Aabb;
 use crate::error::Result;
 use crate::grid::{Cells, Geom, linear};
-
-/// Samples that blocked recent candidates, tested before the grid walk (see
-/// [`Store::conflicts_recent`]).
-pub(super) const RECENT: usize = 8;
-
-/// In 2D from this k up, a parent's neighbourhood is gathered once and its k candidates are
-/// tested against that short list, [`GROUP`] at a time; below it (and in other dimensions)
-/// each candidate walks the grid itself. The gather pays off once enough candidates share
-/// it: from k = 12 for the shell (its 3r window holds about 86 cells), from k = 6 for the
-/// surface variant (2r, about 46 cells), measured with `K=k ALGO=.. cargo run --release -p
-/// poisson-core --example probe`. Gathering in 3D reads some 1400 cells per parent and was
-/// measured twice as slow as the walk at k = 30.
-pub(super) fn gather_min_k(algorithm: Algorithm) -> usize {
-    if algorithm == Algorithm::Surface {
-        6
-    } else {
-        12
-    }
-}
-
-/// The samples within [`gather_reach2`] of the current parent (2D only).
-pub(super) struct Gathered<const N: usize> {
-    /// The first `len` entries are valid; the buffer holds one per offset of the parent's
-    /// window.
-    pub(super) points: Vec<[f64; N]>,
-    pub(super) len: usize,
-    /// The occupied cells of the parent's window, the first pass of [`Store::gather`].
-    pub(super) ids: Vec<u32>,
-    /// Whether each parent's neighbourhood is gathered and its candidates tested in groups
-    /// (2D, k >= [`gather_min_k`]); the result is the same either way.
-    pub(super) on: bool,
-}
-
-/// The samples that blocked the latest candidates (at infinity until filled), a ring whose
-/// next slot is `next`.
-pub(super) struct Recent<const N: usize> {
-    pub(super) points: [[f64; N]; RECENT],
-    pub(super) next: usize,
-}
 
 /// The accepted samples and the background grid that finds them near a point.
 pub(super) struct Store<const N: usize> {
@@ -260,7 +222,9 @@ impl<const N: usize> Store<N> {
                 let (lists, lens) = self.bucket_lists(p, &c);
                 if let Cells::Dense { slots, strides } = heads {
                     let v = if N <= 4 {
-                        self.walk_dense4(slots, strides, next, &lists, &lens, p)
+                        self.walk4(strides, &lists, &lens, |at| {
+                            self.first_in_bucket(slots[at], next, p)
+                        })
                     } else {
                         self.walk_dense(slots, strides, next, &lists, &lens, p)
                     };
@@ -344,28 +308,12 @@ impl<const N: usize> Store<N> {
     }
 
     /// [`Self::walk_dense`] for up to four axes, as four nested loops (the missing leading
-    /// axes are one cell with no gap): the same cells in the same order, the same sums of
-    /// gaps (adding a zero is exact), so the same sample is found. The nested loops keep the
-    /// walk's state in registers, where the general walk indexes arrays by its axis; in 4D
-    /// that was 742 instructions and 17 mispredicted branches a test (cachegrind), most of
-    /// the run.
-    fn walk_dense4(
-        &self,
-        heads: &[u32],
-        strides: &[u64; N],
-        next: &[u32],
-        lists: &[[(u64, f64); 3]; N],
-        lens: &[usize; N],
-        p: &[f64; N],
-    ) -> u32 {
-        self.walk4(strides, lists, lens, |at| {
-            self.first_in_bucket(heads[at], next, p)
-        })
-    }
-
-    /// The nested loops of [`Self::walk_dense4`] over the cells closer than r, axis 0
-    /// outermost (the order of [`Self::visit`]), each cell's linear index handed to `leaf`;
-    /// the first non-zero answer of `leaf` is returned, or 0.
+    /// axes are one cell with no gap): the same cells in the same order (axis 0 outermost,
+    /// as [`Self::visit`]), the same sums of gaps (adding a zero is exact). Each cell's
+    /// linear index goes to `leaf`; the first non-zero answer is returned, or 0. The nested
+    /// loops keep the walk's state in registers, where the general walk indexes arrays by
+    /// its axis; in 4D that was 742 instructions and 17 mispredicted branches a conflict
+    /// test (cachegrind), most of the run.
     #[inline(always)]
     fn walk4(
         &self,
@@ -577,120 +525,4 @@ fn first_within<'a, const N: usize>(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::super::run::Samples;
-    use super::*;
-
-    /// Every sample `near_any` offers around probes near each sample of a finished run, in
-    /// order, against the recursive walk's: the nested loops must offer the same samples in
-    /// the same order (a predicate stops at the same one). The number of samples offered.
-    fn nested_loops_offer_what_the_walk_offers<const N: usize>(s: &Sampler<N>) -> usize {
-        let mut run = Samples::start(s).expect("valid");
-        while run.advance() {}
-        let store = &run.store;
-        let Layout::Bucket { heads, next } = &store.layout else {
-            panic!("a bucket grid was expected");
-        };
-        assert!(matches!(heads, Cells::Dense { .. }), "a dense bucket grid");
-        let mut rng = crate::rng::Rng::new(3);
-        let mut offered = 0;
-        for p in run.points() {
-            for _ in 0..4 {
-                let mut q = *p;
-                for v in &mut q {
-                    *v += (rng.next_f64() - 0.5) * 3.0 * s.radius;
-                }
-                store.geom.wrap(&mut q);
-                let mut nested = Vec::new();
-                store.near_any(&q, |x| {
-                    nested.push(x.map(f64::to_bits));
-                    false
-                });
-                let c = store.geom.cell_of(&q);
-                let (lists, lens) = store.bucket_lists(&q, &c);
-                let mut walked = Vec::new();
-                let mut cur = [0u64; N];
-                store.visit(heads, next, &lists, &lens, 0, 0.0, &mut cur, &mut |x| {
-                    walked.push(x.map(f64::to_bits));
-                    false
-                });
-                assert_eq!(nested, walked, "probe {q:?}");
-                offered += nested.len();
-            }
-        }
-        offered
-    }
-
-    /// As [`nested_loops_offer_what_the_walk_offers`] for the slot grid: the index deltas
-    /// inside the grid against the per-axis offsets. The number of samples offered.
-    fn deltas_offer_what_the_offsets_offer<const N: usize>(s: &Sampler<N>) -> usize {
-        let mut run = Samples::start(s).expect("valid");
-        while run.advance() {}
-        let store = &run.store;
-        let Layout::Slot { slots, offs, .. } = &store.layout else {
-            panic!("a slot grid was expected");
-        };
-        let g = &store.geom;
-        let mut rng = crate::rng::Rng::new(5);
-        let mut offered = 0;
-        for p in run.points() {
-            for _ in 0..4 {
-                let mut q = *p;
-                for v in &mut q {
-                    *v += (rng.next_f64() - 0.5) * 3.0 * s.radius;
-                }
-                g.wrap(&mut q);
-                let mut got = Vec::new();
-                store.near_any(&q, |x| {
-                    got.push(x.map(f64::to_bits));
-                    false
-                });
-                let c = g.cell_of(&q);
-                let want: Vec<_> = offs
-                    .offsets
-                    .iter()
-                    .filter_map(|o| g.neighbour(&c, o))
-                    .map(|n| slots.get(&n))
-                    .filter(|&v| v != 0)
-                    .map(|v| store.points[v as usize].map(f64::to_bits))
-                    .collect();
-                assert_eq!(got, want, "probe {q:?}");
-                offered += got.len();
-            }
-        }
-        offered
-    }
-
-    #[test]
-    fn slot_deltas_offer_the_samples_of_the_offsets() {
-        let cases = [
-            deltas_offer_what_the_offsets_offer(&Sampler::<1>::new(0.01)),
-            deltas_offer_what_the_offsets_offer(&Sampler::<2>::new(0.03).with_periodic(true)),
-            deltas_offer_what_the_offsets_offer(&Sampler::<3>::new(0.08).with_seed(2)),
-            deltas_offer_what_the_offsets_offer(
-                &Sampler::<3>::new(0.1).with_periodic_axes([true, false, true]),
-            ),
-        ];
-        assert!(cases.iter().all(|&n| n > 0), "samples offered: {cases:?}");
-    }
-
-    #[test]
-    fn nested_loops_offer_the_samples_of_the_recursive_walk() {
-        let init2 = vec![[0.5, 0.5], [0.51, 0.5]];
-        let init3 = vec![[0.5; 3]];
-        let cases = [
-            nested_loops_offer_what_the_walk_offers(
-                &Sampler::<1>::new(0.01).with_initial(vec![[0.5]]),
-            ),
-            nested_loops_offer_what_the_walk_offers(&Sampler::<2>::new(0.04).with_initial(init2)),
-            nested_loops_offer_what_the_walk_offers(
-                &Sampler::<3>::new(0.1)
-                    .with_initial(init3)
-                    .with_periodic_axes([true, false, true]),
-            ),
-            nested_loops_offer_what_the_walk_offers(&Sampler::<4>::new(0.25).with_seed(4)),
-            nested_loops_offer_what_the_walk_offers(&Sampler::<4>::new(0.3).with_periodic(true)),
-        ];
-        assert!(cases.iter().all(|&n| n > 0), "samples offered: {cases:?}");
-    }
-}
+mod tests;
