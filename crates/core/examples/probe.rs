@@ -18,26 +18,25 @@ fn main() {
         front(r);
         return;
     }
-    let mut per_sample = Vec::new();
-    let mut per_candidate = 0.0;
+    let time = |seed: u64| match dim {
+        1 => run::<1>(r, seed),
+        2 => run::<2>(r, seed),
+        3 => run::<3>(r, seed),
+        4 => run::<4>(r, seed),
+        _ => {
+            eprintln!("probe: DIM must be 1 to 4, got {dim}");
+            std::process::exit(2);
+        }
+    };
     // The first run is a warm-up, not timed (as thinks' driver does): it pays for the
     // allocator's first pages, which later runs reuse.
-    let warm = u64::from(std::env::var("WARMUP").map_or(true, |v| v != "0"));
-    for rep in (1 - warm)..=reps {
-        let seed = rep.saturating_sub(1);
-        let (n, candidates, secs) = match dim {
-            1 => run::<1>(r, seed),
-            2 => run::<2>(r, seed),
-            3 => run::<3>(r, seed),
-            4 => run::<4>(r, seed),
-            _ => {
-                eprintln!("probe: DIM must be 1 to 4, got {dim}");
-                std::process::exit(2);
-            }
-        };
-        if rep == 0 {
-            continue;
-        }
+    if std::env::var("WARMUP").map_or(true, |v| v != "0") {
+        time(0);
+    }
+    let mut per_sample = Vec::new();
+    let mut per_candidate = 0.0;
+    for seed in 0..reps {
+        let (n, candidates, secs) = time(seed);
         per_sample.push(secs * 1e9 / n as f64);
         per_candidate = candidates as f64 / n as f64;
     }

@@ -223,7 +223,7 @@ impl<const N: usize> Store<N> {
                 if let Cells::Dense { slots, strides } = heads {
                     let v = if N <= 4 {
                         self.walk4(strides, &lists, &lens, |at| {
-                            self.first_in_bucket(slots[at], next, p)
+                            self.first_in_bucket(slots[at], next, |q| self.within_r(p, q))
                         })
                     } else {
                         self.walk_dense(slots, strides, next, &lists, &lens, p)
@@ -273,7 +273,8 @@ impl<const N: usize> Store<N> {
                 if sum < reach2 {
                     let at = lin0 + cell * strides[axis];
                     if axis + 1 == N {
-                        let v = self.first_in_bucket(heads[at as usize], next, p);
+                        let v =
+                            self.first_in_bucket(heads[at as usize], next, |q| self.within_r(p, q));
                         if v != 0 {
                             return v;
                         }
@@ -292,19 +293,30 @@ impl<const N: usize> Store<N> {
         }
     }
 
-    /// The first sample of the bucket list starting at `head` closer than r to `p`, or 0: the
-    /// leaf of both dense walks. Always inlined: it is their innermost loop.
+    /// The first sample of the bucket list starting at `head` for which `pred` holds, or 0:
+    /// the leaf of every bucket walk (the conflict test's and `near_any`'s). Always inlined:
+    /// it is their innermost loop.
     #[inline(always)]
-    fn first_in_bucket(&self, head: u32, next: &[u32], p: &[f64; N]) -> u32 {
-        let g = &self.geom;
+    fn first_in_bucket(
+        &self,
+        head: u32,
+        next: &[u32],
+        mut pred: impl FnMut(&[f64; N]) -> bool,
+    ) -> u32 {
         let mut v = head;
         while v != 0 {
-            if g.dist2(p, &self.points[v as usize]) < g.r2 {
+            if pred(&self.points[v as usize]) {
                 return v;
             }
             v = next[v as usize - 1];
         }
         0
+    }
+
+    /// Whether `q` is closer than r to `p`: the conflict test's predicate.
+    #[inline(always)]
+    fn within_r(&self, p: &[f64; N], q: &[f64; N]) -> bool {
+        self.geom.dist2(p, q) < self.geom.r2
     }
 
     /// [`Self::walk_dense`] for up to four axes, as four nested loops (the missing leading
@@ -407,15 +419,10 @@ impl<const N: usize> Store<N> {
                 {
                     // The nested loops, in the recursive walk's order (maximal mode's
                     // cover tests with initial points spent half their time recursing).
+                    // `pred` goes in through a closure: passed as `&mut pred` the leaf was
+                    // measured 15% slower in 4D maximal mode.
                     let found = self.walk4(strides, &lists, &lens, |at| {
-                        let mut v = slots[at];
-                        while v != 0 {
-                            if pred(&self.points[v as usize]) {
-                                return v;
-                            }
-                            v = next[v as usize - 1];
-                        }
-                        0
+                        self.first_in_bucket(slots[at], next, |q| pred(q))
                     });
                     return found != 0;
                 }
@@ -485,15 +492,7 @@ impl<const N: usize> Store<N> {
     ) -> bool {
         let g = &self.geom;
         if axis == N {
-            let mut v = heads.get(cur);
-            while v != 0 {
-                let i = v as usize - 1;
-                if hit(&self.points[v as usize]) {
-                    return true;
-                }
-                v = next[i];
-            }
-            return false;
+            return self.first_in_bucket(heads.get(cur), next, |q| hit(q)) != 0;
         }
         for &(cell, gap2) in &lists[axis][..lens[axis]] {
             let acc2 = acc + gap2;

@@ -4,18 +4,19 @@
 use super::super::run::Samples;
 use super::*;
 
-/// Every sample `near_any` offers around probes near each sample of a finished run, in
-/// order, against the recursive walk's: the nested loops must offer the same samples in
-/// the same order (a predicate stops at the same one). The number of samples offered.
-fn nested_loops_offer_what_the_walk_offers<const N: usize>(s: &Sampler<N>) -> usize {
+/// Runs `s` to its end, then at probes near each of its samples (four a sample, up to 1.5 r
+/// off on each axis, wrapped) checks that `near_any` offers exactly the samples `plain`
+/// lists there, in the same order (so a predicate stops at the same one). The number of
+/// samples offered.
+fn offers_match<const N: usize>(
+    s: &Sampler<N>,
+    seed: u64,
+    plain: impl Fn(&Store<N>, &[f64; N]) -> Vec<[u64; N]>,
+) -> usize {
     let mut run = Samples::start(s).expect("valid");
     while run.advance() {}
     let store = &run.store;
-    let Layout::Bucket { heads, next } = &store.layout else {
-        panic!("a bucket grid was expected");
-    };
-    assert!(matches!(heads, Cells::Dense { .. }), "a dense bucket grid");
-    let mut rng = crate::rng::Rng::new(3);
+    let mut rng = crate::rng::Rng::new(seed);
     let mut offered = 0;
     for p in run.points() {
         for _ in 0..4 {
@@ -24,64 +25,53 @@ fn nested_loops_offer_what_the_walk_offers<const N: usize>(s: &Sampler<N>) -> us
                 *v += (rng.next_f64() - 0.5) * 3.0 * s.radius;
             }
             store.geom.wrap(&mut q);
-            let mut nested = Vec::new();
-            store.near_any(&q, |x| {
-                nested.push(x.map(f64::to_bits));
-                false
-            });
-            let c = store.geom.cell_of(&q);
-            let (lists, lens) = store.bucket_lists(&q, &c);
-            let mut walked = Vec::new();
-            let mut cur = [0u64; N];
-            store.visit(heads, next, &lists, &lens, 0, 0.0, &mut cur, &mut |x| {
-                walked.push(x.map(f64::to_bits));
-                false
-            });
-            assert_eq!(nested, walked, "probe {q:?}");
-            offered += nested.len();
-        }
-    }
-    offered
-}
-
-/// As [`nested_loops_offer_what_the_walk_offers`] for the slot grid: the index deltas
-/// inside the grid against the per-axis offsets. The number of samples offered.
-fn deltas_offer_what_the_offsets_offer<const N: usize>(s: &Sampler<N>) -> usize {
-    let mut run = Samples::start(s).expect("valid");
-    while run.advance() {}
-    let store = &run.store;
-    let Layout::Slot { slots, offs, .. } = &store.layout else {
-        panic!("a slot grid was expected");
-    };
-    let g = &store.geom;
-    let mut rng = crate::rng::Rng::new(5);
-    let mut offered = 0;
-    for p in run.points() {
-        for _ in 0..4 {
-            let mut q = *p;
-            for v in &mut q {
-                *v += (rng.next_f64() - 0.5) * 3.0 * s.radius;
-            }
-            g.wrap(&mut q);
             let mut got = Vec::new();
             store.near_any(&q, |x| {
                 got.push(x.map(f64::to_bits));
                 false
             });
-            let c = g.cell_of(&q);
-            let want: Vec<_> = offs
-                .offsets
-                .iter()
-                .filter_map(|o| g.neighbour(&c, o))
-                .map(|n| slots.get(&n))
-                .filter(|&v| v != 0)
-                .map(|v| store.points[v as usize].map(f64::to_bits))
-                .collect();
-            assert_eq!(got, want, "probe {q:?}");
+            assert_eq!(got, plain(store, &q), "probe {q:?}");
             offered += got.len();
         }
     }
     offered
+}
+
+/// The dense bucket grid's nested loops against the recursive walk.
+fn nested_loops_offer_what_the_walk_offers<const N: usize>(s: &Sampler<N>) -> usize {
+    offers_match(s, 3, |store, q| {
+        let Layout::Bucket { heads, next } = &store.layout else {
+            panic!("a bucket grid was expected");
+        };
+        assert!(matches!(heads, Cells::Dense { .. }), "a dense bucket grid");
+        let c = store.geom.cell_of(q);
+        let (lists, lens) = store.bucket_lists(q, &c);
+        let mut walked = Vec::new();
+        let mut cur = [0u64; N];
+        store.visit(heads, next, &lists, &lens, 0, 0.0, &mut cur, &mut |x| {
+            walked.push(x.map(f64::to_bits));
+            false
+        });
+        walked
+    })
+}
+
+/// The slot grid's index deltas inside the grid against the per-axis offsets.
+fn deltas_offer_what_the_offsets_offer<const N: usize>(s: &Sampler<N>) -> usize {
+    offers_match(s, 5, |store, q| {
+        let Layout::Slot { slots, offs, .. } = &store.layout else {
+            panic!("a slot grid was expected");
+        };
+        let g = &store.geom;
+        let c = g.cell_of(q);
+        offs.offsets
+            .iter()
+            .filter_map(|o| g.neighbour(&c, o))
+            .map(|n| slots.get(&n))
+            .filter(|&v| v != 0)
+            .map(|v| store.points[v as usize].map(f64::to_bits))
+            .collect()
+    })
 }
 
 #[test]
