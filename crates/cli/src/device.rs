@@ -23,6 +23,17 @@ pub fn params(sample: &SampleArgs) -> Result<Params> {
     sample_params(&sample)
 }
 
+/// Opens the adapter `--device gpu` runs on: errors name `--device` (and `--adapter`).
+///
+/// # Errors
+/// No adapter, or none matching `adapter`.
+pub fn open(adapter: Option<&str>) -> Result<poisson_gpu::Gpu> {
+    poisson_gpu::Gpu::new(adapter).map_err(|e| match adapter {
+        Some(a) => anyhow!("{DEVICE} gpu {ADAPTER} {a:?}: {e}"),
+        None => anyhow!("{DEVICE} gpu: {e}"),
+    })
+}
+
 /// An open device and a plan to run on it.
 pub struct OnGpu {
     /// The device.
@@ -38,10 +49,7 @@ impl OnGpu {
     /// The plan's parameter errors, no adapter, an adapter whose limits the grid passes.
     pub fn open(params: &Params, adapter: Option<&str>) -> Result<Self> {
         let plan = plan_dyn(params).map_err(|e| user_error(&e))?;
-        let gpu = poisson_gpu::Gpu::new(adapter).map_err(|e| match adapter {
-            Some(a) => anyhow!("{DEVICE} gpu {ADAPTER} {a:?}: {e}"),
-            None => anyhow!("{DEVICE} gpu: {e}"),
-        })?;
+        let gpu = open(adapter)?;
         poisson_gpu::phases::check_limits(&gpu, &plan).map_err(|e| user_error(&e))?;
         Ok(Self { gpu, plan })
     }

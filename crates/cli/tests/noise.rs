@@ -15,24 +15,22 @@ fn npy_ranks(path: &std::path::Path) -> (Vec<usize>, Vec<u32>) {
     poisson_io::read_mask_npy(&std::fs::read(path).expect("the .npy")).expect("a mask .npy")
 }
 
+/// The golden mask (64x64, seed 7) made with `extra` flags, as its shape and ranks.
+fn golden_mask(extra: &[&str], name: &str) -> (Vec<usize>, Vec<u32>) {
+    let out = tmp(&format!("{name}.npy"));
+    let mut args = vec!["noise", "--size", "64x64", "--seed", "7"];
+    args.extend_from_slice(extra);
+    args.extend_from_slice(&["--out", out.to_str().expect("a UTF-8 path")]);
+    let o = run(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    npy_ranks(&out)
+}
+
 #[test]
 fn the_golden_mask_is_the_same_on_every_thread_count() {
     let mut hashes = Vec::new();
     for threads in ["1", "2", "3"] {
-        let out = tmp(&format!("golden-{threads}.npy"));
-        let o = run(&[
-            "noise",
-            "--size",
-            "64x64",
-            "--seed",
-            "7",
-            "--threads",
-            threads,
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert!(o.status.success(), "{}", stderr(&o));
-        let (shape, ranks) = npy_ranks(&out);
+        let (shape, ranks) = golden_mask(&["--threads", threads], &format!("golden-{threads}"));
         assert_eq!(shape, vec![64, 64]);
         let mut sorted = ranks.clone();
         sorted.sort_unstable();
@@ -49,6 +47,40 @@ fn the_golden_mask_is_the_same_on_every_thread_count() {
 }
 
 const GOLDEN_64_SEED_7: u64 = 0xf9b3_37f3_a66f_4cf7;
+
+#[test]
+fn the_gpu_writes_the_cpus_bytes() {
+    if std::env::var_os("POISSON_LAB_SKIP_GPU").is_some_and(|v| v == "1") {
+        eprintln!("SKIPPED: POISSON_LAB_SKIP_GPU=1, noise --device gpu did not run");
+        return;
+    }
+    let mut files = Vec::new();
+    for device in ["cpu", "gpu"] {
+        let out = tmp(&format!("device-{device}.npy"));
+        let o = run(&[
+            "noise",
+            "--size",
+            "40x24",
+            "--channels",
+            "2",
+            "--seed",
+            "3",
+            "--device",
+            device,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{device}: {}", stderr(&o));
+        files.push(std::fs::read(&out).expect("the .npy"));
+    }
+    assert!(
+        files[0] == files[1],
+        "--device gpu wrote other bytes than the CPU"
+    );
+    // The golden mask, on the device.
+    let (_, ranks) = golden_mask(&["--device", "gpu"], "golden-gpu");
+    assert_eq!(fnv(ranks), GOLDEN_64_SEED_7);
+}
 
 #[test]
 fn a_sixteen_bit_png_keeps_every_rank_and_its_histogram_is_flat() {
@@ -355,6 +387,25 @@ fn bad_input_is_one_line_exit_2_and_no_file() {
     fails_cleanly(
         &["noise", "--channels", "5", "--out", o],
         "--channels",
+        &out,
+    );
+    fails_cleanly(&["noise", "--device", "tpu", "--out", o], "--device", &out);
+    fails_cleanly(
+        &["noise", "--device", "gpu", "--values", "unit2", "--out", o],
+        "--device",
+        &out,
+    );
+    fails_cleanly(
+        &[
+            "noise",
+            "--device",
+            "gpu",
+            "--adapter",
+            "no such adapter",
+            "--out",
+            o,
+        ],
+        "--device",
         &out,
     );
     let tiff = tmp("bad.tiff");

@@ -202,4 +202,26 @@ impl Gpu {
             entries: &entries,
         })
     }
+
+    /// Checks that a storage buffer of `bytes` fits this adapter (its storage binding and
+    /// buffer size limits); otherwise a [`GpuError::Parameter`] naming `device`, whose text
+    /// is `message(limit, limit's name)`.
+    ///
+    /// # Errors
+    /// As above.
+    pub fn check_buffer(&self, bytes: u64, message: impl Fn(u64, &str) -> String) -> Result<()> {
+        let limits = [
+            (
+                "max_storage_buffer_binding_size",
+                self.limits.max_storage_buffer_binding_size,
+            ),
+            ("max_buffer_size", self.limits.max_buffer_size),
+        ];
+        for (name, limit) in limits {
+            if bytes > limit {
+                return Err(GpuError::parameter_error("device", message(limit, name)));
+            }
+        }
+        Ok(())
+    }
 }

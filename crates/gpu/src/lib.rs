@@ -9,6 +9,7 @@
 mod context;
 pub mod dither;
 mod error;
+pub mod noise;
 pub mod phases;
 pub mod render;
 pub mod shaders;

@@ -44,26 +44,14 @@ fn params(plan: &PhasePlan, step: &Step) -> [u32; 32] {
 pub fn check_limits(gpu: &Gpu, plan: &PhasePlan) -> Result<()> {
     // The grid, or the searches' places (3 words a cell), the larger buffer.
     let bytes = (plan.cell_count() * plan.lattice.dim.max(3) * 4) as u64;
-    let limits = [
-        (
-            "max_storage_buffer_binding_size",
-            gpu.limits.max_storage_buffer_binding_size,
-        ),
-        ("max_buffer_size", gpu.limits.max_buffer_size),
-    ];
-    for (name, limit) in limits {
-        if bytes > limit {
-            return Err(GpuError::parameter_error(
-                "device",
-                format!(
-                    "gpu: the phases grid needs {bytes} bytes ({} cells) and adapter {} allows \
-                     {limit} ({name}); use a larger radius or the CPU",
-                    plan.cell_count(),
-                    adapter_summary(&gpu.info)
-                ),
-            ));
-        }
-    }
+    gpu.check_buffer(bytes, |limit, name| {
+        format!(
+            "gpu: the phases grid needs {bytes} bytes ({} cells) and adapter {} allows \
+             {limit} ({name}); use a larger radius or the CPU",
+            plan.cell_count(),
+            adapter_summary(&gpu.info)
+        )
+    })?;
     let widest = plan
         .steps()
         .iter()

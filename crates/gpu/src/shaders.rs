@@ -11,6 +11,9 @@ pub const DITHER: &str = include_str!("../../../shaders/dither.wgsl");
 /// `shaders/phases.wgsl`: one step of the exact phases sampler (compute).
 pub const PHASES: &str = include_str!("../../../shaders/phases.wgsl");
 
+/// `shaders/noise.wgsl`: void-and-cluster's whole loop, one workgroup a lane (compute).
+pub const NOISE: &str = include_str!("../../../shaders/noise.wgsl");
+
 /// `shaders/trace.wgsl`: the distribution ray tracer (compute).
 pub const TRACE: &str = include_str!("../../../shaders/trace.wgsl");
 
@@ -18,13 +21,14 @@ pub const TRACE: &str = include_str!("../../../shaders/trace.wgsl");
 pub const SURFACE: &str = include_str!("../../../shaders/surface.wgsl");
 
 /// Every shipped shader as `(file name, source)`, for validation.
-pub const ALL: [(&str, &str); 6] = [
+pub const ALL: [(&str, &str); 7] = [
     ("surface.wgsl", SURFACE),
     ("points.wgsl", POINTS),
     ("dither.wgsl", DITHER),
     ("spectrum.wgsl", SPECTRUM),
     ("trace.wgsl", TRACE),
     ("phases.wgsl", PHASES),
+    ("noise.wgsl", NOISE),
 ];
 
 /// A shader module from one of the sources above.

@@ -88,8 +88,8 @@ impl<'k> Field<'k> {
 /// The tiles the search keeps a minimum for.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Tiles {
-    side: [usize; 3],
-    count: [usize; 3],
+    pub side: [usize; 3],
+    pub count: [usize; 3],
 }
 
 impl Tiles {

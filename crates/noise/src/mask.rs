@@ -1,10 +1,8 @@
-//! A mask (every pixel's rank) and how one is made.
+//! A mask: every pixel's rank, an exact permutation, and its quantised forms.
 
 use crate::dither::Thresholds;
 use crate::error::{NoiseError, Result};
-use crate::settings::{Kind, Settings};
 use crate::shape::Shape;
-use crate::{kernel, rank};
 
 /// A mask: every pixel's rank, a permutation of `0..n`.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -94,55 +92,4 @@ impl Mask {
             values: self.quantised(16),
         })
     }
-}
-
-/// Makes the mask `settings` describes. `threads` (at least 1) only changes the time: the
-/// ranks are the same on any count.
-///
-/// # Errors
-/// None beyond those of building `settings`; the result keeps the signature of the other
-/// front-end calls.
-pub fn generate(settings: &Settings, threads: usize) -> Result<Mask> {
-    let shape = settings.shape;
-    let st = settings.kind == Kind::Stbn;
-    let k = if st {
-        kernel::Kernel::spatiotemporal(&shape, settings.sigma, settings.time_sigma)
-    } else {
-        kernel::Kernel::gaussian(&shape, settings.sigma)
-    };
-    let ranks = rank::void_and_cluster(shape, &k, st, settings.seed, threads.max(1));
-    Ok(Mask { shape, ranks })
-}
-
-/// `channels` independent masks (seeds `seed`, `seed + 1`, ...), made side by side on up to
-/// `threads` threads; the same masks on any count.
-///
-/// # Errors
-/// As [`generate`].
-pub fn generate_channels(
-    settings: &Settings,
-    channels: usize,
-    threads: usize,
-) -> Result<Vec<Mask>> {
-    let threads = threads.max(1);
-    let each =
-        |c: usize, t: usize| generate(&settings.with_seed(settings.seed.wrapping_add(c as u64)), t);
-    if threads == 1 || channels <= 1 {
-        return (0..channels).map(|c| each(c, threads)).collect();
-    }
-    let mut out: Vec<Option<Result<Mask>>> = vec![None; channels];
-    std::thread::scope(|s| {
-        for group in out.chunks_mut(channels.div_ceil(threads)).enumerate() {
-            let (g, slots) = group;
-            let first = g * channels.div_ceil(threads);
-            s.spawn(move || {
-                for (j, slot) in slots.iter_mut().enumerate() {
-                    *slot = Some(each(first + j, 1));
-                }
-            });
-        }
-    });
-    out.into_iter()
-        .map(|m| m.expect("every channel is made"))
-        .collect()
 }

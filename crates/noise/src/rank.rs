@@ -13,52 +13,31 @@
 
 use crate::field::{Extreme, Field, Tiles};
 use crate::kernel::Kernel;
+use crate::plan::Plan;
 use crate::shape::Shape;
-use poisson_core::Rng;
 
-/// The prototype's share of the pixels (Ulichney starts from a sparse random pattern: 10%).
-const PROTOTYPE_SHARE: usize = 10;
-
-/// The most swaps the prototype makes, per pixel (it settles in far fewer; this only bounds
-/// the loop).
-const SWAPS_PER_PIXEL: usize = 4;
-
-/// The void-and-cluster ranks of `shape` under `kernel`: a permutation of `0..n`.
-pub(crate) fn void_and_cluster(
-    shape: Shape,
-    kernel: &Kernel,
-    spatiotemporal: bool,
-    seed: u64,
-    threads: usize,
-) -> Vec<u32> {
+/// The void-and-cluster ranks of `plan` run on the CPU, as the two lists
+/// [`Plan::ranks`] takes: the prototype's pixels as removed, the others as added.
+pub(crate) fn void_and_cluster(plan: &Plan, threads: usize) -> (Vec<u32>, Vec<u32>) {
+    let (shape, kernel, tiles) = (plan.shape, &plan.kernel, plan.tiles);
     let n = shape.pixels();
-    let mut rng = Rng::new(seed);
-    // A random priority per pixel breaks ties; `order` maps a priority back to its pixel.
-    let mut order: Vec<u32> = (0..n as u32).collect();
-    rng.shuffle(&mut order);
-    let mut prio = vec![0u32; n];
-    for (p, &i) in order.iter().enumerate() {
-        prio[i as usize] = p as u32;
-    }
-    let tiles = Tiles::new(&shape, spatiotemporal);
-    let ones = (n / PROTOTYPE_SHARE).max(1);
+    let ones = plan.prototype.len();
+    let prio = &plan.prio;
     let mut field = Field::new(shape, kernel);
-    let mut pick: Vec<u32> = (0..n as u32).collect();
-    rng.shuffle(&mut pick);
-    for &i in &pick[..ones] {
+    for &i in &plan.prototype {
         field.toggle(i as usize);
     }
     let mut step = Step {
         shape,
         kernel,
         tiles,
-        prio: &prio,
-        order: &order,
+        prio,
+        order: &plan.order,
         touched: Vec::new(),
     };
-    let mut clusters = Extreme::new(true, tiles, &field, &prio);
-    let mut voids = Extreme::new(false, tiles, &field, &prio);
-    step.relax(&mut field, &mut clusters, &mut voids, n * SWAPS_PER_PIXEL);
+    let mut clusters = Extreme::new(true, tiles, &field, prio);
+    let mut voids = Extreme::new(false, tiles, &field, prio);
+    step.relax(&mut field, &mut clusters, &mut voids, plan.most_swaps());
     drop(voids);
 
     let grow_field = field.clone();
@@ -73,7 +52,7 @@ pub(crate) fn void_and_cluster(
         b.grow(grow_field, &mut out);
         out
     };
-    let (removed, added) = if threads >= 2 {
+    if threads >= 2 {
         std::thread::scope(|s| {
             let h = s.spawn(shrink);
             let added = grow();
@@ -81,16 +60,7 @@ pub(crate) fn void_and_cluster(
         })
     } else {
         (shrink(), grow())
-    };
-    let mut ranks = vec![0u32; n];
-    // `removed` is in removal order: the last removed is rank 0.
-    for (k, &i) in removed.iter().rev().enumerate() {
-        ranks[i as usize] = k as u32;
     }
-    for (k, &i) in added.iter().enumerate() {
-        ranks[i as usize] = (ones + k) as u32;
-    }
-    ranks
 }
 
 /// What every step needs: the geometry, the tie-break priorities and a scratch list.

@@ -91,6 +91,12 @@ impl Settings {
         self
     }
 
+    /// The seed.
+    #[must_use]
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
     /// The shape.
     #[must_use]
     pub fn shape(&self) -> Shape {

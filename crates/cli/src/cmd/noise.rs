@@ -2,9 +2,10 @@
 //! PNG slices or .npy.
 
 use super::mask_file;
-use crate::flags::names::{BITS, CHANNELS, KIND, OUT, SIZE, VALUES};
+use crate::flags::Device;
+use crate::flags::names::{BITS, CHANNELS, DEVICE, KIND, OUT, SIZE, VALUES};
 use crate::flags::{NoiseArgs, user_error};
-use anyhow::{Result, bail};
+use anyhow::{Result, anyhow, bail};
 use poisson_noise::{Kind, Settings, generate_channels};
 use std::time::Instant;
 
@@ -63,6 +64,12 @@ pub fn run(a: &NoiseArgs) -> Result<()> {
         other => bail!("{VALUES} must be scalar, unit2 or unit3, got {other:?}"),
     };
     if let Some(dim) = vector {
+        if a.device == Device::Gpu {
+            bail!(
+                "{DEVICE} gpu makes scalar masks ({VALUES} scalar); {VALUES} {} runs on the CPU",
+                a.values
+            );
+        }
         if a.channels != 1 {
             bail!(
                 "{CHANNELS}: a unit-vector mask ({VALUES} {}) has its components as channels; give 1, got {}",
@@ -84,12 +91,30 @@ pub fn run(a: &NoiseArgs) -> Result<()> {
         );
         return Ok(());
     }
-    let t = Instant::now();
-    let masks = generate_channels(&s, a.channels, threads).map_err(|e| user_error(&e))?;
-    let secs = t.elapsed().as_secs_f64();
+    let (masks, secs, on) = if a.device == Device::Gpu {
+        let gpu = crate::device::open(a.adapter.as_deref())?;
+        poisson_gpu::noise::check_limits(&gpu, &s, a.channels).map_err(|e| user_error(&e))?;
+        let t = Instant::now();
+        let (masks, counts) = poisson_gpu::noise::generate_channels(&gpu, &s, a.channels)
+            .map_err(|e| anyhow!("{DEVICE} gpu: {}", crate::flags::message(&e)))?;
+        let on = format!(
+            "the GPU ({}, {} dispatches)",
+            poisson_gpu::adapter_summary(&gpu.info),
+            counts.dispatches
+        );
+        (masks, t.elapsed().as_secs_f64(), on)
+    } else {
+        let t = Instant::now();
+        let masks = generate_channels(&s, a.channels, threads).map_err(|e| user_error(&e))?;
+        (
+            masks,
+            t.elapsed().as_secs_f64(),
+            format!("{threads} thread(s)"),
+        )
+    };
     let files = mask_file::write(OUT, &a.out, &masks, a.bits)?;
     println!(
-        "{} {} mask, {} channel(s), {} ranks each in {secs:.3} s on {threads} thread(s) -> {}{}",
+        "{} {} mask, {} channel(s), {} ranks each in {secs:.3} s on {on} -> {}{}",
         s.shape(),
         s.kind().name(),
         masks.len(),

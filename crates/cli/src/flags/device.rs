@@ -13,7 +13,11 @@ pub enum Device {
     Gpu,
 }
 
-fn parse_device(s: &str) -> anyhow::Result<Device> {
+/// Parses `--device`.
+///
+/// # Errors
+/// Anything but cpu or gpu.
+pub fn parse_device(s: &str) -> anyhow::Result<Device> {
     match s {
         "cpu" => Ok(Device::Cpu),
         "gpu" => Ok(Device::Gpu),
