@@ -74,8 +74,9 @@ fn halve(lid: u32, s: u32) {
 }
 
 // The least of every invocation's `k`, the same value in all of them. The tree is written
-// out (GROUP = 64) rather than looped: Mesa 22's lavapipe miscounted loops nested around
-// barriers.
+// out (GROUP = 64) rather than looped: lavapipe counts every loop iteration of an
+// invocation against one limit (65,535 a dispatch; the host sizes the steps a dispatch to
+// stay under it), and this runs several times a step.
 fn reduce(lid: u32, k: vec2<u32>) -> vec2<u32> {
     red[lid] = k;
     halve(lid, 32u);
@@ -189,9 +190,8 @@ fn box_tiles(b: u32, c: vec3<u32>) -> array<vec2<u32>, 3> {
     );
 }
 
-// Recomputes the minima of `sides` (VOIDS | CLUSTERS) in the tiles around pixel `i`. One flat
-// loop over (box, tile, side) holds the reductions' barriers: Mesa 22's lavapipe lost the
-// counters of nested loops with barriers inside and skipped tiles.
+// Recomputes the minima of `sides` (VOIDS | CLUSTERS) in the tiles around pixel `i`: one flat
+// loop over (box, tile, side), the fewest loop iterations (see `reduce`).
 fn refresh(l: u32, i: u32, sides: u32, lid: u32) {
     let c = coords(i);
     let a = box_tiles(0u, c);

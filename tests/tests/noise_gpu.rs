@@ -65,6 +65,13 @@ fn the_shader_equals_its_cpu_twin_in_1d_3d_and_stbn() {
         &settings(&[12, 10, 9], Kind::VoidCluster, 1.5, 4),
         "12x10x9",
     );
+    // Large enough that 512 steps a dispatch would pass lavapipe's loop limit (65,535
+    // iterations an invocation, then every loop is left): the steps a dispatch are bounded.
+    same(
+        &gpu,
+        &settings(&[32, 32, 16], Kind::VoidCluster, 1.5, 1),
+        "32x32x16",
+    );
     let st = settings(&[16, 12, 8], Kind::Stbn, 1.5, 5)
         .with_time_sigma(2.0)
         .expect("a time sigma");

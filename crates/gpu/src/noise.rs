@@ -9,8 +9,41 @@ use crate::error::{GpuError, Result};
 use crate::shaders;
 use poisson_noise::{Mask, Plan, Settings};
 
-/// Steps a lane makes in one dispatch (a dispatch stays well under a device's watchdog).
+/// The most steps a lane makes in one dispatch (a dispatch stays well under a device's
+/// watchdog); fewer where [`LOOP_BUDGET`] says so.
 pub const STEPS: u32 = 512;
+/// Loop iterations one invocation may make in a dispatch. Mesa's lavapipe counts every loop
+/// iteration of an invocation against one limiter and silently leaves all loops after
+/// 65,535 (`LP_MAX_TGSI_LOOP_ITERATIONS`): a tile's refresh was skipped and a pixel picked
+/// twice until the steps a dispatch were bounded by this.
+pub const LOOP_BUDGET: usize = 50_000;
+
+/// Steps a lane makes in one dispatch: as many as keep the shader's loop iterations (a
+/// relaxation swap's, the costliest step, counted from the plan) within [`LOOP_BUDGET`].
+fn steps_per_dispatch(plan: &Plan) -> u32 {
+    let g = GROUP as usize;
+    let (side, count) = plan.tiles();
+    let tile_px: usize = side.iter().product();
+    let tiles: usize = count.iter().product();
+    // Tiles a refresh visits: per box, per axis, at most span / side + 2 (and the count).
+    let touched: usize = plan
+        .reach()
+        .iter()
+        .map(|r| {
+            (0..3)
+                .map(|a| {
+                    let span = (r.hi[a] - r.lo[a]) as usize + 1;
+                    (span / side[a] + 2).min(count[a])
+                })
+                .product::<usize>()
+        })
+        .sum();
+    let toggle = plan.taps().len().div_ceil(g);
+    let top = tiles.div_ceil(g);
+    let refresh = 2 * touched + 2 * touched * tile_px.div_ceil(g);
+    let swap = 2 * (top + toggle + refresh) + 1;
+    (LOOP_BUDGET / swap).clamp(1, STEPS as usize) as u32
+}
 /// Dispatches of the relaxation between two reads of the lanes' state.
 const ROUNDS: usize = 4;
 /// Workgroups along x before a dispatch uses y, as in the shader.
@@ -55,7 +88,12 @@ fn params(plan: &Plan, lanes: u32) -> Result<[u32; 36]> {
         [len[0], len[1], len[2], shape.pixels() as u32],
         [side[0], side[1], side[2], side.iter().product()],
         [count[0], count[1], count[2], count.iter().product()],
-        [plan.taps().len() as u32, reach.len() as u32, STEPS, lanes],
+        [
+            plan.taps().len() as u32,
+            reach.len() as u32,
+            steps_per_dispatch(plan),
+            lanes,
+        ],
         [
             u32::try_from(plan.most_swaps()).unwrap_or(u32::MAX),
             0,
@@ -89,6 +127,16 @@ pub fn check_limits(gpu: &Gpu, settings: &Settings, masks: usize) -> Result<()> 
             format!(
                 "gpu: energies reach {most}, beyond the shader's 32 bits; use a smaller sigma \
                  or the CPU"
+            ),
+        ));
+    }
+    let taps = plan.taps().len();
+    if taps > LOOP_BUDGET {
+        return Err(GpuError::parameter_error(
+            "device",
+            format!(
+                "gpu: the kernel has {taps} taps and the shader gathers at most {LOOP_BUDGET} \
+                 in one loop (lavapipe ends longer loops); use a smaller sigma or the CPU"
             ),
         ));
     }
@@ -349,7 +397,7 @@ fn drive(gpu: &Gpu, plans: &[Plan], b: &Buffers) -> Result<(Vec<u32>, Counts)> {
     // A run that does not end within these dispatches has failed on the device (a lost
     // device reads back zeros): the relaxation makes at most `most_swaps` swaps, the other
     // phases one pixel a step.
-    let steps = STEPS as usize;
+    let steps = steps_per_dispatch(&plans[0]) as usize;
     let most = plans[0].most_swaps().div_ceil(steps) + n.div_ceil(steps) + 2 * ROUNDS;
     let stuck = |dispatches: usize| {
         GpuError::Readback(format!(
