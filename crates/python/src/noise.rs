@@ -66,8 +66,14 @@ pub(crate) fn blue_noise_vectors<'py>(
 
 /// A blue-noise mask's ranks (a permutation of `0..n`) in NumPy order: `shape` is the
 /// array's shape, slowest axis first (`(h, w)`, `(t, h, w)`).
+/// `device` is "cpu" or "gpu" (the shader, the same ranks; `adapter` picks the first adapter
+/// whose name contains it).
 #[pyfunction]
-#[pyo3(signature = (shape, kind, sigma, time_sigma, seed, threads))]
+#[pyo3(signature = (shape, kind, sigma, time_sigma, seed, threads, device, adapter))]
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the keyword arguments of blue_noise"
+)]
 pub(crate) fn blue_noise<'py>(
     py: Python<'py>,
     shape: Vec<usize>,
@@ -76,17 +82,48 @@ pub(crate) fn blue_noise<'py>(
     time_sigma: Option<f64>,
     seed: u64,
     threads: usize,
+    device: &str,
+    adapter: Option<&str>,
 ) -> PyResult<Bound<'py, numpy::PyArrayDyn<u32>>> {
     let settings = noise_settings(&shape, kind, sigma, time_sigma)?;
     let settings = settings.with_seed(seed);
-    let mask = cancellable(py, |_| poisson_noise::generate(&settings, threads.max(1)))?
-        .map_err(value_error)?;
+    let mask = match device {
+        "cpu" => cancellable(py, |_| poisson_noise::generate(&settings, threads.max(1)))?
+            .map_err(value_error)?,
+        "gpu" => mask_on_gpu(py, &settings, adapter)?,
+        _ => {
+            return Err(value_error(format!(
+                "device must be \"cpu\" or \"gpu\", got {device:?}"
+            )));
+        }
+    };
     let array = numpy::ndarray::ArrayD::from_shape_vec(
         numpy::ndarray::IxDyn(&shape),
         mask.ranks().to_vec(),
     )
     .map_err(value_error)?;
     Ok(array.into_pyarray(py))
+}
+
+/// `device="gpu"`: the mask made by the `noise` shader, the CPU's ranks; refused, naming the
+/// feature, in a build without `gpu`.
+fn mask_on_gpu(
+    py: Python<'_>,
+    settings: &poisson_noise::Settings,
+    adapter: Option<&str>,
+) -> PyResult<poisson_noise::Mask> {
+    #[cfg(feature = "gpu")]
+    {
+        let gpu =
+            poisson_gpu::Gpu::new(adapter).map_err(|e| value_error(format!("device: {e}")))?;
+        py.detach(|| poisson_gpu::noise::generate(&gpu, settings))
+            .map_err(|e| value_error(format!("device: {e}")))
+    }
+    #[cfg(not(feature = "gpu"))]
+    {
+        let _ = (py, settings, adapter);
+        Err(crate::sample::no_gpu())
+    }
 }
 
 /// One level of [`mask_spectrum`]: the level, the pixels below it, the low band, the rings.

@@ -268,9 +268,15 @@ fn on_gpu(py: Python<'_>, p: &Params, adapter: Option<&str>) -> PyResult<PointSe
     #[cfg(not(feature = "gpu"))]
     {
         let _ = (py, p, adapter);
-        Err(value_error(
-            "device must be \"cpu\": this build of poisson_lab has no GPU support (build it \
-             with `maturin develop --features gpu`)",
-        ))
+        Err(no_gpu())
     }
+}
+
+/// The error of `device="gpu"` in a build without the `gpu` feature.
+#[cfg(not(feature = "gpu"))]
+pub(crate) fn no_gpu() -> PyErr {
+    value_error(
+        "device must be \"cpu\": this build of poisson_lab has no GPU support (build it with \
+         `maturin develop --features gpu`)",
+    )
 }

@@ -333,6 +333,21 @@ def test_phases_is_exact_and_maximal_and_ignores_threads():
     assert poisson_lab.stats(p, 0.02 * (1 + 1 / 4096), probes=1000)["maximal"] is True
 
 
+def test_blue_noise_on_the_gpu_is_the_cpus_or_a_clear_error():
+    cpu = poisson_lab.blue_noise((20, 28), seed=4, output="ranks")
+    try:
+        gpu = poisson_lab.blue_noise((20, 28), seed=4, output="ranks", device="gpu")
+    except ValueError as e:
+        # A build without the gpu feature (the test venv's) says so, naming the argument.
+        assert "device" in str(e) and "--features gpu" in str(e)
+    else:
+        assert np.array_equal(cpu, gpu)
+    with pytest.raises(ValueError, match="device"):
+        poisson_lab.blue_noise((8, 8), device="tpu")
+    with pytest.raises(ValueError, match="device"):
+        poisson_lab.blue_noise((8, 8), device="gpu", values="unit2")
+
+
 def test_device_gpu_is_the_cpu_set_or_a_clear_error():
     cpu = poisson_lab.generate(2, radius=0.03, algorithm="phases", seed=5)
     try:

@@ -255,6 +255,8 @@ def blue_noise(
     threads: int = 1,
     values: str = "scalar",
     sweeps: int = 16,
+    device: str = "cpu",
+    adapter: Optional[str] = None,
 ) -> NDArray[Any]:
     """A blue-noise mask (``poisson-lab noise``): void-and-cluster over every axis of
     ``shape`` (1 to 3 axes, NumPy order: ``(h, w)``, ``(d, h, w)``), or ``kind="stbn"``, a
@@ -269,6 +271,10 @@ def blue_noise(
     ``values="unit2"`` or ``"unit3"`` gives a unit-vector mask instead: float32 of shape
     ``shape + (2,)`` or ``shape + (3,)``, a unit vector a pixel arranged by blue-noise dithered
     sampling's energy with ``sweeps`` swap trials a pixel (``output`` does not apply).
+
+    ``device="gpu"`` makes a scalar mask in a compute shader (the first adapter whose name
+    contains ``adapter``), the same ranks as on the CPU; it needs a build with the ``gpu``
+    feature and raises ValueError naming ``device`` otherwise.
     """
     if isinstance(shape, (int, np.integer)):
         shape = (int(shape),)
@@ -280,7 +286,11 @@ def blue_noise(
         raise ValueError(f"shape must be whole numbers >= 1, got {shape!r}")
     if values not in ("scalar", "unit2", "unit3"):
         raise ValueError(f"values must be 'scalar', 'unit2' or 'unit3', got {values!r}")
+    if device not in ("cpu", "gpu"):
+        raise ValueError(f"device must be 'cpu' or 'gpu', got {device!r}")
     if values != "scalar":
+        if device != "cpu":
+            raise ValueError(f"device 'gpu' makes scalar masks; values {values!r} runs on the cpu")
         if not isinstance(sweeps, (int, np.integer)) or sweeps < 0:
             raise ValueError(f"sweeps must be a whole number >= 0, got {sweeps!r}")
         return _core.blue_noise_vectors(
@@ -300,6 +310,8 @@ def blue_noise(
         None if time_sigma is None else float(time_sigma),
         _args.seed(seed),
         int(threads),
+        device,
+        None if adapter is None else str(adapter),
     )
     if output == "ranks":
         return ranks

@@ -40,6 +40,8 @@ def blue_noise(
     time_sigma: Optional[float],
     seed: int,
     threads: int,
+    device: str,
+    adapter: Optional[str],
 ) -> NDArray[np.uint32]: ...
 def blue_noise_vectors(
     shape: List[int],
