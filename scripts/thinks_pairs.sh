@@ -4,6 +4,9 @@
 # (`Sampler::generate` on one thread), theirs the header's driver, medians of REPS runs each.
 # Prints samples/s and the ratio per pair, for issue 30's targets (2D r = 0.0025 and 0.0008,
 # 3D r = 0.014, 4D r = 0.054). Usage: bash scripts/thinks_pairs.sh [REPS] (default 3).
+# PIN=N runs both sides on CPU N (taskset): unpinned, about one process of ours in ten ran
+# 1.3-2.1x slower throughout (the peer's worst was 1.14x its best), and none did in 70 pinned
+# runs; no migration, page fault, steal or huge-page setting explained it (see the CHANGELOG).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 reps="${1:-3}"
@@ -12,11 +15,16 @@ peer=../shared/peers/thinks
 g++ -O3 -march=native -std=c++17 -I"$peer/include" "$peer/driver.cpp" -o target/thinks
 cargo build --release -q -p poisson-core --example probe
 lscpu | grep -E "Model name|L2 cache|L3 cache" || true
+pin=()
+if [ -n "${PIN:-}" ]; then
+  pin=(taskset -c "$PIN")
+  echo "both sides pinned to CPU $PIN"
+fi
 for cfg in "2 0.0025" "2 0.0008" "3 0.014" "4 0.054"; do
   set -- $cfg
   for i in 1 2 3 4 5; do
-    ours=$(THREADS=1 target/release/examples/probe "$1" "$2" "$reps" | sed -E 's/.*median ns\/sample ([0-9]+).*/\1/')
-    theirs=$(target/thinks "$1" "$2" "$reps" | sed -E 's/.*"samples_per_s":([0-9.]+).*/\1/')
+    ours=$(THREADS=1 "${pin[@]}" target/release/examples/probe "$1" "$2" "$reps" | sed -E 's/.*median ns\/sample ([0-9]+).*/\1/')
+    theirs=$("${pin[@]}" target/thinks "$1" "$2" "$reps" | sed -E 's/.*"samples_per_s":([0-9.]+).*/\1/')
     python3 -c "o = 1e9 / $ours; t = $theirs; print(f'$1D r=$2 pair $i: ours {o:,.0f}/s thinks {t:,.0f}/s ratio {o / t:.2f}')"
   done
 done
