@@ -74,9 +74,9 @@ fn halve(lid: u32, s: u32) {
 }
 
 // The least of every invocation's `k`, the same value in all of them. The tree is written
-// out (GROUP = 64) rather than looped: lavapipe counts every loop iteration of an
-// invocation against one limit (65,535 a dispatch; the host sizes the steps a dispatch to
-// stay under it), and this runs several times a step.
+// out (GROUP = 64) rather than looped: lavapipe left this shader's loops once an
+// invocation had run 65,535 iterations in all in a dispatch (the host sizes the steps a
+// dispatch to stay under it), and this runs several times a step.
 fn reduce(lid: u32, k: vec2<u32>) -> vec2<u32> {
     red[lid] = k;
     halve(lid, 32u);

@@ -12,10 +12,12 @@ use poisson_noise::{Mask, Plan, Settings};
 /// The most steps a lane makes in one dispatch (a dispatch stays well under a device's
 /// watchdog); fewer where [`LOOP_BUDGET`] says so.
 pub const STEPS: u32 = 512;
-/// Loop iterations one invocation may make in a dispatch. Mesa's lavapipe counts every loop
-/// iteration of an invocation against one limiter and silently leaves all loops after
-/// 65,535 (`LP_MAX_TGSI_LOOP_ITERATIONS`): a tile's refresh was skipped and a pixel picked
-/// twice until the steps a dispatch were bounded by this.
+/// Loop iterations one invocation may make in a dispatch. Mesa 22.3's lavapipe keeps one
+/// loop limiter an invocation (`LP_MAX_TGSI_LOOP_ITERATIONS`, 65,535) and, in this shader,
+/// silently left its loops once they had run that many iterations in all: a tile's refresh
+/// was skipped and a pixel picked twice until the steps a dispatch were bounded by this.
+/// (A single barrier-free loop of 190,104 iterations, the spectrum shader's, was not cut,
+/// so the limit does not bite every shader alike; this bound is what was measured to hold.)
 pub const LOOP_BUDGET: usize = 50_000;
 
 /// Steps a lane makes in one dispatch: as many as keep the shader's loop iterations (a
