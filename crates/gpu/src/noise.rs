@@ -69,7 +69,7 @@ pub struct Counts {
 }
 
 /// The words of the shader's `Params`.
-fn params(plan: &Plan, lanes: u32) -> Result<[u32; 36]> {
+fn params(plan: &Plan, lanes: u32, steps: u32) -> Result<[u32; 36]> {
     let shape = plan.shape();
     let len: [u32; 3] = std::array::from_fn(|a| shape.len(a) as u32);
     let (side, count) = plan.tiles();
@@ -90,12 +90,7 @@ fn params(plan: &Plan, lanes: u32) -> Result<[u32; 36]> {
         [len[0], len[1], len[2], shape.pixels() as u32],
         [side[0], side[1], side[2], side.iter().product()],
         [count[0], count[1], count[2], count.iter().product()],
-        [
-            plan.taps().len() as u32,
-            reach.len() as u32,
-            steps_per_dispatch(plan),
-            lanes,
-        ],
+        [plan.taps().len() as u32, reach.len() as u32, steps, lanes],
         [
             u32::try_from(plan.most_swaps()).unwrap_or(u32::MAX),
             0,
@@ -117,11 +112,16 @@ fn params(plan: &Plan, lanes: u32) -> Result<[u32; 36]> {
 
 /// Checks that `masks` masks of `settings` fit `gpu`: energies in 32 bits and every buffer
 /// within the adapter's limits. The error names `device`, the adapter and the limit.
+/// [`generate_channels`] makes the same check.
 ///
 /// # Errors
 /// [`GpuError::Parameter`] naming `device`.
 pub fn check_limits(gpu: &Gpu, settings: &Settings, masks: usize) -> Result<()> {
-    let plan = Plan::new(&settings.with_seed(0));
+    check_plan(gpu, &Plan::new(settings), masks)
+}
+
+/// [`check_limits`] for `masks` masks of `plan`'s shape and kernel.
+fn check_plan(gpu: &Gpu, plan: &Plan, masks: usize) -> Result<()> {
     let most = plan.most_energy();
     if most > u64::from(u32::MAX) {
         return Err(GpuError::parameter_error(
@@ -142,13 +142,13 @@ pub fn check_limits(gpu: &Gpu, settings: &Settings, masks: usize) -> Result<()> 
             ),
         ));
     }
-    let pixels = settings.shape().pixels() as u64;
+    let pixels = plan.shape().pixels() as u64;
     let bytes = pixels * 4 * 2 * masks as u64;
     gpu.check_buffer(bytes, |limit, name| {
         format!(
             "gpu: {masks} mask(s) of {} need buffers of {bytes} bytes and adapter {} allows \
              {limit} ({name}); use a smaller size or the CPU",
-            settings.shape(),
+            plan.shape(),
             adapter_summary(&gpu.info)
         )
     })?;
@@ -285,10 +285,11 @@ struct Buffers {
     picked: wgpu::Buffer,
     state: wgpu::Buffer,
     state_back: wgpu::Buffer,
-    /// Pixels a mask, tiles a mask, lanes.
+    /// Pixels a mask, tiles a mask, lanes, and steps a lane makes in a dispatch.
     n: usize,
     tiles: usize,
     lanes: usize,
+    steps: usize,
 }
 
 impl Buffers {
@@ -318,7 +319,8 @@ impl Buffers {
         let tiles = plan.tiles().1.iter().product::<usize>();
         let storage = wgpu::BufferUsages::STORAGE;
         let rw = storage | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST;
-        let p = params(plan, lanes as u32)?;
+        let steps = steps_per_dispatch(plan);
+        let p = params(plan, lanes as u32, steps)?;
         Ok(Self {
             params: words(gpu, "noise params", &p, wgpu::BufferUsages::UNIFORM),
             taps: words(gpu, "noise taps", &taps, storage),
@@ -332,6 +334,7 @@ impl Buffers {
             n,
             tiles,
             lanes,
+            steps: steps as usize,
         })
     }
 
@@ -378,73 +381,102 @@ fn rows(count: usize, z: usize) -> [u32; 3] {
     [g.min(ROW), g.div_ceil(ROW), z as u32]
 }
 
+/// The `run` dispatches of a drive, counted, and the bound past which a run has failed.
+struct Runs<'a> {
+    gpu: &'a Gpu,
+    b: &'a Buffers,
+    run: &'a wgpu::ComputePipeline,
+    bind: &'a wgpu::BindGroup,
+    dispatches: usize,
+    most: usize,
+}
+
+impl Runs<'_> {
+    fn encoder(&self) -> wgpu::CommandEncoder {
+        self.gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("noise"),
+            })
+    }
+
+    /// Dispatches `run` in batches (`first`, then `then` at a time) after what `enc` holds,
+    /// reading the lanes' state back after each batch, until every lane is done; returns the
+    /// state and a fresh encoder.
+    fn until_done(
+        &mut self,
+        mut enc: wgpu::CommandEncoder,
+        first: usize,
+        then: usize,
+    ) -> Result<(Vec<[u32; 4]>, wgpu::CommandEncoder)> {
+        let mut batch = first;
+        loop {
+            // A run that does not end within `most` dispatches has failed on the device (a
+            // lost device reads back zeros).
+            if self.dispatches > self.most {
+                return Err(GpuError::Readback(format!(
+                    "the device's void-and-cluster did not end in {} dispatches",
+                    self.dispatches
+                )));
+            }
+            for _ in 0..batch {
+                dispatch(&mut enc, self.run, self.bind, [self.b.lanes as u32, 1, 1]);
+            }
+            self.dispatches += batch;
+            let s = self.b.read_state(self.gpu, enc)?;
+            enc = self.encoder();
+            if s.iter().all(|l| l[0] == DONE) {
+                return Ok((s, enc));
+            }
+            batch = then;
+        }
+    }
+}
+
 /// Runs the plans' loops on the device: initial energies and minima, the relaxation (read
 /// back every few dispatches until every mask has settled), the fork, then removal and
 /// growth side by side. Returns the picks and the counts.
 fn drive(gpu: &Gpu, plans: &[Plan], b: &Buffers) -> Result<(Vec<u32>, Counts)> {
     let pipes = gpu.cached(Pipelines::new);
     let bind = b.bind(gpu, &pipes);
-    let encoder = || {
-        gpu.device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("noise"),
-            })
-    };
-    let (n, lanes) = (b.n, b.lanes);
-    let run_groups = [lanes as u32, 1, 1];
-    let mut enc = encoder();
-    let per = |count: usize| count.div_ceil(GROUP as usize);
-    dispatch(&mut enc, &pipes.energy_init, &bind, rows(per(n * lanes), 1));
-    dispatch(&mut enc, &pipes.tiles_init, &bind, rows(b.tiles, lanes));
-    // A run that does not end within these dispatches has failed on the device (a lost
-    // device reads back zeros): the relaxation makes at most `most_swaps` swaps, the other
-    // phases one pixel a step.
-    let steps = steps_per_dispatch(&plans[0]) as usize;
+    let (n, steps) = (b.n, b.steps);
+    // The relaxation makes at most `most_swaps` swaps, the other phases one pixel a step.
     let most = plans[0].most_swaps().div_ceil(steps) + n.div_ceil(steps) + 2 * ROUNDS;
-    let stuck = |dispatches: usize| {
-        GpuError::Readback(format!(
-            "the device's void-and-cluster did not end in {dispatches} dispatches"
-        ))
+    let mut runs = Runs {
+        gpu,
+        b,
+        run: &pipes.run,
+        bind: &bind,
+        dispatches: 0,
+        most,
     };
-    let mut dispatches = 0;
-    let relaxed = loop {
-        if dispatches > most {
-            return Err(stuck(dispatches));
-        }
-        for _ in 0..ROUNDS {
-            dispatch(&mut enc, &pipes.run, &bind, run_groups);
-        }
-        dispatches += ROUNDS;
-        let s = b.read_state(gpu, std::mem::replace(&mut enc, encoder()))?;
-        if s.iter().all(|l| l[0] == DONE) {
-            break s;
-        }
-    };
+    let mut enc = runs.encoder();
+    let per = |count: usize| count.div_ceil(GROUP as usize);
+    dispatch(
+        &mut enc,
+        &pipes.energy_init,
+        &bind,
+        rows(per(n * b.lanes), 1),
+    );
+    dispatch(&mut enc, &pipes.tiles_init, &bind, rows(b.tiles, b.lanes));
+    let (relaxed, mut enc) = runs.until_done(enc, ROUNDS, ROUNDS)?;
     let swaps = relaxed.iter().step_by(2).map(|l| u64::from(l[2])).sum();
     dispatch(&mut enc, &pipes.fork, &bind, rows(per(n * plans.len()), 1));
-    let modes: Vec<[u32; 4]> = (0..lanes)
+    let modes: Vec<[u32; 4]> = (0..b.lanes)
         .map(|l| [if l % 2 == 0 { SHRINK } else { GROW }, 0, 0, 0])
         .collect();
     gpu.queue
         .write_buffer(&b.state, 0, bytemuck::cast_slice(&modes));
     let ones = plans.iter().map(|p| p.prototype().len()).max().unwrap_or(0);
     // Each lane picks at most max(ones, n - ones) pixels, then one step finds its side empty.
-    let mut left = (ones.max(n - ones) + 1).div_ceil(steps);
-    loop {
-        if dispatches > 2 * most {
-            return Err(stuck(dispatches));
-        }
-        for _ in 0..left {
-            dispatch(&mut enc, &pipes.run, &bind, run_groups);
-        }
-        dispatches += left;
-        let s = b.read_state(gpu, std::mem::replace(&mut enc, encoder()))?;
-        if s.iter().all(|l| l[0] == DONE) {
-            break;
-        }
-        left = 1;
-    }
-    Ok((b.read_picked(gpu, enc)?, Counts { dispatches, swaps }))
+    let left = (ones.max(n - ones) + 1).div_ceil(steps);
+    runs.most *= 2;
+    let (_, enc) = runs.until_done(enc, left, 1)?;
+    let counts = Counts {
+        dispatches: runs.dispatches,
+        swaps,
+    };
+    Ok((b.read_picked(gpu, enc)?, counts))
 }
 
 /// `channels` masks (seeds `seed`, `seed + 1`, ...) made side by side on `gpu`, two
@@ -452,17 +484,17 @@ fn drive(gpu: &Gpu, plans: &[Plan], b: &Buffers) -> Result<(Vec<u32>, Counts)> {
 /// dispatches it took.
 ///
 /// # Errors
-/// [`check_limits`], and the device's validation or readback errors.
+/// As [`check_limits`], and the device's validation or readback errors.
 pub fn generate_channels(
     gpu: &Gpu,
     settings: &Settings,
     channels: usize,
 ) -> Result<(Vec<Mask>, Counts)> {
     let channels = channels.max(1);
-    check_limits(gpu, settings, channels)?;
     let plans: Vec<Plan> = (0..channels)
         .map(|c| Plan::new(&settings.with_seed(settings.seed().wrapping_add(c as u64))))
         .collect();
+    check_plan(gpu, &plans[0], channels)?;
     let scope = gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
     let run = Buffers::new(gpu, &plans).and_then(|b| drive(gpu, &plans, &b).map(|r| (r, b.n)));
     // A validation error explains a failed run best (a loop that never ended, say).

@@ -91,27 +91,31 @@ pub fn run(a: &NoiseArgs) -> Result<()> {
         );
         return Ok(());
     }
-    let (masks, secs, on) = if a.device == Device::Gpu {
-        let gpu = crate::device::open(a.adapter.as_deref())?;
-        poisson_gpu::noise::check_limits(&gpu, &s, a.channels).map_err(|e| user_error(&e))?;
-        let t = Instant::now();
-        let (masks, counts) = poisson_gpu::noise::generate_channels(&gpu, &s, a.channels)
-            .map_err(|e| anyhow!("{DEVICE} gpu: {}", crate::flags::message(&e)))?;
-        let on = format!(
-            "the GPU ({}, {} dispatches)",
-            poisson_gpu::adapter_summary(&gpu.info),
-            counts.dispatches
-        );
-        (masks, t.elapsed().as_secs_f64(), on)
-    } else {
-        let t = Instant::now();
-        let masks = generate_channels(&s, a.channels, threads).map_err(|e| user_error(&e))?;
-        (
-            masks,
-            t.elapsed().as_secs_f64(),
-            format!("{threads} thread(s)"),
-        )
-    };
+    let (masks, secs, on) =
+        if a.device == Device::Gpu {
+            let gpu = crate::device::open(a.adapter.as_deref())?;
+            let t = Instant::now();
+            // A limit names `--device` itself; the device's own failures are prefixed with it.
+            let (masks, counts) = poisson_gpu::noise::generate_channels(&gpu, &s, a.channels)
+                .map_err(|e| match e.parameter() {
+                    Some(_) => user_error(&e),
+                    None => anyhow!("{DEVICE} gpu: {}", crate::flags::message(&e)),
+                })?;
+            let on = format!(
+                "the GPU ({}, {} dispatches)",
+                poisson_gpu::adapter_summary(&gpu.info),
+                counts.dispatches
+            );
+            (masks, t.elapsed().as_secs_f64(), on)
+        } else {
+            let t = Instant::now();
+            let masks = generate_channels(&s, a.channels, threads).map_err(|e| user_error(&e))?;
+            (
+                masks,
+                t.elapsed().as_secs_f64(),
+                format!("{threads} thread(s)"),
+            )
+        };
     let files = mask_file::write(OUT, &a.out, &masks, a.bits)?;
     println!(
         "{} {} mask, {} channel(s), {} ranks each in {secs:.3} s on {on} -> {}{}",
