@@ -203,6 +203,18 @@ impl Gpu {
         })
     }
 
+    /// A buffer of `size` bytes to copy results into and map for reading
+    /// ([`read_buffer`](Self::read_buffer)).
+    #[must_use]
+    pub fn readback_buffer(&self, label: &str, size: u64) -> wgpu::Buffer {
+        self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        })
+    }
+
     /// Checks that a storage buffer of `bytes` fits this adapter (its storage binding and
     /// buffer size limits); otherwise a [`GpuError::Parameter`] naming `device`, whose text
     /// is `message(limit, limit's name)`.

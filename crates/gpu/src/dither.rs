@@ -76,12 +76,7 @@ pub fn dither(gpu: &Gpu, image: &Grey, mask: &Thresholds, levels: u32) -> Result
         usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
         mapped_at_creation: false,
     });
-    let readback = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("dithered readback"),
-        size: out_len,
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
+    let readback = gpu.readback_buffer("dithered readback", out_len);
     let bind = gpu.bind_buffers("dither", pipeline, &[&pbuf, &img, &mbuf, &out]);
     let groups = (n.div_ceil(4) as u32).div_ceil(64);
     let (gx, gy) = (groups.min(32_768), groups.div_ceil(32_768));

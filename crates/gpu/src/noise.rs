@@ -238,16 +238,6 @@ fn words(gpu: &Gpu, label: &str, words: &[u32], usage: wgpu::BufferUsages) -> wg
         })
 }
 
-/// A buffer to read `size` bytes back into.
-fn readback(gpu: &Gpu, label: &str, size: u64) -> wgpu::Buffer {
-    gpu.device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some(label),
-        size,
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    })
-}
-
 /// One dispatch of `pipeline` in its own pass.
 fn dispatch(
     enc: &mut wgpu::CommandEncoder,
@@ -330,7 +320,7 @@ impl Buffers {
             tmin: words(gpu, "noise tile minima", &vec![0; tiles * 4 * lanes], rw),
             picked: words(gpu, "noise picked", &vec![0; n * lanes], rw),
             state: words(gpu, "noise state", bytemuck::cast_slice(&modes), rw),
-            state_back: readback(gpu, "noise state readback", (lanes * 16) as u64),
+            state_back: gpu.readback_buffer("noise state readback", (lanes * 16) as u64),
             n,
             tiles,
             lanes,
@@ -368,7 +358,7 @@ impl Buffers {
     /// Every lane's picks.
     fn read_picked(&self, gpu: &Gpu, mut enc: wgpu::CommandEncoder) -> Result<Vec<u32>> {
         let size = (self.n * self.lanes * 4) as u64;
-        let back = readback(gpu, "noise picked readback", size);
+        let back = gpu.readback_buffer("noise picked readback", size);
         enc.copy_buffer_to_buffer(&self.picked, 0, &back, 0, size);
         gpu.queue.submit([enc.finish()]);
         Ok(bytemuck::pod_collect_to_vec(&gpu.read_buffer(&back)?))

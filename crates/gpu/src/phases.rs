@@ -116,14 +116,6 @@ impl Buffers {
                 usage,
             })
         };
-        let readback = |label, size| {
-            device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some(label),
-                size,
-                usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-                mapped_at_creation: false,
-            })
-        };
         let words = plan.cell_count() * plan.lattice.dim;
         let storage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC;
         Self {
@@ -143,8 +135,8 @@ impl Buffers {
                 &[0; 4],
                 storage | wgpu::BufferUsages::COPY_DST,
             ),
-            grid_back: readback("phases grid readback", (words * 4) as u64),
-            searching_back: readback("phases searching readback", 4),
+            grid_back: gpu.readback_buffer("phases grid readback", (words * 4) as u64),
+            searching_back: gpu.readback_buffer("phases searching readback", 4),
         }
     }
 

@@ -46,12 +46,7 @@ pub fn periodogram_weighted_gpu(gpu: &Gpu, sets: &[Weighted], size: usize) -> Re
             | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     });
-    let readback = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("power readback"),
-        size: cells * 4,
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
+    let readback = gpu.readback_buffer("power readback", cells * 4);
     let groups = (cells as u32).div_ceil(64);
     let (gx, gy) = (groups.min(32_768), groups.div_ceil(32_768));
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
