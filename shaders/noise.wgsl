@@ -104,9 +104,11 @@ fn wrap(c: vec3<u32>, d: vec3<i32>) -> vec3<u32> {
 
 fn key(l: u32, side: u32, i: u32) -> vec2<u32> {
     let at = l * P.len.w + i;
+    if on[at] != side {
+        return NONE;
+    }
     let k = vec2<u32>(energy[at], perm[(l / 2u) * 2u * P.len.w + i]);
-    let keyed = select(k, ~k, side == 1u);
-    return select(NONE, keyed, on[at] == side);
+    return select(k, ~k, side == 1u);
 }
 
 // The least key of `side` in tile `t` of lane `l`.
@@ -115,10 +117,9 @@ fn tile_key(l: u32, side: u32, t: u32, lid: u32) -> vec2<u32> {
     let cy = P.count.y;
     let lo = vec3<u32>(t % cx, (t / cx) % cy, t / (cx * cy)) * P.side.xyz;
     var best = NONE;
-    for (var r = 0u; r < P.side.w; r += GROUP) {
-        let q = r + lid;
+    for (var q = lid; q < P.side.w; q += GROUP) {
         let c = lo + vec3<u32>(q % P.side.x, (q / P.side.x) % P.side.y, q / (P.side.x * P.side.y));
-        if q < P.side.w && all(c < P.len.xyz) {
+        if all(c < P.len.xyz) {
             best = kmin(best, key(l, side, index(c)));
         }
     }
@@ -129,11 +130,8 @@ fn tile_key(l: u32, side: u32, t: u32, lid: u32) -> vec2<u32> {
 fn top(l: u32, side: u32, lid: u32) -> vec2<u32> {
     let base = (l * 2u + side) * P.count.w;
     var best = NONE;
-    for (var r = 0u; r < P.count.w; r += GROUP) {
-        let t = r + lid;
-        if t < P.count.w {
-            best = kmin(best, tmin[base + t]);
-        }
+    for (var t = lid; t < P.count.w; t += GROUP) {
+        best = kmin(best, tmin[base + t]);
     }
     return reduce(lid, best);
 }
@@ -147,23 +145,19 @@ fn pixel(l: u32, p: u32) -> u32 {
 fn toggle(l: u32, i: u32, add: bool, lid: u32) {
     let c = coords(i);
     let base = l * P.len.w;
-    for (var r = 0u; r < P.misc.x; r += GROUP) {
-        let t = r + lid;
-        if t < P.misc.x {
-            let tap = taps[t];
-            let j = base + index(wrap(c, tap.xyz));
-            if add {
-                energy[j] += u32(tap.w);
-            } else {
-                energy[j] -= u32(tap.w);
-            }
+    for (var t = lid; t < P.misc.x; t += GROUP) {
+        let tap = taps[t];
+        let j = base + index(wrap(c, tap.xyz));
+        if add {
+            energy[j] += u32(tap.w);
+        } else {
+            energy[j] -= u32(tap.w);
         }
     }
     if lid == 0u {
         on[base + i] = select(0u, 1u, add);
     }
     storageBarrier();
-    workgroupBarrier();
 }
 
 // The first tile and the number of tiles that offsets lo..=hi around `c` meet, along an axis
