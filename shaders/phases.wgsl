@@ -27,10 +27,14 @@ struct Params {
 
 @group(0) @binding(0) var<uniform> P: Params;
 @group(0) @binding(1) var<storage, read_write> grid: array<u32>;
-// Per cell, a settling search: x0 | x1 << 16, x2 | j << 16 | STARTED | ENDED, darts thrown.
+// Per cell, a settling search: x0 | x1 << 16, x2 | j << 16 | OPEN | STARTED | ENDED, darts
+// thrown.
 @group(0) @binding(2) var<storage, read_write> state: array<u32>;
 // Lanes still searching after this dispatch.
 @group(0) @binding(3) var<storage, read_write> searching: atomic<u32>;
+// One bit a cell settled empty with a box of one step left undecided (Grid::open), for the
+// host's finish.
+@group(0) @binding(4) var<storage, read_write> open_cells: array<atomic<u32>>;
 
 const EMPTY: u32 = 0xffffffffu;
 const SETTLE: u32 = 0xffffffffu;
@@ -38,6 +42,7 @@ const SETTLE_STREAM: u32 = 0x80000000u;
 const REACH: i32 = 2;
 // Boxes a lane visits in one dispatch of the settling round.
 const VISITS: u32 = 128u;
+const OPEN: u32 = 0x20000000u;
 const STARTED: u32 = 0x40000000u;
 const ENDED: u32 = 0x80000000u;
 
@@ -206,6 +211,8 @@ fn covered(lo: array<u32, 3>, hi: array<u32, 3>) -> bool {
 var<private> sx: array<u32, 3>;
 var<private> sj: u32;
 var<private> tries: u32;
+// OPEN when a point's box was left neither covered nor holding a free point.
+var<private> sopen: u32;
 
 const NEXT: u32 = 0u;
 const FOUND: u32 = 1u;
@@ -266,6 +273,7 @@ fn visit(id: u32, ext: array<u32, 3>) -> u32 {
             sj = j - 1u;
             return NEXT;
         }
+        sopen = OPEN;
     }
     return select(END, NEXT, advance());
 }
@@ -300,11 +308,13 @@ fn step(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
             sx = array<u32, 3>(0u, 0u, 0u);
             sj = P.base.w;
             tries = 0u;
+            sopen = 0u;
         } else {
             let s0 = state[id * 3u];
             sx = array<u32, 3>(s0 & 0xffffu, s0 >> 16u, s1 & 0xffffu);
             sj = (s1 >> 16u) & 0xfffu;
             tries = state[id * 3u + 2u];
+            sopen = s1 & OPEN;
         }
         var v = NEXT;
         for (var k = 0u; k < VISITS; k++) {
@@ -317,9 +327,12 @@ fn step(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
             got = array<u32, 4>(point[0], point[1], point[2], 1u);
         } else if v == END {
             state[id * 3u + 1u] = ENDED;
+            if sopen != 0u {
+                atomicOr(&open_cells[id / 32u], 1u << (id % 32u));
+            }
         } else {
             state[id * 3u] = sx[0] | (sx[1] << 16u);
-            state[id * 3u + 1u] = sx[2] | (sj << 16u) | STARTED;
+            state[id * 3u + 1u] = sx[2] | (sj << 16u) | sopen | STARTED;
             state[id * 3u + 2u] = tries;
             atomicAdd(&searching, 1u);
         }

@@ -72,16 +72,23 @@ fn the_gpu_writes_the_cpu_bytes() {
 fn stats_finds_the_set_exact_and_maximal() {
     let out = tmp("phases-stats.npy");
     generate(
-        &["--algorithm", "phases", "--radius", "0.01", "--seed", "9"],
+        &["--algorithm", "phases", "--radius", "0.002", "--seed", "9"],
         &out,
     );
-    let o = run(&["stats", out.to_str().unwrap(), "--radius", "0.01", "--json"]);
+    let o = run(&[
+        "stats",
+        out.to_str().unwrap(),
+        "--radius",
+        "0.002",
+        "--json",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["pairs_closer_than_radius"], 0, "{v}");
-    assert!(v["min_distance"].as_f64().unwrap() >= 0.01, "{v}");
+    assert!(v["min_distance"].as_f64().unwrap() >= 0.002, "{v}");
     let cover = v["covering_radius"].as_f64().unwrap();
-    assert!(cover <= 0.01 * (1.0 + 1.0 / 4096.0), "{v}");
+    assert!(cover <= 0.002, "{v}");
+    assert_eq!(v["maximal"], true, "{v}");
     assert!(v["rho"].as_f64().unwrap() >= 0.75, "{v}");
 }
 

@@ -1,6 +1,7 @@
 //! The phases algorithm through the sampler: exact over 1000 seeds (brute force), maximal in
-//! 2D up to one lattice step (the exact covering radius), dense (rho), the same bits on any
-//! thread count, its golden stream, and the hard cases of `docs/hard-cases.md` (60-63).
+//! 2D (the exact covering radius at most r, bounded, periodic and off the lattice), dense
+//! (rho), the same bits on any thread count, its golden stream, and the hard cases of
+//! `docs/hard-cases.md` (60-63).
 
 use poisson_core::phases::PhasePlan;
 use poisson_core::{Aabb, Algorithm, Error, PointSet, Sampler};
@@ -43,23 +44,35 @@ fn exact_for_1000_seeds_in_2d_and_3d() {
 }
 
 #[test]
-fn maximal_in_2d_up_to_one_lattice_step() {
-    for (seed, periodic) in [(1, false), (2, true), (3, false), (4, true)] {
-        let r = 0.01;
-        let s = phases::<2>(r, seed, periodic);
-        let width = s.phase_plan().unwrap().lattice.width;
+fn maximal_in_2d() {
+    let off = Aabb::new([0.3, -0.7], [1.3, 0.45]);
+    let mut finished = 0;
+    for (seed, periodic, b) in [
+        (1, false, Aabb::UNIT),
+        (2, true, Aabb::UNIT),
+        (3, false, Aabb::UNIT),
+        (4, true, Aabb::UNIT),
+        (5, false, off),
+        (6, false, off),
+    ] {
+        let r = 0.005;
+        let s = phases::<2>(r, seed, periodic).with_box(b.min, b.max);
+        let plan = s.phase_plan().unwrap();
+        finished += plan.run(1).fine.len();
         let pts = s.generate().unwrap();
         let flat = PointSet::from_points(&pts).coords;
-        let shape = poisson_core::Shape::Box(Aabb::UNIT);
+        let shape = poisson_core::Shape::Box(b);
+        // The lattice alone reaches r (1 + 1/width); the finish closes the rest.
         let cover = covering_radius_2d(&flat, &shape, [periodic; 2]).unwrap();
-        assert!(
-            cover <= r * (1.0 + 1.0 / f64::from(width)),
-            "seed {seed}: covering radius {} r",
-            cover / r
-        );
-        let density = rho(r, pts.len(), 1.0, 2).unwrap();
+        assert!(cover <= r, "seed {seed}: covering radius {} r", cover / r);
+        assert_eq!(close_pairs(&pts, r, &b, periodic), 0, "seed {seed}");
+        let density = rho(r, pts.len(), b.volume(), 2).unwrap();
         assert!(density >= 0.75, "rho {density}");
     }
+    assert!(
+        finished > 0,
+        "the finish placed no sample: the test does not reach it"
+    );
     let r = 0.06;
     let n = phases::<3>(r, 1, true).generate().unwrap().len();
     let density = rho(r, n, 1.0, 3).unwrap();
@@ -90,7 +103,7 @@ fn the_same_bits_on_any_thread_count_and_a_stable_stream() {
     }
     assert_eq!(
         (one.len(), h),
-        (79_054, 0x6dc7_8117_31e3_6e6c),
+        (79_067, 0x74c6_c261_5605_6079),
         "hash {h:#x}"
     );
 }

@@ -5,7 +5,7 @@
 use crate::context::{Gpu, adapter_summary};
 use crate::error::{GpuError, Result};
 use crate::shaders;
-use poisson_core::phases::{EMPTY, PhasePlan, SETTLE, Step};
+use poisson_core::phases::{EMPTY, Grid, PhasePlan, SETTLE, Step};
 
 /// Bytes between two steps' parameters in the uniform buffer (wgpu's largest
 /// `min_uniform_buffer_offset_alignment`).
@@ -94,8 +94,12 @@ struct Buffers {
     state: wgpu::Buffer,
     /// The lanes still searching.
     searching: wgpu::Buffer,
+    /// The open cells' bits.
+    open: wgpu::Buffer,
     /// The grid's readback.
     grid_back: wgpu::Buffer,
+    /// The open bits' readback.
+    open_back: wgpu::Buffer,
     /// The searching count's readback.
     searching_back: wgpu::Buffer,
 }
@@ -117,6 +121,7 @@ impl Buffers {
             })
         };
         let words = plan.cell_count() * plan.lattice.dim;
+        let bits = plan.cell_count().div_ceil(32);
         let storage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC;
         Self {
             steps: init("phases steps", &uniforms, wgpu::BufferUsages::UNIFORM),
@@ -135,7 +140,13 @@ impl Buffers {
                 &[0; 4],
                 storage | wgpu::BufferUsages::COPY_DST,
             ),
+            open: init(
+                "phases open cells",
+                bytemuck::cast_slice(&vec![0u32; bits]),
+                storage,
+            ),
             grid_back: gpu.readback_buffer("phases grid readback", (words * 4) as u64),
+            open_back: gpu.readback_buffer("phases open readback", (bits * 4) as u64),
             searching_back: gpu.readback_buffer("phases searching readback", 4),
         }
     }
@@ -160,6 +171,7 @@ impl Buffers {
                         whole(1, &self.grid),
                         whole(2, &self.state),
                         whole(3, &self.searching),
+                        whole(4, &self.open),
                     ],
                 })
             })
@@ -170,8 +182,9 @@ impl Buffers {
 /// What a run on the device gave.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Run {
-    /// The grid, the same words as [`PhasePlan::run`].
-    pub grid: Vec<u32>,
+    /// The grid, the same as [`PhasePlan::run`]'s: the device's words and open cells, and the
+    /// host's finish over them.
+    pub grid: Grid,
     /// Dispatches made: one per dart step, and each settling step's rounds.
     pub dispatches: usize,
 }
@@ -187,7 +200,8 @@ pub fn generate(gpu: &Gpu, plan: &PhasePlan) -> Result<poisson_core::PointSet> {
     Ok(plan.set(&run.grid))
 }
 
-/// Runs `plan` on `gpu`: its grid, the same words as [`PhasePlan::run`].
+/// Runs `plan` on `gpu`, then [`PhasePlan::finish`] on the host over the few cells the
+/// lattice left open: the same grid as [`PhasePlan::run`].
 ///
 /// # Errors
 /// [`check_limits`], and the device's validation or readback errors.
@@ -249,13 +263,16 @@ pub fn run(gpu: &Gpu, plan: &PhasePlan) -> Result<Run> {
     }
     let size = b.grid_back.size();
     enc.copy_buffer_to_buffer(&b.grid, 0, &b.grid_back, 0, size);
+    let size = b.open_back.size();
+    enc.copy_buffer_to_buffer(&b.open, 0, &b.open_back, 0, size);
     gpu.queue.submit([enc.finish()]);
     if let Some(e) = pollster::block_on(scope.pop()) {
         return Err(GpuError::Validation(e.to_string()));
     }
-    let bytes = gpu.read_buffer(&b.grid_back)?;
+    let words = bytemuck::cast_slice(&gpu.read_buffer(&b.grid_back)?).to_vec();
+    let open = bytemuck::cast_slice(&gpu.read_buffer(&b.open_back)?).to_vec();
     Ok(Run {
-        grid: bytemuck::cast_slice(&bytes).to_vec(),
+        grid: plan.finish(words, open),
         dispatches,
     })
 }

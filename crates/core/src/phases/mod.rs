@@ -26,13 +26,19 @@
 //! it finds one or has shown the cell covered. A cell settled empty stays covered (samples
 //! only come), so the set is maximal on the lattice: every point of the domain lies within
 //! `radius * (1 + 1/width)` of a sample (the extra is one lattice step, the lattice's
-//! resolution).
+//! resolution). Where a box of one step was left undecided the cell is *open*; the finish
+//! (on the host, after the CPU's passes or the GPU's) searches the open cells on a lattice
+//! [`MAX_FINE_BITS`] halvings finer, so the set is maximal up to one fine step, about
+//! `2^-31` of the radius.
 //!
 //! **The random stream** is a counter-based hash of `(seed, cell, stream)` ([`draw`]): no
 //! shared state, so the GPU (`poisson_gpu::phases`, `shaders/phases.wgsl`) makes the same
 //! darts as [`PhasePlan::run`] and writes the same grid, bit for bit.
 
+mod finish;
 mod run;
+
+pub use finish::{Fine, MAX_FINE_BITS};
 
 use crate::error::{Error, Result};
 use crate::pointset::PointSet;
@@ -127,6 +133,8 @@ impl Step {
 pub struct PhasePlan {
     /// The lattice and grid.
     pub lattice: Lattice,
+    /// The finish's finer lattice.
+    pub fine: Fine,
     /// The seed as two hash keys.
     pub keys: [u32; 2],
     /// Dart passes before the settling round.
@@ -197,6 +205,7 @@ impl PhasePlan {
             return Err(too_fine(radius));
         }
         Ok(Self {
+            fine: Fine::new(&lattice, radius, &lo, &hi),
             lattice,
             keys: [seed as u32, (seed >> 32) as u32],
             passes,
@@ -243,17 +252,28 @@ impl PhasePlan {
         out
     }
 
-    /// Runs the plan on `threads` threads (0: every core) and returns the grid: `dim` words a
-    /// cell, the sample's offsets in steps from the cell's corner, or [`EMPTY`] first. The
-    /// same words on any thread count, and from `poisson_gpu::phases`.
+    /// Runs the plan on `threads` threads (0: every core): the lattice's passes and settling
+    /// round, then [`PhasePlan::finish`]. The same grid on any thread count, and from
+    /// `poisson_gpu::phases`.
     #[must_use]
-    pub fn run(&self, threads: usize) -> Vec<u32> {
-        run::run(self, threads)
+    pub fn run(&self, threads: usize) -> Grid {
+        let (words, open) = run::run(self, threads);
+        self.finish(words, open)
     }
 
-    /// The samples of a grid, cell by cell (axis 0 fastest), as exact f64 coordinates.
+    /// The finish of a lattice run (its grid's `words` and `open` bits, from
+    /// [`PhasePlan::run`]'s passes or a device's): the open cells, and the cells along a lower
+    /// face off the lattice, searched on the [`Fine`] lattice in cell order on the calling
+    /// thread, so the set is maximal up to one fine step.
     #[must_use]
-    pub fn points<const N: usize>(&self, grid: &[u32]) -> Vec<[f64; N]> {
+    pub fn finish(&self, words: Vec<u32>, open: Vec<u32>) -> Grid {
+        finish::finish(self, words, open)
+    }
+
+    /// The samples of a grid as exact f64 coordinates: the lattice's cell by cell (axis 0
+    /// fastest), then the finish's in the order found.
+    #[must_use]
+    pub fn points<const N: usize>(&self, grid: &Grid) -> Vec<[f64; N]> {
         debug_assert_eq!(N, self.lattice.dim);
         self.coords(grid)
             .chunks_exact(N)
@@ -263,7 +283,7 @@ impl PhasePlan {
 
     /// [`PhasePlan::points`] as a [`PointSet`], for any dimension.
     #[must_use]
-    pub fn set(&self, grid: &[u32]) -> PointSet {
+    pub fn set(&self, grid: &Grid) -> PointSet {
         PointSet {
             dim: self.lattice.dim,
             coords: self.coords(grid),
@@ -271,11 +291,11 @@ impl PhasePlan {
     }
 
     /// The samples' coordinates, `dim` a sample.
-    fn coords(&self, grid: &[u32]) -> Vec<f64> {
+    fn coords(&self, grid: &Grid) -> Vec<f64> {
         let l = &self.lattice;
         let d = l.dim;
         let mut out = Vec::new();
-        for (id, cell) in grid.chunks_exact(d).enumerate() {
+        for (id, cell) in grid.words.chunks_exact(d).enumerate() {
             if cell[0] == EMPTY {
                 continue;
             }
@@ -285,8 +305,27 @@ impl PhasePlan {
                 g as f64 * l.unit
             }));
         }
+        let fine = libm::ldexp(l.unit, -(self.fine.bits as i32));
+        for p in &grid.fine {
+            out.extend(p[..d].iter().map(|&g| g as f64 * fine));
+        }
         out
     }
+}
+
+/// What a phases run leaves: the lattice's grid, the cells it left open, and the samples the
+/// finish placed ([`PhasePlan::run`]; `poisson_gpu::phases` makes the same).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Grid {
+    /// `dim` words a cell: the sample's offsets in steps from the cell's corner, or [`EMPTY`]
+    /// first.
+    pub words: Vec<u32>,
+    /// One bit a cell (cell `id` is bit `id % 32` of word `id / 32`): settled empty with a box
+    /// of one step that was neither covered by one sample nor held a free lattice point, so a
+    /// gap narrower than a step may be there.
+    pub open: Vec<u32>,
+    /// The finish's samples in absolute [`Fine`] steps (unused axes 0), in the order found.
+    pub fine: Vec<[i64; 3]>,
 }
 
 /// The checks of [`PhasePlan::new`] before any arithmetic.
@@ -441,6 +480,34 @@ impl Lattice {
         self.periodic[i] = periodic;
         self.colours[i] = if periodic { 3 + cells % 3 } else { 3 };
         Ok(())
+    }
+
+    /// Calls `f` with each cell within [`REACH`] of cell `c` (axis 0 fastest) and, on each
+    /// axis, -1, 0 or 1: whether it was reached a period back, in place or a period on.
+    pub(crate) fn neighbours(&self, c: [u32; 3], mut f: impl FnMut([u32; 3], [i32; 3])) {
+        let span = |i: usize| if i < self.dim { -REACH..=REACH } else { 0..=0 };
+        for o2 in span(2) {
+            for o1 in span(1) {
+                'cell: for o0 in span(0) {
+                    let o = [o0, o1, o2];
+                    let mut n = [0u32; 3];
+                    let mut wrap = [0i32; 3];
+                    for i in 0..3 {
+                        let cells = self.cells[i] as i32;
+                        let mut v = c[i] as i32 + o[i];
+                        if v < 0 || v >= cells {
+                            if !self.periodic[i] {
+                                continue 'cell;
+                            }
+                            wrap[i] = if v < 0 { -1 } else { 1 };
+                            v -= wrap[i] * cells;
+                        }
+                        n[i] = v as u32;
+                    }
+                    f(n, wrap);
+                }
+            }
+        }
     }
 
     /// Cells of colour `colour` on axis `i`.

@@ -1,21 +1,23 @@
 //! The CPU twin of `shaders/phases.wgsl`: the same steps, darts, searches and integers.
 
-use super::{EMPTY, Lattice, PhasePlan, REACH, SETTLE, SETTLE_STREAM, Step, draw, scale};
+use super::{EMPTY, Lattice, PhasePlan, SETTLE, SETTLE_STREAM, Step, draw, scale};
 
 /// Below this many cells a step runs on the calling thread.
 const THREADED_FROM: u64 = 4096;
 
-/// Runs every step of `plan` over a fresh grid.
-pub(super) fn run(plan: &PhasePlan, threads: usize) -> Vec<u32> {
+/// Runs every step of `plan` over a fresh grid: the grid's words and the open cells' bits
+/// ([`Grid::open`](super::Grid::open)).
+pub(super) fn run(plan: &PhasePlan, threads: usize) -> (Vec<u32>, Vec<u32>) {
     let l = &plan.lattice;
     let mut grid = vec![EMPTY; plan.cell_count() * l.dim];
+    let mut open = vec![0u32; plan.cell_count().div_ceil(32)];
     let threads = match threads {
         0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
         t => t,
     };
     for step in plan.steps() {
         let n = step.len();
-        let found: Vec<(u32, [u32; 3])> = if threads == 1 || n < THREADED_FROM {
+        let found: Vec<Found> = if threads == 1 || n < THREADED_FROM {
             cells(plan, &grid, &step, 0, n)
         } else {
             let chunk = n.div_ceil(threads as u64);
@@ -35,16 +37,29 @@ pub(super) fn run(plan: &PhasePlan, threads: usize) -> Vec<u32> {
         };
         // No cell of the colour reads another's slot, so writing after the step is the
         // same as writing as each finishes (what the GPU does).
-        for (id, p) in found {
-            let at = id as usize * l.dim;
-            grid[at..at + l.dim].copy_from_slice(&p[..l.dim]);
+        for f in found {
+            match f {
+                Found::Sample(id, p) => {
+                    let at = id as usize * l.dim;
+                    grid[at..at + l.dim].copy_from_slice(&p[..l.dim]);
+                }
+                Found::Open(id) => open[id as usize / 32] |= 1 << (id % 32),
+            }
         }
     }
-    grid
+    (grid, open)
 }
 
-/// The samples placed by the `a..b`-th cells of `step`.
-fn cells(plan: &PhasePlan, grid: &[u32], step: &Step, a: u64, b: u64) -> Vec<(u32, [u32; 3])> {
+/// What a cell of a step gave.
+enum Found {
+    /// Its sample.
+    Sample(u32, [u32; 3]),
+    /// Settled empty with a part the lattice could not decide.
+    Open(u32),
+}
+
+/// What the `a..b`-th cells of `step` gave.
+fn cells(plan: &PhasePlan, grid: &[u32], step: &Step, a: u64, b: u64) -> Vec<Found> {
     let l = &plan.lattice;
     let mut out = Vec::new();
     let mut near = Vec::with_capacity(125);
@@ -67,63 +82,36 @@ fn cells(plan: &PhasePlan, grid: &[u32], step: &Step, a: u64, b: u64) -> Vec<(u3
             let p: [u32; 3] = core::array::from_fn(|i| {
                 scale(draw(plan.keys, id, step.pass * 4 + i as u32), ext[i])
             });
-            free(l, p, &near).then_some(p)
+            free(l, p, &near).then_some(Found::Sample(id, p))
         };
-        if let Some(p) = got {
-            out.push((id, p));
-        }
+        out.extend(got);
     }
     out
 }
 
-/// The samples of the cells within [`REACH`] of cell `c`, in steps from its corner (on a
+/// The samples of the cells within [`REACH`](super::REACH) of cell `c`, in steps from its corner (on a
 /// periodic axis, the image on the side the neighbour was reached from).
 fn gather(l: &Lattice, grid: &[u32], c: [u32; 3], near: &mut Vec<[i32; 3]>) {
     near.clear();
-    let span = |i: usize| if i < l.dim { -REACH..=REACH } else { 0..=0 };
-    for o2 in span(2) {
-        for o1 in span(1) {
-            for o0 in span(0) {
-                let o = [o0, o1, o2];
-                let mut n = [0u32; 3];
-                let mut shift = [0u32; 3];
-                let mut inside = true;
-                for i in 0..3 {
-                    let cells = l.cells[i] as i32;
-                    let mut v = c[i] as i32 + o[i];
-                    if v < 0 || v >= cells {
-                        if !l.periodic[i] {
-                            inside = false;
-                            break;
-                        }
-                        // One period back or on: the extent, not cells * width.
-                        let period = l.extent[i];
-                        shift[i] = if v < 0 { period.wrapping_neg() } else { period };
-                        v = if v < 0 { v + cells } else { v - cells };
-                    }
-                    n[i] = v as u32;
-                }
-                if !inside {
-                    continue;
-                }
-                let at = l.index(n) as usize * l.dim;
-                if grid[at] == EMPTY {
-                    continue;
-                }
-                // Wrapping u32 sums, as the shader's: the true value is small.
-                near.push(core::array::from_fn(|i| {
-                    if i < l.dim {
-                        l.corner(i, n[i])
-                            .wrapping_add(grid[at + i])
-                            .wrapping_add(shift[i])
-                            .wrapping_sub(l.corner(i, c[i])) as i32
-                    } else {
-                        0
-                    }
-                }));
-            }
+    l.neighbours(c, |n, wrap| {
+        let at = l.index(n) as usize * l.dim;
+        if grid[at] == EMPTY {
+            return;
         }
-    }
+        // Wrapping u32 sums, as the shader's: the true value is small. One period back or
+        // on is the extent, not cells * width.
+        near.push(core::array::from_fn(|i| {
+            if i < l.dim {
+                let shift = (wrap[i] as u32).wrapping_mul(l.extent[i]);
+                l.corner(i, n[i])
+                    .wrapping_add(grid[at + i])
+                    .wrapping_add(shift)
+                    .wrapping_sub(l.corner(i, c[i])) as i32
+            } else {
+                0
+            }
+        }));
+    });
 }
 
 /// Whether `p` (steps from the cell's corner) is at least `radius` from every sample near.
@@ -175,6 +163,9 @@ pub(crate) struct Search {
     pub(crate) j: u32,
     /// Darts thrown.
     pub(crate) tries: u32,
+    /// Whether a point's box was left neither covered nor holding a free point: the part
+    /// of the cell the lattice cannot decide, left to the finish.
+    pub(crate) open: bool,
 }
 
 /// What one visit of a box gave.
@@ -194,6 +185,7 @@ impl Search {
             x: [0; 3],
             j: levels,
             tries: 0,
+            open: false,
         }
     }
 
@@ -239,6 +231,7 @@ impl Search {
                     self.j = j - 1;
                     return Visit::Next;
                 }
+                self.open = true;
             }
         }
         if self.advance(l.levels, d) {
@@ -271,14 +264,15 @@ impl Search {
 }
 
 /// The settling search of an empty cell `id` of extent `ext`, to its end: a free lattice
-/// point, or none when every part of the cell is covered or a single point in conflict.
-fn settle(plan: &PhasePlan, id: u32, ext: [u32; 3], near: &[[i32; 3]]) -> Option<[u32; 3]> {
+/// point; or, when every part of the cell is covered or a single point in conflict, nothing
+/// or (where some point's box was not shown covered) the cell as open.
+fn settle(plan: &PhasePlan, id: u32, ext: [u32; 3], near: &[[i32; 3]]) -> Option<Found> {
     let mut search = Search::new(plan.lattice.levels);
     loop {
         match search.visit(plan, id, ext, near) {
-            Visit::Found(p) => return Some(p),
+            Visit::Found(p) => return Some(Found::Sample(id, p)),
             Visit::Next => {}
-            Visit::End => return None,
+            Visit::End => return search.open.then_some(Found::Open(id)),
         }
     }
 }

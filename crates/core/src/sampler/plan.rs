@@ -47,8 +47,8 @@ pub(super) enum RunPlan<'a, const N: usize> {
     Tiled(Aabb<N>, tiling::Plan<N>),
     /// See [`RunKind::OneGrid`].
     OneGrid,
-    /// See [`RunKind::Phases`]: the lattice and grid.
-    Phases(PhasePlan),
+    /// See [`RunKind::Phases`]: the lattice and grid (boxed: the plan holds both lattices).
+    Phases(Box<PhasePlan>),
 }
 
 impl<const N: usize> RunPlan<'_, N> {
@@ -77,7 +77,7 @@ impl<const N: usize> RunPlan<'_, N> {
 /// own when they start.
 pub(super) fn plan<const N: usize>(s: &Sampler<N>) -> Result<RunPlan<'_, N>> {
     if s.algorithm == Algorithm::Phases {
-        return super::phases::plan(s).map(RunPlan::Phases);
+        return super::phases::plan(s).map(|p| RunPlan::Phases(Box::new(p)));
     }
     if super::terms::has_terms(s) {
         return Ok(match s.count {
