@@ -103,9 +103,22 @@ fn the_same_bits_on_any_thread_count_and_a_stable_stream() {
     }
     assert_eq!(
         (one.len(), h),
-        (79_067, 0x74c6_c261_5605_6079),
+        (79_067, 0x3228_eec0_a817_53bd),
         "hash {h:#x}"
     );
+}
+
+#[test]
+fn the_finish_is_the_same_on_any_thread_count() {
+    let plan = phases::<2>(0.002, 1, false).phase_plan().unwrap();
+    let one = plan.run(1);
+    let open: u32 = one.open.iter().map(|w| w.count_ones()).sum();
+    // About 4 open cells a colour here: colours of 4 or more run threaded.
+    assert!(open >= 36 && !one.fine.is_empty(), "{open} open cells");
+    for t in [2, 3, 8] {
+        let again = plan.finish(one.words.clone(), one.open.clone(), t);
+        assert_eq!(again, one, "{t} threads");
+    }
 }
 
 /// Hard case 60: a radius so small the grid passes its cell limit, or the memory budget, and

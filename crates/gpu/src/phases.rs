@@ -272,7 +272,7 @@ pub fn run(gpu: &Gpu, plan: &PhasePlan) -> Result<Run> {
     let words = bytemuck::cast_slice(&gpu.read_buffer(&b.grid_back)?).to_vec();
     let open = bytemuck::cast_slice(&gpu.read_buffer(&b.open_back)?).to_vec();
     Ok(Run {
-        grid: plan.finish(words, open),
+        grid: plan.finish(words, open, 0),
         dispatches,
     })
 }

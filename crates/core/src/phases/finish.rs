@@ -5,8 +5,8 @@
 //! sample nor held a free lattice point: a gap narrower than a step may be there. The
 //! bounded axes whose lower bound is not on the lattice leave a slab under one step wide
 //! below the first cells, which no cell's boxes reach. The finish walks each open cell and
-//! each cell along such a face (with its box reaching down to the bound), in cell order, on
-//! the fine lattice: after Ebeida et al. 2011, level by level, a box one sample covers is
+//! each cell along such a face (with its box reaching down to the bound), a colour at a time
+//! as the passes do (a colour's cells on any number of threads), on the fine lattice: after Ebeida et al. 2011, level by level, a box one sample covers is
 //! dropped, every other gets one dart (kept when free), and the boxes left are halved, down to
 //! one fine step. The decisions are integer (`i128`) with the same 1/256-step margins as the
 //! lattice's, so no pair is under the radius and every dropped box is covered. What can be
@@ -148,9 +148,15 @@ fn scale64(h: u32, n: u64) -> u64 {
     ((u128::from(h) * u128::from(n)) >> 32) as u64
 }
 
-/// The finish of a lattice run: the cells to walk, walked in order; the grid it returns
-/// holds the lattice's words, its open bits and the finish's samples.
-pub(super) fn finish(plan: &PhasePlan, words: Vec<u32>, open: Vec<u32>) -> Grid {
+/// Below this many cells a colour's finish runs on the calling thread.
+const THREADED_FROM: usize = 4;
+
+/// The finish of a lattice run on `threads` threads (0: every core): the cells to walk, a
+/// colour at a time (the colours in index order, a colour's cells in cell order), so that no
+/// two cells walked at once read each other's samples (they are 3 cells apart, the walks
+/// read 2) and the grid is the same on any thread count. It holds the lattice's words, its
+/// open bits and the finish's samples.
+pub(super) fn finish(plan: &PhasePlan, words: Vec<u32>, open: Vec<u32>, threads: usize) -> Grid {
     let l = &plan.lattice;
     let f = &plan.fine;
     // The bounded axes whose lower face lies below the first lattice step.
@@ -173,12 +179,68 @@ pub(super) fn finish(plan: &PhasePlan, words: Vec<u32>, open: Vec<u32>) -> Grid 
     }
     todo.sort_unstable();
     todo.dedup();
-    let mut fine: Vec<[i64; 3]> = Vec::new();
-    let mut by_cell: HashMap<u32, Vec<usize>> = HashMap::new();
-    let mut near = Vec::new();
+    let colours = l.colours.iter().product::<u32>() as usize;
+    let mut by_colour: Vec<Vec<u32>> = vec![Vec::new(); colours];
     for id in todo {
+        by_colour[l.colour_index(l.coords(id)) as usize].push(id);
+    }
+    let threads = match threads {
+        0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        t => t,
+    };
+    let mut done = Done::default();
+    for cells in by_colour {
+        let found: Vec<(u32, Vec<[i64; 3]>)> = if threads == 1 || cells.len() < THREADED_FROM {
+            walk_cells(plan, &words, &done, &cells)
+        } else {
+            let chunk = cells.len().div_ceil(threads);
+            let (words, done) = (&words, &done);
+            std::thread::scope(|s| {
+                let parts: Vec<_> = cells
+                    .chunks(chunk)
+                    .map(|part| s.spawn(move || walk_cells(plan, words, done, part)))
+                    .collect();
+                parts
+                    .into_iter()
+                    .flat_map(|p| p.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+                    .collect()
+            })
+        };
+        for (id, ps) in found {
+            for p in ps {
+                done.by_cell.entry(id).or_default().push(done.fine.len());
+                done.fine.push(p);
+            }
+        }
+    }
+    Grid {
+        words,
+        open,
+        fine: done.fine,
+    }
+}
+
+/// The finish's samples so far, and where each cell's are.
+#[derive(Default)]
+struct Done {
+    fine: Vec<[i64; 3]>,
+    by_cell: HashMap<u32, Vec<usize>>,
+}
+
+/// The walks of `cells` (all of one colour) over the samples `done` before their colour.
+fn walk_cells(
+    plan: &PhasePlan,
+    words: &[u32],
+    done: &Done,
+    cells: &[u32],
+) -> Vec<(u32, Vec<[i64; 3]>)> {
+    let l = &plan.lattice;
+    let f = &plan.fine;
+    let mut near = Vec::new();
+    let mut out = Vec::new();
+    for &id in cells {
         let c = l.coords(id);
-        gather(plan, f, &words, &fine, &by_cell, c, &mut near);
+        gather(plan, f, words, done, c, &mut near);
         let mut root_lo = [0i64; 3];
         let mut root_hi = [0i64; 3];
         for i in 0..l.dim {
@@ -194,12 +256,12 @@ pub(super) fn finish(plan: &PhasePlan, words: Vec<u32>, open: Vec<u32>) -> Grid 
                 }
             }
         }
-        for p in walk(plan, f, id, root_lo, root_hi, &mut near) {
-            by_cell.entry(id).or_default().push(fine.len());
-            fine.push(p);
+        let found = walk(plan, f, id, root_lo, root_hi, &mut near);
+        if !found.is_empty() {
+            out.push((id, found));
         }
     }
-    Grid { words, open, fine }
+    out
 }
 
 /// The samples near cell `c` in absolute fine steps: the lattice's within [`REACH`](super::REACH) cells and
@@ -208,8 +270,7 @@ fn gather(
     plan: &PhasePlan,
     f: &Fine,
     words: &[u32],
-    fine: &[[i64; 3]],
-    by_cell: &HashMap<u32, Vec<usize>>,
+    done: &Done,
     c: [u32; 3],
     near: &mut Vec<[i64; 3]>,
 ) {
@@ -229,8 +290,8 @@ fn gather(
                 }
             }));
         }
-        for &k in by_cell.get(&id).map_or(&[][..], Vec::as_slice) {
-            near.push(core::array::from_fn(|i| fine[k][i] + shift[i]));
+        for &k in done.by_cell.get(&id).map_or(&[][..], Vec::as_slice) {
+            near.push(core::array::from_fn(|i| done.fine[k][i] + shift[i]));
         }
     });
 }

@@ -258,16 +258,17 @@ impl PhasePlan {
     #[must_use]
     pub fn run(&self, threads: usize) -> Grid {
         let (words, open) = run::run(self, threads);
-        self.finish(words, open)
+        self.finish(words, open, threads)
     }
 
     /// The finish of a lattice run (its grid's `words` and `open` bits, from
     /// [`PhasePlan::run`]'s passes or a device's): the open cells, and the cells along a lower
-    /// face off the lattice, searched on the [`Fine`] lattice in cell order on the calling
-    /// thread, so the set is maximal up to one fine step.
+    /// face off the lattice, searched on the [`Fine`] lattice a colour at a time on `threads`
+    /// threads (0: every core; the same grid on any count), so the set is maximal up to one
+    /// fine step.
     #[must_use]
-    pub fn finish(&self, words: Vec<u32>, open: Vec<u32>) -> Grid {
-        finish::finish(self, words, open)
+    pub fn finish(&self, words: Vec<u32>, open: Vec<u32>, threads: usize) -> Grid {
+        finish::finish(self, words, open, threads)
     }
 
     /// The samples of a grid as exact f64 coordinates: the lattice's cell by cell (axis 0
@@ -508,6 +509,23 @@ impl Lattice {
                 }
             }
         }
+    }
+
+    /// The colour of cell `c`, as an index over every axis's colours (axis 0 fastest).
+    #[must_use]
+    pub fn colour_index(&self, c: [u32; 3]) -> u32 {
+        let mut k = 0;
+        for i in (0..3).rev() {
+            let n = self.cells[i];
+            let regular = if self.periodic[i] { n - n % 3 } else { n };
+            let colour = if c[i] < regular {
+                c[i] % 3
+            } else {
+                3 + c[i] - regular
+            };
+            k = k * self.colours[i] + if i < self.dim { colour } else { 0 };
+        }
+        k
     }
 
     /// Cells of colour `colour` on axis `i`.

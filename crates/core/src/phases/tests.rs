@@ -101,6 +101,8 @@ fn the_colours_part_their_cells() {
             for j in 0..l.span(0, c) {
                 let at = l.cell_of(0, c, j) as usize;
                 assert_eq!(colour[at], u32::MAX, "cell {at} coloured twice");
+                // The finish's colour of a cell is the passes' colour.
+                assert_eq!(l.colour_index([at as u32, 0, 0]), c, "cell {at} of {cells}");
                 colour[at] = c;
             }
         }
