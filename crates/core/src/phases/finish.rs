@@ -19,7 +19,7 @@ use std::collections::HashMap;
 /// The first stream of the finish's darts (each try takes 4).
 const FINISH_STREAM: u32 = 0xc000_0000;
 /// The most halvings of a lattice step: a cell of `2^13` steps stays under `2^32` fine
-/// steps, so a dart's offset is one [`scale64`] of a word.
+/// steps, so a dart's offset is one multiply-shift of a 32-bit word.
 pub const MAX_FINE_BITS: u32 = 19;
 
 /// The finish's lattice ([`PhasePlan::fine`]): `2^bits` fine steps a lattice step, and the
@@ -164,7 +164,10 @@ pub(super) fn finish(plan: &PhasePlan, words: Vec<u32>, open: Vec<u32>, threads:
         .filter(|&i| !l.periodic[i] && f.lo[i] < l.origin[i] * f.scale)
         .collect();
     let mut todo: Vec<u32> = (0..plan.cell_count() as u32)
-        .filter(|&id| open[id as usize / 32] >> (id % 32) & 1 == 1)
+        .filter(|&id| {
+            open.get(id as usize / 32)
+                .is_some_and(|w| w >> (id % 32) & 1 == 1)
+        })
         .collect();
     for &i in &slab {
         // Every cell with coordinate 0 on axis i.

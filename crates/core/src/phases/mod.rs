@@ -266,6 +266,10 @@ impl PhasePlan {
     /// face off the lattice, searched on the [`Fine`] lattice a colour at a time on `threads`
     /// threads (0: every core; the same grid on any count), so the set is maximal up to one
     /// fine step.
+    ///
+    /// # Panics
+    /// When `words` is shorter than the plan's grid (`dim` words a cell); missing `open`
+    /// words count as cells not open.
     #[must_use]
     pub fn finish(&self, words: Vec<u32>, open: Vec<u32>, threads: usize) -> Grid {
         finish::finish(self, words, open, threads)
