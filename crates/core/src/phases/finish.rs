@@ -149,7 +149,7 @@ fn scale64(h: u32, n: u64) -> u64 {
 }
 
 /// Below this many cells a colour's finish runs on the calling thread.
-const THREADED_FROM: usize = 4;
+const THREADED_FROM: u64 = 4;
 
 /// The finish of a lattice run on `threads` threads (0: every core): the cells to walk, a
 /// colour at a time (the colours in index order, a colour's cells in cell order), so that no
@@ -187,28 +187,12 @@ pub(super) fn finish(plan: &PhasePlan, words: Vec<u32>, open: Vec<u32>, threads:
     for id in todo {
         by_colour[l.colour_index(l.coords(id)) as usize].push(id);
     }
-    let threads = match threads {
-        0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
-        t => t,
-    };
+    let threads = super::run::resolve(threads);
     let mut done = Done::default();
     for cells in by_colour {
-        let found: Vec<(u32, Vec<[i64; 3]>)> = if threads == 1 || cells.len() < THREADED_FROM {
-            walk_cells(plan, &words, &done, &cells)
-        } else {
-            let chunk = cells.len().div_ceil(threads);
-            let (words, done) = (&words, &done);
-            std::thread::scope(|s| {
-                let parts: Vec<_> = cells
-                    .chunks(chunk)
-                    .map(|part| s.spawn(move || walk_cells(plan, words, done, part)))
-                    .collect();
-                parts
-                    .into_iter()
-                    .flat_map(|p| p.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
-                    .collect()
-            })
-        };
+        let found = super::run::on_threads(threads, cells.len() as u64, THREADED_FROM, |a, b| {
+            walk_cells(plan, &words, &done, &cells[a as usize..b as usize])
+        });
         for (id, ps) in found {
             for p in ps {
                 done.by_cell.entry(id).or_default().push(done.fine.len());

@@ -11,30 +11,11 @@ pub(super) fn run(plan: &PhasePlan, threads: usize) -> (Vec<u32>, Vec<u32>) {
     let l = &plan.lattice;
     let mut grid = vec![EMPTY; plan.cell_count() * l.dim];
     let mut open = vec![0u32; plan.cell_count().div_ceil(32)];
-    let threads = match threads {
-        0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
-        t => t,
-    };
+    let threads = resolve(threads);
     for step in plan.steps() {
-        let n = step.len();
-        let found: Vec<Found> = if threads == 1 || n < THREADED_FROM {
-            cells(plan, &grid, &step, 0, n)
-        } else {
-            let chunk = n.div_ceil(threads as u64);
-            let grid = &grid;
-            std::thread::scope(|s| {
-                let parts: Vec<_> = (0..threads as u64)
-                    .map(|t| {
-                        let (a, b) = ((t * chunk).min(n), ((t + 1) * chunk).min(n));
-                        s.spawn(move || cells(plan, grid, &step, a, b))
-                    })
-                    .collect();
-                parts
-                    .into_iter()
-                    .flat_map(|p| p.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
-                    .collect()
-            })
-        };
+        let found = on_threads(threads, step.len(), THREADED_FROM, |a, b| {
+            cells(plan, &grid, &step, a, b)
+        });
         // No cell of the colour reads another's slot, so writing after the step is the
         // same as writing as each finishes (what the GPU does).
         for f in found {
@@ -48,6 +29,42 @@ pub(super) fn run(plan: &PhasePlan, threads: usize) -> (Vec<u32>, Vec<u32>) {
         }
     }
     (grid, open)
+}
+
+/// A thread count: `threads`, or every core for 0.
+pub(super) fn resolve(threads: usize) -> usize {
+    match threads {
+        0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        t => t,
+    }
+}
+
+/// `work(a, b)` over `0..n`, split into `threads` ranges (on the calling thread below `from`
+/// items), the results in order: the same on any thread count when the ranges' work does not
+/// depend on each other's.
+pub(super) fn on_threads<T: Send>(
+    threads: usize,
+    n: u64,
+    from: u64,
+    work: impl Fn(u64, u64) -> Vec<T> + Sync,
+) -> Vec<T> {
+    if threads == 1 || n < from {
+        return work(0, n);
+    }
+    let chunk = n.div_ceil(threads as u64);
+    let work = &work;
+    std::thread::scope(|s| {
+        let parts: Vec<_> = (0..threads as u64)
+            .map(|t| {
+                let (a, b) = ((t * chunk).min(n), ((t + 1) * chunk).min(n));
+                s.spawn(move || work(a, b))
+            })
+            .collect();
+        parts
+            .into_iter()
+            .flat_map(|p| p.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+            .collect()
+    })
 }
 
 /// What a cell of a step gave.
