@@ -13,7 +13,7 @@
 //! left uncovered is a gap narrower than one fine step (`2^-fine_bits` of a lattice step,
 //! about `2^-31` of the radius wherever coordinates allow).
 
-use super::{EMPTY, Grid, Lattice, PhasePlan, draw};
+use super::{EMPTY, Lattice, MARGIN, PhasePlan, draw, finest_exact};
 use std::collections::HashMap;
 
 /// The first stream of the finish's darts (each try takes 4).
@@ -21,6 +21,21 @@ const FINISH_STREAM: u32 = 0xc000_0000;
 /// The most halvings of a lattice step: a cell of `2^13` steps stays under `2^32` fine
 /// steps, so a dart's offset is one multiply-shift of a 32-bit word.
 pub const MAX_FINE_BITS: u32 = 19;
+
+/// What a phases run leaves: the lattice's grid, the cells it left open, and the samples the
+/// finish placed ([`PhasePlan::run`]; `poisson_gpu::phases` makes the same).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Grid {
+    /// `dim` words a cell: the sample's offsets in steps from the cell's corner, or [`EMPTY`]
+    /// first.
+    pub words: Vec<u32>,
+    /// One bit a cell (cell `id` is bit `id % 32` of word `id / 32`): settled empty with a box
+    /// of one step that was neither covered by one sample nor held a free lattice point, so a
+    /// gap narrower than a step may be there.
+    pub open: Vec<u32>,
+    /// The finish's samples in absolute [`Fine`] steps (unused axes 0), in the order found.
+    pub fine: Vec<[i64; 3]>,
+}
 
 /// The finish's lattice ([`PhasePlan::fine`]): `2^bits` fine steps a lattice step, and the
 /// integer bounds of its decisions, in absolute fine steps (a coordinate is
@@ -32,8 +47,6 @@ pub struct Fine {
     /// Halvings of a lattice step: [`MAX_FINE_BITS`], or fewer where f64 cannot place a
     /// sample finer (far from the origin).
     pub bits: u32,
-    /// Fine steps a lattice step, `2^bits`.
-    pub scale: i64,
     /// The smallest free squared distance: at least `(radius / fine step + 1/256)^2`.
     pub conflict: u128,
     /// The largest squared distance counted as covered: at most
@@ -79,25 +92,16 @@ impl Fine {
     /// periodic axis, as for the lattice), at most [`MAX_FINE_BITS`].
     pub(super) fn new(l: &Lattice, radius: f64, lo: &[f64], hi: &[f64]) -> Self {
         let step = libm::log2(l.unit) as i32;
-        let mut bits = MAX_FINE_BITS as i32;
-        for i in 0..l.dim {
-            let far = lo[i].abs().max(hi[i].abs());
-            let room = if l.periodic[i] { 44 } else { 52 };
-            if far > 0.0 {
-                bits = bits.min(step + room - libm::ceil(libm::log2(far)) as i32);
-            }
-        }
-        let bits = bits.max(0) as u32;
+        let room = step.saturating_sub(finest_exact(lo, hi, &l.periodic[..l.dim]));
+        let bits = room.clamp(0, MAX_FINE_BITS as i32) as u32;
         let unit = libm::ldexp(l.unit, -(bits as i32));
         let q = radius / unit;
-        let margin = 1.0 / 256.0;
         let scale = 1i64 << bits;
         let mut f = Self {
             dim: l.dim,
             bits,
-            scale,
-            conflict: square(q + margin, true),
-            cover: square((q - margin).max(0.0), false),
+            conflict: square(q + MARGIN, true),
+            cover: square((q - MARGIN).max(0.0), false),
             lo: [0; 3],
             hi: [1; 3],
             period: [0; 3],
@@ -110,6 +114,12 @@ impl Fine {
             }
         }
         f
+    }
+
+    /// Fine steps a lattice step, `2^bits`.
+    #[must_use]
+    pub fn scale(&self) -> i64 {
+        1 << self.bits
     }
 
     /// Whether `p` is at least the radius from every sample near.
@@ -161,7 +171,7 @@ pub(super) fn finish(plan: &PhasePlan, words: Vec<u32>, open: Vec<u32>, threads:
     let f = &plan.fine;
     // The bounded axes whose lower face lies below the first lattice step.
     let slab: Vec<usize> = (0..l.dim)
-        .filter(|&i| !l.periodic[i] && f.lo[i] < l.origin[i] * f.scale)
+        .filter(|&i| !l.periodic[i] && f.lo[i] < l.origin[i] * f.scale())
         .collect();
     let mut todo: Vec<u32> = (0..plan.cell_count() as u32)
         .filter(|&id| {
@@ -232,8 +242,8 @@ fn walk_cells(
         let mut root_hi = [0i64; 3];
         for i in 0..l.dim {
             let start = l.origin[i] + i64::from(l.corner(i, c[i]));
-            root_lo[i] = start * f.scale;
-            root_hi[i] = (start + i64::from(l.cell_extent(i, c[i]))) * f.scale;
+            root_lo[i] = start * f.scale();
+            root_hi[i] = (start + i64::from(l.cell_extent(i, c[i]))) * f.scale();
             if !l.periodic[i] {
                 // The box reaches the domain's faces: down to its bound below the first
                 // step, and no farther than its end (the rest needs no cover).
@@ -271,7 +281,7 @@ fn gather(
             near.push(core::array::from_fn(|i| {
                 if i < l.dim {
                     let g = l.origin[i] + i64::from(l.corner(i, n[i])) + i64::from(words[at + i]);
-                    g * f.scale + shift[i]
+                    g * f.scale() + shift[i]
                 } else {
                     0
                 }
@@ -321,13 +331,14 @@ fn walk(
                 continue;
             }
             // Halve every side longer than a step; a box of one step on every side ends.
-            let long: Vec<usize> = (0..d).filter(|&i| hi[i] - lo[i] > 1).collect();
-            if long.is_empty() {
+            let long = (0..d).fold(0u32, |m, i| m | u32::from(hi[i] - lo[i] > 1) << i);
+            if long == 0 {
                 continue;
             }
-            for b in 0..1u32 << long.len() {
+            // The children in the order of a counter over the long axes, the first fastest.
+            for b in 0..1u32 << long.count_ones() {
                 let (mut a, mut z) = (lo, hi);
-                for (k, &i) in long.iter().enumerate() {
+                for (k, i) in (0..d).filter(|&i| long >> i & 1 == 1).enumerate() {
                     let mid = lo[i] + (hi[i] - lo[i]) / 2;
                     if b >> k & 1 == 0 {
                         z[i] = mid;

@@ -38,7 +38,7 @@
 mod finish;
 mod run;
 
-pub use finish::{Fine, MAX_FINE_BITS};
+pub use finish::{Fine, Grid, MAX_FINE_BITS};
 
 use crate::error::{Error, Result};
 use crate::pointset::PointSet;
@@ -318,21 +318,6 @@ impl PhasePlan {
     }
 }
 
-/// What a phases run leaves: the lattice's grid, the cells it left open, and the samples the
-/// finish placed ([`PhasePlan::run`]; `poisson_gpu::phases` makes the same).
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Grid {
-    /// `dim` words a cell: the sample's offsets in steps from the cell's corner, or [`EMPTY`]
-    /// first.
-    pub words: Vec<u32>,
-    /// One bit a cell (cell `id` is bit `id % 32` of word `id / 32`): settled empty with a box
-    /// of one step that was neither covered by one sample nor held a free lattice point, so a
-    /// gap narrower than a step may be there.
-    pub open: Vec<u32>,
-    /// The finish's samples in absolute [`Fine`] steps (unused axes 0), in the order found.
-    pub fine: Vec<[i64; 3]>,
-}
-
 /// The checks of [`PhasePlan::new`] before any arithmetic.
 fn check_inputs(lo: &[f64], hi: &[f64], radius: f64, passes: u32) -> Result<()> {
     let n = lo.len();
@@ -382,6 +367,26 @@ pub fn plan_dyn(params: &crate::Params) -> Result<PhasePlan> {
     crate::with_sampler(params, Plan)?
 }
 
+/// The margin of every distance decision, in steps (of the lattice or the finish's): a
+/// conflict needs the squared distance at least `(radius / step + MARGIN)^2`, a cover at
+/// most `(radius / step - MARGIN)^2`.
+const MARGIN: f64 = 1.0 / 256.0;
+
+/// The finest power-of-two exponent `e` of a step over the box `[lo, hi)` that f64 still
+/// holds exactly: every coordinate a multiple of `2^e` with `|x| / 2^e` under `2^52`, or
+/// `2^44` on a periodic axis (whose f64 wrap `P - |dx|` must round by less than
+/// [`MARGIN`]). The lattice's step and the finish's are both at least this fine.
+fn finest_exact(lo: &[f64], hi: &[f64], periodic: &[bool]) -> i32 {
+    (0..lo.len())
+        .map(|i| {
+            let far = lo[i].abs().max(hi[i].abs());
+            let bits = if periodic[i] { 44 } else { 52 };
+            (libm::ceil(libm::log2(far)) as i32).saturating_sub(bits)
+        })
+        .max()
+        .unwrap_or(i32::MIN)
+}
+
 fn too_fine(radius: f64) -> Error {
     Error::parameter_error(
         "radius",
@@ -400,19 +405,12 @@ impl Lattice {
         // The step: a power of two making the cell about 2^12 steps wide ...
         let side = radius / (n as f64).sqrt();
         let mut exp = libm::floor(libm::log2(side)) as i32 - WIDTH_BITS;
-        // ... or coarser, so that every coordinate is an exact multiple of it: |x| / unit
-        // under 2^52, or 2^44 on a periodic axis (whose f64 wrap `P - |dx|` must round by
-        // less than the margin).
-        for i in 0..n {
-            let far = lo[i].abs().max(hi[i].abs());
-            let bits = if periodic[i] { 44 } else { 52 };
-            exp = exp.max(libm::ceil(libm::log2(far)) as i32 - bits);
-        }
+        // ... or coarser, so that every coordinate is an exact multiple of it.
+        exp = exp.max(finest_exact(lo, hi, periodic));
         let unit = libm::ldexp(1.0, exp);
         let q = radius / unit;
-        let margin = 1.0 / 256.0;
-        let conflict = libm::ceil((q + margin) * (q + margin));
-        let cover = libm::floor((q - margin) * (q - margin)).max(0.0);
+        let conflict = libm::ceil((q + MARGIN) * (q + MARGIN));
+        let cover = libm::floor((q - MARGIN) * (q - MARGIN)).max(0.0);
         let width = isqrt(cover as u64 / n as u64);
         if width < u64::from(MIN_WIDTH) || conflict > f64::from(1u32 << 30) {
             return Err(Error::parameter_error(
@@ -520,8 +518,7 @@ impl Lattice {
     pub fn colour_index(&self, c: [u32; 3]) -> u32 {
         let mut k = 0;
         for i in (0..3).rev() {
-            let n = self.cells[i];
-            let regular = if self.periodic[i] { n - n % 3 } else { n };
+            let regular = self.regular(i);
             let colour = if c[i] < regular {
                 c[i] % 3
             } else {
@@ -539,7 +536,7 @@ impl Lattice {
         if i >= self.dim {
             return u32::from(colour == 0);
         }
-        let regular = if self.periodic[i] { n - n % 3 } else { n };
+        let regular = self.regular(i);
         if colour < 3 {
             if colour < regular {
                 (regular - colour).div_ceil(3)
@@ -557,8 +554,15 @@ impl Lattice {
         if colour < 3 {
             colour + 3 * j
         } else {
-            self.cells[i] - self.cells[i] % 3 + colour - 3
+            self.regular(i) + colour - 3
         }
+    }
+
+    /// The cells of axis `i` coloured 0, 1, 2 in turn: all of a bounded axis, and on a
+    /// periodic one all but its last `cells % 3`, which take colours of their own (3 on).
+    fn regular(&self, i: usize) -> u32 {
+        let n = self.cells[i];
+        if self.periodic[i] { n - n % 3 } else { n }
     }
 
     /// A cell's coordinates from its index (axis 0 fastest).
