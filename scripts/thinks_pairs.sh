@@ -7,12 +7,18 @@
 # PIN=N runs both sides on CPU N (taskset): unpinned, about one process of ours in ten ran
 # 1.3-2.1x slower throughout (the peer's worst was 1.14x its best), and none did in 70 pinned
 # runs; no migration, page fault, steal or huge-page setting explained it (see the CHANGELOG).
+# Before, between and after each side, scripts/host_noise.c times a high-IPC loop against a latency-bound one on
+# the same CPU and prints their quotient, `busy`: about 0.8 on a quiet core, higher while
+# another tenant's thread shares the physical core. That slows high-IPC code (ours) up to 2x
+# and latency-bound code (the peer's) barely, so a pair with a high `busy` is the host's, not
+# the code's (README, "Against thinks' header").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 reps="${1:-3}"
 peer=../shared/peers/thinks
 [ -d "$peer/include" ] || { echo "error: $peer not found (the peer's header)" >&2; exit 1; }
 g++ -O3 -march=native -std=c++17 -I"$peer/include" "$peer/driver.cpp" -o target/thinks
+cc -O2 -fno-tree-vectorize scripts/host_noise.c -o target/host_noise
 cargo build --release -q -p poisson-core --example probe
 lscpu | grep -E "Model name|L2 cache|L3 cache" || true
 pin=()
@@ -23,8 +29,11 @@ fi
 for cfg in "2 0.0025" "2 0.0008" "3 0.014" "4 0.054"; do
   set -- $cfg
   for i in 1 2 3 4 5; do
+    b1=$("${pin[@]}" target/host_noise 3 | sed -E 's/.*"busy":([0-9.]+).*/\1/')
     ours=$(THREADS=1 "${pin[@]}" target/release/examples/probe "$1" "$2" "$reps" | sed -E 's/.*median ns\/sample ([0-9]+).*/\1/')
+    b2=$("${pin[@]}" target/host_noise 3 | sed -E 's/.*"busy":([0-9.]+).*/\1/')
     theirs=$("${pin[@]}" target/thinks "$1" "$2" "$reps" | sed -E 's/.*"samples_per_s":([0-9.]+).*/\1/')
-    python3 -c "o = 1e9 / $ours; t = $theirs; print(f'$1D r=$2 pair $i: ours {o:,.0f}/s thinks {t:,.0f}/s ratio {o / t:.2f}')"
+    b3=$("${pin[@]}" target/host_noise 3 | sed -E 's/.*"busy":([0-9.]+).*/\1/')
+    python3 -c "o = 1e9 / $ours; t = $theirs; print(f'$1D r=$2 pair $i: ours {o:,.0f}/s thinks {t:,.0f}/s ratio {o / t:.2f} busy $b1 $b2 $b3')"
   done
 done

@@ -1,11 +1,13 @@
-//! Timing probe for development: median time per sample and candidates per sample of the
-//! classic sampler, `cargo run --release -p poisson-core --example probe -- DIM R [REPS]`
-//! (defaults 2, 0.0025, 9; `K=..` sets k, `ALGO=..` the algorithm). `FRONT=1` prints the size of the active list
-//! instead. Without `THREADS` it times the one-grid run (`Sampler::iter`, as older commits
-//! did); `THREADS=n` times `Sampler::generate` on n threads (0: every core), tiled where the
-//! set is large enough, and `TILE=..` sets the tile size. A first run (seed 0) warms up
-//! untimed, as the thinks driver's does; `WARMUP=0` skips it and
-//! `PER_RUN=1` prints each timed run's ns/sample.
+//! Timing probe for development: median time per sample, candidates per sample and the
+//! sample count of the classic sampler, `cargo run --release -p poisson-core --example probe
+//! -- DIM R [REPS]` (defaults 2, 0.0025, 9; `K=..` sets k, `ALGO=..` the algorithm).
+//! `FRONT=1` prints the size of the active list instead. Without `THREADS` it times the
+//! one-grid run (`Sampler::iter`, as older commits did); `THREADS=n` times
+//! `Sampler::generate` on n threads (0: every core), tiled where the set is large enough, and
+//! `TILE=..` sets the tile size. A first run (seed 0) warms up untimed, as the thinks driver's
+//! does; `WARMUP=0` skips it and `PER_RUN=1` prints each timed run's ns/sample. `HASH=1`
+//! prints each tiled run's count and an FNV-1a hash of its coordinates to stderr, to check
+//! that a change keeps the stream.
 use poisson_core::Sampler;
 use std::time::Instant;
 
@@ -35,10 +37,12 @@ fn main() {
     }
     let mut per_sample = Vec::new();
     let mut per_candidate = 0.0;
+    let mut samples = 0;
     for seed in 0..reps {
         let (n, candidates, secs) = time(seed);
         per_sample.push(secs * 1e9 / n as f64);
         per_candidate = candidates as f64 / n as f64;
+        samples = n;
     }
     if std::env::var_os("PER_RUN").is_some() {
         let runs: Vec<String> = per_sample.iter().map(|v| format!("{v:.0}")).collect();
@@ -46,7 +50,7 @@ fn main() {
     }
     per_sample.sort_by(f64::total_cmp);
     println!(
-        "{dim}D r {r}: median ns/sample {:.0} (min {:.0}), candidates/sample {per_candidate:.2}",
+        "{dim}D r {r}: median ns/sample {:.0} (min {:.0}), candidates/sample {per_candidate:.2}, samples {samples}",
         per_sample[per_sample.len() / 2],
         per_sample[0]
     );
@@ -79,12 +83,34 @@ fn run<const N: usize>(r: f64, seed: u64) -> (usize, u64, f64) {
             .with_threads(threads)
             .generate_with(|p| candidates = p.candidates, None)
             .expect("valid parameters");
-        return (pts.len().max(1), candidates, t.elapsed().as_secs_f64());
+        let secs = t.elapsed().as_secs_f64();
+        if std::env::var_os("HASH").is_some() {
+            eprintln!(
+                "seed {seed}: {} samples, hash {:016x}",
+                pts.len(),
+                fnv(&pts)
+            );
+        }
+        return (pts.len().max(1), candidates, secs);
     }
     let mut it = sampler.iter().expect("valid parameters");
     while it.advance() {}
     let secs = t.elapsed().as_secs_f64();
     (it.points().len().max(1), it.candidates(), secs)
+}
+
+/// FNV-1a over the coordinates' bits: equal sets, equal hashes (the stream check of
+/// `HASH=1`).
+fn fnv<const N: usize>(points: &[[f64; N]]) -> u64 {
+    let mut h = 0xcbf2_9ce4_8422_2325u64;
+    for p in points {
+        for x in p {
+            for b in x.to_bits().to_le_bytes() {
+                h = (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+            }
+        }
+    }
+    h
 }
 
 /// The active list over a 2D run: its largest and mean size.
