@@ -35,10 +35,14 @@ impl<const N: usize> Store<N> {
 
     /// The store of a tile's run, whose grid covers `grid`: always dense (a tile is small),
     /// never periodic (the halo holds the samples across a periodic seam, shifted by the
-    /// period).
-    pub(super) fn for_tile(s: &Sampler<N>, grid: &Aabb<N>) -> Self {
+    /// period). Its point list has room for `halo` samples and a quarter more than the
+    /// tile's expected count, so it is not copied as it grows.
+    pub(super) fn for_tile(s: &Sampler<N>, grid: &Aabb<N>, halo: usize) -> Self {
         let (geom, layout) = tile_layout(s, grid);
-        Self::with(geom, layout)
+        let mut store = Self::with(geom, layout);
+        let expected = s.tile_samples.min(1 << 20);
+        store.points.reserve(halo + expected + expected / 4);
+        store
     }
 
     fn with(geom: Geom<N>, layout: Layout<N>) -> Self {

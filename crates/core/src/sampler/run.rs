@@ -120,7 +120,7 @@ impl<const N: usize> Samples<N> {
                 }));
             }
         }
-        let mut store = Store::for_tile(s, grid);
+        let mut store = Store::for_tile(s, grid, halo.len());
         if s.periodic.iter().any(|&p| p) {
             // Across a seam the tile sees its neighbours' samples one period away, rounded
             // once more than the one-grid run's toroidal distance: a relative 2^-40 more
