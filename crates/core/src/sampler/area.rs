@@ -83,6 +83,13 @@ impl<const N: usize> Area<N> {
         }
     }
 
+    /// Whether [`Self::inside_slow`] costs less than a conflict test: a box or a ball
+    /// domain (a few comparisons), not a polygon's or a mask's.
+    #[inline]
+    pub(super) fn cheap_test(&self) -> bool {
+        !matches!(self.shape, Shape::Custom(_))
+    }
+
     /// A dart uniform in the box darts are drawn in.
     #[inline]
     pub(super) fn dart(&self, rng: &mut Rng) -> [f64; N] {

@@ -119,12 +119,18 @@ impl<const N: usize> Growth<N> {
                 }
                 self.candidates += 1;
                 store.geom.wrap(&mut p);
-                // Outside the box wholly inside, the distances first: they are cheaper than
-                // a polygon's test, and the candidate taken is the same.
+                // Outside the box wholly inside, the cheaper test first: the domain's for a
+                // box or a ball (in a 3D tile 42% of candidates fall outside the tile, and a
+                // free one outside the region cost a whole conflict walk), the distances for
+                // a polygon. The candidate taken is the same either way; only the ring of
+                // recent blockers, which decides nothing, sees fewer of them.
                 let free = if area.fast.contains(&p) {
                     !store.conflicts_recent(&p, &mut self.recent)
+                } else if area.cheap_test() {
+                    area.inside_slow(&p) && !store.conflicts_recent(&p, &mut self.recent)
                 } else {
-                    !store.conflicts_recent(&p, &mut self.recent) && area.inside_slow(&p)
+                    let clear = !store.conflicts_recent(&p, &mut self.recent);
+                    clear && area.inside_slow(&p)
                 };
                 if free {
                     return Some(p);
