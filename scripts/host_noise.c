@@ -1,12 +1,14 @@
 // How busy this core's host is, as two loops timed back to back (about 0.1 s together):
-//   "wide":  six integer xorshift chains, bound by how many instructions a cycle the core
-//            issues; another tenant's thread on the same physical core (SMT) slows it, as it
-//            slows any high-IPC loop (this project's sampler is one);
+//   "wide":  six integer xorshift chains, about 3-4 instructions a cycle: a thread of
+//            another tenant on the same physical core (SMT) slows it, as it slows any
+//            high-IPC loop (this project's sampler is one);
 //   "chain": eight multiply-add chains in f64, bound by the multiply-add latency, which a
 //            sibling thread barely touches (thinks' header, bound by memory latency, is one).
 // It prints one JSON line with both times in ns per iteration and their quotient, `busy`:
-// about 0.8 on a quiet core of a 2-core AMD EPYC VM, up to 1.4 with a busy sibling. It
-// reads no memory past L1, so a cache-hungry neighbour does not show in it.
+// 1.01-1.05 on a quiet core of the 2-core AMD EPYC VM it was written on, 1.1-1.45 at times
+// when this project's sampler ran up to 2x slower and the peer did not. The VM's other CPU
+// does not move it (a loop there left it at 1.01-1.07), so what moves it is outside the VM.
+// It reads no memory past L1, so a cache-hungry neighbour does not show in it.
 // Build: cc -O2 -fno-tree-vectorize scripts/host_noise.c -o target/host_noise
 // Usage: host_noise [REPS] (default 3; each figure is the median of REPS).
 #include <stdint.h>

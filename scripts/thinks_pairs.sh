@@ -7,11 +7,11 @@
 # PIN=N runs both sides on CPU N (taskset): unpinned, about one process of ours in ten ran
 # 1.3-2.1x slower throughout (the peer's worst was 1.14x its best), and none did in 70 pinned
 # runs; no migration, page fault, steal or huge-page setting explained it (see the CHANGELOG).
-# Before, between and after each side, scripts/host_noise.c times a high-IPC loop against a latency-bound one on
-# the same CPU and prints their quotient, `busy`: about 0.8 on a quiet core, higher while
-# another tenant's thread shares the physical core. That slows high-IPC code (ours) up to 2x
-# and latency-bound code (the peer's) barely, so a pair with a high `busy` is the host's, not
-# the code's (README, "Against thinks' header").
+# Before, between and after each side, scripts/host_noise.c times a high-IPC loop against a
+# latency-bound one on the same CPU and prints their quotient, `busy`: 1.01-1.05 on a quiet
+# core, up to 1.45 while something outside the VM shares the physical core. That slows
+# high-IPC code (ours) up to 2x and latency-bound code (the peer's) barely, so a pair with a
+# high `busy` is the host's, not the code's (README, "Why ours varies more than the peer's").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 reps="${1:-3}"
