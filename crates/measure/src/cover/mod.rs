@@ -332,7 +332,10 @@ fn covering_at_scale(
             let reach = grid.nearest(&mid) + 2.0 * half_diag;
             near.clear();
             let reach2 = reach * reach;
-            grid.around([cx, cy], reach, |p| {
+            // Around the cell the middle falls in, which `nearest` searched from: where the
+            // cells are finer than the coordinates' ulp (a periodic box two ulps wide, from
+            // the sampler fuzz target), a rounded corner puts it cells away from (cx, cy).
+            grid.around(grid.cell_of(&mid), reach, |p| {
                 if dist2(&p, &mid) <= reach2 {
                     near.push(p);
                 }
@@ -354,6 +357,28 @@ fn covering_at_scale(
 mod tests {
     use super::*;
     use poisson_core::Ball;
+
+    #[test]
+    fn cells_finer_than_an_ulp_still_find_the_sample() {
+        // The sampler fuzz target's set (hard case 70): one sample in a box two ulps wide on
+        // its periodic axis and 5e-312 tall. The grid's cells, after scaling, were finer than
+        // the coordinates' ulp, so a cell's rounded corner sat five cells from its index and
+        // its neighbourhood missed the sample: the covering radius came out infinite.
+        let lo = [3.132277592070384e-294, 1.255e-321];
+        let hi = [3.1322775920703854e-294, 5.432308902335e-312];
+        let pts = [3.132277592070385e-294, 5.02469290264e-312];
+        let shape = Shape::Box(Aabb::new(lo, hi));
+        let c = covering_radius_2d(&pts, &shape, [true, false]).unwrap();
+        let diag = libm::hypot(hi[0] - lo[0], hi[1] - lo[1]);
+        assert!(
+            c.is_finite() && c <= diag,
+            "{c} against the diagonal {diag}"
+        );
+        // The farthest point is half a period along the periodic axis, at the bottom edge.
+        let half = 0.5 * (hi[0] - lo[0]);
+        let exact = libm::hypot(half, pts[1] - lo[1]);
+        assert!((c - exact).abs() <= 1e-6 * exact, "{c} against {exact}");
+    }
 
     #[test]
     fn hexagonal_lattice_covers_at_spacing_over_sqrt3() {
