@@ -8,6 +8,8 @@
 //! does; `WARMUP=0` skips it and `PER_RUN=1` prints each timed run's ns/sample. `HASH=1`
 //! prints each tiled run's count and an FNV-1a hash of its coordinates to stderr, to check
 //! that a change keeps the stream.
+mod common;
+
 use poisson_core::Sampler;
 use std::time::Instant;
 
@@ -88,7 +90,7 @@ fn run<const N: usize>(r: f64, seed: u64) -> (usize, u64, f64) {
             eprintln!(
                 "seed {seed}: {} samples, hash {:016x}",
                 pts.len(),
-                fnv(&pts)
+                common::hash(&pts)
             );
         }
         return (pts.len().max(1), candidates, secs);
@@ -97,20 +99,6 @@ fn run<const N: usize>(r: f64, seed: u64) -> (usize, u64, f64) {
     while it.advance() {}
     let secs = t.elapsed().as_secs_f64();
     (it.points().len().max(1), it.candidates(), secs)
-}
-
-/// FNV-1a over the coordinates' bits: equal sets, equal hashes (the stream check of
-/// `HASH=1`).
-fn fnv<const N: usize>(points: &[[f64; N]]) -> u64 {
-    let mut h = 0xcbf2_9ce4_8422_2325u64;
-    for p in points {
-        for x in p {
-            for b in x.to_bits().to_le_bytes() {
-                h = (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
-            }
-        }
-    }
-    h
 }
 
 /// The active list over a 2D run: its largest and mean size.

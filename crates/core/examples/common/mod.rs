@@ -3,7 +3,7 @@
 #![allow(dead_code, reason = "each example uses a part")]
 
 /// FNV-1a over the bits of every coordinate: two builds' sets compare by it.
-pub fn hash(points: &[[f64; 2]]) -> u64 {
+pub fn hash<const N: usize>(points: &[[f64; N]]) -> u64 {
     let mut h = 0xcbf2_9ce4_8422_2325u64;
     for x in points.iter().flatten() {
         for b in x.to_bits().to_le_bytes() {
