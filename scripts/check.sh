@@ -11,6 +11,7 @@ if grep -rnE '"[^"]*--[a-z]' crates/core/src crates/measure/src crates/plot/src 
 fi
 # The structural rules (ARCHITECTURE.md): crate edges, shares, unused dependencies, file
 # sizes, the architecture's file names; each prints today's figure.
+python3 scripts/test_structure.py
 python3 scripts/structure.py
 cargo clippy --workspace --all-targets --locked -- -D warnings
 # Broken or ambiguous intra-doc links fail too.

@@ -24,6 +24,10 @@ MAX_FILE_LINES = 600
 MAX_CODE_LINES = 450
 MAX_CORE_REEXPORTS = 30
 MAX_STRUCT_FIELDS = 16
+# Issue 45's target for the largest crate's share (pending until met).
+ISSUE_45_SHARE = 0.30
+# Issue 45's inline-path rule, enforced from the commit that meets it.
+ISSUE_45_INLINE_ENFORCED = True
 
 failures = []
 
@@ -205,6 +209,12 @@ def check_share(meta, sources):
         f"largest {top} {lines[top]} of {total} lines of code outside tests ({share:.1%})",
         True,
     )
+    report(
+        f"issue 45: no crate over {ISSUE_45_SHARE:.0%} of the library lines",
+        share <= ISSUE_45_SHARE,
+        f"largest {top} ({share:.1%})",
+        False,
+    )
 
 
 def check_unused(meta):
@@ -239,8 +249,61 @@ def check_files(sources):
     )
 
 
-def module_graph(src):
-    """Edges between a crate's modules from `use crate::a::b` and `super::` paths."""
+def use_paths(text):
+    """Every path a `use` declaration names, its brace groups expanded (`use super::{a, b::{c,
+    d}}` gives `super::a`, `super::b::c`, `super::b::d`; `self` inside a group names the group's
+    own path, a glob `a::*` names `a`; `as` renames are dropped)."""
+    paths = []
+    for m in re.finditer(r"\buse\s+([^;]*);", text, re.S):
+        paths += [p for p, _ in _use_items(re.sub(r"\s+", " ", m.group(1)).strip()) if p]
+    return paths
+
+
+def root_reexports(lib_text):
+    """Names the crate root brings into scope with `use`/`pub use`, each to the path it names:
+    `crate::Name` resolves through them (`pub use params::Params;` makes `crate::Params` a use of
+    the module `params`)."""
+    out = {}
+    for m in re.finditer(r"^\s*(?:pub(?:\([\w:]+\))?\s+)?use\s+([^;]*);", lib_text, re.M | re.S):
+        for path, alias in _use_items(re.sub(r"\s+", " ", m.group(1)).strip()):
+            if path and alias:
+                out[alias] = [x for x in path if x not in ("crate", "self")]
+    return out
+
+
+def _use_items(body, prefix=()):
+    """(path, the name it is bound to) for each item of a `use` body, groups expanded; a glob
+    `a::*` gives (`a`, None)."""
+    items, depth, start, parts = [], 0, 0, []
+    for i, ch in enumerate(body):
+        depth += ch == "{"
+        depth -= ch == "}"
+        if ch == "," and depth == 0:
+            parts.append(body[start:i])
+            start = i + 1
+    parts.append(body[start:])
+    for part in (x.strip() for x in parts):
+        if not part:
+            continue
+        if "{" in part:
+            head, inner = part.split("{", 1)
+            head = [x for x in head.strip().split("::") if x]
+            items += _use_items(inner.rsplit("}", 1)[0], tuple(prefix) + tuple(head))
+            continue
+        name, _, alias = part.partition(" as ")
+        path = list(prefix) + [x for x in name.strip().split("::") if x]
+        if path and path[-1] == "*":
+            items.append((path[:-1], None))
+            continue
+        if path and path[-1] == "self":
+            path = path[:-1]
+        if path:
+            items.append((path, alias.strip() or path[-1]))
+    return items
+
+
+def module_files(src):
+    """Each source file of a crate and the module path it holds (`lib.rs`: the root, `[]`)."""
     mods = {}
     for f in src.rglob("*.rs"):
         rel = f.relative_to(src).with_suffix("")
@@ -248,19 +311,106 @@ def module_graph(src):
         if parts[-1] in ("mod", "lib", "main"):
             parts = parts[:-1]
         mods[f] = parts
+    return mods
+
+
+def resolve(me, path, known, reexports):
+    """The module a path names from the module `me`, or None: `crate::`, `super::` and `self::`
+    paths, and `crate::Name` through the root's re-exports. The longest known module prefix is
+    taken (a path to an item names the module that holds it)."""
+    if not path:
+        return None
+    head, rest = path[0], path[1:]
+    if head == "crate":
+        base = []
+    elif head == "super":
+        base = me[:-1]
+        while rest and rest[0] == "super":
+            base, rest = base[:-1], rest[1:]
+    elif head == "self":
+        base = me
+    else:
+        return None
+    target = base + rest
+    if head == "crate" and rest and (rest[0],) not in known and rest[0] in reexports:
+        target = reexports[rest[0]] + rest[1:]
+    while target and tuple(target) not in known:
+        target = target[:-1]
+    return target
+
+
+def module_edges(src):
+    """(from, to) between a crate's source files, by module path: `use` declarations with their
+    brace groups expanded, inline `crate::`/`super::`/`self::` paths, `crate::Name` resolved
+    through the root's re-exports, and bare paths to a child module or to a module a `use`
+    brought in. A path to one of a module's own ancestors is no edge (children use their parents'
+    items by design)."""
+    mods = module_files(src)
     known = {tuple(p) for p in mods.values()}
-    graph = defaultdict(set)
+    lib = src / "lib.rs" if (src / "lib.rs").exists() else src / "main.rs"
+    reexports = root_reexports("\n".join(strip_comments(lib.read_text().split("\n")))) if lib.exists() else {}
+    edges = set()
     for f, me in mods.items():
         text = "\n".join(strip_comments(strip_tests(f.read_text())))
-        for m in re.finditer(r"\b(crate|super)((?:::\w+)+)", text):
-            path = m.group(2).strip(":").split("::")
-            base = [] if m.group(1) == "crate" else me[:-1]
-            target = base + path
-            while target and tuple(target) not in known:
-                target = target[:-1]
-            if target and target != me and target != me[: len(target)]:
-                graph["::".join(me) or "lib"].add("::".join(target))
+        targets = []
+        for path in use_paths(text):
+            targets.append(resolve(me, path, known, reexports))
+            # `use super::terms;` then `terms::plain`: the bare name is a module alias.
+        without_uses = re.sub(r"\buse\s+[^;]*;", "", text, flags=re.S)
+        for m in re.finditer(r"\b(crate|super|self)((?:\s*::\s*\w+)+)", without_uses):
+            path = [m.group(1)] + [x.strip() for x in m.group(2).split("::") if x.strip()]
+            targets.append(resolve(me, path, known, reexports))
+        for child in re.findall(r"^\s*(?:pub(?:\([\w:]+\))?\s+)?mod (\w+);", text, re.M):
+            if re.search(rf"(?<![:\w]){child}::", without_uses):
+                targets.append(me + [child])
+        for t in targets:
+            if t is not None and t and t != me and t != me[: len(t)]:
+                edges.add(("::".join(me) or "lib", "::".join(t)))
+    return edges
+
+
+def module_graph(src):
+    """The file-level graph of [`module_edges`]: one node a module file."""
+    graph = defaultdict(set)
+    for a, b in module_edges(src):
+        graph[a].add(b)
     return graph
+
+
+def top_module_graph(src):
+    """The module-level graph: each file counted as its top-level module (`sampler::count` is
+    `sampler`), an edge where one top-level module names another; the root is no node."""
+    graph = defaultdict(set)
+    for a, b in module_edges(src):
+        ta, tb = a.split("::")[0], b.split("::")[0]
+        if ta != tb and "lib" not in (ta, tb):
+            graph[ta].add(tb)
+    return graph
+
+
+def module_circles(src):
+    """Circles among a crate's modules: at file level, then at module level (each marked)."""
+    out = [" <-> ".join(c) for c in cycles(module_graph(src))]
+    out += ["module level: " + " <-> ".join(c) for c in cycles(top_module_graph(src))]
+    return out
+
+
+def inline_root_paths(src):
+    """Inline `crate::Name` paths (outside `use`, comments and tests) where Name is no module:
+    items reached through the crate root in the middle of code, which hide a module's real
+    dependency."""
+    modules = {f.stem for f in src.glob("*.rs")} | {d.name for d in src.iterdir() if d.is_dir()}
+    skip = test_only_files(sorted(src.rglob("*.rs")))
+    found = []
+    for f in sorted(src.rglob("*.rs")):
+        if f in skip:
+            continue
+        text = "\n".join(strip_comments(strip_tests(f.read_text())))
+        text = re.sub(r"\buse\s+[^;]*;", "", text, flags=re.S)
+        for m in re.finditer(r"\bcrate::(\w+)", text):
+            if m.group(1) not in modules:
+                found.append(f"{f.relative_to(ROOT) if ROOT in f.parents else f}: crate::{m.group(1)}")
+    return found
 
 
 def check_root_uses(meta):
@@ -288,13 +438,24 @@ def check_root_uses(meta):
 
 
 def check_modules(meta):
-    found = []
+    found, inline = [], []
     for p in meta["packages"]:
         src = Path(p["manifest_path"]).parent / "src"
         if src.is_dir():
-            for c in cycles(module_graph(src)):
-                found.append(f"{p['name']}: {' <-> '.join(c)}")
-    report("no module circle in any crate", not found, f"{len(found)} circles {found}", True)
+            found += [f"{p['name']}: {c}" for c in module_circles(src)]
+            inline += inline_root_paths(src)
+    report(
+        "no module circle in any crate (file level and module level)",
+        not found,
+        f"{len(found)} circles {found}",
+        True,
+    )
+    report(
+        "no inline `crate::Name` path through the crate root (outside `use`, comments, tests)",
+        not inline,
+        f"{len(inline)} paths" + (f": {inline}" if inline else ""),
+        ISSUE_45_INLINE_ENFORCED,
+    )
 
 
 def check_reexports():
@@ -395,6 +556,50 @@ def check_inherent(meta):
     )
 
 
+def count_matches(pattern, paths, exts=(".rs",), skip_tests=True):
+    """(count, files) of `pattern`'s matches in the files under `paths` (comments stripped for
+    Rust; `#[cfg(test)]` modules and `tests/` folders left out when `skip_tests`)."""
+    n, where = 0, set()
+    for base in paths:
+        base = ROOT / base
+        files = [base] if base.is_file() else sorted(f for e in exts for f in base.rglob(f"*{e}"))
+        for f in files:
+            rel = str(f.relative_to(ROOT))
+            if skip_tests and (f.name == "tests.rs" or "/tests/" in rel or "/fuzz/" in rel or "/fixtures/" in rel):
+                continue
+            lines = f.read_text().split("\n")
+            if f.suffix == ".rs":
+                lines = strip_comments(strip_tests("\n".join(lines)) if skip_tests else lines)
+            k = len(re.findall(pattern, "\n".join(lines)))
+            if k:
+                n += k
+                where.add(rel)
+    return n, sorted(where)
+
+
+def check_issue_45(meta, sources):
+    """Issue 45's targets, each printed with today's figure (`pending` until the commit that
+    meets it makes it enforced)."""
+    fronts = ["crates/cli/src", "crates/viewer/src", "crates/python/src"]
+    rules = [
+        ("front ends plan or run the GPU themselves", r"plan_dyn\(|phases::(?:generate|run)\(|check_limits\(", fronts, 0),
+        ("`Algorithm::Phases` in the front ends", r"Algorithm::Phases", fronts, 0),
+        ("`WithSampler`/`WithDim` visitor impls", r"impl\b[^{;]*\b(?:WithSampler|WithDim)\b[^{;]* for\b", ["crates"], 1),
+        ("placeholder radii", r"min_radius\(\)\.unwrap_or\(1\.0\)|Spacing::Radius\(1\.0\)", ["crates"], 0),
+        ("free functions taking `s: &Sampler<N>`", r"fn \w+(?:<[^>]*>)?\(\s*s: &Sampler<N>", ["crates"], 5),
+        ("Python: `k: int = 30`", r"k: int = 30", ["crates/python/python"], 1),
+        ("Python: `Dict[str, Any]` in _core.pyi", r"Dict\[str, Any\]", ["crates/python/python/poisson_lab/_core.pyi"], 0),
+        ("the Rec. 709 weight outside tests", r"0\.2126\s*\*", ["crates"], 1),
+    ]
+    for name, pattern, paths, most in rules:
+        n, where = count_matches(pattern, paths, exts=(".rs", ".py", ".pyi"))
+        report(f"issue 45: {name}: at most {most}", n <= most, f"{n} in {where}", False)
+    banned = sorted(
+        str(f.relative_to(ROOT)) for fs in sources.values() for f in fs if f.name in ("terms.rs", "dynamic.rs", "variable.rs")
+    )
+    report("issue 45: no terms.rs, dynamic.rs or variable.rs under a src/", not banned, f"{len(banned)} {banned}", False)
+
+
 def check_architecture_files():
     text = (ROOT / "ARCHITECTURE.md").read_text()
     named = set(re.findall(r"`([\w./-]+\.(?:rs|wgsl|py|sh|toml|md|txt))`", text))
@@ -423,6 +628,7 @@ def main():
     check_structs(sources)
     check_string_errors(meta)
     check_inherent(meta)
+    check_issue_45(meta, sources)
     if failures:
         print(f"error: {len(failures)} structural rule(s) broken: {failures}")
         return 1

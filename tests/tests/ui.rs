@@ -452,7 +452,7 @@ fn generate_on_the_gpu_writes_the_cpu_phases_set() {
     assert!(h.state().settings.gpu);
     assert_eq!(h.state().settings.algorithm, "phases");
     let twin = |params: &poisson_core::Params| {
-        let plan = poisson_core::phases::plan_dyn(params).expect("a phases plan");
+        let plan = params.phase_plan().expect("a phases plan");
         plan.set(&plan.run(1))
     };
     let g = h.state().current.clone().expect("a set");

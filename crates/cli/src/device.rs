@@ -5,7 +5,6 @@ use crate::flags::names::{ADAPTER, ALGORITHM, DEVICE};
 use crate::flags::{SampleArgs, sample_params, user_error};
 use anyhow::{Result, anyhow, bail};
 use poisson_core::phases::PhasePlan;
-use poisson_core::phases::plan_dyn;
 use poisson_core::{Algorithm, Params, PointSet};
 use std::time::Instant;
 
@@ -48,7 +47,7 @@ impl OnGpu {
     /// # Errors
     /// The plan's parameter errors, no adapter, an adapter whose limits the grid passes.
     pub fn open(params: &Params, adapter: Option<&str>) -> Result<Self> {
-        let plan = plan_dyn(params).map_err(|e| user_error(&e))?;
+        let plan = params.phase_plan().map_err(|e| user_error(&e))?;
         let gpu = open(adapter)?;
         poisson_gpu::phases::check_limits(&gpu, &plan).map_err(|e| user_error(&e))?;
         Ok(Self { gpu, plan })

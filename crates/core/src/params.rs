@@ -8,6 +8,7 @@ use crate::domain::{Aabb, Ball, Shape, unit_ball_volume};
 use crate::error::{Error, Result};
 use crate::field::Density;
 use crate::limits::{DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, MAX_DIM};
+use crate::phases::PhasePlan;
 use crate::pointset::{Achieved, PointSet};
 use crate::polygon::Polygon;
 use crate::sampler::{Algorithm, RunKind, Sampler};
@@ -388,6 +389,23 @@ impl Params {
             }
         }
         with_dim(self.dim, Kind(self))?
+    }
+
+    /// The phases plan of these parameters ([`Sampler::phase_plan`] in `dim` dimensions):
+    /// what `poisson_gpu::phases::run` runs on a device.
+    ///
+    /// # Errors
+    /// [`Params::sampler`]'s and [`Sampler::phase_plan`]'s.
+    pub fn phase_plan(&self) -> Result<PhasePlan> {
+        struct Plan<'a>(&'a Params);
+        impl WithDim for Plan<'_> {
+            type Output = Result<PhasePlan>;
+            fn run<const N: usize>(self) -> Result<PhasePlan> {
+                self.0.sampler::<N>()?.phase_plan()
+            }
+        }
+        self.validate()?;
+        with_dim(self.dim, Plan(self))?
     }
 
     /// These parameters with the spacing a run achieved: under a count (one radius, no field),

@@ -3,7 +3,7 @@
 //! slices (what the Python bindings hand to Dask).
 
 use crate::dispatch::{WithDim, with_dim};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::params::Params;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -79,7 +79,7 @@ impl<const N: usize> AnyGraph for TileGraph<N> {
         for (i, b) in before.iter().enumerate() {
             let (points, rest) = b.points.as_chunks::<N>();
             if !rest.is_empty() || points.len() != b.front.len() || b.given > points.len() {
-                return Err(crate::Error::Parameter {
+                return Err(Error::Parameter {
                     name: "tile",
                     message: format!(
                         "{id}: output {i} holds {} coordinates and {} front flags (given {}), \

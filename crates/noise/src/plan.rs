@@ -4,7 +4,7 @@
 //! plan that each find the exact extreme at every step give the same ranks, whatever search
 //! they use: every energy is an integer sum and every tie is broken by priority.
 
-use crate::error::Result;
+use crate::error::{NoiseError, Result};
 use crate::field::Tiles;
 use crate::kernel::Kernel;
 use crate::mask::Mask;
@@ -164,7 +164,7 @@ impl Plan {
     pub fn ranks(&self, removed: &[u32], added: &[u32]) -> Result<Mask> {
         let n = self.shape.pixels();
         if removed.len() + added.len() != n {
-            return Err(crate::NoiseError::Mismatch {
+            return Err(NoiseError::Mismatch {
                 what: "mask",
                 detail: format!(
                     "{} pixels removed and {} added for {} pixels",

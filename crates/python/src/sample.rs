@@ -259,7 +259,7 @@ pub(crate) fn generate<'py>(
 fn on_gpu(py: Python<'_>, p: &Params, adapter: Option<&str>) -> PyResult<PointSet> {
     #[cfg(feature = "gpu")]
     {
-        let plan = poisson_core::phases::plan_dyn(p).map_err(value_error)?;
+        let plan = p.phase_plan().map_err(value_error)?;
         let gpu =
             poisson_gpu::Gpu::new(adapter).map_err(|e| value_error(format!("device: {e}")))?;
         py.detach(|| poisson_gpu::phases::generate(&gpu, &plan))

@@ -129,7 +129,15 @@ def test_a_tasks_error_reaches_the_caller(client):
         future.result()
 
 
-def test_an_error_or_a_cancel_leaves_no_file(client, tmp_path):
+def test_an_error_or_a_cancel_leaves_no_file(tmp_path):
+    # A cluster of its own: a forced cancel can leave the scheduler's state broken (distributed
+    # once failed `assert ts.who_wants` in stimulus_cancel here), and the module's shared
+    # client then lost the next test's tasks ("lost dependencies").
+    with cluster(2) as c, distributed.Client(c) as client:
+        _error_or_cancel_leaves_no_file(client, tmp_path)
+
+
+def _error_or_cancel_leaves_no_file(client, tmp_path):
     import pandas as pd
 
     def broken():

@@ -227,7 +227,7 @@ pub fn generate_on_gpu(
             "the phases algorithm takes a box or a periodic box, not a mask",
         ));
     }
-    let plan = poisson_core::phases::plan_dyn(params)?;
+    let plan = params.phase_plan()?;
     Ok(poisson_gpu::phases::generate(gpu, &plan)?)
 }
 

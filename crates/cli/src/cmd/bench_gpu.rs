@@ -103,7 +103,7 @@ fn phases(a: &BenchGpuArgs, gpu: &poisson_gpu::Gpu) -> Result<()> {
         let r = 0.78 * (2.0 / (3f64.sqrt() * n.max(1) as f64)).sqrt();
         let mut params = Params::new(2, Spacing::Radius(r));
         params.algorithm = poisson_core::Algorithm::Phases;
-        let plan = poisson_core::phases::plan_dyn(&params).map_err(|e| user_error(&e))?;
+        let plan = params.phase_plan().map_err(|e| user_error(&e))?;
         poisson_gpu::phases::check_limits(gpu, &plan).map_err(|e| user_error(&e))?;
         let mut got = (0, 0);
         let g = median_time(

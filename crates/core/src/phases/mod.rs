@@ -351,22 +351,6 @@ fn check_inputs(lo: &[f64], hi: &[f64], radius: f64, passes: u32) -> Result<()> 
     Ok(())
 }
 
-/// The phases plan of `params` ([`Sampler::phase_plan`](crate::Sampler::phase_plan)) in the
-/// dimension `params.dim`: what `poisson_gpu::phases::run` runs on a device.
-///
-/// # Errors
-/// As `Sampler::phase_plan`, plus [`Params::validate`](crate::Params::validate)'s.
-pub fn plan_dyn(params: &crate::Params) -> Result<PhasePlan> {
-    struct Plan;
-    impl crate::WithSampler for Plan {
-        type Output = Result<PhasePlan>;
-        fn run<const N: usize>(self, sampler: crate::Sampler<N>) -> Self::Output {
-            sampler.phase_plan()
-        }
-    }
-    crate::with_sampler(params, Plan)?
-}
-
 /// The margin of every distance decision, in steps (of the lattice or the finish's): a
 /// conflict needs the squared distance at least `(radius / step + MARGIN)^2`, a cover at
 /// most `(radius / step - MARGIN)^2`.

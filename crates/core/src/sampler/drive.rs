@@ -2,7 +2,7 @@
 //! of growth, and once no sample is active, darts to reseed it (dart throwing: darts alone;
 //! maximal mode: gap filling in place of darts); progress every [`PROGRESS_STEPS`] steps and
 //! the cancel flag read every [`CANCEL_STEPS`]. The uniform run (`Samples`: `run.rs`,
-//! `candidates.rs`, `fill.rs`) and the radius-field run (`variable.rs`) implement [`Grow`];
+//! `candidates.rs`, `fill.rs`) and the radius-field run (`radius_field.rs`) implement [`Grow`];
 //! every loop over a run, whole-domain, tile or field, is [`drive`].
 
 use super::{Algorithm, Progress};

@@ -7,7 +7,7 @@ use super::plan::{RunPlan, plan};
 use super::schedule::{Finished, Schedule};
 use super::tiled::{Given, check_memory, run_tile};
 use super::tiling::Plan;
-use super::{Sampler, checks, variable};
+use super::{Sampler, checks, radius_field};
 use crate::error::{Error, Result};
 use std::collections::HashMap;
 use std::sync::atomic::AtomicBool;
@@ -62,7 +62,7 @@ impl<const N: usize> TileGraph<N> {
                 tiling
             }
             RunPlan::FieldTiled(spec, tiling) => {
-                variable::check_tiled(sampler, spec, Some(&tiling))?;
+                radius_field::check_tiled(sampler, spec, Some(&tiling))?;
                 tiling
             }
             _ => return Ok(None),

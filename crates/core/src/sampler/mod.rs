@@ -12,7 +12,10 @@
 //!   loops that must stay bit-identical, and the test that holds them;
 //! - `shell.rs`: candidate generation (`ShellBuffer`, directions);
 //! - `fill.rs`: `Fill`, maximal mode's gap filling;
-//! - `terms.rs`: exact counts, progressive order, initial points and per-axis radii.
+//! - `counted/`: the runs wrapped on the user's terms: exact counts (`streamed.rs` for a
+//!   large count that streams), progressive order and per-axis radii;
+//! - `radius_field.rs`: a radius field's run over level grids (`radius_field/tile.rs`: a
+//!   tile of one).
 
 use crate::domain::{Aabb, Ball, Domain, Shape};
 use crate::error::{Error, Result};
@@ -30,7 +33,7 @@ mod area;
 mod buffers;
 mod candidates;
 mod checks;
-mod count;
+mod counted;
 mod drive;
 mod fill;
 mod graph;
@@ -39,22 +42,21 @@ mod levels;
 mod phases;
 mod plan;
 mod query;
+mod radius_field;
 mod run;
 mod schedule;
 mod shell;
-mod terms;
 mod tiled;
 mod tiling;
-mod variable;
 use crate::field::RadiusField;
 pub use algorithm::Algorithm;
+pub use counted::Counted;
 pub use graph::{TileGraph, TileOutput};
 pub use levels::Levels;
 pub use plan::RunKind;
 use plan::RunPlan;
+pub(crate) use radius_field::FieldSpec;
 pub use run::Samples;
-pub use terms::Counted;
-pub(crate) use variable::FieldSpec;
 
 /// Progress of a running generation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -381,10 +383,10 @@ impl<const N: usize> Sampler<N> {
             RunPlan::Counted | RunPlan::CountStream(_) => self
                 .generate_counted(progress, cancel)
                 .map(|run| run.points),
-            RunPlan::Field(spec) => variable::generate(self, spec, &mut progress, cancel),
+            RunPlan::Field(spec) => radius_field::generate(self, spec, &mut progress, cancel),
             RunPlan::Phases(plan) => Ok(phases::generate(self, &plan)),
             RunPlan::FieldTiled(spec, plan) => {
-                variable::check_tiled(self, spec, None)?;
+                radius_field::check_tiled(self, spec, None)?;
                 let mut out = Vec::new();
                 let mut keep = |tile: &[[f64; N]]| {
                     out.extend_from_slice(tile);
@@ -487,7 +489,8 @@ impl<const N: usize> Sampler<N> {
         let plain = |samples| (samples, got(self.radius, [self.radius; N], 1));
         match plan::plan(self)? {
             RunPlan::CountStream(n) => {
-                let (samples, r, runs) = count::stream(self, n, &mut sink, &mut progress, cancel)?;
+                let (samples, r, runs) =
+                    counted::stream(self, n, &mut sink, &mut progress, cancel)?;
                 Ok((samples, got(r, [r; N], runs)))
             }
             RunPlan::Tiled(_, plan) | RunPlan::FieldTiled(_, plan) => {
@@ -588,6 +591,6 @@ impl<const N: usize> Sampler<N> {
         mut progress: impl FnMut(&Progress),
         cancel: Option<&AtomicBool>,
     ) -> Result<Counted<N>> {
-        terms::counted(self, &mut progress, cancel)
+        counted::counted(self, &mut progress, cancel)
     }
 }

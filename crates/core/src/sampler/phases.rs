@@ -27,7 +27,7 @@ pub(super) fn plan<const N: usize>(s: &Sampler<N>) -> Result<PhasePlan> {
     if s.field.is_some() {
         return unsupported("the phases algorithm with a radius field");
     }
-    if super::terms::has_terms(s) {
+    if super::counted::has_terms(s) {
         return unsupported(
             "the phases algorithm with a count, a progressive order or per-axis radii",
         );

@@ -1,7 +1,7 @@
 //! The kind of run a sampler makes, decided once ([`plan`]) and matched by every entry point:
 //! `generate`, `stream`, `tile_counts`, the lazy run (`iter`) and `run_kind`.
 
-use super::variable::{self, FieldSpec};
+use super::radius_field::{self, FieldSpec};
 use super::{Algorithm, Sampler, checks, tiling};
 use crate::domain::Aabb;
 use crate::error::Result;
@@ -15,7 +15,7 @@ pub enum RunKind {
     Counted,
     /// A large count alone ([`STREAM_COUNT_FROM`](crate::limits::STREAM_COUNT_FROM) samples up, no
     /// other wrapping): the radius searched on tiled runs that only count, then a tiled run
-    /// streamed, each tile trimming its share of the surplus (`count.rs`).
+    /// streamed, each tile trimming its share of the surplus (`counted/streamed.rs`).
     CountStream,
     /// A radius field ([`Sampler::with_radius_field`]) on one grid of levels, on one thread:
     /// a small domain, or initial points.
@@ -79,9 +79,9 @@ pub(super) fn plan<const N: usize>(s: &Sampler<N>) -> Result<RunPlan<'_, N>> {
     if s.algorithm == Algorithm::Phases {
         return super::phases::plan(s).map(|p| RunPlan::Phases(Box::new(p)));
     }
-    if super::terms::has_terms(s) {
+    if super::counted::has_terms(s) {
         return Ok(match s.count {
-            Some(n) if super::count::streams(s) => RunPlan::CountStream(n),
+            Some(n) if super::counted::streams(s) => RunPlan::CountStream(n),
             _ => RunPlan::Counted,
         });
     }
@@ -91,7 +91,7 @@ pub(super) fn plan<const N: usize>(s: &Sampler<N>) -> Result<RunPlan<'_, N>> {
         let tiled = s
             .initial
             .is_none()
-            .then(|| variable::validate(s, spec).ok())
+            .then(|| radius_field::validate(s, spec).ok())
             .flatten()
             .and_then(|b| tiling::Plan::new(s, &b, spec.r_max));
         return Ok(match tiled {

@@ -30,7 +30,7 @@ use super::schedule::{Job, Schedule, TileOut, TileOutput, WINDOW_ROWS};
 use super::tiling::{Plan, Region, tile_seed};
 use super::{Progress, Sampler, Samples};
 use crate::domain::{Aabb, Shape};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// A run's initial points by the tile that holds them.
@@ -123,7 +123,7 @@ pub(super) fn run<const N: usize>(
     cancel: Option<&AtomicBool>,
 ) -> Result<usize> {
     match &s.field {
-        Some(spec) => super::variable::check_tiled(s, spec, Some(plan))?,
+        Some(spec) => super::radius_field::check_tiled(s, spec, Some(plan))?,
         None => check_memory(s, plan)?,
     }
     check_initial(s)?;
@@ -173,7 +173,7 @@ pub(super) fn run<const N: usize>(
                 }
                 // One thread: run each job here, in order, then schedule its release.
                 let out = if stopped() {
-                    Err(crate::Error::Cancelled)
+                    Err(Error::Cancelled)
                 } else {
                     run_tile(s, plan, &given, job, cancel)
                 };
@@ -183,7 +183,7 @@ pub(super) fn run<const N: usize>(
                 }
             }
             if threads > 1 && in_flight > 0 {
-                let out = out_rx.recv().map_err(|_| crate::Error::Cancelled)?;
+                let out = out_rx.recv().map_err(|_| Error::Cancelled)?;
                 in_flight -= 1;
                 match out {
                     Ok(out) if outcome.is_ok() => queue.extend(tally.finish(&mut schedule, out)),
@@ -216,7 +216,7 @@ pub(super) fn run<const N: usize>(
     });
     result?;
     if stopped() {
-        return Err(crate::Error::Cancelled);
+        return Err(Error::Cancelled);
     }
     Ok(tally.total)
 }
@@ -284,7 +284,7 @@ fn worker<const N: usize>(
         };
         let Ok(job) = job else { break };
         let done = if stopped() {
-            Err(crate::Error::Cancelled)
+            Err(Error::Cancelled)
         } else {
             run_tile(s, plan, given, job, cancel)
         };
@@ -383,14 +383,14 @@ pub(super) fn run_tile<const N: usize>(
         .fold(0u64, |t, i| t * plan.n[i] as u64 + c[i] as u64);
     let seed = tile_seed(s.seed, index);
     let (mut points, front, candidates) = if let Some(spec) = &s.field {
-        let start = super::variable::TileStart {
+        let start = super::radius_field::TileStart {
             plan,
             region,
             grid,
             halo,
             seed,
         };
-        super::variable::run_tile(s, spec, start, cancel)?
+        super::radius_field::run_tile(s, spec, start, cancel)?
     } else {
         let Some(mut run) = Samples::start_tile(s, region, &grid, &halo, own, seed) else {
             return Ok(empty);

@@ -1,11 +1,12 @@
-//! A large count that streams ([`RunKind::CountStream`](super::RunKind::CountStream)): the
+//! A large count that streams ([`RunKind::CountStream`]): the
 //! radius is searched on tiled runs that only count their samples (nothing is kept), then
 //! the run at the radius found is made once more, bit for bit the same, and each tile trims
 //! its share of the surplus by weighted sample elimination (Yuksel 2015) among its own
 //! samples before it is handed on. Memory is the tiled run's band of rows, whatever the
 //! count; the count is hit exactly.
 
-use super::{Progress, Sampler, terms};
+use super::super::{Progress, RunKind, Sampler};
+use super::{count_guess, plain};
 use crate::domain::Aabb;
 use crate::eliminate::eliminate;
 use crate::error::{Error, Result};
@@ -22,7 +23,7 @@ const MAX_RUNS: usize = 12;
 /// Whether `s`'s count streams: a count of [`STREAM_COUNT_FROM`] or more with nothing else
 /// wrapped (no progressive order, per-axis radii, initial points or radius field), whose run
 /// at the first radius tried is tiled.
-pub(super) fn streams<const N: usize>(s: &Sampler<N>) -> bool {
+pub(in crate::sampler) fn streams<const N: usize>(s: &Sampler<N>) -> bool {
     let Some(n) = s.count else {
         return false;
     };
@@ -34,9 +35,9 @@ pub(super) fn streams<const N: usize>(s: &Sampler<N>) -> bool {
     {
         return false;
     }
-    let mut plain = terms::plain(s);
-    plain.radius = terms::count_guess(s, n, OVERSHOOT).0;
-    matches!(plain.run_kind(), Ok(super::RunKind::Tiled))
+    let mut plain = plain(s);
+    plain.radius = count_guess(s, n, OVERSHOOT).0;
+    matches!(plain.run_kind(), Ok(RunKind::Tiled))
 }
 
 /// The streamed count of `n` samples (see the module): hands them to `sink` tile by tile;
@@ -45,7 +46,7 @@ pub(super) fn streams<const N: usize>(s: &Sampler<N>) -> bool {
 /// # Errors
 /// A count below 1, a radius that cannot run ([`Error::Parameter`], `count`), `sink`'s
 /// errors and [`Error::Cancelled`].
-pub(super) fn stream<const N: usize>(
+pub(in crate::sampler) fn stream<const N: usize>(
     s: &Sampler<N>,
     n: usize,
     sink: &mut dyn FnMut(&[[f64; N]]) -> Result<()>,
@@ -55,11 +56,11 @@ pub(super) fn stream<const N: usize>(
     if n == 0 {
         return Err(Error::parameter_error("count", "must be at least 1, got 0"));
     }
-    let (mut r, volume) = terms::count_guess(s, n, OVERSHOOT);
+    let (mut r, volume) = count_guess(s, n, OVERSHOOT);
     let goal = n as f64 * (1.0 + OVERSHOOT);
     let upto = (n as f64 * (1.0 + ACCEPT)).ceil() as usize;
     let at = |r: f64| {
-        let mut p = terms::plain(s);
+        let mut p = plain(s);
         p.radius = r;
         p
     };

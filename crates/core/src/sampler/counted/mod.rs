@@ -3,7 +3,11 @@
 //! radius 1, a count searches the radius and trims the surplus by weighted sample
 //! elimination, a progressive order reverses an elimination in halving stages.
 
-use super::{Progress, Sampler};
+mod streamed;
+
+pub(super) use streamed::{stream, streams};
+
+use super::{Algorithm, Progress, Sampler};
 use crate::domain::{Aabb, Domain, Shape};
 use crate::eliminate::{eliminate, progressive_order};
 use crate::error::{Error, Result};
@@ -54,14 +58,14 @@ pub(super) fn counted<const N: usize>(
         return scaled(s, radii, progress, cancel);
     }
     if let Some(n) = s.count
-        && super::count::streams(s)
+        && streams(s)
     {
         let mut points = Vec::new();
         let mut keep = |tile: &[[f64; N]]| {
             points.extend_from_slice(tile);
             Ok(())
         };
-        let (_, radius, runs) = super::count::stream(s, n, &mut keep, progress, cancel)?;
+        let (_, radius, runs) = stream(s, n, &mut keep, progress, cancel)?;
         return Ok(Counted {
             points,
             radius,
@@ -101,7 +105,7 @@ fn at_radius<const N: usize>(s: &Sampler<N>, r: f64) -> Sampler<N> {
         let k = r / f.r_min;
         let (inner, r_max) = (f.field.clone(), f.r_max * k);
         let scaled = move |p: &[f64; N]| (inner.radius(p) * k).clamp(r, r_max);
-        run.field = Some(super::variable::FieldSpec {
+        run.field = Some(super::radius_field::FieldSpec {
             field: Arc::new(scaled),
             r_min: r,
             r_max,
@@ -146,9 +150,9 @@ fn measure<const N: usize>(s: &Sampler<N>) -> (Aabb<N>, f64) {
 pub(super) fn count_guess<const N: usize>(s: &Sampler<N>, n: usize, overshoot: f64) -> (f64, f64) {
     let (bounds, volume) = measure(s);
     let rho = match (s.algorithm, N) {
-        (super::Algorithm::Surface, 3) => 0.81,
-        (super::Algorithm::Surface, _) => 0.875,
-        (super::Algorithm::Dart, _) => 0.62,
+        (Algorithm::Surface, 3) => 0.81,
+        (Algorithm::Surface, _) => 0.875,
+        (Algorithm::Dart, _) => 0.62,
         (_, 3) => 0.747,
         _ => 0.73,
     };
