@@ -4,7 +4,7 @@
 use crate::flags::names::ADAPTER;
 use crate::flags::user_error;
 use anyhow::{Context, Result, anyhow, bail};
-use poisson_core::{Achieved, Params, PointSet, RunKind, generate_counted_dyn, generate_dyn};
+use poisson_core::{Achieved, Params, PointSet, RunKind};
 use std::io::Write;
 use std::path::Path;
 use std::time::Instant;
@@ -15,7 +15,10 @@ use std::time::Instant;
 /// The core's errors, named by their flags.
 pub fn timed(params: &Params) -> Result<(PointSet, f64)> {
     let t = Instant::now();
-    let set = generate_dyn(params, |_| {}, None).map_err(|e| user_error(&e))?;
+    let set = params
+        .build()
+        .and_then(|s| s.generate(&mut |_| {}, None))
+        .map_err(|e| user_error(&e))?;
     Ok((set, t.elapsed().as_secs_f64()))
 }
 
@@ -39,7 +42,10 @@ pub fn timed_achieved(params: &Params) -> Result<(PointSet, Params, f64)> {
 /// The core's errors, named by their flags.
 pub fn timed_counted(params: &Params) -> Result<(PointSet, Achieved, f64)> {
     let t = Instant::now();
-    let (set, got) = generate_counted_dyn(params, |_| {}, None).map_err(|e| user_error(&e))?;
+    let (set, got) = params
+        .build()
+        .and_then(|s| s.generate_counted(&mut |_| {}, None))
+        .map_err(|e| user_error(&e))?;
     Ok((set, got, t.elapsed().as_secs_f64()))
 }
 

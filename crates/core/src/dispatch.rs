@@ -13,7 +13,7 @@ pub trait WithDim {
 }
 
 /// The one dimension dispatch: runs `work` with `N = dim` (1..=[`MAX_DIM`]). Every runtime
-/// dimension (the sampler's [`with_sampler`](crate::with_sampler), the measures of a field set) goes through it.
+/// dimension (the sampler's [`Params::build`](crate::Params::build), the measures of a field set) goes through it.
 ///
 /// # Errors
 /// [`Error::InvalidDimension`] outside 1..=[`MAX_DIM`].

@@ -34,7 +34,6 @@
 
 mod dispatch;
 mod domain;
-mod dynamic;
 mod eliminate;
 mod error;
 pub mod field;
@@ -47,18 +46,19 @@ pub mod phases;
 mod pointset;
 mod polygon;
 mod rng;
+mod runtime;
 mod sampler;
 mod spacing;
 pub mod tiles;
 
 pub use dispatch::{WithDim, with_dim};
 pub use domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
-pub use dynamic::{WithSampler, generate_counted_dyn, generate_dyn, stream_dyn, with_sampler};
 pub use error::{Error, Result};
 pub use grid::ulp;
 pub use params::{Params, Resources, ShapeKind};
 pub use pointset::{Achieved, PointSet};
 pub use polygon::Polygon;
 pub use rng::Rng;
+pub use runtime::{AnySampler, FlatSamples};
 pub use sampler::{Algorithm, Counted, Levels, Progress, RunKind, Sampler, Samples};
 pub use spacing::Spacing;

@@ -3,7 +3,7 @@
 
 use crate::error::{Error, Result};
 
-/// The largest dimension [`generate_dyn`](crate::generate_dyn) serves.
+/// The largest dimension [`Params::build`](crate::Params::build) serves.
 pub const MAX_DIM: usize = 12;
 /// Default number of candidates per active sample (Bridson 2007).
 pub const DEFAULT_K: usize = 30;

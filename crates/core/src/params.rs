@@ -11,6 +11,7 @@ use crate::limits::{DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, MAX_
 use crate::phases::PhasePlan;
 use crate::pointset::{Achieved, PointSet};
 use crate::polygon::Polygon;
+use crate::runtime::AnySampler;
 use crate::sampler::{Algorithm, RunKind, Sampler};
 use crate::spacing::Spacing;
 use std::sync::Arc;
@@ -371,6 +372,33 @@ impl Params {
         Ok(circles)
     }
 
+    /// The sampler of these parameters in their runtime dimension, behind the object-safe
+    /// [`AnySampler`]: the one place in the workspace where `dim` becomes the const generic
+    /// `N` (through [`with_dim`]); generate, stream, the lazy run, the run's kind, a phases
+    /// plan and the tile graph all start here.
+    ///
+    /// ```
+    /// use poisson_core::{Params, Spacing};
+    /// let any = Params::new(2, Spacing::Count(500)).build().unwrap();
+    /// let (set, got) = any.generate_counted(&mut |_| {}, None).unwrap();
+    /// assert_eq!(set.len(), 500);
+    /// assert!(got.radius > 0.03 && got.radius < 0.05);
+    /// ```
+    ///
+    /// # Errors
+    /// [`Params::validate`]'s and [`Params::sampler`]'s.
+    pub fn build(&self) -> Result<Box<dyn AnySampler>> {
+        struct Build<'a>(&'a Params);
+        impl WithDim for Build<'_> {
+            type Output = Result<Box<dyn AnySampler>>;
+            fn run<const N: usize>(self) -> Self::Output {
+                Ok(Box::new(self.0.sampler::<N>()?))
+            }
+        }
+        self.validate()?;
+        with_dim(self.dim, Build(self))?
+    }
+
     /// The kind of run these parameters make ([`Sampler::run_kind`], in `dim` dimensions).
     ///
     /// ```
@@ -379,33 +407,18 @@ impl Params {
     /// ```
     ///
     /// # Errors
-    /// [`Params::sampler`]'s and [`Sampler::run_kind`]'s.
+    /// [`Params::build`]'s and [`Sampler::run_kind`]'s.
     pub fn run_kind(&self) -> Result<RunKind> {
-        struct Kind<'a>(&'a Params);
-        impl WithDim for Kind<'_> {
-            type Output = Result<RunKind>;
-            fn run<const N: usize>(self) -> Result<RunKind> {
-                self.0.sampler::<N>()?.run_kind()
-            }
-        }
-        with_dim(self.dim, Kind(self))?
+        self.build()?.run_kind()
     }
 
     /// The phases plan of these parameters ([`Sampler::phase_plan`] in `dim` dimensions):
     /// what `poisson_gpu::phases::run` runs on a device.
     ///
     /// # Errors
-    /// [`Params::sampler`]'s and [`Sampler::phase_plan`]'s.
+    /// [`Params::build`]'s and [`Sampler::phase_plan`]'s.
     pub fn phase_plan(&self) -> Result<PhasePlan> {
-        struct Plan<'a>(&'a Params);
-        impl WithDim for Plan<'_> {
-            type Output = Result<PhasePlan>;
-            fn run<const N: usize>(self) -> Result<PhasePlan> {
-                self.0.sampler::<N>()?.phase_plan()
-            }
-        }
-        self.validate()?;
-        with_dim(self.dim, Plan(self))?
+        self.build()?.phase_plan()
     }
 
     /// These parameters with the spacing a run achieved: under a count (one radius, no field),
@@ -416,7 +429,7 @@ impl Params {
     ///
     /// ```
     /// let p = poisson_core::Params::new(2, poisson_core::Spacing::Count(500));
-    /// let (_, got) = poisson_core::generate_counted_dyn(&p, |_| {}, None).unwrap();
+    /// let (_, got) = p.build().unwrap().generate_counted(&mut |_| {}, None).unwrap();
     /// assert_eq!(p.achieved(&got).radius, got.radius);
     /// ```
     #[must_use]

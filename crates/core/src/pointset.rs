@@ -74,7 +74,7 @@ impl PointSet {
 }
 
 /// What a run achieved ([`crate::Counted`] without the points): from
-/// [`generate_counted_dyn`](crate::generate_counted_dyn) and
+/// [`AnySampler::generate_counted`](crate::AnySampler::generate_counted) and
 /// [`Sampler::stream_counted`](crate::Sampler::stream_counted).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Achieved {

@@ -1,10 +1,9 @@
 //! The tile graph of a tiled run, for engines that schedule tiles themselves: the typed
 //! [`TileGraph`] and, for a dimension known at run time, [`DynTileGraph`] over plain
-//! slices (what the Python bindings hand to Dask).
+//! slices (what the Python bindings hand to Dask), made by
+//! [`AnySampler::tile_graph`](crate::AnySampler::tile_graph).
 
-use crate::dispatch::{WithDim, with_dim};
 use crate::error::{Error, Result};
-use crate::params::Params;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 
@@ -105,7 +104,7 @@ impl<const N: usize> AnyGraph for TileGraph<N> {
     }
 }
 
-/// The tile graph of [`Params`] in their runtime dimension ([`TileGraph::new`]).
+/// A [`TileGraph`] in its runtime dimension.
 pub struct DynTileGraph {
     dim: usize,
     graph: Box<dyn AnyGraph>,
@@ -121,32 +120,22 @@ impl std::fmt::Debug for DynTileGraph {
 }
 
 impl DynTileGraph {
-    /// The tile graph of `params`, or `None` where their run is not tiled.
+    /// The runtime-dimension form of a typed graph (from parameters:
+    /// [`AnySampler::tile_graph`](crate::AnySampler::tile_graph)).
     ///
     /// ```
-    /// use poisson_core::{Params, Spacing, tiles::DynTileGraph};
-    /// let g = DynTileGraph::new(&Params::new(2, Spacing::Radius(0.003))).unwrap().unwrap();
+    /// use poisson_core::{Params, Spacing};
+    /// let g = Params::new(2, Spacing::Radius(0.003)).build().unwrap().tile_graph().unwrap().unwrap();
     /// assert!(g.len() > 1);
-    /// assert!(DynTileGraph::new(&Params::new(2, Spacing::Radius(0.2))).unwrap().is_none());
+    /// let one_grid = Params::new(2, Spacing::Radius(0.2)).build().unwrap();
+    /// assert!(one_grid.tile_graph().unwrap().is_none());
     /// ```
-    ///
-    /// # Errors
-    /// As [`crate::generate_dyn`]'s checks before the first tile.
-    pub fn new(params: &Params) -> Result<Option<Self>> {
-        struct Build<'a>(&'a Params);
-        impl WithDim for Build<'_> {
-            type Output = Result<Option<Box<dyn AnyGraph>>>;
-            fn run<const N: usize>(self) -> Self::Output {
-                let graph = TileGraph::new(&self.0.sampler::<N>()?)?;
-                Ok(graph.map(|g| Box::new(g) as Box<dyn AnyGraph>))
-            }
+    #[must_use]
+    pub fn from_graph<const N: usize>(graph: TileGraph<N>) -> Self {
+        Self {
+            dim: N,
+            graph: Box::new(graph),
         }
-        params.validate()?;
-        let graph = with_dim(params.dim, Build(params))??;
-        Ok(graph.map(|graph| Self {
-            dim: params.dim,
-            graph,
-        }))
     }
 
     /// The dimension.

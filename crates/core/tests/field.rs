@@ -220,7 +220,10 @@ fn stats_measure_the_rule_and_the_fidelity() {
         seed: 3,
         ..Params::default()
     };
-    let set = poisson_core::generate_dyn(&params, |_| {}, None).unwrap();
+    let set = params
+        .build()
+        .and_then(|s| s.generate(&mut |_| {}, None))
+        .unwrap();
     let st = stats(&set, &params, 20_000).unwrap();
     assert_eq!(st.pairs_closer_than_radius, 0);
     let fid = st.density.clone().unwrap();
@@ -262,7 +265,10 @@ fn an_image_field_stipples_dark_parts_densely() {
         }),
         ..Params::default()
     };
-    let set = poisson_core::generate_dyn(&params, |_| {}, None).unwrap();
+    let set = params
+        .build()
+        .and_then(|s| s.generate(&mut |_| {}, None))
+        .unwrap();
     let left = set.iter().filter(|p| p[0] < 0.25).count();
     let right = set.iter().filter(|p| p[0] > 0.75).count();
     assert!(left > 10 * right, "{left} {right}");
@@ -273,7 +279,10 @@ fn an_image_field_stipples_dark_parts_densely() {
         dim: 3,
         ..params.clone()
     };
-    let e = poisson_core::generate_dyn(&p3, |_| {}, None).unwrap_err();
+    let e = p3
+        .build()
+        .and_then(|s| s.generate(&mut |_| {}, None))
+        .unwrap_err();
     assert!(matches!(e, Error::DimensionMismatch { .. }), "{e}");
 }
 
@@ -469,7 +478,15 @@ fn a_count_over_a_field_scales_the_field_and_keeps_its_shape() {
         }),
     );
     p = p.with_count(1234);
-    let a = poisson_core::generate_dyn(&p, |_| {}, None).unwrap();
+    let a = p
+        .build()
+        .and_then(|s| s.generate(&mut |_| {}, None))
+        .unwrap();
     assert_eq!(a.len(), 1234);
-    assert_eq!(a, poisson_core::generate_dyn(&p, |_| {}, None).unwrap());
+    assert_eq!(
+        a,
+        p.build()
+            .and_then(|s| s.generate(&mut |_| {}, None))
+            .unwrap()
+    );
 }

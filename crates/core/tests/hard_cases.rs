@@ -2,9 +2,7 @@
 
 #![allow(clippy::disallowed_methods, reason = "tests may use std arithmetic")]
 
-use poisson_core::{
-    Aabb, Algorithm, Ball, Error, Params, PointSet, Sampler, Shape, generate_dyn, ulp,
-};
+use poisson_core::{Aabb, Algorithm, Ball, Error, Params, PointSet, Sampler, Shape, ulp};
 use poisson_measure::{count_close_pairs, coverage, covering_radius_2d, min_distance, rho};
 
 fn flat<const N: usize>(pts: &[[f64; N]]) -> Vec<f64> {
@@ -140,17 +138,15 @@ fn domain_smaller_than_r_on_one_axis_and_r_equal_to_extent() {
     // corners are sqrt(d) apart, so up to 2^d samples fit, and maximal mode still covers.
     for algo in Algorithm::GROWTH {
         for dim in [1usize, 2, 3] {
-            let set = generate_dyn(
-                &Params {
-                    dim,
-                    radius: 1.0,
-                    algorithm: algo,
-                    seed: 7,
-                    ..Params::default()
-                },
-                |_| {},
-                None,
-            )
+            let set = (Params {
+                dim,
+                radius: 1.0,
+                algorithm: algo,
+                seed: 7,
+                ..Params::default()
+            })
+            .build()
+            .and_then(|s| s.generate(&mut |_| {}, None))
             .unwrap();
             if dim == 1 {
                 assert_eq!(set.len(), 1, "{algo}");
@@ -256,31 +252,27 @@ fn extreme_k_and_dimensions() {
     // its first sample (seed 0 does; about half the seeds do); every run is exact.
     let mut grew = 0;
     for seed in 0..8 {
-        let set = generate_dyn(
-            &Params {
-                dim: 12,
-                radius: 1.0,
-                bounds: vec![(0.0, 2.0); 12],
-                seed,
-                ..Params::default()
-            },
-            |_| {},
-            None,
-        )
+        let set = (Params {
+            dim: 12,
+            radius: 1.0,
+            bounds: vec![(0.0, 2.0); 12],
+            seed,
+            ..Params::default()
+        })
+        .build()
+        .and_then(|s| s.generate(&mut |_| {}, None))
         .unwrap();
         grew += usize::from(set.len() > 1000);
         assert!(set.len() < 2 || min_distance(&set.coords, 12, None).unwrap() >= 1.0);
         assert_eq!(count_close_pairs(&set.coords, 12, 1.0, None), 0);
     }
     assert!(grew >= 2, "{grew} of 8 seeds grew");
-    let err = generate_dyn(
-        &Params {
-            dim: 13,
-            ..Params::default()
-        },
-        |_| {},
-        None,
-    )
+    let err = (Params {
+        dim: 13,
+        ..Params::default()
+    })
+    .build()
+    .and_then(|s| s.generate(&mut |_| {}, None))
     .unwrap_err();
     assert!(matches!(err, Error::InvalidDimension { got: 13, max: 12 }));
 }

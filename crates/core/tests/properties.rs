@@ -355,7 +355,7 @@ fn every_error_variant() {
         ..Default::default()
     };
     assert!(matches!(
-        poisson_core::generate_dyn(&p, |_| {}, None),
+        p.build().and_then(|s| s.generate(&mut |_| {}, None)),
         Err(Error::InvalidDimension { .. })
     ));
     let p = poisson_core::Params {
@@ -364,7 +364,7 @@ fn every_error_variant() {
         ..Default::default()
     };
     assert!(matches!(
-        poisson_core::generate_dyn(&p, |_| {}, None),
+        p.build().and_then(|s| s.generate(&mut |_| {}, None)),
         Err(Error::DimensionMismatch { .. })
     ));
     let flag = std::sync::atomic::AtomicBool::new(true);

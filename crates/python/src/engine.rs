@@ -3,48 +3,15 @@
 
 use crate::bridge::{array, cancellable, value_error};
 use numpy::PyArray2;
-use poisson_core::{Algorithm, Params, PointSet, Sampler, Samples, Spacing, WithSampler};
+use poisson_core::{Algorithm, FlatSamples, Params, PointSet, Spacing};
 use pyo3::prelude::*;
-use std::sync::atomic::{AtomicBool, Ordering};
-
-/// A lazy run of any dimension: samples one at a time.
-trait Run: Send + Sync {
-    /// Appends up to `n` more samples to `out`, stopping early once `cancel` is set; returns
-    /// how many.
-    fn take(&mut self, n: usize, out: &mut Vec<f64>, cancel: &AtomicBool) -> usize;
-}
-
-impl<const N: usize> Run for Samples<N> {
-    fn take(&mut self, n: usize, out: &mut Vec<f64>, cancel: &AtomicBool) -> usize {
-        let mut got = 0;
-        while got < n {
-            if got % 1024 == 1023 && cancel.load(Ordering::Relaxed) {
-                break;
-            }
-            let Some(p) = self.next() else { break };
-            out.extend_from_slice(&p);
-            got += 1;
-        }
-        got
-    }
-}
-
-/// Starts a lazy run in the dimension of the parameters.
-struct Start;
-
-impl WithSampler for Start {
-    type Output = poisson_core::Result<Box<dyn Run>>;
-    fn run<const N: usize>(self, sampler: Sampler<N>) -> Self::Output {
-        Ok(Box::new(sampler.iter()?))
-    }
-}
 
 /// An incremental Poisson-disk run: `take(n)` continues the same set. The engine of
 /// `poisson_lab.qmc.PoissonDisk`.
 #[pyclass(module = "poisson_lab._core")]
 pub(crate) struct Engine {
     params: Params,
-    run: Box<dyn Run>,
+    run: Box<dyn FlatSamples>,
 }
 
 #[pymethods]
@@ -65,9 +32,7 @@ impl Engine {
         params.seed = seed;
         params.bounds = bounds;
         params.validate().map_err(value_error)?;
-        let run = poisson_core::with_sampler(&params, Start)
-            .and_then(|r| r)
-            .map_err(value_error)?;
+        let run = params.build().and_then(|s| s.iter()).map_err(value_error)?;
         Ok(Self { params, run })
     }
 
@@ -76,15 +41,17 @@ impl Engine {
     fn take<'py>(&mut self, py: Python<'py>, n: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let run = &mut self.run;
         let mut coords = Vec::new();
-        cancellable(py, |cancel| run.take(n, &mut coords, cancel))?;
+        cancellable(py, |cancel| run.take_into(n, &mut coords, cancel))?;
         let dim = self.params.dim;
         array(py, PointSet { dim, coords })
     }
 
     /// Back to the start: the same samples again.
     fn reset(&mut self) -> PyResult<()> {
-        self.run = poisson_core::with_sampler(&self.params, Start)
-            .and_then(|r| r)
+        self.run = self
+            .params
+            .build()
+            .and_then(|s| s.iter())
             .map_err(value_error)?;
         Ok(())
     }

@@ -248,7 +248,8 @@ pub(crate) fn generate<'py>(
         return array(py, set);
     }
     let set = cancellable(py, |cancel| {
-        poisson_core::generate_dyn(&p, |_| {}, Some(cancel))
+        p.build()
+            .and_then(|s| s.generate(&mut |_| {}, Some(cancel)))
     })?
     .map_err(value_error)?;
     array(py, set)

@@ -32,7 +32,8 @@ pub(crate) fn tile_graph(
     initial: Option<PyReadonlyArray2<'_, f64>>,
 ) -> PyResult<Option<TileGraph>> {
     let p = params(&spec, density.as_ref(), initial.as_ref())?;
-    Ok(DynTileGraph::new(&p)
+    Ok(p.build()
+        .and_then(|s| s.tile_graph())
         .map_err(value_error)?
         .map(|graph| TileGraph { graph }))
 }

@@ -2,9 +2,7 @@
 //! integration study at matched sample counts.
 
 use crate::integrate::{Integrand, rmse};
-use poisson_core::{
-    Algorithm, Error, Params, PointSet, Sampler, Spacing, WithSampler, with_sampler,
-};
+use poisson_core::{Algorithm, Error, Params, Spacing};
 use poisson_measure::reference::Reference;
 use poisson_measure::{count_close_pairs, coverage, min_distance, rho};
 use std::time::Instant;
@@ -334,18 +332,6 @@ pub fn generate_in(
     periodic: bool,
     threads: usize,
 ) -> Generation {
-    /// Runs a sampler to the end, timing generation alone.
-    struct Timed;
-    impl WithSampler for Timed {
-        type Output = Generation;
-        fn run<const N: usize>(self, s: Sampler<N>) -> Generation {
-            let t = Instant::now();
-            let mut candidates = 0;
-            let points = s.generate_with(|p| candidates = p.candidates, None)?;
-            let secs = t.elapsed().as_secs_f64();
-            Ok((PointSet::from_points(&points).coords, secs, candidates))
-        }
-    }
     if !(1..=MAX_SWEEP_DIM).contains(&dim) {
         return Err(Error::InvalidDimension {
             got: dim,
@@ -358,7 +344,12 @@ pub fn generate_in(
     params.periodic = periodic;
     params.algorithm = algorithm;
     params.resources.threads = threads;
-    with_sampler(&params, Timed)?
+    // The sampler is built before the clock starts: generation alone is timed.
+    let sampler = params.build()?;
+    let t = Instant::now();
+    let mut candidates = 0;
+    let set = sampler.generate(&mut |p| candidates = p.candidates, None)?;
+    Ok((set.coords, t.elapsed().as_secs_f64(), candidates))
 }
 
 /// Sets generated faster than this (seconds) are timed twice, the faster time kept.

@@ -1,7 +1,7 @@
 //! Sample vectors for the renderer: `spp` vectors of the scene's dimension per pixel, from one
 //! of five samplers.
 
-use poisson_core::{Algorithm, Params, Rng, Spacing, generate_dyn};
+use poisson_core::{Algorithm, Params, Rng, Spacing};
 use poisson_measure::reference::{owen, sobol2};
 
 /// How sample vectors are made.
@@ -66,17 +66,15 @@ impl core::str::FromStr for SamplerKind {
 /// The sampler's errors (none for valid `n` and `dim` <= 12).
 pub fn poisson_set(n: usize, dim: usize, seed: u64) -> Result<Vec<f64>, poisson_core::Error> {
     let gen_at = |r: f64| {
-        generate_dyn(
-            &{
-                let mut p = Params::new(dim, Spacing::Radius(r));
-                p.periodic = true;
-                p.seed = seed;
-                p.algorithm = Algorithm::Bridson;
-                p
-            },
-            |_| {},
-            None,
-        )
+        ({
+            let mut p = Params::new(dim, Spacing::Radius(r));
+            p.periodic = true;
+            p.seed = seed;
+            p.algorithm = Algorithm::Bridson;
+            p
+        })
+        .build()
+        .and_then(|s| s.generate(&mut |_| {}, None))
     };
     // N r^d ~ c for a packing: start above the radius of n points and bisect down.
     let mut hi = (2.0 / n as f64).powf(1.0 / dim as f64).min(0.5);

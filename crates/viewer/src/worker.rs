@@ -250,7 +250,9 @@ pub fn generate(
             s.generate_with(report, Some(cancel))
                 .map(|p| PointSet::from_points(&p))
         })?,
-        (Device::Cpu, None) => poisson_core::generate_dyn(params, report, Some(cancel))?,
+        (Device::Cpu, None) => params
+            .build()
+            .and_then(|s| s.generate(&mut |p| report(p), Some(cancel)))?,
     };
     let secs = t.elapsed().as_secs_f64();
     let volume = mask.map_or_else(

@@ -6,7 +6,7 @@ use crate::flags::names::{DEVICE, DIM, DOT_SCALE, FORMAT, INITIAL, MESH, OUT};
 use crate::flags::user_error;
 use crate::flags::{Device, GenerateArgs, OutFormat};
 use anyhow::{Context, Result, anyhow, bail};
-use poisson_core::{Achieved, stream_dyn};
+use poisson_core::Achieved;
 use poisson_io as io;
 use poisson_measure::rho;
 use std::path::Path;
@@ -68,17 +68,18 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
                 |e| anyhow!("{OUT} {out:?}: cannot write: {e}"),
                 |sink| {
                     let mut failed = None;
-                    let run = stream_dyn(
-                        &params,
-                        |coords| {
-                            sink(coords).map_err(|e| {
-                                failed = Some(e);
-                                poisson_core::Error::Cancelled
-                            })
-                        },
-                        |_| {},
-                        None,
-                    );
+                    let run = params.build().and_then(|s| {
+                        s.stream(
+                            &mut |coords| {
+                                sink(coords).map_err(|e| {
+                                    failed = Some(e);
+                                    poisson_core::Error::Cancelled
+                                })
+                            },
+                            &mut |_| {},
+                            None,
+                        )
+                    });
                     match (run, failed) {
                         (_, Some(e)) => Err(anyhow!("{OUT} {out:?}: cannot write: {e}")),
                         (Err(e), None) => Err(user_error(&e)),

@@ -127,7 +127,7 @@ fn comparison(s: &Settings, n: usize) -> Curves {
         p.seed = s.seed;
         p.algorithm = a;
         p.shape = ShapeKind::Box;
-        if let Ok(set) = poisson_core::generate_dyn(&p, |_| {}, None) {
+        if let Ok(set) = p.build().and_then(|s| s.generate(&mut |_| {}, None)) {
             let pts = set.iter().map(|p| [p[0], p[1]]).collect();
             push(a.name().to_string(), pts);
         }
