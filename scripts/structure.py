@@ -485,8 +485,8 @@ def check_literals():
             continue
         text = f.read_text()
         if not rel.startswith("crates/core/"):
-            # A literal, not a function returning `Params` (`-> Params {`).
-            params += [rel] * len(re.findall(r"(?<!-> )\bParams \{", text))
+            # A literal, not a function returning `Params` (`-> Params {`, `-> &Params {`).
+            params += [rel] * len(re.findall(r"(?<!-> )(?<!-> &)\bParams \{", text))
         # Sources only: a test spells a flag as a user types it, which is what it tests.
         if "/src/" in rel and not rel.startswith("crates/cli/src/flags/"):
             flags += [rel] * len(re.findall(r"\"--[a-z]", text))
@@ -582,22 +582,23 @@ def check_issue_45(meta, sources):
     meets it makes it enforced)."""
     fronts = ["crates/cli/src", "crates/viewer/src", "crates/python/src"]
     rules = [
-        ("front ends plan or run the GPU themselves", r"plan_dyn\(|phases::(?:generate|run)\(|check_limits\(", fronts, 0),
-        ("`Algorithm::Phases` in the front ends", r"Algorithm::Phases", fronts, 0),
-        ("`WithSampler`/`WithDim` visitor impls", r"impl\b[^{;]*\b(?:WithSampler|WithDim)\b[^{;]* for\b", ["crates"], 1),
-        ("placeholder radii", r"min_radius\(\)\.unwrap_or\(1\.0\)|Spacing::Radius\(1\.0\)", ["crates"], 0),
-        ("free functions taking `s: &Sampler<N>`", r"fn \w+(?:<[^>]*>)?\(\s*s: &Sampler<N>", ["crates"], 5),
-        ("Python: `k: int = 30`", r"k: int = 30", ["crates/python/python"], 1),
-        ("Python: `Dict[str, Any]` in _core.pyi", r"Dict\[str, Any\]", ["crates/python/python/poisson_lab/_core.pyi"], 0),
-        ("the Rec. 709 weight outside tests", r"0\.2126\s*\*", ["crates"], 1),
+        # (name, pattern, where, the most allowed, enforced: met and held from then on)
+        ("front ends plan or run the GPU themselves (poisson-run does)", r"plan_dyn\(|phase_plan\(|phases::(?:generate|run)\(|check_limits\(", fronts, 0, True),
+        ("`Algorithm::Phases` in the front ends (poisson_run::GPU_ALGORITHM)", r"Algorithm::Phases", fronts, 0, True),
+        ("`WithSampler`/`WithDim` visitor impls", r"impl\b[^{;]*\b(?:WithSampler|WithDim)\b[^{;]* for\b", ["crates"], 1, False),
+        ("placeholder radii", r"min_radius\(\)\.unwrap_or\(1\.0\)|Spacing::Radius\(1\.0\)", ["crates"], 0, False),
+        ("free functions taking `s: &Sampler<N>`", r"fn \w+(?:<[^>]*>)?\(\s*s: &Sampler<N>", ["crates"], 5, False),
+        ("Python: `k: int = 30`", r"k: int = 30", ["crates/python/python"], 1, False),
+        ("Python: `Dict[str, Any]` in _core.pyi", r"Dict\[str, Any\]", ["crates/python/python/poisson_lab/_core.pyi"], 0, False),
+        ("the Rec. 709 weight outside tests", r"0\.2126\s*\*", ["crates"], 1, False),
     ]
-    for name, pattern, paths, most in rules:
+    for name, pattern, paths, most, enforced in rules:
         n, where = count_matches(pattern, paths, exts=(".rs", ".py", ".pyi"))
-        report(f"issue 45: {name}: at most {most}", n <= most, f"{n} in {where}", False)
+        report(f"issue 45: {name}: at most {most}", n <= most, f"{n} in {where}", enforced)
     banned = sorted(
         str(f.relative_to(ROOT)) for fs in sources.values() for f in fs if f.name in ("terms.rs", "dynamic.rs", "variable.rs")
     )
-    report("issue 45: no terms.rs, dynamic.rs or variable.rs under a src/", not banned, f"{len(banned)} {banned}", False)
+    report("issue 45: no terms.rs, dynamic.rs or variable.rs under a src/", not banned, f"{len(banned)} {banned}", True)
 
 
 def check_architecture_files():

@@ -4,22 +4,19 @@
 use crate::flags::names::ADAPTER;
 use crate::flags::user_error;
 use anyhow::{Context, Result, anyhow, bail};
-use poisson_core::{Achieved, Params, PointSet, RunKind};
+use poisson_core::{Achieved, Params, PointSet};
+use poisson_run::Device;
 use std::io::Write;
 use std::path::Path;
 use std::time::Instant;
 
-/// Generates a set, timing generation alone.
+/// Generates a set on the CPU ([`poisson_run::Run`]), timing generation alone.
 ///
 /// # Errors
 /// The core's errors, named by their flags.
 pub fn timed(params: &Params) -> Result<(PointSet, f64)> {
-    let t = Instant::now();
-    let set = params
-        .build()
-        .and_then(|s| s.generate(&mut |_| {}, None))
-        .map_err(|e| user_error(&e))?;
-    Ok((set, t.elapsed().as_secs_f64()))
+    let (set, _, secs) = timed_counted(params)?;
+    Ok((set, secs))
 }
 
 /// [`timed_counted`] with the parameters as achieved ([`Params::achieved`]): under `--count`
@@ -28,11 +25,10 @@ pub fn timed(params: &Params) -> Result<(PointSet, f64)> {
 /// # Errors
 /// The core's errors, named by their flags.
 pub fn timed_achieved(params: &Params) -> Result<(PointSet, Params, f64)> {
+    let (set, got, secs) = timed_counted(params)?;
     if params.count.is_none() {
-        let (set, secs) = timed(params)?;
         return Ok((set, params.clone(), secs));
     }
-    let (set, got, secs) = timed_counted(params)?;
     Ok((set, params.achieved(&got), secs))
 }
 
@@ -41,20 +37,11 @@ pub fn timed_achieved(params: &Params) -> Result<(PointSet, Params, f64)> {
 /// # Errors
 /// The core's errors, named by their flags.
 pub fn timed_counted(params: &Params) -> Result<(PointSet, Achieved, f64)> {
-    let t = Instant::now();
-    let (set, got) = params
-        .build()
-        .and_then(|s| s.generate_counted(&mut |_| {}, None))
-        .map_err(|e| user_error(&e))?;
-    Ok((set, got, t.elapsed().as_secs_f64()))
-}
-
-/// Whether a run is one that only a whole run reports on: a counted run (the core's
-/// [`RunKind::Counted`]: a count, a progressive order, per-axis radii) or one with initial
-/// points (its close pairs are reported): it is made in memory, not streamed.
-#[must_use]
-pub fn in_memory(params: &Params) -> bool {
-    matches!(params.run_kind(), Ok(RunKind::Counted)) || params.initial.is_some()
+    let run = crate::device::plan(params, &Device::Cpu)?;
+    let made = run
+        .generate(&mut |_| {}, None)
+        .map_err(|e| crate::device::run_error(&e))?;
+    Ok((made.set, made.achieved, made.secs))
 }
 
 /// Fails before any work when `path`'s directory does not exist.

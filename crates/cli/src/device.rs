@@ -1,28 +1,69 @@
-//! `--device gpu`: the phases algorithm on a GPU, for `generate`, `bench` and `bench-gpu`.
-//! The set is the one `--algorithm phases` makes on the CPU, byte for byte.
+//! `--device`: where `generate` and `bench` make a set. The run itself starts in
+//! `poisson_run` (a GPU runs the phases algorithm, the CPU's set byte for byte); this module
+//! turns the flags into its `Device` and its errors into messages that name the flags.
 
 use crate::flags::names::{ADAPTER, ALGORITHM, DEVICE};
-use crate::flags::{SampleArgs, sample_params, user_error};
-use anyhow::{Result, anyhow, bail};
-use poisson_core::phases::PhasePlan;
-use poisson_core::{Algorithm, Params, PointSet};
-use std::time::Instant;
+use crate::flags::{self, DeviceArgs, SampleArgs, sample_params, user_error};
+use anyhow::{Result, anyhow};
+use poisson_core::Params;
+use poisson_run::{Device, Run, RunError};
 
-/// The parameters of a GPU run: `--algorithm phases`, implied when absent.
+/// The device of `--device` and `--adapter`.
+#[must_use]
+pub fn device(a: &DeviceArgs) -> Device {
+    match a.device {
+        flags::Device::Cpu => Device::Cpu,
+        flags::Device::Gpu => Device::Gpu {
+            adapter: a.adapter.clone(),
+        },
+    }
+}
+
+/// The parameters of the sampling flags for a run on `device`: on a GPU its algorithm,
+/// implied when `--algorithm` is absent ([`poisson_run::algorithm_for`]).
 ///
 /// # Errors
-/// Another `--algorithm`, and the flags' own errors.
-pub fn params(sample: &SampleArgs) -> Result<Params> {
+/// Another `--algorithm` on a GPU, and the flags' own errors.
+pub fn params(sample: &SampleArgs, device: &Device) -> Result<Params> {
     let mut sample = sample.clone();
-    match sample.algorithm {
-        None => sample.algorithm = Some(Algorithm::Phases),
-        Some(Algorithm::Phases) => {}
-        Some(other) => bail!("{DEVICE} gpu runs {ALGORITHM} phases only, got {ALGORITHM} {other}"),
-    }
+    sample.algorithm =
+        poisson_run::algorithm_for(device, sample.algorithm).map_err(|e| run_error(&e))?;
     sample_params(&sample)
 }
 
-/// Opens the adapter `--device gpu` runs on: errors name `--device` (and `--adapter`).
+/// The run of `params` planned on `device` ([`Run::new`]).
+///
+/// # Errors
+/// As [`Run::new`], in [`run_error`]'s words.
+pub fn plan(params: &Params, device: &Device) -> Result<Run> {
+    Run::new(params, device).map_err(|e| run_error(&e))
+}
+
+/// A run's error as the command line says it: the parameters' errors name their flags, the
+/// device's name `--device` (and `--adapter`).
+#[must_use]
+pub fn run_error(e: &RunError) -> anyhow::Error {
+    match e {
+        RunError::Core(e) => user_error(e),
+        RunError::GpuAlgorithm(other) => {
+            anyhow!("{DEVICE} gpu runs {ALGORITHM} phases only, got {ALGORITHM} {other}")
+        }
+        RunError::Open {
+            adapter: Some(a),
+            error,
+        } => anyhow!("{DEVICE} gpu {ADAPTER} {a:?}: {error}"),
+        RunError::Open {
+            adapter: None,
+            error,
+        } => anyhow!("{DEVICE} gpu: {error}"),
+        RunError::Limits(e) => user_error(e),
+        RunError::Gpu(e) => anyhow!("{DEVICE} gpu: {}", flags::message(e)),
+        RunError::NoGpu => anyhow!("{DEVICE} gpu: this build has no GPU support"),
+    }
+}
+
+/// Opens the adapter `--device gpu` runs on (for the noise masks): errors name `--device`
+/// (and `--adapter`).
 ///
 /// # Errors
 /// No adapter, or none matching `adapter`.
@@ -31,43 +72,4 @@ pub fn open(adapter: Option<&str>) -> Result<poisson_gpu::Gpu> {
         Some(a) => anyhow!("{DEVICE} gpu {ADAPTER} {a:?}: {e}"),
         None => anyhow!("{DEVICE} gpu: {e}"),
     })
-}
-
-/// An open device and a plan to run on it.
-pub struct OnGpu {
-    /// The device.
-    pub gpu: poisson_gpu::Gpu,
-    /// The plan.
-    pub plan: PhasePlan,
-}
-
-impl OnGpu {
-    /// Plans `params` and opens the adapter: errors name `--device` (and `--adapter`).
-    ///
-    /// # Errors
-    /// The plan's parameter errors, no adapter, an adapter whose limits the grid passes.
-    pub fn open(params: &Params, adapter: Option<&str>) -> Result<Self> {
-        let plan = params.phase_plan().map_err(|e| user_error(&e))?;
-        let gpu = open(adapter)?;
-        poisson_gpu::phases::check_limits(&gpu, &plan).map_err(|e| user_error(&e))?;
-        Ok(Self { gpu, plan })
-    }
-
-    /// One run: the set, the dispatches made and the seconds it took (readback included).
-    ///
-    /// # Errors
-    /// The device's errors, naming `--device`.
-    pub fn run(&self) -> Result<(PointSet, usize, f64)> {
-        let t = Instant::now();
-        let run = poisson_gpu::phases::run(&self.gpu, &self.plan)
-            .map_err(|e| anyhow!("{DEVICE} gpu: {}", crate::flags::message(&e)))?;
-        let set = self.plan.set(&run.grid);
-        Ok((set, run.dispatches, t.elapsed().as_secs_f64()))
-    }
-
-    /// The adapter, for summaries.
-    #[must_use]
-    pub fn adapter(&self) -> String {
-        poisson_gpu::adapter_summary(&self.gpu.info)
-    }
 }

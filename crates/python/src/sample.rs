@@ -6,6 +6,7 @@ use crate::bridge::{array, cancellable, value_error};
 use numpy::{PyArray2, PyReadonlyArray2};
 use poisson_core::field::{Density, DensitySource, Luma, RadiusMap};
 use poisson_core::{Algorithm, Params, PointSet, ShapeKind, Spacing};
+use poisson_run::{Device, Run, RunError};
 use pyo3::prelude::*;
 use std::sync::Arc;
 
@@ -225,9 +226,11 @@ pub(crate) fn generate<'py>(
     device: &str,
     adapter: Option<&str>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let gpu = match device {
-        "cpu" => false,
-        "gpu" => true,
+    let device = match device {
+        "cpu" => Device::Cpu,
+        "gpu" => Device::Gpu {
+            adapter: adapter.map(str::to_string),
+        },
         _ => {
             return Err(value_error(format!(
                 "device must be \"cpu\" or \"gpu\", got {device:?}"
@@ -235,40 +238,49 @@ pub(crate) fn generate<'py>(
         }
     };
     let mut p = params(&spec, density.as_ref(), initial.as_ref())?;
-    if gpu {
-        match spec.algorithm.as_deref() {
-            None | Some("phases") => p.algorithm = Algorithm::Phases,
-            Some(other) => {
-                return Err(value_error(format!(
-                    "device \"gpu\" runs algorithm \"phases\" only, got algorithm {other:?}"
-                )));
-            }
-        }
-        let set = on_gpu(py, &p, adapter)?;
+    let asked = spec.algorithm.is_some().then_some(p.algorithm);
+    if let Some(a) = poisson_run::algorithm_for(&device, asked).map_err(run_error)? {
+        p.algorithm = a;
+    }
+    if device.is_gpu() {
+        let set = on_gpu(py, &p, &device)?;
         return array(py, set);
     }
-    let set = cancellable(py, |cancel| {
-        p.build()
-            .and_then(|s| s.generate(&mut |_| {}, Some(cancel)))
-    })?
-    .map_err(value_error)?;
-    array(py, set)
+    let run = Run::new(&p, &device).map_err(run_error)?;
+    let made =
+        cancellable(py, |cancel| run.generate(&mut |_| {}, Some(cancel)))?.map_err(run_error)?;
+    array(py, made.set)
+}
+
+/// A run's error as Python says it: the parameters' errors as they are, the device's after
+/// `device: `.
+fn run_error(e: RunError) -> PyErr {
+    match e {
+        RunError::Core(e) => value_error(e),
+        RunError::GpuAlgorithm(other) => value_error(format!(
+            "device \"gpu\" runs algorithm \"phases\" only, got algorithm {:?}",
+            other.name()
+        )),
+        other => match other.device_message() {
+            Some(m) => value_error(format!("device: {m}")),
+            None => value_error(other),
+        },
+    }
 }
 
 /// `device="gpu"`: the phases algorithm on the adapter (the first whose name contains
 /// `adapter`), the CPU's points; refused, naming the feature, in a build without `gpu`.
-fn on_gpu(py: Python<'_>, p: &Params, adapter: Option<&str>) -> PyResult<PointSet> {
+fn on_gpu(py: Python<'_>, p: &Params, device: &Device) -> PyResult<PointSet> {
     #[cfg(feature = "gpu")]
     {
-        let plan = p.phase_plan().map_err(value_error)?;
-        let gpu =
-            poisson_gpu::Gpu::new(adapter).map_err(|e| value_error(format!("device: {e}")))?;
-        py.detach(|| poisson_gpu::phases::generate(&gpu, &plan))
-            .map_err(|e| value_error(format!("device: {e}")))
+        let run = Run::new(p, device).map_err(run_error)?;
+        py.detach(|| run.generate(&mut |_| {}, None))
+            .map(|made| made.set)
+            .map_err(run_error)
     }
     #[cfg(not(feature = "gpu"))]
     {
-        let _ = (py, p, adapter);
+        let _ = (py, p, device);
         Err(no_gpu())
     }
 }

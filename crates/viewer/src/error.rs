@@ -69,3 +69,18 @@ pub enum ViewerError {
 
 /// The viewer's results.
 pub type Result<T> = core::result::Result<T, ViewerError>;
+
+impl From<poisson_run::RunError> for ViewerError {
+    /// A run's error as the viewer shows it: the parameters' and the device's as they are.
+    fn from(e: poisson_run::RunError) -> Self {
+        use poisson_run::RunError;
+        match e {
+            RunError::Core(e) => Self::Core(e),
+            RunError::Open { error, .. } | RunError::Limits(error) | RunError::Gpu(error) => {
+                Self::Gpu(error)
+            }
+            RunError::GpuAlgorithm(_) => Self::OnGpu("the GPU runs the phases algorithm only"),
+            RunError::NoGpu => Self::OnGpu("this build has no GPU support"),
+        }
+    }
+}

@@ -10,6 +10,7 @@ use poisson_core::{
     field::DensitySource, field::RadiusMap,
 };
 use poisson_gpu::Gpu;
+use poisson_run::{Device as RunDevice, GPU_ALGORITHM, Run};
 use poll_promise::Promise;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -131,7 +132,7 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), ViewerError> {
     params.seed = s.seed;
     params.periodic = s.periodic && s.shape == ShapeChoice::Rectangle;
     // The GPU runs the phases algorithm only (as the CLI's `--device gpu` implies it).
-    params.algorithm = if s.gpu { Algorithm::Phases } else { algorithm };
+    params.algorithm = if s.gpu { GPU_ALGORITHM } else { algorithm };
     let mask = match &s.shape {
         ShapeChoice::Rectangle => None,
         ShapeChoice::Circle => {
@@ -217,7 +218,7 @@ pub enum Device {
 pub fn generate_on_gpu(
     params: &Params,
     mask: Option<&Arc<Mask>>,
-    gpu: Option<&Gpu>,
+    gpu: Option<&Arc<Gpu>>,
 ) -> Result<PointSet, ViewerError> {
     let gpu = gpu.ok_or(ViewerError::OnGpu(
         "this window has no wgpu device (start it with the wgpu renderer)",
@@ -227,8 +228,8 @@ pub fn generate_on_gpu(
             "the phases algorithm takes a box or a periodic box, not a mask",
         ));
     }
-    let plan = params.phase_plan()?;
-    Ok(poisson_gpu::phases::generate(gpu, &plan)?)
+    let run = Run::new(params, &RunDevice::Open(Arc::clone(gpu)))?;
+    Ok(run.generate(&mut |_| {}, None)?.set)
 }
 
 /// Runs one generation; `Err` carries the message to show.
@@ -245,14 +246,16 @@ pub fn generate(
     let t = Instant::now();
     let report = |p: &poisson_core::Progress| progress.store(p.samples, Ordering::Relaxed);
     let set = match (device, mask) {
-        (Device::Gpu(gpu), _) => generate_on_gpu(params, mask, gpu.as_deref())?,
+        (Device::Gpu(gpu), _) => generate_on_gpu(params, mask, gpu.as_ref())?,
         (Device::Cpu, Some(m)) => mask_sampler(params, Arc::clone(m)).and_then(|s| {
             s.generate_with(report, Some(cancel))
                 .map(|p| PointSet::from_points(&p))
         })?,
-        (Device::Cpu, None) => params
-            .build()
-            .and_then(|s| s.generate(&mut |p| report(p), Some(cancel)))?,
+        (Device::Cpu, None) => {
+            Run::new(params, &RunDevice::Cpu)?
+                .generate(&mut |p| report(p), Some(cancel))?
+                .set
+        }
     };
     let secs = t.elapsed().as_secs_f64();
     let volume = mask.map_or_else(

@@ -62,21 +62,26 @@ pub fn run(a: &BenchArgs) -> Result<()> {
 /// `bench --device gpu`: the median of the GPU runs after a warm-up (which builds the
 /// pipeline), readback included; the JSON adds the adapter, dispatches and passes.
 fn on_gpu(a: &BenchArgs) -> Result<()> {
-    let params = crate::device::params(&a.sample)?;
-    let device = crate::device::OnGpu::open(&params, a.device.adapter.as_deref())?;
-    let (mut set, mut dispatches, _) = device.run()?;
+    let device = crate::device::device(&a.device);
+    let params = crate::device::params(&a.sample, &device)?;
+    let run = crate::device::plan(&params, &device)?;
+    let once = || {
+        run.generate(&mut |_| {}, None)
+            .map_err(|e| crate::device::run_error(&e))
+    };
+    let mut made = once()?;
     let mut times = Vec::with_capacity(a.reps);
     for _ in 0..a.reps {
-        let (s, d, secs) = device.run()?;
-        (set, dispatches) = (s, d);
-        times.push(secs);
+        made = once()?;
+        times.push(made.secs);
     }
+    let (set, dispatches) = (made.set, made.dispatches.unwrap_or(0));
     let median = poisson_measure::median(&times);
     let samples = set.len();
     let per_s = samples as f64 / median.max(1e-12);
     let rho = rho(params.radius, samples, params.volume(), params.dim);
-    let adapter = device.adapter();
-    let passes = device.plan.passes;
+    let adapter = run.adapter().unwrap_or_default();
+    let passes = run.plan().map_or(0, |p| p.passes);
     if a.json {
         let v = serde_json::json!({
             "samples": samples,

@@ -5,11 +5,13 @@ use crate::common::{list, median_time, open_gpu, timed};
 use crate::flags::BenchGpuArgs;
 use crate::flags::names::{FREQUENCIES, PHASES, POINTS};
 use crate::flags::user_error;
-use anyhow::Result;
+use anyhow::{Result, bail};
 use poisson_core::{Params, Spacing};
 use poisson_gpu::spectrum::periodogram_gpu;
 use poisson_gpu::{PointRenderer, RenderOptions, View, project};
 use poisson_measure::spectrum::{periodogram, to_fixed};
+use poisson_run::{Device, RunError};
+use std::sync::Arc;
 
 /// Times the GPU layer and prints a markdown table.
 ///
@@ -21,7 +23,7 @@ pub fn run(a: &BenchGpuArgs) -> Result<()> {
     for &k in &ks {
         poisson_measure::spectrum::check_size(k).map_err(|e| user_error(&e))?;
     }
-    let gpu = open_gpu(a.adapter.as_deref())?;
+    let gpu = Arc::new(open_gpu(a.adapter.as_deref())?);
     println!("adapter: {}\n", poisson_gpu::adapter_summary(&gpu.info));
     println!(
         "| points | frequencies | GPU median s | CPU twin median s ({} threads) | CPU / GPU |",
@@ -91,7 +93,7 @@ pub fn run(a: &BenchGpuArgs) -> Result<()> {
 
 /// The phases table: each count's median GPU run (readback included) against the CPU twin on
 /// every core, the same set.
-fn phases(a: &BenchGpuArgs, gpu: &poisson_gpu::Gpu) -> Result<()> {
+fn phases(a: &BenchGpuArgs, gpu: &Arc<poisson_gpu::Gpu>) -> Result<()> {
     let ns: Vec<usize> = list(PHASES, &a.phases)?;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     println!(
@@ -102,14 +104,20 @@ fn phases(a: &BenchGpuArgs, gpu: &poisson_gpu::Gpu) -> Result<()> {
         // rho ~0.78 for the phases algorithm: r = rho * sqrt(2 / (sqrt(3) n)).
         let r = 0.78 * (2.0 / (3f64.sqrt() * n.max(1) as f64)).sqrt();
         let mut params = Params::new(2, Spacing::Radius(r));
-        params.algorithm = poisson_core::Algorithm::Phases;
-        let plan = params.phase_plan().map_err(|e| user_error(&e))?;
-        poisson_gpu::phases::check_limits(gpu, &plan).map_err(|e| user_error(&e))?;
+        params.algorithm = poisson_run::GPU_ALGORITHM;
+        let run = crate::device::plan(&params, &Device::Open(Arc::clone(gpu)))?;
+        let Some(plan) = run.plan() else {
+            bail!("a GPU run has a phases plan");
+        };
         let mut got = (0, 0);
         let g = median_time(
             || {
-                let run = poisson_gpu::phases::run(gpu, &plan).map_err(|e| user_error(&e))?;
-                got = (plan.set(&run.grid).len(), run.dispatches);
+                let made = run.generate(&mut |_| {}, None).map_err(|e| match e {
+                    // bench-gpu has no --device: the device's own message.
+                    RunError::Gpu(e) => user_error(&e),
+                    e => crate::device::run_error(&e),
+                })?;
+                got = (made.set.len(), made.dispatches.unwrap_or(0));
                 Ok(())
             },
             a.reps,

@@ -1,14 +1,16 @@
 //! `generate`: a set to stdout or a file, and one summary line on stderr. A file is written
 //! as the tiles finish (streamed: only a band of tiles is in memory), atomically.
 
-use crate::common::{check_out_dir, fmt_opt, in_memory, timed, timed_counted, write_atomic};
+use crate::common::{check_out_dir, fmt_opt, write_atomic};
+use crate::device::run_error;
 use crate::flags::names::{DEVICE, DIM, DOT_SCALE, FORMAT, INITIAL, MESH, OUT};
 use crate::flags::user_error;
-use crate::flags::{Device, GenerateArgs, OutFormat};
+use crate::flags::{GenerateArgs, OutFormat};
 use anyhow::{Context, Result, anyhow, bail};
 use poisson_core::Achieved;
 use poisson_io as io;
 use poisson_measure::rho;
+use poisson_run::{Device, Run};
 use std::path::Path;
 use std::time::Instant;
 
@@ -20,12 +22,8 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
     if let Some(mesh) = &a.surface.mesh {
         return super::mesh::generate(a, mesh);
     }
-    let gpu = a.device.device == Device::Gpu;
-    let params = if gpu {
-        crate::device::params(&a.sample)?
-    } else {
-        crate::flags::sample_params(&a.sample)?
-    };
+    let device = crate::device::device(&a.device);
+    let params = crate::device::params(&a.sample, &device)?;
     let format = match (a.format, &a.out) {
         (Some(f), _) => f,
         (None, Some(out)) => {
@@ -37,91 +35,84 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
         check_out_dir(OUT, out)?;
     }
     let format = match format {
-        OutFormat::Svg if gpu => bail!("{FORMAT} svg is not made with {DEVICE} gpu"),
+        OutFormat::Svg if device.is_gpu() => bail!("{FORMAT} svg is not made with {DEVICE} gpu"),
         OutFormat::Svg => return svg(a, &params),
         OutFormat::Ply => bail!("{FORMAT} ply writes sets on a mesh (with {MESH})"),
         OutFormat::Points(f) => f,
     };
-    if gpu {
-        return on_gpu(a, &params, format);
+    let run = crate::device::plan(&params, &device)?;
+    if run.in_memory() || a.out.is_none() {
+        return in_memory(a, &run, format);
     }
-    if in_memory(&params) {
-        let (set, got, secs) = timed_counted(&params)?;
-        let write =
-            |w: &mut dyn std::io::Write| io::write(&set, format, w).map_err(anyhow::Error::from);
-        match &a.out {
-            Some(out) => write_atomic(OUT, out, write)?,
-            None => write(&mut std::io::stdout().lock()).context("writing to stdout")?,
-        }
-        warn_initial(&params, &got);
-        summary(&params, set.len(), secs, Some(&got));
-        return Ok(());
-    }
-    let (count, secs, got) = match &a.out {
-        Some(out) => {
-            let t = Instant::now();
-            let mut got = None;
-            let ((), n) = io::write_streamed(
-                Path::new(out),
-                format,
-                params.dim,
-                |e| anyhow!("{OUT} {out:?}: cannot write: {e}"),
-                |sink| {
-                    let mut failed = None;
-                    let run = params.build().and_then(|s| {
-                        s.stream(
-                            &mut |coords| {
-                                sink(coords).map_err(|e| {
-                                    failed = Some(e);
-                                    poisson_core::Error::Cancelled
-                                })
-                            },
-                            &mut |_| {},
-                            None,
-                        )
-                    });
-                    match (run, failed) {
-                        (_, Some(e)) => Err(anyhow!("{OUT} {out:?}: cannot write: {e}")),
-                        (Err(e), None) => Err(user_error(&e)),
-                        (Ok((_, achieved)), None) => {
-                            got = Some(achieved);
-                            Ok(())
-                        }
-                    }
+    let out = a.out.as_deref().unwrap_or_default();
+    let t = Instant::now();
+    let mut got = None;
+    let ((), count) = io::write_streamed(
+        Path::new(out),
+        format,
+        params.dim,
+        |e| anyhow!("{OUT} {out:?}: cannot write: {e}"),
+        |sink| {
+            let mut failed = None;
+            let streamed = run.stream(
+                &mut |coords| {
+                    sink(coords).map_err(|e| {
+                        failed = Some(e);
+                        poisson_core::Error::Cancelled
+                    })
                 },
-            )?;
-            (n as usize, t.elapsed().as_secs_f64(), got)
-        }
-        None => {
-            let (set, got, secs) = timed_counted(&params)?;
-            let stdout = std::io::stdout();
-            let mut lock = stdout.lock();
-            io::write(&set, format, &mut lock).context("writing to stdout")?;
-            (set.len(), secs, Some(got))
-        }
-    };
+                &mut |_| {},
+                None,
+            );
+            match (streamed, failed) {
+                (_, Some(e)) => Err(anyhow!("{OUT} {out:?}: cannot write: {e}")),
+                (Err(e), None) => Err(run_error(&e)),
+                (Ok((_, achieved)), None) => {
+                    got = Some(achieved);
+                    Ok(())
+                }
+            }
+        },
+    )?;
     // A count streamed reports the radius it searched.
     let got = got.filter(|_| params.count.is_some());
-    summary(&params, count, secs, got.as_ref());
+    summary(
+        &params,
+        count as usize,
+        t.elapsed().as_secs_f64(),
+        got.as_ref(),
+    );
     Ok(())
 }
 
-/// `--device gpu`: the set made on the GPU, written as the CPU's in-memory sets are.
-fn on_gpu(a: &GenerateArgs, params: &poisson_core::Params, format: io::Format) -> Result<()> {
-    let device = crate::device::OnGpu::open(params, a.device.adapter.as_deref())?;
-    let (set, dispatches, secs) = device.run()?;
+/// A set made whole, then written (to stdout, or atomically to `--out`): a counted run, one
+/// with initial points, a GPU run, and any set bound for stdout.
+fn in_memory(a: &GenerateArgs, run: &Run, format: io::Format) -> Result<()> {
+    let params = run.params();
+    let made = run.generate(&mut |_| {}, None).map_err(|e| run_error(&e))?;
     let write =
-        |w: &mut dyn std::io::Write| io::write(&set, format, w).map_err(anyhow::Error::from);
+        |w: &mut dyn std::io::Write| io::write(&made.set, format, w).map_err(anyhow::Error::from);
     match &a.out {
         Some(out) => write_atomic(OUT, out, write)?,
         None => write(&mut std::io::stdout().lock()).context("writing to stdout")?,
     }
-    summary(params, set.len(), secs, None);
-    eprintln!(
-        "on the GPU: {} ({dispatches} dispatches, {} dart passes)",
-        device.adapter(),
-        device.plan.passes
-    );
+    let count = made.set.len();
+    if let (Some(dispatches), Some(plan)) = (made.dispatches, run.plan()) {
+        summary(params, count, made.secs, None);
+        eprintln!(
+            "on the GPU: {} ({dispatches} dispatches, {} dart passes)",
+            run.adapter().unwrap_or_default(),
+            plan.passes
+        );
+        return Ok(());
+    }
+    if run.in_memory() {
+        warn_initial(params, &made.achieved);
+        summary(params, count, made.secs, Some(&made.achieved));
+    } else {
+        let got = Some(&made.achieved).filter(|_| params.count.is_some());
+        summary(params, count, made.secs, got);
+    }
     Ok(())
 }
 
@@ -173,13 +164,10 @@ fn svg(a: &GenerateArgs, params: &poisson_core::Params) -> Result<()> {
         ));
     }
     // Under --count the circles take the radius the search achieved, not the placeholder.
-    let (set, got, secs) = if in_memory(params) || params.count.is_some() {
-        let (set, got, secs) = timed_counted(params)?;
-        (set, Some(got), secs)
-    } else {
-        let (set, secs) = timed(params)?;
-        (set, None, secs)
-    };
+    let run = crate::device::plan(params, &Device::Cpu)?;
+    let made = run.generate(&mut |_| {}, None).map_err(|e| run_error(&e))?;
+    let got = Some(made.achieved).filter(|_| run.in_memory() || params.count.is_some());
+    let (set, secs) = (made.set, made.secs);
     let achieved = got
         .as_ref()
         .map_or_else(|| params.clone(), |g| params.achieved(g));

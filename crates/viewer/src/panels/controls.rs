@@ -52,7 +52,7 @@ impl ControlsPanel {
                  1 to 3 dimensions): the same set as phases on the CPU, byte for byte.",
             );
         if gpu.changed() && s.gpu {
-            s.algorithm = poisson_core::Algorithm::Phases.name().to_string();
+            s.algorithm = poisson_run::GPU_ALGORITHM.name().to_string();
         }
         ui.horizontal(|ui| {
             ui.add(egui::DragValue::new(&mut s.seed).prefix("seed "));
