@@ -588,9 +588,9 @@ def check_issue_45(meta, sources):
         ("`WithSampler`/`WithDim` visitor impls", r"impl\b[^{;]*\b(?:WithSampler|WithDim)\b[^{;]* for\b", ["crates"], 1, False),
         ("placeholder radii", r"min_radius\(\)\.unwrap_or\(1\.0\)|Spacing::Radius\(1\.0\)", ["crates"], 0, False),
         ("free functions taking `s: &Sampler<N>`", r"fn \w+(?:<[^>]*>)?\(\s*s: &Sampler<N>", ["crates"], 5, False),
-        ("Python: `k: int = 30`", r"k: int = 30", ["crates/python/python"], 1, False),
-        ("Python: `Dict[str, Any]` in _core.pyi", r"Dict\[str, Any\]", ["crates/python/python/poisson_lab/_core.pyi"], 0, False),
-        ("the Rec. 709 weight outside tests", r"0\.2126\s*\*", ["crates"], 1, False),
+        ("Python: `k: int = 30`", r"k: int = 30", ["crates/python/python"], 1, True),
+        ("Python: `Dict[str, Any]` in _core.pyi", r"Dict\[str, Any\]", ["crates/python/python/poisson_lab/_core.pyi"], 0, True),
+        ("the Rec. 709 weight outside tests", r"0\.2126\s*\*", ["crates"], 1, True),
     ]
     for name, pattern, paths, most, enforced in rules:
         n, where = count_matches(pattern, paths, exts=(".rs", ".py", ".pyi"))
@@ -599,6 +599,23 @@ def check_issue_45(meta, sources):
         str(f.relative_to(ROOT)) for fs in sources.values() for f in fs if f.name in ("terms.rs", "dynamic.rs", "variable.rs")
     )
     report("issue 45: no terms.rs, dynamic.rs or variable.rs under a src/", not banned, f"{len(banned)} {banned}", True)
+
+
+def check_crate_headlines(meta):
+    """Each crate says what it holds: a `description` in its Cargo.toml, and a first line of
+    its `lib.rs` that is more than its name (issue 45, item 6)."""
+    bare = []
+    for pk in meta["packages"]:
+        lib = Path(pk["manifest_path"]).parent / "src" / "lib.rs"
+        if not pk.get("description"):
+            bare.append(f"{pk['name']}: no description")
+        if lib.exists():
+            first = lib.read_text().split("\n", 1)[0].strip()
+            words = first.lstrip("/!# ").replace("`", "")
+            if words in (pk["name"], pk["name"].replace("-", "_")) or len(words) < len(pk["name"]) + 12:
+                bare.append(f"{pk['name']}: lib.rs opens with {first!r}")
+    report("each crate's description and lib.rs first line say what it holds", not bare,
+           f"{len(bare)} bare {bare}", True)
 
 
 def check_architecture_files():
@@ -630,6 +647,7 @@ def main():
     check_string_errors(meta)
     check_inherent(meta)
     check_issue_45(meta, sources)
+    check_crate_headlines(meta)
     if failures:
         print(f"error: {len(failures)} structural rule(s) broken: {failures}")
         return 1

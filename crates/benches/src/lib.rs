@@ -1,4 +1,4 @@
-//! # poisson-benches
+//! # poisson-benches: poisson-lab beside its peer crates (the criterion bench, the peer table)
 //!
 //! poisson-lab beside its peers (the crates fast_poisson, poisson-diskus, bluenoise and
 //! faster_poisson), each called the same way by the criterion bench (`benches/peers.rs`) and

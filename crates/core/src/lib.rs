@@ -1,4 +1,4 @@
-//! # poisson-core
+//! # poisson-core: Poisson-disk sampling in any dimension, its domains, fields, counts, tiles
 //!
 //! Poisson-disk sampling after Robert Bridson, "Fast Poisson Disk Sampling in Arbitrary
 //! Dimensions" (SIGGRAPH 2007 sketches): a background grid, an active list and `k` candidates

@@ -7,6 +7,9 @@ use crate::error::{Error, Result};
 pub const MAX_DIM: usize = 12;
 /// Default number of candidates per active sample (Bridson 2007).
 pub const DEFAULT_K: usize = 30;
+/// The exponent a radius field's value is raised to unless another is given
+/// ([`RadiusMap`](crate::field::RadiusMap): `r = r_min + (r_max - r_min) * v^gamma`).
+pub const DEFAULT_GAMMA: f64 = 1.0;
 /// Default memory budget for one run: 4 GiB.
 pub const DEFAULT_MEMORY_BUDGET: u64 = 4 << 30;
 /// The surface variant places candidates at `r * (1 + SURFACE_EPS)` (Roberts 2019).

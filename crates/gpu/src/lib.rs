@@ -1,4 +1,4 @@
-//! # poisson-gpu
+//! # poisson-gpu: wgpu rendering and readback, and the compute shaders' drivers
 //!
 //! The wgpu layer of poisson-lab: adapter selection with a software fallback (Mesa's
 //! lavapipe), an instanced anti-aliased point renderer with offscreen readback and PNG

@@ -1,4 +1,4 @@
-//! # poisson-measure
+//! # poisson-measure: every measure of a point set, exact distances to PSA's spectrum
 //!
 //! Every measure of a point set, for sets from `poisson-core` or read from a file: the exact
 //! minimum distance, close pairs, rho and coverage in any dimension ([`min_distance`], ...), the

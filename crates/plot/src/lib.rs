@@ -1,4 +1,4 @@
-//! # poisson-plot
+//! # poisson-plot: the pictures drawn without a GPU (labelled charts, PNG, SVG circles)
 //!
 //! What every picture the product writes without a GPU shares: [`chart`], the one labelled
 //! chart module (axes with numbers, legends, log scales; the font is parsed once), and

@@ -2,7 +2,8 @@
 //! GIL that Ctrl-C stops, and point sets handed to numpy without a copy.
 
 use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray2};
+use numpy::ndarray::Dimension;
+use numpy::{Element, IntoPyArray, PyArray2, PyReadonlyArray, PyUntypedArrayMethods};
 use poisson_core::PointSet;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
@@ -56,4 +57,17 @@ pub(crate) fn array(py: Python<'_>, set: PointSet) -> PyResult<Bound<'_, PyArray
     let n = set.len();
     let a = Array2::from_shape_vec((n, set.dim), set.coords).map_err(value_error)?;
     Ok(a.into_pyarray(py))
+}
+
+/// `a` in memory Rust can read in place. numpy allows an array whose data is not aligned to
+/// its element (a view of a buffer at an odd offset, `np.frombuffer(b, offset=1)`), which
+/// Rust cannot read where it lies (reading it panicked); such an array is copied first,
+/// numpy's copies being aligned. Any other array comes back as it is, strided or not.
+pub(crate) fn aligned<'py, T: Element, D: Dimension>(
+    a: &PyReadonlyArray<'py, T, D>,
+) -> PyResult<PyReadonlyArray<'py, T, D>> {
+    if a.is_aligned() {
+        return Ok(a.clone());
+    }
+    a.as_any().call_method0("copy")?.extract()
 }

@@ -35,6 +35,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(tiles::tile_graph, m)?)?;
     m.add_class::<tiles::TileGraph>()?;
     m.add_function(wrap_pyfunction!(tiles::npy_header, m)?)?;
+    m.add_function(wrap_pyfunction!(sample::rec709, m)?)?;
     m.add("MAX_DIM", poisson_core::limits::MAX_DIM)?;
+    // The defaults the Python signatures show, from the core (written there once).
+    m.add("DEFAULT_K", poisson_core::limits::DEFAULT_K)?;
+    m.add("DEFAULT_GAMMA", poisson_core::limits::DEFAULT_GAMMA)?;
     Ok(())
 }

@@ -3,7 +3,7 @@
 //! (numpy arrays for the radial profiles; a missing or non-finite number is `None`, as the
 //! JSON's null).
 
-use crate::bridge::value_error;
+use crate::bridge::{aligned, value_error};
 use crate::sample::{Spec, params, points};
 use numpy::{IntoPyArray, PyReadonlyArray2};
 use pyo3::prelude::*;
@@ -86,6 +86,7 @@ pub(crate) fn spectrum<'py>(
     let sets: Vec<Vec<[f64; 2]>> = sets
         .iter()
         .map(|s| {
+            let s = aligned(s)?;
             let a = s.as_array();
             if a.ncols() != 2 {
                 return Err(value_error(format!(

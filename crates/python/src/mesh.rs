@@ -1,7 +1,7 @@
 //! Sets on triangle meshes: `sample_mesh` and `mesh_stats` over numpy arrays of vertices and
 //! faces (what `trimesh.Trimesh.vertices` and `.faces` hold).
 
-use crate::bridge::{cancellable, value_error};
+use crate::bridge::{aligned, cancellable, value_error};
 use crate::measures::to_python;
 use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
@@ -11,6 +11,7 @@ use pyo3::prelude::*;
 
 /// The mesh of an `(n, 3)` float64 vertex array and an `(m, 3)` int64 face array.
 fn mesh(vertices: &PyReadonlyArray2<'_, f64>, faces: &PyReadonlyArray2<'_, i64>) -> PyResult<Mesh> {
+    let (vertices, faces) = (aligned(vertices)?, aligned(faces)?);
     let v = vertices.as_array();
     let f = faces.as_array();
     if v.ncols() != 3 {
@@ -85,9 +86,13 @@ pub(crate) fn sample_mesh<'py>(
             ));
         }
     };
-    let radii: Option<Vec<f64>> = vertex_radii.map(|r| r.as_array().to_vec());
+    let radii: Option<Vec<f64>> = match &vertex_radii {
+        Some(r) => Some(aligned(r)?.as_array().to_vec()),
+        None => None,
+    };
     let start: Vec<[f64; 3]> = match &initial {
         Some(a) => {
+            let a = aligned(a)?;
             let a = a.as_array();
             if a.ncols() != 3 && a.nrows() > 0 {
                 return Err(value_error(format!(
@@ -138,6 +143,7 @@ pub(crate) fn mesh_stats<'py>(
     probes: usize,
 ) -> PyResult<Bound<'py, PyAny>> {
     let m = mesh(&vertices, &faces)?;
+    let points = aligned(&points)?;
     let a = points.as_array();
     if a.ncols() != 3 && a.nrows() > 0 {
         return Err(value_error(format!(

@@ -2,8 +2,8 @@
 //! `poisson_cli::flags::convert` (the same spacing rules, so the same options give the same
 //! points), then one run on the CPU or the GPU.
 
-use crate::bridge::{array, cancellable, value_error};
-use numpy::{PyArray2, PyReadonlyArray2};
+use crate::bridge::{aligned, array, cancellable, value_error};
+use numpy::{PyArray2, PyReadonlyArray2, PyReadonlyArray3};
 use poisson_core::field::{Density, DensitySource, Luma, RadiusMap};
 use poisson_core::{Algorithm, Params, PointSet, ShapeKind, Spacing};
 use poisson_run::{Device, Run, RunError};
@@ -160,6 +160,7 @@ fn field(spec: &Spec, density: Option<&PyReadonlyArray2<'_, f64>>) -> PyResult<O
                     spec.dim
                 )));
             }
+            let values = aligned(values)?;
             let a = values.as_array();
             let (h, w) = a.dim();
             let luma = Luma::new(w, h, a.iter().copied().collect())
@@ -204,6 +205,7 @@ fn field(spec: &Spec, density: Option<&PyReadonlyArray2<'_, f64>>) -> PyResult<O
 
 /// Flat row-major coordinates of an `(n, d)` array.
 pub(crate) fn points(a: &PyReadonlyArray2<'_, f64>) -> PyResult<PointSet> {
+    let a = aligned(a)?;
     let a = a.as_array();
     let coords: Vec<f64> = match a.as_slice() {
         Some(s) => s.to_vec(),
@@ -213,6 +215,36 @@ pub(crate) fn points(a: &PyReadonlyArray2<'_, f64>) -> PyResult<PointSet> {
         dim: a.ncols(),
         coords,
     })
+}
+
+/// An `(h, w, 3)` uint8 RGB picture's values in `[0, 1]` through the core's Rec. 709
+/// weights ([`Luma::from_rgb8`]), as the CLI reads an RGB file: an `(h, w)` float64 array.
+#[pyfunction]
+pub(crate) fn rec709<'py>(
+    py: Python<'py>,
+    rgb: PyReadonlyArray3<'py, u8>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let rgb = aligned(&rgb)?;
+    let a = rgb.as_array();
+    let (h, w, c) = a.dim();
+    if c != 3 {
+        return Err(value_error(format!(
+            "density: an RGB picture has 3 channels, got shape ({h}, {w}, {c})"
+        )));
+    }
+    let luma = Luma::from_rgb8(w, h, &a.iter().copied().collect::<Vec<u8>>())
+        .map_err(|e| value_error(format!("density: {e}")))?;
+    let values = (0..h)
+        .flat_map(|y| (0..w).map(move |x| (x, y)))
+        .map(|(x, y)| luma.pixel(x, y))
+        .collect();
+    array(
+        py,
+        PointSet {
+            dim: w,
+            coords: values,
+        },
+    )
 }
 
 /// Generates one set; see `poisson_lab.generate`.

@@ -1,7 +1,7 @@
 //! `TileGraph`: the core's tile graph (`poisson_core::tiles`) for engines that schedule
 //! tiles themselves, the step `poisson_lab.dask` hands to its workers.
 
-use crate::bridge::{array, value_error};
+use crate::bridge::{aligned, array, value_error};
 use crate::sample::{Spec, params};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
 use poisson_core::PointSet;
@@ -95,18 +95,25 @@ impl TileGraph {
         )>,
     ) -> PyResult<Output<'py>> {
         self.check(id)?;
-        // Contiguous arrays are read in place; others (after some transports) copied.
+        // Contiguous arrays are read in place; others (after some transports) copied, and
+        // misaligned ones copied into aligned arrays first.
+        let before = before
+            .into_iter()
+            .map(|(points, front, given)| Ok((aligned(&points)?, aligned(&front)?, given)))
+            .collect::<PyResult<Vec<_>>>()?;
         let owned: Vec<Held<'_>> = before
             .iter()
             .map(|(points, front, given)| {
-                let p = points.as_slice().map_or_else(
-                    |_| Cow::Owned(points.as_array().iter().copied().collect()),
-                    Cow::Borrowed,
-                );
-                let f = front.as_slice().map_or_else(
-                    |_| Cow::Owned(front.as_array().iter().copied().collect()),
-                    Cow::Borrowed,
-                );
+                // Read in place only in row-major order: numpy's `as_slice` also hands over a
+                // Fortran-ordered array's memory, whose order is not the points' (it gave
+                // the wrong tiles).
+                let (pv, fv) = (points.as_array(), front.as_array());
+                let p = pv
+                    .to_slice()
+                    .map_or_else(|| Cow::Owned(pv.iter().copied().collect()), Cow::Borrowed);
+                let f = fv
+                    .to_slice()
+                    .map_or_else(|| Cow::Owned(fv.iter().copied().collect()), Cow::Borrowed);
                 (p, f, *given)
             })
             .collect();

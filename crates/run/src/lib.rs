@@ -1,4 +1,4 @@
-//! # poisson-run
+//! # poisson-run: the one place that starts a run on a device (CPU or GPU), in memory or streamed
 //!
 //! The one place that starts a run on a device. A front end (the CLI, the viewer, Python)
 //! describes the run ([`poisson_core::Params`]) and where it goes ([`Device`]); [`Run::new`]

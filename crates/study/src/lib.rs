@@ -1,4 +1,4 @@
-//! # poisson-study
+//! # poisson-study: what accuracy costs in time (the sweep, integrands, its report)
 //!
 //! What accuracy costs in time. The sweep measures, for each dimension, algorithm, k, radius
 //! and seed: generation time, samples per second, candidates tested per accepted sample,

@@ -1,4 +1,4 @@
-//! # poisson-trace
+//! # poisson-trace: a GPU ray tracer whose scenes ask only for the dimensions they need
 //!
 //! A small distribution ray tracer on the GPU (a WGSL compute shader, `shaders/trace.wgsl`,
 //! with a CPU twin for tests), fed by N-dimensional Poisson-disk samples. A scene's content

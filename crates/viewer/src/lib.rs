@@ -1,4 +1,4 @@
-//! # poisson-viewer
+//! # poisson-viewer: the interactive egui/eframe viewer on wgpu
 //!
 //! The interactive viewer: sliders for radius, k, shape and algorithm; generation off the UI
 //! thread, cancelled when a control moves; the wgpu point renderer inside egui with pan and

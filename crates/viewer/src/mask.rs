@@ -1,6 +1,7 @@
 //! Image masks as sampling domains: dark, opaque pixels are inside.
 
 use crate::error::ViewerError;
+use poisson_core::field::REC709;
 use poisson_core::{Aabb, Domain};
 
 /// Largest mask side accepted, in pixels.
@@ -46,8 +47,10 @@ impl Mask {
         let inside: Vec<bool> = img
             .pixels()
             .map(|p| {
-                let l =
-                    0.2126 * f32::from(p[0]) + 0.7152 * f32::from(p[1]) + 0.0722 * f32::from(p[2]);
+                // The core's weights in f32, as this threshold always ran (the same f32 values
+                // as the literals it had: a test holds that).
+                let [r, g, b] = REC709.map(|w| w as f32);
+                let l = r * f32::from(p[0]) + g * f32::from(p[1]) + b * f32::from(p[2]);
                 p[3] >= 128 && l < 128.0
             })
             .collect();
@@ -136,5 +139,12 @@ mod tests {
         assert!(m.contains(&[0.999_999, 0.0]));
         assert!(Mask::decode(b"not an image").is_err());
         assert!(Mask::decode(&[0x89, b'P', b'N', b'G']).is_err());
+    }
+
+    #[test]
+    fn the_cores_weights_are_the_f32_values_the_threshold_always_used() {
+        #[allow(clippy::excessive_precision, reason = "the literals the mask had")]
+        let had = [0.2126_f32, 0.7152_f32, 0.0722_f32];
+        assert_eq!(REC709.map(|w| w as f32), had);
     }
 }

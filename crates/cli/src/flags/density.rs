@@ -24,7 +24,7 @@ pub struct DensityArgs {
     /// r = rmin + (rmax - rmin) * v^gamma for the value v in [0, 1].
     #[arg(
         long,
-        default_value_t = 1.0,
+        default_value_t = poisson_core::limits::DEFAULT_GAMMA,
         allow_negative_numbers = true,
         requires = "density"
     )]

@@ -114,10 +114,15 @@ impl Luma {
     }
 }
 
+/// The Rec. 709 luma weights of red, green and blue (ITU-R BT.709, item 3.2): the one place
+/// they are written ([`Luma::from_rgb8`], the viewer's masks and Python's RGB pictures use
+/// them).
+pub const REC709: [f64; 3] = [0.2126, 0.7152, 0.0722];
+
 /// Rec. 709 luma of one RGB pixel, in [0, 1].
 fn rec709(p: &[u8]) -> f64 {
-    let v =
-        (0.2126 * f64::from(p[0]) + 0.7152 * f64::from(p[1]) + 0.0722 * f64::from(p[2])) / 255.0;
+    let [r, g, b] = REC709;
+    let v = (r * f64::from(p[0]) + g * f64::from(p[1]) + b * f64::from(p[2])) / 255.0;
     v.clamp(0.0, 1.0)
 }
 

@@ -12,7 +12,7 @@ use crate::error::{Error, Result};
 use std::sync::Arc;
 
 mod luma;
-pub use luma::Luma;
+pub use luma::{Luma, REC709};
 
 /// The minimum distance wanted at each point of the domain.
 ///
@@ -68,7 +68,7 @@ impl RadiusMap {
         Self {
             r_min,
             r_max,
-            gamma: 1.0,
+            gamma: crate::limits::DEFAULT_GAMMA,
             invert: false,
         }
     }

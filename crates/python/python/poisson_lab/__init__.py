@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _args, _core, mri, qmc
-from ._args import Bounds, DensityArg, Radius
+from ._args import DEFAULT_GAMMA, DEFAULT_K, Bounds, DensityArg, Json, Radius, RunSpec
 from .mesh import mesh_stats, sample_mesh
 
 __all__ = [
@@ -37,7 +37,7 @@ def generate(
     radius: Optional[Radius] = None,
     *,
     count: Optional[int] = None,
-    k: int = 30,
+    k: int = DEFAULT_K,
     seed: int = 0,
     shape: str = "box",
     bounds: Optional[Bounds] = None,
@@ -49,7 +49,7 @@ def generate(
     density: Optional[DensityArg] = None,
     rmin: Optional[float] = None,
     rmax: Optional[float] = None,
-    gamma: float = 1.0,
+    gamma: float = DEFAULT_GAMMA,
     invert: bool = False,
     initial: Optional[ArrayLike] = None,
     polygon: Any = None,
@@ -147,7 +147,7 @@ def generate(
 
 def _request(
     dim: int, *, initial: Optional[ArrayLike] = None, **options: Any
-) -> Tuple[Dict[str, Any], Optional[NDArray[np.float64]], Optional[NDArray[np.float64]]]:
+) -> Tuple[RunSpec, Optional[NDArray[np.float64]], Optional[NDArray[np.float64]]]:
     """``generate``'s arguments checked and read: the spec dict ``_core`` reads, the density's
     picture and the initial points (shared with ``poisson_lab.dask.generate``)."""
     d, picture = _args.spec(
@@ -172,7 +172,7 @@ def stats(
     density: Optional[DensityArg] = None,
     rmin: Optional[float] = None,
     rmax: Optional[float] = None,
-    gamma: float = 1.0,
+    gamma: float = DEFAULT_GAMMA,
     invert: bool = False,
     bounds: Optional[Bounds] = None,
     shape: str = "box",

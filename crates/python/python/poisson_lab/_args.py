@@ -6,15 +6,63 @@ from __future__ import annotations
 
 import json
 import math
-from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple, TypedDict, Union
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+from . import _core
 
 Bounds = Union[Tuple[float, float], Sequence[Tuple[float, float]], ArrayLike]
 Radius = Union[float, Sequence[float], ArrayLike]
 Field = Callable[[NDArray[np.float64]], ArrayLike]
 DensityArg = Union[str, ArrayLike, Field]
+# A measure's value, as `poisson-lab stats --json` writes it: numbers, flags, lists, objects.
+Json = Union[None, bool, int, float, str, List["Json"], Dict[str, "Json"]]
+
+# The defaults the signatures show, from the core (where the CLI's come from too).
+DEFAULT_K: int = int(_core.DEFAULT_K)
+DEFAULT_GAMMA: float = float(_core.DEFAULT_GAMMA)
+
+
+class DomainSpec(TypedDict):
+    """Where a set lies: ``shape`` (box, ball or polygon), per-axis ``bounds`` (None: 0 to 1),
+    whether every axis is ``periodic``, and the ``polygon`` as GeoJSON text."""
+
+    shape: str
+    bounds: Optional[List[Tuple[float, float]]]
+    periodic: bool
+    polygon: Optional[str]
+
+
+class FieldSpec(TypedDict):
+    """A radius field's map: the ``gradient`` axis (None: a picture or no field), the radii
+    where the value is 0 and 1, the exponent and whether light is dense."""
+
+    gradient: Optional[int]
+    rmin: Optional[float]
+    rmax: Optional[float]
+    gamma: float
+    invert: bool
+
+
+class RunSpec(TypedDict):
+    """One run's description, as ``_core`` reads it (``src/sample.rs``'s ``Spec``): built by
+    ``spec`` alone, which ``generate``, ``stats`` and ``dask.generate`` forward to."""
+
+    dim: int
+    radius: Optional[float]
+    axis_radii: Optional[List[float]]
+    count: Optional[int]
+    k: int
+    seed: int
+    algorithm: Optional[str]
+    progressive: bool
+    threads: int
+    tile_size: Optional[int]
+    domain: DomainSpec
+    field: FieldSpec
+
 
 # A callable density is sampled on a grid of pixel centres: this many pixels a axis at most,
 # and at least two a radius (rmin / 2 apart), before the core reads it as a picture.
@@ -188,10 +236,8 @@ def density(
         return _sampled(value, box, rmin, rmax)
     a = np.asarray(value)
     if a.ndim == 3 and a.shape[2] == 3 and a.dtype == np.uint8:
-        # Rec. 709 weights on the stored values, as the CLI reads an RGB picture.
-        rgb = a.astype(np.float64)
-        v = (0.2126 * rgb[..., 0] + 0.7152 * rgb[..., 1] + 0.0722 * rgb[..., 2]) / 255.0
-        return np.ascontiguousarray(np.clip(v, 0.0, 1.0)), None, rmin, rmax
+        # The core's Rec. 709 weights on the stored values, as the CLI reads an RGB picture.
+        return _core.rec709(a), None, rmin, rmax
     if a.ndim != 2 or a.size == 0:
         raise ValueError(f"density must be an (h, w) picture (or (h, w, 3) uint8), got shape "
                          f"{a.shape}")
@@ -257,7 +303,7 @@ def spec(
     *,
     radius_: Optional[Radius] = None,
     count: Optional[int] = None,
-    k: int = 30,
+    k: int = DEFAULT_K,
     seed_: int = 0,
     shape: str = "box",
     bounds_: Optional[Bounds] = None,
@@ -269,10 +315,10 @@ def spec(
     density_: Optional[DensityArg] = None,
     rmin: Optional[float] = None,
     rmax: Optional[float] = None,
-    gamma: float = 1.0,
+    gamma: float = DEFAULT_GAMMA,
     invert: bool = False,
     polygon_: Any = None,
-) -> Tuple[Dict[str, Any], Optional[NDArray[np.float64]]]:
+) -> Tuple[RunSpec, Optional[NDArray[np.float64]]]:
     """The dict ``_core`` reads a set's description from, and the density's picture."""
     dim = whole(dim, "dim")
     if dim < 1:
@@ -321,6 +367,4 @@ def spec(
 
 
 def _max_dim() -> int:
-    from . import _core
-
     return int(_core.MAX_DIM)

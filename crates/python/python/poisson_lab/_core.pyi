@@ -4,15 +4,19 @@ The public functions are those of ``poisson_lab``; these take the arguments that
 already checked.
 """
 
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 from numpy.typing import NDArray
 
+from ._args import Json, RunSpec
+
 MAX_DIM: int
+DEFAULT_K: int
+DEFAULT_GAMMA: float
 
 def generate(
-    spec: Dict[str, Any],
+    spec: RunSpec,
     density: Optional[NDArray[np.float64]],
     initial: Optional[NDArray[np.float64]],
     device: str,
@@ -20,10 +24,10 @@ def generate(
 ) -> NDArray[np.float64]: ...
 def stats(
     points_: NDArray[np.float64],
-    spec: Dict[str, Any],
+    spec: RunSpec,
     density: Optional[NDArray[np.float64]],
     probes: int,
-) -> Dict[str, Any]: ...
+) -> Dict[str, Json]: ...
 def spectrum(
     sets: Sequence[NDArray[np.float64]],
     radius: Optional[float],
@@ -32,7 +36,7 @@ def spectrum(
     periodic: bool,
     frequencies: Optional[int],
     gpu: bool,
-) -> Dict[str, Any]: ...
+) -> Dict[str, Json]: ...
 def blue_noise(
     shape: List[int],
     kind: str,
@@ -83,11 +87,12 @@ class TileGraph:
     def run(self, id: int, before: Sequence[TileOut]) -> TileOut: ...
 
 def tile_graph(
-    spec: Dict[str, Any],
+    spec: RunSpec,
     density: Optional[NDArray[np.float64]],
     initial: Optional[NDArray[np.float64]],
 ) -> Optional[TileGraph]: ...
 def npy_header(n: int, dim: int) -> bytes: ...
+def rec709(rgb: NDArray[np.uint8]) -> NDArray[np.float64]: ...
 def sample_mesh(
     vertices: NDArray[np.float64],
     faces: NDArray[np.int64],
@@ -105,23 +110,23 @@ def mesh_stats(
     faces: NDArray[np.int64],
     radius: float,
     probes: int,
-) -> Dict[str, Any]: ...
+) -> Dict[str, Json]: ...
 def stats_band_edges(
-    spec: Dict[str, Any], rows: int, dim: int, memory_mib: int
+    spec: RunSpec, rows: int, dim: int, memory_mib: int
 ) -> Optional[Tuple[List[float], float]]: ...
 def stats_band(
     own: NDArray[np.float64],
     left: NDArray[np.float64],
     right: NDArray[np.float64],
-    spec: Dict[str, Any],
+    spec: RunSpec,
     edges: List[float],
     band: int,
     probes: int,
 ) -> Tuple[int, Optional[float], int, int, Optional[float]]: ...
 def stats_merge(
     parts: Sequence[Tuple[int, Optional[float], int, int, Optional[float]]],
-    spec: Dict[str, Any],
+    spec: RunSpec,
     count: int,
     edges: List[float],
     halo: float,
-) -> Tuple[Dict[str, Any], Optional[float]]: ...
+) -> Tuple[Dict[str, Json], Optional[float]]: ...

@@ -35,7 +35,7 @@ from dask.highlevelgraph import HighLevelGraph
 from numpy.typing import ArrayLike, NDArray
 
 from . import _args, _core, _request
-from ._args import Bounds, DensityArg, Radius
+from ._args import DEFAULT_GAMMA, DEFAULT_K, Bounds, DensityArg, Radius, RunSpec
 
 __all__ = ["generate", "to_npy", "stats", "Plan"]
 
@@ -65,7 +65,7 @@ class Plan:
 
     def __init__(
         self,
-        spec: Dict[str, Any],
+        spec: RunSpec,
         picture: Optional[NDArray[np.float64]],
         initial: Optional[NDArray[np.float64]],
     ) -> None:
@@ -146,7 +146,7 @@ def generate(
     radius: Optional[Radius] = None,
     *,
     count: Optional[int] = None,
-    k: int = 30,
+    k: int = DEFAULT_K,
     seed: int = 0,
     shape: str = "box",
     bounds: Optional[Bounds] = None,
@@ -156,7 +156,7 @@ def generate(
     density: Optional[DensityArg] = None,
     rmin: Optional[float] = None,
     rmax: Optional[float] = None,
-    gamma: float = 1.0,
+    gamma: float = DEFAULT_GAMMA,
     invert: bool = False,
     initial: Optional[ArrayLike] = None,
     polygon: Any = None,
@@ -359,7 +359,7 @@ def _pick(split: List[Any], b: int) -> Any:
     return split[b]
 
 
-def _band(spec: Dict[str, Any], edges: List[float], b: int, probes: int,
+def _band(spec: RunSpec, edges: List[float], b: int, probes: int,
           *pieces: Any) -> Tuple[int, Optional[float], int, int, Optional[float]]:
     """Band ``b``'s share of the measures from its pieces, one per part in order."""
     dim = int(spec["dim"])
@@ -375,7 +375,7 @@ def _band(spec: Dict[str, Any], edges: List[float], b: int, probes: int,
     return part
 
 
-def _whole_stats(spec: Dict[str, Any], probes: int, *parts: NDArray[np.float64]) -> Any:
+def _whole_stats(spec: RunSpec, probes: int, *parts: NDArray[np.float64]) -> Any:
     """A set that fits the budget: read whole and measured in one task, as ``stats FILE``."""
     pts = np.concatenate(parts) if parts else np.empty((0, int(spec["dim"])))
     return _core.stats(_aligned(pts), spec, None, probes)
