@@ -595,6 +595,13 @@ def check_issue_45(meta, sources):
     for name, pattern, paths, most, enforced in rules:
         n, where = count_matches(pattern, paths, exts=(".rs", ".py", ".pyi"))
         report(f"issue 45: {name}: at most {most}", n <= most, f"{n} in {where}", enforced)
+    # A run's description is assigned field by field nowhere outside the core: its fields are
+    # private (the compiler then refuses any such assignment), built by `with_*` builders.
+    text = (ROOT / "crates/core/src/params/mod.rs").read_text()
+    body = re.search(r"pub struct Params \{(.*?)\n\}", text, re.S).group(1)
+    public = re.findall(r"^\s*pub(?:\([\w:]+\))? (\w+):", body, re.M)
+    report("issue 45: the run's description (Params) has no public field", not public,
+           f"{len(public)} public {public}", True)
     banned = sorted(
         str(f.relative_to(ROOT)) for fs in sources.values() for f in fs if f.name in ("terms.rs", "dynamic.rs", "variable.rs")
     )

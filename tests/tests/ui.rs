@@ -293,7 +293,7 @@ fn polygons_and_initial_points() {
     };
     wait_for_set(&mut h, 1);
     let g = h.state().current.clone().expect("a set");
-    let poly = g.params.polygon.clone().expect("the polygon");
+    let poly = g.params.polygon().cloned().expect("the polygon");
     assert!(
         g.set
             .iter()
@@ -456,7 +456,7 @@ fn generate_on_the_gpu_writes_the_cpu_phases_set() {
         plan.set(&plan.run(1))
     };
     let g = h.state().current.clone().expect("a set");
-    assert_eq!(g.params.algorithm, poisson_core::Algorithm::Phases);
+    assert_eq!(g.params.algorithm(), poisson_core::Algorithm::Phases);
     assert!(g.set.len() > 1000, "{}", g.set.len());
     assert!(
         g.set == twin(&g.params),
@@ -468,7 +468,7 @@ fn generate_on_the_gpu_writes_the_cpu_phases_set() {
     h.state_mut().settings.radius = 0.1;
     wait_for_set(&mut h, 3);
     let g = h.state().current.clone().expect("a set");
-    assert_eq!((g.set.dim, g.params.periodic), (3, true));
+    assert_eq!((g.set.dim, g.params.periodic()), (3, true));
     assert!(
         g.set == twin(&g.params),
         "3D periodic: the GPU's set differs"

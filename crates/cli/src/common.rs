@@ -26,7 +26,7 @@ pub fn timed(params: &Params) -> Result<(PointSet, f64)> {
 /// The core's errors, named by their flags.
 pub fn timed_achieved(params: &Params) -> Result<(PointSet, Params, f64)> {
     let (set, got, secs) = timed_counted(params)?;
-    if params.count.is_none() {
+    if params.count().is_none() {
         return Ok((set, params.clone(), secs));
     }
     Ok((set, params.achieved(&got), secs))

@@ -6,7 +6,7 @@
 #![allow(clippy::disallowed_methods, reason = "tests may use std arithmetic")]
 
 use poisson_core::{
-    Aabb, Algorithm, Error, Params, PointSet, Sampler, ShapeKind, field::Density,
+    Aabb, Algorithm, Error, Params, PointSet, Sampler, ShapeKind, Spacing, field::Density,
     field::DensitySource, field::LinearGradient, field::Luma, field::RadiusMap,
 };
 use poisson_measure::stats;
@@ -215,11 +215,7 @@ fn stats_measure_the_rule_and_the_fidelity() {
         source: DensitySource::Gradient { axis: 0 },
         map: RadiusMap::new(0.004, 0.02),
     };
-    let params = Params {
-        density: Some(density.clone()),
-        seed: 3,
-        ..Params::default()
-    };
+    let params = Params::new(2, Spacing::Field(density.clone())).with_seed(3);
     let set = params
         .build()
         .and_then(|s| s.generate(&mut |_| {}, None))
@@ -241,16 +237,7 @@ fn stats_measure_the_rule_and_the_fidelity() {
         1
     );
     // The uniform radius is not what the pairs are measured against.
-    let st_uniform = stats(
-        &set,
-        &Params {
-            density: None,
-            radius: 0.02,
-            ..params
-        },
-        1000,
-    )
-    .unwrap();
+    let st_uniform = stats(&set, &params.with_spacing(Spacing::Radius(0.02)), 1000).unwrap();
     assert!(st_uniform.pairs_closer_than_radius > 0);
 }
 
@@ -258,13 +245,13 @@ fn stats_measure_the_rule_and_the_fidelity() {
 fn an_image_field_stipples_dark_parts_densely() {
     // Left half black, right half white.
     let luma = Luma::from_grey8(2, 1, &[0, 255]).unwrap();
-    let params = Params {
-        density: Some(Density {
+    let params = Params::new(
+        2,
+        Spacing::Field(Density {
             source: DensitySource::Image(Arc::new(luma)),
             map: RadiusMap::new(0.005, 0.03),
         }),
-        ..Params::default()
-    };
+    );
     let set = params
         .build()
         .and_then(|s| s.generate(&mut |_| {}, None))
@@ -275,10 +262,10 @@ fn an_image_field_stipples_dark_parts_densely() {
     let st = stats(&set, &params, 1000).unwrap();
     assert_eq!(st.pairs_closer_than_radius, 0);
     // A picture has two dimensions only.
-    let p3 = Params {
-        dim: 3,
-        ..params.clone()
-    };
+    let p3 = Params::new(
+        3,
+        Spacing::Field(params.density().expect("a field").clone()),
+    );
     let e = p3
         .build()
         .and_then(|s| s.generate(&mut |_| {}, None))
@@ -339,13 +326,13 @@ fn extreme_ratios_stay_bounded_or_fail_cleanly() {
     let pts = s.generate().unwrap();
     assert!(pts.len() > 10_000 && pts.len() < 2_000_000, "{}", pts.len());
     assert!(pts.iter().any(|p| p[0] < 1e-3), "the fine end is reached");
-    let params = Params {
-        density: Some(Density {
+    let params = Params::new(
+        2,
+        Spacing::Field(Density {
             source: DensitySource::Gradient { axis: 0 },
             map: RadiusMap::new(a, b),
         }),
-        ..Params::default()
-    };
+    );
     let set = PointSet::from_points(&pts);
     assert_eq!(stats(&set, &params, 0).unwrap().pairs_closer_than_radius, 0);
     // The same under a budget it cannot fit: a clean error, at once.

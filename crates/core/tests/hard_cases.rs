@@ -2,7 +2,7 @@
 
 #![allow(clippy::disallowed_methods, reason = "tests may use std arithmetic")]
 
-use poisson_core::{Aabb, Algorithm, Ball, Error, Params, PointSet, Sampler, Shape, ulp};
+use poisson_core::{Aabb, Algorithm, Ball, Error, Params, PointSet, Sampler, Shape, Spacing, ulp};
 use poisson_measure::{count_close_pairs, coverage, covering_radius_2d, min_distance, rho};
 
 fn flat<const N: usize>(pts: &[[f64; N]]) -> Vec<f64> {
@@ -138,16 +138,12 @@ fn domain_smaller_than_r_on_one_axis_and_r_equal_to_extent() {
     // corners are sqrt(d) apart, so up to 2^d samples fit, and maximal mode still covers.
     for algo in Algorithm::GROWTH {
         for dim in [1usize, 2, 3] {
-            let set = (Params {
-                dim,
-                radius: 1.0,
-                algorithm: algo,
-                seed: 7,
-                ..Params::default()
-            })
-            .build()
-            .and_then(|s| s.generate(&mut |_| {}, None))
-            .unwrap();
+            let set = Params::new(dim, Spacing::Radius(1.0))
+                .with_algorithm(algo)
+                .with_seed(7)
+                .build()
+                .and_then(|s| s.generate(&mut |_| {}, None))
+                .unwrap();
             if dim == 1 {
                 assert_eq!(set.len(), 1, "{algo}");
             }
@@ -252,28 +248,21 @@ fn extreme_k_and_dimensions() {
     // its first sample (seed 0 does; about half the seeds do); every run is exact.
     let mut grew = 0;
     for seed in 0..8 {
-        let set = (Params {
-            dim: 12,
-            radius: 1.0,
-            bounds: vec![(0.0, 2.0); 12],
-            seed,
-            ..Params::default()
-        })
-        .build()
-        .and_then(|s| s.generate(&mut |_| {}, None))
-        .unwrap();
+        let set = Params::new(12, Spacing::Radius(1.0))
+            .with_bounds(vec![(0.0, 2.0); 12])
+            .with_seed(seed)
+            .build()
+            .and_then(|s| s.generate(&mut |_| {}, None))
+            .unwrap();
         grew += usize::from(set.len() > 1000);
         assert!(set.len() < 2 || min_distance(&set.coords, 12, None).unwrap() >= 1.0);
         assert_eq!(count_close_pairs(&set.coords, 12, 1.0, None), 0);
     }
     assert!(grew >= 2, "{grew} of 8 seeds grew");
-    let err = (Params {
-        dim: 13,
-        ..Params::default()
-    })
-    .build()
-    .and_then(|s| s.generate(&mut |_| {}, None))
-    .unwrap_err();
+    let err = Params::new(13, Spacing::Radius(0.01))
+        .build()
+        .and_then(|s| s.generate(&mut |_| {}, None))
+        .unwrap_err();
     assert!(matches!(err, Error::InvalidDimension { got: 13, max: 12 }));
 }
 

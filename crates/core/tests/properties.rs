@@ -350,19 +350,13 @@ fn every_error_variant() {
         Sampler::<2>::new(0.1).with_domain(Nothing).generate(),
         Err(Error::EmptyDomain { .. })
     ));
-    let p = poisson_core::Params {
-        dim: 0,
-        ..Default::default()
-    };
+    let p = poisson_core::Params::new(0, poisson_core::Spacing::Radius(0.01));
     assert!(matches!(
         p.build().and_then(|s| s.generate(&mut |_| {}, None)),
         Err(Error::InvalidDimension { .. })
     ));
-    let p = poisson_core::Params {
-        dim: 3,
-        bounds: vec![(0.0, 1.0)],
-        ..Default::default()
-    };
+    let p = poisson_core::Params::new(3, poisson_core::Spacing::Radius(0.01))
+        .with_bounds(vec![(0.0, 1.0)]);
     assert!(matches!(
         p.build().and_then(|s| s.generate(&mut |_| {}, None)),
         Err(Error::DimensionMismatch { .. })

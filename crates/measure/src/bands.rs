@@ -112,16 +112,16 @@ fn check(params: &Params, dim: usize) -> Result<()> {
         })
     };
     check_dim(params, dim)?;
-    if params.periodic {
+    if params.periodic() {
         return refuse("periodic", "a periodic set");
     }
-    if params.density.is_some() {
+    if params.density().is_some() {
         return refuse("density", "a set made with a radius field");
     }
-    if !params.axis_radii.is_empty() {
+    if !params.axis_radii().is_empty() {
         return refuse("radius", "per-axis radii");
     }
-    check_radius(params.radius)?;
+    check_radius(params.radius())?;
     check_domain(params)
 }
 
@@ -260,14 +260,14 @@ pub fn band_of(edges: &[f64], x: f64) -> usize {
 pub fn band_edges(params: &Params, rows: usize, dim: usize) -> Option<(Vec<f64>, f64)> {
     let bytes_per_point = 8 * dim as u64 + OVERHEAD_PER_POINT;
     let need = (rows as u64).saturating_mul(bytes_per_point);
-    let budget = params.resources.memory_budget.max(1);
+    let budget = params.resources().memory_budget.max(1);
     let wanted = need.div_ceil(budget).max(1);
     if wanted <= 1 || rows < 2 {
         return None;
     }
     let bounds = params.bounds();
     let (lo, hi) = bounds.first().copied().unwrap_or((0.0, 1.0));
-    let halo = 2.0 * params.radius;
+    let halo = 2.0 * params.radius();
     // Each band at least a halo wide, so a halo holds points of the next band only.
     let most = ((hi - lo) / halo).floor().max(1.0) as usize;
     let bands = usize::try_from(wanted)
@@ -319,7 +319,7 @@ pub fn measure_band(
 ) -> Result<BandPart> {
     check(params, dim)?;
     let bounds = params.bounds();
-    let r = params.radius;
+    let r = params.radius();
     let mut ahead = own;
     ahead.extend_from_slice(right);
     // A pair is counted in the band of its left point: its own pairs and those reaching
@@ -340,7 +340,7 @@ pub fn measure_band(
         probes,
         0x5eed,
     );
-    let cover = if dim == 2 && params.shape == ShapeKind::Box {
+    let cover = if dim == 2 && params.shape_kind() == ShapeKind::Box {
         let slab = Aabb::new([edges[b], bounds[1].0], [edges[b + 1], bounds[1].1]);
         Some(covering_radius_2d(&all, &Shape::Box(slab), [false; 2])?)
     } else {
@@ -367,9 +367,9 @@ pub fn merge_bands(
     count: usize,
     halo: f64,
 ) -> Stats {
-    let r = params.radius;
+    let r = params.radius();
     let (mut pairs, mut min_d, mut inside, mut far) = (0u64, None::<f64>, 0usize, 0usize);
-    let box_2d = dim == 2 && params.shape == ShapeKind::Box;
+    let box_2d = dim == 2 && params.shape_kind() == ShapeKind::Box;
     let mut cover = Some(0.0f64);
     for part in parts {
         pairs += part.pairs;

@@ -56,7 +56,7 @@ pub(crate) fn measure(coords: &[f64], params: &Params, probes: usize) -> Result<
             measure_n::<N>(self.0, self.1, self.2)
         }
     }
-    with_dim(params.dim, Measure(coords, params, probes))?
+    with_dim(params.dim(), Measure(coords, params, probes))?
 }
 
 fn measure_n<const N: usize>(
@@ -64,7 +64,7 @@ fn measure_n<const N: usize>(
     params: &Params,
     probes: usize,
 ) -> Result<FieldMeasure> {
-    let Some(density) = &params.density else {
+    let Some(density) = params.density() else {
         return Err(Error::parameter_error("density", "is required here"));
     };
     density.map.validate()?;
@@ -91,13 +91,13 @@ fn measure_n<const N: usize>(
     let mut grid_box = bounds;
     for p in &points {
         for i in 0..N {
-            if !params.periodic {
+            if !params.periodic() {
                 grid_box.min[i] = grid_box.min[i].min(p[i]);
                 grid_box.max[i] = grid_box.max[i].max(p[i] + r_min);
             }
         }
     }
-    let mut levels = Levels::new(&grid_box, [params.periodic; N], r_min, r_max, 64e6);
+    let mut levels = Levels::new(&grid_box, [params.periodic(); N], r_min, r_max, 64e6);
     let (mut pairs, mut lo, mut hi) = (0u64, f64::INFINITY, 0.0f64);
     let mut radii = Vec::with_capacity(points.len());
     for p in &points {

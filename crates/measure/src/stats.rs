@@ -4,7 +4,7 @@
 use crate::cover::{covering_radius_2d, covering_radius_polygon};
 use crate::field_stats::FieldStats;
 use crate::metrics::{count_close_pairs, coverage, min_distance, rho};
-use poisson_core::{Error, Params, PointSet, Result, ShapeKind, limits::check_radius};
+use poisson_core::{Error, Params, PointSet, Result, ShapeKind, Spacing, limits::check_radius};
 
 /// The measures of a set against a radius and a domain.
 #[derive(Debug, Clone, PartialEq)]
@@ -59,11 +59,11 @@ impl Stats {
 
 /// The parameters are for sets of dimension `dim`.
 pub(crate) fn check_dim(params: &Params, dim: usize) -> Result<()> {
-    if params.dim != dim {
+    if params.dim() != dim {
         return Err(Error::DimensionMismatch {
             what: "dim",
             expected: dim,
-            got: params.dim,
+            got: params.dim(),
         });
     }
     Ok(())
@@ -86,22 +86,22 @@ pub(crate) fn check_domain(params: &Params) -> Result<()> {
 /// # Errors
 /// A bad radius or bounds, a periodic domain that is not a box, a dimension mismatch.
 pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
-    if !params.axis_radii.is_empty() {
+    if !params.axis_radii().is_empty() {
         return scaled(set, params, probes);
     }
-    if params.density.is_none() {
-        check_radius(params.radius)?;
+    if params.density().is_none() {
+        check_radius(params.radius())?;
     }
     let dim = set.dim;
     check_dim(params, dim)?;
     check_domain(params)?;
     let bounds = params.bounds();
-    if params.periodic && params.shape != ShapeKind::Box {
+    if params.periodic() && params.shape_kind() != ShapeKind::Box {
         return Err(Error::PeriodicNeedsBox { shape: "ball" });
     }
-    let periodic = params.periodic.then_some(bounds.as_slice());
+    let periodic = params.periodic().then_some(bounds.as_slice());
     let min_distance = min_distance(&set.coords, dim, periodic);
-    if params.density.is_some() {
+    if params.density().is_some() {
         let m = crate::field_stats::measure(&set.coords, params, probes)?;
         let u = if m.probes == 0 {
             0.0
@@ -126,26 +126,26 @@ pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
             density: Some(m.field),
         });
     }
-    let pairs = count_close_pairs(&set.coords, dim, params.radius, periodic);
-    let rho = rho(params.radius, set.len(), params.volume(), dim);
+    let pairs = count_close_pairs(&set.coords, dim, params.radius(), periodic);
+    let rho = rho(params.radius(), set.len(), params.volume(), dim);
     let cov = coverage(
         &set.coords,
         dim,
-        params.radius,
+        params.radius(),
         &bounds,
-        params.periodic,
+        params.periodic(),
         &|p| params.contains(p),
         probes,
         0x5eed,
     );
     // In 2D the covering radius is exact: the set is maximal when it is <= r.
-    let cover = if let (ShapeKind::Polygon, Some(poly)) = (params.shape, &params.polygon) {
+    let cover = if let (ShapeKind::Polygon, Some(poly)) = (params.shape_kind(), params.polygon()) {
         Some(covering_radius_polygon(&set.coords, poly)?)
     } else if dim == 2 {
         Some(covering_radius_2d(
             &set.coords,
             &params.shape::<2>()?,
-            [params.periodic; 2],
+            [params.periodic(); 2],
         )?)
     } else {
         None
@@ -160,7 +160,7 @@ pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
         uncovered_std_error: cov.std_error,
         probes: cov.probes,
         covering_radius: cover.filter(|c| c.is_finite()),
-        maximal: cover.map(|c| c <= params.radius),
+        maximal: cover.map(|c| c <= params.radius()),
         density: None,
     })
 }
@@ -168,7 +168,7 @@ pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
 /// [`stats`] with per-axis radii: every measure in the space where each coordinate is
 /// divided by its axis's radius (the radius there is 1, `min_distance` is in those units).
 fn scaled(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
-    let radii = &params.axis_radii;
+    let radii = params.axis_radii();
     if radii.len() != set.dim {
         return Err(Error::parameter_error(
             "radius",
@@ -187,7 +187,7 @@ fn scaled(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
             )
         })?;
     }
-    if params.shape != ShapeKind::Box || params.density.is_some() {
+    if params.shape_kind() != ShapeKind::Box || params.density().is_some() {
         return Err(Error::parameter_error(
             "radius",
             "per-axis radii are measured over a box without a density",
@@ -206,9 +206,9 @@ fn scaled(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
         .map(|(&(lo, hi), r)| (lo / r, hi / r))
         .collect();
     // The stretched set keeps the parameters, now at radius 1 on every axis.
-    let mut inner = params.clone();
-    inner.radius = 1.0;
-    inner.axis_radii = Vec::new();
-    inner.bounds = bounds;
+    let inner = params
+        .clone()
+        .with_spacing(Spacing::Radius(1.0))
+        .with_bounds(bounds);
     stats(&PointSet::new(set.dim, coords)?, &inner, probes)
 }

@@ -21,8 +21,8 @@ fn write_npy(path: &std::path::Path, set: &PointSet) {
 
 fn params(dim: usize, radius: f64, shape: ShapeKind, budget: u64) -> Params {
     let mut p = Params::new(dim, Spacing::Radius(radius));
-    p.shape = shape;
-    p.resources.memory_budget = budget;
+    p = p.with_shape(shape);
+    p = p.with_memory_budget(budget);
     p
 }
 
@@ -119,11 +119,11 @@ fn bands_refuse_what_they_cannot_measure() {
     let path = d.join("set.npy");
     write_npy(&path, &set);
     let mut p = params(2, 0.02, ShapeKind::Box, 1 << 12);
-    p.periodic = true;
+    p = p.with_periodic(true);
     let e = stats_npy_file(&path, &p, 1000).expect_err("periodic in bands");
     assert_eq!(e.parameter(), Some("periodic"), "{e}");
     // Read whole, the same request is measured.
-    p.resources.memory_budget = 1 << 30;
+    p = p.with_memory_budget(1 << 30);
     assert!(stats_npy_file(&path, &p, 1000).is_ok());
     // A truncated file: a clear error, no spill files left.
     let bytes = std::fs::read(&path).expect("read");

@@ -27,10 +27,10 @@ impl Engine {
         bounds: Vec<(f64, f64)>,
     ) -> PyResult<Self> {
         let mut params = Params::new(dim, Spacing::Radius(radius));
-        params.algorithm = algorithm.parse::<Algorithm>().map_err(value_error)?;
-        params.k = k;
-        params.seed = seed;
-        params.bounds = bounds;
+        params = params.with_algorithm(algorithm.parse::<Algorithm>().map_err(value_error)?);
+        params = params.with_k(k);
+        params = params.with_seed(seed);
+        params = params.with_bounds(bounds);
         params.validate().map_err(value_error)?;
         let run = params.build().and_then(|s| s.iter()).map_err(value_error)?;
         Ok(Self { params, run })
@@ -42,7 +42,7 @@ impl Engine {
         let run = &mut self.run;
         let mut coords = Vec::new();
         cancellable(py, |cancel| run.take_into(n, &mut coords, cancel))?;
-        let dim = self.params.dim;
+        let dim = self.params.dim();
         array(py, PointSet { dim, coords })
     }
 

@@ -141,7 +141,7 @@ type Share = (u64, Option<f64>, usize, usize, Option<f64>);
 /// `--memory-mib`).
 fn band_params(spec: &Spec, memory_mib: u64) -> PyResult<poisson_core::Params> {
     let mut p = params(spec, None, None)?;
-    p.resources.memory_budget = memory_mib.saturating_mul(1 << 20);
+    p = p.with_memory_budget(memory_mib.saturating_mul(1 << 20));
     Ok(p)
 }
 
@@ -157,7 +157,7 @@ pub(crate) fn stats_band_edges(
 ) -> PyResult<Option<(Vec<f64>, f64)>> {
     let p = band_params(&spec, memory_mib)?;
     // The radius checked here, before any task, as `stats` checks it.
-    poisson_core::limits::check_radius(p.radius).map_err(value_error)?;
+    poisson_core::limits::check_radius(p.radius()).map_err(value_error)?;
     Ok(poisson_measure::band_edges(&p, rows, dim))
 }
 
@@ -187,7 +187,7 @@ pub(crate) fn stats_band(
     }
     let p = params(&spec, None, None)?;
     let (own, left, right) = (points(&own)?, points(&left)?, points(&right)?);
-    let dim = p.dim;
+    let dim = p.dim();
     let part = py
         .detach(|| {
             poisson_measure::measure_band(
@@ -236,7 +236,7 @@ pub(crate) fn stats_merge<'py>(
             },
         )
         .collect();
-    let st = poisson_measure::merge_bands(&parts, &p, p.dim, count, halo);
+    let st = poisson_measure::merge_bands(&parts, &p, p.dim(), count, halo);
     let wider = poisson_measure::wider_halo(st.min_distance, halo, &edges);
     Ok((to_python(py, &st.to_json())?, wider))
 }

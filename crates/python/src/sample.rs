@@ -96,20 +96,21 @@ pub(crate) fn params(
         }
     };
     let mut p = Params::new(spec.dim, spacing);
-    if let (Some(n), None) = (spec.count, p.count) {
+    if let (Some(n), None) = (spec.count, p.count()) {
         // A count over per-axis radii or a field: their shape kept, the scale searched.
         p = p.with_count(n);
     }
     if let Some(a) = &spec.algorithm {
-        p.algorithm = a.parse::<Algorithm>().map_err(value_error)?;
+        p = p.with_algorithm(a.parse::<Algorithm>().map_err(value_error)?);
     }
-    p.shape = spec
-        .domain
-        .shape
-        .parse::<ShapeKind>()
-        .map_err(value_error)?;
+    p = p.with_shape(
+        spec.domain
+            .shape
+            .parse::<ShapeKind>()
+            .map_err(value_error)?,
+    );
     if let Some(text) = &spec.domain.polygon {
-        if !matches!(p.shape, ShapeKind::Box | ShapeKind::Polygon) {
+        if !matches!(p.shape_kind(), ShapeKind::Box | ShapeKind::Polygon) {
             return Err(value_error(format!(
                 "polygon: the shape is the polygon, not shape {:?}",
                 spec.domain.shape
@@ -127,23 +128,25 @@ pub(crate) fn params(
                 e.to_string().trim_start_matches("polygon ")
             ))
         })?;
-        p.shape = ShapeKind::Polygon;
-        p.polygon = Some(Arc::new(poly));
-    } else if p.shape == ShapeKind::Polygon {
+        p = p
+            .with_shape(ShapeKind::Polygon)
+            .with_polygon(Some(Arc::new(poly)));
+    } else if p.shape_kind() == ShapeKind::Polygon {
         return Err(value_error(
             "shape \"polygon\" needs polygon= (a GeoJSON mapping)",
         ));
     }
-    p.k = spec.k;
-    p.seed = spec.seed;
-    p.bounds = spec.domain.bounds.clone().unwrap_or_default();
-    p.periodic = spec.domain.periodic;
-    p.progressive = spec.progressive;
-    p.resources.threads = spec.threads;
+    p = p
+        .with_k(spec.k)
+        .with_seed(spec.seed)
+        .with_bounds(spec.domain.bounds.clone().unwrap_or_default())
+        .with_periodic(spec.domain.periodic)
+        .with_progressive(spec.progressive)
+        .with_threads(spec.threads);
     if let Some(t) = spec.tile_size {
-        p.resources.tile_size = t;
+        p = p.with_tile_size(t);
     }
-    p.initial = initial.map(points).transpose()?;
+    p = p.with_initial(initial.map(points).transpose()?);
     p.validate().map_err(value_error)?;
     Ok(p)
 }
@@ -270,9 +273,9 @@ pub(crate) fn generate<'py>(
         }
     };
     let mut p = params(&spec, density.as_ref(), initial.as_ref())?;
-    let asked = spec.algorithm.is_some().then_some(p.algorithm);
+    let asked = spec.algorithm.is_some().then_some(p.algorithm());
     if let Some(a) = poisson_run::algorithm_for(&device, asked).map_err(run_error)? {
-        p.algorithm = a;
+        p = p.with_algorithm(a);
     }
     if device.is_gpu() {
         let set = on_gpu(py, &p, &device)?;

@@ -166,8 +166,8 @@ impl Run {
     /// The parameters' errors, [`RunError::GpuAlgorithm`], no adapter, a plan past the
     /// device's limits, and [`RunError::NoGpu`] in a build without the `gpu` feature.
     pub fn new(params: &Params, device: &Device) -> Result<Self, RunError> {
-        if device.is_gpu() && params.algorithm != GPU_ALGORITHM {
-            return Err(RunError::GpuAlgorithm(params.algorithm));
+        if device.is_gpu() && params.algorithm() != GPU_ALGORITHM {
+            return Err(RunError::GpuAlgorithm(params.algorithm()));
         }
         let on = match device {
             Device::Cpu => On::Cpu(params.build()?),
@@ -226,7 +226,7 @@ impl Run {
     pub fn in_memory(&self) -> bool {
         match &self.on {
             On::Cpu(s) => {
-                matches!(s.run_kind(), Ok(RunKind::Counted)) || self.params.initial.is_some()
+                matches!(s.run_kind(), Ok(RunKind::Counted)) || self.params.initial().is_some()
             }
             #[cfg(feature = "gpu")]
             On::Gpu { .. } => true,
@@ -261,8 +261,8 @@ impl Run {
                 Ok(Outcome {
                     set,
                     achieved: Achieved {
-                        radius: self.params.radius,
-                        axis_radii: vec![self.params.radius; self.params.dim],
+                        radius: self.params.radius(),
+                        axis_radii: vec![self.params.radius(); self.params.dim()],
                         runs: 1,
                     },
                     dispatches: Some(run.dispatches),

@@ -16,7 +16,7 @@ fn skip_gpu() -> bool {
 
 fn params(dim: usize, spacing: Spacing) -> Params {
     let mut p = Params::new(dim, spacing);
-    p.seed = 9;
+    p = p.with_seed(9);
     p
 }
 
@@ -38,12 +38,12 @@ fn the_cpu_run_is_the_samplers_set_and_reports_what_it_achieved() {
         let made = run.generate(&mut |_| {}, None).expect("it runs");
         assert_eq!(made.set, sampler_set(&p), "{p:?}");
         assert!(made.dispatches.is_none() && run.plan().is_none() && run.adapter().is_none());
-        if p.count.is_some() {
+        if p.count().is_some() {
             assert_eq!(made.set.len(), 400);
             assert!(made.achieved.radius > 0.02 && made.achieved.radius < 0.08);
             assert!(made.achieved.runs >= 1);
         } else {
-            assert_eq!(made.achieved.radius, p.radius);
+            assert_eq!(made.achieved.radius, p.radius());
         }
         // The stream hands over the same coordinates, in the same order.
         let mut streamed = Vec::new();
@@ -66,13 +66,13 @@ fn a_set_is_made_in_memory_where_a_whole_run_reports_on_it() {
     let in_memory = |p: &Params| Run::new(p, &Device::Cpu).expect("a run").in_memory();
     assert!(in_memory(&params(2, Spacing::Count(300))));
     let mut progressive = params(2, Spacing::Radius(0.05));
-    progressive.progressive = true;
+    progressive = progressive.with_progressive(true);
     assert!(in_memory(&progressive));
     let mut initial = params(2, Spacing::Radius(0.05));
-    initial.initial = Some(PointSet {
+    initial = initial.with_initial(Some(PointSet {
         dim: 2,
         coords: vec![0.5, 0.5],
-    });
+    }));
     assert!(in_memory(&initial));
     assert!(!in_memory(&params(2, Spacing::Radius(0.004))));
 }
@@ -102,8 +102,8 @@ fn a_gpu_implies_phases_and_refuses_any_other_algorithm_before_any_work() {
     );
     assert!(e.to_string().contains("phases"), "{e}");
     let mut ball = params(2, Spacing::Radius(0.02));
-    ball.algorithm = GPU_ALGORITHM;
-    ball.shape = poisson_core::ShapeKind::Ball;
+    ball = ball.with_algorithm(GPU_ALGORITHM);
+    ball = ball.with_shape(poisson_core::ShapeKind::Ball);
     let e = Run::new(&ball, &gpu).expect_err("phases samples boxes");
     assert!(
         matches!(&e, RunError::Core(c) if c.parameter() == Some("algorithm")),
@@ -118,8 +118,8 @@ fn the_gpu_writes_the_cpu_twins_bytes() {
     }
     for (dim, r, periodic) in [(2, 0.01, false), (3, 0.06, true)] {
         let mut p = params(dim, Spacing::Radius(r));
-        p.algorithm = GPU_ALGORITHM;
-        p.periodic = periodic;
+        p = p.with_algorithm(GPU_ALGORITHM);
+        p = p.with_periodic(periodic);
         let run = Run::new(&p, &Device::Gpu { adapter: None }).unwrap_or_else(|e| {
             panic!("no GPU run ({e}); CI needs lavapipe, or set POISSON_LAB_SKIP_GPU=1 to skip")
         });

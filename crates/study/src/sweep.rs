@@ -339,11 +339,11 @@ pub fn generate_in(
         });
     }
     let mut params = Params::new(dim, Spacing::Radius(radius));
-    params.k = k;
-    params.seed = seed;
-    params.periodic = periodic;
-    params.algorithm = algorithm;
-    params.resources.threads = threads;
+    params = params.with_k(k);
+    params = params.with_seed(seed);
+    params = params.with_periodic(periodic);
+    params = params.with_algorithm(algorithm);
+    params = params.with_threads(threads);
     // The sampler is built before the clock starts: generation alone is timed.
     let sampler = params.build()?;
     let t = Instant::now();

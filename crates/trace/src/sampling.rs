@@ -68,9 +68,9 @@ pub fn poisson_set(n: usize, dim: usize, seed: u64) -> Result<Vec<f64>, poisson_
     let gen_at = |r: f64| {
         ({
             let mut p = Params::new(dim, Spacing::Radius(r));
-            p.periodic = true;
-            p.seed = seed;
-            p.algorithm = Algorithm::Bridson;
+            p = p.with_periodic(true);
+            p = p.with_seed(seed);
+            p = p.with_algorithm(Algorithm::Bridson);
             p
         })
         .build()

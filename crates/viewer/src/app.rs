@@ -263,7 +263,7 @@ impl ViewerApp {
         let outline: Vec<Vec<[f64; 2]>> = self
             .current
             .as_ref()
-            .and_then(|g| g.params.polygon.as_ref())
+            .and_then(|g| g.params.polygon())
             .map(|p| p.parts().iter().flatten().cloned().collect())
             .unwrap_or_default();
         let in_3d = self

@@ -43,13 +43,13 @@ pub fn generate(
     cancel: &AtomicBool,
 ) -> Result<Generated, ViewerError> {
     let t = Instant::now();
-    let spacing = match &params.density {
+    let spacing = match params.density() {
         Some(d) => Spacing::Field(d.clone()),
-        None => Spacing::Radius(params.radius),
+        None => Spacing::Radius(params.radius()),
     };
     let set = MeshSampler::new(mesh, spacing)
-        .with_seed(params.seed)
-        .with_k(params.k)
+        .with_seed(params.seed())
+        .with_k(params.k())
         .with_threads(0)
         .with_cancel(cancel)
         .generate()?;
@@ -58,7 +58,7 @@ pub fn generate(
     let points = PointSet::new(3, set.points.into_iter().flatten().collect())?;
     Ok(Generated {
         rho: params
-            .density
+            .density()
             .is_none()
             .then(|| poisson_measure::rho(set.radius, n, mesh.area(), 2))
             .flatten(),

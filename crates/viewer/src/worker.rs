@@ -127,55 +127,57 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), ViewerError> {
         Some(d) => Spacing::Field(d),
         None => Spacing::Radius(s.radius),
     };
-    let mut params = Params::new(if picture { 2 } else { s.dim }, spacing);
-    params.k = s.k;
-    params.seed = s.seed;
-    params.periodic = s.periodic && s.shape == ShapeChoice::Rectangle;
-    // The GPU runs the phases algorithm only (as the CLI's `--device gpu` implies it).
-    params.algorithm = if s.gpu { GPU_ALGORITHM } else { algorithm };
-    let mask = match &s.shape {
-        ShapeChoice::Rectangle => None,
-        ShapeChoice::Circle => {
-            params.shape = ShapeKind::Ball;
-            None
+    let (mut shape, mut poly, mut mask) = (ShapeKind::Box, None, None);
+    match &s.shape {
+        ShapeChoice::Rectangle | ShapeChoice::Mesh(_) => {}
+        ShapeChoice::Circle => shape = ShapeKind::Ball,
+        ShapeChoice::Mask(name) => {
+            mask = Some(Arc::new(Mask::builtin(name).ok_or_else(|| {
+                ViewerError::NoBuiltin {
+                    what: "mask",
+                    name: name.clone(),
+                }
+            })?));
         }
-        ShapeChoice::Mask(name) => Some(Arc::new(Mask::builtin(name).ok_or_else(|| {
-            ViewerError::NoBuiltin {
-                what: "mask",
-                name: name.clone(),
-            }
-        })?)),
         ShapeChoice::MaskFile(path) => {
             let bytes = std::fs::read(path).map_err(|e| read_error("mask", path, e))?;
-            Some(Arc::new(
+            mask = Some(Arc::new(
                 Mask::decode(&bytes).map_err(|e| content("", path, e))?,
-            ))
+            ));
         }
         ShapeChoice::Polygon(name) => {
-            params.shape = ShapeKind::Polygon;
-            params.polygon = Some(Arc::new(polygon(name)?));
-            params.dim = 2;
-            None
+            shape = ShapeKind::Polygon;
+            poly = Some(Arc::new(polygon(name)?));
         }
-        // The surface run reads the spacing, seed and k; the set is 3D.
-        ShapeChoice::Mesh(_) => {
-            params.dim = 3;
-            None
+    }
+    let initial = match &s.initial {
+        Some(path) => {
+            let bytes = std::fs::read(path).map_err(|e| read_error("initial points", path, e))?;
+            Some(
+                poisson_io::read(&bytes, poisson_io::Format::from_path(path))
+                    .map_err(|e| content("initial points ", path, e))?,
+            )
         }
+        None => None,
     };
-    if let Some(path) = &s.initial {
-        let bytes = std::fs::read(path).map_err(|e| read_error("initial points", path, e))?;
-        let set = poisson_io::read(&bytes, poisson_io::Format::from_path(path))
-            .map_err(|e| content("initial points ", path, e))?;
-        params.dim = set.dim;
-        params.initial = Some(set);
-    }
-    if picture {
-        params.dim = 2;
-    }
-    if mask.is_some() {
-        params.dim = 2;
-    }
+    // A picture or a mask is 2D; else the initial points' dimension; a surface run's set is
+    // 3D (it reads the spacing, seed and k); a polygon is 2D.
+    let dim = match (&initial, &s.shape) {
+        _ if picture || mask.is_some() => 2,
+        (Some(set), _) => set.dim,
+        (None, ShapeChoice::Mesh(_)) => 3,
+        (None, ShapeChoice::Polygon(_)) => 2,
+        (None, _) => s.dim,
+    };
+    let params = Params::new(dim, spacing)
+        .with_k(s.k)
+        .with_seed(s.seed)
+        .with_periodic(s.periodic && s.shape == ShapeChoice::Rectangle)
+        // The GPU runs the phases algorithm only (as the CLI's `--device gpu` implies it).
+        .with_algorithm(if s.gpu { GPU_ALGORITHM } else { algorithm })
+        .with_shape(shape)
+        .with_polygon(poly)
+        .with_initial(initial);
     Ok((params, mask))
 }
 
@@ -262,24 +264,24 @@ pub fn generate(
         || params.volume(),
         |m| poisson_core::Domain::volume(&**m).unwrap_or(1.0),
     );
-    let scales = if params.density.is_some() {
+    let scales = if params.density().is_some() {
         set.iter()
-            .map(|p| (params.radius_at(p).unwrap_or(params.radius) / params.radius) as f32)
+            .map(|p| (params.radius_at(p).unwrap_or(params.radius()) / params.radius()) as f32)
             .collect()
     } else {
         Vec::new()
     };
     Ok(Generated {
         rho: params
-            .density
+            .density()
             .is_none()
-            .then(|| poisson_measure::rho(params.radius, set.len(), volume, set.dim))
+            .then(|| poisson_measure::rho(params.radius(), set.len(), volume, set.dim))
             .flatten(),
         set,
         secs,
         min_distance: None,
         coverage: None,
-        radius: params.radius,
+        radius: params.radius(),
         scales,
         field: None,
         params: params.clone(),
@@ -291,9 +293,9 @@ pub fn generate(
 #[must_use]
 pub fn measure(g: &Generated, params: &Params, mask: Option<&Mask>) -> Measured {
     let bounds = params.bounds();
-    let periodic = params.periodic.then_some(bounds.as_slice());
+    let periodic = params.periodic().then_some(bounds.as_slice());
     let min_distance = poisson_measure::min_distance(&g.set.coords, g.set.dim, periodic);
-    if params.density.is_some()
+    if params.density().is_some()
         && let Ok(st) = poisson_measure::stats(&g.set, params, 100_000)
         && let Some(f) = st.density
     {
@@ -310,9 +312,9 @@ pub fn measure(g: &Generated, params: &Params, mask: Option<&Mask>) -> Measured 
     let cov = poisson_measure::coverage(
         &g.set.coords,
         g.set.dim,
-        params.radius,
+        params.radius(),
         &bounds,
-        params.periodic,
+        params.periodic(),
         &inside,
         100_000,
         1,

@@ -29,12 +29,12 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     }
     let median = poisson_measure::median(&times);
     let per_s = samples as f64 / median.max(1e-12);
-    let radius = if params.count.is_some() {
+    let radius = if params.count().is_some() {
         got.radius
     } else {
-        params.radius
+        params.radius()
     };
-    let rho = rho(radius, samples, params.volume(), params.dim);
+    let rho = rho(radius, samples, params.volume(), params.dim());
     if a.json {
         let mut v = serde_json::json!({
             "samples": samples,
@@ -42,7 +42,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
             "samples_per_s": per_s,
             "rho": rho,
         });
-        if params.count.is_some() {
+        if params.count().is_some() {
             v["radius"] = serde_json::json!(got.radius);
             v["runs"] = serde_json::json!(got.runs);
         }
@@ -52,7 +52,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
             "samples: {samples}\nmedian_s: {median:.6}\nsamples_per_s: {per_s:.0}\nrho: {}",
             fmt_opt(rho)
         );
-        if params.count.is_some() {
+        if params.count().is_some() {
             println!("radius: {}\nruns: {}", got.radius, got.runs);
         }
     }
@@ -79,7 +79,7 @@ fn on_gpu(a: &BenchArgs) -> Result<()> {
     let median = poisson_measure::median(&times);
     let samples = set.len();
     let per_s = samples as f64 / median.max(1e-12);
-    let rho = rho(params.radius, samples, params.volume(), params.dim);
+    let rho = rho(params.radius(), samples, params.volume(), params.dim());
     let adapter = run.adapter().unwrap_or_default();
     let passes = run.plan().map_or(0, |p| p.passes);
     if a.json {

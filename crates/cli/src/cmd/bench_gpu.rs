@@ -104,7 +104,7 @@ fn phases(a: &BenchGpuArgs, gpu: &Arc<poisson_gpu::Gpu>) -> Result<()> {
         // rho ~0.78 for the phases algorithm: r = rho * sqrt(2 / (sqrt(3) n)).
         let r = 0.78 * (2.0 / (3f64.sqrt() * n.max(1) as f64)).sqrt();
         let mut params = Params::new(2, Spacing::Radius(r));
-        params.algorithm = poisson_run::GPU_ALGORITHM;
+        params = params.with_algorithm(poisson_run::GPU_ALGORITHM);
         let run = crate::device::plan(&params, &Device::Open(Arc::clone(gpu)))?;
         let Some(plan) = run.plan() else {
             bail!("a GPU run has a phases plan");

@@ -29,8 +29,8 @@ pub fn run(a: &DemoArgs) -> Result<()> {
     let gpu = open_gpu(a.draw.adapter.as_deref())?;
     for (name, shape, radius) in DEMO {
         let mut params = Params::new(2, Spacing::Radius(radius));
-        params.shape = shape;
-        params.seed = a.seed;
+        params = params.with_shape(shape);
+        params = params.with_seed(a.seed);
         let (set, secs) = timed(&params)?;
         let points = project(&set, (0, 1)).map_err(|e| user_error(&e))?;
         let view = View::fit([0.0, 0.0], [1.0, 1.0], a.draw.size.0, a.draw.size.1, 0.02);

@@ -50,7 +50,7 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
     let ((), count) = io::write_streamed(
         Path::new(out),
         format,
-        params.dim,
+        params.dim(),
         |e| anyhow!("{OUT} {out:?}: cannot write: {e}"),
         |sink| {
             let mut failed = None;
@@ -75,7 +75,7 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
         },
     )?;
     // A count streamed reports the radius it searched.
-    let got = got.filter(|_| params.count.is_some());
+    let got = got.filter(|_| params.count().is_some());
     summary(
         &params,
         count as usize,
@@ -110,7 +110,7 @@ fn in_memory(a: &GenerateArgs, run: &Run, format: io::Format) -> Result<()> {
         warn_initial(params, &made.achieved);
         summary(params, count, made.secs, Some(&made.achieved));
     } else {
-        let got = Some(&made.achieved).filter(|_| params.count.is_some());
+        let got = Some(&made.achieved).filter(|_| params.count().is_some());
         summary(params, count, made.secs, got);
     }
     Ok(())
@@ -118,27 +118,27 @@ fn in_memory(a: &GenerateArgs, run: &Run, format: io::Format) -> Result<()> {
 
 /// The summary line on stderr: with `got`, the radius achieved.
 fn summary(params: &poisson_core::Params, count: usize, secs: f64, got: Option<&Achieved>) {
-    let quality = match (&params.density, got) {
+    let quality = match (&params.density(), got) {
         (Some(d), _) => format!("radius field {} to {}", d.map.r_min, d.map.r_max),
-        (None, Some(g)) if !params.axis_radii.is_empty() => {
+        (None, Some(g)) if !params.axis_radii().is_empty() => {
             // rho in the scaled space, where the radius is 1.
             let scale: f64 = g.axis_radii.iter().product();
             format!(
                 "radii achieved {} (rho = {}, scaled by the radii)",
                 list(&g.axis_radii),
-                fmt_opt(rho(1.0, count, params.volume() / scale, params.dim))
+                fmt_opt(rho(1.0, count, params.volume() / scale, params.dim()))
             )
         }
-        (None, Some(g)) if params.count.is_some() => format!(
+        (None, Some(g)) if params.count().is_some() => format!(
             "radius achieved {} in {} run{}, rho = {}",
             g.radius,
             g.runs,
             if g.runs == 1 { "" } else { "s" },
-            fmt_opt(rho(g.radius, count, params.volume(), params.dim))
+            fmt_opt(rho(g.radius, count, params.volume(), params.dim()))
         ),
         _ => format!(
             "rho = {}",
-            fmt_opt(rho(params.radius, count, params.volume(), params.dim))
+            fmt_opt(rho(params.radius(), count, params.volume(), params.dim()))
         ),
     };
     eprintln!(
@@ -157,16 +157,16 @@ fn svg(a: &GenerateArgs, params: &poisson_core::Params) -> Result<()> {
             a.dot_scale
         ));
     }
-    if params.dim != 2 {
+    if params.dim() != 2 {
         return Err(anyhow!(
             "{FORMAT} svg: writes 2D sets, got {DIM} {}",
-            params.dim
+            params.dim()
         ));
     }
     // Under --count the circles take the radius the search achieved, not the placeholder.
     let run = crate::device::plan(params, &Device::Cpu)?;
     let made = run.generate(&mut |_| {}, None).map_err(|e| run_error(&e))?;
-    let got = Some(made.achieved).filter(|_| run.in_memory() || params.count.is_some());
+    let got = Some(made.achieved).filter(|_| run.in_memory() || params.count().is_some());
     let (set, secs) = (made.set, made.secs);
     let achieved = got
         .as_ref()
@@ -192,10 +192,12 @@ fn list(v: &[f64]) -> String {
 
 /// The warning line for initial points closer than the radius to each other (they are kept).
 fn warn_initial(params: &poisson_core::Params, got: &Achieved) {
-    let Some(init) = &params.initial else { return };
+    let Some(init) = &params.initial() else {
+        return;
+    };
     let periodic = params.bounds();
-    let periodic = params.periodic.then_some(periodic.as_slice());
-    let pairs = if params.axis_radii.is_empty() {
+    let periodic = params.periodic().then_some(periodic.as_slice());
+    let pairs = if params.axis_radii().is_empty() {
         poisson_measure::count_close_pairs(&init.coords, init.dim, got.radius, periodic)
     } else {
         let scaled: Vec<f64> = init

@@ -52,12 +52,9 @@ fn read_input(a: &RenderArgs, file: &str) -> Result<Input> {
         }
         (None, None) => poisson_measure::min_distance(&set.coords, set.dim, None).unwrap_or(0.01),
     };
-    let field = density.map(|d| {
-        let mut p = Params::new(set.dim, Spacing::Field(d));
-        p.radius = radius;
-        p.bounds = bounds.clone();
-        p
-    });
+    // A field's parameters hold its r_min as their radius, the radius above.
+    let field =
+        density.map(|d| Params::new(set.dim, Spacing::Field(d)).with_bounds(bounds.clone()));
     Ok((set, bounds, radius, field))
 }
 
@@ -65,16 +62,16 @@ fn read_input(a: &RenderArgs, file: &str) -> Result<Input> {
 fn generate(a: &RenderArgs) -> Result<Input> {
     let params = crate::flags::sample_params(&a.sample)?;
     let (i, j) = a.axes;
-    if params.dim > 1 && (i >= params.dim || j >= params.dim || i == j) {
+    if params.dim() > 1 && (i >= params.dim() || j >= params.dim() || i == j) {
         bail!(
             "{AXES} must be two different axes below {}, got {i},{j}",
-            params.dim
+            params.dim()
         );
     }
     // Under --count, disks and the grid take the radius the search achieved.
     let (set, params, secs) = timed_achieved(&params)?;
     eprintln!("generated {} samples in {secs:.4} s", set.len());
-    Ok((set, params.bounds(), params.radius, Some(params)))
+    Ok((set, params.bounds(), params.radius(), Some(params)))
 }
 
 /// What is drawn: the set, its bounds, the radius of its disks, its parameters.
@@ -127,7 +124,7 @@ pub fn run(a: &RenderArgs) -> Result<()> {
     }
     // Under a radius field, disks are drawn at their own radius (stipples).
     let scales: Vec<f32> = match &params {
-        Some(p) if p.density.is_some() && opts.style == poisson_gpu::Style::Disks => set
+        Some(p) if p.density().is_some() && opts.style == poisson_gpu::Style::Disks => set
             .iter()
             .map(|x| (p.radius_at(x).unwrap_or(radius) / radius) as f32)
             .collect(),
@@ -169,7 +166,7 @@ fn spectrum(
     if let Some(params) = params.filter(|_| a.input.is_none()) {
         for m in 1..a.sets {
             let mut p = params.clone();
-            p.seed = params.seed.wrapping_add(m as u64);
+            p = p.with_seed(params.seed().wrapping_add(m as u64));
             let (s, _) = timed(&p)?;
             sets.push(project(&s, a.axes).map_err(|e| user_error(&e))?);
         }

@@ -49,12 +49,12 @@ fn inputs(a: &SpectrumArgs) -> Result<Inputs> {
             let mut radius = f64::INFINITY;
             for m in 0..a.sets {
                 let mut p = params.clone();
-                p.seed = params.seed.wrapping_add(m as u64);
+                p = p.with_seed(params.seed().wrapping_add(m as u64));
                 let (set, achieved, _) = timed_achieved(&p)?;
-                radius = radius.min(achieved.radius);
+                radius = radius.min(achieved.radius());
                 sets.push(set);
             }
-            (sets, params.dim, params.bounds(), Some(radius))
+            (sets, params.dim(), params.bounds(), Some(radius))
         }
     };
     let (i, j) = if dim == 1 { (0, 0) } else { a.axes };

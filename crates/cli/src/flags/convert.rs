@@ -81,24 +81,25 @@ pub fn sample_params(a: &SampleArgs) -> anyhow::Result<Params> {
     };
     let (shape, polygon) = polygon_shape(a.shape, a.polygon.as_deref(), a.dim)?;
     let mut p = Params::new(a.dim, spacing);
-    if let (Some(n), None) = (count, p.count) {
+    if let (Some(n), None) = (count, p.count()) {
         // A count over per-axis radii or a field: their shape kept, the scale searched.
         p = p.with_count(n);
     }
     if let Some(a) = a.algorithm {
-        p.algorithm = a;
+        p = p.with_algorithm(a);
     }
-    p.k = a.k.unwrap_or(poisson_core::limits::DEFAULT_K);
-    p.seed = a.seed;
-    p.shape = shape;
-    p.bounds = bounds;
-    p.periodic = a.periodic;
-    p.resources.memory_budget = a.memory_mib.saturating_mul(1 << 20);
-    p.resources.threads = a.threads;
-    p.resources.tile_size = a.tile_size;
-    p.progressive = a.progressive;
-    p.initial = initial;
-    p.polygon = polygon;
+    p = p
+        .with_k(a.k.unwrap_or(poisson_core::limits::DEFAULT_K))
+        .with_seed(a.seed)
+        .with_shape(shape)
+        .with_bounds(bounds)
+        .with_periodic(a.periodic)
+        .with_memory_budget(a.memory_mib.saturating_mul(1 << 20))
+        .with_threads(a.threads)
+        .with_tile_size(a.tile_size)
+        .with_progressive(a.progressive)
+        .with_initial(initial)
+        .with_polygon(polygon);
     Ok(p)
 }
 
@@ -124,13 +125,12 @@ pub fn stats_params(a: &StatsArgs, dim: usize) -> anyhow::Result<Params> {
         }
     };
     let (shape, polygon) = polygon_shape(a.shape, a.polygon.as_deref(), dim)?;
-    let mut p = Params::new(dim, spacing);
-    p.shape = shape;
-    p.polygon = polygon;
-    p.bounds = bounds;
-    p.periodic = a.periodic;
-    p.resources.memory_budget = a.memory_mib.saturating_mul(1 << 20);
-    Ok(p)
+    Ok(Params::new(dim, spacing)
+        .with_shape(shape)
+        .with_polygon(polygon)
+        .with_bounds(bounds)
+        .with_periodic(a.periodic)
+        .with_memory_budget(a.memory_mib.saturating_mul(1 << 20)))
 }
 
 /// Reads a point file (CSV, JSON or .npy, by extension or by sniffing) for `flag`.

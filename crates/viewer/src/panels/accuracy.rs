@@ -38,7 +38,7 @@ impl AccuracyPanel {
                 let never = std::sync::atomic::AtomicBool::new(false);
                 for k in KS {
                     let mut p = params.clone();
-                    p.k = k;
+                    p = p.with_k(k);
                     let progress = std::sync::atomic::AtomicUsize::new(0);
                     if let Ok(g) =
                         worker::generate(&p, mask.as_ref(), &worker::Device::Cpu, &progress, &never)

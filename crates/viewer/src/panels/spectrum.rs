@@ -123,10 +123,10 @@ fn comparison(s: &Settings, n: usize) -> Curves {
     };
     for a in [Algorithm::Bridson, Algorithm::Surface, Algorithm::Dart] {
         let mut p = Params::new(2, Spacing::Radius(r));
-        p.k = s.k;
-        p.seed = s.seed;
-        p.algorithm = a;
-        p.shape = ShapeKind::Box;
+        p = p.with_k(s.k);
+        p = p.with_seed(s.seed);
+        p = p.with_algorithm(a);
+        p = p.with_shape(ShapeKind::Box);
         if let Ok(set) = p.build().and_then(|s| s.generate(&mut |_| {}, None)) {
             let pts = set.iter().map(|p| [p[0], p[1]]).collect();
             push(a.name().to_string(), pts);

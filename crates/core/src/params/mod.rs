@@ -7,7 +7,7 @@ use crate::domain::Domain;
 use crate::domain::{Aabb, Ball, Shape, unit_ball_volume};
 use crate::error::{Error, Result};
 use crate::field::Density;
-use crate::limits::{DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, MAX_DIM};
+use crate::limits::{DEFAULT_K, MAX_DIM};
 use crate::phases::PhasePlan;
 use crate::pointset::{Achieved, PointSet};
 use crate::polygon::Polygon;
@@ -16,89 +16,47 @@ use crate::sampler::{Algorithm, RunKind, Sampler};
 use crate::spacing::Spacing;
 use std::sync::Arc;
 
-/// The built-in shapes, by name.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
-pub enum ShapeKind {
-    /// The box given by the bounds.
-    #[default]
-    Box,
-    /// The ball inscribed in the bounds.
-    Ball,
-    /// The polygon of [`Params::polygon`] (2D).
-    Polygon,
-}
+mod in_plane;
+mod kinds;
 
-impl core::str::FromStr for ShapeKind {
-    type Err = Error;
-    fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "box" | "rectangle" | "rect" => Ok(Self::Box),
-            "ball" | "circle" | "sphere" => Ok(Self::Ball),
-            "polygon" => Ok(Self::Polygon),
-            _ => Err(Error::parameter_error(
-                "shape",
-                format!("must be box, ball or polygon, got {s:?}"),
-            )),
-        }
-    }
-}
+use in_plane::InPlane;
+pub use kinds::{Resources, ShapeKind};
 
-/// What a run may use; none of it changes the set.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Resources {
-    /// Memory budget in bytes.
-    pub memory_budget: u64,
-    /// Threads (0: every core); the set does not depend on it.
-    pub threads: usize,
-    /// Expected samples per tile of a tiled run ([`Sampler::with_tile_size`]).
-    pub tile_size: usize,
-}
-
-impl Default for Resources {
-    /// [`DEFAULT_MEMORY_BUDGET`], every core, [`DEFAULT_TILE_SAMPLES`].
-    fn default() -> Self {
-        Self {
-            memory_budget: DEFAULT_MEMORY_BUDGET,
-            threads: 0,
-            tile_size: DEFAULT_TILE_SAMPLES,
-        }
-    }
-}
-
-/// Parameters of a run whose dimension is known only at run time.
+/// Parameters of a run whose dimension is known only at run time: built by [`Params::new`]
+/// and the `with_*` builders, read part by part; their fields are private.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Params {
     /// Dimension, 1..=[`MAX_DIM`].
-    pub dim: usize,
+    dim: usize,
     /// Minimum distance.
-    pub radius: f64,
+    radius: f64,
     /// Candidates per active sample.
-    pub k: usize,
+    k: usize,
     /// Seed.
-    pub seed: u64,
+    seed: u64,
     /// Box or inscribed ball.
-    pub shape: ShapeKind,
+    shape: ShapeKind,
     /// `(min, max)` per axis; empty means `0:1` on every axis.
-    pub bounds: Vec<(f64, f64)>,
+    bounds: Vec<(f64, f64)>,
     /// Every axis periodic (boxes only).
-    pub periodic: bool,
+    periodic: bool,
     /// Candidate scheme.
-    pub algorithm: Algorithm,
+    algorithm: Algorithm,
     /// What the run may use: memory, threads, the size of its tiles.
-    pub resources: Resources,
+    resources: Resources,
     /// A radius field in place of `radius` ([`Sampler::with_radius_field`]), stretched over
     /// the bounds.
-    pub density: Option<Density>,
+    density: Option<Density>,
     /// Exactly this many samples, the radius searched ([`Sampler::with_count`]).
-    pub count: Option<usize>,
+    count: Option<usize>,
     /// Order the output so that every prefix is well spread ([`Sampler::with_progressive`]).
-    pub progressive: bool,
+    progressive: bool,
     /// Points already placed, first in the output ([`Sampler::with_initial`]).
-    pub initial: Option<PointSet>,
+    initial: Option<PointSet>,
     /// One radius per axis ([`Sampler::with_axis_radii`]); empty for `radius` on every axis.
-    pub axis_radii: Vec<f64>,
+    axis_radii: Vec<f64>,
     /// The polygon of [`ShapeKind::Polygon`]; its bounding box replaces the bounds.
-    pub polygon: Option<Arc<Polygon>>,
+    polygon: Option<Arc<Polygon>>,
 }
 
 impl Default for Params {
@@ -117,7 +75,7 @@ impl Params {
     /// ```
     /// use poisson_core::{Algorithm, Params, Spacing};
     /// let p = Params::new(3, Spacing::Count(500));
-    /// assert_eq!((p.dim, p.count, p.algorithm), (3, Some(500), Algorithm::Surface));
+    /// assert_eq!((p.dim(), p.count(), p.algorithm()), (3, Some(500), Algorithm::Surface));
     /// ```
     #[must_use]
     pub fn new(dim: usize, spacing: Spacing) -> Self {
@@ -160,6 +118,150 @@ impl Params {
         self.count = Some(n);
         self.algorithm = Spacing::Count(n).default_algorithm();
         self
+    }
+}
+
+/// The description, part by part: read here, changed only through the `with_*` builders, so a
+/// run's description is built in one expression from [`Params::new`].
+impl Params {
+    /// The dimension, 1..=[`MAX_DIM`].
+    #[must_use]
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+
+    /// The minimum distance (under a count the run searches it: its outcome has it, [`Achieved`]).
+    #[must_use]
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// Candidates per active sample.
+    #[must_use]
+    pub fn k(&self) -> usize {
+        self.k
+    }
+
+    /// The seed.
+    #[must_use]
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// Whether every axis is periodic (boxes only).
+    #[must_use]
+    pub fn periodic(&self) -> bool {
+        self.periodic
+    }
+
+    /// The candidate scheme.
+    #[must_use]
+    pub fn algorithm(&self) -> Algorithm {
+        self.algorithm
+    }
+
+    /// What the run may use: memory, threads, the size of its tiles.
+    #[must_use]
+    pub fn resources(&self) -> Resources {
+        self.resources
+    }
+
+    /// Exactly this many samples, the radius searched ([`Sampler::with_count`]).
+    #[must_use]
+    pub fn count(&self) -> Option<usize> {
+        self.count
+    }
+
+    /// Whether every prefix of the output is well spread ([`Sampler::with_progressive`]).
+    #[must_use]
+    pub fn progressive(&self) -> bool {
+        self.progressive
+    }
+
+    /// The shape by name (the domain in `N` dimensions: [`Params::shape`]).
+    #[must_use]
+    pub fn shape_kind(&self) -> ShapeKind {
+        self.shape
+    }
+
+    /// A radius field in place of one radius, stretched over the bounds.
+    #[must_use]
+    pub fn density(&self) -> Option<&Density> {
+        self.density.as_ref()
+    }
+
+    /// Points already placed, first in the output ([`Sampler::with_initial`]).
+    #[must_use]
+    pub fn initial(&self) -> Option<&PointSet> {
+        self.initial.as_ref()
+    }
+
+    /// One radius per axis ([`Sampler::with_axis_radii`]); empty for one radius on every axis.
+    #[must_use]
+    pub fn axis_radii(&self) -> &[f64] {
+        &self.axis_radii
+    }
+
+    /// The polygon of [`ShapeKind::Polygon`]; its bounding box replaces the bounds.
+    #[must_use]
+    pub fn polygon(&self) -> Option<&Arc<Polygon>> {
+        self.polygon.as_ref()
+    }
+}
+
+/// `with_NAME(value)`: the description with one part changed (a builder a part).
+macro_rules! builders {
+    ($($(#[$doc:meta])* $name:ident($arg:ident: $ty:ty) => $($field:ident).+;)*) => {
+        $($(#[$doc])* #[must_use] pub fn $name(mut self, $arg: $ty) -> Self {
+            self.$($field).+ = $arg;
+            self
+        })*
+    };
+}
+
+/// The builders: each returns the description with one part changed.
+impl Params {
+    /// The spacing replaced, read as [`Params::new`] reads it (a radius, per-axis radii, a
+    /// field or a count); every other part kept, the algorithm too.
+    #[must_use]
+    pub fn with_spacing(self, spacing: Spacing) -> Self {
+        let fresh = Self::new(self.dim, spacing);
+        Self {
+            radius: fresh.radius,
+            axis_radii: fresh.axis_radii,
+            density: fresh.density,
+            count: fresh.count,
+            ..self
+        }
+    }
+
+    builders! {
+        /// Candidates per active sample.
+        with_k(k: usize) => k;
+        /// The seed.
+        with_seed(seed: u64) => seed;
+        /// The shape by name.
+        with_shape(shape: ShapeKind) => shape;
+        /// `(min, max)` per axis; empty means `0:1` on every axis.
+        with_bounds(bounds: Vec<(f64, f64)>) => bounds;
+        /// Every axis periodic (boxes only).
+        with_periodic(periodic: bool) => periodic;
+        /// The candidate scheme.
+        with_algorithm(algorithm: Algorithm) => algorithm;
+        /// What the run may use (none of it changes the set).
+        with_resources(resources: Resources) => resources;
+        /// Threads (0: every core); the set does not depend on it.
+        with_threads(threads: usize) => resources.threads;
+        /// The memory budget in bytes.
+        with_memory_budget(bytes: u64) => resources.memory_budget;
+        /// Expected samples per tile of a tiled run (a parameter of the set, like the seed).
+        with_tile_size(samples: usize) => resources.tile_size;
+        /// Order the output so that every prefix is well spread.
+        with_progressive(progressive: bool) => progressive;
+        /// Points already placed, first in the output.
+        with_initial(initial: Option<PointSet>) => initial;
+        /// The polygon of [`ShapeKind::Polygon`].
+        with_polygon(polygon: Option<Arc<Polygon>>) => polygon;
     }
 }
 
@@ -430,7 +532,7 @@ impl Params {
     /// ```
     /// let p = poisson_core::Params::new(2, poisson_core::Spacing::Count(500));
     /// let (_, got) = p.build().unwrap().generate_counted(&mut |_| {}, None).unwrap();
-    /// assert_eq!(p.achieved(&got).radius, got.radius);
+    /// assert_eq!(p.achieved(&got).radius(), got.radius);
     /// ```
     #[must_use]
     pub fn achieved(&self, got: &Achieved) -> Self {
@@ -451,40 +553,5 @@ impl Params {
             .with_memory_budget(self.resources.memory_budget)
             .with_threads(self.resources.threads)
             .with_tile_size(self.resources.tile_size))
-    }
-}
-
-/// A polygon as a domain of `N = 2` dimensions (the dimension is checked before).
-struct InPlane<const N: usize>(Arc<Polygon>);
-
-impl<const N: usize> Domain<N> for InPlane<N> {
-    fn contains(&self, p: &[f64; N]) -> bool {
-        N == 2 && self.0.contains(&[p[0], p[1]])
-    }
-    fn bounds(&self) -> Aabb<N> {
-        let b = Domain::<2>::bounds(&*self.0);
-        Aabb::new(
-            core::array::from_fn(|i| b.min[i.min(1)]),
-            core::array::from_fn(|i| b.max[i.min(1)]),
-        )
-    }
-    fn volume(&self) -> Option<f64> {
-        Some(self.0.area())
-    }
-    fn hull_in_box(&self, lo: &[f64; N], hi: &[f64; N]) -> Option<Vec<[f64; N]>> {
-        (N == 2).then(|| {
-            self.0
-                .vertices_in_box(&[lo[0], lo[1]], &[hi[0], hi[1]])
-                .into_iter()
-                .map(|p| core::array::from_fn(|i| p[i.min(1)]))
-                .collect()
-        })
-    }
-    fn seeds(&self) -> Vec<[f64; N]> {
-        self.0
-            .interior_points()
-            .into_iter()
-            .map(|p| core::array::from_fn(|i| p[i.min(1)]))
-            .collect()
     }
 }
