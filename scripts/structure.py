@@ -213,7 +213,7 @@ def check_share(meta, sources):
         f"issue 45: no crate over {ISSUE_45_SHARE:.0%} of the library lines",
         share <= ISSUE_45_SHARE,
         f"largest {top} ({share:.1%})",
-        False,
+        True,
     )
 
 

@@ -1,7 +1,7 @@
 //! The one dimension dispatch: a dimension known at run time becomes the const generic `N`.
 
-use crate::error::{Error, Result};
 use crate::limits::MAX_DIM;
+use poisson_geom::error::{Error, Result};
 
 /// Work that needs a runtime dimension as a constant: [`WithDim::run`] with `N = dim`, through
 /// [`with_dim`].

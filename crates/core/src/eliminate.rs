@@ -9,8 +9,8 @@
 //! so a few very close pairs do not dominate. A point's weight is the sum over its neighbours;
 //! the heaviest point goes first (ties to the higher index), and its neighbours lose its share.
 
-use crate::domain::Aabb;
 use crate::grid::{CellMap, Geom};
+use poisson_geom::domain::Aabb;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 

@@ -14,7 +14,8 @@
 //!
 //! Both layouts size cells to divide each extent exactly, which keeps periodic seams exact.
 
-use crate::domain::Aabb;
+use poisson_geom::cells::ulp;
+use poisson_geom::domain::Aabb;
 
 /// Extra reach added to every pruning test, so that rounding in cell assignment can never
 /// hide a conflict: a relative 2^-20 of r plus 16 ulps of the coordinates.
@@ -26,16 +27,6 @@ fn margin(r: f64, magnitude: f64) -> f64 {
 #[inline]
 pub(crate) fn linear<const N: usize>(c: &[u64; N], strides: &[u64; N]) -> u64 {
     (0..N).map(|i| c[i] * strides[i]).sum()
-}
-
-/// The spacing of f64 values at `x` (x finite, >= 0).
-#[must_use]
-pub fn ulp(x: f64) -> f64 {
-    let x = x.abs();
-    if x == 0.0 {
-        return f64::MIN_POSITIVE;
-    }
-    f64::from_bits(x.to_bits() + 1) - x
 }
 
 /// Cell layout and coordinate arithmetic.
@@ -383,25 +374,4 @@ impl<const N: usize> Offsets<N> {
             }
         }
     }
-}
-
-/// Per-cell lists from `(cell, id)` pairs, by a counting sort: `starts` (one entry more than
-/// `cells`, cell c's ids are `ids[starts[c]..starts[c + 1]]`) and `ids`. Each cell keeps its
-/// pairs' order, so pairs made in id order give ascending lists. Serves the polygon's index
-/// of edges and the mesh's index of triangles.
-pub(crate) fn cell_lists(cells: usize, pairs: &[(u32, u32)]) -> (Vec<u32>, Vec<u32>) {
-    let mut starts = vec![0u32; cells + 1];
-    for &(c, _) in pairs {
-        starts[c as usize + 1] += 1;
-    }
-    for c in 0..cells {
-        starts[c + 1] += starts[c];
-    }
-    let mut fill = starts.clone();
-    let mut ids = vec![0u32; pairs.len()];
-    for &(c, id) in pairs {
-        ids[fill[c as usize] as usize] = id;
-        fill[c as usize] += 1;
-    }
-    (starts, ids)
 }

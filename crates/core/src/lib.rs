@@ -32,10 +32,9 @@
 //! assert!(!points.is_empty());
 //! ```
 
+mod achieved;
 mod dispatch;
-mod domain;
 mod eliminate;
-mod error;
 pub mod field;
 mod grid;
 pub mod limits;
@@ -43,22 +42,20 @@ pub mod mesh;
 pub mod packing;
 mod params;
 pub mod phases;
-mod pointset;
-mod polygon;
-mod rng;
 mod runtime;
 mod sampler;
 mod spacing;
 pub mod tiles;
 
+pub use achieved::Achieved;
 pub use dispatch::{WithDim, with_dim};
-pub use domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
-pub use error::{Error, Result};
-pub use grid::ulp;
 pub use params::{Params, Resources, ShapeKind};
-pub use pointset::{Achieved, PointSet};
-pub use polygon::Polygon;
-pub use rng::Rng;
+pub use poisson_geom::cells::ulp;
+pub use poisson_geom::domain::{Aabb, Ball, Domain, Shape, unit_ball_volume};
+pub use poisson_geom::error::{Error, Result};
+pub use poisson_geom::pointset::PointSet;
+pub use poisson_geom::polygon::Polygon;
+pub use poisson_geom::rng::Rng;
 pub use runtime::{AnySampler, FlatSamples};
 pub use sampler::{Algorithm, Counted, Levels, Progress, RunKind, Sampler, Samples};
 pub use spacing::Spacing;

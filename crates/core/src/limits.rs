@@ -1,7 +1,7 @@
 //! The sampler's limits and defaults: the numbers a front end shows or checks against (k, the
 //! memory budget, the tile size, the largest dimensions, the range of a radius).
 
-use crate::error::{Error, Result};
+use poisson_geom::error::{Error, Result};
 
 /// The largest dimension [`Params::build`](crate::Params::build) serves.
 pub const MAX_DIM: usize = 12;
@@ -31,12 +31,7 @@ pub const MAXIMAL_MAX_DIM: usize = 4;
 /// a whole ([`Sampler::with_count`](crate::Sampler::with_count)).
 pub const STREAM_COUNT_FROM: usize = 1 << 21;
 
-/// Radii and coordinates are kept within `[SCALE_MIN, SCALE_MAX]` so that their squares are
-/// normal f64 numbers: r^2 for r < 1e-154 underflows to a subnormal or to 0, and distances
-/// squared above 1e308 overflow, either of which would break the conflict test.
-pub const SCALE_MIN: f64 = 1e-150;
-/// See [`SCALE_MIN`].
-pub const SCALE_MAX: f64 = 1e150;
+pub use poisson_geom::scale::{SCALE_MAX, SCALE_MIN};
 
 /// Checks a radius: finite, positive, and within [`SCALE_MIN`]..=[`SCALE_MAX`].
 ///

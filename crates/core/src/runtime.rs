@@ -4,11 +4,12 @@
 //! the run's kind, a phases plan and the tile graph are all served by it, so no front end
 //! writes a dimension visitor of its own.
 
-use crate::error::Result;
+use crate::achieved::Achieved;
 use crate::phases::PhasePlan;
-use crate::pointset::{Achieved, PointSet};
 use crate::sampler::{Progress, RunKind, Sampler, Samples, TileGraph};
 use crate::tiles::DynTileGraph;
+use poisson_geom::error::Result;
+use poisson_geom::pointset::PointSet;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// A sampler of any dimension, behind one object-safe interface ([`Sampler`] in `N`

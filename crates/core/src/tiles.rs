@@ -3,7 +3,7 @@
 //! slices (what the Python bindings hand to Dask), made by
 //! [`AnySampler::tile_graph`](crate::AnySampler::tile_graph).
 
-use crate::error::{Error, Result};
+use poisson_geom::error::{Error, Result};
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 

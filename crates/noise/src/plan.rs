@@ -10,7 +10,7 @@ use crate::kernel::Kernel;
 use crate::mask::Mask;
 use crate::settings::{Kind, Settings};
 use crate::shape::Shape;
-use poisson_core::Rng;
+use poisson_geom::rng::Rng;
 
 /// The prototype's share of the pixels (Ulichney starts from a sparse random pattern: 10%).
 const PROTOTYPE_SHARE: usize = 10;

@@ -14,7 +14,7 @@ use crate::error::{NoiseError, Result};
 use crate::kernel::{Kernel, ONE};
 use crate::settings::{Kind, Settings};
 use crate::shape::Shape;
-use poisson_core::Rng;
+use poisson_geom::rng::Rng;
 
 /// Swap trials per pixel by default: the low band falls from 1 (white) to about 0.15 for
 /// 2D vectors on a 64x64 mask (measured by the tests' probe), and keeps falling slowly after.

@@ -40,7 +40,7 @@ fn every_level_of_a_2d_mask_is_blue() {
 fn white_noise_measures_one() {
     // The measure's own calibration: a random permutation's levels sit near 1.
     let mut ranks: Vec<u32> = (0..128 * 128).collect();
-    poisson_core::Rng::new(9).shuffle(&mut ranks);
+    poisson_geom::rng::Rng::new(9).shuffle(&mut ranks);
     for s in mask_levels(&[128, 128], &ranks, &[0.1, 0.5]).unwrap() {
         assert!(
             (0.75..1.25).contains(&s.low_band),

@@ -7,8 +7,8 @@
 //! densest. [`ImageField`] takes `v` from a picture's luminance, [`LinearGradient`] from the
 //! position along a segment; [`Density`] names either for a dimension known only at run time.
 
-use crate::domain::Aabb;
-use crate::error::{Error, Result};
+use poisson_geom::domain::Aabb;
+use poisson_geom::error::{Error, Result};
 use std::sync::Arc;
 
 mod luma;

@@ -162,7 +162,7 @@ impl Cells {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::rng::Rng;
+    use poisson_geom::rng::Rng;
 
     #[test]
     fn the_grid_finds_every_sample_within_reach() {

@@ -12,13 +12,13 @@
 //! thrown per sample placed.
 
 use super::cells::Cells;
-use super::{Mesh, closest};
-use crate::error::{Error, Result};
 use crate::field::RadiusField;
-use crate::grid::ulp;
 use crate::limits::{DEFAULT_MEMORY_BUDGET, check_radius};
-use crate::rng::Rng;
 use crate::spacing::Spacing;
+use poisson_geom::cells::ulp;
+use poisson_geom::error::{Error, Result};
+use poisson_geom::mesh::{Mesh, closest};
+use poisson_geom::rng::Rng;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -119,7 +119,7 @@ impl Rule<'_> {
         };
         let r = match field {
             Field::Vertex(values) => {
-                let [a, b, c] = mesh.triangles[mesh.live[slot] as usize];
+                let [a, b, c] = mesh.triangles()[mesh.live()[slot] as usize];
                 let [u, v] = uv;
                 let r = (1.0 - u - v) * values[a as usize]
                     + u * values[b as usize]
@@ -264,8 +264,11 @@ impl<'m> MeshSampler<'m> {
             }
             (None, Spacing::Field(density)) => {
                 let map = density.map;
-                position =
-                    Field::Position(density.field::<3>(&self.mesh.bounds)?, map.r_min, map.r_max);
+                position = Field::Position(
+                    density.field::<3>(&self.mesh.bounds())?,
+                    map.r_min,
+                    map.r_max,
+                );
                 self.run(&Rule::Field(&position, map.r_min, map.r_max))
             }
             (None, Spacing::Count(n)) => self.counted(*n),
@@ -278,10 +281,10 @@ impl<'m> MeshSampler<'m> {
     fn field_range(&self, field: &Field) -> Result<(f64, f64)> {
         match field {
             Field::Vertex(values) => {
-                if values.len() != self.mesh.vertices.len() {
+                if values.len() != self.mesh.vertices().len() {
                     return Err(Error::DimensionMismatch {
                         what: "vertex_radii",
-                        expected: self.mesh.vertices.len(),
+                        expected: self.mesh.vertices().len(),
                         got: values.len(),
                     });
                 }
@@ -317,7 +320,7 @@ impl<'m> MeshSampler<'m> {
             ));
         }
         // Dart throwing near saturation reaches rho ~ 0.75 of the hexagonal spacing.
-        let hex = (2.0 * self.mesh.area / (3f64.sqrt() * n as f64)).sqrt();
+        let hex = (2.0 * self.mesh.area() / (3f64.sqrt() * n as f64)).sqrt();
         let mut r = 0.75 * hex;
         let mut best: Option<MeshSamples> = None;
         for _ in 0..24 {
@@ -354,9 +357,9 @@ impl<'m> MeshSampler<'m> {
         let (r_min, reach) = rule.range();
         self.check_scale(r_min, reach)?;
         // Hexagonal packing bounds a surface set by 2 A / (sqrt(3) r^2) samples.
-        let most = 2.0 * mesh.area / (3f64.sqrt() * r_min * r_min);
+        let most = 2.0 * mesh.area() / (3f64.sqrt() * r_min * r_min);
         let expected = (0.6 * most) as usize + self.initial.len();
-        let mut cells = Cells::new(mesh.bounds.min, 2.0 * reach, expected);
+        let mut cells = Cells::new(mesh.bounds().min, 2.0 * reach, expected);
         let mut faces = Vec::with_capacity(expected);
         let mut barycentric = Vec::with_capacity(expected);
         let field = matches!(rule, Rule::Field(..));
@@ -386,7 +389,7 @@ impl<'m> MeshSampler<'m> {
             }
             let r = rule.at(mesh, slot, uv, p)?;
             cells.insert(*p, field.then_some(r));
-            faces.push(mesh.live[slot]);
+            faces.push(mesh.live()[slot]);
             barycentric.push(uv);
         }
         let threads = match self.threads {
@@ -404,7 +407,7 @@ impl<'m> MeshSampler<'m> {
             for dart in batch.iter().flatten() {
                 if !rule.blocked(&cells, dart) {
                     cells.insert(dart.p, field.then_some(dart.r));
-                    faces.push(mesh.live[dart.slot as usize]);
+                    faces.push(mesh.live()[dart.slot as usize]);
                     barycentric.push(dart.uv);
                 }
             }
@@ -427,7 +430,7 @@ impl<'m> MeshSampler<'m> {
     /// Refuses radii the coordinates cannot resolve or the memory budget cannot hold.
     fn check_scale(&self, r_min: f64, reach: f64) -> Result<()> {
         let mesh = self.mesh;
-        let magnitude = mesh.bounds.magnitude();
+        let magnitude = mesh.bounds().magnitude();
         let spacing = ulp(magnitude);
         if r_min < 4096.0 * spacing {
             return Err(Error::Unresolvable {
@@ -440,7 +443,7 @@ impl<'m> MeshSampler<'m> {
         let most = mesh.most_samples(r_min) + self.initial.len() as f64;
         // A point, its list link, face, barycentrics and (with a field) radius.
         let needed = most * 72.0;
-        let extent = mesh.bounds.extent().into_iter().fold(0.0, f64::max);
+        let extent = mesh.bounds().extent().into_iter().fold(0.0, f64::max);
         if needed > self.budget as f64 || extent / (2.0 * reach) > f64::from(1u32 << 30) {
             return Err(Error::OverBudget {
                 radius: r_min,

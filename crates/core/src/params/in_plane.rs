@@ -1,8 +1,8 @@
 //! A 2D polygon as the domain of a sampler whose dimension is a const generic (checked to be
 //! 2 before one is made).
 
-use crate::domain::{Aabb, Domain};
-use crate::polygon::Polygon;
+use poisson_geom::domain::{Aabb, Domain};
+use poisson_geom::polygon::Polygon;
 use std::sync::Arc;
 
 /// A polygon as a domain of `N = 2` dimensions (the dimension is checked before).

@@ -1,8 +1,8 @@
 //! The small parts of a run's description: the built-in shapes by name, and what a run may
 //! use (memory, threads, tile size), none of which changes the set.
 
-use crate::error::{Error, Result};
 use crate::limits::{DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES};
+use poisson_geom::error::{Error, Result};
 
 /// The built-in shapes, by name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]

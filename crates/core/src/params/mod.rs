@@ -2,18 +2,19 @@
 //! [`Params::new`] from a [`Spacing`], and the one place where they become a [`Sampler`]
 //! ([`Params::sampler`]).
 
+use crate::achieved::Achieved;
 use crate::dispatch::{WithDim, with_dim};
-use crate::domain::Domain;
-use crate::domain::{Aabb, Ball, Shape, unit_ball_volume};
-use crate::error::{Error, Result};
 use crate::field::Density;
 use crate::limits::{DEFAULT_K, MAX_DIM};
 use crate::phases::PhasePlan;
-use crate::pointset::{Achieved, PointSet};
-use crate::polygon::Polygon;
 use crate::runtime::AnySampler;
 use crate::sampler::{Algorithm, RunKind, Sampler};
 use crate::spacing::Spacing;
+use poisson_geom::domain::Domain;
+use poisson_geom::domain::{Aabb, Ball, Shape, unit_ball_volume};
+use poisson_geom::error::{Error, Result};
+use poisson_geom::pointset::PointSet;
+use poisson_geom::polygon::Polygon;
 use std::sync::Arc;
 
 mod in_plane;

@@ -40,8 +40,8 @@ mod run;
 
 pub use finish::{Fine, Grid, MAX_FINE_BITS};
 
-use crate::error::{Error, Result};
-use crate::pointset::PointSet;
+use poisson_geom::error::{Error, Result};
+use poisson_geom::pointset::PointSet;
 
 /// The most dimensions the phases sampler runs in: 3 cells between two cells of one colour
 /// must be wider than the radius, `2 * width >= radius / unit`, which holds up to 3D.

@@ -1,6 +1,6 @@
 //! The algorithms that propose candidates, by name.
 
-use crate::error::{Error, Result};
+use poisson_geom::error::{Error, Result};
 
 /// How candidates are proposed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]

@@ -3,10 +3,10 @@
 
 use super::drive;
 use super::tiling::Region;
-use crate::domain::{Aabb, Shape};
-use crate::error::Result;
 use crate::grid::Geom;
-use crate::rng::Rng;
+use poisson_geom::domain::{Aabb, Shape};
+use poisson_geom::error::Result;
+use poisson_geom::rng::Rng;
 
 /// Where a run places samples and draws darts.
 pub(super) struct Area<const N: usize> {

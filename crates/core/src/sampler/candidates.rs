@@ -10,8 +10,8 @@ use super::drive::Grow;
 use super::query::{Store, euclid2};
 use super::shell::{GROUP, ShellBuffer, direction};
 use super::{Progress, SURFACE_EPS, Sampler, Samples};
-use crate::rng::Rng;
 use crate::sampler::Algorithm;
+use poisson_geom::rng::Rng;
 
 /// How a run proposes candidates.
 #[derive(Clone, Copy)]
@@ -350,7 +350,7 @@ mod tests {
         let mut run = Samples::start(s).expect("valid");
         while run.advance() {}
         let points = run.points().to_vec();
-        let mut rng = crate::rng::Rng::new(7);
+        let mut rng = poisson_geom::rng::Rng::new(7);
         let mut blocked = 0;
         for p in &points {
             for _ in 0..12 {

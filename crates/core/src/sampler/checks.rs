@@ -2,9 +2,9 @@
 //! memory budget the expected sample count needs.
 
 use super::{Algorithm, MAXIMAL_MAX_DIM, SCALE_MAX, Sampler, check_radius};
-use crate::domain::{Aabb, Shape, unit_ball_volume};
-use crate::error::{Error, Result};
-use crate::grid::ulp;
+use poisson_geom::cells::ulp;
+use poisson_geom::domain::{Aabb, Shape, unit_ball_volume};
+use poisson_geom::error::{Error, Result};
 
 /// What a run may hold: the expected number of samples and the memory budget.
 pub(super) struct Budget {

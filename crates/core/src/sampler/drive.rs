@@ -6,8 +6,8 @@
 //! every loop over a run, whole-domain, tile or field, is [`drive`].
 
 use super::{Algorithm, Progress};
-use crate::error::{Error, Result};
 use crate::limits::DART_FAILS_PER_K;
+use poisson_geom::error::{Error, Result};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Steps between progress reports.

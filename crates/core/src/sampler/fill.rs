@@ -18,9 +18,9 @@
 use super::area::Area;
 use super::layout::Layout;
 use super::query::Store;
-use crate::domain::{Aabb, Shape};
-use crate::grid::ulp;
-use crate::rng::Rng;
+use poisson_geom::cells::ulp;
+use poisson_geom::domain::{Aabb, Shape};
+use poisson_geom::rng::Rng;
 
 /// Dart passes over the cubes of a level before the survivors are split.
 const PASSES: u8 = 2;

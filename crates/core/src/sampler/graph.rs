@@ -8,7 +8,7 @@ use super::schedule::{Finished, Schedule};
 use super::tiled::{Given, check_memory, run_tile};
 use super::tiling::Plan;
 use super::{Sampler, checks, radius_field};
-use crate::error::{Error, Result};
+use poisson_geom::error::{Error, Result};
 use std::collections::HashMap;
 use std::sync::atomic::AtomicBool;
 

@@ -3,9 +3,9 @@
 
 use super::checks::Budget;
 use super::{Algorithm, SURFACE_EPS, Sampler};
-use crate::domain::Aabb;
-use crate::error::Result;
 use crate::grid::{CellMap, Cells, Geom, Offsets};
+use poisson_geom::domain::Aabb;
+use poisson_geom::error::Result;
 
 /// The squared reach of a parent's gathered neighbourhood: a candidate lies less than 2r
 /// from its parent (r(1 + eps) for the surface variant), so every sample that can conflict

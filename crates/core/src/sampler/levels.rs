@@ -18,8 +18,8 @@
 //! be that close, so the points read stay bounded in smooth fields. The `all` lists cost one
 //! link per sample per level at or above its own.
 
-use crate::domain::Aabb;
 use crate::grid::{CellMap, Cells, Geom};
+use poisson_geom::domain::Aabb;
 
 /// Cells a span holds at most: a range of `2 reach` over cells of side at least
 /// `reach / 3.25` (the gather's reach), plus one for rounding.

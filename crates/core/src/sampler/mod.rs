@@ -17,14 +17,14 @@
 //! - `radius_field.rs`: a radius field's run over level grids (`radius_field/tile.rs`: a
 //!   tile of one).
 
-use crate::domain::{Aabb, Ball, Domain, Shape};
-use crate::error::{Error, Result};
+use crate::achieved::Achieved;
 use crate::limits::{
     DEFAULT_K, DEFAULT_MEMORY_BUDGET, DEFAULT_TILE_SAMPLES, MAXIMAL_MAX_DIM, SCALE_MAX,
     SURFACE_EPS, check_radius,
 };
 use crate::phases::PhasePlan;
-use crate::pointset::Achieved;
+use poisson_geom::domain::{Aabb, Ball, Domain, Shape};
+use poisson_geom::error::{Error, Result};
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 

@@ -2,9 +2,9 @@
 //! takes, the memory its grid needs, and its run ([`crate::phases`]).
 
 use super::Sampler;
-use crate::domain::Shape;
-use crate::error::{Error, Result};
 use crate::phases::{DEFAULT_PASSES, PhasePlan};
+use poisson_geom::domain::Shape;
+use poisson_geom::error::{Error, Result};
 
 /// The plan of a phases run, after the checks of what it cannot take.
 ///

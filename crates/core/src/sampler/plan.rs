@@ -3,9 +3,9 @@
 
 use super::radius_field::{self, FieldSpec};
 use super::{Algorithm, Sampler, checks, tiling};
-use crate::domain::Aabb;
-use crate::error::Result;
 use crate::phases::PhasePlan;
+use poisson_geom::domain::Aabb;
+use poisson_geom::error::Result;
 
 /// The kind of run a [`Sampler`] makes ([`Sampler::run_kind`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -112,9 +112,9 @@ pub(super) fn plan<const N: usize>(s: &Sampler<N>) -> Result<RunPlan<'_, N>> {
 #[cfg(test)]
 mod tests {
     use super::RunKind;
-    use crate::domain::Aabb;
     use crate::field::{LinearGradient, RadiusMap};
     use crate::sampler::{Algorithm, Sampler};
+    use poisson_geom::domain::Aabb;
 
     /// Every entry point sees the one plan: a tiled kind exactly when `tile_counts` has tiles,
     /// and the lazy run refused for the kinds it cannot follow.

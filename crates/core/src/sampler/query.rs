@@ -5,9 +5,9 @@ use super::buffers::{Gathered, RECENT, Recent, gather_min_k};
 use super::checks::Budget;
 use super::layout::{Layout, gather_reach2, layout, tile_layout};
 use super::{Algorithm, Sampler};
-use crate::domain::Aabb;
-use crate::error::Result;
 use crate::grid::{Cells, Geom, linear};
+use poisson_geom::domain::Aabb;
+use poisson_geom::error::Result;
 
 /// The accepted samples and the background grid that finds them near a point.
 pub(super) struct Store<const N: usize> {

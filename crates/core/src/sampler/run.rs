@@ -10,8 +10,8 @@ use super::drive;
 use super::fill::Fill;
 use super::query::Store;
 use super::{Algorithm, Progress, Sampler};
-use crate::domain::{Aabb, Shape};
-use crate::error::Result;
+use poisson_geom::domain::{Aabb, Shape};
+use poisson_geom::error::Result;
 
 /// A tile's first sample: darts tried before the tile counts as outside the domain.
 pub(super) const TILE_FIRST_TRIES: usize = 256;

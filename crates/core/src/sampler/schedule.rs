@@ -2,8 +2,8 @@
 //! the order finished tiles are handed over in (see `tiled.rs`).
 
 use super::tiling::{Plan, tile_seed};
-use crate::error::Result;
-use crate::rng::Rng;
+use poisson_geom::error::Result;
+use poisson_geom::rng::Rng;
 use std::collections::BTreeMap;
 
 /// A tile's place in the fixed order: row, the position of its phase in the row's shuffled

@@ -1,6 +1,6 @@
 //! Candidate generation: shell offsets drawn ahead in batches, and random directions.
 
-use crate::rng::Rng;
+use poisson_geom::rng::Rng;
 
 /// Up to this dimension shell offsets come from rejection in the cube, drawn ahead in a
 /// buffer (acceptance 0.29 in 4D, 0.16 in 5D); above it from a direction and the inverse CDF.

@@ -29,8 +29,8 @@ use super::drive::drive;
 use super::schedule::{Job, Schedule, TileOut, TileOutput, WINDOW_ROWS};
 use super::tiling::{Plan, Region, tile_seed};
 use super::{Progress, Sampler, Samples};
-use crate::domain::{Aabb, Shape};
-use crate::error::{Error, Result};
+use poisson_geom::domain::{Aabb, Shape};
+use poisson_geom::error::{Error, Result};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// A run's initial points by the tile that holds them.

@@ -3,9 +3,9 @@
 //! The run loop over the tiles is `tiled.rs`, their order and scheduling `schedule.rs`.
 
 use super::Sampler;
-use crate::domain::Aabb;
 use crate::grid::wrap_coord;
 use crate::packing::packing_density;
+use poisson_geom::domain::Aabb;
 
 /// A tile is at least this many radii on a side (see `tiled.rs`: tiles that are not
 /// neighbours must not meet).
@@ -40,7 +40,7 @@ pub(super) struct Plan<const N: usize> {
 /// Samples per volume r^N at the densest known packing (an upper estimate of a set's density).
 pub(super) fn samples_per_r_volume(dim: usize) -> f64 {
     packing_density(dim).unwrap_or(1.0) * libm::pow(2.0, dim as f64)
-        / crate::domain::unit_ball_volume(dim)
+        / poisson_geom::domain::unit_ball_volume(dim)
 }
 
 impl<const N: usize> Plan<N> {
@@ -78,7 +78,7 @@ impl<const N: usize> Plan<N> {
         // the box into millions of empty tiles, each scheduled: past 2^20 tiles it runs as
         // one grid, which the memory budget then admits or refuses at once.
         let tiles = n.iter().map(|&c| c as f64).product::<f64>();
-        if matches!(s.shape, crate::domain::Shape::Custom(_)) && tiles > MAX_CUSTOM_TILES {
+        if matches!(s.shape, poisson_geom::domain::Shape::Custom(_)) && tiles > MAX_CUSTOM_TILES {
             return None;
         }
         Some(Self {

@@ -8,10 +8,10 @@ mod streamed;
 pub(super) use streamed::{stream, streams};
 
 use super::{Algorithm, Progress, Sampler};
-use crate::domain::{Aabb, Domain, Shape};
 use crate::eliminate::{eliminate, progressive_order};
-use crate::error::{Error, Result};
-use crate::rng::Rng;
+use poisson_geom::domain::{Aabb, Domain, Shape};
+use poisson_geom::error::{Error, Result};
+use poisson_geom::rng::Rng;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 

@@ -7,10 +7,10 @@
 
 use super::super::{Progress, RunKind, Sampler};
 use super::{count_guess, plain};
-use crate::domain::Aabb;
 use crate::eliminate::eliminate;
-use crate::error::{Error, Result};
 use crate::limits::STREAM_COUNT_FROM;
+use poisson_geom::domain::Aabb;
+use poisson_geom::error::{Error, Result};
 use std::sync::atomic::AtomicBool;
 
 /// A streamed count's runs aim this far above the count: each tile trims about this share.

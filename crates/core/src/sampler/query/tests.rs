@@ -16,7 +16,7 @@ fn offers_match<const N: usize>(
     let mut run = Samples::start(s).expect("valid");
     while run.advance() {}
     let store = &run.store;
-    let mut rng = crate::rng::Rng::new(seed);
+    let mut rng = poisson_geom::rng::Rng::new(seed);
     let mut offered = 0;
     for p in run.points() {
         for _ in 0..4 {

@@ -3,9 +3,6 @@
 //! reach, and the checks of what a tiled field run holds at once.
 
 use super::{FieldSpec, Run, expected_samples, over, validate};
-use crate::domain::Aabb;
-use crate::error::Result;
-use crate::rng::Rng;
 use crate::sampler::drive::drive;
 use crate::sampler::levels::{Levels, Near};
 use crate::sampler::run::TILE_FIRST_TRIES;
@@ -13,6 +10,9 @@ use crate::sampler::schedule::WINDOW_ROWS;
 use crate::sampler::shell::ShellBuffer;
 use crate::sampler::tiling::{Plan, Region};
 use crate::sampler::{Algorithm, Sampler};
+use poisson_geom::domain::Aabb;
+use poisson_geom::error::Result;
+use poisson_geom::rng::Rng;
 use std::sync::atomic::AtomicBool;
 
 /// A tile's part of a tiled field run: the tiling, the tile's region and the halo's size.

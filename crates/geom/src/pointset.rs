@@ -1,4 +1,4 @@
-//! A point set of a dimension known only at run time, and what a run achieved.
+//! A point set of a dimension known only at run time, stored flat.
 
 use crate::error::{Error, Result};
 
@@ -71,18 +71,4 @@ impl PointSet {
     pub fn iter(&self) -> impl Iterator<Item = &[f64]> {
         self.coords.chunks_exact(self.dim.max(1))
     }
-}
-
-/// What a run achieved ([`crate::Counted`] without the points): from
-/// [`AnySampler::generate_counted`](crate::AnySampler::generate_counted) and
-/// [`Sampler::stream_counted`](crate::Sampler::stream_counted).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Achieved {
-    /// The minimum distance every pair keeps (the searched radius under a count; with
-    /// per-axis radii, the factor applied to them).
-    pub radius: f64,
-    /// The radius each axis keeps.
-    pub axis_radii: Vec<f64>,
-    /// Runs made (more than one when a count searched the radius).
-    pub runs: usize,
 }

@@ -14,7 +14,7 @@ pub struct Aabb<const N: usize> {
 
 impl<const N: usize> Aabb<N> {
     /// The empty box: it contains no point.
-    pub(crate) const EMPTY: Self = Self {
+    pub const EMPTY: Self = Self {
         min: [f64::INFINITY; N],
         max: [f64::NEG_INFINITY; N],
     };
@@ -136,7 +136,7 @@ impl<const N: usize> Ball<N> {
 /// masks, polygons or anything else.
 ///
 /// ```
-/// use poisson_core::{Aabb, Domain};
+/// use poisson_geom::domain::{Aabb, Domain};
 /// /// The annulus 0.25 < |p - c| < 0.5 around c = (0.5, 0.5).
 /// struct Ring;
 /// impl Domain<2> for Ring {
@@ -148,8 +148,8 @@ impl<const N: usize> Ball<N> {
 ///         Aabb::UNIT
 ///     }
 /// }
-/// let pts = poisson_core::Sampler::<2>::new(0.05).with_domain(Ring).generate().unwrap();
-/// assert!(pts.iter().all(|p| Ring.contains(p)));
+/// assert!(Ring.contains(&[0.5, 0.85]) && !Ring.contains(&[0.5, 0.5]));
+/// // `poisson_core::Sampler::with_domain(Ring)` samples it.
 /// ```
 pub trait Domain<const N: usize>: Send + Sync {
     /// Whether `p` belongs to the domain.

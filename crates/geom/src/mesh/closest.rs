@@ -7,7 +7,7 @@
 use super::{Mesh, dot, sub};
 
 #[cfg(test)]
-#[path = "../../tests/shapes/mod.rs"]
+#[path = "../../../core/tests/shapes/mod.rs"]
 mod shapes;
 
 /// About this many cells per live triangle, at most [`MAX_CELLS`].
@@ -18,7 +18,7 @@ const MAX_CELLS: usize = 1 << 22;
 const MAX_ENTRIES_PER_TRIANGLE: usize = 64;
 
 /// The barycentric `(u, v)` of the point of triangle `[a, e1, e2]` (a frame) nearest `p`.
-pub(super) fn closest_uv(frame: &[[f64; 3]; 3], p: &[f64; 3]) -> [f64; 2] {
+pub fn closest_uv(frame: &[[f64; 3]; 3], p: &[f64; 3]) -> [f64; 2] {
     let [a, ab, ac] = frame;
     let ap = sub(p, a);
     let d1 = dot(ab, &ap);
@@ -57,14 +57,14 @@ pub(super) fn closest_uv(frame: &[[f64; 3]; 3], p: &[f64; 3]) -> [f64; 2] {
 
 /// The live triangle (its slot) of `mesh` nearest `p`, the barycentric coordinates of the
 /// nearest point on it and the squared distance: a scan of every triangle.
-pub(super) fn nearest(mesh: &Mesh, p: &[f64; 3]) -> (usize, [f64; 2], f64) {
+pub fn nearest(mesh: &Mesh, p: &[f64; 3]) -> (usize, [f64; 2], f64) {
     closest_of(mesh, 0..mesh.frames.len(), p)
 }
 
 /// The live triangles by cell of a grid over the mesh's box, each listed in every cell its
 /// box grown by `reach` meets: every triangle within `reach` of a point is listed in the
 /// point's cell, so [`TriangleIndex::nearest`] reads one list for a point on the surface.
-pub(super) struct TriangleIndex {
+pub struct TriangleIndex {
     lo: [f64; 3],
     inv: [f64; 3],
     dims: [usize; 3],
@@ -77,8 +77,8 @@ pub(super) struct TriangleIndex {
 
 impl TriangleIndex {
     /// The index of `mesh` for points within `reach` of its surface; `None` where its lists
-    /// would grow past [`MAX_ENTRIES_PER_TRIANGLE`] a triangle (the scan is then as fast).
-    pub(super) fn new(mesh: &Mesh, reach: f64) -> Option<Self> {
+    /// would grow past `MAX_ENTRIES_PER_TRIANGLE` a triangle (the scan is then as fast).
+    pub fn new(mesh: &Mesh, reach: f64) -> Option<Self> {
         let n = mesh.frames.len();
         let b = &mesh.bounds;
         let lo = b.min.map(|x| x - reach);
@@ -143,7 +143,7 @@ impl TriangleIndex {
             // Listed a hair past the reach, so a point whose rounded distance is within it
             // lies in the grown box however the box's sides round.
             let mag = tlo.iter().chain(&thi).fold(0.0f64, |m, x| m.max(x.abs()));
-            let grow = reach * (1.0 + 1e-6) + 64.0 * crate::grid::ulp(mag);
+            let grow = reach * (1.0 + 1e-6) + 64.0 * crate::cells::ulp(mag);
             let c0 = index.cell(&tlo.map(|x| x - grow));
             let c1 = index.cell(&thi.map(|x| x + grow));
             for z in c0[2]..=c1[2] {
@@ -158,7 +158,7 @@ impl TriangleIndex {
             }
         }
         // Pairs come in slot order, so each cell's list is ascending.
-        let (starts, slots) = crate::grid::cell_lists(total, &pairs);
+        let (starts, slots) = crate::cells::cell_lists(total, &pairs);
         Some(Self {
             starts,
             slots,
@@ -181,7 +181,7 @@ impl TriangleIndex {
     /// [`nearest`]'s answer, bit for bit: from the point's cell when some triangle there is
     /// within the reach (every triangle that near is listed there, in slot order), else from
     /// the scan (a point off the surface, for its error message).
-    pub(super) fn nearest(&self, mesh: &Mesh, p: &[f64; 3]) -> (usize, [f64; 2], f64) {
+    pub fn nearest(&self, mesh: &Mesh, p: &[f64; 3]) -> (usize, [f64; 2], f64) {
         let c = self.cell(p);
         let at = (c[2] * self.dims[1] + c[1]) * self.dims[0] + c[0];
         let list = &self.slots[self.starts[at] as usize..self.starts[at + 1] as usize];
@@ -245,7 +245,7 @@ mod tests {
         for (k, mesh) in meshes().iter().enumerate() {
             let reach = 1e-9 * mesh.scale();
             let index = TriangleIndex::new(mesh, reach).expect("an index");
-            let mut rng = crate::Rng::new(k as u64);
+            let mut rng = crate::rng::Rng::new(k as u64);
             let mut on = 0;
             for (i, p) in mesh.random_points(3000, 5).into_iter().enumerate() {
                 // On the surface, a few ulps off it, and well off it (the vertices follow).

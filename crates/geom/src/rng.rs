@@ -16,8 +16,8 @@ impl Rng {
     /// recommend.
     ///
     /// ```
-    /// let mut a = poisson_core::Rng::new(7);
-    /// let mut b = poisson_core::Rng::new(7);
+    /// let mut a = poisson_geom::rng::Rng::new(7);
+    /// let mut b = poisson_geom::rng::Rng::new(7);
     /// assert_eq!(a.next_u64(), b.next_u64());
     /// ```
     #[must_use]

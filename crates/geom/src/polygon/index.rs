@@ -253,7 +253,7 @@ impl EdgeIndex {
         }
         let cells = nx * g.dims[1];
         // Pairs are in edge order, so each cell's list comes out ascending.
-        let (starts, lists) = crate::grid::cell_lists(cells, &pairs);
+        let (starts, lists) = crate::cells::cell_lists(cells, &pairs);
         self.state = (0..cells)
             .map(|c| {
                 if starts[c + 1] > starts[c] {

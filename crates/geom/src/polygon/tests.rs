@@ -49,7 +49,7 @@ fn vertices_edges_and_holes() {
 /// Points where the index could go wrong: every vertex and its neighbours one ulp away,
 /// edge midpoints, the grid's sides, and random points of the box.
 fn probes(poly: &Polygon, seed: u64) -> Vec<[f64; 2]> {
-    let mut rng = crate::Rng::new(seed);
+    let mut rng = crate::rng::Rng::new(seed);
     let b = poly.bounds;
     let mut out = Vec::new();
     for r in poly.parts.iter().flatten() {
@@ -144,11 +144,11 @@ fn the_index_gives_the_edge_by_edge_answer() {
             }
         }
         // The edges near a box, against a filter of all of them.
-        let mut rng = crate::Rng::new(99);
+        let mut rng = crate::rng::Rng::new(99);
         let b = poly.bounds;
         let mut clean = 0;
         for _ in 0..400 {
-            let at = |rng: &mut crate::Rng, i: usize| {
+            let at = |rng: &mut crate::rng::Rng, i: usize| {
                 b.min[i] + (1.2 * rng.next_f64() - 0.1) * (b.max[i] - b.min[i])
             };
             let lo = [at(&mut rng, 0), at(&mut rng, 1)];

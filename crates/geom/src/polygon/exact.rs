@@ -183,7 +183,7 @@ mod tests {
     fn the_exact_path_agrees_with_integer_arithmetic() {
         // Small integers scaled by a power of two: the determinant is exact in i64, and the
         // expansion path must give its sign (also at subnormal scales).
-        let mut rng = crate::Rng::new(7);
+        let mut rng = crate::rng::Rng::new(7);
         for scale in [1.0, libm::scalbn(1.0, -1060), libm::scalbn(1.0, 600)] {
             for _ in 0..2000 {
                 let v: Vec<i64> = (0..6).map(|_| rng.below(9) as i64 - 4).collect();
@@ -196,7 +196,7 @@ mod tests {
     }
     #[test]
     fn integers_agree_with_the_expansion_path_where_both_are_exact() {
-        let mut rng = crate::Rng::new(9);
+        let mut rng = crate::rng::Rng::new(9);
         for scale in [
             1.0,
             libm::scalbn(1.0, -1060),
@@ -221,7 +221,7 @@ mod tests {
         // The edge's differences at one scale and the point's at another: products of the two
         // fall below the subnormal range, where neither the filter's relative bound nor an
         // unscaled expansion holds (the polygon_index fuzz target's find).
-        let mut rng = crate::Rng::new(8);
+        let mut rng = crate::rng::Rng::new(8);
         for (s1, s2) in [(-240, -1040), (-1040, -240), (-1000, -74), (600, -900)] {
             let (s1, s2) = (libm::scalbn(1.0, s1), libm::scalbn(1.0, s2));
             for _ in 0..2000 {
