@@ -12,9 +12,9 @@ pub(super) fn run(plan: &PhasePlan, threads: usize) -> (Vec<u32>, Vec<u32>) {
     let mut grid = vec![EMPTY; plan.cell_count() * l.dim];
     let mut open = vec![0u32; plan.cell_count().div_ceil(32)];
     let threads = resolve(threads);
-    for step in plan.steps() {
-        let found = on_threads(threads, step.len(), THREADED_FROM, |a, b| {
-            cells(plan, &grid, &step, a, b)
+    for s in plan.steps() {
+        let found = on_threads(threads, s.len(), THREADED_FROM, |a, b| {
+            step(plan, &grid, &s, a, b)
         });
         // No cell of the colour reads another's slot, so writing after the step is the
         // same as writing as each finishes (what the GPU does).
@@ -75,30 +75,30 @@ enum Found {
     Open(u32),
 }
 
-/// What the `a..b`-th cells of `step` gave.
-fn cells(plan: &PhasePlan, grid: &[u32], step: &Step, a: u64, b: u64) -> Vec<Found> {
+/// The shader's entry point `step` (`shaders/phases.wgsl`) on the CPU: what the `a..b`-th
+/// cells of the dart or settling step `s` gave, the invocations of one dispatch.
+fn step(plan: &PhasePlan, grid: &[u32], s: &Step, a: u64, b: u64) -> Vec<Found> {
     let l = &plan.lattice;
     let mut out = Vec::new();
     let mut near = Vec::with_capacity(125);
     for t in a..b {
         let j = [
-            (t % u64::from(step.span[0])) as u32,
-            ((t / u64::from(step.span[0])) % u64::from(step.span[1])) as u32,
-            (t / (u64::from(step.span[0]) * u64::from(step.span[1]))) as u32,
+            (t % u64::from(s.span[0])) as u32,
+            ((t / u64::from(s.span[0])) % u64::from(s.span[1])) as u32,
+            (t / (u64::from(s.span[0]) * u64::from(s.span[1]))) as u32,
         ];
-        let c: [u32; 3] = core::array::from_fn(|i| l.cell_of(i, step.colour[i], j[i]));
+        let c: [u32; 3] = core::array::from_fn(|i| l.cell_of(i, s.colour[i], j[i]));
         let id = l.index(c);
         if grid[id as usize * l.dim] != EMPTY {
             continue;
         }
         gather(l, grid, c, &mut near);
         let ext: [u32; 3] = core::array::from_fn(|i| l.cell_extent(i, c[i]));
-        let got = if step.pass == SETTLE {
+        let got = if s.pass == SETTLE {
             settle(plan, id, ext, &near)
         } else {
-            let p: [u32; 3] = core::array::from_fn(|i| {
-                scale(draw(plan.keys, id, step.pass * 4 + i as u32), ext[i])
-            });
+            let p: [u32; 3] =
+                core::array::from_fn(|i| scale(draw(plan.keys, id, s.pass * 4 + i as u32), ext[i]));
             free(l, p, &near).then_some(Found::Sample(id, p))
         };
         out.extend(got);
