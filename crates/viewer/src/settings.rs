@@ -92,7 +92,7 @@ impl Default for Settings {
     fn default() -> Self {
         Self {
             radius: 0.01,
-            k: 30,
+            k: poisson_core::limits::DEFAULT_K,
             shape: ShapeChoice::Circle,
             algorithm: "bridson".into(),
             seed: 0,
@@ -109,7 +109,7 @@ impl Default for Settings {
             density: DensityChoice::None,
             r_min: 0.003,
             r_max: 0.02,
-            gamma: 1.0,
+            gamma: poisson_core::limits::DEFAULT_GAMMA,
             invert: false,
             initial: None,
             view3d: false,
