@@ -145,6 +145,8 @@ pub struct Outcome {
 pub struct Run {
     params: Params,
     on: On,
+    /// [`Run::in_memory`], decided once in [`Run::new`].
+    in_memory: bool,
 }
 
 #[derive(Debug)]
@@ -186,9 +188,17 @@ impl Run {
             #[cfg(not(feature = "gpu"))]
             Device::Gpu { .. } => return Err(RunError::NoGpu),
         };
+        let in_memory = match &on {
+            On::Cpu(s) => {
+                matches!(s.run_kind(), Ok(RunKind::Counted)) || params.initial().is_some()
+            }
+            #[cfg(feature = "gpu")]
+            On::Gpu { .. } => true,
+        };
         Ok(Self {
             params: params.clone(),
             on,
+            in_memory,
         })
     }
 
@@ -224,13 +234,7 @@ impl Run {
     /// ([`RunKind::CountStream`]).
     #[must_use]
     pub fn in_memory(&self) -> bool {
-        match &self.on {
-            On::Cpu(s) => {
-                matches!(s.run_kind(), Ok(RunKind::Counted)) || self.params.initial().is_some()
-            }
-            #[cfg(feature = "gpu")]
-            On::Gpu { .. } => true,
-        }
+        self.in_memory
     }
 
     /// Makes the set, calling `progress` as it goes (on the CPU) and stopping when `cancel`
