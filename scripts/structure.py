@@ -530,9 +530,16 @@ def check_string_errors(meta):
     report("no `Result<_, String>` in sources", not found, f"{len(found)} in {sorted(set(found))}", True)
 
 
+def module_dir(f):
+    """The folder of the module a file defines: `a/mod.rs` and `a.rs` both head `a/`."""
+    return f.parent if f.name in ("mod.rs", "lib.rs") else f.parent / f.stem
+
+
 def check_inherent(meta):
-    """Inherent `impl T` blocks outside the file that defines T (a name defined twice in a
-    crate is skipped: the check cannot tell which one an impl is for)."""
+    """Inherent `impl T` blocks outside the module that defines T: the file that defines it or
+    the files of that module's own folder (`sampler/checks.rs` holds `Sampler`'s checks, as
+    `sampler/mod.rs` defines it; wgpu-core's `Global` is split the same way). A name defined
+    twice in a crate is skipped: the check cannot tell which one an impl is for."""
     found = []
     for p in meta["packages"]:
         src = Path(p["manifest_path"]).parent / "src"
@@ -547,9 +554,14 @@ def check_inherent(meta):
                 impls[m.group(1)].add(f)
         for name, files in sorted(impls.items()):
             if len(defs.get(name, [])) == 1:
-                found += [f"{name}: {f.relative_to(ROOT)}" for f in sorted(files) if f != defs[name][0]]
+                home = defs[name][0]
+                found += [
+                    f"{name}: {f.relative_to(ROOT)}"
+                    for f in sorted(files)
+                    if f != home and module_dir(home) not in f.parents
+                ]
     report(
-        "each type's inherent methods in the file that defines it",
+        "each type's inherent methods in the module that defines it",
         not found,
         f"{len(found)} impl blocks elsewhere {found}",
         True,
@@ -587,7 +599,7 @@ def check_issue_45(meta, sources):
         ("`Algorithm::Phases` in the front ends (poisson_run::GPU_ALGORITHM)", r"Algorithm::Phases", fronts, 0, True),
         ("`WithSampler`/`WithDim` visitor impls", r"impl\b[^{;]*\b(?:WithSampler|WithDim)\b[^{;]* for\b", ["crates"], 1, False),
         ("placeholder radii", r"min_radius\(\)\.unwrap_or\(1\.0\)|Spacing::Radius\(1\.0\)", ["crates"], 0, False),
-        ("free functions taking `s: &Sampler<N>`", r"fn \w+(?:<[^>]*>)?\(\s*s: &Sampler<N>", ["crates"], 5, False),
+        ("free functions taking `s: &Sampler<N>` (methods of `Sampler` instead)", r"(?m)^(?:pub(?:\([^)]*\))? )?fn \w+(?:<[^>]*>)?\(\s*s: &Sampler<N>", ["crates"], 5, True),
         ("Python: `k: int = 30`", r"k: int = 30", ["crates/python/python"], 1, True),
         ("Python: `Dict[str, Any]` in _core.pyi", r"Dict\[str, Any\]", ["crates/python/python/poisson_lab/_core.pyi"], 0, True),
         ("the Rec. 709 weight outside tests", r"0\.2126\s*\*", ["crates"], 1, True),

@@ -3,11 +3,11 @@
 //! (`tiled.rs`) and any other engine (a distributed one: `poisson_lab.dask`) call the same
 //! [`run_tile`], so the set cannot depend on which ran it.
 
-use super::plan::{RunPlan, plan};
+use super::Sampler;
+use super::plan::RunPlan;
 use super::schedule::{Finished, Schedule};
-use super::tiled::{Given, check_memory, run_tile};
+use super::tiled::Given;
 use super::tiling::Plan;
-use super::{Sampler, checks, radius_field};
 use poisson_geom::error::{Error, Result};
 use std::collections::HashMap;
 use std::sync::atomic::AtomicBool;
@@ -56,18 +56,18 @@ impl<const N: usize> TileGraph<N> {
     /// # Errors
     /// As [`Sampler::generate`]'s checks before the first tile.
     pub fn new(sampler: &Sampler<N>) -> Result<Option<Self>> {
-        let tiling = match plan(sampler)? {
+        let tiling = match sampler.run_plan()? {
             RunPlan::Tiled(_, tiling) => {
-                check_memory(sampler, &tiling)?;
+                sampler.check_memory(&tiling)?;
                 tiling
             }
             RunPlan::FieldTiled(spec, tiling) => {
-                radius_field::check_tiled(sampler, spec, Some(&tiling))?;
+                sampler.check_field_tiled(spec, Some(&tiling))?;
                 tiling
             }
             _ => return Ok(None),
         };
-        checks::check_initial(sampler)?;
+        sampler.check_initial()?;
         let schedule = Schedule::new(tiling.clone(), sampler.seed);
         let tiles: Vec<[usize; N]> = schedule.in_order().collect();
         let ids: HashMap<[usize; N], usize> =
@@ -166,7 +166,9 @@ impl<const N: usize> TileGraph<N> {
             });
         }
         let job = self.schedule.job_with(self.tiles[id], before.to_vec());
-        let out = run_tile(&self.sampler, &self.plan, &self.given, job, cancel)?;
+        let out = self
+            .sampler
+            .run_tile(&self.plan, &self.given, job, cancel)?;
         Ok(out.done)
     }
 }

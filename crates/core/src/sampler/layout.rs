@@ -36,87 +36,85 @@ pub(super) enum Layout<const N: usize> {
     Bucket { heads: Cells<N>, next: Vec<u32> },
 }
 
-/// The grid: slots of side r / sqrt(d) up to 3D, buckets of side r beyond (dense while they
-/// fit the budget, hashed past it).
-pub(super) fn layout<const N: usize>(
-    s: &Sampler<N>,
-    bounds: &Aabb<N>,
-    b: &Budget,
-) -> Result<(Geom<N>, Layout<N>)> {
-    let r = s.radius;
-    let budget = b.bytes as f64;
-    // A slot holds one sample: initial points closer than r may share one, so buckets.
-    if N <= MAX_SLOT_DIM && s.initial.is_none() {
-        let side = r / (N as f64).sqrt() * (1.0 - 1.0 / 256.0);
-        let geom = Geom::new(bounds, s.periodic, r, side, false);
+impl<const N: usize> Sampler<N> {
+    /// The grid: slots of side r / sqrt(d) up to 3D, buckets of side r beyond (dense while they
+    /// fit the budget, hashed past it).
+    pub(super) fn layout(&self, bounds: &Aabb<N>, b: &Budget) -> Result<(Geom<N>, Layout<N>)> {
+        let r = self.radius;
+        let budget = b.bytes as f64;
+        // A slot holds one sample: initial points closer than r may share one, so buckets.
+        if N <= MAX_SLOT_DIM && self.initial.is_none() {
+            let side = r / (N as f64).sqrt() * (1.0 - 1.0 / 256.0);
+            let geom = Geom::new(bounds, self.periodic, r, side, false);
+            let cells = geom.cell_count().map_or(f64::INFINITY, |c| c as f64);
+            let needed = cells * 4.0 + b.est * b.per_point;
+            if needed > budget {
+                return Err(b.over(needed, "background grid and samples"));
+            }
+            let layout = self.slot_layout(&geom);
+            return Ok((geom, layout));
+        }
+        let geom = Geom::new(bounds, self.periodic, r, r, true);
         let cells = geom.cell_count().map_or(f64::INFINITY, |c| c as f64);
-        let needed = cells * 4.0 + b.est * b.per_point;
-        if needed > budget {
-            return Err(b.over(needed, "background grid and samples"));
-        }
-        let layout = slot_layout(s, &geom);
-        return Ok((geom, layout));
+        let points = b.est * b.per_point;
+        let heads = if cells * 4.0 + points <= budget.min(budget * 0.5 + points) {
+            Cells::dense(&geom, cells as usize)
+        } else if self.algorithm == Algorithm::Maximal {
+            // Gap filling walks every cell: it needs the dense grid.
+            return Err(b.over(cells * 4.0 + points, "maximal mode's dense grid"));
+        } else {
+            let needed = points + b.est * 4.0 * (8 * N + 4) as f64;
+            if needed > budget {
+                return Err(b.over(needed, "sparse grid and samples"));
+            }
+            Cells::Sparse(CellMap::new())
+        };
+        Ok((
+            geom,
+            Layout::Bucket {
+                heads,
+                next: Vec::new(),
+            },
+        ))
     }
-    let geom = Geom::new(bounds, s.periodic, r, r, true);
-    let cells = geom.cell_count().map_or(f64::INFINITY, |c| c as f64);
-    let points = b.est * b.per_point;
-    let heads = if cells * 4.0 + points <= budget.min(budget * 0.5 + points) {
-        Cells::dense(&geom, cells as usize)
-    } else if s.algorithm == Algorithm::Maximal {
-        // Gap filling walks every cell: it needs the dense grid.
-        return Err(b.over(cells * 4.0 + points, "maximal mode's dense grid"));
-    } else {
-        let needed = points + b.est * 4.0 * (8 * N + 4) as f64;
-        if needed > budget {
-            return Err(b.over(needed, "sparse grid and samples"));
+
+    /// A tile's grid: always dense (a tile is small), never periodic (the halo holds the
+    /// samples across a periodic seam, shifted by the period).
+    pub(super) fn tile_layout(&self, grid: &Aabb<N>) -> (Geom<N>, Layout<N>) {
+        let r = self.radius;
+        // Initial points closer than r may share a slot: buckets, as in one grid.
+        if N <= MAX_SLOT_DIM && self.initial.is_none() {
+            let side = r / (N as f64).sqrt() * (1.0 - 1.0 / 256.0);
+            let geom = Geom::new(grid, [false; N], r, side, false);
+            let layout = self.slot_layout(&geom);
+            return (geom, layout);
         }
-        Cells::Sparse(CellMap::new())
-    };
-    Ok((
-        geom,
-        Layout::Bucket {
-            heads,
-            next: Vec::new(),
-        },
-    ))
-}
-
-/// A tile's grid: always dense (a tile is small), never periodic (the halo holds the
-/// samples across a periodic seam, shifted by the period).
-pub(super) fn tile_layout<const N: usize>(s: &Sampler<N>, grid: &Aabb<N>) -> (Geom<N>, Layout<N>) {
-    let r = s.radius;
-    // Initial points closer than r may share a slot: buckets, as in one grid.
-    if N <= MAX_SLOT_DIM && s.initial.is_none() {
-        let side = r / (N as f64).sqrt() * (1.0 - 1.0 / 256.0);
-        let geom = Geom::new(grid, [false; N], r, side, false);
-        let layout = slot_layout(s, &geom);
-        return (geom, layout);
+        let geom = Geom::new(grid, [false; N], r, r, true);
+        let cells = geom.cell_count().map_or(usize::MAX, |c| c as usize);
+        let heads = Cells::dense(&geom, cells);
+        (
+            geom,
+            Layout::Bucket {
+                heads,
+                next: Vec::new(),
+            },
+        )
     }
-    let geom = Geom::new(grid, [false; N], r, r, true);
-    let cells = geom.cell_count().map_or(usize::MAX, |c| c as usize);
-    let heads = Cells::dense(&geom, cells);
-    (
-        geom,
-        Layout::Bucket {
-            heads,
-            next: Vec::new(),
-        },
-    )
-}
 
-/// The slot layout over `geom`: dense slots, the conflict offsets and (2D) the gather window.
-fn slot_layout<const N: usize>(s: &Sampler<N>, geom: &Geom<N>) -> Layout<N> {
-    let cells = geom.cell_count().map_or(usize::MAX, |c| c as usize);
-    let slots = Cells::dense(geom, cells);
-    let strides = match &slots {
-        Cells::Dense { strides, .. } => *strides,
-        Cells::Sparse(_) => [0; N],
-    };
-    let offs = Offsets::new(geom, &strides);
-    let pick = if N == 2 {
-        Offsets::within(geom, &strides, gather_reach2(s.algorithm, geom), false)
-    } else {
-        Offsets::default()
-    };
-    Layout::Slot { slots, offs, pick }
+    /// The slot layout over `geom`: dense slots, the conflict offsets and (2D) the gather window.
+    fn slot_layout(&self, geom: &Geom<N>) -> Layout<N> {
+        let cells = geom.cell_count().map_or(usize::MAX, |c| c as usize);
+        let slots = Cells::dense(geom, cells);
+        let strides = match &slots {
+            Cells::Dense { strides, .. } => *strides,
+            Cells::Sparse(_) => [0; N],
+        };
+        let offs = Offsets::new(geom, &strides);
+        let pick = if N == 2 {
+            Offsets::within(geom, &strides, gather_reach2(self.algorithm, geom), false)
+        } else {
+            Offsets::default()
+        };
+        Layout::Slot { slots, offs, pick }
+    }
 }

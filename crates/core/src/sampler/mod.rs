@@ -273,7 +273,7 @@ impl<const N: usize> Sampler<N> {
     /// tiles) or the parameters are invalid.
     #[must_use]
     pub fn tile_counts(&self) -> Option<[usize; N]> {
-        match plan::plan(self).ok()? {
+        match self.run_plan().ok()? {
             RunPlan::Tiled(_, p) | RunPlan::FieldTiled(_, p) => Some(p.n),
             _ => None,
         }
@@ -292,7 +292,7 @@ impl<const N: usize> Sampler<N> {
     /// # Errors
     /// As [`Sampler::iter`], for a plain run's parameters.
     pub fn run_kind(&self) -> Result<RunKind> {
-        plan::plan(self).map(|p| p.kind())
+        self.run_plan().map(|p| p.kind())
     }
 
     /// The plan of the phases algorithm over this sampler's box, radius, periodic axes and
@@ -310,7 +310,7 @@ impl<const N: usize> Sampler<N> {
     /// # Errors
     /// As [`Sampler::generate`] with [`Algorithm::Phases`](super::Algorithm::Phases).
     pub fn phase_plan(&self) -> Result<PhasePlan> {
-        phases::plan(self)
+        self.plan_phases()
     }
 
     /// The minimum distance.
@@ -345,7 +345,7 @@ impl<const N: usize> Sampler<N> {
     ///
     /// A sampler with a radius field has no lazy run: [`Error::Unsupported`].
     pub fn iter(&self) -> Result<Samples<N>> {
-        match plan::plan(self)? {
+        match self.run_plan()? {
             RunPlan::Field(_) | RunPlan::FieldTiled(..) => Err(Error::Unsupported {
                 what: "a lazy run (iter) with a radius field",
             }),
@@ -379,25 +379,25 @@ impl<const N: usize> Sampler<N> {
         mut progress: impl FnMut(&Progress),
         cancel: Option<&AtomicBool>,
     ) -> Result<Vec<[f64; N]>> {
-        match plan::plan(self)? {
+        match self.run_plan()? {
             RunPlan::Counted | RunPlan::CountStream(_) => self
                 .generate_counted(progress, cancel)
                 .map(|run| run.points),
-            RunPlan::Field(spec) => radius_field::generate(self, spec, &mut progress, cancel),
-            RunPlan::Phases(plan) => Ok(phases::generate(self, &plan)),
+            RunPlan::Field(spec) => self.generate_field(spec, &mut progress, cancel),
+            RunPlan::Phases(plan) => Ok(self.generate_phases(&plan)),
             RunPlan::FieldTiled(spec, plan) => {
-                radius_field::check_tiled(self, spec, None)?;
+                self.check_field_tiled(spec, None)?;
                 let mut out = Vec::new();
                 let mut keep = |tile: &[[f64; N]]| {
                     out.extend_from_slice(tile);
                     Ok(())
                 };
-                tiled::run(self, &plan, &mut keep, &mut progress, cancel)?;
+                self.run_tiled(&plan, &mut keep, &mut progress, cancel)?;
                 Ok(out)
             }
             RunPlan::Tiled(bounds, plan) => {
                 // Only the samples stay in memory (each tile's grid is small).
-                let est = checks::budget(self, &bounds).map_or(f64::INFINITY, |b| b.est);
+                let est = self.budget(&bounds).map_or(f64::INFINITY, |b| b.est);
                 let needed = est * (8 * N) as f64;
                 if needed > self.budget as f64 {
                     return Err(Error::OverBudget {
@@ -408,8 +408,7 @@ impl<const N: usize> Sampler<N> {
                     });
                 }
                 let mut out = Vec::new();
-                tiled::run(
-                    self,
+                self.run_tiled(
                     &plan,
                     &mut |tile| {
                         out.extend_from_slice(tile);
@@ -487,15 +486,14 @@ impl<const N: usize> Sampler<N> {
             runs,
         };
         let plain = |samples| (samples, got(self.radius, [self.radius; N], 1));
-        match plan::plan(self)? {
+        match self.run_plan()? {
             RunPlan::CountStream(n) => {
-                let (samples, r, runs) =
-                    counted::stream(self, n, &mut sink, &mut progress, cancel)?;
+                let (samples, r, runs) = self.stream_count(n, &mut sink, &mut progress, cancel)?;
                 Ok((samples, got(r, [r; N], runs)))
             }
-            RunPlan::Tiled(_, plan) | RunPlan::FieldTiled(_, plan) => {
-                tiled::run(self, &plan, &mut sink, &mut progress, cancel).map(plain)
-            }
+            RunPlan::Tiled(_, plan) | RunPlan::FieldTiled(_, plan) => self
+                .run_tiled(&plan, &mut sink, &mut progress, cancel)
+                .map(plain),
             RunPlan::Counted => {
                 let run = self.generate_counted(progress, cancel)?;
                 sink(&run.points)?;
@@ -591,6 +589,6 @@ impl<const N: usize> Sampler<N> {
         mut progress: impl FnMut(&Progress),
         cancel: Option<&AtomicBool>,
     ) -> Result<Counted<N>> {
-        counted::counted(self, &mut progress, cancel)
+        self.run_counted(&mut progress, cancel)
     }
 }

@@ -1,8 +1,8 @@
 //! The kind of run a sampler makes, decided once ([`plan`]) and matched by every entry point:
 //! `generate`, `stream`, `tile_counts`, the lazy run (`iter`) and `run_kind`.
 
-use super::radius_field::{self, FieldSpec};
-use super::{Algorithm, Sampler, checks, tiling};
+use super::radius_field::FieldSpec;
+use super::{Algorithm, Sampler, tiling};
 use crate::phases::PhasePlan;
 use poisson_geom::domain::Aabb;
 use poisson_geom::error::Result;
@@ -66,47 +66,51 @@ impl<const N: usize> RunPlan<'_, N> {
     }
 }
 
-/// The one place the kind of a run is decided. The phases algorithm has its own plan; a count, a progressive order or per-axis
-/// radii wrap whole runs (of any other kind) and come first, a large count alone streamed;
-/// then a field, tiled at its r_max unless the domain is small or has initial points; initial points
-/// with maximal mode or a periodic axis need one grid; anything else is tiled where the
-/// domain holds enough tiles (initial points too: each tile holds those in its reach).
-///
-/// # Errors
-/// The parameter checks of a plain run ([`checks::validate`]); the other kinds check their
-/// own when they start.
-pub(super) fn plan<const N: usize>(s: &Sampler<N>) -> Result<RunPlan<'_, N>> {
-    if s.algorithm == Algorithm::Phases {
-        return super::phases::plan(s).map(|p| RunPlan::Phases(Box::new(p)));
+impl<const N: usize> Sampler<N> {
+    /// The one place the kind of a run is decided. The phases algorithm has its own plan; a count, a progressive order or per-axis
+    /// radii wrap whole runs (of any other kind) and come first, a large count alone streamed;
+    /// then a field, tiled at its r_max unless the domain is small or has initial points; initial points
+    /// with maximal mode or a periodic axis need one grid; anything else is tiled where the
+    /// domain holds enough tiles (initial points too: each tile holds those in its reach).
+    ///
+    /// # Errors
+    /// The parameter checks of a plain run ([`checks::validate`]); the other kinds check their
+    /// own when they start.
+    pub(super) fn run_plan(&self) -> Result<RunPlan<'_, N>> {
+        if self.algorithm == Algorithm::Phases {
+            return self.plan_phases().map(|p| RunPlan::Phases(Box::new(p)));
+        }
+        if self.has_terms() {
+            return Ok(match self.count {
+                Some(n) if self.count_streams() => RunPlan::CountStream(n),
+                _ => RunPlan::Counted,
+            });
+        }
+        if let Some(spec) = &self.field {
+            // Tiled at r_max where the domain holds enough tiles; a field whose parameters are
+            // bad runs as one grid, which reports them.
+            let tiled = self
+                .initial
+                .is_none()
+                .then(|| self.validate_field(spec).ok())
+                .flatten()
+                .and_then(|b| tiling::Plan::new(self, &b, spec.r_max));
+            return Ok(match tiled {
+                Some(p) => RunPlan::FieldTiled(spec, p),
+                None => RunPlan::Field(spec),
+            });
+        }
+        if self.initial.is_some()
+            && (self.algorithm == Algorithm::Maximal || self.periodic.contains(&true))
+        {
+            return Ok(RunPlan::OneGrid);
+        }
+        let bounds = self.validate()?;
+        Ok(match tiling::Plan::new(self, &bounds, self.radius) {
+            Some(p) => RunPlan::Tiled(bounds, p),
+            None => RunPlan::OneGrid,
+        })
     }
-    if super::counted::has_terms(s) {
-        return Ok(match s.count {
-            Some(n) if super::counted::streams(s) => RunPlan::CountStream(n),
-            _ => RunPlan::Counted,
-        });
-    }
-    if let Some(spec) = &s.field {
-        // Tiled at r_max where the domain holds enough tiles; a field whose parameters are
-        // bad runs as one grid, which reports them.
-        let tiled = s
-            .initial
-            .is_none()
-            .then(|| radius_field::validate(s, spec).ok())
-            .flatten()
-            .and_then(|b| tiling::Plan::new(s, &b, spec.r_max));
-        return Ok(match tiled {
-            Some(p) => RunPlan::FieldTiled(spec, p),
-            None => RunPlan::Field(spec),
-        });
-    }
-    if s.initial.is_some() && (s.algorithm == Algorithm::Maximal || s.periodic.contains(&true)) {
-        return Ok(RunPlan::OneGrid);
-    }
-    let bounds = checks::validate(s)?;
-    Ok(match tiling::Plan::new(s, &bounds, s.radius) {
-        Some(p) => RunPlan::Tiled(bounds, p),
-        None => RunPlan::OneGrid,
-    })
 }
 
 #[cfg(test)]

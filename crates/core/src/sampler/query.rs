@@ -3,7 +3,7 @@
 
 use super::buffers::{Gathered, RECENT, Recent, gather_min_k};
 use super::checks::Budget;
-use super::layout::{Layout, gather_reach2, layout, tile_layout};
+use super::layout::{Layout, gather_reach2};
 use super::{Algorithm, Sampler};
 use crate::grid::{Cells, Geom, linear};
 use poisson_geom::domain::Aabb;
@@ -29,7 +29,7 @@ impl<const N: usize> Store<N> {
     /// The store of a whole-domain run over `bounds`: slots of side r / sqrt(d) up to 3D,
     /// buckets of side r beyond (dense while they fit the budget, hashed past it).
     pub(super) fn new(s: &Sampler<N>, bounds: &Aabb<N>, b: &Budget) -> Result<Self> {
-        let (geom, layout) = layout(s, bounds, b)?;
+        let (geom, layout) = s.layout(bounds, b)?;
         Ok(Self::with(geom, layout))
     }
 
@@ -38,7 +38,7 @@ impl<const N: usize> Store<N> {
     /// period). Its point list has room for `halo` samples and a quarter more than the
     /// tile's expected count, so it is not copied as it grows.
     pub(super) fn for_tile(s: &Sampler<N>, grid: &Aabb<N>, halo: usize) -> Self {
-        let (geom, layout) = tile_layout(s, grid);
+        let (geom, layout) = s.tile_layout(grid);
         let mut store = Self::with(geom, layout);
         let expected = s.tile_samples.min(1 << 20);
         store.points.reserve(halo + expected + expected / 4);

@@ -26,7 +26,7 @@ use poisson_geom::rng::Rng;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use tile::TileArea;
-pub(super) use tile::{TileStart, check_tiled, run_tile};
+pub(super) use tile::TileStart;
 
 mod tile;
 
@@ -85,100 +85,98 @@ fn fmt_point(p: &[f64]) -> String {
     format!("({})", parts.join(", "))
 }
 
-/// Checks a field run's parameters; returns the domain's bounds.
-pub(super) fn validate<const N: usize>(s: &Sampler<N>, spec: &FieldSpec<N>) -> Result<Aabb<N>> {
-    check_radii(spec.r_min, spec.r_max)?;
-    if s.k == 0 {
-        return Err(Error::InvalidK(0));
-    }
-    if s.algorithm == Algorithm::Maximal {
-        return Err(Error::Unsupported {
-            what: "maximal mode with a radius field",
-        });
-    }
-    super::checks::check_domain(s, spec.r_min)
-}
-
-/// The expected number of samples: the domain's volume times the mean of `r^-N` over
-/// probes of the field, at the densest known packing (an upper estimate, as for a uniform
-/// run). Probes where the field is out of range fail the run as a candidate there would.
-fn expected_samples<const N: usize>(
-    s: &Sampler<N>,
-    spec: &FieldSpec<N>,
-    bounds: &Aabb<N>,
-) -> Result<f64> {
-    let mut rng = Rng::new(s.seed ^ 0x6a09_e667_f3bc_c908);
-    let extent = bounds.extent();
-    let (mut inside, mut sum) = (0usize, 0.0f64);
-    for _ in 0..PROBES {
-        let p: [f64; N] = core::array::from_fn(|i| bounds.min[i] + extent[i] * rng.next_f64());
-        if !s.shape.contains(&p) {
-            continue;
+impl<const N: usize> Sampler<N> {
+    /// Checks a field run's parameters; returns the domain's bounds.
+    pub(super) fn validate_field(&self, spec: &FieldSpec<N>) -> Result<Aabb<N>> {
+        check_radii(spec.r_min, spec.r_max)?;
+        if self.k == 0 {
+            return Err(Error::InvalidK(0));
         }
-        inside += 1;
-        let r = spec.at(&p)?;
-        // The volume in units of r^N, axis by axis (no overflow at extreme scales).
-        sum += (0..N).map(|i| (extent[i] / r).max(1.0)).product::<f64>();
+        if self.algorithm == Algorithm::Maximal {
+            return Err(Error::Unsupported {
+                what: "maximal mode with a radius field",
+            });
+        }
+        self.check_domain(spec.r_min)
     }
-    let mean = sum / PROBES as f64;
-    let density = super::tiling::samples_per_r_volume(N);
-    Ok(if inside == 0 { 1.0 } else { mean * density })
-}
 
-/// Runs a field sampler to completion.
-pub(super) fn generate<const N: usize>(
-    s: &Sampler<N>,
-    spec: &FieldSpec<N>,
-    progress: &mut dyn FnMut(&Progress),
-    cancel: Option<&AtomicBool>,
-) -> Result<Vec<[f64; N]>> {
-    let bounds = validate(s, spec)?;
-    let budget = s.budget as f64;
-    let est = expected_samples(s, spec, &bounds)?;
-    // Dense cells while they take at most a quarter of the budget; hashed beyond.
-    let cells = levels::cell_count(&bounds, s.periodic, spec.r_min, spec.r_max);
-    let dense_cells = budget * 0.25 / 8.0;
-    let lv = Levels::new(&bounds, s.periodic, spec.r_min, spec.r_max, dense_cells);
-    let per_sample = lv.bytes_per_sample();
-    let grid_bytes = 8.0 * cells.min(dense_cells);
-    let needed = grid_bytes + est * per_sample;
-    if needed > budget || est > f64::from(u32::MAX - 2) {
-        return Err(over(
-            s,
+    /// The expected number of samples: the domain's volume times the mean of `r^-N` over
+    /// probes of the field, at the densest known packing (an upper estimate, as for a uniform
+    /// run). Probes where the field is out of range fail the run as a candidate there would.
+    fn expected_field_samples(&self, spec: &FieldSpec<N>, bounds: &Aabb<N>) -> Result<f64> {
+        let mut rng = Rng::new(self.seed ^ 0x6a09_e667_f3bc_c908);
+        let extent = bounds.extent();
+        let (mut inside, mut sum) = (0usize, 0.0f64);
+        for _ in 0..PROBES {
+            let p: [f64; N] = core::array::from_fn(|i| bounds.min[i] + extent[i] * rng.next_f64());
+            if !self.shape.contains(&p) {
+                continue;
+            }
+            inside += 1;
+            let r = spec.at(&p)?;
+            // The volume in units of r^N, axis by axis (no overflow at extreme scales).
+            sum += (0..N).map(|i| (extent[i] / r).max(1.0)).product::<f64>();
+        }
+        let mean = sum / PROBES as f64;
+        let density = super::tiling::samples_per_r_volume(N);
+        Ok(if inside == 0 { 1.0 } else { mean * density })
+    }
+
+    /// Runs a field sampler to completion.
+    pub(super) fn generate_field(
+        &self,
+        spec: &FieldSpec<N>,
+        progress: &mut dyn FnMut(&Progress),
+        cancel: Option<&AtomicBool>,
+    ) -> Result<Vec<[f64; N]>> {
+        let bounds = self.validate_field(spec)?;
+        let budget = self.budget as f64;
+        let est = self.expected_field_samples(spec, &bounds)?;
+        // Dense cells while they take at most a quarter of the budget; hashed beyond.
+        let cells = levels::cell_count(&bounds, self.periodic, spec.r_min, spec.r_max);
+        let dense_cells = budget * 0.25 / 8.0;
+        let lv = Levels::new(&bounds, self.periodic, spec.r_min, spec.r_max, dense_cells);
+        let per_sample = lv.bytes_per_sample();
+        let grid_bytes = 8.0 * cells.min(dense_cells);
+        let needed = grid_bytes + est * per_sample;
+        if needed > budget || est > f64::from(u32::MAX - 2) {
+            return Err(self.field_over(
+                spec,
+                needed,
+                "level grids and the samples the field asks for",
+            ));
+        }
+        let max_samples =
+            ((budget - grid_bytes) / (per_sample + 16.0)).min(f64::from(u32::MAX - 2));
+        let mut run = Run {
+            s: self,
             spec,
-            needed,
-            "level grids and the samples the field asks for",
-        ));
+            bounds,
+            lv,
+            shell: ShellBuffer::new(1.0, Rng::new(Rng::new(self.seed).next_u64())),
+            rng: Rng::new(self.seed),
+            active: Vec::new(),
+            candidates: 0,
+            near: Near::default(),
+            gather: !self.periodic.iter().any(|&p| p),
+            max_samples,
+            per_sample,
+            grid_bytes,
+            tile: None,
+        };
+        self.check_initial()?;
+        if self.initial().is_empty() {
+            let first = run.first_point()?;
+            let r = spec.at(&first)?;
+            run.insert(first, r);
+        }
+        for p in self.initial() {
+            let r = spec.at(p)?;
+            run.insert(*p, r);
+        }
+        drive(&mut run, Some(progress), cancel)?;
+        Ok(run.lv.into_points())
     }
-    let max_samples = ((budget - grid_bytes) / (per_sample + 16.0)).min(f64::from(u32::MAX - 2));
-    let mut run = Run {
-        s,
-        spec,
-        bounds,
-        lv,
-        shell: ShellBuffer::new(1.0, Rng::new(Rng::new(s.seed).next_u64())),
-        rng: Rng::new(s.seed),
-        active: Vec::new(),
-        candidates: 0,
-        near: Near::default(),
-        gather: !s.periodic.iter().any(|&p| p),
-        max_samples,
-        per_sample,
-        grid_bytes,
-        tile: None,
-    };
-    super::checks::check_initial(s)?;
-    if s.initial().is_empty() {
-        let first = run.first_point()?;
-        let r = spec.at(&first)?;
-        run.insert(first, r);
-    }
-    for p in s.initial() {
-        let r = spec.at(p)?;
-        run.insert(*p, r);
-    }
-    drive(&mut run, Some(progress), cancel)?;
-    Ok(run.lv.into_points())
 }
 
 /// The state of one field run.
@@ -204,17 +202,19 @@ struct Run<'a, const N: usize> {
     tile: Option<TileArea<'a, N>>,
 }
 
-/// The error of a field run over its budget: named after r_min, the radius that sets the
-/// size of a field run.
-fn over<const N: usize>(s: &Sampler<N>, spec: &FieldSpec<N>, needed: f64, what: &str) -> Error {
-    Error::parameter_error(
-        "r_min",
-        format!(
-            "{:e} is too small for this domain and field: the run needs about {:.3e} bytes \
+impl<const N: usize> Sampler<N> {
+    /// The error of a field run over its budget: named after r_min, the radius that sets the
+    /// size of a field run.
+    fn field_over(&self, spec: &FieldSpec<N>, needed: f64, what: &str) -> Error {
+        Error::parameter_error(
+            "r_min",
+            format!(
+                "{:e} is too small for this domain and field: the run needs about {:.3e} bytes \
              ({what}), over the memory budget of {} bytes",
-            spec.r_min, needed, s.budget
-        ),
-    )
+                spec.r_min, needed, self.budget
+            ),
+        )
+    }
 }
 
 /// The field run under the one growth driver: growth that runs dry restarts from darts
@@ -254,8 +254,7 @@ impl<const N: usize> Grow for Run<'_, N> {
     fn advance(&mut self) -> Result<bool> {
         let placed = step(self)?.is_some();
         if placed && self.lv.count() as f64 > self.max_samples {
-            return Err(over(
-                self.s,
+            return Err(self.s.field_over(
                 self.spec,
                 self.lv.count() as f64 * (self.per_sample + 16.0) + self.grid_bytes,
                 "the samples the field asks for",

@@ -5,7 +5,6 @@
 
 use super::area::Area;
 use super::candidates::Growth;
-use super::checks::{budget, check_initial, validate};
 use super::drive;
 use super::fill::Fill;
 use super::query::Store;
@@ -54,11 +53,11 @@ impl<const N: usize> Samples<N> {
     /// Starts a run: validate the parameters, check the memory budget, lay out the grid,
     /// then find the first sample.
     pub(super) fn start(s: &Sampler<N>) -> Result<Self> {
-        let bounds = validate(s)?;
-        let budget = budget(s, &bounds)?;
+        let bounds = s.validate()?;
+        let budget = s.budget(&bounds)?;
         let store = Store::new(s, &bounds, &budget)?;
         let mut run = Self::assemble(s, s.shape.clone(), store, s.seed);
-        check_initial(s)?;
+        s.check_initial()?;
         let seeds = match &s.shape {
             Shape::Custom(d) if s.initial().is_empty() => d.seeds(),
             _ => Vec::new(),

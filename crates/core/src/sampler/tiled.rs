@@ -24,7 +24,6 @@
 //! parents, in its finished set for the later tiles' halos but not output again) and those in
 //! its later neighbours as blockers, so no sample comes within r of any of them.
 
-use super::checks::{check_initial, validate};
 use super::drive::drive;
 use super::schedule::{Job, Schedule, TileOut, TileOutput, WINDOW_ROWS};
 use super::tiling::{Plan, Region, tile_seed};
@@ -111,125 +110,129 @@ fn may_meet<const N: usize>(shape: &Shape<N>, tile: &Aabb<N>) -> bool {
     }
 }
 
-/// Runs a tiled generation, handing each finished tile's samples to `sink` in the fixed
-/// order; returns the number of samples. Tiles start as soon as their earlier neighbours
-/// have finished (no barrier between phases or rows), on `threads` workers, while this
-/// thread schedules and hands over.
-pub(super) fn run<const N: usize>(
-    s: &Sampler<N>,
-    plan: &Plan<N>,
-    sink: &mut dyn FnMut(&[[f64; N]]) -> Result<()>,
-    progress: &mut dyn FnMut(&Progress),
-    cancel: Option<&AtomicBool>,
-) -> Result<usize> {
-    match &s.field {
-        Some(spec) => super::radius_field::check_tiled(s, spec, Some(plan))?,
-        None => check_memory(s, plan)?,
-    }
-    check_initial(s)?;
-    let given = Given::new(plan, s.initial());
-    let threads = match s.threads {
-        0 => std::thread::available_parallelism().map_or(1, usize::from),
-        t => t,
-    };
-    // The initial points come first, once.
-    let mut tally = Tally {
-        total: emit_initial(s, sink)?,
-        candidates: 0,
-    };
-    let mut schedule = Schedule::new(plan.clone(), s.seed);
-    let rows = plan.n[N - 1];
-    let stop = AtomicBool::new(false);
-    let stopped =
-        || stop.load(Ordering::Relaxed) || cancel.is_some_and(|c| c.load(Ordering::Relaxed));
-    let (job_tx, job_rx) = std::sync::mpsc::channel::<Job<N>>();
-    let job_rx = std::sync::Mutex::new(job_rx);
-    let (out_tx, out_rx) = std::sync::mpsc::channel::<Result<TileOut<N>>>();
-    let result = std::thread::scope(|scope| -> Result<()> {
-        if threads > 1 {
-            for _ in 0..threads {
-                let (out_tx, job_rx, stopped, given) = (out_tx.clone(), &job_rx, &stopped, &given);
-                scope.spawn(move || worker(s, plan, given, job_rx, &out_tx, stopped, cancel));
-            }
+impl<const N: usize> Sampler<N> {
+    /// Runs a tiled generation, handing each finished tile's samples to `sink` in the fixed
+    /// order; returns the number of samples. Tiles start as soon as their earlier neighbours
+    /// have finished (no barrier between phases or rows), on `threads` workers, while this
+    /// thread schedules and hands over.
+    pub(super) fn run_tiled(
+        &self,
+        plan: &Plan<N>,
+        sink: &mut dyn FnMut(&[[f64; N]]) -> Result<()>,
+        progress: &mut dyn FnMut(&Progress),
+        cancel: Option<&AtomicBool>,
+    ) -> Result<usize> {
+        match &self.field {
+            Some(spec) => self.check_field_tiled(spec, Some(plan))?,
+            None => self.check_memory(plan)?,
         }
-        let mut in_flight = 0usize;
-        let mut queue: std::collections::VecDeque<Job<N>> = Default::default();
-        let mut outcome = Ok(());
-        loop {
-            while schedule.entered < rows
-                && schedule.entered < schedule.first_open_row() + WINDOW_ROWS
-            {
-                queue.extend(schedule.enter_row());
+        self.check_initial()?;
+        let given = Given::new(plan, self.initial());
+        let threads = match self.threads {
+            0 => std::thread::available_parallelism().map_or(1, usize::from),
+            t => t,
+        };
+        // The initial points come first, once.
+        let mut tally = Tally {
+            total: self.emit_initial(sink)?,
+            candidates: 0,
+        };
+        let mut schedule = Schedule::new(plan.clone(), self.seed);
+        let rows = plan.n[N - 1];
+        let stop = AtomicBool::new(false);
+        let stopped =
+            || stop.load(Ordering::Relaxed) || cancel.is_some_and(|c| c.load(Ordering::Relaxed));
+        let (job_tx, job_rx) = std::sync::mpsc::channel::<Job<N>>();
+        let job_rx = std::sync::Mutex::new(job_rx);
+        let (out_tx, out_rx) = std::sync::mpsc::channel::<Result<TileOut<N>>>();
+        let result = std::thread::scope(|scope| -> Result<()> {
+            if threads > 1 {
+                for _ in 0..threads {
+                    let (out_tx, job_rx, stopped, given) =
+                        (out_tx.clone(), &job_rx, &stopped, &given);
+                    scope.spawn(move || {
+                        self.tile_worker(plan, given, job_rx, &out_tx, stopped, cancel)
+                    });
+                }
             }
-            while outcome.is_ok()
-                && let Some(job) = queue.pop_front()
-            {
-                if threads > 1 {
-                    in_flight += 1;
-                    if job_tx.send(job).is_err() {
-                        in_flight -= 1;
+            let mut in_flight = 0usize;
+            let mut queue: std::collections::VecDeque<Job<N>> = Default::default();
+            let mut outcome = Ok(());
+            loop {
+                while schedule.entered < rows
+                    && schedule.entered < schedule.first_open_row() + WINDOW_ROWS
+                {
+                    queue.extend(schedule.enter_row());
+                }
+                while outcome.is_ok()
+                    && let Some(job) = queue.pop_front()
+                {
+                    if threads > 1 {
+                        in_flight += 1;
+                        if job_tx.send(job).is_err() {
+                            in_flight -= 1;
+                        }
+                        continue;
                     }
-                    continue;
+                    // One thread: run each job here, in order, then schedule its release.
+                    let out = if stopped() {
+                        Err(Error::Cancelled)
+                    } else {
+                        self.run_tile(plan, &given, job, cancel)
+                    };
+                    match out {
+                        Ok(out) => queue.extend(tally.finish(&mut schedule, out)),
+                        Err(e) => outcome = Err(e),
+                    }
                 }
-                // One thread: run each job here, in order, then schedule its release.
-                let out = if stopped() {
-                    Err(Error::Cancelled)
-                } else {
-                    run_tile(s, plan, &given, job, cancel)
-                };
-                match out {
-                    Ok(out) => queue.extend(tally.finish(&mut schedule, out)),
-                    Err(e) => outcome = Err(e),
-                }
-            }
-            if threads > 1 && in_flight > 0 {
-                let out = out_rx.recv().map_err(|_| Error::Cancelled)?;
-                in_flight -= 1;
-                match out {
-                    Ok(out) if outcome.is_ok() => queue.extend(tally.finish(&mut schedule, out)),
-                    Ok(_) => {}
-                    Err(e) => {
-                        stop.store(true, Ordering::Relaxed);
-                        if outcome.is_ok() {
-                            outcome = Err(e);
+                if threads > 1 && in_flight > 0 {
+                    let out = out_rx.recv().map_err(|_| Error::Cancelled)?;
+                    in_flight -= 1;
+                    match out {
+                        Ok(out) if outcome.is_ok() => {
+                            queue.extend(tally.finish(&mut schedule, out))
+                        }
+                        Ok(_) => {}
+                        Err(e) => {
+                            stop.store(true, Ordering::Relaxed);
+                            if outcome.is_ok() {
+                                outcome = Err(e);
+                            }
                         }
                     }
                 }
-            }
-            if outcome.is_ok() {
-                let (moved, handed) = hand_over(&mut schedule, sink);
-                if let Err(e) = handed {
-                    stop.store(true, Ordering::Relaxed);
-                    outcome = Err(e);
+                if outcome.is_ok() {
+                    let (moved, handed) = hand_over(&mut schedule, sink);
+                    if let Err(e) = handed {
+                        stop.store(true, Ordering::Relaxed);
+                        outcome = Err(e);
+                    }
+                    if moved {
+                        progress(&tally.progress());
+                    }
                 }
-                if moved {
-                    progress(&tally.progress());
+                let idle = in_flight == 0 && (queue.is_empty() || outcome.is_err());
+                if idle && (outcome.is_err() || schedule.entered == rows) {
+                    break;
                 }
             }
-            let idle = in_flight == 0 && (queue.is_empty() || outcome.is_err());
-            if idle && (outcome.is_err() || schedule.entered == rows) {
-                break;
-            }
+            drop(job_tx);
+            outcome
+        });
+        result?;
+        if stopped() {
+            return Err(Error::Cancelled);
         }
-        drop(job_tx);
-        outcome
-    });
-    result?;
-    if stopped() {
-        return Err(Error::Cancelled);
+        Ok(tally.total)
     }
-    Ok(tally.total)
-}
 
-/// Hands the run's initial points to `sink` (where there are any); returns how many.
-fn emit_initial<const N: usize>(
-    s: &Sampler<N>,
-    sink: &mut dyn FnMut(&[[f64; N]]) -> Result<()>,
-) -> Result<usize> {
-    if !s.initial().is_empty() {
-        sink(s.initial())?;
+    /// Hands the run's initial points to `sink` (where there are any); returns how many.
+    fn emit_initial(&self, sink: &mut dyn FnMut(&[[f64; N]]) -> Result<()>) -> Result<usize> {
+        if !self.initial().is_empty() {
+            sink(self.initial())?;
+        }
+        Ok(self.initial().len())
     }
-    Ok(s.initial().len())
 }
 
 /// Hands the tiles finished in order over to `sink`. Returns whether any was handed over,
@@ -250,46 +253,48 @@ fn hand_over<const N: usize>(
     (schedule.next.0 > before, handed)
 }
 
-/// What a tiled run holds at once: the rows in flight and the two around them, each tile
-/// small enough for u32 indices.
-pub(super) fn check_memory<const N: usize>(s: &Sampler<N>, plan: &Plan<N>) -> Result<()> {
-    let bounds = validate(s)?;
-    let budget = super::checks::unchecked_budget(s, &bounds);
-    let tiles: f64 = plan.n.iter().map(|&n| n as f64).product();
-    let per_row = budget.est / plan.n[N - 1] as f64;
-    let held = per_row * (WINDOW_ROWS + 2) as f64 * budget.per_point;
-    if held > budget.bytes as f64 {
-        return Err(budget.over(held, "rows of tiles held while streaming"));
+impl<const N: usize> Sampler<N> {
+    /// What a tiled run holds at once: the rows in flight and the two around them, each tile
+    /// small enough for u32 indices.
+    pub(super) fn check_memory(&self, plan: &Plan<N>) -> Result<()> {
+        let bounds = self.validate()?;
+        let budget = self.unchecked_budget(&bounds);
+        let tiles: f64 = plan.n.iter().map(|&n| n as f64).product();
+        let per_row = budget.est / plan.n[N - 1] as f64;
+        let held = per_row * (WINDOW_ROWS + 2) as f64 * budget.per_point;
+        if held > budget.bytes as f64 {
+            return Err(budget.over(held, "rows of tiles held while streaming"));
+        }
+        if budget.est / tiles > f64::from(u32::MAX / 4) {
+            return Err(budget.over(held, "samples in one tile past u32 indices"));
+        }
+        Ok(())
     }
-    if budget.est / tiles > f64::from(u32::MAX / 4) {
-        return Err(budget.over(held, "samples in one tile past u32 indices"));
-    }
-    Ok(())
-}
 
-/// A worker thread: runs the jobs it receives until the channel closes.
-fn worker<const N: usize>(
-    s: &Sampler<N>,
-    plan: &Plan<N>,
-    given: &Given<N>,
-    jobs: &std::sync::Mutex<std::sync::mpsc::Receiver<Job<N>>>,
-    out: &std::sync::mpsc::Sender<Result<TileOut<N>>>,
-    stopped: &dyn Fn() -> bool,
-    cancel: Option<&AtomicBool>,
-) {
-    loop {
-        let job = match jobs.lock() {
-            Ok(rx) => rx.recv(),
-            Err(_) => break,
-        };
-        let Ok(job) = job else { break };
-        let done = if stopped() {
-            Err(Error::Cancelled)
-        } else {
-            run_tile(s, plan, given, job, cancel)
-        };
-        if out.send(done).is_err() {
-            break;
+    /// A worker thread: runs the jobs it receives until the channel closes.
+    fn tile_worker(
+        &self,
+        plan: &Plan<N>,
+        given: &Given<N>,
+        jobs: &std::sync::Mutex<std::sync::mpsc::Receiver<Job<N>>>,
+        out: &std::sync::mpsc::Sender<Result<TileOut<N>>>,
+        stopped: &dyn Fn() -> bool,
+        cancel: Option<&AtomicBool>,
+    ) {
+        loop {
+            let job = match jobs.lock() {
+                Ok(rx) => rx.recv(),
+                Err(_) => break,
+            };
+            let Ok(job) = job else { break };
+            let done = if stopped() {
+                Err(Error::Cancelled)
+            } else {
+                self.run_tile(plan, given, job, cancel)
+            };
+            if out.send(done).is_err() {
+                break;
+            }
         }
     }
 }
@@ -322,94 +327,96 @@ impl Tally {
     }
 }
 
-/// Runs one tile against the finished samples around it.
-pub(super) fn run_tile<const N: usize>(
-    s: &Sampler<N>,
-    plan: &Plan<N>,
-    given: &Given<N>,
-    job: Job<N>,
-    cancel: Option<&AtomicBool>,
-) -> Result<TileOut<N>> {
-    let c = &job.coords;
-    let tile = plan.tile_box(c);
-    let empty = TileOut {
-        key: job.key,
-        done: TileOutput::default(),
-        candidates: 0,
-    };
-    if !may_meet(&s.shape, &tile) {
-        return Ok(empty);
-    }
-    // Candidates may go into the tile and up to GROW_R radii into the neighbours that
-    // come later, and samples up to ACTIVE_R radii into them grow on: the tile's front
-    // passes its edge as one grid's would, with no wall to pack a layer of samples against,
-    // and the later tile resumes growth from that front. Every sample placed is kept.
-    // Distances are in the plan's radius: r, or a field's r_max (the bigger-disks rule never
-    // reaches farther).
-    let r = plan.radius;
-    let region = Region::new(&tile, job.later_or_own.clone(), r);
-    // The halo: every finished sample within r of a candidate, and the parents within 2r
-    // of the tile that grow into it, plus a hair for rounding.
-    // Per side: as far as candidates may go there, plus r; at least 2r for the parents.
-    let reach = region.reach();
-    let side = |ext: f64| (ext + r).max(2.0 * r) * (1.0 + 1.0 / 512.0);
-    let lo: [f64; N] = core::array::from_fn(|i| tile.min[i] - side(reach[i][0]));
-    let hi: [f64; N] = core::array::from_fn(|i| tile.max[i] + side(reach[i][1]));
-    let grid = Aabb { min: lo, max: hi };
-    // Samples are stored in the domain's coordinates; on a periodic axis the image within
-    // the grid is taken (the grid is narrower than the period, so there is at most one).
-    let extent = plan.bounds.extent();
-    let mut halo = Vec::new();
-    for done in &job.before {
-        'point: for (p, &front) in done.points.iter().zip(&done.front) {
-            let mut q = *p;
-            for i in 0..N {
-                if !(q[i] >= lo[i] && q[i] < hi[i]) && plan.periodic[i] {
-                    let up = q[i] + extent[i];
-                    let down = q[i] - extent[i];
-                    q[i] = if up >= lo[i] && up < hi[i] { up } else { down };
-                }
-                if !(q[i] >= lo[i] && q[i] < hi[i]) {
-                    continue 'point;
-                }
-            }
-            halo.push((q, front));
-        }
-    }
-    given.later_around(plan, c, &job.later_or_own, &grid, &mut halo);
-    let own = given.in_tile(c);
-    let index = (0..N)
-        .rev()
-        .fold(0u64, |t, i| t * plan.n[i] as u64 + c[i] as u64);
-    let seed = tile_seed(s.seed, index);
-    let (mut points, front, candidates) = if let Some(spec) = &s.field {
-        let start = super::radius_field::TileStart {
-            plan,
-            region,
-            grid,
-            halo,
-            seed,
+impl<const N: usize> Sampler<N> {
+    /// Runs one tile against the finished samples around it.
+    pub(super) fn run_tile(
+        &self,
+        plan: &Plan<N>,
+        given: &Given<N>,
+        job: Job<N>,
+        cancel: Option<&AtomicBool>,
+    ) -> Result<TileOut<N>> {
+        let c = &job.coords;
+        let tile = plan.tile_box(c);
+        let empty = TileOut {
+            key: job.key,
+            done: TileOutput::default(),
+            candidates: 0,
         };
-        super::radius_field::run_tile(s, spec, start, cancel)?
-    } else {
-        let Some(mut run) = Samples::start_tile(s, region, &grid, &halo, own, seed) else {
+        if !may_meet(&self.shape, &tile) {
             return Ok(empty);
+        }
+        // Candidates may go into the tile and up to GROW_R radii into the neighbours that
+        // come later, and samples up to ACTIVE_R radii into them grow on: the tile's front
+        // passes its edge as one grid's would, with no wall to pack a layer of samples against,
+        // and the later tile resumes growth from that front. Every sample placed is kept.
+        // Distances are in the plan's radius: r, or a field's r_max (the bigger-disks rule never
+        // reaches farther).
+        let r = plan.radius;
+        let region = Region::new(&tile, job.later_or_own.clone(), r);
+        // The halo: every finished sample within r of a candidate, and the parents within 2r
+        // of the tile that grow into it, plus a hair for rounding.
+        // Per side: as far as candidates may go there, plus r; at least 2r for the parents.
+        let reach = region.reach();
+        let side = |ext: f64| (ext + r).max(2.0 * r) * (1.0 + 1.0 / 512.0);
+        let lo: [f64; N] = core::array::from_fn(|i| tile.min[i] - side(reach[i][0]));
+        let hi: [f64; N] = core::array::from_fn(|i| tile.max[i] + side(reach[i][1]));
+        let grid = Aabb { min: lo, max: hi };
+        // Samples are stored in the domain's coordinates; on a periodic axis the image within
+        // the grid is taken (the grid is narrower than the period, so there is at most one).
+        let extent = plan.bounds.extent();
+        let mut halo = Vec::new();
+        for done in &job.before {
+            'point: for (p, &front) in done.points.iter().zip(&done.front) {
+                let mut q = *p;
+                for i in 0..N {
+                    if !(q[i] >= lo[i] && q[i] < hi[i]) && plan.periodic[i] {
+                        let up = q[i] + extent[i];
+                        let down = q[i] - extent[i];
+                        q[i] = if up >= lo[i] && up < hi[i] { up } else { down };
+                    }
+                    if !(q[i] >= lo[i] && q[i] < hi[i]) {
+                        continue 'point;
+                    }
+                }
+                halo.push((q, front));
+            }
+        }
+        given.later_around(plan, c, &job.later_or_own, &grid, &mut halo);
+        let own = given.in_tile(c);
+        let index = (0..N)
+            .rev()
+            .fold(0u64, |t, i| t * plan.n[i] as u64 + c[i] as u64);
+        let seed = tile_seed(self.seed, index);
+        let (mut points, front, candidates) = if let Some(spec) = &self.field {
+            let start = super::radius_field::TileStart {
+                plan,
+                region,
+                grid,
+                halo,
+                seed,
+            };
+            self.run_field_tile(spec, start, cancel)?
+        } else {
+            let Some(mut run) = Samples::start_tile(self, region, &grid, &halo, own, seed) else {
+                return Ok(empty);
+            };
+            drive(&mut run, None, cancel)?;
+            let (candidates, front) = (run.candidates(), run.front());
+            (run.into_points(), front, candidates)
         };
-        drive(&mut run, None, cancel)?;
-        let (candidates, front) = (run.candidates(), run.front());
-        (run.into_points(), front, candidates)
-    };
-    // Back into the domain's coordinates across a periodic seam.
-    for p in &mut points {
-        plan.wrap(p);
+        // Back into the domain's coordinates across a periodic seam.
+        for p in &mut points {
+            plan.wrap(p);
+        }
+        Ok(TileOut {
+            key: job.key,
+            done: TileOutput {
+                points,
+                front,
+                given: own.len(),
+            },
+            candidates,
+        })
     }
-    Ok(TileOut {
-        key: job.key,
-        done: TileOutput {
-            points,
-            front,
-            given: own.len(),
-        },
-        candidates,
-    })
 }

@@ -6,7 +6,6 @@
 //! count; the count is hit exactly.
 
 use super::super::{Progress, RunKind, Sampler};
-use super::{count_guess, plain};
 use crate::eliminate::eliminate;
 use crate::limits::STREAM_COUNT_FROM;
 use poisson_geom::domain::Aabb;
@@ -20,125 +19,127 @@ const ACCEPT: f64 = 0.025;
 /// Counting runs at most before the closest count above is taken.
 const MAX_RUNS: usize = 12;
 
-/// Whether `s`'s count streams: a count of [`STREAM_COUNT_FROM`] or more with nothing else
-/// wrapped (no progressive order, per-axis radii, initial points or radius field), whose run
-/// at the first radius tried is tiled.
-pub(in crate::sampler) fn streams<const N: usize>(s: &Sampler<N>) -> bool {
-    let Some(n) = s.count else {
-        return false;
-    };
-    if n < STREAM_COUNT_FROM
-        || s.progressive
-        || s.axis_radii.is_some()
-        || s.initial.is_some()
-        || s.field.is_some()
-    {
-        return false;
+impl<const N: usize> Sampler<N> {
+    /// Whether `s`'s count streams: a count of [`STREAM_COUNT_FROM`] or more with nothing else
+    /// wrapped (no progressive order, per-axis radii, initial points or radius field), whose run
+    /// at the first radius tried is tiled.
+    pub(in crate::sampler) fn count_streams(&self) -> bool {
+        let Some(n) = self.count else {
+            return false;
+        };
+        if n < STREAM_COUNT_FROM
+            || self.progressive
+            || self.axis_radii.is_some()
+            || self.initial.is_some()
+            || self.field.is_some()
+        {
+            return false;
+        }
+        let mut plain = self.plain();
+        plain.radius = self.count_guess(n, OVERSHOOT).0;
+        matches!(plain.run_kind(), Ok(RunKind::Tiled))
     }
-    let mut plain = plain(s);
-    plain.radius = count_guess(s, n, OVERSHOOT).0;
-    matches!(plain.run_kind(), Ok(RunKind::Tiled))
-}
 
-/// The streamed count of `n` samples (see the module): hands them to `sink` tile by tile;
-/// returns how many, the radius they keep and the runs made.
-///
-/// # Errors
-/// A count below 1, a radius that cannot run ([`Error::Parameter`], `count`), `sink`'s
-/// errors and [`Error::Cancelled`].
-pub(in crate::sampler) fn stream<const N: usize>(
-    s: &Sampler<N>,
-    n: usize,
-    sink: &mut dyn FnMut(&[[f64; N]]) -> Result<()>,
-    progress: &mut dyn FnMut(&Progress),
-    cancel: Option<&AtomicBool>,
-) -> Result<(usize, f64, usize)> {
-    if n == 0 {
-        return Err(Error::parameter_error("count", "must be at least 1, got 0"));
-    }
-    let (mut r, volume) = count_guess(s, n, OVERSHOOT);
-    let goal = n as f64 * (1.0 + OVERSHOOT);
-    let upto = (n as f64 * (1.0 + ACCEPT)).ceil() as usize;
-    let at = |r: f64| {
-        let mut p = plain(s);
-        p.radius = r;
-        p
-    };
-    // The largest radius known to give at least n (with its count), the smallest known to
-    // give fewer.
-    let (mut enough, mut short): (Option<(f64, usize)>, Option<f64>) = (None, None);
-    let mut runs = 0;
-    let (r, c) = loop {
-        let mut c = 0usize;
+    /// The streamed count of `n` samples (see the module): hands them to `sink` tile by tile;
+    /// returns how many, the radius they keep and the runs made.
+    ///
+    /// # Errors
+    /// A count below 1, a radius that cannot run ([`Error::Parameter`], `count`), `sink`'s
+    /// errors and [`Error::Cancelled`].
+    pub(in crate::sampler) fn stream_count(
+        &self,
+        n: usize,
+        sink: &mut dyn FnMut(&[[f64; N]]) -> Result<()>,
+        progress: &mut dyn FnMut(&Progress),
+        cancel: Option<&AtomicBool>,
+    ) -> Result<(usize, f64, usize)> {
+        if n == 0 {
+            return Err(Error::parameter_error("count", "must be at least 1, got 0"));
+        }
+        let (mut r, volume) = self.count_guess(n, OVERSHOOT);
+        let goal = n as f64 * (1.0 + OVERSHOOT);
+        let upto = (n as f64 * (1.0 + ACCEPT)).ceil() as usize;
+        let at = |r: f64| {
+            let mut p = self.plain();
+            p.radius = r;
+            p
+        };
+        // The largest radius known to give at least n (with its count), the smallest known to
+        // give fewer.
+        let (mut enough, mut short): (Option<(f64, usize)>, Option<f64>) = (None, None);
+        let mut runs = 0;
+        let (r, c) = loop {
+            let mut c = 0usize;
+            at(r)
+                .stream_with(
+                    |tile| {
+                        c += tile.len();
+                        Ok(())
+                    },
+                    &mut *progress,
+                    cancel,
+                )
+                .map_err(|e| cannot_run(e, n, r))?;
+            runs += 1;
+            if c >= n {
+                if c <= upto {
+                    break (r, c);
+                }
+                enough = Some(enough.map_or((r, c), |e| if r > e.0 { (r, c) } else { e }));
+            } else {
+                short = Some(short.map_or(r, |e: f64| e.min(r)));
+            }
+            // The count goes as r^-N: aim at the goal, inside the bracket known.
+            let f = libm::pow(c.max(1) as f64 / goal, 1.0 / N as f64).clamp(0.5, 2.0);
+            let mut next = r * f;
+            if let (Some((a, _)), Some(b)) = (enough, short) {
+                if b / a - 1.0 < 1e-9 {
+                    break (a, enough.map_or(0, |e| e.1));
+                }
+                if !(next > a && next < b) {
+                    next = (a * b).sqrt();
+                }
+            }
+            if runs >= MAX_RUNS {
+                match enough {
+                    Some(e) => break e,
+                    None => {
+                        return Err(Error::parameter_error(
+                            "count",
+                            format!("no radius found for {n} samples in {runs} runs"),
+                        ));
+                    }
+                }
+            }
+            r = next;
+        };
+        // The final run, the same as the counting run at r: each tile drops its share of the
+        // surplus, so the shares sum to it exactly.
+        let surplus = (c - n) as u128;
+        let total = c as u128;
+        let per_sample = volume / c as f64;
+        let (mut seen, mut handed) = (0u128, 0usize);
         at(r)
             .stream_with(
                 |tile| {
-                    c += tile.len();
-                    Ok(())
+                    let after = seen + tile.len() as u128;
+                    let drop = (after * surplus / total - seen * surplus / total) as usize;
+                    seen = after;
+                    if drop == 0 {
+                        handed += tile.len();
+                        return sink(tile);
+                    }
+                    let kept = trim(tile, drop, per_sample);
+                    handed += kept.len();
+                    sink(&kept)
                 },
                 &mut *progress,
                 cancel,
             )
             .map_err(|e| cannot_run(e, n, r))?;
-        runs += 1;
-        if c >= n {
-            if c <= upto {
-                break (r, c);
-            }
-            enough = Some(enough.map_or((r, c), |e| if r > e.0 { (r, c) } else { e }));
-        } else {
-            short = Some(short.map_or(r, |e: f64| e.min(r)));
-        }
-        // The count goes as r^-N: aim at the goal, inside the bracket known.
-        let f = libm::pow(c.max(1) as f64 / goal, 1.0 / N as f64).clamp(0.5, 2.0);
-        let mut next = r * f;
-        if let (Some((a, _)), Some(b)) = (enough, short) {
-            if b / a - 1.0 < 1e-9 {
-                break (a, enough.map_or(0, |e| e.1));
-            }
-            if !(next > a && next < b) {
-                next = (a * b).sqrt();
-            }
-        }
-        if runs >= MAX_RUNS {
-            match enough {
-                Some(e) => break e,
-                None => {
-                    return Err(Error::parameter_error(
-                        "count",
-                        format!("no radius found for {n} samples in {runs} runs"),
-                    ));
-                }
-            }
-        }
-        r = next;
-    };
-    // The final run, the same as the counting run at r: each tile drops its share of the
-    // surplus, so the shares sum to it exactly.
-    let surplus = (c - n) as u128;
-    let total = c as u128;
-    let per_sample = volume / c as f64;
-    let (mut seen, mut handed) = (0u128, 0usize);
-    at(r)
-        .stream_with(
-            |tile| {
-                let after = seen + tile.len() as u128;
-                let drop = (after * surplus / total - seen * surplus / total) as usize;
-                seen = after;
-                if drop == 0 {
-                    handed += tile.len();
-                    return sink(tile);
-                }
-                let kept = trim(tile, drop, per_sample);
-                handed += kept.len();
-                sink(&kept)
-            },
-            &mut *progress,
-            cancel,
-        )
-        .map_err(|e| cannot_run(e, n, r))?;
-    debug_assert_eq!(seen, total, "the final run repeats the counting run");
-    Ok((handed, r, runs + 1))
+        debug_assert_eq!(seen, total, "the final run repeats the counting run");
+        Ok((handed, r, runs + 1))
+    }
 }
 
 /// `tile` less its `drop` most crowded samples (weighted sample elimination among the
@@ -176,7 +177,6 @@ fn cannot_run(e: Error, n: usize, r: f64) -> Error {
 
 #[cfg(test)]
 mod tests {
-    use super::stream;
     use crate::sampler::Sampler;
 
     /// The streamed count hits the count exactly, keeps the radius, repeats itself, and is
@@ -191,18 +191,20 @@ mod tests {
             let run = |threads: usize| {
                 let mut pts = Vec::new();
                 let mut calls = 0;
-                let got = stream(
-                    &s.clone().with_threads(threads),
-                    n,
-                    &mut |t| {
-                        calls += 1;
-                        pts.extend_from_slice(t);
-                        Ok(())
-                    },
-                    &mut |_| {},
-                    None,
-                )
-                .unwrap();
+                let got = s
+                    .clone()
+                    .with_threads(threads)
+                    .stream_count(
+                        n,
+                        &mut |t| {
+                            calls += 1;
+                            pts.extend_from_slice(t);
+                            Ok(())
+                        },
+                        &mut |_| {},
+                        None,
+                    )
+                    .unwrap();
                 (pts, got, calls)
             };
             let (pts, got, calls) = run(1);

@@ -2,7 +2,7 @@
 //! `tiled.rs`): its level grids over the tile and its halo, the region its candidates may
 //! reach, and the checks of what a tiled field run holds at once.
 
-use super::{FieldSpec, Run, expected_samples, over, validate};
+use super::{FieldSpec, Run};
 use crate::sampler::drive::drive;
 use crate::sampler::levels::{Levels, Near};
 use crate::sampler::run::TILE_FIRST_TRIES;
@@ -37,102 +37,104 @@ pub(in crate::sampler) struct TileStart<'a, const N: usize> {
     pub(in crate::sampler) seed: u64,
 }
 
-/// What a tiled field run holds at once: with `plan`, streamed, the rows in flight and the
-/// two around them; without, the whole set in memory ([`Sampler::generate`]).
-///
-/// # Errors
-/// The field's parameter errors, and `r_min` named where that is over the budget.
-pub(in crate::sampler) fn check_tiled<const N: usize>(
-    s: &Sampler<N>,
-    spec: &FieldSpec<N>,
-    plan: Option<&Plan<N>>,
-) -> Result<()> {
-    let est = expected_samples(s, spec, &validate(s, spec)?)?;
-    let (held, what) = match plan {
-        Some(p) => (
-            est / p.n[N - 1] as f64 * (WINDOW_ROWS + 2) as f64 * (16 * N + 64) as f64,
-            "rows of tiles held while streaming",
-        ),
-        None => (
-            est * (8 * N) as f64,
-            "samples held in memory (stream them instead)",
-        ),
-    };
-    if held > s.budget as f64 {
-        return Err(over(s, spec, held, what));
+impl<const N: usize> Sampler<N> {
+    /// What a tiled field run holds at once: with `plan`, streamed, the rows in flight and the
+    /// two around them; without, the whole set in memory ([`Sampler::generate`]).
+    ///
+    /// # Errors
+    /// The field's parameter errors, and `r_min` named where that is over the budget.
+    pub(in crate::sampler) fn check_field_tiled(
+        &self,
+        spec: &FieldSpec<N>,
+        plan: Option<&Plan<N>>,
+    ) -> Result<()> {
+        let est = self.expected_field_samples(spec, &self.validate_field(spec)?)?;
+        let (held, what) = match plan {
+            Some(p) => (
+                est / p.n[N - 1] as f64 * (WINDOW_ROWS + 2) as f64 * (16 * N + 64) as f64,
+                "rows of tiles held while streaming",
+            ),
+            None => (
+                est * (8 * N) as f64,
+                "samples held in memory (stream them instead)",
+            ),
+        };
+        if held > self.budget as f64 {
+            return Err(self.field_over(spec, held, what));
+        }
+        Ok(())
     }
-    Ok(())
-}
 
-/// Runs one tile of a tiled field run; returns its samples (the halo's left out), which of
-/// them are its front, and the candidates tested.
-///
-/// # Errors
-/// The field's errors (a radius out of its range) and [`crate::Error::Cancelled`].
-pub(in crate::sampler) fn run_tile<const N: usize>(
-    s: &Sampler<N>,
-    spec: &FieldSpec<N>,
-    start: TileStart<'_, N>,
-    cancel: Option<&AtomicBool>,
-) -> Result<(Vec<[f64; N]>, Vec<bool>, u64)> {
-    let TileStart {
-        plan,
-        region,
-        grid,
-        halo,
-        seed,
-    } = start;
-    let tile = region.tile;
-    let b = &plan.bounds;
-    // First samples and darts go into the tile's part of the bounds.
-    let draw = Aabb {
-        min: core::array::from_fn(|i| tile.min[i].max(b.min[i])),
-        max: core::array::from_fn(|i| tile.max[i].min(b.max[i])),
-    };
-    let lv = Levels::new(&grid, [false; N], spec.r_min, spec.r_max, TILE_DENSE_CELLS);
-    let mut run = Run {
-        s,
-        spec,
-        bounds: draw,
-        per_sample: lv.bytes_per_sample(),
-        lv,
-        shell: ShellBuffer::new(1.0, Rng::new(Rng::new(seed).next_u64())),
-        rng: Rng::new(seed),
-        active: Vec::new(),
-        candidates: 0,
-        near: Near::default(),
-        gather: true,
-        max_samples: f64::INFINITY,
-        grid_bytes: 0.0,
-        tile: Some(TileArea {
+    /// Runs one tile of a tiled field run; returns its samples (the halo's left out), which of
+    /// them are its front, and the candidates tested.
+    ///
+    /// # Errors
+    /// The field's errors (a radius out of its range) and [`crate::Error::Cancelled`].
+    pub(in crate::sampler) fn run_field_tile(
+        &self,
+        spec: &FieldSpec<N>,
+        start: TileStart<'_, N>,
+        cancel: Option<&AtomicBool>,
+    ) -> Result<(Vec<[f64; N]>, Vec<bool>, u64)> {
+        let TileStart {
             plan,
             region,
-            halo: halo.len(),
-        }),
-    };
-    // The earlier tiles' fronts in this tile grow on into it.
-    for (p, front) in &halo {
-        let r = spec.at(&run.image(p))?;
-        let idx = run.lv.insert(*p, r);
-        if *front && s.algorithm != Algorithm::Dart && tile.contains(p) {
-            run.active.push(idx as u32);
+            grid,
+            halo,
+            seed,
+        } = start;
+        let tile = region.tile;
+        let b = &plan.bounds;
+        // First samples and darts go into the tile's part of the bounds.
+        let draw = Aabb {
+            min: core::array::from_fn(|i| tile.min[i].max(b.min[i])),
+            max: core::array::from_fn(|i| tile.max[i].min(b.max[i])),
+        };
+        let lv = Levels::new(&grid, [false; N], spec.r_min, spec.r_max, TILE_DENSE_CELLS);
+        let mut run = Run {
+            s: self,
+            spec,
+            bounds: draw,
+            per_sample: lv.bytes_per_sample(),
+            lv,
+            shell: ShellBuffer::new(1.0, Rng::new(Rng::new(seed).next_u64())),
+            rng: Rng::new(seed),
+            active: Vec::new(),
+            candidates: 0,
+            near: Near::default(),
+            gather: true,
+            max_samples: f64::INFINITY,
+            grid_bytes: 0.0,
+            tile: Some(TileArea {
+                plan,
+                region,
+                halo: halo.len(),
+            }),
+        };
+        // The earlier tiles' fronts in this tile grow on into it.
+        for (p, front) in &halo {
+            let r = spec.at(&run.image(p))?;
+            let idx = run.lv.insert(*p, r);
+            if *front && self.algorithm != Algorithm::Dart && tile.contains(p) {
+                run.active.push(idx as u32);
+            }
         }
+        // A tile no front reaches starts from a dart, if one finds room.
+        let mut started = !run.active.is_empty();
+        let mut tries = 0;
+        while !started && tries < TILE_FIRST_TRIES {
+            let p = run.uniform_in_bounds();
+            started = run.try_place(p, None)?.is_some();
+            tries += 1;
+        }
+        if started {
+            drive(&mut run, None, cancel)?;
+        }
+        let region = run.tile.as_ref().map(|t| &t.region);
+        let (points, front) = run.lv.entries[halo.len()..]
+            .iter()
+            .map(|(p, _)| (*p, region.is_some_and(|r| !r.grows(p))))
+            .unzip();
+        Ok((points, front, run.candidates))
     }
-    // A tile no front reaches starts from a dart, if one finds room.
-    let mut started = !run.active.is_empty();
-    let mut tries = 0;
-    while !started && tries < TILE_FIRST_TRIES {
-        let p = run.uniform_in_bounds();
-        started = run.try_place(p, None)?.is_some();
-        tries += 1;
-    }
-    if started {
-        drive(&mut run, None, cancel)?;
-    }
-    let region = run.tile.as_ref().map(|t| &t.region);
-    let (points, front) = run.lv.entries[halo.len()..]
-        .iter()
-        .map(|(p, _)| (*p, region.is_some_and(|r| !r.grows(p))))
-        .unzip();
-    Ok((points, front, run.candidates))
 }
