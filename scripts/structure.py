@@ -597,8 +597,8 @@ def check_issue_45(meta, sources):
         # (name, pattern, where, the most allowed, enforced: met and held from then on)
         ("front ends plan or run the GPU themselves (poisson-run does)", r"plan_dyn\(|phase_plan\(|phases::(?:generate|run)\(|check_limits\(", fronts, 0, True),
         ("`Algorithm::Phases` in the front ends (poisson_run::GPU_ALGORITHM)", r"Algorithm::Phases", fronts, 0, True),
-        ("`WithSampler`/`WithDim` visitor impls", r"impl\b[^{;]*\b(?:WithSampler|WithDim)\b[^{;]* for\b", ["crates"], 1, False),
-        ("placeholder radii", r"min_radius\(\)\.unwrap_or\(1\.0\)|Spacing::Radius\(1\.0\)", ["crates"], 0, False),
+        ("`WithSampler`/`WithDim` visitor impls", r"impl\b[^{;]*\b(?:WithSampler|WithDim)\b[^{;]* for\b", ["crates"], 1, True),
+        ("placeholder radii", r"radius\(\)\.unwrap_or\(1\.0\)|Spacing::Radius\(1\.0\)", ["crates"], 0, True),
         ("free functions taking `s: &Sampler<N>` (methods of `Sampler` instead)", r"(?m)^(?:pub(?:\([^)]*\))? )?fn \w+(?:<[^>]*>)?\(\s*s: &Sampler<N>", ["crates"], 5, True),
         ("Python: `k: int = 30`", r"k: int = 30", ["crates/python/python"], 1, True),
         ("Python: `Dict[str, Any]` in _core.pyi", r"Dict\[str, Any\]", ["crates/python/python/poisson_lab/_core.pyi"], 0, True),

@@ -1,8 +1,8 @@
 //! The surface renderer on lavapipe: a sampled mesh against its golden, and the depth test
 //! that hides samples behind the surface.
 
-use poisson_core::Spacing;
 use poisson_core::mesh::MeshSampler;
+use poisson_core::{Params, Spacing};
 use poisson_gpu::Theme;
 use poisson_gpu::render::surface::{Camera, SurfaceOptions, SurfaceRenderer};
 
@@ -15,9 +15,9 @@ fn a_sampled_mesh_matches_its_golden() {
     };
     let bytes = std::fs::read(BUNNY).expect("the built-in mesh");
     let mesh = poisson_io::read_mesh(&bytes, BUNNY).expect("a mesh");
-    let set = MeshSampler::new(&mesh, Spacing::Radius(0.05))
-        .with_seed(1)
-        .generate()
+    let params = Params::surface(Spacing::Radius(0.05)).with_seed(1);
+    let set = MeshSampler::new(&mesh, &params)
+        .and_then(|s| s.generate())
         .expect("a set");
     let b = mesh.bounds();
     let opts = SurfaceOptions {

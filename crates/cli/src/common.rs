@@ -19,17 +19,16 @@ pub fn timed(params: &Params) -> Result<(PointSet, f64)> {
     Ok((set, secs))
 }
 
-/// [`timed_counted`] with the parameters as achieved ([`Params::achieved`]): under `--count`
-/// the searched radius, which every later use of the radius must see.
+/// [`timed_counted`] with the parameters as achieved (the run's outcome's spacing,
+/// [`poisson_core::Spacing::achieved`]): under `--count` the searched radius, which every
+/// later use of the radius must see.
 ///
 /// # Errors
 /// The core's errors, named by their flags.
 pub fn timed_achieved(params: &Params) -> Result<(PointSet, Params, f64)> {
     let (set, got, secs) = timed_counted(params)?;
-    if params.count().is_none() {
-        return Ok((set, params.clone(), secs));
-    }
-    Ok((set, params.achieved(&got), secs))
+    let achieved = params.spacing().achieved(&got);
+    Ok((set, params.clone().with_spacing(achieved), secs))
 }
 
 /// [`timed`] that also reports what the run achieved (the searched radius of `--count`).

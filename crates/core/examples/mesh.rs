@@ -11,8 +11,8 @@ mod common;
 #[path = "../tests/shapes/mod.rs"]
 mod shapes;
 
-use poisson_core::Spacing;
 use poisson_core::mesh::{Mesh, MeshSampler};
+use poisson_core::{Params, PointSet, Spacing};
 use std::time::Instant;
 
 fn main() {
@@ -36,9 +36,10 @@ fn main() {
     let args_k = std::env::var("MESH_K").ok().and_then(|k| k.parse().ok());
     for k in args_k.map_or(vec![10, 30], |k| vec![k]) {
         for threads in [1, 2] {
-            let sampler = MeshSampler::new(&mesh, Spacing::Radius(r))
+            let params = Params::surface(Spacing::Radius(r))
                 .with_k(k)
                 .with_threads(threads);
+            let sampler = MeshSampler::new(&mesh, &params).expect("a surface's description");
             let mut times = Vec::new();
             let mut set = None;
             for _ in 0..5 {
@@ -61,17 +62,18 @@ fn main() {
             );
         }
     }
-    let set = MeshSampler::new(&mesh, Spacing::Radius(r))
-        .with_threads(1)
-        .generate()
+    let one = Params::surface(Spacing::Radius(r)).with_threads(1);
+    let set = MeshSampler::new(&mesh, &one)
+        .and_then(|s| s.generate())
         .expect("the run");
     let mut times = Vec::new();
     for _ in 0..3 {
         let t0 = Instant::now();
-        let again = MeshSampler::new(&mesh, Spacing::Radius(r))
-            .with_threads(1)
-            .with_initial(set.points.clone())
-            .generate()
+        let given = one
+            .clone()
+            .with_initial(Some(PointSet::from_points(&set.points)));
+        let again = MeshSampler::new(&mesh, &given)
+            .and_then(|s| s.generate())
             .expect("the run from initial points");
         times.push(t0.elapsed().as_secs_f64());
         assert!(again.points.len() >= set.points.len());
@@ -104,9 +106,8 @@ fn shapes_table() {
     println!("|---|---|---|---|---|---|---|---|");
     for (name, (v, t), r) in cases {
         let mesh = Mesh::new(v, t).expect("a mesh");
-        let set = MeshSampler::new(&mesh, Spacing::Radius(r))
-            .with_seed(1)
-            .generate()
+        let set = MeshSampler::new(&mesh, &Params::surface(Spacing::Radius(r)).with_seed(1))
+            .and_then(|s| s.generate())
             .expect("a set");
         let st = poisson_measure::mesh_stats(&mesh, &set.points, r, 40 * set.points.len())
             .expect("the measures");

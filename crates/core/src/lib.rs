@@ -35,7 +35,6 @@
 mod achieved;
 mod dispatch;
 mod eliminate;
-pub mod field;
 mod grid;
 pub mod limits;
 pub mod mesh;
@@ -47,6 +46,9 @@ mod sampler;
 mod spacing;
 pub mod tiles;
 
+/// Radius fields (in poisson-geom: they need no sampler), at the path they have always had.
+pub use poisson_geom::field;
+
 pub use achieved::Achieved;
 pub use dispatch::{WithDim, with_dim};
 pub use params::{Params, Resources, ShapeKind};
@@ -56,6 +58,6 @@ pub use poisson_geom::error::{Error, Result};
 pub use poisson_geom::pointset::PointSet;
 pub use poisson_geom::polygon::Polygon;
 pub use poisson_geom::rng::Rng;
-pub use runtime::{AnySampler, FlatSamples};
+pub use runtime::{AnySampler, FieldGrid, FlatSamples};
 pub use sampler::{Algorithm, Counted, Levels, Progress, RunKind, Sampler, Samples};
 pub use spacing::Spacing;

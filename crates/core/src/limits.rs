@@ -7,9 +7,15 @@ use poisson_geom::error::{Error, Result};
 pub const MAX_DIM: usize = 12;
 /// Default number of candidates per active sample (Bridson 2007).
 pub const DEFAULT_K: usize = 30;
+/// Darts per sample placed at which a run on a mesh's surface stops unless told otherwise
+/// (its `k`, [`Params::surface`](crate::Params::surface)). On a sphere of 1e5 triangles at
+/// 9e4 samples (`cargo run --release -p poisson-core --example mesh`), 10 gives rho 0.695 and
+/// a largest gap of 1.41 r in 0.17-0.32 s on one thread; 30 gives rho 0.732 and 1.23 r in
+/// 0.52-1.1 s (two runs). Ten clears rho 0.65 with room, at a third of the cost.
+pub const DEFAULT_DARTS_PER_SAMPLE: usize = 10;
 /// The exponent a radius field's value is raised to unless another is given
 /// ([`RadiusMap`](crate::field::RadiusMap): `r = r_min + (r_max - r_min) * v^gamma`).
-pub const DEFAULT_GAMMA: f64 = 1.0;
+pub use poisson_geom::field::DEFAULT_GAMMA;
 /// Default memory budget for one run: 4 GiB.
 pub const DEFAULT_MEMORY_BUDGET: u64 = 4 << 30;
 /// The surface variant places candidates at `r * (1 + SURFACE_EPS)` (Roberts 2019).

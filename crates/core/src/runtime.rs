@@ -6,9 +6,10 @@
 
 use crate::achieved::Achieved;
 use crate::phases::PhasePlan;
-use crate::sampler::{Progress, RunKind, Sampler, Samples, TileGraph};
+use crate::sampler::{Levels, Progress, RunKind, Sampler, Samples, TileGraph};
 use crate::tiles::DynTileGraph;
-use poisson_geom::error::Result;
+use poisson_geom::domain::Aabb;
+use poisson_geom::error::{Error, Result};
 use poisson_geom::pointset::PointSet;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -83,6 +84,46 @@ pub trait AnySampler: Send + Sync + std::fmt::Debug {
     /// # Errors
     /// As [`TileGraph::new`].
     fn tile_graph(&self) -> Result<Option<DynTileGraph>>;
+
+    /// Empty [`Levels`] over the box `lo..hi` (one bound per axis) with this sampler's
+    /// periodic axes, for radii in `[r_min, r_max]`: the grid that tests a radius field's
+    /// bigger-disks rule, for a measure of a set made under one.
+    ///
+    /// # Errors
+    /// [`Error::DimensionMismatch`] for bounds that are not one per axis.
+    fn field_grid(
+        &self,
+        lo: &[f64],
+        hi: &[f64],
+        r_min: f64,
+        r_max: f64,
+        dense_cells: f64,
+    ) -> Result<Box<dyn FieldGrid>>;
+}
+
+/// [`Levels`] in a runtime dimension ([`AnySampler::field_grid`]): points are slices of the
+/// grid's dimension.
+pub trait FieldGrid: Send {
+    /// Adds `p` with radius `r` ([`Levels::insert`]).
+    fn insert(&mut self, p: &[f64], r: f64);
+    /// Whether a sample at `p` with radius `r` conflicts with one held ([`Levels::conflicts`]).
+    fn conflicts(&self, p: &[f64], r: f64) -> bool;
+    /// The held samples `p` conflicts with ([`Levels::count_conflicts`]).
+    fn count_conflicts(&self, p: &[f64], r: f64) -> u64;
+}
+
+impl<const N: usize> FieldGrid for Levels<N> {
+    fn insert(&mut self, p: &[f64], r: f64) {
+        Levels::insert(self, core::array::from_fn(|i| p[i]), r);
+    }
+
+    fn conflicts(&self, p: &[f64], r: f64) -> bool {
+        Levels::conflicts(self, &core::array::from_fn(|i| p[i]), r)
+    }
+
+    fn count_conflicts(&self, p: &[f64], r: f64) -> u64 {
+        Levels::count_conflicts(self, &core::array::from_fn(|i| p[i]), r)
+    }
 }
 
 /// A lazy run of any dimension ([`AnySampler::iter`]).
@@ -161,5 +202,28 @@ impl<const N: usize> AnySampler for Sampler<N> {
 
     fn tile_graph(&self) -> Result<Option<DynTileGraph>> {
         Ok(TileGraph::new(self)?.map(DynTileGraph::from_graph))
+    }
+
+    fn field_grid(
+        &self,
+        lo: &[f64],
+        hi: &[f64],
+        r_min: f64,
+        r_max: f64,
+        dense_cells: f64,
+    ) -> Result<Box<dyn FieldGrid>> {
+        if lo.len() != N || hi.len() != N {
+            return Err(Error::DimensionMismatch {
+                what: "a field grid's bounds",
+                expected: N,
+                got: lo.len().min(hi.len()),
+            });
+        }
+        let bounds = Aabb::new(
+            core::array::from_fn(|i| lo[i]),
+            core::array::from_fn(|i| hi[i]),
+        );
+        let levels = Levels::new(&bounds, self.periodic(), r_min, r_max, dense_cells);
+        Ok(Box::new(levels))
     }
 }

@@ -1,8 +1,8 @@
 //! Poisson-disk sets on triangle meshes: exact in 3D, on the surface, area-true, full, and the
 //! same bits for any thread count.
 
-use poisson_core::Spacing;
 use poisson_core::mesh::{Mesh, MeshSampler, MeshSamples};
+use poisson_core::{Params, PointSet, Spacing};
 
 mod shapes;
 use shapes::{Soup, cube, fold, graded_columns, lin, sheet, sphere, torus, two_parts};
@@ -11,9 +11,17 @@ fn mesh(soup: Soup) -> Mesh {
     Mesh::new(soup.0, soup.1).expect("a valid mesh")
 }
 
+/// The description of a run on a surface at this spacing (k: the surface's default).
+fn on(spacing: Spacing) -> Params {
+    Params::surface(spacing)
+}
+
+fn sampler<'m>(mesh: &'m Mesh, params: &Params) -> MeshSampler<'m> {
+    MeshSampler::new(mesh, params).expect("a description a surface takes")
+}
+
 fn sample(mesh: &Mesh, r: f64, seed: u64) -> MeshSamples {
-    MeshSampler::new(mesh, Spacing::Radius(r))
-        .with_seed(seed)
+    sampler(mesh, &on(Spacing::Radius(r)).with_seed(seed))
         .generate()
         .expect("a run")
 }
@@ -156,8 +164,7 @@ fn a_million_triangles_are_exact() {
     let m = mesh(sphere(1.0, 500, 1000));
     assert!(m.triangles().len() >= 1_000_000);
     let r = 0.02;
-    let set = MeshSampler::new(&m, Spacing::Radius(r))
-        .with_threads(2)
+    let set = sampler(&m, &on(Spacing::Radius(r)).with_threads(2))
         .generate()
         .unwrap();
     check_exact(&m, &set, r);
@@ -167,16 +174,20 @@ fn a_million_triangles_are_exact() {
 #[test]
 fn any_thread_count_gives_the_same_bits() {
     let m = mesh(torus(1.0, 0.4, 40, 20));
-    let one = MeshSampler::new(&m, Spacing::Radius(0.02)).with_seed(8);
-    let a = one.clone().with_threads(1).generate().unwrap();
+    let one = on(Spacing::Radius(0.02)).with_seed(8);
+    let a = sampler(&m, &one.clone().with_threads(1))
+        .generate()
+        .unwrap();
     for t in [2, 3, 8] {
         assert_eq!(
             a,
-            one.clone().with_threads(t).generate().unwrap(),
+            sampler(&m, &one.clone().with_threads(t))
+                .generate()
+                .unwrap(),
             "{t} threads"
         );
     }
-    let other = one.with_seed(9).generate().unwrap();
+    let other = sampler(&m, &one.with_seed(9)).generate().unwrap();
     assert_ne!(a.points, other.points);
 }
 
@@ -184,7 +195,7 @@ fn any_thread_count_gives_the_same_bits() {
 fn a_count_is_exact_and_keeps_the_distance() {
     let m = mesh(sphere(1.0, 40, 80));
     for n in [50, 1000, 20_000] {
-        let set = MeshSampler::new(&m, Spacing::Count(n)).generate().unwrap();
+        let set = sampler(&m, &on(Spacing::Count(n))).generate().unwrap();
         assert_eq!(set.points.len(), n);
         assert!(min_d2(&set.points, set.radius) >= set.radius * set.radius);
         assert!(
@@ -200,11 +211,11 @@ fn vertex_radii_and_position_fields_set_the_density() {
     let m = mesh(sheet(&lin(0.0, 1.0, 10), &lin(0.0, 1.0, 10), 0.0));
     // Per vertex: 0.01 at x = 0 up to 0.03 at x = 1.
     let radii: Vec<f64> = m.vertices().iter().map(|p| 0.01 + 0.02 * p[0]).collect();
-    let by_vertex = MeshSampler::new(&m, Spacing::Radius(1.0))
-        .with_vertex_radii(radii)
+    let by_vertex = sampler(&m, &on(Spacing::VertexRadii(radii)))
         .generate()
         .unwrap();
-    let by_position = MeshSampler::new(&m, Spacing::Radius(1.0))
+    // A field of the library's own replaces the spacing's radius.
+    let by_position = sampler(&m, &on(Spacing::Radius(0.02)))
         .with_radius_field(|p: &[f64; 3]| 0.01 + 0.02 * p[0], 0.01, 0.03)
         .generate()
         .unwrap();
@@ -231,14 +242,14 @@ fn vertex_radii_and_position_fields_set_the_density() {
 fn initial_points_are_kept_and_respected() {
     let m = mesh(cube());
     let initial = vec![[0.5, 0.5, 0.0], [0.0, 0.25, 0.75], [1.0, 1.0, 1.0]];
-    let set = MeshSampler::new(&m, Spacing::Radius(0.1))
-        .with_initial(initial.clone())
+    let given = Some(PointSet::from_points(&initial));
+    let set = sampler(&m, &on(Spacing::Radius(0.1)).with_initial(given))
         .generate()
         .unwrap();
     assert_eq!(&set.points[..3], &initial[..]);
     assert!(min_d2(&set.points, 0.1) >= 0.01);
-    let off = MeshSampler::new(&m, Spacing::Radius(0.1))
-        .with_initial(vec![[0.5, 0.5, 0.5]])
+    let outside = Some(PointSet::from_points(&[[0.5, 0.5, 0.5]]));
+    let off = sampler(&m, &on(Spacing::Radius(0.1)).with_initial(outside))
         .generate()
         .unwrap_err();
     assert!(off.to_string().contains("initial point 0"), "{off}");
@@ -285,33 +296,38 @@ fn hard_meshes_stay_exact() {
         vec![[0, 1, 2]],
     )
     .expect("a mesh");
-    let err = MeshSampler::new(&thread, Spacing::Radius(1e-3))
-        .with_memory_budget(64 << 20)
-        .generate()
-        .expect_err("over the budget");
+    let err = sampler(
+        &thread,
+        &on(Spacing::Radius(1e-3)).with_memory_budget(64 << 20),
+    )
+    .generate()
+    .expect_err("over the budget");
     assert!(err.to_string().contains("memory budget"), "{err}");
+}
+
+fn gradient() -> poisson_core::field::Density {
+    poisson_core::field::Density {
+        source: poisson_core::field::DensitySource::Gradient { axis: 0 },
+        map: poisson_core::field::RadiusMap::new(0.05, 0.1),
+    }
 }
 
 #[test]
 fn bad_input_is_refused_with_its_name() {
     let m = mesh(cube());
     let err = |s: MeshSampler| s.generate().unwrap_err().to_string();
-    assert!(err(MeshSampler::new(&m, Spacing::Radius(-1.0))).contains("radius"));
-    assert!(err(MeshSampler::new(&m, Spacing::Radius(1e-9))).contains("memory budget"));
-    assert!(err(MeshSampler::new(&m, Spacing::AxisRadii(vec![0.1; 3]))).contains("per-axis"));
-    assert!(err(MeshSampler::new(&m, Spacing::Radius(0.1)).with_k(0)).contains("k must"));
+    let of = |spacing| sampler(&m, &on(spacing));
+    assert!(err(of(Spacing::Radius(-1.0))).contains("radius"));
+    assert!(err(of(Spacing::Radius(1e-9))).contains("memory budget"));
+    assert!(err(of(Spacing::AxisRadii(vec![0.1; 3]))).contains("per-axis"));
+    assert!(err(sampler(&m, &on(Spacing::Radius(0.1)).with_k(0))).contains("k must"));
+    assert!(err(of(Spacing::VertexRadii(vec![0.1; 3]))).contains("vertex_radii"));
+    assert!(err(of(Spacing::Field(gradient()).counted(9))).contains("count"));
+    let flat = Some(PointSet::from_points(&[[0.5, 0.5]]));
+    let e = MeshSampler::new(&m, &on(Spacing::Radius(0.1)).with_initial(flat)).unwrap_err();
+    assert!(e.to_string().contains("initial"), "{e}");
     assert!(
-        err(MeshSampler::new(&m, Spacing::Radius(0.1)).with_vertex_radii(vec![0.1; 3]))
-            .contains("vertex_radii")
-    );
-    assert!(
-        err(
-            MeshSampler::new(&m, Spacing::Radius(0.1)).with_radius_field(
-                |_: &[f64; 3]| 0.5,
-                0.1,
-                0.2
-            )
-        )
-        .contains("radius_field")
+        err(of(Spacing::Radius(0.1)).with_radius_field(|_: &[f64; 3]| 0.5, 0.1, 0.2))
+            .contains("radius_field")
     );
 }

@@ -4,7 +4,8 @@
 //! samples: the domains ([`domain`]: `Aabb`, `Ball`, `Shape` and the `Domain` trait), exact
 //! polygons with holes ([`polygon`]: containment and edges by exact orientation predicates),
 //! triangle meshes with their closest points ([`mesh`]), the error type whose every variant
-//! names its parameter ([`error`]), the random stream ([`rng`]: xoshiro256++, Lemire's
+//! names its parameter ([`error`]), radius fields, the minimum distance as a function of
+//! position ([`field`]: pictures' luminance, gradients, closures), the random stream ([`rng`]: xoshiro256++, Lemire's
 //! bounded integers), point sets ([`pointset`]) and the densest packings ([`packing`]), the
 //! cells that index polygons and meshes ([`cells`]) and the range of scales a distance test
 //! keeps exact ([`scale`]). `poisson-core` re-exports each at its root, so `poisson_core::Aabb`
@@ -20,6 +21,7 @@
 pub mod cells;
 pub mod domain;
 pub mod error;
+pub mod field;
 pub mod mesh;
 pub mod packing;
 pub mod pointset;

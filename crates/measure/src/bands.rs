@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use crate::cover::covering_radius_2d;
 use crate::metrics::{count_close_pairs, coverage_counts, min_distance, rho};
 use crate::stats::{Stats, check_dim, check_domain, stats};
-use poisson_core::{Aabb, Error, Params, Result, Shape, ShapeKind, limits::check_radius};
+use poisson_core::{Aabb, Error, Params, Result, Shape, ShapeKind};
 use poisson_io::{Format, NpyLayout, npy_layout, npy_value, read_npy_head};
 
 /// Bytes a point costs while its band is measured, besides its coordinates: the grids of the
@@ -121,7 +121,7 @@ fn check(params: &Params, dim: usize) -> Result<()> {
     if !params.axis_radii().is_empty() {
         return refuse("radius", "per-axis radii");
     }
-    check_radius(params.radius())?;
+    crate::stats::measured_radius(params)?;
     check_domain(params)
 }
 
@@ -267,7 +267,8 @@ pub fn band_edges(params: &Params, rows: usize, dim: usize) -> Option<(Vec<f64>,
     }
     let bounds = params.bounds();
     let (lo, hi) = bounds.first().copied().unwrap_or((0.0, 1.0));
-    let halo = 2.0 * params.radius();
+    // A count's parameters name no radius: they are refused whole, by `stats`.
+    let halo = 2.0 * params.radius()?;
     // Each band at least a halo wide, so a halo holds points of the next band only.
     let most = ((hi - lo) / halo).floor().max(1.0) as usize;
     let bands = usize::try_from(wanted)
@@ -319,7 +320,7 @@ pub fn measure_band(
 ) -> Result<BandPart> {
     check(params, dim)?;
     let bounds = params.bounds();
-    let r = params.radius();
+    let r = crate::stats::measured_radius(params)?;
     let mut ahead = own;
     ahead.extend_from_slice(right);
     // A pair is counted in the band of its left point: its own pairs and those reaching
@@ -367,7 +368,8 @@ pub fn merge_bands(
     count: usize,
     halo: f64,
 ) -> Stats {
-    let r = params.radius();
+    // Each part was measured by `measure_band`, which refuses parameters without a radius.
+    let r = params.radius().unwrap_or_default();
     let (mut pairs, mut min_d, mut inside, mut far) = (0u64, None::<f64>, 0usize, 0usize);
     let box_2d = dim == 2 && params.shape_kind() == ShapeKind::Box;
     let mut cover = Some(0.0f64);

@@ -3,7 +3,7 @@
 //! the field.
 
 use poisson_core::field::check_radii;
-use poisson_core::{Aabb, Error, Levels, Params, Result, Rng, WithDim, with_dim};
+use poisson_core::{Error, Params, Result, Rng};
 
 /// Measures of a set against its radius field ([`crate::stats()`] with [`Params::density`]).
 #[derive(Debug, Clone, PartialEq)]
@@ -47,72 +47,55 @@ pub(crate) struct FieldMeasure {
 }
 
 /// Measures `coords` (`dim` per point) against the density of `params` with `probes` random
-/// probes.
+/// probes, in the dimension of `params` (its sampler's [`FieldGrid`](poisson_core::FieldGrid), the one runtime-dimension
+/// entry: no visitor here).
 pub(crate) fn measure(coords: &[f64], params: &Params, probes: usize) -> Result<FieldMeasure> {
-    struct Measure<'a>(&'a [f64], &'a Params, usize);
-    impl WithDim for Measure<'_> {
-        type Output = Result<FieldMeasure>;
-        fn run<const N: usize>(self) -> Self::Output {
-            measure_n::<N>(self.0, self.1, self.2)
-        }
-    }
-    with_dim(params.dim(), Measure(coords, params, probes))?
-}
-
-fn measure_n<const N: usize>(
-    coords: &[f64],
-    params: &Params,
-    probes: usize,
-) -> Result<FieldMeasure> {
     let Some(density) = params.density() else {
         return Err(Error::parameter_error("density", "is required here"));
     };
     density.map.validate()?;
     let (r_min, r_max) = (density.map.r_min, density.map.r_max);
     check_radii(r_min, r_max)?;
+    let dim = params.dim();
     let b = params.bounds();
-    let bounds = Aabb::<N>::new(
-        core::array::from_fn(|i| b[i].0),
-        core::array::from_fn(|i| b[i].1),
-    );
     let radius = |p: &[f64]| -> Result<f64> {
         let r = params.radius_at(p).ok_or(Error::DimensionMismatch {
             what: "a density image",
             expected: 2,
-            got: N,
+            got: dim,
         })?;
         Ok(r)
     };
-    let points: Vec<[f64; N]> = coords
-        .chunks_exact(N)
-        .map(|c| core::array::from_fn(|i| c[i]))
-        .collect();
+    let points: Vec<&[f64]> = coords.chunks_exact(dim).collect();
     // The level grids cover the points too, wherever they lie.
-    let mut grid_box = bounds;
-    for p in &points {
-        for i in 0..N {
-            if !params.periodic() {
-                grid_box.min[i] = grid_box.min[i].min(p[i]);
-                grid_box.max[i] = grid_box.max[i].max(p[i] + r_min);
+    let (mut lo_box, mut hi_box): (Vec<f64>, Vec<f64>) = b.iter().copied().unzip();
+    if !params.periodic() {
+        for p in &points {
+            for i in 0..dim {
+                lo_box[i] = lo_box[i].min(p[i]);
+                hi_box[i] = hi_box[i].max(p[i] + r_min);
             }
         }
     }
-    let mut levels = Levels::new(&grid_box, [params.periodic(); N], r_min, r_max, 64e6);
+    let mut levels = params
+        .build()?
+        .field_grid(&lo_box, &hi_box, r_min, r_max, 64e6)?;
     let (mut pairs, mut lo, mut hi) = (0u64, f64::INFINITY, 0.0f64);
-    let mut radii = Vec::with_capacity(points.len());
     for p in &points {
         let r = radius(p)?;
         lo = lo.min(r);
         hi = hi.max(r);
         pairs += levels.count_conflicts(p, r);
-        levels.insert(*p, r);
-        radii.push(r);
+        levels.insert(p, r);
     }
     // Probes: uncovered where no sample conflicts with a sample placed there.
     let mut rng = Rng::new(0x5eed);
     let (mut inside, mut uncovered) = (0usize, 0usize);
+    let mut p = vec![0.0; dim];
     for _ in 0..probes {
-        let p: [f64; N] = core::array::from_fn(|i| rng.range(b[i].0, b[i].1));
+        for (x, (lo, hi)) in p.iter_mut().zip(&b) {
+            *x = rng.range(*lo, *hi);
+        }
         if !params.contains(&p) {
             continue;
         }
@@ -120,7 +103,7 @@ fn measure_n<const N: usize>(
         let r = radius(&p)?;
         uncovered += usize::from(!levels.conflicts(&p, r));
     }
-    let field = fidelity(&points, params, &bounds, &radius)?;
+    let field = fidelity(&points, params, &b, &radius)?;
     Ok(FieldMeasure {
         pairs,
         probes: inside,
@@ -140,27 +123,28 @@ fn measure_n<const N: usize>(
 /// a cell is the set's size times its share of the integral of `r(x)^-N` over the domain
 /// (the local density of a uniform set at radius r goes as r^-N), integrated at 8 points an
 /// axis per cell.
-fn fidelity<const N: usize>(
-    points: &[[f64; N]],
+fn fidelity(
+    points: &[&[f64]],
     params: &Params,
-    bounds: &Aabb<N>,
+    bounds: &[(f64, f64)],
     radius: &dyn Fn(&[f64]) -> Result<f64>,
 ) -> Result<FieldStats> {
     const SUB: usize = 8;
     const MIN_EXPECTED: f64 = 50.0;
+    let dim = bounds.len();
     let n = points.len();
     // About 200 expected samples a cell, at most 16 cells an axis (and 4096 cells).
-    let root = |x: f64| libm::pow(x, 1.0 / N as f64);
+    let root = |x: f64| libm::pow(x, 1.0 / dim as f64);
     let cells = (root(n as f64 / 200.0) as usize)
         .min(16)
         .min(root(4096.0) as usize)
         .max(1);
-    let total_cells = cells.pow(N as u32);
-    let extent = bounds.extent();
-    let cell_of = |p: &[f64; N]| -> Option<usize> {
+    let total_cells = cells.pow(dim as u32);
+    let extent: Vec<f64> = bounds.iter().map(|(lo, hi)| hi - lo).collect();
+    let cell_of = |p: &[f64]| -> Option<usize> {
         let mut idx = 0;
-        for i in 0..N {
-            let t = (p[i] - bounds.min[i]) / extent[i] * cells as f64;
+        for i in 0..dim {
+            let t = (p[i] - bounds[i].0) / extent[i] * cells as f64;
             if !(t >= 0.0) {
                 return None;
             }
@@ -175,26 +159,26 @@ fn fidelity<const N: usize>(
         }
     }
     let mut weight = vec![0.0f64; total_cells];
-    let subs = SUB.pow(N as u32);
-    let mut q = [0.0; N];
+    let subs = SUB.pow(dim as u32);
+    let mut q = vec![0.0; dim];
+    let mut at = vec![0usize; dim];
     for (c, w) in weight.iter_mut().enumerate() {
-        let mut at = [0usize; N];
         let mut rest = c;
-        for i in (0..N).rev() {
+        for i in (0..dim).rev() {
             at[i] = rest % cells;
             rest /= cells;
         }
         for s in 0..subs {
             let mut t = s;
-            for i in (0..N).rev() {
+            for i in (0..dim).rev() {
                 let sub = t % SUB;
                 t /= SUB;
-                q[i] = bounds.min[i]
+                q[i] = bounds[i].0
                     + extent[i] * (at[i] as f64 + (sub as f64 + 0.5) / SUB as f64) / cells as f64;
             }
             if params.contains(&q) {
                 let r = radius(&q)?;
-                *w += libm::pow(r, -(N as f64));
+                *w += libm::pow(r, -(dim as f64));
             }
         }
     }

@@ -80,6 +80,24 @@ pub(crate) fn check_domain(params: &Params) -> Result<()> {
     Ok(())
 }
 
+/// The one radius a set is measured against. The parameters of a count name none until its
+/// run has found it, so they are measured with the spacing the run achieved
+/// ([`Spacing::achieved`]).
+///
+/// # Errors
+/// [`Error::Parameter`] (`radius`) for a count's parameters, and [`check_radius`]'s.
+pub(crate) fn measured_radius(params: &Params) -> Result<f64> {
+    let r = params.radius().ok_or_else(|| {
+        Error::parameter_error(
+            "radius",
+            "is not known before a count's run: measure the set with the spacing the run \
+             achieved (Spacing::achieved)",
+        )
+    })?;
+    check_radius(r)?;
+    Ok(r)
+}
+
 /// Measures `set` against `params.radius` in the domain of `params` (its dimension must be
 /// the set's), with `probes` random probes for the coverage.
 ///
@@ -89,9 +107,10 @@ pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
     if !params.axis_radii().is_empty() {
         return scaled(set, params, probes);
     }
-    if params.density().is_none() {
-        check_radius(params.radius())?;
-    }
+    let radius = match params.density() {
+        None => measured_radius(params)?,
+        Some(d) => d.map.r_min,
+    };
     let dim = set.dim;
     check_dim(params, dim)?;
     check_domain(params)?;
@@ -126,12 +145,12 @@ pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
             density: Some(m.field),
         });
     }
-    let pairs = count_close_pairs(&set.coords, dim, params.radius(), periodic);
-    let rho = rho(params.radius(), set.len(), params.volume(), dim);
+    let pairs = count_close_pairs(&set.coords, dim, radius, periodic);
+    let rho = rho(radius, set.len(), params.volume(), dim);
     let cov = coverage(
         &set.coords,
         dim,
-        params.radius(),
+        radius,
         &bounds,
         params.periodic(),
         &|p| params.contains(p),
@@ -160,10 +179,13 @@ pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
         uncovered_std_error: cov.std_error,
         probes: cov.probes,
         covering_radius: cover.filter(|c| c.is_finite()),
-        maximal: cover.map(|c| c <= params.radius()),
+        maximal: cover.map(|c| c <= radius),
         density: None,
     })
 }
+
+/// The radius on every axis once each coordinate is divided by its axis's radius.
+const STRETCHED_RADIUS: f64 = 1.0;
 
 /// [`stats`] with per-axis radii: every measure in the space where each coordinate is
 /// divided by its axis's radius (the radius there is 1, `min_distance` is in those units).
@@ -208,7 +230,7 @@ fn scaled(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
     // The stretched set keeps the parameters, now at radius 1 on every axis.
     let inner = params
         .clone()
-        .with_spacing(Spacing::Radius(1.0))
+        .with_spacing(Spacing::Radius(STRETCHED_RADIUS))
         .with_bounds(bounds);
     stats(&PointSet::new(set.dim, coords)?, &inner, probes)
 }

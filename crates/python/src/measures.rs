@@ -157,7 +157,10 @@ pub(crate) fn stats_band_edges(
 ) -> PyResult<Option<(Vec<f64>, f64)>> {
     let p = band_params(&spec, memory_mib)?;
     // The radius checked here, before any task, as `stats` checks it.
-    poisson_core::limits::check_radius(p.radius()).map_err(value_error)?;
+    let r = p.radius().ok_or_else(|| {
+        value_error("radius is required: a set is measured against a radius, not a count")
+    })?;
+    poisson_core::limits::check_radius(r).map_err(value_error)?;
     Ok(poisson_measure::band_edges(&p, rows, dim))
 }
 

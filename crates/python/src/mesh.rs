@@ -5,8 +5,8 @@ use crate::bridge::{aligned, cancellable, value_error};
 use crate::measures::to_python;
 use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
-use poisson_core::Spacing;
 use poisson_core::mesh::{DEFAULT_DARTS_PER_SAMPLE, Mesh, MeshSampler};
+use poisson_core::{Params, PointSet, Spacing};
 use pyo3::prelude::*;
 
 /// The mesh of an `(n, 3)` float64 vertex array and an `(m, 3)` int64 face array.
@@ -77,8 +77,7 @@ pub(crate) fn sample_mesh<'py>(
     let spacing = match (radius, count, &vertex_radii) {
         (Some(r), None, None) => Spacing::Radius(r),
         (None, Some(n), None) => Spacing::Count(n),
-        // The field replaces the radius.
-        (None, None, Some(_)) => Spacing::Radius(1.0),
+        (None, None, Some(r)) => Spacing::VertexRadii(aligned(r)?.as_array().to_vec()),
         _ => {
             return Err(value_error(
                 "give one of radius, count or vertex_radii (the minimum distance, a number of \
@@ -86,11 +85,7 @@ pub(crate) fn sample_mesh<'py>(
             ));
         }
     };
-    let radii: Option<Vec<f64>> = match &vertex_radii {
-        Some(r) => Some(aligned(r)?.as_array().to_vec()),
-        None => None,
-    };
-    let start: Vec<[f64; 3]> = match &initial {
+    let start = match &initial {
         Some(a) => {
             let a = aligned(a)?;
             let a = a.as_array();
@@ -100,21 +95,19 @@ pub(crate) fn sample_mesh<'py>(
                     a.shape()
                 )));
             }
-            a.rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect()
+            let points: Vec<[f64; 3]> = a.rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect();
+            Some(PointSet::from_points(&points))
         }
-        None => Vec::new(),
+        None => None,
     };
+    // The run's description, as for any domain; a surface's k is darts per sample.
+    let params = Params::surface(spacing)
+        .with_seed(seed)
+        .with_k(k.unwrap_or(DEFAULT_DARTS_PER_SAMPLE))
+        .with_threads(threads)
+        .with_initial(start);
     let set = cancellable(py, |cancel| {
-        let mut s = MeshSampler::new(&m, spacing)
-            .with_seed(seed)
-            .with_k(k.unwrap_or(DEFAULT_DARTS_PER_SAMPLE))
-            .with_threads(threads)
-            .with_initial(start)
-            .with_cancel(cancel);
-        if let Some(r) = radii {
-            s = s.with_vertex_radii(r);
-        }
-        s.generate()
+        MeshSampler::new(&m, &params).and_then(|s| s.with_cancel(cancel).generate())
     })?
     .map_err(value_error)?;
     let n = set.points.len();

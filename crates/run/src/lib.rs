@@ -17,7 +17,7 @@
 //! ```
 
 use poisson_core::phases::PhasePlan;
-use poisson_core::{Achieved, AnySampler, Params, PointSet, Progress, RunKind};
+use poisson_core::{Achieved, AnySampler, Params, PointSet, Progress, RunKind, Spacing};
 #[cfg(feature = "gpu")]
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -133,6 +133,10 @@ pub struct Outcome {
     pub set: PointSet,
     /// What the run achieved: under a count the radius searched, otherwise the radius asked.
     pub achieved: Achieved,
+    /// The spacing the set keeps ([`Spacing::achieved`]): under a count at one radius, the
+    /// radius found; what every later use of the set (its circles, rho, a render's disks)
+    /// measures it with.
+    pub spacing: Spacing,
     /// Dispatches made on the device (`None` on the CPU).
     pub dispatches: Option<usize>,
     /// Seconds the run took (on a GPU the readback and the host's finish included).
@@ -253,6 +257,7 @@ impl Run {
                 let (set, achieved) = s.generate_counted(progress, cancel)?;
                 Ok(Outcome {
                     set,
+                    spacing: self.params.spacing().achieved(&achieved),
                     achieved,
                     dispatches: None,
                     secs: t.elapsed().as_secs_f64(),
@@ -262,11 +267,14 @@ impl Run {
             On::Gpu { gpu, plan } => {
                 let run = poisson_gpu::phases::run(gpu, plan).map_err(RunError::Gpu)?;
                 let set = plan.set(&run.grid);
+                // The phases algorithm takes one radius, never a count (its plan refuses one).
+                let radius = self.params.radius().unwrap_or_default();
                 Ok(Outcome {
                     set,
+                    spacing: self.params.spacing().clone(),
                     achieved: Achieved {
-                        radius: self.params.radius(),
-                        axis_radii: vec![self.params.radius(); self.params.dim()],
+                        radius,
+                        axis_radii: vec![radius; self.params.dim()],
                         runs: 1,
                     },
                     dispatches: Some(run.dispatches),

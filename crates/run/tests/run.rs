@@ -42,8 +42,11 @@ fn the_cpu_run_is_the_samplers_set_and_reports_what_it_achieved() {
             assert_eq!(made.set.len(), 400);
             assert!(made.achieved.radius > 0.02 && made.achieved.radius < 0.08);
             assert!(made.achieved.runs >= 1);
+            // The outcome names the spacing the set keeps: the radius the search found.
+            assert_eq!(made.spacing, Spacing::Radius(made.achieved.radius));
         } else {
-            assert_eq!(made.achieved.radius, p.radius());
+            assert_eq!(Some(made.achieved.radius), p.radius());
+            assert_eq!(&made.spacing, p.spacing());
         }
         // The stream hands over the same coordinates, in the same order.
         let mut streamed = Vec::new();

@@ -5,7 +5,7 @@
 use crate::error::ViewerError;
 use crate::generated::Generated;
 use poisson_core::mesh::{Mesh, MeshSampler};
-use poisson_core::{Params, PointSet, Spacing};
+use poisson_core::{Params, PointSet};
 use poisson_gpu::render::surface::{Camera, SurfaceOptions, SurfaceRenderer};
 use poisson_gpu::{Gpu, Theme};
 use std::sync::Arc;
@@ -43,14 +43,7 @@ pub fn generate(
     cancel: &AtomicBool,
 ) -> Result<Generated, ViewerError> {
     let t = Instant::now();
-    let spacing = match params.density() {
-        Some(d) => Spacing::Field(d.clone()),
-        None => Spacing::Radius(params.radius()),
-    };
-    let set = MeshSampler::new(mesh, spacing)
-        .with_seed(params.seed())
-        .with_k(params.k())
-        .with_threads(0)
+    let set = MeshSampler::new(mesh, &params.clone().with_threads(0))?
         .with_cancel(cancel)
         .generate()?;
     let secs = t.elapsed().as_secs_f64();

@@ -264,9 +264,10 @@ pub fn generate(
         || params.volume(),
         |m| poisson_core::Domain::volume(&**m).unwrap_or(1.0),
     );
+    let radius = settings_radius(params);
     let scales = if params.density().is_some() {
         set.iter()
-            .map(|p| (params.radius_at(p).unwrap_or(params.radius()) / params.radius()) as f32)
+            .map(|p| (params.radius_at(p).unwrap_or(radius) / radius) as f32)
             .collect()
     } else {
         Vec::new()
@@ -275,18 +276,24 @@ pub fn generate(
         rho: params
             .density()
             .is_none()
-            .then(|| poisson_measure::rho(params.radius(), set.len(), volume, set.dim))
+            .then(|| poisson_measure::rho(radius, set.len(), volume, set.dim))
             .flatten(),
         set,
         secs,
         min_distance: None,
         coverage: None,
-        radius: params.radius(),
+        radius,
         scales,
         field: None,
         params: params.clone(),
         mesh: None,
     })
+}
+
+/// The radius of the viewer's parameters: its settings give a slider's radius or a field's
+/// smallest, never a count (whose radius only a run finds: NaN would show it).
+fn settings_radius(params: &Params) -> f64 {
+    params.radius().unwrap_or(f64::NAN)
 }
 
 /// The exact minimum distance and the coverage (100,000 probes) of a generated set.
@@ -312,7 +319,7 @@ pub fn measure(g: &Generated, params: &Params, mask: Option<&Mask>) -> Measured 
     let cov = poisson_measure::coverage(
         &g.set.coords,
         g.set.dim,
-        params.radius(),
+        settings_radius(params),
         &bounds,
         params.periodic(),
         &inside,

@@ -29,12 +29,9 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     }
     let median = poisson_measure::median(&times);
     let per_s = samples as f64 / median.max(1e-12);
-    let radius = if params.count().is_some() {
-        got.radius
-    } else {
-        params.radius()
-    };
-    let rho = rho(radius, samples, params.volume(), params.dim());
+    // Under --count, the radius the search achieved.
+    let radius = params.spacing().achieved(&got).min_radius();
+    let rho = radius.and_then(|r| rho(r, samples, params.volume(), params.dim()));
     if a.json {
         let mut v = serde_json::json!({
             "samples": samples,
@@ -79,7 +76,9 @@ fn on_gpu(a: &BenchArgs) -> Result<()> {
     let median = poisson_measure::median(&times);
     let samples = set.len();
     let per_s = samples as f64 / median.max(1e-12);
-    let rho = rho(params.radius(), samples, params.volume(), params.dim());
+    let rho = params
+        .radius()
+        .and_then(|r| rho(r, samples, params.volume(), params.dim()));
     let adapter = run.adapter().unwrap_or_default();
     let passes = run.plan().map_or(0, |p| p.passes);
     if a.json {

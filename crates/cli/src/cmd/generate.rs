@@ -138,7 +138,11 @@ fn summary(params: &poisson_core::Params, count: usize, secs: f64, got: Option<&
         ),
         _ => format!(
             "rho = {}",
-            fmt_opt(rho(params.radius(), count, params.volume(), params.dim()))
+            fmt_opt(
+                params
+                    .radius()
+                    .and_then(|r| rho(r, count, params.volume(), params.dim()))
+            )
         ),
     };
     eprintln!(
@@ -168,9 +172,7 @@ fn svg(a: &GenerateArgs, params: &poisson_core::Params) -> Result<()> {
     let made = run.generate(&mut |_| {}, None).map_err(|e| run_error(&e))?;
     let got = Some(made.achieved).filter(|_| run.in_memory() || params.count().is_some());
     let (set, secs) = (made.set, made.secs);
-    let achieved = got
-        .as_ref()
-        .map_or_else(|| params.clone(), |g| params.achieved(g));
+    let achieved = params.clone().with_spacing(made.spacing);
     let circles = achieved.circles(&set).map_err(|e| user_error(&e))?;
     let b = achieved.bounds();
     let bounds = [b[0], b[1]];

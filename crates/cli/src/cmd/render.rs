@@ -71,7 +71,9 @@ fn generate(a: &RenderArgs) -> Result<Input> {
     // Under --count, disks and the grid take the radius the search achieved.
     let (set, params, secs) = timed_achieved(&params)?;
     eprintln!("generated {} samples in {secs:.4} s", set.len());
-    Ok((set, params.bounds(), params.radius(), Some(params)))
+    // The achieved spacing names its radius: a count's is the one its run found.
+    let radius = params.radius().unwrap_or_default();
+    Ok((set, params.bounds(), radius, Some(params)))
 }
 
 /// What is drawn: the set, its bounds, the radius of its disks, its parameters.

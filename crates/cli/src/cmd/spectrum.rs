@@ -51,7 +51,7 @@ fn inputs(a: &SpectrumArgs) -> Result<Inputs> {
                 let mut p = params.clone();
                 p = p.with_seed(params.seed().wrapping_add(m as u64));
                 let (set, achieved, _) = timed_achieved(&p)?;
-                radius = radius.min(achieved.radius());
+                radius = radius.min(achieved.radius().unwrap_or(f64::INFINITY));
                 sets.push(set);
             }
             (sets, params.dim(), params.bounds(), Some(radius))

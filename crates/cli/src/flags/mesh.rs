@@ -6,7 +6,7 @@ use super::defs::SampleArgs;
 use super::names::{INITIAL, MESH, user_error};
 use anyhow::{anyhow, bail};
 use poisson_core::mesh::{DEFAULT_DARTS_PER_SAMPLE, Mesh, MeshSampler};
-use poisson_core::{ShapeKind, Spacing};
+use poisson_core::{Params, ShapeKind, Spacing};
 
 /// Reads the mesh of `--mesh FILE`.
 ///
@@ -46,17 +46,16 @@ pub fn mesh_sampler<'m>(a: &SampleArgs, mesh: &'m Mesh) -> anyhow::Result<MeshSa
                     set.dim
                 );
             }
-            set.coords
-                .chunks_exact(3)
-                .map(|p| [p[0], p[1], p[2]])
-                .collect()
+            Some(set)
         }
-        None => Vec::new(),
+        None => None,
     };
-    Ok(MeshSampler::new(mesh, spacing)
+    // The run's description, as for any domain; a surface's k is darts per sample.
+    let params = Params::surface(spacing)
         .with_seed(a.seed)
         .with_k(a.k.unwrap_or(DEFAULT_DARTS_PER_SAMPLE))
         .with_threads(a.threads)
         .with_initial(initial)
-        .with_memory_budget(a.memory_mib.saturating_mul(1 << 20)))
+        .with_memory_budget(a.memory_mib.saturating_mul(1 << 20));
+    MeshSampler::new(mesh, &params).map_err(|e| user_error(&e))
 }

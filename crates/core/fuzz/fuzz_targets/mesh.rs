@@ -3,7 +3,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use poisson_core::Spacing;
+use poisson_core::{Params, Spacing};
 use poisson_core::mesh::MeshSampler;
 use poisson_io::read_mesh;
 
@@ -18,11 +18,10 @@ fuzz_target!(|data: &[u8]| {
     assert!(mesh.area() > 0.0 && mesh.area().is_finite());
     // A radius that gives at most a few thousand samples.
     let r = (mesh.area() / 2000.0).sqrt().max(mesh.scale() * 1e-6) * (1.0 + f64::from(first >> 2));
-    let Ok(set) = MeshSampler::new(&mesh, Spacing::Radius(r))
+    let params = Params::surface(Spacing::Radius(r))
         .with_k(3)
-        .with_memory_budget(4 << 20)
-        .generate()
-    else {
+        .with_memory_budget(4 << 20);
+    let Ok(set) = MeshSampler::new(&mesh, &params).and_then(|s| s.generate()) else {
         return;
     };
     assert_eq!(set.points.len(), set.faces.len());

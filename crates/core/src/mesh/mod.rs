@@ -4,14 +4,15 @@
 //! ([`Mesh`]) is `poisson_geom::mesh::Mesh`; this module samples it.
 //!
 //! ```
-//! use poisson_core::{Spacing, mesh::{Mesh, MeshSampler}};
+//! use poisson_core::{Params, Spacing, mesh::{Mesh, MeshSampler}};
 //! // A unit square made of two triangles.
 //! let mesh = Mesh::new(
 //!     vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]],
 //!     vec![[0, 1, 2], [0, 2, 3]],
 //! )
 //! .unwrap();
-//! let set = MeshSampler::new(&mesh, Spacing::Radius(0.05)).with_seed(7).generate().unwrap();
+//! let params = Params::surface(Spacing::Radius(0.05)).with_seed(7);
+//! let set = MeshSampler::new(&mesh, &params).unwrap().generate().unwrap();
 //! assert!(set.points.len() > 200);
 //! assert_eq!(set.faces.len(), set.points.len());
 //! ```

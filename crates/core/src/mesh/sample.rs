@@ -12,21 +12,18 @@
 //! thrown per sample placed.
 
 use super::cells::Cells;
-use crate::field::RadiusField;
-use crate::limits::{DEFAULT_MEMORY_BUDGET, check_radius};
+use crate::limits::check_radius;
+use crate::params::Params;
 use crate::spacing::Spacing;
 use poisson_geom::cells::ulp;
 use poisson_geom::error::{Error, Result};
+use poisson_geom::field::RadiusField;
 use poisson_geom::mesh::{Mesh, closest};
 use poisson_geom::rng::Rng;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-/// Darts per sample placed at which a run stops unless told otherwise. On a sphere of 1e5
-/// triangles at 9e4 samples (`cargo run --release -p poisson-core --example mesh`), 10 gives
-/// rho 0.695 and a largest gap of 1.41 r in 0.17-0.32 s on one thread; 30 gives rho 0.732
-/// and 1.23 r in 0.52-1.1 s (two runs). Ten clears rho 0.65 with room, at a third of the cost.
-pub const DEFAULT_DARTS_PER_SAMPLE: usize = 10;
+pub use crate::limits::DEFAULT_DARTS_PER_SAMPLE;
 
 /// Darts per chunk: one generator each.
 const CHUNK: usize = 1024;
@@ -159,64 +156,44 @@ impl Rule<'_> {
 }
 
 impl<'m> MeshSampler<'m> {
-    /// A sampler of `mesh` with this spacing ([`Spacing::Radius`], [`Spacing::Field`] over
-    /// the mesh's bounds, or [`Spacing::Count`]), seed 0,
-    /// `k` = [`DEFAULT_DARTS_PER_SAMPLE`], one thread.
-    #[must_use]
-    pub fn new(mesh: &'m Mesh, spacing: Spacing) -> Self {
-        Self {
+    /// The sampler of `mesh` that `params` describe, the one description of a run: its
+    /// spacing ([`Spacing::Radius`], [`Spacing::Field`] over the mesh's bounds,
+    /// [`Spacing::VertexRadii`], or [`Spacing::Count`]), seed, `k` (darts per sample placed:
+    /// a surface's default is [`DEFAULT_DARTS_PER_SAMPLE`], so a front end sets it), threads,
+    /// initial points (3D, on the surface) and memory budget. The domain's parts of `params`
+    /// (bounds, shape, periodic axes, algorithm) do not apply: the surface is the domain.
+    ///
+    /// # Errors
+    /// [`Error::DimensionMismatch`] for initial points that are not 3D.
+    pub fn new(mesh: &'m Mesh, params: &Params) -> Result<Self> {
+        let initial = match params.initial() {
+            None => Vec::new(),
+            Some(set) if set.dim == 3 => set.iter().map(|p| [p[0], p[1], p[2]]).collect(),
+            Some(set) => {
+                return Err(Error::DimensionMismatch {
+                    what: "initial",
+                    expected: 3,
+                    got: set.dim,
+                });
+            }
+        };
+        let resources = params.resources();
+        Ok(Self {
             mesh,
-            spacing,
+            spacing: params.spacing().clone(),
             field: None,
-            seed: 0,
-            k: DEFAULT_DARTS_PER_SAMPLE,
-            threads: 1,
-            initial: Vec::new(),
-            budget: DEFAULT_MEMORY_BUDGET,
+            seed: params.seed(),
+            k: params.k(),
+            threads: resources.threads,
+            initial,
+            budget: resources.memory_budget,
             cancel: None,
-        }
+        })
     }
 
-    /// The seed: the same mesh, parameters and seed give the same bits.
-    #[must_use]
-    pub fn with_seed(mut self, seed: u64) -> Self {
-        self.seed = seed;
-        self
-    }
-
-    /// Darts per sample: the run stops once it has thrown `k` darts per sample placed. More
-    /// gives a fuller set (a higher rho, smaller gaps) in proportionally more time.
-    #[must_use]
-    pub fn with_k(mut self, k: usize) -> Self {
-        self.k = k;
-        self
-    }
-
-    /// Threads a run may use; 0 uses every core. Any thread count gives the same bits.
-    #[must_use]
-    pub fn with_threads(mut self, threads: usize) -> Self {
-        self.threads = threads;
-        self
-    }
-
-    /// Points that are part of the set before any is placed, each on the surface (within
-    /// 1e-9 of the mesh's scale; it is kept as given, and its triangle is the nearest one).
-    #[must_use]
-    pub fn with_initial(mut self, points: Vec<[f64; 3]>) -> Self {
-        self.initial = points;
-        self
-    }
-
-    /// A radius per vertex, interpolated over each triangle with the barycentric coordinates.
-    /// It replaces the spacing's radius.
-    #[must_use]
-    pub fn with_vertex_radii(mut self, radii: Vec<f64>) -> Self {
-        self.field = Some(Field::Vertex(radii.into()));
-        self
-    }
-
-    /// A radius that is a function of the 3D position, within `r_min..=r_max`. It replaces
-    /// the spacing's radius.
+    /// A radius that is a function of the 3D position, within `r_min..=r_max`, for a field
+    /// of a library's own ([`Spacing::Field`] names the built-in ones). It replaces the
+    /// spacing's radius.
     #[must_use]
     pub fn with_radius_field(
         mut self,
@@ -225,13 +202,6 @@ impl<'m> MeshSampler<'m> {
         r_max: f64,
     ) -> Self {
         self.field = Some(Field::Position(Arc::new(field), r_min, r_max));
-        self
-    }
-
-    /// The memory budget in bytes (default [`DEFAULT_MEMORY_BUDGET`]).
-    #[must_use]
-    pub fn with_memory_budget(mut self, bytes: u64) -> Self {
-        self.budget = bytes;
         self
     }
 
@@ -271,7 +241,15 @@ impl<'m> MeshSampler<'m> {
                 );
                 self.run(&Rule::Field(&position, map.r_min, map.r_max))
             }
+            (None, Spacing::VertexRadii(values)) => {
+                let field = Field::Vertex(values.as_slice().into());
+                let (lo, hi) = self.field_range(&field)?;
+                self.run(&Rule::Field(&field, lo, hi))
+            }
             (None, Spacing::Count(n)) => self.counted(*n),
+            (None, Spacing::CountOf(..)) => Err(Error::Unsupported {
+                what: "a count over a radius field or vertex radii on a mesh (give the count alone)",
+            }),
             (None, Spacing::AxisRadii(_)) => Err(Error::Unsupported {
                 what: "per-axis radii on a mesh",
             }),
@@ -301,7 +279,7 @@ impl<'m> MeshSampler<'m> {
                 Ok((lo, hi))
             }
             Field::Position(_, lo, hi) => {
-                crate::field::check_radii(*lo, *hi)?;
+                poisson_geom::field::check_radii(*lo, *hi)?;
                 Ok((*lo, *hi))
             }
         }

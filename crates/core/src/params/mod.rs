@@ -2,10 +2,8 @@
 //! [`Params::new`] from a [`Spacing`], and the one place where they become a [`Sampler`]
 //! ([`Params::sampler`]).
 
-use crate::achieved::Achieved;
 use crate::dispatch::{WithDim, with_dim};
-use crate::field::Density;
-use crate::limits::{DEFAULT_K, MAX_DIM};
+use crate::limits::{DEFAULT_DARTS_PER_SAMPLE, DEFAULT_K, MAX_DIM};
 use crate::phases::PhasePlan;
 use crate::runtime::AnySampler;
 use crate::sampler::{Algorithm, RunKind, Sampler};
@@ -13,6 +11,7 @@ use crate::spacing::Spacing;
 use poisson_geom::domain::Domain;
 use poisson_geom::domain::{Aabb, Ball, Shape, unit_ball_volume};
 use poisson_geom::error::{Error, Result};
+use poisson_geom::field::Density;
 use poisson_geom::pointset::PointSet;
 use poisson_geom::polygon::Polygon;
 use std::sync::Arc;
@@ -29,8 +28,9 @@ pub use kinds::{Resources, ShapeKind};
 pub struct Params {
     /// Dimension, 1..=[`MAX_DIM`].
     dim: usize,
-    /// Minimum distance.
-    radius: f64,
+    /// How far apart the samples are: one radius, per-axis radii, a field, or a count over
+    /// any of them.
+    spacing: Spacing,
     /// Candidates per active sample.
     k: usize,
     /// Seed.
@@ -45,17 +45,10 @@ pub struct Params {
     algorithm: Algorithm,
     /// What the run may use: memory, threads, the size of its tiles.
     resources: Resources,
-    /// A radius field in place of `radius` ([`Sampler::with_radius_field`]), stretched over
-    /// the bounds.
-    density: Option<Density>,
-    /// Exactly this many samples, the radius searched ([`Sampler::with_count`]).
-    count: Option<usize>,
     /// Order the output so that every prefix is well spread ([`Sampler::with_progressive`]).
     progressive: bool,
     /// Points already placed, first in the output ([`Sampler::with_initial`]).
     initial: Option<PointSet>,
-    /// One radius per axis ([`Sampler::with_axis_radii`]); empty for `radius` on every axis.
-    axis_radii: Vec<f64>,
     /// The polygon of [`ShapeKind::Polygon`]; its bounding box replaces the bounds.
     polygon: Option<Arc<Polygon>>,
 }
@@ -81,19 +74,9 @@ impl Params {
     #[must_use]
     pub fn new(dim: usize, spacing: Spacing) -> Self {
         let algorithm = spacing.default_algorithm();
-        // A count's radius is searched: the one given to the sampler is not used, and
-        // [`Params::achieved`] replaces it with the radius the run found.
-        let radius = spacing.min_radius().unwrap_or(1.0);
-        let (mut axis_radii, mut density, mut count) = (Vec::new(), None, None);
-        match spacing {
-            Spacing::Radius(_) => {}
-            Spacing::AxisRadii(v) => axis_radii = v,
-            Spacing::Field(d) => density = Some(d),
-            Spacing::Count(n) => count = Some(n),
-        }
         Self {
             dim,
-            radius,
+            spacing,
             k: DEFAULT_K,
             seed: 0,
             shape: ShapeKind::Box,
@@ -101,13 +84,25 @@ impl Params {
             periodic: false,
             algorithm,
             resources: Resources::default(),
-            density,
-            count,
             progressive: false,
             initial: None,
-            axis_radii,
             polygon: None,
         }
+    }
+
+    /// A run on a mesh's surface ([`MeshSampler::new`](crate::mesh::MeshSampler::new)): three
+    /// coordinates, `k` the surface's darts per sample placed
+    /// ([`DEFAULT_DARTS_PER_SAMPLE`](crate::limits::DEFAULT_DARTS_PER_SAMPLE)), every other
+    /// part as [`Params::new`] sets it.
+    ///
+    /// ```
+    /// use poisson_core::{Params, Spacing};
+    /// let p = Params::surface(Spacing::VertexRadii(vec![0.1, 0.2, 0.1]));
+    /// assert_eq!((p.dim(), p.k()), (3, poisson_core::limits::DEFAULT_DARTS_PER_SAMPLE));
+    /// ```
+    #[must_use]
+    pub fn surface(spacing: Spacing) -> Self {
+        Self::new(3, spacing).with_k(DEFAULT_DARTS_PER_SAMPLE)
     }
 
     /// These parameters asked for exactly `n` samples, the spacing they had kept in shape
@@ -116,8 +111,8 @@ impl Params {
     /// after this call.
     #[must_use]
     pub fn with_count(mut self, n: usize) -> Self {
-        self.count = Some(n);
-        self.algorithm = Spacing::Count(n).default_algorithm();
+        self.spacing = self.spacing.counted(n);
+        self.algorithm = self.spacing.default_algorithm();
         self
     }
 }
@@ -131,10 +126,18 @@ impl Params {
         self.dim
     }
 
-    /// The minimum distance (under a count the run searches it: its outcome has it, [`Achieved`]).
+    /// How far apart the samples are.
     #[must_use]
-    pub fn radius(&self) -> f64 {
-        self.radius
+    pub fn spacing(&self) -> &Spacing {
+        &self.spacing
+    }
+
+    /// The smallest distance the spacing asks for ([`Spacing::min_radius`]); `None` under a
+    /// count, whose radius the run searches: its outcome has it ([`Achieved`](crate::Achieved),
+    /// [`Spacing::achieved`]).
+    #[must_use]
+    pub fn radius(&self) -> Option<f64> {
+        self.spacing.min_radius()
     }
 
     /// Candidates per active sample.
@@ -170,7 +173,7 @@ impl Params {
     /// Exactly this many samples, the radius searched ([`Sampler::with_count`]).
     #[must_use]
     pub fn count(&self) -> Option<usize> {
-        self.count
+        self.spacing.count()
     }
 
     /// Whether every prefix of the output is well spread ([`Sampler::with_progressive`]).
@@ -188,7 +191,7 @@ impl Params {
     /// A radius field in place of one radius, stretched over the bounds.
     #[must_use]
     pub fn density(&self) -> Option<&Density> {
-        self.density.as_ref()
+        self.spacing.density()
     }
 
     /// Points already placed, first in the output ([`Sampler::with_initial`]).
@@ -200,7 +203,7 @@ impl Params {
     /// One radius per axis ([`Sampler::with_axis_radii`]); empty for one radius on every axis.
     #[must_use]
     pub fn axis_radii(&self) -> &[f64] {
-        &self.axis_radii
+        self.spacing.axis_radii()
     }
 
     /// The polygon of [`ShapeKind::Polygon`]; its bounding box replaces the bounds.
@@ -222,18 +225,11 @@ macro_rules! builders {
 
 /// The builders: each returns the description with one part changed.
 impl Params {
-    /// The spacing replaced, read as [`Params::new`] reads it (a radius, per-axis radii, a
-    /// field or a count); every other part kept, the algorithm too.
+    /// The spacing replaced (a radius, per-axis radii, a field or a count); every other part
+    /// kept, the algorithm too.
     #[must_use]
     pub fn with_spacing(self, spacing: Spacing) -> Self {
-        let fresh = Self::new(self.dim, spacing);
-        Self {
-            radius: fresh.radius,
-            axis_radii: fresh.axis_radii,
-            density: fresh.density,
-            count: fresh.count,
-            ..self
-        }
+        Self { spacing, ..self }
     }
 
     builders! {
@@ -397,7 +393,7 @@ impl Params {
     /// As [`Params::shape`].
     pub fn sampler<const N: usize>(&self) -> Result<Sampler<N>> {
         let mut s = self.uniform_sampler::<N>()?;
-        if let Some(n) = self.count {
+        if let Some(n) = self.spacing.count() {
             s = s.with_count(n);
         }
         s = s.with_progressive(self.progressive);
@@ -415,19 +411,20 @@ impl Params {
                     .collect(),
             );
         }
-        if !self.axis_radii.is_empty() {
-            if self.axis_radii.len() != N {
+        let axis_radii = self.spacing.axis_radii();
+        if !axis_radii.is_empty() {
+            if axis_radii.len() != N {
                 return Err(Error::parameter_error(
                     "radius",
                     format!(
                         "got {} per-axis radii for {N} dimensions; give one per axis (or one for all)",
-                        self.axis_radii.len()
+                        axis_radii.len()
                     ),
                 ));
             }
-            s = s.with_axis_radii(core::array::from_fn(|i| self.axis_radii[i]));
+            s = s.with_axis_radii(core::array::from_fn(|i| axis_radii[i]));
         }
-        Ok(match &self.density {
+        Ok(match self.spacing.density() {
             None => s,
             Some(d) => {
                 let b = self.bounds();
@@ -440,15 +437,17 @@ impl Params {
         })
     }
 
-    /// The radius at `p`: the density's there, or the uniform radius; `None` when `p` has
-    /// the wrong number of coordinates or the density does not fit the dimension.
+    /// The radius at `p`: the density's there, or the smallest radius the spacing names;
+    /// `None` when `p` has the wrong number of coordinates, the density does not fit the
+    /// dimension, or a count has not found its radius yet (a set's circles come from the
+    /// parameters with the spacing it achieved, [`Spacing::achieved`]).
     #[must_use]
     pub fn radius_at(&self, p: &[f64]) -> Option<f64> {
         if p.len() != self.dim {
             return None;
         }
-        match &self.density {
-            None => Some(self.radius),
+        match self.spacing.density() {
+            None => self.radius(),
             Some(d) => d.radius_at(p, &self.bounds()),
         }
     }
@@ -468,9 +467,16 @@ impl Params {
                 got: if set.dim == 2 { b.len() } else { set.dim },
             });
         }
+        let Some(r) = self.radius() else {
+            return Err(Error::parameter_error(
+                "radius",
+                "is not known before a count's run: draw the set's circles with the spacing \
+                 it achieved (Spacing::achieved)",
+            ));
+        };
         let circles = set
             .iter()
-            .map(|p| [p[0], p[1], self.radius_at(p).unwrap_or(self.radius)])
+            .map(|p| [p[0], p[1], self.radius_at(p).unwrap_or(r)])
             .collect();
         Ok(circles)
     }
@@ -524,28 +530,23 @@ impl Params {
         self.build()?.phase_plan()
     }
 
-    /// These parameters with the spacing a run achieved: under a count (one radius, no field),
-    /// the searched radius replaces the placeholder `radius`, so every later use of the
-    /// parameters (an SVG's circles, rho, a spectrum's frequency range, a render's disks) sees
-    /// the spacing the set has. Any other run kept its own radius: the parameters come back
-    /// as they are.
-    ///
-    /// ```
-    /// let p = poisson_core::Params::new(2, poisson_core::Spacing::Count(500));
-    /// let (_, got) = p.build().unwrap().generate_counted(&mut |_| {}, None).unwrap();
-    /// assert_eq!(p.achieved(&got).radius(), got.radius);
-    /// ```
-    #[must_use]
-    pub fn achieved(&self, got: &Achieved) -> Self {
-        let mut p = self.clone();
-        if self.count.is_some() && self.axis_radii.is_empty() && self.density.is_none() {
-            p.radius = got.radius;
-        }
-        p
-    }
-
     fn uniform_sampler<const N: usize>(&self) -> Result<Sampler<N>> {
-        Ok(Sampler::new(self.radius)
+        // Under a count the sampler searches its radius from the domain and the count
+        // (Sampler::with_count) and never reads the one it is built with: it starts from the
+        // domain's widest extent, the top of any radius the search can reach.
+        let start = || {
+            self.bounds()
+                .iter()
+                .map(|(lo, hi)| hi - lo)
+                .fold(0.0, f64::max)
+        };
+        let radius = self.spacing.min_radius().unwrap_or_else(start);
+        if self.spacing.vertex_radii().is_some() {
+            return Err(Error::Unsupported {
+                what: "vertex radii off a mesh (they need a mesh's vertices)",
+            });
+        }
+        Ok(Sampler::new(radius)
             .with_shape(self.shape::<N>()?)
             .with_periodic(self.periodic)
             .with_k(self.k)

@@ -48,13 +48,13 @@ mod schedule;
 mod shell;
 mod tiled;
 mod tiling;
-use crate::field::RadiusField;
 pub use algorithm::Algorithm;
 pub use counted::Counted;
 pub use graph::{TileGraph, TileOutput};
 pub use levels::Levels;
 pub use plan::RunKind;
 use plan::RunPlan;
+use poisson_geom::field::RadiusField;
 pub(crate) use radius_field::FieldSpec;
 pub use run::Samples;
 

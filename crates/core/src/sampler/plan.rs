@@ -116,9 +116,9 @@ impl<const N: usize> Sampler<N> {
 #[cfg(test)]
 mod tests {
     use super::RunKind;
-    use crate::field::{LinearGradient, RadiusMap};
     use crate::sampler::{Algorithm, Sampler};
     use poisson_geom::domain::Aabb;
+    use poisson_geom::field::{LinearGradient, RadiusMap};
 
     /// Every entry point sees the one plan: a tiled kind exactly when `tile_counts` has tiles,
     /// and the lazy run refused for the kinds it cannot follow.

@@ -1,5 +1,6 @@
 //! Radius fields: the minimum distance as a function of position, for variable density
-//! ([`Sampler::with_radius_field`](crate::Sampler::with_radius_field)).
+//! (poisson-core's `Sampler::with_radius_field` samples them). Like the rest of this crate
+//! they need no sampler.
 //!
 //! A field is anything that implements [`RadiusField`], closures included. The built-ins map
 //! a value `v` in `[0, 1]` to a radius through a [`RadiusMap`]:
@@ -7,11 +8,14 @@
 //! densest. [`ImageField`] takes `v` from a picture's luminance, [`LinearGradient`] from the
 //! position along a segment; [`Density`] names either for a dimension known only at run time.
 
-use poisson_geom::domain::Aabb;
-use poisson_geom::error::{Error, Result};
+use crate::domain::Aabb;
+use crate::error::{Error, Result};
 use std::sync::Arc;
 
 mod luma;
+
+/// The exponent of a [`RadiusMap`] unless one is given: 1, linear.
+pub const DEFAULT_GAMMA: f64 = 1.0;
 pub use luma::{Luma, REC709};
 
 /// The minimum distance wanted at each point of the domain.
@@ -22,14 +26,13 @@ pub use luma::{Luma, REC709};
 /// `Fn(&[f64; N]) -> f64 + Send + Sync` is a field.
 ///
 /// ```
-/// use poisson_core::Sampler;
+/// use poisson_geom::field::RadiusField;
 /// // Finer towards x = 0.
-/// let pts = Sampler::<2>::new(0.01)
-///     .with_radius_field(|p: &[f64; 2]| 0.01 + 0.04 * p[0], 0.01, 0.05)
-///     .generate()
-///     .unwrap();
-/// let left = pts.iter().filter(|p| p[0] < 0.5).count();
-/// assert!(left > 2 * (pts.len() - left));
+/// fn at(f: &impl RadiusField<2>, p: [f64; 2]) -> f64 {
+///     f.radius(&p)
+/// }
+/// let ramp = |p: &[f64; 2]| 0.01 + 0.04 * p[0];
+/// assert_eq!((at(&ramp, [0.0, 0.3]), at(&ramp, [1.0, 0.3])), (0.01, 0.05));
 /// ```
 pub trait RadiusField<const N: usize>: Send + Sync {
     /// The radius at `p`; it must be finite and within the `r_min..=r_max` the sampler was
@@ -68,7 +71,7 @@ impl RadiusMap {
         Self {
             r_min,
             r_max,
-            gamma: crate::limits::DEFAULT_GAMMA,
+            gamma: DEFAULT_GAMMA,
             invert: false,
         }
     }
@@ -105,7 +108,7 @@ impl RadiusMap {
 }
 
 /// Checks the radius range of a field: both finite, `0 < r_min <= r_max`, within
-/// [`SCALE_MIN`](crate::limits::SCALE_MIN)..=[`SCALE_MAX`](crate::limits::SCALE_MAX).
+/// [`SCALE_MIN`](crate::scale::SCALE_MIN)..=[`SCALE_MAX`](crate::scale::SCALE_MAX).
 ///
 /// # Errors
 /// [`Error::Parameter`] naming `r_min` or `r_max`, with the value and what is allowed.
@@ -117,13 +120,13 @@ pub fn check_radii(r_min: f64, r_max: f64) -> Result<()> {
                 format!("must be a finite number > 0, got {r}"),
             ));
         }
-        if !(crate::limits::SCALE_MIN..=crate::limits::SCALE_MAX).contains(&r) {
+        if !(crate::scale::SCALE_MIN..=crate::scale::SCALE_MAX).contains(&r) {
             return Err(Error::parameter_error(
                 name,
                 format!(
                     "must be between {:e} and {:e}, got {r:e}",
-                    crate::limits::SCALE_MIN,
-                    crate::limits::SCALE_MAX
+                    crate::scale::SCALE_MIN,
+                    crate::scale::SCALE_MAX
                 ),
             ));
         }
@@ -215,15 +218,13 @@ impl<const N: usize> LinearGradient<N> {
     /// Along `axis` of `bounds`, from its lower face to its upper one.
     ///
     /// ```
-    /// use poisson_core::field::{LinearGradient, RadiusMap};
-    /// use poisson_core::{Aabb, Sampler};
+    /// use poisson_geom::domain::Aabb;
+    /// use poisson_geom::field::{LinearGradient, RadiusField, RadiusMap};
     /// // r from 0.002 at x = 0 to 0.02 at x = 1 (the example of docs/density.md)
     /// let ramp = LinearGradient::along(0, &Aabb::UNIT, RadiusMap::new(0.002, 0.02))?;
-    /// let points = Sampler::<2>::new(0.002)
-    ///     .with_radius_field(ramp, 0.002, 0.02)
-    ///     .generate()?;
-    /// assert!(points.iter().filter(|p| p[0] < 0.5).count() > points.len() / 2);
-    /// # Ok::<(), poisson_core::Error>(())
+    /// assert_eq!(ramp.radius(&[0.0, 0.7]), 0.002);
+    /// assert!((ramp.radius(&[1.0, 0.2]) - 0.02).abs() < 1e-12);
+    /// # Ok::<(), poisson_geom::error::Error>(())
     /// ```
     ///
     /// # Errors

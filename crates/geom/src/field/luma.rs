@@ -1,6 +1,6 @@
 //! A picture's luminance, the value a picture field maps to a radius.
 
-use poisson_geom::error::{Error, Result};
+use crate::error::{Error, Result};
 
 /// A picture's luminance, `v` in `[0, 1]` per pixel, row 0 at the top.
 #[derive(Debug, Clone, PartialEq)]
