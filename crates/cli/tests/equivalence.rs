@@ -1,7 +1,8 @@
 //! Issue 45's "no output change": every option set of `tests/equivalence/cases.txt` (every
 //! spacing, domain, algorithm, device, count, initial points, mesh, format, streamed or not)
 //! through `generate` gives the bytes it gave on 2db4e67, the commit before the redesign
-//! started (`tests/equivalence/hashes.txt`, made by `scripts/equivalence_hashes.sh` there).
+//! started (`tests/equivalence/hashes.txt`, made by `scripts/equivalence_hashes.sh` there),
+//! and the option sets added since (per-axis periodicity) the bytes they gave when they came.
 //! The GPU cases need an adapter (lavapipe in CI).
 
 use std::path::Path;

@@ -156,3 +156,36 @@ fn fields_initial_points_and_the_lattice_are_described_alike() {
         ),
     ]);
 }
+
+/// `--periodic` alone is every axis, `--periodic 0,2` those axes: the description names the
+/// axes, and the set is the core sampler's with exactly those axes wrapping.
+#[test]
+fn periodic_axes_are_described_axis_by_axis() {
+    let every = cli_params(&["--dim", "2", "--radius", "0.05", "--periodic"]);
+    let named = cli_params(&["--dim", "2", "--radius", "0.05", "--periodic", "1,0"]);
+    assert_eq!(every, named);
+    assert!(every.periodic() && every.periodic_axes() == [0, 1]);
+    let some = cli_params(&[
+        "--dim",
+        "3",
+        "--radius",
+        "0.1",
+        "--periodic",
+        "0,2",
+        "--seed",
+        "4",
+    ]);
+    assert_eq!(
+        (some.periodic_axes(), some.periodic()),
+        (&[0, 2][..], false)
+    );
+    assert!(some.partly_periodic());
+    let want = poisson_core::Sampler::<3>::new(0.1)
+        .with_seed(4)
+        .with_periodic_axes([true, false, true])
+        .generate()
+        .expect("the core's set");
+    assert_eq!(set(&some), poisson_core::PointSet::from_points(&want));
+    let none = cli_params(&["--dim", "3", "--radius", "0.1", "--seed", "4"]);
+    assert_ne!(set(&some), set(&none));
+}

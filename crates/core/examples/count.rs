@@ -35,6 +35,7 @@ fn run<const N: usize>(n: usize, reps: usize) {
         .with_threads(1)
         .generate_counted(|_| {}, None)
         .expect("count")
+        .achieved
         .radius;
     let plain = Sampler::<N>::new(bridson_r * libm::pow(1.03, 1.0 / N as f64)).with_threads(1);
     let (mut tc, mut tb) = (Vec::new(), Vec::new());
@@ -57,8 +58,8 @@ fn run<const N: usize>(n: usize, reps: usize) {
         .expect("progressive");
     println!(
         "{N}D count {n} ({algo}): {mc:.4} s, {} runs, r = {:.6}, rho {:.3}; bridson {nb}: {mb:.4} s, rho {:.3}; per-sample ratio {:.2}; progressive first quarter rho {:.3}, whole {:.3}",
-        first.runs,
-        first.radius,
+        first.achieved.runs,
+        first.achieved.radius,
         rho_of(&first.points),
         rho_of(&bridson),
         (mc / n as f64) / (mb / nb as f64),

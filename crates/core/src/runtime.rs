@@ -169,14 +169,7 @@ impl<const N: usize> AnySampler for Sampler<N> {
         cancel: Option<&AtomicBool>,
     ) -> Result<(PointSet, Achieved)> {
         let run = Sampler::generate_counted(self, progress, cancel)?;
-        Ok((
-            PointSet::from_points(&run.points),
-            Achieved {
-                radius: run.radius,
-                axis_radii: run.axis_radii.to_vec(),
-                runs: run.runs,
-            },
-        ))
+        Ok((PointSet::from_points(&run.points), run.achieved))
     }
 
     fn stream(

@@ -450,8 +450,9 @@ fn a_count_over_a_field_scales_the_field_and_keeps_its_shape() {
             .generate_counted(|_| {}, None)
             .unwrap();
         assert_eq!(counted.points.len(), n, "count {n} from r_min {r_min}");
-        let scale = counted.radius / r_min;
-        let scaled = |p: &[f64; 2]| (shape(p) * k * scale).clamp(counted.radius, 0.04 * k * scale);
+        let scale = counted.achieved.radius / r_min;
+        let scaled =
+            |p: &[f64; 2]| (shape(p) * k * scale).clamp(counted.achieved.radius, 0.04 * k * scale);
         assert_eq!(brute_conflicts(&counted.points, &scaled, None), 0);
         let left = counted.points.iter().filter(|p| p[0] < 0.5).count();
         assert!(left > 2 * (n - left), "{left} of {n} on the left");

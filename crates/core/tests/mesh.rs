@@ -197,11 +197,13 @@ fn a_count_is_exact_and_keeps_the_distance() {
     for n in [50, 1000, 20_000] {
         let set = sampler(&m, &on(Spacing::Count(n))).generate().unwrap();
         assert_eq!(set.points.len(), n);
-        assert!(min_d2(&set.points, set.radius) >= set.radius * set.radius);
         assert!(
-            rho(&m, &set, set.radius) >= 0.65,
+            min_d2(&set.points, set.achieved.radius) >= set.achieved.radius * set.achieved.radius
+        );
+        assert!(
+            rho(&m, &set, set.achieved.radius) >= 0.65,
             "n {n}: rho {}",
-            rho(&m, &set, set.radius)
+            rho(&m, &set, set.achieved.radius)
         );
     }
 }

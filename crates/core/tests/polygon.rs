@@ -206,7 +206,7 @@ fn hard_polygons() {
         .expect("sliver count");
     assert_eq!(run.points.len(), 280);
     assert!(run.points.iter().all(|p| diag.contains(p)));
-    assert!(min_dist(&run.points) >= run.radius);
+    assert!(min_dist(&run.points) >= run.achieved.radius);
     // A sliver whose count jumps with the radius (528 samples just below 5.0876e-81, 340
     // just above: growth hardly moves along it): the search stops once its bracket is that
     // narrow, not after 40 runs (a polygon fuzz timeout under ASan).
@@ -225,7 +225,7 @@ fn hard_polygons() {
         .generate_counted(|_| {}, None)
         .expect("jumpy count");
     assert_eq!(run.points.len(), 455);
-    assert!(run.runs <= 20, "{} runs", run.runs);
+    assert!(run.achieved.runs <= 20, "{} runs", run.achieved.runs);
     assert!(run.points.iter().all(|p| jumpy.contains(p)));
     // A needle whose box would take 10^7 tiles: one grid, refused at once by the budget.
     let needle = triangle([

@@ -24,7 +24,10 @@ fn check_count<const N: usize>(s: Sampler<N>, n: usize, torus: Option<[f64; N]>)
     assert_eq!(run.points.len(), n, "{N}D {:?}", s.shape());
     assert!(run.points.iter().all(|p| s.shape().contains(p)));
     if n > 1 && n <= 3000 {
-        assert!(min_dist(&run.points, torus) >= run.radius, "{N}D n = {n}");
+        assert!(
+            min_dist(&run.points, torus) >= run.achieved.radius,
+            "{N}D n = {n}"
+        );
     }
 }
 
@@ -338,7 +341,12 @@ fn per_axis_radii_keep_the_scaled_distance() {
     let scaled: Vec<[f64; 2]> = run
         .points
         .iter()
-        .map(|p| [p[0] / run.axis_radii[0], p[1] / run.axis_radii[1]])
+        .map(|p| {
+            [
+                p[0] / run.achieved.axis_radii[0],
+                p[1] / run.achieved.axis_radii[1],
+            ]
+        })
         .collect();
     assert!(min_dist(&scaled, None) >= 1.0 - 1e-9);
     // Bad radii name the parameter.

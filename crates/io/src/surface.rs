@@ -128,7 +128,7 @@ mod tests {
             points: vec![[0.5, 0.25, 0.0], [0.125, 1.0 / 3.0, 2.0]],
             faces: vec![0, 7],
             barycentric: vec![[0.5, 0.25], [0.0, 1.0]],
-            radius: 0.1,
+            achieved: poisson_core::Achieved::uniform(0.1, 3, 1),
             darts: 10,
         }
     }

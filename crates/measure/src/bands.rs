@@ -112,7 +112,7 @@ fn check(params: &Params, dim: usize) -> Result<()> {
         })
     };
     check_dim(params, dim)?;
-    if params.periodic() {
+    if !params.periodic_axes().is_empty() {
         return refuse("periodic", "a periodic set");
     }
     if params.density().is_some() {

@@ -69,12 +69,10 @@ pub(crate) fn measure(coords: &[f64], params: &Params, probes: usize) -> Result<
     let points: Vec<&[f64]> = coords.chunks_exact(dim).collect();
     // The level grids cover the points too, wherever they lie.
     let (mut lo_box, mut hi_box): (Vec<f64>, Vec<f64>) = b.iter().copied().unzip();
-    if !params.periodic() {
-        for p in &points {
-            for i in 0..dim {
-                lo_box[i] = lo_box[i].min(p[i]);
-                hi_box[i] = hi_box[i].max(p[i] + r_min);
-            }
+    for p in &points {
+        for i in (0..dim).filter(|i| !params.periodic_axes().contains(i)) {
+            lo_box[i] = lo_box[i].min(p[i]);
+            hi_box[i] = hi_box[i].max(p[i] + r_min);
         }
     }
     let mut levels = params

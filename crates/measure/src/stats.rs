@@ -104,6 +104,16 @@ pub(crate) fn measured_radius(params: &Params) -> Result<f64> {
 /// # Errors
 /// A bad radius or bounds, a periodic domain that is not a box, a dimension mismatch.
 pub fn stats(set: &PointSet, params: &Params, probes: usize) -> Result<Stats> {
+    if params.partly_periodic() {
+        return Err(Error::parameter_error(
+            "periodic",
+            format!(
+                "sets periodic on every axis or on none are measured; axes {:?} of {} are",
+                params.periodic_axes(),
+                params.dim()
+            ),
+        ));
+    }
     if !params.axis_radii().is_empty() {
         return scaled(set, params, probes);
     }

@@ -120,7 +120,7 @@ pub(crate) fn sample_mesh<'py>(
         points.into_pyarray(py),
         faces.into_pyarray(py),
         bary.into_pyarray(py),
-        set.radius,
+        set.achieved.radius,
     ))
 }
 

@@ -50,8 +50,8 @@ pub(crate) struct DomainArgs {
     shape: String,
     /// `(min, max)` per axis.
     bounds: Option<Vec<(f64, f64)>>,
-    /// Every axis periodic.
-    periodic: bool,
+    /// The periodic axes, numbered from 0.
+    periodic: Vec<usize>,
     /// GeoJSON text of the polygon domain.
     polygon: Option<String>,
 }
@@ -140,7 +140,7 @@ pub(crate) fn params(
         .with_k(spec.k)
         .with_seed(spec.seed)
         .with_bounds(spec.domain.bounds.clone().unwrap_or_default())
-        .with_periodic(spec.domain.periodic)
+        .with_periodic_axes(spec.domain.periodic.clone())
         .with_progressive(spec.progressive)
         .with_threads(spec.threads);
     if let Some(t) = spec.tile_size {

@@ -41,6 +41,12 @@ def kwargs(args):
         name = key[2:].replace("-", "_")
         if key in skip:
             return None
+        if key == "--periodic" and i + 1 < len(args) and not args[i + 1].startswith("--"):
+            # `--periodic 0,2`: one bool per axis in Python.
+            axes = {int(x) for x in args[i + 1].split(",")}
+            kw[name] = [a in axes for a in range(kw["dim"])]
+            i += 2
+            continue
         if key in ("--periodic", "--progressive", "--invert"):
             kw[name] = True
             i += 1
@@ -101,3 +107,13 @@ def test_python_gives_the_clis_points(cli_exe, name, args):
     ours = poisson_lab.generate(dim, **kw)
     assert ours.shape == cli.reshape(-1, dim).shape, name
     np.testing.assert_array_equal(ours, cli.reshape(-1, dim), err_msg=name)
+
+
+def test_periodic_takes_true_or_one_bool_per_axis():
+    every = poisson_lab.generate(2, 0.05, seed=3, periodic=True)
+    assert np.array_equal(every, poisson_lab.generate(2, 0.05, seed=3, periodic=[True, True]))
+    x_only = poisson_lab.generate(2, 0.05, seed=3, periodic=np.array([True, False]))
+    assert not np.array_equal(every, x_only)
+    for bad in ([True], [1, 0], "xy", 3):
+        with pytest.raises(ValueError, match="periodic"):
+            poisson_lab.generate(2, 0.05, periodic=bad)

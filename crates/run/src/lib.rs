@@ -87,6 +87,16 @@ pub enum RunError {
 }
 
 impl RunError {
+    /// The error as the core's: a CPU run fails only with [`RunError::Core`]; a device's
+    /// failure becomes an [`poisson_core::Error::Parameter`] naming `device`, with its message.
+    #[must_use]
+    pub fn into_core(self) -> poisson_core::Error {
+        match self {
+            Self::Core(e) => e,
+            other => poisson_core::Error::parameter_error("device", other.to_string()),
+        }
+    }
+
     /// The device's own message where the device failed (opening the adapter, a limit it
     /// has, the run), without the words this crate puts around it; `None` otherwise.
     #[must_use]

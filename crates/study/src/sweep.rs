@@ -5,6 +5,7 @@ use crate::integrate::{Integrand, rmse};
 use poisson_core::{Algorithm, Error, Params, Spacing};
 use poisson_measure::reference::Reference;
 use poisson_measure::{count_close_pairs, coverage, min_distance, rho};
+use poisson_run::{Device, Run, RunError};
 use std::time::Instant;
 
 /// The largest dimension the sweep runs.
@@ -344,12 +345,14 @@ pub fn generate_in(
     params = params.with_periodic(periodic);
     params = params.with_algorithm(algorithm);
     params = params.with_threads(threads);
-    // The sampler is built before the clock starts: generation alone is timed.
-    let sampler = params.build()?;
+    // The run is planned before the clock starts: generation alone is timed.
+    let run = Run::new(&params, &Device::Cpu).map_err(RunError::into_core)?;
     let t = Instant::now();
     let mut candidates = 0;
-    let set = sampler.generate(&mut |p| candidates = p.candidates, None)?;
-    Ok((set.coords, t.elapsed().as_secs_f64(), candidates))
+    let made = run
+        .generate(&mut |p| candidates = p.candidates, None)
+        .map_err(RunError::into_core)?;
+    Ok((made.set.coords, t.elapsed().as_secs_f64(), candidates))
 }
 
 /// Sets generated faster than this (seconds) are timed twice, the faster time kept.

@@ -3,6 +3,7 @@
 
 use poisson_core::{Algorithm, Params, Rng, Spacing};
 use poisson_measure::reference::{owen, sobol2};
+use poisson_run::{Device, Run, RunError};
 
 /// How sample vectors are made.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -66,15 +67,14 @@ impl core::str::FromStr for SamplerKind {
 /// The sampler's errors (none for valid `n` and `dim` <= 12).
 pub fn poisson_set(n: usize, dim: usize, seed: u64) -> Result<Vec<f64>, poisson_core::Error> {
     let gen_at = |r: f64| {
-        ({
-            let mut p = Params::new(dim, Spacing::Radius(r));
-            p = p.with_periodic(true);
-            p = p.with_seed(seed);
-            p = p.with_algorithm(Algorithm::Bridson);
-            p
-        })
-        .build()
-        .and_then(|s| s.generate(&mut |_| {}, None))
+        let params = Params::new(dim, Spacing::Radius(r))
+            .with_periodic(true)
+            .with_seed(seed)
+            .with_algorithm(Algorithm::Bridson);
+        Run::new(&params, &Device::Cpu)
+            .and_then(|run| run.generate(&mut |_| {}, None))
+            .map(|made| made.set)
+            .map_err(RunError::into_core)
     };
     // N r^d ~ c for a packing: start above the radius of n points and bisect down.
     let mut hi = (2.0 / n as f64).powf(1.0 / dim as f64).min(0.5);

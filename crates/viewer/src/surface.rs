@@ -53,13 +53,13 @@ pub fn generate(
         rho: params
             .density()
             .is_none()
-            .then(|| poisson_measure::rho(set.radius, n, mesh.area(), 2))
+            .then(|| poisson_measure::rho(set.achieved.radius, n, mesh.area(), 2))
             .flatten(),
         set: points,
         secs,
         min_distance: None,
         coverage: None,
-        radius: set.radius,
+        radius: set.achieved.radius,
         scales: Vec::new(),
         field: None,
         params: params.clone(),

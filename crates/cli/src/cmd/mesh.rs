@@ -50,12 +50,12 @@ pub fn generate(a: &GenerateArgs, file: &str) -> Result<()> {
         None => write(&mut std::io::stdout().lock()).context("writing to stdout")?,
     }
     let n = set.points.len();
-    let rho = fmt_opt(poisson_measure::rho(set.radius, n, mesh.area(), 2));
+    let rho = fmt_opt(poisson_measure::rho(set.achieved.radius, n, mesh.area(), 2));
     let radius = match a.sample.count {
         Some(_) if a.sample.field.density.is_none() => {
-            format!("radius achieved {}, rho = {rho}", set.radius)
+            format!("radius achieved {}, rho = {rho}", set.achieved.radius)
         }
-        _ if a.sample.radius.is_none() => format!("radius field from {}", set.radius),
+        _ if a.sample.radius.is_none() => format!("radius field from {}", set.achieved.radius),
         _ => format!("rho = {rho}"),
     };
     eprintln!(
@@ -90,7 +90,7 @@ pub fn render(a: &RenderArgs, gpu: &poisson_gpu::Gpu, file: &str) -> Result<()> 
             let set = mesh_sampler(&a.sample, &mesh)?
                 .generate()
                 .map_err(|e| user_error(&e))?;
-            (set.points, set.radius)
+            (set.points, set.achieved.radius)
         }
     };
     let b = mesh.bounds();

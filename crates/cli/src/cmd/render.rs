@@ -177,7 +177,11 @@ fn spectrum(
         domain: Domain {
             bounds: [(lo[0], hi[0]), (lo[1], hi[1])],
             disk: a.sample.shape == ShapeKind::Ball,
-            periodic: a.sample.periodic,
+            periodic: crate::flags::Periodic::on_plane(
+                a.sample.periodic.as_ref(),
+                a.axes.0,
+                a.axes.1,
+            )?,
         },
         radius: Some(radius),
         frequencies: Some(a.frequencies),

@@ -61,13 +61,14 @@ fn inputs(a: &SpectrumArgs) -> Result<Inputs> {
     if dim > 1 && (i >= dim || j >= dim || i == j) {
         bail!("{AXES} must be two different axes below {dim}, got {i},{j}");
     }
-    if a.sample.periodic && a.sample.shape != ShapeKind::Box {
+    let periodic = crate::flags::Periodic::on_plane(a.sample.periodic.as_ref(), i, j)?;
+    if periodic && a.sample.shape != ShapeKind::Box {
         bail!("{PERIODIC}: periodic boundaries need a box domain");
     }
     let domain = Domain {
         bounds: [bounds[i], if dim == 1 { (0.0, 1.0) } else { bounds[j] }],
         disk: a.sample.shape == ShapeKind::Ball,
-        periodic: a.sample.periodic,
+        periodic,
     };
     let projected = sets
         .iter()

@@ -93,13 +93,17 @@ pub fn sample_params(a: &SampleArgs) -> anyhow::Result<Params> {
         .with_seed(a.seed)
         .with_shape(shape)
         .with_bounds(bounds)
-        .with_periodic(a.periodic)
         .with_memory_budget(a.memory_mib.saturating_mul(1 << 20))
         .with_threads(a.threads)
         .with_tile_size(a.tile_size)
         .with_progressive(a.progressive)
         .with_initial(initial)
         .with_polygon(polygon);
+    p = match &a.periodic {
+        None => p,
+        Some(super::values::Periodic::All) => p.with_periodic(true),
+        Some(super::values::Periodic::Axes(axes)) => p.with_periodic_axes(axes.clone()),
+    };
     Ok(p)
 }
 

@@ -3,6 +3,7 @@
 use super::density::DensityArgs;
 use super::device::DeviceArgs;
 use super::noise::{DitherArgs, NoiseArgs};
+use super::values::{Periodic, Radii, parse_periodic, parse_radii};
 use anyhow::anyhow;
 use clap::{Args, Parser, Subcommand};
 use poisson_core::{Algorithm, ShapeKind};
@@ -358,9 +359,11 @@ pub struct SampleArgs {
     /// `--bounds=-2:3,...` for negative values.
     #[arg(long, allow_hyphen_values = true)]
     pub bounds: Option<String>,
-    /// Make every axis periodic (toroidal; boxes only).
-    #[arg(long)]
-    pub periodic: bool,
+    /// Make every axis periodic (toroidal; boxes only), or with axis numbers those axes
+    /// alone, comma-separated from 0 (`--periodic 0,2`: x and z wrap, y does not).
+    #[arg(long, num_args = 0..=1, default_missing_value = "all", value_name = "AXES",
+          value_parser = parse_periodic)]
+    pub periodic: Option<Periodic>,
     /// Candidate scheme: bridson, surface, dart, maximal (Bridson, then every gap filled;
     /// up to 4D), or phases (exact and maximal by phase groups on an integer lattice, the
     /// GPU's algorithm; boxes in 1 to 3D). Default bridson; surface with --count.
@@ -378,39 +381,6 @@ pub struct SampleArgs {
     /// Variable density (in place of --radius).
     #[command(flatten)]
     pub field: DensityArgs,
-}
-
-/// `--radius`: one minimum distance, or one per axis.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Radii(pub Vec<f64>);
-
-impl Radii {
-    /// The smallest of the radii (the one radius when there is one).
-    #[must_use]
-    pub fn smallest(&self) -> f64 {
-        self.0.iter().copied().fold(f64::INFINITY, f64::min)
-    }
-
-    /// The per-axis radii, when more than one was given.
-    #[must_use]
-    pub fn per_axis(&self) -> Vec<f64> {
-        if self.0.len() > 1 {
-            self.0.clone()
-        } else {
-            Vec::new()
-        }
-    }
-}
-
-fn parse_radii(s: &str) -> anyhow::Result<Radii> {
-    s.split(',')
-        .map(|x| {
-            x.trim().parse::<f64>().map_err(|_| {
-                anyhow!("{x:?} is not a number (one radius, or one per axis: 0.01,0.04)")
-            })
-        })
-        .collect::<Result<Vec<_>, _>>()
-        .map(Radii)
 }
 
 fn parse_shape(s: &str) -> anyhow::Result<ShapeKind> {

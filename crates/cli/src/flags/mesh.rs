@@ -26,7 +26,7 @@ pub fn mesh_sampler<'m>(a: &SampleArgs, mesh: &'m Mesh) -> anyhow::Result<MeshSa
         ("--bounds", a.bounds.is_some()),
         ("--shape", a.shape != ShapeKind::Box),
         ("--polygon", a.polygon.is_some()),
-        ("--periodic", a.periodic),
+        ("--periodic", a.periodic.is_some()),
         ("--algorithm", a.algorithm.is_some()),
         ("--progressive", a.progressive),
     ];

@@ -1,7 +1,8 @@
 //! The one place where flags become values, layered after ripgrep's `flags/` and `hiargs`:
 //! `defs.rs` declares every flag (clap derive), `convert.rs` turns them into library values,
 //! `density.rs` does both for the density field's flags, `device.rs` for `--device`, `mesh.rs` converts
-//! for `--mesh`, `noise.rs` declares `noise` and `dither`, and `names.rs` holds the table from
+//! for `--mesh`, `noise.rs` declares `noise` and `dither`, `values.rs` parses
+//! `--radius` and `--periodic`, and `names.rs` holds the table from
 //! the libraries' parameter names to flags and the flag names the commands' messages use.
 //! Command modules spell no flag: they name one through [`names`]'s constants.
 
@@ -12,6 +13,7 @@ mod device;
 mod mesh;
 pub mod names;
 mod noise;
+mod values;
 
 pub use convert::{parse_bounds, polygon_shape, read_points, sample_params, spacing, stats_params};
 pub use defs::*;
@@ -20,3 +22,4 @@ pub use device::{Device, DeviceArgs};
 pub use mesh::{mesh_sampler, read_mesh};
 pub use names::{FLAGS, Named, flag, message, user_error};
 pub use noise::{DitherArgs, NoiseArgs};
+pub use values::{Periodic, Radii};

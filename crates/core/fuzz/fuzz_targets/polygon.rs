@@ -80,7 +80,7 @@ fuzz_target!(|input: Input| {
     for p in &pts {
         assert!(poly.contains(p), "{p:?} outside the polygon");
     }
-    let r2 = run.radius * run.radius;
+    let r2 = run.achieved.radius * run.achieved.radius;
     let m = initial.len();
     for i in 0..pts.len() {
         for j in (i + 1).max(m)..pts.len() {

@@ -12,6 +12,7 @@
 //! thrown per sample placed.
 
 use super::cells::Cells;
+use crate::achieved::Achieved;
 use crate::limits::check_radius;
 use crate::params::Params;
 use crate::spacing::Spacing;
@@ -78,8 +79,10 @@ pub struct MeshSamples {
     /// Each sample's barycentric `(u, v)`: the sample is `a + u (b - a) + v (c - a)` for its
     /// triangle `[a, b, c]` ([`Mesh::point`]).
     pub barycentric: Vec<[f64; 2]>,
-    /// The radius: the one given, a field's smallest, or the radius a count was reached at.
-    pub radius: f64,
+    /// What the run achieved ([`Achieved`]): the radius (the one given, a field's smallest,
+    /// or the radius a count was reached at), the same on each of the 3 axes, and the runs
+    /// it took (more than one under a count).
+    pub achieved: Achieved,
     /// The darts thrown (by the last run, for a count).
     pub darts: u64,
 }
@@ -301,12 +304,17 @@ impl<'m> MeshSampler<'m> {
         let hex = (2.0 * self.mesh.area() / (3f64.sqrt() * n as f64)).sqrt();
         let mut r = 0.75 * hex;
         let mut best: Option<MeshSamples> = None;
+        let mut runs = 0;
         for _ in 0..24 {
             let set = self.run(&Rule::One(r))?;
+            runs += 1;
             let got = set.points.len();
             if got >= n {
                 let close = got <= n + n / 50 + 2;
-                if best.as_ref().is_none_or(|b| set.radius > b.radius) {
+                if best
+                    .as_ref()
+                    .is_none_or(|b| set.achieved.radius > b.achieved.radius)
+                {
                     best = Some(set);
                 }
                 if close {
@@ -326,6 +334,7 @@ impl<'m> MeshSampler<'m> {
         set.points.truncate(n);
         set.faces.truncate(n);
         set.barycentric.truncate(n);
+        set.achieved.runs = runs;
         Ok(set)
     }
 
@@ -400,7 +409,7 @@ impl<'m> MeshSampler<'m> {
             points: cells.points,
             faces,
             barycentric,
-            radius: r_min,
+            achieved: Achieved::uniform(r_min, 3, 1),
             darts,
         })
     }

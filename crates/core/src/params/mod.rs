@@ -11,13 +11,13 @@ use crate::spacing::Spacing;
 use poisson_geom::domain::Domain;
 use poisson_geom::domain::{Aabb, Ball, Shape, unit_ball_volume};
 use poisson_geom::error::{Error, Result};
-use poisson_geom::field::Density;
 use poisson_geom::pointset::PointSet;
 use poisson_geom::polygon::Polygon;
 use std::sync::Arc;
 
 mod in_plane;
 mod kinds;
+mod parts;
 
 use in_plane::InPlane;
 pub use kinds::{Resources, ShapeKind};
@@ -39,8 +39,8 @@ pub struct Params {
     shape: ShapeKind,
     /// `(min, max)` per axis; empty means `0:1` on every axis.
     bounds: Vec<(f64, f64)>,
-    /// Every axis periodic (boxes only).
-    periodic: bool,
+    /// The periodic axes, ascending, each once (boxes only).
+    periodic: Vec<usize>,
     /// Candidate scheme.
     algorithm: Algorithm,
     /// What the run may use: memory, threads, the size of its tiles.
@@ -81,7 +81,7 @@ impl Params {
             seed: 0,
             shape: ShapeKind::Box,
             bounds: Vec::new(),
-            periodic: false,
+            periodic: Vec::new(),
             algorithm,
             resources: Resources::default(),
             progressive: false,
@@ -114,151 +114,6 @@ impl Params {
         self.spacing = self.spacing.counted(n);
         self.algorithm = self.spacing.default_algorithm();
         self
-    }
-}
-
-/// The description, part by part: read here, changed only through the `with_*` builders, so a
-/// run's description is built in one expression from [`Params::new`].
-impl Params {
-    /// The dimension, 1..=[`MAX_DIM`].
-    #[must_use]
-    pub fn dim(&self) -> usize {
-        self.dim
-    }
-
-    /// How far apart the samples are.
-    #[must_use]
-    pub fn spacing(&self) -> &Spacing {
-        &self.spacing
-    }
-
-    /// The smallest distance the spacing asks for ([`Spacing::min_radius`]); `None` under a
-    /// count, whose radius the run searches: its outcome has it ([`Achieved`](crate::Achieved),
-    /// [`Spacing::achieved`]).
-    #[must_use]
-    pub fn radius(&self) -> Option<f64> {
-        self.spacing.min_radius()
-    }
-
-    /// Candidates per active sample.
-    #[must_use]
-    pub fn k(&self) -> usize {
-        self.k
-    }
-
-    /// The seed.
-    #[must_use]
-    pub fn seed(&self) -> u64 {
-        self.seed
-    }
-
-    /// Whether every axis is periodic (boxes only).
-    #[must_use]
-    pub fn periodic(&self) -> bool {
-        self.periodic
-    }
-
-    /// The candidate scheme.
-    #[must_use]
-    pub fn algorithm(&self) -> Algorithm {
-        self.algorithm
-    }
-
-    /// What the run may use: memory, threads, the size of its tiles.
-    #[must_use]
-    pub fn resources(&self) -> Resources {
-        self.resources
-    }
-
-    /// Exactly this many samples, the radius searched ([`Sampler::with_count`]).
-    #[must_use]
-    pub fn count(&self) -> Option<usize> {
-        self.spacing.count()
-    }
-
-    /// Whether every prefix of the output is well spread ([`Sampler::with_progressive`]).
-    #[must_use]
-    pub fn progressive(&self) -> bool {
-        self.progressive
-    }
-
-    /// The shape by name (the domain in `N` dimensions: [`Params::shape`]).
-    #[must_use]
-    pub fn shape_kind(&self) -> ShapeKind {
-        self.shape
-    }
-
-    /// A radius field in place of one radius, stretched over the bounds.
-    #[must_use]
-    pub fn density(&self) -> Option<&Density> {
-        self.spacing.density()
-    }
-
-    /// Points already placed, first in the output ([`Sampler::with_initial`]).
-    #[must_use]
-    pub fn initial(&self) -> Option<&PointSet> {
-        self.initial.as_ref()
-    }
-
-    /// One radius per axis ([`Sampler::with_axis_radii`]); empty for one radius on every axis.
-    #[must_use]
-    pub fn axis_radii(&self) -> &[f64] {
-        self.spacing.axis_radii()
-    }
-
-    /// The polygon of [`ShapeKind::Polygon`]; its bounding box replaces the bounds.
-    #[must_use]
-    pub fn polygon(&self) -> Option<&Arc<Polygon>> {
-        self.polygon.as_ref()
-    }
-}
-
-/// `with_NAME(value)`: the description with one part changed (a builder a part).
-macro_rules! builders {
-    ($($(#[$doc:meta])* $name:ident($arg:ident: $ty:ty) => $($field:ident).+;)*) => {
-        $($(#[$doc])* #[must_use] pub fn $name(mut self, $arg: $ty) -> Self {
-            self.$($field).+ = $arg;
-            self
-        })*
-    };
-}
-
-/// The builders: each returns the description with one part changed.
-impl Params {
-    /// The spacing replaced (a radius, per-axis radii, a field or a count); every other part
-    /// kept, the algorithm too.
-    #[must_use]
-    pub fn with_spacing(self, spacing: Spacing) -> Self {
-        Self { spacing, ..self }
-    }
-
-    builders! {
-        /// Candidates per active sample.
-        with_k(k: usize) => k;
-        /// The seed.
-        with_seed(seed: u64) => seed;
-        /// The shape by name.
-        with_shape(shape: ShapeKind) => shape;
-        /// `(min, max)` per axis; empty means `0:1` on every axis.
-        with_bounds(bounds: Vec<(f64, f64)>) => bounds;
-        /// Every axis periodic (boxes only).
-        with_periodic(periodic: bool) => periodic;
-        /// The candidate scheme.
-        with_algorithm(algorithm: Algorithm) => algorithm;
-        /// What the run may use (none of it changes the set).
-        with_resources(resources: Resources) => resources;
-        /// Threads (0: every core); the set does not depend on it.
-        with_threads(threads: usize) => resources.threads;
-        /// The memory budget in bytes.
-        with_memory_budget(bytes: u64) => resources.memory_budget;
-        /// Expected samples per tile of a tiled run (a parameter of the set, like the seed).
-        with_tile_size(samples: usize) => resources.tile_size;
-        /// Order the output so that every prefix is well spread.
-        with_progressive(progressive: bool) => progressive;
-        /// Points already placed, first in the output.
-        with_initial(initial: Option<PointSet>) => initial;
-        /// The polygon of [`ShapeKind::Polygon`].
-        with_polygon(polygon: Option<Arc<Polygon>>) => polygon;
     }
 }
 
@@ -325,16 +180,27 @@ impl Params {
         }
     }
 
-    /// Checks the dimension and the number of bounds.
+    /// Checks the dimension, the periodic axes and the number of bounds.
     ///
     /// # Errors
-    /// [`Error::InvalidDimension`] and [`Error::DimensionMismatch`].
+    /// [`Error::InvalidDimension`], [`Error::Parameter`] (`periodic`) and
+    /// [`Error::DimensionMismatch`].
     pub fn validate(&self) -> Result<()> {
         if self.dim == 0 || self.dim > MAX_DIM {
             return Err(Error::InvalidDimension {
                 got: self.dim,
                 max: MAX_DIM,
             });
+        }
+        if let Some(&axis) = self.periodic.iter().find(|&&a| a >= self.dim) {
+            return Err(Error::parameter_error(
+                "periodic",
+                format!(
+                    "axis {axis} is past the {} axes (they are numbered from 0 to {})",
+                    self.dim,
+                    self.dim - 1
+                ),
+            ));
         }
         if !self.bounds.is_empty() && self.bounds.len() != self.dim {
             return Err(Error::DimensionMismatch {
@@ -548,7 +414,7 @@ impl Params {
         }
         Ok(Sampler::new(radius)
             .with_shape(self.shape::<N>()?)
-            .with_periodic(self.periodic)
+            .with_periodic_axes(core::array::from_fn(|i| self.periodic.contains(&i)))
             .with_k(self.k)
             .with_seed(self.seed)
             .with_algorithm(self.algorithm)

@@ -480,16 +480,11 @@ impl<const N: usize> Sampler<N> {
         mut progress: impl FnMut(&Progress),
         cancel: Option<&AtomicBool>,
     ) -> Result<(usize, Achieved)> {
-        let got = |radius: f64, axis_radii: [f64; N], runs| Achieved {
-            radius,
-            axis_radii: axis_radii.to_vec(),
-            runs,
-        };
-        let plain = |samples| (samples, got(self.radius, [self.radius; N], 1));
+        let plain = |samples| (samples, Achieved::uniform(self.radius, N, 1));
         match self.run_plan()? {
             RunPlan::CountStream(n) => {
                 let (samples, r, runs) = self.stream_count(n, &mut sink, &mut progress, cancel)?;
-                Ok((samples, got(r, [r; N], runs)))
+                Ok((samples, Achieved::uniform(r, N, runs)))
             }
             RunPlan::Tiled(_, plan) | RunPlan::FieldTiled(_, plan) => self
                 .run_tiled(&plan, &mut sink, &mut progress, cancel)
@@ -497,7 +492,7 @@ impl<const N: usize> Sampler<N> {
             RunPlan::Counted => {
                 let run = self.generate_counted(progress, cancel)?;
                 sink(&run.points)?;
-                Ok((run.points.len(), got(run.radius, run.axis_radii, run.runs)))
+                Ok((run.points.len(), run.achieved))
             }
             RunPlan::Field(_) | RunPlan::OneGrid | RunPlan::Phases(_) => {
                 let points = self.generate_with(progress, cancel)?;
@@ -518,7 +513,7 @@ impl<const N: usize> Sampler<N> {
     /// let s = poisson_core::Sampler::<2>::new(0.1).with_count(1000).with_seed(2);
     /// let run = s.generate_counted(|_| {}, None).unwrap();
     /// assert_eq!(run.points.len(), 1000);
-    /// assert!(run.radius > 0.02 && run.radius < 0.04);
+    /// assert!(run.achieved.radius > 0.02 && run.achieved.radius < 0.04);
     /// ```
     #[must_use]
     pub fn with_count(mut self, n: usize) -> Self {

@@ -12,7 +12,7 @@
 //! over the walk's cells (each step's segment lies in its closed cell), the differences
 //! telescope, so no edge needs to be counted once only. The answer is therefore the
 //! edge-by-edge test's for every point, on an edge, a vertex or a cell's side included.
-//! The cells' coordinates are one function of their index ([`Grid::side`]), used both to
+//! The cells' coordinates are one function of their index ([`EdgeGrid::side`]), used both to
 //! place points and to list edges, so the two agree bit for bit.
 
 use super::exact::orient;
@@ -108,14 +108,14 @@ impl Rings {
 
 /// The grid's geometry: cell `i` on an axis spans `[side(i), side(i + 1))`.
 #[derive(Debug, Clone)]
-struct Grid {
+struct EdgeGrid {
     lo: [f64; 2],
     hi: [f64; 2],
     step: [f64; 2],
     dims: [usize; 2],
 }
 
-impl Grid {
+impl EdgeGrid {
     /// The lower side of cell `i` on `axis`; `hi` for `i == dims`. Nondecreasing in `i`.
     #[inline]
     fn side(&self, axis: usize, i: usize) -> f64 {
@@ -162,7 +162,7 @@ impl Grid {
 /// The index: cells, their states, their edges and the odd rings of the clean ones.
 #[derive(Debug, Clone)]
 pub(super) struct EdgeIndex {
-    grid: Grid,
+    grid: EdgeGrid,
     /// Per cell (row by row): [`OUTSIDE`], [`INSIDE`], [`BOUNDARY`] or [`BOUNDARY_LEFT`].
     state: Vec<u8>,
     /// Per cell, where its edges start in `lists` (one entry more than cells).
@@ -214,7 +214,7 @@ impl EdgeIndex {
         let cells = (edges.len() * CELLS_PER_EDGE).min(MAX_CELLS);
         let nx = ((cells as f64 * w[0] / w[1]).sqrt().ceil() as usize).clamp(1, cells);
         let ny = cells.div_ceil(nx).clamp(1, cells);
-        let grid = Grid {
+        let grid = EdgeGrid {
             lo,
             hi,
             step: [w[0] / nx as f64, w[1] / ny as f64],

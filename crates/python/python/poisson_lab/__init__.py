@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _args, _core, mri, qmc
-from ._args import DEFAULT_GAMMA, DEFAULT_K, Bounds, DensityArg, Json, Radius, RunSpec
+from ._args import DEFAULT_GAMMA, DEFAULT_K, Bounds, DensityArg, Json, Periodic, Radius, RunSpec
 from .mesh import mesh_stats, sample_mesh
 
 __all__ = [
@@ -41,7 +41,7 @@ def generate(
     seed: int = 0,
     shape: str = "box",
     bounds: Optional[Bounds] = None,
-    periodic: bool = False,
+    periodic: Periodic = False,
     algorithm: Optional[str] = None,
     threads: Optional[int] = None,
     tile_size: Optional[int] = None,
@@ -80,8 +80,9 @@ def generate(
         The box of the bounds, the ball inscribed in it, or ``polygon``'s domain.
     bounds : (min, max) or sequence of them, optional
         Per axis; default ``(0, 1)`` on every axis.
-    periodic : bool
-        Every axis periodic (boxes only).
+    periodic : bool or sequence of bool
+        ``True``: every axis periodic; one bool per axis: those axes alone (boxes only; the
+        CLI's ``--periodic`` and ``--periodic 0,2``).
     algorithm : {"bridson", "surface", "dart", "maximal", "phases"}, optional
         The candidate scheme (maximal: up to 4D, no gap left; phases: exact and maximal on an
         integer lattice, boxes in 1 to 3D, the GPU's algorithm); default ``"bridson"``, or
@@ -153,7 +154,7 @@ def _request(
     d, picture = _args.spec(
         dim, radius_=options.pop("radius"), seed_=options.pop("seed"),
         bounds_=options.pop("bounds"), density_=options.pop("density"),
-        polygon_=options.pop("polygon"), **options,
+        polygon_=options.pop("polygon"), periodic_=options.pop("periodic"), **options,
     )
     start = None
     if initial is not None:
@@ -195,7 +196,7 @@ def stats(
         raise ValueError("radius is required: the radius to test against (or density with "
                          "rmin and rmax)")
     d, picture = _args.spec(
-        a.shape[1], radius_=radius, shape=shape, bounds_=bounds, periodic=periodic,
+        a.shape[1], radius_=radius, shape=shape, bounds_=bounds, periodic_=periodic,
         density_=density, rmin=rmin, rmax=rmax, gamma=gamma, invert=invert, polygon_=polygon,
     )
     if d["domain"]["bounds"] is None:

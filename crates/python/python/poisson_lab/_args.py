@@ -15,6 +15,8 @@ from . import _core
 
 Bounds = Union[Tuple[float, float], Sequence[Tuple[float, float]], ArrayLike]
 Radius = Union[float, Sequence[float], ArrayLike]
+# ``True`` (every axis), ``False`` (none) or one bool per axis.
+Periodic = Union[bool, Sequence[bool]]
 Field = Callable[[NDArray[np.float64]], ArrayLike]
 DensityArg = Union[str, ArrayLike, Field]
 # A measure's value, as `poisson-lab stats --json` writes it: numbers, flags, lists, objects.
@@ -27,11 +29,11 @@ DEFAULT_GAMMA: float = float(_core.DEFAULT_GAMMA)
 
 class DomainSpec(TypedDict):
     """Where a set lies: ``shape`` (box, ball or polygon), per-axis ``bounds`` (None: 0 to 1),
-    whether every axis is ``periodic``, and the ``polygon`` as GeoJSON text."""
+    the ``periodic`` axes (numbered from 0), and the ``polygon`` as GeoJSON text."""
 
     shape: str
     bounds: Optional[List[Tuple[float, float]]]
-    periodic: bool
+    periodic: List[int]
     polygon: Optional[str]
 
 
@@ -112,6 +114,23 @@ def bounds(value: Optional[Bounds], dim: int) -> Optional[List[Tuple[float, floa
             f"bounds must be one (min, max) pair or one per axis, got shape {b.shape}"
         )
     return [(float(lo), float(hi)) for lo, hi in b]
+
+
+def periodic(value: Periodic, dim: int) -> List[int]:
+    """The periodic axes: every one for ``True``, none for ``False``, or those whose bool is
+    true in a sequence of one bool per axis (the CLI's ``--periodic`` and ``--periodic 0,2``)."""
+    if isinstance(value, (bool, np.bool_)):
+        return list(range(dim)) if value else []
+    try:
+        flags = np.asarray(value)
+    except (TypeError, ValueError):
+        flags = np.asarray(None)
+    if flags.shape != (dim,) or flags.dtype != np.bool_:
+        raise ValueError(
+            f"periodic must be True, False or one bool per axis ({dim} for dim {dim}), "
+            f"got {value!r}"
+        )
+    return [int(i) for i in np.flatnonzero(flags)]
 
 
 def points(value: ArrayLike, name: str = "points") -> NDArray[np.float64]:
@@ -307,7 +326,7 @@ def spec(
     seed_: int = 0,
     shape: str = "box",
     bounds_: Optional[Bounds] = None,
-    periodic: bool = False,
+    periodic_: Periodic = False,
     algorithm: Optional[str] = None,
     progressive: bool = False,
     threads: Optional[int] = None,
@@ -355,7 +374,8 @@ def spec(
         "progressive": bool(progressive),
         "threads": 0 if threads is None else threads,
         "tile_size": tile_size,
-        "domain": {"shape": shape, "bounds": b, "periodic": bool(periodic), "polygon": poly},
+        "domain": {"shape": shape, "bounds": b, "periodic": periodic(periodic_, dim),
+                   "polygon": poly},
         "field": {
             "gradient": gradient,
             "rmin": lo,

@@ -35,7 +35,7 @@ from dask.highlevelgraph import HighLevelGraph
 from numpy.typing import ArrayLike, NDArray
 
 from . import _args, _core, _request
-from ._args import DEFAULT_GAMMA, DEFAULT_K, Bounds, DensityArg, Radius, RunSpec
+from ._args import DEFAULT_GAMMA, DEFAULT_K, Bounds, DensityArg, Periodic, Radius, RunSpec
 
 __all__ = ["generate", "to_npy", "stats", "Plan"]
 
@@ -150,7 +150,7 @@ def generate(
     seed: int = 0,
     shape: str = "box",
     bounds: Optional[Bounds] = None,
-    periodic: bool = False,
+    periodic: Periodic = False,
     algorithm: Optional[str] = None,
     tile_size: Optional[int] = None,
     density: Optional[DensityArg] = None,

@@ -6,6 +6,7 @@
 mod streamed;
 
 use super::{Algorithm, Progress, Sampler};
+use crate::achieved::Achieved;
 use crate::eliminate::{eliminate, progressive_order};
 use poisson_geom::domain::{Aabb, Domain, Shape};
 use poisson_geom::error::{Error, Result};
@@ -36,14 +37,10 @@ const SCALED_RADIUS: f64 = 1.0 + 1e-12;
 pub struct Counted<const N: usize> {
     /// The samples, the initial points first.
     pub points: Vec<[f64; N]>,
-    /// The minimum distance every pair keeps; with per-axis radii, the factor applied to
-    /// them (1 when no count was asked for).
-    pub radius: f64,
-    /// The radius of each axis that every pair keeps (all equal to `radius` without
-    /// per-axis radii).
-    pub axis_radii: [f64; N],
-    /// Plain runs made (more than one when a count searched the radius).
-    pub runs: usize,
+    /// What the run achieved: the minimum distance every pair keeps (with per-axis radii,
+    /// the factor applied to them, 1 when no count was asked for), the radius of each axis,
+    /// and the plain runs it took.
+    pub achieved: Achieved,
 }
 
 impl<const N: usize> Sampler<N> {
@@ -67,9 +64,7 @@ impl<const N: usize> Sampler<N> {
             let (_, radius, runs) = self.stream_count(n, &mut keep, progress, cancel)?;
             return Ok(Counted {
                 points,
-                radius,
-                axis_radii: [radius; N],
-                runs,
+                achieved: Achieved::uniform(radius, N, runs),
             });
         }
         let (mut points, radius, runs) = match self.count {
@@ -93,9 +88,7 @@ impl<const N: usize> Sampler<N> {
         }
         Ok(Counted {
             points,
-            radius,
-            axis_radii: [radius; N],
-            runs,
+            achieved: Achieved::uniform(radius, N, runs),
         })
     }
 
@@ -312,15 +305,17 @@ impl<const N: usize> Sampler<N> {
             })
             .collect();
         let factor = if self.count.is_some() {
-            run.radius / SCALED_RADIUS
+            run.achieved.radius / SCALED_RADIUS
         } else {
             1.0
         };
         Ok(Counted {
             points,
-            radius: factor,
-            axis_radii: core::array::from_fn(|i| radii[i] * factor),
-            runs: run.runs,
+            achieved: Achieved {
+                radius: factor,
+                axis_radii: radii.iter().map(|r| r * factor).collect(),
+                runs: run.achieved.runs,
+            },
         })
     }
 }
