@@ -40,5 +40,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     // The defaults the Python signatures show, from the core (written there once).
     m.add("DEFAULT_K", poisson_core::limits::DEFAULT_K)?;
     m.add("DEFAULT_GAMMA", poisson_core::limits::DEFAULT_GAMMA)?;
+    m.add(
+        "DEFAULT_DARTS_PER_SAMPLE",
+        poisson_core::limits::DEFAULT_DARTS_PER_SAMPLE,
+    )?;
     Ok(())
 }

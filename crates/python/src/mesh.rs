@@ -3,10 +3,11 @@
 
 use crate::bridge::{aligned, cancellable, value_error};
 use crate::measures::to_python;
+use crate::sample::{Spec, described, names_a_spacing, params};
 use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
-use poisson_core::mesh::{DEFAULT_DARTS_PER_SAMPLE, Mesh, MeshSampler};
-use poisson_core::{Params, PointSet, Spacing};
+use poisson_core::Spacing;
+use poisson_core::mesh::{Mesh, MeshSampler};
 use pyo3::prelude::*;
 
 /// The mesh of an `(n, 3)` float64 vertex array and an `(m, 3)` int64 face array.
@@ -54,58 +55,45 @@ type Surface<'py> = (
     f64,
 );
 
-/// A Poisson-disk set on a mesh; see `poisson_lab.sample_mesh`.
+/// A Poisson-disk set on a mesh; see `poisson_lab.sample_mesh`. `spec` is the one
+/// description `generate` takes (`_args.spec`: its radius or count, seed, k, threads), and
+/// the run's `Params` come from the one builder ([`described`]).
 #[pyfunction]
-#[pyo3(signature = (vertices, faces, radius, count, seed, k, threads, vertex_radii, initial))]
-#[allow(
-    clippy::too_many_arguments,
-    reason = "the keyword arguments of sample_mesh"
-)]
+#[pyo3(signature = (vertices, faces, spec, vertex_radii, initial))]
 pub(crate) fn sample_mesh<'py>(
     py: Python<'py>,
     vertices: PyReadonlyArray2<'py, f64>,
     faces: PyReadonlyArray2<'py, i64>,
-    radius: Option<f64>,
-    count: Option<usize>,
-    seed: u64,
-    k: Option<usize>,
-    threads: usize,
+    spec: Spec,
     vertex_radii: Option<PyReadonlyArray1<'py, f64>>,
     initial: Option<PyReadonlyArray2<'py, f64>>,
 ) -> PyResult<Surface<'py>> {
     let m = mesh(&vertices, &faces)?;
-    let spacing = match (radius, count, &vertex_radii) {
-        (Some(r), None, None) => Spacing::Radius(r),
-        (None, Some(n), None) => Spacing::Count(n),
-        (None, None, Some(r)) => Spacing::VertexRadii(aligned(r)?.as_array().to_vec()),
-        _ => {
-            return Err(value_error(
-                "give one of radius, count or vertex_radii (the minimum distance, a number of \
-                 samples, or a radius per vertex)",
-            ));
+    if names_a_spacing(&spec) == vertex_radii.is_some() {
+        return Err(value_error(
+            "give one of radius, count or vertex_radii (the minimum distance, a number of \
+             samples, or a radius per vertex)",
+        ));
+    }
+    if let Some(a) = &initial {
+        let a = aligned(a)?;
+        let a = a.as_array();
+        if a.ncols() != 3 && a.nrows() > 0 {
+            return Err(value_error(format!(
+                "initial must be an (m, 3) array of points on the mesh, got shape {:?}",
+                a.shape()
+            )));
         }
-    };
-    let start = match &initial {
-        Some(a) => {
-            let a = aligned(a)?;
-            let a = a.as_array();
-            if a.ncols() != 3 && a.nrows() > 0 {
-                return Err(value_error(format!(
-                    "initial must be an (m, 3) array of points on the mesh, got shape {:?}",
-                    a.shape()
-                )));
-            }
-            let points: Vec<[f64; 3]> = a.rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect();
-            Some(PointSet::from_points(&points))
+    }
+    // No initial points at all is no initial points, whatever its width.
+    let initial = initial.filter(|a| a.as_array().nrows() > 0);
+    let params = match &vertex_radii {
+        Some(r) => {
+            let radii = Spacing::VertexRadii(aligned(r)?.as_array().to_vec());
+            described(&spec, radii, initial.as_ref())?
         }
-        None => None,
+        None => params(&spec, None, initial.as_ref())?,
     };
-    // The run's description, as for any domain; a surface's k is darts per sample.
-    let params = Params::surface(spacing)
-        .with_seed(seed)
-        .with_k(k.unwrap_or(DEFAULT_DARTS_PER_SAMPLE))
-        .with_threads(threads)
-        .with_initial(start);
     let set = cancellable(py, |cancel| {
         MeshSampler::new(&m, &params).and_then(|s| s.with_cancel(cancel).generate())
     })?

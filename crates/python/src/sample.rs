@@ -79,6 +79,18 @@ pub(crate) fn params(
     density: Option<&PyReadonlyArray2<'_, f64>>,
     initial: Option<&PyReadonlyArray2<'_, f64>>,
 ) -> PyResult<Params> {
+    let spacing = spacing(spec, density)?;
+    described(spec, spacing, initial)
+}
+
+/// Whether `spec` names a spacing of its own (a radius, per-axis radii or a count).
+pub(crate) fn names_a_spacing(spec: &Spec) -> bool {
+    spec.radius.is_some() || spec.axis_radii.is_some() || spec.count.is_some()
+}
+
+/// The spacing of `spec`, by the CLI's rule (a field, else per-axis radii, else a radius,
+/// else a count; a count over per-axis radii or a field keeps their form).
+fn spacing(spec: &Spec, density: Option<&PyReadonlyArray2<'_, f64>>) -> PyResult<Spacing> {
     if spec.count.is_some() && (spec.radius.is_some() || spec.axis_radii.is_some()) {
         return Err(value_error("count and radius are exclusive: give one"));
     }
@@ -95,11 +107,21 @@ pub(crate) fn params(
             ));
         }
     };
+    // A count over per-axis radii or a field: their shape kept, the scale searched.
+    Ok(match spec.count {
+        Some(n) if spacing.count().is_none() => spacing.counted(n),
+        _ => spacing,
+    })
+}
+
+/// The description of `spec`'s run with this `spacing`: the one builder every Python entry
+/// (`generate`, `dask.generate`, `sample_mesh`) forwards to.
+pub(crate) fn described(
+    spec: &Spec,
+    spacing: Spacing,
+    initial: Option<&PyReadonlyArray2<'_, f64>>,
+) -> PyResult<Params> {
     let mut p = Params::new(spec.dim, spacing);
-    if let (Some(n), None) = (spec.count, p.count()) {
-        // A count over per-axis radii or a field: their shape kept, the scale searched.
-        p = p.with_count(n);
-    }
     if let Some(a) = &spec.algorithm {
         p = p.with_algorithm(a.parse::<Algorithm>().map_err(value_error)?);
     }

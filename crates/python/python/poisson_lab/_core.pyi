@@ -14,6 +14,7 @@ from ._args import Json, RunSpec
 MAX_DIM: int
 DEFAULT_K: int
 DEFAULT_GAMMA: float
+DEFAULT_DARTS_PER_SAMPLE: int
 
 def generate(
     spec: RunSpec,
@@ -96,11 +97,7 @@ def rec709(rgb: NDArray[np.uint8]) -> NDArray[np.float64]: ...
 def sample_mesh(
     vertices: NDArray[np.float64],
     faces: NDArray[np.int64],
-    radius: Optional[float],
-    count: Optional[int],
-    seed: int,
-    k: Optional[int],
-    threads: int,
+    spec: RunSpec,
     vertex_radii: Optional[NDArray[np.float64]],
     initial: Optional[NDArray[np.float64]],
 ) -> Tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.float64], float]: ...

@@ -104,17 +104,17 @@ def sample_mesh(
     v, f = _mesh(vertices, faces)
     if radius is not None:
         radius = _args.number(radius, "radius")
-    if count is not None:
-        count = _args.whole(count, "count", 1)
+    # The one description of a run, as generate builds it; a surface's k is darts per sample.
+    spec, _ = _args.spec(
+        3, radius_=radius, count=count, seed_=seed, threads=threads,
+        k=_core.DEFAULT_DARTS_PER_SAMPLE if k is None else k,
+    )
     radii = None
     if vertex_radii is not None:
         radii = np.require(np.asarray(vertex_radii, dtype=np.float64).reshape(-1),
                            requirements=["C", "A"])
     start = None if initial is None else _args.points(initial, "initial")
-    pts, face, uv, _ = _core.sample_mesh(
-        v, f, radius, count, _args.seed(seed), None if k is None else _args.whole(k, "k", 1),
-        0 if threads is None else _args.whole(threads, "threads"), radii, start,
-    )
+    pts, face, uv, _ = _core.sample_mesh(v, f, spec, radii, start)
     if return_faces:
         return pts, face, uv
     return pts
