@@ -8,6 +8,7 @@ pub mod generate;
 pub mod mask_file;
 pub mod mesh;
 pub mod noise;
+pub mod relax;
 pub mod render;
 pub mod spectrum;
 pub mod stats;
@@ -39,5 +40,6 @@ pub fn run(cli: Cli) -> Result<()> {
         Some(Command::Spectrum(a)) => spectrum::run(&a),
         Some(Command::Noise(a)) => noise::run(&a),
         Some(Command::Dither(a)) => dither::run(&a),
+        Some(Command::Relax(a)) => relax::run(&a),
     }
 }

@@ -54,6 +54,50 @@ pub enum Command {
     Noise(NoiseArgs),
     /// Dither a picture with a blue-noise mask (tiled over it).
     Dither(DitherArgs),
+    /// Relax a point file to Gaussian blue noise (nearly stealthy: almost no power at low
+    /// frequencies), optionally keeping a minimum distance; writes the relaxed set.
+    Relax(RelaxArgs),
+}
+
+/// `relax`'s flags.
+#[derive(Debug, Args)]
+pub struct RelaxArgs {
+    /// The point file (CSV, JSON or .npy) to relax; every point inside the bounds.
+    pub file: String,
+    /// The relaxation: gbn (Gaussian blue noise, Ahmed, Ren and Wonka 2022, on the cell grid).
+    #[arg(long, default_value = "gbn", value_parser = ["gbn"])]
+    pub method: String,
+    /// Iterations (at least 1).
+    #[arg(long, default_value_t = poisson_relax::DEFAULT_ITERATIONS, allow_negative_numbers = true, value_parser = parse_count)]
+    pub iterations: usize,
+    /// The kernel's width in mean spacings (V / N)^(1/d).
+    #[arg(long, default_value_t = poisson_relax::DEFAULT_SIGMA, allow_negative_numbers = true)]
+    pub sigma: f64,
+    /// The step, as in 2D (scaled for the dimension).
+    #[arg(long, default_value_t = poisson_relax::DEFAULT_STEP, allow_negative_numbers = true)]
+    pub step: f64,
+    /// After relaxing, no pair nearer than this (pairs are pushed apart until none is).
+    #[arg(long, allow_negative_numbers = true)]
+    pub keep_radius: Option<f64>,
+    /// Every axis periodic (toroidal); otherwise the bounds are walls.
+    #[arg(long)]
+    pub periodic: bool,
+    /// Bounds, one MIN:MAX per axis, comma-separated (one pair applies to every axis); default
+    /// 0:1. Use `--bounds=-2:3,...` for negative values.
+    #[arg(long, allow_hyphen_values = true)]
+    pub bounds: Option<String>,
+    /// Threads (0: every core); the set does not depend on it.
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// Output file: CSV, JSON or .npy by extension.
+    #[arg(long)]
+    pub out: String,
+}
+
+fn parse_count(s: &str) -> anyhow::Result<usize> {
+    s.trim()
+        .parse::<usize>()
+        .map_err(|_| anyhow!("must be a whole number, at least 1, got {s:?}"))
 }
 
 /// `spectrum`.

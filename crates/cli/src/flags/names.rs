@@ -53,6 +53,9 @@ pub const FLAGS: &[(&str, &str)] = &[
     ("device", "--device"),
     ("mesh", "--mesh"),
     ("vertex_radii", "--mesh"),
+    ("iterations", "--iterations"),
+    ("step", "--step"),
+    ("keep_radius", "--keep-radius"),
 ];
 
 // The flags the commands name in their own messages; `NAMED` lists them for the test that

@@ -1,0 +1,104 @@
+//! `relax`: a point file relaxed to Gaussian blue noise; the same bytes on any thread count;
+//! with `--keep-radius`, a set `stats` finds no pair nearer in; bad input is one line.
+
+mod common;
+
+use common::{fails_cleanly, run, stderr, text, tmp};
+
+fn generate(out: &std::path::Path) {
+    let o = run(&[
+        "generate",
+        "--count",
+        "1500",
+        "--periodic",
+        "--seed",
+        "9",
+        "--out",
+        out.to_str().expect("a path"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn a_relaxed_file_keeps_its_radius_and_its_bytes_on_any_thread_count() {
+    let input = tmp("start.csv");
+    generate(&input);
+    let inp = input.to_str().expect("a path");
+    let relaxed = |threads: &str, name: &str| {
+        let out = tmp(name);
+        let o = run(&[
+            "relax",
+            inp,
+            "--periodic",
+            "--iterations",
+            "30",
+            "--keep-radius",
+            "0.02",
+            "--threads",
+            threads,
+            "--out",
+            out.to_str().expect("a path"),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(
+            stderr(&o).starts_with("relaxed 1500 points"),
+            "{}",
+            stderr(&o)
+        );
+        std::fs::read(&out).expect("the relaxed file")
+    };
+    let one = relaxed("1", "one.csv");
+    assert_eq!(one, relaxed("2", "two.csv"));
+    assert_ne!(one, std::fs::read(&input).expect("the start"));
+    let o = run(&[
+        "stats",
+        tmp("one.csv").to_str().expect("a path"),
+        "--radius",
+        "0.02",
+        "--periodic",
+    ]);
+    assert!(
+        text(&o.stdout).contains("pairs_closer_than_radius: 0"),
+        "{}",
+        text(&o.stdout)
+    );
+}
+
+#[test]
+fn bad_input_is_one_line_and_no_file() {
+    let input = tmp("bad-start.csv");
+    generate(&input);
+    let inp = input.to_str().expect("a path");
+    let out = tmp("never.csv");
+    let o = out.to_str().expect("a path");
+    fails_cleanly(
+        &["relax", inp, "--iterations", "0", "--out", o],
+        "--iterations",
+        &out,
+    );
+    fails_cleanly(
+        &["relax", inp, "--iterations", "-3", "--out", o],
+        "--iterations",
+        &out,
+    );
+    fails_cleanly(
+        &["relax", inp, "--sigma", "nan", "--out", o],
+        "--sigma",
+        &out,
+    );
+    fails_cleanly(
+        &["relax", inp, "--keep-radius", "0.5", "--out", o],
+        "--keep-radius",
+        &out,
+    );
+    fails_cleanly(
+        &["relax", inp, "--bounds", "0:0.5", "--out", o],
+        "outside the bounds",
+        &out,
+    );
+    fails_cleanly(
+        &["relax", inp, "--method", "lloyd", "--out", o],
+        "--method",
+        &out,
+    );
+}

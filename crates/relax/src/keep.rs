@@ -1,0 +1,105 @@
+//! The spacing guarantee: after relaxing, pairs nearer than the radius are pushed apart until
+//! none is, so the set is a Poisson-disk set again, by the same f64 test as every other set.
+
+use crate::bounds::Bounds;
+use crate::grid::Grid;
+use poisson_geom::error::{Error, Result};
+
+/// A pair is pushed while nearer than `r (1 + SLACK)`: a pair that passes keeps `r` with room
+/// for the last bits of another program's distance arithmetic.
+const SLACK: f64 = 1e-12;
+/// How far past `r` a pushed pair lands.
+const MARGIN: f64 = 1e-9;
+
+/// Pushes apart every pair of `points` nearer than `r`, both points half the shortfall along
+/// their line (walls hold them inside, wrapped axes wrap them), round after round until no
+/// pair is nearer, at most `rounds` rounds. Returns the rounds it took (0: none was near).
+///
+/// # Errors
+/// [`Error::Parameter`] (`keep_radius`) when pairs are still nearer than `r` after `rounds`:
+/// the set cannot hold that radius.
+pub(crate) fn keep_radius(
+    points: &mut [f64],
+    bounds: &Bounds,
+    r: f64,
+    rounds: usize,
+) -> Result<usize> {
+    let dim = bounds.dim();
+    let n = points.len() / dim;
+    let near = r * (1.0 + SLACK);
+    let mut push = vec![0.0; points.len()];
+    let mut round = 0;
+    loop {
+        push.iter_mut().for_each(|x| *x = 0.0);
+        let mut found = 0usize;
+        each_pair_nearer(points, bounds, near, |i, j, d, d2| {
+            found += 1;
+            let len = d2.sqrt();
+            let by = 0.5 * (r * (1.0 + MARGIN) - len);
+            for (k, &dk) in d.iter().enumerate() {
+                // Coincident points part along the first axis.
+                let u = if len > 0.0 {
+                    dk / len
+                } else {
+                    f64::from(u8::from(k == 0))
+                };
+                push[i * dim + k] += by * u;
+                push[j * dim + k] -= by * u;
+            }
+        });
+        if found == 0 {
+            return Ok(round);
+        }
+        if round == rounds {
+            return Err(Error::parameter_error(
+                "keep_radius",
+                format!(
+                    "{found} pairs are still nearer than {r} after {rounds} rounds: {n} points \
+                     cannot keep that radius in these bounds (a smaller radius can)"
+                ),
+            ));
+        }
+        for (i, p) in points.chunks_exact_mut(dim).enumerate() {
+            for k in 0..dim {
+                p[k] = bounds.inside(k, p[k] + push[i * dim + k]);
+            }
+        }
+        round += 1;
+    }
+}
+
+/// The pairs of `points` nearer than `r`, by the exact test `d^2 < r^2` (the nearest image on
+/// wrapped axes).
+#[must_use]
+pub fn pairs_nearer(points: &[f64], bounds: &Bounds, r: f64) -> u64 {
+    let mut pairs = 0;
+    each_pair_nearer(points, bounds, r, |_, _, _, _| pairs += 1);
+    pairs
+}
+
+/// Calls `f(i, j, p_i - p_j, |p_i - p_j|^2)` for each pair `i < j` with `d^2 < r^2`.
+fn each_pair_nearer(
+    points: &[f64],
+    bounds: &Bounds,
+    r: f64,
+    mut f: impl FnMut(usize, usize, &[f64], f64),
+) {
+    let dim = bounds.dim();
+    let grid = Grid::new(points, bounds, r);
+    let mut d = vec![0.0; dim];
+    for (i, p) in points.chunks_exact(dim).enumerate() {
+        grid.around(p, bounds, |j| {
+            if j <= i {
+                return;
+            }
+            let q = &points[j * dim..(j + 1) * dim];
+            for (k, dk) in d.iter_mut().enumerate() {
+                *dk = bounds.delta(k, p[k], q[k]);
+            }
+            let d2: f64 = d.iter().map(|x| x * x).sum();
+            if d2 < r * r {
+                f(i, j, &d, d2);
+            }
+        });
+    }
+}

@@ -1,0 +1,205 @@
+//! What relaxing buys, measured by a periodogram written here (not the project's `spectrum`):
+//! the low band (the mean of |sum exp(2 pi i k.p)|^2 / N over integer 0 < |k| < 0.4 N^(1/d);
+//! white noise 1) of the core's Poisson sets, before and after; the spacing guarantee; the
+//! same bytes on any thread count; walls that neither pile up nor empty.
+
+use poisson_core::{Params, Spacing};
+use poisson_relax::{Bounds, Relax, pairs_nearer, relax};
+
+/// A Poisson set of exactly `n` points on the unit torus (or box) of `dim` axes.
+fn poisson(dim: usize, n: usize, periodic: bool, seed: u64) -> Vec<f64> {
+    let p = Params::new(dim, Spacing::Count(n))
+        .with_periodic(periodic)
+        .with_seed(seed);
+    p.build()
+        .expect("a description")
+        .generate(&mut |_| {}, None)
+        .expect("a Poisson set")
+        .coords
+}
+
+/// The periodogram's mean over the integer wave vectors with 0 < |k| < 0.4 N^(1/d).
+fn low_band(points: &[f64], dim: usize) -> f64 {
+    let n = points.len() / dim;
+    let top = 0.4 * (n as f64).powf(1.0 / dim as f64);
+    let m = top.ceil() as i64;
+    let mut ks: Vec<Vec<i64>> = vec![vec![]];
+    for _ in 0..dim {
+        ks = ks
+            .into_iter()
+            .flat_map(|k| (-m..=m).map(move |c| [k.clone(), vec![c]].concat()))
+            .collect();
+    }
+    let (mut sum, mut count) = (0.0, 0usize);
+    for k in ks {
+        let k2: i64 = k.iter().map(|c| c * c).sum();
+        if k2 == 0 || (k2 as f64) >= top * top {
+            continue;
+        }
+        let (mut re, mut im) = (0.0f64, 0.0f64);
+        for p in points.chunks_exact(dim) {
+            let phase: f64 =
+                std::f64::consts::TAU * k.iter().zip(p).map(|(&c, x)| c as f64 * x).sum::<f64>();
+            re += phase.cos();
+            im += phase.sin();
+        }
+        sum += (re * re + im * im) / n as f64;
+        count += 1;
+    }
+    sum / count as f64
+}
+
+/// The hexagonal spacing of `n` points in the unit square.
+fn hex(n: usize) -> f64 {
+    (2.0 / (3f64.sqrt() * n as f64)).sqrt()
+}
+
+#[test]
+fn a_relaxed_2d_set_is_nearly_stealthy_and_keeps_a_radius_when_asked() {
+    let n = 4096;
+    let start = poisson(2, n, true, 1);
+    let before = low_band(&start, 2);
+    let bounds = Bounds::unit(2, true);
+    let mut free = start.clone();
+    let done = relax(&mut free, &bounds, &Relax::new(), &mut |_, _| {}).unwrap();
+    let after = low_band(&free, 2);
+    println!("2D N = {n}: low band {before:.3e} (Bridson) -> {after:.3e} after 100 iterations");
+    assert!(before > 0.03, "{before}");
+    assert!(after <= 1e-4, "{after}");
+    println!("energy {:.6} -> {:.6}", done.energy[0], done.energy[100]);
+    assert!(done.energy[100] < done.energy[0], "{:?}", done.energy);
+    // The guarantee: rho 0.75, no pair nearer by the exact test, still nearly stealthy.
+    let r = 0.75 * hex(n);
+    let mut kept = start.clone();
+    let run = relax(
+        &mut kept,
+        &bounds,
+        &Relax::new().with_keep_radius(Some(r)),
+        &mut |_, _| {},
+    )
+    .unwrap();
+    let band = low_band(&kept, 2);
+    println!(
+        "with keep_radius = 0.75 hex: {band:.3e}, {} rounds",
+        run.keep_rounds
+    );
+    assert_eq!(pairs_nearer(&kept, &bounds, r), 0);
+    assert!(band <= 1e-3, "{band}");
+}
+
+#[test]
+fn three_dimensions_relax_too() {
+    let n = 4096;
+    let start = poisson(3, n, true, 2);
+    let before = low_band(&start, 3);
+    let mut pts = start;
+    relax(
+        &mut pts,
+        &Bounds::unit(3, true),
+        &Relax::new(),
+        &mut |_, _| {},
+    )
+    .unwrap();
+    let after = low_band(&pts, 3);
+    println!("3D N = {n}: low band {before:.3e} (Bridson) -> {after:.3e} after 100 iterations");
+    assert!(after < 0.25 * before, "{before} -> {after}");
+}
+
+#[test]
+fn any_thread_count_gives_the_same_bytes() {
+    for (dim, periodic) in [(2, true), (2, false), (3, false)] {
+        let start = poisson(dim, 2000, periodic, 3);
+        let bounds = Bounds::unit(dim, periodic);
+        let run = |threads| {
+            let mut p = start.clone();
+            let o = Relax::new().with_iterations(10).with_threads(threads);
+            let done = relax(&mut p, &bounds, &o, &mut |_, _| {}).unwrap();
+            (p, done.energy)
+        };
+        let one = run(1);
+        assert_eq!(one, run(2), "{dim}D");
+        assert_eq!(one, run(3), "{dim}D");
+    }
+}
+
+#[test]
+fn walls_neither_pile_up_nor_empty() {
+    let n = 4096;
+    let mut pts = poisson(2, n, false, 4);
+    let bounds = Bounds::unit(2, false);
+    relax(&mut pts, &bounds, &Relax::new(), &mut |_, _| {}).unwrap();
+    // Points within one spacing of a wall, against the area there.
+    let a = (1.0 / n as f64).sqrt();
+    let edge = pts
+        .chunks_exact(2)
+        .filter(|p| p.iter().any(|&x| x < a || x > 1.0 - a))
+        .count();
+    let area = 1.0 - (1.0 - 2.0 * a) * (1.0 - 2.0 * a);
+    let ratio = edge as f64 / (n as f64 * area);
+    println!("edge strip density / mean: {ratio:.3}");
+    assert!((ratio - 1.0).abs() < 0.08, "{ratio}");
+    assert!(
+        pts.chunks_exact(2)
+            .all(|p| bounds.lo(0) <= p[0] && p[0] < 1.0 && 0.0 <= p[1] && p[1] < 1.0)
+    );
+}
+
+#[test]
+fn hard_cases_stay_well_defined() {
+    let bounds = Bounds::unit(2, true);
+    // Coincident points part (the gradient is 0 at distance 0).
+    let mut same = vec![0.5, 0.5, 0.5, 0.5, 0.25, 0.75];
+    relax(
+        &mut same,
+        &bounds,
+        &Relax::new().with_iterations(50),
+        &mut |_, _| {},
+    )
+    .unwrap();
+    assert!(same[0] != same[2] || same[1] != same[3], "{same:?}");
+    // One point and two points.
+    for mut p in [vec![0.3, 0.3], vec![0.3, 0.3, 0.31, 0.3]] {
+        relax(&mut p, &bounds, &Relax::new(), &mut |_, _| {}).unwrap();
+        assert!(p.iter().all(|x| (0.0..1.0).contains(x)), "{p:?}");
+    }
+    // Points on the boundary stay inside a walled box.
+    let walled = Bounds::unit(2, false);
+    let mut edge = vec![0.0, 0.0, 0.0, 0.5, 0.999_999, 0.5];
+    relax(&mut edge, &walled, &Relax::new(), &mut |_, _| {}).unwrap();
+    assert!(edge.iter().all(|x| (0.0..1.0).contains(x)), "{edge:?}");
+}
+
+#[test]
+fn bad_input_is_refused_with_its_name() {
+    let b = Bounds::unit(2, true);
+    let err =
+        |p: &mut Vec<f64>, o: Relax| relax(p, &b, &o, &mut |_, _| {}).unwrap_err().to_string();
+    let mut ok = vec![0.1, 0.2, 0.7, 0.8];
+    assert!(err(&mut ok, Relax::new().with_iterations(0)).contains("iterations"));
+    assert!(err(&mut ok, Relax::new().with_sigma(f64::NAN)).contains("sigma"));
+    assert!(err(&mut ok, Relax::new().with_sigma(-1.0)).contains("sigma"));
+    assert!(err(&mut ok, Relax::new().with_keep_radius(Some(0.0))).contains("keep_radius"));
+    assert!(err(&mut vec![0.1, 1.5], Relax::new()).contains("outside"));
+    assert!(err(&mut vec![0.1, f64::NAN], Relax::new()).contains("outside"));
+    assert!(err(&mut vec![0.1, 0.2, 0.3], Relax::new()).contains("whole points"));
+    // 2 points cannot keep 0.9 apart on the unit torus (the packing says so at once), nor
+    // 50 points 0.15 (the pushes find no room: rho 0.99 of the hexagonal spacing).
+    let e = err(
+        &mut ok.clone(),
+        Relax::new().with_iterations(1).with_keep_radius(Some(0.9)),
+    );
+    assert!(
+        e.contains("keep_radius") && e.contains("densest packing"),
+        "{e}"
+    );
+    let mut fifty: Vec<f64> = (0..100)
+        .map(|i| ((i * 37 % 100) as f64 + 0.5) / 100.0)
+        .collect();
+    let e = err(
+        &mut fifty,
+        Relax::new().with_iterations(1).with_keep_radius(Some(0.15)),
+    );
+    assert!(e.contains("keep_radius"), "{e}");
+    assert!(Bounds::new(&[(0.0, 1.0)], &[true, false]).is_err());
+    assert!(Bounds::new(&[(1.0, 0.0)], &[true]).is_err());
+}
