@@ -46,6 +46,11 @@ def test_every_function_with_its_types() -> None:
     )
     for a in (pts, axes, counted, field, called, ramp, inside):
         assert a.dtype == np.float64 and len(a) > 0
+    relaxed: NDArray[np.float64] = poisson_lab.relax(
+        pts, periodic=[True, False], iterations=3, sigma=1.0, step=0.3, keep_radius=0.04,
+        threads=1,
+    )
+    assert relaxed.shape == pts.shape
     s: Dict[str, Any] = poisson_lab.stats(pts, 0.05, probes=100)
     assert s["pairs_closer_than_radius"] == 0
     sp: Dict[str, Any] = poisson_lab.spectrum([pts, pts], radius=0.05, frequencies=32)

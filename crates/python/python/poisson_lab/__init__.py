@@ -25,7 +25,8 @@ from ._args import DEFAULT_GAMMA, DEFAULT_K, Bounds, DensityArg, Json, Periodic,
 from .mesh import mesh_stats, sample_mesh
 
 __all__ = [
-    "generate", "stats", "spectrum", "blue_noise", "mask_spectrum", "sample_mesh", "mesh_stats",
+    "generate", "relax", "stats", "spectrum", "blue_noise", "mask_spectrum", "sample_mesh",
+    "mesh_stats",
     "mri", "qmc", "MAX_DIM",
 ]
 
@@ -337,3 +338,45 @@ def mask_spectrum(
     ranks[order] = np.arange(a.size, dtype=np.uint32)
     out = _core.mask_spectrum(list(a.shape), ranks.tolist(), [float(t) for t in levels])
     return [dict(level=l, ones=o, low_band=b, radial=r) for (l, o, b, r) in out]
+
+
+def relax(
+    points: ArrayLike,
+    *,
+    bounds: Optional[Bounds] = None,
+    periodic: Periodic = False,
+    iterations: int = 100,
+    sigma: float = 1.0,
+    step: float = 0.3,
+    keep_radius: Optional[float] = None,
+    threads: Optional[int] = None,
+) -> NDArray[np.float64]:
+    """``points`` relaxed to Gaussian blue noise, as ``poisson-lab relax`` does it (the same
+    bytes): an ``(n, d)`` float64 array, the input left as it was.
+
+    Parameters
+    ----------
+    points : (n, d) array
+        Every point inside the bounds.
+    bounds : (min, max) or sequence of them, optional
+        Per axis; default ``(0, 1)`` on every axis.
+    periodic : bool or sequence of bool
+        ``True``: every axis wraps; one bool per axis: those alone. Other axes are walls.
+    iterations, sigma, step
+        Iterations (at least 1), the kernel's width in mean spacings ``(V / n)^(1/d)``, and
+        the step (as in 2D; scaled for the dimension).
+    keep_radius : float, optional
+        Afterwards no pair nearer than this (pairs are pushed apart until none is).
+    threads : int, optional
+        Threads (default every core); the result does not depend on it.
+    """
+    a = _args.points(points)
+    dim = a.shape[1]
+    b = _args.bounds(bounds, dim) or [(0.0, 1.0)] * dim
+    out: NDArray[np.float64] = _core.relax(
+        a, b, _args.periodic(periodic, dim), _args.whole(iterations, "iterations", 1),
+        _args.number(sigma, "sigma"), _args.number(step, "step"),
+        None if keep_radius is None else _args.number(keep_radius, "keep_radius"),
+        0 if threads is None else _args.whole(threads, "threads"),
+    )
+    return out

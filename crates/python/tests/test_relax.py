@@ -1,0 +1,49 @@
+"""poisson_lab.relax: the CLI's bytes, a low band far below the Poisson start's by numpy's own
+FFT-free periodogram, the spacing guarantee, and errors that name the keyword."""
+
+import subprocess
+
+import numpy as np
+import pytest
+
+import poisson_lab
+
+
+def low_band(p):
+    n = len(p)
+    top = 0.4 * np.sqrt(n)
+    m = int(np.ceil(top))
+    k = np.array([(x, y) for x in range(-m, m + 1) for y in range(-m, m + 1)
+                  if 0 < x * x + y * y < top * top], float)
+    s = np.abs(np.exp(2j * np.pi * p @ k.T).sum(0)) ** 2 / n
+    return s.mean()
+
+
+def test_relax_gives_the_clis_bytes_and_keeps_its_radius(cli_exe, tmp_path):
+    start = poisson_lab.generate(2, count=1024, periodic=True, seed=3)
+    src = tmp_path / "start.npy"
+    np.save(src, start)
+    out = tmp_path / "relaxed.npy"
+    subprocess.run([cli_exe, "relax", str(src), "--periodic", "--keep-radius", "0.025",
+                    "--out", str(out)], check=True, capture_output=True)
+    ours = poisson_lab.relax(start, periodic=True, keep_radius=0.025)
+    assert np.array_equal(ours, np.load(out))
+    assert np.array_equal(start, np.load(src)), "the input is left as it was"
+    assert low_band(ours) < 0.02 * low_band(start)
+    d = ours[:, None, :] - ours[None, :, :]
+    d -= np.round(d)
+    dist = np.sqrt((d ** 2).sum(-1)) + np.eye(len(ours))
+    assert dist.min() >= 0.025
+    # One bool per axis: x wraps, y is walled.
+    walled = poisson_lab.relax(start, periodic=[True, False], iterations=10, threads=1)
+    assert np.array_equal(walled, poisson_lab.relax(start, periodic=[True, False],
+                                                    iterations=10, threads=2))
+
+
+def test_bad_keywords_are_named():
+    pts = np.random.default_rng(0).random((50, 2))
+    for kw, name in [(dict(iterations=0), "iterations"), (dict(sigma=float("nan")), "sigma"),
+                     (dict(keep_radius=-1.0), "keep_radius"), (dict(periodic=[True]), "periodic"),
+                     (dict(bounds=(0.0, 0.5)), "outside")]:
+        with pytest.raises(ValueError, match=name):
+            poisson_lab.relax(pts, **kw)
