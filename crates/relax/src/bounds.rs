@@ -102,8 +102,15 @@ impl Bounds {
     pub(crate) fn delta(&self, k: usize, x: f64, y: f64) -> f64 {
         let d = x - y;
         if self.periodic[k] {
+            // Both inside the axis, so |d| < extent: one wrap at most.
             let e = self.extent(k);
-            d - e * (d / e).round()
+            if d > 0.5 * e {
+                d - e
+            } else if d < -0.5 * e {
+                d + e
+            } else {
+                d
+            }
         } else {
             d
         }

@@ -88,11 +88,10 @@ fn each_pair_nearer(
     let grid = Grid::new(points, bounds, r);
     let mut d = vec![0.0; dim];
     for (i, p) in points.chunks_exact(dim).enumerate() {
-        grid.around(p, bounds, |j| {
+        grid.around(p, bounds, |j, q| {
             if j <= i {
                 return;
             }
-            let q = &points[j * dim..(j + 1) * dim];
             for (k, dk) in d.iter_mut().enumerate() {
                 *dk = bounds.delta(k, p[k], q[k]);
             }

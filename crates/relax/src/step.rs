@@ -121,8 +121,33 @@ fn move_one(
     let mut d_all = [0.0; MAX_DIM];
     let d = &mut d_all[..dim];
     let mut e = 0.0;
-    grid.around(p, bounds, |j| {
-        let q = &points[j * dim..(j + 1) * dim];
+    let mut add = |d: &mut [f64], j: usize| {
+        let mut d2: f64 = d.iter().map(|x| x * x).sum();
+        if d2 == 0.0 {
+            // Coincident points: the gradient is 0 there, so they part along a direction
+            // drawn from the pair (opposite for the two), a thousandth of sigma apart.
+            apart(i, j, kernel.tiny, d);
+            d2 = kernel.tiny * kernel.tiny;
+        }
+        if d2 < reach2 {
+            let w = (-d2 * kernel.inv_two_s2).exp();
+            for (f, dk) in force.iter_mut().zip(d.iter()) {
+                *f += dk * w;
+            }
+            e += 0.5 * w;
+        }
+    };
+    grid.around(p, bounds, |j, q| {
+        if walls.is_empty() {
+            // Away from every wall: the neighbour itself, once.
+            if j != i {
+                for (k, dk) in d.iter_mut().enumerate() {
+                    *dk = bounds.delta(k, p[k], q[k]);
+                }
+                add(d, j);
+            }
+            return;
+        }
         // The neighbour itself (not the point), then its reflections across each set of
         // walls near the point (one wall an axis at a time).
         for mask in 0u32..(1 << walls.len()) {
@@ -141,22 +166,8 @@ fn move_one(
                     d[wall.axis] = p[wall.axis] - (2.0 * wall.at - q[wall.axis]);
                 }
             }
-            if twice {
-                continue;
-            }
-            let mut d2: f64 = d.iter().map(|x| x * x).sum();
-            if d2 == 0.0 {
-                // Coincident points: the gradient is 0 there, so they part along a direction
-                // drawn from the pair (opposite for the two), a thousandth of sigma apart.
-                apart(i, j, kernel.tiny, d);
-                d2 = kernel.tiny * kernel.tiny;
-            }
-            if d2 < reach2 {
-                let w = (-d2 * kernel.inv_two_s2).exp();
-                for (f, dk) in force.iter_mut().zip(d.iter()) {
-                    *f += dk * w;
-                }
-                e += 0.5 * w;
+            if !twice {
+                add(d, j);
             }
         }
     });
