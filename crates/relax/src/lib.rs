@@ -1,7 +1,7 @@
 //! # poisson-relax: blue noise past Poisson disk, by relaxing a set on the cell grid
 //!
 //! Gaussian blue noise (Ahmed, Ren and Wonka, ACM TOG 41(6), 2022) with the kernel cut at
-//! four sigmas, so an iteration reads each point's neighbouring cells only and costs O(N);
+//! 4.5 sigmas, so an iteration reads each point's neighbouring cells only and costs O(N);
 //! periodic and walled axes (a wall is a mirror, so a box neither piles up nor empties along
 //! its walls); any dimension; the same bytes on any thread count; and a **spacing
 //! guarantee**: with a radius to keep, pairs nearer than it are pushed apart after the run
@@ -34,7 +34,7 @@ use poisson_geom::error::{Error, Result};
 
 /// The kernel's width unless told otherwise, in mean spacings `(V / N)^(1 / d)`: at N = 4,096
 /// on the 2D torus, 100 iterations from a Bridson set reach a low band of 1.3e-5 at 1.0, 4.3e-5
-/// at 0.9 and 9.2e-4 at 1.2 (`cargo test --release -p poisson-relax --test quality -- --nocapture`).
+/// at 0.9 and 9.2e-4 at 1.2 (measured with the kernel cut at 4 sigma) (`cargo test --release -p poisson-relax --test quality -- --nocapture`).
 pub const DEFAULT_SIGMA: f64 = 1.0;
 /// The step unless told otherwise (the gradient times sigma^2 times this): 0.3 descends
 /// steadily where 0.6 diverges, in the same measure.

@@ -5,7 +5,7 @@
 //! `E = sum over pairs of exp(-|p - q|^2 / (2 sigma^2))`, descended by its gradient, each
 //! point moving by `tau * sum_q (p - q) exp(-|p - q|^2 / (2 sigma^2))` (the gradient times
 //! `sigma^2`, so `tau` has no unit). The kernel is cut at [`REACH`] sigma, where it is below
-//! 3.4e-4 of its peak, so a point reads only the points of the cells around its own: an
+//! 4e-5 of its peak, so a point reads only the points of the cells around its own: an
 //! iteration costs O(N), not the paper's O(N^2). A wall is a mirror: a point near it is
 //! pushed by the reflections of its neighbours (and of itself) across it, as if the set went
 //! on beyond, so the set neither piles up against a wall nor leaves a gap along it.
@@ -16,8 +16,11 @@
 use crate::bounds::{Bounds, MAX_DIM};
 use crate::grid::Grid;
 
-/// How far the kernel reaches, in sigmas: `exp(-REACH^2 / 2)` = 3.4e-4.
-pub const REACH: f64 = 4.0;
+/// How far the kernel reaches, in sigmas: `exp(-REACH^2 / 2)` = 4e-5. At N = 4,096 in 2D,
+/// 100 iterations reach a low band of 1.269e-5 cut at 4, 1.158e-5 at 4.5 and 1.154e-5 at 5,
+/// the all-pairs reference's (the quality test); an iteration costs 1.25x and 1.46x the
+/// 4-sigma one (the speed example at 2.5e5 points).
+pub const REACH: f64 = 4.5;
 
 /// The kernel of one run: its width, its reach (cut to half a periodic axis, where the
 /// nearest image stops being the only one) and the step.

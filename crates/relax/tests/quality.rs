@@ -203,3 +203,49 @@ fn bad_input_is_refused_with_its_name() {
     assert!(Bounds::new(&[(0.0, 1.0)], &[true, false]).is_err());
     assert!(Bounds::new(&[(1.0, 0.0)], &[true]).is_err());
 }
+
+/// The paper's energy with no cut-off and no grid: every pair, on the torus (the nearest
+/// image), the same step; the reference the cell grid's cut kernel is held to.
+fn all_pairs(points: &mut [f64], sigma: f64, tau: f64, iterations: usize) {
+    let n = points.len() / 2;
+    let inv = 0.5 / (sigma * sigma);
+    let wrap = |d: f64| d - d.round();
+    for _ in 0..iterations {
+        let mut next = points.to_vec();
+        for i in 0..n {
+            let (mut fx, mut fy) = (0.0, 0.0);
+            for j in 0..n {
+                if i == j {
+                    continue;
+                }
+                let dx = wrap(points[2 * i] - points[2 * j]);
+                let dy = wrap(points[2 * i + 1] - points[2 * j + 1]);
+                let w = (-(dx * dx + dy * dy) * inv).exp();
+                fx += dx * w;
+                fy += dy * w;
+            }
+            next[2 * i] = (points[2 * i] + tau * fx).rem_euclid(1.0);
+            next[2 * i + 1] = (points[2 * i + 1] + tau * fy).rem_euclid(1.0);
+        }
+        points.copy_from_slice(&next);
+    }
+}
+
+#[test]
+fn the_cut_kernel_on_the_grid_is_no_worse_than_every_pair() {
+    let n = 4096;
+    let start = poisson(2, n, true, 1);
+    let mut reference = start.clone();
+    all_pairs(&mut reference, (1.0 / n as f64).sqrt(), 0.3, 100);
+    let mut ours = start;
+    relax(
+        &mut ours,
+        &Bounds::unit(2, true),
+        &Relax::new(),
+        &mut |_, _| {},
+    )
+    .unwrap();
+    let (r, o) = (low_band(&reference, 2), low_band(&ours, 2));
+    println!("N = {n}, 100 iterations: all pairs {r:.3e}, the grid's cut kernel {o:.3e}");
+    assert!(o <= 1.01 * r, "ours {o} against the reference {r}");
+}
