@@ -16,7 +16,7 @@ pub struct Achieved {
 }
 
 impl Achieved {
-    /// One radius `r` on each of `dim` axes, after `runs` runs.
+    /// One `radius` on each of `dim` axes, after `runs` runs.
     #[must_use]
     pub fn uniform(radius: f64, dim: usize, runs: usize) -> Self {
         Self {

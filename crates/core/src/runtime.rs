@@ -85,18 +85,17 @@ pub trait AnySampler: Send + Sync + std::fmt::Debug {
     /// As [`TileGraph::new`].
     fn tile_graph(&self) -> Result<Option<DynTileGraph>>;
 
-    /// Empty [`Levels`] over the box `lo..hi` (one bound per axis) with this sampler's
-    /// periodic axes, for radii in `[r_min, r_max]`: the grid that tests a radius field's
-    /// bigger-disks rule, for a measure of a set made under one.
+    /// Empty [`Levels`] over `bounds` (one `(min, max)` per axis, as
+    /// [`Params::bounds`](crate::Params::bounds) gives them) with this sampler's periodic axes,
+    /// for radii in `[r_min, r_max]`: the grid that tests a radius field's bigger-disks rule,
+    /// for a measure of a set made under one.
     ///
     /// # Errors
     /// [`Error::DimensionMismatch`] for bounds that are not one per axis.
     fn field_grid(
         &self,
-        lo: &[f64],
-        hi: &[f64],
-        r_min: f64,
-        r_max: f64,
+        bounds: &[(f64, f64)],
+        radii: (f64, f64),
         dense_cells: f64,
     ) -> Result<Box<dyn FieldGrid>>;
 }
@@ -199,22 +198,20 @@ impl<const N: usize> AnySampler for Sampler<N> {
 
     fn field_grid(
         &self,
-        lo: &[f64],
-        hi: &[f64],
-        r_min: f64,
-        r_max: f64,
+        bounds: &[(f64, f64)],
+        (r_min, r_max): (f64, f64),
         dense_cells: f64,
     ) -> Result<Box<dyn FieldGrid>> {
-        if lo.len() != N || hi.len() != N {
+        if bounds.len() != N {
             return Err(Error::DimensionMismatch {
                 what: "a field grid's bounds",
                 expected: N,
-                got: lo.len().min(hi.len()),
+                got: bounds.len(),
             });
         }
         let bounds = Aabb::new(
-            core::array::from_fn(|i| lo[i]),
-            core::array::from_fn(|i| hi[i]),
+            core::array::from_fn(|i| bounds[i].0),
+            core::array::from_fn(|i| bounds[i].1),
         );
         let levels = Levels::new(&bounds, self.periodic(), r_min, r_max, dense_cells);
         Ok(Box::new(levels))

@@ -68,16 +68,16 @@ pub(crate) fn measure(coords: &[f64], params: &Params, probes: usize) -> Result<
     };
     let points: Vec<&[f64]> = coords.chunks_exact(dim).collect();
     // The level grids cover the points too, wherever they lie.
-    let (mut lo_box, mut hi_box): (Vec<f64>, Vec<f64>) = b.iter().copied().unzip();
+    let mut grid_box = b.clone();
     for p in &points {
         for i in (0..dim).filter(|i| !params.periodic_axes().contains(i)) {
-            lo_box[i] = lo_box[i].min(p[i]);
-            hi_box[i] = hi_box[i].max(p[i] + r_min);
+            grid_box[i].0 = grid_box[i].0.min(p[i]);
+            grid_box[i].1 = grid_box[i].1.max(p[i] + r_min);
         }
     }
     let mut levels = params
         .build()?
-        .field_grid(&lo_box, &hi_box, r_min, r_max, 64e6)?;
+        .field_grid(&grid_box, (r_min, r_max), 64e6)?;
     let (mut pairs, mut lo, mut hi) = (0u64, f64::INFINITY, 0.0f64);
     for p in &points {
         let r = radius(p)?;

@@ -48,10 +48,8 @@ impl Bounds {
         })
     }
 
-    /// The unit box `[0, 1)^dim`, every axis periodic or none.
-    ///
-    /// # Panics
-    /// Never for `dim >= 1` (a `dim` of 0 gives no axis: use [`Bounds::new`] to be told).
+    /// The unit box `[0, 1)^dim`, every axis periodic or none (a `dim` of 0 gives no axis:
+    /// [`Bounds::new`] and [`relax`](crate::relax) refuse it).
     #[must_use]
     pub fn unit(dim: usize, periodic: bool) -> Self {
         Self {

@@ -181,10 +181,10 @@ pub fn relax(
 ) -> Result<Relaxed> {
     options.validate()?;
     let dim = bounds.dim();
-    if dim > MAX_DIM {
+    if dim == 0 || dim > MAX_DIM {
         return Err(Error::parameter_error(
             "bounds",
-            format!("relaxes up to {MAX_DIM} axes, got {dim}"),
+            format!("relaxes 1 to {MAX_DIM} axes, got {dim}"),
         ));
     }
     if !points.len().is_multiple_of(dim) {

@@ -200,6 +200,15 @@ fn bad_input_is_refused_with_its_name() {
         Relax::new().with_iterations(1).with_keep_radius(Some(0.15)),
     );
     assert!(e.contains("keep_radius"), "{e}");
+    assert!(
+        relax(
+            &mut [],
+            &Bounds::unit(0, true),
+            &Relax::new(),
+            &mut |_, _| {}
+        )
+        .is_err()
+    );
     assert!(Bounds::new(&[(0.0, 1.0)], &[true, false]).is_err());
     assert!(Bounds::new(&[(1.0, 0.0)], &[true]).is_err());
 }
