@@ -127,10 +127,12 @@ impl Bounds {
         if y >= hi { hi.next_down() } else { y }
     }
 
-    /// Whether `p` lies inside (every coordinate finite and in `[lo, hi)`).
+    /// Whether `p` lies inside or on the bounds (every coordinate finite and in `[lo, hi]`:
+    /// a set written in a closed box is taken, its points on an upper bound moved to the
+    /// last lattice unit, or wrapped to the lower one on a periodic axis).
     pub(crate) fn contains(&self, p: &[f64]) -> bool {
         p.iter()
             .enumerate()
-            .all(|(k, &x)| x.is_finite() && x >= self.lo[k] && x < self.hi[k])
+            .all(|(k, &x)| x.is_finite() && x >= self.lo[k] && x <= self.hi[k])
     }
 }

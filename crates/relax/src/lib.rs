@@ -6,7 +6,8 @@
 //! its walls); any dimension; the same bytes on any thread count; and a **spacing
 //! guarantee**: with a radius to keep, pairs nearer than it are pushed apart after the run
 //! until none is, by the exact f64 test every other set passes. Its one step is
-//! [`step`]'s `step`, named as the compute shader's entry point will be.
+//! [`gbn::gbn_step`], the CPU twin of the compute shader's entry point of that name: both
+//! run on the fixed-point [`Plan`], so the GPU gives the CPU's bytes.
 //!
 //! ```
 //! use poisson_relax::{Bounds, Relax, relax};
@@ -24,12 +25,14 @@
 //! ```
 
 mod bounds;
+pub mod gbn;
 mod grid;
 mod keep;
-pub mod step;
+mod plan;
 
 pub use bounds::{Bounds, MAX_DIM};
 pub use keep::pairs_nearer;
+pub use plan::{GPU_MAX_DIM, Plan};
 use poisson_geom::error::{Error, Result};
 
 /// The kernel's width unless told otherwise, in mean spacings `(V / N)^(1 / d)`: at N = 4,096
@@ -41,6 +44,8 @@ pub const DEFAULT_SIGMA: f64 = 1.0;
 pub const DEFAULT_STEP: f64 = 0.3;
 /// Iterations unless told otherwise.
 pub const DEFAULT_ITERATIONS: usize = 100;
+/// The largest step taken (0.6 already diverges in 2D).
+pub const MAX_STEP: f64 = 2.0;
 /// Rounds of the spacing guarantee's pushes before a radius is declared out of reach.
 pub const KEEP_ROUNDS: usize = 1000;
 
@@ -88,7 +93,7 @@ impl Relax {
         self
     }
 
-    /// The step (the gradient times sigma^2 times this).
+    /// The step (the gradient times sigma^2 times this), in `(0, 2]`.
     #[must_use]
     pub fn with_step(mut self, step: f64) -> Self {
         self.step = step;
@@ -116,13 +121,17 @@ impl Relax {
                 "must be at least 1, got 0",
             ));
         }
-        for (name, v) in [("sigma", self.sigma), ("step", self.step)] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(Error::parameter_error(
-                    name,
-                    format!("must be a finite number > 0, got {v}"),
-                ));
-            }
+        if !(self.sigma.is_finite() && self.sigma > 0.0) {
+            return Err(Error::parameter_error(
+                "sigma",
+                format!("must be a finite number > 0, got {}", self.sigma),
+            ));
+        }
+        if !(self.step.is_finite() && self.step > 0.0 && self.step <= MAX_STEP) {
+            return Err(Error::parameter_error(
+                "step",
+                format!("must be a number in (0, {MAX_STEP}], got {}", self.step),
+            ));
         }
         if let Some(r) = self.keep_radius
             && !(r.is_finite() && r > 0.0)
@@ -167,17 +176,75 @@ fn check_packs(n: usize, bounds: &Bounds, r: f64) -> Result<()> {
     }
 }
 
-/// Relaxes `points` (flat, `bounds.dim()` coordinates a point) in place, calling `progress`
-/// with each finished iteration and its energy.
+/// The iterations of a run on the lattice: given the plan, the positions (moved in place),
+/// the number of iterations and a progress callback, it returns the energy before each
+/// iteration and after the last. [`iterate`] is the CPU's; `poisson-gpu` has the device's.
+pub type Engine<'a> =
+    dyn FnMut(&Plan, &mut Vec<i32>, usize, &mut dyn FnMut(usize, f64)) -> Result<Vec<f64>> + 'a;
+
+/// `iterations` steps of [`gbn::gbn_step`] over `pos` on `threads` threads (0: every core),
+/// calling `progress` with each finished iteration and its energy; returns the energy before
+/// each iteration and after the last.
+pub fn iterate(
+    plan: &Plan,
+    pos: &mut Vec<i32>,
+    iterations: usize,
+    threads: usize,
+    progress: &mut dyn FnMut(usize, f64),
+) -> Vec<f64> {
+    let threads = match threads {
+        0 => std::thread::available_parallelism().map_or(1, usize::from),
+        t => t,
+    };
+    let mut energy = Vec::with_capacity(iterations + 1);
+    let mut next = vec![0; pos.len()];
+    for it in 0..iterations {
+        let e = plan.energy(gbn::gbn_step(plan, pos, &mut next, threads));
+        energy.push(e);
+        std::mem::swap(pos, &mut next);
+        progress(it + 1, e);
+    }
+    // The energy after the last step, by one more pass whose positions are dropped.
+    energy.push(plan.energy(gbn::gbn_step(plan, pos, &mut next, threads)));
+    energy
+}
+
+/// Relaxes `points` (flat, `bounds.dim()` coordinates a point) in place on the CPU, calling
+/// `progress` with each finished iteration and its energy.
 ///
 /// # Errors
-/// [`Error::Parameter`] for bad options (`iterations`, `sigma`, `step`, `keep_radius`), points
-/// that are not whole, finite or inside `bounds` (`points`), and a radius the set cannot keep.
+/// As [`relax_with`].
 pub fn relax(
     points: &mut [f64],
     bounds: &Bounds,
     options: &Relax,
     progress: &mut dyn FnMut(usize, f64),
+) -> Result<Relaxed> {
+    let threads = options.threads;
+    relax_with(
+        points,
+        bounds,
+        options,
+        progress,
+        &mut |plan, pos, its, progress| Ok(iterate(plan, pos, its, threads, progress)),
+    )
+}
+
+/// Relaxes `points` (flat, `bounds.dim()` coordinates a point) in place, the iterations run
+/// by `engine`, calling `progress` with each finished iteration and its energy: checks the
+/// options and the points, puts them on the lattice ([`Plan`]), runs the engine, brings them
+/// back and keeps the radius. Every front end and device relaxes through here.
+///
+/// # Errors
+/// [`Error::Parameter`] for bad options (`iterations`, `sigma`, `step`, `keep_radius`), points
+/// that are not whole, finite or inside `bounds` (`points`; a point on an upper bound is
+/// taken), a radius the set cannot keep, and the engine's errors.
+pub fn relax_with(
+    points: &mut [f64],
+    bounds: &Bounds,
+    options: &Relax,
+    progress: &mut dyn FnMut(usize, f64),
+    engine: &mut Engine<'_>,
 ) -> Result<Relaxed> {
     options.validate()?;
     let dim = bounds.dim();
@@ -209,25 +276,19 @@ pub fn relax(
     }
     let spacing = (bounds.volume() / n.max(1) as f64).powf(1.0 / dim as f64);
     let sigma = options.sigma * spacing;
-    let kernel = step::Kernel::new(sigma, options.step, bounds);
-    let threads = match options.threads {
-        0 => std::thread::available_parallelism().map_or(1, usize::from),
-        t => t,
-    };
-    let mut energy = Vec::with_capacity(options.iterations + 1);
-    let mut next = vec![0.0; points.len()];
-    let mut shares = vec![0.0; n];
-    for it in 0..options.iterations {
-        step::step(points, bounds, &kernel, threads, &mut next, &mut shares);
-        // Summed in point order: the same energy on any thread count.
-        let e = shares.iter().sum();
-        energy.push(e);
-        points.copy_from_slice(&next);
-        progress(it + 1, e);
-    }
-    // The energy after the last step, by one more pass whose positions are dropped.
-    step::step(points, bounds, &kernel, threads, &mut next, &mut shares);
-    energy.push(shares.iter().sum());
+    // The step is given as in 2D: the kernel's mass over a set of mean spacing sigma is
+    // (2 pi)^(d/2), so it is scaled by (2 pi)^(1 - d/2) to descend alike in every dimension
+    // (unscaled, 0.3 diverges in 3D).
+    let tau = options.step * std::f64::consts::TAU.powf(1.0 - 0.5 * dim as f64);
+    // Cut to half the shortest periodic axis, where the nearest image stops being the only one.
+    let half = (0..dim)
+        .filter(|&k| bounds.periodic(k))
+        .map(|k| 0.5 * bounds.extent(k))
+        .fold(f64::INFINITY, f64::min);
+    let plan = Plan::new(bounds, n, sigma, (gbn::REACH * sigma).min(half), tau)?;
+    let mut pos = plan.to_lattice(points);
+    let energy = engine(&plan, &mut pos, options.iterations, progress)?;
+    plan.from_lattice(&pos, points);
     let keep_rounds = match options.keep_radius {
         Some(r) => keep::keep_radius(points, bounds, r, KEEP_ROUNDS)?,
         None => 0,
