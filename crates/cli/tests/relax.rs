@@ -102,3 +102,52 @@ fn bad_input_is_one_line_and_no_file() {
         &out,
     );
 }
+
+#[test]
+fn the_gpu_writes_the_cpus_bytes() {
+    let input = tmp("gpu-start.csv");
+    generate(&input);
+    let inp = input.to_str().expect("a path");
+    let relaxed = |device: &str| {
+        let out = tmp(&format!("gpu-{device}.csv"));
+        let o = run(&[
+            "relax",
+            inp,
+            "--periodic",
+            "--iterations",
+            "20",
+            "--device",
+            device,
+            "--out",
+            out.to_str().expect("a path"),
+        ]);
+        assert!(o.status.success(), "{device}: {}", stderr(&o));
+        std::fs::read(&out).expect("the relaxed file")
+    };
+    assert_eq!(relaxed("cpu"), relaxed("gpu"));
+    // A walled 3D box is refused on the GPU (not yet equal to the CPU): one line, no file.
+    let start3 = tmp("gpu-start3.csv");
+    let o = run(&[
+        "generate",
+        "--dim",
+        "3",
+        "--count",
+        "300",
+        "--out",
+        start3.to_str().expect("a path"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = tmp("gpu-never.csv");
+    fails_cleanly(
+        &[
+            "relax",
+            start3.to_str().expect("a path"),
+            "--device",
+            "gpu",
+            "--out",
+            out.to_str().expect("a path"),
+        ],
+        "--device",
+        &out,
+    );
+}

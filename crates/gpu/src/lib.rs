@@ -11,6 +11,7 @@ pub mod dither;
 mod error;
 pub mod noise;
 pub mod phases;
+pub mod relax;
 pub mod render;
 pub mod shaders;
 pub mod spectrum;

@@ -20,8 +20,12 @@ pub const TRACE: &str = include_str!("../../../shaders/trace.wgsl");
 /// `shaders/surface.wgsl`: a shaded mesh and depth-shaded dots on it (the 3D view).
 pub const SURFACE: &str = include_str!("../../../shaders/surface.wgsl");
 
+/// `shaders/gbn.wgsl`: one iteration of Gaussian blue noise on the lattice (compute).
+pub const GBN: &str = include_str!("../../../shaders/gbn.wgsl");
+
 /// Every shipped shader as `(file name, source)`, for validation.
-pub const ALL: [(&str, &str); 7] = [
+pub const ALL: [(&str, &str); 8] = [
+    ("gbn.wgsl", GBN),
     ("surface.wgsl", SURFACE),
     ("points.wgsl", POINTS),
     ("dither.wgsl", DITHER),

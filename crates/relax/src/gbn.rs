@@ -194,6 +194,27 @@ fn coincident(walls: &[Wall], mask: u32, i: u32, j: u32, ds: &mut [i32]) -> i32 
     d2
 }
 
+/// The cells around `p`'s: per axis a first cell and a count, wrapped on periodic axes.
+fn around(plan: &Plan, p: &[i32]) -> ([u32; MAX_DIM], [u32; MAX_DIM]) {
+    let span = plan.span();
+    let mut first = [0u32; MAX_DIM];
+    let mut count = [0u32; MAX_DIM];
+    for (k, &x) in p.iter().enumerate() {
+        let (own, g) = (plan.cell(k, x), plan.cells(k));
+        if plan.periodic(k) {
+            if g <= 2 * span + 1 {
+                (first[k], count[k]) = (0, g);
+            } else {
+                (first[k], count[k]) = ((own + g - span) % g, 2 * span + 1);
+            }
+        } else {
+            let a = own.saturating_sub(span);
+            (first[k], count[k]) = (a, (own + span).min(g - 1) - a + 1);
+        }
+    }
+    (first, count)
+}
+
 /// Point `i` at `p`: its next position into `next`; returns its share of the energy. `D` is
 /// the dimension, known to the compiler (its loops unrolled), or 0 for any.
 fn move_one<const D: usize>(
@@ -228,23 +249,7 @@ fn move_one<const D: usize>(
     let mut force = [0i64; MAX_DIM];
     let mut energy = 0u32;
     let mut ds = [0i32; MAX_DIM];
-    // The cells around p's: per axis a first cell and a count, wrapped on periodic axes.
-    let span = plan.span();
-    let mut first = [0u32; MAX_DIM];
-    let mut count = [0u32; MAX_DIM];
-    for k in 0..dim {
-        let (own, g) = (plan.cell(k, p[k]), plan.cells(k));
-        if plan.periodic(k) {
-            if g <= 2 * span + 1 {
-                (first[k], count[k]) = (0, g);
-            } else {
-                (first[k], count[k]) = ((own + g - span) % g, 2 * span + 1);
-            }
-        } else {
-            let a = own.saturating_sub(span);
-            (first[k], count[k]) = (a, (own + span).min(g - 1) - a + 1);
-        }
-    }
+    let (first, count) = around(plan, p);
     let mut pick = [0u32; MAX_DIM];
     let mut periodic = [false; MAX_DIM];
     let mut len = [0i32; MAX_DIM];

@@ -28,7 +28,7 @@ mod bounds;
 pub mod gbn;
 mod grid;
 mod keep;
-mod plan;
+pub mod plan;
 
 pub use bounds::{Bounds, MAX_DIM};
 pub use keep::pairs_nearer;

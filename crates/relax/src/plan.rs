@@ -176,6 +176,12 @@ impl Plan {
         self.n == 0
     }
 
+    /// Whether some axis is walled (not periodic).
+    #[must_use]
+    pub fn walled(&self) -> bool {
+        self.periodic[..self.dim].iter().any(|&p| !p)
+    }
+
     /// The kernel table (`table_len` words, see [`Plan::words`]).
     #[must_use]
     pub fn table(&self) -> &[i32] {

@@ -2,8 +2,8 @@
 //! atomically, with a progress bar that shows the energy.
 
 use crate::common::{check_out_dir, write_atomic};
-use crate::flags::names::OUT;
-use crate::flags::{RelaxArgs, parse_bounds, user_error};
+use crate::flags::names::{DEVICE, OUT};
+use crate::flags::{Device, RelaxArgs, parse_bounds, user_error};
 use anyhow::{Context, Result, anyhow};
 use poisson_io as io;
 use poisson_relax::{Bounds, Relax, relax};
@@ -38,18 +38,31 @@ pub fn run(a: &RelaxArgs) -> Result<()> {
     {
         bar.set_style(style);
     }
+    let gpu = match a.device {
+        Device::Gpu => Some(crate::device::open(a.adapter.as_deref())?),
+        Device::Cpu => None,
+    };
     let t = Instant::now();
-    let done = relax(&mut set.coords, &bounds, &options, &mut |it, energy| {
+    let mut show = |it: usize, energy: f64| {
         bar.set_position(it as u64);
         bar.set_message(format!("{energy:.6e}"));
-    })
-    .map_err(|e| {
-        bar.finish_and_clear();
-        match e.parameter() {
-            Some("points") => anyhow!("{:?}: {e}", a.file),
-            _ => user_error(&e),
+    };
+    let done = match &gpu {
+        None => {
+            relax(&mut set.coords, &bounds, &options, &mut show).map_err(|e| match e.parameter() {
+                Some("points") => anyhow!("{:?}: {e}", a.file),
+                _ => user_error(&e),
+            })
         }
-    })?;
+        Some(gpu) => poisson_gpu::relax::relax(gpu, &mut set.coords, &bounds, &options, &mut show)
+            .map_err(|e| match e.parameter() {
+                Some("points") => anyhow!("{:?}: {e}", a.file),
+                Some(_) => user_error(&e),
+                None => anyhow!("{DEVICE} gpu: {}", crate::flags::message(&e)),
+            }),
+    };
+    bar.finish_and_clear();
+    let done = done?;
     bar.finish_and_clear();
     let secs = t.elapsed().as_secs_f64();
     write_atomic(OUT, &a.out, |w| {

@@ -89,6 +89,13 @@ pub struct RelaxArgs {
     /// Threads (0: every core); the set does not depend on it.
     #[arg(long, default_value_t = 0)]
     pub threads: usize,
+    /// cpu, or gpu: the iterations as a compute shader, the same bytes as the CPU (1 to 6
+    /// axes; walled boxes of 1 or 2 axes, periodic ones of any).
+    #[arg(long, default_value = "cpu", value_parser = super::device::parse_device)]
+    pub device: super::device::Device,
+    /// With --device gpu: the first adapter whose name contains NAME.
+    #[arg(long)]
+    pub adapter: Option<String>,
     /// Output file: CSV, JSON or .npy by extension.
     #[arg(long)]
     pub out: String,
