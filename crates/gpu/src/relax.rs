@@ -50,7 +50,7 @@ pub fn check_limits(gpu: &Gpu, plan: &Plan) -> Result<()> {
         return Err(GpuError::parameter_error(
             "device",
             format!(
-                "gpu: a walled box of {} axes is not yet equal to the CPU (1 and 2 walled axes                  are, and periodic boxes of 1 to {GPU_MAX_DIM}); use the CPU or --periodic",
+                "gpu: a walled box of {} axes is not yet equal to the CPU (1 and 2 walled axes                  are, and periodic boxes of 1 to {GPU_MAX_DIM}); use the CPU or periodic axes",
                 plan.dim()
             ),
         ));
