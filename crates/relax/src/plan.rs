@@ -5,7 +5,7 @@
 //! neither on the thread count nor on the GPU's atomics.
 //!
 //! The scale of each quantity (all sums are i32 and wrap, the same on both sides):
-//! - a pair's offset, shifted right by [`Plan::shift`] bits (toward 0, so `-d` gives `-ds`),
+//! - a pair's offset, shifted right by the plan's `shift` bits (to nearest, so `-d` gives `-ds`),
 //!   is under `2^DIFF_BITS` on every axis within the reach;
 //! - the kernel `exp(-d^2 / (2 sigma^2))` is tabulated at `2^WEIGHT_BITS` for its peak over
 //!   `d^2 >> tb`, and read by linear interpolation;
