@@ -102,8 +102,9 @@ fn gbn_scatter(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workg
     order[start[cell_of[i]] + slot[i]] = i;
 }
 
-// x / 2^s rounded to nearest, halves away from 0.
-fn shr0(x: i32, s: u32) -> i32 {
+// x / 2^s rounded to nearest, halves away from 0, x first held within 2^30.
+fn shr0(v: i32, s: u32) -> i32 {
+    let x = clamp(v, -(1 << 30), 1 << 30);
     let half = (1 << s) >> 1u;
     let r = (abs(x) + half) >> s;
     let m = x >> 31u;

@@ -66,10 +66,12 @@ fn cell_of(plan: &Plan, p: &[i32]) -> u32 {
     (0..p.len()).fold(0, |c, k| c * plan.cells(k) + plan.cell(k, p[k]))
 }
 
-/// `x / 2^s` rounded to nearest (halves away from 0), so `-x` gives the negation
-/// (`|x| < 2^30`).
+/// `x / 2^s` rounded to nearest (halves away from 0), so `-x` gives the negation. `x` is
+/// first held within `2^30` (an image's offset can reach `-2^31`): an offset that far is
+/// beyond any reach either way.
 #[inline]
 fn shr0(x: i32, s: u32) -> i32 {
+    let x = x.clamp(-(1 << 30), 1 << 30);
     let half = (1 << s) >> 1;
     let r = (x.abs() + half) >> s;
     let m = x >> 31;
