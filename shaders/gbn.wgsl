@@ -5,7 +5,12 @@
 //   gbn_count    each point's cell, and its rank there (an atomic count per cell)
 //   gbn_scan     the cells' starts (one workgroup, an exclusive prefix sum)
 //   gbn_scatter  the points in cell order
-//   gbn_step     each point's next position and its share of the energy
+//   gbn_step     each point's next position and its share of the energy, in `parts`
+//                dispatches (iter[1] the part, iter[2] the parts), each over every parts-th
+//                (cell around the point, wall mask) pair, the sums kept in `acc` between them: Mesa's lavapipe
+//                keeps one loop limiter an invocation (65,535 iterations) and silently leaves
+//                the loops past it, which a 3D walled box's interior points reached in one
+//                dispatch (their sums came out short, silently).
 //
 // The scales (DIFF_LIMIT, ENERGY_SHIFT, MOVE_SHIFT, FINE_BITS) are poisson_relax::Plan's;
 // a test holds them equal.
@@ -46,6 +51,8 @@ const GROUP: u32 = 64u;
 @group(0) @binding(8) var<storage, read_write> energy: array<atomic<u32>>;
 @group(0) @binding(9) var<storage, read> iter: array<u32>;
 @group(0) @binding(10) var<storage, read_write> slot: array<u32>;
+// The step's sums between its parts: per point, (lo, hi) per axis and the energy share.
+@group(0) @binding(11) var<storage, read_write> acc: array<u32>;
 
 fn axis_len(k: u32) -> i32 { return P.len[k / 4u][k % 4u]; }
 fn periodic(k: u32) -> bool { return P.periodic[k / 4u][k % 4u] != 0u; }
@@ -164,22 +171,104 @@ fn moved(k: u32, q: i32, by: i32) -> i32 {
     return clamp(y, 0, l - 1);
 }
 
+// One invocation's state: its point, the neighbour in hand, the walls within reach and the
+// sums. Module-scope so that the pair's work is a function with early returns: the loops over
+// cells, points and masks hold no `continue`, which lavapipe ran wrongly when lanes of one
+// SIMD group took different trip counts (kept: it reads as well).
+var<private> p: array<i32, 6>;
+var<private> q: array<i32, 6>;
+var<private> wall_axis: array<u32, 12>;
+var<private> wall_upper: array<u32, 12>;
+var<private> walls: u32;
+var<private> f_lo: array<u32, 6>;
+var<private> f_hi: array<i32, 6>;
+var<private> e: u32;
+
+// Point i's pair with neighbour j (at q) reflected across the walls of `mask`: its push added
+// to the sums.
+fn pair(i: u32, j: u32, mask: u32) {
+    let dim = P.dim;
+    var ds: array<i32, 6>;
+    for (var k = 0u; k < dim; k++) {
+        var d = p[k] - q[k];
+        if (periodic(k)) {
+            let l = axis_len(k);
+            if (2 * d > l) { d -= l; } else if (2 * d < -l) { d += l; }
+        }
+        ds[k] = d;
+    }
+    // Reflections across the mask's walls; both walls of one axis are skipped.
+    var used = 0u;
+    for (var w = 0u; w < walls; w++) {
+        if ((mask & (1u << w)) != 0u) {
+            let k = wall_axis[w];
+            if ((used & (1u << k)) != 0u) { return; }
+            used |= 1u << k;
+            let l = axis_len(k);
+            if (wall_upper[w] != 0u) { ds[k] = (p[k] - l) + (q[k] - l); } else { ds[k] = p[k] + q[k]; }
+        }
+    }
+    var d2 = 0;
+    for (var k = 0u; k < dim; k++) {
+        let x = clamp(shr0(ds[k], P.shift), -DIFF_LIMIT, DIFF_LIMIT);
+        ds[k] = x;
+        d2 += x * x;
+    }
+    if (d2 == 0) {
+        // Coincident after the shift: a real neighbour parts along the pair's direction; an
+        // image pushes off the walls it was reflected in.
+        for (var k = 0u; k < dim; k++) {
+            var x = 0;
+            if (mask == 0u) {
+                x = apart(i, j, k);
+            } else {
+                for (var w = 0u; w < walls; w++) {
+                    if ((mask & (1u << w)) != 0u && wall_axis[w] == k) {
+                        x += select(1, -1, wall_upper[w] != 0u);
+                    }
+                }
+            }
+            ds[k] = x;
+            d2 += x * x;
+        }
+    }
+    if (d2 >= P.reach2) { return; }
+    let wt = weight(d2);
+    for (var k = 0u; k < dim; k++) {
+        let v = ds[k] * wt;
+        let lo = f_lo[k] + bitcast<u32>(v);
+        f_hi[k] += select(0, 1, lo < f_lo[k]) + select(0, -1, v < 0);
+        f_lo[k] = lo;
+    }
+    e += u32(wt) >> ENERGY_SHIFT;
+}
+
 @compute @workgroup_size(64)
 fn gbn_step(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nw: vec3<u32>) {
     let i = index(gid, nw);
     if (i >= P.n) { return; }
     let dim = P.dim;
     let gr = P.grid_reach;
-    var p: array<i32, 6>;
+    let part = iter[1];
+    let parts = iter[2];
+    let base = i * (2u * dim + 1u);
+    for (var k = 0u; k < 6u; k++) { p[k] = 0; q[k] = 0; f_lo[k] = 0u; f_hi[k] = 0; }
     for (var k = 0u; k < dim; k++) { p[k] = pos_in[i * dim + k]; }
+    e = 0u;
+    if (part > 0u) {
+        for (var k = 0u; k < dim; k++) {
+            f_lo[k] = acc[base + 2u * k];
+            f_hi[k] = bitcast<i32>(acc[base + 2u * k + 1u]);
+        }
+        e = acc[base + 2u * dim];
+    }
     // The walls within reach.
-    var wall_axis: array<u32, 12>;
-    var wall_upper: array<u32, 12>;
-    var walls = 0u;
+    walls = 0u;
     for (var k = 0u; k < dim; k++) {
-        if (periodic(k)) { continue; }
-        if (p[k] < gr) { wall_axis[walls] = k; wall_upper[walls] = 0u; walls++; }
-        if (axis_len(k) - p[k] < gr) { wall_axis[walls] = k; wall_upper[walls] = 1u; walls++; }
+        if (!periodic(k)) {
+            if (p[k] < gr) { wall_axis[walls] = k; wall_upper[walls] = 0u; walls++; }
+            if (axis_len(k) - p[k] < gr) { wall_axis[walls] = k; wall_upper[walls] = 1u; walls++; }
+        }
     }
     // The cells around p's: a first cell and a count per axis.
     var first: array<u32, 6>;
@@ -200,15 +289,13 @@ fn gbn_step(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgrou
             count[k] = min(own + span, g - 1u) - a + 1u;
         }
     }
-    // Zeroed by hand: the implicit zero of a declaration did not hold on lavapipe for these
-    // accumulators (two runs of one 3D set differed).
-    var f_lo: array<u32, 6>;
-    var f_hi: array<i32, 6>;
-    for (var k = 0u; k < 6u; k++) { f_lo[k] = 0u; f_hi[k] = 0; }
-    var e = 0u;
     var around = 1u;
     for (var k = 0u; k < dim; k++) { around *= count[k]; }
-    for (var at = 0u; at < around; at++) {
+    // The units of work are (cell, mask) pairs, parts of them a dispatch.
+    let units = around << walls;
+    for (var u = part; u < units; u += parts) {
+        let mask = u / around;
+        let at = u % around;
         // The at-th cell around p's, the last axis fastest.
         var c = 0u;
         var rest = at;
@@ -222,72 +309,25 @@ fn gbn_step(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgrou
         let b = start[c + 1u];
         for (var s = start[c]; s < b; s++) {
             let j = order[s];
-            var q: array<i32, 6>;
-            for (var k = 0u; k < dim; k++) { q[k] = pos_in[j * dim + k]; }
-            for (var mask = 0u; mask < (1u << walls); mask++) {
-                if (mask == 0u && j == i) { continue; }
-                var ds: array<i32, 6>;
-                for (var k = 0u; k < dim; k++) {
-                    var d = p[k] - q[k];
-                    if (periodic(k)) {
-                        let l = axis_len(k);
-                        if (2 * d > l) { d -= l; } else if (2 * d < -l) { d += l; }
-                    }
-                    ds[k] = d;
-                }
-                // Reflections across the mask's walls; both walls of one axis are skipped.
-                var used = 0u;
-                var twice = false;
-                for (var w = 0u; w < walls; w++) {
-                    if ((mask & (1u << w)) == 0u) { continue; }
-                    let k = wall_axis[w];
-                    if ((used & (1u << k)) != 0u) { twice = true; }
-                    used |= 1u << k;
-                    let l = axis_len(k);
-                    if (wall_upper[w] != 0u) { ds[k] = (p[k] - l) + (q[k] - l); } else { ds[k] = p[k] + q[k]; }
-                }
-                if (twice) { continue; }
-                var d2 = 0;
-                for (var k = 0u; k < dim; k++) {
-                    let x = clamp(shr0(ds[k], P.shift), -DIFF_LIMIT, DIFF_LIMIT);
-                    ds[k] = x;
-                    d2 += x * x;
-                }
-                if (d2 == 0) {
-                    // Coincident after the shift: a real neighbour parts along the pair's
-                    // direction; an image pushes off the walls it was reflected in.
-                    for (var k = 0u; k < dim; k++) {
-                        var x = 0;
-                        if (mask == 0u) {
-                            x = apart(i, j, k);
-                        } else {
-                            for (var w = 0u; w < walls; w++) {
-                                if ((mask & (1u << w)) != 0u && wall_axis[w] == k) {
-                                    x += select(1, -1, wall_upper[w] != 0u);
-                                }
-                            }
-                        }
-                        ds[k] = x;
-                        d2 += x * x;
-                    }
-                }
-                var wt = 0;
-                if (d2 < P.reach2) { wt = weight(d2); }
-                for (var k = 0u; k < dim; k++) {
-                    let v = ds[k] * wt;
-                    let lo = f_lo[k] + bitcast<u32>(v);
-                    f_hi[k] += select(0, 1, lo < f_lo[k]) + select(0, -1, v < 0);
-                    f_lo[k] = lo;
-                }
-                e += u32(wt) >> ENERGY_SHIFT;
+            if (mask != 0u || j != i) {
+                for (var k = 0u; k < dim; k++) { q[k] = pos_in[j * dim + k]; }
+                pair(i, j, mask);
             }
         }
+    }
+    if (part + 1u < parts) {
+        for (var k = 0u; k < dim; k++) {
+            acc[base + 2u * k] = f_lo[k];
+            acc[base + 2u * k + 1u] = bitcast<u32>(f_hi[k]);
+        }
+        acc[base + 2u * dim] = e;
+        return;
     }
     for (var k = 0u; k < dim; k++) {
         pos_out[i * dim + k] = moved(k, p[k], advance(f_hi[k], f_lo[k]));
     }
     // The energy's sum in 64 bits: the low word's carry into the high one.
-    let at = 2u * iter[0];
-    let old = atomicAdd(&energy[at], e);
-    if (old + e < old) { atomicAdd(&energy[at + 1u], 1u); }
+    let slot_at = 2u * iter[0];
+    let old = atomicAdd(&energy[slot_at], e);
+    if (old + e < old) { atomicAdd(&energy[slot_at + 1u], 1u); }
 }

@@ -69,6 +69,7 @@ fn the_shader_equals_its_cpu_twin_for_20_seeds() {
     };
     compare(&gpu, 2, 600, false, 20);
     compare(&gpu, 2, 600, true, 20);
+    compare(&gpu, 3, 500, false, 20);
     compare(&gpu, 3, 500, true, 20);
 }
 
@@ -78,6 +79,7 @@ fn other_dimensions_and_a_long_run_match_too() {
         return;
     };
     compare(&gpu, 1, 200, false, 2);
+    compare(&gpu, 3, 5000, false, 1);
     compare(&gpu, 4, 300, true, 2);
     // More iterations than one read of the energies (8), and an odd count.
     let bounds = Bounds::unit(2, true);
@@ -99,24 +101,21 @@ fn other_dimensions_and_a_long_run_match_too() {
     );
 }
 
-/// What the GPU refuses, each an error naming `device`: a walled 3D box (its known fault)
-/// and 7 axes.
+/// What the GPU refuses, an error naming `device`: 7 axes.
 #[test]
-fn what_the_gpu_cannot_do_is_refused_naming_the_device() {
+fn seven_axes_are_refused_naming_the_device() {
     let Some(gpu) = poisson_tests::gpu() else {
         return;
     };
-    for (dim, periodic, says) in [(3, false, "not yet equal"), (7, true, "1 to 6 axes")] {
-        let mut pts = vec![0.5; dim * 4];
-        let e = poisson_gpu::relax::relax(
-            &gpu,
-            &mut pts,
-            &Bounds::unit(dim, periodic),
-            &Relax::new(),
-            &mut |_, _| {},
-        )
-        .expect_err("refused");
-        assert_eq!(e.parameter(), Some("device"), "{e}");
-        assert!(e.to_string().contains(says), "{dim}D: {e}");
-    }
+    let mut pts = vec![0.5; 7 * 4];
+    let e = poisson_gpu::relax::relax(
+        &gpu,
+        &mut pts,
+        &Bounds::unit(7, true),
+        &Relax::new(),
+        &mut |_, _| {},
+    )
+    .expect_err("refused");
+    assert_eq!(e.parameter(), Some("device"), "{e}");
+    assert!(e.to_string().contains("1 to 6 axes"), "{e}");
 }

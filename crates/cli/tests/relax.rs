@@ -125,7 +125,7 @@ fn the_gpu_writes_the_cpus_bytes() {
         std::fs::read(&out).expect("the relaxed file")
     };
     assert_eq!(relaxed("cpu"), relaxed("gpu"));
-    // A walled 3D box is refused on the GPU (not yet equal to the CPU): one line, no file.
+    // A walled 3D box: the same bytes too.
     let start3 = tmp("gpu-start3.csv");
     let o = run(&[
         "generate",
@@ -137,17 +137,20 @@ fn the_gpu_writes_the_cpus_bytes() {
         start3.to_str().expect("a path"),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let out = tmp("gpu-never.csv");
-    fails_cleanly(
-        &[
+    let relaxed3 = |device: &str| {
+        let out = tmp(&format!("gpu3-{device}.csv"));
+        let o = run(&[
             "relax",
             start3.to_str().expect("a path"),
+            "--iterations",
+            "10",
             "--device",
-            "gpu",
+            device,
             "--out",
             out.to_str().expect("a path"),
-        ],
-        "--device",
-        &out,
-    );
+        ]);
+        assert!(o.status.success(), "{device}: {}", stderr(&o));
+        std::fs::read(&out).expect("the relaxed file")
+    };
+    assert_eq!(relaxed3("cpu"), relaxed3("gpu"));
 }

@@ -27,7 +27,30 @@ struct Pipelines {
 const COUNT: &[u32] = &[0, 2, 4, 5, 10];
 const SCAN: &[u32] = &[0, 5, 6];
 const SCATTER: &[u32] = &[0, 4, 6, 7, 10];
-const STEP: &[u32] = &[0, 1, 2, 3, 6, 7, 8, 9];
+const STEP: &[u32] = &[0, 1, 2, 3, 6, 7, 8, 9, 11];
+
+/// Loop iterations one invocation of `gbn_step` is given a dispatch: a quarter of lavapipe's
+/// loop limiter (65,535 an invocation, past which Mesa leaves the loops silently).
+const LOOP_BUDGET: f64 = 16_384.0;
+
+/// The dispatches a step is split into, each over every `parts`-th (cell, wall mask) pair
+/// around a point: the most loop iterations one invocation may make (the cells around it
+/// times the masks of the walls it can be near, the mean points a cell, about `3 dim + 8`
+/// iterations a neighbour and mask) within [`LOOP_BUDGET`].
+fn parts(plan: &Plan) -> u32 {
+    let w = plan.words();
+    let (dim, span, reach) = (w[0] as usize, w[8], w[4]);
+    let around: u32 = (0..dim).map(|k| w[28 + k].min(2 * span + 1)).product();
+    // Per walled axis, one wall near or both (an axis under two reaches wide).
+    let walls: u32 = (0..dim)
+        .filter(|&k| w[20 + k] == 0)
+        .map(|k| if w[12 + k] < 2 * reach { 2 } else { 1 })
+        .sum();
+    let units = u64::from(around) << walls;
+    let per_cell = (plan.len() as f64 / plan.cell_count() as f64).max(1.0);
+    let loops = units as f64 * per_cell * (3 * dim + 8) as f64;
+    ((loops / LOOP_BUDGET).ceil() as u64).clamp(1, units) as u32
+}
 
 /// Checks that `plan` fits `gpu`: its dimension and its buffers; errors name `device`.
 ///
@@ -43,19 +66,7 @@ pub fn check_limits(gpu: &Gpu, plan: &Plan) -> Result<()> {
             ),
         ));
     }
-    if plan.dim() >= 3 && plan.walled() {
-        // Known fault (issue 46's closing note): in 3D with walls the shader's positions
-        // differ from its twin's, by an order-dependent fault still unfound; refused rather
-        // than returning other bytes.
-        return Err(GpuError::parameter_error(
-            "device",
-            format!(
-                "gpu: a walled box of {} axes is not yet equal to the CPU (1 and 2 walled axes                  are, and periodic boxes of 1 to {GPU_MAX_DIM}); use the CPU or periodic axes",
-                plan.dim()
-            ),
-        ));
-    }
-    let bytes = (plan.len() * plan.dim()).max(plan.cell_count() + 1) as u64 * 4;
+    let bytes = (plan.len() * (2 * plan.dim() + 1)).max(plan.cell_count() + 1) as u64 * 4;
     gpu.check_buffer(bytes, |limit, name| {
         format!(
             "gpu: the relaxation needs a buffer of {bytes} bytes and adapter {} allows {limit} \
@@ -109,7 +120,8 @@ pub fn iterate(
         }
     });
     let n = plan.len();
-    let (buffers, iters) = make_buffers(gpu, plan, pos, iterations);
+    let parts = parts(plan);
+    let (buffers, iters) = make_buffers(gpu, plan, pos, iterations, parts);
     let groups = bind_groups(gpu, &pipes, &buffers);
     let wide = (n as u64).div_ceil(GROUP);
     let size = (wide.min(ROW) as u32, wide.div_ceil(ROW) as u32);
@@ -123,16 +135,9 @@ pub fn iterate(
             device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("gbn") });
         for it in done..end {
             let g = &groups[it % 2];
-            enc.copy_buffer_to_buffer(&iters, 4 * it as u64, &buffers[9], 0, 4);
             enc.clear_buffer(&buffers[5], 0, None);
             // One pass a dispatch: each reads what the one before wrote.
-            let runs = [
-                (&pipes.count, size),
-                (&pipes.scan, (1, 1)),
-                (&pipes.scatter, size),
-                (&pipes.step, size),
-            ];
-            for (k, (pipe, (x, y))) in runs.into_iter().enumerate() {
+            let mut run = |k: usize, pipe: &wgpu::ComputePipeline, (x, y): (u32, u32)| {
                 let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor {
                     label: Some("gbn"),
                     timestamp_writes: None,
@@ -140,6 +145,20 @@ pub fn iterate(
                 pass.set_pipeline(pipe);
                 pass.set_bind_group(0, &g[k], &[]);
                 pass.dispatch_workgroups(x, y, 1);
+            };
+            run(0, &pipes.count, size);
+            run(1, &pipes.scan, (1, 1));
+            run(2, &pipes.scatter, size);
+            for part in 0..parts {
+                let at = 16 * (it as u64 * u64::from(parts) + u64::from(part));
+                enc.copy_buffer_to_buffer(&iters, at, &buffers[9], 0, 16);
+                let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                    label: Some("gbn step"),
+                    timestamp_writes: None,
+                });
+                pass.set_pipeline(&pipes.step);
+                pass.set_bind_group(0, &g[3], &[]);
+                pass.dispatch_workgroups(size.0, size.1, 1);
             }
         }
         enc.copy_buffer_to_buffer(&buffers[8], 0, &energy_back, 0, buffers[8].size());
@@ -176,7 +195,8 @@ fn make_buffers(
     plan: &Plan,
     pos: &[i32],
     iterations: usize,
-) -> ([wgpu::Buffer; 11], wgpu::Buffer) {
+    parts: u32,
+) -> ([wgpu::Buffer; 12], wgpu::Buffer) {
     use wgpu::util::DeviceExt;
     let device = &gpu.device;
     let init = |label, contents: &[u8], usage| {
@@ -190,7 +210,10 @@ fn make_buffers(
     let copy = wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST;
     let n = plan.len();
     let cells = plan.cell_count();
-    let iters: Vec<u32> = (0..=iterations as u32).collect();
+    // (iteration, part, parts, 0) for each step's each part, 16 bytes apart.
+    let iters: Vec<u32> = (0..=iterations as u32)
+        .flat_map(|it| (0..parts).flat_map(move |p| [it, p, parts, 0]))
+        .collect();
     let buffers = [
         init(
             "gbn params",
@@ -217,8 +240,13 @@ fn make_buffers(
             bytemuck::cast_slice(&vec![0u32; 2 * (iterations + 1)]),
             storage | copy,
         ),
-        init("gbn iteration", &[0; 4], storage | copy),
+        init("gbn iteration", &[0; 16], storage | copy),
         init("gbn ranks", bytemuck::cast_slice(&vec![0u32; n]), storage),
+        init(
+            "gbn sums",
+            bytemuck::cast_slice(&vec![0u32; n * (2 * plan.dim() + 1)]),
+            storage,
+        ),
     ];
     let iters = init("gbn iterations", bytemuck::cast_slice(&iters), copy);
     (buffers, iters)
@@ -229,7 +257,7 @@ fn make_buffers(
 fn bind_groups(
     gpu: &Gpu,
     pipes: &Pipelines,
-    buffers: &[wgpu::Buffer; 11],
+    buffers: &[wgpu::Buffer; 12],
 ) -> Vec<[wgpu::BindGroup; 4]> {
     let device = &gpu.device;
     // Bind groups for the two parities: parity 1 swaps the positions in and out.

@@ -90,7 +90,7 @@ pub struct RelaxArgs {
     #[arg(long, default_value_t = 0)]
     pub threads: usize,
     /// cpu, or gpu: the iterations as a compute shader, the same bytes as the CPU (1 to 6
-    /// axes; walled boxes of 1 or 2 axes, periodic ones of any).
+    /// axes).
     #[arg(long, default_value = "cpu", value_parser = super::device::parse_device)]
     pub device: super::device::Device,
     /// With --device gpu: the first adapter whose name contains NAME.
