@@ -26,8 +26,11 @@ pub fn device(a: &DeviceArgs) -> Device {
 /// Another `--algorithm` on a GPU, and the flags' own errors.
 pub fn params(sample: &SampleArgs, device: &Device) -> Result<Params> {
     let mut sample = sample.clone();
-    sample.algorithm =
-        poisson_run::algorithm_for(device, sample.algorithm).map_err(|e| run_error(&e))?;
+    // gbn relaxes the set the device makes by default.
+    let start = sample.algorithm.and_then(flags::Method::sampler);
+    sample.algorithm = poisson_run::algorithm_for(device, start)
+        .map_err(|e| run_error(&e))?
+        .map(flags::Method::Sample);
     sample_params(&sample)
 }
 

@@ -154,3 +154,126 @@ fn the_gpu_writes_the_cpus_bytes() {
     };
     assert_eq!(relaxed3("cpu"), relaxed3("gpu"));
 }
+
+#[test]
+fn generate_gbn_relaxes_the_run_and_keeps_its_radius() {
+    let made = |args: &[&str], name: &str| {
+        let out = tmp(name);
+        let mut all = vec!["generate", "--count", "2000", "--periodic", "--seed", "4"];
+        all.extend_from_slice(args);
+        all.extend_from_slice(&["--out", out.to_str().expect("a path")]);
+        let o = run(&all);
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        (std::fs::read(&out).expect("the set"), stderr(&o))
+    };
+    let (plain, _) = made(&[], "gbn-plain.csv");
+    let gbn = ["--algorithm", "gbn", "--iterations", "40", "--keep-radius"];
+    let (one, said) = made(&[&gbn[..], &["--threads", "1"]].concat(), "gbn-1.csv");
+    let (two, _) = made(&[&gbn[..], &["--threads", "2"]].concat(), "gbn-2.csv");
+    let (dev, _) = made(&[&gbn[..], &["--device", "gpu"]].concat(), "gbn-gpu.csv");
+    assert_ne!(one, plain, "the relaxed set is the plain one");
+    assert_eq!(one, two, "threads changed the bytes");
+    assert_eq!(one, dev, "the GPU changed the bytes");
+    // "... (radius R), relaxed ... no pair nearer than R": the run's radius, kept.
+    let radius = said
+        .split("(radius ")
+        .nth(1)
+        .and_then(|r| r.split(')').next())
+        .expect("the summary names the radius");
+    assert!(
+        said.contains(&format!("no pair nearer than {radius}")),
+        "{said}"
+    );
+    let o = run(&[
+        "stats",
+        tmp("gbn-1.csv").to_str().expect("a path"),
+        "--radius",
+        radius,
+        "--periodic",
+    ]);
+    assert!(
+        text(&o.stdout).contains("pairs_closer_than_radius: 0"),
+        "{}",
+        text(&o.stdout)
+    );
+}
+
+#[test]
+fn generate_gbn_refuses_bad_input_naming_the_flag() {
+    let out = tmp("gbn-never.csv");
+    let o = out.to_str().expect("a path");
+    for (args, names) in [
+        (
+            &[
+                "generate",
+                "--count",
+                "100",
+                "--iterations",
+                "5",
+                "--out",
+                o,
+            ][..],
+            "--iterations",
+        ),
+        (
+            &["generate", "--count", "100", "--keep-radius", "--out", o][..],
+            "--keep-radius",
+        ),
+        (
+            &[
+                "generate",
+                "--count",
+                "100",
+                "--algorithm",
+                "gbn",
+                "--iterations",
+                "0",
+                "--out",
+                o,
+            ][..],
+            "--iterations",
+        ),
+        (
+            &[
+                "generate",
+                "--count",
+                "100",
+                "--algorithm",
+                "gbn",
+                "--shape",
+                "ball",
+                "--out",
+                o,
+            ][..],
+            "--shape",
+        ),
+        (
+            &[
+                "generate",
+                "--count",
+                "100",
+                "--algorithm",
+                "gbn",
+                "--format",
+                "svg",
+                "--out",
+                o,
+            ][..],
+            "--format",
+        ),
+        (
+            &[
+                "generate",
+                "--count",
+                "100",
+                "--algorithm",
+                "nope",
+                "--out",
+                o,
+            ][..],
+            "gbn",
+        ),
+    ] {
+        fails_cleanly(args, names, &out);
+    }
+}

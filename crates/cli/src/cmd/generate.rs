@@ -19,6 +19,10 @@ use std::time::Instant;
 /// # Errors
 /// Bad parameters, an unwritable output.
 pub fn run(a: &GenerateArgs) -> Result<()> {
+    super::relax::check_unused(a)?;
+    if a.sample.algorithm == Some(crate::flags::Method::Gbn) && a.surface.mesh.is_none() {
+        return super::relax::generate(a);
+    }
     if let Some(mesh) = &a.surface.mesh {
         return super::mesh::generate(a, mesh);
     }

@@ -2,12 +2,59 @@
 //! atomically, with a progress bar that shows the energy.
 
 use crate::common::{check_out_dir, write_atomic};
-use crate::flags::names::{DEVICE, OUT};
-use crate::flags::{Device, RelaxArgs, parse_bounds, user_error};
+use crate::flags::names::{
+    ALGORITHM, DENSITY, DEVICE, FORMAT, ITERATIONS, KEEP_RADIUS, OUT, SHAPE,
+};
+use crate::flags::{
+    Device, GenerateArgs, Keep, Method, OutFormat, RelaxArgs, parse_bounds, user_error,
+};
 use anyhow::{Context, Result, anyhow};
 use poisson_io as io;
 use poisson_relax::{Bounds, Relax, relax};
 use std::time::Instant;
+
+/// Relaxes `coords` (on `gpu`, else the CPU) with the energy on a progress bar; returns what
+/// the relaxation did and its seconds. Errors name the flags, and the points' errors `file`.
+///
+/// # Errors
+/// As [`poisson_relax::relax`] and [`poisson_gpu::relax::relax`].
+pub fn relax_shown(
+    coords: &mut [f64],
+    bounds: &Bounds,
+    options: &Relax,
+    iterations: usize,
+    gpu: Option<&poisson_gpu::Gpu>,
+    file: Option<&str>,
+) -> Result<(poisson_relax::Relaxed, f64)> {
+    let bar = indicatif::ProgressBar::new(iterations as u64);
+    if let Ok(style) =
+        indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} iterations, energy {msg}")
+    {
+        bar.set_style(style);
+    }
+    let t = Instant::now();
+    let mut show = |it: usize, energy: f64| {
+        bar.set_position(it as u64);
+        bar.set_message(format!("{energy:.6e}"));
+    };
+    let named = |e: &dyn std::fmt::Display, param: Option<&str>| match (param, file) {
+        (Some("points"), Some(f)) => Some(anyhow!("{f:?}: {e}")),
+        _ => None,
+    };
+    let done =
+        match gpu {
+            None => relax(coords, bounds, options, &mut show)
+                .map_err(|e| named(&e, e.parameter()).unwrap_or_else(|| user_error(&e))),
+            Some(gpu) => poisson_gpu::relax::relax(gpu, coords, bounds, options, &mut show)
+                .map_err(|e| match (named(&e, e.parameter()), e.parameter()) {
+                    (Some(n), _) => n,
+                    (None, Some(_)) => user_error(&e),
+                    (None, None) => anyhow!("{DEVICE} gpu: {}", crate::flags::message(&e)),
+                }),
+        };
+    bar.finish_and_clear();
+    Ok((done?, t.elapsed().as_secs_f64()))
+}
 
 /// Relaxes `a.file` into `a.out`.
 ///
@@ -32,39 +79,18 @@ pub fn run(a: &RelaxArgs) -> Result<()> {
         .with_step(a.step)
         .with_keep_radius(a.keep_radius)
         .with_threads(a.threads);
-    let bar = indicatif::ProgressBar::new(a.iterations as u64);
-    if let Ok(style) =
-        indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} iterations, energy {msg}")
-    {
-        bar.set_style(style);
-    }
     let gpu = match a.device {
         Device::Gpu => Some(crate::device::open(a.adapter.as_deref())?),
         Device::Cpu => None,
     };
-    let t = Instant::now();
-    let mut show = |it: usize, energy: f64| {
-        bar.set_position(it as u64);
-        bar.set_message(format!("{energy:.6e}"));
-    };
-    let done = match &gpu {
-        None => {
-            relax(&mut set.coords, &bounds, &options, &mut show).map_err(|e| match e.parameter() {
-                Some("points") => anyhow!("{:?}: {e}", a.file),
-                _ => user_error(&e),
-            })
-        }
-        Some(gpu) => poisson_gpu::relax::relax(gpu, &mut set.coords, &bounds, &options, &mut show)
-            .map_err(|e| match e.parameter() {
-                Some("points") => anyhow!("{:?}: {e}", a.file),
-                Some(_) => user_error(&e),
-                None => anyhow!("{DEVICE} gpu: {}", crate::flags::message(&e)),
-            }),
-    };
-    bar.finish_and_clear();
-    let done = done?;
-    bar.finish_and_clear();
-    let secs = t.elapsed().as_secs_f64();
+    let (done, secs) = relax_shown(
+        &mut set.coords,
+        &bounds,
+        &options,
+        a.iterations,
+        gpu.as_ref(),
+        Some(&a.file),
+    )?;
     write_atomic(OUT, &a.out, |w| {
         io::write(&set, format, w).map_err(|e| anyhow!("{OUT} {:?}: cannot write: {e}", a.out))
     })?;
@@ -84,4 +110,103 @@ pub fn run(a: &RelaxArgs) -> Result<()> {
         done.sigma
     );
     Ok(())
+}
+
+/// `generate --algorithm gbn`: the CPU's default set of the run, relaxed to Gaussian blue
+/// noise on the device asked for (the relaxation is the GPU's part: the same bytes either
+/// way), and written as `generate` writes a set.
+///
+/// # Errors
+/// A domain other than a box (a ball, a polygon, a mask), a radius field, SVG output; the
+/// run's and the relaxation's errors.
+pub fn generate(a: &GenerateArgs) -> Result<()> {
+    let device = crate::device::device(&a.device);
+    let params = crate::device::params(&a.sample, &poisson_run::Device::Cpu)?;
+    if params.shape_kind() != poisson_core::ShapeKind::Box || params.polygon().is_some() {
+        anyhow::bail!("{ALGORITHM} gbn relaxes sets in a box ({SHAPE} box, no polygon or mask)");
+    }
+    if params.density().is_some() {
+        anyhow::bail!(
+            "{ALGORITHM} gbn does not relax a radius field yet ({DENSITY}); give a radius or a count"
+        );
+    }
+    let format = match a
+        .format
+        .or_else(|| a.out.as_deref().and_then(OutFormat::from_path))
+    {
+        None => io::Format::Csv,
+        Some(OutFormat::Points(f)) => f,
+        Some(_) => anyhow::bail!("{FORMAT}: {ALGORITHM} gbn writes csv, json or npy"),
+    };
+    if let Some(out) = &a.out {
+        check_out_dir(OUT, out)?;
+    }
+    let run = crate::device::plan(&params, &poisson_run::Device::Cpu)?;
+    let made = run
+        .generate(&mut |_| {}, None)
+        .map_err(|e| crate::device::run_error(&e))?;
+    let mut set = made.set;
+    let dim = params.dim();
+    let periodic: Vec<bool> = (0..dim)
+        .map(|k| params.periodic_axes().contains(&k))
+        .collect();
+    let bounds = Bounds::new(&params.bounds(), &periodic).map_err(|e| user_error(&e))?;
+    let keep = a.relaxed.keep_radius.map(|k| match k {
+        Keep::RunRadius => made.achieved.radius,
+        Keep::Radius(r) => r,
+    });
+    let iterations = a
+        .relaxed
+        .iterations
+        .unwrap_or(poisson_relax::DEFAULT_ITERATIONS);
+    let options = Relax::new()
+        .with_iterations(iterations)
+        .with_keep_radius(keep)
+        .with_threads(a.sample.threads);
+    let gpu = match &device {
+        poisson_run::Device::Cpu => None,
+        _ => Some(crate::device::open(a.device.adapter.as_deref())?),
+    };
+    let (done, secs) = relax_shown(
+        &mut set.coords,
+        &bounds,
+        &options,
+        iterations,
+        gpu.as_ref(),
+        None,
+    )?;
+    let write =
+        |w: &mut dyn std::io::Write| io::write(&set, format, w).map_err(anyhow::Error::from);
+    match &a.out {
+        Some(out) => write_atomic(OUT, out, write)?,
+        None => write(&mut std::io::stdout().lock()).context("writing to stdout")?,
+    }
+    let (first, last) = (done.energy[0], done.energy[done.energy.len() - 1]);
+    let kept = keep.map_or(String::new(), |r| format!(", no pair nearer than {r}"));
+    eprintln!(
+        "generated {} samples in {:.4} s (radius {}), relaxed in {secs:.3} s ({iterations} \
+         iterations, sigma {:.6}), energy {first:.6e} -> {last:.6e}{kept}",
+        set.len(),
+        made.secs,
+        made.achieved.radius,
+        done.sigma
+    );
+    Ok(())
+}
+
+/// Refuses `generate`'s relaxation flags without `--algorithm gbn`.
+///
+/// # Errors
+/// `--iterations` or `--keep-radius` given with another algorithm.
+pub fn check_unused(a: &GenerateArgs) -> Result<()> {
+    let given = [
+        (ITERATIONS, a.relaxed.iterations.is_some()),
+        (KEEP_RADIUS, a.relaxed.keep_radius.is_some()),
+    ];
+    match given.iter().find(|(_, g)| *g) {
+        Some((flag, _)) if a.sample.algorithm != Some(Method::Gbn) => {
+            anyhow::bail!("{flag} applies with {ALGORITHM} gbn")
+        }
+        _ => Ok(()),
+    }
 }

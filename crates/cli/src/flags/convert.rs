@@ -85,7 +85,7 @@ pub fn sample_params(a: &SampleArgs) -> anyhow::Result<Params> {
         // A count over per-axis radii or a field: their shape kept, the scale searched.
         p = p.with_count(n);
     }
-    if let Some(a) = a.algorithm {
+    if let Some(a) = a.algorithm.and_then(super::Method::sampler) {
         p = p.with_algorithm(a);
     }
     p = p

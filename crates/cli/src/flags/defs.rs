@@ -6,7 +6,7 @@ use super::noise::{DitherArgs, NoiseArgs};
 use super::values::{Periodic, Radii, parse_periodic, parse_radii};
 use anyhow::anyhow;
 use clap::{Args, Parser, Subcommand};
-use poisson_core::{Algorithm, ShapeKind};
+use poisson_core::ShapeKind;
 use poisson_io::Format;
 
 /// Poisson-disk sampling in any dimension: generate, measure, benchmark, render, view.
@@ -416,10 +416,12 @@ pub struct SampleArgs {
           value_parser = parse_periodic)]
     pub periodic: Option<Periodic>,
     /// Candidate scheme: bridson, surface, dart, maximal (Bridson, then every gap filled;
-    /// up to 4D), or phases (exact and maximal by phase groups on an integer lattice, the
-    /// GPU's algorithm; boxes in 1 to 3D). Default bridson; surface with --count.
-    #[arg(long, value_parser = parse_algorithm)]
-    pub algorithm: Option<Algorithm>,
+    /// up to 4D), phases (exact and maximal by phase groups on an integer lattice, the
+    /// GPU's algorithm; boxes in 1 to 3D), or gbn (generate: the default set relaxed to
+    /// Gaussian blue noise, --iterations and --keep-radius; boxes). Default bridson; surface
+    /// with --count.
+    #[arg(long, value_parser = super::gbn::parse_method)]
+    pub algorithm: Option<super::gbn::Method>,
     /// Memory budget for one run, in MiB.
     #[arg(long, default_value_t = poisson_core::limits::DEFAULT_MEMORY_BUDGET >> 20)]
     pub memory_mib: u64,
@@ -435,10 +437,6 @@ pub struct SampleArgs {
 }
 
 fn parse_shape(s: &str) -> anyhow::Result<ShapeKind> {
-    s.parse().map_err(|e: poisson_core::Error| anyhow!("{e}"))
-}
-
-fn parse_algorithm(s: &str) -> anyhow::Result<Algorithm> {
     s.parse().map_err(|e: poisson_core::Error| anyhow!("{e}"))
 }
 
@@ -507,6 +505,9 @@ pub struct GenerateArgs {
     /// The surface of a mesh in place of a box, ball or polygon.
     #[command(flatten)]
     pub surface: MeshArgs,
+    /// With --algorithm gbn: the relaxation.
+    #[command(flatten)]
+    pub relaxed: super::gbn::GbnArgs,
     /// Output format: csv, json, npy, svg (one circle per sample, 2D) or ply (with --mesh;
     /// default: from the --out extension, else csv).
     #[arg(long, value_parser = parse_out_format)]

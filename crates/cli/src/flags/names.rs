@@ -86,6 +86,10 @@ pub const FREQUENCIES: &str = "--frequencies";
 pub const INITIAL: &str = "--initial";
 /// `--input`.
 pub const INPUT: &str = "--input";
+/// `--iterations`.
+pub const ITERATIONS: &str = "--iterations";
+/// `--keep-radius`.
+pub const KEEP_RADIUS: &str = "--keep-radius";
 /// `--k`.
 pub const K: &str = "--k";
 /// `--ks`.
@@ -153,6 +157,8 @@ pub const NAMED: &[&str] = &[
     FORMAT,
     FREQUENCIES,
     INITIAL,
+    ITERATIONS,
+    KEEP_RADIUS,
     INPUT,
     K,
     KS,
