@@ -121,7 +121,7 @@ pub fn iterate(
     });
     let n = plan.len();
     let parts = parts(plan);
-    let (buffers, iters) = make_buffers(gpu, plan, pos, iterations, parts);
+    let (buffers, iters) = make_buffers(gpu, plan, pos, parts);
     let groups = bind_groups(gpu, &pipes, &buffers);
     let wide = (n as u64).div_ceil(GROUP);
     let size = (wide.min(ROW) as u32, wide.div_ceil(ROW) as u32);
@@ -133,6 +133,14 @@ pub fn iterate(
         let end = (done + BATCH).min(iterations + 1);
         let mut enc =
             device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("gbn") });
+        // This batch's (iteration in the batch, part, parts, 0) words, 16 bytes apart, and its
+        // energy words cleared: both are a batch long, whatever the iterations.
+        let words: Vec<u32> = (0..(end - done) as u32)
+            .flat_map(|b| (0..parts).flat_map(move |p| [b, p, parts, 0]))
+            .collect();
+        gpu.queue
+            .write_buffer(&iters, 0, bytemuck::cast_slice(&words));
+        enc.clear_buffer(&buffers[8], 0, None);
         for it in done..end {
             let g = &groups[it % 2];
             enc.clear_buffer(&buffers[5], 0, None);
@@ -150,7 +158,7 @@ pub fn iterate(
             run(1, &pipes.scan, (1, 1));
             run(2, &pipes.scatter, size);
             for part in 0..parts {
-                let at = 16 * (it as u64 * u64::from(parts) + u64::from(part));
+                let at = 16 * ((it - done) as u64 * u64::from(parts) + u64::from(part));
                 enc.copy_buffer_to_buffer(&iters, at, &buffers[9], 0, 16);
                 let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor {
                     label: Some("gbn step"),
@@ -165,7 +173,8 @@ pub fn iterate(
         gpu.queue.submit([enc.finish()]);
         let words: Vec<u32> = bytemuck::cast_slice(&gpu.read_buffer(&energy_back)?).to_vec();
         for it in done..end {
-            let sum = u64::from(words[2 * it]) | (u64::from(words[2 * it + 1]) << 32);
+            let b = it - done;
+            let sum = u64::from(words[2 * b]) | (u64::from(words[2 * b + 1]) << 32);
             let e = plan.energy(sum);
             energy.push(e);
             if it < iterations {
@@ -194,7 +203,6 @@ fn make_buffers(
     gpu: &Gpu,
     plan: &Plan,
     pos: &[i32],
-    iterations: usize,
     parts: u32,
 ) -> ([wgpu::Buffer; 12], wgpu::Buffer) {
     use wgpu::util::DeviceExt;
@@ -210,10 +218,6 @@ fn make_buffers(
     let copy = wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST;
     let n = plan.len();
     let cells = plan.cell_count();
-    // (iteration, part, parts, 0) for each step's each part, 16 bytes apart.
-    let iters: Vec<u32> = (0..=iterations as u32)
-        .flat_map(|it| (0..parts).flat_map(move |p| [it, p, parts, 0]))
-        .collect();
     let buffers = [
         init(
             "gbn params",
@@ -237,7 +241,7 @@ fn make_buffers(
         init("gbn order", bytemuck::cast_slice(&vec![0u32; n]), storage),
         init(
             "gbn energy",
-            bytemuck::cast_slice(&vec![0u32; 2 * (iterations + 1)]),
+            bytemuck::cast_slice(&[0u32; 2 * BATCH]),
             storage | copy,
         ),
         init("gbn iteration", &[0; 16], storage | copy),
@@ -248,7 +252,11 @@ fn make_buffers(
             storage,
         ),
     ];
-    let iters = init("gbn iterations", bytemuck::cast_slice(&iters), copy);
+    let iters = init(
+        "gbn iterations",
+        bytemuck::cast_slice(&vec![0u32; 4 * BATCH * parts as usize]),
+        copy,
+    );
     (buffers, iters)
 }
 

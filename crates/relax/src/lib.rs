@@ -44,6 +44,8 @@ pub const DEFAULT_SIGMA: f64 = 1.0;
 pub const DEFAULT_STEP: f64 = 0.3;
 /// Iterations unless told otherwise.
 pub const DEFAULT_ITERATIONS: usize = 100;
+/// The most iterations a run takes: the energy of each is kept (8 bytes an iteration).
+pub const MAX_ITERATIONS: usize = 10_000_000;
 /// The largest step taken (0.6 already diverges in 2D).
 pub const MAX_STEP: f64 = 2.0;
 /// Rounds of the spacing guarantee's pushes before a radius is declared out of reach.
@@ -79,7 +81,7 @@ impl Relax {
         }
     }
 
-    /// Iterations, at least 1.
+    /// Iterations, 1 to [`MAX_ITERATIONS`].
     #[must_use]
     pub fn with_iterations(mut self, iterations: usize) -> Self {
         self.iterations = iterations;
@@ -115,10 +117,13 @@ impl Relax {
     }
 
     fn validate(&self) -> Result<()> {
-        if self.iterations == 0 {
+        if self.iterations == 0 || self.iterations > MAX_ITERATIONS {
             return Err(Error::parameter_error(
                 "iterations",
-                "must be at least 1, got 0",
+                format!(
+                    "must be 1 to {MAX_ITERATIONS} (the energy of each is kept), got {}",
+                    self.iterations
+                ),
             ));
         }
         if !(self.sigma.is_finite() && self.sigma > 0.0) {

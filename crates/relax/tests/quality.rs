@@ -162,11 +162,14 @@ fn hard_cases_stay_well_defined() {
         relax(&mut p, &bounds, &Relax::new(), &mut |_, _| {}).unwrap();
         assert!(p.iter().all(|x| (0.0..1.0).contains(x)), "{p:?}");
     }
-    // Points on the boundary stay inside a walled box.
-    let walled = Bounds::unit(2, false);
-    let mut edge = vec![0.0, 0.0, 0.0, 0.5, 0.999_999, 0.5];
-    relax(&mut edge, &walled, &Relax::new(), &mut |_, _| {}).unwrap();
-    assert!(edge.iter().all(|x| (0.0..1.0).contains(x)), "{edge:?}");
+    // Points on the boundary, the upper one included (a closed-box file), stay inside a
+    // walled box and a periodic one.
+    for periodic in [false, true] {
+        let b = Bounds::unit(2, periodic);
+        let mut edge = vec![0.0, 0.0, 0.0, 0.5, 0.999_999, 0.5, 1.0, 1.0, 1.0, 0.25];
+        relax(&mut edge, &b, &Relax::new(), &mut |_, _| {}).unwrap();
+        assert!(edge.iter().all(|x| (0.0..1.0).contains(x)), "{edge:?}");
+    }
 }
 
 #[test]
@@ -176,6 +179,9 @@ fn bad_input_is_refused_with_its_name() {
         |p: &mut Vec<f64>, o: Relax| relax(p, &b, &o, &mut |_, _| {}).unwrap_err().to_string();
     let mut ok = vec![0.1, 0.2, 0.7, 0.8];
     assert!(err(&mut ok, Relax::new().with_iterations(0)).contains("iterations"));
+    // Past what the energy's history may hold: refused before anything is allocated.
+    let e = err(&mut ok, Relax::new().with_iterations(usize::MAX));
+    assert!(e.contains("iterations") && e.contains("10000000"), "{e}");
     assert!(err(&mut ok, Relax::new().with_sigma(f64::NAN)).contains("sigma"));
     assert!(err(&mut ok, Relax::new().with_sigma(-1.0)).contains("sigma"));
     assert!(err(&mut ok, Relax::new().with_keep_radius(Some(0.0))).contains("keep_radius"));
