@@ -47,3 +47,29 @@ def test_bad_keywords_are_named():
                      (dict(bounds=(0.0, 0.5)), "outside")]:
         with pytest.raises(ValueError, match=name):
             poisson_lab.relax(pts, **kw)
+
+
+def test_generate_gbn_gives_the_clis_bytes(cli_exe, tmp_path):
+    out = tmp_path / "gbn.npy"
+    subprocess.run([cli_exe, "generate", "--radius", "0.03", "--periodic", "--seed", "5",
+                    "--algorithm", "gbn", "--iterations", "30", "--keep-radius",
+                    "--out", str(out)], check=True, capture_output=True)
+    ours = poisson_lab.generate(2, 0.03, periodic=True, seed=5, algorithm="gbn",
+                                iterations=30, keep_radius=True)
+    assert np.array_equal(ours, np.load(out))
+    d = ours[:, None, :] - ours[None, :, :]
+    d -= np.round(d)
+    dist = np.sqrt((d ** 2).sum(-1)) + np.eye(len(ours))
+    assert dist.min() >= 0.03
+    plain = poisson_lab.generate(2, 0.03, periodic=True, seed=5)
+    assert low_band(ours) < 0.2 * low_band(plain)
+    for kw, name in [(dict(shape="ball"), "box"), (dict(keep_radius=True, count=100), "keep_radius"),
+                     (dict(device="gpu"), "device")]:
+        args = dict(algorithm="gbn")
+        args.update(kw)
+        if "count" not in args:
+            args["radius"] = 0.05
+        with pytest.raises(ValueError, match=name):
+            poisson_lab.generate(2, **args)
+    with pytest.raises(ValueError, match="iterations"):
+        poisson_lab.generate(2, 0.05, iterations=5)

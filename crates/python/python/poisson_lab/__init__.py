@@ -56,6 +56,8 @@ def generate(
     polygon: Any = None,
     device: str = "cpu",
     adapter: Optional[str] = None,
+    iterations: Optional[int] = None,
+    keep_radius: Union[None, bool, float] = None,
 ) -> NDArray[np.float64]:
     """A Poisson-disk set: no two points closer than ``radius``.
 
@@ -84,10 +86,11 @@ def generate(
     periodic : bool or sequence of bool
         ``True``: every axis periodic; one bool per axis: those axes alone (boxes only; the
         CLI's ``--periodic`` and ``--periodic 0,2``).
-    algorithm : {"bridson", "surface", "dart", "maximal", "phases"}, optional
+    algorithm : {"bridson", "surface", "dart", "maximal", "phases", "gbn"}, optional
         The candidate scheme (maximal: up to 4D, no gap left; phases: exact and maximal on an
-        integer lattice, boxes in 1 to 3D, the GPU's algorithm); default ``"bridson"``, or
-        ``"surface"`` with ``count``.
+        integer lattice, boxes in 1 to 3D, the GPU's algorithm; gbn: the default set relaxed
+        to Gaussian blue noise, boxes, the CLI's ``--algorithm gbn``); default
+        ``"bridson"``, or ``"surface"`` with ``count``.
     threads : int, optional
         Threads (0 or None: every core); the points do not depend on it.
     tile_size : int, optional
@@ -126,12 +129,40 @@ def generate(
         (``maturin develop --features gpu``).
     adapter : str, optional
         With ``device="gpu"``: the first adapter whose name contains it.
+    iterations : int, optional
+        With ``algorithm="gbn"``: iterations of the relaxation (default 100).
+    keep_radius : bool or float, optional
+        With ``algorithm="gbn"``: afterwards no pair nearer than this; ``True`` keeps the
+        run's ``radius`` (the CLI's ``--keep-radius`` alone).
 
     Returns
     -------
     numpy.ndarray
-        ``(n, dim)`` float64, in the order the samples were accepted.
+        ``(n, dim)`` float64, in the order the samples were accepted (relaxed with gbn).
     """
+    if algorithm == "gbn":
+        if shape != "box" or polygon is not None or density is not None:
+            raise ValueError("algorithm=\"gbn\" relaxes sets in a box: shape \"box\", no "
+                             "polygon and no density (radius fields are not relaxed yet)")
+        if device != "cpu":
+            raise ValueError("device: algorithm=\"gbn\" relaxes on the CPU from Python "
+                             "(poisson-lab generate --algorithm gbn --device gpu relaxes on a GPU)")
+        if keep_radius is True:
+            if not isinstance(radius, (int, float)) or isinstance(radius, bool):
+                raise ValueError("keep_radius=True keeps the run's radius, which needs one "
+                                 "radius=; give keep_radius a number (with count, say)")
+            keep: Optional[float] = float(radius)
+        else:
+            keep = None if keep_radius is None or keep_radius is False else float(keep_radius)
+        made = generate(
+            dim, radius, count=count, k=k, seed=seed, bounds=bounds, periodic=periodic,
+            threads=threads, tile_size=tile_size, progressive=progressive, initial=initial,
+        )
+        return relax(made, bounds=bounds, periodic=periodic,
+                     iterations=100 if iterations is None else iterations,
+                     keep_radius=keep, threads=threads)
+    if iterations is not None or keep_radius is not None:
+        raise ValueError("iterations and keep_radius apply with algorithm=\"gbn\"")
     # count with radius, and no spacing at all, are refused by _core with the same messages.
     d, picture, start = _request(
         dim, radius=radius, count=count, k=k, seed=seed, shape=shape, bounds=bounds,
