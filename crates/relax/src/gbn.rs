@@ -66,12 +66,10 @@ fn cell_of(plan: &Plan, p: &[i32]) -> u32 {
     (0..p.len()).fold(0, |c, k| c * plan.cells(k) + plan.cell(k, p[k]))
 }
 
-/// `x / 2^s` rounded to nearest (halves away from 0), so `-x` gives the negation. `x` is
-/// first held within `2^30` (an image's offset can reach `-2^31`): an offset that far is
-/// beyond any reach either way.
+/// `x / 2^s` rounded to nearest (halves away from 0), so `-x` gives the negation;
+/// `|x| <= 2^30` (a plain or periodic offset is; [`reflect`] holds an image's there).
 #[inline]
 fn shr0(x: i32, s: u32) -> i32 {
-    let x = x.clamp(-(1 << 30), 1 << 30);
     let half = (1 << s) >> 1;
     let r = (x.abs() + half) >> s;
     let m = x >> 31;
@@ -151,7 +149,8 @@ struct Wall {
 }
 
 /// The offsets to `q`'s reflection across the walls of `mask` (the bits of `walls`), over
-/// the plain offsets in `ds`; false where the mask holds both walls of one axis.
+/// the plain offsets in `ds`, each held within `2^30`; false where the mask holds both walls
+/// of one axis.
 fn reflect(walls: &[Wall], mask: u32, p: &[i32], q: &[i32], len: &[i32], ds: &mut [i32]) -> bool {
     let mut used = 0u32;
     for (w, wall) in walls.iter().enumerate() {
@@ -162,11 +161,15 @@ fn reflect(walls: &[Wall], mask: u32, p: &[i32], q: &[i32], len: &[i32], ds: &mu
             }
             used |= 1 << k;
             let l = len[k];
+            // Held within 2^30 (the shader holds every offset so in `shr0`, the same values:
+            // only an image's can pass it, reaching -2^31 for two points at 0 and the upper
+            // wall): an offset that far is beyond any reach either way.
             ds[k] = if wall.upper {
                 (p[k] - l) + (q[k] - l)
             } else {
                 p[k] + q[k]
-            };
+            }
+            .clamp(-(1 << 30), 1 << 30);
         }
     }
     true
