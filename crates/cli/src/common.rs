@@ -1,8 +1,8 @@
 //! What the subcommands share: timing a run, output paths and atomic writes, PNGs, the GPU,
 //! list parsing and medians.
 
-use crate::flags::names::ADAPTER;
-use crate::flags::user_error;
+use crate::flags::names::{ADAPTER, OUT};
+use crate::flags::{GenerateArgs, OutFormat, user_error};
 use anyhow::{Context, Result, anyhow, bail};
 use poisson_core::{Achieved, Params, PointSet};
 use poisson_run::Device;
@@ -189,5 +189,25 @@ pub fn render_options(d: &crate::flags::DrawArgs, radius: f64) -> poisson_gpu::R
         theme: d.theme,
         radius,
         ..poisson_gpu::RenderOptions::default()
+    }
+}
+
+/// `generate`'s output format: `--format`, else the `--out` extension's, else CSV.
+#[must_use]
+pub fn out_format(a: &GenerateArgs) -> OutFormat {
+    a.format
+        .or_else(|| a.out.as_deref().and_then(OutFormat::from_path))
+        .unwrap_or(OutFormat::Points(poisson_io::Format::Csv))
+}
+
+/// Writes `generate`'s `set` to stdout, or atomically to `--out`.
+///
+/// # Errors
+/// An unwritable output or stdout.
+pub fn write_set(a: &GenerateArgs, set: &PointSet, format: poisson_io::Format) -> Result<()> {
+    let write = |w: &mut dyn Write| poisson_io::write(set, format, w).map_err(anyhow::Error::from);
+    match &a.out {
+        Some(out) => write_atomic(OUT, out, write),
+        None => write(&mut std::io::stdout().lock()).context("writing to stdout"),
     }
 }

@@ -38,13 +38,20 @@ const LOOP_BUDGET: f64 = 16_384.0;
 /// times the masks of the walls it can be near, the mean points a cell, about `3 dim + 8`
 /// iterations a neighbour and mask) within [`LOOP_BUDGET`].
 fn parts(plan: &Plan) -> u32 {
-    let w = plan.words();
-    let (dim, span, reach) = (w[0] as usize, w[8], w[4]);
-    let around: u32 = (0..dim).map(|k| w[28 + k].min(2 * span + 1)).product();
+    let dim = plan.dim();
+    let around: u32 = (0..dim)
+        .map(|k| plan.cells(k).min(2 * plan.span() + 1))
+        .product();
     // Per walled axis, one wall near or both (an axis under two reaches wide).
     let walls: u32 = (0..dim)
-        .filter(|&k| w[20 + k] == 0)
-        .map(|k| if w[12 + k] < 2 * reach { 2 } else { 1 })
+        .filter(|&k| !plan.periodic(k))
+        .map(|k| {
+            if plan.axis_len(k) < 2 * plan.grid_reach() {
+                2
+            } else {
+                1
+            }
+        })
         .sum();
     let units = u64::from(around) << walls;
     let per_cell = (plan.len() as f64 / plan.cell_count() as f64).max(1.0);

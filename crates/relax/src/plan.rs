@@ -311,19 +311,29 @@ impl Plan {
     pub(crate) fn reach2(&self) -> i32 {
         self.reach2
     }
-    pub(crate) fn grid_reach(&self) -> i32 {
+    /// How far (lattice units, per axis) a counted neighbour or wall can be.
+    #[must_use]
+    pub fn grid_reach(&self) -> i32 {
         self.grid_reach
     }
-    pub(crate) fn axis_len(&self, k: usize) -> i32 {
+    /// Axis `k`'s length in lattice units.
+    #[must_use]
+    pub fn axis_len(&self, k: usize) -> i32 {
         self.len[k]
     }
-    pub(crate) fn periodic(&self, k: usize) -> bool {
+    /// Whether axis `k` wraps.
+    #[must_use]
+    pub fn periodic(&self, k: usize) -> bool {
         self.periodic[k]
     }
-    pub(crate) fn span(&self) -> u32 {
+    /// Cells a point's neighbours span on each side of its own, per axis.
+    #[must_use]
+    pub fn span(&self) -> u32 {
         self.grid.span
     }
-    pub(crate) fn cells(&self, k: usize) -> u32 {
+    /// The grid's cells on axis `k`.
+    #[must_use]
+    pub fn cells(&self, k: usize) -> u32 {
         self.grid.cells[k]
     }
     /// The cell coordinate of lattice position `q` on axis `k`.

@@ -28,13 +28,7 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
     }
     let device = crate::device::device(&a.device);
     let params = crate::device::params(&a.sample, &device)?;
-    let format = match (a.format, &a.out) {
-        (Some(f), _) => f,
-        (None, Some(out)) => {
-            OutFormat::from_path(out).unwrap_or(OutFormat::Points(io::Format::Csv))
-        }
-        (None, None) => OutFormat::Points(io::Format::Csv),
-    };
+    let format = crate::common::out_format(a);
     if let Some(out) = &a.out {
         check_out_dir(OUT, out)?;
     }
@@ -94,12 +88,7 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
 fn in_memory(a: &GenerateArgs, run: &Run, format: io::Format) -> Result<()> {
     let params = run.params();
     let made = run.generate(&mut |_| {}, None).map_err(|e| run_error(&e))?;
-    let write =
-        |w: &mut dyn std::io::Write| io::write(&made.set, format, w).map_err(anyhow::Error::from);
-    match &a.out {
-        Some(out) => write_atomic(OUT, out, write)?,
-        None => write(&mut std::io::stdout().lock()).context("writing to stdout")?,
-    }
+    crate::common::write_set(a, &made.set, format)?;
     let count = made.set.len();
     if let (Some(dispatches), Some(plan)) = (made.dispatches, run.plan()) {
         summary(params, count, made.secs, None);

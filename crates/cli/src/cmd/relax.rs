@@ -130,13 +130,8 @@ pub fn generate(a: &GenerateArgs) -> Result<()> {
             "{ALGORITHM} gbn does not relax a radius field yet ({DENSITY}); give a radius or a count"
         );
     }
-    let format = match a
-        .format
-        .or_else(|| a.out.as_deref().and_then(OutFormat::from_path))
-    {
-        None => io::Format::Csv,
-        Some(OutFormat::Points(f)) => f,
-        Some(_) => anyhow::bail!("{FORMAT}: {ALGORITHM} gbn writes csv, json or npy"),
+    let OutFormat::Points(format) = crate::common::out_format(a) else {
+        anyhow::bail!("{FORMAT}: {ALGORITHM} gbn writes csv, json or npy");
     };
     if let Some(out) = &a.out {
         check_out_dir(OUT, out)?;
@@ -175,12 +170,7 @@ pub fn generate(a: &GenerateArgs) -> Result<()> {
         gpu.as_ref(),
         None,
     )?;
-    let write =
-        |w: &mut dyn std::io::Write| io::write(&set, format, w).map_err(anyhow::Error::from);
-    match &a.out {
-        Some(out) => write_atomic(OUT, out, write)?,
-        None => write(&mut std::io::stdout().lock()).context("writing to stdout")?,
-    }
+    crate::common::write_set(a, &set, format)?;
     let (first, last) = (done.energy[0], done.energy[done.energy.len() - 1]);
     let kept = keep.map_or(String::new(), |r| format!(", no pair nearer than {r}"));
     eprintln!(
