@@ -97,7 +97,7 @@ fn bad_input_is_one_line_and_no_file() {
         &out,
     );
     fails_cleanly(
-        &["relax", inp, "--method", "lloyd", "--out", o],
+        &["relax", inp, "--method", "cvt", "--out", o],
         "--method",
         &out,
     );
@@ -276,4 +276,54 @@ fn generate_gbn_refuses_bad_input_naming_the_flag() {
     ] {
         fails_cleanly(args, names, &out);
     }
+}
+
+#[test]
+fn lloyd_relaxes_a_file_alike_on_any_thread_count_and_refuses_what_it_cannot() {
+    let input = tmp("lloyd-start.csv");
+    generate(&input);
+    let inp = input.to_str().expect("a path");
+    let relaxed = |threads: &str| {
+        let out = tmp(&format!("lloyd-{threads}.npy"));
+        let o = run(&[
+            "relax",
+            inp,
+            "--method",
+            "lloyd",
+            "--periodic",
+            "--iterations",
+            "5",
+            "--threads",
+            threads,
+            "--out",
+            out.to_str().expect("a path"),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(stderr(&o).contains("5 lloyd iterations"), "{}", stderr(&o));
+        std::fs::read(&out).expect("the relaxed file")
+    };
+    assert_eq!(relaxed("1"), relaxed("2"));
+    let out = tmp("lloyd-refused.csv");
+    let o = out.to_str().expect("a path");
+    fails_cleanly(
+        &[
+            "relax", inp, "--method", "lloyd", "--device", "gpu", "--out", o,
+        ],
+        "--method lloyd runs on the CPU",
+        &out,
+    );
+    let line = tmp("lloyd-1d.csv");
+    std::fs::write(&line, "x\n0.1\n0.5\n0.7\n").expect("a 1D file");
+    fails_cleanly(
+        &[
+            "relax",
+            line.to_str().expect("a path"),
+            "--method",
+            "lloyd",
+            "--out",
+            o,
+        ],
+        "--method lloyd relaxes 2 or 3 axes",
+        &out,
+    );
 }

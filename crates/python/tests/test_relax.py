@@ -73,3 +73,37 @@ def test_generate_gbn_gives_the_clis_bytes(cli_exe, tmp_path):
             poisson_lab.generate(2, **args)
     with pytest.raises(ValueError, match="iterations"):
         poisson_lab.generate(2, 0.05, iterations=5)
+
+
+def test_lloyd_gives_the_clis_bytes_and_spreads_white_noise(cli_exe, tmp_path):
+    start = np.random.default_rng(4).random((800, 2))
+    src = tmp_path / "white.npy"
+    np.save(src, start)
+    out = tmp_path / "lloyd.npy"
+    subprocess.run([cli_exe, "relax", str(src), "--method", "lloyd", "--iterations", "20",
+                    "--out", str(out)], check=True, capture_output=True)
+    ours = poisson_lab.relax(start, method="lloyd", iterations=20)
+    assert np.array_equal(ours, np.load(out))
+    dist = lambda p: (np.sqrt(((p[:, None, :] - p[None, :, :]) ** 2).sum(-1))
+                      + np.eye(len(p))).min()
+    assert dist(ours) > 10 * dist(start)
+    assert ours.min() >= 0.0 and ours.max() < 1.0
+    three = poisson_lab.relax(np.random.default_rng(5).random((300, 3)), method="lloyd",
+                              iterations=5, periodic=True)
+    assert three.shape == (300, 3)
+    for kw, name in [(dict(method="cvt"), "method"), (dict(method=3), "method"),
+                     (dict(device="tpu"), "device")]:
+        with pytest.raises(ValueError, match=name):
+            poisson_lab.relax(start, **kw)
+    with pytest.raises(ValueError, match="2 or 3 axes"):
+        poisson_lab.relax(np.random.default_rng(6).random((30, 4)), method="lloyd")
+
+
+def test_device_gpu_is_the_gpu_build_or_a_clear_error():
+    pts = poisson_lab.generate(2, count=256, periodic=True, seed=1)
+    try:
+        on_gpu = poisson_lab.relax(pts, periodic=True, iterations=5, device="gpu")
+    except ValueError as e:
+        assert "gpu" in str(e) and ("maturin develop --features gpu" in str(e) or "device" in str(e))
+        return
+    assert np.array_equal(on_gpu, poisson_lab.relax(pts, periodic=True, iterations=5))

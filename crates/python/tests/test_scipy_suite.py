@@ -18,22 +18,7 @@ from poisson_lab import qmc  # noqa: E402
 class TestPoissonLab(test_qmc.TestPoisson):
     qmce = qmc.PoissonDisk
 
-    @pytest.mark.parametrize(
-        "optimization",
-        [
-            "random-CD",
-            pytest.param(
-                "lloyd",
-                marks=pytest.mark.xfail(
-                    strict=True,
-                    reason="the 64 first samples of Bridson's growth are one compact patch, and"
-                    " scipy's Lloyd relaxation of that patch lowers its minimum L1 distance"
-                    " (0.0552 against 0.0567 before); scipy's growth accepts every free"
-                    " candidate of a centre at once and spreads wider",
-                ),
-            ),
-        ],
-    )
+    @pytest.mark.parametrize("optimization", ["random-CD", "lloyd"])
     def test_optimizers(self, optimization):
         metric = {
             "random-CD": test_qmc.qmc.discrepancy,

@@ -28,6 +28,7 @@ mod bounds;
 pub mod gbn;
 mod grid;
 mod keep;
+mod lloyd;
 pub mod plan;
 
 pub use bounds::{Bounds, MAX_DIM};
@@ -51,9 +52,50 @@ pub const MAX_STEP: f64 = 2.0;
 /// Rounds of the spacing guarantee's pushes before a radius is declared out of reach.
 pub const KEEP_ROUNDS: usize = 1000;
 
+/// The relaxation a run takes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Method {
+    /// Gaussian blue noise (Ahmed, Ren and Wonka 2022) on the fixed-point lattice: any
+    /// dimension, the CPU and the GPU alike.
+    #[default]
+    Gbn,
+    /// Lloyd's relaxation (each point to its exact Voronoi cell's centroid, the cell clipped
+    /// to walled axes and wrapped on periodic ones), in 2D and 3D, on the CPU; `sigma` and
+    /// `step` do not apply.
+    Lloyd,
+}
+
+impl Method {
+    /// Every method, by [`Method::name`].
+    pub const ALL: [Self; 2] = [Self::Gbn, Self::Lloyd];
+
+    /// `gbn` or `lloyd`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Gbn => "gbn",
+            Self::Lloyd => "lloyd",
+        }
+    }
+}
+
+impl std::str::FromStr for Method {
+    type Err = Error;
+
+    fn from_str(s: &str) -> Result<Self> {
+        Self::ALL
+            .into_iter()
+            .find(|m| m.name() == s)
+            .ok_or_else(|| {
+                Error::parameter_error("method", format!("must be gbn or lloyd, got {s:?}"))
+            })
+    }
+}
+
 /// How a set is relaxed: built by [`Relax::new`] and its `with_*` builders.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Relax {
+    method: Method,
     iterations: usize,
     sigma: f64,
     step: f64,
@@ -73,12 +115,26 @@ impl Relax {
     #[must_use]
     pub fn new() -> Self {
         Self {
+            method: Method::Gbn,
             iterations: DEFAULT_ITERATIONS,
             sigma: DEFAULT_SIGMA,
             step: DEFAULT_STEP,
             keep_radius: None,
             threads: 0,
         }
+    }
+
+    /// The relaxation ([`Method::Gbn`] unless told otherwise).
+    #[must_use]
+    pub fn with_method(mut self, method: Method) -> Self {
+        self.method = method;
+        self
+    }
+
+    /// The relaxation this runs.
+    #[must_use]
+    pub fn method(&self) -> Method {
+        self.method
     }
 
     /// Iterations, 1 to [`MAX_ITERATIONS`].
@@ -156,7 +212,8 @@ pub struct Relaxed {
     /// The energy before each iteration and after the last (`iterations + 1` values; the sum
     /// over pairs of the cut kernel).
     pub energy: Vec<f64>,
-    /// The kernel's width in the bounds' units.
+    /// The kernel's width in the bounds' units (for [`Method::Lloyd`], which has none, the
+    /// mean spacing `(V / N)^(1 / d)`).
     pub sigma: f64,
     /// Rounds the spacing guarantee took (0 without one, or with no pair near).
     pub keep_rounds: usize,
@@ -226,6 +283,9 @@ pub fn relax(
     progress: &mut dyn FnMut(usize, f64),
 ) -> Result<Relaxed> {
     let threads = options.threads;
+    if options.method == Method::Lloyd {
+        return relax_lloyd(points, bounds, options, progress);
+    }
     relax_with(
         points,
         bounds,
@@ -235,22 +295,47 @@ pub fn relax(
     )
 }
 
-/// Relaxes `points` (flat, `bounds.dim()` coordinates a point) in place, the iterations run
-/// by `engine`, calling `progress` with each finished iteration and its energy: checks the
-/// options and the points, puts them on the lattice ([`Plan`]), runs the engine, brings them
-/// back and keeps the radius. Every front end and device relaxes through here.
-///
-/// # Errors
-/// [`Error::Parameter`] for bad options (`iterations`, `sigma`, `step`, `keep_radius`), points
-/// that are not whole, finite or inside `bounds` (`points`; a point on an upper bound is
-/// taken), a radius the set cannot keep, and the engine's errors.
-pub fn relax_with(
+/// [`Method::Lloyd`]'s run: checks, the steps, the kept radius.
+fn relax_lloyd(
     points: &mut [f64],
     bounds: &Bounds,
     options: &Relax,
     progress: &mut dyn FnMut(usize, f64),
-    engine: &mut Engine<'_>,
 ) -> Result<Relaxed> {
+    let n = check(points, bounds, options)?;
+    let dim = bounds.dim();
+    if !(2..=3).contains(&dim) {
+        return Err(Error::parameter_error(
+            "method",
+            format!("lloyd relaxes 2 or 3 axes, got {dim} (gbn relaxes 1 to {MAX_DIM})"),
+        ));
+    }
+    let threads = match options.threads {
+        0 => std::thread::available_parallelism().map_or(1, usize::from),
+        t => t,
+    };
+    let mut energy = Vec::with_capacity(options.iterations + 1);
+    let mut next = vec![0.0; points.len()];
+    for it in 0..options.iterations {
+        let e = lloyd::lloyd_step(points, bounds, threads, &mut next);
+        energy.push(e);
+        points.copy_from_slice(&next);
+        progress(it + 1, e);
+    }
+    energy.push(lloyd::lloyd_step(points, bounds, threads, &mut next));
+    let keep_rounds = match options.keep_radius {
+        Some(r) => keep::keep_radius(points, bounds, r, KEEP_ROUNDS)?,
+        None => 0,
+    };
+    Ok(Relaxed {
+        energy,
+        sigma: (bounds.volume() / n.max(1) as f64).powf(1.0 / dim as f64),
+        keep_rounds,
+    })
+}
+
+/// Checks the options and the points for `bounds`; returns the number of points.
+fn check(points: &[f64], bounds: &Bounds, options: &Relax) -> Result<usize> {
     options.validate()?;
     let dim = bounds.dim();
     if dim == 0 || dim > MAX_DIM {
@@ -279,6 +364,36 @@ pub fn relax_with(
     if let Some(r) = options.keep_radius {
         check_packs(n, bounds, r)?;
     }
+    Ok(n)
+}
+
+/// Relaxes `points` (flat, `bounds.dim()` coordinates a point) in place, the iterations run
+/// by `engine`, calling `progress` with each finished iteration and its energy: checks the
+/// options and the points, puts them on the lattice ([`Plan`]), runs the engine, brings them
+/// back and keeps the radius. Every front end and device relaxes through here.
+///
+/// # Errors
+/// [`Error::Parameter`] for bad options (`iterations`, `sigma`, `step`, `keep_radius`), points
+/// that are not whole, finite or inside `bounds` (`points`; a point on an upper bound is
+/// taken), a radius the set cannot keep, and the engine's errors.
+pub fn relax_with(
+    points: &mut [f64],
+    bounds: &Bounds,
+    options: &Relax,
+    progress: &mut dyn FnMut(usize, f64),
+    engine: &mut Engine<'_>,
+) -> Result<Relaxed> {
+    let n = check(points, bounds, options)?;
+    if options.method != Method::Gbn {
+        return Err(Error::parameter_error(
+            "method",
+            format!(
+                "{} runs on the CPU only (poisson_relax::relax); this engine relaxes by gbn",
+                options.method.name()
+            ),
+        ));
+    }
+    let dim = bounds.dim();
     let spacing = (bounds.volume() / n.max(1) as f64).powf(1.0 / dim as f64);
     let sigma = options.sigma * spacing;
     // The step is given as in 2D: the kernel's mass over a set of mean spacing sigma is

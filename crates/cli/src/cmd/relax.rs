@@ -3,7 +3,7 @@
 
 use crate::common::{check_out_dir, write_atomic};
 use crate::flags::names::{
-    ALGORITHM, DENSITY, DEVICE, FORMAT, ITERATIONS, KEEP_RADIUS, OUT, SHAPE,
+    ALGORITHM, DENSITY, DEVICE, FORMAT, ITERATIONS, KEEP_RADIUS, METHOD, OUT, SHAPE,
 };
 use crate::flags::{
     Device, GenerateArgs, Keep, Method, OutFormat, RelaxArgs, parse_bounds, user_error,
@@ -74,12 +74,17 @@ pub fn run(a: &RelaxArgs) -> Result<()> {
     };
     let bounds = Bounds::new(&bounds, &vec![a.periodic; dim]).map_err(|e| user_error(&e))?;
     let options = Relax::new()
+        .with_method(a.method)
         .with_iterations(a.iterations)
         .with_sigma(a.sigma)
         .with_step(a.step)
         .with_keep_radius(a.keep_radius)
         .with_threads(a.threads);
     let gpu = match a.device {
+        Device::Gpu if a.method != poisson_relax::Method::Gbn => anyhow::bail!(
+            "{METHOD} {} runs on the CPU ({DEVICE} gpu relaxes by gbn)",
+            a.method.name()
+        ),
         Device::Gpu => Some(crate::device::open(a.adapter.as_deref())?),
         Device::Cpu => None,
     };
@@ -103,11 +108,15 @@ pub fn run(a: &RelaxArgs) -> Result<()> {
         None => String::new(),
     };
     eprintln!(
-        "relaxed {} points in {secs:.3} s ({} iterations, sigma {:.6}), energy {first:.6e} -> \
+        "relaxed {} points in {secs:.3} s ({} {} iterations{}), energy {first:.6e} -> \
          {last:.6e}{keep}",
         set.len(),
         a.iterations,
-        done.sigma
+        a.method.name(),
+        match a.method {
+            poisson_relax::Method::Gbn => format!(", sigma {:.6}", done.sigma),
+            poisson_relax::Method::Lloyd => String::new(),
+        }
     );
     Ok(())
 }

@@ -64,9 +64,11 @@ pub enum Command {
 pub struct RelaxArgs {
     /// The point file (CSV, JSON or .npy) to relax; every point inside the bounds.
     pub file: String,
-    /// The relaxation: gbn (Gaussian blue noise, Ahmed, Ren and Wonka 2022, on the cell grid).
-    #[arg(long, default_value = "gbn", value_parser = ["gbn"])]
-    pub method: String,
+    /// The relaxation: gbn (Gaussian blue noise, Ahmed, Ren and Wonka 2022, on the cell grid;
+    /// any dimension, CPU or GPU) or lloyd (each point to its Voronoi cell's centroid; 2 or 3
+    /// axes, the CPU; --sigma and --step do not apply).
+    #[arg(long, default_value = "gbn", value_parser = parse_method)]
+    pub method: poisson_relax::Method,
     /// Iterations (at least 1).
     #[arg(long, default_value_t = poisson_relax::DEFAULT_ITERATIONS, allow_negative_numbers = true, value_parser = parse_count)]
     pub iterations: usize,
@@ -99,6 +101,11 @@ pub struct RelaxArgs {
     /// Output file: CSV, JSON or .npy by extension.
     #[arg(long)]
     pub out: String,
+}
+
+fn parse_method(s: &str) -> anyhow::Result<poisson_relax::Method> {
+    s.parse()
+        .map_err(|_| anyhow!("must be gbn or lloyd, got {s:?}"))
 }
 
 fn parse_count(s: &str) -> anyhow::Result<usize> {

@@ -56,6 +56,7 @@ pub const FLAGS: &[(&str, &str)] = &[
     ("iterations", "--iterations"),
     ("step", "--step"),
     ("keep_radius", "--keep-radius"),
+    ("method", "--method"),
 ];
 
 // The flags the commands name in their own messages; `NAMED` lists them for the test that
@@ -92,6 +93,8 @@ pub const ITERATIONS: &str = "--iterations";
 pub const KEEP_RADIUS: &str = "--keep-radius";
 /// `--k`.
 pub const K: &str = "--k";
+/// `--method`.
+pub const METHOD: &str = "--method";
 /// `--ks`.
 pub const KS: &str = "--ks";
 /// `--mesh`.
@@ -159,6 +162,7 @@ pub const NAMED: &[&str] = &[
     INITIAL,
     ITERATIONS,
     KEEP_RADIUS,
+    METHOD,
     INPUT,
     K,
     KS,

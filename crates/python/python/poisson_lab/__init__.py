@@ -376,14 +376,17 @@ def relax(
     *,
     bounds: Optional[Bounds] = None,
     periodic: Periodic = False,
+    method: str = "gbn",
     iterations: int = 100,
     sigma: float = 1.0,
     step: float = 0.3,
     keep_radius: Optional[float] = None,
     threads: Optional[int] = None,
+    device: str = "cpu",
+    adapter: Optional[str] = None,
 ) -> NDArray[np.float64]:
-    """``points`` relaxed to Gaussian blue noise, as ``poisson-lab relax`` does it (the same
-    bytes): an ``(n, d)`` float64 array, the input left as it was.
+    """``points`` relaxed, as ``poisson-lab relax`` does it (the same bytes): an ``(n, d)``
+    float64 array, the input left as it was.
 
     Parameters
     ----------
@@ -393,6 +396,9 @@ def relax(
         Per axis; default ``(0, 1)`` on every axis.
     periodic : bool or sequence of bool
         ``True``: every axis wraps; one bool per axis: those alone. Other axes are walls.
+    method : {"gbn", "lloyd"}
+        Gaussian blue noise (any dimension, CPU or GPU), or Lloyd's relaxation (each point to
+        its Voronoi cell's centroid; 2 or 3 axes, the CPU; ``sigma`` and ``step`` do not apply).
     iterations, sigma, step
         Iterations (at least 1), the kernel's width in mean spacings ``(V / n)^(1/d)``, and
         the step (as in 2D; scaled for the dimension).
@@ -400,14 +406,24 @@ def relax(
         Afterwards no pair nearer than this (pairs are pushed apart until none is).
     threads : int, optional
         Threads (default every core); the result does not depend on it.
+    device : {"cpu", "gpu"}
+        ``"gpu"``: gbn's iterations as a compute shader, the CPU's bytes (a build with the
+        ``gpu`` feature).
+    adapter : str, optional
+        With ``device="gpu"``: the first adapter whose name contains it.
     """
     a = _args.points(points)
     dim = a.shape[1]
     b = _args.bounds(bounds, dim) or [(0.0, 1.0)] * dim
+    if not isinstance(method, str):
+        raise ValueError(f"method must be \"gbn\" or \"lloyd\", got {method!r}")
+    if not isinstance(device, str):
+        raise ValueError(f"device must be \"cpu\" or \"gpu\", got {device!r}")
     out: NDArray[np.float64] = _core.relax(
-        a, b, _args.periodic(periodic, dim), _args.whole(iterations, "iterations", 1),
+        a, b, _args.periodic(periodic, dim), method, _args.whole(iterations, "iterations", 1),
         _args.number(sigma, "sigma"), _args.number(step, "step"),
         None if keep_radius is None else _args.number(keep_radius, "keep_radius"),
-        0 if threads is None else _args.whole(threads, "threads"),
+        0 if threads is None else _args.whole(threads, "threads"), device,
+        None if adapter is None else str(adapter),
     )
     return out

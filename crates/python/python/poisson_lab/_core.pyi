@@ -98,11 +98,14 @@ def relax(
     points: NDArray[np.float64],
     bounds: List[Tuple[float, float]],
     periodic: List[int],
+    method: str,
     iterations: int,
     sigma: float,
     step: float,
     keep_radius: Optional[float],
     threads: int,
+    device: str,
+    adapter: Optional[str],
 ) -> NDArray[np.float64]: ...
 def sample_mesh(
     vertices: NDArray[np.float64],

@@ -3,8 +3,9 @@
 ``PoissonDisk`` takes scipy's arguments and behaves as scipy's ``QMCEngine``: ``random(n)``
 continues the same set, ``fill_space()`` fills the domain, ``reset()`` gives the same samples
 again, ``integers`` maps samples to integers, ``num_generated`` counts them. It is exact in
-every dimension (no pair closer than ``radius``) and far faster. scipy is needed only for
-``optimization`` (its own optimisers are used).
+every dimension (no pair closer than ``radius``) and far faster. ``optimization="lloyd"`` in
+2D and 3D is poisson-lab's Lloyd relaxation (exact Voronoi cells clipped to the bounds); scipy
+is needed only for ``"random-cd"`` and Lloyd in other dimensions (its own optimisers are used).
 
 Differences from scipy, on purpose: dimensions above ``poisson_lab.MAX_DIM`` (12) are
 refused; the samples come from poisson-lab's generator, so a given seed gives other points
@@ -61,8 +62,50 @@ def _seed_of(rng: Any) -> int:
     raise ValueError(f"rng must be None, an integer or a numpy Generator, got {rng!r}")
 
 
-def _optimizer(optimization: Optional[str], seed: int) -> Optional[Callable[..., Any]]:
-    """scipy's optimiser for ``optimization``, or None."""
+#: Lloyd iterations a round; rounds run until the points' root-mean-square move in one is under
+#: ``LLOYD_SETTLED`` of the mean spacing, at most ``LLOYD_ROUNDS`` of them. scipy's ten over-relaxed iterations, run
+#: by our exact cells, spread a compact patch of Bridson's first samples too little to raise
+#: its least distance (0.0507 against 0.0567 in scipy's ``test_optimizers``); run to rest,
+#: Lloyd's relaxation does (0.10 after 100 iterations).
+LLOYD_ITERATIONS = 10
+#: See ``LLOYD_ITERATIONS``.
+LLOYD_SETTLED = 0.02
+#: See ``LLOYD_ITERATIONS``.
+LLOYD_ROUNDS = 100
+
+
+def _lloyd(
+    lower: NDArray[np.float64], upper: NDArray[np.float64]
+) -> Callable[[NDArray[np.float64]], NDArray[np.float64]]:
+    """poisson-lab's Lloyd relaxation of a batch in the box ``[lower, upper]`` (walls)."""
+    bounds = [(float(lo), float(hi)) for lo, hi in zip(lower, upper)]
+
+    def relax(sample: NDArray[np.float64]) -> NDArray[np.float64]:
+        out = np.ascontiguousarray(sample, dtype=np.float64)
+        n, d = out.shape
+        spacing = float(np.prod(upper - lower) / max(n, 1)) ** (1.0 / d)
+        for _ in range(LLOYD_ROUNDS):
+            moved: NDArray[np.float64] = _core.relax(
+                out, bounds, [], "lloyd", LLOYD_ITERATIONS, 1.0, 0.3, None, 0, "cpu", None
+            )
+            step = float(np.sqrt(((moved - out) ** 2).sum(axis=1).mean())) if n else 0.0
+            out = moved
+            if step < LLOYD_SETTLED * spacing:
+                break
+        return out
+
+    return relax
+
+
+def _optimizer(
+    optimization: Optional[str],
+    seed: int,
+    d: int,
+    lower: NDArray[np.float64],
+    upper: NDArray[np.float64],
+) -> Optional[Callable[..., Any]]:
+    """The optimiser for ``optimization`` (ours for Lloyd in 2D and 3D, else scipy's), or
+    None."""
     if optimization is None:
         return None
     name = str(optimization).lower()
@@ -71,6 +114,8 @@ def _optimizer(optimization: Optional[str], seed: int) -> Optional[Callable[...,
             f"{optimization!r} is not a valid optimization method. It must be one of"
             f" {set(_OPTIMIZERS)!r}"
         )
+    if name == "lloyd" and d in (2, 3):
+        return _lloyd(lower, upper)
     try:
         from scipy.stats._qmc import _select_optimizer  # type: ignore[import-untyped]
     except ImportError as exc:
@@ -105,7 +150,9 @@ class PoissonDisk:
     ncandidates : int
         Candidates per active sample.
     optimization : {None, "random-cd", "lloyd"}
-        scipy's optimisers applied to each batch (needs scipy).
+        Applied to each batch: ``"lloyd"`` in 2D and 3D is poisson-lab's Lloyd relaxation
+        (``LLOYD_ITERATIONS`` iterations, each point to the centroid of its Voronoi cell clipped
+        to the bounds); the others are scipy's optimisers (scipy needed).
     rng, seed : None, int or numpy.random.Generator
         The randomness (``seed`` is scipy's legacy name for it).
     l_bounds, u_bounds : array_like, optional
@@ -141,13 +188,15 @@ class PoissonDisk:
         self.hypersphere = hypersphere
         self.ncandidates = int(ncandidates)
         self._seed = _seed_of(rng if rng is not None else seed)
-        self.optimization_method = _optimizer(optimization, self._seed)
-        self._optimization = optimization
         if u_bounds is None:
             u_bounds = np.ones(self.d)
         if l_bounds is None:
             l_bounds = np.zeros(self.d)
         self.l_bounds, self.u_bounds = _validate_bounds(l_bounds, u_bounds, self.d)
+        self.optimization_method = _optimizer(
+            optimization, self._seed, self.d, self.l_bounds, self.u_bounds
+        )
+        self._optimization = optimization
         self.num_generated = 0
         self._engine: Optional[_core.Engine] = None
         self._cube = True
@@ -199,6 +248,9 @@ class PoissonDisk:
             if len(part) < 1 << 16:
                 break
         sample = np.concatenate(parts, axis=0)
+        # As scipy's (its fill_space is random(inf)): the optimiser sees the whole set.
+        if self.optimization_method is not None and len(sample):
+            sample = self.optimization_method(sample)
         self.num_generated += len(sample)
         return sample
 
