@@ -485,3 +485,62 @@ fn generate_on_the_gpu_writes_the_cpu_phases_set() {
     let message = h.state().message.clone().unwrap_or_default();
     assert!(message.starts_with("generate on the GPU:"), "{message:?}");
 }
+
+/// The relaxation panel relaxes the shown set live: `relax once` three times gives
+/// `poisson_relax::relax`'s bytes for three iterations keeping the radius (what `relax` and
+/// Python write), `relax` plays on, rho and the minimum distance follow the set, a new set
+/// stops it, and a set in a ball is refused with a message.
+#[test]
+fn the_set_relaxes_on_screen() {
+    // Tall enough that the relaxation panel is inside the left column's view.
+    let settings = Settings {
+        radius: 0.03,
+        shape: ShapeChoice::Rectangle,
+        ..Settings::default()
+    };
+    let Some(mut h) = harness_sized(settings, egui::vec2(1100.0, 1400.0)) else {
+        return;
+    };
+    wait_for_set(&mut h, 1);
+    let start = h.state().current.clone().expect("a set");
+    h.state_mut().relax_panel().keep = true;
+    for _ in 0..3 {
+        h.get_by_label("relax once").click();
+        h.step();
+    }
+    assert_eq!(
+        h.state().relax_iterations(),
+        Some(3),
+        "{:?}",
+        h.state().message
+    );
+    let shown = h.state().current.clone().expect("the relaxed set");
+    let mut expected = start.set.coords.clone();
+    let bounds = poisson_relax::Bounds::unit(2, false);
+    let options = poisson_relax::Relax::new()
+        .with_iterations(3)
+        .with_keep_radius(Some(0.03));
+    poisson_relax::relax(&mut expected, &bounds, &options, &mut |_, _| {}).expect("it relaxes");
+    assert_eq!(shown.set.coords, expected, "the viewer's bytes are relax's");
+    assert!(shown.min_distance.expect("measured") >= 0.03);
+    assert!(shown.rho.expect("rho") > 0.0);
+    h.get_by_label("relax").click();
+    for _ in 0..5 {
+        h.step();
+    }
+    assert!(h.state().relax_iterations().expect("relaxing") > 3);
+    h.get_by_label("pause relaxing").click();
+    h.step();
+    let id = h.state().set_id();
+    h.state_mut().settings.radius = 0.04;
+    wait_for_set(&mut h, id + 1);
+    h.step();
+    assert_eq!(h.state().relax_iterations(), None, "a new set stops it");
+    h.state_mut().settings.shape = ShapeChoice::Circle;
+    let id = h.state().set_id();
+    wait_for_set(&mut h, id + 1);
+    h.get_by_label("relax once").click();
+    h.step();
+    let m = h.state().message.clone().unwrap_or_default();
+    assert!(m.contains("must be a box to relax"), "{m:?}");
+}

@@ -327,3 +327,98 @@ fn lloyd_relaxes_a_file_alike_on_any_thread_count_and_refuses_what_it_cannot() {
         &out,
     );
 }
+
+#[test]
+fn a_radius_field_relaxes_keeping_its_rule_and_refuses_what_it_cannot() {
+    let field = ["--density", "gradient", "--rmin", "0.01", "--rmax", "0.03"];
+    let start = tmp("field-start.csv");
+    let s = start.to_str().expect("a path");
+    let o = run(&[&["generate", "--seed", "2", "--out", s][..], &field[..]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let relaxed = tmp("field-relaxed.csv");
+    let r = relaxed.to_str().expect("a path");
+    let o = run(&[
+        &["relax", s, "--keep-field", "--iterations", "40", "--out", r][..],
+        &field[..],
+    ]
+    .concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("no pair nearer than the field's radius"),
+        "{}",
+        stderr(&o)
+    );
+    let made = tmp("field-gbn.csv");
+    let m = made.to_str().expect("a path");
+    let gbn = [
+        "generate",
+        "--seed",
+        "2",
+        "--algorithm",
+        "gbn",
+        "--iterations",
+        "40",
+        "--keep-radius",
+    ];
+    let o = run(&[&gbn[..], &field[..], &["--out", m]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    for file in [r, m] {
+        let o = run(&[&["stats", file][..], &field[..]].concat());
+        let out = text(&o.stdout);
+        assert!(out.contains("pairs_closer_than_radius: 0"), "{file}: {out}");
+    }
+    let out = tmp("field-refused.csv");
+    let o = out.to_str().expect("a path");
+    fails_cleanly(
+        &[&["relax", s, "--device", "gpu", "--out", o][..], &field[..]].concat(),
+        "--density",
+        &out,
+    );
+    fails_cleanly(
+        &[
+            &["relax", s, "--method", "lloyd", "--out", o][..],
+            &field[..],
+        ]
+        .concat(),
+        "--method",
+        &out,
+    );
+    fails_cleanly(
+        &[
+            &["relax", s, "--keep-radius", "0.01", "--out", o][..],
+            &field[..],
+        ]
+        .concat(),
+        "--keep-radius",
+        &out,
+    );
+    fails_cleanly(
+        &[
+            &["generate", "--algorithm", "gbn", "--keep-radius", "0.01"][..],
+            &field[..],
+            &["--out", o],
+        ]
+        .concat(),
+        "--keep-radius R with --density",
+        &out,
+    );
+    fails_cleanly(
+        &[
+            "generate",
+            "--algorithm",
+            "gbn",
+            "--count",
+            "500",
+            "--density",
+            "gradient",
+            "--rmin",
+            "0.01",
+            "--rmax",
+            "0.03",
+            "--out",
+            o,
+        ],
+        "--count",
+        &out,
+    );
+}

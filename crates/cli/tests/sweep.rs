@@ -33,13 +33,17 @@ fn quick_sweep_writes_every_output_with_no_violation() {
         "uncovered",
         "uncovered_std_error",
         "violations",
+        "iterations",
+        "low_band",
+        "effective_nyquist",
     ] {
         assert!(header.contains(&col), "sweep.csv lacks {col}: {header:?}");
     }
     let col = |name: &str| header.iter().position(|h| *h == name).expect("column");
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
-    // Dims 2, 3, 4 x 4 algorithms x 3 k x 2 seeds, plus 3 x 3 scaling radii x 2 seeds.
-    assert_eq!(rows.len(), 72 + 18);
+    // Dims 2, 3, 4 x 4 algorithms x 3 k x 2 seeds, plus 3 x 3 scaling radii x 2 seeds, plus
+    // the relaxation study's 3 k, maximal, phases and 3 iteration counts x 2 seeds.
+    assert_eq!(rows.len(), 72 + 18 + 16);
     for r in &rows {
         assert_eq!(r.len(), header.len(), "{r:?}");
         assert_eq!(r[col("violations")], "0", "{r:?}");
@@ -48,6 +52,7 @@ fn quick_sweep_writes_every_output_with_no_violation() {
         let rho: f64 = r[col("rho")].parse().expect("rho");
         assert!(rho > 0.0 && rho <= 1.0, "{r:?}");
     }
+    relaxed_rows_are_bluer(&rows, &col);
     // Maximal mode leaves nothing uncovered that a probe can find.
     for r in rows.iter().filter(|r| r[col("algorithm")] == "maximal") {
         assert_eq!(r[col("uncovered")].parse::<f64>().expect("uncovered"), 0.0);
@@ -64,10 +69,11 @@ fn quick_sweep_writes_every_output_with_no_violation() {
         "random",
         "jittered",
         "sobol-owen",
+        "gbn",
     ] {
         assert!(integration.contains(&format!("\n{s},")), "no {s} rows");
     }
-    for png in ["tradeoff.png", "scaling.png", "rmse.png"] {
+    for png in ["tradeoff.png", "scaling.png", "rmse.png", "relax.png"] {
         let bytes = std::fs::read(dir.join(png)).expect(png);
         assert!(bytes.starts_with(b"\x89PNG"), "{png}");
     }
@@ -75,6 +81,10 @@ fn quick_sweep_writes_every_output_with_no_violation() {
     assert!(
         md.contains("poisson-lab sweep --quick"),
         "the summary names its command"
+    );
+    assert!(
+        md.contains("| gbn | 100 it |"),
+        "the summary's relaxation table"
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -96,4 +106,33 @@ fn sweep_rejects_bad_lists() {
             "{args:?}: {err}"
         );
     }
+}
+
+/// The relaxation study's gbn rows against Bridson's k = 30 set of the same seed: far bluer,
+/// a higher effective Nyquist, the same count.
+fn relaxed_rows_are_bluer(rows: &[Vec<&str>], col: &dyn Fn(&str) -> usize) {
+    let relax: Vec<&Vec<&str>> = rows.iter().filter(|r| r[col("study")] == "relax").collect();
+    let band = |r: &Vec<&str>| r[col("low_band")].parse::<f64>().expect("low_band");
+    for g in relax.iter().filter(|r| r[col("algorithm")] == "gbn") {
+        let start = relax
+            .iter()
+            .find(|r| {
+                r[col("algorithm")] == "bridson"
+                    && r[col("k")] == "30"
+                    && r[col("seed")] == g[col("seed")]
+            })
+            .expect("the start's row");
+        assert!(g[col("iterations")].parse::<usize>().expect("iterations") >= 10);
+        assert!(band(g) < 0.1 * band(start), "{g:?} against {start:?}");
+        assert_eq!(g[col("samples")], start[col("samples")]);
+        let nyquist = |r: &Vec<&str>| r[col("effective_nyquist")].parse::<f64>().expect("nyquist");
+        assert!(nyquist(g) > nyquist(start), "{g:?} against {start:?}");
+    }
+    assert_eq!(
+        relax
+            .iter()
+            .filter(|r| r[col("algorithm")] == "gbn")
+            .count(),
+        6
+    );
 }

@@ -17,6 +17,9 @@ pub const PALETTE: [[u8; 3]; 8] = [
     [127, 127, 127],
 ];
 
+/// The grey of series drawn apart ([`Chart::add_apart`]).
+pub const APART: [u8; 3] = [150, 150, 150];
+
 /// How an axis maps values.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Scale {
@@ -50,6 +53,9 @@ pub struct Series {
     pub color: [u8; 3],
     /// How it is drawn.
     pub mark: Mark,
+    /// A note beside each point (a k, an iteration count), in the points' order; empty for
+    /// none.
+    pub notes: Vec<String>,
 }
 
 /// A chart: axes, series and labels.
@@ -289,6 +295,38 @@ impl Chart {
             points,
             color,
             mark,
+            notes: Vec::new(),
+        });
+    }
+
+    /// Adds a series with a note beside each point (`notes[i]` beside `points[i]`).
+    pub fn add_noted(
+        &mut self,
+        label: impl Into<String>,
+        points: Vec<(f64, f64)>,
+        notes: Vec<String>,
+        mark: Mark,
+    ) {
+        self.add(label, points, mark);
+        if let Some(s) = self.series.last_mut() {
+            s.notes = notes;
+        }
+    }
+
+    /// Adds a series in grey dots, apart from the others (runs that tell nothing of the
+    /// trade-off, such as a growth that stopped after a few samples), each noted.
+    pub fn add_apart(
+        &mut self,
+        label: impl Into<String>,
+        points: Vec<(f64, f64)>,
+        notes: Vec<String>,
+    ) {
+        self.series.push(Series {
+            label: label.into(),
+            points,
+            color: APART,
+            mark: Mark::Dots,
+            notes,
         });
     }
 
@@ -347,6 +385,14 @@ impl Chart {
             ink,
         );
         text(img, x0 + 8.0, y0 + 30.0, 13.0, &self.y_label, ink);
+        for s in &self.series {
+            // Notes first, so that no line or dot is hidden under them.
+            for (&(x, y), note) in s.points.iter().zip(&s.notes) {
+                if let (Some(x), Some(y)) = (px(x), py(y)) {
+                    text(img, x + 5.0, y - 15.0, 11.0, note, s.color);
+                }
+            }
+        }
         for s in &self.series {
             let pts: Vec<(f64, f64)> = s
                 .points
@@ -462,4 +508,35 @@ pub fn spectrum_chart(
         Mark::Dashed,
     );
     c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn notes_and_runs_apart_are_drawn() {
+        let pts = vec![(1.0, 1.0), (10.0, 2.0), (100.0, 3.0)];
+        let mut plain = Chart::new("t", "x", "y", Scale::Log, Scale::Linear);
+        plain.add("a", pts.clone(), Mark::LineDots);
+        let mut noted = plain.clone();
+        noted.series[0].notes = vec!["k=1".into(), "k=4".into(), "k=30".into()];
+        assert_ne!(
+            plain.render(400, 300),
+            noted.render(400, 300),
+            "the notes are drawn"
+        );
+        let mut apart = plain.clone();
+        apart.add_apart(
+            "degenerate",
+            vec![(2.0, 0.1)],
+            vec!["k=1: 38 samples".into()],
+        );
+        let img = apart.render(400, 300);
+        assert!(
+            img.pixels().any(|p| p.0 == APART),
+            "the run apart is drawn in its grey"
+        );
+        assert_eq!(apart.series[1].mark, Mark::Dots, "never joined by a line");
+    }
 }

@@ -14,8 +14,10 @@
 //! integer sum ([`Plan`]), so neither the thread count nor the order the GPU meets pairs in
 //! changes a bit.
 
-use crate::bounds::MAX_DIM;
+use crate::bounds::{Bounds, MAX_DIM};
+use crate::options::{Method, Relax, check};
 use crate::plan::{DIFF_BITS, ENERGY_SHIFT, Plan};
+use poisson_geom::error::{Error, Result};
 
 /// How far the kernel reaches, in sigmas: `exp(-REACH^2 / 2)` = 4e-5. At N = 4,096 in 2D,
 /// 100 iterations reach a low band of 1.269e-5 cut at 4, 1.158e-5 at 4.5 (in f64; 1.172e-5 on the lattice) and 1.154e-5 at 5,
@@ -320,4 +322,34 @@ fn move_one<const D: usize>(
             pick[k] = 0;
         }
     }
+}
+
+/// Checks a gbn run and lays out its lattice: the kernel's width (returned with the plan, in
+/// the bounds' units), the step scaled for the dimension and the reach cut to half the
+/// shortest periodic axis.
+pub(crate) fn plan_for(points: &[f64], bounds: &Bounds, options: &Relax) -> Result<(Plan, f64)> {
+    let n = check(points, bounds, options)?;
+    if options.method != Method::Gbn {
+        return Err(Error::parameter_error(
+            "method",
+            format!(
+                "{} runs on the CPU only (poisson_relax::relax); this engine relaxes by gbn",
+                options.method.name()
+            ),
+        ));
+    }
+    let dim = bounds.dim();
+    let spacing = (bounds.volume() / n.max(1) as f64).powf(1.0 / dim as f64);
+    let sigma = options.sigma * spacing;
+    // The step is given as in 2D: the kernel's mass over a set of mean spacing sigma is
+    // (2 pi)^(d/2), so it is scaled by (2 pi)^(1 - d/2) to descend alike in every dimension
+    // (unscaled, 0.3 diverges in 3D).
+    let tau = options.step * std::f64::consts::TAU.powf(1.0 - 0.5 * dim as f64);
+    // Cut to half the shortest periodic axis, where the nearest image stops being the only one.
+    let half = (0..dim)
+        .filter(|&k| bounds.periodic(k))
+        .map(|k| 0.5 * bounds.extent(k))
+        .fold(f64::INFINITY, f64::min);
+    let plan = Plan::new(bounds, n, sigma, (REACH * sigma).min(half), tau)?;
+    Ok((plan, sigma))
 }

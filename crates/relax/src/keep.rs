@@ -5,6 +5,9 @@ use crate::bounds::Bounds;
 use crate::grid::Grid;
 use poisson_geom::error::{Error, Result};
 
+/// A radius field: the radius at a point, in the bounds' units (finite and > 0).
+pub type Field<'a> = dyn Fn(&[f64]) -> f64 + Sync + 'a;
+
 /// A pair is pushed while nearer than `r (1 + SLACK)`: a pair that passes keeps `r` with room
 /// for the last bits of another program's distance arithmetic.
 const SLACK: f64 = 1e-12;
@@ -24,15 +27,38 @@ pub(crate) fn keep_radius(
     r: f64,
     rounds: usize,
 ) -> Result<usize> {
+    keep_field(points, bounds, &|_| r, r, rounds)
+}
+
+/// [`keep_radius`] under a radius field: no pair nearer than the larger of the field's radii
+/// at its two points (the rule of every set drawn under a field); `most` is the field's
+/// largest radius at the start.
+///
+/// # Errors
+/// As [`keep_radius`].
+pub(crate) fn keep_field(
+    points: &mut [f64],
+    bounds: &Bounds,
+    field: &Field<'_>,
+    most: f64,
+    rounds: usize,
+) -> Result<usize> {
     let dim = bounds.dim();
     let n = points.len() / dim;
-    let near = r * (1.0 + SLACK);
     let mut push = vec![0.0; points.len()];
     let mut round = 0;
     loop {
+        let radii: Vec<f64> = points.chunks_exact(dim).map(field).collect();
+        // The grid reaches the largest radius now: a pushed point may reach a larger one.
+        let most = radii.iter().copied().fold(most, f64::max);
         push.iter_mut().for_each(|x| *x = 0.0);
         let mut found = 0usize;
-        each_pair_nearer(points, bounds, near, |i, j, d, d2| {
+        let pair = |i: usize, j: usize| radii[i].max(radii[j]);
+        each_pair_nearer(points, bounds, most * (1.0 + SLACK), |i, j, d, d2| {
+            let r = pair(i, j);
+            if d2 >= (r * (1.0 + SLACK)).powi(2) {
+                return;
+            }
             found += 1;
             let len = d2.sqrt();
             let by = 0.5 * (r * (1.0 + MARGIN) - len);
@@ -54,8 +80,9 @@ pub(crate) fn keep_radius(
             return Err(Error::parameter_error(
                 "keep_radius",
                 format!(
-                    "{found} pairs are still nearer than {r} after {rounds} rounds: {n} points \
-                     cannot keep that radius in these bounds (a smaller radius can)"
+                    "{found} pairs are still nearer than their radius (at most {most}) after \
+                     {rounds} rounds: {n} points cannot keep it in these bounds (a smaller \
+                     one can)"
                 ),
             ));
         }

@@ -1,12 +1,14 @@
 //! The sweep's outputs: `sweep.csv`, `integration.csv`, PNG plots and `summary.md`.
 
-use crate::sweep::{IntegrationRow, Report, Row};
+use crate::rows::{IntegrationRow, Report, Row};
 use poisson_io::{write_atomic, write_file_atomic};
 use poisson_measure::median;
 use poisson_plot::chart::{Chart, Mark, Scale, grid, log_log_fit};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
+
+mod relax;
 
 /// Medians over seeds of one (study, dim, algorithm, k, radius) point.
 #[derive(Debug, Clone, PartialEq)]
@@ -17,6 +19,8 @@ pub struct Point {
     pub algorithm: &'static str,
     /// k.
     pub k: usize,
+    /// Gaussian blue noise's iterations (0: the sampler's set as it is).
+    pub iterations: usize,
     /// Radius.
     pub radius: f64,
     /// Median samples.
@@ -31,6 +35,10 @@ pub struct Point {
     pub uncovered: f64,
     /// Total violations over the seeds.
     pub violations: u64,
+    /// Median low band (NaN where not measured; [`crate::sweep::Spectral`]).
+    pub low_band: f64,
+    /// Median effective Nyquist frequency, in units of sqrt(N) (NaN where not measured).
+    pub effective_nyquist: f64,
     /// Whether no other point of its dimension has both higher rho and less time.
     pub pareto: bool,
 }
@@ -38,21 +46,23 @@ pub struct Point {
 /// Aggregates the rows of one study over seeds.
 #[must_use]
 pub fn points(rows: &[Row], study: &str) -> Vec<Point> {
-    let mut groups: BTreeMap<(usize, &'static str, usize, u64), Vec<&Row>> = BTreeMap::new();
+    type Key = (usize, &'static str, usize, usize, u64);
+    let mut groups: BTreeMap<Key, Vec<&Row>> = BTreeMap::new();
     for r in rows.iter().filter(|r| r.study == study) {
         groups
-            .entry((r.dim, r.algorithm, r.k, r.radius.to_bits()))
+            .entry((r.dim, r.algorithm, r.k, r.iterations, r.radius.to_bits()))
             .or_default()
             .push(r);
     }
     let mut out: Vec<Point> = groups
         .into_iter()
-        .map(|((dim, algorithm, k, rb), g)| {
+        .map(|((dim, algorithm, k, iterations, rb), g)| {
             let m = |f: &dyn Fn(&Row) -> f64| median(&g.iter().map(|r| f(r)).collect::<Vec<_>>());
             Point {
                 dim,
                 algorithm,
                 k,
+                iterations,
                 radius: f64::from_bits(rb),
                 samples: m(&|r| r.samples as f64),
                 ns_per_sample: m(&|r| r.ns_per_sample()),
@@ -60,6 +70,8 @@ pub fn points(rows: &[Row], study: &str) -> Vec<Point> {
                 rho: m(&|r| r.rho),
                 uncovered: m(&|r| r.uncovered),
                 violations: g.iter().map(|r| r.violations).sum(),
+                low_band: m(&|r| r.spectral.low_band),
+                effective_nyquist: m(&|r| r.spectral.effective_nyquist),
                 pareto: false,
             }
         })
@@ -167,6 +179,12 @@ pub fn write(report: &Report, dir: &Path, command: &str) -> Result<Vec<PathBuf>,
     let p = dir.join("rmse.png");
     write_png(&p, &grid(&rmse_charts(report), 2, 640, 440))?;
     files.push(p);
+    let relax = points(&report.rows, crate::relaxed::STUDY);
+    if !relax.is_empty() {
+        let p = dir.join("relax.png");
+        write_png(&p, &grid(&relax::charts(&relax), 2, 640, 420))?;
+        files.push(p);
+    }
 
     let p = dir.join("summary.md");
     write_text(&p, &summary(report, &trade, &scaling, command))?;
@@ -198,28 +216,37 @@ fn tradeoff_charts(trade: &[Point], dims: &[usize], probes: usize) -> Vec<Chart>
             .map(|p| p.algorithm)
             .collect();
         algos.dedup();
+        let here: Vec<Point> = trade.iter().filter(|p| p.dim == d).cloned().collect();
+        let degenerate = degenerate(&here);
         for a in &algos {
             let pts: Vec<&Point> = trade
                 .iter()
-                .filter(|p| p.dim == d && p.algorithm == *a)
+                .filter(|p| p.dim == d && p.algorithm == *a && !degenerate(p))
                 .collect();
-            rho_c.add(
+            rho_c.add_noted(
                 *a,
                 pts.iter().map(|p| (p.ns_per_sample, p.rho)).collect(),
+                pts.iter().map(|p| note(p)).collect(),
                 Mark::LineDots,
             );
             let floor = 0.5 / probes.max(1) as f64;
-            cov_c.add(
+            cov_c.add_noted(
                 *a,
                 pts.iter()
                     .map(|p| (p.ns_per_sample, p.uncovered.max(floor)))
                     .collect(),
+                pts.iter().map(|p| note(p)).collect(),
                 Mark::LineDots,
             );
         }
+        add_apart(
+            &mut rho_c,
+            trade.iter().filter(|p| p.dim == d && degenerate(p)),
+            |p| (p.ns_per_sample, p.rho),
+        );
         let mut front: Vec<(f64, f64)> = trade
             .iter()
-            .filter(|p| p.dim == d && p.pareto)
+            .filter(|p| p.dim == d && p.pareto && !degenerate(p))
             .map(|p| (p.ns_per_sample, p.rho))
             .collect();
         front.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -228,6 +255,48 @@ fn tradeoff_charts(trade: &[Point], dims: &[usize], probes: usize) -> Vec<Chart>
         charts.push(cov_c);
     }
     charts
+}
+
+/// Whether a point of `points` is a degenerate run: far below the median count (k = 1 stops
+/// after a few dozen samples), it tells nothing of the trade-off, so charts draw it apart, in
+/// grey and not joined to its series.
+pub(crate) fn degenerate(points: &[Point]) -> impl Fn(&Point) -> bool + use<> {
+    let counts: Vec<f64> = points.iter().map(|p| p.samples).collect();
+    let typical = median(&counts);
+    move |p: &Point| p.samples < 0.5 * typical
+}
+
+/// Draws `apart` on `chart` in grey dots at `at`, each noted with its sampler and count.
+pub(crate) fn add_apart<'a>(
+    chart: &mut Chart,
+    apart: impl Iterator<Item = &'a Point>,
+    at: impl Fn(&Point) -> (f64, f64),
+) {
+    let apart: Vec<&Point> = apart.collect();
+    if apart.is_empty() {
+        return;
+    }
+    let notes = apart
+        .iter()
+        .map(|p| format!("{} {}: {:.0} samples", p.algorithm, note(p), p.samples))
+        .collect();
+    chart.add_apart(
+        "degenerate (under half the median count)",
+        apart.iter().map(|p| at(p)).collect(),
+        notes,
+    );
+}
+
+/// A point's note on a chart: its iterations (`100 it`), or its k (`k=30`; none for phases,
+/// which takes no k).
+pub(crate) fn note(p: &Point) -> String {
+    if p.iterations > 0 {
+        format!("{} it", p.iterations)
+    } else if p.algorithm == poisson_core::Algorithm::Phases.name() {
+        String::new()
+    } else {
+        format!("k={}", p.k)
+    }
 }
 
 /// Linear scaling: time per sample against N, one line per dimension.
@@ -358,7 +427,7 @@ pub fn summary(report: &Report, trade: &[Point], scaling: &[Point], command: &st
          in under {:.0} ms is timed twice and the faster time kept (the first run finds the \
          caches cold after the previous set's metrics).\n",
         report.seconds,
-        crate::sweep::QUICK_SET_S * 1e3
+        crate::rows::QUICK_SET_S * 1e3
     );
     let violations: u64 = report.rows.iter().map(|r| r.violations).sum();
     let _ = writeln!(
@@ -400,6 +469,7 @@ pub fn summary(report: &Report, trade: &[Point], scaling: &[Point], command: &st
             p.dim, p.radius, p.samples, p.ns_per_sample
         );
     }
+    relax::section(&mut s, &points(&report.rows, crate::relaxed::STUDY));
     integration_section(&mut s, report);
     let _ = writeln!(
         s,

@@ -7,9 +7,10 @@ use crate::panels::controls::ControlsPanel;
 use crate::panels::export::{ExportPanel, Exported};
 use crate::panels::growth::GrowthPanel;
 use crate::panels::noise::NoisePanel;
+use crate::panels::relax::RelaxPanel;
 use crate::panels::spectrum::SpectrumPanel;
 use crate::panels::stats;
-use crate::settings::{DensityChoice, Settings};
+use crate::settings::{DensityChoice, Settings, ShapeChoice};
 use crate::surface::View3d;
 use crate::worker::{self, Generated, Worker};
 use poisson_gpu::{Gpu, PointRenderer, RenderOptions, Style, Theme, View};
@@ -20,6 +21,7 @@ use std::sync::Arc;
 struct Panels {
     controls: ControlsPanel,
     growth: GrowthPanel,
+    relax: RelaxPanel,
     export: ExportPanel,
     spectrum: SpectrumPanel,
     accuracy: AccuracyPanel,
@@ -121,6 +123,49 @@ impl ViewerApp {
         self.latency
     }
 
+    /// Iterations the relaxation panel has run on the shown set, when one is under way.
+    #[must_use]
+    pub fn relax_iterations(&self) -> Option<usize> {
+        self.panels.relax.iterations()
+    }
+
+    /// The relaxation panel's settings, for tests and scripted sessions.
+    pub fn relax_panel(&mut self) -> &mut RelaxPanel {
+        &mut self.panels.relax
+    }
+
+    /// Shows `coords` (a relaxation's step of the current set) as the current set: a new set
+    /// id, its projection and instances, and its minimum distance and rho measured again.
+    fn show_relaxed(&mut self, coords: Vec<f64>) {
+        let Some(g) = &mut self.current else {
+            return;
+        };
+        g.set.coords = coords;
+        let bounds = g.params.bounds();
+        let periodic = g.params.periodic().then_some(bounds.as_slice());
+        g.min_distance = poisson_measure::min_distance(&g.set.coords, g.set.dim, periodic);
+        let volume: f64 = bounds.iter().map(|(lo, hi)| hi - lo).product();
+        g.rho = g
+            .min_distance
+            .and_then(|m| poisson_measure::rho(m, g.set.len(), volume, g.set.dim));
+        g.coverage = None;
+        self.set_id += 1;
+        self.panels.relax.adopt(self.set_id);
+        self.refresh_instances();
+    }
+
+    /// The projection and the canvas's instances of the current set, made again.
+    fn refresh_instances(&mut self) {
+        self.refresh_projection();
+        let view = View::fit([0.0, 0.0], [1.0, 1.0], 1, 1, 0.02);
+        let scales = self.current.as_ref().map_or(&[][..], |g| &g.scales[..]);
+        self.canvas.instances = Arc::new(PointRenderer::instances_scaled(
+            &self.projected.2,
+            scales,
+            &view,
+        ));
+    }
+
     /// Whether a generation is in flight.
     #[must_use]
     pub fn busy(&self) -> bool {
@@ -188,14 +233,7 @@ impl ViewerApp {
                 Ok(g) => {
                     self.set_id += 1;
                     self.current = Some(g);
-                    self.refresh_projection();
-                    let view = View::fit([0.0, 0.0], [1.0, 1.0], 1, 1, 0.02);
-                    let scales = self.current.as_ref().map_or(&[][..], |g| &g.scales[..]);
-                    self.canvas.instances = Arc::new(PointRenderer::instances_scaled(
-                        &self.projected.2,
-                        scales,
-                        &view,
-                    ));
+                    self.refresh_instances();
                 }
                 Err(e) => self.message = Some(e.to_string()),
             }
@@ -248,6 +286,9 @@ impl ViewerApp {
         }
         // The animation steps here, once per update, not while the canvas paints.
         self.panels.growth.step(self.settings.speed);
+        if let Some(coords) = self.panels.relax.step(self.set_id, &mut self.message) {
+            self.show_relaxed(coords);
+        }
         egui::Panel::left("controls")
             .resizable(false)
             .exact_size(270.0)
@@ -291,7 +332,7 @@ impl ViewerApp {
             self.gpu.as_ref(),
         );
         self.panels.noise.ui(&ctx, self.hide_timings);
-        if self.busy() || self.panels.growth.playing() {
+        if self.busy() || self.panels.growth.playing() || self.panels.relax.playing() {
             ctx.request_repaint();
         }
         self.panels.export.auto_screenshot(
@@ -336,6 +377,19 @@ impl ViewerApp {
         self.panels
             .growth
             .ui(ui, &mut self.settings, &mut self.message);
+        ui.separator();
+        let masked = matches!(
+            self.settings.shape,
+            ShapeChoice::Mask(_) | ShapeChoice::MaskFile(_)
+        );
+        if let Some(coords) = self.panels.relax.ui(
+            ui,
+            self.current.as_ref(),
+            (self.set_id, masked),
+            &mut self.message,
+        ) {
+            self.show_relaxed(coords);
+        }
         ui.separator();
         let what = Exported {
             set: self.current.as_ref().map(|g| &g.set),

@@ -64,7 +64,7 @@ pub fn run(a: &NoiseArgs) -> Result<()> {
         other => bail!("{VALUES} must be scalar, unit2 or unit3, got {other:?}"),
     };
     if let Some(dim) = vector {
-        if a.device == Device::Gpu {
+        if a.device.device == Device::Gpu {
             bail!(
                 "{DEVICE} gpu makes scalar masks ({VALUES} scalar); {VALUES} {} runs on the CPU",
                 a.values
@@ -92,8 +92,8 @@ pub fn run(a: &NoiseArgs) -> Result<()> {
         return Ok(());
     }
     let (masks, secs, on) =
-        if a.device == Device::Gpu {
-            let gpu = crate::device::open(a.adapter.as_deref())?;
+        if a.device.device == Device::Gpu {
+            let gpu = crate::device::open(a.device.adapter.as_deref())?;
             let t = Instant::now();
             // A limit names `--device` itself; the device's own failures are prefixed with it.
             let (masks, counts) = poisson_gpu::noise::generate_channels(&gpu, &s, a.channels)

@@ -3,7 +3,7 @@
 
 use crate::common::{check_out_dir, write_atomic};
 use crate::flags::names::{
-    ALGORITHM, DENSITY, DEVICE, FORMAT, ITERATIONS, KEEP_RADIUS, METHOD, OUT, SHAPE,
+    ALGORITHM, COUNT, DENSITY, DEVICE, FORMAT, ITERATIONS, KEEP_RADIUS, METHOD, OUT, SHAPE,
 };
 use crate::flags::{
     Device, GenerateArgs, Keep, Method, OutFormat, RelaxArgs, parse_bounds, user_error,
@@ -13,14 +13,16 @@ use poisson_io as io;
 use poisson_relax::{Bounds, Relax, relax};
 use std::time::Instant;
 
-/// Relaxes `coords` (on `gpu`, else the CPU) with the energy on a progress bar; returns what
-/// the relaxation did and its seconds. Errors name the flags, and the points' errors `file`.
+/// Relaxes `coords` (on `gpu`, else the CPU; under `field`, adaptively on the CPU) with the
+/// energy on a progress bar; returns what the relaxation did and its seconds. Errors name the
+/// flags, and the points' errors `file`.
 ///
 /// # Errors
-/// As [`poisson_relax::relax`] and [`poisson_gpu::relax::relax`].
+/// As [`poisson_relax::relax`], [`poisson_relax::relax_field`] and
+/// [`poisson_gpu::relax::relax`].
 pub fn relax_shown(
     coords: &mut [f64],
-    bounds: &Bounds,
+    (bounds, field): (&Bounds, Option<&poisson_relax::Field<'_>>),
     options: &Relax,
     iterations: usize,
     gpu: Option<&poisson_gpu::Gpu>,
@@ -43,8 +45,11 @@ pub fn relax_shown(
     };
     let done =
         match gpu {
-            None => relax(coords, bounds, options, &mut show)
-                .map_err(|e| named(&e, e.parameter()).unwrap_or_else(|| user_error(&e))),
+            None => match field {
+                Some(f) => poisson_relax::relax_field(coords, bounds, options, f, &mut show),
+                None => relax(coords, bounds, options, &mut show),
+            }
+            .map_err(|e| named(&e, e.parameter()).unwrap_or_else(|| user_error(&e))),
             Some(gpu) => poisson_gpu::relax::relax(gpu, coords, bounds, options, &mut show)
                 .map_err(|e| match (named(&e, e.parameter()), e.parameter()) {
                     (Some(n), _) => n,
@@ -72,25 +77,37 @@ pub fn run(a: &RelaxArgs) -> Result<()> {
         Some(b) => parse_bounds(b, dim)?,
         None => vec![(0.0, 1.0); dim],
     };
+    let density = a.field.density(dim)?;
+    let field = density.map(|d| {
+        let b = bounds.clone();
+        move |p: &[f64]| d.radius_at(p, &b).unwrap_or(f64::NAN)
+    });
     let bounds = Bounds::new(&bounds, &vec![a.periodic; dim]).map_err(|e| user_error(&e))?;
     let options = Relax::new()
+        .with_keep_field(a.keep_field)
         .with_method(a.method)
         .with_iterations(a.iterations)
         .with_sigma(a.sigma)
         .with_step(a.step)
         .with_keep_radius(a.keep_radius)
         .with_threads(a.threads);
-    let gpu = match a.device {
+    let gpu = match a.device.device {
         Device::Gpu if a.method != poisson_relax::Method::Gbn => anyhow::bail!(
             "{METHOD} {} runs on the CPU ({DEVICE} gpu relaxes by gbn)",
             a.method.name()
         ),
-        Device::Gpu => Some(crate::device::open(a.adapter.as_deref())?),
+        Device::Gpu if field.is_some() => anyhow::bail!(
+            "{DENSITY}: {DEVICE} gpu relaxes one radius; a radius field relaxes on the CPU"
+        ),
+        Device::Gpu => Some(crate::device::open(a.device.adapter.as_deref())?),
         Device::Cpu => None,
     };
     let (done, secs) = relax_shown(
         &mut set.coords,
-        &bounds,
+        (
+            &bounds,
+            field.as_ref().map(|f| f as &poisson_relax::Field<'_>),
+        ),
         &options,
         a.iterations,
         gpu.as_ref(),
@@ -103,6 +120,10 @@ pub fn run(a: &RelaxArgs) -> Result<()> {
     let keep = match a.keep_radius {
         Some(r) => format!(
             ", no pair nearer than {r} ({} rounds of pushes)",
+            done.keep_rounds
+        ),
+        None if a.keep_field => format!(
+            ", no pair nearer than the field's radius ({} rounds of pushes)",
             done.keep_rounds
         ),
         None => String::new(),
@@ -134,9 +155,10 @@ pub fn generate(a: &GenerateArgs) -> Result<()> {
     if params.shape_kind() != poisson_core::ShapeKind::Box || params.polygon().is_some() {
         anyhow::bail!("{ALGORITHM} gbn relaxes sets in a box ({SHAPE} box, no polygon or mask)");
     }
-    if params.density().is_some() {
+    if params.density().is_some() && a.sample.count.is_some() {
         anyhow::bail!(
-            "{ALGORITHM} gbn does not relax a radius field yet ({DENSITY}); give a radius or a count"
+            "{COUNT} with {DENSITY}: {ALGORITHM} gbn relaxes the field --rmin/--rmax give, whose \
+             scale a count would search; give the radii alone"
         );
     }
     let OutFormat::Points(format) = crate::common::out_format(a) else {
@@ -155,10 +177,28 @@ pub fn generate(a: &GenerateArgs) -> Result<()> {
         .map(|k| params.periodic_axes().contains(&k))
         .collect();
     let bounds = Bounds::new(&params.bounds(), &periodic).map_err(|e| user_error(&e))?;
-    let keep = a.relaxed.keep_radius.map(|k| match k {
-        Keep::RunRadius => made.achieved.radius,
-        Keep::Radius(r) => r,
+    let field = params.density().is_some().then(|| {
+        let p = params.clone();
+        move |x: &[f64]| p.radius_at(x).unwrap_or(f64::NAN)
     });
+    if field.is_some() && matches!(a.relaxed.keep_radius, Some(Keep::Radius(_))) {
+        anyhow::bail!(
+            "{KEEP_RADIUS} R with {DENSITY}: a field keeps its own radii (give {KEEP_RADIUS} alone)"
+        );
+    }
+    if field.is_some() && !matches!(device, poisson_run::Device::Cpu) {
+        anyhow::bail!(
+            "{DENSITY}: {DEVICE} gpu relaxes one radius; a radius field relaxes on the CPU"
+        );
+    }
+    let keep = a
+        .relaxed
+        .keep_radius
+        .filter(|_| field.is_none())
+        .map(|k| match k {
+            Keep::RunRadius => made.achieved.radius,
+            Keep::Radius(r) => r,
+        });
     let iterations = a
         .relaxed
         .iterations
@@ -166,6 +206,7 @@ pub fn generate(a: &GenerateArgs) -> Result<()> {
     let options = Relax::new()
         .with_iterations(iterations)
         .with_keep_radius(keep)
+        .with_keep_field(options_keep_field(&a.relaxed, field.is_some()))
         .with_threads(a.sample.threads);
     let gpu = match &device {
         poisson_run::Device::Cpu => None,
@@ -173,7 +214,10 @@ pub fn generate(a: &GenerateArgs) -> Result<()> {
     };
     let (done, secs) = relax_shown(
         &mut set.coords,
-        &bounds,
+        (
+            &bounds,
+            field.as_ref().map(|f| f as &poisson_relax::Field<'_>),
+        ),
         &options,
         iterations,
         gpu.as_ref(),
@@ -181,7 +225,11 @@ pub fn generate(a: &GenerateArgs) -> Result<()> {
     )?;
     crate::common::write_set(a, &set, format)?;
     let (first, last) = (done.energy[0], done.energy[done.energy.len() - 1]);
-    let kept = keep.map_or(String::new(), |r| format!(", no pair nearer than {r}"));
+    let kept = match (keep, options_keep_field(&a.relaxed, field.is_some())) {
+        (Some(r), _) => format!(", no pair nearer than {r}"),
+        (None, true) => ", no pair nearer than the field's radius".to_string(),
+        (None, false) => String::new(),
+    };
     eprintln!(
         "generated {} samples in {:.4} s (radius {}), relaxed in {secs:.3} s ({iterations} \
          iterations, sigma {:.6}), energy {first:.6e} -> {last:.6e}{kept}",
@@ -191,6 +239,12 @@ pub fn generate(a: &GenerateArgs) -> Result<()> {
         done.sigma
     );
     Ok(())
+}
+
+/// Whether `generate --algorithm gbn` keeps a field's radii: `--keep-radius` alone under
+/// `--density`.
+fn options_keep_field(a: &crate::flags::GbnArgs, field: bool) -> bool {
+    field && a.keep_radius.is_some()
 }
 
 /// Refuses `generate`'s relaxation flags without `--algorithm gbn`.

@@ -2,7 +2,7 @@
 
 use crate::common::{command_line, list};
 use crate::flags::SweepArgs;
-use crate::flags::names::{ALGORITHMS, DIMS, KS, OUT};
+use crate::flags::names::{ALGORITHMS, DIMS, ITERATIONS, KS, OUT};
 use crate::flags::user_error;
 use anyhow::{Result, anyhow, bail};
 
@@ -24,6 +24,9 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     }
     if let Some(k) = &a.ks {
         cfg.ks = list(KS, k)?;
+    }
+    if let Some(i) = &a.iterations {
+        cfg.iterations = list(ITERATIONS, i)?;
     }
     if let Some(s) = a.seeds {
         cfg.seeds = s;

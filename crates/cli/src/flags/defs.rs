@@ -2,6 +2,7 @@
 
 use super::density::DensityArgs;
 use super::device::DeviceArgs;
+use super::gbn::RelaxArgs;
 use super::noise::{DitherArgs, NoiseArgs};
 use super::values::{Periodic, Radii, parse_periodic, parse_radii};
 use anyhow::anyhow;
@@ -57,61 +58,6 @@ pub enum Command {
     /// Relax a point file to Gaussian blue noise (nearly stealthy: almost no power at low
     /// frequencies), optionally keeping a minimum distance; writes the relaxed set.
     Relax(RelaxArgs),
-}
-
-/// `relax`'s flags.
-#[derive(Debug, Args)]
-pub struct RelaxArgs {
-    /// The point file (CSV, JSON or .npy) to relax; every point inside the bounds.
-    pub file: String,
-    /// The relaxation: gbn (Gaussian blue noise, Ahmed, Ren and Wonka 2022, on the cell grid;
-    /// any dimension, CPU or GPU) or lloyd (each point to its Voronoi cell's centroid; 2 or 3
-    /// axes, the CPU; --sigma and --step do not apply).
-    #[arg(long, default_value = "gbn", value_parser = parse_method)]
-    pub method: poisson_relax::Method,
-    /// Iterations (at least 1).
-    #[arg(long, default_value_t = poisson_relax::DEFAULT_ITERATIONS, allow_negative_numbers = true, value_parser = parse_count)]
-    pub iterations: usize,
-    /// The kernel's width in mean spacings (V / N)^(1/d).
-    #[arg(long, default_value_t = poisson_relax::DEFAULT_SIGMA, allow_negative_numbers = true)]
-    pub sigma: f64,
-    /// The step, as in 2D (scaled for the dimension).
-    #[arg(long, default_value_t = poisson_relax::DEFAULT_STEP, allow_negative_numbers = true)]
-    pub step: f64,
-    /// After relaxing, no pair nearer than this (pairs are pushed apart until none is).
-    #[arg(long, allow_negative_numbers = true)]
-    pub keep_radius: Option<f64>,
-    /// Every axis periodic (toroidal); otherwise the bounds are walls.
-    #[arg(long)]
-    pub periodic: bool,
-    /// Bounds, one MIN:MAX per axis, comma-separated (one pair applies to every axis); default
-    /// 0:1. Use `--bounds=-2:3,...` for negative values.
-    #[arg(long, allow_hyphen_values = true)]
-    pub bounds: Option<String>,
-    /// Threads (0: every core); the set does not depend on it.
-    #[arg(long, default_value_t = 0)]
-    pub threads: usize,
-    /// cpu, or gpu: the iterations as a compute shader, the same bytes as the CPU (1 to 6
-    /// axes).
-    #[arg(long, default_value = "cpu", value_parser = super::device::parse_device)]
-    pub device: super::device::Device,
-    /// With --device gpu: the first adapter whose name contains NAME.
-    #[arg(long)]
-    pub adapter: Option<String>,
-    /// Output file: CSV, JSON or .npy by extension.
-    #[arg(long)]
-    pub out: String,
-}
-
-fn parse_method(s: &str) -> anyhow::Result<poisson_relax::Method> {
-    s.parse()
-        .map_err(|_| anyhow!("must be gbn or lloyd, got {s:?}"))
-}
-
-fn parse_count(s: &str) -> anyhow::Result<usize> {
-    s.trim()
-        .parse::<usize>()
-        .map_err(|_| anyhow!("must be a whole number, at least 1, got {s:?}"))
 }
 
 /// `spectrum`.
@@ -228,6 +174,10 @@ pub struct SweepArgs {
     /// Threads per generation (0: every core); the sets do not depend on it.
     #[arg(long, default_value_t = 0)]
     pub threads: usize,
+    /// Iteration counts of the relaxation study (Gaussian blue noise from Bridson's k = 30
+    /// set, keeping its radius), comma-separated; default 10,30,100,300 (10,30,100 quick).
+    #[arg(long)]
+    pub iterations: Option<String>,
 }
 
 /// `view`: start values that override the saved settings.
@@ -382,7 +332,7 @@ pub struct SampleArgs {
     /// Minimum distance between samples (required unless reading --input, or given --count
     /// or --density); one value per axis, comma-separated (`0.01,0.04`), makes the exclusion
     /// region an axis-aligned ellipsoid.
-    #[arg(long, allow_hyphen_values = true, value_parser = parse_radii)]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_radii, conflicts_with = "density")]
     pub radius: Option<Radii>,
     /// Exactly this many samples (the initial points included), in place of --radius: the
     /// radius is searched and the surplus removed by weighted sample elimination. With
@@ -535,7 +485,7 @@ pub struct StatsArgs {
     pub file: String,
     /// The radius to test against (or --density with --rmin and --rmax); one per axis,
     /// comma-separated, measures every distance with each coordinate divided by its radius.
-    #[arg(long, allow_hyphen_values = true, value_parser = parse_radii)]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_radii, conflicts_with = "density")]
     pub radius: Option<Radii>,
     /// The radius field the set was made with: pairs are tested against the larger radius.
     #[command(flatten)]

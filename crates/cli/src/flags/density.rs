@@ -13,7 +13,7 @@ pub struct DensityArgs {
     /// A radius field in place of --radius: a picture (PNG; dark is dense, stretched over the
     /// bounds with row 0 at the top), or `gradient[:AXIS]` (r_min at the lower face of AXIS,
     /// default 0, to r_max at the upper one).
-    #[arg(long, conflicts_with = "radius")]
+    #[arg(long)]
     pub density: Option<String>,
     /// The radius where the picture is black (value 0). Needs --density.
     #[arg(long, allow_negative_numbers = true, requires = "density")]

@@ -28,8 +28,9 @@ pub fn parse_device(s: &str) -> anyhow::Result<Device> {
 /// `--device` and `--adapter`.
 #[derive(Debug, Clone, Args)]
 pub struct DeviceArgs {
-    /// cpu, or gpu: the phases algorithm on the GPU (implied), the same bytes as
-    /// `--algorithm phases` on the CPU.
+    /// cpu, or gpu: the work as compute shaders, the same bytes as on the CPU (generate: the
+    /// phases algorithm, implied; relax and --algorithm gbn: gbn's iterations, 1 to 6 axes;
+    /// noise: the void-and-cluster loop, scalar masks).
     #[arg(long, default_value = "cpu", value_parser = parse_device)]
     pub device: Device,
     /// With --device gpu: the first adapter whose name contains NAME.

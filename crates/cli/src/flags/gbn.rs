@@ -1,6 +1,6 @@
-//! `--algorithm gbn` and its flags: the value of `--algorithm` (a sampler of the core, or
-//! `gbn`: a Poisson set relaxed to Gaussian blue noise) and `generate`'s `--iterations` and
-//! `--keep-radius`.
+//! Relaxation's flags: the value of `--algorithm` (a sampler of the core, or `gbn`: a Poisson
+//! set relaxed to Gaussian blue noise), `generate`'s `--iterations` and `--keep-radius`, and
+//! the `relax` command's.
 
 use anyhow::anyhow;
 use clap::Args;
@@ -79,4 +79,63 @@ fn parse_keep(s: &str) -> anyhow::Result<Keep> {
         .parse::<f64>()
         .map(Keep::Radius)
         .map_err(|_| anyhow!("must be a number > 0 (or nothing: the run's radius), got {s:?}"))
+}
+
+/// `relax`'s flags.
+#[derive(Debug, Args)]
+pub struct RelaxArgs {
+    /// The point file (CSV, JSON or .npy) to relax; every point inside the bounds.
+    pub file: String,
+    /// The relaxation: gbn (Gaussian blue noise, Ahmed, Ren and Wonka 2022, on the cell grid;
+    /// any dimension, CPU or GPU) or lloyd (each point to its Voronoi cell's centroid; 2 or 3
+    /// axes, the CPU; --sigma and --step do not apply).
+    #[arg(long, default_value = "gbn", value_parser = parse_relax_method)]
+    pub method: poisson_relax::Method,
+    /// Iterations (at least 1).
+    #[arg(long, default_value_t = poisson_relax::DEFAULT_ITERATIONS, allow_negative_numbers = true, value_parser = parse_count)]
+    pub iterations: usize,
+    /// The kernel's width in mean spacings (V / N)^(1/d).
+    #[arg(long, default_value_t = poisson_relax::DEFAULT_SIGMA, allow_negative_numbers = true)]
+    pub sigma: f64,
+    /// The step, as in 2D (scaled for the dimension).
+    #[arg(long, default_value_t = poisson_relax::DEFAULT_STEP, allow_negative_numbers = true)]
+    pub step: f64,
+    /// After relaxing, no pair nearer than this (pairs are pushed apart until none is).
+    #[arg(long, allow_negative_numbers = true)]
+    pub keep_radius: Option<f64>,
+    /// With --density: afterwards no pair nearer than the larger of the field's radii at its
+    /// points (the rule of every set drawn under a field).
+    #[arg(long, requires = "density", conflicts_with = "keep_radius")]
+    pub keep_field: bool,
+    /// A radius field the kernel follows (adaptive Gaussian blue noise, the CPU): the set
+    /// keeps its density.
+    #[command(flatten)]
+    pub field: super::DensityArgs,
+    /// Every axis periodic (toroidal); otherwise the bounds are walls.
+    #[arg(long)]
+    pub periodic: bool,
+    /// Bounds, one MIN:MAX per axis, comma-separated (one pair applies to every axis); default
+    /// 0:1. Use `--bounds=-2:3,...` for negative values.
+    #[arg(long, allow_hyphen_values = true)]
+    pub bounds: Option<String>,
+    /// Threads (0: every core); the set does not depend on it.
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// The device (`--device`, `--adapter`).
+    #[command(flatten)]
+    pub device: super::device::DeviceArgs,
+    /// Output file: CSV, JSON or .npy by extension.
+    #[arg(long)]
+    pub out: String,
+}
+
+fn parse_relax_method(s: &str) -> anyhow::Result<poisson_relax::Method> {
+    s.parse()
+        .map_err(|_| anyhow!("must be gbn or lloyd, got {s:?}"))
+}
+
+fn parse_count(s: &str) -> anyhow::Result<usize> {
+    s.trim()
+        .parse::<usize>()
+        .map_err(|_| anyhow!("must be a whole number, at least 1, got {s:?}"))
 }

@@ -1,7 +1,7 @@
 //! The one place where flags become values, layered after ripgrep's `flags/` and `hiargs`:
 //! `defs.rs` declares every flag (clap derive), `convert.rs` turns them into library values,
 //! `density.rs` does both for the density field's flags, `device.rs` for `--device`, `mesh.rs` converts
-//! for `--mesh`, `gbn.rs` for `--algorithm gbn` and its flags, `noise.rs` declares `noise` and `dither`, `values.rs` parses
+//! for `--mesh`, `gbn.rs` for `--algorithm gbn`, its flags and `relax`'s, `noise.rs` declares `noise` and `dither`, `values.rs` parses
 //! `--radius` and `--periodic`, and `names.rs` holds the table from
 //! the libraries' parameter names to flags and the flag names the commands' messages use.
 //! Command modules spell no flag: they name one through [`names`]'s constants.
@@ -20,7 +20,7 @@ pub use convert::{parse_bounds, polygon_shape, read_points, sample_params, spaci
 pub use defs::*;
 pub use density::DensityArgs;
 pub use device::{Device, DeviceArgs};
-pub use gbn::{GbnArgs, Keep, Method};
+pub use gbn::{GbnArgs, Keep, Method, RelaxArgs};
 pub use mesh::{mesh_sampler, read_mesh};
 pub use names::{FLAGS, Named, flag, message, user_error};
 pub use noise::{DitherArgs, NoiseArgs};

@@ -69,6 +69,8 @@ pub const ALGORITHM: &str = "--algorithm";
 pub const ALGORITHMS: &str = "--algorithms";
 /// `--device`.
 pub const DEVICE: &str = "--device";
+/// `--count`.
+pub const COUNT: &str = "--count";
 /// `--axes`.
 pub const AXES: &str = "--axes";
 /// `--density`.
@@ -151,6 +153,7 @@ pub const NAMED: &[&str] = &[
     ADAPTER,
     ALGORITHM,
     DEVICE,
+    COUNT,
     ALGORITHMS,
     AXES,
     DENSITY,

@@ -38,13 +38,9 @@ pub struct NoiseArgs {
     /// Threads (0: every core). The mask does not depend on it.
     #[arg(long, default_value_t = 0)]
     pub threads: usize,
-    /// cpu, or gpu: the whole void-and-cluster loop in a compute shader, two workgroups a
-    /// channel; the same ranks as on the CPU (scalar masks).
-    #[arg(long, default_value = "cpu", value_parser = super::device::parse_device)]
-    pub device: super::device::Device,
-    /// With --device gpu: the first adapter whose name contains NAME.
-    #[arg(long)]
-    pub adapter: Option<String>,
+    /// The device (`--device`, `--adapter`).
+    #[command(flatten)]
+    pub device: super::device::DeviceArgs,
     /// mask.png or mask.exr (1D or 2D; EXR: rank / n as 32-bit floats), a folder (3D: one PNG
     /// a slice) or mask.npy (the exact ranks as uint32, shape (DEPTH, H, W[, CHANNELS])).
     #[arg(long)]

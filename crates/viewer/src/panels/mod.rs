@@ -3,6 +3,8 @@
 //!
 //! - `controls`: sampling and display settings;
 //! - `growth`: Bridson's growth animated a few samples per frame;
+//! - `relax`: the set relaxed on screen (Gaussian blue noise or Lloyd's), a few iterations a
+//!   frame;
 //! - `export`: screenshots, PNG and point files;
 //! - `stats`: the statistics of the current set;
 //! - `spectrum`: the periodogram and its radial profile, computed off the UI thread;
@@ -14,5 +16,6 @@ pub mod controls;
 pub mod export;
 pub mod growth;
 pub mod noise;
+pub mod relax;
 pub mod spectrum;
 pub mod stats;
