@@ -38,6 +38,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(tiles::npy_header, m)?)?;
     m.add_function(wrap_pyfunction!(sample::rec709, m)?)?;
     m.add_function(wrap_pyfunction!(relax::relax, m)?)?;
+    m.add_function(wrap_pyfunction!(relax::relax_field, m)?)?;
     m.add("MAX_DIM", poisson_core::limits::MAX_DIM)?;
     // The defaults the Python signatures show, from the core (written there once).
     m.add("DEFAULT_K", poisson_core::limits::DEFAULT_K)?;

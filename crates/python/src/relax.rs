@@ -95,3 +95,53 @@ fn on_gpu(
 ) -> PyResult<poisson_relax::Relaxed> {
     Err(crate::sample::no_gpu())
 }
+
+/// `points` relaxed under the radius field of `spec` (a run's description, its density's
+/// picture `density`): adaptive Gaussian blue noise ([`poisson_relax::relax_field`]),
+/// `keep_field` keeping the field's rule afterwards.
+#[pyfunction]
+#[pyo3(signature = (points, spec, density, iterations, sigma, step, keep_field, threads))]
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the keyword arguments of poisson_lab.relax"
+)]
+pub(crate) fn relax_field<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArray2<'py, f64>,
+    spec: crate::sample::Spec,
+    density: Option<PyReadonlyArray2<'py, f64>>,
+    iterations: usize,
+    sigma: f64,
+    step: f64,
+    keep_field: bool,
+    threads: usize,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let a = aligned(&points)?;
+    let a = a.as_array();
+    let (n, dim) = a.dim();
+    let params = crate::sample::params(&spec, density.as_ref(), None)?;
+    if params.dim() != dim {
+        return Err(value_error(format!(
+            "points must be an (n, {}) array for the field's dim, got shape ({n}, {dim})",
+            params.dim()
+        )));
+    }
+    let mut coords: Vec<f64> = a.iter().copied().collect();
+    let wraps: Vec<bool> = (0..dim)
+        .map(|k| params.periodic_axes().contains(&k))
+        .collect();
+    let bounds = Bounds::new(&params.bounds(), &wraps).map_err(value_error)?;
+    let options = Relax::new()
+        .with_iterations(iterations)
+        .with_sigma(sigma)
+        .with_step(step)
+        .with_keep_field(keep_field)
+        .with_threads(threads);
+    let field = |x: &[f64]| params.radius_at(x).unwrap_or(f64::NAN);
+    py.detach(|| {
+        poisson_relax::relax_field(&mut coords, &bounds, &options, &field, &mut |_, _| {})
+    })
+    .map_err(value_error)?;
+    let out = Array2::from_shape_vec((n, dim), coords).map_err(value_error)?;
+    Ok(out.into_pyarray(py))
+}

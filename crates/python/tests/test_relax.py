@@ -107,3 +107,32 @@ def test_device_gpu_is_the_gpu_build_or_a_clear_error():
         assert "gpu" in str(e) and ("maturin develop --features gpu" in str(e) or "device" in str(e))
         return
     assert np.array_equal(on_gpu, poisson_lab.relax(pts, periodic=True, iterations=5))
+
+
+def test_a_radius_field_relaxes_as_the_cli_does(cli_exe, tmp_path):
+    field = ["--density", "gradient", "--rmin", "0.01", "--rmax", "0.03"]
+    out = tmp_path / "field-gbn.npy"
+    subprocess.run([cli_exe, "generate", "--seed", "5", "--algorithm", "gbn", "--iterations",
+                    "20", "--keep-radius", *field, "--out", str(out)], check=True,
+                   capture_output=True)
+    ours = poisson_lab.generate(2, density="gradient", rmin=0.01, rmax=0.03, seed=5,
+                                algorithm="gbn", iterations=20, keep_radius=True)
+    assert np.array_equal(ours, np.load(out))
+    start = poisson_lab.generate(2, density="gradient", rmin=0.01, rmax=0.03, seed=6)
+    src = tmp_path / "field-start.npy"
+    np.save(src, start)
+    rel = tmp_path / "field-relaxed.npy"
+    subprocess.run([cli_exe, "relax", str(src), "--iterations", "15", "--keep-field", *field,
+                    "--out", str(rel)], check=True, capture_output=True)
+    relaxed = poisson_lab.relax(start, iterations=15, density="gradient", rmin=0.01, rmax=0.03,
+                                keep_field=True)
+    assert np.array_equal(relaxed, np.load(rel))
+    r = 0.01 + 0.02 * relaxed[:, 0]
+    d = np.sqrt(((relaxed[:, None, :] - relaxed[None, :, :]) ** 2).sum(-1)) + np.eye(len(r))
+    assert (d >= np.maximum(r[:, None], r[None, :])).all(), "the field's rule holds"
+    for kw, name in [(dict(method="lloyd"), "density"), (dict(keep_radius=0.01), "density"),
+                     (dict(density=None, keep_field=True), "keep_field")]:
+        args = dict(density="gradient", rmin=0.01, rmax=0.03)
+        args.update(kw)
+        with pytest.raises(ValueError, match=name):
+            poisson_lab.relax(start, **args)

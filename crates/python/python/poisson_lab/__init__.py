@@ -141,9 +141,26 @@ def generate(
         ``(n, dim)`` float64, in the order the samples were accepted (relaxed with gbn).
     """
     if algorithm == "gbn":
-        if shape != "box" or polygon is not None or density is not None:
-            raise ValueError("algorithm=\"gbn\" relaxes sets in a box: shape \"box\", no "
-                             "polygon and no density (radius fields are not relaxed yet)")
+        if shape != "box" or polygon is not None:
+            raise ValueError("algorithm=\"gbn\" relaxes sets in a box: shape \"box\" and no "
+                             "polygon")
+        if density is not None:
+            if count is not None or (keep_radius is not None and keep_radius is not True
+                                     and keep_radius is not False):
+                raise ValueError("density with algorithm=\"gbn\": the field's own radii are "
+                                 "kept (keep_radius=True), and its scale is not searched (no "
+                                 "count)")
+            if device != "cpu":
+                raise ValueError("device: a radius field relaxes on the CPU")
+            made = generate(
+                dim, k=k, seed=seed, bounds=bounds, periodic=periodic, threads=threads,
+                tile_size=tile_size, progressive=progressive, initial=initial,
+                density=density, rmin=rmin, rmax=rmax, gamma=gamma, invert=invert,
+            )
+            return relax(made, bounds=bounds, periodic=periodic,
+                         iterations=100 if iterations is None else iterations,
+                         threads=threads, density=density, rmin=rmin, rmax=rmax, gamma=gamma,
+                         invert=invert, keep_field=keep_radius is True)
         if device != "cpu":
             raise ValueError("device: algorithm=\"gbn\" relaxes on the CPU from Python "
                              "(poisson-lab generate --algorithm gbn --device gpu relaxes on a GPU)")
@@ -384,6 +401,12 @@ def relax(
     threads: Optional[int] = None,
     device: str = "cpu",
     adapter: Optional[str] = None,
+    density: Optional[DensityArg] = None,
+    rmin: Optional[float] = None,
+    rmax: Optional[float] = None,
+    gamma: float = DEFAULT_GAMMA,
+    invert: bool = False,
+    keep_field: bool = False,
 ) -> NDArray[np.float64]:
     """``points`` relaxed, as ``poisson-lab relax`` does it (the same bytes): an ``(n, d)``
     float64 array, the input left as it was.
@@ -411,7 +434,30 @@ def relax(
         ``gpu`` feature).
     adapter : str, optional
         With ``device="gpu"``: the first adapter whose name contains it.
+    density, rmin, rmax, gamma, invert
+        A radius field, as ``generate`` takes it: the kernel follows it (adaptive Gaussian
+        blue noise, the CPU), so the set keeps its density (``relax --density``).
+    keep_field : bool
+        With ``density``: afterwards no pair nearer than the larger of the field's radii at
+        its points (``relax --keep-field``).
     """
+    if density is not None:
+        if method != "gbn" or device != "cpu" or keep_radius is not None:
+            raise ValueError("density: a radius field relaxes by method=\"gbn\" on the CPU, "
+                             "its spacing kept by keep_field=True (not keep_radius)")
+        pts = _args.points(points)
+        d, picture = _args.spec(
+            pts.shape[1], bounds_=bounds, periodic_=periodic, density_=density, rmin=rmin,
+            rmax=rmax, gamma=gamma, invert=invert,
+        )
+        field_out: NDArray[np.float64] = _core.relax_field(
+            pts, d, picture, _args.whole(iterations, "iterations", 1),
+            _args.number(sigma, "sigma"), _args.number(step, "step"), bool(keep_field),
+            0 if threads is None else _args.whole(threads, "threads"),
+        )
+        return field_out
+    if keep_field:
+        raise ValueError("keep_field keeps a radius field's spacing: it needs density=")
     a = _args.points(points)
     dim = a.shape[1]
     b = _args.bounds(bounds, dim) or [(0.0, 1.0)] * dim

@@ -94,6 +94,16 @@ def tile_graph(
 ) -> Optional[TileGraph]: ...
 def npy_header(n: int, dim: int) -> bytes: ...
 def rec709(rgb: NDArray[np.uint8]) -> NDArray[np.float64]: ...
+def relax_field(
+    points: NDArray[np.float64],
+    spec: RunSpec,
+    density: Optional[NDArray[np.float64]],
+    iterations: int,
+    sigma: float,
+    step: float,
+    keep_field: bool,
+    threads: int,
+) -> NDArray[np.float64]: ...
 def relax(
     points: NDArray[np.float64],
     bounds: List[Tuple[float, float]],
