@@ -164,6 +164,25 @@ fn advance(hi: i32, lo: u32) -> i32 {
     return units;
 }
 
+// The largest move a step takes on an axis (advance's cap), in lattice units.
+fn max_move() -> i32 {
+    if (P.shift >= FINE_BITS) { return P.max_fine << (P.shift - FINE_BITS); }
+    return P.max_fine >> (FINE_BITS - P.shift);
+}
+
+// The step's move `by` plus 3/4 of the point's last move (now - before, the nearest image on a
+// periodic axis; heavy-ball momentum), held within the largest move: poisson_relax's carried.
+fn carried(k: u32, now: i32, before: i32, by: i32) -> i32 {
+    var v = now - before;
+    if (periodic(k)) {
+        let l = axis_len(k);
+        if (2 * v > l) { v -= l; }
+        if (2 * v < -l) { v += l; }
+    }
+    let most = max_move();
+    return clamp(by + shr0(v, 1u) + shr0(v, 2u), -most, most);
+}
+
 fn moved(k: u32, q: i32, by: i32) -> i32 {
     let l = axis_len(k);
     let y = q + by;
@@ -323,8 +342,10 @@ fn gbn_step(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgrou
         acc[base + 2u * dim] = e;
         return;
     }
+    // pos_out still holds this point's position a step before p (the buffers alternate).
     for (var k = 0u; k < dim; k++) {
-        pos_out[i * dim + k] = moved(k, p[k], advance(f_hi[k], f_lo[k]));
+        let by = carried(k, p[k], pos_out[i * dim + k], advance(f_hi[k], f_lo[k]));
+        pos_out[i * dim + k] = moved(k, p[k], by);
     }
     // The energy's sum in 64 bits: the low word's carry into the high one.
     let slot_at = 2u * iter[0];

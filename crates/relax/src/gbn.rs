@@ -99,11 +99,16 @@ fn mix(mut z: u32) -> u32 {
 
 /// One step of every point: the next positions of `pos` (lattice, `plan.dim()` a point) into
 /// `out`, on `threads` threads; returns the energy's shares summed (see [`Plan::energy`]).
+/// On entry `out` holds the positions before `pos` (a copy of `pos` on the first step): the
+/// step carries [`MOMENTUM`] of each point's last move (heavy-ball momentum, Polyak 1964), as
+/// the shader reads its output buffer before writing it.
 pub fn gbn_step(plan: &Plan, pos: &[i32], out: &mut [i32], threads: usize) -> u64 {
     let dim = plan.dim();
     let n = pos.len() / dim;
     let cells = Cells::new(plan, pos);
     let mut sorted = vec![0i32; pos.len()];
+    let before = out.to_vec();
+    let before = &before[..];
     let per = n.div_ceil(threads.max(1)).max(1);
     let mut shares = 0u64;
     std::thread::scope(|scope| {
@@ -119,13 +124,13 @@ pub fn gbn_step(plan: &Plan, pos: &[i32], out: &mut [i32], threads: usize) -> u6
                         let i = cells.order[s];
                         let p = &cells.coords[s * dim..(s + 1) * dim];
                         sum += u64::from(match dim {
-                            1 => move_one::<1>(plan, cells, i, p, next),
-                            2 => move_one::<2>(plan, cells, i, p, next),
-                            3 => move_one::<3>(plan, cells, i, p, next),
-                            4 => move_one::<4>(plan, cells, i, p, next),
-                            5 => move_one::<5>(plan, cells, i, p, next),
-                            6 => move_one::<6>(plan, cells, i, p, next),
-                            _ => move_one::<0>(plan, cells, i, p, next),
+                            1 => move_one::<1>(plan, cells, (i, p, before), next),
+                            2 => move_one::<2>(plan, cells, (i, p, before), next),
+                            3 => move_one::<3>(plan, cells, (i, p, before), next),
+                            4 => move_one::<4>(plan, cells, (i, p, before), next),
+                            5 => move_one::<5>(plan, cells, (i, p, before), next),
+                            6 => move_one::<6>(plan, cells, (i, p, before), next),
+                            _ => move_one::<0>(plan, cells, (i, p, before), next),
                         });
                     }
                     sum
@@ -141,6 +146,28 @@ pub fn gbn_step(plan: &Plan, pos: &[i32], out: &mut [i32], threads: usize) -> u6
         out[i * dim..(i + 1) * dim].copy_from_slice(&sorted[s * dim..(s + 1) * dim]);
     }
     shares
+}
+
+/// The share of a point's last move its next one carries: 3/4, as `v/2 + v/4` each rounded
+/// (the shader's arithmetic; no 64-bit product). Measured at N = 4,096 on the 2D torus from a
+/// Bridson set (step 0.3, which is near the plain step's limit: 0.45 diverges), the low band
+/// after 20 / 30 / 40 iterations: 2.5e-4 / 1.6e-4 / 1.1e-4 plain, 6.9e-5 / 9.1e-6 / 2.2e-6 with
+/// 0.7, 5.0e-4 / 6.0e-5 / 7.1e-6 with 0.8; 0.9 rings (6.5e-4 after 40).
+pub const MOMENTUM: f64 = 0.75;
+
+/// The move on axis `k` of a point at `now`, which was at `before` a step ago: the step's
+/// own move `by` plus [`MOMENTUM`] of the last one (the nearest image's on a periodic axis),
+/// held within the largest move a step takes.
+#[inline]
+fn carried(plan: &Plan, k: usize, now: i32, before: i32, by: i32) -> i32 {
+    let mut v = now - before;
+    if plan.periodic(k) {
+        let l = plan.axis_len(k);
+        v -= l * i32::from(2 * v > l);
+        v += l * i32::from(2 * v < -l);
+    }
+    let most = plan.max_move();
+    (by + shr0(v, 1) + shr0(v, 2)).clamp(-most, most)
 }
 
 /// A wall near a point: its axis and whether it is the upper one.
@@ -222,13 +249,13 @@ fn around(plan: &Plan, p: &[i32]) -> ([u32; MAX_DIM], [u32; MAX_DIM]) {
     (first, count)
 }
 
-/// Point `i` at `p`: its next position into `next`; returns its share of the energy. `D` is
-/// the dimension, known to the compiler (its loops unrolled), or 0 for any.
+/// Point `i` at `p` (its positions before the last step in `before`, every point's): its next
+/// position into `next`; returns its share of the energy. `D` is the dimension, known to the
+/// compiler (its loops unrolled), or 0 for any.
 fn move_one<const D: usize>(
     plan: &Plan,
     cells: &Cells,
-    i: u32,
-    p: &[i32],
+    (i, p, before): (u32, &[i32], &[i32]),
     next: &mut [i32],
 ) -> u32 {
     let dim = if D == 0 { plan.dim() } else { D };
@@ -309,8 +336,10 @@ fn move_one<const D: usize>(
         let mut k = dim;
         loop {
             if k == 0 {
+                let was = &before[i as usize * dim..(i as usize + 1) * dim];
                 for k in 0..dim {
-                    next[k] = plan.moved(k, p[k], plan.advance(force[k]));
+                    let by = carried(plan, k, p[k], was[k], plan.advance(force[k]));
+                    next[k] = plan.moved(k, p[k], by);
                 }
                 return energy;
             }

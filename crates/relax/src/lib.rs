@@ -64,7 +64,8 @@ pub fn iterate(
 ) -> Vec<f64> {
     let threads = resolve(threads);
     let mut energy = Vec::with_capacity(iterations + 1);
-    let mut next = vec![0; pos.len()];
+    // The positions a step before: none moved yet.
+    let mut next = pos.clone();
     for it in 0..iterations {
         let e = plan.energy(gbn::gbn_step(plan, pos, &mut next, threads));
         energy.push(e);

@@ -293,6 +293,16 @@ impl Plan {
         if force < 0 { -units } else { units }
     }
 
+    /// The largest move a step takes on an axis, in lattice units ([`Plan::advance`]'s cap).
+    #[inline]
+    pub(crate) fn max_move(&self) -> i32 {
+        if self.shift >= FINE_BITS {
+            self.max_fine << (self.shift - FINE_BITS)
+        } else {
+            self.max_fine >> (FINE_BITS - self.shift)
+        }
+    }
+
     /// Position `q` plus `by` on axis `k`: wrapped on a periodic axis, held inside otherwise.
     #[inline]
     pub(crate) fn moved(&self, k: usize, q: i32, by: i32) -> i32 {

@@ -21,8 +21,14 @@ pub struct Session {
 
 #[derive(Debug, Clone)]
 enum State {
-    Gbn { plan: Box<Plan>, pos: Vec<i32> },
-    Lloyd { points: Vec<f64> },
+    Gbn {
+        plan: Box<Plan>,
+        pos: Vec<i32>,
+        before: Vec<i32>,
+    },
+    Lloyd {
+        points: Vec<f64>,
+    },
 }
 
 impl Session {
@@ -38,6 +44,7 @@ impl Session {
                 let pos = plan.to_lattice(points);
                 State::Gbn {
                     plan: Box::new(plan),
+                    before: pos.clone(),
                     pos,
                 }
             }
@@ -63,10 +70,11 @@ impl Session {
         let threads = resolve(self.options.threads);
         for _ in 0..iterations {
             let e = match &mut self.state {
-                State::Gbn { plan, pos } => {
-                    let mut next = vec![0; pos.len()];
-                    let e = plan.energy(gbn::gbn_step(plan, pos, &mut next, threads));
-                    *pos = next;
+                State::Gbn { plan, pos, before } => {
+                    // `before` goes in holding the positions a step ago and comes out holding
+                    // the next ones.
+                    let e = plan.energy(gbn::gbn_step(plan, pos, before, threads));
+                    std::mem::swap(pos, before);
                     e
                 }
                 State::Lloyd { points } => {
@@ -92,7 +100,7 @@ impl Session {
     #[must_use]
     pub fn points(&self) -> Vec<f64> {
         match &self.state {
-            State::Gbn { plan, pos } => {
+            State::Gbn { plan, pos, .. } => {
                 let mut out = vec![0.0; pos.len()];
                 plan.from_lattice(pos, &mut out);
                 out

@@ -1,0 +1,41 @@
+"""The low band of a large 2D set on the unit torus, estimated: the periodogram
+|sum exp(2 pi i k.p)|^2 / N (white noise 1) at M integer wave vectors drawn uniformly (seeded)
+from 0 < |k| < 0.4 sqrt(N), their mean and its standard error. At N = 10^6 the band holds
+about 500,000 vectors, too many to sum over every point; M of them estimate its mean.
+
+    python scripts/low_band_sampled.py SET.npy [--samples M] [--seed S]
+"""
+
+import argparse
+
+import numpy as np
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("file")
+    ap.add_argument("--samples", type=int, default=2000)
+    ap.add_argument("--seed", type=int, default=1)
+    args = ap.parse_args()
+    p = np.load(args.file)
+    n = len(p)
+    top = 0.4 * np.sqrt(n)
+    m = int(np.ceil(top))
+    rng = np.random.default_rng(args.seed)
+    ks = []
+    while len(ks) < args.samples:
+        k = rng.integers(-m, m + 1, size=2)
+        if 0 < k @ k < top * top:
+            ks.append(k)
+    ks = np.array(ks, float)
+    power = []
+    for chunk in np.array_split(ks, max(1, len(ks) // 16)):
+        phase = 2 * np.pi * (p @ chunk.T)
+        power.extend((np.cos(phase).sum(0) ** 2 + np.sin(phase).sum(0) ** 2) / n)
+    power = np.array(power)
+    print(f"N = {n}: low band {power.mean():.4e} +/- {power.std() / np.sqrt(len(power)):.1e} "
+          f"({len(power)} wave vectors of 0 < |k| < {top:.1f})")
+
+
+if __name__ == "__main__":
+    main()
