@@ -47,6 +47,9 @@ pub(crate) fn keep_field(
     let n = points.len() / dim;
     let mut push = vec![0.0; points.len()];
     let mut round = 0;
+    // Only a pair with a point pushed in the round before can have come nearer: each round
+    // after the first reads those points' neighbourhoods alone (every point's, the first).
+    let mut active: Option<Vec<bool>> = None;
     loop {
         let radii: Vec<f64> = points.chunks_exact(dim).map(field).collect();
         // The grid reaches the largest radius now: a pushed point may reach a larger one.
@@ -54,25 +57,33 @@ pub(crate) fn keep_field(
         push.iter_mut().for_each(|x| *x = 0.0);
         let mut found = 0usize;
         let pair = |i: usize, j: usize| radii[i].max(radii[j]);
-        each_pair_nearer(points, bounds, most * (1.0 + SLACK), |i, j, d, d2| {
-            let r = pair(i, j);
-            if d2 >= (r * (1.0 + SLACK)).powi(2) {
-                return;
-            }
-            found += 1;
-            let len = d2.sqrt();
-            let by = 0.5 * (r * (1.0 + MARGIN) - len);
-            for (k, &dk) in d.iter().enumerate() {
-                // Coincident points part along the first axis.
-                let u = if len > 0.0 {
-                    dk / len
-                } else {
-                    f64::from(u8::from(k == 0))
-                };
-                push[i * dim + k] += by * u;
-                push[j * dim + k] -= by * u;
-            }
-        });
+        let mut moved = vec![false; n];
+        each_pair_among(
+            points,
+            bounds,
+            most * (1.0 + SLACK),
+            active.as_deref(),
+            |i, j, d, d2| {
+                let r = pair(i, j);
+                if d2 >= (r * (1.0 + SLACK)).powi(2) {
+                    return;
+                }
+                found += 1;
+                (moved[i], moved[j]) = (true, true);
+                let len = d2.sqrt();
+                let by = 0.5 * (r * (1.0 + MARGIN) - len);
+                for (k, &dk) in d.iter().enumerate() {
+                    // Coincident points part along the first axis.
+                    let u = if len > 0.0 {
+                        dk / len
+                    } else {
+                        f64::from(u8::from(k == 0))
+                    };
+                    push[i * dim + k] += by * u;
+                    push[j * dim + k] -= by * u;
+                }
+            },
+        );
         if found == 0 {
             return Ok(round);
         }
@@ -91,6 +102,7 @@ pub(crate) fn keep_field(
                 p[k] = bounds.inside(k, p[k] + push[i * dim + k]);
             }
         }
+        active = Some(moved);
         round += 1;
     }
 }
@@ -109,14 +121,28 @@ fn each_pair_nearer(
     points: &[f64],
     bounds: &Bounds,
     r: f64,
+    f: impl FnMut(usize, usize, &[f64], f64),
+) {
+    each_pair_among(points, bounds, r, None, f);
+}
+
+/// [`each_pair_nearer`] over the pairs with a point of `active` (every pair for `None`), each
+/// once, in a fixed order: a pair of two active points when met from the lower index, one
+/// of an active and an inactive point from the active one.
+fn each_pair_among(
+    points: &[f64],
+    bounds: &Bounds,
+    r: f64,
+    active: Option<&[bool]>,
     mut f: impl FnMut(usize, usize, &[f64], f64),
 ) {
     let dim = bounds.dim();
     let grid = Grid::new(points, bounds, r);
     let mut d = vec![0.0; dim];
-    for (i, p) in points.chunks_exact(dim).enumerate() {
+    let on = |i: usize| active.is_none_or(|a| a[i]);
+    for (i, p) in points.chunks_exact(dim).enumerate().filter(|&(i, _)| on(i)) {
         grid.around(p, bounds, |j, q| {
-            if j <= i {
+            if j == i || (j < i && on(j)) {
                 return;
             }
             for (k, dk) in d.iter_mut().enumerate() {
