@@ -1,7 +1,8 @@
-"""The low band of a large 2D set on the unit torus, estimated: the periodogram
-|sum exp(2 pi i k.p)|^2 / N (white noise 1) at M integer wave vectors drawn uniformly (seeded)
-from 0 < |k| < 0.4 sqrt(N), their mean and its standard error. At N = 10^6 the band holds
-about 500,000 vectors, too many to sum over every point; M of them estimate its mean.
+"""The low band of a large set on the unit torus (any dimension d), estimated: the
+periodogram |sum exp(2 pi i k.p)|^2 / N (white noise 1) at M integer wave vectors drawn
+uniformly (seeded) from 0 < |k| < 0.4 N^(1/d), their mean and its standard error. At N = 10^6
+in 2D the band holds about 500,000 vectors, too many to sum over every point; M of them
+estimate its mean.
 
     python scripts/low_band_sampled.py SET.npy [--samples M] [--seed S]
 """
@@ -18,13 +19,13 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     args = ap.parse_args()
     p = np.load(args.file)
-    n = len(p)
-    top = 0.4 * np.sqrt(n)
+    n, dim = p.shape
+    top = 0.4 * n ** (1.0 / dim)
     m = int(np.ceil(top))
     rng = np.random.default_rng(args.seed)
     ks = []
     while len(ks) < args.samples:
-        k = rng.integers(-m, m + 1, size=2)
+        k = rng.integers(-m, m + 1, size=dim)
         if 0 < k @ k < top * top:
             ks.append(k)
     ks = np.array(ks, float)
