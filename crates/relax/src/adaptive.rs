@@ -35,7 +35,7 @@ use poisson_geom::error::{Error, Result};
 /// iteration. `with_keep_field` keeps the field's spacing afterwards.
 ///
 /// # Errors
-/// As [`relax`]; `method` other than gbn; `keep_radius` (under a field the kept spacing is
+/// As [`crate::relax`]; `method` other than gbn; `keep_radius` (under a field the kept spacing is
 /// the field's: `with_keep_field`); `radius_field` where the field is not finite and > 0 at
 /// a point.
 pub fn relax_field(

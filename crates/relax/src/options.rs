@@ -135,7 +135,7 @@ impl Relax {
         self
     }
 
-    /// Under a radius field ([`relax_field`]): after the run no pair nearer than the larger
+    /// Under a radius field ([`crate::relax_field`]): after the run no pair nearer than the larger
     /// of the field's radii at its points, the rule of every set drawn under a field.
     #[must_use]
     pub fn with_keep_field(mut self, keep: bool) -> Self {
@@ -191,7 +191,7 @@ pub struct Relaxed {
     /// over pairs of the cut kernel).
     pub energy: Vec<f64>,
     /// The kernel's width in the bounds' units (for [`Method::Lloyd`], which has none, the
-    /// mean spacing `(V / N)^(1 / d)`; under a radius field, [`relax_field`], the width per
+    /// mean spacing `(V / N)^(1 / d)`; under a radius field, [`crate::relax_field`], the width per
     /// unit of the field's radius).
     pub sigma: f64,
     /// Rounds the spacing guarantee took (0 without one, or with no pair near).

@@ -9,7 +9,7 @@ use poisson_geom::error::Result;
 
 /// A relaxation run a few iterations at a time (the viewer's live relaxation): the positions
 /// stay on gbn's lattice between calls, so `n` iterations in any number of [`Session::step`]s
-/// and then [`Session::finish`] give [`relax`]'s bytes for `n` iterations.
+/// and then [`Session::finish`] give [`crate::relax`]'s bytes for `n` iterations.
 #[derive(Debug, Clone)]
 pub struct Session {
     bounds: Bounds,
@@ -36,7 +36,7 @@ impl Session {
     /// many).
     ///
     /// # Errors
-    /// As [`relax`] for the options and the points.
+    /// As [`crate::relax`] for the options and the points.
     pub fn new(points: &[f64], bounds: &Bounds, options: &Relax) -> Result<Self> {
         let state = match options.method {
             Method::Gbn => {
