@@ -22,29 +22,21 @@ import time
 
 import numpy as np
 
+# The sampled band of scripts/low_band_sampled.py (this script's folder is on the path).
+from low_band_sampled import drawn_vectors, power_at
+
 BIN = os.path.join("target", "release", "poisson-lab")
 
 
 def low_band(p, samples=2000, seed=1):
     n = len(p)
+    if n > 16384:
+        return float(power_at(p, drawn_vectors(n, 2, samples, seed)[0]).mean())
     top = 0.4 * np.sqrt(n)
     m = int(np.ceil(top))
-    if n <= 16384:
-        ks = np.array([(x, y) for x in range(-m, m + 1) for y in range(-m, m + 1)
-                       if 0 < x * x + y * y < top * top], float)
-    else:
-        rng = np.random.default_rng(seed)
-        ks = []
-        while len(ks) < samples:
-            k = rng.integers(-m, m + 1, size=2)
-            if 0 < k @ k < top * top:
-                ks.append(k)
-        ks = np.array(ks, float)
-    power = []
-    for chunk in np.array_split(ks, max(1, len(ks) // 16)):
-        phase = 2 * np.pi * (p @ chunk.T)
-        power.extend((np.cos(phase).sum(0) ** 2 + np.sin(phase).sum(0) ** 2) / n)
-    return float(np.mean(power))
+    ks = np.array([(x, y) for x in range(-m, m + 1) for y in range(-m, m + 1)
+                   if 0 < x * x + y * y < top * top], float)
+    return float(power_at(p, ks).mean())
 
 
 def hex_spacing(n):
