@@ -21,7 +21,7 @@ mod writer;
 pub use atomic::{write_atomic, write_atomic_file, write_file_atomic};
 pub use geojson::read_geojson;
 pub use mask::{float_npy, mask_npy, read_mask_npy};
-pub use mesh::{MeshFormat, read_mesh};
+pub use mesh::{MeshFile, MeshFormat, read_mesh, read_mesh_file};
 pub use npy::{NpyLayout, npy_dim, npy_header, npy_layout, npy_value, read_npy_head};
 pub use picture::{MAX_PICTURE_SIDE, read_picture};
 pub use surface::{SurfaceFormat, read_ply_points, write_surface};

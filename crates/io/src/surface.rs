@@ -115,7 +115,7 @@ pub fn write_surface(
 /// # Errors
 /// [`poisson_core::Error::Parse`]: not a PLY file, or a vertex without numeric x, y, z.
 pub fn read_ply_points(bytes: &[u8]) -> Result<PointSet> {
-    let (vertices, _) = super::mesh::ply(bytes)?;
+    let vertices = super::mesh::ply_vertices(bytes)?;
     PointSet::new(3, vertices.into_iter().flatten().collect())
 }
 

@@ -3,10 +3,11 @@
 
 use super::convert::{read_points, spacing};
 use super::defs::SampleArgs;
+use super::gbn::Method;
 use super::names::{INITIAL, MESH, user_error};
 use anyhow::{anyhow, bail};
 use poisson_core::mesh::{DEFAULT_DARTS_PER_SAMPLE, Mesh, MeshSampler};
-use poisson_core::{Params, ShapeKind, Spacing};
+use poisson_core::{Algorithm, Params, ShapeKind, Spacing};
 
 /// Reads the mesh of `--mesh FILE`.
 ///
@@ -27,12 +28,20 @@ pub fn mesh_sampler<'m>(a: &SampleArgs, mesh: &'m Mesh) -> anyhow::Result<MeshSa
         ("--shape", a.shape != ShapeKind::Box),
         ("--polygon", a.polygon.is_some()),
         ("--periodic", a.periodic.is_some()),
-        ("--algorithm", a.algorithm.is_some()),
         ("--progressive", a.progressive),
     ];
     if let Some((flag, _)) = unused.iter().find(|(_, given)| *given) {
         bail!("{flag} does not apply with {MESH}: the mesh's surface is the domain");
     }
+    let algorithm = match a.algorithm {
+        None => Algorithm::Dart,
+        Some(Method::Sample(algorithm @ (Algorithm::Dart | Algorithm::Maximal))) => algorithm,
+        Some(other) => bail!(
+            "--algorithm {} does not apply with {MESH}: a surface takes dart (the default) or \
+             maximal",
+            other.sampler().map_or("gbn", Algorithm::name)
+        ),
+    };
     let (spacing, count) = spacing(a, 3)?;
     if let (Some(_), Spacing::Field(_)) = (count, &spacing) {
         bail!("--count with --density is not supported with {MESH}: give one of them");
@@ -56,6 +65,7 @@ pub fn mesh_sampler<'m>(a: &SampleArgs, mesh: &'m Mesh) -> anyhow::Result<MeshSa
         .with_k(a.k.unwrap_or(DEFAULT_DARTS_PER_SAMPLE))
         .with_threads(a.threads)
         .with_initial(initial)
-        .with_memory_budget(a.memory_mib.saturating_mul(1 << 20));
+        .with_memory_budget(a.memory_mib.saturating_mul(1 << 20))
+        .with_algorithm(algorithm);
     MeshSampler::new(mesh, &params).map_err(|e| user_error(&e))
 }

@@ -18,7 +18,12 @@
 //! ```
 
 mod cells;
+mod count;
+mod maximal;
+mod reroll;
 mod sample;
+mod seed;
+mod set;
 
 pub use sample::{DEFAULT_DARTS_PER_SAMPLE, MeshSampler, MeshSamples};
 

@@ -12,9 +12,13 @@
 //! thrown per sample placed.
 
 use super::cells::Cells;
+use super::maximal;
+use super::seed::chunk_seed;
+pub use super::set::MeshSamples;
 use crate::achieved::Achieved;
 use crate::limits::check_radius;
 use crate::params::Params;
+use crate::sampler::Algorithm;
 use crate::spacing::Spacing;
 use poisson_geom::cells::ulp;
 use poisson_geom::error::{Error, Result};
@@ -26,6 +30,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 pub use crate::limits::DEFAULT_DARTS_PER_SAMPLE;
 
+/// The most darts per sample of a maximal run's first phase.
+const MAXIMAL_DARTS_PER_SAMPLE: usize = 4;
 /// Darts per chunk: one generator each.
 const CHUNK: usize = 1024;
 /// Chunks per batch: the unit of the stopping rule and of the threads' pre-test.
@@ -35,7 +41,7 @@ const ON_SURFACE: f64 = 1e-9;
 
 /// How the radius varies over the surface.
 #[derive(Clone)]
-enum Field {
+pub(super) enum Field {
     /// One value per vertex, interpolated with the barycentric coordinates.
     Vertex(Arc<[f64]>),
     /// A function of the 3D position.
@@ -48,15 +54,17 @@ enum Field {
 /// when `|p - q| < max(r(p), r(q))`.
 #[derive(Clone)]
 pub struct MeshSampler<'m> {
-    mesh: &'m Mesh,
-    spacing: Spacing,
-    field: Option<Field>,
-    seed: u64,
-    k: usize,
-    threads: usize,
-    initial: Vec<[f64; 3]>,
-    budget: u64,
-    cancel: Option<&'m AtomicBool>,
+    pub(super) mesh: &'m Mesh,
+    pub(super) spacing: Spacing,
+    pub(super) field: Option<Field>,
+    pub(super) seed: u64,
+    pub(super) k: usize,
+    pub(super) threads: usize,
+    pub(super) initial: Vec<[f64; 3]>,
+    pub(super) budget: u64,
+    pub(super) cancel: Option<&'m AtomicBool>,
+    /// Fill every gap ([`Algorithm::Maximal`]).
+    pub(super) maximal: bool,
 }
 
 impl core::fmt::Debug for MeshSampler<'_> {
@@ -65,26 +73,9 @@ impl core::fmt::Debug for MeshSampler<'_> {
             .field("spacing", &self.spacing)
             .field("seed", &self.seed)
             .field("k", &self.k)
+            .field("maximal", &self.maximal)
             .finish_non_exhaustive()
     }
-}
-
-/// A Poisson-disk set on a mesh.
-#[derive(Debug, Clone, PartialEq)]
-pub struct MeshSamples {
-    /// The samples: the initial points first, then the rest in the order they were placed.
-    pub points: Vec<[f64; 3]>,
-    /// Each sample's triangle, an index into [`Mesh::triangles`].
-    pub faces: Vec<u32>,
-    /// Each sample's barycentric `(u, v)`: the sample is `a + u (b - a) + v (c - a)` for its
-    /// triangle `[a, b, c]` ([`Mesh::point`]).
-    pub barycentric: Vec<[f64; 2]>,
-    /// What the run achieved ([`Achieved`]): the radius (the one given, a field's smallest,
-    /// or the radius a count was reached at), the same on each of the 3 axes, and the runs
-    /// it took (more than one under a count).
-    pub achieved: Achieved,
-    /// The darts thrown (by the last run, for a count).
-    pub darts: u64,
 }
 
 /// One dart: its triangle slot, barycentric coordinates, position and radius.
@@ -97,7 +88,7 @@ struct Dart {
 }
 
 /// The conflict rule of one run.
-enum Rule<'f> {
+pub(super) enum Rule<'f> {
     One(f64),
     Field(&'f Field, f64, f64),
 }
@@ -180,6 +171,22 @@ impl<'m> MeshSampler<'m> {
                 });
             }
         };
+        let maximal = match params.algorithm() {
+            Algorithm::Maximal => true,
+            // A surface has one way to throw darts; the names of the growth samplers all
+            // mean it (a count's default is `Surface`).
+            Algorithm::Bridson | Algorithm::Surface | Algorithm::Dart => false,
+            other => {
+                return Err(Error::parameter_error(
+                    "algorithm",
+                    format!(
+                        "{} does not sample a mesh; a surface takes dart (the default) or \
+                         maximal",
+                        other.name()
+                    ),
+                ));
+            }
+        };
         let resources = params.resources();
         Ok(Self {
             mesh,
@@ -191,6 +198,7 @@ impl<'m> MeshSampler<'m> {
             initial,
             budget: resources.memory_budget,
             cancel: None,
+            maximal,
         })
     }
 
@@ -249,7 +257,12 @@ impl<'m> MeshSampler<'m> {
                 let (lo, hi) = self.field_range(&field)?;
                 self.run(&Rule::Field(&field, lo, hi))
             }
-            (None, Spacing::Count(n)) => self.counted(*n),
+            (None, Spacing::Count(n)) if self.maximal => {
+                super::count::counted_maximal(&self.search(), *n, |r| self.run(&Rule::One(r)))
+            }
+            (None, Spacing::Count(n)) => {
+                super::count::counted(&self.search(), *n, |r| self.run(&Rule::One(r)))
+            }
             (None, Spacing::CountOf(..)) => Err(Error::Unsupported {
                 what: "a count over a radius field or vertex radii on a mesh (give the count alone)",
             }),
@@ -288,58 +301,17 @@ impl<'m> MeshSampler<'m> {
         }
     }
 
-    /// Exactly `n` samples: runs at radii found from the area until one gives `n` or a few
-    /// more, and keeps the first `n` placed (the last placed fill the smallest gaps).
-    fn counted(&self, n: usize) -> Result<MeshSamples> {
-        if n <= self.initial.len() {
-            return Err(Error::parameter_error(
-                "count",
-                format!(
-                    "must exceed the {} initial points, got {n}",
-                    self.initial.len()
-                ),
-            ));
+    /// What a count search needs to know of the run.
+    fn search(&self) -> super::count::Search<'_> {
+        super::count::Search {
+            mesh: self.mesh,
+            initial: self.initial.len(),
+            seed: self.seed,
         }
-        // Dart throwing near saturation reaches rho ~ 0.75 of the hexagonal spacing.
-        let hex = (2.0 * self.mesh.area() / (3f64.sqrt() * n as f64)).sqrt();
-        let mut r = 0.75 * hex;
-        let mut best: Option<MeshSamples> = None;
-        let mut runs = 0;
-        for _ in 0..24 {
-            let set = self.run(&Rule::One(r))?;
-            runs += 1;
-            let got = set.points.len();
-            if got >= n {
-                let close = got <= n + n / 50 + 2;
-                if best
-                    .as_ref()
-                    .is_none_or(|b| set.achieved.radius > b.achieved.radius)
-                {
-                    best = Some(set);
-                }
-                if close {
-                    break;
-                }
-            }
-            // A surface set's count goes as 1 / r^2; aim 1% over.
-            let ratio = (got.max(1) as f64 / (n as f64 * 1.01)).sqrt();
-            r *= ratio.clamp(0.5, 1.5);
-        }
-        let mut set = best.ok_or_else(|| {
-            Error::parameter_error(
-                "count",
-                format!("{n} samples were not reached on this mesh"),
-            )
-        })?;
-        set.points.truncate(n);
-        set.faces.truncate(n);
-        set.barycentric.truncate(n);
-        set.achieved.runs = runs;
-        Ok(set)
     }
 
     /// One run under `rule`.
-    fn run(&self, rule: &Rule) -> Result<MeshSamples> {
+    pub(super) fn run(&self, rule: &Rule) -> Result<MeshSamples> {
         let mesh = self.mesh;
         let (r_min, reach) = rule.range();
         self.check_scale(r_min, reach)?;
@@ -383,7 +355,13 @@ impl<'m> MeshSampler<'m> {
             0 => std::thread::available_parallelism().map_or(1, usize::from),
             t => t,
         };
-        let k = self.k as u64;
+        // A maximal run's first phase stops early: the fill places the rest faster and packs
+        // them closer (rho 0.780 against 0.776 at k = 10 on a scanned mesh, in less time).
+        let k = if self.maximal {
+            self.k.min(MAXIMAL_DARTS_PER_SAMPLE)
+        } else {
+            self.k
+        } as u64;
         let mut darts = 0u64;
         let mut chunk = 0u64;
         loop {
@@ -404,6 +382,20 @@ impl<'m> MeshSampler<'m> {
             if darts >= k * (placed + 1) {
                 break;
             }
+        }
+        if self.maximal {
+            let Rule::One(r) = rule else {
+                return Err(Error::Unsupported {
+                    what: "the maximal algorithm with a radius field on a mesh (give one radius)",
+                });
+            };
+            let mut samples = maximal::Samples {
+                mesh,
+                cells: &mut cells,
+                faces: &mut faces,
+                barycentric: &mut barycentric,
+            };
+            darts += maximal::fill(&mut samples, *r, self.seed, threads, self.cancel)?.darts;
         }
         Ok(MeshSamples {
             points: cells.points,
@@ -497,13 +489,4 @@ impl<'m> MeshSampler<'m> {
             })
             .collect()
     }
-}
-
-/// The seed of chunk `chunk`'s generator: the SplitMix64 finaliser of the run's seed mixed
-/// with the chunk number, so neighbouring chunks' streams are unrelated.
-fn chunk_seed(seed: u64, chunk: u64) -> u64 {
-    let mut z = seed ^ chunk.wrapping_add(1).wrapping_mul(0xD1B5_4A32_D192_ED03);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
 }

@@ -178,6 +178,15 @@ impl TriangleIndex {
         })
     }
 
+    /// The live-triangle slots listed in `p`'s cell, ascending: every triangle within the
+    /// index's reach of `p` is among them (with others farther).
+    #[must_use]
+    pub fn near(&self, p: &[f64; 3]) -> &[u32] {
+        let c = self.cell(p);
+        let at = (c[2] * self.dims[1] + c[1]) * self.dims[0] + c[0];
+        &self.slots[self.starts[at] as usize..self.starts[at + 1] as usize]
+    }
+
     /// [`nearest`]'s answer, bit for bit: from the point's cell when some triangle there is
     /// within the reach (every triangle that near is listed there, in slot order), else from
     /// the scan (a point off the surface, for its error message).
