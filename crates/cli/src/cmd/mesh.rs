@@ -37,8 +37,9 @@ pub fn generate(a: &GenerateArgs, file: &str) -> Result<()> {
     if let Some(out) = &a.out {
         check_out_dir(OUT, out)?;
     }
-    let mesh = read_mesh(file)?;
-    let sampler = mesh_sampler(&a.sample, &mesh)?;
+    let read = read_mesh(file)?;
+    let mesh = &read.mesh;
+    let sampler = mesh_sampler(&a.sample, &read, a.surface.face_weights.as_deref())?;
     let t = Instant::now();
     let set = sampler.generate().map_err(|e| user_error(&e))?;
     let secs = t.elapsed().as_secs_f64();
@@ -75,7 +76,8 @@ pub fn generate(a: &GenerateArgs, file: &str) -> Result<()> {
 /// # Errors
 /// Bad parameters, an unreadable file or mesh, an unwritable output.
 pub fn render(a: &RenderArgs, gpu: &poisson_gpu::Gpu, file: &str) -> Result<()> {
-    let mesh = read_mesh(file)?;
+    let read = read_mesh(file)?;
+    let mesh = &read.mesh;
     let (points, radius) = match &a.input {
         Some(input) => {
             let points = read_surface_points(input)?;
@@ -87,7 +89,7 @@ pub fn render(a: &RenderArgs, gpu: &poisson_gpu::Gpu, file: &str) -> Result<()> 
             (points, radius)
         }
         None => {
-            let set = mesh_sampler(&a.sample, &mesh)?
+            let set = mesh_sampler(&a.sample, &read, None)?
                 .generate()
                 .map_err(|e| user_error(&e))?;
             (set.points, set.achieved.radius)
@@ -162,7 +164,7 @@ pub fn stats(a: &StatsArgs, file: &str) -> Result<()> {
         None => bail!("{RADIUS} is required with {MESH}: the distance the set was made at"),
     };
     check_radius(radius)?;
-    let mesh = read_mesh(file)?;
+    let mesh = read_mesh(file)?.mesh;
     let points = read_surface_points(&a.file)?;
     let st = poisson_measure::mesh_stats(&mesh, &points, radius, a.probes)
         .map_err(|e| user_error(&e))?;

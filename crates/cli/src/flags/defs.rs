@@ -437,12 +437,19 @@ fn parse_out_format(s: &str) -> anyhow::Result<OutFormat> {
 /// The mesh flags of `generate`.
 #[derive(Debug, Args)]
 pub struct MeshArgs {
-    /// A triangle mesh (OBJ, PLY or STL, ASCII or binary): sample its surface, no two samples
-    /// closer than the radius in 3D (so both sides of a thin fold keep it). --radius, --count
-    /// or --density (over the mesh's bounds) set the spacing, --k the darts per sample;
-    /// --bounds, --shape, --polygon, --periodic, --algorithm and --progressive do not apply.
+    /// A triangle mesh (OBJ, PLY, STL, glTF or GLB): sample its surface, no two samples
+    /// closer than the radius in 3D (so both sides of a thin fold keep it). --radius, --count,
+    /// --density (gradient over the mesh's bounds, curvature, or a picture through its UVs)
+    /// or --face-weights set the spacing, --k the darts per sample, --algorithm dart (the
+    /// default) or maximal (every gap filled: no point of the surface farther than r from a
+    /// sample); --bounds, --shape, --polygon, --periodic and --progressive do not apply.
     #[arg(long)]
     pub mesh: Option<String>,
+    /// With --mesh: a weight per triangle (numbers separated by spaces, commas or lines, in
+    /// the file's triangle order): a face's share of the samples follows its weight times its
+    /// area, --radius on the heaviest faces, none on faces of weight 0.
+    #[arg(long, requires = "mesh", value_name = "FILE")]
+    pub face_weights: Option<String>,
     /// With --mesh: also write each sample's triangle and barycentric coordinates (CSV
     /// columns x0,x1,x2,face,u,v, a .npy of shape (N, 6), JSON "faces" and "barycentric",
     /// PLY properties face, u, v).

@@ -53,6 +53,8 @@ pub const FLAGS: &[(&str, &str)] = &[
     ("device", "--device"),
     ("mesh", "--mesh"),
     ("vertex_radii", "--mesh"),
+    ("face_weights", "--face-weights"),
+    ("uvs", "--mesh"),
     ("iterations", "--iterations"),
     ("step", "--step"),
     ("keep_radius", "--keep-radius"),
@@ -101,6 +103,8 @@ pub const METHOD: &str = "--method";
 pub const KS: &str = "--ks";
 /// `--mesh`.
 pub const MESH: &str = "--mesh";
+/// `--face-weights`.
+pub const FACE_WEIGHTS: &str = "--face-weights";
 /// `--with-faces`.
 pub const WITH_FACES: &str = "--with-faces";
 /// `--memory-mib`.
@@ -193,6 +197,7 @@ pub const NAMED: &[&str] = &[
     MASK,
     LEVELS,
     VALUES,
+    FACE_WEIGHTS,
 ];
 
 /// The flag of a library parameter.

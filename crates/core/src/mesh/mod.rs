@@ -19,12 +19,15 @@
 
 mod cells;
 mod count;
+mod density;
 mod maximal;
 mod reroll;
+mod rule;
 mod sample;
 mod seed;
 mod set;
 
-pub use sample::{DEFAULT_DARTS_PER_SAMPLE, MeshSampler, MeshSamples};
+pub use density::{MAX_WEIGHT_RATIO, curvature_radii, face_radii, picture_radii};
+pub use sample::{DEFAULT_DARTS_PER_SAMPLE, MeshSampler, MeshSamples, SurfaceFn};
 
 pub use poisson_geom::mesh::Mesh;

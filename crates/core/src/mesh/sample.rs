@@ -13,6 +13,8 @@
 
 use super::cells::Cells;
 use super::maximal;
+pub use super::rule::SurfaceFn;
+pub(super) use super::rule::{Dart, Field, Rule, dart_weights};
 use super::seed::chunk_seed;
 pub use super::set::MeshSamples;
 use crate::achieved::Achieved;
@@ -23,7 +25,7 @@ use crate::spacing::Spacing;
 use poisson_geom::cells::ulp;
 use poisson_geom::error::{Error, Result};
 use poisson_geom::field::RadiusField;
-use poisson_geom::mesh::{Mesh, closest};
+use poisson_geom::mesh::{Alias, Mesh, closest};
 use poisson_geom::rng::Rng;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -38,15 +40,6 @@ const CHUNK: usize = 1024;
 const BATCH: usize = 16;
 /// An initial point must lie within this share of the mesh's scale from the surface.
 const ON_SURFACE: f64 = 1e-9;
-
-/// How the radius varies over the surface.
-#[derive(Clone)]
-pub(super) enum Field {
-    /// One value per vertex, interpolated with the barycentric coordinates.
-    Vertex(Arc<[f64]>),
-    /// A function of the 3D position.
-    Position(Arc<dyn RadiusField<3>>, f64, f64),
-}
 
 /// Poisson-disk sampling of a [`Mesh`]'s surface: no two samples closer than the radius in 3D.
 ///
@@ -75,77 +68,6 @@ impl core::fmt::Debug for MeshSampler<'_> {
             .field("k", &self.k)
             .field("maximal", &self.maximal)
             .finish_non_exhaustive()
-    }
-}
-
-/// One dart: its triangle slot, barycentric coordinates, position and radius.
-#[derive(Clone, Copy)]
-struct Dart {
-    slot: u32,
-    uv: [f64; 2],
-    p: [f64; 3],
-    r: f64,
-}
-
-/// The conflict rule of one run.
-pub(super) enum Rule<'f> {
-    One(f64),
-    Field(&'f Field, f64, f64),
-}
-
-impl Rule<'_> {
-    /// The smallest radius and the farthest a conflict reaches.
-    fn range(&self) -> (f64, f64) {
-        match self {
-            Self::One(r) => (*r, *r),
-            Self::Field(_, lo, hi) => (*lo, *hi),
-        }
-    }
-
-    /// The radius at a point of live triangle `slot`.
-    fn at(&self, mesh: &Mesh, slot: usize, uv: [f64; 2], p: &[f64; 3]) -> Result<f64> {
-        let (field, lo, hi) = match self {
-            Self::One(r) => return Ok(*r),
-            Self::Field(f, lo, hi) => (f, *lo, *hi),
-        };
-        let r = match field {
-            Field::Vertex(values) => {
-                let [a, b, c] = mesh.triangles()[mesh.live()[slot] as usize];
-                let [u, v] = uv;
-                let r = (1.0 - u - v) * values[a as usize]
-                    + u * values[b as usize]
-                    + v * values[c as usize];
-                // A mix of values in range is in range, up to rounding.
-                return Ok(r.clamp(lo, hi));
-            }
-            Field::Position(f, ..) => f.radius(p),
-        };
-        if r.is_finite() && r >= lo && r <= hi {
-            Ok(r)
-        } else {
-            Err(Error::parameter_error(
-                "radius_field",
-                format!(
-                    "gave {r} at ({}, {}, {}); it must be finite and within {lo}..={hi}",
-                    p[0], p[1], p[2]
-                ),
-            ))
-        }
-    }
-
-    /// Whether a sample of `cells` conflicts with a dart.
-    #[inline]
-    fn blocked(&self, cells: &Cells, d: &Dart) -> bool {
-        match self {
-            Self::One(r) => {
-                let r2 = r * r;
-                cells.any_near(&d.p, *r, |_, d2| d2 < r2)
-            }
-            Self::Field(.., hi) => cells.any_near(&d.p, *hi, |i, d2| {
-                let m = d.r.max(cells.radii[i]);
-                d2 < m * m
-            }),
-        }
     }
 }
 
@@ -213,6 +135,23 @@ impl<'m> MeshSampler<'m> {
         r_max: f64,
     ) -> Self {
         self.field = Some(Field::Position(Arc::new(field), r_min, r_max));
+        self
+    }
+
+    /// A radius that is a function of the place on the surface, within `r_min..=r_max`
+    /// (infinity where no sample may lie): of the triangle's index into [`Mesh::triangles`]
+    /// and the barycentric `(u, v)` on it, the sample being `a + u (b - a) + v (c - a)`.
+    /// Per-face radii and pictures through the mesh's UVs are such fields
+    /// ([`face_radii`](super::face_radii), [`picture_radii`](super::picture_radii)). It
+    /// replaces the spacing's radius.
+    #[must_use]
+    pub fn with_surface_field(
+        mut self,
+        field: impl Fn(usize, [f64; 2]) -> f64 + Send + Sync + 'static,
+        r_min: f64,
+        r_max: f64,
+    ) -> Self {
+        self.field = Some(Field::Surface(Arc::new(field), r_min, r_max));
         self
     }
 
@@ -294,7 +233,7 @@ impl<'m> MeshSampler<'m> {
                 }
                 Ok((lo, hi))
             }
-            Field::Position(_, lo, hi) => {
+            Field::Position(_, lo, hi) | Field::Surface(_, lo, hi) => {
                 poisson_geom::field::check_radii(*lo, *hi)?;
                 Ok((*lo, *hi))
             }
@@ -357,6 +296,7 @@ impl<'m> MeshSampler<'m> {
         };
         // A maximal run's first phase stops early: the fill places the rest faster and packs
         // them closer (rho 0.780 against 0.776 at k = 10 on a scanned mesh, in less time).
+        let darted = dart_weights(mesh, rule)?;
         let k = if self.maximal {
             self.k.min(MAXIMAL_DARTS_PER_SAMPLE)
         } else {
@@ -368,7 +308,7 @@ impl<'m> MeshSampler<'m> {
             if self.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
                 return Err(Error::Cancelled);
             }
-            let batch = self.batch(rule, &cells, chunk, threads)?;
+            let batch = self.batch(rule, &cells, chunk, threads, darted.as_ref())?;
             for dart in batch.iter().flatten() {
                 if !rule.blocked(&cells, dart) {
                     cells.insert(dart.p, field.then_some(dart.r));
@@ -442,12 +382,16 @@ impl<'m> MeshSampler<'m> {
         cells: &Cells,
         first: u64,
         threads: usize,
+        darts: Option<&Alias>,
     ) -> Result<Vec<Vec<Dart>>> {
         let draw = |c: u64, filter: bool| -> Result<Vec<Dart>> {
             let mut rng = Rng::new(chunk_seed(self.seed, first + c));
             let mut out = Vec::with_capacity(CHUNK);
             for _ in 0..CHUNK {
-                let (slot, uv, p) = self.mesh.dart(&mut rng);
+                let (slot, uv, p) = match darts {
+                    Some(alias) => self.mesh.dart_by(alias, &mut rng),
+                    None => self.mesh.dart(&mut rng),
+                };
                 let r = rule.at(self.mesh, slot as usize, uv, &p)?;
                 let dart = Dart { slot, uv, p, r };
                 if !(filter && rule.blocked(cells, &dart)) {

@@ -191,11 +191,60 @@ impl Mesh {
         &self.live
     }
 
-    /// A uniform random point of the surface (area-weighted): the live triangle, as an index
-    /// into [`Mesh::triangles`], its barycentric `(u, v)` and the point.
+    /// A uniform random point of the surface (area-weighted): the live triangle's slot (an
+    /// index into [`Mesh::live`]), its barycentric `(u, v)` and the point.
     #[must_use]
     pub fn dart(&self, rng: &mut Rng) -> (u32, [f64; 2], [f64; 3]) {
-        let slot = self.alias.pick(rng);
+        self.dart_by(&self.alias, rng)
+    }
+
+    /// The mean curvature's magnitude at each vertex, by the cotangent Laplacian over the
+    /// barycentric area (Meyer, Desbrun, Schröder and Barr, "Discrete differential-geometry
+    /// operators for triangulated 2-manifolds", 2003): `|H| = |sum (cot a + cot b)(x_j - x_i)| /
+    /// (4 A_i)`, `A_i` a third of the areas around vertex `i`. 0 at vertices no triangle of
+    /// non-zero area uses. A sphere of radius R gives 1/R.
+    #[must_use]
+    pub fn mean_curvature(&self) -> Vec<f64> {
+        let v = self.vertices();
+        let mut lap = vec![[0.0f64; 3]; v.len()];
+        let mut area = vec![0.0f64; v.len()];
+        for &t in self.live() {
+            let tri = self.triangles()[t as usize];
+            let p = tri.map(|i| v[i as usize]);
+            let twice = norm(&cross(&sub(&p[1], &p[0]), &sub(&p[2], &p[0])));
+            for k in 0..3 {
+                let (i, j, l) = (k, (k + 1) % 3, (k + 2) % 3);
+                // The angle at corner i faces edge (j, l).
+                let (a, b) = (sub(&p[j], &p[i]), sub(&p[l], &p[i]));
+                let cot = dot(&a, &b) / twice;
+                let e = sub(&p[l], &p[j]);
+                for axis in 0..3 {
+                    lap[tri[j] as usize][axis] += cot * e[axis];
+                    lap[tri[l] as usize][axis] -= cot * e[axis];
+                }
+                area[tri[i] as usize] += twice / 6.0;
+            }
+        }
+        lap.iter()
+            .zip(&area)
+            .map(|(l, &a)| if a > 0.0 { norm(l) / (4.0 * a) } else { 0.0 })
+            .collect()
+    }
+
+    /// The area of each live triangle, in [`Mesh::live`]'s order.
+    #[must_use]
+    pub fn live_areas(&self) -> Vec<f64> {
+        self.frames
+            .iter()
+            .map(|[_, e1, e2]| 0.5 * norm(&cross(e1, e2)))
+            .collect()
+    }
+
+    /// A random point of the surface with the live triangle chosen by `alias` (built over
+    /// [`Mesh::live`]'s slots) and uniform on it: [`Mesh::dart`] with other weights.
+    #[must_use]
+    pub fn dart_by(&self, alias: &Alias, rng: &mut Rng) -> (u32, [f64; 2], [f64; 3]) {
+        let slot = alias.pick(rng);
         let (mut u, mut v) = (rng.next_f64(), rng.next_f64());
         if u + v > 1.0 {
             // The reflection through the diagonal keeps the density uniform on the triangle.
@@ -241,14 +290,16 @@ fn norm(a: &[f64; 3]) -> f64 {
 /// O(1), built by Vose's stable construction (M. D. Vose, "A linear algorithm for generating
 /// random numbers with a given distribution", IEEE TSE 17(9), 1991).
 #[derive(Debug, Clone)]
-struct Alias {
+pub struct Alias {
     /// The chance of keeping slot `i` rather than taking `alias[i]`.
     keep: Vec<f64>,
     alias: Vec<u32>,
 }
 
 impl Alias {
-    fn new(weights: &[f64]) -> Self {
+    /// The table for these weights (finite, `>= 0`, not all 0).
+    #[must_use]
+    pub fn new(weights: &[f64]) -> Self {
         let n = weights.len();
         let total: f64 = weights.iter().sum();
         let mut keep: Vec<f64> = weights.iter().map(|w| w * n as f64 / total).collect();
@@ -273,8 +324,9 @@ impl Alias {
         Self { keep, alias }
     }
 
+    /// An index, with probability proportional to its weight.
     #[inline]
-    fn pick(&self, rng: &mut Rng) -> usize {
+    pub fn pick(&self, rng: &mut Rng) -> usize {
         let i = rng.below(self.keep.len());
         if rng.next_f64() < self.keep[i] {
             i

@@ -6,7 +6,8 @@
 //! order, each node before its children (depth first), each node's primitives in order.
 //! Triangles keep that order, a primitive's in its index order (strips and fans as in the
 //! PLY reader's strips: corner pairs swapped on odd triangles); point and line primitives
-//! have no area and are skipped. `TEXCOORD_0` gives the UVs when every primitive has it.
+//! have no area and are skipped. `TEXCOORD_0` gives the UVs when every primitive has it,
+//! turned to OBJ's convention (`v` up the picture: `1 - v`).
 
 use super::{Soup, parse};
 use gltf::mesh::Mode;
@@ -236,7 +237,11 @@ impl Reading<'_> {
             match (self.uvs.as_mut(), uv) {
                 (Some(out), Some(uv)) if uv.len() == count => {
                     for t in &self.soup.triangles[first..] {
-                        out.push(t.map(|i| uv[i as usize - base].map(f64::from)));
+                        // glTF's v runs down the picture; OBJ's, kept here, runs up.
+                        out.push(t.map(|i| {
+                            let [s, t] = uv[i as usize - base].map(f64::from);
+                            [s, 1.0 - t]
+                        }));
                     }
                 }
                 _ => *self.uvs = None,

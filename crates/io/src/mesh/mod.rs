@@ -70,7 +70,8 @@ pub struct MeshFile {
     /// The mesh.
     pub mesh: Mesh,
     /// Per triangle (as [`Mesh::triangles`] numbers them), the UVs of its three corners,
-    /// when the file gives every corner one.
+    /// when the file gives every corner one; in OBJ's convention, `(0, 0)` the picture's
+    /// lower left corner and `v` up (glTF's `v`, which runs down, is turned: `1 - v`).
     pub uvs: Option<Vec<[[f64; 2]; 3]>>,
 }
 
