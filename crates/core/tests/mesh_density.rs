@@ -21,7 +21,10 @@ fn run(mesh: &Mesh, spacing: Spacing) -> MeshSampler<'_> {
 /// The mean of `1 / r^2` over triangle `t` at its centroid and edge midpoints.
 fn inverse_square(r: &dyn Fn(usize, [f64; 2]) -> f64, t: usize) -> f64 {
     let at = [[1.0 / 3.0, 1.0 / 3.0], [0.5, 0.0], [0.5, 0.5], [0.0, 0.5]];
-    at.iter().map(|&uv| 1.0 / (r(t, uv) * r(t, uv))).sum::<f64>() / at.len() as f64
+    at.iter()
+        .map(|&uv| 1.0 / (r(t, uv) * r(t, uv)))
+        .sum::<f64>()
+        / at.len() as f64
 }
 
 #[test]

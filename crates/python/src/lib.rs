@@ -28,6 +28,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(measures::stats_band, m)?)?;
     m.add_function(wrap_pyfunction!(measures::stats_merge, m)?)?;
     m.add_function(wrap_pyfunction!(mesh::sample_mesh, m)?)?;
+    m.add_function(wrap_pyfunction!(mesh::read_mesh, m)?)?;
     m.add_function(wrap_pyfunction!(mesh::mesh_stats, m)?)?;
     m.add_function(wrap_pyfunction!(noise::blue_noise, m)?)?;
     m.add_function(wrap_pyfunction!(noise::blue_noise_vectors, m)?)?;

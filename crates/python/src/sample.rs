@@ -83,6 +83,35 @@ pub(crate) fn params(
     described(spec, spacing, initial)
 }
 
+/// The radius map of `spec`'s `rmin`, `rmax`, `gamma` and `invert`: a density's, and the
+/// densities a mesh takes outside `Spacing` (curvature, a picture through the UVs).
+pub(crate) fn radius_map(spec: &Spec) -> PyResult<RadiusMap> {
+    let (Some(r_min), Some(r_max)) = (spec.field.rmin, spec.field.rmax) else {
+        return Err(value_error(
+            "density needs rmin and rmax: the radii where the field's value is 0 and 1",
+        ));
+    };
+    let map = RadiusMap {
+        r_min,
+        r_max,
+        gamma: spec.field.gamma,
+        invert: spec.field.invert,
+    };
+    map.validate().map_err(|e| {
+        value_error(
+            e.to_string()
+                .replace("r_min", "rmin")
+                .replace("r_max", "rmax"),
+        )
+    })?;
+    Ok(map)
+}
+
+/// The spacing `spec` names of its own, if it names one (a field aside).
+pub(crate) fn spacing_of(spec: &Spec) -> Option<Spacing> {
+    spacing(spec, None).ok()
+}
+
 /// Whether `spec` names a spacing of its own (a radius, per-axis radii or a count).
 pub(crate) fn names_a_spacing(spec: &Spec) -> bool {
     spec.radius.is_some() || spec.axis_radii.is_some() || spec.count.is_some()
@@ -207,24 +236,7 @@ fn field(spec: &Spec, density: Option<&PyReadonlyArray2<'_, f64>>) -> PyResult<O
             "density and radius are exclusive: the field gives the radius (give rmin and rmax)",
         ));
     }
-    let (Some(r_min), Some(r_max)) = (spec.field.rmin, spec.field.rmax) else {
-        return Err(value_error(
-            "density needs rmin and rmax: the radii where the field's value is 0 and 1",
-        ));
-    };
-    let map = RadiusMap {
-        r_min,
-        r_max,
-        gamma: spec.field.gamma,
-        invert: spec.field.invert,
-    };
-    map.validate().map_err(|e| {
-        value_error(
-            e.to_string()
-                .replace("r_min", "rmin")
-                .replace("r_max", "rmax"),
-        )
-    })?;
+    let map = radius_map(spec)?;
     Ok(Some(Density { source, map }))
 }
 

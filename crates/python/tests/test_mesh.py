@@ -95,3 +95,40 @@ def test_bad_input_names_the_argument(call, word):
     v, f = sphere(10, 20)
     with pytest.raises(ValueError, match=word):
         call(v, f)
+
+
+def test_files_maximal_sets_and_surface_densities(cli_exe, tmp_path):
+    # An OBJ of two quads with UVs, read as two triangles each (fans), with per-corner UVs.
+    obj = tmp_path / "q.obj"
+    obj.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n"
+                   "vt 0 0\nvt 0.5 0\nvt 0.5 1\nvt 0 1\nvt 1 0\nvt 1 1\n"
+                   "f 1/1 2/2 3/3 4/4\nf 2/2 5/5 6/6 3/3\n")
+    mesh = poisson_lab.read_mesh(obj)
+    assert mesh.vertices.shape == (6, 3) and mesh.faces.shape == (4, 3)
+    assert mesh.uvs.shape == (4, 3, 2)
+    np.testing.assert_array_equal(mesh.uvs[0], [[0, 0], [0.5, 0], [0.5, 1]])
+    # The same set as the CLI's from the same file, and a maximal set of exactly n samples.
+    out = tmp_path / "m.npy"
+    subprocess.run([cli_exe, "generate", "--mesh", str(obj), "--count", "300", "--algorithm",
+                    "maximal", "--seed", "3", "--out", str(out)], check=True,
+                   capture_output=True)
+    pts = poisson_lab.sample_mesh(obj, count=300, algorithm="maximal", seed=3)
+    np.testing.assert_array_equal(pts, np.load(out))
+    assert len(pts) == 300
+    # A picture dark on the left through the UVs puts most samples on the left quad.
+    picture = np.tile(np.linspace(0.0, 1.0, 32), (4, 1))
+    dense = poisson_lab.sample_mesh(obj, density=picture, rmin=0.01, rmax=0.04)
+    assert (dense[:, 0] < 1).mean() > 0.7
+    # Face weights: the right quad (triangles 2 and 3) weighs 0 and holds no sample.
+    p, face, _ = poisson_lab.sample_mesh(obj, radius=0.02, face_weights=[1, 1, 0, 0],
+                                         return_faces=True)
+    assert len(p) > 100 and (face < 2).all()
+    v, f = sphere(30, 60)
+    curved = poisson_lab.sample_mesh(v, f, density="curvature", rmin=0.02, rmax=0.06)
+    assert len(curved) > 100
+    with pytest.raises(ValueError, match="uvs"):
+        poisson_lab.sample_mesh(v, f, density=picture, rmin=0.01, rmax=0.04)
+    with pytest.raises(ValueError, match="face_weights"):
+        poisson_lab.sample_mesh(obj, radius=0.02, face_weights=[1, 1, 0])
+    with pytest.raises(ValueError, match="algorithm"):
+        poisson_lab.sample_mesh(obj, radius=0.02, algorithm="phases")

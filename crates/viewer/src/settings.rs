@@ -15,7 +15,7 @@ pub enum ShapeChoice {
     MaskFile(String),
     /// A GeoJSON polygon: `outline` (built in) or a file, fitted to the unit square.
     Polygon(String),
-    /// The surface of a triangle mesh: `bunny` (built in) or an OBJ, PLY or STL file; the
+    /// The surface of a triangle mesh: `bunny` (built in) or an OBJ, PLY, STL, glTF or GLB file; the
     /// set is 3D and drawn in the 3D view.
     Mesh(String),
 }

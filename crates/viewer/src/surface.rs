@@ -4,6 +4,7 @@
 
 use crate::error::ViewerError;
 use crate::generated::Generated;
+use poisson_core::Algorithm;
 use poisson_core::mesh::{Mesh, MeshSampler};
 use poisson_core::{Params, PointSet};
 use poisson_gpu::render::surface::{Camera, SurfaceOptions, SurfaceRenderer};
@@ -15,8 +16,8 @@ use std::time::Instant;
 /// The built-in mesh (`assets/meshes/bunny.obj`, made by `scripts/make_bunny.py`).
 pub const BUNNY: &[u8] = include_bytes!("../../../assets/meshes/bunny.obj");
 
-/// The mesh of a [`ShapeChoice::Mesh`](crate::ShapeChoice::Mesh): `bunny`, or an OBJ, PLY or
-/// STL file.
+/// The mesh of a [`ShapeChoice::Mesh`](crate::ShapeChoice::Mesh): `bunny`, or an OBJ, PLY,
+/// STL, glTF or GLB file.
 ///
 /// # Errors
 /// A file that cannot be read, or is not a mesh.
@@ -32,8 +33,8 @@ pub fn mesh(name: &str) -> Result<Mesh, ViewerError> {
     Ok(poisson_io::read_mesh(&bytes, name)?)
 }
 
-/// One run on `mesh`'s surface with the spacing, seed and k of `params` (k darts per
-/// sample placed).
+/// One run on `mesh`'s surface with the spacing, seed, k (darts per sample placed) and
+/// algorithm (maximal, or dart throwing for any other) of `params`.
 ///
 /// # Errors
 /// Core errors and cancellation.
@@ -43,7 +44,14 @@ pub fn generate(
     cancel: &AtomicBool,
 ) -> Result<Generated, ViewerError> {
     let t = Instant::now();
-    let set = MeshSampler::new(mesh, &params.clone().with_threads(0))?
+    // A surface throws darts, or fills every gap with the maximal algorithm; the others
+    // (the GPU's phases among them) have no surface form, and mean darts here.
+    let algorithm = match params.algorithm() {
+        Algorithm::Maximal => Algorithm::Maximal,
+        _ => Algorithm::Dart,
+    };
+    let params = params.clone().with_threads(0).with_algorithm(algorithm);
+    let set = MeshSampler::new(mesh, &params)?
         .with_cancel(cancel)
         .generate()?;
     let secs = t.elapsed().as_secs_f64();

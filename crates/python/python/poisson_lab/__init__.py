@@ -7,7 +7,7 @@
 
 ``generate`` returns an ``(n, dim)`` float64 array; ``stats`` and ``spectrum`` return dicts
 with the keys of ``poisson-lab stats --json`` and ``poisson-lab spectrum --json``;
-``sample_mesh`` scatters on a triangle mesh (``mesh_stats`` measures it);
+``sample_mesh`` scatters on a triangle mesh (``read_mesh`` reads one, ``mesh_stats`` measures it);
 ``poisson_lab.qmc.PoissonDisk`` is a drop-in for ``scipy.stats.qmc.PoissonDisk``. Every call
 releases the GIL while it works, raises ``ValueError`` with the library's message for bad
 input, and stops on Ctrl-C (``KeyboardInterrupt``).
@@ -22,11 +22,11 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _args, _core, mri, qmc
 from ._args import DEFAULT_GAMMA, DEFAULT_K, Bounds, DensityArg, Json, Periodic, Radius, RunSpec
-from .mesh import mesh_stats, sample_mesh
+from .mesh import MeshData, mesh_stats, read_mesh, sample_mesh
 
 __all__ = [
     "generate", "relax", "stats", "spectrum", "blue_noise", "mask_spectrum", "sample_mesh",
-    "mesh_stats",
+    "mesh_stats", "read_mesh", "MeshData",
     "mri", "qmc", "MAX_DIM",
 ]
 

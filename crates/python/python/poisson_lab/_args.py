@@ -48,6 +48,15 @@ class FieldSpec(TypedDict):
     invert: bool
 
 
+class SurfaceSpec(TypedDict, total=False):
+    """The densities of a surface that a run's spacing cannot say (``_core.sample_mesh``)."""
+
+    curvature: bool
+    picture: NDArray[np.float64]
+    uvs: NDArray[np.float64]
+    face_weights: NDArray[np.float64]
+
+
 class RunSpec(TypedDict):
     """One run's description, as ``_core`` reads it (``src/sample.rs``'s ``Spec``): built by
     ``spec`` alone, which ``generate``, ``stats`` and ``dask.generate`` forward to."""

@@ -9,7 +9,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy as np
 from numpy.typing import NDArray
 
-from ._args import Json, RunSpec
+from ._args import Json, RunSpec, SurfaceSpec
 
 MAX_DIM: int
 DEFAULT_K: int
@@ -123,7 +123,11 @@ def sample_mesh(
     spec: RunSpec,
     vertex_radii: Optional[NDArray[np.float64]],
     initial: Optional[NDArray[np.float64]],
+    surface: Optional[SurfaceSpec] = ...,
 ) -> Tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.float64], float]: ...
+def read_mesh(
+    path: str,
+) -> Tuple[NDArray[np.float64], NDArray[np.int64], Optional[NDArray[np.float64]]]: ...
 def mesh_stats(
     points: NDArray[np.float64],
     vertices: NDArray[np.float64],

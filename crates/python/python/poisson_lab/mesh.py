@@ -14,16 +14,33 @@ dependency. Degenerate (zero-area) triangles are never sampled.
 
 from __future__ import annotations
 
-from typing import Any, Dict, Literal, Optional, Tuple, Union, overload
+import os
+from typing import Any, Dict, Literal, NamedTuple, Optional, Tuple, Union, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _args, _core
 
-__all__ = ["sample_mesh", "mesh_stats"]
+__all__ = ["sample_mesh", "mesh_stats", "read_mesh", "MeshData"]
 
 Surface = Tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.float64]]
+
+
+class MeshData(NamedTuple):
+    """A mesh file's contents: ``(n, 3)`` vertices, ``(m, 3)`` triangles (as the README
+    numbers them for each format) and, when the file has them, ``(m, 3, 2)`` UVs per corner."""
+
+    vertices: NDArray[np.float64]
+    faces: NDArray[np.int64]
+    uvs: Optional[NDArray[np.float64]]
+
+
+def read_mesh(path: Union[str, "os.PathLike[str]"]) -> MeshData:
+    """Reads a mesh file (OBJ, PLY with faces or triangle strips, STL, glTF 2.0, GLB) as
+    ``poisson-lab generate --mesh`` does."""
+    v, f, uv = _core.read_mesh(os.fspath(path))
+    return MeshData(v, f, uv)
 
 
 def _mesh(vertices: ArrayLike, faces: ArrayLike) -> Tuple[NDArray[np.float64], NDArray[np.int64]]:
@@ -41,25 +58,35 @@ def _mesh(vertices: ArrayLike, faces: ArrayLike) -> Tuple[NDArray[np.float64], N
 
 @overload
 def sample_mesh(
-    vertices: ArrayLike, faces: ArrayLike, radius: Optional[float] = None, *,
+    vertices: Union[ArrayLike, str, "os.PathLike[str]"], faces: Optional[ArrayLike] = None,
+    radius: Optional[float] = None, *,
     count: Optional[int] = None, seed: int = 0, return_faces: Literal[False] = False,
     k: Optional[int] = None, threads: Optional[int] = None,
     vertex_radii: Optional[ArrayLike] = None, initial: Optional[ArrayLike] = None,
+    algorithm: Optional[str] = None, face_weights: Optional[ArrayLike] = None,
+    density: Optional[Union[str, ArrayLike]] = None, rmin: Optional[float] = None,
+    rmax: Optional[float] = None, gamma: float = _args.DEFAULT_GAMMA, invert: bool = False,
+    uvs: Optional[ArrayLike] = None,
 ) -> NDArray[np.float64]: ...
 
 
 @overload
 def sample_mesh(
-    vertices: ArrayLike, faces: ArrayLike, radius: Optional[float] = None, *,
+    vertices: Union[ArrayLike, str, "os.PathLike[str]"], faces: Optional[ArrayLike] = None,
+    radius: Optional[float] = None, *,
     count: Optional[int] = None, seed: int = 0, return_faces: Literal[True],
     k: Optional[int] = None, threads: Optional[int] = None,
     vertex_radii: Optional[ArrayLike] = None, initial: Optional[ArrayLike] = None,
+    algorithm: Optional[str] = None, face_weights: Optional[ArrayLike] = None,
+    density: Optional[Union[str, ArrayLike]] = None, rmin: Optional[float] = None,
+    rmax: Optional[float] = None, gamma: float = _args.DEFAULT_GAMMA, invert: bool = False,
+    uvs: Optional[ArrayLike] = None,
 ) -> Surface: ...
 
 
 def sample_mesh(
-    vertices: ArrayLike,
-    faces: ArrayLike,
+    vertices: Union[ArrayLike, str, "os.PathLike[str]"],
+    faces: Optional[ArrayLike] = None,
     radius: Optional[float] = None,
     *,
     count: Optional[int] = None,
@@ -69,6 +96,14 @@ def sample_mesh(
     threads: Optional[int] = None,
     vertex_radii: Optional[ArrayLike] = None,
     initial: Optional[ArrayLike] = None,
+    algorithm: Optional[str] = None,
+    face_weights: Optional[ArrayLike] = None,
+    density: Optional[Union[str, ArrayLike]] = None,
+    rmin: Optional[float] = None,
+    rmax: Optional[float] = None,
+    gamma: float = _args.DEFAULT_GAMMA,
+    invert: bool = False,
+    uvs: Optional[ArrayLike] = None,
 ) -> Union[NDArray[np.float64], Surface]:
     """A Poisson-disk set on the surface of a triangle mesh, the same as ``poisson-lab
     generate --mesh`` with the same options.
@@ -76,7 +111,9 @@ def sample_mesh(
     Parameters
     ----------
     vertices, faces
-        An ``(n, 3)`` float array and an ``(m, 3)`` integer array of vertex indices.
+        An ``(n, 3)`` float array and an ``(m, 3)`` integer array of vertex indices; or a
+        mesh file's path (OBJ, PLY, STL, glTF, GLB; ``faces`` left out), read by
+        :func:`read_mesh`.
     radius
         The minimum distance between samples, measured in 3D (both sides of a thin fold keep
         it). Give it, ``count`` or ``vertex_radii``.
@@ -96,25 +133,66 @@ def sample_mesh(
         A radius per vertex, interpolated over each triangle (denser where smaller).
     initial
         ``(m, 3)`` points on the surface that are part of the set before any is placed.
+    algorithm
+        ``"dart"`` (the default) or ``"maximal"``: every gap filled, so no point of the
+        surface is farther than the radius from a sample (with ``count``, exactly that many).
+    face_weights
+        A weight per triangle, with ``radius`` (the radius on the heaviest faces): a face's
+        share of the samples follows its weight times its area; none on weight 0.
+    density, rmin, rmax, gamma, invert
+        ``"curvature"`` (the mean curvature: the most curved places take ``rmin``, flat ones
+        ``rmax``), or a picture (an ``(h, w)`` array in [0, 1] or uint8, row 0 at the top)
+        through the mesh's UVs, mapped as ``generate``'s pictures are (dark is dense).
+    uvs
+        Per triangle its corners' UVs, ``(m, 3, 2)``, ``v`` up the picture (OBJ's way); a
+        file's own when ``vertices`` is a path.
 
     Returns
     -------
     The ``(n, 3)`` float64 points; with ``return_faces``, ``(points, face_index, uv)``.
     """
+    if isinstance(vertices, (str, os.PathLike)):
+        if faces is not None:
+            raise ValueError("faces: give a mesh file's path alone, or vertices and faces")
+        read = read_mesh(vertices)
+        vertices, faces = read.vertices, read.faces
+        if uvs is None:
+            uvs = read.uvs
+    if faces is None:
+        raise ValueError("faces is required with a vertex array (or give a mesh file's path)")
     v, f = _mesh(vertices, faces)
     if radius is not None:
         radius = _args.number(radius, "radius")
+    if algorithm is not None and algorithm not in ("dart", "maximal"):
+        raise ValueError(f"algorithm must be dart or maximal on a mesh, got {algorithm!r}")
+    curvature = isinstance(density, str) and density == "curvature"
+    picture_arg = None if density is None or curvature else density
     # The one description of a run, as generate builds it; a surface's k is darts per sample.
-    spec, _ = _args.spec(
-        3, radius_=radius, count=count, seed_=seed, threads=threads,
-        k=_core.DEFAULT_DARTS_PER_SAMPLE if k is None else k,
+    spec, picture = _args.spec(
+        2 if picture_arg is not None else 3, radius_=radius, count=count, seed_=seed,
+        threads=threads, k=_core.DEFAULT_DARTS_PER_SAMPLE if k is None else k,
+        algorithm=algorithm, density_=picture_arg, rmin=rmin, rmax=rmax, gamma=gamma,
+        invert=invert,
     )
+    spec["dim"] = 3
+    surface: _args.SurfaceSpec = {"curvature": curvature}
+    if curvature and (rmin is None or rmax is None):
+        raise ValueError("density='curvature' needs rmin and rmax: the radii where the "
+                         "surface bends most and where it is flat")
+    if picture is not None:
+        surface["picture"] = picture
+        if uvs is not None:
+            surface["uvs"] = np.require(np.asarray(uvs, dtype=np.float64),
+                                        requirements=["C", "A"])
+    if face_weights is not None:
+        surface["face_weights"] = np.require(
+            np.asarray(face_weights, dtype=np.float64).reshape(-1), requirements=["C", "A"])
     radii = None
     if vertex_radii is not None:
         radii = np.require(np.asarray(vertex_radii, dtype=np.float64).reshape(-1),
                            requirements=["C", "A"])
     start = None if initial is None else _args.points(initial, "initial")
-    pts, face, uv, _ = _core.sample_mesh(v, f, spec, radii, start)
+    pts, face, uv, _ = _core.sample_mesh(v, f, spec, radii, start, surface)
     if return_faces:
         return pts, face, uv
     return pts

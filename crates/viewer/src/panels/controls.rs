@@ -146,7 +146,7 @@ impl ControlsPanel {
         ui.horizontal(|ui| {
             ui.add(
                 egui::TextEdit::singleline(&mut self.mesh_path)
-                    .hint_text("mesh.obj / .ply / .stl")
+                    .hint_text("mesh.obj / .ply / .stl / .glb")
                     .desired_width(120.0),
             );
             if ui.button("open mesh").clicked() && !self.mesh_path.is_empty() {
@@ -221,7 +221,7 @@ impl ControlsPanel {
         ui.checkbox(&mut s.invert, "invert (light is dense)");
     }
 
-    /// A file dropped on the window: a GeoJSON or a mesh (OBJ, PLY, STL) becomes the shape, a
+    /// A file dropped on the window: a GeoJSON or a mesh (OBJ, PLY, STL, glTF, GLB) becomes the shape, a
     /// point file (CSV, JSON, .npy) the initial points; a picture becomes the density picture while a picture is
     /// the density, the mask otherwise.
     pub fn dropped_files(&mut self, ctx: &egui::Context, s: &mut Settings) {
@@ -242,7 +242,7 @@ impl ControlsPanel {
             {
                 self.polygon_path = p.clone();
                 s.shape = ShapeChoice::Polygon(p);
-            } else if matches!(ext.as_str(), "obj" | "ply" | "stl") {
+            } else if matches!(ext.as_str(), "obj" | "ply" | "stl" | "gltf" | "glb") {
                 self.mesh_path = p.clone();
                 s.shape = ShapeChoice::Mesh(p);
             } else if matches!(ext.as_str(), "csv" | "npy" | "json" | "txt") {
