@@ -18,15 +18,6 @@ fn run(mesh: &Mesh, spacing: Spacing) -> MeshSampler<'_> {
     MeshSampler::new(mesh, &Params::surface(spacing).with_seed(4)).expect("a sampler")
 }
 
-/// The mean of `1 / r^2` over triangle `t` at its centroid and edge midpoints.
-fn inverse_square(r: &dyn Fn(usize, [f64; 2]) -> f64, t: usize) -> f64 {
-    let at = [[1.0 / 3.0, 1.0 / 3.0], [0.5, 0.0], [0.5, 0.5], [0.0, 0.5]];
-    at.iter()
-        .map(|&uv| 1.0 / (r(t, uv) * r(t, uv)))
-        .sum::<f64>()
-        / at.len() as f64
-}
-
 #[test]
 fn the_mean_curvature_of_a_sphere_is_one_over_its_radius() {
     let m = mesh(sphere(2.0, 60, 120));
@@ -52,7 +43,13 @@ fn curvature_puts_samples_where_the_torus_bends_most() {
         let [a, b, c] = tri[t].map(|i| radii[i as usize]);
         (1.0 - u - v) * a + u * b + v * c
     };
-    let fit = poisson_measure::patch_fit(&m, &set.faces, |t| inverse_square(&r, t), 40).unwrap();
+    let fit = poisson_measure::patch_fit(
+        &m,
+        &set.faces,
+        |t| poisson_measure::inverse_square(&r, t),
+        40,
+    )
+    .unwrap();
     assert!(fit.pearson >= 0.95, "{fit:?}");
 }
 
@@ -74,8 +71,13 @@ fn a_picture_through_the_uvs_sets_the_density() {
         .generate()
         .unwrap();
     let check = picture_radii(&m, luma, uvs.into(), map).unwrap();
-    let fit =
-        poisson_measure::patch_fit(&m, &set.faces, |t| inverse_square(&check, t), 40).unwrap();
+    let fit = poisson_measure::patch_fit(
+        &m,
+        &set.faces,
+        |t| poisson_measure::inverse_square(&check, t),
+        40,
+    )
+    .unwrap();
     assert!(fit.pearson >= 0.95, "{fit:?}");
     // The dark (left) half holds most of the samples.
     let left = set.points.iter().filter(|p| p[0] < 1.0).count();

@@ -38,6 +38,6 @@ pub use cover::{covering_radius_2d, covering_radius_polygon};
 pub use field_stats::FieldStats;
 pub use mesh::{MeshStats, mesh_stats};
 pub use metrics::{Coverage, Periodic, count_close_pairs, coverage, median, min_distance, rho};
-pub use patches::{PatchFit, patch_fit};
+pub use patches::{PatchFit, inverse_square, patch_fit};
 pub use seams::marginal_periodogram;
 pub use stats::{Stats, stats};

@@ -88,6 +88,17 @@ pub fn patch_fit(
     })
 }
 
+/// The density a radius field predicts on triangle `t`: the mean of `1 / r^2` at its
+/// centroid and its edges' midpoints (`r` of the triangle and the barycentric `(u, v)`).
+#[must_use]
+pub fn inverse_square(r: &dyn Fn(usize, [f64; 2]) -> f64, t: usize) -> f64 {
+    let at = [[1.0 / 3.0, 1.0 / 3.0], [0.5, 0.0], [0.5, 0.5], [0.0, 0.5]];
+    at.iter()
+        .map(|&uv| 1.0 / (r(t, uv) * r(t, uv)))
+        .sum::<f64>()
+        / at.len() as f64
+}
+
 /// Pearson's correlation of two equally long lists.
 fn pearson(x: &[f64], y: &[f64]) -> f64 {
     let n = x.len() as f64;

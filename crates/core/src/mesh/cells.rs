@@ -82,7 +82,7 @@ impl Cells {
         if 2 * (self.used + 1) > self.keys.len() {
             self.grow();
         }
-        let c = self.coords(&p).map(|x| x.floor() as i64);
+        let c = self.coords(&p).map(floor);
         let key = Self::key(c);
         let i = self.slot(key);
         if self.keys[i] == EMPTY {
@@ -123,10 +123,10 @@ impl Cells {
         let t = self.coords(p);
         // The margin covers the rounding of `coords` (cell coordinates stay below 2^30).
         let w = reach * self.inv + 1e-6;
-        let lo = t.map(|x| (x - w).floor() as i64);
-        let hi = t.map(|x| (x + w).floor() as i64);
+        let lo = t.map(|x| floor(x - w));
+        let hi = t.map(|x| floor(x + w));
         // The dart's own cell first: it holds the likeliest blocker.
-        let own = t.map(|x| x.floor() as i64);
+        let own = t.map(floor);
         if self.walk(own, p, &mut hit) {
             return true;
         }
@@ -157,6 +157,14 @@ impl Cells {
         }
         false
     }
+}
+
+/// `x.floor() as i64` without the library call (no SSE4.1 rounding instruction is assumed):
+/// the truncation, one less for negative non-integers. Cell coordinates stay below 2^30.
+#[inline]
+fn floor(x: f64) -> i64 {
+    let t = x as i64;
+    if (t as f64) > x { t - 1 } else { t }
 }
 
 #[cfg(test)]

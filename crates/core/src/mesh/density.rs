@@ -70,14 +70,14 @@ pub fn face_radii(mesh: &Mesh, weights: &[f64], r: f64) -> Result<(Vec<f64>, f64
 /// A radius per vertex from the mean curvature ([`Mesh::mean_curvature`]): the value `t` is
 /// `|H|` over its 95th percentile, at most one, and the radius `map.radius(1 - t)`, so the
 /// most curved places take `r_min` and flat ones `r_max` (`map.invert` swaps them), as a
-/// picture's black and white do. The percentile keeps a few spiky vertices from flattening
-/// the rest.
+/// picture's black and white do. `|H|` is averaged over each vertex's neighbours (three
+/// passes) first, and the percentile keeps a few spiky vertices from flattening the rest.
 ///
 /// # Errors
 /// [`RadiusMap::validate`]'s.
 pub fn curvature_radii(mesh: &Mesh, map: &RadiusMap) -> Result<Vec<f64>> {
     map.validate()?;
-    let h = mesh.mean_curvature();
+    let h = smoothed(mesh, &mesh.mean_curvature(), SMOOTHING);
     let mut used: Vec<f64> = h.iter().copied().filter(|&x| x > 0.0).collect();
     used.sort_by(f64::total_cmp);
     let top = used
@@ -88,6 +88,32 @@ pub fn curvature_radii(mesh: &Mesh, map: &RadiusMap) -> Result<Vec<f64>> {
     Ok(h.iter()
         .map(|&x| map.radius(1.0 - (x / top).min(1.0)))
         .collect())
+}
+
+/// Passes of one-ring averaging on the curvature: a scan's vertex-to-vertex noise would
+/// otherwise make the radius change faster than the spacing it sets.
+const SMOOTHING: usize = 3;
+
+/// `values` (one per vertex) averaged `passes` times with each vertex's neighbours along the
+/// live triangles' edges, the vertex itself counted once.
+fn smoothed(mesh: &Mesh, values: &[f64], passes: usize) -> Vec<f64> {
+    let mut v = values.to_vec();
+    for _ in 0..passes {
+        let mut sum = v.clone();
+        let mut count = vec![1.0f64; v.len()];
+        for &t in mesh.live() {
+            let tri = mesh.triangles()[t as usize];
+            for k in 0..3 {
+                let (a, b) = (tri[k] as usize, tri[(k + 1) % 3] as usize);
+                sum[a] += v[b];
+                sum[b] += v[a];
+                count[a] += 1.0;
+                count[b] += 1.0;
+            }
+        }
+        v = sum.iter().zip(&count).map(|(s, c)| s / c).collect();
+    }
+    v
 }
 
 /// A radius on the surface from a picture through the mesh's UVs: the picture's value at the

@@ -37,6 +37,8 @@ const SALT: u64 = 0x6D61_7869_6D61_6C21;
 pub(super) struct Piece {
     slot: u32,
     corners: [[f64; 2]; 3],
+    /// The corners in 3D, by the mesh's arithmetic ([`Samples::point`]).
+    at: [[f64; 3]; 3],
 }
 
 /// What a fill placed, and how.
@@ -64,10 +66,19 @@ impl Samples<'_> {
         self.mesh.point(face, uv[0], uv[1]).unwrap_or([f64::NAN; 3])
     }
 
+    /// A piece of live triangle `slot` with these barycentric corners.
+    fn piece(&self, slot: u32, corners: [[f64; 2]; 3]) -> Piece {
+        Piece {
+            slot,
+            corners,
+            at: corners.map(|c| self.point(slot, c)),
+        }
+    }
+
     /// Whether one sample lies within `r` of every corner of `piece`.
     fn covered(&self, piece: &Piece, r: f64) -> bool {
         let r2 = r * r;
-        let p = piece.corners.map(|c| self.point(piece.slot, c));
+        let p = &piece.at;
         let cells = &*self.cells;
         cells.any_near(&p[0], r, |i, d2| {
             d2 <= r2 && {
@@ -78,8 +89,8 @@ impl Samples<'_> {
     }
 
     /// The longest edge of `piece` in 3D.
-    fn longest(&self, piece: &Piece) -> f64 {
-        let p = piece.corners.map(|c| self.point(piece.slot, c));
+    fn longest(piece: &Piece) -> f64 {
+        let p = &piece.at;
         dist2(&p[0], &p[1])
             .max(dist2(&p[1], &p[2]))
             .max(dist2(&p[2], &p[0]))
@@ -112,20 +123,32 @@ impl Samples<'_> {
                 .collect()
         })
     }
+
+    /// The four children of a piece: its corners' and edges' midpoints.
+    fn split(&self, piece: &Piece) -> [Piece; 4] {
+        let [a, b, c] = piece.corners;
+        let mid = |p: [f64; 2], q: [f64; 2]| [0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])];
+        let (ab, bc, ca) = (mid(a, b), mid(b, c), mid(c, a));
+        let [pa, pb, pc] = piece.at;
+        let (qab, qbc, qca) = (
+            self.point(piece.slot, ab),
+            self.point(piece.slot, bc),
+            self.point(piece.slot, ca),
+        );
+        let slot = piece.slot;
+        [
+            ([a, ab, ca], [pa, qab, qca]),
+            ([ab, b, bc], [qab, pb, qbc]),
+            ([ca, bc, c], [qca, qbc, pc]),
+            ([ab, bc, ca], [qab, qbc, qca]),
+        ]
+        .map(|(corners, at)| Piece { slot, corners, at })
+    }
 }
 
 fn dist2(a: &[f64; 3], b: &[f64; 3]) -> f64 {
     let d = [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
     d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
-}
-
-/// The four children of a piece: its corners' and edges' midpoints.
-fn split(piece: &Piece) -> [Piece; 4] {
-    let [a, b, c] = piece.corners;
-    let mid = |p: [f64; 2], q: [f64; 2]| [0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])];
-    let (ab, bc, ca) = (mid(a, b), mid(b, c), mid(c, a));
-    let slot = piece.slot;
-    [[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]].map(|corners| Piece { slot, corners })
 }
 
 /// Fills every gap of `samples` at radius `r`: on return no point of the surface is farther
@@ -158,19 +181,14 @@ impl Samples<'_> {
         let mut open = Vec::new();
         let mut stack = Vec::new();
         for slot in slots {
-            stack.push(Piece {
-                slot,
-                corners: [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]],
-            });
+            stack.push(self.piece(slot, [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]));
             while let Some(piece) = stack.pop() {
-                if !keep(&piece.corners.map(|c| self.point(piece.slot, c)))
-                    || self.covered(&piece, r)
-                {
+                if !keep(&piece.at) || self.covered(&piece, r) {
                     continue;
                 }
-                if self.longest(&piece) > fine {
+                if Self::longest(&piece) > fine {
                     // Children pushed last-first, so they are visited in order.
-                    stack.extend(split(&piece).into_iter().rev());
+                    stack.extend(self.split(&piece).into_iter().rev());
                 } else {
                     open.push(piece);
                 }
@@ -225,7 +243,7 @@ impl Samples<'_> {
                 }
                 open = samples.open(open, r, threads);
             }
-            let children: Vec<Piece> = open.iter().flat_map(split).collect();
+            let children: Vec<Piece> = open.iter().flat_map(|p| samples.split(p)).collect();
             open = samples.open(children, r, threads);
         }
         Ok(filled)

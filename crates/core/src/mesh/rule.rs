@@ -102,20 +102,34 @@ impl Rule<'_> {
     }
 }
 
-/// Under a surface field, darts land on each triangle in proportion to its area over the
-/// square of the radius at its centroid (the samples it is expected to hold), so every part
-/// of the surface fills alike before the run stops; a face where no sample may lie gets none.
-/// `None` (darts by area) for other rules, whose sets stay as they were.
+/// Under a surface field or vertex radii, darts land on each triangle in proportion to its
+/// area over the square of the radius at its centroid (the samples it is expected to hold),
+/// so every part of the surface fills alike before the run stops (by area, the dense parts
+/// were still filling when the sparse ones had saturated); a face where no sample may lie
+/// gets none. `None` (darts by area) for one radius and for fields of the position.
 pub(super) fn dart_weights(mesh: &Mesh, rule: &Rule) -> Result<Option<Alias>> {
-    let Rule::Field(Field::Surface(f, ..), ..) = rule else {
-        return Ok(None);
+    let centre = |t: usize| -> f64 {
+        match rule {
+            Rule::Field(Field::Surface(f, ..), ..) => f(t, [1.0 / 3.0, 1.0 / 3.0]),
+            Rule::Field(Field::Vertex(values), ..) => {
+                mesh.triangles()[t]
+                    .iter()
+                    .map(|&i| values[i as usize])
+                    .sum::<f64>()
+                    / 3.0
+            }
+            _ => f64::NAN,
+        }
     };
+    if !matches!(rule, Rule::Field(Field::Surface(..) | Field::Vertex(_), ..)) {
+        return Ok(None);
+    }
     let weights: Vec<f64> = mesh
         .live_areas()
         .iter()
         .zip(mesh.live())
         .map(|(a, &t)| {
-            let r = f(t as usize, [1.0 / 3.0, 1.0 / 3.0]);
+            let r = centre(t as usize);
             if r.is_finite() && r > 0.0 {
                 a / (r * r)
             } else {
