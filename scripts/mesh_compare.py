@@ -72,7 +72,8 @@ def trimesh_sample(mesh, n):
 
 
 def judge(mesh, points, probes):
-    """count, rho and the largest gap over the set's own closest pair, by `stats --mesh`."""
+    """count, rho and the largest gap over the set's own closest pair r, by `stats --mesh`
+    (no pair is under r by r's definition, so that column would say nothing)."""
     with tempfile.TemporaryDirectory() as d:
         f = os.path.join(d, "p.npy")
         np.save(f, np.ascontiguousarray(points, dtype=np.float64))
@@ -85,7 +86,7 @@ def judge(mesh, points, probes):
                                "--probes", str(probes), "--json"], check=True,
                               capture_output=True, text=True)
         st = json.loads(done.stdout)
-    return st["count"], st["rho"], st["largest_gap"] / r, st["pairs_closer_than_radius"]
+    return st["count"], st["rho"], st["largest_gap"] / r
 
 
 def main():
@@ -101,9 +102,9 @@ def main():
     for p in a.peers.split(","):
         if p:
             tools[p] = peers[p]
-    print("| mesh | N | tool | count | rho | largest gap / r | pairs under r | time (s, median) "
+    print("| mesh | N | tool | count | rho | largest gap / r | time (s, median) "
           "| time / ours (dart) |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as d:
         out = os.path.join(d, "o.npy")
         for mesh in a.mesh:
@@ -120,10 +121,10 @@ def main():
                         sets[name] = pts
                 base = statistics.median(times["ours (dart)"])
                 for name in tools:
-                    count, rho, gap, pairs = judge(mesh, sets[name], a.probes)
+                    count, rho, gap = judge(mesh, sets[name], a.probes)
                     t = statistics.median(times[name])
                     print(f"| {Path(mesh).name} | {n} | {name} | {count} | {rho:.4f} | "
-                          f"{gap:.3f} | {pairs} | {t:.3f} | {t / base:.2f} |", flush=True)
+                          f"{gap:.3f} | {t:.3f} | {t / base:.2f} |", flush=True)
     return 0
 
 

@@ -7,6 +7,7 @@ use common::{fails_cleanly, run, stderr, text, tmp};
 use std::path::Path;
 
 const BUNNY: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/meshes/bunny.obj");
+const RAMP: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/images/ramp.png");
 
 fn ok(args: &[&str]) -> std::process::Output {
     let o = run(args);
@@ -234,4 +235,107 @@ fn render_draws_a_set_on_its_mesh() {
         "--spectrum",
         &spec,
     );
+}
+
+#[test]
+fn new_formats_and_modes_fail_as_one_line_naming_the_file() {
+    let out = tmp("never2.csv");
+    let o = out.to_str().expect("utf-8");
+    let gltf = tmp("lost.gltf");
+    std::fs::write(
+        &gltf,
+        r#"{"asset":{"version":"2.0"},"buffers":[{"uri":"lost.bin","byteLength":36}],
+        "bufferViews":[{"buffer":0,"byteLength":36}],"accessors":[{"bufferView":0,
+        "componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
+        "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],
+        "scenes":[{"nodes":[0]}],"scene":0}"#,
+    )
+    .expect("write");
+    // Two ASCII PLY files of three vertices: a strip reaching vertex 7, and a header that
+    // declares one face where the body holds two.
+    let ply = |name: &str, element: &str, list: &str, body: &str| {
+        let path = tmp(name);
+        let text = format!(
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n\
+             property float z\nelement {element} 1\nproperty list {list} vertex_indices\n\
+             end_header\n0 0 0\n1 0 0\n0 1 0\n{body}"
+        );
+        std::fs::write(&path, text).expect("write");
+        path
+    };
+    let strip = ply("strip.ply", "tristrips", "int int", "3 0 1 7\n");
+    let long = ply("long.ply", "face", "uchar int", "3 0 1 2\n3 0 2 1\n");
+    for (mesh, want) in [
+        (&gltf, "lost.bin cannot be read"),
+        (&strip, "tristrip 0 uses vertex 7"),
+        (&long, "its header declares"),
+    ] {
+        let mesh = mesh.to_str().expect("utf-8");
+        let args = ["generate", "--mesh", mesh, "--radius", "0.1", "--out", o];
+        fails_cleanly(&args, want, &out);
+        fails_cleanly(&args, &format!("--mesh {mesh}"), &out);
+    }
+    let weights = tmp("w.txt");
+    std::fs::write(&weights, "1 2 3").expect("write");
+    let w = weights.to_str().expect("utf-8");
+    for (extra, want) in [
+        (
+            &["--radius", "0.1", "--algorithm", "phases"][..],
+            "--algorithm phases",
+        ),
+        (
+            &["--density", RAMP, "--rmin", "0.01", "--rmax", "0.02"][..],
+            "UVs",
+        ),
+        (
+            &["--radius", "0.1", "--face-weights", w][..],
+            "--face-weights",
+        ),
+        (&["--face-weights", w][..], "--radius"),
+    ] {
+        let mut args = vec!["generate", "--mesh", BUNNY, "--out", o];
+        args.extend_from_slice(extra);
+        fails_cleanly(&args, want, &out);
+    }
+}
+
+#[test]
+fn a_maximal_count_on_a_mesh_is_exact_and_thread_free() {
+    let one = tmp("max1.csv");
+    let two = tmp("max2.csv");
+    for (out, threads) in [(&one, "1"), (&two, "2")] {
+        ok(&[
+            "generate",
+            "--mesh",
+            BUNNY,
+            "--count",
+            "3000",
+            "--algorithm",
+            "maximal",
+            "--threads",
+            threads,
+            "--with-faces",
+            "--out",
+            out.to_str().expect("utf-8"),
+        ]);
+    }
+    let read = |p: &Path| std::fs::read_to_string(p).expect("the set");
+    let a = read(&one);
+    assert_eq!(a, read(&two));
+    assert_eq!(a.lines().count(), 3001);
+    let curved = tmp("curved.csv");
+    ok(&[
+        "generate",
+        "--mesh",
+        BUNNY,
+        "--density",
+        "curvature",
+        "--rmin",
+        "0.01",
+        "--rmax",
+        "0.04",
+        "--out",
+        curved.to_str().expect("utf-8"),
+    ]);
+    assert!(read(&curved).lines().count() > 100);
 }
