@@ -544,3 +544,40 @@ fn the_set_relaxes_on_screen() {
     let m = h.state().message.clone().unwrap_or_default();
     assert!(m.contains("must be a box to relax"), "{m:?}");
 }
+
+#[test]
+fn a_mesh_takes_the_curvature_the_maximal_fill_and_refuses_a_picture_without_uvs() {
+    let Some(mut h) = harness(Settings {
+        shape: ShapeChoice::Mesh("bunny".into()),
+        density: DensityChoice::Curvature,
+        r_min: 0.02,
+        r_max: 0.06,
+        ..Settings::default()
+    }) else {
+        return;
+    };
+    wait_for_set(&mut h, 1);
+    let curved = h.state().current.clone().expect("a set");
+    assert_eq!(curved.set.dim, 3);
+    assert!(curved.set.len() > 500, "{}", curved.set.len());
+    assert!(curved.rho.is_none(), "a field's set has no one rho");
+    // The maximal fill at one radius: no probe of the surface farther than r from a sample.
+    h.state_mut().settings.density = DensityChoice::None;
+    h.state_mut().settings.radius = 0.05;
+    h.state_mut().settings.algorithm = "maximal".into();
+    wait_for_set(&mut h, 2);
+    let full = h.state().current.clone().expect("a set");
+    assert!(full.min_distance.expect("measured") >= 0.05);
+    assert_eq!(full.coverage.expect("measured").0, 0.0);
+    // The built-in bunny has no UVs: a picture density says so.
+    h.state_mut().settings.density = DensityChoice::Image("ramp".into());
+    for _ in 0..50 {
+        h.step();
+        if h.state().message.is_some() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let msg = h.state().message.clone().expect("a message");
+    assert!(msg.contains("UVs"), "{msg}");
+}

@@ -43,6 +43,12 @@ pub enum ViewerError {
         /// The name asked for.
         name: String,
     },
+    /// A picture density on a mesh whose file gives no UVs.
+    #[error(
+        "a picture on a mesh follows its UVs, and this mesh has none (OBJ vt, PLY s/t, glTF \
+         TEXCOORD_0): choose the curvature or a gradient"
+    )]
+    NoUvs,
     /// A mask whose format cannot be guessed.
     #[error("mask: {0}")]
     MaskFormat(#[source] std::io::Error),

@@ -29,8 +29,11 @@ pub enum DensityChoice {
     Gradient,
     /// A built-in picture by name (`assets/images/`).
     Image(String),
-    /// A picture loaded from a file (typed, or dropped on the window).
+    /// A picture loaded from a file (typed, or dropped on the window). On a mesh it follows
+    /// the mesh's UVs.
     ImageFile(String),
+    /// The mean curvature of a mesh: dense where the surface bends most (meshes only).
+    Curvature,
 }
 
 /// Everything a user sets.

@@ -5,10 +5,13 @@
 use crate::error::ViewerError;
 use crate::generated::Generated;
 use poisson_core::Algorithm;
-use poisson_core::mesh::{Mesh, MeshSampler};
-use poisson_core::{Params, PointSet};
+use poisson_core::field::RadiusMap;
+use poisson_core::field::{Density, DensitySource};
+use poisson_core::mesh::{Mesh, MeshSampler, curvature_radii, picture_radii};
+use poisson_core::{Params, PointSet, Spacing};
 use poisson_gpu::render::surface::{Camera, SurfaceOptions, SurfaceRenderer};
 use poisson_gpu::{Gpu, Theme};
+use poisson_io::MeshFile;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
@@ -21,28 +24,42 @@ pub const BUNNY: &[u8] = include_bytes!("../../../assets/meshes/bunny.obj");
 ///
 /// # Errors
 /// A file that cannot be read, or is not a mesh.
-pub fn mesh(name: &str) -> Result<Mesh, ViewerError> {
+pub fn mesh(name: &str) -> Result<MeshFile, ViewerError> {
     if name == "bunny" {
-        return Ok(poisson_io::read_mesh(BUNNY, "bunny.obj")?);
+        return Ok(poisson_io::read_mesh_file(BUNNY, "bunny.obj")?);
     }
     let bytes = std::fs::read(name).map_err(|source| ViewerError::Read {
         what: "mesh",
         path: name.to_string(),
         source,
     })?;
-    Ok(poisson_io::read_mesh(&bytes, name)?)
+    Ok(poisson_io::read_mesh_file(&bytes, name)?)
 }
 
-/// One run on `mesh`'s surface with the spacing, seed, k (darts per sample placed) and
-/// algorithm (maximal, or dart throwing for any other) of `params`.
+/// What a run on a mesh needs besides its `Params`: the mesh, its UVs (a picture density
+/// follows them), and the curvature's radius map when the density is the curvature.
+#[derive(Clone)]
+pub struct SurfaceJob {
+    /// The mesh.
+    pub mesh: Arc<Mesh>,
+    /// Per triangle, its corners' UVs, when the file has them.
+    pub uvs: Option<Arc<[[[f64; 2]; 3]]>>,
+    /// The radii at the most and least curved places, for the curvature density.
+    pub curvature: Option<RadiusMap>,
+}
+
+/// One run on the job's surface with the spacing, seed, k (darts per sample placed) and
+/// algorithm (maximal, or dart throwing for any other) of `params`; the curvature density
+/// from the job, a picture density through the mesh's UVs.
 ///
 /// # Errors
-/// Core errors and cancellation.
+/// Core errors and cancellation; a picture density on a mesh without UVs.
 pub fn generate(
     params: &Params,
-    mesh: &Arc<Mesh>,
+    job: &SurfaceJob,
     cancel: &AtomicBool,
 ) -> Result<Generated, ViewerError> {
+    let mesh = &job.mesh;
     let t = Instant::now();
     // A surface throws darts, or fills every gap with the maximal algorithm; the others
     // (the GPU's phases among them) have no surface form, and mean darts here.
@@ -50,17 +67,28 @@ pub fn generate(
         Algorithm::Maximal => Algorithm::Maximal,
         _ => Algorithm::Dart,
     };
-    let params = params.clone().with_threads(0).with_algorithm(algorithm);
-    let set = MeshSampler::new(mesh, &params)?
-        .with_cancel(cancel)
-        .generate()?;
+    let mut run = params.clone().with_threads(0).with_algorithm(algorithm);
+    if let Some(map) = &job.curvature {
+        run = run.with_spacing(Spacing::VertexRadii(curvature_radii(mesh, map)?));
+    }
+    let mut sampler = MeshSampler::new(mesh, &run)?;
+    if let Some(Density {
+        source: DensitySource::Image(luma),
+        map,
+    }) = params.density()
+    {
+        let Some(uvs) = &job.uvs else {
+            return Err(ViewerError::NoUvs);
+        };
+        let field = picture_radii(mesh, Arc::clone(luma), Arc::clone(uvs), *map)?;
+        sampler = sampler.with_surface_field(field, map.r_min, map.r_max);
+    }
+    let set = sampler.with_cancel(cancel).generate()?;
     let secs = t.elapsed().as_secs_f64();
     let n = set.points.len();
     let points = PointSet::new(3, set.points.into_iter().flatten().collect())?;
     Ok(Generated {
-        rho: params
-            .density()
-            .is_none()
+        rho: (params.density().is_none() && job.curvature.is_none())
             .then(|| poisson_measure::rho(set.achieved.radius, n, mesh.area(), 2))
             .flatten(),
         set: points,

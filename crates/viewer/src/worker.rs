@@ -4,7 +4,7 @@ use crate::error::ViewerError;
 pub use crate::generated::{Generated, Measured};
 use crate::mask::Mask;
 use crate::settings::{DensityChoice, Settings, ShapeChoice};
-use poisson_core::mesh::Mesh;
+use crate::surface::SurfaceJob;
 use poisson_core::{
     Algorithm, Params, PointSet, Polygon, Sampler, Shape, ShapeKind, Spacing, field::Density,
     field::DensitySource, field::RadiusMap,
@@ -35,7 +35,8 @@ pub const PICTURES: [(&str, &[u8]); 3] = [
 /// A picture that cannot be read or decoded, and bad radii or gamma.
 pub fn density(s: &Settings) -> Result<Option<Density>, ViewerError> {
     let source = match &s.density {
-        DensityChoice::None => return Ok(None),
+        // The curvature is the mesh's: `mesh_of` carries it.
+        DensityChoice::None | DensityChoice::Curvature => return Ok(None),
         DensityChoice::Gradient => DensitySource::Gradient { axis: 0 },
         DensityChoice::Image(name) => {
             let bytes = PICTURES
@@ -55,6 +56,14 @@ pub fn density(s: &Settings) -> Result<Option<Density>, ViewerError> {
             DensitySource::Image(Arc::new(luma))
         }
     };
+    Ok(Some(Density {
+        source,
+        map: radius_map(s)?,
+    }))
+}
+
+/// The settings' radius map: r min and r max (either order), gamma and invert.
+fn radius_map(s: &Settings) -> Result<RadiusMap, ViewerError> {
     let map = RadiusMap {
         r_min: s.r_min.min(s.r_max),
         r_max: s.r_max.max(s.r_min),
@@ -62,7 +71,7 @@ pub fn density(s: &Settings) -> Result<Option<Density>, ViewerError> {
         invert: s.invert,
     };
     map.validate()?;
-    Ok(Some(Density { source, map }))
+    Ok(map)
 }
 
 /// The built-in polygon (`assets/polygons/outline.geojson`, inside the unit square).
@@ -163,9 +172,9 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), ViewerError> {
     // A picture or a mask is 2D; else the initial points' dimension; a surface run's set is
     // 3D (it reads the spacing, seed and k); a polygon is 2D.
     let dim = match (&initial, &s.shape) {
+        (_, ShapeChoice::Mesh(_)) => 3,
         _ if picture || mask.is_some() => 2,
         (Some(set), _) => set.dim,
-        (None, ShapeChoice::Mesh(_)) => 3,
         (None, ShapeChoice::Polygon(_)) => 2,
         (None, _) => s.dim,
     };
@@ -181,13 +190,24 @@ pub fn plan(s: &Settings) -> Result<(Params, Option<Arc<Mask>>), ViewerError> {
     Ok((params, mask))
 }
 
-/// The mesh of the settings' shape, `None` unless it is a mesh.
+/// The mesh job of the settings' shape, `None` unless it is a mesh.
 ///
 /// # Errors
-/// A mesh file that cannot be read or is not a mesh.
-pub fn mesh_of(s: &Settings) -> Result<Option<Arc<Mesh>>, ViewerError> {
+/// A mesh file that cannot be read or is not a mesh; a bad radius map for the curvature.
+pub fn mesh_of(s: &Settings) -> Result<Option<SurfaceJob>, ViewerError> {
     match &s.shape {
-        ShapeChoice::Mesh(name) => Ok(Some(Arc::new(crate::surface::mesh(name)?))),
+        ShapeChoice::Mesh(name) => {
+            let file = crate::surface::mesh(name)?;
+            let curvature = match s.density {
+                DensityChoice::Curvature => Some(radius_map(s)?),
+                _ => None,
+            };
+            Ok(Some(SurfaceJob {
+                mesh: Arc::new(file.mesh),
+                uvs: file.uvs.map(Into::into),
+                curvature,
+            }))
+        }
         _ => Ok(None),
     }
 }
@@ -360,7 +380,7 @@ impl Worker {
         ctx: &egui::Context,
         params: Params,
         mask: Option<Arc<Mask>>,
-        mesh: Option<Arc<Mesh>>,
+        mesh: Option<SurfaceJob>,
         device: Device,
     ) {
         if let Some(c) = self.cancel.take() {
@@ -388,7 +408,7 @@ impl Worker {
                 .filter(|_| !cancel.load(Ordering::Relaxed))
                 .map(|g| match &mesh {
                     Some(m) => {
-                        let (min_distance, coverage) = crate::surface::measure(&g, m);
+                        let (min_distance, coverage) = crate::surface::measure(&g, &m.mesh);
                         Measured {
                             min_distance,
                             coverage,

@@ -7,10 +7,10 @@ use crate::achieved::Achieved;
 pub struct MeshSamples {
     /// The samples: the initial points first, then the rest in the order they were placed.
     pub points: Vec<[f64; 3]>,
-    /// Each sample's triangle, an index into [`Mesh::triangles`].
+    /// Each sample's triangle, an index into [`Mesh::triangles`](super::Mesh::triangles).
     pub faces: Vec<u32>,
     /// Each sample's barycentric `(u, v)`: the sample is `a + u (b - a) + v (c - a)` for its
-    /// triangle `[a, b, c]` ([`Mesh::point`]).
+    /// triangle `[a, b, c]` ([`Mesh::point`](super::Mesh::point)).
     pub barycentric: Vec<[f64; 2]>,
     /// What the run achieved ([`Achieved`]): the radius (the one given, a field's smallest,
     /// or the radius a count was reached at), the same on each of the 3 axes, and the runs

@@ -178,6 +178,7 @@ impl ControlsPanel {
                 DensityChoice::Gradient => "gradient".to_string(),
                 DensityChoice::Image(n) => format!("picture: {n}"),
                 DensityChoice::ImageFile(p) => format!("file: {p}"),
+                DensityChoice::Curvature => "curvature (mesh)".to_string(),
             })
             .show_ui(ui, |ui| {
                 ui.selectable_value(&mut s.density, DensityChoice::None, "none");
@@ -189,6 +190,7 @@ impl ControlsPanel {
                         format!("picture: {name}"),
                     );
                 }
+                ui.selectable_value(&mut s.density, DensityChoice::Curvature, "curvature (mesh)");
             });
         ui.horizontal(|ui| {
             ui.add(
