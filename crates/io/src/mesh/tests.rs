@@ -373,7 +373,14 @@ fn broken_meshes_of_the_new_kinds_are_refused_by_name() {
         "scenes":[{"nodes":[0]}],"scene":0}"#;
     let mut long_ply = grid_ply_quads();
     long_ply.extend([0u8; 5]);
-    let cases: [(&str, &[u8], &str); 4] = [
+    let draco = br#"{"asset":{"version":"2.0"},"extensionsUsed":["KHR_draco_mesh_compression"],
+        "extensionsRequired":["KHR_draco_mesh_compression"],"meshes":[],"scenes":[{"nodes":[]}]}"#;
+    let cases: [(&str, &[u8], &str); 5] = [
+        (
+            "d.gltf",
+            draco,
+            "KHR_draco_mesh_compression\": Unsupported extension",
+        ),
         ("s.ply", &out_of_range, "s.ply: tristrip 0 uses vertex 99"),
         ("g.glb", &short_glb, "g.glb: is not a valid glTF"),
         (
