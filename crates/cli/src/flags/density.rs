@@ -4,7 +4,7 @@
 use super::names::message;
 use anyhow::anyhow;
 use clap::Args;
-use poisson_core::{field::Density, field::DensitySource, field::RadiusMap};
+use poisson_core::{field::Density, field::DensitySource, field::Luma, field::RadiusMap};
 use std::sync::Arc;
 
 /// The density options, shared by the commands that sample or measure.
@@ -44,18 +44,7 @@ impl DensityArgs {
         let Some(spec) = &self.density else {
             return Ok(None);
         };
-        let (Some(r_min), Some(r_max)) = (self.rmin, self.rmax) else {
-            return Err(anyhow!(
-                "--density needs --rmin and --rmax: the radii where the field is 0 and 1"
-            ));
-        };
-        let map = RadiusMap {
-            r_min,
-            r_max,
-            gamma: self.gamma,
-            invert: self.invert,
-        };
-        map.validate().map_err(|e| anyhow!(message(&e)))?;
+        let map = self.map()?;
         let source = if let Some(rest) = spec.strip_prefix("gradient") {
             let axis = match rest.strip_prefix(':') {
                 None if rest.is_empty() => 0,
@@ -76,14 +65,42 @@ impl DensityArgs {
                     "--density {spec:?}: a picture sets the density in 2D only, got --dim {dim}"
                 ));
             }
-            let bytes = std::fs::read(spec)
-                .map_err(|e| anyhow!("--density {spec:?}: cannot read the picture: {e}"))?;
-            let luma =
-                poisson_io::read_picture(&bytes).map_err(|e| anyhow!("--density {spec:?}: {e}"))?;
-            DensitySource::Image(Arc::new(luma))
+            DensitySource::Image(Arc::new(picture(spec)?))
         };
         Ok(Some(Density { source, map }))
     }
+}
+
+impl DensityArgs {
+    /// The radius map of --rmin, --rmax, --gamma and --invert (with --density).
+    ///
+    /// # Errors
+    /// A missing --rmin or --rmax, and the map's errors, each naming its flag.
+    pub fn map(&self) -> anyhow::Result<RadiusMap> {
+        let (Some(r_min), Some(r_max)) = (self.rmin, self.rmax) else {
+            return Err(anyhow!(
+                "--density needs --rmin and --rmax: the radii where the field is 0 and 1"
+            ));
+        };
+        let map = RadiusMap {
+            r_min,
+            r_max,
+            gamma: self.gamma,
+            invert: self.invert,
+        };
+        map.validate().map_err(|e| anyhow!(message(&e)))?;
+        Ok(map)
+    }
+}
+
+/// The picture of `--density FILE`.
+///
+/// # Errors
+/// An unreadable or undecodable file, naming --density and the file.
+pub fn picture(spec: &str) -> anyhow::Result<Luma> {
+    let bytes = std::fs::read(spec)
+        .map_err(|e| anyhow!("--density {spec:?}: cannot read the picture: {e}"))?;
+    poisson_io::read_picture(&bytes).map_err(|e| anyhow!("--density {spec:?}: {e}"))
 }
 
 fn bad_gradient(spec: &str) -> anyhow::Error {

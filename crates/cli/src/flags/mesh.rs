@@ -68,15 +68,7 @@ fn surface_density(
     if spec.starts_with("gradient") {
         return Ok(None);
     }
-    let (Some(r_min), Some(r_max)) = (a.field.rmin, a.field.rmax) else {
-        bail!("--density needs --rmin and --rmax: the radii where the field is 0 and 1");
-    };
-    let map = RadiusMap {
-        r_min,
-        r_max,
-        gamma: a.field.gamma,
-        invert: a.field.invert,
-    };
+    let map = a.field.map()?;
     if spec == "curvature" {
         return Ok(Some(SurfaceDensity::Curvature(map)));
     }
@@ -86,10 +78,10 @@ fn surface_density(
              has none (OBJ vt, PLY s/t, glTF TEXCOORD_0); use --density curvature or gradient"
         );
     }
-    let bytes = std::fs::read(spec)
-        .map_err(|e| anyhow!("--density {spec:?}: cannot read the picture: {e}"))?;
-    let luma = poisson_io::read_picture(&bytes).map_err(|e| anyhow!("--density {spec:?}: {e}"))?;
-    Ok(Some(SurfaceDensity::Picture(Arc::new(luma), map)))
+    Ok(Some(SurfaceDensity::Picture(
+        Arc::new(super::density::picture(spec)?),
+        map,
+    )))
 }
 
 /// The sampler of `mesh` that the sampling flags ask for.

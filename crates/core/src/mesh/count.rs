@@ -23,10 +23,8 @@ pub(super) fn counted(
     n: usize,
     run: impl Fn(f64) -> Result<MeshSamples>,
 ) -> Result<MeshSamples> {
-    check_count(s, n)?;
     // Dart throwing near saturation reaches rho ~ 0.75 of the hexagonal spacing.
-    let hex = (2.0 * s.mesh.area() / (3f64.sqrt() * n as f64)).sqrt();
-    let mut r = 0.75 * hex;
+    let mut r = 0.75 * hexagonal(s, n)?;
     let mut best: Option<MeshSamples> = None;
     let mut runs = 0;
     for _ in 0..24 {
@@ -72,10 +70,8 @@ pub(super) fn counted_maximal(
     n: usize,
     run: impl Fn(f64) -> Result<MeshSamples>,
 ) -> Result<MeshSamples> {
-    check_count(s, n)?;
     // A maximal set on a surface reaches rho ~ 0.78 of the hexagonal spacing.
-    let hex = (2.0 * s.mesh.area() / (3f64.sqrt() * n as f64)).sqrt();
-    let mut r = 0.78 * hex;
+    let mut r = 0.78 * hexagonal(s, n)?;
     for runs in 1..=MAXIMAL_RUNS {
         let mut set = run(r)?;
         let got = set.points.len();
@@ -106,13 +102,14 @@ pub(super) fn counted_maximal(
     ))
 }
 
-/// A count must exceed the initial points.
-fn check_count(s: &Search<'_>, n: usize) -> Result<()> {
+/// The hexagonal spacing of `n` samples on the mesh's area, where a count's search starts;
+/// a count must exceed the initial points.
+fn hexagonal(s: &Search<'_>, n: usize) -> Result<f64> {
     if n <= s.initial {
         return Err(Error::parameter_error(
             "count",
             format!("must exceed the {} initial points, got {n}", s.initial),
         ));
     }
-    Ok(())
+    Ok((2.0 * s.mesh.area() / (3f64.sqrt() * n as f64)).sqrt())
 }

@@ -49,7 +49,11 @@ pub(super) fn adjust(
     let mut barycentric = std::mem::take(&mut set.barycentric);
     let mut count = set.points.len();
     let mut rng = Rng::new(chunk_seed(seed ^ SALT, 0));
-    let all: Vec<u32> = (0..mesh.live().len() as u32).collect();
+    // Every live triangle, where the index was not built (a mesh of a few huge triangles).
+    let all: Vec<u32> = match index {
+        Some(_) => Vec::new(),
+        None => (0..mesh.live().len() as u32).collect(),
+    };
     let hole2 = (HOLE * r) * (HOLE * r);
     for attempt in 0..attempts {
         if count == n || count <= fixed {

@@ -108,22 +108,18 @@ impl Rule<'_> {
 /// were still filling when the sparse ones had saturated); a face where no sample may lie
 /// gets none. `None` (darts by area) for one radius and for fields of the position.
 pub(super) fn dart_weights(mesh: &Mesh, rule: &Rule) -> Result<Option<Alias>> {
-    let centre = |t: usize| -> f64 {
-        match rule {
-            Rule::Field(Field::Surface(f, ..), ..) => f(t, [1.0 / 3.0, 1.0 / 3.0]),
-            Rule::Field(Field::Vertex(values), ..) => {
-                mesh.triangles()[t]
-                    .iter()
-                    .map(|&i| values[i as usize])
-                    .sum::<f64>()
-                    / 3.0
-            }
-            _ => f64::NAN,
-        }
+    // The radius at each triangle's centroid, for the fields that have one to give.
+    let centre: Box<dyn Fn(usize) -> f64 + '_> = match rule {
+        Rule::Field(Field::Surface(f, ..), ..) => Box::new(|t| f(t, [1.0 / 3.0, 1.0 / 3.0])),
+        Rule::Field(Field::Vertex(values), ..) => Box::new(|t| {
+            mesh.triangles()[t]
+                .iter()
+                .map(|&i| values[i as usize])
+                .sum::<f64>()
+                / 3.0
+        }),
+        _ => return Ok(None),
     };
-    if !matches!(rule, Rule::Field(Field::Surface(..) | Field::Vertex(_), ..)) {
-        return Ok(None);
-    }
     let weights: Vec<f64> = mesh
         .live_areas()
         .iter()

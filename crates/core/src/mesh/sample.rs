@@ -14,7 +14,7 @@
 use super::cells::Cells;
 use super::maximal;
 pub use super::rule::SurfaceFn;
-pub(super) use super::rule::{Dart, Field, Rule, dart_weights};
+use super::rule::{Dart, Field, Rule, dart_weights};
 use super::seed::chunk_seed;
 pub use super::set::MeshSamples;
 use crate::achieved::Achieved;
@@ -47,17 +47,17 @@ const ON_SURFACE: f64 = 1e-9;
 /// when `|p - q| < max(r(p), r(q))`.
 #[derive(Clone)]
 pub struct MeshSampler<'m> {
-    pub(super) mesh: &'m Mesh,
-    pub(super) spacing: Spacing,
-    pub(super) field: Option<Field>,
-    pub(super) seed: u64,
-    pub(super) k: usize,
-    pub(super) threads: usize,
-    pub(super) initial: Vec<[f64; 3]>,
-    pub(super) budget: u64,
-    pub(super) cancel: Option<&'m AtomicBool>,
+    mesh: &'m Mesh,
+    spacing: Spacing,
+    field: Option<Field>,
+    seed: u64,
+    k: usize,
+    threads: usize,
+    initial: Vec<[f64; 3]>,
+    budget: u64,
+    cancel: Option<&'m AtomicBool>,
     /// Fill every gap ([`Algorithm::Maximal`]).
-    pub(super) maximal: bool,
+    maximal: bool,
 }
 
 impl core::fmt::Debug for MeshSampler<'_> {
@@ -250,7 +250,7 @@ impl<'m> MeshSampler<'m> {
     }
 
     /// One run under `rule`.
-    pub(super) fn run(&self, rule: &Rule) -> Result<MeshSamples> {
+    fn run(&self, rule: &Rule) -> Result<MeshSamples> {
         let mesh = self.mesh;
         let (r_min, reach) = rule.range();
         self.check_scale(r_min, reach)?;

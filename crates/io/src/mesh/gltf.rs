@@ -9,7 +9,7 @@
 //! have no area and are skipped. `TEXCOORD_0` gives the UVs when every primitive has it,
 //! turned to OBJ's convention (`v` up the picture: `1 - v`).
 
-use super::{Soup, parse};
+use super::{Soup, fan, parse, strip};
 use gltf::mesh::Mode;
 use gltf::{Document, Node};
 use poisson_core::Result;
@@ -251,28 +251,13 @@ impl Reading<'_> {
     }
 }
 
-/// A primitive's triangles from its corner list, offset by `base`.
+/// A primitive's triangles from its corner list, offset by `base`: strips and fans as the
+/// other readers take them ([`strip`], [`fan`]), lists three corners at a time.
 fn triangles(mode: Mode, corners: &[u32], base: u32, out: &mut Vec<[u32; 3]>) {
-    let c = |i: usize| corners[i] + base;
+    let corners: Vec<u32> = corners.iter().map(|&c| c + base).collect();
     match mode {
-        Mode::TriangleStrip => {
-            for i in 0..corners.len().saturating_sub(2) {
-                out.push(if i % 2 == 0 {
-                    [c(i), c(i + 1), c(i + 2)]
-                } else {
-                    [c(i + 1), c(i), c(i + 2)]
-                });
-            }
-        }
-        Mode::TriangleFan => {
-            for i in 1..corners.len().saturating_sub(1) {
-                out.push([c(0), c(i), c(i + 1)]);
-            }
-        }
-        _ => {
-            for i in (0..corners.len() / 3).map(|t| 3 * t) {
-                out.push([c(i), c(i + 1), c(i + 2)]);
-            }
-        }
+        Mode::TriangleStrip => strip(&corners, out),
+        Mode::TriangleFan => fan(&corners, out),
+        _ => out.extend(corners.chunks_exact(3).map(|t| [t[0], t[1], t[2]])),
     }
 }

@@ -145,6 +145,16 @@ fn fan(corners: &[u32], out: &mut Vec<[u32; 3]>) {
     }
 }
 
+/// The triangles of one strip (PLY's between `-1` restarts, glTF's `TRIANGLE_STRIP`):
+/// corners `i, i + 1, i + 2`, the first two swapped for odd `i` so every triangle keeps the
+/// strip's winding.
+fn strip(corners: &[u32], out: &mut Vec<[u32; 3]>) {
+    for (i, w) in corners.windows(3).enumerate() {
+        let [a, b, c] = [w[0], w[1], w[2]];
+        out.push(if i % 2 == 0 { [a, b, c] } else { [b, a, c] });
+    }
+}
+
 fn obj(bytes: &[u8]) -> Result<Soup> {
     let options = tobj::LoadOptions {
         triangulate: true,

@@ -10,7 +10,7 @@
 //! degenerate triangles (a repeated corner, used to join strips) stay in the numbering and
 //! have no area, so they are never sampled.
 
-use super::{Soup, fan, parse};
+use super::{Soup, fan, parse, strip};
 use ply_rs_bw::parser::{Parser, Reader};
 use ply_rs_bw::ply::{DefaultElement, Encoding, Property};
 use poisson_core::Result;
@@ -52,15 +52,7 @@ pub(crate) fn read(bytes: &[u8]) -> Result<Soup> {
     let mut triangles = Vec::new();
     let mut corners = Vec::new();
     for (f, face) in payload.get("face").unwrap_or(&empty).iter().enumerate() {
-        let list = face
-            .get("vertex_indices")
-            .or_else(|| face.get("vertex_index"));
-        corners.clear();
-        if !indices(list, &mut corners) {
-            return Err(parse(format!(
-                "face {f} has no integer list vertex_indices"
-            )));
-        }
+        list_of(face, "face", f, &mut corners)?;
         if let Some(&c) = corners.iter().find(|&&c| c < 0 || c as usize >= count) {
             return Err(parse(format!(
                 "face {f} uses vertex {c}, but there are {count} vertices"
@@ -69,21 +61,13 @@ pub(crate) fn read(bytes: &[u8]) -> Result<Soup> {
         let as_u32: Vec<u32> = corners.iter().map(|&c| c as u32).collect();
         fan(&as_u32, &mut triangles);
     }
-    for (s, strip) in payload
+    for (s, element) in payload
         .get("tristrips")
         .unwrap_or(&empty)
         .iter()
         .enumerate()
     {
-        let list = strip
-            .get("vertex_indices")
-            .or_else(|| strip.get("vertex_index"));
-        corners.clear();
-        if !indices(list, &mut corners) {
-            return Err(parse(format!(
-                "tristrip {s} has no integer list vertex_indices"
-            )));
-        }
+        list_of(element, "tristrip", s, &mut corners)?;
         if let Some(&c) = corners.iter().find(|&&c| c < -1 || c >= count as i64) {
             return Err(parse(format!(
                 "tristrip {s} uses vertex {c}, but there are {count} vertices (-1 restarts a \
@@ -91,7 +75,8 @@ pub(crate) fn read(bytes: &[u8]) -> Result<Soup> {
             )));
         }
         for run in corners.split(|&c| c == -1) {
-            strip_triangles(run, &mut triangles);
+            let as_u32: Vec<u32> = run.iter().map(|&c| c as u32).collect();
+            strip(&as_u32, &mut triangles);
         }
     }
     let uvs = (!vertex_uv.is_empty()).then(|| {
@@ -147,12 +132,19 @@ fn check_sizes(
     Ok(())
 }
 
-/// The triangles of one strip (no `-1` in `run`): corners `i, i + 1, i + 2`, the first two
-/// swapped for odd `i`.
-fn strip_triangles(run: &[i64], out: &mut Vec<[u32; 3]>) {
-    for (i, w) in run.windows(3).enumerate() {
-        let [a, b, c] = [w[0] as u32, w[1] as u32, w[2] as u32];
-        out.push(if i % 2 == 0 { [a, b, c] } else { [b, a, c] });
+/// Element `i`'s (a `face` or a `tristrip`) `vertex_indices` (or `vertex_index`) list into
+/// `corners`, replacing what was there.
+fn list_of(element: &DefaultElement, what: &str, i: usize, corners: &mut Vec<i64>) -> Result<()> {
+    let list = element
+        .get("vertex_indices")
+        .or_else(|| element.get("vertex_index"));
+    corners.clear();
+    if indices(list, corners) {
+        Ok(())
+    } else {
+        Err(parse(format!(
+            "{what} {i} has no integer list vertex_indices"
+        )))
     }
 }
 
@@ -192,8 +184,8 @@ mod tests {
     #[test]
     fn a_strip_keeps_its_winding_and_restarts_at_minus_one() {
         let mut out = Vec::new();
-        for run in [0i64, 1, 2, 3, 4, -1, 5, 6, 7].split(|&c| c == -1) {
-            strip_triangles(run, &mut out);
+        for run in [0u32, 1, 2, 3, 4, u32::MAX, 5, 6, 7].split(|&c| c == u32::MAX) {
+            strip(run, &mut out);
         }
         assert_eq!(out, vec![[0, 1, 2], [2, 1, 3], [2, 3, 4], [5, 6, 7]]);
     }
