@@ -11,7 +11,7 @@ PY="${PYTHON:-python3}"
 if [ ! -x .venv/bin/python ]; then
   "$PY" -m venv .venv
 fi
-.venv/bin/python -m pip install -q --disable-pip-version-check "maturin>=1.5,<2" numpy scipy pytest mypy \
+.venv/bin/python -m pip install -q --disable-pip-version-check "maturin>=1.5,<2" numpy scipy pillow pytest mypy \
   "dask[dataframe]>=2024.1" "distributed>=2024.1"
 VIRTUAL_ENV="$PWD/.venv" .venv/bin/maturin develop -q -m crates/python/Cargo.toml
 # CI: `cargo test` has just built it; alone, build it once (a stale one compares old points).

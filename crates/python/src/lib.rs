@@ -38,12 +38,14 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<tiles::TileGraph>()?;
     m.add_function(wrap_pyfunction!(tiles::npy_header, m)?)?;
     m.add_function(wrap_pyfunction!(sample::rec709, m)?)?;
+    m.add_function(wrap_pyfunction!(sample::read_picture, m)?)?;
     m.add_function(wrap_pyfunction!(relax::relax, m)?)?;
     m.add_function(wrap_pyfunction!(relax::relax_field, m)?)?;
     m.add("MAX_DIM", poisson_core::limits::MAX_DIM)?;
     // The defaults the Python signatures show, from the core (written there once).
     m.add("DEFAULT_K", poisson_core::limits::DEFAULT_K)?;
     m.add("DEFAULT_GAMMA", poisson_core::limits::DEFAULT_GAMMA)?;
+    m.add("REC709", poisson_core::field::REC709)?;
     m.add(
         "DEFAULT_DARTS_PER_SAMPLE",
         poisson_core::limits::DEFAULT_DARTS_PER_SAMPLE,

@@ -271,6 +271,24 @@ pub(crate) fn rec709<'py>(
     }
     let luma = Luma::from_rgb8(w, h, &a.iter().copied().collect::<Vec<u8>>())
         .map_err(|e| value_error(format!("density: {e}")))?;
+    luma_array(py, &luma)
+}
+
+/// A picture file's bytes (PNG, JPEG, TIFF, WebP, BMP, OpenEXR) decoded as the CLI's
+/// `--density FILE` reads them ([`poisson_io::read_picture`]): an `(h, w)` float64 array of
+/// values in `[0, 1]`, row 0 at the top.
+#[pyfunction]
+pub(crate) fn read_picture<'py>(
+    py: Python<'py>,
+    bytes: &[u8],
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let luma = poisson_io::read_picture(bytes).map_err(|e| value_error(format!("density: {e}")))?;
+    luma_array(py, &luma)
+}
+
+/// A picture's values as an `(h, w)` array.
+fn luma_array<'py>(py: Python<'py>, luma: &Luma) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let (w, h) = (luma.width(), luma.height());
     let values = (0..h)
         .flat_map(|y| (0..w).map(move |x| (x, y)))
         .map(|(x, y)| luma.pixel(x, y))

@@ -15,8 +15,7 @@ use poisson_noise::{Grey, Thresholds, dither};
 pub fn run(a: &DitherArgs) -> Result<()> {
     crate::common::check_out_dir(OUT, &a.out)?;
     let bytes = std::fs::read(&a.image).with_context(|| format!("cannot read {:?}", a.image))?;
-    let luma = poisson_io::read_picture(&bytes)
-        .map_err(|e| anyhow!("{:?}: {}", a.image, crate::flags::message(&e)))?;
+    let luma = poisson_io::read_picture(&bytes).map_err(|e| anyhow!("IMAGE {:?}: {e}", a.image))?;
     let (w, h) = (luma.width(), luma.height());
     let values = (0..h)
         .flat_map(|y| (0..w).map(move |x| (x, y)))

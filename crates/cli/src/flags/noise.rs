@@ -50,7 +50,8 @@ pub struct NoiseArgs {
 /// `dither`.
 #[derive(Debug, Args)]
 pub struct DitherArgs {
-    /// The picture (PNG or another format of the image crate; colour is taken as its luminance).
+    /// The picture: PNG, JPEG, TIFF, WebP, BMP or OpenEXR (colour is taken as its luminance,
+    /// alpha over white; docs/pictures.md).
     pub image: String,
     /// The mask: a 2D mask PNG (8- or 16-bit grey) or a 2D .npy of ranks, no larger than the
     /// picture.

@@ -119,8 +119,12 @@ impl Luma {
 /// them).
 pub const REC709: [f64; 3] = [0.2126, 0.7152, 0.0722];
 
-/// Rec. 709 luma of one RGB pixel, in [0, 1].
+/// Rec. 709 luma of one RGB pixel, in [0, 1]; a grey one's value exactly.
 fn rec709(p: &[u8]) -> f64 {
+    // A grey pixel is its value exactly, as the same picture stored as grey gives it.
+    if p[0] == p[1] && p[1] == p[2] {
+        return f64::from(p[0]) / 255.0;
+    }
     let [r, g, b] = REC709;
     let v = (r * f64::from(p[0]) + g * f64::from(p[1]) + b * f64::from(p[2])) / 255.0;
     v.clamp(0.0, 1.0)

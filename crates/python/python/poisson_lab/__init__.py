@@ -98,12 +98,14 @@ def generate(
         a parameter of the set, like the seed.
     progressive : bool
         Order the points so that every prefix is well spread.
-    density : array, callable or str, optional
+    density : picture, callable or str, optional
         A radius field in place of ``radius``, mapped through
         ``r = rmin + (rmax - rmin) * v**gamma`` (``1 - v`` when ``invert``), so 0 is dense:
-        an ``(h, w)`` picture stretched over the bounds, row 0 at the top (uint8 is read as
-        the CLI reads a grey PNG, ``v = value / 255``; float holds ``v`` in [0, 1]; an
-        ``(h, w, 3)`` uint8 array is RGB, through Rec. 709's weights as the CLI); a callable
+        a picture stretched over the bounds, row 0 at the top: a file's path or bytes (PNG,
+        JPEG, TIFF, WebP, BMP, OpenEXR, decoded as the CLI's ``--density FILE``), a PIL
+        image, or an array: ``(h, w)`` grey, ``(h, w, 3)`` RGB or ``(h, w, 4)`` RGBA in uint8
+        (``v = value / 255``), uint16 (``value / 65535``) or float ``v`` in [0, 1]; colour
+        through Rec. 709's weights and alpha over white, as the CLI; a callable
         of an ``(m, 2)`` array returning ``(m,)`` radii, evaluated in batches at the centres
         of a picture with pixels ``rmin / 2`` wide (at most 2048 a side) and read as one
         (``rmin`` and ``rmax`` default to the smallest and largest radius it gives); or

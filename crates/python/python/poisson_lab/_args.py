@@ -6,19 +6,20 @@ from __future__ import annotations
 
 import json
 import math
+import os
 from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple, TypedDict, Union
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _core
+from . import _core, _picture
 
 Bounds = Union[Tuple[float, float], Sequence[Tuple[float, float]], ArrayLike]
 Radius = Union[float, Sequence[float], ArrayLike]
 # ``True`` (every axis), ``False`` (none) or one bool per axis.
 Periodic = Union[bool, Sequence[bool]]
 Field = Callable[[NDArray[np.float64]], ArrayLike]
-DensityArg = Union[str, ArrayLike, Field]
+DensityArg = Union[str, "os.PathLike[str]", bytes, ArrayLike, Field, Any]
 # A measure's value, as `poisson-lab stats --json` writes it: numbers, flags, lists, objects.
 Json = Union[None, bool, int, float, str, List["Json"], Dict[str, "Json"]]
 
@@ -253,8 +254,11 @@ def density(
                 return None, whole(int(value[9:]), "density's gradient axis"), rmin, rmax
             except ValueError:
                 pass
-        raise ValueError(f"density must be an array, a callable, 'gradient' or "
-                         f"'gradient:AXIS', got {value!r}")
+        if os.path.exists(value):
+            return _picture.from_file(value), None, rmin, rmax
+        raise ValueError(f"density must be a picture (a file's path, bytes, a PIL image or an "
+                         f"array), a callable, 'gradient' or 'gradient:AXIS', got {value!r} "
+                         f"(no such file)")
     if callable(value):
         if dim != 2:
             raise ValueError(
@@ -262,25 +266,18 @@ def density(
                 "density='gradient:AXIS' in other dimensions"
             )
         return _sampled(value, box, rmin, rmax)
-    a = np.asarray(value)
-    if a.ndim == 3 and a.shape[2] == 3 and a.dtype == np.uint8:
-        # The core's Rec. 709 weights on the stored values, as the CLI reads an RGB picture.
-        return _core.rec709(a), None, rmin, rmax
-    if a.ndim != 2 or a.size == 0:
-        raise ValueError(f"density must be an (h, w) picture (or (h, w, 3) uint8), got shape "
-                         f"{a.shape}")
-    if a.dtype == np.uint8:
-        return np.ascontiguousarray(a.astype(np.float64) / 255.0), None, rmin, rmax
-    if a.dtype.kind != "f":
-        raise ValueError(f"density must be uint8 (v = value / 255) or float in [0, 1], got "
-                         f"dtype {a.dtype}")
-    v = np.ascontiguousarray(a, dtype=np.float64)
-    bad = ~((v >= 0.0) & (v <= 1.0))
-    if bad.any():
-        y, x = np.argwhere(bad)[0]
-        raise ValueError(f"density values must be in [0, 1], got {v[y, x]} at row {y}, "
-                         f"column {x}")
-    return v, None, rmin, rmax
+    return _picture_of(value), None, rmin, rmax
+
+
+def _picture_of(value: Any) -> NDArray[np.float64]:
+    """A picture's values from a path, bytes, a PIL image or an array (``_picture``)."""
+    if isinstance(value, (bytes, bytearray)):
+        return _picture.from_bytes(bytes(value))
+    if isinstance(value, os.PathLike):
+        return _picture.from_file(value)
+    if _picture.is_pil(value):
+        return _picture.from_pil(value)
+    return _picture.from_array(np.asarray(value))
 
 
 def _sampled(

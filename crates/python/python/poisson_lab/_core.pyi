@@ -14,6 +14,7 @@ from ._args import Json, RunSpec, SurfaceSpec
 MAX_DIM: int
 DEFAULT_K: int
 DEFAULT_GAMMA: float
+REC709: Tuple[float, float, float]
 DEFAULT_DARTS_PER_SAMPLE: int
 
 def generate(
@@ -94,6 +95,7 @@ def tile_graph(
 ) -> Optional[TileGraph]: ...
 def npy_header(n: int, dim: int) -> bytes: ...
 def rec709(rgb: NDArray[np.uint8]) -> NDArray[np.float64]: ...
+def read_picture(data: bytes) -> NDArray[np.float64]: ...
 def relax_field(
     points: NDArray[np.float64],
     spec: RunSpec,
