@@ -48,6 +48,8 @@ pub mod tiles;
 
 /// Radius fields (in poisson-geom: they need no sampler), at the path they have always had.
 pub use poisson_geom::field;
+/// Short pen paths through a set (in poisson-geom: they need no sampler).
+pub use poisson_geom::tour;
 
 pub use achieved::Achieved;
 pub use dispatch::{WithDim, with_dim};

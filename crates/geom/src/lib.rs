@@ -8,7 +8,7 @@
 //! position ([`field`]: pictures' luminance, gradients, closures), the random stream ([`rng`]: xoshiro256++, Lemire's
 //! bounded integers), point sets ([`pointset`]) and the densest packings ([`packing`]), the
 //! cells that index polygons and meshes ([`cells`]) and the range of scales a distance test
-//! keeps exact ([`scale`]). `poisson-core` re-exports each at its root, so `poisson_core::Aabb`
+//! keeps exact ([`scale`]), and short pen paths through a set ([`tour`]). `poisson-core` re-exports each at its root, so `poisson_core::Aabb`
 //! and `poisson_geom::domain::Aabb` are one type.
 //!
 //! ```
@@ -28,5 +28,6 @@ pub mod pointset;
 pub mod polygon;
 pub mod rng;
 pub mod scale;
+pub mod tour;
 
 pub use error::{Error, Result};

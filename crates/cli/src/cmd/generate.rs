@@ -1,12 +1,12 @@
 //! `generate`: a set to stdout or a file, and one summary line on stderr. A file is written
 //! as the tiles finish (streamed: only a band of tiles is in memory), atomically.
 
-use crate::common::{check_out_dir, fmt_opt, write_atomic};
+use crate::common::{check_out_dir, fmt_opt};
 use crate::device::run_error;
 use crate::flags::names::{DEVICE, DIM, DOT_SCALE, FORMAT, INITIAL, MESH, OUT};
 use crate::flags::user_error;
 use crate::flags::{GenerateArgs, OutFormat};
-use anyhow::{Context, Result, anyhow, bail};
+use anyhow::{Result, anyhow, bail};
 use poisson_core::Achieved;
 use poisson_io as io;
 use poisson_measure::rho;
@@ -39,7 +39,8 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
         OutFormat::Points(f) => f,
     };
     let run = crate::device::plan(&params, &device)?;
-    if run.in_memory() || a.out.is_none() {
+    // A tour needs the whole set.
+    if run.in_memory() || a.out.is_none() || a.plot.order != crate::flags::SetOrder::Generated {
         return in_memory(a, &run, format);
     }
     let out = a.out.as_deref().unwrap_or_default();
@@ -87,7 +88,8 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
 /// with initial points, a GPU run, and any set bound for stdout.
 fn in_memory(a: &GenerateArgs, run: &Run, format: io::Format) -> Result<()> {
     let params = run.params();
-    let made = run.generate(&mut |_| {}, None).map_err(|e| run_error(&e))?;
+    let mut made = run.generate(&mut |_| {}, None).map_err(|e| run_error(&e))?;
+    super::plot::order_set(a.plot.order, a.sample.threads, &mut made.set)?;
     crate::common::write_set(a, &made.set, format)?;
     let count = made.set.len();
     if let (Some(dispatches), Some(plan)) = (made.dispatches, run.plan()) {
@@ -168,15 +170,14 @@ fn svg(a: &GenerateArgs, params: &poisson_core::Params) -> Result<()> {
     let achieved = params.clone().with_spacing(made.spacing);
     let circles = achieved.circles(&set).map_err(|e| user_error(&e))?;
     let b = achieved.bounds();
-    let bounds = [b[0], b[1]];
-    let write = |w: &mut dyn std::io::Write| {
-        poisson_plot::svg::write_circles(circles.iter().copied(), bounds, a.dot_scale, w)
-            .map_err(|e| anyhow!("cannot write the SVG: {e}"))
-    };
-    match &a.out {
-        Some(out) => write_atomic(OUT, out, write)?,
-        None => write(&mut std::io::stdout().lock()).context("writing to stdout")?,
-    }
+    super::plot::write_svg(
+        &a.plot,
+        a.sample.threads,
+        circles,
+        [b[0], b[1]],
+        a.dot_scale,
+        a.out.as_deref(),
+    )?;
     summary(params, set.len(), secs, got.as_ref());
     Ok(())
 }

@@ -41,8 +41,12 @@ pub fn generate(a: &GenerateArgs, file: &str) -> Result<()> {
     let mesh = &read.mesh;
     let sampler = mesh_sampler(&a.sample, &read, a.surface.face_weights.as_deref())?;
     let t = Instant::now();
-    let set = sampler.generate().map_err(|e| user_error(&e))?;
+    let mut set = sampler.generate().map_err(|e| user_error(&e))?;
     let secs = t.elapsed().as_secs_f64();
+    if a.plot.order == crate::flags::SetOrder::Tour {
+        let coords: Vec<f64> = set.points.iter().flatten().copied().collect();
+        set.permute(&super::plot::tour_order(&coords, 3, a.sample.threads)?);
+    }
     let write = |w: &mut dyn std::io::Write| {
         io::write_surface(&set, format, a.surface.with_faces, w).map_err(anyhow::Error::from)
     };

@@ -8,6 +8,7 @@ pub mod generate;
 pub mod mask_file;
 pub mod mesh;
 pub mod noise;
+pub mod plot;
 pub mod relax;
 pub mod render;
 pub mod spectrum;

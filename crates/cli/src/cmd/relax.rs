@@ -223,6 +223,7 @@ pub fn generate(a: &GenerateArgs) -> Result<()> {
         gpu.as_ref(),
         None,
     )?;
+    super::plot::order_set(a.plot.order, a.sample.threads, &mut set)?;
     crate::common::write_set(a, &set, format)?;
     let (first, last) = (done.energy[0], done.energy[done.energy.len() - 1]);
     let kept = match (keep, options_keep_field(&a.relaxed, field.is_some())) {

@@ -28,6 +28,9 @@ pub fn run(a: &StatsArgs) -> Result<()> {
     if let Some(mesh) = &a.mesh {
         return super::mesh::stats(a, mesh);
     }
+    if a.tour {
+        return tour(a);
+    }
     let axis_radii = a.radius.as_ref().map(Radii::per_axis).unwrap_or_default();
     if let Some(r) = &a.radius
         && axis_radii.is_empty()
@@ -98,6 +101,44 @@ pub fn run(a: &StatsArgs) -> Result<()> {
                 ),
             }
         }
+    }
+    Ok(())
+}
+
+/// `stats --tour`: the pen-up length of the file's order and of our tour through it.
+fn tour(a: &StatsArgs) -> Result<()> {
+    let bytes = std::fs::read(&a.file).with_context(|| format!("cannot read {:?}", a.file))?;
+    let set = if a.file.to_ascii_lowercase().ends_with(".ply") {
+        io::read_ply_points(&bytes).map_err(|e| anyhow!("{:?}: {e}", a.file))?
+    } else {
+        io::read(&bytes, io::Format::from_path(&a.file))
+            .map_err(|e| anyhow!("{:?}: {e}", a.file))?
+    };
+    let stored: Vec<usize> = (0..set.len()).collect();
+    let length = |order: &[usize]| poisson_core::tour::path_length(&set.coords, set.dim, order);
+    let t = std::time::Instant::now();
+    let toured = super::plot::tour_order(&set.coords, set.dim, 0)?;
+    eprintln!(
+        "toured {} points in {:.3} s",
+        set.len(),
+        t.elapsed().as_secs_f64()
+    );
+    let (here, best) = (length(&stored), length(&toured));
+    if a.json {
+        println!(
+            "{}",
+            serde_json::json!({
+                "count": set.len(),
+                "dim": set.dim,
+                "pen_up_length": here,
+                "tour_pen_up_length": best,
+            })
+        );
+    } else {
+        println!("count: {}", set.len());
+        println!("dim: {}", set.dim);
+        println!("pen_up_length: {here} (the file's order)");
+        println!("tour_pen_up_length: {best} (generate --order tour)");
     }
     Ok(())
 }

@@ -483,6 +483,9 @@ pub struct GenerateArgs {
     /// overlaps another).
     #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
     pub dot_scale: f64,
+    /// The output's order and a plotter's page.
+    #[command(flatten)]
+    pub plot: super::PlotArgs,
 }
 
 /// `stats`.
@@ -522,6 +525,10 @@ pub struct StatsArgs {
     /// Print one JSON object.
     #[arg(long)]
     pub json: bool,
+    /// Only the pen-up length of FILE's order (each point to the next, what a plotter
+    /// travels between dots) and of the tour `generate --order tour` gives the same points.
+    #[arg(long, conflicts_with_all = ["radius", "mask", "mesh"])]
+    pub tour: bool,
     /// FILE is a blue-noise mask (PNG, a folder of PNG slices or .npy): its value histogram,
     /// whether its values are an exact permutation, the low band at 5%, 25% and 50%, and for
     /// a 3D mask the temporal low band.

@@ -14,6 +14,7 @@ mod gbn;
 mod mesh;
 pub mod names;
 mod noise;
+mod plot;
 mod values;
 
 pub use convert::{parse_bounds, polygon_shape, read_points, sample_params, spacing, stats_params};
@@ -24,4 +25,5 @@ pub use gbn::{GbnArgs, Keep, Method, RelaxArgs};
 pub use mesh::{mesh_sampler, read_mesh};
 pub use names::{FLAGS, Named, flag, message, user_error};
 pub use noise::{DitherArgs, NoiseArgs};
+pub use plot::{DotStyleArg, PlotArgs, SetOrder};
 pub use values::{Periodic, Radii};

@@ -19,3 +19,17 @@ pub struct MeshSamples {
     /// The darts thrown (by the last run, for a count).
     pub darts: u64,
 }
+
+impl MeshSamples {
+    /// Puts the samples (with their faces and barycentric coordinates) in `order`: sample
+    /// `order[i]` becomes the `i`-th (a tour's order, [`crate::tour`]).
+    ///
+    /// # Panics
+    /// When `order` is not a permutation of the samples' indices.
+    pub fn permute(&mut self, order: &[usize]) {
+        assert_eq!(order.len(), self.points.len(), "an order of every sample");
+        self.points = order.iter().map(|&i| self.points[i]).collect();
+        self.faces = order.iter().map(|&i| self.faces[i]).collect();
+        self.barycentric = order.iter().map(|&i| self.barycentric[i]).collect();
+    }
+}
