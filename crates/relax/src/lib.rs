@@ -33,6 +33,7 @@ mod lloyd;
 mod options;
 pub mod plan;
 mod session;
+pub mod stipple;
 
 pub use adaptive::relax_field;
 pub use bounds::{Bounds, MAX_DIM};

@@ -13,6 +13,7 @@ pub mod relax;
 pub mod render;
 pub mod spectrum;
 pub mod stats;
+pub mod stipple;
 pub mod sweep;
 pub mod trace;
 pub mod trace_study;
@@ -42,5 +43,6 @@ pub fn run(cli: Cli) -> Result<()> {
         Some(Command::Noise(a)) => noise::run(&a),
         Some(Command::Dither(a)) => dither::run(&a),
         Some(Command::Relax(a)) => relax::run(&a),
+        Some(Command::Stipple(a)) => stipple::run(&a),
     }
 }

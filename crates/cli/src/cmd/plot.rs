@@ -60,13 +60,18 @@ pub fn order_dots(order: SetOrder, threads: usize, dots: &mut Vec<Dot>) -> Resul
 }
 
 /// Dots of `circles` (centre and radius, in the data's units) in `layers` bands of equal
-/// width over their radii, with the bands' labels.
+/// width over their `keys` (`what` they are: radius, tone), with the bands' labels.
 #[must_use]
-pub fn banded(circles: &[[f64; 3]], layers: usize, what: &str) -> (Vec<Dot>, Vec<String>) {
-    let (lo, hi) = circles
+pub fn banded(
+    circles: &[[f64; 3]],
+    keys: &[f64],
+    layers: usize,
+    what: &str,
+) -> (Vec<Dot>, Vec<String>) {
+    let (lo, hi) = keys
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), c| {
-            (lo.min(c[2]), hi.max(c[2]))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &k| {
+            (lo.min(k), hi.max(k))
         });
     let layers = layers.max(1);
     let width = (hi - lo) / layers as f64;
@@ -79,11 +84,12 @@ pub fn banded(circles: &[[f64; 3]], layers: usize, what: &str) -> (Vec<Dot>, Vec
     };
     let dots = circles
         .iter()
-        .map(|&[x, y, r]| Dot {
+        .zip(keys)
+        .map(|(&[x, y, r], &k)| Dot {
             x,
             y,
             r,
-            layer: band(r),
+            layer: band(k),
         })
         .collect();
     let labels = (0..layers)
@@ -122,7 +128,8 @@ pub fn write_svg(
         .collect();
     let write: Box<Writes> = match page {
         Some(page) => {
-            let (mut dots, layers) = banded(&scaled, a.layers, "radius");
+            let radii: Vec<f64> = circles.iter().map(|c| c[2]).collect();
+            let (mut dots, layers) = banded(&scaled, &radii, a.layers, "radius");
             order_dots(a.order, threads, &mut dots)?;
             let plot = Plot {
                 page,

@@ -58,6 +58,9 @@ pub enum Command {
     /// Relax a point file to Gaussian blue noise (nearly stealthy: almost no power at low
     /// frequencies), optionally keeping a minimum distance; writes the relaxed set.
     Relax(RelaxArgs),
+    /// Stipple a picture: exactly N dots whose ink follows its tone (capacity-constrained
+    /// relaxation), as points or SVG for a pen plotter.
+    Stipple(super::StippleArgs),
 }
 
 /// `spectrum`.
@@ -423,7 +426,7 @@ impl OutFormat {
     }
 }
 
-fn parse_out_format(s: &str) -> anyhow::Result<OutFormat> {
+pub(super) fn parse_out_format(s: &str) -> anyhow::Result<OutFormat> {
     match s {
         "svg" => return Ok(OutFormat::Svg),
         "ply" => return Ok(OutFormat::Ply),

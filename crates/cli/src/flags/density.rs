@@ -98,9 +98,17 @@ impl DensityArgs {
 /// # Errors
 /// An unreadable or undecodable file, naming --density and the file.
 pub fn picture(spec: &str) -> anyhow::Result<Luma> {
-    let bytes = std::fs::read(spec)
-        .map_err(|e| anyhow!("--density {spec:?}: cannot read the picture: {e}"))?;
-    poisson_io::read_picture(&bytes).map_err(|e| anyhow!("--density {spec:?}: {e}"))
+    picture_file("--density", spec)
+}
+
+/// The picture at `path`, errors naming `arg` (the flag or argument that gave it).
+///
+/// # Errors
+/// An unreadable or undecodable file.
+pub fn picture_file(arg: &str, path: &str) -> anyhow::Result<Luma> {
+    let bytes =
+        std::fs::read(path).map_err(|e| anyhow!("{arg} {path:?}: cannot read the picture: {e}"))?;
+    poisson_io::read_picture(&bytes).map_err(|e| anyhow!("{arg} {path:?}: {e}"))
 }
 
 fn bad_gradient(spec: &str) -> anyhow::Error {

@@ -15,15 +15,17 @@ mod mesh;
 pub mod names;
 mod noise;
 mod plot;
+mod stipple;
 mod values;
 
 pub use convert::{parse_bounds, polygon_shape, read_points, sample_params, spacing, stats_params};
 pub use defs::*;
-pub use density::DensityArgs;
+pub use density::{DensityArgs, picture_file};
 pub use device::{Device, DeviceArgs};
 pub use gbn::{GbnArgs, Keep, Method, RelaxArgs};
 pub use mesh::{mesh_sampler, read_mesh};
 pub use names::{FLAGS, Named, flag, message, user_error};
 pub use noise::{DitherArgs, NoiseArgs};
 pub use plot::{DotStyleArg, PlotArgs, SetOrder};
+pub use stipple::{StippleArgs, StippleMethod};
 pub use values::{Periodic, Radii};

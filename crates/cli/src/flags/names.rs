@@ -105,6 +105,8 @@ pub const KS: &str = "--ks";
 pub const MESH: &str = "--mesh";
 /// `--face-weights`.
 pub const FACE_WEIGHTS: &str = "--face-weights";
+/// `--dot-size`.
+pub const DOT_SIZE: &str = "--dot-size";
 /// `--with-faces`.
 pub const WITH_FACES: &str = "--with-faces";
 /// `--memory-mib`.
@@ -198,6 +200,7 @@ pub const NAMED: &[&str] = &[
     LEVELS,
     VALUES,
     FACE_WEIGHTS,
+    DOT_SIZE,
 ];
 
 /// The flag of a library parameter.
