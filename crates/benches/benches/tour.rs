@@ -27,7 +27,7 @@ fn main() {
         };
         match a.as_str() {
             "--threads" => opts.threads = value() as usize,
-            "--kicks" => opts.kicks = value(),
+            "--kicks" => opts.kicks = Some(value()),
             "--piece" => opts.piece = value() as usize,
             n => counts.push(n.parse::<usize>().expect("a count")),
         }

@@ -14,6 +14,7 @@ mod engine;
 mod measures;
 mod mesh;
 mod noise;
+mod plot;
 mod relax;
 mod sample;
 mod tiles;
@@ -40,6 +41,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sample::rec709, m)?)?;
     m.add_function(wrap_pyfunction!(sample::read_picture, m)?)?;
     m.add_function(wrap_pyfunction!(relax::relax, m)?)?;
+    m.add_function(wrap_pyfunction!(plot::stipple, m)?)?;
+    m.add_function(wrap_pyfunction!(plot::tour, m)?)?;
+    m.add_function(wrap_pyfunction!(plot::pen_up_length, m)?)?;
     m.add_function(wrap_pyfunction!(relax::relax_field, m)?)?;
     m.add("MAX_DIM", poisson_core::limits::MAX_DIM)?;
     // The defaults the Python signatures show, from the core (written there once).

@@ -1,10 +1,10 @@
 //! Tours: an order of a point set whose path (from each point to the next, not back to the
 //! first) is short, as a pen plotter travels between dots with the pen up.
 //!
-//! The points are first put in the order of a Hilbert curve ([`curve`]). The order is then
+//! The points are first put in the order of a Hilbert curve (`curve.rs`; [`curve_order`]). The order is then
 //! cut into pieces of at most [`TourOptions::piece`] consecutive points, each an open path
 //! whose two ends stay put, improved by 2-opt and Or-opt moves over each point's nearest
-//! neighbours in the piece and by kicks of iterated local search ([`local`]). A second round
+//! neighbours in the piece and by kicks of iterated local search (`local.rs`). A second round
 //! cuts the pieces half a piece further on, so no seam of the first round is left unimproved.
 //! Pieces are independent, so they run on any number of threads and give the same order.
 //!
@@ -27,6 +27,14 @@ use crate::rng::Rng;
 /// Neighbours a point the moves try.
 const NEIGHBOURS: usize = 8;
 
+/// Kicks a point by default on sets of up to [`AUTO_KICKS_UP_TO`] points: within 2.1% of
+/// LKH-3 at 20,000 blue-noise points (`scripts/tour_compare.py`).
+pub const AUTO_KICKS: f64 = 1.0;
+/// The size up to which [`AUTO_KICKS`] apply.
+pub const AUTO_KICKS_UP_TO: usize = 200_000;
+/// Kicks a point by default on larger sets: a million points in under 5 s on 2 cores.
+pub const AUTO_KICKS_BEYOND: f64 = 0.3;
+
 /// How hard a tour is worked.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TourOptions {
@@ -34,8 +42,9 @@ pub struct TourOptions {
     pub threads: usize,
     /// Points a piece at most.
     pub piece: usize,
-    /// Kicks of iterated local search a point (0: local moves only).
-    pub kicks: f64,
+    /// Kicks of iterated local search a point (0: local moves only); `None`: [`AUTO_KICKS`]
+    /// up to [`AUTO_KICKS_UP_TO`] points, [`AUTO_KICKS_BEYOND`] past them.
+    pub kicks: Option<f64>,
     /// Seed of the kicks.
     pub seed: u64,
 }
@@ -45,7 +54,7 @@ impl Default for TourOptions {
         Self {
             threads: 0,
             piece: 8192,
-            kicks: 1.0,
+            kicks: None,
             seed: 0,
         }
     }
@@ -63,6 +72,11 @@ pub fn tour(coords: &[f64], dim: usize, opts: &TourOptions) -> Result<Vec<usize>
         return Ok((0..n).collect());
     }
     let mut order = curve::hilbert_order(coords, dim);
+    let kicks = opts.kicks.unwrap_or(if n <= AUTO_KICKS_UP_TO {
+        AUTO_KICKS
+    } else {
+        AUTO_KICKS_BEYOND
+    });
     let piece = opts.piece.min(n);
     let threads = match opts.threads {
         0 => std::thread::available_parallelism().map_or(1, usize::from),
@@ -83,7 +97,7 @@ pub fn tour(coords: &[f64], dim: usize, opts: &TourOptions) -> Result<Vec<usize>
             bounds.push((at, end));
             at = end;
         }
-        let improved = improve_pieces(coords, dim, &order, &bounds, opts, round, threads);
+        let improved = improve_pieces(coords, dim, &order, &bounds, (opts, kicks), round, threads);
         for ((start, _), got) in bounds.iter().zip(improved) {
             order[*start..*start + got.len()].copy_from_slice(&got);
         }
@@ -97,7 +111,7 @@ fn improve_pieces(
     dim: usize,
     order: &[u32],
     bounds: &[(usize, usize)],
-    opts: &TourOptions,
+    (opts, kicks): (&TourOptions, f64),
     round: usize,
     threads: usize,
 ) -> Vec<Vec<u32>> {
@@ -105,7 +119,7 @@ fn improve_pieces(
         let (start, end) = bounds[p];
         let seed =
             opts.seed ^ ((round as u64) << 32) ^ (p as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-        improve(coords, dim, &order[start..end], opts.kicks, seed)
+        improve(coords, dim, &order[start..end], kicks, seed)
     };
     let threads = threads.clamp(1, bounds.len().max(1));
     if threads == 1 {
@@ -194,10 +208,12 @@ fn check(coords: &[f64], dim: usize, opts: &TourOptions) -> Result<()> {
             format!("must be at least 8 points, got {}", opts.piece),
         ));
     }
-    if !(opts.kicks.is_finite() && opts.kicks >= 0.0) {
+    if let Some(k) = opts.kicks
+        && !(k.is_finite() && k >= 0.0)
+    {
         return Err(Error::parameter_error(
             "kicks",
-            format!("must be a finite number >= 0, got {}", opts.kicks),
+            format!("must be a finite number >= 0, got {k}"),
         ));
     }
     Ok(())

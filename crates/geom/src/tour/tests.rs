@@ -82,7 +82,7 @@ fn bad_input_names_its_parameter() {
         Some("piece")
     );
     let bad = TourOptions {
-        kicks: -1.0,
+        kicks: Some(-1.0),
         ..opts
     };
     assert_eq!(

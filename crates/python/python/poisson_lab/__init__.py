@@ -23,10 +23,11 @@ from numpy.typing import ArrayLike, NDArray
 from . import _args, _core, mri, qmc
 from ._args import DEFAULT_GAMMA, DEFAULT_K, Bounds, DensityArg, Json, Periodic, Radius, RunSpec
 from .mesh import MeshData, mesh_stats, read_mesh, sample_mesh
+from .plot import pen_up_length, stipple, tour
 
 __all__ = [
     "generate", "relax", "stats", "spectrum", "blue_noise", "mask_spectrum", "sample_mesh",
-    "mesh_stats", "read_mesh", "MeshData",
+    "mesh_stats", "read_mesh", "MeshData", "stipple", "tour", "pen_up_length",
     "mri", "qmc", "MAX_DIM",
 ]
 

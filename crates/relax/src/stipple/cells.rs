@@ -27,7 +27,14 @@ impl Samples {
         gamma: f64,
     ) -> Result<Self> {
         let (w, h) = (luma.width(), luma.height());
-        let wanted = (super::SAMPLES_PER_DOT * count) as f64 / (w * h) as f64;
+        // Samples are counted where the picture is dark: a silhouette on white needs finer
+        // ones than a photograph to give each dot as many.
+        let dark_pixels = (0..h)
+            .flat_map(|y| (0..w).map(move |x| (x, y)))
+            .filter(|&(x, y)| tone(luma.pixel(x, y), gamma) > 0.0)
+            .count()
+            .max(1);
+        let wanted = (super::SAMPLES_PER_DOT * count) as f64 / dark_pixels as f64;
         let supersample = (wanted.sqrt().ceil() as usize).clamp(1, 16);
         let (width, height) = (w * supersample, h * supersample);
         let [(x0, x1), (y0, y1)] = bounds;

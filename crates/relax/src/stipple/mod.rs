@@ -10,7 +10,7 @@
 //! at a dot density `rho^(2/(d+2))` (Gersho's conjecture; `rho^(1/2)` in the plane), so their
 //! cells hold shares that grow as `sqrt(rho)` (weighted Voronoi stippling's bias), and
 //! under `rho^2` the dot density is `rho` and the shares even. What is left uneven at the
-//! scale of a cell (an edge through it) is moved off by a balancing move ([`BALANCE`]): along
+//! scale of a cell (an edge through it) is moved off by a balancing move (`BALANCE`): along
 //! each boundary between two cells each dot moves toward the heavier one by its share's
 //! difference, so the boundary shifts toward the heavier cell. With `capacity` off it is
 //! Secord's weighted Voronoi stippling (2002). The samples are assigned on threads and summed
@@ -26,8 +26,9 @@ use poisson_geom::field::Luma;
 pub const SAMPLES_PER_DOT: usize = 24;
 /// The relaxation's iterations by default.
 pub const DEFAULT_ITERATIONS: usize = 40;
-/// The balancing moves' strength: 1 evens the shares fastest of those measured (0.5 and 1
-/// converge, 2 diverges on a portrait at 20,000 dots).
+/// The balancing moves' strength at the start: 1 evens the shares fastest of those measured
+/// (0.5 and 1 converge, 1.5 and 2 diverge on a portrait at 20,000 dots); any rise of the
+/// deviation by a tenth over its least halves it.
 const BALANCE: f64 = 1.0;
 
 /// What a stippling run is asked.
@@ -118,9 +119,16 @@ pub fn stipple(luma: &Luma, bounds: [(f64, f64); 2], opts: &Stipple) -> Result<S
         diagram.balance = BALANCE;
     }
     let mut deviation = Vec::with_capacity(opts.iterations + 1);
+    let mut least = f64::INFINITY;
     for _ in 0..opts.iterations {
         let cells = diagram.assign(&samples, &dots, threads);
-        deviation.push(cells.deviation());
+        let now = cells.deviation();
+        // A rise in the deviation is an overshoot: the balancing moves are halved.
+        if now > 1.1 * least {
+            diagram.balance *= 0.5;
+        }
+        least = least.min(now);
+        deviation.push(now);
         diagram.step(&cells, &mut dots);
     }
     deviation.push(diagram.assign(&samples, &dots, threads).deviation());
