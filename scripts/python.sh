@@ -14,6 +14,8 @@ fi
 .venv/bin/python -m pip install -q --disable-pip-version-check "maturin>=1.5,<2" numpy scipy pillow pytest mypy \
   "dask[dataframe]>=2024.1" "distributed>=2024.1"
 VIRTUAL_ENV="$PWD/.venv" .venv/bin/maturin develop -q -m crates/python/Cargo.toml
+# The vpype plug-in (issue 47) over the package just built, with vpype itself.
+.venv/bin/python -m pip install -q --disable-pip-version-check vpype ./crates/python/vpype-poisson
 # CI: `cargo test` has just built it; alone, build it once (a stale one compares old points).
 [ -x target/debug/poisson-lab ] || cargo build -q -p poisson-lab --locked
 .venv/bin/python -m mypy --strict --no-incremental crates/python/python/poisson_lab crates/python/tests/test_types.py

@@ -40,11 +40,10 @@ fn stipples_follow_the_tone_exactly_n_in_every_format() {
         .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
         .collect();
     assert_eq!(rows.len(), 1500);
-    // The picture is 2:1: bounds 0..1 by 0..0.5; the white half holds no dot.
-    assert!(
-        rows.iter()
-            .all(|p| p[0] < 0.5 + 1e-9 && (0.0..=0.5).contains(&p[1]))
-    );
+    // The picture is 2:1: bounds 0..1 by 0..0.5; the white half holds no dot (past the
+    // half pixel of grey its bilinear edge has).
+    assert!(rows.iter().all(|p| p[0] < 0.5 + 1.0 / 128.0 && p[0] >= 0.0));
+    assert!(rows.iter().all(|p| (0.0..=0.5).contains(&p[1])));
     for ext in ["npy", "json"] {
         let o = tmp(&format!("dots.{ext}"));
         ok(&[

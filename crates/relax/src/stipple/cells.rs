@@ -141,6 +141,7 @@ pub(super) struct Diagram {
     gx: usize,
     gy: usize,
     lo: [f64; 2],
+    hi: [f64; 2],
     /// The darkness a dot is due.
     share: f64,
     sample_area: f64,
@@ -166,6 +167,7 @@ impl Diagram {
             gx,
             gy,
             lo: [x0, y0],
+            hi: [x1, y1],
             share: samples.total / count as f64,
             sample_area,
             exponent: 1,
@@ -310,12 +312,15 @@ impl Diagram {
         }
     }
 
-    /// Each dot to its cell's centroid (under `d^exponent`), plus its balancing move.
+    /// Each dot to its cell's centroid (under `d^exponent`), plus its balancing move, kept
+    /// in the bounds.
     pub(super) fn step(&self, cells: &Cells, dots: &mut [f64]) {
         for (i, p) in dots.chunks_exact_mut(2).enumerate() {
             if cells.pull[i] > 0.0 {
-                p[0] = cells.sx[i] / cells.pull[i] + cells.push[i][0];
-                p[1] = cells.sy[i] / cells.pull[i] + cells.push[i][1];
+                let x = cells.sx[i] / cells.pull[i] + cells.push[i][0];
+                let y = cells.sy[i] / cells.pull[i] + cells.push[i][1];
+                p[0] = x.clamp(self.lo[0], self.hi[0]);
+                p[1] = y.clamp(self.lo[1], self.hi[1]);
             }
         }
     }
