@@ -122,12 +122,12 @@ pub fn write_svg(
     out: Option<&str>,
 ) -> Result<()> {
     let page = a.page()?;
-    let scaled: Vec<[f64; 3]> = circles
-        .iter()
-        .map(|&[x, y, r]| [x, y, r * dot_scale])
-        .collect();
     let write: Box<Writes> = match page {
         Some(page) => {
+            let scaled: Vec<[f64; 3]> = circles
+                .iter()
+                .map(|&[x, y, r]| [x, y, r * dot_scale])
+                .collect();
             let radii: Vec<f64> = circles.iter().map(|c| c[2]).collect();
             let (mut dots, layers) = banded(&scaled, &radii, a.layers, "radius");
             order_dots(a.order, threads, &mut dots)?;

@@ -6,7 +6,7 @@ use crate::flags::names::{COUNT, DOT_SIZE, FORMAT, OUT};
 use crate::flags::{OutFormat, StippleArgs, StippleMethod, user_error};
 use anyhow::{Context, Result, anyhow, bail};
 use poisson_core::PointSet;
-use poisson_plot::page::{Plot, fit};
+use poisson_plot::page::{Page, Plot, fit};
 use poisson_relax::stipple::{Stipple, stipple};
 use std::time::Instant;
 
@@ -80,7 +80,7 @@ pub fn run(a: &StippleArgs) -> Result<()> {
                 .zip(&got.tone)
                 .map(|(p, &t)| [p[0], p[1], (lo + (hi - lo) * t) / 2.0 / per_unit])
                 .collect();
-            write(a, page.is_some(), circles, &got.tone, bounds)?;
+            write(a, page, circles, &got.tone, bounds)?;
         }
         OutFormat::Points(f) => {
             let mut set = PointSet {
@@ -116,15 +116,14 @@ pub fn run(a: &StippleArgs) -> Result<()> {
 /// The SVG: on the page (layers by tone), or circles over the bounds.
 fn write(
     a: &StippleArgs,
-    on_page: bool,
+    page: Option<Page>,
     circles: Vec<[f64; 3]>,
     tone: &[f64],
     bounds: [(f64, f64); 2],
 ) -> Result<()> {
-    if !on_page {
+    let Some(page) = page else {
         return super::plot::write_svg(&a.plot, a.threads, circles, bounds, 1.0, a.out.as_deref());
-    }
-    let page = a.plot.page()?.context("a page")?;
+    };
     let (mut dots, layers) = super::plot::banded(&circles, tone, a.plot.layers, "tone");
     super::plot::order_dots(a.plot.order, a.threads, &mut dots)?;
     let plot = Plot {

@@ -88,12 +88,11 @@ impl Samples {
         (k % self.width, k / self.width)
     }
 
-    /// The darkness at `p`, as the samples read it.
+    /// The darkness `1 - v` at `p` (before `gamma`), read as the samples are.
     pub(super) fn darkness_at(&self, luma: &Luma, bounds: [(f64, f64); 2], p: &[f64]) -> f64 {
         let [(x0, x1), (y0, y1)] = bounds;
         let value = luma.sample((p[0] - x0) / (x1 - x0), (p[1] - y0) / (y1 - y0));
-        let d = 1.0 - value;
-        if d <= 0.0 { 0.0 } else { d }
+        tone(value, 1.0)
     }
 }
 

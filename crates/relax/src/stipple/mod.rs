@@ -66,7 +66,7 @@ impl Stipple {
 pub struct Stippled {
     /// The dots, `x, y` each, in the bounds (y up: row 0 of the picture at the top).
     pub points: Vec<f64>,
-    /// Each dot's darkness (`d` at the dot), for dot sizes and layers.
+    /// Each dot's darkness (`1 - v` at the dot, before `gamma`), for dot sizes and layers.
     pub tone: Vec<f64>,
     /// The capacity deviation (std / mean of the cells' darkness, on the samples) before each
     /// iteration and after the last.
