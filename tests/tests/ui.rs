@@ -581,3 +581,82 @@ fn a_mesh_takes_the_curvature_the_maximal_fill_and_refuses_a_picture_without_uvs
     let msg = h.state().message.clone().expect("a message");
     assert!(msg.contains("UVs"), "{msg}");
 }
+
+/// The Stipple window stipples a built-in picture live: `stipple once` three times gives
+/// `poisson_relax::stipple`'s bytes for three iterations (what the CLI writes), playing evens
+/// the shares, the tour's pen-up length is below the dots' own order's, the page SVG holds
+/// every dot, and a picture that cannot be read leaves a message naming it.
+#[test]
+fn a_photo_is_stippled_live_toured_and_exported() {
+    // No process id in the name: the snapshot shows the folder.
+    let dir = std::env::temp_dir().join("poisson-ui-stipple");
+    std::fs::create_dir_all(&dir).unwrap();
+    let settings = Settings {
+        export_dir: dir.to_string_lossy().into_owned(),
+        ..Settings::default()
+    };
+    let Some(mut h) = harness_sized(settings, egui::vec2(1280.0, 1000.0)) else {
+        return;
+    };
+    wait_for_set(&mut h, 1);
+    h.get_by_label("stipple a photo (window)").click();
+    h.state_mut().stipple_panel().count = 800;
+    h.run();
+    for _ in 0..3 {
+        h.get_by_label("stipple once").click();
+        h.run();
+    }
+    let panel = h.state_mut().stipple_panel();
+    assert_eq!(panel.iterations(), Some(3));
+    let luma = poisson_io::read_picture(include_bytes!("../../assets/images/sphere.png")).unwrap();
+    let (w, ht) = (luma.width() as f64, luma.height() as f64);
+    let bounds = [(0.0, w / w.max(ht)), (0.0, ht / w.max(ht))];
+    let mut opts = poisson_relax::stipple::Stipple::new(800);
+    opts.iterations = 3;
+    let expected = poisson_relax::stipple::stipple(&luma, bounds, &opts).unwrap();
+    assert_eq!(
+        panel.points().unwrap(),
+        &expected.points[..],
+        "the CLI's bytes"
+    );
+    let (tour, own) = panel.pen_up().expect("the tour is drawn");
+    assert!(tour < own, "tour {tour} against the dots' order {own}");
+    h.get_by_label("relax stipples").click();
+    for _ in 0..200 {
+        h.step();
+        if h.state_mut().stipple_panel().iterations() >= Some(20) {
+            break;
+        }
+    }
+    h.get_by_label("pause stippling").click();
+    h.run();
+    let d = h.state_mut().stipple_panel().deviations().unwrap().to_vec();
+    assert!(d.len() >= 20 && d[d.len() - 1] < d[0] / 2.0, "{d:?}");
+    h.get_by_label_contains("pen-up ");
+    h.get_by_label("export page SVG").click();
+    h.run();
+    let status = h.state_mut().stipple_panel().status().unwrap().to_string();
+    assert!(
+        status.starts_with("800 dots on the page saved to"),
+        "{status}"
+    );
+    let svg = std::fs::read_to_string(dir.join("poisson-lab-stipple.svg")).unwrap();
+    // Dots as wide as the pen are pen-down points.
+    assert_eq!(
+        svg.matches("<polyline").count(),
+        800,
+        "every dot on the page"
+    );
+    assert!(svg.contains("width=\"210mm\""), "an A4 page");
+    snapshot(&mut h, "viewer_stipple");
+    h.state_mut().stipple_panel().picture = dir.join("none.jpg").to_string_lossy().into();
+    h.run();
+    let status = h.state_mut().stipple_panel().status().unwrap().to_string();
+    assert!(status.contains("none.jpg"), "{status}");
+    assert_eq!(
+        h.state_mut().stipple_panel().iterations(),
+        Some(d.len()),
+        "the dots stay"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

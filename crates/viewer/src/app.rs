@@ -10,6 +10,7 @@ use crate::panels::noise::NoisePanel;
 use crate::panels::relax::RelaxPanel;
 use crate::panels::spectrum::SpectrumPanel;
 use crate::panels::stats;
+use crate::panels::stipple::StipplePanel;
 use crate::settings::{DensityChoice, Settings, ShapeChoice};
 use crate::surface::View3d;
 use crate::worker::{self, Generated, Worker};
@@ -26,6 +27,7 @@ struct Panels {
     spectrum: SpectrumPanel,
     accuracy: AccuracyPanel,
     noise: NoisePanel,
+    stipple: StipplePanel,
 }
 
 /// The viewer.
@@ -132,6 +134,11 @@ impl ViewerApp {
     /// The relaxation panel's settings, for tests and scripted sessions.
     pub fn relax_panel(&mut self) -> &mut RelaxPanel {
         &mut self.panels.relax
+    }
+
+    /// The Stipple window's state, for tests and scripted sessions.
+    pub fn stipple_panel(&mut self) -> &mut StipplePanel {
+        &mut self.panels.stipple
     }
 
     /// Shows `coords` (a relaxation's step of the current set) as the current set: a new set
@@ -332,7 +339,12 @@ impl ViewerApp {
             self.gpu.as_ref(),
         );
         self.panels.noise.ui(&ctx, self.hide_timings);
-        if self.busy() || self.panels.growth.playing() || self.panels.relax.playing() {
+        self.panels.stipple.ui(&ctx, &self.settings);
+        if self.busy()
+            || self.panels.growth.playing()
+            || self.panels.relax.playing()
+            || self.panels.stipple.playing()
+        {
             ctx.request_repaint();
         }
         self.panels.export.auto_screenshot(
@@ -419,6 +431,7 @@ impl ViewerApp {
         ui.checkbox(&mut self.panels.spectrum.show, "spectrum (window)");
         ui.checkbox(&mut self.panels.accuracy.show, "accuracy vs time");
         ui.checkbox(&mut self.panels.noise.show, "noise masks (window)");
+        ui.checkbox(&mut self.panels.stipple.show, "stipple a photo (window)");
         if self.panels.accuracy.show {
             self.panels.accuracy.ui(ui, &self.settings);
         }

@@ -2,8 +2,8 @@
 //!
 //! The interactive viewer: sliders for radius, k, shape and algorithm; generation off the UI
 //! thread, cancelled when a control moves; the wgpu point renderer inside egui with pan and
-//! zoom; sets on a mesh and 3D sets in an orbiting 3D view; live statistics, the spectrum, an accuracy-versus-time plot, animated growth, and
-//! export of screenshots, PNGs and point files. The app is a library so tests drive it.
+//! zoom; sets on a mesh and 3D sets in an orbiting 3D view; live statistics, the spectrum, an accuracy-versus-time plot, animated growth, a photo
+//! stippled live with its pen's tour, and export of screenshots, PNGs and point files. The app is a library so tests drive it.
 
 mod app;
 mod background;
@@ -18,6 +18,7 @@ pub mod worker;
 
 pub use app::ViewerApp;
 pub use error::ViewerError;
+pub use panels::stipple::StipplePanel;
 pub use settings::{DensityChoice, Settings, ShapeChoice};
 
 /// Opens the viewer window and runs until it closes; `start` replaces the saved settings.

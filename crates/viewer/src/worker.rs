@@ -7,7 +7,7 @@ use crate::settings::{DensityChoice, Settings, ShapeChoice};
 use crate::surface::SurfaceJob;
 use poisson_core::{
     Algorithm, Params, PointSet, Polygon, Sampler, Shape, ShapeKind, Spacing, field::Density,
-    field::DensitySource, field::RadiusMap,
+    field::DensitySource, field::Luma, field::RadiusMap,
 };
 use poisson_gpu::Gpu;
 use poisson_run::{Device as RunDevice, GPU_ALGORITHM, Run};
@@ -29,6 +29,31 @@ pub const PICTURES: [(&str, &[u8]); 3] = [
     ),
 ];
 
+/// A built-in picture of [`PICTURES`] by name.
+///
+/// # Errors
+/// No such picture.
+pub fn builtin_picture(name: &str) -> Result<Luma, ViewerError> {
+    let bytes = PICTURES
+        .iter()
+        .find(|(n, _)| *n == name)
+        .ok_or_else(|| ViewerError::NoBuiltin {
+            what: "picture",
+            name: name.to_string(),
+        })?
+        .1;
+    Ok(poisson_io::read_picture(bytes)?)
+}
+
+/// A picture file (any format [`poisson_io::read_picture`] reads).
+///
+/// # Errors
+/// It cannot be read or decoded, naming its path.
+pub fn picture_file(path: &str) -> Result<Luma, ViewerError> {
+    let bytes = std::fs::read(path).map_err(|e| read_error("picture", path, e))?;
+    poisson_io::read_picture(&bytes).map_err(|e| content("picture ", path, e))
+}
+
 /// The density of the settings, `None` for one radius.
 ///
 /// # Errors
@@ -38,23 +63,8 @@ pub fn density(s: &Settings) -> Result<Option<Density>, ViewerError> {
         // The curvature is the mesh's: `mesh_of` carries it.
         DensityChoice::None | DensityChoice::Curvature => return Ok(None),
         DensityChoice::Gradient => DensitySource::Gradient { axis: 0 },
-        DensityChoice::Image(name) => {
-            let bytes = PICTURES
-                .iter()
-                .find(|(n, _)| n == name)
-                .ok_or_else(|| ViewerError::NoBuiltin {
-                    what: "picture",
-                    name: name.clone(),
-                })?
-                .1;
-            DensitySource::Image(Arc::new(poisson_io::read_picture(bytes)?))
-        }
-        DensityChoice::ImageFile(path) => {
-            let bytes = std::fs::read(path).map_err(|e| read_error("picture", path, e))?;
-            let luma =
-                poisson_io::read_picture(&bytes).map_err(|e| content("picture ", path, e))?;
-            DensitySource::Image(Arc::new(luma))
-        }
+        DensityChoice::Image(name) => DensitySource::Image(Arc::new(builtin_picture(name)?)),
+        DensityChoice::ImageFile(path) => DensitySource::Image(Arc::new(picture_file(path)?)),
     };
     Ok(Some(Density {
         source,

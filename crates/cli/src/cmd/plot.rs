@@ -7,7 +7,7 @@ use crate::flags::{PlotArgs, SetOrder, user_error};
 use anyhow::{Context, Result};
 use poisson_core::PointSet;
 use poisson_core::tour::{TourOptions, tour};
-use poisson_plot::page::{Dot, Plot};
+use poisson_plot::page::{Dot, Plot, banded};
 
 /// The tour through `coords` (`dim` numbers a point) on `threads` threads (0: all).
 ///
@@ -57,52 +57,6 @@ pub fn order_dots(order: SetOrder, threads: usize, dots: &mut Vec<Dot>) -> Resul
     }
     *dots = out;
     Ok(())
-}
-
-/// Dots of `circles` (centre and radius, in the data's units) in `layers` bands of equal
-/// width over their `keys` (`what` they are: radius, tone), with the bands' labels.
-#[must_use]
-pub fn banded(
-    circles: &[[f64; 3]],
-    keys: &[f64],
-    layers: usize,
-    what: &str,
-) -> (Vec<Dot>, Vec<String>) {
-    let (lo, hi) = keys
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &k| {
-            (lo.min(k), hi.max(k))
-        });
-    let layers = layers.max(1);
-    let width = (hi - lo) / layers as f64;
-    let band = |r: f64| {
-        if width > 0.0 {
-            (((r - lo) / width) as usize).min(layers - 1)
-        } else {
-            0
-        }
-    };
-    let dots = circles
-        .iter()
-        .zip(keys)
-        .map(|(&[x, y, r], &k)| Dot {
-            x,
-            y,
-            r,
-            layer: band(k),
-        })
-        .collect();
-    let labels = (0..layers)
-        .map(|b| {
-            if layers == 1 {
-                "dots".to_string()
-            } else {
-                let (a, z) = (lo + width * b as f64, lo + width * (b + 1) as f64);
-                format!("{} {what} {a:.4}-{z:.4}", b + 1)
-            }
-        })
-        .collect();
-    (dots, labels)
 }
 
 /// Something that writes a file's bytes.

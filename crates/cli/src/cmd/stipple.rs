@@ -124,7 +124,7 @@ fn write(
     let Some(page) = page else {
         return super::plot::write_svg(&a.plot, a.threads, circles, bounds, 1.0, a.out.as_deref());
     };
-    let (mut dots, layers) = super::plot::banded(&circles, tone, a.plot.layers, "tone");
+    let (mut dots, layers) = poisson_plot::page::banded(&circles, tone, a.plot.layers, "tone");
     super::plot::order_dots(a.plot.order, a.threads, &mut dots)?;
     let plot = Plot {
         page,

@@ -75,73 +75,167 @@ pub struct Stippled {
     pub supersample: usize,
 }
 
-/// Stipples `luma` stretched over `bounds` (x, then y).
+/// Stipples `luma` stretched over `bounds` (x, then y): a [`StippleRun`] run for its
+/// iterations.
 ///
 /// # Errors
-/// [`Error::Parameter`] naming `count` (0, or more than the picture can hold: one a sample),
-/// `gamma` (not finite and > 0), `bounds` (empty or not finite), `image` (no dark pixel).
+/// As [`StippleRun::new`].
 pub fn stipple(luma: &Luma, bounds: [(f64, f64); 2], opts: &Stipple) -> Result<Stippled> {
-    let [(x0, x1), (y0, y1)] = bounds;
-    if !(x0.is_finite() && x1.is_finite() && y0.is_finite() && y1.is_finite())
-        || x1 <= x0
-        || y1 <= y0
-    {
-        return Err(Error::parameter_error(
-            "bounds",
-            format!("must be finite with min < max, got {bounds:?}"),
-        ));
-    }
-    if !(opts.gamma.is_finite() && opts.gamma > 0.0) {
-        return Err(Error::parameter_error(
-            "gamma",
-            format!("must be a finite number > 0, got {}", opts.gamma),
-        ));
-    }
-    if opts.count == 0 {
-        return Err(Error::parameter_error("count", "must be at least 1, got 0"));
-    }
-    let samples = cells::Samples::new(luma, bounds, opts.count, opts.gamma)?;
-    if opts.count > samples.len() {
-        return Err(Error::parameter_error(
-            "count",
-            format!(
-                "must be at most {} (one dot a dark sample of the picture), got {}",
-                samples.len(),
-                opts.count
-            ),
-        ));
-    }
-    let mut dots = curve::start(&samples, opts.count);
-    let threads = crate::options::resolve(opts.threads);
-    let mut diagram = cells::Diagram::new(&samples, opts.count, bounds);
-    if opts.capacity {
-        diagram.exponent = 2;
-        diagram.balance = BALANCE;
-    }
-    let mut deviation = Vec::with_capacity(opts.iterations + 1);
-    let mut least = f64::INFINITY;
+    let mut run = StippleRun::new(luma, bounds, opts)?;
     for _ in 0..opts.iterations {
-        let cells = diagram.assign(&samples, &dots, threads);
+        run.step();
+    }
+    Ok(run.finish(luma))
+}
+
+/// A stippling under way, one iteration at a time (the viewer plays it): the curve's start
+/// is ready at [`StippleRun::new`], each [`StippleRun::step`] is one iteration of
+/// [`stipple`], whose bytes it gives after the same number of steps.
+pub struct StippleRun {
+    samples: cells::Samples,
+    diagram: cells::Diagram,
+    dots: Vec<f64>,
+    bounds: [(f64, f64); 2],
+    threads: usize,
+    deviation: Vec<f64>,
+    least: f64,
+}
+
+impl core::fmt::Debug for StippleRun {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("StippleRun")
+            .field("dots", &(self.dots.len() / 2))
+            .field("iterations", &self.iterations())
+            .finish_non_exhaustive()
+    }
+}
+
+impl StippleRun {
+    /// The start of a stippling of `luma` over `bounds` (x, then y); `opts.iterations` is
+    /// not used (the caller steps).
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] naming `count` (0, or more than the picture can hold: one a
+    /// sample), `gamma` (not finite and > 0), `bounds` (empty or not finite), `image` (no
+    /// dark pixel).
+    pub fn new(luma: &Luma, bounds: [(f64, f64); 2], opts: &Stipple) -> Result<Self> {
+        let [(x0, x1), (y0, y1)] = bounds;
+        if !(x0.is_finite() && x1.is_finite() && y0.is_finite() && y1.is_finite())
+            || x1 <= x0
+            || y1 <= y0
+        {
+            return Err(Error::parameter_error(
+                "bounds",
+                format!("must be finite with min < max, got {bounds:?}"),
+            ));
+        }
+        if !(opts.gamma.is_finite() && opts.gamma > 0.0) {
+            return Err(Error::parameter_error(
+                "gamma",
+                format!("must be a finite number > 0, got {}", opts.gamma),
+            ));
+        }
+        if opts.count == 0 {
+            return Err(Error::parameter_error("count", "must be at least 1, got 0"));
+        }
+        let samples = cells::Samples::new(luma, bounds, opts.count, opts.gamma)?;
+        if opts.count > samples.len() {
+            return Err(Error::parameter_error(
+                "count",
+                format!(
+                    "must be at most {} (one dot a dark sample of the picture), got {}",
+                    samples.len(),
+                    opts.count
+                ),
+            ));
+        }
+        let dots = curve::start(&samples, opts.count);
+        let mut diagram = cells::Diagram::new(&samples, opts.count, bounds);
+        if opts.capacity {
+            diagram.exponent = 2;
+            diagram.balance = BALANCE;
+        }
+        Ok(Self {
+            samples,
+            diagram,
+            dots,
+            bounds,
+            threads: crate::options::resolve(opts.threads),
+            deviation: Vec::new(),
+            least: f64::INFINITY,
+        })
+    }
+
+    /// One iteration: every dark sample to its nearest dot, each dot to its cell's
+    /// centroid (and the balancing moves). Returns the capacity deviation before it.
+    pub fn step(&mut self) -> f64 {
+        let cells = self.diagram.assign(&self.samples, &self.dots, self.threads);
         let now = cells.deviation();
         // A rise in the deviation is an overshoot: the balancing moves are halved.
-        if now > 1.1 * least {
-            diagram.balance *= 0.5;
+        if now > 1.1 * self.least {
+            self.diagram.balance *= 0.5;
         }
-        least = least.min(now);
-        deviation.push(now);
-        diagram.step(&cells, &mut dots);
+        self.least = self.least.min(now);
+        self.deviation.push(now);
+        self.diagram.step(&cells, &mut self.dots);
+        now
     }
-    deviation.push(diagram.assign(&samples, &dots, threads).deviation());
-    let tone = dots
-        .chunks_exact(2)
-        .map(|p| samples.darkness_at(luma, bounds, p))
-        .collect();
-    Ok(Stippled {
-        points: dots,
-        tone,
-        deviation,
-        supersample: samples.supersample,
-    })
+
+    /// The dots now, `x, y` each.
+    #[must_use]
+    pub fn points(&self) -> &[f64] {
+        &self.dots
+    }
+
+    /// Iterations run.
+    #[must_use]
+    pub fn iterations(&self) -> usize {
+        self.deviation.len()
+    }
+
+    /// The capacity deviation before each iteration run.
+    #[must_use]
+    pub fn deviations(&self) -> &[f64] {
+        &self.deviation
+    }
+
+    /// The bounds the dots lie in.
+    #[must_use]
+    pub fn bounds(&self) -> [(f64, f64); 2] {
+        self.bounds
+    }
+
+    /// The capacity deviation of the dots now (one assignment, no move).
+    #[must_use]
+    pub fn deviation_now(&self) -> f64 {
+        self.diagram
+            .assign(&self.samples, &self.dots, self.threads)
+            .deviation()
+    }
+
+    /// Each dot's darkness in `luma` (`1 - v`, before gamma).
+    #[must_use]
+    pub fn tone(&self, luma: &Luma) -> Vec<f64> {
+        self.dots
+            .chunks_exact(2)
+            .map(|p| self.samples.darkness_at(luma, self.bounds, p))
+            .collect()
+    }
+
+    /// The result: the dots, their tone in `luma` (the picture it started from), the
+    /// deviations with the one after the last step.
+    #[must_use]
+    pub fn finish(self, luma: &Luma) -> Stippled {
+        let mut deviation = self.deviation.clone();
+        deviation.push(self.deviation_now());
+        let tone = self.tone(luma);
+        Stippled {
+            points: self.dots,
+            tone,
+            deviation,
+            supersample: self.samples.supersample,
+        }
+    }
 }
 
 #[cfg(test)]

@@ -102,3 +102,21 @@ fn bad_runs_name_their_parameter() {
         Some("image")
     );
 }
+
+/// Stepping a run gives `stipple`'s bytes after as many steps, and its deviations.
+#[test]
+fn a_run_stepped_is_stipple() {
+    let luma = picture(64, 48);
+    let bounds = [(0.0, 4.0 / 3.0), (0.0, 1.0)];
+    let mut opts = Stipple::new(300);
+    opts.iterations = 7;
+    let whole = stipple(&luma, bounds, &opts).unwrap();
+    let mut run = StippleRun::new(&luma, bounds, &opts).unwrap();
+    for _ in 0..7 {
+        run.step();
+    }
+    assert_eq!(run.iterations(), 7);
+    assert_eq!(run.points(), &whole.points[..]);
+    assert_eq!(run.deviations(), &whole.deviation[..7]);
+    assert_eq!(run.finish(&luma), whole);
+}

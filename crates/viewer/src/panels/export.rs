@@ -169,7 +169,7 @@ impl ExportPanel {
     }
 }
 
-fn export_path(s: &Settings, name: &str) -> PathBuf {
+pub(crate) fn export_path(s: &Settings, name: &str) -> PathBuf {
     std::path::Path::new(&s.export_dir).join(name)
 }
 

@@ -9,7 +9,8 @@
 //! - `stats`: the statistics of the current set;
 //! - `spectrum`: the periodogram and its radial profile, computed off the UI thread;
 //! - `accuracy`: rho and time against k;
-//! - `noise`: blue-noise masks, their patterns, spectrum and a dithered gradient.
+//! - `noise`: blue-noise masks, their patterns, spectrum and a dithered gradient;
+//! - `stipple`: a photo stippled live, its tour and pen-up length, the page's SVG.
 
 pub mod accuracy;
 pub mod controls;
@@ -19,3 +20,4 @@ pub mod noise;
 pub mod relax;
 pub mod spectrum;
 pub mod stats;
+pub mod stipple;
