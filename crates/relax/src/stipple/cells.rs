@@ -15,7 +15,7 @@ pub(super) struct Samples {
     /// Row by row from the top.
     pub(super) darkness: Vec<f32>,
     /// The indices of the samples with darkness > 0.
-    dark: Vec<u32>,
+    pub(super) dark: Vec<u32>,
     pub(super) total: f64,
 }
 
@@ -136,10 +136,10 @@ impl Cells {
 /// The grid the dots' Voronoi cells are found in, and how the dots move.
 pub(super) struct Diagram {
     /// Grid cell side, and cells across and down.
-    h: f64,
-    gx: usize,
-    gy: usize,
-    lo: [f64; 2],
+    pub(super) h: f64,
+    pub(super) gx: usize,
+    pub(super) gy: usize,
+    pub(super) lo: [f64; 2],
     hi: [f64; 2],
     /// The darkness a dot is due.
     share: f64,
@@ -174,65 +174,16 @@ impl Diagram {
         }
     }
 
-    fn cell(&self, x: f64, y: f64) -> (usize, usize) {
+    /// The grid cell of `(x, y)`, clamped to the grid.
+    pub(super) fn cell(&self, x: f64, y: f64) -> (usize, usize) {
         let c = |v: f64, lo: f64, n: usize| (((v - lo) / self.h).max(0.0) as usize).min(n - 1);
         (c(x, self.lo[0], self.gx), c(y, self.lo[1], self.gy))
     }
 
-    /// Every dark sample's cell, summed in sample order.
-    pub(super) fn assign(&self, samples: &Samples, dots: &[f64], threads: usize) -> Cells {
+    /// The cells of the dots, each dark sample's owner given (`full`, row by row, as
+    /// `nearest::Grid::owners` finds them), summed in sample order.
+    pub(super) fn assign(&self, samples: &Samples, dots: &[f64], full: &[u32]) -> Cells {
         let count = dots.len() / 2;
-        // The dots bucketed by grid cell.
-        let mut start = vec![0u32; self.gx * self.gy + 1];
-        let of: Vec<usize> = dots
-            .chunks_exact(2)
-            .map(|p| {
-                let (x, y) = self.cell(p[0], p[1]);
-                y * self.gx + x
-            })
-            .collect();
-        for &c in &of {
-            start[c + 1] += 1;
-        }
-        for c in 0..self.gx * self.gy {
-            start[c + 1] += start[c];
-        }
-        let mut fill = start.clone();
-        let mut items = vec![0u32; count];
-        for (i, &c) in of.iter().enumerate() {
-            items[fill[c] as usize] = i as u32;
-            fill[c] += 1;
-        }
-        let grid = Grid {
-            diagram: self,
-            start: &start,
-            items: &items,
-            dots,
-        };
-        let dark = &samples.dark;
-        let mut owner = vec![0u32; dark.len()];
-        let chunk = dark.len().div_ceil(threads.max(1) * 4).max(1);
-        std::thread::scope(|s| {
-            let mut parts = Vec::new();
-            for (part, out) in dark.chunks(chunk).zip(owner.chunks_mut(chunk)) {
-                let grid = &grid;
-                parts.push(s.spawn(move || {
-                    for (&k, o) in part.iter().zip(out.iter_mut()) {
-                        let k = k as usize;
-                        let [x, y] = samples.position(k % samples.width, k / samples.width);
-                        *o = grid.nearest(x, y);
-                    }
-                }));
-                if parts.len() >= threads {
-                    for p in parts.drain(..) {
-                        p.join().unwrap_or(());
-                    }
-                }
-            }
-            for p in parts {
-                p.join().unwrap_or(());
-            }
-        });
         let mut cells = Cells {
             mass: vec![0.0; count],
             pull: vec![0.0; count],
@@ -241,8 +192,9 @@ impl Diagram {
             sy: vec![0.0; count],
             n: vec![0; count],
         };
-        for (&k, &o) in dark.iter().zip(&owner) {
+        for &k in &samples.dark {
             let k = k as usize;
+            let o = full[k];
             let d = f64::from(samples.darkness[k]);
             let [x, y] = samples.position(k % samples.width, k / samples.width);
             let o = o as usize;
@@ -254,7 +206,7 @@ impl Diagram {
             cells.n[o] += 1;
         }
         if self.balance > 0.0 {
-            self.balance(samples, dots, &owner, &mut cells);
+            self.balance(samples, dots, full, &mut cells);
         }
         cells
     }
@@ -264,11 +216,7 @@ impl Diagram {
     /// size, spread over its boundary. A light cell's heavier neighbours come nearer and its
     /// lighter ones move off, so the boundary shifts toward the heavier cell and the shares
     /// even out (both moves shift the shared bisector the same way).
-    fn balance(&self, samples: &Samples, dots: &[f64], owner: &[u32], cells: &mut Cells) {
-        let mut full = vec![u32::MAX; samples.width * samples.height];
-        for (&k, &o) in samples.dark.iter().zip(owner) {
-            full[k as usize] = o;
-        }
+    fn balance(&self, samples: &Samples, dots: &[f64], full: &[u32], cells: &mut Cells) {
         let count = cells.mass.len();
         let mut sum = vec![[0.0f64; 2]; count];
         let mut edges = vec![0u32; count];
@@ -320,64 +268,6 @@ impl Diagram {
                 let y = cells.sy[i] / cells.pull[i] + cells.push[i][1];
                 p[0] = x.clamp(self.lo[0], self.hi[0]);
                 p[1] = y.clamp(self.lo[1], self.hi[1]);
-            }
-        }
-    }
-}
-
-/// A frozen view of the dots in their grid, for queries from many threads.
-struct Grid<'a> {
-    diagram: &'a Diagram,
-    start: &'a [u32],
-    items: &'a [u32],
-    dots: &'a [f64],
-}
-
-impl Grid<'_> {
-    /// The dot nearest `(x, y)` (ties: the lower index).
-    fn nearest(&self, x: f64, y: f64) -> u32 {
-        let p = self.diagram;
-        let (cx, cy) = p.cell(x, y);
-        let mut best = (u32::MAX, f64::INFINITY);
-        let side = p.gx.max(p.gy) as i64;
-        let (cx, cy) = (cx as i64, cy as i64);
-        for r in 0..=side {
-            if r == 0 {
-                self.visit(cx, cy, x, y, &mut best);
-            } else {
-                for gx in cx - r..=cx + r {
-                    self.visit(gx, cy - r, x, y, &mut best);
-                    self.visit(gx, cy + r, x, y, &mut best);
-                }
-                for gy in cy - r + 1..cy + r {
-                    self.visit(cx - r, gy, x, y, &mut best);
-                    self.visit(cx + r, gy, x, y, &mut best);
-                }
-            }
-            // Dots beyond ring r are at least r cells away.
-            let reach = r as f64 * p.h;
-            if best.0 != u32::MAX && best.1 <= reach * reach {
-                break;
-            }
-        }
-        best.0
-    }
-
-    /// The dots of grid cell `(gx, gy)` against the best so far.
-    fn visit(&self, gx: i64, gy: i64, x: f64, y: f64, best: &mut (u32, f64)) {
-        let p = self.diagram;
-        if gx < 0 || gy < 0 || gx >= p.gx as i64 || gy >= p.gy as i64 {
-            return;
-        }
-        let c = gy as usize * p.gx + gx as usize;
-        for &i in &self.items[self.start[c] as usize..self.start[c + 1] as usize] {
-            let (dx, dy) = (
-                self.dots[2 * i as usize] - x,
-                self.dots[2 * i as usize + 1] - y,
-            );
-            let d = dx * dx + dy * dy;
-            if d < best.1 || (d == best.1 && i < best.0) {
-                *best = (i, d);
             }
         }
     }

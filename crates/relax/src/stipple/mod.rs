@@ -18,6 +18,7 @@
 
 mod cells;
 mod curve;
+mod nearest;
 
 use poisson_geom::error::{Error, Result};
 use poisson_geom::field::Luma;
@@ -169,7 +170,7 @@ impl StippleRun {
     /// One iteration: every dark sample to its nearest dot, each dot to its cell's
     /// centroid (and the balancing moves). Returns the capacity deviation before it.
     pub fn step(&mut self) -> f64 {
-        let cells = self.diagram.assign(&self.samples, &self.dots, self.threads);
+        let cells = self.cells();
         let now = cells.deviation();
         // A rise in the deviation is an overshoot: the balancing moves are halved.
         if now > 1.1 * self.least {
@@ -208,9 +209,14 @@ impl StippleRun {
     /// The capacity deviation of the dots now (one assignment, no move).
     #[must_use]
     pub fn deviation_now(&self) -> f64 {
-        self.diagram
-            .assign(&self.samples, &self.dots, self.threads)
-            .deviation()
+        self.cells().deviation()
+    }
+
+    /// The dots' cells now.
+    fn cells(&self) -> cells::Cells {
+        let owners =
+            nearest::Grid::new(&self.diagram, &self.dots).owners(&self.samples, self.threads);
+        self.diagram.assign(&self.samples, &self.dots, &owners)
     }
 
     /// Each dot's darkness in `luma` (`1 - v`, before gamma).

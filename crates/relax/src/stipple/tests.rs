@@ -120,3 +120,37 @@ fn a_run_stepped_is_stipple() {
     assert_eq!(run.deviations(), &whole.deviation[..7]);
     assert_eq!(run.finish(&luma), whole);
 }
+
+/// The cell-by-cell search gives every dark sample its exact nearest dot (ties: the lower
+/// index), brute force's, also where the dots are far from even (most of them in a corner,
+/// so many samples' best in their block is farther than a cell side).
+#[test]
+fn each_sample_gets_its_exact_nearest_dot() {
+    let luma = picture(40, 30);
+    let bounds = [(0.0, 4.0 / 3.0), (0.0, 1.0)];
+    let samples = cells::Samples::new(&luma, bounds, 200, 1.0).unwrap();
+    let diagram = cells::Diagram::new(&samples, 200, bounds);
+    let mut rng = poisson_geom::rng::Rng::new(7);
+    let dots: Vec<f64> = (0..200)
+        .flat_map(|i| {
+            let s = if i < 150 { 0.1 } else { 1.0 };
+            [s * rng.next_f64() * 4.0 / 3.0, s * rng.next_f64()]
+        })
+        .collect();
+    for threads in [1, 3] {
+        let owners = nearest::Grid::new(&diagram, &dots).owners(&samples, threads);
+        for j in 0..samples.height {
+            for i in 0..samples.width {
+                let k = j * samples.width + i;
+                if samples.darkness[k] <= 0.0 {
+                    assert_eq!(owners[k], u32::MAX);
+                    continue;
+                }
+                let [x, y] = samples.position(i, j);
+                let d = |o: usize| (dots[2 * o] - x).powi(2) + (dots[2 * o + 1] - y).powi(2);
+                let best = (0..200).min_by(|&a, &b| d(a).total_cmp(&d(b))).unwrap();
+                assert_eq!(owners[k] as usize, best, "sample ({i}, {j})");
+            }
+        }
+    }
+}
