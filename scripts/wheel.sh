@@ -30,3 +30,16 @@ s = poisson_lab.sample_mesh(np.eye(3), [[0, 1, 2]], 0.1, seed=1)
 assert s.shape[1] == 3 and len(s) > 20
 print(f'wheel ok: {poisson_lab.__file__}, {len(p)} points, mask accel {m.size / abs(m).sum():.3f}, {len(s)} on a triangle')
 ")
+# The vpype plug-in from this fresh venv (issue 47): vpype and the plug-in pip-installed over
+# the wheel, then the issue's pipeline `vpype poisson ... stipple ... tour ... stat write`.
+"$venv/bin/python" -m pip install -q --disable-pip-version-check vpype ./crates/python/vpype-poisson
+scratch=$(mktemp -d)
+pic="$PWD/assets/images/sphere.png"
+(cd /tmp && PATH="$clean_path" vpype poisson -n 300 -s 1 --page-size a5 \
+  stipple -n 400 --page-size a5 "$pic" tour stat write "$scratch/plot.svg" >"$scratch/stat.txt")
+dots=$(grep -o "<polyline\|<line\|<path" "$scratch/plot.svg" | wc -l)
+if [ "$dots" != 700 ] || ! grep -q "Pen-up length" "$scratch/stat.txt"; then
+  echo "error: the vpype pipeline wrote $dots dots (300 + 400 expected):"; cat "$scratch/stat.txt"; exit 1
+fi
+echo "vpype plug-in ok from a fresh venv: $dots dots, $(grep -m1 'Pen-up length' "$scratch/stat.txt" | xargs)"
+rm -rf "$scratch"
