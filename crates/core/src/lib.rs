@@ -33,6 +33,7 @@
 //! ```
 
 mod achieved;
+pub mod classes;
 mod dispatch;
 mod eliminate;
 mod grid;

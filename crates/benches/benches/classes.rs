@@ -1,0 +1,96 @@
+//! Multi-class scattering (`poisson_core::classes::scatter`) in the unit square: seconds
+//! (median of 3), samples and rho per class and for the union, and the pairs nearer than
+//! their `r_ij` by the independent sweep (`classes::violations`).
+//!
+//! `cargo bench -p poisson-benches --bench classes -- [RULE] [R0 R1 ...] [--seed S]
+//! [--rounds K] [--per-cell C]`;
+//! default `optimal 0.0016 0.00113 0.0008` (about a million samples in all).
+
+use poisson_core::classes::{ClassRule, RMatrix, Scatter, scatter, violations};
+use std::time::Instant;
+
+/// The least distance over the densest packing's for `n` points in the unit square.
+fn rho(min: f64, n: usize) -> f64 {
+    min / (2.0 / (3f64.sqrt() * n as f64)).sqrt()
+}
+
+/// The least distance between the points of `pts` (x, y each), by a sweep over x.
+fn least(pts: &[[f64; 2]]) -> f64 {
+    let mut p = pts.to_vec();
+    p.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    let mut best = f64::INFINITY;
+    for i in 0..p.len() {
+        for q in &p[i + 1..] {
+            if q[0] - p[i][0] >= best {
+                break;
+            }
+            best = best.min((q[0] - p[i][0]).hypot(q[1] - p[i][1]));
+        }
+    }
+    best
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| a != "--bench")
+        .collect();
+    let mut rule = ClassRule::Optimal;
+    let (mut radii, mut seed) = (Vec::new(), 1u64);
+    let (mut rounds, mut per_cell) = (None, None);
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let mut value = || -> u64 { it.next().expect("a value").parse().expect("a number") };
+        if a == "--seed" {
+            seed = value();
+        } else if a == "--rounds" {
+            rounds = Some(value() as usize);
+        } else if a == "--per-cell" {
+            per_cell = Some(value() as usize);
+        } else if let Some((_, r)) = ClassRule::ALL.iter().find(|(n, _)| n == a) {
+            rule = *r;
+        } else {
+            radii.push(a.parse::<f64>().expect("a radius"));
+        }
+    }
+    if radii.is_empty() {
+        radii = vec![0.0016, 0.00113, 0.0008];
+    }
+    let m = RMatrix::from_rule(2, &radii, rule).expect("a matrix");
+    let mut opts = Scatter::new(m.clone()).with_seed(seed);
+    opts.rounds = rounds.unwrap_or(opts.rounds);
+    opts.per_cell = per_cell.unwrap_or(opts.per_cell);
+    let mut times = Vec::new();
+    let mut got = None;
+    for _ in 0..3 {
+        let t = Instant::now();
+        got = Some(scatter(&[(0.0, 1.0), (0.0, 1.0)], &opts).expect("a set"));
+        times.push(t.elapsed().as_secs_f64());
+    }
+    let runs: Vec<String> = times.iter().map(|t| format!("{t:.2}")).collect();
+    times.sort_by(f64::total_cmp);
+    let s = got.expect("three runs");
+    println!(
+        "{} rule, radii {radii:?}: {} samples in {:.2} s (median of {}), {} violations",
+        rule.name(),
+        s.class.len(),
+        times[1],
+        runs.join(", "),
+        violations(&s, &m)
+    );
+    let all: Vec<[f64; 2]> = s.set.coords.chunks_exact(2).map(|p| [p[0], p[1]]).collect();
+    for c in 0..radii.len() {
+        let pts: Vec<[f64; 2]> = all
+            .iter()
+            .zip(&s.class)
+            .filter(|(_, k)| **k as usize == c)
+            .map(|(p, _)| *p)
+            .collect();
+        println!(
+            "class {c}: {} samples, rho {:.4}",
+            pts.len(),
+            rho(least(&pts), pts.len())
+        );
+    }
+    println!("union: rho {:.4}", rho(least(&all), all.len()));
+}

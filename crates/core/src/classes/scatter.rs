@@ -1,0 +1,445 @@
+//! The multi-class sampler: candidates drawn from a hash of their place, chosen greedily by
+//! priority, so that a sample's fate depends only on what lies near it.
+//!
+//! The box is cut into cells of side `h = r_min s_min / sqrt(d)` (`r_min` the matrix's
+//! smallest entry, `s_min` the field's least scale), so a cell holds at most one sample. Each
+//! round gives every empty cell `per_cell` candidates. A candidate's position in its cell,
+//! its class (by the classes' weights) and its priority come from SplitMix64 hashes of
+//! `(seed, round, cell, slot)` alone (Steele, Lea and Flood, "Fast splittable pseudorandom
+//! number generators", OOPSLA 2014). The round's candidates are taken in priority order:
+//! sparser classes first (Wei's priority groups, classes of one radius together), then by
+//! the hash. A candidate is kept unless a sample already kept lies nearer than `r_ij`
+//! scaled by the larger of the two scales (the bigger-disks rule); the test is the same f64
+//! arithmetic for every pair, so the set is exact.
+//!
+//! Locality: a candidate is decided by the samples of earlier rounds within its reach and by
+//! the candidates of its round that conflict with it and come before it. An edit (a field
+//! changed in a region) changes only candidates joined to the region by such chains, which
+//! end within a few radii (each link of a round's chain has a higher priority than the last,
+//! so a chain of length `L` needs `L` candidates in decreasing order among conflicting
+//! neighbours: its chance falls as `1/L!`).
+
+use super::matrix::RMatrix;
+use poisson_geom::error::{Error, Result};
+use poisson_geom::pointset::PointSet;
+use std::sync::Arc;
+
+/// A scale of every radius at a point, in `[s_min, 1]`.
+pub type ScaleField = Arc<dyn Fn(&[f64]) -> f64 + Send + Sync>;
+
+/// What a multi-class run is asked.
+#[derive(Clone)]
+pub struct Scatter {
+    /// The radii between classes.
+    pub matrix: RMatrix,
+    /// The seed of every hash.
+    pub seed: u64,
+    /// Rounds of candidates.
+    pub rounds: usize,
+    /// Candidates an empty cell a round.
+    pub per_cell: usize,
+    /// Each class's share of the candidates; `None`: `r_ii^-d`, the share of a class of its
+    /// own density.
+    pub weights: Option<Vec<f64>>,
+    /// Scales every radius at a point (`None`: 1), with its least value.
+    pub field: Option<(ScaleField, f64)>,
+}
+
+impl core::fmt::Debug for Scatter {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Scatter")
+            .field("matrix", &self.matrix)
+            .field("seed", &self.seed)
+            .field("rounds", &self.rounds)
+            .field("per_cell", &self.per_cell)
+            .field("weights", &self.weights)
+            .field("field", &self.field.as_ref().map(|f| f.1))
+            .finish()
+    }
+}
+
+/// Rounds by default.
+pub const DEFAULT_ROUNDS: usize = 6;
+/// Candidates an empty cell a round by default.
+pub const DEFAULT_PER_CELL: usize = 2;
+/// Classes at most.
+pub const MAX_CLASSES: usize = 256;
+/// Cells the grid may have at most.
+pub const MAX_CELLS: usize = 1 << 31;
+
+impl Scatter {
+    /// The classes of `matrix`, seed 0, the default rounds and candidates.
+    #[must_use]
+    pub fn new(matrix: RMatrix) -> Self {
+        Self {
+            matrix,
+            seed: 0,
+            rounds: DEFAULT_ROUNDS,
+            per_cell: DEFAULT_PER_CELL,
+            weights: None,
+            field: None,
+        }
+    }
+
+    /// With `seed`.
+    #[must_use]
+    pub fn with_seed(mut self, seed: u64) -> Self {
+        self.seed = seed;
+        self
+    }
+
+    /// With a field scaling every radius, at least `min` > 0 and at most 1 everywhere.
+    #[must_use]
+    pub fn with_field(mut self, field: ScaleField, min: f64) -> Self {
+        self.field = Some((field, min));
+        self
+    }
+}
+
+/// A multi-class set: the samples and each one's class.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scattered {
+    /// The samples, in the order they were kept.
+    pub set: PointSet,
+    /// Each sample's class.
+    pub class: Vec<u32>,
+    /// Each sample's scale of the radii (1 without a field).
+    pub scale: Vec<f64>,
+}
+
+/// SplitMix64's finaliser of `z`.
+fn mix(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// A uniform f64 in `[0, 1)` from a hash.
+fn unit(h: u64) -> f64 {
+    (h >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+}
+
+/// The grid and what it holds.
+struct Grid {
+    dim: usize,
+    h: f64,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    counts: Vec<usize>,
+    cell: Vec<u32>,
+}
+
+impl Grid {
+    /// Empty cells of side `h` over `bounds` (`smallest`: the radius that set `h`, for the
+    /// message).
+    fn new(bounds: &[(f64, f64)], h: f64, smallest: f64) -> Result<Self> {
+        let counts: Vec<usize> = bounds
+            .iter()
+            .map(|&(a, b)| (((b - a) / h).ceil() as usize).max(1))
+            .collect();
+        let cells = counts
+            .iter()
+            .try_fold(1usize, |acc, &c| acc.checked_mul(c))
+            .filter(|&c| c <= MAX_CELLS)
+            .ok_or_else(|| {
+                Error::parameter_error(
+                    "classes",
+                    format!(
+                        "radii too small for the box: the smallest, {smallest}, needs more \
+                         than {MAX_CELLS} cells"
+                    ),
+                )
+            })?;
+        Ok(Self {
+            dim: bounds.len(),
+            h,
+            lo: bounds.iter().map(|b| b.0).collect(),
+            hi: bounds.iter().map(|b| b.1).collect(),
+            counts,
+            cell: vec![u32::MAX; cells],
+        })
+    }
+
+    /// The cell's coordinates of linear index `c`.
+    fn coords(&self, mut c: usize, out: &mut [usize]) {
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = c % self.counts[k];
+            c /= self.counts[k];
+        }
+    }
+}
+
+/// Scatters the classes of `opts` over the box `bounds` (one `(min, max)` an axis).
+///
+/// # Errors
+/// [`Error::Parameter`] naming `bounds` (no axis, not finite, min >= max), `weights` (not
+/// one a class, negative, all 0), `field` (its least scale not in `(0, 1]`), `classes` (more
+/// than [`MAX_CLASSES`], or radii so small against the box that the grid would pass
+/// [`MAX_CELLS`]).
+pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
+    let dim = bounds.len();
+    if dim == 0
+        || bounds
+            .iter()
+            .any(|&(a, b)| !(a.is_finite() && b.is_finite() && a < b))
+    {
+        return Err(Error::parameter_error(
+            "bounds",
+            format!("need one finite (min, max) with min < max an axis, got {bounds:?}"),
+        ));
+    }
+    let m = &opts.matrix;
+    let n = m.classes();
+    if n > MAX_CLASSES {
+        return Err(Error::parameter_error(
+            "classes",
+            format!("at most {MAX_CLASSES} classes, got {n}"),
+        ));
+    }
+    let weights = class_weights(dim, opts)?;
+    let s_min = match &opts.field {
+        Some((_, s)) if !(s.is_finite() && *s > 0.0 && *s <= 1.0) => {
+            return Err(Error::parameter_error(
+                "field",
+                format!("its least scale must be in (0, 1], got {s}"),
+            ));
+        }
+        Some((_, s)) => *s,
+        None => 1.0,
+    };
+    let h = m.min() * s_min / (dim as f64).sqrt();
+    let mut grid = Grid::new(bounds, h, m.min() * s_min)?;
+    let group = groups(m);
+    // The least radius from each class to any: the cells within it of a sample are dead.
+    let nearest: Vec<f64> = (0..n)
+        .map(|c| (0..n).map(|j| m.get(c, j)).fold(f64::INFINITY, f64::min))
+        .collect();
+    let blocks: Vec<Block> = (0..n).map(|c| Block::new(dim, m.reach(c) / h)).collect();
+    let mut out = Scattered {
+        set: PointSet {
+            dim,
+            coords: Vec::new(),
+        },
+        class: Vec::new(),
+        scale: Vec::new(),
+    };
+    let seed = mix(opts.seed);
+    let mut p = vec![0.0; dim];
+    let mut at = vec![0usize; dim];
+    for round in 0..opts.rounds {
+        let round_seed = mix(seed ^ mix(round as u64 + 1));
+        let mut cands: Vec<(u64, u32, u32)> = Vec::new();
+        for (c, &held) in grid.cell.iter().enumerate() {
+            if held != u32::MAX {
+                // A sample's, or within every radius of one.
+                continue;
+            }
+            for slot in 0..opts.per_cell {
+                let base = mix(round_seed ^ mix((c as u64) << 8 | slot as u64));
+                let class = pick(&weights, unit(mix(base ^ 1)));
+                let key = (group[class] << 56) | (mix(base ^ 2) >> 8);
+                cands.push((key, c as u32, (slot as u32) << 8 | class as u32));
+            }
+        }
+        cands.sort_unstable();
+        for &(_, c, slot_class) in &cands {
+            let c = c as usize;
+            if grid.cell[c] != u32::MAX {
+                continue;
+            }
+            let (slot, class) = (u64::from(slot_class >> 8), (slot_class & 0xff) as usize);
+            let base = mix(round_seed ^ mix((c as u64) << 8 | slot));
+            grid.coords(c, &mut at);
+            let mut inside = true;
+            for k in 0..dim {
+                let u = unit(mix(base ^ (3 + k as u64)));
+                p[k] = grid.lo[k] + (at[k] as f64 + u) * h;
+                inside &= p[k] < grid.hi[k];
+            }
+            if !inside {
+                continue;
+            }
+            let s = opts
+                .field
+                .as_ref()
+                .map_or(1.0, |(f, _)| f(&p).clamp(s_min, 1.0));
+            if conflicts(&grid, &out, m, (&p, &at), (class, s), &blocks[class]) {
+                continue;
+            }
+            grid.cell[c] = out.class.len() as u32;
+            bury(&mut grid, &p, &at, nearest[class] * s);
+            out.set.coords.extend_from_slice(&p);
+            out.class.push(class as u32);
+            out.scale.push(s);
+        }
+    }
+    Ok(out)
+}
+
+/// Wei's priority groups: the sparser classes first, one radius one group.
+fn groups(m: &RMatrix) -> Vec<u64> {
+    let n = m.classes();
+    let mut by_radius: Vec<usize> = (0..n).collect();
+    by_radius.sort_by(|&a, &b| m.get(b, b).total_cmp(&m.get(a, a)).then(a.cmp(&b)));
+    let mut group = vec![0u64; n];
+    for w in 1..n {
+        let (prev, this) = (by_radius[w - 1], by_radius[w]);
+        group[this] = group[prev] + u64::from(m.get(this, this) != m.get(prev, prev));
+    }
+    group
+}
+
+/// The classes' shares of the candidates, summing to 1.
+fn class_weights(dim: usize, opts: &Scatter) -> Result<Vec<f64>> {
+    let m = &opts.matrix;
+    let n = m.classes();
+    let w: Vec<f64> = match &opts.weights {
+        Some(w) if w.len() != n => {
+            return Err(Error::parameter_error(
+                "weights",
+                format!("need one a class ({n}), got {}", w.len()),
+            ));
+        }
+        Some(w) => w.clone(),
+        None => (0..n)
+            .map(|c| libm::pow(m.get(c, c), -(dim as f64)))
+            .collect(),
+    };
+    let total: f64 = w.iter().sum();
+    if w.iter().any(|&x| !(x.is_finite() && x >= 0.0)) || !(total > 0.0) {
+        return Err(Error::parameter_error(
+            "weights",
+            format!("must be finite, >= 0 and not all 0, got {w:?}"),
+        ));
+    }
+    Ok(w.iter().map(|x| x / total).collect())
+}
+
+/// The class whose share holds `u` in `[0, 1)`.
+fn pick(weights: &[f64], u: f64) -> usize {
+    let mut acc = 0.0;
+    for (c, &w) in weights.iter().enumerate() {
+        acc += w;
+        if u < acc {
+            return c;
+        }
+    }
+    weights.iter().rposition(|&w| w > 0.0).unwrap_or(0)
+}
+
+/// A cell no sample can take: all of it lies within every radius of a kept sample.
+const DEAD: u32 = u32::MAX - 1;
+
+/// Marks the empty cells wholly within `radius` of `p` (in cell `at`) dead.
+fn bury(grid: &mut Grid, p: &[f64], at: &[usize], radius: f64) {
+    let dim = grid.dim;
+    let m = (radius / grid.h).floor() as usize;
+    let lo: Vec<usize> = at.iter().map(|&a| a.saturating_sub(m)).collect();
+    let hi: Vec<usize> = at
+        .iter()
+        .zip(&grid.counts)
+        .map(|(&a, &n)| (a + m).min(n - 1))
+        .collect();
+    let mut idx = lo.clone();
+    loop {
+        let mut far = 0.0;
+        let mut c = 0;
+        for k in (0..dim).rev() {
+            let (a, b) = (
+                grid.lo[k] + idx[k] as f64 * grid.h,
+                grid.lo[k] + (idx[k] + 1) as f64 * grid.h,
+            );
+            let e = (p[k] - a).abs().max((b - p[k]).abs());
+            far += e * e;
+            c = c * grid.counts[k] + idx[k];
+        }
+        if far < radius * radius && grid.cell[c] == u32::MAX {
+            grid.cell[c] = DEAD;
+        }
+        let mut k = 0;
+        loop {
+            if k == dim {
+                return;
+            }
+            if idx[k] < hi[k] {
+                idx[k] += 1;
+                break;
+            }
+            idx[k] = lo[k];
+            k += 1;
+        }
+    }
+}
+
+/// The cells a sample may conflict with, as offsets from its own cell: those whose nearest
+/// point can lie within `reach` cell sides, nearest first (a conflict is found soonest).
+struct Block {
+    dim: usize,
+    offsets: Vec<i64>,
+}
+
+impl Block {
+    fn new(dim: usize, reach: f64) -> Self {
+        let m = reach.ceil() as i64;
+        let side = (2 * m + 1) as usize;
+        let total = side.pow(dim as u32);
+        let mut cells: Vec<(i64, Vec<i64>)> = Vec::with_capacity(total);
+        for mut k in 0..total {
+            let mut off = Vec::with_capacity(dim);
+            for _ in 0..dim {
+                off.push((k % side) as i64 - m);
+                k /= side;
+            }
+            // The nearest two points of the cells are |o| - 1 sides apart an axis.
+            let gap: i64 = off.iter().map(|&o| (o.abs() - 1).max(0).pow(2)).sum();
+            if (gap as f64) < reach * reach {
+                cells.push((gap, off));
+            }
+        }
+        cells.sort();
+        Self {
+            dim,
+            offsets: cells.into_iter().flat_map(|(_, o)| o).collect(),
+        }
+    }
+}
+
+/// Whether a kept sample lies nearer to `p` (class `class`, scale `s`, in cell `at`) than
+/// their radius, over the cells of `block`.
+fn conflicts(
+    grid: &Grid,
+    out: &Scattered,
+    m: &RMatrix,
+    (p, at): (&[f64], &[usize]),
+    (class, s): (usize, f64),
+    block: &Block,
+) -> bool {
+    let dim = grid.dim;
+    'cells: for off in block.offsets.chunks_exact(block.dim) {
+        let mut c = 0usize;
+        for k in (0..dim).rev() {
+            let i = at[k] as i64 + off[k];
+            if i < 0 || i >= grid.counts[k] as i64 {
+                continue 'cells;
+            }
+            c = c * grid.counts[k] + i as usize;
+        }
+        let q = grid.cell[c];
+        if q >= DEAD {
+            continue;
+        }
+        let q = q as usize;
+        let r = m.get(class, out.class[q] as usize) * s.max(out.scale[q]);
+        let d2: f64 = (0..dim)
+            .map(|k| {
+                let e = p[k] - out.set.coords[q * dim + k];
+                e * e
+            })
+            .sum();
+        if d2 < r * r {
+            return true;
+        }
+    }
+    false
+}

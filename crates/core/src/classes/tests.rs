@@ -1,0 +1,125 @@
+use super::*;
+use std::sync::Arc;
+
+fn unit_box(dim: usize) -> Vec<(f64, f64)> {
+    vec![(0.0, 1.0); dim]
+}
+
+#[test]
+fn wei_rules_give_his_matrices() {
+    let r = [0.04, 0.02, 0.02];
+    let u = RMatrix::from_rule(2, &r, ClassRule::Uniform).unwrap();
+    let union = 1.0 / (1.0f64 / 0.0016 + 2.0 / 0.0004).sqrt();
+    assert!((u.get(0, 1) - union).abs() < 1e-15 && u.get(0, 0) == 0.04 && u.get(1, 1) == 0.02);
+    let g = RMatrix::from_rule(2, &r, ClassRule::Geometric).unwrap();
+    assert!((g.get(0, 2) - 0.03).abs() < 1e-15 && g.get(1, 2) == 0.02);
+    let o = RMatrix::from_rule(2, &r, ClassRule::Optimal).unwrap();
+    // The sparsest class alone first, then classes 1 and 2 together against all so far.
+    assert!((o.get(0, 1) - union).abs() < 1e-15 && (o.get(1, 2) - union).abs() < 1e-15);
+    assert_eq!(o.get(0, 0), 0.04);
+    let o = RMatrix::from_rule(2, &[0.04, 0.02], ClassRule::Optimal).unwrap();
+    let two = 1.0 / (1.0f64 / 0.0016 + 1.0 / 0.0004).sqrt();
+    assert!((o.get(0, 1) - two).abs() < 1e-15);
+    for i in 0..3 {
+        for j in 0..3 {
+            assert_eq!(u.get(i, j), u.get(j, i));
+        }
+    }
+}
+
+#[test]
+fn bad_matrices_name_classes() {
+    let msg = |e: crate::Error| e.to_string();
+    assert!(
+        msg(RMatrix::from_rows(&[vec![0.1, 0.2], vec![0.3, 0.1]]).unwrap_err())
+            .contains("symmetric")
+    );
+    assert!(msg(RMatrix::from_rows(&[vec![0.1, 0.2], vec![0.2]]).unwrap_err()).contains("square"));
+    assert!(
+        msg(RMatrix::from_rule(2, &[0.1, f64::NAN], ClassRule::Optimal).unwrap_err())
+            .contains("finite")
+    );
+    assert!(
+        msg(RMatrix::from_rule(2, &[0.1, -0.1], ClassRule::Uniform).unwrap_err())
+            .contains("class 1")
+    );
+    assert!(
+        msg(RMatrix::from_rule(2, &[], ClassRule::Uniform).unwrap_err()).contains("at least one")
+    );
+    let m = RMatrix::from_rule(2, &[1e-7], ClassRule::Uniform).unwrap();
+    let e = scatter(&unit_box(2), &Scatter::new(m)).unwrap_err();
+    assert_eq!(e.parameter(), Some("classes"), "{e}");
+}
+
+#[test]
+fn every_pair_keeps_its_radius_in_2d_and_3d() {
+    for (dim, radii) in [(2, vec![0.03, 0.02, 0.015]), (3, vec![0.08, 0.06, 0.05])] {
+        for rule in [ClassRule::Uniform, ClassRule::Geometric, ClassRule::Optimal] {
+            let m = RMatrix::from_rule(dim, &radii, rule).unwrap();
+            let s = scatter(&unit_box(dim), &Scatter::new(m.clone()).with_seed(3)).unwrap();
+            assert_eq!(violations(&s, &m), 0, "{dim}D {rule:?}");
+            for c in 0..3 {
+                assert!(
+                    s.class.iter().filter(|&&k| k == c).count() > 50,
+                    "{dim}D {rule:?}"
+                );
+            }
+            assert!(s.set.coords.iter().all(|&x| (0.0..1.0).contains(&x)));
+        }
+    }
+}
+
+/// One class: rho (the least distance over the densest packing's for the count) and the
+/// same bytes for the same seed.
+#[test]
+fn one_class_is_dense_and_repeatable() {
+    let m = RMatrix::from_rule(2, &[0.01], ClassRule::Optimal).unwrap();
+    let a = scatter(&unit_box(2), &Scatter::new(m.clone()).with_seed(1)).unwrap();
+    let b = scatter(&unit_box(2), &Scatter::new(m.clone()).with_seed(1)).unwrap();
+    assert_eq!(a, b);
+    let n = a.class.len() as f64;
+    let rho = 0.01 / (2.0 / (3f64.sqrt() * n)).sqrt();
+    assert!(rho > 0.73, "rho {rho} at {n} samples");
+    assert_eq!(violations(&a, &m), 0);
+}
+
+/// A field changed in a disc of 5% of the box changes the set only near it: of the samples
+/// farther than 4 r from the disc, at least 99% are the same bits in both sets.
+#[test]
+fn an_edit_stays_local() {
+    let r = 0.01;
+    let m = RMatrix::from_rule(2, &[r], ClassRule::Optimal).unwrap();
+    let disc = libm::sqrt(0.05 / std::f64::consts::PI);
+    // Both runs on the grid of the least scale, 0.7: the edit changes the field's values,
+    // not its range.
+    let one: ScaleField = Arc::new(|_: &[f64]| 1.0);
+    let plain = scatter(
+        &unit_box(2),
+        &Scatter::new(m.clone()).with_seed(9).with_field(one, 0.7),
+    )
+    .unwrap();
+    let field: ScaleField = Arc::new(move |p: &[f64]| {
+        if libm::hypot(p[0] - 0.5, p[1] - 0.5) < disc {
+            0.7
+        } else {
+            1.0
+        }
+    });
+    let edited = scatter(
+        &unit_box(2),
+        &Scatter::new(m.clone()).with_seed(9).with_field(field, 0.7),
+    )
+    .unwrap();
+    assert_eq!(violations(&edited, &m), 0);
+    let far = |s: &Scattered| -> std::collections::BTreeSet<(u64, u64)> {
+        s.set
+            .coords
+            .chunks_exact(2)
+            .filter(|p| libm::hypot(p[0] - 0.5, p[1] - 0.5) > disc + 4.0 * r)
+            .map(|p| (p[0].to_bits(), p[1].to_bits()))
+            .collect()
+    };
+    let (a, b) = (far(&plain), far(&edited));
+    let same = a.intersection(&b).count() as f64 / a.len() as f64;
+    assert!(same >= 0.99, "{same} of {} far samples kept", a.len());
+}
