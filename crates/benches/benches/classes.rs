@@ -6,7 +6,9 @@
 //! [--rounds K] [--per-cell C]`;
 //! default `optimal 0.0016 0.00113 0.0008` (about a million samples in all).
 
-use poisson_core::classes::{ClassRule, RMatrix, Scatter, scatter, violations};
+use poisson_core::classes::{ClassRule, RMatrix, ScaleField, Scatter, scatter, violations};
+use std::collections::BTreeSet;
+use std::sync::Arc;
 use std::time::Instant;
 
 /// The least distance over the densest packing's for `n` points in the unit square.
@@ -93,4 +95,42 @@ fn main() {
         );
     }
     println!("union: rho {:.4}", rho(least(&all), all.len()));
+    stability(&m, seed, &opts);
+}
+
+/// The field scaled to 0.7 in a disc of 5% of the square (both runs on the grid of scale
+/// 0.7): the share of the samples farther than 4 r_max from the disc that keep their bits.
+fn stability(m: &RMatrix, seed: u64, opts: &Scatter) {
+    let disc = (0.05 / std::f64::consts::PI).sqrt();
+    let r_max = (0..m.classes()).map(|c| m.reach(c)).fold(0.0, f64::max);
+    let one: ScaleField = Arc::new(|_: &[f64]| 1.0);
+    let edit: ScaleField = Arc::new(move |p: &[f64]| {
+        if (p[0] - 0.5).hypot(p[1] - 0.5) < disc {
+            0.7
+        } else {
+            1.0
+        }
+    });
+    let far = |f: ScaleField| -> BTreeSet<(u64, u64, u32)> {
+        let s = scatter(
+            &[(0.0, 1.0), (0.0, 1.0)],
+            &opts.clone().with_field(f, 0.7).with_seed(seed),
+        )
+        .expect("a set");
+        assert_eq!(violations(&s, m), 0, "an exact set");
+        s.set
+            .coords
+            .chunks_exact(2)
+            .zip(&s.class)
+            .filter(|(p, _)| (p[0] - 0.5).hypot(p[1] - 0.5) > disc + 4.0 * r_max)
+            .map(|(p, &c)| (p[0].to_bits(), p[1].to_bits(), c))
+            .collect()
+    };
+    let (a, b) = (far(one), far(edit));
+    println!(
+        "stability: {} of {} samples beyond 4 r_max of a 5% disc edited keep their bits ({:.4})",
+        a.intersection(&b).count(),
+        a.len(),
+        a.intersection(&b).count() as f64 / a.len() as f64
+    );
 }

@@ -209,14 +209,14 @@ pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
         None => 1.0,
     };
     let h = m.min() * s_min / (dim as f64).sqrt();
-    let mut grid = Grid::new(bounds, h, m.min() * s_min)?;
+    let grid = Grid::new(bounds, h, m.min() * s_min)?;
     let group = groups(m);
     // The least radius from each class to any: the cells within it of a sample are dead.
     let nearest: Vec<f64> = (0..n)
         .map(|c| (0..n).map(|j| m.get(c, j)).fold(f64::INFINITY, f64::min))
         .collect();
     let blocks: Vec<Block> = (0..n).map(|c| Block::new(dim, m.reach(c) / h)).collect();
-    let mut out = Scattered {
+    let out = Scattered {
         set: PointSet {
             dim,
             coords: Vec::new(),
@@ -224,57 +224,176 @@ pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
         class: Vec::new(),
         scale: Vec::new(),
     };
+    let tile = Tiles::new(
+        &grid.counts,
+        blocks.iter().map(|b| b.reach).max().unwrap_or(1),
+    );
+    let mut run = Run {
+        grid,
+        out,
+        opts,
+        weights,
+        group,
+        nearest,
+        blocks,
+        s_min,
+        p: vec![0.0; dim],
+        at: vec![0usize; dim],
+        cands: Vec::new(),
+    };
     let seed = mix(opts.seed);
-    let mut p = vec![0.0; dim];
-    let mut at = vec![0usize; dim];
+    // Tiles of one colour are a tile apart, wider than any radius: they cannot conflict, so
+    // each is decided alone, its cells near in memory.
     for round in 0..opts.rounds {
         let round_seed = mix(seed ^ mix(round as u64 + 1));
-        let mut cands: Vec<(u64, u32, u32)> = Vec::new();
-        for (c, &held) in grid.cell.iter().enumerate() {
-            if held != u32::MAX {
+        for colour in 0..1usize << dim {
+            for t in 0..tile.total {
+                if tile.colour(t) == colour {
+                    let cells = tile.cells(t, &run.grid.counts);
+                    run.tile(round_seed, &cells);
+                }
+            }
+        }
+    }
+    Ok(run.out)
+}
+
+/// The grid cut into tiles of `side` cells an axis (at least the widest reach).
+struct Tiles {
+    side: usize,
+    counts: Vec<usize>,
+    total: usize,
+}
+
+impl Tiles {
+    fn new(cells: &[usize], reach: usize) -> Self {
+        let side = reach.max(16);
+        let counts: Vec<usize> = cells.iter().map(|&c| c.div_ceil(side)).collect();
+        Self {
+            side,
+            total: counts.iter().product(),
+            counts,
+        }
+    }
+
+    /// The tile's parity an axis, as bits.
+    fn colour(&self, mut t: usize) -> usize {
+        let mut colour = 0;
+        for (k, &n) in self.counts.iter().enumerate() {
+            colour |= (t % n % 2) << k;
+            t /= n;
+        }
+        colour
+    }
+
+    /// The linear indices of tile `t`'s cells, axis 0 fastest.
+    fn cells(&self, mut t: usize, grid: &[usize]) -> Vec<usize> {
+        let dim = grid.len();
+        let mut lo = vec![0; dim];
+        let mut hi = vec![0; dim];
+        for k in 0..dim {
+            let i = t % self.counts[k];
+            t /= self.counts[k];
+            lo[k] = i * self.side;
+            hi[k] = ((i + 1) * self.side).min(grid[k]);
+        }
+        let mut out = Vec::new();
+        let mut idx = lo.clone();
+        loop {
+            let mut c = 0;
+            for k in (0..dim).rev() {
+                c = c * grid[k] + idx[k];
+            }
+            out.push(c);
+            let mut k = 0;
+            loop {
+                if k == dim {
+                    return out;
+                }
+                if idx[k] + 1 < hi[k] {
+                    idx[k] += 1;
+                    break;
+                }
+                idx[k] = lo[k];
+                k += 1;
+            }
+        }
+    }
+}
+
+/// A run under way.
+struct Run<'a> {
+    grid: Grid,
+    out: Scattered,
+    opts: &'a Scatter,
+    weights: Vec<f64>,
+    group: Vec<u64>,
+    nearest: Vec<f64>,
+    blocks: Vec<Block>,
+    s_min: f64,
+    p: Vec<f64>,
+    at: Vec<usize>,
+    cands: Vec<(u64, u32, u32)>,
+}
+
+impl Run<'_> {
+    /// The candidates of a round in the empty cells of one tile, decided in priority order.
+    fn tile(&mut self, round_seed: u64, cells: &[usize]) {
+        self.cands.clear();
+        for &c in cells {
+            if self.grid.cell[c] != u32::MAX {
                 // A sample's, or within every radius of one.
                 continue;
             }
-            for slot in 0..opts.per_cell {
+            for slot in 0..self.opts.per_cell {
                 let base = mix(round_seed ^ mix((c as u64) << 8 | slot as u64));
-                let class = pick(&weights, unit(mix(base ^ 1)));
-                let key = (group[class] << 56) | (mix(base ^ 2) >> 8);
-                cands.push((key, c as u32, (slot as u32) << 8 | class as u32));
+                let class = pick(&self.weights, unit(mix(base ^ 1)));
+                let key = (self.group[class] << 56) | (mix(base ^ 2) >> 8);
+                self.cands
+                    .push((key, c as u32, (slot as u32) << 8 | class as u32));
             }
         }
-        cands.sort_unstable();
+        self.cands.sort_unstable();
+        let cands = std::mem::take(&mut self.cands);
         for &(_, c, slot_class) in &cands {
-            let c = c as usize;
-            if grid.cell[c] != u32::MAX {
-                continue;
-            }
-            let (slot, class) = (u64::from(slot_class >> 8), (slot_class & 0xff) as usize);
-            let base = mix(round_seed ^ mix((c as u64) << 8 | slot));
-            grid.coords(c, &mut at);
-            let mut inside = true;
-            for k in 0..dim {
-                let u = unit(mix(base ^ (3 + k as u64)));
-                p[k] = grid.lo[k] + (at[k] as f64 + u) * h;
-                inside &= p[k] < grid.hi[k];
-            }
-            if !inside {
-                continue;
-            }
-            let s = opts
-                .field
-                .as_ref()
-                .map_or(1.0, |(f, _)| f(&p).clamp(s_min, 1.0));
-            if conflicts(&grid, &out, m, (&p, &at), (class, s), &blocks[class]) {
-                continue;
-            }
-            grid.cell[c] = out.class.len() as u32;
-            bury(&mut grid, &p, &at, nearest[class] * s);
-            out.set.coords.extend_from_slice(&p);
-            out.class.push(class as u32);
-            out.scale.push(s);
+            self.decide(round_seed, c as usize, slot_class);
         }
+        self.cands = cands;
     }
-    Ok(out)
+
+    /// Keeps the candidate of cell `c` (its slot and class) unless a kept sample is too near.
+    fn decide(&mut self, round_seed: u64, c: usize, slot_class: u32) {
+        let (h, dim) = (self.grid.h, self.grid.dim);
+        let grid = &mut self.grid;
+        if grid.cell[c] != u32::MAX {
+            return;
+        }
+        let (slot, class) = (u64::from(slot_class >> 8), (slot_class & 0xff) as usize);
+        let base = mix(round_seed ^ mix((c as u64) << 8 | slot));
+        grid.coords(c, &mut self.at);
+        for k in 0..dim {
+            let u = unit(mix(base ^ (3 + k as u64)));
+            self.p[k] = grid.lo[k] + (self.at[k] as f64 + u) * h;
+            if self.p[k] >= grid.hi[k] {
+                return;
+            }
+        }
+        let s = self
+            .opts
+            .field
+            .as_ref()
+            .map_or(1.0, |(f, _)| f(&self.p).clamp(self.s_min, 1.0));
+        let m = &self.opts.matrix;
+        let (p, at) = (&self.p[..], &self.at[..]);
+        if conflicts(grid, &self.out, m, (p, at), (class, s), &self.blocks[class]) {
+            return;
+        }
+        grid.cell[c] = self.out.class.len() as u32;
+        bury(grid, p, at, self.nearest[class] * s);
+        self.out.set.coords.extend_from_slice(p);
+        self.out.class.push(class as u32);
+        self.out.scale.push(s);
+    }
 }
 
 /// Wei's priority groups: the sparser classes first, one radius one group.
@@ -376,6 +495,8 @@ fn bury(grid: &mut Grid, p: &[f64], at: &[usize], radius: f64) {
 /// point can lie within `reach` cell sides, nearest first (a conflict is found soonest).
 struct Block {
     dim: usize,
+    /// Cells an axis it reaches.
+    reach: usize,
     offsets: Vec<i64>,
 }
 
@@ -400,6 +521,7 @@ impl Block {
         cells.sort();
         Self {
             dim,
+            reach: m as usize,
             offsets: cells.into_iter().flat_map(|(_, o)| o).collect(),
         }
     }
