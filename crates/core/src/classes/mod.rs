@@ -5,13 +5,14 @@
 //! scales under a field). [`scatter`] chooses the samples from candidates hashed from their
 //! place, so a local edit changes the set only near it.
 
+mod grid;
 mod matrix;
 mod scatter;
 
+pub use grid::MAX_CELLS;
 pub use matrix::{ClassRule, RMatrix};
 pub use scatter::{
-    DEFAULT_PER_CELL, DEFAULT_ROUNDS, MAX_CELLS, MAX_CLASSES, ScaleField, Scatter, Scattered,
-    scatter,
+    DEFAULT_PER_CELL, DEFAULT_ROUNDS, MAX_CLASSES, ScaleField, Scatter, Scattered, scatter,
 };
 
 /// The pairs of `set` nearer than their radius (`r_ij` times the larger scale), by a sweep

@@ -1,0 +1,248 @@
+//! The cells of a multi-class run: the grid (a sample a cell at most), its tiles, the block
+//! of cells a sample can conflict with, and the test of a candidate against the kept samples.
+
+use super::matrix::RMatrix;
+use poisson_geom::error::{Error, Result};
+
+/// Cells the grid may have at most.
+pub const MAX_CELLS: usize = 1 << 31;
+
+/// The kept samples: coordinates, classes and scales.
+#[derive(Clone, Copy)]
+pub(super) struct Kept<'a> {
+    pub(super) coords: &'a [f64],
+    pub(super) class: &'a [u32],
+    pub(super) scale: &'a [f64],
+}
+
+/// The grid and what it holds.
+pub(super) struct Grid {
+    pub(super) dim: usize,
+    pub(super) h: f64,
+    pub(super) lo: Vec<f64>,
+    pub(super) hi: Vec<f64>,
+    pub(super) counts: Vec<usize>,
+    pub(super) cell: Vec<u32>,
+}
+
+impl Grid {
+    /// Empty cells of side `h` over `bounds` (`smallest`: the radius that set `h`, for the
+    /// message).
+    pub(super) fn new(bounds: &[(f64, f64)], h: f64, smallest: f64) -> Result<Self> {
+        let counts: Vec<usize> = bounds
+            .iter()
+            .map(|&(a, b)| (((b - a) / h).ceil() as usize).max(1))
+            .collect();
+        let cells = counts
+            .iter()
+            .try_fold(1usize, |acc, &c| acc.checked_mul(c))
+            .filter(|&c| c <= MAX_CELLS)
+            .ok_or_else(|| {
+                Error::parameter_error(
+                    "classes",
+                    format!(
+                        "radii too small for the box: the smallest, {smallest}, needs more \
+                         than {MAX_CELLS} cells"
+                    ),
+                )
+            })?;
+        Ok(Self {
+            dim: bounds.len(),
+            h,
+            lo: bounds.iter().map(|b| b.0).collect(),
+            hi: bounds.iter().map(|b| b.1).collect(),
+            counts,
+            cell: vec![u32::MAX; cells],
+        })
+    }
+
+    /// The cell's coordinates of linear index `c`.
+    pub(super) fn coords(&self, mut c: usize, out: &mut [usize]) {
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = c % self.counts[k];
+            c /= self.counts[k];
+        }
+    }
+}
+
+/// The grid cut into tiles of `side` cells an axis (at least the widest reach).
+pub(super) struct Tiles {
+    pub(super) side: usize,
+    pub(super) counts: Vec<usize>,
+    pub(super) total: usize,
+}
+
+impl Tiles {
+    pub(super) fn new(cells: &[usize], reach: usize) -> Self {
+        let side = reach.max(16);
+        let counts: Vec<usize> = cells.iter().map(|&c| c.div_ceil(side)).collect();
+        Self {
+            side,
+            total: counts.iter().product(),
+            counts,
+        }
+    }
+
+    /// The tile's parity an axis, as bits.
+    pub(super) fn colour(&self, mut t: usize) -> usize {
+        let mut colour = 0;
+        for (k, &n) in self.counts.iter().enumerate() {
+            colour |= (t % n % 2) << k;
+            t /= n;
+        }
+        colour
+    }
+
+    /// The linear indices of tile `t`'s cells, axis 0 fastest.
+    pub(super) fn cells(&self, mut t: usize, grid: &[usize]) -> Vec<usize> {
+        let dim = grid.len();
+        let mut lo = vec![0; dim];
+        let mut hi = vec![0; dim];
+        for k in 0..dim {
+            let i = t % self.counts[k];
+            t /= self.counts[k];
+            lo[k] = i * self.side;
+            hi[k] = ((i + 1) * self.side).min(grid[k]);
+        }
+        let mut out = Vec::new();
+        let mut idx = lo.clone();
+        loop {
+            let mut c = 0;
+            for k in (0..dim).rev() {
+                c = c * grid[k] + idx[k];
+            }
+            out.push(c);
+            let mut k = 0;
+            loop {
+                if k == dim {
+                    return out;
+                }
+                if idx[k] + 1 < hi[k] {
+                    idx[k] += 1;
+                    break;
+                }
+                idx[k] = lo[k];
+                k += 1;
+            }
+        }
+    }
+}
+
+/// A cell no sample can take: all of it lies within every radius of a kept sample.
+pub(super) const DEAD: u32 = u32::MAX - 1;
+
+/// Marks the empty cells wholly within `radius` of `p` (in cell `at`) dead.
+pub(super) fn bury(grid: &mut Grid, p: &[f64], at: &[usize], radius: f64) {
+    let dim = grid.dim;
+    let m = (radius / grid.h).floor() as usize;
+    let lo: Vec<usize> = at.iter().map(|&a| a.saturating_sub(m)).collect();
+    let hi: Vec<usize> = at
+        .iter()
+        .zip(&grid.counts)
+        .map(|(&a, &n)| (a + m).min(n - 1))
+        .collect();
+    let mut idx = lo.clone();
+    loop {
+        let mut far = 0.0;
+        let mut c = 0;
+        for k in (0..dim).rev() {
+            let (a, b) = (
+                grid.lo[k] + idx[k] as f64 * grid.h,
+                grid.lo[k] + (idx[k] + 1) as f64 * grid.h,
+            );
+            let e = (p[k] - a).abs().max((b - p[k]).abs());
+            far += e * e;
+            c = c * grid.counts[k] + idx[k];
+        }
+        if far < radius * radius && grid.cell[c] == u32::MAX {
+            grid.cell[c] = DEAD;
+        }
+        let mut k = 0;
+        loop {
+            if k == dim {
+                return;
+            }
+            if idx[k] < hi[k] {
+                idx[k] += 1;
+                break;
+            }
+            idx[k] = lo[k];
+            k += 1;
+        }
+    }
+}
+
+/// The cells a sample may conflict with, as offsets from its own cell: those whose nearest
+/// point can lie within `reach` cell sides, nearest first (a conflict is found soonest).
+pub(super) struct Block {
+    pub(super) dim: usize,
+    /// Cells an axis it reaches.
+    pub(super) reach: usize,
+    pub(super) offsets: Vec<i64>,
+}
+
+impl Block {
+    pub(super) fn new(dim: usize, reach: f64) -> Self {
+        let m = reach.ceil() as i64;
+        let side = (2 * m + 1) as usize;
+        let total = side.pow(dim as u32);
+        let mut cells: Vec<(i64, Vec<i64>)> = Vec::with_capacity(total);
+        for mut k in 0..total {
+            let mut off = Vec::with_capacity(dim);
+            for _ in 0..dim {
+                off.push((k % side) as i64 - m);
+                k /= side;
+            }
+            // The nearest two points of the cells are |o| - 1 sides apart an axis.
+            let gap: i64 = off.iter().map(|&o| (o.abs() - 1).max(0).pow(2)).sum();
+            if (gap as f64) < reach * reach {
+                cells.push((gap, off));
+            }
+        }
+        cells.sort();
+        Self {
+            dim,
+            reach: m as usize,
+            offsets: cells.into_iter().flat_map(|(_, o)| o).collect(),
+        }
+    }
+}
+
+/// Whether a kept sample lies nearer to `p` (class `class`, scale `s`, in cell `at`) than
+/// their radius, over the cells of `block`.
+pub(super) fn conflicts(
+    grid: &Grid,
+    out: Kept<'_>,
+    m: &RMatrix,
+    (p, at): (&[f64], &[usize]),
+    (class, s): (usize, f64),
+    block: &Block,
+) -> bool {
+    let dim = grid.dim;
+    'cells: for off in block.offsets.chunks_exact(block.dim) {
+        let mut c = 0usize;
+        for k in (0..dim).rev() {
+            let i = at[k] as i64 + off[k];
+            if i < 0 || i >= grid.counts[k] as i64 {
+                continue 'cells;
+            }
+            c = c * grid.counts[k] + i as usize;
+        }
+        let q = grid.cell[c];
+        if q >= DEAD {
+            continue;
+        }
+        let q = q as usize;
+        let r = m.get(class, out.class[q] as usize) * s.max(out.scale[q]);
+        let d2: f64 = (0..dim)
+            .map(|k| {
+                let e = p[k] - out.coords[q * dim + k];
+                e * e
+            })
+            .sum();
+        if d2 < r * r {
+            return true;
+        }
+    }
+    false
+}
