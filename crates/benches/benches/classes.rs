@@ -3,7 +3,9 @@
 //! their `r_ij` by the independent sweep (`classes::violations`).
 //!
 //! `cargo bench -p poisson-benches --bench classes -- [RULE] [R0 R1 ...] [--seed S]
-//! [--rounds K] [--per-cell C]`;
+//! [--rounds K] [--per-cell C] [--spectra]`; `--spectra` adds each set's low band: the mean
+//! periodogram (white noise 1, `poisson_measure::spectrum`) over `0 < |k| < 0.35 sqrt(N)`
+//! cycles per side, the band `poisson_measure::mask` judges masks by;
 //! default `optimal 0.0016 0.00113 0.0008` (about a million samples in all).
 
 use poisson_core::classes::{ClassRule, RMatrix, ScaleField, Scatter, scatter, violations};
@@ -14,6 +16,29 @@ use std::time::Instant;
 /// The least distance over the densest packing's for `n` points in the unit square.
 fn rho(min: f64, n: usize) -> f64 {
     min / (2.0 / (3f64.sqrt() * n as f64)).sqrt()
+}
+
+/// `, low band X` for `pts` when asked: the mean periodogram over `0 < |k| < 0.35 sqrt(N)`.
+fn low_band(pts: &[[f64; 2]], asked: bool) -> String {
+    if !asked {
+        return String::new();
+    }
+    let band = 0.35 * (pts.len() as f64).sqrt();
+    let size = ((2.0 * band).ceil() as usize + 2).next_power_of_two();
+    let fixed = poisson_measure::spectrum::to_fixed(pts, [(0.0, 1.0), (0.0, 1.0)]);
+    let s = poisson_measure::spectrum::periodogram(&[fixed], size).expect("a spectrum");
+    let h = (size / 2) as i64;
+    let (mut sum, mut n) = (0.0, 0usize);
+    for ky in -h..h {
+        for kx in -h..h {
+            let k = ((kx * kx + ky * ky) as f64).sqrt();
+            if k > 0.0 && k < band {
+                sum += s.at(kx, ky);
+                n += 1;
+            }
+        }
+    }
+    format!(", low band {:.3}", sum / n as f64)
 }
 
 /// The least distance between the points of `pts` (x, y each), by a sweep over x.
@@ -40,10 +65,13 @@ fn main() {
     let mut rule = ClassRule::Optimal;
     let (mut radii, mut seed) = (Vec::new(), 1u64);
     let (mut rounds, mut per_cell) = (None, None);
+    let mut spectra = false;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let mut value = || -> u64 { it.next().expect("a value").parse().expect("a number") };
-        if a == "--seed" {
+        if a == "--spectra" {
+            spectra = true;
+        } else if a == "--seed" {
             seed = value();
         } else if a == "--rounds" {
             rounds = Some(value() as usize);
@@ -89,12 +117,17 @@ fn main() {
             .map(|(p, _)| *p)
             .collect();
         println!(
-            "class {c}: {} samples, rho {:.4}",
+            "class {c}: {} samples, rho {:.4}{}",
             pts.len(),
-            rho(least(&pts), pts.len())
+            rho(least(&pts), pts.len()),
+            low_band(&pts, spectra)
         );
     }
-    println!("union: rho {:.4}", rho(least(&all), all.len()));
+    println!(
+        "union: rho {:.4}{}",
+        rho(least(&all), all.len()),
+        low_band(&all, spectra)
+    );
     stability(&m, seed, &opts);
 }
 
