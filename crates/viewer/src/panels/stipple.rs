@@ -135,7 +135,10 @@ impl StipplePanel {
                 run.step();
             }
         }
-        self.refresh_tour();
+        // The tour waits for a pause: at tens of thousands of dots it takes longer than a frame.
+        if !self.playing {
+            self.refresh_tour();
+        }
         let mut open = self.show;
         egui::Window::new("Stipple")
             .open(&mut open)
@@ -394,7 +397,12 @@ impl StipplePanel {
         for p in points.chunks_exact(2) {
             painter.circle_filled(at(p), r, egui::Color32::BLACK);
         }
-        if let Some(t) = self.toured.as_ref().filter(|_| self.tour) {
+        let current = Some(run.iterations());
+        if let Some(t) = self
+            .toured
+            .as_ref()
+            .filter(|t| self.tour && Some(t.iterations) == current)
+        {
             let line: Vec<egui::Pos2> = t
                 .order
                 .iter()
