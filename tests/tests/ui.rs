@@ -649,7 +649,13 @@ fn a_photo_is_stippled_live_toured_and_exported() {
     );
     assert!(svg.contains("width=\"210mm\""), "an A4 page");
     snapshot(&mut h, "viewer_stipple");
-    h.state_mut().stipple_panel().picture = dir.join("none.jpg").to_string_lossy().into();
+    // A path typed into the photo field and opened.
+    h.get_by_label("photo").click();
+    h.run();
+    h.get_by_label("photo")
+        .type_text(&dir.join("none.jpg").to_string_lossy());
+    h.run();
+    h.get_by_label("open photo").click();
     h.run();
     let status = h.state_mut().stipple_panel().status().unwrap().to_string();
     assert!(status.contains("none.jpg"), "{status}");

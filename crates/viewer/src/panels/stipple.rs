@@ -43,6 +43,8 @@ pub struct StipplePanel {
     pub pen: f64,
     /// The file name of the export, in the settings' export folder.
     pub file: String,
+    /// The path typed for "open photo".
+    pub typed: String,
     luma: Option<(String, Arc<Luma>)>,
     run: Option<(RunKey, StippleRun)>,
     toured: Option<Toured>,
@@ -63,6 +65,7 @@ impl Default for StipplePanel {
             margin: 10.0,
             pen: 0.5,
             file: "poisson-lab-stipple.svg".into(),
+            typed: String::new(),
             luma: None,
             run: None,
             toured: None,
@@ -105,8 +108,14 @@ impl StipplePanel {
     /// the dots now, once the tour is drawn.
     #[must_use]
     pub fn pen_up(&self) -> Option<(f64, f64)> {
-        let t = self.toured.as_ref()?;
-        (Some(t.iterations) == self.iterations()).then_some((t.tour, t.generated))
+        self.fresh_tour().map(|t| (t.tour, t.generated))
+    }
+
+    /// The tour of the dots now, when it is drawn and was made for them.
+    fn fresh_tour(&self) -> Option<&Toured> {
+        self.toured
+            .as_ref()
+            .filter(|t| self.tour && Some(t.iterations) == self.iterations())
     }
 
     /// The last status or error of the window.
@@ -278,16 +287,16 @@ impl StipplePanel {
     }
 
     fn picture_row(&mut self, ui: &mut egui::Ui) {
-        let mut typed = self.picture.clone();
         ui.horizontal(|ui| {
-            ui.label("photo");
+            let label = ui.label("photo");
             ui.add(
-                egui::TextEdit::singleline(&mut typed)
+                egui::TextEdit::singleline(&mut self.typed)
                     .hint_text("photo.jpg")
                     .desired_width(200.0),
-            );
-            if ui.button("open photo").clicked() {
-                self.picture = typed.clone();
+            )
+            .labelled_by(label.id);
+            if ui.button("open photo").clicked() && !self.typed.is_empty() {
+                self.picture = self.typed.clone();
                 self.status = None;
             }
         });
@@ -328,6 +337,8 @@ impl StipplePanel {
             ui.add(egui::TextEdit::singleline(&mut self.file).desired_width(180.0))
                 .labelled_by(label.id);
             if ui.button("export page SVG").clicked() {
+                // The tour of the dots written, also when it waited for a pause.
+                self.refresh_tour();
                 self.status = Some(match page {
                     Ok(p) => self.export(settings, p),
                     Err(e) => format!("page: {e}"),
@@ -351,7 +362,7 @@ impl StipplePanel {
             .collect();
         let keys = vec![0.0; circles.len()];
         let (mut dots, layers) = banded(&circles, &keys, 1, "tone");
-        if let Some(t) = self.toured.as_ref().filter(|_| self.tour) {
+        if let Some(t) = self.fresh_tour() {
             dots = t.order.iter().map(|&i| dots[i]).collect();
         }
         let plot = Plot {
@@ -397,12 +408,7 @@ impl StipplePanel {
         for p in points.chunks_exact(2) {
             painter.circle_filled(at(p), r, egui::Color32::BLACK);
         }
-        let current = Some(run.iterations());
-        if let Some(t) = self
-            .toured
-            .as_ref()
-            .filter(|t| self.tour && Some(t.iterations) == current)
-        {
+        if let Some(t) = self.fresh_tour() {
             let line: Vec<egui::Pos2> = t
                 .order
                 .iter()
