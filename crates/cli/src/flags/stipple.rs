@@ -7,8 +7,8 @@ use clap::{Args, ValueEnum};
 /// How stipples are relaxed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
 pub enum StippleMethod {
-    /// Capacity-constrained: Lloyd on a power diagram whose weights even out every dot's
-    /// share of the darkness (de Goes et al. 2012).
+    /// Capacity-constrained: Lloyd's centroids under the squared darkness, with moves along
+    /// the cells' boundaries that even out every dot's share of the darkness.
     #[default]
     Capacity,
     /// Weighted Voronoi stippling (Secord 2002): Lloyd's centroids alone, the classic.

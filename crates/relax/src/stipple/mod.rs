@@ -43,8 +43,8 @@ pub struct Stipple {
     pub gamma: f64,
     /// Threads (0: every core); the dots do not depend on it.
     pub threads: usize,
-    /// Even out the cells' shares (the power diagram's weights); `false` is weighted
-    /// Voronoi stippling (Secord 2002), Lloyd's centroids alone.
+    /// Even out the cells' shares (centroids under the squared darkness, and the balancing
+    /// moves); `false` is weighted Voronoi stippling (Secord 2002), Lloyd's centroids alone.
     pub capacity: bool,
 }
 
