@@ -136,8 +136,8 @@ fn main() {
 fn stability(m: &RMatrix, seed: u64, opts: &Scatter) {
     let disc = (0.05 / std::f64::consts::PI).sqrt();
     let r_max = (0..m.classes()).map(|c| m.reach(c)).fold(0.0, f64::max);
-    let one: ScaleField = Arc::new(|_: &[f64]| 1.0);
-    let edit: ScaleField = Arc::new(move |p: &[f64]| {
+    let one: ScaleField = Arc::new(|_: &[f64], _: usize| 1.0);
+    let edit: ScaleField = Arc::new(move |p: &[f64], _: usize| {
         if (p[0] - 0.5).hypot(p[1] - 0.5) < disc {
             0.7
         } else {

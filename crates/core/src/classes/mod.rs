@@ -5,15 +5,19 @@
 //! scales under a field). [`scatter`] chooses the samples from candidates hashed from their
 //! place, so a local edit changes the set only near it.
 
+mod counts;
 mod grid;
 mod matrix;
 mod scatter;
+mod spec;
 
+pub use counts::scatter_counts;
 pub use grid::MAX_CELLS;
 pub use matrix::{ClassRule, RMatrix};
 pub use scatter::{
-    DEFAULT_PER_CELL, DEFAULT_ROUNDS, MAX_CLASSES, ScaleField, Scatter, Scattered, scatter,
+    DEFAULT_PER_CELL, DEFAULT_ROUNDS, Inside, MAX_CLASSES, ScaleField, Scatter, Scattered, scatter,
 };
+pub use spec::{Classes, Cross};
 
 /// The pairs of `set` nearer than their radius (`r_ij` times the larger scale), by a sweep
 /// over the first axis: an independent check of a multi-class set.

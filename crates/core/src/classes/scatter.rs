@@ -25,8 +25,11 @@ use poisson_geom::error::{Error, Result};
 use poisson_geom::pointset::PointSet;
 use std::sync::Arc;
 
-/// A scale of every radius at a point, in `[s_min, 1]`.
-pub type ScaleField = Arc<dyn Fn(&[f64]) -> f64 + Send + Sync>;
+/// The scale of a class's radii at a point (the point, the class), in `[s_min, 1]`.
+pub type ScaleField = Arc<dyn Fn(&[f64], usize) -> f64 + Send + Sync>;
+
+/// Whether a point lies in the domain (a ball, a polygon) inside the box.
+pub type Inside = Arc<dyn Fn(&[f64]) -> bool + Send + Sync>;
 
 /// What a multi-class run is asked.
 #[derive(Clone)]
@@ -42,8 +45,10 @@ pub struct Scatter {
     /// Each class's share of the candidates; `None`: `r_ii^-d`, the share of a class of its
     /// own density.
     pub weights: Option<Vec<f64>>,
-    /// Scales every radius at a point (`None`: 1), with its least value.
+    /// Scales each class's radii at a point (`None`: 1), with its least value.
     pub field: Option<(ScaleField, f64)>,
+    /// The domain inside the box (`None`: the whole box).
+    pub inside: Option<Inside>,
 }
 
 impl core::fmt::Debug for Scatter {
@@ -55,6 +60,7 @@ impl core::fmt::Debug for Scatter {
             .field("per_cell", &self.per_cell)
             .field("weights", &self.weights)
             .field("field", &self.field.as_ref().map(|f| f.1))
+            .field("inside", &self.inside.is_some())
             .finish()
     }
 }
@@ -77,6 +83,7 @@ impl Scatter {
             per_cell: DEFAULT_PER_CELL,
             weights: None,
             field: None,
+            inside: None,
         }
     }
 
@@ -93,6 +100,13 @@ impl Scatter {
         self.field = Some((field, min));
         self
     }
+
+    /// Only in the part of the box where `inside` holds.
+    #[must_use]
+    pub fn with_inside(mut self, inside: Inside) -> Self {
+        self.inside = Some(inside);
+        self
+    }
 }
 
 /// A multi-class set: the samples and each one's class.
@@ -107,7 +121,7 @@ pub struct Scattered {
 }
 
 /// SplitMix64's finaliser of `z`.
-fn mix(mut z: u64) -> u64 {
+pub(super) fn mix(mut z: u64) -> u64 {
     z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
     z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
@@ -264,11 +278,14 @@ impl Run<'_> {
                 return;
             }
         }
+        if self.opts.inside.as_ref().is_some_and(|f| !f(&self.p)) {
+            return;
+        }
         let s = self
             .opts
             .field
             .as_ref()
-            .map_or(1.0, |(f, _)| f(&self.p).clamp(self.s_min, 1.0));
+            .map_or(1.0, |(f, _)| f(&self.p, class).clamp(self.s_min, 1.0));
         let m = &self.opts.matrix;
         let (p, at) = (&self.p[..], &self.at[..]);
         let kept = Kept {

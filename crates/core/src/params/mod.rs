@@ -2,6 +2,7 @@
 //! [`Params::new`] from a [`Spacing`], and the one place where they become a [`Sampler`]
 //! ([`Params::sampler`]).
 
+use crate::classes::Classes;
 use crate::dispatch::{WithDim, with_dim};
 use crate::limits::{DEFAULT_DARTS_PER_SAMPLE, DEFAULT_K, MAX_DIM};
 use crate::phases::PhasePlan;
@@ -15,6 +16,7 @@ use poisson_geom::pointset::PointSet;
 use poisson_geom::polygon::Polygon;
 use std::sync::Arc;
 
+mod classes;
 mod in_plane;
 mod kinds;
 mod parts;
@@ -51,6 +53,8 @@ pub struct Params {
     initial: Option<PointSet>,
     /// The polygon of [`ShapeKind::Polygon`]; its bounding box replaces the bounds.
     polygon: Option<Arc<Polygon>>,
+    /// Several classes at once ([`Params::with_classes`]); the spacing is then unused.
+    classes: Option<Arc<Classes>>,
 }
 
 impl Default for Params {
@@ -87,6 +91,7 @@ impl Params {
             progressive: false,
             initial: None,
             polygon: None,
+            classes: None,
         }
     }
 
