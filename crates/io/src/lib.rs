@@ -4,10 +4,12 @@
 //! (`writer.rs`) and the atomic write (`atomic.rs`); every item is reached as
 //! `poisson_io::NAME`; GeoJSON polygons (`geojson.rs`, [`read_geojson`]) density
 //! pictures (`picture.rs`, [`read_picture`]) triangle meshes (`mesh.rs`, [`read_mesh`]:
-//! OBJ, PLY, STL) and sets on them (`surface.rs`, [`write_surface`]). Its own crate,
+//! OBJ, PLY, STL) and sets on them (`surface.rs`, [`write_surface`]); multi-class sets with a class column
+//! (`classed.rs`, [`write_classed`], [`read_classed`]). Its own crate,
 //! beside the sampler: nothing in `poisson-core` reads or writes a file or parses one.
 
 mod atomic;
+mod classed;
 mod csv;
 mod geojson;
 mod json;
@@ -19,6 +21,9 @@ mod surface;
 mod writer;
 
 pub use atomic::{write_atomic, write_atomic_file, write_file_atomic};
+pub use classed::{
+    CLASS_COLUMN, read_classed, split_class_column, write_classed, write_classed_ply,
+};
 pub use geojson::read_geojson;
 pub use mask::{float_npy, mask_npy, read_mask_npy};
 pub use mesh::{MeshFile, MeshFormat, read_mesh, read_mesh_file};

@@ -19,6 +19,7 @@
 //! ```
 
 mod bands;
+mod classes;
 mod cover;
 mod field_stats;
 pub mod mask;
@@ -34,6 +35,7 @@ mod stats;
 pub use bands::{
     BandPart, BandWalk, band_edges, band_of, measure_band, merge_bands, stats_npy_file, wider_halo,
 };
+pub use classes::{ClassStats, class_stats};
 pub use cover::{covering_radius_2d, covering_radius_polygon};
 pub use field_stats::FieldStats;
 pub use mesh::{MeshStats, mesh_stats};

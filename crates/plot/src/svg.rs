@@ -51,6 +51,69 @@ pub fn write_circles(
     out.flush()
 }
 
+/// A colour a class, cycling (Tableau's ten, which stay apart for most colour vision).
+pub const CLASS_COLOURS: [&str; 10] = [
+    "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+    "#bcbd22", "#17becf",
+];
+
+/// Writes a multi-class set's `circles` as [`write_circles`] does, one group a class
+/// (`<g id="class{i}" fill=...>`, colours from [`CLASS_COLOURS`]), each class's circles in
+/// their order; `class[k]` is circle `k`'s class, below `classes`.
+///
+/// # Errors
+/// [`std::io::ErrorKind::InvalidInput`] naming `dot_scale` (not finite and > 0) or `class`
+/// (not one a circle, or one past `classes`), and the writer's errors.
+pub fn write_class_circles(
+    circles: &[[f64; 3]],
+    class: &[u32],
+    classes: usize,
+    bounds: [(f64, f64); 2],
+    dot_scale: f64,
+    w: &mut dyn Write,
+) -> std::io::Result<()> {
+    let invalid = |m: String| std::io::Error::new(std::io::ErrorKind::InvalidInput, m);
+    if !(dot_scale.is_finite() && dot_scale > 0.0) {
+        return Err(invalid(format!(
+            "dot_scale must be a finite number > 0, got {dot_scale}"
+        )));
+    }
+    if class.len() != circles.len() || class.iter().any(|&c| c as usize >= classes) {
+        return Err(invalid(format!(
+            "class: need one class below {classes} a circle ({}), got {}",
+            circles.len(),
+            class.len()
+        )));
+    }
+    let [(x0, x1), (y0, y1)] = bounds;
+    let (ex, ey) = (x1 - x0, y1 - y0);
+    let scale = 1000.0 / ex.max(ey);
+    let (width, height) = (ex * scale, ey * scale);
+    let mut out = std::io::BufWriter::new(w);
+    writeln!(
+        out,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.3}\" height=\"{height:.3}\" \
+         viewBox=\"0 0 {width:.3} {height:.3}\">"
+    )?;
+    writeln!(out, "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>")?;
+    for c in 0..classes {
+        let colour = CLASS_COLOURS[c % CLASS_COLOURS.len()];
+        writeln!(out, "<g id=\"class{c}\" fill=\"{colour}\">")?;
+        for (&[x, y, r], _) in circles.iter().zip(class).filter(|(_, k)| **k as usize == c) {
+            writeln!(
+                out,
+                "<circle cx=\"{:.4}\" cy=\"{:.4}\" r=\"{:.4}\" data-r=\"{r:e}\"/>",
+                (x - x0) * scale,
+                (y1 - y) * scale,
+                r * dot_scale * scale
+            )?;
+        }
+        writeln!(out, "</g>")?;
+    }
+    writeln!(out, "</svg>")?;
+    out.flush()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -88,5 +151,21 @@ mod tests {
             assert_eq!(e.kind(), std::io::ErrorKind::InvalidInput);
             assert!(e.to_string().starts_with("dot_scale"), "{e}");
         }
+    }
+
+    #[test]
+    fn a_group_a_class() {
+        let circles = [[0.1, 0.1, 0.05], [0.5, 0.5, 0.02], [0.9, 0.2, 0.05]];
+        let mut buf = Vec::new();
+        write_class_circles(&circles, &[0, 1, 0], 2, [(0.0, 1.0); 2], 0.5, &mut buf).unwrap();
+        let svg = String::from_utf8(buf).unwrap();
+        let class0 = svg.split("<g id=\"class0\"").nth(1).unwrap();
+        let class0 = class0.split("</g>").next().unwrap();
+        assert_eq!(class0.matches("<circle").count(), 2);
+        assert!(svg.contains("<g id=\"class1\" fill=\"#ff7f0e\">"));
+        let mut buf = Vec::new();
+        assert!(
+            write_class_circles(&circles, &[0, 2, 0], 2, [(0.0, 1.0); 2], 0.5, &mut buf).is_err()
+        );
     }
 }

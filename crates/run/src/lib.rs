@@ -16,6 +16,7 @@
 //! assert!(out.achieved.radius > 0.0 && out.dispatches.is_none());
 //! ```
 
+use poisson_core::classes::RMatrix;
 use poisson_core::phases::PhasePlan;
 use poisson_core::{Achieved, AnySampler, Params, PointSet, Progress, RunKind, Spacing};
 #[cfg(feature = "gpu")]
@@ -151,6 +152,19 @@ pub struct Outcome {
     pub dispatches: Option<usize>,
     /// Seconds the run took (on a GPU the readback and the host's finish included).
     pub secs: f64,
+    /// A multi-class run's classes ([`Params::with_classes`]); `None` for one class.
+    pub classes: Option<ClassSet>,
+}
+
+/// The classes of a multi-class set, sample by sample, and the radii it keeps.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ClassSet {
+    /// Each sample's class.
+    pub class: Vec<u32>,
+    /// Each sample's scale of its radii (1 without densities).
+    pub scale: Vec<f64>,
+    /// The radii between classes the set keeps (under counts, those the search found).
+    pub matrix: RMatrix,
 }
 
 /// A run planned on its device ([`Run::new`]); it can be made more than once (a benchmark's
@@ -166,6 +180,8 @@ pub struct Run {
 #[derive(Debug)]
 enum On {
     Cpu(Box<dyn AnySampler>),
+    /// A multi-class run (on the CPU).
+    Classes,
     #[cfg(feature = "gpu")]
     Gpu {
         gpu: Arc<poisson_gpu::Gpu>,
@@ -182,6 +198,20 @@ impl Run {
     /// The parameters' errors, [`RunError::GpuAlgorithm`], no adapter, a plan past the
     /// device's limits, and [`RunError::NoGpu`] in a build without the `gpu` feature.
     pub fn new(params: &Params, device: &Device) -> Result<Self, RunError> {
+        if params.classes().is_some() {
+            if device.is_gpu() {
+                return Err(RunError::Core(poisson_core::Error::parameter_error(
+                    "device",
+                    "a multi-class run is made on the CPU (device cpu)",
+                )));
+            }
+            params.validate()?;
+            return Ok(Self {
+                params: params.clone(),
+                on: On::Classes,
+                in_memory: true,
+            });
+        }
         if device.is_gpu() && params.algorithm() != GPU_ALGORITHM {
             return Err(RunError::GpuAlgorithm(params.algorithm()));
         }
@@ -206,6 +236,7 @@ impl Run {
             On::Cpu(s) => {
                 matches!(s.run_kind(), Ok(RunKind::Counted)) || params.initial().is_some()
             }
+            On::Classes => true,
             #[cfg(feature = "gpu")]
             On::Gpu { .. } => true,
         };
@@ -226,7 +257,7 @@ impl Run {
     #[must_use]
     pub fn plan(&self) -> Option<&PhasePlan> {
         match &self.on {
-            On::Cpu(_) => None,
+            On::Cpu(_) | On::Classes => None,
             #[cfg(feature = "gpu")]
             On::Gpu { plan, .. } => Some(plan),
         }
@@ -236,7 +267,7 @@ impl Run {
     #[must_use]
     pub fn adapter(&self) -> Option<String> {
         match &self.on {
-            On::Cpu(_) => None,
+            On::Cpu(_) | On::Classes => None,
             #[cfg(feature = "gpu")]
             On::Gpu { gpu, .. } => Some(poisson_gpu::adapter_summary(&gpu.info)),
         }
@@ -271,6 +302,27 @@ impl Run {
                     achieved,
                     dispatches: None,
                     secs: t.elapsed().as_secs_f64(),
+                    classes: None,
+                })
+            }
+            On::Classes => {
+                let (made, matrix) = self.params.scatter()?;
+                let radius = matrix.min();
+                Ok(Outcome {
+                    set: made.set,
+                    spacing: Spacing::Radius(radius),
+                    achieved: Achieved {
+                        radius,
+                        axis_radii: vec![radius; self.params.dim()],
+                        runs: 1,
+                    },
+                    dispatches: None,
+                    secs: t.elapsed().as_secs_f64(),
+                    classes: Some(ClassSet {
+                        class: made.class,
+                        scale: made.scale,
+                        matrix,
+                    }),
                 })
             }
             #[cfg(feature = "gpu")]
@@ -289,6 +341,7 @@ impl Run {
                     },
                     dispatches: Some(run.dispatches),
                     secs: t.elapsed().as_secs_f64(),
+                    classes: None,
                 })
             }
         }
@@ -311,6 +364,11 @@ impl Run {
             On::Cpu(s) => Ok(s.stream(sink, progress, cancel)?),
             #[cfg(feature = "gpu")]
             On::Gpu { .. } => {
+                let out = self.generate(progress, cancel)?;
+                sink(&out.set.coords)?;
+                Ok((out.set.len(), out.achieved))
+            }
+            On::Classes => {
                 let out = self.generate(progress, cancel)?;
                 sink(&out.set.coords)?;
                 Ok((out.set.len(), out.achieved))

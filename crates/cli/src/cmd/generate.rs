@@ -32,6 +32,9 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
     if let Some(out) = &a.out {
         check_out_dir(OUT, out)?;
     }
+    if params.classes().is_some() {
+        return super::classes::generate(a, &params, format);
+    }
     let format = match format {
         OutFormat::Svg if device.is_gpu() => bail!("{FORMAT} svg is not made with {DEVICE} gpu"),
         OutFormat::Svg => return svg(a, &params),

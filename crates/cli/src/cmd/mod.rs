@@ -2,6 +2,7 @@
 
 pub mod bench;
 pub mod bench_gpu;
+pub mod classes;
 pub mod demo;
 pub mod dither;
 pub mod generate;

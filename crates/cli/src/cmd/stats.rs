@@ -31,6 +31,9 @@ pub fn run(a: &StatsArgs) -> Result<()> {
     if a.tour {
         return tour(a);
     }
+    if let Some(radii) = &a.classes {
+        return super::classes::stats(a, radii);
+    }
     let axis_radii = a.radius.as_ref().map(Radii::per_axis).unwrap_or_default();
     if let Some(r) = &a.radius
         && axis_radii.is_empty()

@@ -74,7 +74,20 @@ pub fn sample_params(a: &SampleArgs) -> anyhow::Result<Params> {
         Some(b) => parse_bounds(b, a.dim)?,
         None => Vec::new(),
     };
-    let (spacing, count) = spacing(a, a.dim)?;
+    let classes = a.classes.classes(a.dim)?;
+    let (spacing, count) = match &classes {
+        Some(c) => {
+            if a.radius.is_some() || a.count.is_some() || a.field.density.is_some() {
+                return Err(anyhow!(
+                    "--classes sets each class's radius: give --class-count or \
+                     --class-density in place of --count, --radius or --density"
+                ));
+            }
+            let least = c.radii().iter().copied().fold(f64::INFINITY, f64::min);
+            (Spacing::Radius(least), None)
+        }
+        None => spacing(a, a.dim)?,
+    };
     let initial = match &a.initial {
         Some(file) => Some(read_points("--initial", file)?),
         None => None,
@@ -104,6 +117,9 @@ pub fn sample_params(a: &SampleArgs) -> anyhow::Result<Params> {
         Some(super::values::Periodic::All) => p.with_periodic(true),
         Some(super::values::Periodic::Axes(axes)) => p.with_periodic_axes(axes.clone()),
     };
+    if let Some(c) = classes {
+        p = p.with_classes(c);
+    }
     Ok(p)
 }
 

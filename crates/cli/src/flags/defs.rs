@@ -394,6 +394,9 @@ pub struct SampleArgs {
     /// Variable density (in place of --radius).
     #[command(flatten)]
     pub field: DensityArgs,
+    /// Several classes at once (in place of --radius).
+    #[command(flatten)]
+    pub classes: super::classes::ClassArgs,
 }
 
 fn parse_shape(s: &str) -> anyhow::Result<ShapeKind> {
@@ -537,6 +540,15 @@ pub struct StatsArgs {
     /// a 3D mask the temporal low band.
     #[arg(long)]
     pub mask: bool,
+    /// FILE is a multi-class set (its last column, or CSV's `class` column, the class):
+    /// each class's count and the least distance between every two classes; with radii
+    /// (as `generate --classes`, and --class-rule) every r_ij is checked.
+    #[arg(long, num_args = 0..=1, default_missing_value = "", value_name = "R0,R1,...",
+          conflicts_with_all = ["mask", "tour", "mesh", "radius"])]
+    pub classes: Option<String>,
+    /// With --classes R0,...: the rule or the matrix file of the radii between classes.
+    #[arg(long, default_value = "optimal", requires = "classes")]
+    pub class_rule: String,
 }
 
 /// `bench`.

@@ -59,6 +59,10 @@ pub const FLAGS: &[(&str, &str)] = &[
     ("step", "--step"),
     ("keep_radius", "--keep-radius"),
     ("method", "--method"),
+    ("classes", "--classes"),
+    ("class_rule", "--class-rule"),
+    ("class_count", "--class-count"),
+    ("class_density", "--class-density"),
 ];
 
 // The flags the commands name in their own messages; `NAMED` lists them for the test that
@@ -67,6 +71,10 @@ pub const FLAGS: &[(&str, &str)] = &[
 pub const ADAPTER: &str = "--adapter";
 /// `--algorithm`.
 pub const ALGORITHM: &str = "--algorithm";
+/// `--classes`.
+pub const CLASSES: &str = "--classes";
+/// `--class`.
+pub const CLASS: &str = "--class";
 /// `--algorithms`.
 pub const ALGORITHMS: &str = "--algorithms";
 /// `--device`.
@@ -157,6 +165,8 @@ pub const VALUES: &str = "--values";
 /// Every flag constant above.
 pub const NAMED: &[&str] = &[
     ADAPTER,
+    CLASSES,
+    CLASS,
     ALGORITHM,
     DEVICE,
     COUNT,

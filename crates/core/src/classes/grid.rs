@@ -41,8 +41,8 @@ impl Grid {
                 Error::parameter_error(
                     "classes",
                     format!(
-                        "radii too small for the box: the smallest, {smallest}, needs more \
-                         than {MAX_CELLS} cells"
+                        "are too small for the box: the smallest radius, {smallest}, needs \
+                         more than {MAX_CELLS} cells"
                     ),
                 )
             })?;

@@ -188,7 +188,7 @@ fn check_radii(radii: &[f64]) -> Result<()> {
     {
         return Err(Error::parameter_error(
             "classes",
-            format!("every radius must be finite and > 0, got {r} for class {i}"),
+            format!("must each be finite and > 0, got {r} for class {i}"),
         ));
     }
     Ok(())

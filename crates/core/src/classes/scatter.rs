@@ -157,7 +157,7 @@ pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
     if n > MAX_CLASSES {
         return Err(Error::parameter_error(
             "classes",
-            format!("at most {MAX_CLASSES} classes, got {n}"),
+            format!("must be at most {MAX_CLASSES}, got {n}"),
         ));
     }
     let weights = class_weights(dim, opts)?;

@@ -47,7 +47,7 @@ impl Classes {
         if radii.len() > MAX_CLASSES {
             return Err(Error::parameter_error(
                 "classes",
-                format!("at most {MAX_CLASSES} classes, got {}", radii.len()),
+                format!("must be at most {MAX_CLASSES}, got {}", radii.len()),
             ));
         }
         if let Cross::Matrix(m) = &cross {
@@ -93,7 +93,7 @@ impl Classes {
             return Err(Error::parameter_error(
                 "class_count",
                 format!(
-                    "need one count a class ({}), got {}",
+                    "must be one count a class ({} classes), got {}",
                     self.radii.len(),
                     counts.len()
                 ),
@@ -120,7 +120,7 @@ impl Classes {
             return Err(Error::parameter_error(
                 "class_density",
                 format!(
-                    "need one density a class ({}), got {}",
+                    "must be one density a class ({} classes), got {}",
                     self.radii.len(),
                     densities.len()
                 ),

@@ -1,0 +1,214 @@
+//! `generate --classes`: a multi-class set, written with its class column (CSV, JSON, .npy,
+//! PLY) or as SVG with a group a class, and a summary line a class on stderr.
+
+use crate::common::write_atomic;
+use crate::device::run_error;
+use crate::flags::names::{CLASSES, DEVICE, DOT_SCALE, FORMAT, OUT};
+use crate::flags::{GenerateArgs, OutFormat, SetOrder};
+use anyhow::{Context, Result, anyhow, bail};
+use poisson_core::Params;
+use poisson_core::classes::RMatrix;
+use poisson_run::{ClassSet, Device, Run};
+use std::io::Write;
+
+/// Makes and writes the multi-class set of `params`.
+///
+/// # Errors
+/// Bad parameters, an unwritable output.
+pub fn generate(a: &GenerateArgs, params: &Params, format: OutFormat) -> Result<()> {
+    if crate::device::device(&a.device).is_gpu() {
+        bail!("{CLASSES}: a multi-class set is made on the CPU, not with {DEVICE} gpu");
+    }
+    if a.plot.order != SetOrder::Generated {
+        bail!("{CLASSES}: the samples are written in the order they were kept");
+    }
+    let run = Run::new(params, &Device::Cpu).map_err(|e| run_error(&e))?;
+    let made = run.generate(&mut |_| {}, None).map_err(|e| run_error(&e))?;
+    let Some(classes) = &made.classes else {
+        bail!("{CLASSES}: the run made no classes");
+    };
+    let set = &made.set;
+    let write = |w: &mut dyn Write| -> Result<()> {
+        match format {
+            OutFormat::Points(f) => poisson_io::write_classed(set, &classes.class, f, w)?,
+            OutFormat::Ply => poisson_io::write_classed_ply(set, &classes.class, w)?,
+            OutFormat::Svg => svg(a, params, classes, set, w)?,
+        }
+        Ok(())
+    };
+    if format == OutFormat::Ply && !(set.dim == 2 || set.dim == 3) {
+        bail!("{FORMAT} ply writes 2D or 3D sets, got {}D", set.dim);
+    }
+    if format == OutFormat::Svg && set.dim != 2 {
+        bail!("{FORMAT} svg writes 2D sets, got {}D", set.dim);
+    }
+    match &a.out {
+        Some(out) => write_atomic(OUT, out, write)?,
+        None => write(&mut std::io::stdout().lock()).context("writing to stdout")?,
+    }
+    eprintln!(
+        "generated {} samples in {:.4} s ({:.0} samples/s), {} classes: {}",
+        set.len(),
+        made.secs,
+        set.len() as f64 / made.secs.max(1e-12),
+        classes.matrix.classes(),
+        per_class(&classes.class, &classes.matrix)
+    );
+    Ok(())
+}
+
+/// `class i: n at r_ii` for every class.
+pub(crate) fn per_class(class: &[u32], m: &RMatrix) -> String {
+    let mut counts = vec![0usize; m.classes()];
+    for &c in class {
+        if let Some(n) = counts.get_mut(c as usize) {
+            *n += 1;
+        }
+    }
+    counts
+        .iter()
+        .enumerate()
+        .map(|(i, n)| format!("class {i}: {n} at r {}", m.get(i, i)))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The set's circles, a group a class, each at its class's own radius (times its scale).
+fn svg(
+    a: &GenerateArgs,
+    params: &Params,
+    classes: &ClassSet,
+    set: &poisson_core::PointSet,
+    w: &mut dyn Write,
+) -> Result<()> {
+    if !(a.dot_scale.is_finite() && a.dot_scale > 0.0) {
+        return Err(anyhow!(
+            "{DOT_SCALE} must be a finite number > 0, got {}",
+            a.dot_scale
+        ));
+    }
+    let m = &classes.matrix;
+    let circles: Vec<[f64; 3]> = set
+        .iter()
+        .zip(&classes.class)
+        .zip(&classes.scale)
+        .map(|((p, &c), &s)| [p[0], p[1], m.get(c as usize, c as usize) * s])
+        .collect();
+    let b = params.bounds();
+    poisson_plot::svg::write_class_circles(
+        &circles,
+        &classes.class,
+        m.classes(),
+        [b[0], b[1]],
+        a.dot_scale,
+        w,
+    )?;
+    Ok(())
+}
+
+/// `stats FILE --classes [R0,R1,...]`: counts, the least distance between every two classes,
+/// and with radii the pairs nearer than their `r_ij`.
+///
+/// # Errors
+/// An unreadable file, one without a class column, bad radii or rule.
+pub fn stats(a: &crate::flags::StatsArgs, radii: &str) -> Result<()> {
+    let bytes = std::fs::read(&a.file).with_context(|| format!("cannot read {:?}", a.file))?;
+    let format = poisson_io::Format::from_path(&a.file);
+    let (set, class) =
+        poisson_io::read_classed(&bytes, format).map_err(|e| anyhow!("{:?}: {e}", a.file))?;
+    let (set, class) = match class {
+        Some(c) => (set, c),
+        None => poisson_io::split_class_column(&set)
+            .map_err(|e| anyhow!("{:?}: {CLASSES}: {e}", a.file))?,
+    };
+    let matrix = if radii.is_empty() {
+        None
+    } else {
+        let args = crate::flags::ClassArgs {
+            classes: Some(radii.to_string()),
+            class_rule: a.class_rule.clone(),
+            class_density: None,
+            class_density_min: 0.5,
+            class_count: None,
+        };
+        let classes = args.classes(set.dim)?.unwrap_or_else(|| unreachable!());
+        Some(
+            classes
+                .matrix(set.dim, &vec![1.0; classes.len()])
+                .map_err(|e| crate::flags::user_error(&e))?,
+        )
+    };
+    if let (Some(m), Some(&c)) = (&matrix, class.iter().max())
+        && c as usize >= m.classes()
+    {
+        bail!(
+            "{CLASSES}: {:?} holds class {c}, but {} radii were given",
+            a.file,
+            m.classes()
+        );
+    }
+    // Without radii: pairs up to four mean spacings apart.
+    let extent: f64 = (0..set.dim)
+        .map(|k| {
+            let (lo, hi) = set
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
+                    (l.min(p[k]), h.max(p[k]))
+                });
+            (hi - lo).max(0.0)
+        })
+        .product();
+    let spacing = (extent / set.len().max(1) as f64).powf(1.0 / set.dim as f64);
+    let st = poisson_measure::class_stats(&set, &class, matrix.as_ref(), 4.0 * spacing);
+    let n = st.classes;
+    let pairs: Vec<serde_json::Value> = (0..n)
+        .flat_map(|i| (i..n).map(move |j| (i, j)))
+        .map(|(i, j)| {
+            let d = st.min_distance[i * n + j];
+            serde_json::json!({
+                "i": i,
+                "j": j,
+                "min_distance": d.is_finite().then_some(d),
+                "radius": matrix.as_ref().map(|m| m.get(i, j)),
+                "violations": st.violations.as_ref().map(|v| v[i * n + j]),
+            })
+        })
+        .collect();
+    let total: Option<usize> = st
+        .violations
+        .as_ref()
+        .map(|v| (0..n).flat_map(|i| (i..n).map(move |j| v[i * n + j])).sum());
+    if a.json {
+        let v = serde_json::json!({
+            "count": set.len(),
+            "dim": set.dim,
+            "classes": n,
+            "counts": st.counts,
+            "window": st.window,
+            "pairs": pairs,
+            "violations": total,
+        });
+        println!("{v}");
+        return Ok(());
+    }
+    println!("count: {}", set.len());
+    println!("dim: {}", set.dim);
+    println!("classes: {n}");
+    for (i, c) in st.counts.iter().enumerate() {
+        println!("class {i}: {c} samples");
+    }
+    for p in &pairs {
+        let d = p["min_distance"]
+            .as_f64()
+            .map_or(format!("over {}", st.window), |d| d.to_string());
+        let check = match (p["radius"].as_f64(), p["violations"].as_u64()) {
+            (Some(r), Some(v)) => format!(" (r_ij {r}: {v} pairs nearer)"),
+            _ => String::new(),
+        };
+        println!("min_distance {}-{}: {d}{check}", p["i"], p["j"]);
+    }
+    if let Some(t) = total {
+        println!("violations: {t}");
+    }
+    Ok(())
+}

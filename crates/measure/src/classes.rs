@@ -1,0 +1,162 @@
+//! A multi-class set measured: each class's count, the least distance between every two
+//! classes, and against a matrix of radii the pairs nearer than their `r_ij`.
+
+use poisson_core::PointSet;
+use poisson_core::classes::RMatrix;
+
+/// What [`class_stats`] measures; matrices are `classes x classes`, row-major, symmetric.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ClassStats {
+    /// Classes (one more than the largest class id, or the matrix's).
+    pub classes: usize,
+    /// Samples of each class.
+    pub counts: Vec<usize>,
+    /// The least distance between a sample of class `i` and one of class `j` (`i == j`:
+    /// two of the class); infinite where no pair lies within the search's window.
+    pub min_distance: Vec<f64>,
+    /// The window searched: pairs farther apart are not seen.
+    pub window: f64,
+    /// With a matrix: the pairs of classes `i`, `j` nearer than `r_ij`.
+    pub violations: Option<Vec<usize>>,
+}
+
+/// Measures `set` whose sample `k` is of class `class[k]`: pairs up to `window` apart are
+/// found on a grid of that side (every pair within it, each once). With `matrix` the window
+/// is at least its largest entry and every pair nearer than its `r_ij` is counted.
+///
+/// # Panics
+/// Never for `class` of one a sample; extra or missing classes are ignored.
+#[must_use]
+pub fn class_stats(
+    set: &PointSet,
+    class: &[u32],
+    matrix: Option<&RMatrix>,
+    window: f64,
+) -> ClassStats {
+    let dim = set.dim.max(1);
+    let n_seen = class.iter().map(|&c| c as usize + 1).max().unwrap_or(0);
+    let classes = matrix.map_or(n_seen, |m| m.classes().max(n_seen));
+    let reach = matrix.map_or(0.0, |m| {
+        (0..m.classes()).map(|i| m.reach(i)).fold(0.0, f64::max)
+    });
+    let window = window.max(reach).max(f64::MIN_POSITIVE);
+    let n = set.len().min(class.len());
+    let mut counts = vec![0usize; classes];
+    for &c in &class[..n] {
+        counts[c as usize] += 1;
+    }
+    let mut min_distance = vec![f64::INFINITY; classes * classes];
+    let mut violations = matrix.map(|_| vec![0usize; classes * classes]);
+    // Cells of side `window`, keyed by their integer coordinates, sorted.
+    let lo: Vec<f64> = (0..dim)
+        .map(|k| {
+            set.iter()
+                .take(n)
+                .map(|p| p[k])
+                .fold(f64::INFINITY, f64::min)
+        })
+        .collect();
+    let point = |k: usize| &set.coords[k * dim..(k + 1) * dim];
+    let cell = |p: &[f64]| -> Vec<i64> {
+        (0..dim)
+            .map(|k| ((p[k] - lo[k]) / window).floor() as i64)
+            .collect()
+    };
+    let mut keyed: Vec<(Vec<i64>, usize)> = (0..n).map(|k| (cell(point(k)), k)).collect();
+    keyed.sort();
+    let offsets = 3usize.pow(dim as u32);
+    for (at, a) in &keyed {
+        let pa = point(*a);
+        for mut o in 0..offsets {
+            let mut key = at.clone();
+            for v in &mut key {
+                *v += (o % 3) as i64 - 1;
+                o /= 3;
+            }
+            let start = keyed.partition_point(|(k, _)| *k < key);
+            for (k, b) in &keyed[start..] {
+                if *k != key {
+                    break;
+                }
+                if *b <= *a {
+                    continue;
+                }
+                let pb = point(*b);
+                let d2: f64 = pa.iter().zip(pb).map(|(x, y)| (x - y) * (x - y)).sum();
+                let (i, j) = (class[*a] as usize, class[*b] as usize);
+                let d = d2.sqrt();
+                if d <= window {
+                    let m = &mut min_distance[i * classes + j];
+                    *m = m.min(d);
+                    min_distance[j * classes + i] = *m;
+                }
+                if let (Some(v), Some(mat)) = (&mut violations, matrix)
+                    && i < mat.classes()
+                    && j < mat.classes()
+                {
+                    let r = mat.get(i, j);
+                    if d2 < r * r {
+                        v[i * classes + j] += 1;
+                        if i != j {
+                            v[j * classes + i] += 1;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    ClassStats {
+        classes,
+        counts,
+        min_distance,
+        window,
+        violations,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use poisson_core::classes::ClassRule;
+
+    #[test]
+    fn pairs_and_violations_against_brute_force() {
+        let mut s = 1u64;
+        let mut next = || {
+            s = s.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let coords: Vec<f64> = (0..1200).map(|_| next()).collect();
+        let set = PointSet::new(2, coords).unwrap();
+        let class: Vec<u32> = (0..600).map(|k| (k % 3) as u32).collect();
+        let m = RMatrix::from_rule(2, &[0.03, 0.02, 0.01], ClassRule::Geometric).unwrap();
+        let st = class_stats(&set, &class, Some(&m), 0.0);
+        let mut min = vec![f64::INFINITY; 9];
+        let mut bad = vec![0usize; 9];
+        for a in 0..600 {
+            for b in a + 1..600 {
+                let (pa, pb) = (set.point(a).unwrap(), set.point(b).unwrap());
+                let d2 = (pa[0] - pb[0]).powi(2) + (pa[1] - pb[1]).powi(2);
+                let (i, j) = (class[a] as usize, class[b] as usize);
+                let d = d2.sqrt();
+                if d <= st.window {
+                    min[i * 3 + j] = min[i * 3 + j].min(d);
+                    min[j * 3 + i] = min[i * 3 + j];
+                }
+                if d2 < m.get(i, j).powi(2) {
+                    bad[i * 3 + j] += 1;
+                    if i != j {
+                        bad[j * 3 + i] += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(st.min_distance, min);
+        assert_eq!(st.violations.unwrap(), bad);
+        assert_eq!(st.counts, vec![200, 200, 200]);
+        assert!(
+            bad.iter().sum::<usize>() > 0,
+            "the random set breaks some radius"
+        );
+    }
+}
