@@ -3,11 +3,11 @@
 
 use crate::common::write_atomic;
 use crate::device::run_error;
-use crate::flags::names::{CLASSES, DEVICE, DOT_SCALE, FORMAT, OUT};
+use crate::flags::names::{CLASS, CLASSES, DEVICE, DOT_SCALE, FORMAT, OUT};
 use crate::flags::{GenerateArgs, OutFormat, SetOrder};
 use anyhow::{Context, Result, anyhow, bail};
-use poisson_core::Params;
 use poisson_core::classes::RMatrix;
+use poisson_core::{Params, PointSet};
 use poisson_run::{ClassSet, Device, Run};
 use std::io::Write;
 
@@ -211,4 +211,80 @@ pub fn stats(a: &crate::flags::StatsArgs, radii: &str) -> Result<()> {
         println!("violations: {t}");
     }
     Ok(())
+}
+
+/// The classes of `spectrum --class I[,J]`.
+///
+/// # Errors
+/// Not one or two whole numbers.
+pub fn parse_pick(spec: &str) -> Result<Vec<u32>> {
+    let pick: Vec<u32> = spec
+        .split(',')
+        .map(|x| x.trim().parse::<u32>())
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|_| anyhow!("{CLASS} must be I or I,J (class numbers from 0), got {spec:?}"))?;
+    match pick.as_slice() {
+        [_] => Ok(pick),
+        [i, j] if i != j => Ok(pick),
+        _ => bail!("{CLASS} must be I or I,J (two different classes), got {spec:?}"),
+    }
+}
+
+/// The samples of `set` whose class is in `pick`.
+///
+/// # Errors
+/// None of them.
+pub fn only(set: &PointSet, class: &[u32], pick: &[u32]) -> Result<PointSet> {
+    let coords: Vec<f64> = set
+        .iter()
+        .zip(class)
+        .filter(|(_, c)| pick.contains(c))
+        .flat_map(|(p, _)| p.iter().copied())
+        .collect();
+    if coords.is_empty() {
+        bail!("{CLASS}: the set has no sample of class {pick:?}");
+    }
+    Ok(PointSet::new(set.dim, coords)?)
+}
+
+/// The multi-class set of `params` (the classes of `pick` alone, if given) and its least
+/// radius.
+///
+/// # Errors
+/// The run's errors, or no sample of `pick`.
+pub fn made(params: &Params, pick: Option<&[u32]>) -> Result<(PointSet, f64)> {
+    let run = Run::new(params, &Device::Cpu).map_err(|e| run_error(&e))?;
+    let out = run.generate(&mut |_| {}, None).map_err(|e| run_error(&e))?;
+    let Some(c) = &out.classes else {
+        bail!("{CLASSES}: the run made no classes");
+    };
+    match pick {
+        None => Ok((out.set, c.matrix.min())),
+        Some(pick) => {
+            let r = pick
+                .iter()
+                .filter(|&&i| (i as usize) < c.matrix.classes())
+                .map(|&i| c.matrix.get(i as usize, i as usize))
+                .fold(f64::INFINITY, f64::min);
+            Ok((only(&out.set, &c.class, pick)?, r))
+        }
+    }
+}
+
+/// The radial cross spectrum of classes I and J, `Re(F_I conj F_J) / sqrt(N_I N_J)`, from
+/// the spectra of I, J and their union `U` on the same frequencies: `|F_U|^2 = |F_I|^2 +
+/// |F_J|^2 + 2 Re(F_I conj F_J)`, each periodogram `|F|^2 / N`.
+#[must_use]
+pub fn cross_radial(
+    i: &poisson_measure::psa::Analysis,
+    j: &poisson_measure::psa::Analysis,
+    union: &poisson_measure::psa::Analysis,
+) -> Vec<f64> {
+    let (ni, nj) = (i.n as f64, j.n as f64);
+    i.radial
+        .iter()
+        .zip(&j.radial)
+        .zip(&union.radial)
+        .map(|((pi, pj), pu)| (pu * (ni + nj) - pi * ni - pj * nj) / (2.0 * (ni * nj).sqrt()))
+        .collect()
 }

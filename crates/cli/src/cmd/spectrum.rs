@@ -2,7 +2,7 @@
 //! the picture, a labelled radial chart and a CSV.
 
 use crate::common::{check_radius, open_gpu, save_png, timed_achieved, write_atomic};
-use crate::flags::names::{AXES, OUT, PERIODIC, SETS};
+use crate::flags::names::{AXES, CLASS, CLASSES, OUT, PERIODIC, SETS};
 use crate::flags::user_error;
 use crate::flags::{SpectrumArgs, parse_bounds};
 use anyhow::{Context, Result, anyhow, bail};
@@ -20,16 +20,28 @@ struct Inputs {
     radius: Option<f64>,
 }
 
-/// The sets to analyse, their domain and radius.
-fn inputs(a: &SpectrumArgs) -> Result<Inputs> {
+/// The sets to analyse, their domain and radius; with `pick`, the samples of those classes
+/// alone.
+fn inputs(a: &SpectrumArgs, pick: Option<&[u32]>) -> Result<Inputs> {
     if a.sets == 0 {
         bail!("{SETS} must be at least 1, got 0");
     }
     let (sets, dim, bounds, radius): (Vec<PointSet>, usize, _, _) = match &a.file {
         Some(file) => {
             let bytes = std::fs::read(file).with_context(|| format!("cannot read {file:?}"))?;
-            let set = io::read(&bytes, io::Format::from_path(file))
+            let (set, class) = io::read_classed(&bytes, io::Format::from_path(file))
                 .map_err(|e| anyhow!("{file:?}: {e}"))?;
+            let set = match pick {
+                None => set,
+                Some(pick) => {
+                    let (set, class) = match class {
+                        Some(c) => (set, c),
+                        None => io::split_class_column(&set)
+                            .map_err(|e| anyhow!("{file:?}: {CLASS}: {e}"))?,
+                    };
+                    super::classes::only(&set, &class, pick)?
+                }
+            };
             let dim = set.dim;
             let bounds = match &a.sample.bounds {
                 Some(b) => parse_bounds(b, dim)?,
@@ -50,6 +62,17 @@ fn inputs(a: &SpectrumArgs) -> Result<Inputs> {
             for m in 0..a.sets {
                 let mut p = params.clone();
                 p = p.with_seed(params.seed().wrapping_add(m as u64));
+                if params.classes().is_some() {
+                    let (set, r) = super::classes::made(&p, pick)?;
+                    radius = radius.min(r);
+                    sets.push(set);
+                    continue;
+                }
+                if pick.is_some() {
+                    bail!(
+                        "{CLASS} needs a multi-class set: a file with a class column, or {CLASSES}"
+                    );
+                }
                 let (set, achieved, _) = timed_achieved(&p)?;
                 radius = radius.min(achieved.radius().unwrap_or(f64::INFINITY));
                 sets.push(set);
@@ -98,11 +121,15 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
     if let Some(mask) = &a.mask {
         return super::mask_file::spectrum(a, mask);
     }
+    let picked = match &a.class {
+        None => None,
+        Some(spec) => Some(super::classes::parse_pick(spec)?),
+    };
     let Inputs {
         sets,
         domain,
         radius,
-    } = inputs(a)?;
+    } = inputs(a, picked.as_ref().map(|p| &p[..1]))?;
     if let Some(k) = a.frequencies {
         poisson_measure::spectrum::check_size(k).map_err(|e| user_error(&e))?;
     }
@@ -118,6 +145,23 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
     };
     let t = Instant::now();
     let an = analyse(&sets, &request, gpu.as_ref()).map_err(|e| user_error(&e))?;
+    let cross = match picked.as_deref() {
+        Some(&[i, j]) => {
+            // The same frequencies for all three: those of class I's analysis.
+            let request = Request {
+                frequencies: Some(an.spectrum.size),
+                radius: Some(an.radius),
+                ..request
+            };
+            let of = |pick: &[u32]| -> Result<Analysis> {
+                let sets = inputs(a, Some(pick))?.sets;
+                analyse(&sets, &request, gpu.as_ref()).map_err(|e| user_error(&e))
+            };
+            let (aj, union) = (of(&[j])?, of(&[i, j])?);
+            Some(super::classes::cross_radial(&an, &aj, &union))
+        }
+        _ => None,
+    };
     let secs = t.elapsed().as_secs_f64();
     // The unit of the chart: the radius given, else the one the analysis estimated.
     let r = an.radius;
@@ -144,13 +188,38 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
         write_atomic(OUT, &path("radial.csv"), |w| {
             Ok(w.write_all(csv(&an).as_bytes())?)
         })?;
+        if let Some(c) = &cross {
+            let mut text = String::from("frequency,cross\n");
+            for (f, x) in an.frequencies.iter().zip(c) {
+                let _ = writeln!(text, "{f},{x}");
+            }
+            write_atomic(OUT, &path("cross.csv"), |w| {
+                Ok(w.write_all(text.as_bytes())?)
+            })?;
+        }
     }
     let device = gpu.as_ref().map_or_else(
         || "CPU twin".to_string(),
         |g| poisson_gpu::adapter_summary(&g.info),
     );
+    let cross_low = cross.as_ref().map(|c| {
+        let (lo, hi) = (0.03 / r, 0.3 / r);
+        let v: Vec<f64> = an
+            .frequencies
+            .iter()
+            .zip(c)
+            .filter(|(f, _)| **f >= lo && **f <= hi)
+            .map(|(_, x)| *x)
+            .collect();
+        v.iter().sum::<f64>() / v.len().max(1) as f64
+    });
     if a.json {
-        println!("{}", an.to_json());
+        let mut v = an.to_json();
+        if let (Some(c), Some(o)) = (&cross, v.as_object_mut()) {
+            o.insert("cross_radial".into(), serde_json::json!(c));
+            o.insert("cross_low_band".into(), serde_json::json!(cross_low));
+        }
+        println!("{v}");
     } else {
         println!("n: {}", an.n);
         println!("sets: {}", an.sets);
@@ -181,6 +250,9 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
             "low band (0.03/r to 0.3/r): {:.4}",
             an.band_mean(0.03 / r, 0.3 / r)
         );
+        if let Some(x) = cross_low {
+            println!("cross low band (0.03/r to 0.3/r): {x:.4} (0: uncorrelated classes)");
+        }
     }
     eprintln!(
         "spectrum of {} set(s) in {secs:.3} s on the {device}",

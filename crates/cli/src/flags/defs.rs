@@ -102,6 +102,11 @@ pub struct SpectrumArgs {
     /// The mask's threshold levels, comma-separated shares in (0, 1).
     #[arg(long, default_value = "0.05,0.25,0.5")]
     pub levels: String,
+    /// A multi-class set (a file with a class column, or --classes): the spectrum of class I
+    /// alone; `I,J` adds the cross spectrum of the two (Re F_I conj F_J / sqrt(N_I N_J)),
+    /// from the spectra of I, J and their union.
+    #[arg(long, value_name = "I[,J]")]
+    pub class: Option<String>,
 }
 
 /// `trace-study`.
