@@ -20,9 +20,52 @@ pub struct ClassStats {
     pub violations: Option<Vec<usize>>,
 }
 
+impl ClassStats {
+    /// The object `poisson-lab stats --classes --json` prints and `poisson_lab.stats(...,
+    /// classes=...)` returns: `count`, `dim`, `classes`, `counts`, `window`, `pairs` (one
+    /// object for each `i <= j`: `i`, `j`, `min_distance` (null past the window), `radius`
+    /// and `violations`, null without a matrix) and `violations` (their sum, or null).
+    #[must_use]
+    pub fn to_json(&self, dim: usize, matrix: Option<&RMatrix>) -> serde_json::Value {
+        let n = self.classes;
+        let radius = |i: usize, j: usize| {
+            matrix
+                .filter(|m| i < m.classes() && j < m.classes())
+                .map(|m| m.get(i, j))
+        };
+        let pairs: Vec<serde_json::Value> = (0..n)
+            .flat_map(|i| (i..n).map(move |j| (i, j)))
+            .map(|(i, j)| {
+                let d = self.min_distance[i * n + j];
+                serde_json::json!({
+                    "i": i,
+                    "j": j,
+                    "min_distance": d.is_finite().then_some(d),
+                    "radius": radius(i, j),
+                    "violations": self.violations.as_ref().map(|v| v[i * n + j]),
+                })
+            })
+            .collect();
+        let total: Option<usize> = self
+            .violations
+            .as_ref()
+            .map(|v| (0..n).flat_map(|i| (i..n).map(move |j| v[i * n + j])).sum());
+        serde_json::json!({
+            "count": self.counts.iter().sum::<usize>(),
+            "dim": dim,
+            "classes": n,
+            "counts": self.counts,
+            "window": self.window,
+            "pairs": pairs,
+            "violations": total,
+        })
+    }
+}
+
 /// Measures `set` whose sample `k` is of class `class[k]`: pairs up to `window` apart are
-/// found on a grid of that side (every pair within it, each once). With `matrix` the window
-/// is at least its largest entry and every pair nearer than its `r_ij` is counted.
+/// found on a grid of that side (every pair within it, each once; `None`: four mean spacings
+/// of the set's bounding box). With `matrix` the window is at least its largest entry and
+/// every pair nearer than its `r_ij` is counted.
 ///
 /// # Panics
 /// Never for `class` of one a sample; extra or missing classes are ignored.
@@ -31,9 +74,10 @@ pub fn class_stats(
     set: &PointSet,
     class: &[u32],
     matrix: Option<&RMatrix>,
-    window: f64,
+    window: Option<f64>,
 ) -> ClassStats {
     let dim = set.dim.max(1);
+    let window = window.unwrap_or_else(|| 4.0 * mean_spacing(set));
     let n_seen = class.iter().map(|&c| c as usize + 1).max().unwrap_or(0);
     let classes = matrix.map_or(n_seen, |m| m.classes().max(n_seen));
     let reach = matrix.map_or(0.0, |m| {
@@ -114,6 +158,22 @@ pub fn class_stats(
     }
 }
 
+/// `(V / N)^(1/d)` of the set's bounding box `V`.
+fn mean_spacing(set: &PointSet) -> f64 {
+    let dim = set.dim.max(1);
+    let extent: f64 = (0..dim)
+        .map(|k| {
+            let (lo, hi) = set
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
+                    (l.min(p[k]), h.max(p[k]))
+                });
+            (hi - lo).max(0.0)
+        })
+        .product();
+    (extent / set.len().max(1) as f64).powf(1.0 / dim as f64)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -130,7 +190,7 @@ mod tests {
         let set = PointSet::new(2, coords).unwrap();
         let class: Vec<u32> = (0..600).map(|k| (k % 3) as u32).collect();
         let m = RMatrix::from_rule(2, &[0.03, 0.02, 0.01], ClassRule::Geometric).unwrap();
-        let st = class_stats(&set, &class, Some(&m), 0.0);
+        let st = class_stats(&set, &class, Some(&m), Some(0.0));
         let mut min = vec![f64::INFINITY; 9];
         let mut bad = vec![0usize; 9];
         for a in 0..600 {

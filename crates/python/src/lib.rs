@@ -10,6 +10,7 @@
 use pyo3::prelude::*;
 
 mod bridge;
+mod classes;
 mod engine;
 mod measures;
 mod mesh;
@@ -23,6 +24,8 @@ mod tiles;
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sample::generate, m)?)?;
+    m.add_function(wrap_pyfunction!(classes::scatter, m)?)?;
+    m.add_function(wrap_pyfunction!(classes::class_stats, m)?)?;
     m.add_function(wrap_pyfunction!(measures::stats, m)?)?;
     m.add_function(wrap_pyfunction!(measures::spectrum, m)?)?;
     m.add_function(wrap_pyfunction!(measures::stats_band_edges, m)?)?;

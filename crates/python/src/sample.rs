@@ -17,7 +17,7 @@ use std::sync::Arc;
 #[pyo3(from_item_all)]
 pub(crate) struct Spec {
     /// Dimension.
-    dim: usize,
+    pub(crate) dim: usize,
     /// One minimum distance.
     radius: Option<f64>,
     /// One minimum distance per axis.

@@ -147,50 +147,15 @@ pub fn stats(a: &crate::flags::StatsArgs, radii: &str) -> Result<()> {
             m.classes()
         );
     }
-    // Without radii: pairs up to four mean spacings apart.
-    let extent: f64 = (0..set.dim)
-        .map(|k| {
-            let (lo, hi) = set
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
-                    (l.min(p[k]), h.max(p[k]))
-                });
-            (hi - lo).max(0.0)
-        })
-        .product();
-    let spacing = (extent / set.len().max(1) as f64).powf(1.0 / set.dim as f64);
-    let st = poisson_measure::class_stats(&set, &class, matrix.as_ref(), 4.0 * spacing);
-    let n = st.classes;
-    let pairs: Vec<serde_json::Value> = (0..n)
-        .flat_map(|i| (i..n).map(move |j| (i, j)))
-        .map(|(i, j)| {
-            let d = st.min_distance[i * n + j];
-            serde_json::json!({
-                "i": i,
-                "j": j,
-                "min_distance": d.is_finite().then_some(d),
-                "radius": matrix.as_ref().map(|m| m.get(i, j)),
-                "violations": st.violations.as_ref().map(|v| v[i * n + j]),
-            })
-        })
-        .collect();
-    let total: Option<usize> = st
-        .violations
-        .as_ref()
-        .map(|v| (0..n).flat_map(|i| (i..n).map(move |j| v[i * n + j])).sum());
+    let st = poisson_measure::class_stats(&set, &class, matrix.as_ref(), None);
+    let v = st.to_json(set.dim, matrix.as_ref());
     if a.json {
-        let v = serde_json::json!({
-            "count": set.len(),
-            "dim": set.dim,
-            "classes": n,
-            "counts": st.counts,
-            "window": st.window,
-            "pairs": pairs,
-            "violations": total,
-        });
         println!("{v}");
         return Ok(());
     }
+    let n = st.classes;
+    let pairs = v["pairs"].as_array().cloned().unwrap_or_default();
+    let total = v["violations"].as_u64();
     println!("count: {}", set.len());
     println!("dim: {}", set.dim);
     println!("classes: {n}");

@@ -58,7 +58,13 @@ pub fn scatter_counts(
             matrix: matrix.clone(),
             ..base.clone()
         };
-        let set = scatter(bounds, &opts)?;
+        let set = scatter(bounds, &opts).map_err(|e| match e.parameter() {
+            Some("classes") => Error::parameter_error(
+                "class_count",
+                format!("asks for more samples than the domain can hold ({counts:?}): {e}"),
+            ),
+            _ => e,
+        })?;
         let mut got = vec![0usize; n];
         for &c in &set.class {
             got[c as usize] += 1;

@@ -20,7 +20,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _args, _core, mri, qmc
+from . import _args, _classes, _core, mri, qmc
 from ._args import DEFAULT_GAMMA, DEFAULT_K, Bounds, DensityArg, Json, Periodic, Radius, RunSpec
 from .mesh import MeshData, mesh_stats, read_mesh, sample_mesh
 from .plot import pen_up_length, stipple, tour
@@ -59,7 +59,12 @@ def generate(
     adapter: Optional[str] = None,
     iterations: Optional[int] = None,
     keep_radius: Union[None, bool, float] = None,
-) -> NDArray[np.float64]:
+    classes: Optional[Sequence[float]] = None,
+    class_rule: Any = "optimal",
+    class_count: Optional[Sequence[int]] = None,
+    class_density: Optional[Sequence[Any]] = None,
+    class_density_min: float = 0.5,
+) -> Any:
     """A Poisson-disk set: no two points closer than ``radius``.
 
     The same options give the same points as ``poisson-lab generate`` with the same flags.
@@ -137,12 +142,46 @@ def generate(
     keep_radius : bool or float, optional
         With ``algorithm="gbn"``: afterwards no pair nearer than this; ``True`` keeps the
         run's ``radius`` (the CLI's ``--keep-radius`` alone).
+    classes : sequence of float, optional
+        Several classes at once (Wei's multi-class blue noise, the CLI's ``--classes``): each
+        class's own radius; every pair of samples keeps the radius ``r_ij`` of its two
+        classes. In place of ``radius``, ``count`` and ``density``; returns the points and
+        their classes.
+    class_rule : {"uniform", "geometric", "optimal"} or (c, c) array
+        The radii between classes (the CLI's ``--class-rule``): a rule, or the whole
+        symmetric matrix whose diagonal is ``classes``.
+    class_count : sequence of int, optional
+        Exactly this many samples of each class: the radii are searched (``--class-count``).
+    class_density : sequence, optional
+        A density per class (a picture as for ``density``, ``"gradient[:AXIS]"``, or None):
+        the class's radii scaled from ``class_density_min`` (value 0) to 1 (value 1).
+    class_density_min : float
+        The scale of a class's radii where its density is 0, in (0, 1].
 
     Returns
     -------
     numpy.ndarray
-        ``(n, dim)`` float64, in the order the samples were accepted (relaxed with gbn).
+        ``(n, dim)`` float64, in the order the samples were accepted (relaxed with gbn);
+        with ``classes``, a pair: the points and an ``(n,)`` uint32 array of their classes.
     """
+    if classes is not None:
+        given = [name for name, v in [("radius", radius), ("count", count),
+                                      ("density", density), ("initial", initial),
+                                      ("algorithm", algorithm)] if v is not None]
+        if given or progressive or device != "cpu":
+            raise ValueError("classes sets each class's radius and runs on the CPU: not with "
+                             f"{', '.join(given) or 'progressive or device'} (use class_count "
+                             "or class_density)")
+        d, _, _ = _request(
+            dim, radius=min(classes) if len(classes) else None, count=None, k=k, seed=seed,
+            shape=shape, bounds=bounds, periodic=periodic, algorithm=None, progressive=False,
+            threads=threads, tile_size=tile_size, density=None, rmin=None, rmax=None,
+            gamma=gamma, invert=False, polygon=polygon,
+        )
+        box = d["domain"]["bounds"] or [(0.0, 1.0)] * d["dim"]
+        c, pictures = _classes.spec(classes, d["dim"], box, class_rule, class_count,
+                                    class_density, class_density_min)
+        return _core.scatter(d, c, pictures)
     if algorithm == "gbn":
         if shape != "box" or polygon is not None:
             raise ValueError("algorithm=\"gbn\" relaxes sets in a box: shape \"box\" and no "
@@ -232,6 +271,9 @@ def stats(
     periodic: bool = False,
     polygon: Any = None,
     probes: int = 1_000_000,
+    classes: Optional[ArrayLike] = None,
+    class_radii: Optional[Sequence[float]] = None,
+    class_rule: Any = "optimal",
 ) -> Dict[str, Any]:
     """The measures of ``poisson-lab stats --json`` for any ``(n, dim)`` point array, as a
     dict with the same keys: ``count``, ``dim``, ``min_distance`` (exact),
@@ -241,8 +283,21 @@ def stats(
     (with ``rmin``, ``rmax``, ``gamma``, ``invert``) and ``polygon`` are read as by
     ``generate``; per-axis radii measure in the space where each axis is divided by its
     radius.
+
+    With ``classes`` (one class id a point), the measures of ``poisson-lab stats
+    --classes --json`` instead: ``count``, ``dim``, ``classes``, ``counts``, ``window``,
+    ``pairs`` (for each ``i <= j``: ``min_distance``, and with ``class_radii`` and
+    ``class_rule`` as ``generate``'s ``classes`` and ``class_rule``, ``radius`` and
+    ``violations``) and ``violations``.
     """
     a = _args.points(points)
+    if classes is not None:
+        ids = _classes.ids(classes, len(a))
+        c = None
+        if class_radii is not None:
+            c, _ = _classes.spec(class_radii, a.shape[1], [(0.0, 1.0)] * a.shape[1], class_rule)
+        got: Dict[str, Any] = _core.class_stats(a, ids, c)
+        return got
     probes = _args.whole(probes, "probes")
     if radius is None and density is None:
         raise ValueError("radius is required: the radius to test against (or density with "

@@ -24,6 +24,16 @@ def generate(
     device: str,
     adapter: Optional[str],
 ) -> NDArray[np.float64]: ...
+def scatter(
+    spec: RunSpec,
+    classes_spec: Dict[str, Json],
+    pictures: List[Optional[NDArray[np.float64]]],
+) -> Tuple[NDArray[np.float64], NDArray[np.uint32]]: ...
+def class_stats(
+    points: NDArray[np.float64],
+    class_ids: NDArray[np.uint32],
+    classes_spec: Optional[Dict[str, Json]],
+) -> Dict[str, Json]: ...
 def stats(
     points_: NDArray[np.float64],
     spec: RunSpec,

@@ -1,0 +1,212 @@
+//! `generate --classes` (issue 48): a multi-class set with its class column in every format,
+//! exact counts, every r_ij checked by `stats --classes`, a class's spectrum and the cross
+//! spectrum, the same bytes on 1, 2 and 3 threads, and bad input refused by its flag.
+
+mod common;
+
+use common::{fails_cleanly, run, stderr, text, tmp};
+
+fn ok(args: &[&str]) -> std::process::Output {
+    let o = run(args);
+    assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+    o
+}
+
+const RADII: &str = "0.03,0.02,0.015";
+
+#[test]
+fn every_format_holds_the_classes_and_stats_checks_every_radius() {
+    let csv = tmp("classes.csv");
+    let o = ok(&[
+        "generate",
+        "--classes",
+        RADII,
+        "--seed",
+        "4",
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(stderr(&o).contains("3 classes: class 0:"), "{}", stderr(&o));
+    let body = text(&std::fs::read(&csv).unwrap());
+    assert!(body.starts_with("x0,x1,class\n"));
+    let classes: Vec<u32> = body
+        .lines()
+        .skip(1)
+        .map(|l| l.rsplit(',').next().unwrap().parse().unwrap())
+        .collect();
+    for c in 0..3 {
+        assert!(
+            classes.iter().filter(|&&k| k == c).count() > 100,
+            "class {c}"
+        );
+    }
+    for (ext, rule) in [("csv", "optimal"), ("json", "optimal"), ("npy", "optimal")] {
+        let out = tmp(&format!("classes-st.{ext}"));
+        ok(&[
+            "generate",
+            "--classes",
+            RADII,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        let st = ok(&[
+            "stats",
+            out.to_str().unwrap(),
+            "--classes",
+            RADII,
+            "--class-rule",
+            rule,
+            "--json",
+        ]);
+        let v: serde_json::Value = serde_json::from_slice(&st.stdout).unwrap();
+        assert_eq!(v["violations"], 0, "{ext}");
+        assert_eq!(v["classes"], 3);
+        assert_eq!(v["pairs"].as_array().unwrap().len(), 6);
+        // Against radii the set was not made for, the checker finds the pairs.
+        let st = ok(&[
+            "stats",
+            out.to_str().unwrap(),
+            "--classes",
+            "0.05,0.02,0.015",
+            "--json",
+        ]);
+        let v: serde_json::Value = serde_json::from_slice(&st.stdout).unwrap();
+        assert!(v["violations"].as_u64().unwrap() > 0, "{ext}");
+    }
+    let svg = tmp("classes.svg");
+    ok(&[
+        "generate",
+        "--classes",
+        RADII,
+        "--out",
+        svg.to_str().unwrap(),
+    ]);
+    let svg = text(&std::fs::read(&svg).unwrap());
+    assert!(svg.contains("<g id=\"class0\"") && svg.contains("<g id=\"class2\""));
+    let ply = tmp("classes.ply");
+    ok(&[
+        "generate",
+        "--classes",
+        RADII,
+        "--out",
+        ply.to_str().unwrap(),
+    ]);
+    let head = std::fs::read(&ply).unwrap();
+    assert!(String::from_utf8_lossy(&head[..300]).contains("property uint class"));
+}
+
+#[test]
+fn counts_are_exact_and_threads_change_nothing() {
+    let mut files = Vec::new();
+    for threads in ["1", "2", "3"] {
+        let out = tmp(&format!("classes-count-{threads}.csv"));
+        ok(&[
+            "generate",
+            "--classes",
+            RADII,
+            "--class-count",
+            "150,300,600",
+            "--class-rule",
+            "geometric",
+            "--threads",
+            threads,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        files.push(std::fs::read(&out).unwrap());
+    }
+    assert!(files.windows(2).all(|w| w[0] == w[1]));
+    let body = text(&files[0]);
+    for (c, want) in [(0, 150), (1, 300), (2, 600)] {
+        let got = body
+            .lines()
+            .skip(1)
+            .filter(|l| l.ends_with(&format!(",{c}")))
+            .count();
+        assert_eq!(got, want, "class {c}");
+    }
+}
+
+#[test]
+fn a_class_and_the_cross_spectrum() {
+    let file = tmp("classes-spectrum.csv");
+    ok(&[
+        "generate",
+        "--classes",
+        "0.01,0.01",
+        "--class-rule",
+        "geometric",
+        "--out",
+        file.to_str().unwrap(),
+    ]);
+    let o = ok(&[
+        "spectrum",
+        file.to_str().unwrap(),
+        "--class",
+        "0,1",
+        "--cpu",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    // One class of a random split of one Poisson-disk set: about half of white at low
+    // frequencies, and the two classes anticorrelated there (cross near -1/2).
+    let cross = v["cross_low_band"].as_f64().unwrap();
+    assert!((-0.7..-0.3).contains(&cross), "cross {cross}");
+    assert_eq!(
+        v["radial"].as_array().unwrap().len(),
+        v["cross_radial"].as_array().unwrap().len()
+    );
+}
+
+#[test]
+fn bad_input_names_its_flag() {
+    let out = tmp("classes-bad.csv");
+    let o = out.to_str().unwrap();
+    let matrix = tmp("classes-bad-matrix.csv");
+    std::fs::write(&matrix, "0.03,0.02\n0.01,0.02\n").unwrap();
+    let m = matrix.to_str().unwrap();
+    for (args, name) in [
+        (vec!["--classes", "0.03,-0.02"], "--classes"),
+        (vec!["--classes", "0.03,nan"], "--classes"),
+        (vec!["--classes", "0.03,abc"], "--classes"),
+        (
+            vec!["--classes", "0.03,0.02", "--class-rule", m],
+            "symmetric",
+        ),
+        (
+            vec!["--classes", "0.03,0.02", "--class-count", "10"],
+            "--class-count",
+        ),
+        (
+            vec!["--classes", "0.03,0.02", "--class-count", "10,0"],
+            "--class-count",
+        ),
+        (
+            vec!["--classes", "0.03,0.02", "--class-density", "-"],
+            "--class-density",
+        ),
+        (
+            vec!["--classes", "0.03,0.02", "--class-rule", "nope"],
+            "--class-rule",
+        ),
+        (
+            vec![
+                "--classes",
+                "0.00001,0.02",
+                "--class-count",
+                "100000000000,2",
+            ],
+            "--class-count",
+        ),
+        (
+            vec!["--classes", "0.03,0.02", "--radius", "0.1"],
+            "--classes",
+        ),
+        (vec!["--classes", "0.03,0.02", "--periodic"], "--periodic"),
+    ] {
+        let mut full = vec!["generate"];
+        full.extend(args);
+        full.extend(["--out", o]);
+        fails_cleanly(&full, name, &out);
+    }
+}

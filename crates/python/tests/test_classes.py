@@ -1,0 +1,54 @@
+"""Several classes at once (issue 48): ``generate(classes=...)`` gives the CLI's points and
+classes, exact counts, every radius kept by ``stats(classes=...)``; bad input raises
+ValueError naming the argument."""
+
+import subprocess
+
+import numpy as np
+import pytest
+
+import poisson_lab as pl
+
+
+RADII = [0.03, 0.02, 0.015]
+
+
+def test_points_and_classes_match_the_cli_and_keep_every_radius(cli_exe):
+    points, classes = pl.generate(2, classes=RADII, seed=3)
+    assert points.shape[1] == 2 and classes.dtype == np.uint32 and len(classes) == len(points)
+    assert set(np.unique(classes)) == {0, 1, 2}
+    out = subprocess.run([cli_exe, "generate", "--classes", "0.03,0.02,0.015", "--seed", "3",
+                          "--format", "npy"], capture_output=True, check=True).stdout
+    import io
+    cli = np.load(io.BytesIO(out))
+    assert np.array_equal(cli[:, :2], points) and np.array_equal(cli[:, 2], classes)
+    st = pl.stats(points, classes=classes, class_radii=RADII)
+    assert st["violations"] == 0 and st["classes"] == 3
+    st = pl.stats(points, classes=classes, class_radii=[0.05, 0.02, 0.015])
+    assert st["violations"] > 0
+
+
+def test_counts_domains_and_densities():
+    points, classes = pl.generate(2, classes=RADII, class_count=[120, 240, 480], shape="ball",
+                                  class_density=[None, "gradient", None], seed=1)
+    assert list(np.bincount(classes)) == [120, 240, 480]
+    assert np.all(np.hypot(points[:, 0] - 0.5, points[:, 1] - 0.5) < 0.5)
+    left = np.sum((classes == 1) & (points[:, 0] < 0.5))
+    assert left > 1.3 * np.sum((classes == 1) & (points[:, 0] >= 0.5))
+    m = [[0.03, 0.02], [0.02, 0.02]]
+    points, classes = pl.generate(2, classes=[0.03, 0.02], class_rule=m)
+    assert pl.stats(points, classes=classes, class_radii=[0.03, 0.02], class_rule=m)["violations"] == 0
+
+
+@pytest.mark.parametrize("kw, name", [
+    (dict(classes=[0.03, -1.0]), "classes"),
+    (dict(classes=[0.03, float("nan")]), "classes"),
+    (dict(classes=[0.03, 0.02], class_rule=[[0.03, 0.01], [0.02, 0.02]]), "symmetric"),
+    (dict(classes=[0.03, 0.02], class_count=[10]), "class_count"),
+    (dict(classes=[0.03, 0.02], class_count=[10, 0]), "class_count"),
+    (dict(classes=[0.03, 0.02], class_rule="nope"), "class_rule"),
+    (dict(classes=[0.03, 0.02], radius=0.1), "classes"),
+])
+def test_bad_input_names_its_argument(kw, name):
+    with pytest.raises(ValueError, match=name):
+        pl.generate(2, **kw)
