@@ -145,23 +145,7 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
     };
     let t = Instant::now();
     let an = analyse(&sets, &request, gpu.as_ref()).map_err(|e| user_error(&e))?;
-    let cross = match picked.as_deref() {
-        Some(&[i, j]) => {
-            // The same frequencies for all three: those of class I's analysis.
-            let request = Request {
-                frequencies: Some(an.spectrum.size),
-                radius: Some(an.radius),
-                ..request
-            };
-            let of = |pick: &[u32]| -> Result<Analysis> {
-                let sets = inputs(a, Some(pick))?.sets;
-                analyse(&sets, &request, gpu.as_ref()).map_err(|e| user_error(&e))
-            };
-            let (aj, union) = (of(&[j])?, of(&[i, j])?);
-            Some(super::classes::cross_radial(&an, &aj, &union))
-        }
-        _ => None,
-    };
+    let cross = cross(a, picked.as_deref(), &an, request, gpu.as_ref())?;
     let secs = t.elapsed().as_secs_f64();
     // The unit of the chart: the radius given, else the one the analysis estimated.
     let r = an.radius;
@@ -221,42 +205,73 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
         }
         println!("{v}");
     } else {
-        println!("n: {}", an.n);
-        println!("sets: {}", an.sets);
-        println!(
-            "squares: {} of side {:.6}{}",
-            an.squares,
-            an.side,
-            if an.windowed {
-                " (Hann-windowed crops inside the domain)"
-            } else {
-                " (the whole periodic box)"
-            }
-        );
-        println!(
-            "frequencies: {}x{} per square, up to {:.1} cycles per unit length ({:.2}/r)",
-            an.spectrum.size,
-            an.spectrum.size,
-            an.frequencies.last().copied().unwrap_or(0.0),
-            an.frequencies.last().copied().unwrap_or(0.0) * r
-        );
-        println!(
-            "effective_nyquist: {:.3} cycles per unit length ({:.3}/r)",
-            an.effective_nyquist,
-            an.effective_nyquist * r
-        );
-        println!("oscillation: {:.4}", an.oscillation);
-        println!(
-            "low band (0.03/r to 0.3/r): {:.4}",
-            an.band_mean(0.03 / r, 0.3 / r)
-        );
-        if let Some(x) = cross_low {
-            println!("cross low band (0.03/r to 0.3/r): {x:.4} (0: uncorrelated classes)");
-        }
+        print_text(&an, cross_low);
     }
     eprintln!(
         "spectrum of {} set(s) in {secs:.3} s on the {device}",
         an.sets
     );
     Ok(())
+}
+
+/// The text report of `an` (and the cross low band of `spectrum --class I,J`).
+fn print_text(an: &Analysis, cross_low: Option<f64>) {
+    let r = an.radius;
+    println!("n: {}", an.n);
+    println!("sets: {}", an.sets);
+    println!(
+        "squares: {} of side {:.6}{}",
+        an.squares,
+        an.side,
+        if an.windowed {
+            " (Hann-windowed crops inside the domain)"
+        } else {
+            " (the whole periodic box)"
+        }
+    );
+    println!(
+        "frequencies: {}x{} per square, up to {:.1} cycles per unit length ({:.2}/r)",
+        an.spectrum.size,
+        an.spectrum.size,
+        an.frequencies.last().copied().unwrap_or(0.0),
+        an.frequencies.last().copied().unwrap_or(0.0) * r
+    );
+    println!(
+        "effective_nyquist: {:.3} cycles per unit length ({:.3}/r)",
+        an.effective_nyquist,
+        an.effective_nyquist * r
+    );
+    println!("oscillation: {:.4}", an.oscillation);
+    println!(
+        "low band (0.03/r to 0.3/r): {:.4}",
+        an.band_mean(0.03 / r, 0.3 / r)
+    );
+    if let Some(x) = cross_low {
+        println!("cross low band (0.03/r to 0.3/r): {x:.4} (0: uncorrelated classes)");
+    }
+}
+
+/// `spectrum --class I,J`: the radial cross spectrum of the two classes, on the frequencies of
+/// class I's analysis `an`; `None` for one class.
+fn cross(
+    a: &SpectrumArgs,
+    picked: Option<&[u32]>,
+    an: &Analysis,
+    request: Request,
+    gpu: Option<&poisson_gpu::Gpu>,
+) -> Result<Option<Vec<f64>>> {
+    let Some(&[i, j]) = picked else {
+        return Ok(None);
+    };
+    let request = Request {
+        frequencies: Some(an.spectrum.size),
+        radius: Some(an.radius),
+        ..request
+    };
+    let of = |pick: &[u32]| -> Result<Analysis> {
+        let sets = inputs(a, Some(pick))?.sets;
+        analyse(&sets, &request, gpu).map_err(|e| user_error(&e))
+    };
+    let (aj, union) = (of(&[j])?, of(&[i, j])?);
+    Ok(Some(super::classes::cross_radial(an, &aj, &union)))
 }

@@ -15,24 +15,46 @@ pub(super) struct Kept<'a> {
     pub(super) scale: &'a [f64],
 }
 
-/// The grid and what it holds.
+/// The grid and what it holds: the cells of the whole box, or of a window of it (the cells
+/// `offset .. offset + counts` an axis of the whole box's `global` cells).
 pub(super) struct Grid {
     pub(super) dim: usize,
     pub(super) h: f64,
+    /// The whole box's lower corner: cell `i` of an axis starts at `lo + (offset + i) h`.
     pub(super) lo: Vec<f64>,
     pub(super) hi: Vec<f64>,
     pub(super) counts: Vec<usize>,
+    pub(super) offset: Vec<usize>,
+    pub(super) global: Vec<usize>,
     pub(super) cell: Vec<u32>,
 }
 
 impl Grid {
     /// Empty cells of side `h` over `bounds` (`smallest`: the radius that set `h`, for the
-    /// message).
-    pub(super) fn new(bounds: &[(f64, f64)], h: f64, smallest: f64) -> Result<Self> {
-        let counts: Vec<usize> = bounds
+    /// message), or over the cells of `window` (whole tiles of `side` cells that meet it).
+    pub(super) fn new(
+        bounds: &[(f64, f64)],
+        h: f64,
+        smallest: f64,
+        window: Option<&[(f64, f64)]>,
+        side: usize,
+    ) -> Result<Self> {
+        let global: Vec<usize> = bounds
             .iter()
             .map(|&(a, b)| (((b - a) / h).ceil() as usize).max(1))
             .collect();
+        let (offset, counts): (Vec<usize>, Vec<usize>) = match window {
+            None => (vec![0; bounds.len()], global.clone()),
+            Some(w) => (0..bounds.len())
+                .map(|k| {
+                    let cell = |x: f64| ((x - bounds[k].0) / h).max(0.0);
+                    let from = (cell(w[k].0).floor() as usize / side) * side;
+                    let to = (cell(w[k].1).ceil() as usize).div_ceil(side) * side;
+                    let from = from.min(global[k] - 1);
+                    (from, to.min(global[k]).max(from + 1) - from)
+                })
+                .unzip(),
+        };
         let cells = counts
             .iter()
             .try_fold(1usize, |acc, &c| acc.checked_mul(c))
@@ -52,8 +74,25 @@ impl Grid {
             lo: bounds.iter().map(|b| b.0).collect(),
             hi: bounds.iter().map(|b| b.1).collect(),
             counts,
+            offset,
+            global,
             cell: vec![u32::MAX; cells],
         })
+    }
+
+    /// Whether the grid is the whole box's.
+    pub(super) fn whole(&self) -> bool {
+        self.counts == self.global
+    }
+
+    /// The whole box's linear index of local cell `at` (axis 0 fastest): what the hashes
+    /// of a cell are drawn from, the same in a window as in the whole box.
+    pub(super) fn global_index(&self, at: &[usize]) -> u64 {
+        let mut c = 0u64;
+        for k in (0..self.dim).rev() {
+            c = c * self.global[k] as u64 + (at[k] + self.offset[k]) as u64;
+        }
+        c
     }
 
     /// The cell's coordinates of linear index `c`.
@@ -65,29 +104,37 @@ impl Grid {
     }
 }
 
-/// The grid cut into tiles of `side` cells an axis (at least the widest reach).
+/// The grid cut into tiles of `side` cells an axis (at least the widest reach), numbered
+/// as the whole box's tiles from `offset` (a window's first tile) an axis.
 pub(super) struct Tiles {
     pub(super) side: usize,
     pub(super) counts: Vec<usize>,
+    pub(super) offset: Vec<usize>,
     pub(super) total: usize,
 }
 
+/// The side of a tile for a widest reach of `reach` cells.
+pub(super) fn tile_side(reach: usize) -> usize {
+    reach.max(16)
+}
+
 impl Tiles {
-    pub(super) fn new(cells: &[usize], reach: usize) -> Self {
-        let side = reach.max(16);
-        let counts: Vec<usize> = cells.iter().map(|&c| c.div_ceil(side)).collect();
+    pub(super) fn new(grid: &Grid, reach: usize) -> Self {
+        let side = tile_side(reach);
+        let counts: Vec<usize> = grid.counts.iter().map(|&c| c.div_ceil(side)).collect();
         Self {
             side,
             total: counts.iter().product(),
+            offset: grid.offset.iter().map(|&o| o / side).collect(),
             counts,
         }
     }
 
-    /// The tile's parity an axis, as bits.
+    /// The tile's parity an axis in the whole box's tiles, as bits.
     pub(super) fn colour(&self, mut t: usize) -> usize {
         let mut colour = 0;
         for (k, &n) in self.counts.iter().enumerate() {
-            colour |= (t % n % 2) << k;
+            colour |= ((t % n + self.offset[k]) % 2) << k;
             t /= n;
         }
         colour
@@ -147,8 +194,8 @@ pub(super) fn bury(grid: &mut Grid, p: &[f64], at: &[usize], radius: f64) {
         let mut c = 0;
         for k in (0..dim).rev() {
             let (a, b) = (
-                grid.lo[k] + idx[k] as f64 * grid.h,
-                grid.lo[k] + (idx[k] + 1) as f64 * grid.h,
+                grid.lo[k] + (idx[k] + grid.offset[k]) as f64 * grid.h,
+                grid.lo[k] + (idx[k] + grid.offset[k] + 1) as f64 * grid.h,
             );
             let e = (p[k] - a).abs().max((b - p[k]).abs());
             far += e * e;

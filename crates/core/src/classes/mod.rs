@@ -7,12 +7,14 @@
 
 mod counts;
 mod grid;
+mod local;
 mod matrix;
 mod scatter;
 mod spec;
 
 pub use counts::scatter_counts;
 pub use grid::MAX_CELLS;
+pub use local::respliced;
 pub use matrix::{ClassRule, RMatrix};
 pub use scatter::{
     DEFAULT_PER_CELL, DEFAULT_ROUNDS, Inside, MAX_CLASSES, ScaleField, Scatter, Scattered, scatter,

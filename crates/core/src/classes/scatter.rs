@@ -19,7 +19,7 @@
 //! so a chain of length `L` needs `L` candidates in decreasing order among conflicting
 //! neighbours: its chance falls as `1/L!`).
 
-use super::grid::{Block, Grid, Kept, Tiles, bury, conflicts};
+use super::grid::{Block, Grid, Kept, Tiles, bury, conflicts, tile_side};
 use super::matrix::RMatrix;
 use poisson_geom::error::{Error, Result};
 use poisson_geom::pointset::PointSet;
@@ -49,6 +49,11 @@ pub struct Scatter {
     pub field: Option<(ScaleField, f64)>,
     /// The domain inside the box (`None`: the whole box).
     pub inside: Option<Inside>,
+    /// Only the whole tiles of the box's grid that meet this box (one `(min, max)` an axis):
+    /// their samples are those a run over the whole box gives there, but for chains of
+    /// decisions from outside, which end within a few radii of the window's edge
+    /// ([`super::respliced`] keeps its middle).
+    pub window: Option<Vec<(f64, f64)>>,
 }
 
 impl core::fmt::Debug for Scatter {
@@ -61,6 +66,7 @@ impl core::fmt::Debug for Scatter {
             .field("weights", &self.weights)
             .field("field", &self.field.as_ref().map(|f| f.1))
             .field("inside", &self.inside.is_some())
+            .field("window", &self.window)
             .finish()
     }
 }
@@ -84,6 +90,7 @@ impl Scatter {
             weights: None,
             field: None,
             inside: None,
+            window: None,
         }
     }
 
@@ -172,13 +179,21 @@ pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
         None => 1.0,
     };
     let h = m.min() * s_min / (dim as f64).sqrt();
-    let grid = Grid::new(bounds, h, m.min() * s_min)?;
+    let blocks: Vec<Block> = (0..n).map(|c| Block::new(dim, m.reach(c) / h)).collect();
+    let reach = blocks.iter().map(|b| b.reach).max().unwrap_or(1);
+    let window = opts.window.as_deref();
+    if window.is_some_and(|w| w.len() != dim) {
+        return Err(Error::parameter_error(
+            "window",
+            format!("needs one (min, max) an axis ({dim}), got {window:?}"),
+        ));
+    }
+    let grid = Grid::new(bounds, h, m.min() * s_min, window, tile_side(reach))?;
     let group = groups(m);
     // The least radius from each class to any: the cells within it of a sample are dead.
     let nearest: Vec<f64> = (0..n)
         .map(|c| (0..n).map(|j| m.get(c, j)).fold(f64::INFINITY, f64::min))
         .collect();
-    let blocks: Vec<Block> = (0..n).map(|c| Block::new(dim, m.reach(c) / h)).collect();
     let out = Scattered {
         set: PointSet {
             dim,
@@ -187,10 +202,7 @@ pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
         class: Vec::new(),
         scale: Vec::new(),
     };
-    let tile = Tiles::new(
-        &grid.counts,
-        blocks.iter().map(|b| b.reach).max().unwrap_or(1),
-    );
+    let tile = Tiles::new(&grid, reach);
     let mut run = Run {
         grid,
         out,
@@ -245,8 +257,14 @@ impl Run<'_> {
                 // A sample's, or within every radius of one.
                 continue;
             }
+            let g = if self.grid.whole() {
+                c as u64
+            } else {
+                self.grid.coords(c, &mut self.at);
+                self.grid.global_index(&self.at)
+            };
             for slot in 0..self.opts.per_cell {
-                let base = mix(round_seed ^ mix((c as u64) << 8 | slot as u64));
+                let base = mix(round_seed ^ mix(g << 8 | slot as u64));
                 let class = pick(&self.weights, unit(mix(base ^ 1)));
                 let key = (self.group[class] << 56) | (mix(base ^ 2) >> 8);
                 self.cands
@@ -269,11 +287,12 @@ impl Run<'_> {
             return;
         }
         let (slot, class) = (u64::from(slot_class >> 8), (slot_class & 0xff) as usize);
-        let base = mix(round_seed ^ mix((c as u64) << 8 | slot));
         grid.coords(c, &mut self.at);
+        let g = grid.global_index(&self.at);
+        let base = mix(round_seed ^ mix(g << 8 | slot));
         for k in 0..dim {
             let u = unit(mix(base ^ (3 + k as u64)));
-            self.p[k] = grid.lo[k] + (self.at[k] as f64 + u) * h;
+            self.p[k] = grid.lo[k] + ((self.at[k] + grid.offset[k]) as f64 + u) * h;
             if self.p[k] >= grid.hi[k] {
                 return;
             }

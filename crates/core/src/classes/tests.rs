@@ -202,3 +202,55 @@ fn domains_and_class_densities() {
     let bad = classes().with_counts(vec![10, 0]).unwrap_err();
     assert_eq!(bad.parameter(), Some("class_count"));
 }
+
+/// A window runs the whole box's hashes: inside it, away from its edge, the same samples;
+/// a set respliced after an edit is exact, equals the old set far from the edit and the
+/// whole rerun near it (nearly everywhere).
+#[test]
+fn a_window_and_a_splice_agree_with_the_whole_run() {
+    let r = 0.01;
+    let m = RMatrix::from_rule(2, &[r, 0.7 * r], ClassRule::Optimal).unwrap();
+    let one: ScaleField = Arc::new(|_: &[f64], _: usize| 1.0);
+    let base = Scatter::new(m.clone()).with_seed(2).with_field(one, 0.5);
+    let whole = scatter(&unit_box(2), &base).unwrap();
+    let bits = |s: &Scattered, lo: f64, hi: f64| -> std::collections::BTreeSet<(u64, u64)> {
+        s.set
+            .coords
+            .chunks_exact(2)
+            .filter(|p| p.iter().all(|x| (lo..hi).contains(x)))
+            .map(|p| (p[0].to_bits(), p[1].to_bits()))
+            .collect()
+    };
+    let win = Scatter {
+        window: Some(vec![(0.3, 0.7); 2]),
+        ..base.clone()
+    };
+    let part = scatter(&unit_box(2), &win).unwrap();
+    assert!(part.class.len() < whole.class.len() / 2);
+    let (a, b) = (bits(&whole, 0.4, 0.6), bits(&part, 0.4, 0.6));
+    let same = a.intersection(&b).count() as f64 / a.len() as f64;
+    assert!(same > 0.99, "{same}");
+    // Paint a denser square in the middle.
+    let painted: ScaleField = Arc::new(|p: &[f64], _: usize| {
+        if (0.45..0.55).contains(&p[0]) && (0.45..0.55).contains(&p[1]) {
+            0.5
+        } else {
+            1.0
+        }
+    });
+    let edited = Scatter {
+        field: Some((painted, 0.5)),
+        ..base.clone()
+    };
+    let spliced = respliced(&whole, &unit_box(2), &edited, &[(0.45, 0.55); 2], 8.0 * r).unwrap();
+    assert_eq!(violations(&spliced, &m), 0);
+    let rerun = scatter(&unit_box(2), &edited).unwrap();
+    let all = |s: &Scattered| bits(s, 0.0, 1.0);
+    let (x, y) = (all(&spliced), all(&rerun));
+    let same = x.intersection(&y).count() as f64 / y.len() as f64;
+    assert!(same > 0.99, "spliced vs rerun {same}");
+    assert!(
+        spliced.class.len() > whole.class.len(),
+        "denser where painted"
+    );
+}
