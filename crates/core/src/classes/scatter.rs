@@ -179,8 +179,13 @@ pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
         None => 1.0,
     };
     let h = m.min() * s_min / (dim as f64).sqrt();
-    let blocks: Vec<Block> = (0..n).map(|c| Block::new(dim, m.reach(c) / h)).collect();
-    let reach = blocks.iter().map(|b| b.reach).max().unwrap_or(1);
+    // A block reaches no farther than the box: its cells an axis at most the box's.
+    let widest = bounds
+        .iter()
+        .map(|&(a, b)| ((b - a) / h).ceil())
+        .fold(1.0, f64::max);
+    let reach_of = |c: usize| (m.reach(c) / h).min(widest);
+    let reach = (0..n).map(|c| reach_of(c).ceil() as usize).max().unwrap_or(1);
     let window = opts.window.as_deref();
     if window.is_some_and(|w| w.len() != dim) {
         return Err(Error::parameter_error(
@@ -189,6 +194,7 @@ pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
         ));
     }
     let grid = Grid::new(bounds, h, m.min() * s_min, window, tile_side(reach))?;
+    let blocks: Vec<Block> = (0..n).map(|c| Block::new(dim, reach_of(c))).collect();
     let group = groups(m);
     // The least radius from each class to any: the cells within it of a sample are dead.
     let nearest: Vec<f64> = (0..n)
