@@ -666,3 +666,50 @@ fn a_photo_is_stippled_live_toured_and_exported() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The Scatter window: a colour a class, and the density brush changes the set around a dab
+/// and nowhere else, every radius kept.
+#[test]
+fn the_density_brush_changes_the_set_only_where_it_paints() {
+    let Some(mut h) = harness_sized(Settings::default(), egui::vec2(1280.0, 1000.0)) else {
+        return;
+    };
+    wait_for_set(&mut h, 1);
+    h.get_by_label("scatter classes (window)").click();
+    h.run();
+    let panel = h.state_mut().scatter_panel();
+    let before = panel.set().expect("the classes are made").clone();
+    assert_eq!(panel.violations(), Some(0));
+    let classes: std::collections::BTreeSet<u32> = before.class.iter().copied().collect();
+    assert_eq!(classes.len(), 3, "three classes drawn");
+    panel.brush = 0.08;
+    panel.strength = 0.5;
+    panel.dab([0.5, 0.5]).expect("a dab's update");
+    let after = panel.set().unwrap().clone();
+    assert_eq!(panel.violations(), Some(0), "exact after the dab");
+    let r_max = 0.024;
+    let far = |s: &poisson_core::classes::Scattered,
+               near: bool|
+     -> std::collections::BTreeSet<(u64, u64, u32)> {
+        s.set
+            .coords
+            .chunks_exact(2)
+            .zip(&s.class)
+            .filter(|(p, _)| ((p[0] - 0.5).hypot(p[1] - 0.5) < 0.08) == near)
+            .filter(|(p, _)| near || (p[0] - 0.5).hypot(p[1] - 0.5) > 0.08 + 4.0 * r_max)
+            .map(|(p, &c)| (p[0].to_bits(), p[1].to_bits(), c))
+            .collect()
+    };
+    assert_eq!(
+        far(&before, false),
+        far(&after, false),
+        "nothing changes far from the dab"
+    );
+    assert!(
+        far(&after, true).len() as f64 > 1.5 * far(&before, true).len() as f64,
+        "denser under the brush: {} against {}",
+        far(&after, true).len(),
+        far(&before, true).len()
+    );
+    h.run();
+}

@@ -8,6 +8,7 @@ use crate::panels::export::{ExportPanel, Exported};
 use crate::panels::growth::GrowthPanel;
 use crate::panels::noise::NoisePanel;
 use crate::panels::relax::RelaxPanel;
+use crate::panels::scatter::ScatterPanel;
 use crate::panels::spectrum::SpectrumPanel;
 use crate::panels::stats;
 use crate::panels::stipple::StipplePanel;
@@ -28,6 +29,7 @@ struct Panels {
     accuracy: AccuracyPanel,
     noise: NoisePanel,
     stipple: StipplePanel,
+    scatter: ScatterPanel,
 }
 
 /// The viewer.
@@ -139,6 +141,11 @@ impl ViewerApp {
     /// The Stipple window's state, for tests and scripted sessions.
     pub fn stipple_panel(&mut self) -> &mut StipplePanel {
         &mut self.panels.stipple
+    }
+
+    /// The Scatter window (several classes and the density brush), for tests and front ends.
+    pub fn scatter_panel(&mut self) -> &mut ScatterPanel {
+        &mut self.panels.scatter
     }
 
     /// Shows `coords` (a relaxation's step of the current set) as the current set: a new set
@@ -340,6 +347,7 @@ impl ViewerApp {
         );
         self.panels.noise.ui(&ctx, self.hide_timings);
         self.panels.stipple.ui(&ctx, &self.settings);
+        self.panels.scatter.ui(&ctx);
         if self.busy()
             || self.panels.growth.playing()
             || self.panels.relax.playing()
@@ -432,6 +440,7 @@ impl ViewerApp {
         ui.checkbox(&mut self.panels.accuracy.show, "accuracy vs time");
         ui.checkbox(&mut self.panels.noise.show, "noise masks (window)");
         ui.checkbox(&mut self.panels.stipple.show, "stipple a photo (window)");
+        ui.checkbox(&mut self.panels.scatter.show, "scatter classes (window)");
         if self.panels.accuracy.show {
             self.panels.accuracy.ui(ui, &self.settings);
         }

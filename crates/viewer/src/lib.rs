@@ -18,6 +18,7 @@ pub mod worker;
 
 pub use app::ViewerApp;
 pub use error::ViewerError;
+pub use panels::scatter::ScatterPanel;
 pub use panels::stipple::StipplePanel;
 pub use settings::{DensityChoice, Settings, ShapeChoice};
 

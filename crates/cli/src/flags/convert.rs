@@ -88,7 +88,7 @@ pub fn sample_params(a: &SampleArgs) -> anyhow::Result<Params> {
         }
         None => spacing(a, a.dim)?,
     };
-    let initial = match &a.initial {
+    let initial = match &a.start.initial {
         Some(file) => Some(read_points("--initial", file)?),
         None => None,
     };
@@ -109,7 +109,7 @@ pub fn sample_params(a: &SampleArgs) -> anyhow::Result<Params> {
         .with_memory_budget(a.memory_mib.saturating_mul(1 << 20))
         .with_threads(a.threads)
         .with_tile_size(a.tile_size)
-        .with_progressive(a.progressive)
+        .with_progressive(a.start.progressive)
         .with_initial(initial)
         .with_polygon(polygon);
     p = match &a.periodic {

@@ -348,14 +348,9 @@ pub struct SampleArgs {
     /// then the surface variant.
     #[arg(long, conflicts_with = "radius", allow_negative_numbers = true)]
     pub count: Option<i64>,
-    /// Order the output so that every prefix is well spread (the first quarter is itself a
-    /// Poisson-disk set at about twice the radius).
-    #[arg(long)]
-    pub progressive: bool,
-    /// Points already placed (CSV, JSON or .npy): first in the output, unchanged, and kept at
-    /// the radius from every new sample.
-    #[arg(long)]
-    pub initial: Option<String>,
+    /// The output's order and the points already placed.
+    #[command(flatten)]
+    pub start: StartArgs,
     /// Candidates per active sample (default 30); with --mesh, darts per sample placed
     /// (default 10).
     #[arg(long)]
@@ -402,6 +397,19 @@ pub struct SampleArgs {
     /// Several classes at once (in place of --radius).
     #[command(flatten)]
     pub classes: super::classes::ClassArgs,
+}
+
+/// The output's order and the points already placed (`generate`'s and the sampling commands').
+#[derive(Debug, Clone, Args)]
+pub struct StartArgs {
+    /// Order the output so that every prefix is well spread (the first quarter is itself a
+    /// Poisson-disk set at about twice the radius).
+    #[arg(long)]
+    pub progressive: bool,
+    /// Points already placed (CSV, JSON or .npy): first in the output, unchanged, and kept at
+    /// the radius from every new sample.
+    #[arg(long)]
+    pub initial: Option<String>,
 }
 
 fn parse_shape(s: &str) -> anyhow::Result<ShapeKind> {

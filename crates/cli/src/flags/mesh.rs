@@ -99,7 +99,7 @@ pub fn mesh_sampler<'m>(
         ("--shape", a.shape != ShapeKind::Box),
         ("--polygon", a.polygon.is_some()),
         ("--periodic", a.periodic.is_some()),
-        ("--progressive", a.progressive),
+        ("--progressive", a.start.progressive),
     ];
     if let Some((flag, _)) = unused.iter().find(|(_, given)| *given) {
         bail!("{flag} does not apply with {MESH}: the mesh's surface is the domain");
@@ -132,7 +132,7 @@ pub fn mesh_sampler<'m>(
     if let (Some(_), Spacing::Field(_)) = (count, &spacing) {
         bail!("--count with --density is not supported with {MESH}: give one of them");
     }
-    let initial = match &a.initial {
+    let initial = match &a.start.initial {
         Some(file) => {
             let set = read_points(INITIAL, file)?;
             if set.dim != 3 {

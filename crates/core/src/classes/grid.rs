@@ -223,8 +223,6 @@ pub(super) fn bury(grid: &mut Grid, p: &[f64], at: &[usize], radius: f64) {
 /// point can lie within `reach` cell sides, nearest first (a conflict is found soonest).
 pub(super) struct Block {
     pub(super) dim: usize,
-    /// Cells an axis it reaches.
-    pub(super) reach: usize,
     pub(super) offsets: Vec<i64>,
 }
 
@@ -249,7 +247,6 @@ impl Block {
         cells.sort();
         Self {
             dim,
-            reach: m as usize,
             offsets: cells.into_iter().flat_map(|(_, o)| o).collect(),
         }
     }

@@ -185,7 +185,10 @@ pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
         .map(|&(a, b)| ((b - a) / h).ceil())
         .fold(1.0, f64::max);
     let reach_of = |c: usize| (m.reach(c) / h).min(widest);
-    let reach = (0..n).map(|c| reach_of(c).ceil() as usize).max().unwrap_or(1);
+    let reach = (0..n)
+        .map(|c| reach_of(c).ceil() as usize)
+        .max()
+        .unwrap_or(1);
     let window = opts.window.as_deref();
     if window.is_some_and(|w| w.len() != dim) {
         return Err(Error::parameter_error(

@@ -106,3 +106,91 @@ impl Params {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::{Params, ShapeKind};
+    use crate::classes::{ClassRule, Classes, Cross, RMatrix, violations};
+    use crate::spacing::Spacing;
+    use std::sync::Arc;
+
+    /// Exactly the counts asked for, each class, with every radius kept, by rule and by a
+    /// given matrix.
+    #[test]
+    fn counts_are_exact_per_class() {
+        let counts = vec![300, 800, 2000];
+        for cross in [
+            Cross::Rule(ClassRule::Optimal),
+            Cross::Rule(ClassRule::Geometric),
+            Cross::Matrix(RMatrix::from_rule(2, &[0.04, 0.03, 0.02], ClassRule::Uniform).unwrap()),
+        ] {
+            let classes = Classes::new(vec![0.04, 0.03, 0.02], cross.clone())
+                .unwrap()
+                .with_counts(counts.clone())
+                .unwrap();
+            let p = Params::new(2, Spacing::Radius(0.02))
+                .with_seed(5)
+                .with_classes(classes);
+            let (s, m) = p.scatter().unwrap();
+            for (c, &want) in counts.iter().enumerate() {
+                let got = s.class.iter().filter(|&&k| k as usize == c).count();
+                assert_eq!(got, want, "{cross:?} class {c}");
+            }
+            assert_eq!(violations(&s, &m), 0, "{cross:?}");
+            assert_eq!(p.scatter().unwrap().0, s, "the same set again");
+        }
+    }
+
+    /// A ball and a polygon hold every sample; a class's density thins it where the picture is
+    /// light and the bigger-disks rule holds across classes.
+    #[test]
+    fn domains_and_class_densities() {
+        use poisson_geom::field::{Density, DensitySource, RadiusMap};
+        let classes = || Classes::new(vec![0.03, 0.02], Cross::Rule(ClassRule::Optimal)).unwrap();
+        let ball = Params::new(2, Spacing::Radius(0.02))
+            .with_shape(ShapeKind::Ball)
+            .with_classes(classes());
+        let (s, m) = ball.scatter().unwrap();
+        assert!(s.set.len() > 500 && violations(&s, &m) == 0);
+        assert!(s.set.iter().all(|p| ball.contains(p)));
+        let tri = poisson_geom::polygon::Polygon::new(vec![vec![vec![
+            [0.0, 0.0],
+            [1.0, 0.0],
+            [0.0, 1.0],
+        ]]])
+        .unwrap();
+        let poly = Params::new(2, Spacing::Radius(0.02))
+            .with_shape(ShapeKind::Polygon)
+            .with_polygon(Some(Arc::new(tri)))
+            .with_classes(classes());
+        let (s, m) = poly.scatter().unwrap();
+        assert!(s.set.len() > 300 && violations(&s, &m) == 0);
+        assert!(s.set.iter().all(|p| p[0] + p[1] < 1.0));
+        // Class 1 ramps from scale 0.4 at x = 0 to 1 at x = 1: denser on the left.
+        let ramp = Density {
+            source: DensitySource::Gradient { axis: 0 },
+            map: RadiusMap::new(0.4, 1.0),
+        };
+        let dense = Params::new(2, Spacing::Radius(0.02))
+            .with_classes(classes().with_densities(vec![None, Some(ramp)]).unwrap());
+        let (s, m) = dense.scatter().unwrap();
+        assert_eq!(violations(&s, &m), 0);
+        let side = |left: bool| {
+            s.set
+                .iter()
+                .zip(&s.class)
+                .filter(|(p, c)| **c == 1 && (p[0] < 0.5) == left)
+                .count()
+        };
+        assert!(
+            side(true) * 2 > side(false) * 3,
+            "{} vs {}",
+            side(true),
+            side(false)
+        );
+        let bad = classes().with_densities(vec![None]).unwrap_err();
+        assert_eq!(bad.parameter(), Some("class_density"));
+        let bad = classes().with_counts(vec![10, 0]).unwrap_err();
+        assert_eq!(bad.parameter(), Some("class_count"));
+    }
+}

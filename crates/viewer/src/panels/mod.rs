@@ -11,6 +11,8 @@
 //! - `accuracy`: rho and time against k;
 //! - `noise`: blue-noise masks, their patterns, spectrum and a dithered gradient;
 //! - `stipple`: a photo stippled live, its tour and pen-up length, the page's SVG.
+//! - `scatter`: several classes at once, a colour a class, and a density brush whose dabs
+//!   change the set only around them.
 
 pub mod accuracy;
 pub mod controls;
@@ -18,6 +20,7 @@ pub mod export;
 pub mod growth;
 pub mod noise;
 pub mod relax;
+pub mod scatter;
 pub mod spectrum;
 pub mod stats;
 pub mod stipple;
