@@ -6,7 +6,10 @@
 //! [--rounds K] [--per-cell C] [--spectra]`; `--spectra` adds each set's low band: the mean
 //! periodogram (white noise 1, `poisson_measure::spectrum`) over `0 < |k| < 0.35 sqrt(N)`
 //! cycles per side, the band `poisson_measure::mask` judges masks by;
-//! default `optimal 0.0016 0.00113 0.0008` (about a million samples in all).
+//! default `optimal 0.0016 0.00113 0.0008` (about a million samples in all). It also
+//! prints the stability under a 5% disc edited and under a polygon's vertex moved, and with
+//! `--brush` the viewer's density brush: milliseconds a dab's update takes
+//! (`classes::respliced`, median of 9 dabs of radius 0.06 at scale 0.5).
 
 use poisson_core::classes::{ClassRule, RMatrix, ScaleField, Scatter, scatter, violations};
 use std::collections::BTreeSet;
@@ -65,12 +68,14 @@ fn main() {
     let mut rule = ClassRule::Optimal;
     let (mut radii, mut seed) = (Vec::new(), 1u64);
     let (mut rounds, mut per_cell) = (None, None);
-    let mut spectra = false;
+    let (mut spectra, mut brush) = (false, false);
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let mut value = || -> u64 { it.next().expect("a value").parse().expect("a number") };
         if a == "--spectra" {
             spectra = true;
+        } else if a == "--brush" {
+            brush = true;
         } else if a == "--seed" {
             seed = value();
         } else if a == "--rounds" {
@@ -129,6 +134,114 @@ fn main() {
         low_band(&all, spectra)
     );
     stability(&m, seed, &opts);
+    polygon_stability(&m, seed);
+    if brush {
+        dabs(&m, seed);
+    }
+}
+
+/// The viewer's brush: a painted grid of 256 x 256 scales, dabs of radius 0.06 at scale 0.5
+/// at nine places, each respliced; the median milliseconds and the violations after.
+fn dabs(m: &RMatrix, seed: u64) {
+    const CELLS: usize = 256;
+    let field = |paint: Arc<Vec<f32>>| -> ScaleField {
+        Arc::new(move |p: &[f64], _: usize| {
+            let cell = |x: f64| ((x * CELLS as f64) as usize).min(CELLS - 1);
+            f64::from(paint[cell(p[1]) * CELLS + cell(p[0])])
+        })
+    };
+    let mut paint = vec![1.0f32; CELLS * CELLS];
+    let r_max = (0..m.classes()).map(|c| m.reach(c)).fold(0.0, f64::max);
+    // The plain set on the grid of the brush's least scale, as the viewer makes it.
+    let base = Scatter::new(m.clone()).with_seed(seed);
+    let mut set = scatter(
+        &[(0.0, 1.0), (0.0, 1.0)],
+        &base.clone().with_field(field(Arc::new(paint.clone())), 0.4),
+    )
+    .expect("a set");
+    let (b, mut times) = (0.06, Vec::new());
+    for k in 0..9 {
+        let c = [0.2 + 0.3 * (k % 3) as f64, 0.2 + 0.3 * (k / 3) as f64];
+        for y in 0..CELLS {
+            for x in 0..CELLS {
+                let (px, py) = (
+                    (x as f64 + 0.5) / CELLS as f64,
+                    (y as f64 + 0.5) / CELLS as f64,
+                );
+                if (px - c[0]).hypot(py - c[1]) < b {
+                    paint[y * CELLS + x] = 0.5;
+                }
+            }
+        }
+        let side = 1.0 / CELLS as f64;
+        let edit = [
+            (c[0] - b - side, c[0] + b + side),
+            (c[1] - b - side, c[1] + b + side),
+        ];
+        let opts = base.clone().with_field(field(Arc::new(paint.clone())), 0.4);
+        let t = Instant::now();
+        set = poisson_core::classes::respliced(&set, &[(0.0, 1.0); 2], &opts, &edit, 8.0 * r_max)
+            .expect("respliced");
+        times.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    let runs: Vec<String> = times.iter().map(|t| format!("{t:.1}")).collect();
+    times.sort_by(f64::total_cmp);
+    println!(
+        "brush: {} samples, a dab's update {:.1} ms (median of 9: {}), {} violations after",
+        set.class.len(),
+        times[4],
+        runs.join(", "),
+        violations(&set, m)
+    );
+}
+
+/// A polygon (a square with a vertex at the middle of its lower side) with that vertex
+/// moved up by 0.05: the share of the samples farther than 4 r_max from the two triangles
+/// the move sweeps that keep their bits, both sets exact.
+fn polygon_stability(m: &RMatrix, seed: u64) {
+    use poisson_core::classes::{Classes, Cross};
+    use poisson_core::{Params, Polygon, ShapeKind, Spacing};
+    let r_max = (0..m.classes()).map(|c| m.reach(c)).fold(0.0, f64::max);
+    let radii: Vec<f64> = (0..m.classes()).map(|c| m.get(c, c)).collect();
+    let rows: Vec<Vec<f64>> = (0..m.classes())
+        .map(|i| (0..m.classes()).map(|j| m.get(i, j)).collect())
+        .collect();
+    let set = |dy: f64| {
+        let ring = vec![[0.0, 0.0], [0.5, dy], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        let poly = Polygon::new(vec![vec![ring]]).expect("a polygon");
+        let classes = Classes::new(
+            radii.clone(),
+            Cross::Matrix(RMatrix::from_rows(&rows).expect("rows")),
+        )
+        .expect("classes");
+        let p = Params::new(2, Spacing::Radius(m.min()))
+            .with_seed(seed)
+            .with_shape(ShapeKind::Polygon)
+            .with_polygon(Some(Arc::new(poly)))
+            .with_bounds(vec![(0.0, 1.0); 2])
+            .with_classes(classes);
+        let (s, kept) = p.scatter().expect("a set");
+        assert_eq!(violations(&s, &kept), 0, "an exact set");
+        s
+    };
+    let (a, b) = (set(0.0), set(0.05));
+    // The moved region lies below y = 0.05; far means above 0.05 + 4 r_max.
+    let far = |s: &poisson_core::classes::Scattered| -> BTreeSet<(u64, u64, u32)> {
+        s.set
+            .coords
+            .chunks_exact(2)
+            .zip(&s.class)
+            .filter(|(p, _)| p[1] > 0.05 + 4.0 * r_max)
+            .map(|(p, &c)| (p[0].to_bits(), p[1].to_bits(), c))
+            .collect()
+    };
+    let (fa, fb) = (far(&a), far(&b));
+    println!(
+        "polygon stability: {} of {} samples beyond 4 r_max of a vertex moved keep their bits ({:.4})",
+        fa.intersection(&fb).count(),
+        fa.len(),
+        fa.intersection(&fb).count() as f64 / fa.len() as f64
+    );
 }
 
 /// The field scaled to 0.7 in a disc of 5% of the square (both runs on the grid of scale

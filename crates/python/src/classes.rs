@@ -90,6 +90,9 @@ fn classes(
     Ok(out)
 }
 
+/// Points and each one's class.
+type Labelled<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<u32>>);
+
 /// A multi-class set and each sample's class; see `poisson_lab.generate(classes=...)`.
 #[pyfunction]
 #[pyo3(signature = (spec, classes_spec, pictures))]
@@ -98,7 +101,7 @@ pub(crate) fn scatter<'py>(
     spec: Spec,
     classes_spec: ClassSpec,
     pictures: Vec<Option<PyReadonlyArray2<'py, f64>>>,
-) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<u32>>)> {
+) -> PyResult<Labelled<'py>> {
     let c = classes(&classes_spec, spec.dim, &pictures)?;
     let least = c.radii().iter().copied().fold(f64::INFINITY, f64::min);
     let p = described(&spec, Spacing::Radius(least), None)?.with_classes(c);
