@@ -3,13 +3,13 @@
 //! their `r_ij` by the independent sweep (`classes::violations`).
 //!
 //! `cargo bench -p poisson-benches --bench classes -- [RULE] [R0 R1 ...] [--seed S]
-//! [--rounds K] [--per-cell C] [--spectra]`; `--spectra` adds each set's low band: the mean
+//! [--rounds K] [--per-cell C] [--threads T] [--spectra]` (threads 0: every core); `--spectra` adds each set's low band: the mean
 //! periodogram (white noise 1, `poisson_measure::spectrum`) over `0 < |k| < 0.35 sqrt(N)`
 //! cycles per side, the band `poisson_measure::mask` judges masks by;
 //! default `optimal 0.0016 0.00113 0.0008` (about a million samples in all). It also
 //! prints the stability under a 5% disc edited and under a polygon's vertex moved, and with
 //! `--brush` the viewer's density brush: milliseconds a dab's update takes
-//! (`classes::respliced`, median of 9 dabs of radius 0.06 at scale 0.5).
+//! (`classes::respliced`, median of 9 dabs of radius 0.06 at scale 0.6).
 
 use poisson_core::classes::{ClassRule, RMatrix, ScaleField, Scatter, scatter, violations};
 use std::collections::BTreeSet;
@@ -67,7 +67,7 @@ fn main() {
         .collect();
     let mut rule = ClassRule::Optimal;
     let (mut radii, mut seed) = (Vec::new(), 1u64);
-    let (mut rounds, mut per_cell) = (None, None);
+    let (mut rounds, mut per_cell, mut threads) = (None, None, 0);
     let (mut spectra, mut brush) = (false, false);
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -80,6 +80,8 @@ fn main() {
             seed = value();
         } else if a == "--rounds" {
             rounds = Some(value() as usize);
+        } else if a == "--threads" {
+            threads = value() as usize;
         } else if a == "--per-cell" {
             per_cell = Some(value() as usize);
         } else if let Some((_, r)) = ClassRule::ALL.iter().find(|(n, _)| n == a) {
@@ -95,6 +97,7 @@ fn main() {
     let mut opts = Scatter::new(m.clone()).with_seed(seed);
     opts.rounds = rounds.unwrap_or(opts.rounds);
     opts.per_cell = per_cell.unwrap_or(opts.per_cell);
+    opts.threads = threads;
     let mut times = Vec::new();
     let mut got = None;
     for _ in 0..3 {
@@ -140,9 +143,11 @@ fn main() {
     }
 }
 
-/// The viewer's brush: a painted grid of 256 x 256 scales, dabs of radius 0.06 at scale 0.5
+/// The viewer's brush: a painted grid of 256 x 256 scales, dabs of radius 0.06 at scale 0.6
 /// at nine places, each respliced; the median milliseconds and the violations after.
 fn dabs(m: &RMatrix, seed: u64) {
+    // The viewer's least scale (`poisson_viewer::panels::scatter::LEAST_SCALE`).
+    let least_scale = 0.6;
     const CELLS: usize = 256;
     let field = |paint: Arc<Vec<f32>>| -> ScaleField {
         Arc::new(move |p: &[f64], _: usize| {
@@ -156,7 +161,9 @@ fn dabs(m: &RMatrix, seed: u64) {
     let base = Scatter::new(m.clone()).with_seed(seed);
     let mut set = scatter(
         &[(0.0, 1.0), (0.0, 1.0)],
-        &base.clone().with_field(field(Arc::new(paint.clone())), 0.4),
+        &base
+            .clone()
+            .with_field(field(Arc::new(paint.clone())), least_scale),
     )
     .expect("a set");
     let (b, mut times) = (0.06, Vec::new());
@@ -169,7 +176,7 @@ fn dabs(m: &RMatrix, seed: u64) {
                     (y as f64 + 0.5) / CELLS as f64,
                 );
                 if (px - c[0]).hypot(py - c[1]) < b {
-                    paint[y * CELLS + x] = 0.5;
+                    paint[y * CELLS + x] = least_scale as f32;
                 }
             }
         }
@@ -178,7 +185,9 @@ fn dabs(m: &RMatrix, seed: u64) {
             (c[0] - b - side, c[0] + b + side),
             (c[1] - b - side, c[1] + b + side),
         ];
-        let opts = base.clone().with_field(field(Arc::new(paint.clone())), 0.4);
+        let opts = base
+            .clone()
+            .with_field(field(Arc::new(paint.clone())), least_scale);
         let t = Instant::now();
         set = poisson_core::classes::respliced(&set, &[(0.0, 1.0); 2], &opts, &edit, 8.0 * r_max)
             .expect("respliced");

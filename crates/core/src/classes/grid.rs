@@ -3,6 +3,8 @@
 
 use super::matrix::RMatrix;
 use poisson_geom::error::{Error, Result};
+use std::sync::atomic::AtomicU32;
+use std::sync::atomic::Ordering::Relaxed;
 
 /// Cells the grid may have at most.
 pub const MAX_CELLS: usize = 1 << 31;
@@ -26,7 +28,9 @@ pub(super) struct Grid {
     pub(super) counts: Vec<usize>,
     pub(super) offset: Vec<usize>,
     pub(super) global: Vec<usize>,
-    pub(super) cell: Vec<u32>,
+    /// Each cell: [`EMPTY`], [`DEAD`], the index of its sample in the merged set, or
+    /// [`LOCAL`] and the index in the deciding thread's buffer.
+    pub(super) cell: Vec<AtomicU32>,
 }
 
 impl Grid {
@@ -76,7 +80,9 @@ impl Grid {
             counts,
             offset,
             global,
-            cell: vec![u32::MAX; cells],
+            cell: std::iter::repeat_with(|| AtomicU32::new(EMPTY))
+                .take(cells)
+                .collect(),
         })
     }
 
@@ -175,11 +181,17 @@ impl Tiles {
     }
 }
 
+/// A cell no sample holds yet.
+pub(super) const EMPTY: u32 = u32::MAX;
+
 /// A cell no sample can take: all of it lies within every radius of a kept sample.
 pub(super) const DEAD: u32 = u32::MAX - 1;
 
+/// The mark of a sample kept in the deciding thread's buffer (its index in the low bits).
+pub(super) const LOCAL: u32 = 1 << 31;
+
 /// Marks the empty cells wholly within `radius` of `p` (in cell `at`) dead.
-pub(super) fn bury(grid: &mut Grid, p: &[f64], at: &[usize], radius: f64) {
+pub(super) fn bury(grid: &Grid, p: &[f64], at: &[usize], radius: f64) {
     let dim = grid.dim;
     let m = (radius / grid.h).floor() as usize;
     let lo: Vec<usize> = at.iter().map(|&a| a.saturating_sub(m)).collect();
@@ -201,8 +213,8 @@ pub(super) fn bury(grid: &mut Grid, p: &[f64], at: &[usize], radius: f64) {
             far += e * e;
             c = c * grid.counts[k] + idx[k];
         }
-        if far < radius * radius && grid.cell[c] == u32::MAX {
-            grid.cell[c] = DEAD;
+        if far < radius * radius && grid.cell[c].load(Relaxed) == EMPTY {
+            grid.cell[c].store(DEAD, Relaxed);
         }
         let mut k = 0;
         loop {
@@ -223,11 +235,17 @@ pub(super) fn bury(grid: &mut Grid, p: &[f64], at: &[usize], radius: f64) {
 /// point can lie within `reach` cell sides, nearest first (a conflict is found soonest).
 pub(super) struct Block {
     pub(super) dim: usize,
+    /// Cells an axis it reaches.
+    pub(super) reach: usize,
     pub(super) offsets: Vec<i64>,
+    /// The offsets as steps of the grid's linear index (axis 0 fastest), for cells whose
+    /// block lies inside the grid.
+    pub(super) linear: Vec<isize>,
 }
 
 impl Block {
-    pub(super) fn new(dim: usize, reach: f64) -> Self {
+    /// The block of `reach` cell sides on a grid of `counts` cells an axis.
+    pub(super) fn new(dim: usize, reach: f64, counts: &[usize]) -> Self {
         let m = reach.ceil() as i64;
         let side = (2 * m + 1) as usize;
         let total = side.pow(dim as u32);
@@ -245,24 +263,61 @@ impl Block {
             }
         }
         cells.sort();
+        let linear = cells
+            .iter()
+            .map(|(_, off)| {
+                let mut step = 0isize;
+                for k in (0..dim).rev() {
+                    step = step * counts[k] as isize + off[k] as isize;
+                }
+                step
+            })
+            .collect();
         Self {
             dim,
+            reach: m as usize,
             offsets: cells.into_iter().flat_map(|(_, o)| o).collect(),
+            linear,
         }
     }
 }
 
-/// Whether a kept sample lies nearer to `p` (class `class`, scale `s`, in cell `at`) than
-/// their radius, over the cells of `block`.
+/// Whether a kept sample (of the merged set `kept[0]`, or marked [`LOCAL`] of the thread's
+/// `kept[1]`) lies nearer to `p` (class `class`, scale `s`, in cell `at`) than their
+/// radius, over the cells of `block`.
 pub(super) fn conflicts(
     grid: &Grid,
-    out: Kept<'_>,
+    kept: [Kept<'_>; 2],
     m: &RMatrix,
     (p, at): (&[f64], &[usize]),
     (class, s): (usize, f64),
     block: &Block,
 ) -> bool {
     let dim = grid.dim;
+    let near = |q: u32| -> bool {
+        let out = kept[usize::from(q & LOCAL != 0)];
+        let q = (q & !LOCAL) as usize;
+        let r = m.get(class, out.class[q] as usize) * s.max(out.scale[q]);
+        let d2: f64 = (0..dim)
+            .map(|k| {
+                let e = p[k] - out.coords[q * dim + k];
+                e * e
+            })
+            .sum();
+        d2 < r * r
+    };
+    let inside = (0..dim).all(|k| at[k] >= block.reach && at[k] + block.reach < grid.counts[k]);
+    if inside {
+        // The whole block in the grid: its cells by linear steps, no bounds an axis.
+        let mut c0 = 0usize;
+        for k in (0..dim).rev() {
+            c0 = c0 * grid.counts[k] + at[k];
+        }
+        return block.linear.iter().any(|&step| {
+            let q = grid.cell[c0.wrapping_add_signed(step)].load(Relaxed);
+            q < DEAD && near(q)
+        });
+    }
     'cells: for off in block.offsets.chunks_exact(block.dim) {
         let mut c = 0usize;
         for k in (0..dim).rev() {
@@ -272,19 +327,11 @@ pub(super) fn conflicts(
             }
             c = c * grid.counts[k] + i as usize;
         }
-        let q = grid.cell[c];
+        let q = grid.cell[c].load(Relaxed);
         if q >= DEAD {
             continue;
         }
-        let q = q as usize;
-        let r = m.get(class, out.class[q] as usize) * s.max(out.scale[q]);
-        let d2: f64 = (0..dim)
-            .map(|k| {
-                let e = p[k] - out.coords[q * dim + k];
-                e * e
-            })
-            .sum();
-        if d2 < r * r {
+        if near(q) {
             return true;
         }
     }

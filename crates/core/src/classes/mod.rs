@@ -6,6 +6,7 @@
 //! place, so a local edit changes the set only near it.
 
 mod counts;
+mod decide;
 mod grid;
 mod local;
 mod matrix;

@@ -19,7 +19,8 @@
 //! so a chain of length `L` needs `L` candidates in decreasing order among conflicting
 //! neighbours: its chance falls as `1/L!`).
 
-use super::grid::{Block, Grid, Kept, Tiles, bury, conflicts, tile_side};
+use super::decide::{self, Shared};
+use super::grid::{Block, Grid, Tiles, tile_side};
 use super::matrix::RMatrix;
 use poisson_geom::error::{Error, Result};
 use poisson_geom::pointset::PointSet;
@@ -54,6 +55,8 @@ pub struct Scatter {
     /// decisions from outside, which end within a few radii of the window's edge
     /// ([`super::respliced`] keeps its middle).
     pub window: Option<Vec<(f64, f64)>>,
+    /// Threads (0: every core); the set does not depend on it.
+    pub threads: usize,
 }
 
 impl core::fmt::Debug for Scatter {
@@ -67,6 +70,7 @@ impl core::fmt::Debug for Scatter {
             .field("field", &self.field.as_ref().map(|f| f.1))
             .field("inside", &self.inside.is_some())
             .field("window", &self.window)
+            .field("threads", &self.threads)
             .finish()
     }
 }
@@ -91,6 +95,7 @@ impl Scatter {
             field: None,
             inside: None,
             window: None,
+            threads: 0,
         }
     }
 
@@ -136,7 +141,7 @@ pub(super) fn mix(mut z: u64) -> u64 {
 }
 
 /// A uniform f64 in `[0, 1)` from a hash.
-fn unit(h: u64) -> f64 {
+pub(super) fn unit(h: u64) -> f64 {
     (h >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
 
@@ -197,139 +202,31 @@ pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
         ));
     }
     let grid = Grid::new(bounds, h, m.min() * s_min, window, tile_side(reach))?;
-    let blocks: Vec<Block> = (0..n).map(|c| Block::new(dim, reach_of(c))).collect();
+    let blocks: Vec<Block> = (0..n)
+        .map(|c| Block::new(dim, reach_of(c), &grid.counts))
+        .collect();
     let group = groups(m);
     // The least radius from each class to any: the cells within it of a sample are dead.
     let nearest: Vec<f64> = (0..n)
         .map(|c| (0..n).map(|j| m.get(c, j)).fold(f64::INFINITY, f64::min))
         .collect();
-    let out = Scattered {
-        set: PointSet {
-            dim,
-            coords: Vec::new(),
-        },
-        class: Vec::new(),
-        scale: Vec::new(),
-    };
-    let tile = Tiles::new(&grid, reach);
-    let mut run = Run {
+    let tiles = Tiles::new(&grid, reach);
+    let whole = grid.whole();
+    let shared = Shared {
         grid,
-        out,
         opts,
         weights,
         group,
         nearest,
         blocks,
         s_min,
-        p: vec![0.0; dim],
-        at: vec![0usize; dim],
-        cands: Vec::new(),
+        whole,
     };
-    let seed = mix(opts.seed);
-    // Tiles of one colour are a tile apart, wider than any radius: they cannot conflict, so
-    // each is decided alone, its cells near in memory.
-    for round in 0..opts.rounds {
-        let round_seed = mix(seed ^ mix(round as u64 + 1));
-        for colour in 0..1usize << dim {
-            for t in 0..tile.total {
-                if tile.colour(t) == colour {
-                    let cells = tile.cells(t, &run.grid.counts);
-                    run.tile(round_seed, &cells);
-                }
-            }
-        }
-    }
-    Ok(run.out)
-}
-
-/// A run under way.
-struct Run<'a> {
-    grid: Grid,
-    out: Scattered,
-    opts: &'a Scatter,
-    weights: Vec<f64>,
-    group: Vec<u64>,
-    nearest: Vec<f64>,
-    blocks: Vec<Block>,
-    s_min: f64,
-    p: Vec<f64>,
-    at: Vec<usize>,
-    cands: Vec<(u64, u32, u32)>,
-}
-
-impl Run<'_> {
-    /// The candidates of a round in the empty cells of one tile, decided in priority order.
-    fn tile(&mut self, round_seed: u64, cells: &[usize]) {
-        self.cands.clear();
-        for &c in cells {
-            if self.grid.cell[c] != u32::MAX {
-                // A sample's, or within every radius of one.
-                continue;
-            }
-            let g = if self.grid.whole() {
-                c as u64
-            } else {
-                self.grid.coords(c, &mut self.at);
-                self.grid.global_index(&self.at)
-            };
-            for slot in 0..self.opts.per_cell {
-                let base = mix(round_seed ^ mix(g << 8 | slot as u64));
-                let class = pick(&self.weights, unit(mix(base ^ 1)));
-                let key = (self.group[class] << 56) | (mix(base ^ 2) >> 8);
-                self.cands
-                    .push((key, c as u32, (slot as u32) << 8 | class as u32));
-            }
-        }
-        self.cands.sort_unstable();
-        let cands = std::mem::take(&mut self.cands);
-        for &(_, c, slot_class) in &cands {
-            self.decide(round_seed, c as usize, slot_class);
-        }
-        self.cands = cands;
-    }
-
-    /// Keeps the candidate of cell `c` (its slot and class) unless a kept sample is too near.
-    fn decide(&mut self, round_seed: u64, c: usize, slot_class: u32) {
-        let (h, dim) = (self.grid.h, self.grid.dim);
-        let grid = &mut self.grid;
-        if grid.cell[c] != u32::MAX {
-            return;
-        }
-        let (slot, class) = (u64::from(slot_class >> 8), (slot_class & 0xff) as usize);
-        grid.coords(c, &mut self.at);
-        let g = grid.global_index(&self.at);
-        let base = mix(round_seed ^ mix(g << 8 | slot));
-        for k in 0..dim {
-            let u = unit(mix(base ^ (3 + k as u64)));
-            self.p[k] = grid.lo[k] + ((self.at[k] + grid.offset[k]) as f64 + u) * h;
-            if self.p[k] >= grid.hi[k] {
-                return;
-            }
-        }
-        if self.opts.inside.as_ref().is_some_and(|f| !f(&self.p)) {
-            return;
-        }
-        let s = self
-            .opts
-            .field
-            .as_ref()
-            .map_or(1.0, |(f, _)| f(&self.p, class).clamp(self.s_min, 1.0));
-        let m = &self.opts.matrix;
-        let (p, at) = (&self.p[..], &self.at[..]);
-        let kept = Kept {
-            coords: &self.out.set.coords,
-            class: &self.out.class,
-            scale: &self.out.scale,
-        };
-        if conflicts(grid, kept, m, (p, at), (class, s), &self.blocks[class]) {
-            return;
-        }
-        grid.cell[c] = self.out.class.len() as u32;
-        bury(grid, p, at, self.nearest[class] * s);
-        self.out.set.coords.extend_from_slice(p);
-        self.out.class.push(class as u32);
-        self.out.scale.push(s);
-    }
+    let threads = match opts.threads {
+        0 => std::thread::available_parallelism().map_or(1, usize::from),
+        t => t,
+    };
+    Ok(decide::run(&shared, &tiles, threads))
 }
 
 /// Wei's priority groups: the sparser classes first, one radius one group.
@@ -372,7 +269,7 @@ fn class_weights(dim: usize, opts: &Scatter) -> Result<Vec<f64>> {
 }
 
 /// The class whose share holds `u` in `[0, 1)`.
-fn pick(weights: &[f64], u: f64) -> usize {
+pub(super) fn pick(weights: &[f64], u: f64) -> usize {
     let mut acc = 0.0;
     for (c, &w) in weights.iter().enumerate() {
         acc += w;

@@ -175,3 +175,34 @@ fn a_window_and_a_splice_agree_with_the_whole_run() {
         "denser where painted"
     );
 }
+
+/// The same bytes on 1, 2 and 3 threads, with a field and in 3D.
+#[test]
+fn threads_change_nothing() {
+    let one: ScaleField = Arc::new(|p: &[f64], c: usize| {
+        if p[0] < 0.5 {
+            0.6
+        } else {
+            1.0 - 0.1 * c as f64
+        }
+    });
+    for (dim, radii) in [(2, vec![0.02, 0.014, 0.01]), (3, vec![0.08, 0.06])] {
+        let m = RMatrix::from_rule(dim, &radii, ClassRule::Optimal).unwrap();
+        let base = Scatter::new(m.clone())
+            .with_seed(7)
+            .with_field(one.clone(), 0.6);
+        let sets: Vec<Scattered> = [1, 2, 3]
+            .iter()
+            .map(|&t| {
+                let opts = Scatter {
+                    threads: t,
+                    ..base.clone()
+                };
+                scatter(&unit_box(dim), &opts).unwrap()
+            })
+            .collect();
+        assert_eq!(sets[0], sets[1], "{dim}D, 2 threads");
+        assert_eq!(sets[0], sets[2], "{dim}D, 3 threads");
+        assert_eq!(violations(&sets[0], &m), 0);
+    }
+}

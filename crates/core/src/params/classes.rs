@@ -60,6 +60,7 @@ impl Params {
             Scatter::new(classes.matrix(self.dim, &vec![1.0; classes.len()])?).with_seed(self.seed);
         base.rounds = rounds;
         base.per_cell = per_cell;
+        base.threads = self.resources.threads;
         if self.shape != ShapeKind::Box {
             // The shape's errors (a polygon outside 2D, none given) before the run.
             self.shape_check()?;

@@ -15,7 +15,7 @@ const PAINT_CELLS: usize = 256;
 
 /// The least scale the brush paints: the grid of the classes is cut for it, so that every
 /// edit keeps the same cells (and the same hashes).
-pub const LEAST_SCALE: f64 = 0.4;
+pub const LEAST_SCALE: f64 = 0.6;
 
 /// The Scatter window's state.
 pub struct ScatterPanel {
@@ -47,7 +47,7 @@ impl Default for ScatterPanel {
             rule: ClassRule::Optimal,
             seed: 0,
             brush: 0.06,
-            strength: 0.5,
+            strength: LEAST_SCALE,
             paint: Arc::new(vec![1.0; PAINT_CELLS * PAINT_CELLS]),
             made: None,
             last_ms: None,
