@@ -11,7 +11,8 @@
 //! fewer samples cannot break a radius).
 
 use super::matrix::RMatrix;
-use super::scatter::{Scatter, Scattered, mix, scatter};
+use super::options::{Scatter, Scattered, mix};
+use super::scatter::scatter;
 use super::spec::{Classes, Cross};
 use poisson_geom::error::{Error, Result};
 

@@ -11,7 +11,7 @@
 //! between theirs, marked dead by both; a dead cell reads as an empty one in every test.
 
 use super::grid::{Block, DEAD, EMPTY, Grid, Kept, LOCAL, Tiles, bury, conflicts};
-use super::scatter::{Scatter, Scattered, mix, pick, unit};
+use super::options::{Scatter, Scattered, mix, pick, unit};
 use poisson_geom::pointset::PointSet;
 use std::sync::atomic::Ordering::Relaxed;
 

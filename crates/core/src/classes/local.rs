@@ -8,7 +8,8 @@
 //! come nearer than their radius to a kept old one across that seam: the result is exact.
 
 use super::matrix::RMatrix;
-use super::scatter::{Scatter, Scattered, scatter};
+use super::options::{Scatter, Scattered};
+use super::scatter::scatter;
 use poisson_geom::error::Result;
 use poisson_geom::pointset::PointSet;
 

@@ -10,6 +10,7 @@ mod decide;
 mod grid;
 mod local;
 mod matrix;
+mod options;
 mod scatter;
 mod spec;
 
@@ -17,9 +18,10 @@ pub use counts::scatter_counts;
 pub use grid::MAX_CELLS;
 pub use local::respliced;
 pub use matrix::{ClassRule, RMatrix};
-pub use scatter::{
-    DEFAULT_PER_CELL, DEFAULT_ROUNDS, Inside, MAX_CLASSES, ScaleField, Scatter, Scattered, scatter,
+pub use options::{
+    DEFAULT_PER_CELL, DEFAULT_ROUNDS, Inside, MAX_CLASSES, ScaleField, Scatter, Scattered,
 };
+pub use scatter::scatter;
 pub use spec::{Classes, Cross};
 
 /// The pairs of `set` nearer than their radius (`r_ij` times the larger scale), by a sweep

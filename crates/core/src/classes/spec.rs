@@ -3,7 +3,7 @@
 //! and a density per class.
 
 use super::matrix::{ClassRule, RMatrix};
-use super::scatter::{DEFAULT_PER_CELL, DEFAULT_ROUNDS, MAX_CLASSES};
+use super::options::{DEFAULT_PER_CELL, DEFAULT_ROUNDS, MAX_CLASSES};
 use poisson_geom::error::{Error, Result};
 use poisson_geom::field::Density;
 
