@@ -3,7 +3,8 @@
 //! their `r_ij` by the independent sweep (`classes::violations`).
 //!
 //! `cargo bench -p poisson-benches --bench classes -- [RULE] [R0 R1 ...] [--seed S]
-//! [--rounds K] [--per-cell C] [--threads T] [--spectra]` (threads 0: every core); `--spectra` adds each set's low band: the mean
+//! [--rounds K] [--per-cell C] [--threads T] [--field] [--spectra]` (threads 0: every
+//! core; `--field`: every class's radii scaled from 0.5 to 1 along x, in a phase of its own); `--spectra` adds each set's low band: the mean
 //! periodogram (white noise 1, `poisson_measure::spectrum`) over `0 < |k| < 0.35 sqrt(N)`
 //! cycles per side, the band `poisson_measure::mask` judges masks by;
 //! default `optimal 0.0016 0.00113 0.0008` (about a million samples in all). It also
@@ -68,7 +69,7 @@ fn main() {
     let mut rule = ClassRule::Optimal;
     let (mut radii, mut seed) = (Vec::new(), 1u64);
     let (mut rounds, mut per_cell, mut threads) = (None, None, 0);
-    let (mut spectra, mut brush) = (false, false);
+    let (mut spectra, mut brush, mut ramp) = (false, false, false);
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let mut value = || -> u64 { it.next().expect("a value").parse().expect("a number") };
@@ -76,6 +77,8 @@ fn main() {
             spectra = true;
         } else if a == "--brush" {
             brush = true;
+        } else if a == "--field" {
+            ramp = true;
         } else if a == "--seed" {
             seed = value();
         } else if a == "--rounds" {
@@ -98,6 +101,13 @@ fn main() {
     opts.rounds = rounds.unwrap_or(opts.rounds);
     opts.per_cell = per_cell.unwrap_or(opts.per_cell);
     opts.threads = threads;
+    if ramp {
+        // Every class's radii from half at x = 0 to whole at x = 1, each class its own
+        // phase: the bigger-disks rule across classes and scales.
+        let field: ScaleField =
+            Arc::new(|p: &[f64], c: usize| 0.5 + 0.5 * ((p[0] + 0.1 * c as f64) % 1.0));
+        opts = opts.with_field(field, 0.5);
+    }
     let mut times = Vec::new();
     let mut got = None;
     for _ in 0..3 {
