@@ -52,3 +52,15 @@ def test_counts_domains_and_densities():
 def test_bad_input_names_its_argument(kw, name):
     with pytest.raises(ValueError, match=name):
         pl.generate(2, **kw)
+
+
+def test_dask_generate_gives_the_points_and_classes():
+    pytest.importorskip("dask")
+    from poisson_lab import dask as pld
+    frame = pld.generate(2, classes=RADII, class_count=[50, 100, 200], seed=2)
+    got = frame.compute()
+    points, classes = pl.generate(2, classes=RADII, class_count=[50, 100, 200], seed=2)
+    assert np.array_equal(got[["x0", "x1"]].to_numpy(), points)
+    assert np.array_equal(got["class"].to_numpy(), classes)
+    with pytest.raises(ValueError, match="class_count"):
+        pld.generate(2, classes=RADII, class_count=[5, 0, 1])

@@ -25,7 +25,12 @@ pub struct ClassArgs {
     pub class_rule: String,
     /// A density per class, comma-separated: a picture (dark is dense), gradient[:AXIS], or
     /// `-` for none; a class's radii are scaled from --class-density-min (black) to 1 (white).
-    #[arg(long, value_name = "IMG,...", requires = "classes")]
+    #[arg(
+        long,
+        value_name = "IMG,...",
+        requires = "classes",
+        allow_hyphen_values = true
+    )]
     pub class_density: Option<String>,
     /// The scale of a class's radii where its density picture is black, in (0, 1].
     #[arg(long, default_value_t = 0.5, requires = "class_density")]

@@ -34,7 +34,7 @@ from dask.delayed import Delayed, delayed
 from dask.highlevelgraph import HighLevelGraph
 from numpy.typing import ArrayLike, NDArray
 
-from . import _args, _core, _request
+from . import _args, _classes, _core, _request
 from ._args import DEFAULT_GAMMA, DEFAULT_K, Bounds, DensityArg, Periodic, Radius, RunSpec
 
 __all__ = ["generate", "to_npy", "stats", "Plan"]
@@ -137,6 +137,14 @@ def _whole(plan: Plan) -> pd.DataFrame:
     return _frame(pts, 0)
 
 
+def _classes_whole(dim: int, options: Dict[str, Any]) -> pd.DataFrame:
+    """A multi-class set in one task: the points, then their classes."""
+    from . import generate as _generate
+
+    points, classes = _generate(dim, **options)
+    return _frame(points, 0).assign(**{"class": classes})
+
+
 def _meta(dim: int) -> pd.DataFrame:
     return _frame(np.empty((0, dim)), 0)
 
@@ -162,6 +170,11 @@ def generate(
     polygon: Any = None,
     client: Any = None,
     rows_in_flight: int = 4,
+    classes: Optional[Sequence[float]] = None,
+    class_rule: Any = "optimal",
+    class_count: Optional[Sequence[int]] = None,
+    class_density: Optional[Sequence[Any]] = None,
+    class_density_min: float = 0.5,
 ) -> dd.DataFrame:
     """``poisson_lab.generate`` as a Dask DataFrame: columns ``x0..x{dim-1}``, one partition
     per row of tiles (along the last axis), indexed by that row, with known divisions. It
@@ -184,7 +197,29 @@ def generate(
     until row r is built), so a worker's memory is a band of rows: enough rows for every
     worker to have tiles (a row of w tiles offers about w / 2^(dim-1) at a time), few enough
     for memory. It does not change the set.
+
+    With ``classes`` (and ``class_rule``, ``class_count``, ``class_density``,
+    ``class_density_min``, as ``poisson_lab.generate``), one task makes the multi-class set
+    and the frame gains a ``class`` column (uint32): the points and classes
+    ``poisson_lab.generate`` returns, on any scheduler.
     """
+    if classes is not None:
+        options = dict(classes=classes, class_rule=class_rule, class_count=class_count,
+                       class_density=class_density, class_density_min=class_density_min,
+                       radius=radius, count=count, k=k, seed=seed, shape=shape, bounds=bounds,
+                       periodic=periodic, algorithm=algorithm, tile_size=tile_size,
+                       density=density, initial=initial, polygon=polygon)
+        # The lists' checks before any task (the radii's and the matrix's come from the
+        # core, at compute).
+        _classes.spec(classes, _args.whole(dim, "dim"), [(0.0, 1.0)] * _args.whole(dim, "dim"),
+                      class_rule, class_count, None, class_density_min)
+        token = tokenize(dim, options)
+        call = (_classes_whole, dim, options)
+        part = (delayed(call[0], pure=True)(dim, options, dask_key_name=f"poisson-lazy-classes-{token}")
+                if client is None else client.submit(*call, key=f"poisson-classes-{token}"))
+        meta = _meta(_args.whole(dim, "dim")).assign(**{"class": np.empty(0, dtype=np.uint32)})
+        frame: dd.DataFrame = _from_delayed([part], meta=meta, divisions=(0, 0), verify_meta=False)
+        return frame
     spec, picture, start = _request(
         dim, radius=radius, count=count, k=k, seed=seed, shape=shape, bounds=bounds,
         periodic=periodic, algorithm=algorithm, progressive=False, threads=1,
