@@ -23,7 +23,7 @@ pub struct ClassArgs {
     /// --classes).
     #[arg(long, default_value = "optimal", requires = "classes")]
     pub class_rule: String,
-    /// A density per class, comma-separated: a picture (dark is dense), gradient[:AXIS], or
+    /// A density per class, comma-separated: a picture (dark is dense), `gradient[:AXIS]`, or
     /// `-` for none; a class's radii are scaled from --class-density-min (black) to 1 (white).
     #[arg(
         long,

@@ -31,7 +31,7 @@ const ACCEPT_AFTER: usize = 5;
 ///
 /// # Errors
 /// [`scatter`]'s, and [`Error::Parameter`] naming `class_count` when no radii give the counts
-/// within [`MAX_RUNS`] runs.
+/// within 16 runs.
 pub fn scatter_counts(
     bounds: &[(f64, f64)],
     base: &Scatter,

@@ -29,7 +29,7 @@ pub struct ScatterPanel {
     pub seed: u64,
     /// The brush's radius, in the unit square's units.
     pub brush: f64,
-    /// The scale of the radii the brush paints, in [`LEAST_SCALE`], 1 (1 erases).
+    /// The scale of the radii the brush paints, from the least (0.6) to 1 (1 erases).
     pub strength: f64,
     paint: Arc<Vec<f32>>,
     made: Option<(String, Scattered, RMatrix)>,
