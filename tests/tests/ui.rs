@@ -712,4 +712,5 @@ fn the_density_brush_changes_the_set_only_where_it_paints() {
         far(&before, true).len()
     );
     h.run();
+    snapshot(&mut h, "viewer_scatter");
 }

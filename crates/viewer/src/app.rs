@@ -347,7 +347,7 @@ impl ViewerApp {
         );
         self.panels.noise.ui(&ctx, self.hide_timings);
         self.panels.stipple.ui(&ctx, &self.settings);
-        self.panels.scatter.ui(&ctx);
+        self.panels.scatter.ui(&ctx, self.hide_timings);
         if self.busy()
             || self.panels.growth.playing()
             || self.panels.relax.playing()

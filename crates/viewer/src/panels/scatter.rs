@@ -190,8 +190,8 @@ impl ScatterPanel {
         self.ensure();
     }
 
-    /// The window, when open.
-    pub fn ui(&mut self, ctx: &egui::Context) {
+    /// The window, when open (`hide_timings`: no milliseconds shown, for snapshots).
+    pub fn ui(&mut self, ctx: &egui::Context, hide_timings: bool) {
         if !self.show {
             return;
         }
@@ -200,11 +200,11 @@ impl ScatterPanel {
         egui::Window::new("Scatter classes")
             .open(&mut open)
             .default_size([460.0, 600.0])
-            .show(ctx, |ui| self.contents(ui));
+            .show(ctx, |ui| self.contents(ui, hide_timings));
         self.show = open;
     }
 
-    fn contents(&mut self, ui: &mut egui::Ui) {
+    fn contents(&mut self, ui: &mut egui::Ui, hide_timings: bool) {
         ui.horizontal(|ui| {
             let label = ui.label("radii");
             ui.text_edit_singleline(&mut self.radii)
@@ -229,9 +229,11 @@ impl ScatterPanel {
             for &c in &set.class {
                 counts[c as usize] += 1;
             }
-            let ms = self
-                .last_ms
-                .map_or(String::new(), |ms| format!(", last dab {ms:.1} ms"));
+            let ms = match self.last_ms {
+                Some(_) if hide_timings => ", last dab (hidden) ms".to_string(),
+                Some(ms) => format!(", last dab {ms:.1} ms"),
+                None => String::new(),
+            };
             ui.label(format!(
                 "{} samples ({}), {} violations{ms}",
                 set.class.len(),
