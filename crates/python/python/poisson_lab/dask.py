@@ -218,8 +218,9 @@ def generate(
         part = (delayed(call[0], pure=True)(dim, options, dask_key_name=f"poisson-lazy-classes-{token}")
                 if client is None else client.submit(*call, key=f"poisson-classes-{token}"))
         meta = _meta(_args.whole(dim, "dim")).assign(**{"class": np.empty(0, dtype=np.uint32)})
-        frame: dd.DataFrame = _from_delayed([part], meta=meta, divisions=(0, 0), verify_meta=False)
-        return frame
+        labelled: dd.DataFrame = _from_delayed([part], meta=meta, divisions=(0, 0),
+                                               verify_meta=False)
+        return labelled
     spec, picture, start = _request(
         dim, radius=radius, count=count, k=k, seed=seed, shape=shape, bounds=bounds,
         periodic=periodic, algorithm=algorithm, progressive=False, threads=1,
