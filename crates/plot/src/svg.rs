@@ -18,34 +18,12 @@ pub fn write_circles(
     dot_scale: f64,
     w: &mut dyn Write,
 ) -> std::io::Result<()> {
-    if !(dot_scale.is_finite() && dot_scale > 0.0) {
-        return Err(std::io::Error::new(
-            std::io::ErrorKind::InvalidInput,
-            format!("dot_scale must be a finite number > 0, got {dot_scale}"),
-        ));
-    }
-    let [(x0, x1), (y0, y1)] = bounds;
-    let (ex, ey) = (x1 - x0, y1 - y0);
-    let scale = 1000.0 / ex.max(ey);
-    let (width, height) = (ex * scale, ey * scale);
+    let canvas = Canvas::new(bounds, dot_scale)?;
     let mut out = std::io::BufWriter::new(w);
-    writeln!(
-        out,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.3}\" height=\"{height:.3}\" \
-         viewBox=\"0 0 {width:.3} {height:.3}\">"
-    )?;
-    writeln!(
-        out,
-        "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g fill=\"black\">"
-    )?;
-    for [x, y, r] in circles {
-        writeln!(
-            out,
-            "<circle cx=\"{:.4}\" cy=\"{:.4}\" r=\"{:.4}\" data-r=\"{r:e}\"/>",
-            (x - x0) * scale,
-            (y1 - y) * scale,
-            r * dot_scale * scale
-        )?;
+    canvas.open(&mut out)?;
+    writeln!(out, "<g fill=\"black\">")?;
+    for c in circles {
+        canvas.circle(&mut out, c)?;
     }
     writeln!(out, "</g>\n</svg>")?;
     out.flush()
@@ -72,46 +50,85 @@ pub fn write_class_circles(
     dot_scale: f64,
     w: &mut dyn Write,
 ) -> std::io::Result<()> {
-    let invalid = |m: String| std::io::Error::new(std::io::ErrorKind::InvalidInput, m);
-    if !(dot_scale.is_finite() && dot_scale > 0.0) {
-        return Err(invalid(format!(
-            "dot_scale must be a finite number > 0, got {dot_scale}"
-        )));
-    }
+    let canvas = Canvas::new(bounds, dot_scale)?;
     if class.len() != circles.len() || class.iter().any(|&c| c as usize >= classes) {
-        return Err(invalid(format!(
-            "class: need one class below {classes} a circle ({}), got {}",
-            circles.len(),
-            class.len()
-        )));
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            format!(
+                "class: need one class below {classes} a circle ({}), got {}",
+                circles.len(),
+                class.len()
+            ),
+        ));
     }
-    let [(x0, x1), (y0, y1)] = bounds;
-    let (ex, ey) = (x1 - x0, y1 - y0);
-    let scale = 1000.0 / ex.max(ey);
-    let (width, height) = (ex * scale, ey * scale);
     let mut out = std::io::BufWriter::new(w);
-    writeln!(
-        out,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.3}\" height=\"{height:.3}\" \
-         viewBox=\"0 0 {width:.3} {height:.3}\">"
-    )?;
-    writeln!(out, "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>")?;
+    canvas.open(&mut out)?;
     for c in 0..classes {
         let colour = CLASS_COLOURS[c % CLASS_COLOURS.len()];
         writeln!(out, "<g id=\"class{c}\" fill=\"{colour}\">")?;
-        for (&[x, y, r], _) in circles.iter().zip(class).filter(|(_, k)| **k as usize == c) {
-            writeln!(
-                out,
-                "<circle cx=\"{:.4}\" cy=\"{:.4}\" r=\"{:.4}\" data-r=\"{r:e}\"/>",
-                (x - x0) * scale,
-                (y1 - y) * scale,
-                r * dot_scale * scale
-            )?;
+        for (&circle, _) in circles.iter().zip(class).filter(|(_, k)| **k as usize == c) {
+            canvas.circle(&mut out, circle)?;
         }
         writeln!(out, "</g>")?;
     }
     writeln!(out, "</svg>")?;
     out.flush()
+}
+
+/// The canvas both writers draw on: `bounds` (x, then y) mapped to 1000 units on the longer
+/// side, y up, circles at `dot_scale` times their radius.
+struct Canvas {
+    x0: f64,
+    y1: f64,
+    scale: f64,
+    width: f64,
+    height: f64,
+    dot_scale: f64,
+}
+
+impl Canvas {
+    /// The canvas of `bounds`; `dot_scale` must be finite and > 0.
+    fn new(bounds: [(f64, f64); 2], dot_scale: f64) -> std::io::Result<Self> {
+        if !(dot_scale.is_finite() && dot_scale > 0.0) {
+            return Err(std::io::Error::new(
+                std::io::ErrorKind::InvalidInput,
+                format!("dot_scale must be a finite number > 0, got {dot_scale}"),
+            ));
+        }
+        let [(x0, x1), (y0, y1)] = bounds;
+        let (ex, ey) = (x1 - x0, y1 - y0);
+        let scale = 1000.0 / ex.max(ey);
+        Ok(Self {
+            x0,
+            y1,
+            scale,
+            width: ex * scale,
+            height: ey * scale,
+            dot_scale,
+        })
+    }
+
+    /// The `<svg>` element and the white background.
+    fn open(&self, out: &mut impl Write) -> std::io::Result<()> {
+        let (width, height) = (self.width, self.height);
+        writeln!(
+            out,
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.3}\" height=\"{height:.3}\" \
+             viewBox=\"0 0 {width:.3} {height:.3}\">"
+        )?;
+        writeln!(out, "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>")
+    }
+
+    /// One circle, which carries its radius in `data-r`.
+    fn circle(&self, out: &mut impl Write, [x, y, r]: [f64; 3]) -> std::io::Result<()> {
+        writeln!(
+            out,
+            "<circle cx=\"{:.4}\" cy=\"{:.4}\" r=\"{:.4}\" data-r=\"{r:e}\"/>",
+            (x - self.x0) * self.scale,
+            (self.y1 - y) * self.scale,
+            r * self.dot_scale * self.scale
+        )
+    }
 }
 
 #[cfg(test)]
