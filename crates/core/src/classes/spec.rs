@@ -89,16 +89,7 @@ impl Classes {
     /// # Errors
     /// [`Error::Parameter`] naming `class_count`: not one a class, or a count of 0.
     pub fn with_counts(mut self, counts: Vec<usize>) -> Result<Self> {
-        if counts.len() != self.radii.len() {
-            return Err(Error::parameter_error(
-                "class_count",
-                format!(
-                    "must be one count a class ({} classes), got {}",
-                    self.radii.len(),
-                    counts.len()
-                ),
-            ));
-        }
+        self.one_a_class("class_count", "count", counts.len())?;
         if let Some(i) = counts.iter().position(|&n| n == 0) {
             return Err(Error::parameter_error(
                 "class_count",
@@ -116,16 +107,7 @@ impl Classes {
     /// [`Error::Parameter`] naming `class_density`: not one a class, or a map whose scales
     /// leave `(0, 1]`.
     pub fn with_densities(mut self, densities: Vec<Option<Density>>) -> Result<Self> {
-        if densities.len() != self.radii.len() {
-            return Err(Error::parameter_error(
-                "class_density",
-                format!(
-                    "must be one density a class ({} classes), got {}",
-                    self.radii.len(),
-                    densities.len()
-                ),
-            ));
-        }
+        self.one_a_class("class_density", "density", densities.len())?;
         for (i, d) in densities.iter().enumerate() {
             let Some(d) = d else { continue };
             let (lo, hi) = (d.map.r_min.min(d.map.r_max), d.map.r_min.max(d.map.r_max));
@@ -168,6 +150,20 @@ impl Classes {
         self.rounds = rounds;
         self.per_cell = per_cell;
         Ok(self)
+    }
+
+    /// [`Error::Parameter`] naming `name` unless `got` (of `what`) is one a class.
+    fn one_a_class(&self, name: &'static str, what: &str, got: usize) -> Result<()> {
+        if got == self.radii.len() {
+            return Ok(());
+        }
+        Err(Error::parameter_error(
+            name,
+            format!(
+                "must be one {what} a class ({} classes), got {got}",
+                self.radii.len()
+            ),
+        ))
     }
 
     /// Classes.
