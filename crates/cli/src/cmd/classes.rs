@@ -212,28 +212,21 @@ pub fn only(set: &PointSet, class: &[u32], pick: &[u32]) -> Result<PointSet> {
     Ok(PointSet::new(set.dim, coords)?)
 }
 
-/// The multi-class set of `params` (the classes of `pick` alone, if given) and its least
-/// radius.
+/// The multi-class set of `params`, each sample's class, each class's own radius, and the
+/// least radius of the matrix.
 ///
 /// # Errors
-/// The run's errors, or no sample of `pick`.
-pub fn made(params: &Params, pick: Option<&[u32]>) -> Result<(PointSet, f64)> {
+/// The run's errors.
+pub fn made(params: &Params) -> Result<(PointSet, Vec<u32>, Vec<f64>, f64)> {
     let run = Run::new(params, &Device::Cpu).map_err(|e| run_error(&e))?;
     let out = run.generate(&mut |_| {}, None).map_err(|e| run_error(&e))?;
-    let Some(c) = &out.classes else {
+    let Some(c) = out.classes else {
         bail!("{CLASSES}: the run made no classes");
     };
-    match pick {
-        None => Ok((out.set, c.matrix.min())),
-        Some(pick) => {
-            let r = pick
-                .iter()
-                .filter(|&&i| (i as usize) < c.matrix.classes())
-                .map(|&i| c.matrix.get(i as usize, i as usize))
-                .fold(f64::INFINITY, f64::min);
-            Ok((only(&out.set, &c.class, pick)?, r))
-        }
-    }
+    let radii = (0..c.matrix.classes())
+        .map(|i| c.matrix.get(i, i))
+        .collect();
+    Ok((out.set, c.class, radii, c.matrix.min()))
 }
 
 /// The radial cross spectrum of classes I and J, `Re(F_I conj F_J) / sqrt(N_I N_J)`, from

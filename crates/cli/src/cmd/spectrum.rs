@@ -20,27 +20,38 @@ struct Inputs {
     radius: Option<f64>,
 }
 
-/// The sets to analyse, their domain and radius; with `pick`, the samples of those classes
-/// alone.
-fn inputs(a: &SpectrumArgs, pick: Option<&[u32]>) -> Result<Inputs> {
+/// A set, its classes if it has them, and its classes' own radii if it was made here.
+type LoadedSet = (PointSet, Option<Vec<u32>>, Option<Vec<f64>>);
+
+/// The sets as read or made, before a class is picked: each set with its classes (a
+/// multi-class set) and its classes' own radii (one made here), the dimension, the bounds and
+/// the radius of a one-class run or `--radius`.
+struct Loaded {
+    sets: Vec<LoadedSet>,
+    dim: usize,
+    bounds: Vec<(f64, f64)>,
+    radius: Option<f64>,
+}
+
+/// The sets of `a`, read or made once (`classes`: `--class` was given, so a file's last
+/// column is its class when its header does not say).
+fn load(a: &SpectrumArgs, classes: bool) -> Result<Loaded> {
     if a.sets == 0 {
         bail!("{SETS} must be at least 1, got 0");
     }
-    let (sets, dim, bounds, radius): (Vec<PointSet>, usize, _, _) = match &a.file {
+    match &a.file {
         Some(file) => {
             let bytes = std::fs::read(file).with_context(|| format!("cannot read {file:?}"))?;
             let (set, class) = io::read_classed(&bytes, io::Format::from_path(file))
                 .map_err(|e| anyhow!("{file:?}: {e}"))?;
-            let set = match pick {
-                None => set,
-                Some(pick) => {
-                    let (set, class) = match class {
-                        Some(c) => (set, c),
-                        None => io::split_class_column(&set)
-                            .map_err(|e| anyhow!("{file:?}: {CLASS}: {e}"))?,
-                    };
-                    super::classes::only(&set, &class, pick)?
+            let (set, class) = match class {
+                Some(c) => (set, Some(c)),
+                None if classes => {
+                    let (set, c) = io::split_class_column(&set)
+                        .map_err(|e| anyhow!("{file:?}: {CLASS}: {e}"))?;
+                    (set, Some(c))
                 }
+                None => (set, None),
             };
             let dim = set.dim;
             let bounds = match &a.sample.bounds {
@@ -51,10 +62,18 @@ fn inputs(a: &SpectrumArgs, pick: Option<&[u32]>) -> Result<Inputs> {
             if let Some(r) = radius {
                 check_radius(r)?;
             }
-            (vec![set], dim, bounds, radius)
+            Ok(Loaded {
+                sets: vec![(set, class, None)],
+                dim,
+                bounds,
+                radius,
+            })
         }
         None => {
             let params = crate::flags::sample_params(&a.sample)?;
+            if classes && params.classes().is_none() {
+                bail!("{CLASS} needs a multi-class set: a file with a class column, or {CLASSES}");
+            }
             let mut sets = Vec::with_capacity(a.sets);
             // Under --count, the frequency range follows the radius the search achieved
             // (the smallest over the sets), not the placeholder.
@@ -63,22 +82,49 @@ fn inputs(a: &SpectrumArgs, pick: Option<&[u32]>) -> Result<Inputs> {
                 let mut p = params.clone();
                 p = p.with_seed(params.seed().wrapping_add(m as u64));
                 if params.classes().is_some() {
-                    let (set, r) = super::classes::made(&p, pick)?;
-                    radius = radius.min(r);
-                    sets.push(set);
+                    let (set, class, radii, least) = super::classes::made(&p)?;
+                    radius = radius.min(least);
+                    sets.push((set, Some(class), Some(radii)));
                     continue;
-                }
-                if pick.is_some() {
-                    bail!(
-                        "{CLASS} needs a multi-class set: a file with a class column, or {CLASSES}"
-                    );
                 }
                 let (set, achieved, _) = timed_achieved(&p)?;
                 radius = radius.min(achieved.radius().unwrap_or(f64::INFINITY));
-                sets.push(set);
+                sets.push((set, None, None));
             }
-            (sets, params.dim(), params.bounds(), Some(radius))
+            Ok(Loaded {
+                sets,
+                dim: params.dim(),
+                bounds: params.bounds(),
+                radius: Some(radius),
+            })
         }
+    }
+}
+
+/// The sets to analyse, their domain and radius; with `pick`, the samples of those classes
+/// alone (a made set's radius then the least of those classes').
+fn inputs(a: &SpectrumArgs, loaded: &Loaded, pick: Option<&[u32]>) -> Result<Inputs> {
+    let (dim, bounds) = (loaded.dim, &loaded.bounds);
+    let mut sets = Vec::with_capacity(loaded.sets.len());
+    let mut picked_radius = f64::INFINITY;
+    for (set, class, radii) in &loaded.sets {
+        match (pick, class) {
+            (Some(pick), Some(class)) => {
+                sets.push(super::classes::only(set, class, pick)?);
+                if let Some(radii) = radii {
+                    let r = pick
+                        .iter()
+                        .filter_map(|&i| radii.get(i as usize))
+                        .fold(f64::INFINITY, |r, &x| r.min(x));
+                    picked_radius = picked_radius.min(r);
+                }
+            }
+            _ => sets.push(set.clone()),
+        }
+    }
+    let radius = match (pick, loaded.sets.first()) {
+        (Some(_), Some((_, _, Some(_)))) => Some(picked_radius),
+        _ => loaded.radius,
     };
     let (i, j) = if dim == 1 { (0, 0) } else { a.axes };
     if dim > 1 && (i >= dim || j >= dim || i == j) {
@@ -125,11 +171,12 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
         None => None,
         Some(spec) => Some(super::classes::parse_pick(spec)?),
     };
+    let loaded = load(a, picked.is_some())?;
     let Inputs {
         sets,
         domain,
         radius,
-    } = inputs(a, picked.as_ref().map(|p| &p[..1]))?;
+    } = inputs(a, &loaded, picked.as_ref().map(|p| &p[..1]))?;
     if let Some(k) = a.frequencies {
         poisson_measure::spectrum::check_size(k).map_err(|e| user_error(&e))?;
     }
@@ -145,7 +192,7 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
     };
     let t = Instant::now();
     let an = analyse(&sets, &request, gpu.as_ref()).map_err(|e| user_error(&e))?;
-    let cross = cross(a, picked.as_deref(), &an, request, gpu.as_ref())?;
+    let cross = cross(a, &loaded, picked.as_deref(), &an, request, gpu.as_ref())?;
     let secs = t.elapsed().as_secs_f64();
     // The unit of the chart: the radius given, else the one the analysis estimated.
     let r = an.radius;
@@ -255,6 +302,7 @@ fn print_text(an: &Analysis, cross_low: Option<f64>) {
 /// class I's analysis `an`; `None` for one class.
 fn cross(
     a: &SpectrumArgs,
+    loaded: &Loaded,
     picked: Option<&[u32]>,
     an: &Analysis,
     request: Request,
@@ -269,7 +317,7 @@ fn cross(
         ..request
     };
     let of = |pick: &[u32]| -> Result<Analysis> {
-        let sets = inputs(a, Some(pick))?.sets;
+        let sets = inputs(a, loaded, Some(pick))?.sets;
         analyse(&sets, &request, gpu).map_err(|e| user_error(&e))
     };
     let (aj, union) = (of(&[j])?, of(&[i, j])?);
