@@ -14,6 +14,21 @@ fn ok(args: &[&str]) -> std::process::Output {
 
 const RADII: &str = "0.03,0.02,0.015";
 
+/// The bytes `generate ARGS --out NAME-T.csv` writes on 1, 2 and 3 threads.
+fn on_threads(name: &str, args: &[&str]) -> Vec<Vec<u8>> {
+    ["1", "2", "3"]
+        .iter()
+        .map(|threads| {
+            let out = tmp(&format!("{name}-{threads}.csv"));
+            let mut full = vec!["generate"];
+            full.extend(args);
+            full.extend(["--threads", threads, "--out", out.to_str().unwrap()]);
+            ok(&full);
+            std::fs::read(&out).unwrap()
+        })
+        .collect()
+}
+
 #[test]
 fn every_format_holds_the_classes_and_stats_checks_every_radius() {
     let csv = tmp("classes.csv");
@@ -97,24 +112,17 @@ fn every_format_holds_the_classes_and_stats_checks_every_radius() {
 
 #[test]
 fn counts_are_exact_and_threads_change_nothing() {
-    let mut files = Vec::new();
-    for threads in ["1", "2", "3"] {
-        let out = tmp(&format!("classes-count-{threads}.csv"));
-        ok(&[
-            "generate",
+    let files = on_threads(
+        "classes-count",
+        &[
             "--classes",
             RADII,
             "--class-count",
             "150,300,600",
             "--class-rule",
             "geometric",
-            "--threads",
-            threads,
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        files.push(std::fs::read(&out).unwrap());
-    }
+        ],
+    );
     assert!(files.windows(2).all(|w| w[0] == w[1]));
     let body = text(&files[0]);
     for (c, want) in [(0, 150), (1, 300), (2, 600)] {
@@ -202,11 +210,83 @@ fn bad_input_names_its_flag() {
             vec!["--classes", "0.03,0.02", "--radius", "0.1"],
             "--classes",
         ),
-        (vec!["--classes", "0.03,0.02", "--periodic"], "--periodic"),
+        (vec!["--classes", "0.6,0.2", "--periodic"], "--periodic"),
+        (vec!["--stable", "--radius", "0.02,0.03"], "--stable"),
+        (
+            vec!["--stable", "--radius", "0.02", "--classes", "0.1"],
+            "--stable",
+        ),
+        (
+            vec!["--stable", "--radius", "0.02", "--progressive"],
+            "--stable",
+        ),
+        (
+            vec!["--stable", "--radius", "0.02", "--device", "gpu"],
+            "--device",
+        ),
     ] {
         let mut full = vec!["generate"];
         full.extend(args);
         full.extend(["--out", o]);
         fails_cleanly(&full, name, &out);
     }
+}
+
+/// `--periodic` with classes: every r_ij kept across the seams by `stats --classes
+/// --periodic`, which finds the seams' close pairs in a set made without it.
+#[test]
+fn periodic_classes_keep_every_radius_across_the_seams() {
+    let mut seen = Vec::new();
+    for periodic in [true, false] {
+        let out = tmp(&format!("classes-periodic-{periodic}.csv"));
+        let o = out.to_str().unwrap();
+        let mut args = vec!["generate", "--classes", RADII, "--seed", "6", "--out", o];
+        if periodic {
+            args.push("--periodic");
+        }
+        ok(&args);
+        let st = ok(&["stats", o, "--classes", RADII, "--periodic", "--json"]);
+        let v: serde_json::Value = serde_json::from_slice(&st.stdout).unwrap();
+        seen.push(v["violations"].as_u64().unwrap());
+    }
+    assert_eq!(seen[0], 0, "the periodic set");
+    assert!(
+        seen[1] > 0,
+        "the set without --periodic has close pairs across the seams"
+    );
+}
+
+/// `--stable`: one class, plain points (no class column), exact at its radius, its density
+/// and its count, the same bytes on 1, 2 and 3 threads.
+#[test]
+fn a_stable_set_is_plain_exact_and_counted() {
+    let files = on_threads("stable", &["--stable", "--radius", "0.004"]);
+    assert!(files.windows(2).all(|w| w[0] == w[1]));
+    assert!(text(&files[0]).starts_with("x0,x1\n"));
+    let plain = tmp("stable-1.csv");
+    let p = plain.to_str().unwrap();
+    let st = ok(&["stats", p, "--radius", "0.004", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&st.stdout).unwrap();
+    assert_eq!(v["pairs_closer_than_radius"], 0);
+    assert!(v["rho"].as_f64().unwrap() > 0.7, "{v}");
+    let field = tmp("stable-field.csv");
+    let f = field.to_str().unwrap();
+    let density = ["--density", "gradient", "--rmin", "0.01", "--rmax", "0.03"];
+    let mut args = vec!["generate", "--stable", "--out", f];
+    args.extend(density);
+    ok(&args);
+    let mut args = vec!["stats", f, "--json"];
+    args.extend(density);
+    let v: serde_json::Value = serde_json::from_slice(&ok(&args).stdout).unwrap();
+    assert_eq!(v["pairs_closer_than_radius"], 0, "{v}");
+    let counted = tmp("stable-count.csv");
+    ok(&[
+        "generate",
+        "--stable",
+        "--count",
+        "700",
+        "--out",
+        counted.to_str().unwrap(),
+    ]);
+    assert_eq!(text(&std::fs::read(&counted).unwrap()).lines().count(), 701);
 }

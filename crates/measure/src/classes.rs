@@ -65,7 +65,9 @@ impl ClassStats {
 /// Measures `set` whose sample `k` is of class `class[k]`: pairs up to `window` apart are
 /// found on a grid of that side (every pair within it, each once; `None`: four mean spacings
 /// of the set's bounding box). With `matrix` the window is at least its largest entry and
-/// every pair nearer than its `r_ij` is counted.
+/// every pair nearer than its `r_ij` is counted. The axes of `periodic` (each an axis and
+/// its `(min, max)`) wrap: a pair's distance is its nearest images' (the window at most
+/// half a period).
 ///
 /// # Panics
 /// Never for `class` of one a sample; extra or missing classes are ignored.
@@ -75,6 +77,7 @@ pub fn class_stats(
     class: &[u32],
     matrix: Option<&RMatrix>,
     window: Option<f64>,
+    periodic: &[(usize, (f64, f64))],
 ) -> ClassStats {
     let dim = set.dim.max(1);
     let window = window.unwrap_or_else(|| 4.0 * mean_spacing(set));
@@ -83,7 +86,11 @@ pub fn class_stats(
     let reach = matrix.map_or(0.0, |m| {
         (0..m.classes()).map(|i| m.reach(i)).fold(0.0, f64::max)
     });
-    let window = window.max(reach).max(f64::MIN_POSITIVE);
+    let half_period = periodic
+        .iter()
+        .map(|(_, (a, b))| 0.5 * (b - a))
+        .fold(f64::INFINITY, f64::min);
+    let window = window.min(half_period).max(reach).max(f64::MIN_POSITIVE);
     let n = set.len().min(class.len());
     let mut counts = vec![0usize; classes];
     for &c in &class[..n] {
@@ -91,42 +98,30 @@ pub fn class_stats(
     }
     let mut min_distance = vec![f64::INFINITY; classes * classes];
     let mut violations = matrix.map(|_| vec![0usize; classes * classes]);
-    // Cells of side `window`, keyed by their integer coordinates, sorted.
-    let lo: Vec<f64> = (0..dim)
-        .map(|k| {
-            set.iter()
-                .take(n)
-                .map(|p| p[k])
-                .fold(f64::INFINITY, f64::min)
-        })
-        .collect();
+    let grid = Cells::new(set, n, window, periodic);
     let point = |k: usize| &set.coords[k * dim..(k + 1) * dim];
-    let cell = |p: &[f64]| -> Vec<i64> {
-        (0..dim)
-            .map(|k| ((p[k] - lo[k]) / window).floor() as i64)
-            .collect()
-    };
-    let mut keyed: Vec<(Vec<i64>, usize)> = (0..n).map(|k| (cell(point(k)), k)).collect();
+    let mut keyed: Vec<(Vec<i64>, usize)> = (0..n).map(|k| (grid.key(point(k)), k)).collect();
     keyed.sort();
-    let offsets = 3usize.pow(dim as u32);
+    let mut near: Vec<Vec<i64>> = Vec::new();
     for (at, a) in &keyed {
         let pa = point(*a);
-        for mut o in 0..offsets {
-            let mut key = at.clone();
-            for v in &mut key {
-                *v += (o % 3) as i64 - 1;
-                o /= 3;
-            }
-            let start = keyed.partition_point(|(k, _)| *k < key);
+        grid.beside(at, &mut near);
+        for key in &near {
+            let start = keyed.partition_point(|(k, _)| k < key);
             for (k, b) in &keyed[start..] {
-                if *k != key {
+                if k != key {
                     break;
                 }
                 if *b <= *a {
                     continue;
                 }
                 let pb = point(*b);
-                let d2: f64 = pa.iter().zip(pb).map(|(x, y)| (x - y) * (x - y)).sum();
+                let d2: f64 = (0..dim)
+                    .map(|k| {
+                        let e = grid.gap(k, pa[k] - pb[k]);
+                        e * e
+                    })
+                    .sum();
                 let (i, j) = (class[*a] as usize, class[*b] as usize);
                 let d = d2.sqrt();
                 if d <= window {
@@ -155,6 +150,88 @@ pub fn class_stats(
         min_distance,
         window,
         violations,
+    }
+}
+
+/// The cells pairs are found on: of side `window` from the points' least corner, and on an
+/// axis that wraps its period cut into whole cells (keys taken modulo their count).
+struct Cells {
+    lo: Vec<f64>,
+    cells: Vec<Option<i64>>,
+    side: Vec<f64>,
+    wrap: Vec<Option<(f64, f64)>>,
+}
+
+impl Cells {
+    fn new(set: &PointSet, n: usize, window: f64, periodic: &[(usize, (f64, f64))]) -> Self {
+        let dim = set.dim.max(1);
+        let wrap: Vec<Option<(f64, f64)>> = (0..dim)
+            .map(|k| periodic.iter().find(|p| p.0 == k).map(|p| p.1))
+            .collect();
+        let lo = (0..dim)
+            .map(|k| match wrap[k] {
+                Some((a, _)) => a,
+                None => set
+                    .iter()
+                    .take(n)
+                    .map(|p| p[k])
+                    .fold(f64::INFINITY, f64::min),
+            })
+            .collect();
+        let cells: Vec<Option<i64>> = wrap
+            .iter()
+            .map(|w| w.map(|(a, b)| (((b - a) / window).floor() as i64).max(1)))
+            .collect();
+        let side = (0..dim)
+            .map(|k| match (wrap[k], cells[k]) {
+                (Some((a, b)), Some(c)) => (b - a) / c as f64,
+                _ => window,
+            })
+            .collect();
+        Self {
+            lo,
+            cells,
+            side,
+            wrap,
+        }
+    }
+
+    /// The key of the cell holding `p`.
+    fn key(&self, p: &[f64]) -> Vec<i64> {
+        (0..self.lo.len())
+            .map(|k| {
+                let i = ((p[k] - self.lo[k]) / self.side[k]).floor() as i64;
+                self.cells[k].map_or(i, |c| i.rem_euclid(c))
+            })
+            .collect()
+    }
+
+    /// The difference `e` on axis `k`, its nearest image's where the axis wraps.
+    fn gap(&self, k: usize, e: f64) -> f64 {
+        match self.wrap[k] {
+            Some((a, b)) if e > 0.5 * (b - a) => e - (b - a),
+            Some((a, b)) if e < -0.5 * (b - a) => e + (b - a),
+            _ => e,
+        }
+    }
+
+    /// The keys of the cells beside `at` and its own, each once (a period of one or two
+    /// cells wraps onto itself), sorted.
+    fn beside(&self, at: &[i64], out: &mut Vec<Vec<i64>>) {
+        out.clear();
+        for mut o in 0..3usize.pow(at.len() as u32) {
+            let mut key = at.to_vec();
+            for (k, v) in key.iter_mut().enumerate() {
+                *v += (o % 3) as i64 - 1;
+                o /= 3;
+                if let Some(c) = self.cells[k] {
+                    *v = v.rem_euclid(c);
+                }
+            }
+            out.push(key);
+        }
+        out.sort();
+        out.dedup();
     }
 }
 
@@ -190,7 +267,7 @@ mod tests {
         let set = PointSet::new(2, coords).unwrap();
         let class: Vec<u32> = (0..600).map(|k| (k % 3) as u32).collect();
         let m = RMatrix::from_rule(2, &[0.03, 0.02, 0.01], ClassRule::Geometric).unwrap();
-        let st = class_stats(&set, &class, Some(&m), Some(0.0));
+        let st = class_stats(&set, &class, Some(&m), Some(0.0), &[]);
         let mut min = vec![f64::INFINITY; 9];
         let mut bad = vec![0usize; 9];
         for a in 0..600 {
@@ -218,5 +295,27 @@ mod tests {
             bad.iter().sum::<usize>() > 0,
             "the random set breaks some radius"
         );
+    }
+}
+
+#[cfg(test)]
+mod periodic_tests {
+    use super::*;
+    use poisson_core::classes::ClassRule;
+
+    /// A pair across a seam is near where the axis wraps and far where it does not; a
+    /// period of one or two cells counts each pair once.
+    #[test]
+    fn a_pair_across_the_seam() {
+        let set = PointSet::new(2, vec![0.002, 0.5, 0.997, 0.5, 0.5, 0.5]).unwrap();
+        let class = [0, 1, 0];
+        let m = RMatrix::from_rule(2, &[0.01, 0.01], ClassRule::Uniform).unwrap();
+        let wrapped = class_stats(&set, &class, Some(&m), None, &[(0, (0.0, 1.0))]);
+        let plain = class_stats(&set, &class, Some(&m), None, &[]);
+        assert_eq!(wrapped.to_json(2, Some(&m))["violations"], 1);
+        assert_eq!(plain.to_json(2, Some(&m))["violations"], 0);
+        assert!((wrapped.min_distance[1] - 0.005).abs() < 1e-12);
+        let tiny = class_stats(&set, &class, Some(&m), Some(0.3), &[(0, (0.0, 1.0))]);
+        assert_eq!(tiny.to_json(2, Some(&m))["violations"], 1);
     }
 }

@@ -114,12 +114,13 @@ pub(crate) fn scatter<'py>(
 
 /// The measures of `stats --classes --json` as a dict; see `poisson_lab.stats(classes=...)`.
 #[pyfunction]
-#[pyo3(signature = (points, class_ids, classes_spec))]
+#[pyo3(signature = (points, class_ids, classes_spec, periodic))]
 pub(crate) fn class_stats<'py>(
     py: Python<'py>,
     points: PyReadonlyArray2<'py, f64>,
     class_ids: PyReadonlyArray1<'py, u32>,
     classes_spec: Option<ClassSpec>,
+    periodic: Vec<(usize, (f64, f64))>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let set: PointSet = crate::sample::points(&points)?;
     let class: Vec<u32> = class_ids.as_array().iter().copied().collect();
@@ -150,7 +151,7 @@ pub(crate) fn class_stats<'py>(
     };
     let dim = set.dim;
     let v = py.detach(|| {
-        poisson_measure::class_stats(&set, &class, matrix.as_ref(), None)
+        poisson_measure::class_stats(&set, &class, matrix.as_ref(), None, &periodic)
             .to_json(dim, matrix.as_ref())
     });
     to_python(py, &v)

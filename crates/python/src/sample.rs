@@ -32,6 +32,8 @@ pub(crate) struct Spec {
     algorithm: Option<String>,
     /// Prefix-spread order.
     progressive: bool,
+    /// A locally stable set (the multi-class sampler's one class).
+    stable: bool,
     /// Threads (0: every core).
     threads: usize,
     /// Expected samples per tile of a tiled run (`None`: the core's default).
@@ -193,6 +195,7 @@ pub(crate) fn described(
         .with_bounds(spec.domain.bounds.clone().unwrap_or_default())
         .with_periodic_axes(spec.domain.periodic.clone())
         .with_progressive(spec.progressive)
+        .with_stable(spec.stable)
         .with_threads(spec.threads);
     if let Some(t) = spec.tile_size {
         p = p.with_tile_size(t);

@@ -32,6 +32,10 @@ pub(crate) fn tile_graph(
     initial: Option<PyReadonlyArray2<'_, f64>>,
 ) -> PyResult<Option<TileGraph>> {
     let p = params(&spec, density.as_ref(), initial.as_ref())?;
+    if p.stable() {
+        // A stable set is made whole (by the multi-class sampler).
+        return Ok(None);
+    }
     Ok(p.build()
         .and_then(|s| s.tile_graph())
         .map_err(value_error)?

@@ -48,6 +48,10 @@ def test_counts_domains_and_densities():
     (dict(classes=[0.03, 0.02], class_count=[10, 0]), "class_count"),
     (dict(classes=[0.03, 0.02], class_rule="nope"), "class_rule"),
     (dict(classes=[0.03, 0.02], radius=0.1), "classes"),
+    (dict(classes=[0.6, 0.2], periodic=True), "periodic"),
+    (dict(radius=[0.02, 0.03], stable=True), "stable"),
+    (dict(radius=0.02, stable=True, algorithm="dart"), "stable"),
+    (dict(radius=0.02, stable=True, progressive=True), "stable"),
 ])
 def test_bad_input_names_its_argument(kw, name):
     with pytest.raises(ValueError, match=name):
@@ -64,3 +68,26 @@ def test_dask_generate_gives_the_points_and_classes():
     assert np.array_equal(got["class"].to_numpy(), classes)
     with pytest.raises(ValueError, match="class_count"):
         pld.generate(2, classes=RADII, class_count=[5, 0, 1])
+
+
+def test_periodic_classes_keep_their_radii_across_the_seams():
+    points, classes = pl.generate(2, classes=RADII, periodic=True, seed=5)
+    torus = pl.stats(points, classes=classes, class_radii=RADII, periodic=True)
+    assert torus["violations"] == 0
+    points, classes = pl.generate(2, classes=RADII, seed=5)
+    assert pl.stats(points, classes=classes, class_radii=RADII, periodic=True)["violations"] > 0
+
+
+def test_a_stable_set_matches_the_cli_and_dask(cli_exe):
+    import io
+    points = pl.generate(2, 0.01, stable=True, seed=4)
+    assert points.ndim == 2 and points.shape[1] == 2 and len(points) > 4000
+    out = subprocess.run([cli_exe, "generate", "--stable", "--radius", "0.01", "--seed", "4",
+                          "--format", "npy"], capture_output=True, check=True).stdout
+    assert np.array_equal(np.load(io.BytesIO(out)), points)
+    assert pl.stats(points, 0.01)["pairs_closer_than_radius"] == 0
+    assert len(pl.generate(2, count=600, stable=True)) == 600
+    pytest.importorskip("dask")
+    from poisson_lab import dask as pld
+    got = pld.generate(2, 0.01, stable=True, seed=4).compute()
+    assert np.array_equal(got[["x0", "x1"]].to_numpy(), points)

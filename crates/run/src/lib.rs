@@ -152,7 +152,8 @@ pub struct Outcome {
     pub dispatches: Option<usize>,
     /// Seconds the run took (on a GPU the readback and the host's finish included).
     pub secs: f64,
-    /// A multi-class run's classes ([`Params::with_classes`]); `None` for one class.
+    /// A multi-class run's classes ([`Params::with_classes`]); `None` for one class (a
+    /// stable run's too).
     pub classes: Option<ClassSet>,
 }
 
@@ -180,7 +181,7 @@ pub struct Run {
 #[derive(Debug)]
 enum On {
     Cpu(Box<dyn AnySampler>),
-    /// A multi-class run (on the CPU).
+    /// A multi-class run, or a stable one-class run (on the CPU).
     Classes,
     #[cfg(feature = "gpu")]
     Gpu {
@@ -198,11 +199,11 @@ impl Run {
     /// The parameters' errors, [`RunError::GpuAlgorithm`], no adapter, a plan past the
     /// device's limits, and [`RunError::NoGpu`] in a build without the `gpu` feature.
     pub fn new(params: &Params, device: &Device) -> Result<Self, RunError> {
-        if params.classes().is_some() {
+        if params.classes().is_some() || params.stable() {
             if device.is_gpu() {
                 return Err(RunError::Core(poisson_core::Error::parameter_error(
                     "device",
-                    "a multi-class run is made on the CPU (device cpu)",
+                    "a multi-class or stable run is made on the CPU (device cpu)",
                 )));
             }
             params.validate()?;
@@ -307,18 +308,32 @@ impl Run {
             }
             On::Classes => {
                 let (made, matrix) = self.params.scatter()?;
-                let radius = matrix.min();
+                let stable = self.params.classes().is_none();
+                // A stable run keeps its spacing's radius, or the one its count found (with a
+                // density, its least scale over the set).
+                let radius = match self.params.spacing().min_radius() {
+                    Some(r) if stable => r,
+                    _ if stable => matrix.min() * made.scale.iter().copied().fold(1.0, f64::min),
+                    _ => matrix.min(),
+                };
+                let achieved = Achieved {
+                    radius,
+                    axis_radii: vec![radius; self.params.dim()],
+                    runs: 1,
+                };
+                let spacing = if stable {
+                    self.params.spacing().achieved(&achieved)
+                } else {
+                    Spacing::Radius(radius)
+                };
                 Ok(Outcome {
                     set: made.set,
-                    spacing: Spacing::Radius(radius),
-                    achieved: Achieved {
-                        radius,
-                        axis_radii: vec![radius; self.params.dim()],
-                        runs: 1,
-                    },
+                    spacing,
+                    achieved,
                     dispatches: None,
                     secs: t.elapsed().as_secs_f64(),
-                    classes: Some(ClassSet {
+                    // A stable run's one class is plain points.
+                    classes: self.params.classes().map(|_| ClassSet {
                         class: made.class,
                         scale: made.scale,
                         matrix,

@@ -130,6 +130,7 @@ pub fn stats(a: &crate::flags::StatsArgs, radii: &str) -> Result<()> {
             class_density: None,
             class_density_min: 0.5,
             class_count: None,
+            stable: false,
         };
         let classes = args.classes(set.dim)?.unwrap_or_else(|| unreachable!());
         Some(
@@ -147,7 +148,17 @@ pub fn stats(a: &crate::flags::StatsArgs, radii: &str) -> Result<()> {
             m.classes()
         );
     }
-    let st = poisson_measure::class_stats(&set, &class, matrix.as_ref(), None);
+    // --periodic: distances on the torus of the bounds.
+    let periodic: Vec<(usize, (f64, f64))> = if a.periodic {
+        let bounds = match &a.bounds {
+            Some(b) => crate::flags::parse_bounds(b, set.dim)?,
+            None => vec![(0.0, 1.0); set.dim],
+        };
+        bounds.into_iter().enumerate().collect()
+    } else {
+        Vec::new()
+    };
+    let st = poisson_measure::class_stats(&set, &class, matrix.as_ref(), None, &periodic);
     let v = st.to_json(set.dim, matrix.as_ref());
     if a.json {
         println!("{v}");

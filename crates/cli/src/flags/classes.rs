@@ -39,6 +39,12 @@ pub struct ClassArgs {
     /// (their ratios and the rule kept), those of --classes being the first guess.
     #[arg(long, value_name = "N0,N1,...", requires = "classes")]
     pub class_count: Option<String>,
+    /// A locally stable set of one class: a sample's existence depends only on the input
+    /// within a few radii of it, so an edit of --density, --polygon or --bounds changes the
+    /// set only near the edit. Takes --radius, --density and --count; slower than the
+    /// default algorithm, and exact.
+    #[arg(long, conflicts_with_all = ["classes", "algorithm", "progressive"])]
+    pub stable: bool,
 }
 
 impl ClassArgs {

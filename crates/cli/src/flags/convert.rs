@@ -120,7 +120,7 @@ pub fn sample_params(a: &SampleArgs) -> anyhow::Result<Params> {
     if let Some(c) = classes {
         p = p.with_classes(c);
     }
-    Ok(p)
+    Ok(p.with_stable(a.classes.stable))
 }
 
 /// The parameters a point file of dimension `dim` is measured against: its radius (one,

@@ -104,6 +104,13 @@ pub fn mesh_sampler<'m>(
     if let Some((flag, _)) = unused.iter().find(|(_, given)| *given) {
         bail!("{flag} does not apply with {MESH}: the mesh's surface is the domain");
     }
+    let not_yet = [
+        ("--classes", a.classes.classes.is_some()),
+        ("--stable", a.classes.stable),
+    ];
+    if let Some((flag, _)) = not_yet.iter().find(|(_, given)| *given) {
+        bail!("{flag} is not supported with {MESH} yet: sample a box, a ball or a polygon");
+    }
     let algorithm = match a.algorithm {
         None => Algorithm::Dart,
         Some(Method::Sample(algorithm @ (Algorithm::Dart | Algorithm::Maximal))) => algorithm,

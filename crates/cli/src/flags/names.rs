@@ -63,6 +63,7 @@ pub const FLAGS: &[(&str, &str)] = &[
     ("class_rule", "--class-rule"),
     ("class_count", "--class-count"),
     ("class_density", "--class-density"),
+    ("stable", "--stable"),
 ];
 
 // The flags the commands name in their own messages; `NAMED` lists them for the test that

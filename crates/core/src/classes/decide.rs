@@ -23,6 +23,8 @@ pub(super) struct Shared<'a> {
     pub(super) group: Vec<u64>,
     pub(super) nearest: Vec<f64>,
     pub(super) blocks: Vec<Block>,
+    /// A class's block by a seam, reaching farther (empty: no axis wraps).
+    pub(super) wide: Vec<Block>,
     pub(super) s_min: f64,
     /// The grid is the whole box's ([`Grid::whole`]): a cell's hash index is its own.
     pub(super) whole: bool,
@@ -69,12 +71,14 @@ pub(super) fn run(sh: &Shared<'_>, tiles: &Tiles, threads: usize) -> Scattered {
     let mut out = empty(dim);
     let mut workers: Vec<Worker> = (0..threads.max(1)).map(|_| Worker::new(dim)).collect();
     let seed = mix(sh.opts.seed);
-    let by_colour: Vec<Vec<usize>> = (0..1usize << dim)
-        .map(|colour| {
-            (0..tiles.total)
-                .filter(|&t| tiles.colour(t) == colour)
-                .collect()
-        })
+    // The tiles of each colour in tile order, the colours in order (those no tile has left
+    // out: they decide nothing).
+    let mut coloured: Vec<(usize, usize)> =
+        (0..tiles.total).map(|t| (tiles.colour(t), t)).collect();
+    coloured.sort_unstable();
+    let by_colour: Vec<Vec<usize>> = coloured
+        .chunk_by(|a, b| a.0 == b.0)
+        .map(|run| run.iter().map(|&(_, t)| t).collect())
         .collect();
     for round in 0..sh.opts.rounds {
         let round_seed = mix(seed ^ mix(round as u64 + 1));
@@ -199,7 +203,7 @@ impl Worker {
             m,
             (p, at),
             (class, s),
-            &sh.blocks[class],
+            (&sh.blocks[class], sh.wide.get(class)),
         ) {
             return;
         }

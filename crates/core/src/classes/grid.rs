@@ -31,17 +31,22 @@ pub(super) struct Grid {
     /// Each cell: [`EMPTY`], [`DEAD`], the index of its sample in the merged set, or
     /// [`LOCAL`] and the index in the deciding thread's buffer.
     pub(super) cell: Vec<AtomicU32>,
+    /// Whether each axis wraps (periodic: its last cell, which may be cut short by the box,
+    /// lies beside its first).
+    pub(super) wrap: Vec<bool>,
 }
 
 impl Grid {
     /// Empty cells of side `h` over `bounds` (`smallest`: the radius that set `h`, for the
-    /// message), or over the cells of `window` (whole tiles of `side` cells that meet it).
+    /// message), or over the cells of `window` (whole tiles of `side` cells that meet it);
+    /// the axes of `wrap` (empty: none) periodic.
     pub(super) fn new(
         bounds: &[(f64, f64)],
         h: f64,
         smallest: f64,
         window: Option<&[(f64, f64)]>,
         side: usize,
+        wrap: &[bool],
     ) -> Result<Self> {
         let global: Vec<usize> = bounds
             .iter()
@@ -83,6 +88,9 @@ impl Grid {
             cell: std::iter::repeat_with(|| AtomicU32::new(EMPTY))
                 .take(cells)
                 .collect(),
+            wrap: (0..bounds.len())
+                .map(|k| wrap.get(k).copied().unwrap_or(false))
+                .collect(),
         })
     }
 
@@ -111,12 +119,15 @@ impl Grid {
 }
 
 /// The grid cut into tiles of `side` cells an axis (at least the widest reach), numbered
-/// as the whole box's tiles from `offset` (a window's first tile) an axis.
+/// as the whole box's tiles from `offset` (a window's first tile) an axis. On an axis that
+/// wraps, the last tile takes the cells left over (from `side` to `2 side - 1` of them), so
+/// that no tile is narrower than a reach across the seam.
 pub(super) struct Tiles {
     pub(super) side: usize,
     pub(super) counts: Vec<usize>,
     pub(super) offset: Vec<usize>,
     pub(super) total: usize,
+    wrap: Vec<bool>,
 }
 
 /// The side of a tile for a widest reach of `reach` cells.
@@ -127,20 +138,42 @@ pub(super) fn tile_side(reach: usize) -> usize {
 impl Tiles {
     pub(super) fn new(grid: &Grid, reach: usize) -> Self {
         let side = tile_side(reach);
-        let counts: Vec<usize> = grid.counts.iter().map(|&c| c.div_ceil(side)).collect();
+        let counts: Vec<usize> = grid
+            .counts
+            .iter()
+            .zip(&grid.wrap)
+            .map(|(&c, &wrap)| {
+                if wrap {
+                    (c / side).max(1)
+                } else {
+                    c.div_ceil(side)
+                }
+            })
+            .collect();
         Self {
             side,
             total: counts.iter().product(),
             offset: grid.offset.iter().map(|&o| o / side).collect(),
             counts,
+            wrap: grid.wrap.clone(),
         }
     }
 
-    /// The tile's parity an axis in the whole box's tiles, as bits.
+    /// The tile's colour: its parity an axis in the whole box's tiles, a digit an axis in
+    /// base 3 (axis 0 the lowest), the last tile of an odd count of them on an axis that
+    /// wraps being 2 (it lies beside tile 0). Tiles of one colour never lie side by side;
+    /// without the 2s the colours' order is that of the parities as bits.
     pub(super) fn colour(&self, mut t: usize) -> usize {
-        let mut colour = 0;
+        let (mut colour, mut place) = (0, 1);
         for (k, &n) in self.counts.iter().enumerate() {
-            colour |= ((t % n + self.offset[k]) % 2) << k;
+            let i = t % n;
+            let digit = if self.wrap[k] && n > 1 && n % 2 == 1 && i == n - 1 {
+                2
+            } else {
+                (i + self.offset[k]) % 2
+            };
+            colour += digit * place;
+            place *= 3;
             t /= n;
         }
         colour
@@ -155,7 +188,11 @@ impl Tiles {
             let i = t % self.counts[k];
             t /= self.counts[k];
             lo[k] = i * self.side;
-            hi[k] = ((i + 1) * self.side).min(grid[k]);
+            hi[k] = if self.wrap[k] && i + 1 == self.counts[k] {
+                grid[k]
+            } else {
+                ((i + 1) * self.side).min(grid[k])
+            };
         }
         let mut out = Vec::new();
         let mut idx = lo.clone();
@@ -284,16 +321,24 @@ impl Block {
 
 /// Whether a kept sample (of the merged set `kept[0]`, or marked [`LOCAL`] of the thread's
 /// `kept[1]`) lies nearer to `p` (class `class`, scale `s`, in cell `at`) than their
-/// radius, over the cells of `block`.
+/// radius, over the cells of `block`; within `wide`'s reach of the seam of an axis that
+/// wraps, over the cells of `wide` across it.
 pub(super) fn conflicts(
     grid: &Grid,
     kept: [Kept<'_>; 2],
     m: &RMatrix,
     (p, at): (&[f64], &[usize]),
     (class, s): (usize, f64),
-    block: &Block,
+    (block, wide): (&Block, Option<&Block>),
 ) -> bool {
     let dim = grid.dim;
+    if let Some(wide) = wide {
+        let by_seam = (0..dim)
+            .any(|k| grid.wrap[k] && (at[k] < wide.reach || at[k] + wide.reach >= grid.counts[k]));
+        if by_seam {
+            return across_seam(grid, kept, m, (p, at), (class, s), wide);
+        }
+    }
     let near = |q: u32| -> bool {
         let out = kept[usize::from(q & LOCAL != 0)];
         let q = (q & !LOCAL) as usize;
@@ -336,4 +381,65 @@ pub(super) fn conflicts(
         }
     }
     false
+}
+
+/// [`conflicts`] by a seam: the cells of `wide` (a reach of `sqrt(dim)` cells more, for the
+/// seam's last cell, which the box may cut short), their indices wrapped on the axes that
+/// wrap, and each distance the nearest image's (the radii are under half a period, so one
+/// image at most lies within one).
+fn across_seam(
+    grid: &Grid,
+    kept: [Kept<'_>; 2],
+    m: &RMatrix,
+    (p, at): (&[f64], &[usize]),
+    (class, s): (usize, f64),
+    wide: &Block,
+) -> bool {
+    let dim = grid.dim;
+    'cells: for off in wide.offsets.chunks_exact(wide.dim) {
+        let mut c = 0usize;
+        for k in (0..dim).rev() {
+            let n = grid.counts[k] as i64;
+            let mut i = at[k] as i64 + off[k];
+            if grid.wrap[k] {
+                i = i.rem_euclid(n);
+            } else if i < 0 || i >= n {
+                continue 'cells;
+            }
+            c = c * grid.counts[k] + i as usize;
+        }
+        let q = grid.cell[c].load(Relaxed);
+        if q >= DEAD {
+            continue;
+        }
+        let out = kept[usize::from(q & LOCAL != 0)];
+        let q = (q & !LOCAL) as usize;
+        let r = m.get(class, out.class[q] as usize) * s.max(out.scale[q]);
+        let d2: f64 = (0..dim)
+            .map(|k| {
+                let e = nearest_image(grid, k, p[k] - out.coords[q * dim + k]);
+                e * e
+            })
+            .sum();
+        if d2 < r * r {
+            return true;
+        }
+    }
+    false
+}
+
+/// The difference `e` of two coordinates on axis `k`, of its nearest image where the axis
+/// wraps.
+pub(super) fn nearest_image(grid: &Grid, k: usize, e: f64) -> f64 {
+    if !grid.wrap[k] {
+        return e;
+    }
+    let period = grid.hi[k] - grid.lo[k];
+    if e > 0.5 * period {
+        e - period
+    } else if e < -0.5 * period {
+        e + period
+    } else {
+        e
+    }
 }

@@ -28,22 +28,53 @@ pub use spec::{Classes, Cross};
 /// over the first axis: an independent check of a multi-class set.
 #[must_use]
 pub fn violations(s: &Scattered, m: &RMatrix) -> usize {
+    violations_wrapped(s, m, &[])
+}
+
+/// [`violations`] with the axes of `periods` periodic (each an axis and its period): a
+/// pair's distance is its nearest images'. The radii must be under half of every period.
+#[must_use]
+pub fn violations_wrapped(s: &Scattered, m: &RMatrix, periods: &[(usize, f64)]) -> usize {
     let dim = s.set.dim;
     let n = s.class.len();
     let coords = &s.set.coords;
-    let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by(|&a, &b| coords[a * dim].total_cmp(&coords[b * dim]));
     let far = (0..m.classes()).map(|c| m.reach(c)).fold(0.0, f64::max);
+    let period = |k: usize| periods.iter().find(|p| p.0 == k).map(|p| p.1);
+    // Each sample at its first coordinate, and where the first axis wraps, those within
+    // `far` of its lowest value again one period on: a pair across the seam meets there.
+    let lowest = (0..n)
+        .map(|i| coords[i * dim])
+        .fold(f64::INFINITY, f64::min);
+    let mut order: Vec<(f64, usize, bool)> = (0..n).map(|i| (coords[i * dim], i, false)).collect();
+    if let Some(l) = period(0) {
+        order.extend(
+            (0..n)
+                .filter(|&i| coords[i * dim] < lowest + far)
+                .map(|i| (coords[i * dim] + l, i, true)),
+        );
+    }
+    order.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut bad = 0;
-    for (w, &a) in order.iter().enumerate() {
-        for &b in &order[w + 1..] {
-            if coords[b * dim] - coords[a * dim] >= far {
+    for (w, &(xa, a, again_a)) in order.iter().enumerate() {
+        for &(xb, b, again_b) in &order[w + 1..] {
+            if xb - xa >= far {
                 break;
+            }
+            // Two copies met once already, as themselves.
+            if a == b || (again_a && again_b) {
+                continue;
             }
             let r = m.get(s.class[a] as usize, s.class[b] as usize) * s.scale[a].max(s.scale[b]);
             let d2: f64 = (0..dim)
                 .map(|k| {
-                    let e = coords[a * dim + k] - coords[b * dim + k];
+                    let mut e = coords[a * dim + k] - coords[b * dim + k];
+                    if let Some(l) = period(k) {
+                        if e > 0.5 * l {
+                            e -= l;
+                        } else if e < -0.5 * l {
+                            e += l;
+                        }
+                    }
                     e * e
                 })
                 .sum();

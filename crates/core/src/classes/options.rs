@@ -36,6 +36,9 @@ pub struct Scatter {
     pub window: Option<Vec<(f64, f64)>>,
     /// Threads (0: every core); the set does not depend on it.
     pub threads: usize,
+    /// The periodic axes (toroidal: a sample near one face keeps its radii from those near
+    /// the other), each under twice every radius wide; none by default.
+    pub periodic: Vec<usize>,
 }
 
 impl core::fmt::Debug for Scatter {
@@ -50,6 +53,7 @@ impl core::fmt::Debug for Scatter {
             .field("inside", &self.inside.is_some())
             .field("window", &self.window)
             .field("threads", &self.threads)
+            .field("periodic", &self.periodic)
             .finish()
     }
 }
@@ -75,6 +79,7 @@ impl Scatter {
             inside: None,
             window: None,
             threads: 0,
+            periodic: Vec::new(),
         }
     }
 
@@ -89,6 +94,13 @@ impl Scatter {
     #[must_use]
     pub fn with_field(mut self, field: ScaleField, min: f64) -> Self {
         self.field = Some((field, min));
+        self
+    }
+
+    /// With these axes periodic.
+    #[must_use]
+    pub fn with_periodic(mut self, axes: Vec<usize>) -> Self {
+        self.periodic = axes;
         self
     }
 

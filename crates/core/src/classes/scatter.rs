@@ -81,16 +81,43 @@ pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
             format!("needs one (min, max) an axis ({dim}), got {window:?}"),
         ));
     }
-    let grid = Grid::new(bounds, h, m.min() * s_min, window, tile_side(reach))?;
+    let wrap = wrapped_axes(bounds, opts)?;
+    let any_wrap = wrap.iter().any(|&w| w);
+    // By a seam the blocks reach sqrt(dim) cells more (the seam's last cell may be short),
+    // and the tiles are at least as wide.
+    let wide_of = |c: usize| reach_of(c) + (dim as f64).sqrt();
+    let tile_reach = if any_wrap {
+        (0..n)
+            .map(|c| wide_of(c).ceil() as usize)
+            .max()
+            .unwrap_or(1)
+    } else {
+        reach
+    };
+    let grid = Grid::new(
+        bounds,
+        h,
+        m.min() * s_min,
+        window,
+        tile_side(tile_reach),
+        &wrap,
+    )?;
     let blocks: Vec<Block> = (0..n)
         .map(|c| Block::new(dim, reach_of(c), &grid.counts))
         .collect();
+    let wide: Vec<Block> = if any_wrap {
+        (0..n)
+            .map(|c| Block::new(dim, wide_of(c), &grid.counts))
+            .collect()
+    } else {
+        Vec::new()
+    };
     let group = groups(m);
     // The least radius from each class to any: the cells within it of a sample are dead.
     let nearest: Vec<f64> = (0..n)
         .map(|c| (0..n).map(|j| m.get(c, j)).fold(f64::INFINITY, f64::min))
         .collect();
-    let tiles = Tiles::new(&grid, reach);
+    let tiles = Tiles::new(&grid, tile_reach);
     let whole = grid.whole();
     let shared = Shared {
         grid,
@@ -99,6 +126,7 @@ pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
         group,
         nearest,
         blocks,
+        wide,
         s_min,
         whole,
     };
@@ -107,6 +135,45 @@ pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
         t => t,
     };
     Ok(decide::run(&shared, &tiles, threads))
+}
+
+/// Which axes wrap (`opts.periodic`), each checked: on the box, not with a window, and
+/// more than twice as wide as every radius (one image of a sample at most within a radius).
+fn wrapped_axes(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Vec<bool>> {
+    let dim = bounds.len();
+    let mut wrap = vec![false; dim];
+    if opts.periodic.is_empty() {
+        return Ok(wrap);
+    }
+    if opts.window.is_some() {
+        return Err(Error::parameter_error(
+            "periodic",
+            "a window of a periodic run is not supported",
+        ));
+    }
+    let widest = (0..opts.matrix.classes())
+        .map(|c| opts.matrix.reach(c))
+        .fold(0.0, f64::max);
+    for &k in &opts.periodic {
+        let Some(&(a, b)) = bounds.get(k) else {
+            return Err(Error::parameter_error(
+                "periodic",
+                format!("axis {k} is past the {dim} axes"),
+            ));
+        };
+        if !(2.0 * widest < b - a) {
+            return Err(Error::parameter_error(
+                "periodic",
+                format!(
+                    "axis {k} is {} wide, which must exceed twice the largest radius between \
+                     classes ({widest})",
+                    b - a
+                ),
+            ));
+        }
+        wrap[k] = true;
+    }
+    Ok(wrap)
 }
 
 /// Wei's priority groups: the sparser classes first, one radius one group.

@@ -5,6 +5,20 @@ fn unit_box(dim: usize) -> Vec<(f64, f64)> {
     vec![(0.0, 1.0); dim]
 }
 
+/// The sets of `base` over `bounds` on 1, 2 and 3 threads.
+fn on_threads(bounds: &[(f64, f64)], base: &Scatter) -> Vec<Scattered> {
+    [1, 2, 3]
+        .iter()
+        .map(|&t| {
+            let opts = Scatter {
+                threads: t,
+                ..base.clone()
+            };
+            scatter(bounds, &opts).unwrap()
+        })
+        .collect()
+}
+
 #[test]
 fn wei_rules_give_his_matrices() {
     let r = [0.04, 0.02, 0.02];
@@ -191,18 +205,60 @@ fn threads_change_nothing() {
         let base = Scatter::new(m.clone())
             .with_seed(7)
             .with_field(one.clone(), 0.6);
-        let sets: Vec<Scattered> = [1, 2, 3]
-            .iter()
-            .map(|&t| {
-                let opts = Scatter {
-                    threads: t,
-                    ..base.clone()
-                };
-                scatter(&unit_box(dim), &opts).unwrap()
-            })
-            .collect();
+        let sets = on_threads(&unit_box(dim), &base);
         assert_eq!(sets[0], sets[1], "{dim}D, 2 threads");
         assert_eq!(sets[0], sets[2], "{dim}D, 3 threads");
         assert_eq!(violations(&sets[0], &m), 0);
     }
+}
+
+/// Periodic axes: every pair keeps its radius across the seams too (the run without them
+/// does not), on boxes whose tiles an axis are odd or even in number and whose last cell is
+/// cut short, the same bytes on 1, 2 and 3 threads; a period under twice a radius is
+/// refused by name.
+#[test]
+fn periodic_axes_keep_every_radius_across_the_seam() {
+    let radii = [0.009, 0.006, 0.003];
+    let m = RMatrix::from_rule(2, &radii, ClassRule::Optimal).unwrap();
+    // 0.8 / h = 377.1 cells (23 tiles of 16, the last 25 wide) by 471.4 (29 tiles).
+    let bounds = [(0.0, 0.8), (0.1, 1.1)];
+    let periods = [(0, 0.8), (1, 1.0)];
+    let plain = scatter(&bounds, &Scatter::new(m.clone()).with_seed(2)).unwrap();
+    assert!(
+        violations_wrapped(&plain, &m, &periods) > 0,
+        "the seams need their test"
+    );
+    let base = Scatter::new(m.clone())
+        .with_seed(2)
+        .with_periodic(vec![0, 1]);
+    let sets = on_threads(&bounds, &base);
+    assert_eq!(sets[0], sets[1], "2 threads");
+    assert_eq!(sets[0], sets[2], "3 threads");
+    assert_eq!(violations_wrapped(&sets[0], &m, &periods), 0);
+    assert!(sets[0].set.len() > 20_000, "{}", sets[0].set.len());
+    // The seams are as dense as the middle: the strips within 0.02 of a face and around
+    // the centre line hold nearly the same count.
+    let strip = |lo: f64, hi: f64| {
+        sets[0]
+            .set
+            .iter()
+            .filter(|p| p[0] >= lo && p[0] < hi)
+            .count()
+    };
+    let (edge, middle) = (strip(0.0, 0.02) + strip(0.78, 0.8), strip(0.38, 0.42));
+    assert!(
+        (edge as f64 - middle as f64).abs() < 0.08 * middle as f64,
+        "{edge} at the seam, {middle} in the middle"
+    );
+    // 3D, one axis periodic; a period under twice the widest radius.
+    let m3 = RMatrix::from_rule(3, &[0.08, 0.05], ClassRule::Optimal).unwrap();
+    let s3 = scatter(
+        &unit_box(3),
+        &Scatter::new(m3.clone()).with_seed(4).with_periodic(vec![2]),
+    )
+    .unwrap();
+    assert_eq!(violations_wrapped(&s3, &m3, &[(2, 1.0)]), 0);
+    let narrow = [(0.0, 1.0), (0.0, 0.15), (0.0, 1.0)];
+    let err = scatter(&narrow, &Scatter::new(m3).with_periodic(vec![1])).unwrap_err();
+    assert_eq!(err.parameter(), Some("periodic"));
 }

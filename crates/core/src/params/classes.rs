@@ -3,9 +3,13 @@
 
 use super::{Params, ShapeKind};
 use crate::classes::{
-    Classes, Inside, RMatrix, ScaleField, Scatter, Scattered, scatter, scatter_counts,
+    ClassRule, Classes, Cross, Inside, RMatrix, ScaleField, Scatter, Scattered, scatter,
+    scatter_counts,
 };
+use crate::spacing::Spacing;
 use poisson_geom::error::{Error, Result};
+use poisson_geom::field::Density;
+use std::borrow::Cow;
 use std::sync::Arc;
 
 impl Params {
@@ -33,26 +37,110 @@ impl Params {
         self.classes.as_deref()
     }
 
-    /// The multi-class set of these parameters, and the matrix of radii it keeps (under
-    /// counts, the one the search found): on the box, ball or polygon of the description,
-    /// with each class's density, its count, the seed.
+    /// These parameters made locally stable (`stable`), or not: one class by the
+    /// multi-class sampler ([`Params::scatter`]), so that a sample's existence depends only
+    /// on the input within a few radii of it (an edit of the density or the domain changes
+    /// the set only near the edit). It takes the spacing's radius, density and count; the
+    /// algorithm and `k` are unused. It costs speed against the default algorithm, not
+    /// exactness.
     ///
-    /// # Errors
-    /// [`Params::validate`]'s; [`Error::Parameter`] naming `classes` (none asked for),
-    /// `periodic` (not with classes), and the scatter's and the count search's errors.
-    pub fn scatter(&self) -> Result<(Scattered, RMatrix)> {
-        self.validate()?;
-        let Some(classes) = self.classes() else {
+    /// ```
+    /// use poisson_core::{Params, Spacing};
+    /// let p = Params::new(2, Spacing::Radius(0.03)).with_seed(4).with_stable(true);
+    /// let (set, matrix) = p.scatter().unwrap();
+    /// assert!(set.class.iter().all(|&c| c == 0));
+    /// assert_eq!(poisson_core::classes::violations(&set, &matrix), 0);
+    /// ```
+    #[must_use]
+    pub fn with_stable(mut self, stable: bool) -> Self {
+        self.stable = stable;
+        self
+    }
+
+    /// The classes a run scatters: those asked for, or under [`Params::with_stable`] the one
+    /// class of the spacing.
+    fn scattered_classes(&self) -> Result<Cow<'_, Classes>> {
+        if let Some(c) = self.classes() {
+            return Ok(Cow::Borrowed(c));
+        }
+        if !self.stable {
             return Err(Error::parameter_error(
                 "classes",
-                "none were asked for (Params::with_classes)",
+                "none were asked for (Params::with_classes or Params::with_stable)",
             ));
-        };
-        if !self.periodic.is_empty() {
+        }
+        if self.progressive {
             return Err(Error::parameter_error(
-                "periodic",
-                "periodic axes are not supported with classes yet",
+                "stable",
+                "a stable set has no progressive order (drop one of them)",
             ));
+        }
+        let unsupported = |what: &str| {
+            Error::parameter_error(
+                "stable",
+                format!("takes one radius, a density or a count, not {what}"),
+            )
+        };
+        let (count, form) = match &self.spacing {
+            Spacing::Count(n) => (Some(*n), None),
+            Spacing::CountOf(n, form) => (Some(*n), Some(&**form)),
+            form => (None, Some(form)),
+        };
+        let (radius, density) = match form {
+            // A count's radius is searched: any first radius serves.
+            None => (1.0, None),
+            Some(Spacing::Radius(r)) => (*r, None),
+            Some(Spacing::Field(d)) => {
+                let top = d.map.r_min.max(d.map.r_max);
+                let mut map = d.map;
+                map.r_min /= top;
+                map.r_max /= top;
+                let scaled = Density {
+                    source: d.source.clone(),
+                    map,
+                };
+                (top, Some(scaled))
+            }
+            Some(Spacing::AxisRadii(_)) => return Err(unsupported("per-axis radii")),
+            Some(_) => return Err(unsupported("vertex radii")),
+        };
+        let mut classes = Classes::new(vec![radius], Cross::Rule(ClassRule::Uniform))?;
+        if let Some(d) = density {
+            classes = classes.with_densities(vec![Some(d)])?;
+        }
+        if let Some(n) = count {
+            classes = classes.with_counts(vec![n])?;
+        }
+        Ok(Cow::Owned(classes))
+    }
+
+    /// The multi-class set of these parameters, and the matrix of radii it keeps (under
+    /// counts, the one the search found): on the box, ball or polygon of the description,
+    /// with each class's density, its count, the seed; under [`Params::with_stable`], the
+    /// one class of the spacing.
+    ///
+    /// # Errors
+    /// [`Params::validate`]'s; [`Error::Parameter`] naming `classes` (neither classes nor a
+    /// stable set asked for), `stable` (a spacing or order it does not take) and `initial`
+    /// (not yet with classes); [`Error::PeriodicNeedsBox`]; the scatter's (a period under
+    /// twice a radius) and the count search's errors.
+    pub fn scatter(&self) -> Result<(Scattered, RMatrix)> {
+        self.validate()?;
+        let classes = self.scattered_classes()?;
+        let classes = &*classes;
+        if self.initial.is_some() {
+            return Err(Error::parameter_error(
+                "initial",
+                "initial points are not supported with classes or a stable set yet",
+            ));
+        }
+        if !self.periodic.is_empty() && self.shape != ShapeKind::Box {
+            return Err(Error::PeriodicNeedsBox {
+                shape: match self.shape {
+                    ShapeKind::Ball => "ball",
+                    _ => "polygon",
+                },
+            });
         }
         let bounds = self.bounds();
         let (rounds, per_cell) = classes.rounds();
@@ -61,6 +149,7 @@ impl Params {
         base.rounds = rounds;
         base.per_cell = per_cell;
         base.threads = self.resources.threads;
+        base.periodic = self.periodic.clone();
         if self.shape != ShapeKind::Box {
             // The shape's errors (a polygon outside 2D, none given) before the run.
             self.shape_check()?;
@@ -193,5 +282,73 @@ mod tests {
         assert_eq!(bad.parameter(), Some("class_density"));
         let bad = classes().with_counts(vec![10, 0]).unwrap_err();
         assert_eq!(bad.parameter(), Some("class_count"));
+    }
+
+    /// A stable set is one exact class, of the count asked for; under a density picture
+    /// edited in a disc of 5% of the box, the samples farther than 4 r_max from the disc
+    /// stay (at least 99% of them bit for bit); the spacings and orders it does not take are
+    /// refused by name.
+    #[test]
+    fn a_stable_set_is_exact_counted_and_local() {
+        use poisson_geom::field::{Density, DensitySource, Luma, RadiusMap};
+        let plain = Params::new(2, Spacing::Radius(0.02))
+            .with_seed(3)
+            .with_stable(true);
+        let (s, m) = plain.scatter().unwrap();
+        assert!(s.set.len() > 1000 && s.class.iter().all(|&c| c == 0));
+        assert_eq!((violations(&s, &m), m.min()), (0, 0.02));
+        let counted = Params::new(2, Spacing::Count(1500)).with_stable(true);
+        assert_eq!(counted.scatter().unwrap().0.set.len(), 1500);
+        let disc = libm::sqrt(0.05 / std::f64::consts::PI);
+        let picture = |edited: bool| {
+            let values = (0..64 * 64)
+                .map(|i| {
+                    let (x, y) = ((i % 64) as f64 + 0.5, (i / 64) as f64 + 0.5);
+                    let inside = libm::hypot(x / 64.0 - 0.5, y / 64.0 - 0.5) < disc;
+                    if edited && inside { 0.0 } else { 0.6 }
+                })
+                .collect();
+            Density {
+                source: DensitySource::Image(Arc::new(Luma::new(64, 64, values).unwrap())),
+                map: RadiusMap::new(0.006, 0.012),
+            }
+        };
+        let run = |edited: bool| {
+            Params::new(2, Spacing::Field(picture(edited)))
+                .with_seed(8)
+                .with_stable(true)
+                .scatter()
+                .unwrap()
+        };
+        let ((a, ma), (b, mb)) = (run(false), run(true));
+        assert_eq!((violations(&a, &ma), violations(&b, &mb)), (0, 0));
+        let far = |s: &crate::classes::Scattered| -> std::collections::BTreeSet<(u64, u64)> {
+            s.set
+                .coords
+                .chunks_exact(2)
+                .filter(|p| libm::hypot(p[0] - 0.5, p[1] - 0.5) > disc + 4.0 * 0.012)
+                .map(|p| (p[0].to_bits(), p[1].to_bits()))
+                .collect()
+        };
+        let (fa, fb) = (far(&a), far(&b));
+        let same = fa.intersection(&fb).count() as f64 / fa.len() as f64;
+        assert!(same >= 0.99 && fa.len() > 1000, "{same} of {}", fa.len());
+        assert!(b.set.len() > a.set.len(), "the edit made the disc denser");
+        for bad in [
+            Params::new(2, Spacing::AxisRadii(vec![0.02, 0.03])).with_stable(true),
+            Params::new(2, Spacing::Radius(0.02))
+                .with_progressive(true)
+                .with_stable(true),
+        ] {
+            assert_eq!(bad.scatter().unwrap_err().parameter(), Some("stable"));
+        }
+        let init = poisson_geom::pointset::PointSet {
+            dim: 2,
+            coords: vec![0.5, 0.5],
+        };
+        let bad = Params::new(2, Spacing::Radius(0.02))
+            .with_initial(Some(init))
+            .with_stable(true);
+        assert_eq!(bad.scatter().unwrap_err().parameter(), Some("initial"));
     }
 }

@@ -55,6 +55,8 @@ pub struct Params {
     polygon: Option<Arc<Polygon>>,
     /// Several classes at once ([`Params::with_classes`]); the spacing is then unused.
     classes: Option<Arc<Classes>>,
+    /// A locally stable one-class set ([`Params::with_stable`]).
+    stable: bool,
 }
 
 impl Default for Params {
@@ -92,6 +94,7 @@ impl Params {
             initial: None,
             polygon: None,
             classes: None,
+            stable: false,
         }
     }
 

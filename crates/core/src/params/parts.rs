@@ -120,6 +120,12 @@ impl Params {
     pub fn polygon(&self) -> Option<&Arc<Polygon>> {
         self.polygon.as_ref()
     }
+
+    /// Whether the set is made locally stable ([`Params::with_stable`]).
+    #[must_use]
+    pub fn stable(&self) -> bool {
+        self.stable
+    }
 }
 
 /// `with_NAME(value)`: the description with one part changed (a builder a part).

@@ -64,6 +64,7 @@ def generate(
     class_count: Optional[Sequence[int]] = None,
     class_density: Optional[Sequence[Any]] = None,
     class_density_min: float = 0.5,
+    stable: bool = False,
 ) -> Any:
     """A Poisson-disk set: no two points closer than ``radius``.
 
@@ -157,6 +158,11 @@ def generate(
         the class's radii scaled from ``class_density_min`` (value 0) to 1 (value 1).
     class_density_min : float
         The scale of a class's radii where its density is 0, in (0, 1].
+    stable : bool
+        A locally stable set (the CLI's ``--stable``): a point's existence depends only on
+        the input within a few radii of it, so an edit of the density, the polygon or the
+        bounds changes the points only near the edit. Takes ``radius``, ``density`` and
+        ``count``; slower than the default algorithm, and exact.
 
     Returns
     -------
@@ -164,6 +170,9 @@ def generate(
         ``(n, dim)`` float64, in the order the samples were accepted (relaxed with gbn);
         with ``classes``, a pair: the points and an ``(n,)`` uint32 array of their classes.
     """
+    if stable and (classes is not None or algorithm is not None):
+        raise ValueError("stable is its own sampler: not with "
+                         f"{'classes' if classes is not None else 'algorithm'}")
     if classes is not None:
         given = [name for name, v in [("radius", radius), ("count", count),
                                       ("density", density), ("initial", initial),
@@ -227,7 +236,7 @@ def generate(
         dim, radius=radius, count=count, k=k, seed=seed, shape=shape, bounds=bounds,
         periodic=periodic, algorithm=algorithm, progressive=progressive, threads=threads,
         tile_size=tile_size, density=density, rmin=rmin, rmax=rmax, gamma=gamma, invert=invert,
-        polygon=polygon, initial=initial,
+        polygon=polygon, initial=initial, stable=stable,
     )
     if not isinstance(device, str):
         raise ValueError(f"device must be \"cpu\" or \"gpu\", got {device!r}")
@@ -288,7 +297,7 @@ def stats(
     --classes --json`` instead: ``count``, ``dim``, ``classes``, ``counts``, ``window``,
     ``pairs`` (for each ``i <= j``: ``min_distance``, and with ``class_radii`` and
     ``class_rule`` as ``generate``'s ``classes`` and ``class_rule``, ``radius`` and
-    ``violations``) and ``violations``.
+    ``violations``) and ``violations``; with ``periodic``, on the torus of ``bounds``.
     """
     a = _args.points(points)
     if classes is not None:
@@ -296,7 +305,9 @@ def stats(
         c = None
         if class_radii is not None:
             c, _ = _classes.spec(class_radii, a.shape[1], [(0.0, 1.0)] * a.shape[1], class_rule)
-        got: Dict[str, Any] = _core.class_stats(a, ids, c)
+        box = _args.bounds(bounds, a.shape[1]) or [(0.0, 1.0)] * a.shape[1]
+        torus = list(enumerate(box)) if periodic else []
+        got: Dict[str, Any] = _core.class_stats(a, ids, c, torus)
         return got
     probes = _args.whole(probes, "probes")
     if radius is None and density is None:

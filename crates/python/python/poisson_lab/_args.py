@@ -70,6 +70,7 @@ class RunSpec(TypedDict):
     seed: int
     algorithm: Optional[str]
     progressive: bool
+    stable: bool
     threads: int
     tile_size: Optional[int]
     domain: DomainSpec
@@ -335,6 +336,7 @@ def spec(
     periodic_: Periodic = False,
     algorithm: Optional[str] = None,
     progressive: bool = False,
+    stable: bool = False,
     threads: Optional[int] = None,
     tile_size: Optional[int] = None,
     density_: Optional[DensityArg] = None,
@@ -378,6 +380,7 @@ def spec(
         "seed": seed(seed_),
         "algorithm": algorithm,
         "progressive": bool(progressive),
+        "stable": bool(stable),
         "threads": 0 if threads is None else threads,
         "tile_size": tile_size,
         "domain": {"shape": shape, "bounds": b, "periodic": periodic(periodic_, dim),

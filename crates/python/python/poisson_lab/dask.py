@@ -175,6 +175,7 @@ def generate(
     class_count: Optional[Sequence[int]] = None,
     class_density: Optional[Sequence[Any]] = None,
     class_density_min: float = 0.5,
+    stable: bool = False,
 ) -> dd.DataFrame:
     """``poisson_lab.generate`` as a Dask DataFrame: columns ``x0..x{dim-1}``, one partition
     per row of tiles (along the last axis), indexed by that row, with known divisions. It
@@ -202,7 +203,11 @@ def generate(
     ``class_density_min``, as ``poisson_lab.generate``), one task makes the multi-class set
     and the frame gains a ``class`` column (uint32): the points and classes
     ``poisson_lab.generate`` returns, on any scheduler.
+
+    With ``stable`` (``poisson_lab.generate``'s locally stable set), one task.
     """
+    if stable and classes is not None:
+        raise ValueError("stable is its own sampler: not with classes")
     if classes is not None:
         options = dict(classes=classes, class_rule=class_rule, class_count=class_count,
                        class_density=class_density, class_density_min=class_density_min,
@@ -225,7 +230,7 @@ def generate(
         dim, radius=radius, count=count, k=k, seed=seed, shape=shape, bounds=bounds,
         periodic=periodic, algorithm=algorithm, progressive=False, threads=1,
         tile_size=tile_size, density=density, rmin=rmin, rmax=rmax, gamma=gamma, invert=invert,
-        polygon=polygon, initial=initial,
+        polygon=polygon, initial=initial, stable=stable,
     )
     window = _args.whole(rows_in_flight, "rows_in_flight", 1)
     plan = Plan(spec, picture, start)
