@@ -22,9 +22,14 @@ fn on_threads(name: &str, args: &[&str]) -> Vec<Vec<u8>> {
             let out = tmp(&format!("{name}-{threads}.csv"));
             let mut full = vec!["generate"];
             full.extend(args);
-            full.extend(["--threads", threads, "--out", out.to_str().unwrap()]);
+            full.extend([
+                "--threads",
+                threads,
+                "--out",
+                out.to_str().expect("a UTF-8 path"),
+            ]);
             ok(&full);
-            std::fs::read(&out).unwrap()
+            std::fs::read(&out).expect("the output file")
         })
         .collect()
 }
@@ -289,4 +294,47 @@ fn a_stable_set_is_plain_exact_and_counted() {
         counted.to_str().unwrap(),
     ]);
     assert_eq!(text(&std::fs::read(&counted).unwrap()).lines().count(), 701);
+}
+
+/// `--initial FILE` with `--classes`: the file's class column gives each point's class; the
+/// points lead the output, count in their class's count, and every r_ij holds; a file
+/// without classes is refused by `--initial`.
+#[test]
+fn placed_points_of_each_class_lead_the_set() {
+    let start = tmp("classes-initial.csv");
+    std::fs::write(&start, "x0,x1,class\n0.5,0.5,0\n0.25,0.75,2\n").unwrap();
+    let out = tmp("classes-initial-out.csv");
+    let o = out.to_str().unwrap();
+    let args = [
+        "generate",
+        "--classes",
+        RADII,
+        "--class-count",
+        "40,80,160",
+        "--initial",
+        start.to_str().unwrap(),
+        "--out",
+        o,
+    ];
+    ok(&args);
+    let body = text(&std::fs::read(&out).unwrap());
+    let rows: Vec<&str> = body.lines().collect();
+    assert_eq!(&rows[1..3], &["0.5,0.5,0", "0.25,0.75,2"]);
+    for (c, want) in [(0, 40), (1, 80), (2, 160)] {
+        let got = rows[1..]
+            .iter()
+            .filter(|l| l.ends_with(&format!(",{c}")))
+            .count();
+        assert_eq!(got, want, "class {c}");
+    }
+    let st = ok(&["stats", o, "--classes", RADII, "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&st.stdout).unwrap();
+    assert_eq!(v["violations"], 0);
+    let plain = tmp("classes-initial-plain.csv");
+    std::fs::write(&plain, "x0,x1\n0.5,0.25\n").unwrap();
+    let mut bad = args;
+    bad[6] = plain.to_str().unwrap();
+    let failed = tmp("classes-initial-bad.csv");
+    bad[8] = failed.to_str().unwrap();
+    fails_cleanly(&bad, "--initial", &failed);
 }

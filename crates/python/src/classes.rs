@@ -5,7 +5,7 @@ use crate::bridge::{array, cancellable, value_error};
 use crate::measures::to_python;
 use crate::sample::{Spec, described};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
-use poisson_core::classes::{ClassRule, Classes, Cross, RMatrix};
+use poisson_core::classes::{ClassRule, Classes, Cross, Placed, RMatrix};
 use poisson_core::field::{Density, DensitySource, Luma, RadiusMap};
 use poisson_core::{PointSet, Spacing};
 use poisson_run::{Device, Run};
@@ -95,14 +95,22 @@ type Labelled<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<u32>>);
 
 /// A multi-class set and each sample's class; see `poisson_lab.generate(classes=...)`.
 #[pyfunction]
-#[pyo3(signature = (spec, classes_spec, pictures))]
+#[pyo3(signature = (spec, classes_spec, pictures, initial))]
 pub(crate) fn scatter<'py>(
     py: Python<'py>,
     spec: Spec,
     classes_spec: ClassSpec,
     pictures: Vec<Option<PyReadonlyArray2<'py, f64>>>,
+    initial: Option<(PyReadonlyArray2<'py, f64>, PyReadonlyArray1<'py, u32>)>,
 ) -> PyResult<Labelled<'py>> {
-    let c = classes(&classes_spec, spec.dim, &pictures)?;
+    let mut c = classes(&classes_spec, spec.dim, &pictures)?;
+    if let Some((points, ids)) = initial {
+        let placed = Placed {
+            set: crate::sample::points(&points)?,
+            class: ids.as_array().iter().copied().collect(),
+        };
+        c = c.with_initial(placed).map_err(value_error)?;
+    }
     let least = c.radii().iter().copied().fold(f64::INFINITY, f64::min);
     let p = described(&spec, Spacing::Radius(least), None)?.with_classes(c);
     let run = Run::new(&p, &Device::Cpu).map_err(|e| value_error(e.into_core()))?;

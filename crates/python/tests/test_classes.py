@@ -91,3 +91,16 @@ def test_a_stable_set_matches_the_cli_and_dask(cli_exe):
     from poisson_lab import dask as pld
     got = pld.generate(2, 0.01, stable=True, seed=4).compute()
     assert np.array_equal(got[["x0", "x1"]].to_numpy(), points)
+
+
+def test_placed_points_of_each_class_lead_the_set():
+    start = np.array([[0.5, 0.5], [0.25, 0.75]])
+    points, classes = pl.generate(2, classes=RADII, class_count=[40, 80, 160],
+                                  initial=(start, [0, 2]))
+    assert np.array_equal(points[:2], start) and list(classes[:2]) == [0, 2]
+    assert list(np.bincount(classes)) == [40, 80, 160]
+    assert pl.stats(points, classes=classes, class_radii=RADII)["violations"] == 0
+    with pytest.raises(ValueError, match="initial"):
+        pl.generate(2, classes=RADII, initial=start)
+    stable = pl.generate(2, 0.02, stable=True, initial=start)
+    assert np.array_equal(stable[:2], start)

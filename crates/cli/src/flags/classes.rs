@@ -2,7 +2,7 @@
 //! FILE.csv] [--class-density IMG,...] [--class-count N0,N1,...]`, declared and converted.
 
 use super::density::picture_file;
-use super::names::message;
+use super::names::{INITIAL, message};
 use anyhow::{Result, anyhow};
 use clap::Args;
 use poisson_core::classes::{ClassRule, Classes, Cross, RMatrix};
@@ -175,4 +175,23 @@ fn matrix_file(path: &str) -> Result<RMatrix> {
                 .trim_start_matches([':', ' '])
         )
     })
+}
+
+/// The points of `--initial FILE` with `--classes`: the file's class column (CSV, JSON, or a
+/// `.npy` whose last column it is) gives each point's class.
+///
+/// # Errors
+/// An unreadable file, or one without a class column, naming `--initial`.
+pub fn read_placed(file: &str) -> Result<poisson_core::classes::Placed> {
+    let bytes = std::fs::read(file).map_err(|e| anyhow!("{INITIAL} {file:?}: cannot read: {e}"))?;
+    let format = poisson_io::Format::from_path(file);
+    let (set, class) =
+        poisson_io::read_classed(&bytes, format).map_err(|e| anyhow!("{INITIAL} {file:?}: {e}"))?;
+    let (set, class) = match class {
+        Some(c) => (set, c),
+        None => poisson_io::split_class_column(&set).map_err(|e| {
+            anyhow!("{INITIAL} {file:?}: with --classes each point needs its class: {e}")
+        })?,
+    };
+    Ok(poisson_core::classes::Placed { set, class })
 }

@@ -89,8 +89,17 @@ pub fn sample_params(a: &SampleArgs) -> anyhow::Result<Params> {
         None => spacing(a, a.dim)?,
     };
     let initial = match &a.start.initial {
+        // With classes, the file's class column gives each point's class.
+        Some(_) if classes.is_some() => None,
         Some(file) => Some(read_points("--initial", file)?),
         None => None,
+    };
+    let classes = match (classes, &a.start.initial) {
+        (Some(c), Some(file)) => Some(
+            c.with_initial(super::classes::read_placed(file)?)
+                .map_err(|e| anyhow!(super::names::message(&e)))?,
+        ),
+        (c, _) => c,
     };
     let (shape, polygon) = polygon_shape(a.shape, a.polygon.as_deref(), a.dim)?;
     let mut p = Params::new(a.dim, spacing);

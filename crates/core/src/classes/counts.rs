@@ -42,6 +42,17 @@ pub fn scatter_counts(
     let dim = bounds.len();
     let n = classes.len();
     let d = dim as f64;
+    if let Some(init) = &base.initial {
+        for (c, &want) in counts.iter().enumerate() {
+            let have = init.class.iter().filter(|&&k| k as usize == c).count();
+            if have > want {
+                return Err(Error::parameter_error(
+                    "class_count",
+                    format!("class {c} has {have} points placed already, over its count {want}"),
+                ));
+            }
+        }
+    }
     let one_matrix = matches!(classes.cross(), Cross::Matrix(_));
     // The first guess: each class as dense as a maximal set of its count alone
     // (N r^d / V near 0.65 in 2D), the whole matrix by its densest class.
@@ -106,11 +117,13 @@ pub fn scatter_counts(
             format!("no radii gave {counts:?} samples in {MAX_RUNS} runs"),
         ));
     };
-    Ok((thin(set, counts, base.seed), matrix))
+    let placed = base.initial.as_ref().map_or(0, |p| p.class.len());
+    Ok((thin(set, counts, base.seed, placed), matrix))
 }
 
-/// Keeps `counts[i]` samples of each class `i` of `set`: those whose hash is smallest.
-fn thin(set: Scattered, counts: &[usize], seed: u64) -> Scattered {
+/// Keeps `counts[i]` samples of each class `i` of `set`: its first `placed` (the points
+/// placed before the run), then those whose hash is smallest.
+fn thin(set: Scattered, counts: &[usize], seed: u64, placed: usize) -> Scattered {
     let dim = set.set.dim;
     let key = |k: usize| {
         set.set.coords[k * dim..(k + 1) * dim]
@@ -119,12 +132,12 @@ fn thin(set: Scattered, counts: &[usize], seed: u64) -> Scattered {
     };
     let mut keep = vec![false; set.class.len()];
     for (c, &want) in counts.iter().enumerate() {
-        let mut of: Vec<(u64, usize)> = (0..set.class.len())
+        let mut of: Vec<(bool, u64, usize)> = (0..set.class.len())
             .filter(|&k| set.class[k] as usize == c)
-            .map(|k| (key(k), k))
+            .map(|k| (k >= placed, key(k), k))
             .collect();
         of.sort_unstable();
-        for &(_, k) in of.iter().take(want) {
+        for &(_, _, k) in of.iter().take(want) {
             keep[k] = true;
         }
     }

@@ -10,7 +10,9 @@
 //! single thread makes. The only cells two threads may both write are empty cells of a tile
 //! between theirs, marked dead by both; a dead cell reads as an empty one in every test.
 
-use super::grid::{Block, DEAD, EMPTY, Grid, Kept, LOCAL, Tiles, bury, conflicts};
+use super::grid::{
+    Block, DEAD, EMPTY, Grid, Kept, LOCAL, PlacedCells, Tiles, bury, conflicts, near_placed,
+};
 use super::options::{Scatter, Scattered, mix, pick, unit};
 use poisson_geom::pointset::PointSet;
 use std::sync::atomic::Ordering::Relaxed;
@@ -28,6 +30,9 @@ pub(super) struct Shared<'a> {
     pub(super) s_min: f64,
     /// The grid is the whole box's ([`Grid::whole`]): a cell's hash index is its own.
     pub(super) whole: bool,
+    /// The points placed before the run, which lead the output, and their cells.
+    pub(super) first: Scattered,
+    pub(super) placed: PlacedCells,
 }
 
 /// One thread's buffers.
@@ -68,7 +73,15 @@ pub(super) fn empty(dim: usize) -> Scattered {
 /// one thread keeps them.
 pub(super) fn run(sh: &Shared<'_>, tiles: &Tiles, threads: usize) -> Scattered {
     let dim = sh.grid.dim;
-    let mut out = empty(dim);
+    let mut out = sh.first.clone();
+    // The cells wholly within a placed point's least radius can take no sample.
+    for (i, p) in out.set.iter().enumerate() {
+        let at: Vec<usize> = (0..dim)
+            .map(|k| (((p[k] - sh.grid.lo[k]) / sh.grid.h) as usize).min(sh.grid.counts[k] - 1))
+            .collect();
+        let radius = sh.nearest[out.class[i] as usize] * out.scale[i];
+        bury(&sh.grid, p, &at, radius);
+    }
     let mut workers: Vec<Worker> = (0..threads.max(1)).map(|_| Worker::new(dim)).collect();
     let seed = mix(sh.opts.seed);
     // The tiles of each colour in tile order, the colours in order (those no tile has left
@@ -205,6 +218,18 @@ impl Worker {
             (class, s),
             (&sh.blocks[class], sh.wide.get(class)),
         ) {
+            return;
+        }
+        if !sh.placed.0.is_empty()
+            && near_placed(
+                grid,
+                &sh.placed,
+                (kept, m),
+                (p, at),
+                (class, s),
+                sh.wide.get(class).unwrap_or(&sh.blocks[class]),
+            )
+        {
             return;
         }
         let index = self.local.class.len();

@@ -395,8 +395,20 @@ fn across_seam(
     (class, s): (usize, f64),
     wide: &Block,
 ) -> bool {
+    any_cell(grid, at, wide, |c| {
+        let q = grid.cell[c].load(Relaxed);
+        q < DEAD && {
+            let out = kept[usize::from(q & LOCAL != 0)];
+            too_near(grid, m, (p, class, s), out, (q & !LOCAL) as usize)
+        }
+    })
+}
+
+/// Whether `f` holds for a cell of `block` around cell `at`: its indices wrapped on the axes
+/// that wrap, those off the grid on the others left out.
+fn any_cell(grid: &Grid, at: &[usize], block: &Block, mut f: impl FnMut(usize) -> bool) -> bool {
     let dim = grid.dim;
-    'cells: for off in wide.offsets.chunks_exact(wide.dim) {
+    'cells: for off in block.offsets.chunks_exact(block.dim) {
         let mut c = 0usize;
         for k in (0..dim).rev() {
             let n = grid.counts[k] as i64;
@@ -408,24 +420,55 @@ fn across_seam(
             }
             c = c * grid.counts[k] + i as usize;
         }
-        let q = grid.cell[c].load(Relaxed);
-        if q >= DEAD {
-            continue;
-        }
-        let out = kept[usize::from(q & LOCAL != 0)];
-        let q = (q & !LOCAL) as usize;
-        let r = m.get(class, out.class[q] as usize) * s.max(out.scale[q]);
-        let d2: f64 = (0..dim)
-            .map(|k| {
-                let e = nearest_image(grid, k, p[k] - out.coords[q * dim + k]);
-                e * e
-            })
-            .sum();
-        if d2 < r * r {
+        if f(c) {
             return true;
         }
     }
     false
+}
+
+/// Whether sample `q` of `out` lies nearer to `p` (of `class` and scale `s`) than their
+/// radius, by nearest images where an axis wraps.
+fn too_near(
+    grid: &Grid,
+    m: &RMatrix,
+    (p, class, s): (&[f64], usize, f64),
+    out: Kept<'_>,
+    q: usize,
+) -> bool {
+    let dim = grid.dim;
+    let r = m.get(class, out.class[q] as usize) * s.max(out.scale[q]);
+    let d2: f64 = (0..dim)
+        .map(|k| {
+            let e = nearest_image(grid, k, p[k] - out.coords[q * dim + k]);
+            e * e
+        })
+        .sum();
+    d2 < r * r
+}
+
+/// The points placed before a run, by cell: each its cell's linear index and its index in
+/// the merged set (they lead it), sorted. A cell may hold several; none is in
+/// [`Grid::cell`], whose cells they lie in are dead.
+pub(super) struct PlacedCells(pub(super) Vec<(usize, u32)>);
+
+/// Whether a placed point (of the merged set `kept`) lies nearer to `p` (class `class`,
+/// scale `s`, in cell `at`) than their radius, over the cells of `block`.
+pub(super) fn near_placed(
+    grid: &Grid,
+    placed: &PlacedCells,
+    (kept, m): (Kept<'_>, &RMatrix),
+    (p, at): (&[f64], &[usize]),
+    (class, s): (usize, f64),
+    block: &Block,
+) -> bool {
+    any_cell(grid, at, block, |c| {
+        let from = placed.0.partition_point(|e| e.0 < c);
+        placed.0[from..]
+            .iter()
+            .take_while(|e| e.0 == c)
+            .any(|&(_, q)| too_near(grid, m, (p, class, s), kept, q as usize))
+    })
 }
 
 /// The difference `e` of two coordinates on axis `k`, of its nearest image where the axis

@@ -19,7 +19,7 @@ pub use grid::MAX_CELLS;
 pub use local::respliced;
 pub use matrix::{ClassRule, RMatrix};
 pub use options::{
-    DEFAULT_PER_CELL, DEFAULT_ROUNDS, Inside, MAX_CLASSES, ScaleField, Scatter, Scattered,
+    DEFAULT_PER_CELL, DEFAULT_ROUNDS, Inside, MAX_CLASSES, Placed, ScaleField, Scatter, Scattered,
 };
 pub use scatter::scatter;
 pub use spec::{Classes, Cross};

@@ -39,6 +39,18 @@ pub struct Scatter {
     /// The periodic axes (toroidal: a sample near one face keeps its radii from those near
     /// the other), each under twice every radius wide; none by default.
     pub periodic: Vec<usize>,
+    /// Points already placed, each of its class: first in the output, unchanged, and kept at
+    /// their radii from every new sample.
+    pub initial: Option<Arc<Placed>>,
+}
+
+/// Points already placed, each with its class.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Placed {
+    /// The points.
+    pub set: PointSet,
+    /// Each point's class.
+    pub class: Vec<u32>,
 }
 
 impl core::fmt::Debug for Scatter {
@@ -54,6 +66,7 @@ impl core::fmt::Debug for Scatter {
             .field("window", &self.window)
             .field("threads", &self.threads)
             .field("periodic", &self.periodic)
+            .field("initial", &self.initial.as_ref().map(|p| p.class.len()))
             .finish()
     }
 }
@@ -80,6 +93,7 @@ impl Scatter {
             window: None,
             threads: 0,
             periodic: Vec::new(),
+            initial: None,
         }
     }
 

@@ -20,7 +20,7 @@
 //! neighbours: its chance falls as `1/L!`).
 
 use super::decide::{self, Shared};
-use super::grid::{Block, Grid, Tiles, tile_side};
+use super::grid::{Block, Grid, PlacedCells, Tiles, tile_side};
 use super::matrix::RMatrix;
 use super::options::{MAX_CLASSES, Scatter, Scattered};
 use poisson_geom::error::{Error, Result};
@@ -34,16 +34,7 @@ use poisson_geom::error::{Error, Result};
 /// [`MAX_CELLS`](super::MAX_CELLS)).
 pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
     let dim = bounds.len();
-    if dim == 0
-        || bounds
-            .iter()
-            .any(|&(a, b)| !(a.is_finite() && b.is_finite() && a < b))
-    {
-        return Err(Error::parameter_error(
-            "bounds",
-            format!("need one finite (min, max) with min < max an axis, got {bounds:?}"),
-        ));
-    }
+    check_bounds(bounds)?;
     let m = &opts.matrix;
     let n = m.classes();
     if n > MAX_CLASSES {
@@ -119,6 +110,7 @@ pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
         .collect();
     let tiles = Tiles::new(&grid, tile_reach);
     let whole = grid.whole();
+    let (first, placed) = placed(&grid, opts, s_min)?;
     let shared = Shared {
         grid,
         opts,
@@ -129,12 +121,79 @@ pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
         wide,
         s_min,
         whole,
+        first,
+        placed,
     };
     let threads = match opts.threads {
         0 => std::thread::available_parallelism().map_or(1, usize::from),
         t => t,
     };
     Ok(decide::run(&shared, &tiles, threads))
+}
+
+/// At least one axis, each a finite `(min, max)` with `min < max`.
+fn check_bounds(bounds: &[(f64, f64)]) -> Result<()> {
+    if bounds.is_empty()
+        || bounds
+            .iter()
+            .any(|&(a, b)| !(a.is_finite() && b.is_finite() && a < b))
+    {
+        return Err(Error::parameter_error(
+            "bounds",
+            format!("need one finite (min, max) with min < max an axis, got {bounds:?}"),
+        ));
+    }
+    Ok(())
+}
+
+/// The points placed before the run (`opts.initial`), each checked (its class one of the
+/// matrix's, inside the box, the whole box's grid) and given its scale, and their cells.
+fn placed(grid: &Grid, opts: &Scatter, s_min: f64) -> Result<(Scattered, PlacedCells)> {
+    let dim = grid.dim;
+    let mut first = decide::empty(dim);
+    let Some(init) = &opts.initial else {
+        return Ok((first, PlacedCells(Vec::new())));
+    };
+    let bad = |why: String| Err(Error::parameter_error("initial", why));
+    if init.set.dim != dim || init.class.len() != init.set.len() {
+        return bad(format!(
+            "needs {dim} coordinates and one class a point, got {} coordinates, {} points \
+             and {} classes",
+            init.set.dim,
+            init.set.len(),
+            init.class.len()
+        ));
+    }
+    if !grid.whole() {
+        return bad("points already placed are not supported in a window".into());
+    }
+    let mut cells = Vec::with_capacity(init.class.len());
+    for (i, (p, &class)) in init.set.iter().zip(&init.class).enumerate() {
+        if class as usize >= opts.matrix.classes() {
+            return bad(format!(
+                "point {i} is of class {class}, but there are {} classes",
+                opts.matrix.classes()
+            ));
+        }
+        let mut c = 0usize;
+        for k in (0..dim).rev() {
+            if !(p[k] >= grid.lo[k] && p[k] < grid.hi[k]) {
+                return bad(format!("point {i}, {p:?}, lies outside the bounds"));
+            }
+            let at = (((p[k] - grid.lo[k]) / grid.h) as usize).min(grid.counts[k] - 1);
+            c = c * grid.counts[k] + at;
+        }
+        let s = opts
+            .field
+            .as_ref()
+            .map_or(1.0, |(f, _)| f(p, class as usize).clamp(s_min, 1.0));
+        first.set.coords.extend_from_slice(p);
+        first.class.push(class);
+        first.scale.push(s);
+        cells.push((c, i as u32));
+    }
+    cells.sort_unstable();
+    Ok((first, PlacedCells(cells)))
 }
 
 /// Which axes wrap (`opts.periodic`), each checked: on the box, not with a window, and

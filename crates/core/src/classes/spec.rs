@@ -3,9 +3,10 @@
 //! and a density per class.
 
 use super::matrix::{ClassRule, RMatrix};
-use super::options::{DEFAULT_PER_CELL, DEFAULT_ROUNDS, MAX_CLASSES};
+use super::options::{DEFAULT_PER_CELL, DEFAULT_ROUNDS, MAX_CLASSES, Placed};
 use poisson_geom::error::{Error, Result};
 use poisson_geom::field::Density;
+use std::sync::Arc;
 
 /// How the cross radii `r_ij` are given.
 #[derive(Debug, Clone, PartialEq)]
@@ -25,6 +26,7 @@ pub struct Classes {
     densities: Vec<Option<Density>>,
     rounds: usize,
     per_cell: usize,
+    initial: Option<Arc<Placed>>,
 }
 
 impl Classes {
@@ -80,6 +82,7 @@ impl Classes {
             densities: Vec::new(),
             rounds: DEFAULT_ROUNDS,
             per_cell: DEFAULT_PER_CELL,
+            initial: None,
         })
     }
 
@@ -200,6 +203,47 @@ impl Classes {
     #[must_use]
     pub fn densities(&self) -> &[Option<Density>] {
         &self.densities
+    }
+
+    /// Points already placed, each of its class: first in the output, unchanged, kept at
+    /// their radii from every new sample (their own close pairs are theirs), and counted in
+    /// their class's count.
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] naming `initial`: not one class a point, or a class past the
+    /// classes.
+    pub fn with_initial(mut self, placed: Placed) -> Result<Self> {
+        if placed.class.len() != placed.set.len() {
+            return Err(Error::parameter_error(
+                "initial",
+                format!(
+                    "needs one class a point: {} points, {} classes",
+                    placed.set.len(),
+                    placed.class.len()
+                ),
+            ));
+        }
+        if let Some(&c) = placed
+            .class
+            .iter()
+            .find(|&&c| c as usize >= self.radii.len())
+        {
+            return Err(Error::parameter_error(
+                "initial",
+                format!(
+                    "holds class {c}, but there are {} classes",
+                    self.radii.len()
+                ),
+            ));
+        }
+        self.initial = Some(Arc::new(placed));
+        Ok(self)
+    }
+
+    /// The points already placed, if any.
+    #[must_use]
+    pub fn initial(&self) -> Option<&Arc<Placed>> {
+        self.initial.as_ref()
     }
 
     /// Rounds of candidates and candidates an empty cell a round.

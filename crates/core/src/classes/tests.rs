@@ -1,4 +1,5 @@
 use super::*;
+use poisson_geom::pointset::PointSet;
 use std::sync::Arc;
 
 fn unit_box(dim: usize) -> Vec<(f64, f64)> {
@@ -261,4 +262,78 @@ fn periodic_axes_keep_every_radius_across_the_seam() {
     let narrow = [(0.0, 1.0), (0.0, 0.15), (0.0, 1.0)];
     let err = scatter(&narrow, &Scatter::new(m3).with_periodic(vec![1])).unwrap_err();
     assert_eq!(err.parameter(), Some("periodic"));
+}
+
+/// Points already placed, several to a cell and of any class: first in the output,
+/// unchanged, every new sample at its radius from each (on a periodic box too, across the
+/// seam), counted in their class's count, the same bytes on 1, 2 and 3 threads; a point
+/// outside the box or of no class is refused by name.
+#[test]
+fn placed_points_lead_and_keep_their_radii() {
+    let radii = [0.03, 0.015];
+    let m = RMatrix::from_rule(2, &radii, ClassRule::Optimal).unwrap();
+    // A cluster in one cell, a point by the seam of x, one of each class.
+    let coords = vec![0.5, 0.5, 0.5001, 0.5, 0.5, 0.5001, 0.999, 0.3, 0.2, 0.7];
+    let placed = Arc::new(Placed {
+        set: PointSet::new(2, coords.clone()).unwrap(),
+        class: vec![0, 1, 1, 0, 1],
+    });
+    let base = Scatter {
+        initial: Some(placed.clone()),
+        ..Scatter::new(m.clone()).with_seed(3).with_periodic(vec![0])
+    };
+    let sets = on_threads(&unit_box(2), &base);
+    assert_eq!(sets[0], sets[1]);
+    assert_eq!(sets[0], sets[2]);
+    let s = &sets[0];
+    assert_eq!(&s.set.coords[..10], &coords[..]);
+    assert_eq!(&s.class[..5], &[0, 1, 1, 0, 1]);
+    // The placed points' own close pairs (the cluster's 3) are all there are.
+    let cluster = 3;
+    assert_eq!(violations_wrapped(s, &m, &[(0, 1.0)]), cluster);
+    let rest = Scattered {
+        set: PointSet::new(2, s.set.coords[6..].to_vec()).unwrap(),
+        class: s.class[3..].to_vec(),
+        scale: s.scale[3..].to_vec(),
+    };
+    assert_eq!(violations_wrapped(&rest, &m, &[(0, 1.0)]), 0);
+    let classes = Classes::new(radii.to_vec(), Cross::Rule(ClassRule::Optimal))
+        .unwrap()
+        .with_counts(vec![100, 300])
+        .unwrap()
+        .with_initial(Placed::clone(&placed))
+        .unwrap();
+    let (counted, _) = scatter_counts(
+        &unit_box(2),
+        &Scatter {
+            initial: Some(placed.clone()),
+            ..Scatter::new(m.clone())
+        },
+        &classes,
+        &[100, 300],
+        1.0,
+    )
+    .unwrap();
+    assert_eq!(&counted.set.coords[..10], &coords[..]);
+    let of = |c: u32| counted.class.iter().filter(|&&k| k == c).count();
+    assert_eq!((of(0), of(1)), (100, 300));
+    for bad in [
+        Placed {
+            set: PointSet::new(2, vec![1.5, 0.5]).unwrap(),
+            class: vec![0],
+        },
+        Placed {
+            set: PointSet::new(2, vec![0.5, 0.5]).unwrap(),
+            class: vec![2],
+        },
+    ] {
+        let opts = Scatter {
+            initial: Some(Arc::new(bad)),
+            ..Scatter::new(m.clone())
+        };
+        assert_eq!(
+            scatter(&unit_box(2), &opts).unwrap_err().parameter(),
+            Some("initial")
+        );
+    }
 }

@@ -3,7 +3,7 @@
 
 use super::{Params, ShapeKind};
 use crate::classes::{
-    ClassRule, Classes, Cross, Inside, RMatrix, ScaleField, Scatter, Scattered, scatter,
+    ClassRule, Classes, Cross, Inside, Placed, RMatrix, ScaleField, Scatter, Scattered, scatter,
     scatter_counts,
 };
 use crate::spacing::Spacing;
@@ -111,6 +111,13 @@ impl Params {
         if let Some(n) = count {
             classes = classes.with_counts(vec![n])?;
         }
+        if let Some(init) = &self.initial {
+            let class = vec![0; init.len()];
+            classes = classes.with_initial(Placed {
+                set: init.clone(),
+                class,
+            })?;
+        }
         Ok(Cow::Owned(classes))
     }
 
@@ -122,16 +129,17 @@ impl Params {
     /// # Errors
     /// [`Params::validate`]'s; [`Error::Parameter`] naming `classes` (neither classes nor a
     /// stable set asked for), `stable` (a spacing or order it does not take) and `initial`
-    /// (not yet with classes); [`Error::PeriodicNeedsBox`]; the scatter's (a period under
-    /// twice a radius) and the count search's errors.
+    /// (points without classes with several classes); [`Error::PeriodicNeedsBox`]; the
+    /// scatter's (a period under twice a radius, placed points outside the box) and the
+    /// count search's errors.
     pub fn scatter(&self) -> Result<(Scattered, RMatrix)> {
         self.validate()?;
         let classes = self.scattered_classes()?;
         let classes = &*classes;
-        if self.initial.is_some() {
+        if self.initial.is_some() && classes.initial().is_none() {
             return Err(Error::parameter_error(
                 "initial",
-                "initial points are not supported with classes or a stable set yet",
+                "with classes, give each point's class (Classes::with_initial)",
             ));
         }
         if !self.periodic.is_empty() && self.shape != ShapeKind::Box {
@@ -150,6 +158,7 @@ impl Params {
         base.per_cell = per_cell;
         base.threads = self.resources.threads;
         base.periodic = self.periodic.clone();
+        base.initial = classes.initial().cloned();
         if self.shape != ShapeKind::Box {
             // The shape's errors (a polygon outside 2D, none given) before the run.
             self.shape_check()?;
@@ -346,9 +355,16 @@ mod tests {
             dim: 2,
             coords: vec![0.5, 0.5],
         };
-        let bad = Params::new(2, Spacing::Radius(0.02))
-            .with_initial(Some(init))
+        // Points already placed lead the set, unchanged, and count in its count.
+        let started = Params::new(2, Spacing::Count(400))
+            .with_initial(Some(init.clone()))
             .with_stable(true);
-        assert_eq!(bad.scatter().unwrap_err().parameter(), Some("initial"));
+        let (s, m) = started.scatter().unwrap();
+        assert_eq!((&s.set.coords[..2], s.set.len()), (&[0.5, 0.5][..], 400));
+        assert_eq!(violations(&s, &m), 0);
+        let several = Params::new(2, Spacing::Radius(0.02))
+            .with_initial(Some(init))
+            .with_classes(Classes::new(vec![0.03, 0.02], Cross::Rule(ClassRule::Optimal)).unwrap());
+        assert_eq!(several.scatter().unwrap_err().parameter(), Some("initial"));
     }
 }

@@ -126,7 +126,9 @@ def generate(
         Use ``1 - v``: light is dense.
     initial : (m, dim) array, optional
         Points already placed: first in the output, unchanged, and kept at the radius from
-        every new sample (the CLI's ``--initial``).
+        every new sample (the CLI's ``--initial``). With ``classes``, a pair: the points and
+        an ``(m,)`` array of their classes (the CLI's ``--initial`` file with a class
+        column); they count in their class's ``class_count``.
     polygon : mapping, optional
         A GeoJSON Polygon or MultiPolygon (bare, a Feature or a FeatureCollection; holes
         honoured), any object with ``__geo_interface__`` (shapely geometries), or GeoJSON
@@ -175,8 +177,8 @@ def generate(
                          f"{'classes' if classes is not None else 'algorithm'}")
     if classes is not None:
         given = [name for name, v in [("radius", radius), ("count", count),
-                                      ("density", density), ("initial", initial),
-                                      ("algorithm", algorithm)] if v is not None]
+                                      ("density", density), ("algorithm", algorithm)]
+                 if v is not None]
         if given or progressive or device != "cpu":
             raise ValueError("classes sets each class's radius and runs on the CPU: not with "
                              f"{', '.join(given) or 'progressive or device'} (use class_count "
@@ -190,7 +192,7 @@ def generate(
         box = d["domain"]["bounds"] or [(0.0, 1.0)] * d["dim"]
         c, pictures = _classes.spec(classes, d["dim"], box, class_rule, class_count,
                                     class_density, class_density_min)
-        return _core.scatter(d, c, pictures)
+        return _core.scatter(d, c, pictures, _classes.placed(initial, d["dim"]))
     if algorithm == "gbn":
         if shape != "box" or polygon is not None:
             raise ValueError("algorithm=\"gbn\" relaxes sets in a box: shape \"box\" and no "

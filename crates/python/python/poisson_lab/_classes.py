@@ -74,3 +74,18 @@ def ids(value: ArrayLike, n: int) -> NDArray[np.uint32]:
     if len(a) and (not np.all(np.isfinite(a)) or np.any(a < 0) or np.any(a != np.floor(a))):
         raise ValueError("classes must be whole numbers >= 0")
     return np.ascontiguousarray(a.astype(np.uint32))
+
+
+def placed(initial: Any, dim: int) -> Optional[Tuple[NDArray[np.float64], NDArray[np.uint32]]]:
+    """``initial`` with classes: ``None``, or a pair of ``(m, dim)`` points and their classes."""
+    if initial is None:
+        return None
+    if not isinstance(initial, (tuple, list)) or len(initial) != 2:
+        raise ValueError("initial with classes must be a pair: the (m, dim) points and their "
+                         f"(m,) classes, got {type(initial).__name__}")
+    points = _args.points(initial[0], "initial")
+    if len(points) and points.shape[1] != dim:
+        raise ValueError(f"initial must be an (m, {dim}) array for dim {dim}, got shape "
+                         f"{points.shape}")
+    return np.ascontiguousarray(points.reshape(-1, dim)), ids(initial[1], len(points))
+

@@ -28,6 +28,7 @@ def scatter(
     spec: RunSpec,
     classes_spec: Dict[str, Json],
     pictures: List[Optional[NDArray[np.float64]]],
+    initial: Optional[Tuple[NDArray[np.float64], NDArray[np.uint32]]],
 ) -> Tuple[NDArray[np.float64], NDArray[np.uint32]]: ...
 def class_stats(
     points: NDArray[np.float64],
