@@ -220,6 +220,13 @@ fn bad_input_is_one_line_naming_the_parameter() {
             "--radius",
         ),
         (&["bench", "--radius", "0.1", "--reps", "0"], "--reps"),
+        // The value typed, the flag's own name, and clap's suggestion (issue 51).
+        (&["generate", "--radius", "nan"], "'nan'"),
+        (&["generate", "--radius", "0.1", "--k", "-3"], "--k"),
+        (&["generate", "--radius", "0.1", "--k", "-3"], "'-3'"),
+        (&["generate", "--radius", "0.1", "--seed", "-1"], "--seed"),
+        (&["generate", "--radius", "0.1", "--sed", "3"], "'--seed'"),
+        (&["noise", "--out", "m.tif"], ".exr"),
     ];
     for (args, name) in cases {
         let o = run(args);
@@ -285,4 +292,27 @@ fn stats_reads_a_foreign_npy() {
     assert_eq!(v["count"], 3);
     assert_eq!(v["pairs_closer_than_radius"], 2);
     assert!((v["min_distance"].as_f64().unwrap() - 0.32f64.sqrt()).abs() < 1e-12);
+}
+
+/// A reader that stops reading (`| head -1`) ends the run quietly: exit 0, nothing on stderr.
+#[test]
+fn a_closed_pipe_ends_the_run_quietly() {
+    use std::io::BufRead;
+    for format in ["svg", "csv"] {
+        let mut child = bin()
+            .args(["generate", "--radius", "0.002", "--format", format])
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut first = String::new();
+        let stdout = child.stdout.take().unwrap();
+        std::io::BufReader::new(stdout)
+            .read_line(&mut first)
+            .unwrap();
+        assert!(!first.is_empty());
+        let o = child.wait_with_output().unwrap();
+        assert_eq!(o.status.code(), Some(0), "{format}: {}", stderr(&o));
+        assert_eq!(stderr(&o), "", "{format}");
+    }
 }

@@ -52,6 +52,8 @@ def test_counts_domains_and_densities():
     (dict(radius=[0.02, 0.03], stable=True), "stable"),
     (dict(radius=0.02, stable=True, algorithm="dart"), "stable"),
     (dict(radius=0.02, stable=True, progressive=True), "stable"),
+    (dict(radius=0.02, seed=-1), "seed"),
+    (dict(radius=0.02, seed=1 << 64), "seed"),
 ])
 def test_bad_input_names_its_argument(kw, name):
     with pytest.raises(ValueError, match=name):

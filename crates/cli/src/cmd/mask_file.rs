@@ -167,7 +167,10 @@ pub fn check_out(flag: &str, out: &str, axes: usize) -> Result<()> {
     }
     if Path::new(out).extension().is_some() {
         bail!(
-            "{flag} {out:?}: write .png, .npy or (3D) a folder; other formats (.exr) are not supported"
+            "{flag} {out:?}: write .png, .exr or .npy (1D and 2D), .npy or a folder of PNG slices (3D); not {}",
+            Path::new(out)
+                .extension()
+                .map_or(String::new(), |e| format!(".{}", e.to_string_lossy()))
         );
     }
     if axes != 3 {

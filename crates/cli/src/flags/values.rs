@@ -75,9 +75,13 @@ pub(super) fn parse_periodic(s: &str) -> anyhow::Result<Periodic> {
 pub(super) fn parse_radii(s: &str) -> anyhow::Result<Radii> {
     s.split(',')
         .map(|x| {
-            x.trim().parse::<f64>().map_err(|_| {
-                anyhow!("{x:?} is not a number (one radius, or one per axis: 0.01,0.04)")
-            })
+            x.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|r| r.is_finite())
+                .ok_or_else(|| {
+                    anyhow!("{x:?} is not a finite number (one radius, or one per axis: 0.01,0.04)")
+                })
         })
         .collect::<Result<Vec<_>, _>>()
         .map(Radii)

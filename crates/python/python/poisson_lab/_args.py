@@ -104,10 +104,12 @@ def number(value: Any, name: str) -> float:
 
 
 def seed(value: Any) -> int:
-    """A seed, any integer, taken modulo 2^64 as the CLI's u64."""
+    """A seed, a whole number from 0 to 2^64 - 1 (the CLI's ``--seed``)."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
         raise ValueError(f"seed must be an integer, got {value!r}")
-    return int(value) % (1 << 64)
+    if not 0 <= int(value) < (1 << 64):
+        raise ValueError(f"seed must be from 0 to 2**64 - 1, got {int(value)}")
+    return int(value)
 
 
 def bounds(value: Optional[Bounds], dim: int) -> Optional[List[Tuple[float, float]]]:
