@@ -1,6 +1,7 @@
 //! A multi-class set measured: each class's count, the least distance between every two
 //! classes, and against a matrix of radii the pairs nearer than their `r_ij`.
 
+use crate::metrics::{PairGrid, Periodic};
 use poisson_core::PointSet;
 use poisson_core::classes::RMatrix;
 
@@ -65,8 +66,8 @@ impl ClassStats {
 /// Measures `set` whose sample `k` is of class `class[k]`: pairs up to `window` apart are
 /// found on a grid of that side (every pair within it, each once; `None`: four mean spacings
 /// of the set's bounding box). With `matrix` the window is at least its largest entry and
-/// every pair nearer than its `r_ij` is counted. The axes of `periodic` (each an axis and
-/// its `(min, max)`) wrap: a pair's distance is its nearest images' (the window at most
+/// every pair nearer than its `r_ij` is counted. With `periodic` (the box, one `(min, max)`
+/// an axis) every axis wraps: a pair's distance is its nearest images' (the window at most
 /// half a period).
 ///
 /// # Panics
@@ -77,9 +78,8 @@ pub fn class_stats(
     class: &[u32],
     matrix: Option<&RMatrix>,
     window: Option<f64>,
-    periodic: &[(usize, (f64, f64))],
+    periodic: Periodic<'_>,
 ) -> ClassStats {
-    let dim = set.dim.max(1);
     let window = window.unwrap_or_else(|| 4.0 * mean_spacing(set));
     let n_seen = class.iter().map(|&c| c as usize + 1).max().unwrap_or(0);
     let classes = matrix.map_or(n_seen, |m| m.classes().max(n_seen));
@@ -87,8 +87,9 @@ pub fn class_stats(
         (0..m.classes()).map(|i| m.reach(i)).fold(0.0, f64::max)
     });
     let half_period = periodic
+        .unwrap_or_default()
         .iter()
-        .map(|(_, (a, b))| 0.5 * (b - a))
+        .map(|(a, b)| 0.5 * (b - a))
         .fold(f64::INFINITY, f64::min);
     let window = window.min(half_period).max(reach).max(f64::MIN_POSITIVE);
     let n = set.len().min(class.len());
@@ -98,140 +99,35 @@ pub fn class_stats(
     }
     let mut min_distance = vec![f64::INFINITY; classes * classes];
     let mut violations = matrix.map(|_| vec![0usize; classes * classes]);
-    let grid = Cells::new(set, n, window, periodic);
-    let point = |k: usize| &set.coords[k * dim..(k + 1) * dim];
-    let mut keyed: Vec<(Vec<i64>, usize)> = (0..n).map(|k| (grid.key(point(k)), k)).collect();
-    keyed.sort();
-    let mut near: Vec<Vec<i64>> = Vec::new();
-    for (at, a) in &keyed {
-        let pa = point(*a);
-        grid.beside(at, &mut near);
-        for key in &near {
-            let start = keyed.partition_point(|(k, _)| k < key);
-            for (k, b) in &keyed[start..] {
-                if k != key {
-                    break;
-                }
-                if *b <= *a {
-                    continue;
-                }
-                let pb = point(*b);
-                let d2: f64 = (0..dim)
-                    .map(|k| {
-                        let e = grid.gap(k, pa[k] - pb[k]);
-                        e * e
-                    })
-                    .sum();
-                let (i, j) = (class[*a] as usize, class[*b] as usize);
-                let d = d2.sqrt();
-                if d <= window {
-                    let m = &mut min_distance[i * classes + j];
-                    *m = m.min(d);
-                    min_distance[j * classes + i] = *m;
-                }
-                if let (Some(v), Some(mat)) = (&mut violations, matrix)
-                    && i < mat.classes()
-                    && j < mat.classes()
-                {
-                    let r = mat.get(i, j);
-                    if d2 < r * r {
-                        v[i * classes + j] += 1;
-                        if i != j {
-                            v[j * classes + i] += 1;
-                        }
-                    }
+    let grid = PairGrid::new(&set.coords[..n * set.dim], set.dim, window, periodic);
+    grid.pairs(|a, b, d2| {
+        let (i, j) = (class[a] as usize, class[b] as usize);
+        let d = d2.sqrt();
+        if d <= window {
+            let m = &mut min_distance[i * classes + j];
+            *m = m.min(d);
+            min_distance[j * classes + i] = *m;
+        }
+        if let (Some(v), Some(mat)) = (&mut violations, matrix)
+            && i < mat.classes()
+            && j < mat.classes()
+        {
+            let r = mat.get(i, j);
+            if d2 < r * r {
+                v[i * classes + j] += 1;
+                if i != j {
+                    v[j * classes + i] += 1;
                 }
             }
         }
-    }
+        true
+    });
     ClassStats {
         classes,
         counts,
         min_distance,
         window,
         violations,
-    }
-}
-
-/// The cells pairs are found on: of side `window` from the points' least corner, and on an
-/// axis that wraps its period cut into whole cells (keys taken modulo their count).
-struct Cells {
-    lo: Vec<f64>,
-    cells: Vec<Option<i64>>,
-    side: Vec<f64>,
-    wrap: Vec<Option<(f64, f64)>>,
-}
-
-impl Cells {
-    fn new(set: &PointSet, n: usize, window: f64, periodic: &[(usize, (f64, f64))]) -> Self {
-        let dim = set.dim.max(1);
-        let wrap: Vec<Option<(f64, f64)>> = (0..dim)
-            .map(|k| periodic.iter().find(|p| p.0 == k).map(|p| p.1))
-            .collect();
-        let lo = (0..dim)
-            .map(|k| match wrap[k] {
-                Some((a, _)) => a,
-                None => set
-                    .iter()
-                    .take(n)
-                    .map(|p| p[k])
-                    .fold(f64::INFINITY, f64::min),
-            })
-            .collect();
-        let cells: Vec<Option<i64>> = wrap
-            .iter()
-            .map(|w| w.map(|(a, b)| (((b - a) / window).floor() as i64).max(1)))
-            .collect();
-        let side = (0..dim)
-            .map(|k| match (wrap[k], cells[k]) {
-                (Some((a, b)), Some(c)) => (b - a) / c as f64,
-                _ => window,
-            })
-            .collect();
-        Self {
-            lo,
-            cells,
-            side,
-            wrap,
-        }
-    }
-
-    /// The key of the cell holding `p`.
-    fn key(&self, p: &[f64]) -> Vec<i64> {
-        (0..self.lo.len())
-            .map(|k| {
-                let i = ((p[k] - self.lo[k]) / self.side[k]).floor() as i64;
-                self.cells[k].map_or(i, |c| i.rem_euclid(c))
-            })
-            .collect()
-    }
-
-    /// The difference `e` on axis `k`, its nearest image's where the axis wraps.
-    fn gap(&self, k: usize, e: f64) -> f64 {
-        match self.wrap[k] {
-            Some((a, b)) if e > 0.5 * (b - a) => e - (b - a),
-            Some((a, b)) if e < -0.5 * (b - a) => e + (b - a),
-            _ => e,
-        }
-    }
-
-    /// The keys of the cells beside `at` and its own, each once (a period of one or two
-    /// cells wraps onto itself), sorted.
-    fn beside(&self, at: &[i64], out: &mut Vec<Vec<i64>>) {
-        out.clear();
-        for mut o in 0..3usize.pow(at.len() as u32) {
-            let mut key = at.to_vec();
-            for (k, v) in key.iter_mut().enumerate() {
-                *v += (o % 3) as i64 - 1;
-                o /= 3;
-                if let Some(c) = self.cells[k] {
-                    *v = v.rem_euclid(c);
-                }
-            }
-            out.push(key);
-        }
-        out.sort();
-        out.dedup();
     }
 }
 
@@ -267,7 +163,7 @@ mod tests {
         let set = PointSet::new(2, coords).unwrap();
         let class: Vec<u32> = (0..600).map(|k| (k % 3) as u32).collect();
         let m = RMatrix::from_rule(2, &[0.03, 0.02, 0.01], ClassRule::Geometric).unwrap();
-        let st = class_stats(&set, &class, Some(&m), Some(0.0), &[]);
+        let st = class_stats(&set, &class, Some(&m), Some(0.0), None);
         let mut min = vec![f64::INFINITY; 9];
         let mut bad = vec![0usize; 9];
         for a in 0..600 {
@@ -310,12 +206,12 @@ mod periodic_tests {
         let set = PointSet::new(2, vec![0.002, 0.5, 0.997, 0.5, 0.5, 0.5]).unwrap();
         let class = [0, 1, 0];
         let m = RMatrix::from_rule(2, &[0.01, 0.01], ClassRule::Uniform).unwrap();
-        let wrapped = class_stats(&set, &class, Some(&m), None, &[(0, (0.0, 1.0))]);
-        let plain = class_stats(&set, &class, Some(&m), None, &[]);
+        let wrapped = class_stats(&set, &class, Some(&m), None, Some(&[(0.0, 1.0); 2]));
+        let plain = class_stats(&set, &class, Some(&m), None, None);
         assert_eq!(wrapped.to_json(2, Some(&m))["violations"], 1);
         assert_eq!(plain.to_json(2, Some(&m))["violations"], 0);
         assert!((wrapped.min_distance[1] - 0.005).abs() < 1e-12);
-        let tiny = class_stats(&set, &class, Some(&m), Some(0.3), &[(0, (0.0, 1.0))]);
+        let tiny = class_stats(&set, &class, Some(&m), Some(0.3), Some(&[(0.0, 1.0); 2]));
         assert_eq!(tiny.to_json(2, Some(&m))["violations"], 1);
     }
 }

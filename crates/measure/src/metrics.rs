@@ -31,7 +31,7 @@ fn cell_key(p: &[f64], axes: usize, lo: &[f64], side: &[f64], dims: &[i64]) -> [
 }
 
 /// A bucket grid over the first few axes, for pair searches within a distance `h`.
-struct PairGrid<'a> {
+pub(crate) struct PairGrid<'a> {
     coords: &'a [f64],
     dim: usize,
     axes: usize,
@@ -47,7 +47,7 @@ struct PairGrid<'a> {
 }
 
 impl<'a> PairGrid<'a> {
-    fn new(coords: &'a [f64], dim: usize, h: f64, periodic: Periodic<'_>) -> Self {
+    pub(crate) fn new(coords: &'a [f64], dim: usize, h: f64, periodic: Periodic<'_>) -> Self {
         let n = coords.len() / dim;
         let axes = dim.min(4);
         let (mut lo, _): (Vec<f64>, Vec<f64>) =
@@ -155,7 +155,7 @@ impl<'a> PairGrid<'a> {
 
     /// Calls `f(i, j, d2)` once for every pair `i < j` closer than `h` (and maybe others),
     /// stopping early when `f` returns false.
-    fn pairs(&self, mut f: impl FnMut(usize, usize, f64) -> bool) {
+    pub(crate) fn pairs(&self, mut f: impl FnMut(usize, usize, f64) -> bool) {
         let mut visited: Vec<[i64; 4]> = Vec::with_capacity(81);
         for &(key, s, e) in &self.runs {
             self.neighbours(key, &mut visited);

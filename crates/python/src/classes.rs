@@ -128,7 +128,7 @@ pub(crate) fn class_stats<'py>(
     points: PyReadonlyArray2<'py, f64>,
     class_ids: PyReadonlyArray1<'py, u32>,
     classes_spec: Option<ClassSpec>,
-    periodic: Vec<(usize, (f64, f64))>,
+    periodic: Option<Vec<(f64, f64)>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let set: PointSet = crate::sample::points(&points)?;
     let class: Vec<u32> = class_ids.as_array().iter().copied().collect();
@@ -159,7 +159,7 @@ pub(crate) fn class_stats<'py>(
     };
     let dim = set.dim;
     let v = py.detach(|| {
-        poisson_measure::class_stats(&set, &class, matrix.as_ref(), None, &periodic)
+        poisson_measure::class_stats(&set, &class, matrix.as_ref(), None, periodic.as_deref())
             .to_json(dim, matrix.as_ref())
     });
     to_python(py, &v)

@@ -149,16 +149,12 @@ pub fn stats(a: &crate::flags::StatsArgs, radii: &str) -> Result<()> {
         );
     }
     // --periodic: distances on the torus of the bounds.
-    let periodic: Vec<(usize, (f64, f64))> = if a.periodic {
-        let bounds = match &a.bounds {
-            Some(b) => crate::flags::parse_bounds(b, set.dim)?,
-            None => vec![(0.0, 1.0); set.dim],
-        };
-        bounds.into_iter().enumerate().collect()
-    } else {
-        Vec::new()
+    let torus = match (&a.bounds, a.periodic) {
+        (_, false) => None,
+        (Some(b), true) => Some(crate::flags::parse_bounds(b, set.dim)?),
+        (None, true) => Some(vec![(0.0, 1.0); set.dim]),
     };
-    let st = poisson_measure::class_stats(&set, &class, matrix.as_ref(), None, &periodic);
+    let st = poisson_measure::class_stats(&set, &class, matrix.as_ref(), None, torus.as_deref());
     let v = st.to_json(set.dim, matrix.as_ref());
     if a.json {
         println!("{v}");

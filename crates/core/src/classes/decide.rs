@@ -75,12 +75,17 @@ pub(super) fn run(sh: &Shared<'_>, tiles: &Tiles, threads: usize) -> Scattered {
     let dim = sh.grid.dim;
     let mut out = sh.first.clone();
     // The cells wholly within a placed point's least radius can take no sample.
-    for (i, p) in out.set.iter().enumerate() {
-        let at: Vec<usize> = (0..dim)
-            .map(|k| (((p[k] - sh.grid.lo[k]) / sh.grid.h) as usize).min(sh.grid.counts[k] - 1))
-            .collect();
+    let mut at = vec![0; dim];
+    for &(c, i) in &sh.placed.0 {
+        let i = i as usize;
+        sh.grid.coords(c, &mut at);
         let radius = sh.nearest[out.class[i] as usize] * out.scale[i];
-        bury(&sh.grid, p, &at, radius);
+        bury(
+            &sh.grid,
+            &out.set.coords[i * dim..(i + 1) * dim],
+            &at,
+            radius,
+        );
     }
     let mut workers: Vec<Worker> = (0..threads.max(1)).map(|_| Worker::new(dim)).collect();
     let seed = mix(sh.opts.seed);

@@ -332,13 +332,23 @@ pub(super) fn conflicts(
     (block, wide): (&Block, Option<&Block>),
 ) -> bool {
     let dim = grid.dim;
-    if let Some(wide) = wide {
-        let by_seam = (0..dim)
-            .any(|k| grid.wrap[k] && (at[k] < wide.reach || at[k] + wide.reach >= grid.counts[k]));
-        if by_seam {
-            return across_seam(grid, kept, m, (p, at), (class, s), wide);
-        }
+    let by_seam = wide.filter(|w| {
+        (0..dim).any(|k| grid.wrap[k] && (at[k] < w.reach || at[k] + w.reach >= grid.counts[k]))
+    });
+    if let Some(wide) = by_seam {
+        // The cells of `wide` (a reach of `sqrt(dim)` cells more, for the seam's last cell,
+        // which the box may cut short), wrapped, each distance the nearest image's (the radii
+        // are under half a period, so one image at most lies within one).
+        return any_cell(grid, at, wide, |c| {
+            let q = grid.cell[c].load(Relaxed);
+            q < DEAD && {
+                let out = kept[usize::from(q & LOCAL != 0)];
+                too_near(grid, m, (p, class, s), out, (q & !LOCAL) as usize)
+            }
+        });
     }
+    // `too_near` without its test of each axis for a wrap: away from a seam no distance
+    // wraps, and this is the sampler's hottest loop.
     let near = |q: u32| -> bool {
         let out = kept[usize::from(q & LOCAL != 0)];
         let q = (q & !LOCAL) as usize;
@@ -363,44 +373,9 @@ pub(super) fn conflicts(
             q < DEAD && near(q)
         });
     }
-    'cells: for off in block.offsets.chunks_exact(block.dim) {
-        let mut c = 0usize;
-        for k in (0..dim).rev() {
-            let i = at[k] as i64 + off[k];
-            if i < 0 || i >= grid.counts[k] as i64 {
-                continue 'cells;
-            }
-            c = c * grid.counts[k] + i as usize;
-        }
+    any_cell(grid, at, block, |c| {
         let q = grid.cell[c].load(Relaxed);
-        if q >= DEAD {
-            continue;
-        }
-        if near(q) {
-            return true;
-        }
-    }
-    false
-}
-
-/// [`conflicts`] by a seam: the cells of `wide` (a reach of `sqrt(dim)` cells more, for the
-/// seam's last cell, which the box may cut short), their indices wrapped on the axes that
-/// wrap, and each distance the nearest image's (the radii are under half a period, so one
-/// image at most lies within one).
-fn across_seam(
-    grid: &Grid,
-    kept: [Kept<'_>; 2],
-    m: &RMatrix,
-    (p, at): (&[f64], &[usize]),
-    (class, s): (usize, f64),
-    wide: &Block,
-) -> bool {
-    any_cell(grid, at, wide, |c| {
-        let q = grid.cell[c].load(Relaxed);
-        q < DEAD && {
-            let out = kept[usize::from(q & LOCAL != 0)];
-            too_near(grid, m, (p, class, s), out, (q & !LOCAL) as usize)
-        }
+        q < DEAD && near(q)
     })
 }
 

@@ -308,8 +308,7 @@ def stats(
         if class_radii is not None:
             c, _ = _classes.spec(class_radii, a.shape[1], [(0.0, 1.0)] * a.shape[1], class_rule)
         box = _args.bounds(bounds, a.shape[1]) or [(0.0, 1.0)] * a.shape[1]
-        torus = list(enumerate(box)) if periodic else []
-        got: Dict[str, Any] = _core.class_stats(a, ids, c, torus)
+        got: Dict[str, Any] = _core.class_stats(a, ids, c, box if periodic else None)
         return got
     probes = _args.whole(probes, "probes")
     if radius is None and density is None:

@@ -34,7 +34,7 @@ def class_stats(
     points: NDArray[np.float64],
     class_ids: NDArray[np.uint32],
     classes_spec: Optional[Dict[str, Json]],
-    periodic: List[Tuple[int, Tuple[float, float]]],
+    periodic: Optional[List[Tuple[float, float]]],
 ) -> Dict[str, Json]: ...
 def stats(
     points_: NDArray[np.float64],
