@@ -200,12 +200,73 @@ pub fn out_format(a: &GenerateArgs) -> OutFormat {
         .unwrap_or(OutFormat::Points(poisson_io::Format::Csv))
 }
 
-/// Writes `generate`'s `set` to stdout, or atomically to `--out`.
+/// A spinner on stderr with `what` and the time so far, for a run that takes seconds: drawn
+/// only when stderr is a terminal (to a pipe or a file it writes nothing, no escape codes),
+/// and cleared when dropped or finished.
+#[must_use]
+pub fn spinner(what: &str) -> indicatif::ProgressBar {
+    use std::io::IsTerminal;
+    if !std::io::stderr().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::new_spinner();
+    if let Ok(style) = indicatif::ProgressStyle::with_template("{spinner} {elapsed} {msg}") {
+        bar.set_style(style);
+    }
+    bar.set_message(what.to_string());
+    bar.enable_steady_tick(std::time::Duration::from_millis(120));
+    bar
+}
+
+/// What `generate` writes into its CSV and JSON files of a run: the domain `stats` reads
+/// back (issue 51). `radius`: the one radius the set keeps, when it keeps one (a count's is
+/// the radius achieved; a radius field and a relaxed set without a kept radius have none).
+#[must_use]
+pub fn provenance(
+    a: &GenerateArgs,
+    params: &poisson_core::Params,
+    radius: Option<Vec<f64>>,
+) -> poisson_io::Provenance {
+    use poisson_core::ShapeKind;
+    let shape = match params.shape_kind() {
+        ShapeKind::Box => "box",
+        ShapeKind::Ball => "ball",
+        ShapeKind::Polygon => "polygon",
+    };
+    poisson_io::Provenance {
+        radius,
+        bounds: Some(params.bounds()),
+        shape: Some(shape.into()),
+        polygon: a.sample.polygon.clone(),
+        seed: Some(params.seed()),
+        periodic: Some(params.periodic_axes().to_vec()),
+    }
+}
+
+/// The radius a run's set keeps, from its spacing: one radius, or one per axis.
+#[must_use]
+pub fn kept_radius(params: &poisson_core::Params) -> Option<Vec<f64>> {
+    match params.spacing() {
+        poisson_core::Spacing::Radius(r) => Some(vec![*r]),
+        poisson_core::Spacing::AxisRadii(r) => Some(r.clone()),
+        _ => None,
+    }
+}
+
+/// Writes `generate`'s `set` to stdout, or atomically to `--out`, with what the file says
+/// of its run.
 ///
 /// # Errors
 /// An unwritable output or stdout.
-pub fn write_set(a: &GenerateArgs, set: &PointSet, format: poisson_io::Format) -> Result<()> {
-    let write = |w: &mut dyn Write| poisson_io::write(set, format, w).map_err(anyhow::Error::from);
+pub fn write_set(
+    a: &GenerateArgs,
+    set: &PointSet,
+    format: poisson_io::Format,
+    about: Option<&poisson_io::Provenance>,
+) -> Result<()> {
+    let write = |w: &mut dyn Write| {
+        poisson_io::write_described(set, format, about, w).map_err(anyhow::Error::from)
+    };
     match &a.out {
         Some(out) => write_atomic(OUT, out, write),
         None => write(&mut std::io::stdout().lock()).context("writing to stdout"),

@@ -293,7 +293,9 @@ fn a_stable_set_is_plain_exact_and_counted() {
         "--out",
         counted.to_str().unwrap(),
     ]);
-    assert_eq!(text(&std::fs::read(&counted).unwrap()).lines().count(), 701);
+    let rows = text(&std::fs::read(&counted).unwrap());
+    // The header, the run's provenance line, then one row a sample.
+    assert_eq!(rows.lines().filter(|l| !l.starts_with('#')).count(), 701);
 }
 
 /// `--initial FILE` with `--classes`: the file's class column gives each point's class; the

@@ -25,6 +25,7 @@ fn csv_points(bytes: &[u8]) -> Vec<[f64; 2]> {
     text(bytes)
         .lines()
         .skip(1)
+        .filter(|l| !l.starts_with('#'))
         .map(|l| {
             let mut it = l.split(',').map(|v| v.parse::<f64>().expect("a number"));
             [it.next().expect("x"), it.next().expect("y")]

@@ -190,3 +190,24 @@ fn bad_render_input_is_one_clear_line() {
     }
     assert!(!missing_dir.exists());
 }
+
+#[test]
+fn a_headless_render_without_a_session_prints_only_its_summary() {
+    // No XDG_RUNTIME_DIR (a CI runner, a cron job): Mesa's two "XDG_RUNTIME_DIR is invalid"
+    // lines stay out of the output (issue 51).
+    let out = tmp("quiet.png");
+    let o = bin()
+        .args(["render", "--radius", "0.05", "--size", "64x64", "--out"])
+        .arg(&out)
+        .env_remove("XDG_RUNTIME_DIR")
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let err = stderr(&o);
+    let lines: Vec<&str> = err.lines().collect();
+    assert_eq!(lines.len(), 2, "{err}");
+    assert!(
+        lines[0].starts_with("generated ") && lines[1].starts_with("rendered "),
+        "{err}"
+    );
+}

@@ -16,6 +16,7 @@ fn rows(bytes: &[u8]) -> Vec<Vec<f64>> {
     text(bytes)
         .lines()
         .skip(1)
+        .filter(|l| !l.starts_with('#'))
         .map(|l| l.split(',').map(|v| v.parse().expect("a number")).collect())
         .collect()
 }
@@ -114,7 +115,12 @@ fn initial_points_come_first_unchanged() {
             algo,
         ]);
         let out = text(&o.stdout);
-        let lines: Vec<&str> = out.lines().skip(1).take(4).collect();
+        let lines: Vec<&str> = out
+            .lines()
+            .filter(|l| !l.starts_with('#'))
+            .skip(1)
+            .take(4)
+            .collect();
         let want = ["0.25,0.5", "0.75,0.5", "0.755,0.5", "0.1234567890123,0.9"];
         assert_eq!(lines, want, "{algo}");
         assert!(stderr(&o).contains("warning: 1 pair"), "{}", stderr(&o));

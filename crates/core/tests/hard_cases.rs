@@ -61,7 +61,7 @@ fn tiny_radius_at_the_memory_budget() {
     assert!(brute_min(&flat(&pts), 10) >= 0.9);
     let err = Sampler::<10>::new(1e-3).generate().unwrap_err();
     assert!(matches!(err, Error::OverBudget { .. }), "{err:?}");
-    assert!(err.to_string().contains("bytes"), "{err}");
+    assert!(err.to_string().contains("memory budget of 4 GiB"), "{err}");
 }
 
 /// Entry 2: bounds around 1e15 and extents of very different sizes.

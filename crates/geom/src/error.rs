@@ -86,8 +86,10 @@ pub enum Error {
     },
     /// The run would need more memory than the budget allows.
     #[error(
-        "radius {radius:e} is too small for this domain: the run needs about {needed_bytes} bytes \
-         ({what}), over the memory budget of {budget_bytes} bytes"
+        "radius {radius:e} is too small for this domain: the run needs about {} ({what}), over \
+         the memory budget of {} (memory_budget; raise it, or give a larger radius)",
+        bytes(*.needed_bytes),
+        bytes(u128::from(*.budget_bytes))
     )]
     OverBudget {
         /// The radius given.
@@ -136,6 +138,26 @@ pub enum Error {
     },
 }
 
+/// A byte count as people read it: `512 bytes`, `4 GiB`, `1.5 TiB`; past an exbibyte, "over
+/// an EiB" (the estimate saturates there).
+fn bytes(n: u128) -> String {
+    const UNITS: [&str; 6] = ["KiB", "MiB", "GiB", "TiB", "PiB", "EiB"];
+    if n < 1024 {
+        return format!("{n} bytes");
+    }
+    let mut v = n as f64 / 1024.0;
+    let mut unit = 0;
+    while v >= 1024.0 && unit < UNITS.len() - 1 {
+        v /= 1024.0;
+        unit += 1;
+    }
+    if v >= 1024.0 {
+        return "more than 1024 EiB".to_string();
+    }
+    let digits = usize::from(v < 10.0 && v.fract() != 0.0);
+    format!("{v:.digits$} {}", UNITS[unit])
+}
+
 impl Error {
     /// The parameter this error is about, as the library names it: `radius`, `k`,
     /// `bounds`, `ball`, `dim`, `algorithm`, `periodic`, `domain` (the shape and its bounds
@@ -180,5 +202,27 @@ pub type Result<T> = core::result::Result<T, Error>;
 impl From<core::convert::Infallible> for Error {
     fn from(never: core::convert::Infallible) -> Self {
         match never {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn byte_counts_read_as_people_read_them() {
+        assert_eq!(super::bytes(512), "512 bytes");
+        assert_eq!(super::bytes(4 << 30), "4 GiB");
+        assert_eq!(super::bytes(3 << 29), "1.5 GiB");
+        assert_eq!(super::bytes(u128::MAX), "more than 1024 EiB");
+        let e = super::Error::OverBudget {
+            radius: 1e-9,
+            needed_bytes: 6 << 40,
+            budget_bytes: 4 << 30,
+            what: "the grid",
+        };
+        assert_eq!(
+            e.to_string(),
+            "radius 1e-9 is too small for this domain: the run needs about 6 TiB (the grid), \
+             over the memory budget of 4 GiB (memory_budget; raise it, or give a larger radius)"
+        );
     }
 }

@@ -1,17 +1,23 @@
 //! CSV point files: a header line `x0,x1,...`, then one point a line (commas, semicolons
-//! or white space between values; `#` starts a comment line).
+//! or white space between values; `#` starts a comment line, and `# poisson-lab ...` is the
+//! run's [`Provenance`]).
 
+use super::Provenance;
 use poisson_core::PointSet;
 use poisson_core::{Error, Result};
 
-/// Reads a CSV point set.
-pub(super) fn read(bytes: &[u8]) -> Result<PointSet> {
+/// Reads a CSV point set, and its provenance line if it has one.
+pub(super) fn read(bytes: &[u8]) -> Result<(PointSet, Option<Provenance>)> {
     let text =
         core::str::from_utf8(bytes).map_err(|e| Error::Parse(format!("CSV is not UTF-8: {e}")))?;
     let mut dim = 0usize;
     let mut coords = Vec::new();
+    let mut about = None;
     for (no, line) in text.lines().enumerate() {
         let line = line.trim();
+        if line.starts_with('#') && about.is_none() {
+            about = Provenance::from_csv_line(line)?;
+        }
         if line.is_empty() || line.starts_with('#') {
             continue;
         }
@@ -51,5 +57,5 @@ pub(super) fn read(bytes: &[u8]) -> Result<PointSet> {
     if dim == 0 {
         return Err(Error::Parse("CSV file has no points".into()));
     }
-    PointSet::new(dim, coords)
+    Ok((PointSet::new(dim, coords)?, about))
 }

@@ -1,10 +1,12 @@
-//! JSON point files: `{"dim": D, "points": [[..], ..]}` or a bare array of points.
+//! JSON point files: `{"dim": D, "points": [[..], ..]}` (with the run's [`Provenance`] as
+//! keys beside them) or a bare array of points.
 
+use super::Provenance;
 use poisson_core::PointSet;
 use poisson_core::{Error, Result};
 
-/// Reads a JSON point set.
-pub(super) fn read(bytes: &[u8]) -> Result<PointSet> {
+/// Reads a JSON point set, and its provenance keys if it has any.
+pub(super) fn read(bytes: &[u8]) -> Result<(PointSet, Option<Provenance>)> {
     let v: serde_json::Value =
         serde_json::from_slice(bytes).map_err(|e| Error::Parse(format!("JSON: {e}")))?;
     let points = match &v {
@@ -51,5 +53,5 @@ pub(super) fn read(bytes: &[u8]) -> Result<PointSet> {
     if dim == 0 {
         return Err(Error::Parse("JSON file has no points".into()));
     }
-    PointSet::new(dim, coords)
+    Ok((PointSet::new(dim, coords)?, Provenance::from_json(&v)))
 }

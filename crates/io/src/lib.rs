@@ -8,6 +8,7 @@
 //! (`classed.rs`, [`write_classed`], [`read_classed`]). Its own crate,
 //! beside the sampler: nothing in `poisson-core` reads or writes a file or parses one.
 
+mod about;
 mod atomic;
 mod classed;
 mod csv;
@@ -20,6 +21,7 @@ mod picture;
 mod surface;
 mod writer;
 
+pub use about::{CSV_PROVENANCE, Provenance};
 pub use atomic::{write_atomic, write_atomic_file, write_file_atomic};
 pub use classed::{
     CLASS_COLUMN, read_classed, split_class_column, write_classed, write_classed_ply,
@@ -27,7 +29,9 @@ pub use classed::{
 pub use geojson::read_geojson;
 pub use mask::{float_npy, mask_npy, read_mask_npy};
 pub use mesh::{MeshFile, MeshFormat, read_mesh, read_mesh_file};
-pub use npy::{NpyLayout, npy_dim, npy_header, npy_layout, npy_value, read_npy_head};
+pub use npy::{
+    NpyLayout, npy_bounding_box, npy_dim, npy_header, npy_layout, npy_value, read_npy_head,
+};
 pub use picture::{MAX_PICTURE_SIDE, read_picture};
 pub use surface::{SurfaceFormat, read_ply_points, write_surface};
 pub use writer::{Writer, write_streamed};
@@ -94,7 +98,21 @@ impl core::str::FromStr for Format {
 /// # Errors
 /// Whatever the writer returns.
 pub fn write(set: &PointSet, format: Format, w: &mut dyn Write) -> std::io::Result<()> {
-    let mut out = Writer::new(w, format, set.dim, Some(set.len() as u64))?;
+    write_described(set, format, None, w)
+}
+
+/// Writes `set` in `format` with the run's [`Provenance`] (CSV and JSON hold it; `.npy` has
+/// no room for it).
+///
+/// # Errors
+/// Whatever the writer returns.
+pub fn write_described(
+    set: &PointSet,
+    format: Format,
+    about: Option<&Provenance>,
+    w: &mut dyn Write,
+) -> std::io::Result<()> {
+    let mut out = Writer::described(w, format, set.dim, Some(set.len() as u64), about)?;
     out.push(&set.coords)?;
     out.finish()?;
     Ok(())
@@ -105,10 +123,22 @@ pub fn write(set: &PointSet, format: Format, w: &mut dyn Write) -> std::io::Resu
 /// # Errors
 /// [`Error::Parse`] with the line (CSV) or the field at fault.
 pub fn read(bytes: &[u8], format: Option<Format>) -> Result<PointSet> {
+    read_described(bytes, format).map(|(set, _)| set)
+}
+
+/// Reads a point set and what the file says of the run that made it, if it says anything
+/// (`.npy` never does).
+///
+/// # Errors
+/// [`Error::Parse`] with the line (CSV) or the field at fault.
+pub fn read_described(
+    bytes: &[u8],
+    format: Option<Format>,
+) -> Result<(PointSet, Option<Provenance>)> {
     match format.unwrap_or_else(|| Format::sniff(bytes)) {
         Format::Csv => csv::read(bytes),
         Format::Json => json::read(bytes),
-        Format::Npy => npy::read(bytes),
+        Format::Npy => npy::read(bytes).map(|set| (set, None)),
     }
 }
 
@@ -131,6 +161,29 @@ mod tests {
     }
 
     #[test]
+    fn a_described_file_reads_back_its_provenance() {
+        let about = Provenance {
+            radius: Some(vec![0.01]),
+            bounds: Some(vec![(0.0, 1.0); 3]),
+            shape: Some("box".into()),
+            seed: Some(7),
+            periodic: Some(vec![]),
+            polygon: None,
+        };
+        for f in [Format::Csv, Format::Json, Format::Npy] {
+            let mut buf = Vec::new();
+            write_described(&set(), f, Some(&about), &mut buf).unwrap();
+            let (got, said) = read_described(&buf, Some(f)).unwrap();
+            assert_eq!(got, set(), "{f:?}");
+            assert_eq!(said, (f != Format::Npy).then(|| about.clone()), "{f:?}");
+            // The header stays the first line, for readers that skip one line.
+            if f == Format::Csv {
+                assert!(buf.starts_with(b"x0,x1,x2\n# poisson-lab radius=0.01 "));
+            }
+        }
+    }
+
+    #[test]
     fn streamed_files_are_the_written_bytes() {
         let dir = std::env::temp_dir().join(format!("poisson-io-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
@@ -140,6 +193,7 @@ mod tests {
                 &path,
                 f,
                 3,
+                None,
                 |e| e,
                 |sink| {
                     sink(&set().coords[..3])?;
@@ -158,6 +212,7 @@ mod tests {
                 &bad,
                 f,
                 3,
+                None,
                 |e| e.to_string(),
                 |sink| {
                     sink(&set().coords).map_err(|e| e.to_string())?;

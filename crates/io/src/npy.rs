@@ -83,6 +83,38 @@ pub fn npy_value(b: &[u8]) -> f64 {
     }
 }
 
+/// The bounding box of a .npy file's points, `(min, max)` per column, read in pieces of
+/// about a MiB (a file larger than memory is fine); `None` for a file of no points.
+///
+/// # Errors
+/// Read errors and a file that is not a .npy of '<f8' or '<f4' values, as
+/// [`Error::Parse`].
+pub fn npy_bounding_box(path: &std::path::Path) -> Result<Option<Vec<(f64, f64)>>> {
+    use std::io::{Read, Seek, SeekFrom};
+    let io = |e: std::io::Error| Error::Parse(format!("cannot read {}: {e}", path.display()));
+    let mut f = std::fs::File::open(path).map_err(io)?;
+    let layout = npy_layout(&read_npy_head(&mut f).map_err(io)?)?;
+    if layout.rows == 0 || layout.cols == 0 {
+        return Ok(None);
+    }
+    f.seek(SeekFrom::Start(layout.start as u64)).map_err(io)?;
+    let mut r = std::io::BufReader::with_capacity(1 << 20, f);
+    let mut bbox = vec![(f64::INFINITY, f64::NEG_INFINITY); layout.cols];
+    let mut value = vec![0u8; layout.size];
+    for i in 0..layout.rows * layout.cols {
+        r.read_exact(&mut value).map_err(io)?;
+        let col = if layout.fortran {
+            i / layout.rows
+        } else {
+            i % layout.cols
+        };
+        let x = npy_value(&value);
+        let b = &mut bbox[col];
+        *b = (b.0.min(x), b.1.max(x));
+    }
+    Ok(Some(bbox))
+}
+
 /// The layout of a .npy file from its first bytes, which must hold the whole header.
 pub fn npy_layout(bytes: &[u8]) -> Result<NpyLayout> {
     let bad = |m: &str| Error::Parse(format!(".npy: {m}"));

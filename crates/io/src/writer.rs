@@ -1,6 +1,6 @@
 //! Point files written as the points come: CSV and JSON as they go, `.npy` patched at the end.
 
-use super::{Format, npy_header, write_atomic_file};
+use super::{Format, Provenance, npy_header, write_atomic_file};
 use std::io::Write;
 
 /// A point file written as the points come, tile by tile: CSV and JSON as they go; `.npy`
@@ -20,13 +20,34 @@ impl<W: Write> Writer<W> {
     /// # Errors
     /// Whatever the writer returns.
     pub fn new(w: W, format: Format, dim: usize, count: Option<u64>) -> std::io::Result<Self> {
+        Self::described(w, format, dim, count, None)
+    }
+
+    /// [`new`](Self::new), with the run's [`Provenance`] in the file: a `#` line under a
+    /// CSV's header, keys before a JSON object's `points` (`.npy` has no room for it).
+    ///
+    /// # Errors
+    /// Whatever the writer returns.
+    pub fn described(
+        w: W,
+        format: Format,
+        dim: usize,
+        count: Option<u64>,
+        about: Option<&Provenance>,
+    ) -> std::io::Result<Self> {
         let mut w = std::io::BufWriter::with_capacity(1 << 16, w);
         match format {
             Format::Csv => {
                 let header: Vec<String> = (0..dim).map(|i| format!("x{i}")).collect();
                 writeln!(w, "{}", header.join(","))?;
+                if let Some(about) = about {
+                    writeln!(w, "{}", about.csv_line())?;
+                }
             }
-            Format::Json => write!(w, "{{\"dim\":{dim},\"points\":[")?,
+            Format::Json => {
+                let keys = about.map(Provenance::json_keys).unwrap_or_default();
+                write!(w, "{{\"dim\":{dim},{keys}\"points\":[")?;
+            }
             Format::Npy => w.write_all(&npy_header(count.unwrap_or(0), dim))?,
         }
         Ok(Self {
@@ -95,7 +116,8 @@ impl<W: Write> Writer<W> {
 
 /// Writes a point file at `path` as `produce` hands over points, atomically (a temporary file
 /// beside it, renamed at the end; removed if `produce` or a write fails), and returns
-/// `produce`'s value and the point count. `produce` calls its argument with flat coordinates.
+/// `produce`'s value and the point count. `produce` calls its argument with flat coordinates;
+/// `about`, when given, goes into the file as [`Writer::described`] puts it.
 ///
 /// # Errors
 /// The first write error, or `produce`'s own (converted by `from_io`).
@@ -103,6 +125,7 @@ pub fn write_streamed<T, E>(
     path: &std::path::Path,
     format: Format,
     dim: usize,
+    about: Option<&Provenance>,
     from_io: impl Fn(std::io::Error) -> E,
     produce: impl FnOnce(&mut dyn FnMut(&[f64]) -> std::io::Result<()>) -> core::result::Result<T, E>,
 ) -> core::result::Result<(T, u64), E> {
@@ -110,7 +133,7 @@ pub fn write_streamed<T, E>(
     let mut done = None;
     let mut produced = None;
     write_atomic_file(path, |file| {
-        let mut out = Writer::new(&mut *file, format, dim, None)?;
+        let mut out = Writer::described(&mut *file, format, dim, None, about)?;
         let mut failed = None;
         let value = produce(&mut |coords| {
             out.push(coords).inspect_err(|e| {

@@ -49,6 +49,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(plot::pen_up_length, m)?)?;
     m.add_function(wrap_pyfunction!(relax::relax_field, m)?)?;
     m.add("MAX_DIM", poisson_core::limits::MAX_DIM)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     // The defaults the Python signatures show, from the core (written there once).
     m.add("DEFAULT_K", poisson_core::limits::DEFAULT_K)?;
     m.add("DEFAULT_GAMMA", poisson_core::limits::DEFAULT_GAMMA)?;

@@ -6,6 +6,7 @@ writes for the same flags, and the CLI's output still hashes as it did on 2db4e6
 
 import hashlib
 import json
+import re
 import shlex
 import subprocess
 
@@ -80,6 +81,15 @@ def kwargs(args):
     return kw
 
 
+def points_only(b: bytes) -> bytes:
+    """A file's bytes without what it says of its run (the `# poisson-lab ...` line of a CSV,
+    the keys before a JSON object's `points`), as `scripts/equivalence_hashes.sh` hashes it."""
+    if b.startswith(b"\x93NUMPY"):
+        return b
+    b = b"\n".join(line for line in b.split(b"\n") if not line.startswith(b"# poisson-lab "))
+    return re.sub(rb'^\{"dim":(\d+),.*?"points":\[', rb'{"dim":\1,"points":[', b, count=1)
+
+
 TAKEN = [(name, args) for name, args in cases() if kwargs(args) is not None]
 
 
@@ -102,7 +112,7 @@ def test_python_gives_the_clis_points(cli_exe, name, args):
             poisson_lab.generate(dim, **kw)
         return
     assert out.returncode == 0, out.stderr
-    assert hashlib.sha256(out.stdout).hexdigest() == want_hash, name
+    assert hashlib.sha256(points_only(out.stdout)).hexdigest() == want_hash, name
     cli = np.loadtxt(out.stdout.decode().splitlines(), delimiter=",", skiprows=1, ndmin=2)
     ours = poisson_lab.generate(dim, **kw)
     assert ours.shape == cli.reshape(-1, dim).shape, name

@@ -18,15 +18,18 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         return on_gpu(a);
     }
     let params = crate::flags::sample_params(&a.sample)?;
+    let bar = crate::common::spinner("bench: the warm-up run");
     let (warm, mut got, _) = timed_counted(&params)?;
     let mut times = Vec::with_capacity(a.reps);
     let mut samples = warm.len();
-    for _ in 0..a.reps {
+    for rep in 0..a.reps {
+        bar.set_message(format!("bench: run {} of {}", rep + 1, a.reps));
         let (set, g, secs) = timed_counted(&params)?;
         samples = set.len();
         got = g;
         times.push(secs);
     }
+    bar.finish_and_clear();
     let median = poisson_measure::median(&times);
     let per_s = samples as f64 / median.max(1e-12);
     // Under --count, the radius the search achieved.
@@ -66,12 +69,15 @@ fn on_gpu(a: &BenchArgs) -> Result<()> {
         run.generate(&mut |_| {}, None)
             .map_err(|e| crate::device::run_error(&e))
     };
+    let bar = crate::common::spinner("bench: the warm-up run on the GPU (it builds the pipeline)");
     let mut made = once()?;
     let mut times = Vec::with_capacity(a.reps);
-    for _ in 0..a.reps {
+    for rep in 0..a.reps {
+        bar.set_message(format!("bench: run {} of {} on the GPU", rep + 1, a.reps));
         made = once()?;
         times.push(made.secs);
     }
+    bar.finish_and_clear();
     let (set, dispatches) = (made.set, made.dispatches.unwrap_or(0));
     let median = poisson_measure::median(&times);
     let samples = set.len();

@@ -30,11 +30,13 @@ pub fn run(a: &BenchGpuArgs) -> Result<()> {
         std::thread::available_parallelism().map_or(1, |n| n.get())
     );
     println!("|---:|---:|---:|---:|---:|");
+    let bar = crate::common::spinner("bench-gpu");
     for &n in &ns {
         let mut rng = poisson_core::Rng::new(n as u64);
         let pts: Vec<[f64; 2]> = (0..n).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
         let sets = vec![to_fixed(&pts, [(0.0, 1.0), (0.0, 1.0)])];
         for &k in &ks {
+            bar.set_message(format!("bench-gpu: the spectrum of {n} points, {k}x{k}"));
             let g = median_time(
                 || {
                     periodogram_gpu(&gpu, &sets, k)
@@ -51,9 +53,10 @@ pub fn run(a: &BenchGpuArgs) -> Result<()> {
                 },
                 a.reps,
             )?;
-            println!("| {n} | {k}x{k} | {g:.4} | {c:.4} | {:.2}x |", c / g);
+            bar.suspend(|| println!("| {n} | {k}x{k} | {g:.4} | {c:.4} | {:.2}x |", c / g));
         }
     }
+    bar.finish_and_clear();
     if !a.phases.trim().is_empty() {
         phases(a, &gpu)?;
     }
@@ -100,7 +103,9 @@ fn phases(a: &BenchGpuArgs, gpu: &Arc<poisson_gpu::Gpu>) -> Result<()> {
         "\n| samples (2D, phases) | GPU median s | GPU samples/s | dispatches | CPU twin median s ({threads} threads) | CPU / GPU |"
     );
     println!("|---:|---:|---:|---:|---:|---:|");
+    let bar = crate::common::spinner("bench-gpu: phases");
     for n in ns {
+        bar.set_message(format!("bench-gpu: phases, {n} samples"));
         // rho ~0.78 for the phases algorithm: r = rho * sqrt(2 / (sqrt(3) n)).
         let r = 0.78 * (2.0 / (3f64.sqrt() * n.max(1) as f64)).sqrt();
         let mut params = Params::new(2, Spacing::Radius(r));
@@ -129,13 +134,16 @@ fn phases(a: &BenchGpuArgs, gpu: &Arc<poisson_gpu::Gpu>) -> Result<()> {
             },
             a.reps,
         )?;
-        println!(
-            "| {} | {g:.4} | {:.0} | {} | {c:.4} | {:.2}x |",
-            got.0,
-            got.0 as f64 / g,
-            got.1,
-            c / g
-        );
+        bar.suspend(|| {
+            println!(
+                "| {} | {g:.4} | {:.0} | {} | {c:.4} | {:.2}x |",
+                got.0,
+                got.0 as f64 / g,
+                got.1,
+                c / g
+            );
+        });
     }
+    bar.finish_and_clear();
     Ok(())
 }

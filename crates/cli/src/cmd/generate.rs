@@ -49,10 +49,13 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
     let out = a.out.as_deref().unwrap_or_default();
     let t = Instant::now();
     let mut got = None;
+    let about = crate::common::provenance(a, &params, crate::common::kept_radius(&params));
+    let bar = crate::common::spinner("generate");
     let ((), count) = io::write_streamed(
         Path::new(out),
         format,
         params.dim(),
+        Some(&about),
         |e| anyhow!("{OUT} {out:?}: cannot write: {e}"),
         |sink| {
             let mut failed = None;
@@ -63,7 +66,7 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
                         poisson_core::Error::Cancelled
                     })
                 },
-                &mut |_| {},
+                &mut |p| bar.set_message(format!("generate: {} samples", p.samples)),
                 None,
             );
             match (streamed, failed) {
@@ -76,6 +79,7 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
             }
         },
     )?;
+    bar.finish_and_clear();
     // A count streamed reports the radius it searched.
     let got = got.filter(|_| params.count().is_some());
     summary(
@@ -91,9 +95,22 @@ pub fn run(a: &GenerateArgs) -> Result<()> {
 /// with initial points, a GPU run, and any set bound for stdout.
 fn in_memory(a: &GenerateArgs, run: &Run, format: io::Format) -> Result<()> {
     let params = run.params();
-    let mut made = run.generate(&mut |_| {}, None).map_err(|e| run_error(&e))?;
+    let bar = crate::common::spinner("generate");
+    let mut made = run
+        .generate(
+            &mut |p| bar.set_message(format!("generate: {} samples", p.samples)),
+            None,
+        )
+        .map_err(|e| run_error(&e))?;
+    bar.finish_and_clear();
     super::plot::order_set(a.plot.order, a.sample.threads, &mut made.set)?;
-    crate::common::write_set(a, &made.set, format)?;
+    let radius = crate::common::kept_radius(params).or_else(|| {
+        // A count's set keeps the radius it reached (a field's count keeps no one radius).
+        let counted = matches!(params.spacing(), poisson_core::Spacing::Count(_));
+        counted.then(|| vec![made.achieved.radius])
+    });
+    let about = crate::common::provenance(a, params, radius);
+    crate::common::write_set(a, &made.set, format, Some(&about))?;
     let count = made.set.len();
     if let (Some(dispatches), Some(plan)) = (made.dispatches, run.plan()) {
         summary(params, count, made.secs, None);

@@ -224,7 +224,9 @@ pub fn generate(a: &GenerateArgs) -> Result<()> {
         None,
     )?;
     super::plot::order_set(a.plot.order, a.sample.threads, &mut set)?;
-    crate::common::write_set(a, &set, format)?;
+    // A relaxed set keeps a radius only when it was told to.
+    let about = crate::common::provenance(a, &params, keep.map(|r| vec![r]));
+    crate::common::write_set(a, &set, format, Some(&about))?;
     let (first, last) = (done.energy[0], done.energy[done.energy.len() - 1]);
     let kept = match (keep, options_keep_field(&a.relaxed, field.is_some())) {
         (Some(r), _) => format!(", no pair nearer than {r}"),

@@ -17,6 +17,29 @@ fn npy_dim(file: &str) -> Result<usize> {
     io::npy_dim(&head).map_err(|e| anyhow!("{file:?}: {e}"))
 }
 
+/// The points' bounding box, `None` for no points.
+fn bounding_box(set: &poisson_core::PointSet) -> Option<Vec<(f64, f64)>> {
+    let mut b = vec![(f64::INFINITY, f64::NEG_INFINITY); set.dim];
+    for p in set.coords.chunks_exact(set.dim.max(1)) {
+        for (b, &x) in b.iter_mut().zip(p) {
+            *b = (b.0.min(x), b.1.max(x));
+        }
+    }
+    (!set.is_empty()).then_some(b)
+}
+
+/// A point file's read error; an SVG (what `generate --out x.svg` writes) is named as not a
+/// point file, with the formats that are.
+fn point_file(file: &str, e: poisson_core::Error) -> anyhow::Error {
+    if file.to_ascii_lowercase().ends_with(".svg") {
+        return anyhow!(
+            "{file:?}: an SVG is a picture of a set, not a point file; stats reads CSV, JSON \
+             or .npy (generate --out set.csv, or --format csv)"
+        );
+    }
+    anyhow!("{file:?}: {e}")
+}
+
 /// Measures a point file.
 ///
 /// # Errors
@@ -41,16 +64,20 @@ pub fn run(a: &StatsArgs) -> Result<()> {
         check_radius(r.smallest())?;
     }
     let format = io::Format::from_path(&a.file);
-    let (set, dim) = if format == Some(io::Format::Npy) {
-        // Only the header now: a file larger than memory is walked in bands below.
-        (None, npy_dim(&a.file)?)
+    let (set, dim, said, bbox) = if format == Some(io::Format::Npy) {
+        // Only the header and one pass for the bounding box: a file larger than memory is
+        // walked in bands below.
+        let bbox =
+            io::npy_bounding_box(Path::new(&a.file)).map_err(|e| anyhow!("{:?}: {e}", a.file))?;
+        (None, npy_dim(&a.file)?, None, bbox)
     } else {
         let bytes = std::fs::read(&a.file).with_context(|| format!("cannot read {:?}", a.file))?;
-        let set = io::read(&bytes, format).map_err(|e| anyhow!("{:?}: {e}", a.file))?;
+        let (set, said) = io::read_described(&bytes, format).map_err(|e| point_file(&a.file, e))?;
         let dim = set.dim;
-        (Some(set), dim)
+        let bbox = bounding_box(&set);
+        (Some(set), dim, said, bbox)
     };
-    let params = crate::flags::stats_params(a, dim)?;
+    let params = crate::flags::stats_params(a, dim, said.as_ref(), bbox.as_deref())?;
     let (st, halo) = match &set {
         Some(set) => (
             poisson_measure::stats(set, &params, a.probes).map_err(|e| user_error(&e))?,

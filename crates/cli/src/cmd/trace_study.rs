@@ -19,8 +19,10 @@ pub fn run(a: &TraceStudyArgs) -> Result<()> {
         study::Config::full()
     };
     let t = Instant::now();
-    let rows = study::run(&cfg, &mut |what| eprint!("\r\x1b[K{what}")).map_err(|e| anyhow!(e))?;
-    eprintln!();
+    let bar = crate::common::spinner("trace-study");
+    let rows =
+        study::run(&cfg, &mut |what| bar.set_message(what.to_string())).map_err(|e| anyhow!(e))?;
+    bar.finish_and_clear();
     let files =
         study::write(&rows, &cfg, &a.out, &command_line()).map_err(|e| anyhow!("{OUT}: {e}"))?;
     eprintln!(

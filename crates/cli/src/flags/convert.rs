@@ -1,6 +1,6 @@
 //! The conversion: flags become library values (`Params`, bounds, point files, polygons).
 
-use super::defs::{SampleArgs, StatsArgs};
+use super::defs::SampleArgs;
 use anyhow::anyhow;
 use poisson_core::{Params, ShapeKind, Spacing};
 
@@ -130,36 +130,6 @@ pub fn sample_params(a: &SampleArgs) -> anyhow::Result<Params> {
         p = p.with_classes(c);
     }
     Ok(p.with_stable(a.classes.stable))
-}
-
-/// The parameters a point file of dimension `dim` is measured against: its radius (one,
-/// one per axis, or a field's), its domain and the memory budget.
-///
-/// # Errors
-/// A bad `--bounds`, `--density` or `--polygon`, or no radius at all.
-pub fn stats_params(a: &StatsArgs, dim: usize) -> anyhow::Result<Params> {
-    let bounds = match &a.bounds {
-        Some(b) => parse_bounds(b, dim)?,
-        None => vec![(0.0, 1.0); dim],
-    };
-    let spacing = match (a.field.density(dim)?, &a.radius) {
-        (Some(d), _) => Spacing::Field(d),
-        (None, Some(r)) if r.0.len() > 1 => Spacing::AxisRadii(r.0.clone()),
-        (None, Some(r)) => Spacing::Radius(r.smallest()),
-        (None, None) => {
-            return Err(anyhow!(
-                "--radius is required: the radius to test against (or --density \
-                        with --rmin and --rmax)"
-            ));
-        }
-    };
-    let (shape, polygon) = polygon_shape(a.shape, a.polygon.as_deref(), dim)?;
-    Ok(Params::new(dim, spacing)
-        .with_shape(shape)
-        .with_polygon(polygon)
-        .with_bounds(bounds)
-        .with_periodic(a.periodic)
-        .with_memory_budget(a.memory_mib.saturating_mul(1 << 20)))
 }
 
 /// Reads a point file (CSV, JSON or .npy, by extension or by sniffing) for `flag`.

@@ -10,9 +10,10 @@ use clap::{Args, Parser, Subcommand};
 use poisson_core::ShapeKind;
 use poisson_io::Format;
 
-/// Poisson-disk sampling in any dimension: generate, measure, benchmark, render, view.
+/// Blue-noise point sets in any dimension: generate, stats, stipple, relax, render, spectrum,
+/// noise, dither, bench, bench-gpu, sweep, trace, trace-study, demo; none opens the viewer.
 #[derive(Debug, Parser)]
-#[command(name = "poisson-lab", version, about, long_about = None)]
+#[command(name = "poisson-lab", version, long_about = None)]
 pub struct Cli {
     /// The subcommand; none opens the viewer.
     #[command(subcommand)]
@@ -24,7 +25,8 @@ pub struct Cli {
 pub enum Command {
     /// Open the interactive viewer (also what no subcommand does).
     View(ViewArgs),
-    /// Generate a Poisson-disk set and write it as CSV, JSON or .npy.
+    /// Generate a Poisson-disk set and write it as CSV, JSON, .npy, SVG circles or (on a
+    /// mesh) PLY.
     Generate(GenerateArgs),
     /// Measure a point file: count, minimum distance, close pairs, rho, coverage.
     Stats(StatsArgs),
@@ -337,8 +339,7 @@ pub struct SampleArgs {
     /// Dimension (1..=12).
     #[arg(long, default_value_t = 2)]
     pub dim: usize,
-    /// Minimum distance between samples (required unless reading --input, or given --count
-    /// or --density); one value per axis, comma-separated (`0.01,0.04`), makes the exclusion
+    /// Minimum distance between samples (or --count, or --density); one value per axis, comma-separated (`0.01,0.04`), makes the exclusion
     /// region an axis-aligned ellipsoid.
     #[arg(long, allow_hyphen_values = true, value_parser = parse_radii, conflicts_with = "density")]
     pub radius: Option<Radii>,
@@ -366,8 +367,8 @@ pub struct SampleArgs {
     /// honoured: the domain of --shape polygon (implied by this flag).
     #[arg(long)]
     pub polygon: Option<String>,
-    /// Bounds, one MIN:MAX per axis, comma-separated (one pair applies to every axis). Use
-    /// `--bounds=-2:3,...` for negative values.
+    /// Bounds, one MIN:MAX per axis, comma-separated (one pair applies to every axis), such
+    /// as -2:3,0:1.
     #[arg(long, allow_hyphen_values = true)]
     pub bounds: Option<String>,
     /// Make every axis periodic (toroidal; boxes only), or with axis numbers those axes
@@ -512,19 +513,22 @@ pub struct GenerateArgs {
 pub struct StatsArgs {
     /// A CSV, JSON or .npy point file (any tool's).
     pub file: String,
-    /// The radius to test against (or --density with --rmin and --rmax); one per axis,
-    /// comma-separated, measures every distance with each coordinate divided by its radius.
+    /// The radius to test against (or --density with --rmin and --rmax; default: the radius
+    /// the file says); one per axis, comma-separated, measures every distance with each
+    /// coordinate divided by its radius.
     #[arg(long, allow_hyphen_values = true, value_parser = parse_radii, conflicts_with = "density")]
     pub radius: Option<Radii>,
     /// The radius field the set was made with: pairs are tested against the larger radius.
     #[command(flatten)]
     pub field: DensityArgs,
-    /// Domain bounds for rho and coverage, as in `generate` (default 0:1 per axis).
+    /// Domain bounds for rho and coverage, as in `generate`; default: the bounds the file
+    /// says (`generate` writes them into CSV and JSON), else 0:1 per axis when every point
+    /// lies in it, else the points' bounding box (with a warning).
     #[arg(long, allow_hyphen_values = true)]
     pub bounds: Option<String>,
-    /// Domain shape for rho and coverage.
-    #[arg(long, default_value = "box", value_parser = parse_shape)]
-    pub shape: ShapeKind,
+    /// Domain shape for rho and coverage (default: the file's, else box).
+    #[arg(long, value_parser = parse_shape)]
+    pub shape: Option<ShapeKind>,
     /// The polygon of --shape polygon (GeoJSON), as in `generate`.
     #[arg(long)]
     pub polygon: Option<String>,

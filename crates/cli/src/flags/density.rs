@@ -10,9 +10,10 @@ use std::sync::Arc;
 /// The density options, shared by the commands that sample or measure.
 #[derive(Debug, Clone, Args)]
 pub struct DensityArgs {
-    /// A radius field in place of --radius: a picture (PNG; dark is dense, stretched over the
-    /// bounds with row 0 at the top), or `gradient[:AXIS]` (r_min at the lower face of AXIS,
-    /// default 0, to r_max at the upper one).
+    /// A radius field in place of --radius: a picture (PNG, JPEG, TIFF, WebP, BMP or
+    /// OpenEXR; dark is dense, stretched over the bounds with row 0 at the top), or
+    /// `gradient[:AXIS]` (--rmin at the lower face of AXIS, default 0, to --rmax at the upper
+    /// one).
     #[arg(long)]
     pub density: Option<String>,
     /// The radius where the picture is black (value 0). Needs --density.

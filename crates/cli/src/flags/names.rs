@@ -248,9 +248,11 @@ impl Named for poisson_gpu::GpuError {
 /// that starts with the parameter's name gets the flag in its place ("radius must be ..."
 /// becomes "--radius must be ..."); any other gets the flag in front ("--dim: dimension must
 /// be ...").
+/// Other parameters the message names (`r_max` in "r_min must be at most r_max") are spelled
+/// as their flags too: the names with an underscore, which are never English words.
 #[must_use]
 pub fn message(e: &impl Named) -> String {
-    let msg = e.to_string();
+    let msg = spell_others(&e.to_string(), e.parameter());
     let Some((param, flag)) = e.parameter().and_then(|p| Some((p, flag(p)?))) else {
         return msg;
     };
@@ -258,6 +260,29 @@ pub fn message(e: &impl Named) -> String {
         Some(rest) if rest.starts_with([' ', ':']) => format!("{flag}{rest}"),
         _ => format!("{flag}: {msg}"),
     }
+}
+
+/// `msg` with each parameter name that holds an underscore, other than `own`, replaced by
+/// its flag where it stands as a whole word.
+fn spell_others(msg: &str, own: Option<&str>) -> String {
+    let mut out = msg.to_string();
+    for (param, flag) in FLAGS {
+        if !param.contains('_') || Some(*param) == own {
+            continue;
+        }
+        let mut from = 0;
+        while let Some(at) = out[from..].find(param).map(|i| i + from) {
+            let end = at + param.len();
+            let word = |c: Option<char>| c.is_some_and(|c| c.is_alphanumeric() || c == '_');
+            if word(out[..at].chars().next_back()) || word(out[end..].chars().next()) {
+                from = end;
+                continue;
+            }
+            out.replace_range(at..end, flag);
+            from = at + flag.len();
+        }
+    }
+    out
 }
 
 /// [`message`] as an error.
@@ -270,6 +295,20 @@ pub fn user_error(e: &impl Named) -> anyhow::Error {
 mod tests {
     use super::*;
     use poisson_core::Error;
+
+    #[test]
+    fn other_parameters_in_a_message_are_spelled_as_flags() {
+        let e = Error::parameter_error("r_min", "must be at most r_max (0.01), got 0.02");
+        assert_eq!(
+            message(&e),
+            "--rmin must be at most --rmax (0.01), got 0.02"
+        );
+        let e = Error::parameter_error("radius", "needs more than memory_budget_x; r_maxed");
+        assert_eq!(
+            message(&e),
+            "--radius needs more than memory_budget_x; r_maxed"
+        );
+    }
 
     #[test]
     fn every_core_parameter_has_a_flag() {

@@ -28,10 +28,11 @@ from .plot import pen_up_length, stipple, tour
 __all__ = [
     "generate", "relax", "stats", "spectrum", "blue_noise", "mask_spectrum", "sample_mesh",
     "mesh_stats", "read_mesh", "MeshData", "stipple", "tour", "pen_up_length",
-    "mri", "qmc", "MAX_DIM",
+    "mri", "qmc", "MAX_DIM", "__version__",
 ]
 
 MAX_DIM: int = _core.MAX_DIM
+__version__: str = _core.__version__
 
 
 def generate(
@@ -302,6 +303,8 @@ def stats(
     ``violations``) and ``violations``; with ``periodic``, on the torus of ``bounds``.
     """
     a = _args.points(points)
+    if len(a) == 0:
+        raise ValueError("points is empty: stats measures a set of at least one point")
     if classes is not None:
         ids = _classes.ids(classes, len(a))
         c = None
@@ -319,7 +322,7 @@ def stats(
         density_=density, rmin=rmin, rmax=rmax, gamma=gamma, invert=invert, polygon_=polygon,
     )
     if d["domain"]["bounds"] is None:
-        d["domain"]["bounds"] = [(0.0, 1.0)] * a.shape[1]
+        d["domain"]["bounds"] = _args.default_bounds(a)
     out: Dict[str, Any] = _core.stats(a, d, picture, probes)
     return out
 

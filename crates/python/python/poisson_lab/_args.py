@@ -5,6 +5,7 @@ already placed. Every bad value raises ``ValueError`` naming the argument."""
 from __future__ import annotations
 
 import json
+import warnings
 import math
 import os
 from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple, TypedDict, Union
@@ -144,6 +145,22 @@ def periodic(value: Periodic, dim: int) -> List[int]:
             f"got {value!r}"
         )
     return [int(i) for i in np.flatnonzero(flags)]
+
+
+def default_bounds(a: NDArray[np.float64]) -> List[Tuple[float, float]]:
+    """``stats``' bounds when none are given, as the CLI's ``stats`` of a ``.npy`` file: the
+    unit box when every point lies in it, else the points' bounding box, with a warning."""
+    lo, hi = a.min(axis=0), a.max(axis=0)
+    if np.all(lo >= 0.0) and np.all(hi <= 1.0):
+        return [(0.0, 1.0)] * a.shape[1]
+    widest = float(np.max(hi - lo))
+    grow = widest if widest > 0.0 else 1.0
+    box = [(float(l), float(h) if h > l else float(l) + grow) for l, h in zip(lo, hi)]
+    span = ",".join(f"{l:g}:{h:g}" for l, h in zip(lo, hi))
+    warnings.warn(
+        f"the points lie outside 0:1 (they span {span}) and no bounds were given; measuring "
+        "in their bounding box (give bounds= to choose)", stacklevel=3)
+    return box
 
 
 def points(value: ArrayLike, name: str = "points") -> NDArray[np.float64]:

@@ -12,6 +12,7 @@ from numpy.typing import NDArray
 from ._args import Json, RunSpec, SurfaceSpec
 
 MAX_DIM: int
+__version__: str
 DEFAULT_K: int
 DEFAULT_GAMMA: float
 REC709: Tuple[float, float, float]
