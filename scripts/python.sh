@@ -21,4 +21,6 @@ VIRTUAL_ENV="$PWD/.venv" .venv/bin/maturin develop -q -m crates/python/Cargo.tom
 .venv/bin/python -m mypy --strict --no-incremental crates/python/python/poisson_lab crates/python/tests/test_types.py
 # The package as a user gets it: pytest from outside the source tree.
 .venv/bin/python -m pytest crates/python/tests -p no:cacheprovider -q
+# Every sh and python block of the README and docs/*.md, as pasted (issue 51).
+.venv/bin/python scripts/snippets.py --bin target/debug/poisson-lab --python .venv/bin/python
 bash scripts/wheel.sh

@@ -650,7 +650,30 @@ def check_architecture_files():
     )
 
 
+def check_readme():
+    """Issue 51: a README read in five minutes. At most 250 lines; the CLI's install in the first
+    40 and the package's in the first 60; no commit hash, date or machine outside the CHANGELOG
+    link (measurements live in docs/benchmarks.md)."""
+    lines = (ROOT / "README.md").read_text().split("\n")
+    first = lambda pat: next((i + 1 for i, l in enumerate(lines) if pat in l), None)
+    cli, pip = first("cargo install --path crates/cli"), first("pip install ./crates/python")
+    dated = [
+        f"{i + 1}: {m.group(0)}"
+        for i, l in enumerate(lines)
+        if "CHANGELOG" not in l
+        for m in [re.search(
+            r"\b20\d\d-\d\d-\d\d\b|\b[0-9a-f]{7,40}\b(?<![0-9]{7})|\b\d+-core\b|\bVM\b|\bEPYC\b|lscpu",
+            l)]
+        if m
+    ]
+    ok = len(lines) <= 250 and cli is not None and cli <= 40 and pip is not None and pip <= 60 and not dated
+    report("README.md: at most 250 lines, installs first, no dates, hashes or machines", ok,
+           f"{len(lines)} lines, cargo install at line {cli}, pip install at line {pip}, "
+           f"dated {dated}", True)
+
+
 def main():
+    check_readme()
     meta = metadata()
     sources = crate_sources(meta)
     check_edges(meta)
