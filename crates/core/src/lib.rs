@@ -39,6 +39,7 @@ mod eliminate;
 mod grid;
 pub mod limits;
 pub mod mesh;
+pub mod mri;
 pub mod packing;
 mod params;
 pub mod phases;

@@ -14,6 +14,7 @@ mod classes;
 mod engine;
 mod measures;
 mod mesh;
+mod mri;
 mod noise;
 mod plot;
 mod relax;
@@ -48,6 +49,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(plot::tour, m)?)?;
     m.add_function(wrap_pyfunction!(plot::pen_up_length, m)?)?;
     m.add_function(wrap_pyfunction!(relax::relax_field, m)?)?;
+    m.add_function(wrap_pyfunction!(mri::pixel_mask, m)?)?;
     m.add("MAX_DIM", poisson_core::limits::MAX_DIM)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     // The defaults the Python signatures show, from the core (written there once).

@@ -180,3 +180,7 @@ def stats_merge(
     edges: List[float],
     halo: float,
 ) -> Tuple[Dict[str, Json], Optional[float]]: ...
+
+def pixel_mask(
+    radius_x: NDArray[np.float64], radius_y: NDArray[np.float64], k: int, seed: int
+) -> NDArray[np.bool_]: ...

@@ -14,15 +14,14 @@ asked for exactly (the nearest whole number of pixels, not just within ``tol``),
 non-square shapes and any calibration size; it never aborts or hangs; and the seed touches no
 global random state (``seed=None`` draws fresh entropy).
 
-How (Bridson 2007 with a radius field and the core's exact count): the points are a
-Poisson-disk set in pixel units over the domain left once the calibration region (a hole)
-and the corners (the outer edge) are cut away, with the radius ``c (1 + s |k|)``, ``c`` near
-a pixel. The slope ``s`` is chosen (by bisection on the expected count of the field,
-``0.604 / r^2`` a pixel at most one) so that the field as given holds about 3% more points
-than the acceleration asks for; the core's exact count then keeps that run and trims the
-surplus by weighted sample elimination. Each point marks the pixel it falls in; a point
-whose pixel is already taken (two points a pixel apart in the densest part) or lies past
-the cropped edge moves to the nearest free pixel that may be sampled.
+How (sigpy's own rule, in Rust: ``poisson_core::mri``): each pixel's radii along x and y
+are ``(1 + s |k|)`` times ``nx / max(nx, ny)`` and ``ny / max(nx, ny)`` (at least one pixel),
+and a discrete Bridson run on the pixel grid keeps every sample outside its neighbours'
+ellipses, as ``sigpy.mri.poisson`` does; the calibration region is filled after sampling, and
+with ``crop_corner`` the pixels past ``|k| = 1`` are cleared. The slope ``s`` is searched (a
+safeguarded secant on the logarithm of the count, each trial one run with the same seed)
+until the mask holds the count asked for or up to 2% more, whose surplus is then thinned
+evenly at random (seeded), so the mask holds exactly the nearest whole number of pixels.
 """
 
 from __future__ import annotations
@@ -33,20 +32,19 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 import numpy as np
 from numpy.typing import DTypeLike, NDArray
 
-from . import _args
+from . import _args, _core
 
 __all__ = ["poisson"]
 
-# Points a unit area holds at radius 1 under a slowly varying field: 0.604 / r^2 (rho ~ 0.72
-# of the hexagonal packing's 2 / (sqrt(3) r^2), Lagae and Dutre 2008's normalisation),
-# measured over six masks from 80x512 to 640x320 (got / expected 0.882 to 0.893 at 0.68).
-PACKING = 0.604
-# The slope aims this far above the count, inside the core's window for keeping a run.
-AIM = 1.03
-# Vertices of the outer edge of a cropped mask (a rounded rectangle).
-EDGE_VERTICES = 720
-# How far (pixels) a point whose pixel is taken may move to a free one.
-MOVE_REACH = 8
+# The search stops at a mask within this share of the count asked (the count of one seed's
+# runs is not monotone in the slope to better than about 1%); the surplus is thinned, and a
+# shortfall filled, at random with the density's profile.
+WINDOW = 0.03
+# The law's constant the first trial aims with: a seed's runs hold 0.65 to 0.82 of
+# ``_expected``'s count at ``c = 1`` on the issue's cases (``scripts/mri_compare.py``).
+FIRST_AIM = 0.7
+# Trials of the slope's search before the nearest is taken.
+MAX_TRIALS = 40
 
 
 def poisson(
@@ -131,15 +129,15 @@ def poisson(
                 f"the calibration region alone samples {fixed} of {total} pixels, got {accel}"
             )
     else:
-        mask = _sample(ny, nx, cy, cx, radius, allowed, calib_mask, want - fixed, crop_corner,
-                       seed, k)
+        mask, slope = _sample(radius, allowed | calib_mask, calib_mask, want, seed, k)
         got = int(mask.sum())
         if abs(total / got - accel) >= tol:
             raise ValueError(f"cannot reach accel={accel} within tol={tol} for shape "
                              f"{(ny, nx)}: got {total / got:.4f}")
     out = mask.astype(dtype)
     if return_density:
-        return out, _density(radius, allowed, calib_mask, int(mask.sum()))
+        slope = slope if fixed < want < fixed + room else 0.0
+        return out, _density(radius, slope, allowed, calib_mask, mask)
     return out
 
 
@@ -182,120 +180,157 @@ def _calib_slices(ny: int, nx: int, cy: int, cx: int) -> Tuple[slice, slice]:
             slice(int(nx / 2 - cx / 2), int(nx / 2 + cx / 2)))
 
 
-def _slope(radius: NDArray[np.float64], allowed: NDArray[np.bool_], n: int) -> float:
-    """The slope whose field ``1 + s |k|`` is expected to hold ``n`` points in the allowed
-    pixels (at most one a pixel), by bisection on that expectation."""
-    k = radius[allowed]
+def _radii(r: NDArray[np.float64], slope: float, ny: int, nx: int
+           ) -> Tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """sigpy's radii of each pixel along x and y at ``slope``: ``1 + slope |k|``, scaled by
+    each axis's share of the longer side, at least one pixel."""
+    m = max(nx, ny)
+    base = 1 + r * slope
+    return (np.clip(base * (nx / m), 1, None), np.clip(base * (ny / m), 1, None))
 
-    def expected(s: float) -> float:
-        return float(np.minimum(1.0, PACKING / (1 + s * k) ** 2).sum())
 
-    lo, hi = 0.0, 1.0
-    if expected(lo) <= n:
+def _trial(r: NDArray[np.float64], slope: float, allowed: NDArray[np.bool_],
+           calib_mask: NDArray[np.bool_], seed: int, k: int) -> NDArray[np.bool_]:
+    """One run at ``slope``: sampled pixels where allowed, the calibration region filled."""
+    ny, nx = r.shape
+    rx, ry = _radii(r, slope, ny, nx)
+    got: NDArray[np.bool_] = _core.pixel_mask(rx, ry, k, seed)
+    return (got & allowed) | calib_mask
+
+
+def _expected(rf: NDArray[np.float64], slope: float, c: float, ny: int, nx: int) -> float:
+    """The count a run at ``slope`` is expected to hold over pixels of k-space radii ``rf``:
+    ``c / (rx ry)`` a pixel, at most one (a Poisson-disk set's count goes as the inverse of
+    the area its ellipses cover)."""
+    m = max(nx, ny)
+    base = 1 + rf * slope
+    area = np.maximum(base * (nx / m), 1) * np.maximum(base * (ny / m), 1)
+    return float(np.minimum(1.0, c / area).sum())
+
+
+def _model_slope(rf: NDArray[np.float64], c: float, n: float, top: float, ny: int, nx: int
+                 ) -> float:
+    """The slope in [0, top] whose expected count (``_expected``) is ``n``, by bisection to
+    a millionth of the range (the runs refine it)."""
+    lo, hi = 0.0, top
+    if _expected(rf, hi, c, ny, nx) >= n:
+        return hi
+    if _expected(rf, lo, c, ny, nx) <= n:
         return lo
-    while expected(hi) > n and hi < 1e9:
-        hi *= 2
-    for _ in range(60):
+    for _ in range(20):
         mid = (lo + hi) / 2
-        if expected(mid) > n:
+        if _expected(rf, mid, c, ny, nx) > n:
             lo = mid
         else:
             hi = mid
-    return hi
-
-
-def _domain(ny: int, nx: int, cy: int, cx: int, crop: bool) -> Optional[Dict[str, Any]]:
-    """The GeoJSON polygon of the pixels that may be sampled: the grid (or with ``crop`` the
-    rounded rectangle ``|k| < 1``), the calibration region a hole; ``None`` for the bare grid."""
-    rings: List[List[List[float]]] = []
-    if crop:
-        xm, ym = nx / 2 - cx / 2, ny / 2 - cy / 2
-        t = np.linspace(0, 2 * np.pi, EDGE_VERTICES, endpoint=False)
-        c, s = np.cos(t), np.sin(t)
-        xs = nx / 2 + np.sign(c) * (cx / 2 + xm * np.abs(c))
-        ys = ny / 2 + np.sign(s) * (cy / 2 + ym * np.abs(s))
-        outer = np.stack([np.clip(xs, 0, nx), np.clip(ys, 0, ny)], axis=1).tolist()
-        rings.append(outer + [outer[0]])
-    elif cy and cx:
-        rings.append([[0.0, 0.0], [nx, 0.0], [nx, ny], [0.0, ny], [0.0, 0.0]])
-    if cy and cx:
-        rows, cols = _calib_slices(ny, nx, cy, cx)
-        y0, y1, x0, x1 = float(rows.start), float(rows.stop), float(cols.start), float(cols.stop)
-        rings.append([[x0, y0], [x0, y1], [x1, y1], [x1, y0], [x0, y0]])
-    if not rings:
-        return None
-    return {"type": "Polygon", "coordinates": rings}
+    return (lo + hi) / 2
 
 
 def _sample(
-    ny: int, nx: int, cy: int, cx: int,
-    radius: NDArray[np.float64], allowed: NDArray[np.bool_], calib_mask: NDArray[np.bool_],
-    n: int, crop: bool, seed: int, k: int,
-) -> NDArray[np.bool_]:
-    """``n`` sampled pixels in ``allowed`` plus the calibration region: one exact-count run,
-    each point marking its pixel; a point whose pixel is taken or not allowed (two points a
-    pixel apart in the densest part, or one on the cropped edge) moves to the nearest free
-    allowed pixel."""
-    from . import generate
+    r: NDArray[np.float64], allowed: NDArray[np.bool_], calib_mask: NDArray[np.bool_],
+    want: int, seed: int, k: int,
+) -> Tuple[NDArray[np.bool_], float]:
+    """Exactly ``want`` sampled pixels and the slope found over [0, max(nx, ny)] (sigpy's
+    range): the slope whose run holds within ``WINDOW`` of ``want``. The first trial aims
+    by the expected count (``_expected``) with ``FIRST_AIM``; later trials by its constant
+    refitted to the nearest run, and once runs above and below are known, by a safeguarded
+    secant (Illinois) on the logarithm of the count. The count is then made exact by
+    ``_exact``."""
+    ny, nx = r.shape
+    free = allowed & ~calib_mask
+    rf = r[free]
+    need = want - int(calib_mask.sum())
+    top = float(max(nx, ny))
 
-    # Aimed a little above the count, so the core's first run is kept and trimmed.
-    s = _slope(radius, allowed, int(math.ceil(n * AIM)))
-    kmax = float(radius.max())
-    # The field as a picture over the grid, row 0 at the top (y = ny).
-    picture = np.flipud(radius / kmax if kmax > 0 else np.zeros_like(radius))
-    pts = generate(
-        2, count=n, density=picture, rmin=1.0, rmax=1.0 + s * kmax, gamma=1.0,
-        polygon=_domain(ny, nx, cy, cx, crop), bounds=[(0.0, nx), (0.0, ny)], seed=seed, k=k,
-        algorithm="bridson",
-    )
-    ix = np.clip(np.floor(pts[:, 0]).astype(np.int64), 0, nx - 1)
-    iy = np.clip(np.floor(pts[:, 1]).astype(np.int64), 0, ny - 1)
-    flat = iy * nx + ix
-    # The first point in each allowed pixel keeps it; the others move.
-    inside = np.flatnonzero(allowed.ravel()[flat])
-    _, first = np.unique(flat[inside], return_index=True)
-    keep = np.zeros(len(flat), dtype=bool)
-    keep[inside[first]] = True
-    taken = np.zeros(ny * nx, dtype=bool)
-    taken[flat[keep]] = True
-    free = allowed.ravel() & ~taken
-    for i in np.flatnonzero(~keep):
-        j = _nearest_free(free, ny, nx, float(pts[i, 0]), float(pts[i, 1]))
-        if j >= 0:
-            free[j] = False
-            taken[j] = True
-    mask: NDArray[np.bool_] = taken.reshape(ny, nx) | calib_mask
+    def run(s: float) -> Tuple[float, NDArray[np.bool_], float]:
+        m = _trial(r, s, allowed, calib_mask, seed, k)
+        return s, m, math.log(max(int(m.sum()), 1)) - math.log(want)
+
+    c = FIRST_AIM
+    trials = [run(_model_slope(rf, c, need, top, ny, nx))]
+    below: Optional[Tuple[float, float, NDArray[np.bool_]]] = None  # too few: (s, f, mask)
+    above: Optional[Tuple[float, float, NDArray[np.bool_]]] = None  # too many
+    side = 0
+    for _ in range(MAX_TRIALS):
+        for s, m, f in trials:
+            if abs(f) <= math.log1p(WINDOW) or (f > 0 and s >= top) or (f < 0 and s <= 0):
+                return _exact(m, r, s, c, allowed, calib_mask, want, seed), s
+            if f > 0 and (above is None or s > above[0]):
+                if side == 1 and below is not None:
+                    below = (below[0], below[1] / 2, below[2])
+                above, side = (s, f, m), 1
+            elif f < 0 and (below is None or s < below[0]):
+                if side == -1 and above is not None:
+                    above = (above[0], above[1] / 2, above[2])
+                below, side = (s, f, m), -1
+        # The law's constant from the nearest run so far.
+        s, m, _ = trials[0]
+        model = _expected(rf, s, c, ny, nx)
+        got = int((m & free).sum())
+        if got > 0 and model > 0:
+            c *= got / model
+        if above is not None and below is not None:
+            (s0, f0, _), (s1, f1, _) = above, below
+            s = s1 - f1 * (s1 - s0) / (f1 - f0)
+            s = min(max(s, s0 + 0.05 * (s1 - s0)), s1 - 0.05 * (s1 - s0))
+        else:
+            s = _model_slope(rf, c, need, top, ny, nx)
+            if above is not None and s <= above[0]:
+                s = min(top, 2 * above[0] + 1)
+            if below is not None and s >= below[0]:
+                s = below[0] / 2
+        trials = [run(s)]
+    # The nearest run above the count (thinned), else the densest below it.
+    near = above if above is not None else below
+    assert near is not None
+    return _exact(near[2], r, near[0], c, allowed, calib_mask, want, seed), near[0]
+
+
+def _exact(mask: NDArray[np.bool_], r: NDArray[np.float64], slope: float, c: float,
+           allowed: NDArray[np.bool_], calib_mask: NDArray[np.bool_], want: int, seed: int
+           ) -> NDArray[np.bool_]:
+    """``mask`` with exactly ``want`` pixels: a surplus removed uniformly at random outside
+    the calibration region (the density keeps its profile), a shortfall added among the
+    free pixels with the probability of the expected density there (``_expected``'s law)."""
+    ny, nx = r.shape
+    mask = mask.copy()
+    got = int(mask.sum())
+    rng = np.random.default_rng(seed)
+    if got > want:
+        movable = np.flatnonzero((mask & ~calib_mask).ravel())
+        mask.ravel()[rng.choice(movable, size=got - want, replace=False)] = False
+    elif got < want:
+        spare = np.flatnonzero((allowed & ~mask).ravel())
+        rx, ry = _radii(r, slope, ny, nx)
+        weight = np.minimum(1.0, c / (rx * ry)).ravel()[spare]
+        p = weight / weight.sum() if weight.sum() > 0 else None
+        mask.ravel()[rng.choice(spare, size=min(want - got, len(spare)), replace=False,
+                                p=p)] = True
     return mask
 
 
-def _nearest_free(free: NDArray[np.bool_], ny: int, nx: int, x: float, y: float) -> int:
-    """The free pixel whose centre is nearest ``(x, y)`` within ``MOVE_REACH`` pixels, or -1."""
-    cx, cy = int(min(max(math.floor(x), 0), nx - 1)), int(min(max(math.floor(y), 0), ny - 1))
-    for reach in range(1, MOVE_REACH + 1):
-        x0, x1 = max(cx - reach, 0), min(cx + reach + 1, nx)
-        y0, y1 = max(cy - reach, 0), min(cy + reach + 1, ny)
-        window = free.reshape(ny, nx)[y0:y1, x0:x1]
-        if window.any():
-            wy, wx = np.nonzero(window)
-            d = (wx + x0 + 0.5 - x) ** 2 + (wy + y0 + 0.5 - y) ** 2
-            b = int(np.argmin(d))
-            return int((wy[b] + y0) * nx + wx[b] + x0)
-    return -1
-
-
 def _density(
-    radius: NDArray[np.float64], allowed: NDArray[np.bool_], calib_mask: NDArray[np.bool_],
-    sampled: int,
+    r: NDArray[np.float64], slope: float, allowed: NDArray[np.bool_],
+    calib_mask: NDArray[np.bool_], mask: NDArray[np.bool_],
 ) -> NDArray[np.float64]:
-    """The expected share of each pixel that is sampled: ``1 / (1 + s |k|)^2`` scaled to the
-    sampled pixels outside the calibration region, capped at 1."""
-    n = sampled - int(calib_mask.sum())
-    s = _slope(radius, allowed, n)
-    d = np.where(allowed, np.minimum(1.0, PACKING / (1 + s * radius) ** 2), 0.0)
-    total = d.sum()
-    if total > 0:
-        d *= n / total
-    d = np.minimum(d, 1.0)
+    """The expected share of each pixel that is sampled: ``c / (rx ry)`` under the slope's
+    radii (a Poisson-disk set's count goes as the inverse of the area its ellipses cover),
+    capped at 1, with ``c`` chosen so that the sum over the pixels that may be sampled
+    equals the mask's count there; 1 in the calibration region, 0 where cropped."""
+    ny, nx = r.shape
+    rx, ry = _radii(r, slope, ny, nx)
+    law = 1.0 / (rx * ry)
+    n = float(mask[allowed].sum())
+    lo, hi = 0.0, 1.0
+    while np.minimum(1.0, hi * law[allowed]).sum() < n and hi < 1e12:
+        hi *= 2
+    for _ in range(60):
+        c = (lo + hi) / 2
+        if np.minimum(1.0, c * law[allowed]).sum() < n:
+            lo = c
+        else:
+            hi = c
+    d = np.where(allowed, np.minimum(1.0, hi * law), 0.0)
     d[calib_mask] = 1.0
     out: NDArray[np.float64] = d
     return out
