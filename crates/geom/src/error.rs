@@ -86,9 +86,9 @@ pub enum Error {
     },
     /// The run would need more memory than the budget allows.
     #[error(
-        "radius {radius:e} is too small for this domain: the run needs about {} ({what}), over \
-         the memory budget of {} (memory_budget; raise it, or give a larger radius)",
-        bytes(*.needed_bytes),
+        "radius {radius:e} is too small for this domain: the run needs {} ({what}), over the \
+         memory budget of {} (memory_budget; raise it, or give a larger radius)",
+        needs(*.needed_bytes),
         bytes(u128::from(*.budget_bytes))
     )]
     OverBudget {
@@ -205,6 +205,16 @@ impl From<core::convert::Infallible> for Error {
     }
 }
 
+/// An estimate of bytes needed: `about 6 TiB`, or `more than 1024 EiB` where it saturates.
+fn needs(n: u128) -> String {
+    let b = bytes(n);
+    if b.starts_with("more") {
+        b
+    } else {
+        format!("about {b}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
@@ -221,8 +231,8 @@ mod tests {
         };
         assert_eq!(
             e.to_string(),
-            "radius 1e-9 is too small for this domain: the run needs about 6 TiB (the grid), \
-             over the memory budget of 4 GiB (memory_budget; raise it, or give a larger radius)"
+            "radius 1e-9 is too small for this domain: the run needs about 6 TiB (the grid), over \
+             the memory budget of 4 GiB (memory_budget; raise it, or give a larger radius)"
         );
     }
 }
