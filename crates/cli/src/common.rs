@@ -227,16 +227,10 @@ pub fn provenance(
     params: &poisson_core::Params,
     radius: Option<Vec<f64>>,
 ) -> poisson_io::Provenance {
-    use poisson_core::ShapeKind;
-    let shape = match params.shape_kind() {
-        ShapeKind::Box => "box",
-        ShapeKind::Ball => "ball",
-        ShapeKind::Polygon => "polygon",
-    };
     poisson_io::Provenance {
         radius,
         bounds: Some(params.bounds()),
-        shape: Some(shape.into()),
+        shape: Some(params.shape_kind().name().into()),
         polygon: a.sample.polygon.clone(),
         seed: Some(params.seed()),
         periodic: Some(params.periodic_axes().to_vec()),

@@ -17,17 +17,6 @@ fn npy_dim(file: &str) -> Result<usize> {
     io::npy_dim(&head).map_err(|e| anyhow!("{file:?}: {e}"))
 }
 
-/// The points' bounding box, `None` for no points.
-fn bounding_box(set: &poisson_core::PointSet) -> Option<Vec<(f64, f64)>> {
-    let mut b = vec![(f64::INFINITY, f64::NEG_INFINITY); set.dim];
-    for p in set.coords.chunks_exact(set.dim.max(1)) {
-        for (b, &x) in b.iter_mut().zip(p) {
-            *b = (b.0.min(x), b.1.max(x));
-        }
-    }
-    (!set.is_empty()).then_some(b)
-}
-
 /// A point file's read error; an SVG (what `generate --out x.svg` writes) is named as not a
 /// point file, with the formats that are.
 fn point_file(file: &str, e: poisson_core::Error) -> anyhow::Error {
@@ -74,7 +63,7 @@ pub fn run(a: &StatsArgs) -> Result<()> {
         let bytes = std::fs::read(&a.file).with_context(|| format!("cannot read {:?}", a.file))?;
         let (set, said) = io::read_described(&bytes, format).map_err(|e| point_file(&a.file, e))?;
         let dim = set.dim;
-        let bbox = bounding_box(&set);
+        let bbox = (!set.is_empty()).then(|| set.bounding_box());
         (Some(set), dim, said, bbox)
     };
     let params = crate::flags::stats_params(a, dim, said.as_ref(), bbox.as_deref())?;

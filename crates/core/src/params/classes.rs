@@ -144,10 +144,7 @@ impl Params {
         }
         if !self.periodic.is_empty() && self.shape != ShapeKind::Box {
             return Err(Error::PeriodicNeedsBox {
-                shape: match self.shape {
-                    ShapeKind::Ball => "ball",
-                    _ => "polygon",
-                },
+                shape: self.shape.name(),
             });
         }
         let bounds = self.bounds();

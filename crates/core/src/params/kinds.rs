@@ -16,6 +16,18 @@ pub enum ShapeKind {
     Polygon,
 }
 
+impl ShapeKind {
+    /// The shape's name, as `FromStr` reads it first: `box`, `ball` or `polygon`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Box => "box",
+            Self::Ball => "ball",
+            Self::Polygon => "polygon",
+        }
+    }
+}
+
 impl core::str::FromStr for ShapeKind {
     type Err = Error;
     fn from_str(s: &str) -> Result<Self> {

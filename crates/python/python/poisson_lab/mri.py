@@ -27,7 +27,7 @@ evenly at random (seeded), so the mask holds exactly the nearest whole number of
 from __future__ import annotations
 
 import math
-from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
+from typing import Any, Optional, Sequence, Tuple, Union
 
 import numpy as np
 from numpy.typing import DTypeLike, NDArray
@@ -202,10 +202,8 @@ def _expected(rf: NDArray[np.float64], slope: float, c: float, ny: int, nx: int)
     """The count a run at ``slope`` is expected to hold over pixels of k-space radii ``rf``:
     ``c / (rx ry)`` a pixel, at most one (a Poisson-disk set's count goes as the inverse of
     the area its ellipses cover)."""
-    m = max(nx, ny)
-    base = 1 + rf * slope
-    area = np.maximum(base * (nx / m), 1) * np.maximum(base * (ny / m), 1)
-    return float(np.minimum(1.0, c / area).sum())
+    rx, ry = _radii(rf, slope, ny, nx)
+    return float(np.minimum(1.0, c / (rx * ry)).sum())
 
 
 def _model_slope(rf: NDArray[np.float64], c: float, n: float, top: float, ny: int, nx: int
