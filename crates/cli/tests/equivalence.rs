@@ -2,7 +2,9 @@
 //! spacing, domain, algorithm, device, count, initial points, mesh, format, streamed or not)
 //! through `generate` gives the bytes it gave on 2db4e67, the commit before the redesign
 //! started (`tests/equivalence/hashes.txt`, made by `scripts/equivalence_hashes.sh` there),
-//! and the option sets added since (per-axis periodicity) the bytes they gave when they came.
+//! and the option sets added since (per-axis periodicity) the bytes they gave when they came;
+//! the one tiled field (`streamed-field`) the bytes it gives since issue 50 tiled fields by
+//! their work (`tests/equivalence/cases.txt` says so beside it).
 //! The GPU cases need an adapter (lavapipe in CI).
 
 use std::path::Path;

@@ -17,18 +17,29 @@ use std::collections::BinaryHeap;
 /// Yuksel's exponent of the weight function.
 const ALPHA: i32 = 8;
 
-/// The elimination of `points` (in `bounds`, periodic on some axes) from `points.len()` down to
-/// `keep` samples, with the weights of a target of `target` points in `volume`: the indices
-/// removed, first to last.
+/// Below this many points the neighbour lists are made on the calling thread.
+const THREADED_FROM: u64 = 16_384;
+
+/// Where an elimination runs: the bounds (periodic on some axes), the domain's volume (which
+/// sets the weights' reach) and the threads the neighbour lists may use (the result is the
+/// same on any count).
+pub(crate) struct Space<const N: usize> {
+    pub(crate) bounds: Aabb<N>,
+    pub(crate) periodic: [bool; N],
+    pub(crate) volume: f64,
+    pub(crate) threads: usize,
+}
+
+/// The elimination of the live `points` (in `space`) down to `keep` samples, never removing
+/// one of the first `protected`: the indices removed, first to last.
 pub(crate) fn eliminate<const N: usize>(
     points: &[[f64; N]],
     alive: &mut [bool],
-    bounds: &Aabb<N>,
-    periodic: [bool; N],
-    volume: f64,
+    space: &Space<N>,
     keep: usize,
     protected: usize,
 ) -> Vec<usize> {
+    let volume = space.volume;
     let m = alive.iter().filter(|&&a| a).count();
     if m <= keep {
         return Vec::new();
@@ -41,19 +52,17 @@ pub(crate) fn eliminate<const N: usize>(
         libm::pow(volume / keep.max(1) as f64, 1.0 / N as f64)
     };
     let d_floor = big_r * (1.0 - libm::pow(keep as f64 / m as f64, 1.5)) * 0.65;
-    let geom = Geom::new(bounds, periodic, big_r, big_r, true);
+    let geom = Geom::new(&space.bounds, space.periodic, big_r, big_r, true);
     let live: Vec<usize> = (0..points.len()).filter(|&i| alive[i]).collect();
-    let (offsets, neighbours) = neighbour_lists(points, &live, &geom, big_r);
     let weight_of = |d2: f64| {
         let d = d2.sqrt().max(d_floor);
         libm::pow(1.0 - d / big_r, f64::from(ALPHA))
     };
+    let lists = NeighbourLists::new(points, &live, &geom, big_r, &weight_of, space.threads);
+    let (offsets, neighbours) = (&lists.offsets, &lists.lists);
     let mut weight = vec![0.0f64; points.len()];
     for (slot, &i) in live.iter().enumerate() {
-        weight[i] = neighbours[offsets[slot]..offsets[slot + 1]]
-            .iter()
-            .map(|&(_, d2)| weight_of(d2))
-            .sum();
+        weight[i] = lists.weights[slot];
     }
     let mut heap: BinaryHeap<Entry> = live
         .iter()
@@ -72,10 +81,10 @@ pub(crate) fn eliminate<const N: usize>(
         alive[i] = false;
         removed.push(i);
         left -= 1;
-        for &(slot, d2) in &neighbours[offsets[e.slot]..offsets[e.slot + 1]] {
+        for &(slot, w) in &neighbours[offsets[e.slot]..offsets[e.slot + 1]] {
             let j = live[slot];
             if alive[j] {
-                weight[j] -= weight_of(d2);
+                weight[j] -= w;
                 if j >= protected {
                     heap.push(Entry { w: weight[j], slot });
                 }
@@ -109,65 +118,129 @@ impl Ord for Entry {
     }
 }
 
-/// For each point of `live` (by slot), its neighbours closer than `reach` as (slot, squared
-/// distance), in CSR form: the list of slot `s` is `lists[offsets[s]..offsets[s + 1]]`.
-fn neighbour_lists<const N: usize>(
-    points: &[[f64; N]],
-    live: &[usize],
-    geom: &Geom<N>,
-    reach: f64,
-) -> (Vec<usize>, Vec<(usize, f64)>) {
-    // A bucket grid of cells at least `reach` wide: every neighbour is in the 3^N cells around.
-    let mut heads: CellMap<N> = CellMap::new();
-    let mut next = vec![0u32; live.len()];
-    for (slot, &i) in live.iter().enumerate() {
-        let c = geom.cell_of(&points[i]);
-        next[slot] = heads.get(&c);
-        heads.set(c, slot as u32 + 1);
-    }
-    let reach2 = reach * reach;
-    let mut offsets = Vec::with_capacity(live.len() + 1);
-    offsets.push(0);
-    let mut lists = Vec::new();
-    let mut cells: Vec<[u64; N]> = Vec::new();
-    for (slot, &i) in live.iter().enumerate() {
-        let p = &points[i];
-        let c = geom.cell_of(p);
-        cells.clear();
-        let mut o = [-1i64; N];
-        loop {
-            if let Some(n) = geom.neighbour(&c, &o)
-                && !cells.contains(&n)
-            {
-                cells.push(n);
-            }
-            // The next offset in {-1, 0, 1}^N.
-            let mut a = 0;
-            while a < N && o[a] == 1 {
-                o[a] = -1;
-                a += 1;
-            }
-            if a == N {
-                break;
-            }
-            o[a] += 1;
+/// For each point of `live` (by slot), its neighbours closer than `reach` as (slot, the pair's
+/// weight `weight_of(d^2)`), in CSR form (the list of slot `s` is
+/// `lists[offsets[s]..offsets[s + 1]]`), and its weight: the sum over its list, in order.
+/// Each pair's weight is computed once, here, on every thread; the elimination's serial loop
+/// only subtracts it.
+struct NeighbourLists {
+    offsets: Vec<usize>,
+    lists: Vec<(usize, f64)>,
+    weights: Vec<f64>,
+}
+
+impl NeighbourLists {
+    /// The lists of every live point, made in ranges of slots on `threads` threads and joined
+    /// in order: the same lists and weights on any thread count.
+    fn new<const N: usize>(
+        points: &[[f64; N]],
+        live: &[usize],
+        geom: &Geom<N>,
+        reach: f64,
+        weight_of: &(impl Fn(f64) -> f64 + Sync),
+        threads: usize,
+    ) -> Self {
+        // A bucket grid of cells at least `reach` wide: every neighbour is in the 3^N cells around.
+        let mut heads: CellMap<N> = CellMap::new();
+        let mut next = vec![0u32; live.len()];
+        for (slot, &i) in live.iter().enumerate() {
+            let c = geom.cell_of(&points[i]);
+            next[slot] = heads.get(&c);
+            heads.set(c, slot as u32 + 1);
         }
-        for n in &cells {
-            let mut v = heads.get(n);
-            while v != 0 {
-                let other = v as usize - 1;
-                if other != slot {
-                    let d2 = geom.dist2(p, &points[live[other]]);
-                    if d2 < reach2 {
-                        lists.push((other, d2));
-                    }
+        let buckets = Buckets {
+            points,
+            live,
+            geom,
+            heads: &heads,
+            next: &next,
+            reach2: reach * reach,
+        };
+        let threads = crate::parallel::resolve(threads);
+        let parts =
+            crate::parallel::on_threads(threads, live.len() as u64, THREADED_FROM, |a, b| {
+                vec![buckets.range(a as usize, b as usize, weight_of)]
+            });
+        let mut out = Self {
+            offsets: Vec::with_capacity(live.len() + 1),
+            lists: Vec::new(),
+            weights: Vec::with_capacity(live.len()),
+        };
+        out.offsets.push(0);
+        for part in parts {
+            let base = out.lists.len();
+            out.offsets
+                .extend(part.offsets.iter().skip(1).map(|o| o + base));
+            out.lists.extend(part.lists);
+            out.weights.extend(part.weights);
+        }
+        out
+    }
+}
+
+/// The live points bucketed in cells of at least the reach: a linked list per cell.
+struct Buckets<'a, const N: usize> {
+    points: &'a [[f64; N]],
+    live: &'a [usize],
+    geom: &'a Geom<N>,
+    heads: &'a CellMap<N>,
+    next: &'a [u32],
+    reach2: f64,
+}
+
+impl<const N: usize> Buckets<'_, N> {
+    /// The lists and weights of slots `a..b` (offsets from 0).
+    fn range(&self, a: usize, b: usize, weight_of: &impl Fn(f64) -> f64) -> NeighbourLists {
+        let mut offsets = Vec::with_capacity(b - a + 1);
+        offsets.push(0);
+        let mut lists = Vec::new();
+        let mut weights = Vec::with_capacity(b - a);
+        let mut cells: Vec<[u64; N]> = Vec::new();
+        for slot in a..b {
+            let p = &self.points[self.live[slot]];
+            let c = self.geom.cell_of(p);
+            cells.clear();
+            let mut o = [-1i64; N];
+            loop {
+                if let Some(n) = self.geom.neighbour(&c, &o)
+                    && !cells.contains(&n)
+                {
+                    cells.push(n);
                 }
-                v = next[other];
+                // The next offset in {-1, 0, 1}^N.
+                let mut k = 0;
+                while k < N && o[k] == 1 {
+                    o[k] = -1;
+                    k += 1;
+                }
+                if k == N {
+                    break;
+                }
+                o[k] += 1;
             }
+            let start = lists.len();
+            for n in &cells {
+                let mut v = self.heads.get(n);
+                while v != 0 {
+                    let other = v as usize - 1;
+                    if other != slot {
+                        let d2 = self.geom.dist2(p, &self.points[self.live[other]]);
+                        if d2 < self.reach2 {
+                            lists.push((other, weight_of(d2)));
+                        }
+                    }
+                    v = self.next[other];
+                }
+            }
+            weights.push(lists[start..].iter().map(|&(_, w)| w).sum());
+            offsets.push(lists.len());
         }
-        offsets.push(lists.len());
+        NeighbourLists {
+            offsets,
+            lists,
+            weights,
+        }
     }
-    (offsets, lists)
 }
 
 /// A progressive order of `points[protected..]`: the indices of every point, the
@@ -176,9 +249,7 @@ fn neighbour_lists<const N: usize>(
 /// Yuksel's section 5) and reverses the order of removal.
 pub(crate) fn progressive_order<const N: usize>(
     points: &[[f64; N]],
-    bounds: &Aabb<N>,
-    periodic: [bool; N],
-    volume: f64,
+    space: &Space<N>,
     protected: usize,
 ) -> Vec<usize> {
     let n = points.len();
@@ -187,9 +258,7 @@ pub(crate) fn progressive_order<const N: usize>(
     let mut left = n;
     while left > protected.max(1) {
         let keep = (left / 2).max(protected).max(1);
-        let stage = eliminate(
-            points, &mut alive, bounds, periodic, volume, keep, protected,
-        );
+        let stage = eliminate(points, &mut alive, space, keep, protected);
         if stage.is_empty() {
             break;
         }

@@ -41,6 +41,7 @@ pub mod limits;
 pub mod mesh;
 pub mod mri;
 pub mod packing;
+mod parallel;
 mod params;
 pub mod phases;
 mod runtime;

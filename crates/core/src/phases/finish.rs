@@ -197,12 +197,13 @@ pub(super) fn finish(plan: &PhasePlan, words: Vec<u32>, open: Vec<u32>, threads:
     for id in todo {
         by_colour[l.colour_index(l.coords(id)) as usize].push(id);
     }
-    let threads = super::run::resolve(threads);
+    let threads = crate::parallel::resolve(threads);
     let mut done = Done::default();
     for cells in by_colour {
-        let found = super::run::on_threads(threads, cells.len() as u64, THREADED_FROM, |a, b| {
-            walk_cells(plan, &words, &done, &cells[a as usize..b as usize])
-        });
+        let found =
+            crate::parallel::on_threads(threads, cells.len() as u64, THREADED_FROM, |a, b| {
+                walk_cells(plan, &words, &done, &cells[a as usize..b as usize])
+            });
         for (id, ps) in found {
             for p in ps {
                 done.by_cell.entry(id).or_default().push(done.fine.len());

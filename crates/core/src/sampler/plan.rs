@@ -69,7 +69,7 @@ impl<const N: usize> RunPlan<'_, N> {
 impl<const N: usize> Sampler<N> {
     /// The one place the kind of a run is decided. The phases algorithm has its own plan; a count, a progressive order or per-axis
     /// radii wrap whole runs (of any other kind) and come first, a large count alone streamed;
-    /// then a field, tiled at its r_max unless the domain is small or has initial points; initial points
+    /// then a field, tiled by its expected work unless the domain is small or has initial points; initial points
     /// with maximal mode or a periodic axis need one grid; anything else is tiled where the
     /// domain holds enough tiles (initial points too: each tile holds those in its reach).
     ///
@@ -92,9 +92,8 @@ impl<const N: usize> Sampler<N> {
             let tiled = self
                 .initial
                 .is_none()
-                .then(|| self.validate_field(spec).ok())
-                .flatten()
-                .and_then(|b| tiling::Plan::new(self, &b, spec.r_max));
+                .then(|| self.field_tiling(spec))
+                .flatten();
             return Ok(match tiled {
                 Some(p) => RunPlan::FieldTiled(spec, p),
                 None => RunPlan::Field(spec),

@@ -18,6 +18,7 @@
 use super::drive::{self, Grow, drive, step};
 use super::levels::{self, Levels, Near};
 use super::shell::{ShellBuffer, direction};
+use super::tiling::WORK_BINS;
 use super::{Algorithm, Progress, SURFACE_EPS, Sampler};
 use poisson_geom::domain::Aabb;
 use poisson_geom::error::{Error, Result};
@@ -104,22 +105,47 @@ impl<const N: usize> Sampler<N> {
     /// probes of the field, at the densest known packing (an upper estimate, as for a uniform
     /// run). Probes where the field is out of range fail the run as a candidate there would.
     fn expected_field_samples(&self, spec: &FieldSpec<N>, bounds: &Aabb<N>) -> Result<f64> {
+        Ok(self.probe_field(spec, bounds)?.0)
+    }
+
+    /// [`Sampler::expected_field_samples`], and per axis the probes' share of that work in
+    /// each of [`WORK_BINS`] equal slices of the bounds (where the tiles' edges go).
+    fn probe_field(
+        &self,
+        spec: &FieldSpec<N>,
+        bounds: &Aabb<N>,
+    ) -> Result<(f64, [[f64; WORK_BINS]; N])> {
         let mut rng = Rng::new(self.seed ^ 0x6a09_e667_f3bc_c908);
         let extent = bounds.extent();
         let (mut inside, mut sum) = (0usize, 0.0f64);
+        let mut work = [[0.0f64; WORK_BINS]; N];
         for _ in 0..PROBES {
-            let p: [f64; N] = core::array::from_fn(|i| bounds.min[i] + extent[i] * rng.next_f64());
+            let u: [f64; N] = core::array::from_fn(|_| rng.next_f64());
+            let p: [f64; N] = core::array::from_fn(|i| bounds.min[i] + extent[i] * u[i]);
             if !self.shape.contains(&p) {
                 continue;
             }
             inside += 1;
             let r = spec.at(&p)?;
             // The volume in units of r^N, axis by axis (no overflow at extreme scales).
-            sum += (0..N).map(|i| (extent[i] / r).max(1.0)).product::<f64>();
+            let w = (0..N).map(|i| (extent[i] / r).max(1.0)).product::<f64>();
+            sum += w;
+            for (bins, &x) in work.iter_mut().zip(&u) {
+                bins[((x * WORK_BINS as f64) as usize).min(WORK_BINS - 1)] += w;
+            }
         }
         let mean = sum / PROBES as f64;
         let density = super::tiling::samples_per_r_volume(N);
-        Ok(if inside == 0 { 1.0 } else { mean * density })
+        Ok((if inside == 0 { 1.0 } else { mean * density }, work))
+    }
+
+    /// The tiling of a field run: as many tiles as its expected samples fill at the run's
+    /// tile size, cut where each holds about the same share of the work, never narrower than
+    /// a tiling at `r_max` allows; `None` for a run of about one tile or bad parameters.
+    pub(super) fn field_tiling(&self, spec: &FieldSpec<N>) -> Option<super::tiling::Plan<N>> {
+        let bounds = self.validate_field(spec).ok()?;
+        let (est, work) = self.probe_field(spec, &bounds).ok()?;
+        super::tiling::Plan::by_work(self, &bounds, spec.r_max, est, &work)
     }
 
     /// Runs a field sampler to completion.

@@ -21,6 +21,10 @@ const ACTIVE_R: f64 = 3.0;
 // A tile's samples lie within GROW_R radii of its box and its halo within GROW_R + 1, so
 // tiles that are not neighbours cannot meet while MIN_TILE_R exceeds 2 GROW_R + 1.
 
+/// Slices per axis in which a field's probes sum their work for a tiling's edges
+/// ([`Plan::by_work`]).
+pub(super) const WORK_BINS: usize = 64;
+
 /// Tiles per axis at most.
 const MAX_TILES_AXIS: f64 = (1u64 << 24) as f64;
 /// Tiles in all at most for a custom domain (see [`Plan::new`]).
@@ -35,6 +39,9 @@ pub(super) struct Plan<const N: usize> {
     pub(super) periodic: [bool; N],
     /// The radius the tiles are measured in: the run's, or a field's largest.
     pub(super) radius: f64,
+    /// Per axis, the inner tile edges where they are not evenly spaced (a field's tiling by
+    /// work, [`Plan::by_work`]); empty where they are.
+    cuts: [Vec<f64>; N],
 }
 
 /// Samples per volume r^N at the densest known packing (an upper estimate of a set's density).
@@ -44,12 +51,46 @@ pub(super) fn samples_per_r_volume(dim: usize) -> f64 {
 }
 
 impl<const N: usize> Plan<N> {
-    /// The tiling of a validated sampler at radius `r` (a field's `r_max`), or `None` when
-    /// the run is one tile: the domain holds about one tile, or a periodic axis is shorter
-    /// than two tiles.
+    /// The tiling of a validated sampler at radius `r`, or `None` when the run is one tile:
+    /// the domain holds about one tile, or a periodic axis is shorter than two tiles.
     pub(super) fn new(s: &Sampler<N>, bounds: &Aabb<N>, r: f64) -> Option<Self> {
         let per_tile = s.tile_samples as f64 / samples_per_r_volume(N);
         let side = r * libm::pow(per_tile, 1.0 / N as f64).max(MIN_TILE_R);
+        Self::even(s, bounds, r, side)
+    }
+
+    /// The tiling of a field run measured at its `r_max` (`r`) that balances its work: as
+    /// many tiles as its `est` expected samples fill at the sampler's tile size (none
+    /// narrower than [`MIN_TILE_R`] `r`), their edges on each axis that is not periodic cut
+    /// at equal shares of `work` (the probes' work in equal slices of each axis), so that a
+    /// dense part of the field is cut finer and the threads' tiles take about equally long.
+    pub(super) fn by_work(
+        s: &Sampler<N>,
+        bounds: &Aabb<N>,
+        r: f64,
+        est: f64,
+        work: &[[f64; WORK_BINS]; N],
+    ) -> Option<Self> {
+        let tiles = (est / s.tile_samples as f64).max(1.0);
+        let side = libm::pow(bounds.volume() / tiles, 1.0 / N as f64).max(MIN_TILE_R * r);
+        let mut plan = Self::even(s, bounds, r, side)?;
+        for i in 0..N {
+            if !plan.periodic[i] && plan.n[i] > 1 {
+                plan.cuts[i] = cut_by_work(
+                    &work[i],
+                    bounds.min[i],
+                    bounds.max[i],
+                    plan.n[i],
+                    MIN_TILE_R * r,
+                );
+            }
+        }
+        Some(plan)
+    }
+
+    /// Evenly spaced tiles about `side` wide (at least one per axis, periodic axes even), or
+    /// `None` as [`Plan::new`] says.
+    fn even(s: &Sampler<N>, bounds: &Aabb<N>, r: f64, side: f64) -> Option<Self> {
         let extent = bounds.extent();
         let mut n = [1usize; N];
         for i in 0..N {
@@ -86,6 +127,7 @@ impl<const N: usize> Plan<N> {
             n,
             periodic: s.periodic,
             radius: r,
+            cuts: core::array::from_fn(|_| Vec::new()),
         })
     }
 
@@ -94,6 +136,8 @@ impl<const N: usize> Plan<N> {
         let (lo, hi) = (self.bounds.min[axis], self.bounds.max[axis]);
         if k == self.n[axis] {
             hi
+        } else if k > 0 && !self.cuts[axis].is_empty() {
+            self.cuts[axis][k - 1]
         } else {
             lo + (hi - lo) * k as f64 / self.n[axis] as f64
         }
@@ -160,6 +204,46 @@ impl<const N: usize> Plan<N> {
         }
         t
     }
+}
+
+/// The `n - 1` inner edges that cut `lo..hi` into `n` parts of about equal work (`work`
+/// summed in equal slices, linear within a slice), each part at least `min_w` wide (`n`
+/// parts of `min_w` fit: [`Plan::even`] counted them so). Even cuts where there is no work.
+fn cut_by_work(work: &[f64], lo: f64, hi: f64, n: usize, min_w: f64) -> Vec<f64> {
+    let total: f64 = work.iter().sum();
+    let slice = (hi - lo) / work.len() as f64;
+    let mut cuts: Vec<f64> = Vec::with_capacity(n - 1);
+    let (mut below, mut bin) = (0.0f64, 0usize);
+    for k in 1..n {
+        let x = if total > 0.0 && total.is_finite() {
+            let goal = total * k as f64 / n as f64;
+            while bin + 1 < work.len() && below + work[bin] < goal {
+                below += work[bin];
+                bin += 1;
+            }
+            let within = if work[bin] > 0.0 {
+                ((goal - below) / work[bin]).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            lo + (bin as f64 + within) * slice
+        } else {
+            lo + (hi - lo) * k as f64 / n as f64
+        };
+        cuts.push(x);
+    }
+    // No part narrower than min_w: push cuts up from the low end, then down from the high.
+    let mut prev = lo;
+    for c in &mut cuts {
+        *c = c.max(prev + min_w);
+        prev = *c;
+    }
+    let mut next = hi;
+    for c in cuts.iter_mut().rev() {
+        *c = c.min(next - min_w);
+        next = *c;
+    }
+    cuts
 }
 
 /// A tile's generator seed, from the run's seed and the tile's index (SplitMix64's finaliser
@@ -250,5 +334,61 @@ impl<const N: usize> Region<N> {
     pub(super) fn grows(&self, p: &[f64; N]) -> bool {
         self.code(p, self.active)
             .is_some_and(|c| self.later_or_own[c])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::cut_by_work;
+
+    /// Work that rises 16-fold along the axis (a gradient field's `r^-2` from 2r to r/2) is
+    /// cut into parts of equal work: narrow where it is dense, and never below the width.
+    #[test]
+    fn cuts_share_the_work_and_keep_the_width() {
+        let bins: Vec<f64> = (0..64)
+            .map(|b| {
+                let x = (b as f64 + 0.5) / 64.0;
+                let r = 2.0 - 1.5 * x;
+                1.0 / (r * r)
+            })
+            .collect();
+        let cuts = cut_by_work(&bins, 0.0, 1.0, 6, 0.05);
+        assert_eq!(cuts.len(), 5);
+        let edges: Vec<f64> = core::iter::once(0.0)
+            .chain(cuts.iter().copied())
+            .chain(core::iter::once(1.0))
+            .collect();
+        let widths: Vec<f64> = edges.windows(2).map(|w| w[1] - w[0]).collect();
+        assert!(widths.iter().all(|&w| w >= 0.05 - 1e-12), "{widths:?}");
+        assert!(
+            widths.windows(2).all(|w| w[1] < w[0]),
+            "denser is narrower: {widths:?}"
+        );
+        // The work of each part, from the bins, within 5% of a sixth.
+        let total: f64 = bins.iter().sum();
+        for w in edges.windows(2) {
+            let share: f64 = bins
+                .iter()
+                .enumerate()
+                .map(|(b, v)| {
+                    let (lo, hi) = (b as f64 / 64.0, (b + 1) as f64 / 64.0);
+                    v * ((hi.min(w[1]) - lo.max(w[0])).max(0.0) * 64.0)
+                })
+                .sum();
+            assert!(
+                (share / total - 1.0 / 6.0).abs() < 0.05 / 6.0,
+                "{share} of {total}"
+            );
+        }
+        // A width that binds: every part at least that wide, all of them inside.
+        let tight = cut_by_work(&bins, 0.0, 1.0, 6, 0.16);
+        let mut prev = 0.0;
+        for &c in tight.iter().chain(core::iter::once(&1.0)) {
+            assert!(c - prev >= 0.16 - 1e-12, "{tight:?}");
+            prev = c;
+        }
+        // No work at all: even cuts.
+        let even = cut_by_work(&[0.0; 64], 2.0, 4.0, 4, 0.1);
+        assert_eq!(even, vec![2.5, 3.0, 3.5]);
     }
 }

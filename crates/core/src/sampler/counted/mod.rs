@@ -7,7 +7,7 @@ mod streamed;
 
 use super::{Algorithm, Progress, Sampler};
 use crate::achieved::Achieved;
-use crate::eliminate::{eliminate, progressive_order};
+use crate::eliminate::{Space, eliminate, progressive_order};
 use poisson_geom::domain::{Aabb, Domain, Shape};
 use poisson_geom::error::{Error, Result};
 use poisson_geom::rng::Rng;
@@ -77,13 +77,8 @@ impl<const N: usize> Sampler<N> {
         };
         if self.progressive {
             let (bounds, volume) = self.measure();
-            let order = progressive_order(
-                &points,
-                &bounds,
-                self.periodic,
-                volume,
-                self.initial().len(),
-            );
+            let order =
+                progressive_order(&points, &self.space(bounds, volume), self.initial().len());
             points = order.into_iter().map(|i| points[i]).collect();
         }
         Ok(Counted {
@@ -123,6 +118,17 @@ impl<const N: usize> Sampler<N> {
         run.progressive = false;
         run.axis_radii = None;
         run
+    }
+
+    /// Where this sampler's eliminations run: `bounds` and `volume`, its periodic axes and
+    /// threads.
+    fn space(&self, bounds: Aabb<N>, volume: f64) -> Space<N> {
+        Space {
+            bounds,
+            periodic: self.periodic,
+            volume,
+            threads: self.threads,
+        }
     }
 
     /// The bounding box and the volume of the domain (estimated from 4096 fixed probes of
@@ -245,7 +251,7 @@ impl<const N: usize> Sampler<N> {
         };
         if pts.len() > n {
             let mut alive = vec![true; pts.len()];
-            eliminate(&pts, &mut alive, &bounds, self.periodic, volume, n, fixed);
+            eliminate(&pts, &mut alive, &self.space(bounds, volume), n, fixed);
             let mut keep = alive.iter();
             pts.retain(|_| keep.next().is_some_and(|&a| a));
         }

@@ -6,7 +6,7 @@
 //! count; the count is hit exactly.
 
 use super::super::{Progress, RunKind, Sampler};
-use crate::eliminate::eliminate;
+use crate::eliminate::{Space, eliminate};
 use crate::limits::STREAM_COUNT_FROM;
 use poisson_geom::domain::Aabb;
 use poisson_geom::error::{Error, Result};
@@ -153,7 +153,13 @@ fn trim<const N: usize>(tile: &[[f64; N]], drop: usize, per_sample: f64) -> Vec<
     let mut alive = vec![true; tile.len()];
     let volume = per_sample * tile.len() as f64;
     let keep = tile.len() - drop.min(tile.len());
-    eliminate(tile, &mut alive, &bounds, [false; N], volume, keep, 0);
+    let space = Space {
+        bounds,
+        periodic: [false; N],
+        volume,
+        threads: 1,
+    };
+    eliminate(tile, &mut alive, &space, keep, 0);
     tile.iter()
         .zip(&alive)
         .filter(|(_, a)| **a)
