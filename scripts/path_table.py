@@ -2,9 +2,11 @@
 """Issue 50's per-path table: samples/s on one and two threads, and their ratio, for every
 path of the sampler at about 1e4, 1e5 and 1e6 samples, in one run.
 
-Each cell is the median, over REPS runs, of the generation time `poisson-lab generate` prints
-("generated N samples in T s"): the run itself, without the process start or the file write.
-The one- and two-thread runs of a cell alternate, so a busy spell of the host falls on both.
+Each cell's samples/s is the median, over REPS runs, of the generation time `poisson-lab
+generate` prints ("generated N samples in T s"): the run itself, without the process start or
+the file write. The one- and two-thread runs of a cell alternate in pairs, and the ratio is the
+median of the pairs' ratios, with their range beside it: a busy spell of the host falls on
+both runs of a pair, and a wide range says the host was busy.
 Each path's parameters are scaled once, from a small calibration run, to land near each size.
 
     python3 scripts/path_table.py [--bin target/release/poisson-lab] [--reps 3]
@@ -97,7 +99,7 @@ def run(bin_: str, flags: list[str], threads: int, out: Path) -> tuple[int, floa
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bin", default=str(ROOT / "target/release/poisson-lab"))
-    ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--reps", type=int, default=5)
     ap.add_argument("--sizes", default="1e4,1e5,1e6")
     ap.add_argument("--paths", default="", help="comma-separated names (default: all)")
     a = ap.parse_args()
@@ -121,11 +123,14 @@ def main() -> None:
                     ones.append(t1)
                     twos.append(t2)
                 m1, m2 = statistics.median(ones), statistics.median(twos)
-                rows.append((p, count, count / m1, count / m2, m1 / m2))
-    print("| path | flags | samples | 1 thread (samples/s) | 2 threads (samples/s) | 2 over 1 |")
-    print("|---|---|---:|---:|---:|---:|")
-    for p, count, one, two, ratio in rows:
-        print(f"| {p.name} | {p.what} | {count} | {one:,.0f} | {two:,.0f} | {ratio:.2f}x |")
+                pairs = [a / b for a, b in zip(ones, twos)]
+                rows.append((p, count, count / m1, count / m2, pairs))
+    print("| path | flags | samples | 1 thread (samples/s) | 2 threads (samples/s) | 2 over 1 | pairs |")
+    print("|---|---|---:|---:|---:|---:|---:|")
+    for p, count, one, two, pairs in rows:
+        ratio = statistics.median(pairs)
+        print(f"| {p.name} | {p.what} | {count} | {one:,.0f} | {two:,.0f} | {ratio:.2f}x "
+              f"| {min(pairs):.2f}-{max(pairs):.2f}x |")
 
 
 if __name__ == "__main__":
