@@ -58,35 +58,43 @@ pub(crate) fn eliminate<const N: usize>(
         let d = d2.sqrt().max(d_floor);
         libm::pow(1.0 - d / big_r, f64::from(ALPHA))
     };
-    let lists = NeighbourLists::new(points, &live, &geom, big_r, &weight_of, space.threads);
-    let (offsets, neighbours) = (&lists.offsets, &lists.lists);
-    let mut weight = vec![0.0f64; points.len()];
-    for (slot, &i) in live.iter().enumerate() {
-        weight[i] = lists.weights[slot];
-    }
+    let lists = Lists::new(points, &live, &geom, big_r, &weight_of, space.threads);
+    // Each live point's weight, by slot.
+    let mut weight: Vec<f64> = lists
+        .parts
+        .iter()
+        .flat_map(|p| &p.weights)
+        .copied()
+        .collect();
     let mut heap: BinaryHeap<Entry> = live
         .iter()
         .enumerate()
         .filter(|&(_, &i)| i >= protected)
-        .map(|(slot, &i)| Entry { w: weight[i], slot })
+        .map(|(slot, _)| Entry {
+            w: weight[slot],
+            slot,
+        })
         .collect();
     let mut removed = Vec::with_capacity(m - keep);
     let mut left = m;
     while left > keep {
         let Some(e) = heap.pop() else { break };
         let i = live[e.slot];
-        if !alive[i] || e.w != weight[i] {
+        if !alive[i] || e.w != weight[e.slot] {
             continue;
         }
         alive[i] = false;
         removed.push(i);
         left -= 1;
-        for &(slot, w) in &neighbours[offsets[e.slot]..offsets[e.slot + 1]] {
+        for &(slot, w) in lists.of(e.slot) {
             let j = live[slot];
             if alive[j] {
-                weight[j] -= w;
+                weight[slot] -= w;
                 if j >= protected {
-                    heap.push(Entry { w: weight[j], slot });
+                    heap.push(Entry {
+                        w: weight[slot],
+                        slot,
+                    });
                 }
             }
         }
@@ -118,20 +126,27 @@ impl Ord for Entry {
     }
 }
 
-/// For each point of `live` (by slot), its neighbours closer than `reach` as (slot, the pair's
-/// weight `weight_of(d^2)`), in CSR form (the list of slot `s` is
-/// `lists[offsets[s]..offsets[s + 1]]`), and its weight: the sum over its list, in order.
-/// Each pair's weight is computed once, here, on every thread; the elimination's serial loop
-/// only subtracts it.
+/// For a range of slots of `live`, each point's neighbours closer than the reach as (slot,
+/// the pair's weight `weight_of(d^2)`), in CSR form (the list of the range's `k`-th slot is
+/// `lists[offsets[k]..offsets[k + 1]]`), and its weight: the sum over its list, in order.
 struct NeighbourLists {
     offsets: Vec<usize>,
     lists: Vec<(usize, f64)>,
     weights: Vec<f64>,
 }
 
-impl NeighbourLists {
-    /// The lists of every live point, made in ranges of slots on `threads` threads and joined
-    /// in order: the same lists and weights on any thread count.
+/// The neighbour lists of every live point, in the ranges of slots the threads made them in
+/// (kept apart: joining them would copy every list on one thread). Each pair's weight is
+/// computed once, there; the elimination's serial loop only subtracts it.
+struct Lists {
+    parts: Vec<NeighbourLists>,
+    /// The first slot of each part.
+    starts: Vec<usize>,
+}
+
+impl Lists {
+    /// The lists of every live point, made in fixed ranges of slots on `threads` threads:
+    /// the same lists and weights on any thread count.
     fn new<const N: usize>(
         points: &[[f64; N]],
         live: &[usize],
@@ -159,22 +174,18 @@ impl NeighbourLists {
         let threads = crate::parallel::resolve(threads);
         let parts =
             crate::parallel::on_threads(threads, live.len() as u64, THREADED_FROM, |a, b| {
-                vec![buckets.range(a as usize, b as usize, weight_of)]
+                vec![(a as usize, buckets.range(a as usize, b as usize, weight_of))]
             });
-        let mut out = Self {
-            offsets: Vec::with_capacity(live.len() + 1),
-            lists: Vec::new(),
-            weights: Vec::with_capacity(live.len()),
-        };
-        out.offsets.push(0);
-        for part in parts {
-            let base = out.lists.len();
-            out.offsets
-                .extend(part.offsets.iter().skip(1).map(|o| o + base));
-            out.lists.extend(part.lists);
-            out.weights.extend(part.weights);
-        }
-        out
+        let (starts, parts) = parts.into_iter().unzip();
+        Self { parts, starts }
+    }
+
+    /// The list of `slot`.
+    #[inline]
+    fn of(&self, slot: usize) -> &[(usize, f64)] {
+        let k = self.starts.partition_point(|&s| s <= slot) - 1;
+        let (part, at) = (&self.parts[k], slot - self.starts[k]);
+        &part.lists[part.offsets[at]..part.offsets[at + 1]]
     }
 }
 
