@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import re
 import statistics
 import subprocess
@@ -86,8 +85,7 @@ def paths(tmp: Path) -> list[Path_]:
 def run(bin_: str, flags: list[str], threads: int, out: Path) -> tuple[int, float]:
     """One `generate` run: the samples it made and the seconds it says generation took."""
     cmd = [bin_, "generate", "--seed", "1", "--threads", str(threads), "--out", str(out), *flags]
-    env = dict(os.environ)
-    p = subprocess.run(cmd, capture_output=True, text=True, env=env, check=False)
+    p = subprocess.run(cmd, capture_output=True, text=True, check=False)
     if p.returncode != 0:
         raise SystemExit(f"path_table: {' '.join(cmd)} failed:\n{p.stderr}")
     m = LINE.search(p.stderr)

@@ -1,5 +1,6 @@
 //! Work split over threads in fixed ranges, the results in order: the same on any thread
-//! count (the phases steps, the elimination's neighbour lists).
+//! count (the phases steps, the elimination's neighbour lists), and the one reading of a
+//! thread count (0: every core) for the core's threaded runs.
 
 /// A thread count: `threads`, or every core for 0.
 pub(crate) fn resolve(threads: usize) -> usize {

@@ -124,10 +124,7 @@ pub fn scatter(bounds: &[(f64, f64)], opts: &Scatter) -> Result<Scattered> {
         first,
         placed,
     };
-    let threads = match opts.threads {
-        0 => std::thread::available_parallelism().map_or(1, usize::from),
-        t => t,
-    };
+    let threads = crate::parallel::resolve(opts.threads);
     Ok(decide::run(&shared, &tiles, threads))
 }
 

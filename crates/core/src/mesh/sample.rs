@@ -290,10 +290,7 @@ impl<'m> MeshSampler<'m> {
             faces.push(mesh.live()[slot]);
             barycentric.push(uv);
         }
-        let threads = match self.threads {
-            0 => std::thread::available_parallelism().map_or(1, usize::from),
-            t => t,
-        };
+        let threads = crate::parallel::resolve(self.threads);
         // A maximal run's first phase stops early: the fill places the rest faster and packs
         // them closer (rho 0.780 against 0.776 at k = 10 on a scanned mesh, in less time).
         let darted = dart_weights(mesh, rule)?;

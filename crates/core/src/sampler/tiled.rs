@@ -128,10 +128,7 @@ impl<const N: usize> Sampler<N> {
         }
         self.check_initial()?;
         let given = Given::new(plan, self.initial());
-        let threads = match self.threads {
-            0 => std::thread::available_parallelism().map_or(1, usize::from),
-            t => t,
-        };
+        let threads = crate::parallel::resolve(self.threads);
         // The initial points come first, once.
         let mut tally = Tally {
             total: self.emit_initial(sink)?,
